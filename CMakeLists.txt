@@ -1,0 +1,68 @@
+cmake_minimum_required(VERSION 3.16)
+project(sensorplan VERSION 0.1.0 LANGUAGES CXX)
+
+# Release unless the user chose otherwise: the benchmarks and the CLI are meant to be fast.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(SENSORPLAN_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SENSORPLAN_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(fcl REQUIRED)
+find_package(assimp REQUIRED)
+find_package(Threads REQUIRED)
+
+add_compile_options(-Wall -Wextra)
+
+# --- core: graphs, knowledge, marking, agents, kinematics, map files. Knows nothing of FCL or OMPL.
+file(GLOB_RECURSE SENSORPLAN_CORE_SOURCES CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/src/graph/*.cpp ${PROJECT_SOURCE_DIR}/src/search/*.cpp
+  ${PROJECT_SOURCE_DIR}/src/kinematics/*.cpp ${PROJECT_SOURCE_DIR}/src/io/*.cpp)
+add_library(sensorplan_core ${SENSORPLAN_CORE_SOURCES})
+target_include_directories(sensorplan_core PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(sensorplan_core PUBLIC Eigen3::Eigen)
+
+# --- arm: mesh loading (assimp), collision world (FCL), scene files (YAML).
+file(GLOB_RECURSE SENSORPLAN_ARM_SOURCES CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/src/collision/*.cpp ${PROJECT_SOURCE_DIR}/src/scene/*.cpp)
+if(SENSORPLAN_ARM_SOURCES)
+  add_library(sensorplan_arm ${SENSORPLAN_ARM_SOURCES})
+  target_link_libraries(sensorplan_arm PUBLIC sensorplan_core fcl PRIVATE assimp::assimp yaml-cpp)
+else()
+  add_library(sensorplan_arm INTERFACE)
+  target_link_libraries(sensorplan_arm INTERFACE sensorplan_core)
+endif()
+
+add_library(sensorplan INTERFACE)
+target_link_libraries(sensorplan INTERFACE sensorplan_core sensorplan_arm)
+add_library(sensorplan::sensorplan ALIAS sensorplan)
+
+# --- the command-line tool
+file(GLOB SENSORPLAN_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
+add_executable(sensorplan_cli ${SENSORPLAN_CLI_SOURCES})
+set_target_properties(sensorplan_cli PROPERTIES OUTPUT_NAME sensorplan)
+target_link_libraries(sensorplan_cli PRIVATE sensorplan::sensorplan nlohmann_json::nlohmann_json CLI11::CLI11
+  Threads::Threads)
+
+if(SENSORPLAN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SENSORPLAN_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  endif()
+endif()

@@ -1,0 +1,41 @@
+#pragma once
+/// @file The topology interface every agent searches (DESIGN.md: "Graph (topology only)").
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sensorplan/graph/Types.h"
+
+namespace sensorplan {
+
+/// Topology of an undirected, unweighted search graph under the freespace assumption: every
+/// edge that might exist. What the robot has learnt about the edges lives in Knowledge, what is
+/// really there lives behind a Sensor; the same agents therefore run on grids, joint lattices and
+/// the thesis's IK sheet graphs (ch. 4).
+class Graph {
+public:
+    virtual ~Graph() = default;
+
+    /// Writes the neighbours of @p v into @p out (cleared first). The order is fixed and is the
+    /// tie-breaking order of every agent.
+    virtual void neighbors(VertexId v, std::vector<VertexId>& out) const = 0;
+
+    /// Every vertex id is below this bound (used to choose dense or hashed per-vertex storage).
+    virtual std::uint64_t idBound() const = 0;
+
+    /// Number of vertices when the graph is finite and small enough to enumerate; std::nullopt for
+    /// implicit graphs that are only ever explored locally.
+    virtual std::optional<std::uint64_t> vertexCount() const = 0;
+
+    /// True when @p v names a vertex of this graph.
+    virtual bool isVertex(VertexId v) const = 0;
+
+    /// Enumerates the vertices (only for graphs with a vertexCount()).
+    /// @pre vertexCount().has_value()
+    virtual void vertices(std::vector<VertexId>& out) const = 0;
+
+    /// A short human-readable name of @p v, e.g. "(3, 4)" on a grid.
+    virtual std::string describe(VertexId v) const { return std::to_string(v); }
+};
+
+}  // namespace sensorplan

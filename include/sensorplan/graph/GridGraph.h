@@ -1,0 +1,62 @@
+#pragma once
+/// @file A 4-connected W x H grid with blocked cells and cut edges: the thesis's ch. 5-7 test bed.
+#include <cstdint>
+#include <string>
+#include <unordered_set>
+#include <vector>
+
+#include "sensorplan/graph/Graph.h"
+
+namespace sensorplan {
+
+/// A 4-connected grid of width x height cells. The topology (Graph::neighbors) is the full grid,
+/// as the robot assumes; the blocked cells and cut edges are the true world, read only by a
+/// GridSensor and by the oracle (trueNeighbors). Vertex id = y * width + x; x is the column, y
+/// the row, both from 0.
+class GridGraph : public Graph {
+public:
+    /// Largest grid accepted (cells); larger ones are refused so a bad map cannot exhaust memory.
+    static constexpr std::uint64_t kMaxCells = std::uint64_t{1} << 26;
+
+    /// @throws std::invalid_argument when a dimension is zero or the grid exceeds kMaxCells.
+    GridGraph(int width, int height);
+
+    int width() const { return width_; }
+    int height() const { return height_; }
+    VertexId id(int x, int y) const { return static_cast<VertexId>(y) * width_ + x; }
+    int x(VertexId v) const { return static_cast<int>(v % width_); }
+    int y(VertexId v) const { return static_cast<int>(v / width_); }
+    bool inside(int x, int y) const { return x >= 0 && y >= 0 && x < width_ && y < height_; }
+
+    void setBlocked(VertexId v, bool blocked = true);
+    bool blocked(VertexId v) const { return blocked_[v] != 0; }
+    /// Cuts the edge between two 4-adjacent cells (an obstacle between them).
+    /// @throws std::invalid_argument when the cells are not adjacent.
+    void cutEdge(VertexId u, VertexId v);
+    bool cut(VertexId u, VertexId v) const;
+    std::size_t cutEdgeCount() const { return cut_.size(); }
+
+    /// The truth: a move u -> v between adjacent cells succeeds iff neither cell is blocked and
+    /// the edge is not cut.
+    bool passable(VertexId u, VertexId v) const;
+
+    /// Neighbours over passable edges (the true graph the oracle searches).
+    void trueNeighbors(VertexId v, std::vector<VertexId>& out) const;
+
+    // Graph
+    void neighbors(VertexId v, std::vector<VertexId>& out) const override;
+    std::uint64_t idBound() const override { return static_cast<std::uint64_t>(width_) * height_; }
+    std::optional<std::uint64_t> vertexCount() const override { return idBound(); }
+    bool isVertex(VertexId v) const override { return v < idBound(); }
+    void vertices(std::vector<VertexId>& out) const override;
+    std::string describe(VertexId v) const override;
+
+private:
+    static std::uint64_t edgeKey(VertexId u, VertexId v);
+    int width_;
+    int height_;
+    std::vector<std::uint8_t> blocked_;
+    std::unordered_set<std::uint64_t> cut_;
+};
+
+}  // namespace sensorplan

@@ -1,0 +1,45 @@
+#pragma once
+/// @file Goal vertices organised in goal groups (thesis ch. 4.5).
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "sensorplan/graph/Types.h"
+
+namespace sensorplan {
+
+/// A set of goal vertices organised in groups. A group is the set of joint-space vertices that
+/// map onto one task-space goal; once any of them is reached the whole group stops being a goal
+/// (ch. 4.5). On a plain grid each goal is a group of one.
+class GoalSet {
+public:
+    /// Adds a group; a vertex already in another group is refused.
+    /// @throws std::invalid_argument for an empty group or a vertex in two groups.
+    /// @return the group's index.
+    std::size_t addGroup(const std::vector<VertexId>& vertices);
+    std::size_t addGoal(VertexId v) { return addGroup({v}); }
+
+    /// True when @p v is a goal of a group that has not been retired.
+    bool isGoal(VertexId v) const;
+
+    /// Retires the group that @p v belongs to (if any, and if still active).
+    /// @return the vertices that stopped being goals.
+    std::vector<VertexId> retire(VertexId v);
+
+    /// Active goal vertices, group by group.
+    std::vector<VertexId> activeGoals() const;
+    std::size_t activeGroupCount() const { return activeGroups_; }
+    std::size_t groupCount() const { return groups_.size(); }
+    bool anyActive() const { return activeGroups_ > 0; }
+    /// The group of @p v, or npos when @p v is not in any group.
+    std::size_t groupOf(VertexId v) const;
+    static constexpr std::size_t npos = static_cast<std::size_t>(-1);
+
+private:
+    std::vector<std::vector<VertexId>> groups_;
+    std::vector<char> active_;
+    std::unordered_map<VertexId, std::size_t> groupOf_;
+    std::size_t activeGroups_ = 0;
+};
+
+}  // namespace sensorplan

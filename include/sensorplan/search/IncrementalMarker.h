@@ -1,0 +1,95 @@
+#pragma once
+/// @file Incremental mark repair, the thesis's simplified D* for unit-weight graphs (ch. 6).
+#include <vector>
+
+#include "sensorplan/search/Marker.h"
+
+namespace sensorplan {
+
+/// A stack of vertices ordered by mark, lowest on top (ch. 6: clear_stack, mark_stack). Marks are
+/// small integers, so it is a bucket queue. Entries remember the mark they were pushed with; an
+/// entry whose vertex no longer carries that mark is stale and skipped when popped.
+class MarkStack {
+public:
+    void push(VertexId v, Mark m);
+    bool empty() const { return size_ == 0; }
+    /// Lowest mark among the entries (stale ones included). @pre !empty()
+    Mark lowest() const { return lowest_; }
+    /// Pops every entry with the lowest mark into @p out. @pre !empty()
+    Mark popLowest(std::vector<VertexId>& out);
+    void clear();
+
+private:
+    std::vector<std::vector<VertexId>> buckets_;
+    Mark lowest_ = 0;
+    std::size_t size_ = 0;
+};
+
+/// Chapter 6 as written: clear_stack / mark_stack, clear_next / mark_next, and propagate_marks
+/// with the buffer condition lowest(clear_stack) <= lowest(mark_stack) + 2. Marks are propagated
+/// lazily, only until the lowest neighbour of the vertex asked about is known exactly.
+///
+/// Invalid roots come from the two trigger events of ch. 6.3: OSP's failed move to the sole low
+/// neighbour (onEdgeClosed), and P-DFS's move into a marked vertex (onTreeEntered). Retired goals
+/// (cover-goal) are invalid roots too: they lose their mark of zero.
+///
+/// When is a neighbour's mark safe to read? Marks only grow under new closures, so every stale
+/// mark is at least lowest(clear_stack), and every vertex not yet (re)marked will get at least
+/// lowest(mark_stack) + 1. The lowest marked neighbour with mark L is exact when
+/// L < lowest(clear_stack) and L <= lowest(mark_stack) + 1; until then propagate_marks runs.
+/// (Ch. 6's loop stops as soon as any neighbour is marked, which may read a stale mark; this
+/// condition is the one the text's intent needs, and CheckedMarker verifies it.)
+class IncrementalMarker : public Marker {
+public:
+    IncrementalMarker(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy);
+
+    void reset() override;
+    void onEdgeClosed(VertexId u, VertexId v) override;
+    void onTreeEntered(VertexId v) override;
+    void onGoalsRetired(const std::vector<VertexId>& vertices) override;
+    std::optional<MarkedNeighbor> lowestNeighbor(VertexId v) override;
+
+    /// One incremental propagation (ch. 6 propagate_marks). @return marking_complete.
+    bool propagate_marks();
+    void clear_next();
+    void mark_next();
+
+    Mark mark(VertexId v) const { return marks_map_.get(v); }
+    bool markingComplete() const { return clear_stack.empty() && mark_stack.empty(); }
+
+    MarkStack clear_stack;  ///< marked vertices that have lost their support (low marks on top)
+    MarkStack mark_stack;   ///< marked vertices that may have unmarked neighbours (low marks on top)
+
+private:
+    void setMark(VertexId v, Mark m);
+    bool hasLowNeighbor(VertexId v, Mark m, VertexId except);
+    /// Pushes @p v onto clear_stack when it is marked, not a goal and has no low neighbour.
+    void checkSupport(VertexId v);
+    VertexMap<Mark> marks_map_;
+    std::vector<VertexId> frontier_;
+    std::vector<VertexId> nbrs_;
+    std::vector<VertexId> nbrs2_;
+};
+
+/// Wraps a marker and verifies every answer it gives against a from-scratch BFS of the same
+/// knowledge: the mark read must equal the reference mark, and the chosen neighbour must be the
+/// first lowest one. Used by the tests ("checking mode"); slow by design.
+/// @throws std::logic_error on the first disagreement, naming the vertex and both marks.
+class CheckedMarker : public Marker {
+public:
+    explicit CheckedMarker(std::unique_ptr<Marker> inner);
+    void reset() override { inner_->reset(); }
+    void onEdgeClosed(VertexId u, VertexId v) override { inner_->onEdgeClosed(u, v); }
+    void onTreeEntered(VertexId v) override { inner_->onTreeEntered(v); }
+    void onGoalsRetired(const std::vector<VertexId>& vertices) override { inner_->onGoalsRetired(vertices); }
+    std::optional<MarkedNeighbor> lowestNeighbor(VertexId v) override;
+    std::uint64_t checks() const { return checks_; }
+    std::uint64_t innerMarks() const { return inner_->marksMade(); }
+
+private:
+    std::unique_ptr<Marker> inner_;
+    std::uint64_t checks_ = 0;
+    std::vector<VertexId> nbrs_;
+};
+
+}  // namespace sensorplan

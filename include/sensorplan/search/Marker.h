@@ -1,0 +1,106 @@
+#pragma once
+/// @file Distance marks from the goals under the freespace assumption (ch. 5.4, 5.5, 6).
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sensorplan/graph/Knowledge.h"
+#include "sensorplan/search/GoalSet.h"
+
+namespace sensorplan {
+
+/// Which vertices marks propagate through.
+enum class MarkPolicy {
+    AllVertices,    ///< OSP (ch. 5.4): every vertex, visited or not.
+    UnvisitedOnly,  ///< P-DFS (ch. 5.5 (a)): only vertices outside the visited tree; tree vertices stay unmarked.
+};
+
+/// How marks are kept.
+enum class MarkingKind {
+    Scratch,      ///< full breadth-first marking, redone whenever knowledge changed
+    Incremental,  ///< ch. 6: repair only invalid subgraphs, only as far as the next move needs
+};
+
+struct MarkedNeighbor {
+    VertexId vertex = kNoVertex;
+    Mark mark = kUnmarked;
+};
+
+/// Marks of a graph as known: the length of the shortest path to an active goal over edges that
+/// are not closed, through the vertices the policy allows. The agent reports each change of
+/// knowledge through an on*() event and asks only for the lowest marked neighbour of a vertex,
+/// so a lazy marker may leave everything else unmarked or stale.
+class Marker {
+public:
+    Marker(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy)
+        : knowledge_(knowledge), goals_(goals), policy_(policy) {}
+    virtual ~Marker() = default;
+
+    /// (Re)starts from the active goals, forgetting all marks (also used when P-DFS forgets its tree).
+    virtual void reset() = 0;
+    /// The edge u-v was found closed.
+    virtual void onEdgeClosed(VertexId u, VertexId v) = 0;
+    /// @p v joined the visited tree (matters to MarkPolicy::UnvisitedOnly only).
+    virtual void onTreeEntered(VertexId v) = 0;
+    /// These vertices stopped being goals (their group was reached).
+    virtual void onGoalsRetired(const std::vector<VertexId>& vertices) = 0;
+
+    /// The lowest marked neighbour of @p v over live edges, the first in graph order on ties, or
+    /// nothing when no neighbour can be marked. The returned mark is exact.
+    virtual std::optional<MarkedNeighbor> lowestNeighbor(VertexId v) = 0;
+
+    /// Marks made so far (every assignment of a mark value counts, goals' zeros included).
+    std::uint64_t marksMade() const { return marks_; }
+    MarkPolicy policy() const { return policy_; }
+    const Knowledge& knowledge() const { return knowledge_; }
+    const GoalSet& goals() const { return goals_; }
+
+    /// True when @p v may carry a mark under the policy.
+    bool markable(VertexId v) const { return policy_ == MarkPolicy::AllVertices || !knowledge_.inTree(v); }
+
+protected:
+    const Knowledge& knowledge_;
+    const GoalSet& goals_;
+    MarkPolicy policy_;
+    std::uint64_t marks_ = 0;
+};
+
+/// Breadth-first marks from the goals (the marking algorithms of ch. 5.4 and 5.5), recomputed
+/// in full whenever the agent asks after knowledge changed. The baseline of fig. 7-1.
+class ScratchMarker : public Marker {
+public:
+    ScratchMarker(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy);
+    void reset() override { dirty_ = true; }
+    void onEdgeClosed(VertexId, VertexId) override { dirty_ = true; }
+    void onTreeEntered(VertexId) override {
+        if (policy_ == MarkPolicy::UnvisitedOnly) dirty_ = true;
+    }
+    void onGoalsRetired(const std::vector<VertexId>& vertices) override {
+        if (!vertices.empty()) dirty_ = true;
+    }
+    std::optional<MarkedNeighbor> lowestNeighbor(VertexId v) override;
+    /// The current mark of @p v after a full recomputation if needed (for tests and the checker).
+    Mark mark(VertexId v);
+
+private:
+    void recompute();
+    bool dirty_ = true;
+    VertexMap<Mark> marks_map_;
+    std::vector<VertexId> touched_;
+    std::vector<VertexId> buffer_;
+};
+
+/// Marks one full BFS from the goals over the current knowledge without counting anything: the
+/// reference every incremental mark is checked against.
+VertexMap<Mark> referenceMarks(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy);
+
+std::unique_ptr<Marker> makeMarker(MarkingKind kind, const Knowledge& knowledge, const GoalSet& goals,
+                                   MarkPolicy policy);
+
+/// Parses "incremental" / "scratch". @throws std::invalid_argument naming the value.
+MarkingKind parseMarkingKind(const std::string& name);
+const char* toString(MarkingKind kind);
+
+}  // namespace sensorplan

@@ -1,0 +1,54 @@
+#pragma once
+/// @file What a sensor-based search did, and the knobs every agent shares.
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "sensorplan/graph/Types.h"
+#include "sensorplan/search/Marker.h"
+
+namespace sensorplan {
+
+/// One trial motion, in the order made.
+struct Attempt {
+    VertexId from = kNoVertex;
+    VertexId to = kNoVertex;
+    bool ok = false;
+};
+
+/// Counters readable from another thread while a search runs (OMPL progress properties).
+struct SearchProgress {
+    std::atomic<std::uint64_t> moves{0};
+    std::atomic<std::uint64_t> failedMoves{0};
+    std::atomic<std::uint64_t> marks{0};
+};
+
+struct SearchOptions {
+    MarkingKind marking = MarkingKind::Incremental;
+    /// Verify every mark read against a from-scratch BFS (tests); throws std::logic_error on a mismatch.
+    bool checkMarks = false;
+    /// Keep the list of attempts (grid --log-moves).
+    bool logAttempts = false;
+    /// Polled between moves; returning true stops the search (result.stopped).
+    std::function<bool()> shouldStop;
+    /// Optional live counters.
+    SearchProgress* progress = nullptr;
+};
+
+struct SearchResult {
+    bool reached = false;      ///< find-goal: a goal was reached
+    bool unreachable = false;  ///< the algorithm proved that no (further) goal can be reached
+    bool stopped = false;      ///< interrupted by SearchOptions::shouldStop
+    std::uint64_t moves = 0;        ///< successful traversals (back-steps included)
+    std::uint64_t failedMoves = 0;  ///< attempts that failed (each closed an edge)
+    std::uint64_t marks = 0;        ///< marks made by the marker
+    std::uint64_t goalsReached = 0;
+    std::uint64_t covered = 0;  ///< distinct vertices visited, start included
+    double planSeconds = 0.0;   ///< computation only: time spent in the sensor is excluded
+    std::vector<VertexId> trajectory;  ///< every vertex occupied, in order, start first
+    std::vector<Attempt> attempts;     ///< with SearchOptions::logAttempts
+    std::uint64_t attemptCount() const { return moves + failedMoves; }
+};
+
+}  // namespace sensorplan

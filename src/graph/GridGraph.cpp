@@ -1,0 +1,67 @@
+#include "sensorplan/graph/GridGraph.h"
+
+#include <stdexcept>
+
+#include "sensorplan/search/Sensor.h"
+
+namespace sensorplan {
+
+GridGraph::GridGraph(int width, int height) : width_(width), height_(height) {
+    if (width <= 0 || height <= 0)
+        throw std::invalid_argument("GridGraph: width and height must be positive, got " + std::to_string(width) +
+                                    " x " + std::to_string(height));
+    if (static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height) > kMaxCells)
+        throw std::invalid_argument("GridGraph: " + std::to_string(width) + " x " + std::to_string(height) +
+                                    " cells exceeds the limit of " + std::to_string(kMaxCells));
+    blocked_.assign(static_cast<std::size_t>(width) * height, 0);
+}
+
+void GridGraph::setBlocked(VertexId v, bool blocked) { blocked_.at(v) = blocked ? 1 : 0; }
+
+std::uint64_t GridGraph::edgeKey(VertexId u, VertexId v) {
+    if (u > v) std::swap(u, v);
+    return (u << 32) ^ v;
+}
+
+void GridGraph::cutEdge(VertexId u, VertexId v) {
+    const int dx = std::abs(x(u) - x(v)), dy = std::abs(y(u) - y(v));
+    if (!isVertex(u) || !isVertex(v) || dx + dy != 1)
+        throw std::invalid_argument("GridGraph::cutEdge: " + describe(u) + " and " + describe(v) +
+                                    " are not adjacent cells");
+    cut_.insert(edgeKey(u, v));
+}
+
+bool GridGraph::cut(VertexId u, VertexId v) const { return !cut_.empty() && cut_.count(edgeKey(u, v)) != 0; }
+
+bool GridGraph::passable(VertexId u, VertexId v) const { return !blocked(u) && !blocked(v) && !cut(u, v); }
+
+void GridGraph::neighbors(VertexId v, std::vector<VertexId>& out) const {
+    // Order: east, south, west, north (x+1, y+1, x-1, y-1). This is every agent's tie-break order.
+    out.clear();
+    const int cx = x(v), cy = y(v);
+    if (cx + 1 < width_) out.push_back(v + 1);
+    if (cy + 1 < height_) out.push_back(v + width_);
+    if (cx > 0) out.push_back(v - 1);
+    if (cy > 0) out.push_back(v - width_);
+}
+
+void GridGraph::trueNeighbors(VertexId v, std::vector<VertexId>& out) const {
+    neighbors(v, out);
+    std::size_t k = 0;
+    for (VertexId w : out)
+        if (passable(v, w)) out[k++] = w;
+    out.resize(k);
+}
+
+void GridGraph::vertices(std::vector<VertexId>& out) const {
+    out.resize(idBound());
+    for (VertexId v = 0; v < out.size(); ++v) out[v] = v;
+}
+
+std::string GridGraph::describe(VertexId v) const {
+    return "(" + std::to_string(x(v)) + ", " + std::to_string(y(v)) + ")";
+}
+
+bool GridSensor::tryMove(VertexId from, VertexId to) { return grid_.passable(from, to); }
+
+}  // namespace sensorplan

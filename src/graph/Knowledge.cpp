@@ -1,0 +1,59 @@
+#include "sensorplan/graph/Knowledge.h"
+
+#include <stdexcept>
+
+namespace sensorplan {
+
+Knowledge::Knowledge(const Graph& graph)
+    : graph_(graph), visits_(graph.idBound(), 0u), treeSource_(graph.idBound(), kNoVertex) {}
+
+EdgeStatus Knowledge::edge(VertexId u, VertexId v) const {
+    if (u > v) std::swap(u, v);
+    auto it = edges_.find({u, v});
+    return it == edges_.end() ? EdgeStatus::Unknown : it->second;
+}
+
+void Knowledge::setEdge(VertexId u, VertexId v, EdgeStatus status) {
+    if (u > v) std::swap(u, v);
+    EdgeStatus& s = edges_[{u, v}];
+    if (s == EdgeStatus::Closed) --closedCount_;
+    s = status;
+    if (s == EdgeStatus::Closed) ++closedCount_;
+}
+
+void Knowledge::liveNeighbors(VertexId v, std::vector<VertexId>& out) const {
+    graph_.neighbors(v, out);
+    if (closedCount_ == 0) return;
+    std::size_t k = 0;
+    for (VertexId w : out)
+        if (!closed(v, w)) out[k++] = w;
+    out.resize(k);
+}
+
+void Knowledge::visit(VertexId v) {
+    const std::uint32_t n = visits_.get(v);
+    if (n == 0) ++visitedCount_;
+    visits_.set(v, n + 1);
+}
+
+void Knowledge::resetTree(VertexId root) {
+    for (VertexId v : treeMembers_) treeSource_.set(v, kNoVertex);
+    treeMembers_.clear();
+    trunk_.clear();
+    treeEnter(root, root);
+}
+
+void Knowledge::treeEnter(VertexId v, VertexId from) {
+    if (inTree(v)) throw std::logic_error("Knowledge::treeEnter: vertex already in the tree");
+    treeSource_.set(v, from);
+    treeMembers_.push_back(v);
+    trunk_.push_back(v);
+}
+
+VertexId Knowledge::treeBackstep() {
+    if (trunk_.size() < 2) throw std::logic_error("Knowledge::treeBackstep: at the root");
+    trunk_.pop_back();
+    return trunk_.back();
+}
+
+}  // namespace sensorplan
