@@ -51,10 +51,12 @@ add_library(sensorplan::sensorplan ALIAS sensorplan)
 
 # --- the command-line tool
 file(GLOB SENSORPLAN_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
-add_executable(sensorplan_cli ${SENSORPLAN_CLI_SOURCES})
-set_target_properties(sensorplan_cli PROPERTIES OUTPUT_NAME sensorplan)
-target_link_libraries(sensorplan_cli PRIVATE sensorplan::sensorplan nlohmann_json::nlohmann_json CLI11::CLI11
-  Threads::Threads)
+if(SENSORPLAN_CLI_SOURCES)
+  add_executable(sensorplan_cli ${SENSORPLAN_CLI_SOURCES})
+  set_target_properties(sensorplan_cli PROPERTIES OUTPUT_NAME sensorplan)
+  target_link_libraries(sensorplan_cli PRIVATE sensorplan::sensorplan nlohmann_json::nlohmann_json CLI11::CLI11
+    Threads::Threads)
+endif()
 
 if(SENSORPLAN_BUILD_TESTS)
   enable_testing()

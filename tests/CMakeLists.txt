@@ -20,8 +20,10 @@ foreach(dir ${SENSORPLAN_TEST_DIRS})
     nlohmann_json::nlohmann_json)
   target_compile_definitions(test_${name} PRIVATE
     SENSORPLAN_DATA_DIR="${SENSORPLAN_TEST_DATA}"
-    SENSORPLAN_CLI="$<TARGET_FILE:sensorplan_cli>"
     SENSORPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  add_dependencies(test_${name} sensorplan_cli)
+  if(TARGET sensorplan_cli)
+    target_compile_definitions(test_${name} PRIVATE SENSORPLAN_CLI="$<TARGET_FILE:sensorplan_cli>")
+    add_dependencies(test_${name} sensorplan_cli)
+  endif()
   gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()

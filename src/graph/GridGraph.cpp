@@ -16,7 +16,9 @@ GridGraph::GridGraph(int width, int height) : width_(width), height_(height) {
     blocked_.assign(static_cast<std::size_t>(width) * height, 0);
 }
 
-void GridGraph::setBlocked(VertexId v, bool blocked) { blocked_.at(v) = blocked ? 1 : 0; }
+void GridGraph::setBlocked(VertexId v, bool blocked) {
+    blocked_.at(v) = blocked ? 1 : 0;
+}
 
 std::uint64_t GridGraph::edgeKey(VertexId u, VertexId v) {
     if (u > v) std::swap(u, v);
@@ -31,9 +33,13 @@ void GridGraph::cutEdge(VertexId u, VertexId v) {
     cut_.insert(edgeKey(u, v));
 }
 
-bool GridGraph::cut(VertexId u, VertexId v) const { return !cut_.empty() && cut_.count(edgeKey(u, v)) != 0; }
+bool GridGraph::cut(VertexId u, VertexId v) const {
+    return !cut_.empty() && cut_.count(edgeKey(u, v)) != 0;
+}
 
-bool GridGraph::passable(VertexId u, VertexId v) const { return !blocked(u) && !blocked(v) && !cut(u, v); }
+bool GridGraph::passable(VertexId u, VertexId v) const {
+    return !blocked(u) && !blocked(v) && !cut(u, v);
+}
 
 void GridGraph::neighbors(VertexId v, std::vector<VertexId>& out) const {
     // Order: east, south, west, north (x+1, y+1, x-1, y-1). This is every agent's tie-break order.
@@ -62,6 +68,8 @@ std::string GridGraph::describe(VertexId v) const {
     return "(" + std::to_string(x(v)) + ", " + std::to_string(y(v)) + ")";
 }
 
-bool GridSensor::tryMove(VertexId from, VertexId to) { return grid_.passable(from, to); }
+bool GridSensor::tryMove(VertexId from, VertexId to) {
+    return grid_.passable(from, to);
+}
 
 }  // namespace sensorplan

@@ -13,7 +13,7 @@ namespace sensorplan {
 /// really there lives behind a Sensor; the same agents therefore run on grids, joint lattices and
 /// the thesis's IK sheet graphs (ch. 4).
 class Graph {
-public:
+  public:
     virtual ~Graph() = default;
 
     /// Writes the neighbours of @p v into @p out (cleared first). The order is fixed and is the

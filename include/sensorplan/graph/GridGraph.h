@@ -14,7 +14,7 @@ namespace sensorplan {
 /// GridSensor and by the oracle (trueNeighbors). Vertex id = y * width + x; x is the column, y
 /// the row, both from 0.
 class GridGraph : public Graph {
-public:
+  public:
     /// Largest grid accepted (cells); larger ones are refused so a bad map cannot exhaust memory.
     static constexpr std::uint64_t kMaxCells = std::uint64_t{1} << 26;
 
@@ -51,7 +51,7 @@ public:
     void vertices(std::vector<VertexId>& out) const override;
     std::string describe(VertexId v) const override;
 
-private:
+  private:
     static std::uint64_t edgeKey(VertexId u, VertexId v);
     int width_;
     int height_;

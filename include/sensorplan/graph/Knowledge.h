@@ -17,7 +17,7 @@ enum class EdgeStatus : std::uint8_t { Unknown, Open, Closed };
 /// source neighbour and the chronological trunk (root ... current). The tree can be forgotten
 /// (fig. 7-21) while visit counts and closed edges are kept.
 class Knowledge {
-public:
+  public:
     explicit Knowledge(const Graph& graph);
 
     const Graph& graph() const { return graph_; }
@@ -49,7 +49,7 @@ public:
     VertexId source(VertexId v) const { return treeSource_.get(v); }
     const std::vector<VertexId>& trunk() const { return trunk_; }
 
-private:
+  private:
     struct PairHash {
         std::size_t operator()(const std::pair<VertexId, VertexId>& p) const {
             return std::hash<std::uint64_t>()(p.first * 0x9E3779B97F4A7C15ULL ^ p.second);

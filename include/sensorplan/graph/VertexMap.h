@@ -13,7 +13,7 @@ namespace sensorplan {
 /// only what the search touched.
 template <class T>
 class VertexMap {
-public:
+  public:
     /// Id bounds up to this many entries are stored densely.
     static constexpr std::uint64_t kDenseLimit = std::uint64_t{1} << 24;
 
@@ -44,7 +44,7 @@ public:
 
     bool dense() const { return dense_; }
 
-private:
+  private:
     bool dense_;
     T default_;
     std::vector<T> values_;

@@ -12,7 +12,7 @@ namespace sensorplan {
 /// map onto one task-space goal; once any of them is reached the whole group stops being a goal
 /// (ch. 4.5). On a plain grid each goal is a group of one.
 class GoalSet {
-public:
+  public:
     /// Adds a group; a vertex already in another group is refused.
     /// @throws std::invalid_argument for an empty group or a vertex in two groups.
     /// @return the group's index.
@@ -35,7 +35,7 @@ public:
     std::size_t groupOf(VertexId v) const;
     static constexpr std::size_t npos = static_cast<std::size_t>(-1);
 
-private:
+  private:
     std::vector<std::vector<VertexId>> groups_;
     std::vector<char> active_;
     std::unordered_map<VertexId, std::size_t> groupOf_;

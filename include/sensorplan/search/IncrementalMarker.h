@@ -10,7 +10,7 @@ namespace sensorplan {
 /// small integers, so it is a bucket queue. Entries remember the mark they were pushed with; an
 /// entry whose vertex no longer carries that mark is stale and skipped when popped.
 class MarkStack {
-public:
+  public:
     void push(VertexId v, Mark m);
     bool empty() const { return size_ == 0; }
     /// Lowest mark among the entries (stale ones included). @pre !empty()
@@ -19,7 +19,7 @@ public:
     Mark popLowest(std::vector<VertexId>& out);
     void clear();
 
-private:
+  private:
     std::vector<std::vector<VertexId>> buckets_;
     Mark lowest_ = 0;
     std::size_t size_ = 0;
@@ -40,7 +40,7 @@ private:
 /// (Ch. 6's loop stops as soon as any neighbour is marked, which may read a stale mark; this
 /// condition is the one the text's intent needs, and CheckedMarker verifies it.)
 class IncrementalMarker : public Marker {
-public:
+  public:
     IncrementalMarker(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy);
 
     void reset() override;
@@ -60,12 +60,13 @@ public:
     MarkStack clear_stack;  ///< marked vertices that have lost their support (low marks on top)
     MarkStack mark_stack;   ///< marked vertices that may have unmarked neighbours (low marks on top)
 
-private:
+  private:
     void setMark(VertexId v, Mark m);
     bool hasLowNeighbor(VertexId v, Mark m, VertexId except);
     /// Pushes @p v onto clear_stack when it is marked, not a goal and has no low neighbour.
     void checkSupport(VertexId v);
     VertexMap<Mark> marks_map_;
+    std::vector<VertexId> touched_;  // ever marked, so reset() need not sweep a dense map
     std::vector<VertexId> frontier_;
     std::vector<VertexId> nbrs_;
     std::vector<VertexId> nbrs2_;
@@ -76,7 +77,7 @@ private:
 /// first lowest one. Used by the tests ("checking mode"); slow by design.
 /// @throws std::logic_error on the first disagreement, naming the vertex and both marks.
 class CheckedMarker : public Marker {
-public:
+  public:
     explicit CheckedMarker(std::unique_ptr<Marker> inner);
     void reset() override { inner_->reset(); }
     void onEdgeClosed(VertexId u, VertexId v) override { inner_->onEdgeClosed(u, v); }
@@ -84,9 +85,9 @@ public:
     void onGoalsRetired(const std::vector<VertexId>& vertices) override { inner_->onGoalsRetired(vertices); }
     std::optional<MarkedNeighbor> lowestNeighbor(VertexId v) override;
     std::uint64_t checks() const { return checks_; }
-    std::uint64_t innerMarks() const { return inner_->marksMade(); }
+    std::uint64_t marksMade() const override { return inner_->marksMade(); }
 
-private:
+  private:
     std::unique_ptr<Marker> inner_;
     std::uint64_t checks_ = 0;
     std::vector<VertexId> nbrs_;

@@ -33,7 +33,7 @@ struct MarkedNeighbor {
 /// knowledge through an on*() event and asks only for the lowest marked neighbour of a vertex,
 /// so a lazy marker may leave everything else unmarked or stale.
 class Marker {
-public:
+  public:
     Marker(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy)
         : knowledge_(knowledge), goals_(goals), policy_(policy) {}
     virtual ~Marker() = default;
@@ -52,7 +52,7 @@ public:
     virtual std::optional<MarkedNeighbor> lowestNeighbor(VertexId v) = 0;
 
     /// Marks made so far (every assignment of a mark value counts, goals' zeros included).
-    std::uint64_t marksMade() const { return marks_; }
+    virtual std::uint64_t marksMade() const { return marks_; }
     MarkPolicy policy() const { return policy_; }
     const Knowledge& knowledge() const { return knowledge_; }
     const GoalSet& goals() const { return goals_; }
@@ -60,7 +60,7 @@ public:
     /// True when @p v may carry a mark under the policy.
     bool markable(VertexId v) const { return policy_ == MarkPolicy::AllVertices || !knowledge_.inTree(v); }
 
-protected:
+  protected:
     const Knowledge& knowledge_;
     const GoalSet& goals_;
     MarkPolicy policy_;
@@ -70,7 +70,7 @@ protected:
 /// Breadth-first marks from the goals (the marking algorithms of ch. 5.4 and 5.5), recomputed
 /// in full whenever the agent asks after knowledge changed. The baseline of fig. 7-1.
 class ScratchMarker : public Marker {
-public:
+  public:
     ScratchMarker(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy);
     void reset() override { dirty_ = true; }
     void onEdgeClosed(VertexId, VertexId) override { dirty_ = true; }
@@ -84,7 +84,7 @@ public:
     /// The current mark of @p v after a full recomputation if needed (for tests and the checker).
     Mark mark(VertexId v);
 
-private:
+  private:
     void recompute();
     bool dirty_ = true;
     VertexMap<Mark> marks_map_;

@@ -37,15 +37,15 @@ struct SearchOptions {
 };
 
 struct SearchResult {
-    bool reached = false;      ///< find-goal: a goal was reached
-    bool unreachable = false;  ///< the algorithm proved that no (further) goal can be reached
-    bool stopped = false;      ///< interrupted by SearchOptions::shouldStop
+    bool reached = false;           ///< find-goal: a goal was reached
+    bool unreachable = false;       ///< the algorithm proved that no (further) goal can be reached
+    bool stopped = false;           ///< interrupted by SearchOptions::shouldStop
     std::uint64_t moves = 0;        ///< successful traversals (back-steps included)
     std::uint64_t failedMoves = 0;  ///< attempts that failed (each closed an edge)
     std::uint64_t marks = 0;        ///< marks made by the marker
     std::uint64_t goalsReached = 0;
-    std::uint64_t covered = 0;  ///< distinct vertices visited, start included
-    double planSeconds = 0.0;   ///< computation only: time spent in the sensor is excluded
+    std::uint64_t covered = 0;         ///< distinct vertices visited, start included
+    double planSeconds = 0.0;          ///< computation only: time spent in the sensor is excluded
     std::vector<VertexId> trajectory;  ///< every vertex occupied, in order, start first
     std::vector<Attempt> attempts;     ///< with SearchOptions::logAttempts
     std::uint64_t attemptCount() const { return moves + failedMoves; }

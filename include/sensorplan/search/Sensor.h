@@ -10,7 +10,7 @@ class GridGraph;
 /// success it is at v; on failure (a contact, a force above threshold) it stays at u and the
 /// edge is closed. For arms this is an FCL motion check; for grids a look-up in the true map.
 class Sensor {
-public:
+  public:
     virtual ~Sensor() = default;
     /// @return true when the motion u -> v succeeds.
     virtual bool tryMove(VertexId from, VertexId to) = 0;
@@ -18,11 +18,11 @@ public:
 
 /// Senses a GridGraph's blocked cells and cut edges.
 class GridSensor : public Sensor {
-public:
+  public:
     explicit GridSensor(const GridGraph& grid) : grid_(grid) {}
     bool tryMove(VertexId from, VertexId to) override;
 
-private:
+  private:
     const GridGraph& grid_;
 };
 

@@ -1,0 +1,223 @@
+#include "sensorplan/search/IncrementalMarker.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace sensorplan {
+
+// ---------------------------------------------------------------------------------------------
+// MarkStack
+
+void MarkStack::push(VertexId v, Mark m) {
+    const auto i = static_cast<std::size_t>(m);
+    if (i >= buckets_.size()) buckets_.resize(i + 1);
+    buckets_[i].push_back(v);
+    if (size_ == 0 || m < lowest_) lowest_ = m;
+    ++size_;
+}
+
+Mark MarkStack::popLowest(std::vector<VertexId>& out) {
+    const Mark m = lowest_;
+    out.clear();
+    out.swap(buckets_[static_cast<std::size_t>(m)]);
+    size_ -= out.size();
+    if (size_ > 0)
+        while (buckets_[static_cast<std::size_t>(lowest_)].empty()) ++lowest_;
+    return m;
+}
+
+void MarkStack::clear() {
+    for (auto& b : buckets_) b.clear();
+    size_ = 0;
+    lowest_ = 0;
+}
+
+// ---------------------------------------------------------------------------------------------
+// IncrementalMarker
+
+IncrementalMarker::IncrementalMarker(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy)
+    : Marker(knowledge, goals, policy), marks_map_(knowledge.graph().idBound(), kUnmarked) {
+    reset();
+}
+
+void IncrementalMarker::setMark(VertexId v, Mark m) {
+    if (marks_map_.get(v) == kUnmarked && m != kUnmarked) touched_.push_back(v);
+    marks_map_.set(v, m);
+}
+
+void IncrementalMarker::reset() {
+    // "mark all goals with zero; mark_stack = goals; clear_stack = ()"
+    for (VertexId v : touched_) marks_map_.set(v, kUnmarked);
+    touched_.clear();
+    clear_stack.clear();
+    mark_stack.clear();
+    for (VertexId g : goals_.activeGoals()) {
+        if (!markable(g) || marks_map_.get(g) != kUnmarked) continue;
+        setMark(g, 0);
+        ++marks_;
+        mark_stack.push(g, 0);
+    }
+}
+
+bool IncrementalMarker::hasLowNeighbor(VertexId v, Mark m, VertexId except) {
+    knowledge_.liveNeighbors(v, nbrs2_);
+    for (VertexId w : nbrs2_)
+        if (w != except && marks_map_.get(w) == m - 1 && markable(w)) return true;
+    return false;
+}
+
+void IncrementalMarker::checkSupport(VertexId v) {
+    const Mark m = marks_map_.get(v);
+    if (m == kUnmarked || m == 0 || !markable(v)) return;
+    if (!hasLowNeighbor(v, m, kNoVertex)) clear_stack.push(v, m);
+}
+
+void IncrementalMarker::onEdgeClosed(VertexId u, VertexId v) {
+    // OSP's trigger: the vertex that just lost the edge to its sole low neighbour is unsupported.
+    // Checked on both ends, so it holds whichever end was the robot's.
+    const Mark mu = marks_map_.get(u), mv = marks_map_.get(v);
+    if (mu != kUnmarked && mv == mu - 1) checkSupport(u);
+    if (mv != kUnmarked && mu == mv - 1) checkSupport(v);
+}
+
+void IncrementalMarker::onTreeEntered(VertexId v) {
+    // P-DFS's trigger: a visited vertex may carry no mark. Clearing it (clear_next) finds the
+    // vertices that depended on it: the invalid roots of ch. 6.3.
+    if (policy_ != MarkPolicy::UnvisitedOnly) return;
+    const Mark m = marks_map_.get(v);
+    if (m != kUnmarked) clear_stack.push(v, m);
+}
+
+void IncrementalMarker::onGoalsRetired(const std::vector<VertexId>& vertices) {
+    for (VertexId v : vertices)
+        if (marks_map_.get(v) == 0) clear_stack.push(v, 0);
+}
+
+namespace {
+/// Drops stale entries (vertex no longer carrying the entry's mark) from the top of a stack, so
+/// that lowest() is the lowest live entry.
+template <class MarkOf>
+void settle(MarkStack& stack, std::vector<VertexId>& scratch, MarkOf markOf) {
+    while (!stack.empty()) {
+        const Mark m = stack.lowest();
+        stack.popLowest(scratch);
+        std::size_t k = 0;
+        for (VertexId v : scratch)
+            if (markOf(v) == m) scratch[k++] = v;
+        scratch.resize(k);
+        if (!scratch.empty()) {
+            for (VertexId v : scratch) stack.push(v, m);
+            return;
+        }
+    }
+}
+}  // namespace
+
+void IncrementalMarker::clear_next() {
+    // clear_frontier = pop lowest vertices from clear_stack
+    const Mark m = clear_stack.popLowest(frontier_);
+    std::size_t k = 0;
+    for (VertexId v : frontier_)
+        if (marks_map_.get(v) == m) {
+            marks_map_.set(v, kUnmarked);  // clear marks from clear_frontier
+            frontier_[k++] = v;
+        }
+    frontier_.resize(k);
+    for (VertexId v : frontier_) {
+        knowledge_.liveNeighbors(v, nbrs_);
+        for (VertexId w : nbrs_) {
+            const Mark mw = marks_map_.get(w);
+            if (mw == kUnmarked || !markable(w)) continue;
+            if (mw == m + 1 && !goals_.isGoal(w) && !hasLowNeighbor(w, mw, kNoVertex))
+                clear_stack.push(w, mw);  // more_to_clear: dependent neighbours
+            else
+                mark_stack.push(w, mw);  // marked_boundary: other marked neighbours
+        }
+    }
+}
+
+void IncrementalMarker::mark_next() {
+    // mark_frontier = pop all lowest vertices from mark_stack; remove unmarked ones
+    const Mark m = mark_stack.popLowest(frontier_);
+    for (VertexId v : frontier_) {
+        if (marks_map_.get(v) != m || !markable(v)) continue;
+        knowledge_.liveNeighbors(v, nbrs_);
+        for (VertexId w : nbrs_) {
+            if (marks_map_.get(w) != kUnmarked || !markable(w)) continue;
+            setMark(w, m + 1);  // more_to_mark
+            ++marks_;
+            mark_stack.push(w, m + 1);
+        }
+    }
+}
+
+bool IncrementalMarker::propagate_marks() {
+    auto markOf = [this](VertexId v) { return marks_map_.get(v); };
+    for (;;) {
+        settle(clear_stack, frontier_, markOf);
+        settle(mark_stack, frontier_, markOf);
+        while (mark_stack.empty() && !clear_stack.empty()) {
+            clear_next();
+            settle(clear_stack, frontier_, markOf);
+            settle(mark_stack, frontier_, markOf);
+        }
+        if (mark_stack.empty()) return true;  // marking complete
+        while (!clear_stack.empty() && clear_stack.lowest() <= mark_stack.lowest() + 2) {
+            clear_next();
+            settle(clear_stack, frontier_, markOf);
+            settle(mark_stack, frontier_, markOf);
+            if (mark_stack.empty()) break;
+        }
+        if (mark_stack.empty()) continue;  // the clearing invalidated the whole boundary: start over
+        mark_next();
+        return false;
+    }
+}
+
+std::optional<MarkedNeighbor> IncrementalMarker::lowestNeighbor(VertexId v) {
+    auto markOf = [this](VertexId x) { return marks_map_.get(x); };
+    for (;;) {
+        settle(clear_stack, frontier_, markOf);
+        settle(mark_stack, frontier_, markOf);
+        knowledge_.liveNeighbors(v, nbrs_);
+        std::optional<MarkedNeighbor> best;
+        for (VertexId w : nbrs_) {
+            const Mark m = marks_map_.get(w);
+            if (m == kUnmarked || !markable(w)) continue;
+            if (!best || m < best->mark) best = MarkedNeighbor{w, m};
+        }
+        if (clear_stack.empty() && mark_stack.empty()) return best;
+        if (best && (clear_stack.empty() || best->mark < clear_stack.lowest()) &&
+            (mark_stack.empty() || best->mark <= mark_stack.lowest() + 1))
+            return best;
+        propagate_marks();
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// CheckedMarker
+
+CheckedMarker::CheckedMarker(std::unique_ptr<Marker> inner)
+    : Marker(inner->knowledge(), inner->goals(), inner->policy()), inner_(std::move(inner)) {}
+
+std::optional<MarkedNeighbor> CheckedMarker::lowestNeighbor(VertexId v) {
+    const auto got = inner_->lowestNeighbor(v);
+    ++checks_;
+    const VertexMap<Mark> ref = referenceMarks(knowledge_, goals_, policy_);
+    knowledge_.liveNeighbors(v, nbrs_);
+    std::optional<MarkedNeighbor> want;
+    for (VertexId w : nbrs_) {
+        const Mark m = ref.get(w);
+        if (m == kUnmarked || !markable(w)) continue;
+        if (!want || m < want->mark) want = MarkedNeighbor{w, m};
+    }
+    const auto show = [](const std::optional<MarkedNeighbor>& n) {
+        return n ? "vertex " + std::to_string(n->vertex) + " mark " + std::to_string(n->mark) : std::string("none");
+    };
+    if (got.has_value() != want.has_value() || (got && (got->vertex != want->vertex || got->mark != want->mark)))
+        throw std::logic_error("CheckedMarker: lowest neighbour of vertex " + std::to_string(v) + ": marker says " +
+                               show(got) + ", from-scratch BFS says " + show(want));
+    return got;
+}
+
+}  // namespace sensorplan

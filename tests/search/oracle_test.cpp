@@ -1,0 +1,160 @@
+// Oracle tests: every agent on thousands of random grids, judged by plain BFS on the true graph.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+
+#include "common/GridFixtures.h"
+#include "sensorplan/search/Agents.h"
+
+namespace sensorplan {
+namespace {
+
+using testing::RandomGridSpec;
+
+struct Case {
+    GridGraph grid;
+    VertexId start;
+    VertexId goal;
+    std::vector<char> reach;
+    testing::ReachableSize size;
+};
+
+/// Problems over several sizes and densities, blocked cells and cut edges both.
+std::vector<Case> makeCases(std::uint64_t seed, int perSetting) {
+    std::mt19937_64 rng(seed);
+    std::vector<Case> cases;
+    for (int n : {5, 10, 20, 30})
+        for (double blocked : {0.0, 0.15, 0.3})
+            for (double cut : {0.0, 0.1, 0.25})
+                for (int i = 0; i < perSetting; ++i) {
+                    GridGraph g = testing::randomGrid({n, n, blocked, cut}, rng);
+                    if (!testing::hasFreeCell(g)) continue;
+                    const VertexId s = testing::randomFreeCell(g, rng), t = testing::randomFreeCell(g, rng);
+                    auto reach = testing::reachableSet(g, s);
+                    auto size = testing::reachableSize(g, reach);
+                    cases.push_back({std::move(g), s, t, std::move(reach), size});
+                }
+    return cases;
+}
+
+/// Checks what every run must satisfy: the trajectory is a chain of adjacent cells starting at the
+/// start; every successful move is passable in the true grid and every failed one is not.
+void checkAttempts(const Case& c, const SearchResult& r) {
+    ASSERT_FALSE(r.stopped);
+    ASSERT_EQ(r.trajectory.size(), r.moves + 1);
+    ASSERT_EQ(r.trajectory.front(), c.start);
+    ASSERT_EQ(r.attempts.size(), r.moves + r.failedMoves);
+    VertexId at = c.start;
+    std::size_t k = 1;
+    for (const Attempt& a : r.attempts) {
+        ASSERT_EQ(a.from, at);
+        ASSERT_EQ(a.ok, c.grid.passable(a.from, a.to))
+            << "move " << c.grid.describe(a.from) << " -> " << c.grid.describe(a.to);
+        if (a.ok) {
+            at = a.to;
+            ASSERT_EQ(r.trajectory[k++], at);
+        }
+    }
+    std::set<VertexId> distinct(r.trajectory.begin(), r.trajectory.end());
+    ASSERT_EQ(r.covered, distinct.size());
+    for (VertexId v : distinct) ASSERT_TRUE(c.reach[v]);
+}
+
+/// Stops a run that exceeds any sensible number of moves, so a non-terminating agent fails the
+/// test instead of hanging it.
+SearchOptions options(MarkingKind marking, std::uint64_t limit, std::uint64_t& steps) {
+    SearchOptions o;
+    o.marking = marking;
+    o.checkMarks = marking == MarkingKind::Incremental;  // every mark read is compared to a fresh BFS
+    o.logAttempts = true;
+    o.shouldStop = [&steps, limit] { return ++steps > limit; };
+    return o;
+}
+
+class FindGoalOracle : public ::testing::TestWithParam<Algorithm> {};
+
+TEST_P(FindGoalOracle, ReachedExactlyWhenBfsReachesAndBoundsHold) {
+    const Algorithm alg = GetParam();
+    const auto cases = makeCases(0xC0FFEE + static_cast<int>(alg), 30);
+    ASSERT_GT(cases.size(), 1000u);
+    for (const Case& c : cases) {
+        for (MarkingKind marking : {MarkingKind::Incremental, MarkingKind::Scratch}) {
+            GridSensor sensor(c.grid);
+            GoalSet goals;
+            goals.addGoal(c.goal);
+            std::uint64_t steps = 0;
+            const auto r = runSearch(alg, c.grid, sensor, Problem::findGoal(c.start, goals),
+                                     options(marking, 100 * c.grid.idBound() + 100, steps));
+            checkAttempts(c, r);
+            const bool reachable = c.reach[c.goal];
+            ASSERT_EQ(r.reached, reachable) << toString(alg) << " on case with start " << c.grid.describe(c.start);
+            ASSERT_EQ(r.unreachable, !reachable);
+            if (r.reached) {
+                ASSERT_EQ(r.trajectory.back(), c.goal);
+            }
+            if (alg == Algorithm::Pdfs || alg == Algorithm::Dfs) {
+                // ch. 5.5 (e), (f)
+                ASSERT_LE(r.moves, 2 * (c.size.n - 1));
+                ASSERT_LE(r.moves + r.failedMoves, c.size.m + c.size.n - 1);
+            }
+            if (c.start != c.goal) ASSERT_GT(r.marks, 0u);
+        }
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Agents, FindGoalOracle, ::testing::Values(Algorithm::Osp, Algorithm::Pdfs, Algorithm::Dfs),
+                         [](const auto& info) { return std::string(toString(info.param)); });
+
+class CoverGoalOracle : public ::testing::TestWithParam<Algorithm> {};
+
+TEST_P(CoverGoalOracle, VisitsExactlyTheReachableSet) {
+    const Algorithm alg = GetParam();
+    const auto cases = makeCases(0xBEEF + static_cast<int>(alg), 12);
+    ASSERT_GT(cases.size(), 300u);
+    for (const Case& c : cases) {
+        for (MarkingKind marking : {MarkingKind::Incremental, MarkingKind::Scratch}) {
+            GridSensor sensor(c.grid);
+            std::uint64_t steps = 0;
+            const auto r = runSearch(alg, c.grid, sensor, Problem::coverGoal(c.grid, c.start),
+                                     options(marking, 100 * c.grid.idBound() + 100, steps));
+            checkAttempts(c, r);
+            ASSERT_EQ(r.covered, c.size.n) << toString(alg) << " covered " << r.covered << " of " << c.size.n;
+            ASSERT_EQ(r.goalsReached, c.size.n - 1);
+            ASSERT_EQ(r.unreachable, c.size.n < c.grid.idBound());
+            if (alg == Algorithm::Pdfs) {
+                ASSERT_LE(r.moves, 2 * (c.size.n - 1));
+                ASSERT_LE(r.moves + r.failedMoves, c.size.m + c.size.n - 1);
+            }
+        }
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Agents, CoverGoalOracle,
+                         ::testing::Values(Algorithm::Osp, Algorithm::Pdfs, Algorithm::PdfsForget),
+                         [](const auto& info) {
+                             return std::string(toString(info.param)) == "pdfs-forget"
+                                        ? std::string("pdfs_forget")
+                                        : std::string(toString(info.param));
+                         });
+
+// OSP's moves depend only on the marks it reads and its tie-break, so exact incremental marks must
+// give the scratch trajectory move for move.
+TEST(OspMarking, ScratchAndIncrementalGiveTheSameTrajectory) {
+    const auto cases = makeCases(77, 20);
+    for (const Case& c : cases) {
+        GoalSet goals;
+        goals.addGoal(c.goal);
+        std::uint64_t s1 = 0, s2 = 0;
+        GridSensor a(c.grid), b(c.grid);
+        const auto inc =
+            runOsp(c.grid, a, Problem::findGoal(c.start, goals), options(MarkingKind::Incremental, 1u << 30, s1));
+        const auto scr =
+            runOsp(c.grid, b, Problem::findGoal(c.start, goals), options(MarkingKind::Scratch, 1u << 30, s2));
+        ASSERT_EQ(inc.trajectory, scr.trajectory);
+        ASSERT_EQ(inc.failedMoves, scr.failedMoves);
+    }
+}
+
+}  // namespace
+}  // namespace sensorplan
