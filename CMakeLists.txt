@@ -45,6 +45,18 @@ else()
   target_link_libraries(sensorplan_arm INTERFACE sensorplan_core)
 endif()
 
+# --- pictures and plots (cairo: PNG and SVG), and the ch. 7 experiments behind `sensorplan reproduce`.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+file(GLOB_RECURSE SENSORPLAN_VIZ_SOURCES CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/src/viz/*.cpp ${PROJECT_SOURCE_DIR}/src/eval/*.cpp)
+if(SENSORPLAN_VIZ_SOURCES)
+  add_library(sensorplan_viz ${SENSORPLAN_VIZ_SOURCES})
+  target_link_libraries(sensorplan_viz PUBLIC sensorplan_core sensorplan_arm PRIVATE PkgConfig::CAIRO Threads::Threads)
+else()
+  add_library(sensorplan_viz INTERFACE)
+endif()
+
 add_library(sensorplan INTERFACE)
 target_link_libraries(sensorplan INTERFACE sensorplan_core sensorplan_arm)
 add_library(sensorplan::sensorplan ALIAS sensorplan)
@@ -54,7 +66,7 @@ file(GLOB SENSORPLAN_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli
 if(SENSORPLAN_CLI_SOURCES)
   add_executable(sensorplan_cli ${SENSORPLAN_CLI_SOURCES})
   set_target_properties(sensorplan_cli PROPERTIES OUTPUT_NAME sensorplan)
-  target_link_libraries(sensorplan_cli PRIVATE sensorplan::sensorplan nlohmann_json::nlohmann_json CLI11::CLI11
+  target_link_libraries(sensorplan_cli PRIVATE sensorplan::sensorplan sensorplan_viz nlohmann_json::nlohmann_json CLI11::CLI11
     Threads::Threads)
 endif()
 
