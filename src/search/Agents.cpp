@@ -22,6 +22,7 @@ class Run {
             throw std::invalid_argument("search: the start " + std::to_string(problem_.start) + " is not a vertex");
         std::unique_ptr<Marker> m = makeMarker(options.marking, knowledge_, problem_.goals, policy);
         marker_ = options.checkMarks ? std::make_unique<CheckedMarker>(std::move(m)) : std::move(m);
+        if (options.shouldStop) marker_->setInterrupt(options.shouldStop);
         current_ = problem_.start;
         knowledge_.visit(current_);
         result_.trajectory.push_back(current_);
@@ -83,6 +84,16 @@ class Run {
         return false;
     }
 
+    /// Runs the agent's loop, turning an interrupted marking into result.stopped.
+    template <class Loop>
+    void guard(Loop loop) {
+        try {
+            loop();
+        } catch (const SearchInterrupted&) {
+            result_.stopped = true;
+        }
+    }
+
     /// The search has run out of marked neighbours: whatever goal is left is unreachable.
     void exhausted() { result_.unreachable = problem_.goals.anyActive(); }
 
@@ -132,14 +143,16 @@ bool backtrackToMarked(Run& run) {
 SearchResult runOsp(const Graph& graph, Sensor& sensor, Problem problem, const SearchOptions& options) {
     Run run(graph, sensor, std::move(problem), options, MarkPolicy::AllVertices);
     if (run.arrived()) return run.finish();
-    while (!run.shouldStop()) {
-        const auto next = run.marker().lowestNeighbor(run.current());
-        if (!next) {
-            run.exhausted();
-            break;
+    run.guard([&] {
+        while (!run.shouldStop()) {
+            const auto next = run.marker().lowestNeighbor(run.current());
+            if (!next) {
+                run.exhausted();
+                break;
+            }
+            if (run.tryMove(next->vertex) && run.arrived()) break;
         }
-        if (run.tryMove(next->vertex) && run.arrived()) break;
-    }
+    });
     return run.finish();
 }
 
@@ -149,24 +162,26 @@ SearchResult runPdfs(const Graph& graph, Sensor& sensor, Problem problem, const 
     run.knowledge().resetTree(run.current());
     run.marker().reset();
     if (run.arrived()) return run.finish();
-    while (!run.shouldStop()) {
-        const auto next = run.marker().lowestNeighbor(run.current());
-        if (next) {
-            const VertexId from = run.current();
-            if (!run.tryMove(next->vertex)) continue;  // ch. 5.5 (b): a closed edge needs no remarking
-            run.knowledge().treeEnter(run.current(), from);
-            run.marker().onTreeEntered(run.current());
-            const bool goal = run.goals().isGoal(run.current());
-            if (run.arrived()) break;
-            if (goal && forgetAtGoal) {
-                run.knowledge().resetTree(run.current());
-                run.marker().reset();
+    run.guard([&] {
+        while (!run.shouldStop()) {
+            const auto next = run.marker().lowestNeighbor(run.current());
+            if (next) {
+                const VertexId from = run.current();
+                if (!run.tryMove(next->vertex)) continue;  // ch. 5.5 (b): a closed edge needs no remarking
+                run.knowledge().treeEnter(run.current(), from);
+                run.marker().onTreeEntered(run.current());
+                const bool goal = run.goals().isGoal(run.current());
+                if (run.arrived()) break;
+                if (goal && forgetAtGoal) {
+                    run.knowledge().resetTree(run.current());
+                    run.marker().reset();
+                }
+            } else if (!backtrackToMarked(run)) {
+                run.exhausted();
+                break;
             }
-        } else if (!backtrackToMarked(run)) {
-            run.exhausted();
-            break;
         }
-    }
+    });
     return run.finish();
 }
 
@@ -176,34 +191,36 @@ SearchResult runDfs(const Graph& graph, Sensor& sensor, Problem problem, const S
     run.marker().reset();
     if (run.arrived()) return run.finish();
     std::vector<VertexId> nbrs;
-    while (!run.shouldStop()) {
-        VertexId target = kNoVertex;
-        if (const auto next = run.marker().lowestNeighbor(run.current())) {
-            target = next->vertex;
-        } else {
-            // No marked neighbour: P-DFS would prune here; DFS goes on into any unvisited branch.
-            run.knowledge().liveNeighbors(run.current(), nbrs);
-            for (VertexId w : nbrs)
-                if (!run.knowledge().inTree(w)) {
-                    target = w;
-                    break;
-                }
+    run.guard([&] {
+        while (!run.shouldStop()) {
+            VertexId target = kNoVertex;
+            if (const auto next = run.marker().lowestNeighbor(run.current())) {
+                target = next->vertex;
+            } else {
+                // No marked neighbour: P-DFS would prune here; DFS goes on into any unvisited branch.
+                run.knowledge().liveNeighbors(run.current(), nbrs);
+                for (VertexId w : nbrs)
+                    if (!run.knowledge().inTree(w)) {
+                        target = w;
+                        break;
+                    }
+            }
+            if (target != kNoVertex) {
+                const VertexId from = run.current();
+                if (!run.tryMove(target)) continue;
+                run.knowledge().treeEnter(run.current(), from);
+                run.marker().onTreeEntered(run.current());
+                if (run.arrived()) break;
+            } else if (run.knowledge().trunk().size() > 1) {
+                const auto& trunk = run.knowledge().trunk();
+                if (!run.tryMove(trunk[trunk.size() - 2])) throw std::logic_error("DFS: a back-step failed");
+                run.knowledge().treeBackstep();
+            } else {
+                run.exhausted();
+                break;
+            }
         }
-        if (target != kNoVertex) {
-            const VertexId from = run.current();
-            if (!run.tryMove(target)) continue;
-            run.knowledge().treeEnter(run.current(), from);
-            run.marker().onTreeEntered(run.current());
-            if (run.arrived()) break;
-        } else if (run.knowledge().trunk().size() > 1) {
-            const auto& trunk = run.knowledge().trunk();
-            if (!run.tryMove(trunk[trunk.size() - 2])) throw std::logic_error("DFS: a back-step failed");
-            run.knowledge().treeBackstep();
-        } else {
-            run.exhausted();
-            break;
-        }
-    }
+    });
     return run.finish();
 }
 

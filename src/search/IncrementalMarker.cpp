@@ -124,6 +124,7 @@ void IncrementalMarker::clear_next() {
         }
     frontier_.resize(k);
     for (VertexId v : frontier_) {
+        poll();
         knowledge_.liveNeighbors(v, nbrs_);
         for (VertexId w : nbrs_) {
             const Mark mw = marks_map_.get(w);
@@ -141,6 +142,7 @@ void IncrementalMarker::mark_next() {
     const Mark m = mark_stack.popLowest(frontier_);
     for (VertexId v : frontier_) {
         if (marks_map_.get(v) != m || !markable(v)) continue;
+        poll();
         knowledge_.liveNeighbors(v, nbrs_);
         for (VertexId w : nbrs_) {
             if (marks_map_.get(w) != kUnmarked || !markable(w)) continue;

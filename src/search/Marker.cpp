@@ -10,9 +10,9 @@ namespace {
 
 /// One breadth-first sweep from the active goals (the marking algorithms of ch. 5.4 / 5.5).
 /// Calls @p onMark(v, mark) for every vertex marked, in BFS order.
-template <class OnMark>
+template <class OnMark, class Poll>
 void sweep(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy, VertexMap<Mark>& marks,
-           std::vector<VertexId>& buffer, OnMark onMark) {
+           std::vector<VertexId>& buffer, OnMark onMark, Poll poll) {
     auto markable = [&](VertexId v) { return policy == MarkPolicy::AllVertices || !knowledge.inTree(v); };
     std::vector<VertexId> frontier, next;
     for (VertexId g : goals.activeGoals()) {
@@ -24,6 +24,7 @@ void sweep(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy, 
     for (Mark d = 1; !frontier.empty(); ++d) {
         next.clear();
         for (VertexId v : frontier) {
+            poll();
             knowledge.liveNeighbors(v, buffer);
             for (VertexId w : buffer) {
                 if (marks.get(w) != kUnmarked || !markable(w)) continue;
@@ -44,10 +45,13 @@ ScratchMarker::ScratchMarker(const Knowledge& knowledge, const GoalSet& goals, M
 void ScratchMarker::recompute() {
     for (VertexId v : touched_) marks_map_.set(v, kUnmarked);
     touched_.clear();
-    sweep(knowledge_, goals_, policy_, marks_map_, buffer_, [&](VertexId v, Mark) {
-        touched_.push_back(v);
-        ++marks_;
-    });
+    sweep(
+        knowledge_, goals_, policy_, marks_map_, buffer_,
+        [&](VertexId v, Mark) {
+            touched_.push_back(v);
+            ++marks_;
+        },
+        [this] { poll(); });
     dirty_ = false;
 }
 
@@ -71,7 +75,8 @@ std::optional<MarkedNeighbor> ScratchMarker::lowestNeighbor(VertexId v) {
 VertexMap<Mark> referenceMarks(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy) {
     VertexMap<Mark> marks(knowledge.graph().idBound(), kUnmarked);
     std::vector<VertexId> buffer;
-    sweep(knowledge, goals, policy, marks, buffer, [](VertexId, Mark) {});
+    sweep(
+        knowledge, goals, policy, marks, buffer, [](VertexId, Mark) {}, [] {});
     return marks;
 }
 

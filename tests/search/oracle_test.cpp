@@ -98,7 +98,9 @@ TEST_P(FindGoalOracle, ReachedExactlyWhenBfsReachesAndBoundsHold) {
                 ASSERT_LE(r.moves, 2 * (c.size.n - 1));
                 ASSERT_LE(r.moves + r.failedMoves, c.size.m + c.size.n - 1);
             }
-            if (c.start != c.goal) ASSERT_GT(r.marks, 0u);
+            if (c.start != c.goal) {
+                ASSERT_GT(r.marks, 0u);
+            }
         }
     }
 }

@@ -1,6 +1,8 @@
 #pragma once
 /// @file Distance marks from the goals under the freespace assumption (ch. 5.4, 5.5, 6).
 #include <cstdint>
+#include <exception>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -10,6 +12,12 @@
 #include "sensorplan/search/GoalSet.h"
 
 namespace sensorplan {
+
+/// Thrown out of a marker when its interrupt callback asks it to stop (a planner's termination
+/// condition firing in the middle of a long marking); the agents catch it and report `stopped`.
+struct SearchInterrupted : std::exception {
+    const char* what() const noexcept override { return "search interrupted"; }
+};
 
 /// Which vertices marks propagate through.
 enum class MarkPolicy {
@@ -57,6 +65,9 @@ class Marker {
     const Knowledge& knowledge() const { return knowledge_; }
     const GoalSet& goals() const { return goals_; }
 
+    /// Polled during long markings; when it returns true the marker throws SearchInterrupted.
+    void setInterrupt(std::function<bool()> interrupt) { interrupt_ = std::move(interrupt); }
+
     /// True when @p v may carry a mark under the policy.
     bool markable(VertexId v) const { return policy_ == MarkPolicy::AllVertices || !knowledge_.inTree(v); }
 
@@ -65,6 +76,15 @@ class Marker {
     const GoalSet& goals_;
     MarkPolicy policy_;
     std::uint64_t marks_ = 0;
+
+    /// Cheap enough for inner loops: asks the callback once every 1024 calls.
+    void poll() {
+        if (interrupt_ && (++polls_ & 1023u) == 0 && interrupt_()) throw SearchInterrupted();
+    }
+
+  private:
+    std::function<bool()> interrupt_;
+    std::uint32_t polls_ = 0;
 };
 
 /// Breadth-first marks from the goals (the marking algorithms of ch. 5.4 and 5.5), recomputed
