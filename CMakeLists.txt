@@ -57,8 +57,17 @@ else()
   add_library(sensorplan_viz INTERFACE)
 endif()
 
+# --- the OMPL planners (sensorplan::OSP, ::PDFS, ::DFS). Debian's omplConfig gives only variables.
+find_package(ompl REQUIRED)
+find_package(Boost REQUIRED COMPONENTS serialization filesystem system)
+file(GLOB SENSORPLAN_PLANNER_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/planners/*.cpp)
+add_library(sensorplan_planners ${SENSORPLAN_PLANNER_SOURCES})
+target_include_directories(sensorplan_planners PUBLIC ${OMPL_INCLUDE_DIRS})
+target_link_libraries(sensorplan_planners PUBLIC sensorplan_core sensorplan_arm ${OMPL_LIBRARIES}
+  Boost::serialization Boost::filesystem Boost::system)
+
 add_library(sensorplan INTERFACE)
-target_link_libraries(sensorplan INTERFACE sensorplan_core sensorplan_arm)
+target_link_libraries(sensorplan INTERFACE sensorplan_core sensorplan_arm sensorplan_planners)
 add_library(sensorplan::sensorplan ALIAS sensorplan)
 
 # --- the command-line tool

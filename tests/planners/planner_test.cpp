@@ -1,0 +1,255 @@
+// OMPL-style tests of sensorplan::OSP, ::PDFS and ::DFS: they plan in SimpleSetup like any OMPL
+// planner, honour termination conditions, report invalid starts and prove unreachable goals.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/goals/GoalStates.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SO2StateSpace.h>
+#include <ompl/base/spaces/SO3StateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/util/Console.h>
+
+#include "sensorplan/graph/JointLattice.h"
+#include "sensorplan/planners/DFS.h"
+#include "sensorplan/planners/Goals.h"
+#include "sensorplan/planners/OSP.h"
+#include "sensorplan/planners/PDFS.h"
+
+namespace sensorplan {
+namespace {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+/// A square [-1, 1]^2 with a wall at x = 0 for y < 0.6: the straight line from (-0.8, 0) to
+/// (0.8, 0) is blocked, the detour over the top is free. With @p enclose, the goal sits inside a
+/// closed box instead, so no path exists.
+std::shared_ptr<og::SimpleSetup> planarSetup(bool enclose = false) {
+    auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+    space->setBounds(-1.0, 1.0);
+    auto ss = std::make_shared<og::SimpleSetup>(space);
+    ss->setStateValidityChecker([enclose](const ob::State* s) {
+        const double* q = s->as<ob::RealVectorStateSpace::StateType>()->values;
+        if (enclose) {
+            const double d = std::max(std::abs(q[0] - 0.6), std::abs(q[1]));
+            return d < 0.15 || d > 0.3;  // a square shell around the goal
+        }
+        return !(std::abs(q[0]) < 0.05 && q[1] < 0.6);
+    });
+    ss->getSpaceInformation()->setStateValidityCheckingResolution(0.005);
+    ob::ScopedState<> start(space), goal(space);
+    start[0] = -0.8;
+    start[1] = 0.0;
+    goal[0] = enclose ? 0.6 : 0.8;
+    goal[1] = 0.0;
+    ss->setStartAndGoalStates(start, goal);
+    return ss;
+}
+
+template <class P>
+std::shared_ptr<P> planner(const std::shared_ptr<og::SimpleSetup>& ss, int steps = 21) {
+    auto p = std::make_shared<P>(ss->getSpaceInformation());
+    p->setStepsPerJoint(steps);
+    ss->setPlanner(p);
+    return p;
+}
+
+class PlannerTest : public ::testing::Test {
+  protected:
+    void SetUp() override { ompl::msg::setLogLevel(ompl::msg::LOG_WARN); }
+};
+
+TEST_F(PlannerTest, OspSolvesAroundTheWallWithAValidPath) {
+    // Setup: wall between start and goal. Expect: exact solution, a valid path from start to goal.
+    auto ss = planarSetup();
+    auto osp = planner<OSP>(ss);
+    ASSERT_EQ(ss->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+    auto& path = ss->getSolutionPath();
+    EXPECT_TRUE(path.check());
+    EXPECT_TRUE(ss->getProblemDefinition()->getGoal()->isSatisfied(path.getStates().back()));
+    EXPECT_GT(osp->lastResult().failedMoves, 0u);  // it must have felt the wall
+    // Each motion is checked once, when first tried; known-open edges are traversed unchecked.
+    EXPECT_GE(osp->motionChecks(), osp->lastResult().failedMoves + osp->lastResult().covered - 1);
+    EXPECT_LE(osp->motionChecks(), osp->lastResult().moves + osp->lastResult().failedMoves);
+}
+
+TEST_F(PlannerTest, EveryAlgorithmSolvesClearsAndSolvesAgainDeterministically) {
+    for (int which = 0; which < 3; ++which) {
+        auto ss = planarSetup();
+        std::shared_ptr<SensorBasedPlanner> p;
+        if (which == 0) p = planner<OSP>(ss);
+        if (which == 1) p = planner<PDFS>(ss);
+        if (which == 2) p = planner<DFS>(ss);
+        ASSERT_EQ(ss->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION) << p->getName();
+        const auto first = p->lastResult().trajectory;
+        const std::size_t states = ss->getSolutionPath().getStateCount();
+        ss->clear();
+        ASSERT_EQ(ss->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION) << p->getName();
+        EXPECT_EQ(p->lastResult().trajectory, first) << p->getName();
+        EXPECT_EQ(ss->getSolutionPath().getStateCount(), states);
+        EXPECT_TRUE(ss->getSolutionPath().check());
+    }
+}
+
+TEST_F(PlannerTest, RandomPreferenceIsDeterministicPerSeed) {
+    auto run = [](unsigned seed) {
+        auto ss = planarSetup();
+        auto p = planner<PDFS>(ss);
+        p->setPreference("random");
+        p->setSeed(seed);
+        EXPECT_EQ(ss->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+        return p->lastResult().trajectory;
+    };
+    EXPECT_EQ(run(7), run(7));
+    EXPECT_NE(run(7), run(8));
+}
+
+TEST_F(PlannerTest, AlwaysTrueTerminationReturnsPromptly) {
+    auto ss = planarSetup();
+    auto p = planner<OSP>(ss);
+    ss->setup();
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto status = p->solve(ob::plannerAlwaysTerminatingCondition());
+    const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_EQ(status, ob::PlannerStatus::TIMEOUT);
+    EXPECT_LT(dt, 0.05);
+}
+
+TEST_F(PlannerTest, NeverValidCheckerGivesInvalidStart) {
+    auto ss = planarSetup();
+    ss->setStateValidityChecker([](const ob::State*) { return false; });
+    planner<PDFS>(ss);
+    EXPECT_EQ(ss->solve(1.0), ob::PlannerStatus::INVALID_START);
+}
+
+TEST_F(PlannerTest, EnclosedGoalIsProvedUnreachableNotTimedOut) {
+    // Setup: the goal inside a closed shell. Expect: the search ends on its own with the
+    // documented status, well within the time limit, and says so in the planner data.
+    for (int which = 0; which < 2; ++which) {
+        auto ss = planarSetup(true);
+        std::shared_ptr<SensorBasedPlanner> p =
+            which == 0 ? std::shared_ptr<SensorBasedPlanner>(planner<OSP>(ss)) : planner<PDFS>(ss);
+        const auto t0 = std::chrono::steady_clock::now();
+        const auto status = ss->solve(30.0);
+        const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        EXPECT_EQ(status, SensorBasedPlanner::kUnreachableStatus) << p->getName();
+        EXPECT_TRUE(p->provedUnreachable());
+        EXPECT_LT(dt, 5.0);
+        ob::PlannerData data(ss->getSpaceInformation());
+        p->getPlannerData(data);
+        EXPECT_EQ(data.properties["goal_unreachable BOOLEAN"], "1");
+        EXPECT_GT(data.numEdges(), 0u);
+    }
+}
+
+TEST_F(PlannerTest, TinyBudgetOnAHugeLatticeStopsNearItsLimit) {
+    // Setup: 6 joints x 64 steps (2^36 vertices) and an enclosed goal, so the search could run for
+    // ever. Expect: TIMEOUT within 50 ms of a 0.2 s limit.
+    auto space = std::make_shared<ob::RealVectorStateSpace>(6);
+    space->setBounds(-1.0, 1.0);
+    auto ss = std::make_shared<og::SimpleSetup>(space);
+    ss->setStateValidityChecker([](const ob::State* s) {
+        const double* q = s->as<ob::RealVectorStateSpace::StateType>()->values;
+        double d = 0;
+        for (int i = 0; i < 6; ++i) d = std::max(d, std::abs(q[i] - 0.5));
+        return d < 0.1 || d > 0.2;
+    });
+    ob::ScopedState<> start(space), goal(space);
+    for (int i = 0; i < 6; ++i) {
+        start[i] = -0.5;
+        goal[i] = 0.5;
+    }
+    ss->setStartAndGoalStates(start, goal);
+    auto p = planner<PDFS>(ss, 64);
+    ss->setup();
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto status = p->solve(0.2);
+    const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_EQ(status, ob::PlannerStatus::TIMEOUT);
+    EXPECT_LT(dt, 0.25);
+    EXPECT_GT(p->lastResult().marks, 0u);
+}
+
+TEST_F(PlannerTest, So2CompoundSpaceAndGoalStatesGroup) {
+    // A compound of two SO2 joints; two goal states (two "arm solutions"): reaching either solves.
+    auto space = std::make_shared<ob::CompoundStateSpace>();
+    space->addSubspace(std::make_shared<ob::SO2StateSpace>(), 1.0);
+    space->addSubspace(std::make_shared<ob::SO2StateSpace>(), 1.0);
+    auto ss = std::make_shared<og::SimpleSetup>(space);
+    ss->setStateValidityChecker([](const ob::State*) { return true; });
+    auto si = ss->getSpaceInformation();
+    ob::ScopedState<> start(space), g1(space), g2(space);
+    start[0] = 0.0;
+    start[1] = 0.0;
+    g1[0] = 3.0;  // far, through the wrap
+    g1[1] = 3.0;
+    g2[0] = 1.0;
+    g2[1] = -1.0;
+    auto goals = std::make_shared<ob::GoalStates>(si);
+    goals->addState(g1);
+    goals->addState(g2);
+    ss->setStartState(start);
+    ss->setGoal(goals);
+    auto p = planner<OSP>(ss, 32);
+    ASSERT_EQ(ss->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_TRUE(ss->getSolutionPath().check());
+    EXPECT_LT(si->distance(ss->getSolutionPath().getStates().back(), g2.get()), 1e-9);
+}
+
+TEST_F(PlannerTest, UnsupportedSpaceIsRefusedWithAClearException) {
+    auto space = std::make_shared<ob::SO3StateSpace>();
+    auto ss = std::make_shared<og::SimpleSetup>(space);
+    ss->setStateValidityChecker([](const ob::State*) { return true; });
+    auto p = std::make_shared<OSP>(ss->getSpaceInformation());
+    try {
+        p->setup();
+        FAIL() << "SO3 accepted";
+    } catch (const ompl::Exception& e) {
+        EXPECT_NE(std::string(e.what()).find("SO3"), std::string::npos) << e.what();
+    }
+}
+
+TEST_F(PlannerTest, ParametersAreDeclaredAndValidated) {
+    auto ss = planarSetup();
+    auto p = planner<OSP>(ss);
+    EXPECT_TRUE(p->params().setParam("steps_per_joint", "33"));
+    EXPECT_EQ(p->getStepsPerJoint(), 33);
+    EXPECT_TRUE(p->params().setParam("marking", "scratch"));
+    EXPECT_EQ(p->getMarking(), "scratch");
+    EXPECT_THROW(p->params().setParam("marking", "sideways"), ompl::Exception);
+    EXPECT_THROW(p->setStepsPerJoint(1), ompl::Exception);
+    EXPECT_TRUE(p->getSpecs().provingSolutionNonExistence);
+}
+
+TEST_F(PlannerTest, PlannerDataExportsTheExploredGraphAndProperties) {
+    auto ss = planarSetup();
+    auto p = planner<PDFS>(ss);
+    ASSERT_EQ(ss->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+    ob::PlannerData data(ss->getSpaceInformation());
+    p->getPlannerData(data);
+    EXPECT_EQ(data.numStartVertices(), 1u);
+    EXPECT_EQ(data.numGoalVertices(), 1u);
+    EXPECT_EQ(std::stoull(data.properties["moves INTEGER"]), p->lastResult().moves);
+    EXPECT_EQ(std::stoull(data.properties["failed_moves INTEGER"]), p->lastResult().failedMoves);
+    std::size_t closed = 0;
+    for (unsigned i = 0; i < data.numVertices(); ++i) {
+        std::vector<unsigned> out;
+        data.getEdges(i, out);
+        for (unsigned j : out) {
+            ob::Cost c;
+            data.getEdgeWeight(i, j, &c);
+            if (std::isinf(c.value())) ++closed;
+        }
+    }
+    EXPECT_GT(closed, 0u);
+    const auto& progress = p->getPlannerProgressProperties();
+    EXPECT_EQ(progress.at("moves INTEGER")(), std::to_string(p->lastResult().moves));
+}
+
+}  // namespace
+}  // namespace sensorplan
