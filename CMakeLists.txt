@@ -79,6 +79,26 @@ if(SENSORPLAN_CLI_SOURCES)
     Threads::Threads)
 endif()
 
+# --- installation: headers, libraries, CLI and a CMake package (find_package(sensorplan)).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS sensorplan sensorplan_core sensorplan_arm sensorplan_planners EXPORT sensorplanTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+if(TARGET sensorplan_cli)
+  install(TARGETS sensorplan_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+install(DIRECTORY include/sensorplan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+  PATTERN "viz" EXCLUDE PATTERN "eval" EXCLUDE)
+install(DIRECTORY environments/ DESTINATION ${CMAKE_INSTALL_DATADIR}/sensorplan/environments)
+set(SENSORPLAN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/sensorplan)
+install(EXPORT sensorplanTargets NAMESPACE sensorplan:: DESTINATION ${SENSORPLAN_CMAKE_DIR})
+configure_package_config_file(cmake/sensorplanConfig.cmake.in ${CMAKE_BINARY_DIR}/sensorplanConfig.cmake
+  INSTALL_DESTINATION ${SENSORPLAN_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/sensorplanConfigVersion.cmake COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/sensorplanConfig.cmake ${CMAKE_BINARY_DIR}/sensorplanConfigVersion.cmake
+  DESTINATION ${SENSORPLAN_CMAKE_DIR})
+
 if(SENSORPLAN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

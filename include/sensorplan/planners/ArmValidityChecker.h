@@ -1,0 +1,34 @@
+#pragma once
+/// @file An OMPL state validity checker over the FCL world, shared by OMPL's planners and ours.
+#include <atomic>
+#include <memory>
+
+#include <ompl/base/StateValidityChecker.h>
+
+#include "sensorplan/collision/CollisionWorld.h"
+#include "sensorplan/planners/JointSpaceMapping.h"
+
+namespace sensorplan {
+
+/// A state is valid when no link of the arm touches an obstacle (CollisionWorld::stateValid) and
+/// the joints are inside the space's bounds. Motions are left to OMPL's motion validator, which
+/// interpolates at the space's resolution and asks this checker, so every planner in a comparison
+/// pays for the same checks; stateChecks() counts them.
+class ArmValidityChecker : public ompl::base::StateValidityChecker {
+public:
+    /// @throws ompl::Exception when the world has no arm or its joint count differs from the space's.
+    ArmValidityChecker(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const CollisionWorld> world);
+
+    bool isValid(const ompl::base::State* state) const override;
+
+    std::uint64_t stateChecks() const { return checks_.load(); }
+    void resetStateChecks() { checks_ = 0; }
+    const CollisionWorld& world() const { return *world_; }
+
+private:
+    std::shared_ptr<const CollisionWorld> world_;
+    JointSpaceMapping mapping_;
+    mutable std::atomic<std::uint64_t> checks_{0};
+};
+
+}  // namespace sensorplan
