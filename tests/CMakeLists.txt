@@ -27,3 +27,9 @@ foreach(dir ${SENSORPLAN_TEST_DIRS})
   endif()
   gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
+
+# The installed package works for a project outside this tree (examples/downstream).
+add_test(NAME downstream_package
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream.cmake)
+set_tests_properties(downstream_package PROPERTIES TIMEOUT 900)
