@@ -1,0 +1,140 @@
+#pragma once
+/// @file The simulated world an arm gropes in: FCL obstacles, the arm's link shapes, validity checks.
+#include "sensorplan/collision/ArmCollisionModel.h"
+#include "sensorplan/collision/MeshCache.h"
+
+#include <fcl/geometry/collision_geometry.h>
+#include <fcl/math/bv/AABB.h>
+#include <fcl/narrowphase/collision_object.h>
+#include <fcl/narrowphase/collision_request.h>
+#include <Eigen/Geometry>
+
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sensorplan {
+
+/// The two things found touching: a link shape and an obstacle, or two link shapes (self-collision).
+struct Contact {
+    std::string first;   ///< link shape name
+    std::string second;  ///< obstacle name, or the other link shape's name
+    bool self = false;   ///< true for a link-link contact
+};
+
+/// How many checks were made since construction or the last resetCounters().
+struct CheckCounters {
+    std::uint64_t stateChecks = 0;   ///< arm configurations evaluated, by any function (also inside motions)
+    std::uint64_t motionChecks = 0;  ///< motionValid() calls
+};
+
+/// The "sensor" of the simulation (thesis ch. 2.3, 4.2): a trial motion fails when any part of the
+/// arm touches an obstacle. Obstacles are FCL collision objects: meshes (one shared OBBRSS BVH per
+/// file and scale, through a MeshCache) and primitives (box, cylinder, sphere). The arm is an
+/// ArmCollisionModel; optional self-collision skips adjacent and allowed link pairs.
+///
+/// Broad phase: a plain loop. Each link shape's world AABB is compared with each obstacle's
+/// precomputed world AABB and only overlapping pairs go to FCL's narrow phase. The scenes here hold
+/// a handful of obstacles and links (tens of pairs), where this costs a few nanoseconds per pair,
+/// less than keeping an FCL broad-phase manager updated on every query; and since nothing is
+/// mutated, the checks are const and may run concurrently from several threads.
+///
+/// Mesh obstacles are surfaces: a link lying wholly inside a closed mesh, touching no triangle, is
+/// not reported. Arms move there from outside, so a motion check at a resolution finer than the
+/// link thickness meets the surface first.
+///
+/// Obstacles and the arm must be set up before checks start; adding them is not thread-safe.
+class CollisionWorld {
+  public:
+    explicit CollisionWorld(std::shared_ptr<MeshCache> cache = MeshCache::global());
+    CollisionWorld(CollisionWorld&& other) noexcept;
+    CollisionWorld& operator=(CollisionWorld&& other) noexcept;
+    CollisionWorld(const CollisionWorld&) = delete;
+    CollisionWorld& operator=(const CollisionWorld&) = delete;
+
+    // ---- obstacles. Each returns the obstacle's index; an empty name becomes "obstacle<index>".
+    /// A mesh file placed at pose, scaled along the file's axes first (see loadMesh()).
+    /// @throw InputError as loadMesh does.
+    std::size_t addMesh(const std::string& path, const Eigen::Isometry3d& pose = Eigen::Isometry3d::Identity(),
+                        const Eigen::Vector3d& scale = Eigen::Vector3d::Ones(), std::string name = "");
+    /// A box of edge lengths size (metres), centred at pose. @throw InputError for a size <= 0 or not finite.
+    std::size_t addBox(const Eigen::Vector3d& size, const Eigen::Isometry3d& pose, std::string name = "");
+    /// A cylinder along pose's z axis, centred at pose. @throw InputError for a bad radius or length.
+    std::size_t addCylinder(double radius, double length, const Eigen::Isometry3d& pose, std::string name = "");
+    std::size_t addSphere(double radius, const Eigen::Isometry3d& pose, std::string name = "");
+    /// Any FCL geometry (its local AABB is computed here).
+    std::size_t addObstacle(std::shared_ptr<fcl::CollisionGeometryd> geometry, const Eigen::Isometry3d& pose,
+                            std::string name = "");
+
+    std::size_t obstacleCount() const { return obstacles_.size(); }
+    const fcl::CollisionObjectd& obstacle(std::size_t i) const { return *obstacles_.at(i).object; }
+    const std::string& obstacleName(std::size_t i) const { return obstacles_.at(i).name; }
+    const std::shared_ptr<MeshCache>& meshCache() const { return cache_; }
+
+    // ---- the arm
+    void setArm(ArmCollisionModel arm);
+    bool hasArm() const { return arm_.has_value(); }
+    /// @throw std::logic_error when no arm is set.
+    const ArmCollisionModel& arm() const;
+    /// Also test link shapes against each other (non-adjacent, non-allowed pairs). Default off.
+    void setSelfCollision(bool on) { selfCollision_ = on; }
+    bool selfCollision() const { return selfCollision_; }
+
+    // ---- checks (each evaluated configuration adds one to stateChecks)
+    /// @return the first contact of the arm posed at frames, or nothing when it is free.
+    /// @throw std::invalid_argument when frames.size() != arm().linkCount().
+    std::optional<Contact> contact(const LinkFrames& frames) const;
+    bool framesValid(const LinkFrames& frames) const { return !contact(frames); }
+    /// @return the first contact at joint vector q. @throw std::invalid_argument for a wrong size or non-finite q.
+    std::optional<Contact> contact(const Eigen::VectorXd& q) const;
+    /// @return true when no link touches an obstacle (nor, with self-collision on, another link).
+    bool stateValid(const Eigen::VectorXd& q) const { return !contact(q); }
+
+    /// The straight joint-space segment q0 -> q1 (on wrapping joints the shorter arc, the difference
+    /// taken in [-pi, pi)) is checked at n + 1 configurations q0 + (k/n)(q1 - q0), k = 0..n, where
+    /// n = ceil(max_i |q1_i - q0_i| / resolution): both endpoints and enough between them that no joint
+    /// moves more than resolution (radians or metres) from one checked configuration to the next.
+    /// q0 == q1 checks one configuration. The endpoints are used as given; interpolated angles of
+    /// wrapping joints are brought into [-pi, pi). The order (q1, q0, then bisection) only makes
+    /// failures cheap to find; the answer does not depend on it. No allocation beyond the FK calls.
+    /// @return false when any checked configuration has a contact.
+    /// @throw std::invalid_argument for a wrong size, non-finite q, or resolution not > 0.
+    bool motionValid(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1, double resolution) const;
+    /// @return n + 1 (or 1 when q0 == q1): the configurations motionValid(q0, q1, resolution) checks
+    ///         when the motion is free. Does not count as a check.
+    std::size_t motionSteps(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1, double resolution) const;
+
+    CheckCounters counters() const;
+    void resetCounters();
+
+  private:
+    struct Obstacle {
+        std::unique_ptr<fcl::CollisionObjectd> object;
+        std::string name;
+        fcl::AABBd box;  ///< world AABB
+    };
+    struct SelfPair {
+        std::size_t a, b;  ///< shape indices
+    };
+
+    std::size_t addObstacleChecked(std::shared_ptr<fcl::CollisionGeometryd> geometry, const Eigen::Isometry3d& pose,
+                                   std::string name);
+    std::optional<Contact> contactUncounted(const LinkFrames& frames) const;
+    Eigen::VectorXd difference(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1) const;
+    void checkJoints(const Eigen::VectorXd& q, const char* what) const;
+
+    std::shared_ptr<MeshCache> cache_;
+    std::vector<Obstacle> obstacles_;
+    std::optional<ArmCollisionModel> arm_;
+    std::vector<SelfPair> selfPairs_;
+    bool selfCollision_ = false;
+    fcl::CollisionRequestd request_;
+    mutable std::atomic<std::uint64_t> stateChecks_{0};
+    mutable std::atomic<std::uint64_t> motionChecks_{0};
+};
+
+}  // namespace sensorplan

@@ -1,0 +1,161 @@
+#include "sensorplan/collision/TriangleMesh.h"
+
+#include "sensorplan/Error.h"
+
+#include <assimp/config.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <assimp/Importer.hpp>
+
+#include <filesystem>
+#include <sstream>
+#include <system_error>
+
+namespace sensorplan {
+
+namespace {
+
+std::string prefix(const std::string& path) {
+    return "mesh file \"" + path + "\": ";
+}
+
+std::string vectorText(const Eigen::Vector3d& v) {
+    std::ostringstream s;
+    s << "(" << v.x() << ", " << v.y() << ", " << v.z() << ")";
+    return s.str();
+}
+
+Eigen::Matrix4d toEigen(const aiMatrix4x4& m) {
+    Eigen::Matrix4d r;
+    r << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2, m.d3, m.d4;
+    return r;
+}
+
+/// Collects the triangles of node and its children; counts meshes without triangles.
+class Collector {
+  public:
+    Collector(const aiScene& scene, const std::string& path, const Eigen::Vector3d& scale,
+              const Eigen::Isometry3d& pose, TriangleMesh& out)
+        : scene_(scene), path_(path), out_(out) {
+        outer_ = pose.matrix() * Eigen::Vector4d(scale.x(), scale.y(), scale.z(), 1.0).asDiagonal();
+    }
+
+    void walk(const aiNode& node, const Eigen::Matrix4d& parent, int depth) {
+        // Assimp readers build trees, but a hand-made file could nest absurdly deep; stop well before the stack does.
+        if (depth > 1000) throw InputError(prefix(path_) + "node tree deeper than 1000 levels");
+        const Eigen::Matrix4d transform = parent * toEigen(node.mTransformation);
+        for (unsigned i = 0; i < node.mNumMeshes; ++i) {
+            if (node.mMeshes[i] >= scene_.mNumMeshes)
+                throw InputError(prefix(path_) + "node \"" + node.mName.C_Str() + "\" refers to mesh " +
+                                 std::to_string(node.mMeshes[i]) + " of " + std::to_string(scene_.mNumMeshes));
+            addMesh(*scene_.mMeshes[node.mMeshes[i]], transform, node);
+        }
+        for (unsigned i = 0; i < node.mNumChildren; ++i) walk(*node.mChildren[i], transform, depth + 1);
+    }
+
+    std::size_t meshesWithoutTriangles() const { return withoutTriangles_; }
+
+  private:
+    void addMesh(const aiMesh& mesh, const Eigen::Matrix4d& nodeTransform, const aiNode& node) {
+        std::size_t triangles = 0;
+        for (unsigned f = 0; f < mesh.mNumFaces; ++f) triangles += mesh.mFaces[f].mNumIndices == 3 ? 1 : 0;
+        if (triangles == 0) {
+            ++withoutTriangles_;
+            return;
+        }
+        const Eigen::Matrix4d m = outer_ * nodeTransform;
+        const int base = static_cast<int>(out_.vertices.size());
+        out_.vertices.reserve(out_.vertices.size() + mesh.mNumVertices);
+        for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+            const aiVector3D& p = mesh.mVertices[v];
+            const Eigen::Vector3d raw(p.x, p.y, p.z);
+            const Eigen::Vector3d world = (m * raw.homogeneous()).head<3>();
+            if (!world.allFinite()) {
+                throw InputError(prefix(path_) + "vertex " + std::to_string(v) + where(mesh, node) +
+                                 " is not finite: " + vectorText(raw) +
+                                 (raw.allFinite() ? " becomes " + vectorText(world) : std::string()));
+            }
+            out_.vertices.push_back(world);
+        }
+        for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+            const aiFace& face = mesh.mFaces[f];
+            if (face.mNumIndices != 3) continue;
+            const std::array<int, 3> t{base + static_cast<int>(face.mIndices[0]),
+                                       base + static_cast<int>(face.mIndices[1]),
+                                       base + static_cast<int>(face.mIndices[2])};
+            if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;  // zero area after joining vertices
+            out_.triangles.push_back(t);
+        }
+    }
+
+    static std::string where(const aiMesh& mesh, const aiNode& node) {
+        std::string out;
+        if (mesh.mName.length > 0) out += std::string(" of mesh \"") + mesh.mName.C_Str() + "\"";
+        if (node.mName.length > 0) out += std::string(" in node \"") + node.mName.C_Str() + "\"";
+        return out;
+    }
+
+    const aiScene& scene_;
+    const std::string& path_;
+    TriangleMesh& out_;
+    Eigen::Matrix4d outer_;
+    std::size_t withoutTriangles_ = 0;
+};
+
+}  // namespace
+
+Eigen::AlignedBox3d TriangleMesh::bounds() const {
+    Eigen::AlignedBox3d box;
+    for (const auto& v : vertices) box.extend(v);
+    return box;
+}
+
+TriangleMesh loadMesh(const std::string& path, const Eigen::Vector3d& scale, const Eigen::Isometry3d& pose) {
+    if (!scale.allFinite() || (scale.array() <= 0.0).any())
+        throw InputError(prefix(path) + "scale must be positive and finite, got " + vectorText(scale));
+    if (!pose.matrix().allFinite()) throw InputError(prefix(path) + "pose is not finite");
+
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::file_status status = fs::status(path, ec);
+    if (!fs::exists(status)) throw InputError(prefix(path) + "file does not exist");
+    if (!fs::is_regular_file(status)) throw InputError(prefix(path) + "not a regular file");
+    const auto bytes = fs::file_size(path, ec);
+    if (ec) throw InputError(prefix(path) + "cannot read the file size: " + ec.message());
+    if (bytes == 0) throw InputError(prefix(path) + "file is empty (0 bytes)");
+
+    Assimp::Importer importer;
+    // sensorplan is z-up; take Collada coordinates as written instead of letting assimp turn them y-up.
+    importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
+    // Read first, then post-process: a file of only points or lines should be reported as that, not as
+    // the validation failure ("mesh contains no faces") the post-processing step would turn it into.
+    const aiScene* scene = importer.ReadFile(path, 0);
+    if (scene == nullptr) throw InputError(prefix(path) + "cannot be read: " + importer.GetErrorString());
+    std::size_t polygons = 0;
+    for (unsigned m = 0; m < scene->mNumMeshes; ++m)
+        for (unsigned f = 0; f < scene->mMeshes[m]->mNumFaces; ++f)
+            polygons += scene->mMeshes[m]->mFaces[f].mNumIndices >= 3 ? 1 : 0;
+    if (polygons == 0 || scene->mRootNode == nullptr) {
+        throw InputError(prefix(path) + "contains no triangles" +
+                         (scene->mNumMeshes == 0
+                              ? std::string(" (no meshes)")
+                              : " (its " + std::to_string(scene->mNumMeshes) + " mesh(es) hold only points or lines)"));
+    }
+    const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType |
+                           aiProcess_ValidateDataStructure;
+    scene = importer.ApplyPostProcessing(flags);
+    if (scene == nullptr) throw InputError(prefix(path) + "cannot be read: " + importer.GetErrorString());
+
+    TriangleMesh out;
+    out.source = path;
+    Collector collector(*scene, path, scale, pose, out);
+    collector.walk(*scene->mRootNode, Eigen::Matrix4d::Identity(), 0);
+    if (out.triangles.empty()) {
+        throw InputError(prefix(path) + "contains no triangles (" + std::to_string(scene->mNumMeshes) + " mesh(es), " +
+                         std::to_string(collector.meshesWithoutTriangles()) +
+                         " placed in the scene with only points or lines)");
+    }
+    return out;
+}
+
+}  // namespace sensorplan

@@ -1,0 +1,209 @@
+// Mesh loading (assimp) and the mesh cache: formats, node transforms, scale and pose, bad files.
+#include "sensorplan/Error.h"
+#include "sensorplan/collision/MeshCache.h"
+#include "sensorplan/collision/TriangleMesh.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace sensorplan {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+const std::vector<std::string> kFormats = {".stl", "_binary.stl", ".obj", ".ply", ".dae"};
+
+std::string meshPath(const std::string& name) {
+    return std::string(SENSORPLAN_DATA_DIR) + "/meshes/" + name;
+}
+std::string badMeshPath(const std::string& name) {
+    return std::string(SENSORPLAN_SOURCE_DIR) + "/tests/data/meshes/" + name;
+}
+
+/// @return the InputError message f throws, or a marker saying what happened instead.
+std::string inputError(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const InputError& e) {
+        return e.what();
+    } catch (const std::exception& e) {
+        return std::string("<not an InputError: ") + e.what() + ">";
+    }
+    return "<no exception>";
+}
+
+void expectBounds(const TriangleMesh& mesh, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double tol) {
+    const Eigen::AlignedBox3d box = mesh.bounds();
+    EXPECT_TRUE((box.min() - lo).norm() < tol)
+        << mesh.source << ": min " << box.min().transpose() << " expected " << lo.transpose();
+    EXPECT_TRUE((box.max() - hi).norm() < tol)
+        << mesh.source << ": max " << box.max().transpose() << " expected " << hi.transpose();
+}
+
+/// The numbers of the first <float_array> of a Collada file: its raw, untransformed vertex positions.
+std::vector<double> firstFloatArray(const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    const std::string text = buffer.str();
+    const auto open = text.find("<float_array");
+    const auto start = text.find('>', open) + 1;
+    const auto end = text.find("</float_array>", start);
+    std::istringstream numbers(text.substr(start, end - start));
+    std::vector<double> out;
+    for (double x; numbers >> x;) out.push_back(x);
+    return out;
+}
+
+// Setup: the generated 1 x 0.6 x 0.4 box in every format. Expect 12 triangles, bounds +-(0.5, 0.3, 0.2).
+GTEST_TEST(MeshLoading, BoxInEveryFormat) {
+    for (const auto& format : kFormats) {
+        const TriangleMesh mesh = loadMesh(meshPath("box" + format));
+        EXPECT_EQ(mesh.triangles.size(), 12u) << format;
+        EXPECT_EQ(mesh.source, meshPath("box" + format));
+        expectBounds(mesh, Eigen::Vector3d(-0.5, -0.3, -0.2), Eigen::Vector3d(0.5, 0.3, 0.2), 1e-6);
+        for (const auto& t : mesh.triangles)
+            for (int i : t) ASSERT_TRUE(i >= 0 && i < static_cast<int>(mesh.vertices.size())) << format;
+    }
+}
+
+// Setup: the 48-sided cylinder r = 0.3, length 0.8 in every format. Expect 192 triangles, every vertex on
+// the axis or on the radius, z = +-0.4.
+GTEST_TEST(MeshLoading, CylinderInEveryFormat) {
+    for (const auto& format : kFormats) {
+        const TriangleMesh mesh = loadMesh(meshPath("cylinder" + format));
+        EXPECT_EQ(mesh.triangles.size(), 192u) << format;
+        for (const auto& v : mesh.vertices) {
+            const double r = std::hypot(v.x(), v.y());
+            EXPECT_TRUE(r < 1e-6 || std::abs(r - 0.3) < 1e-6) << format << " r = " << r;
+            EXPECT_NEAR(std::abs(v.z()), 0.4, 1e-6) << format;
+        }
+    }
+}
+
+// Setup: box.dae stores its geometry off-centre and rotated; nested nodes (translate; rotate + scale) put
+// it at the origin. Expect the raw array bounds to differ from the loaded bounds, which match the box.
+GTEST_TEST(MeshLoading, ColladaNodeTransformIsApplied) {
+    for (const std::string name : {"box.dae", "cylinder.dae"}) {
+        const std::vector<double> raw = firstFloatArray(meshPath(name));
+        ASSERT_GE(raw.size(), 24u);
+        Eigen::AlignedBox3d rawBox;
+        for (std::size_t i = 0; i + 2 < raw.size(); i += 3)
+            rawBox.extend(Eigen::Vector3d(raw[i], raw[i + 1], raw[i + 2]));
+        const TriangleMesh mesh = loadMesh(meshPath(name));
+        const Eigen::Vector3d half =
+            name == "box.dae" ? Eigen::Vector3d(0.5, 0.3, 0.2) : Eigen::Vector3d(0.3, 0.3, 0.4);
+        expectBounds(mesh, -half, half, 1e-6);
+        EXPECT_GT((rawBox.min() + half).norm() + (rawBox.max() - half).norm(), 0.2)
+            << name << ": the raw geometry already sits where the box is, so the test proves nothing";
+    }
+}
+
+// Setup: box.obj scaled by (2, 1, 0.5), then rotated 90 deg about z and moved to (1, 2, 3).
+// Expect half extents (0.3, 1.0, 0.1) around (1, 2, 3).
+GTEST_TEST(MeshLoading, ScaleThenPose) {
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translate(Eigen::Vector3d(1, 2, 3));
+    pose.rotate(Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitZ()));
+    const TriangleMesh mesh = loadMesh(meshPath("box.obj"), Eigen::Vector3d(2.0, 1.0, 0.5), pose);
+    const Eigen::Vector3d c(1, 2, 3), h(0.3, 1.0, 0.1);
+    expectBounds(mesh, c - h, c + h, 1e-6);  // assimp holds floats
+}
+
+// Setup: the three scene meshes. Expect each to load, to be under 100 KB, and to have its documented size.
+GTEST_TEST(MeshLoading, SceneMeshes) {
+    const TriangleMesh conveyor = loadMesh(meshPath("conveyor.dae"));
+    expectBounds(conveyor, Eigen::Vector3d(-1.0, -0.25, 0.0), Eigen::Vector3d(1.0, 0.25, 0.8), 1e-6);
+    const TriangleMesh bucket = loadMesh(meshPath("bucket.stl"));
+    expectBounds(bucket, Eigen::Vector3d(-0.15, -0.15, 0.0), Eigen::Vector3d(0.15, 0.15, 0.25), 1e-6);
+    const TriangleMesh cell = loadMesh(meshPath("workcell.obj"));
+    expectBounds(cell, Eigen::Vector3d(-0.96, -0.4, 0.0), Eigen::Vector3d(0.96, 0.75, 2.0), 1e-6);
+    EXPECT_GT(conveyor.triangles.size(), 12u * 10);  // belt, 4 legs, 4 rails, 4 braces
+    for (const auto& entry : std::filesystem::directory_iterator(std::string(SENSORPLAN_DATA_DIR) + "/meshes"))
+        EXPECT_LT(std::filesystem::file_size(entry.path()), 100u * 1024) << entry.path();
+}
+
+// Setup: each bad file. Expect an InputError naming the file and the problem.
+GTEST_TEST(MeshLoading, BadFilesThrowNamingTheFile) {
+    struct Case {
+        std::string path, problem;
+    };
+    const std::vector<Case> cases = {
+        {badMeshPath("no_such_mesh.stl"), "does not exist"},
+        {badMeshPath(""), "not a regular file"},  // the directory itself
+        {badMeshPath("empty.stl"), "empty"},
+        {badMeshPath("corrupt.stl"), "cannot be read: "},
+        {badMeshPath("corrupt.dae"), "cannot be read: "},
+        {badMeshPath("points.ply"), "no triangles"},
+        {badMeshPath("lines.obj"), "no triangles"},
+        {badMeshPath("nan.stl"), "not finite"},
+    };
+    for (const auto& c : cases) {
+        const std::string message = inputError([&] { loadMesh(c.path); });
+        EXPECT_NE(message.find(c.path), std::string::npos) << message;
+        EXPECT_NE(message.find(c.problem), std::string::npos) << message;
+    }
+    // assimp's own reason is passed on, not only our prefix
+    const std::string corrupt = inputError([&] { loadMesh(badMeshPath("corrupt.dae")); });
+    EXPECT_GT(corrupt.size(), corrupt.find("cannot be read: ") + std::string("cannot be read: ").size() + 5) << corrupt;
+}
+
+// Setup: a good file with scale (1, 0, 1), (1, -2, 1), (nan, 1, 1) and a non-finite pose. Expect InputErrors
+// naming the file and the scale.
+GTEST_TEST(MeshLoading, BadScaleOrPoseThrows) {
+    const std::string path = meshPath("box.obj");
+    for (const Eigen::Vector3d& scale : {Eigen::Vector3d(1, 0, 1), Eigen::Vector3d(1, -2, 1),
+                                         Eigen::Vector3d(std::numeric_limits<double>::quiet_NaN(), 1, 1)}) {
+        const std::string message = inputError([&] { loadMesh(path, scale); });
+        EXPECT_NE(message.find(path), std::string::npos) << message;
+        EXPECT_NE(message.find("scale"), std::string::npos) << message;
+    }
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation().x() = std::numeric_limits<double>::infinity();
+    const std::string message = inputError([&] { loadMesh(path, Eigen::Vector3d::Ones(), pose); });
+    EXPECT_NE(message.find("pose"), std::string::npos) << message;
+}
+
+// Setup: one cache; the same file twice (once through a different spelling of its path), then another
+// scale. Expect one load and one shared BVH for the first two, a second load and BVH for the new scale.
+GTEST_TEST(MeshCache, SameFileAndScaleLoadedOnce) {
+    MeshCache cache;
+    const auto a = cache.bvh(meshPath("box.obj"));
+    const auto b = cache.bvh(std::string(SENSORPLAN_DATA_DIR) + "/meshes/../meshes/./box.obj");
+    EXPECT_EQ(a.get(), b.get());
+    EXPECT_EQ(cache.mesh(meshPath("box.obj")).get(), cache.get(meshPath("box.obj")).mesh.get());
+    EXPECT_EQ(cache.fileLoads(), 1u);
+    EXPECT_EQ(a->num_tris, 12);
+    const auto c = cache.bvh(meshPath("box.obj"), Eigen::Vector3d(2, 2, 2));
+    EXPECT_NE(a.get(), c.get());
+    EXPECT_EQ(cache.fileLoads(), 2u);
+    EXPECT_EQ(cache.size(), 2u);
+    EXPECT_NEAR(c->aabb_local.max_.x(), 1.0, 1e-9);  // scaled geometry
+    EXPECT_NEAR(a->aabb_local.max_.x(), 0.5, 1e-9);
+}
+
+// Setup: a cache asked twice for a missing file. Expect two InputErrors and nothing cached; after clear()
+// a file is read again and the old geometry stays valid for its holders.
+GTEST_TEST(MeshCache, FailuresNotCachedAndClearReloads) {
+    MeshCache cache;
+    EXPECT_THROW(cache.get(badMeshPath("no_such_mesh.stl")), InputError);
+    EXPECT_THROW(cache.get(badMeshPath("no_such_mesh.stl")), InputError);
+    EXPECT_EQ(cache.size(), 0u);
+    const auto first = cache.bvh(meshPath("cylinder.ply"));
+    cache.clear();
+    EXPECT_EQ(cache.size(), 0u);
+    const auto second = cache.bvh(meshPath("cylinder.ply"));
+    EXPECT_NE(first.get(), second.get());
+    EXPECT_EQ(first->num_tris, second->num_tris);
+    EXPECT_EQ(cache.fileLoads(), 2u);
+}
+
+}  // namespace
+}  // namespace sensorplan
