@@ -16,7 +16,8 @@ TaskGrid::TaskGrid(int width, int height, const Eigen::Vector2d& origin, double 
         throw std::invalid_argument("TaskGrid: " + std::to_string(width) + " x " + std::to_string(height) +
                                     " cells exceeds the limit of " + std::to_string(kMaxCells));
     if (!std::isfinite(cellSize) || cellSize <= 0.0)
-        throw std::invalid_argument("TaskGrid: cell size is " + formatNumber(cellSize) + ", must be positive and finite");
+        throw std::invalid_argument("TaskGrid: cell size is " + formatNumber(cellSize) +
+                                    ", must be positive and finite");
     if (!origin.allFinite())
         throw std::invalid_argument("TaskGrid: origin (" + formatNumber(origin.x()) + ", " + formatNumber(origin.y()) +
                                     ") is not finite");
@@ -31,7 +32,9 @@ Eigen::Vector2d TaskGrid::center(int x, int y) const {
     return origin_ + cellSize_ * Eigen::Vector2d(static_cast<double>(x) + 0.5, static_cast<double>(y) + 0.5);
 }
 
-Eigen::Vector2d TaskGrid::center(std::size_t cell) const { return center(x(cell), y(cell)); }
+Eigen::Vector2d TaskGrid::center(std::size_t cell) const {
+    return center(x(cell), y(cell));
+}
 
 std::optional<std::size_t> TaskGrid::cellOf(const Eigen::Vector2d& p) const {
     if (!p.allFinite()) return std::nullopt;

@@ -16,7 +16,7 @@ namespace sensorplan {
 /// size s; its index is y * width + x (the GridGraph vertex id of the same cell). x grows with
 /// the task x axis, y with the task y axis.
 class TaskGrid {
-public:
+  public:
     /// Largest grid accepted (cells), as GridGraph.
     static constexpr std::uint64_t kMaxCells = std::uint64_t{1} << 26;
 
@@ -55,7 +55,7 @@ public:
     /// "(x, y)".
     std::string describe(std::size_t cell) const;
 
-private:
+  private:
     int width_;
     int height_;
     Eigen::Vector2d origin_;

@@ -1,0 +1,94 @@
+#pragma once
+/// @file An implicit N-D regular lattice over joint space: the graph of the OMPL-facing planners.
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "sensorplan/graph/Graph.h"
+#include "sensorplan/kinematics/JointLimits.h"
+#include "sensorplan/search/GoalSet.h"
+
+namespace sensorplan {
+
+/// A regular lattice over the joint ranges of an N-joint arm, held implicitly: construction is
+/// O(N) and no per-vertex data is stored, so a 6-DOF lattice of 32 steps per joint (2^30
+/// vertices) costs nothing until explored. Joint j has steps_j >= 2 values:
+///  - bounded joint: lo + i (hi - lo) / (steps - 1), i = 0..steps-1 (both limits included); the
+///    lattice stops at the limits (no neighbour past them);
+///  - continuous joint: lo + i 2 pi / steps, covering [lo, lo + 2 pi) without a duplicate; the
+///    lattice wraps (value steps-1 and value 0 are neighbours, moving the short way round).
+/// Vertex id: mixed radix, joint 0 least significant: id = i_0 + s_0 (i_1 + s_1 (i_2 + ...)).
+/// Neighbours, in this order: joint 0 +1, joint 0 -1, joint 1 +1, joint 1 -1, ... (up to 2N;
+/// missing at a bound; on a continuous joint of 2 steps the +1 and -1 neighbour coincide and is
+/// listed once). Every edge is the straight motion jointDifference(limits(), q(u), q(v)).
+class JointLattice : public Graph {
+  public:
+    /// vertexCount() is reported (and vertices() allowed) up to this many vertices.
+    static constexpr std::uint64_t kEnumerableLimit = std::uint64_t{1} << 26;
+    /// Products of steps at or above this are refused.
+    static constexpr std::uint64_t kIdLimit = std::uint64_t{1} << 62;
+
+    /// Maps a configuration to a task cell (e.g. forward kinematics then TaskGrid::cellOf), or
+    /// std::nullopt when it maps onto none.
+    using TaskMap = std::function<std::optional<std::size_t>(const Eigen::VectorXd&)>;
+
+    /// @param limits one per joint (validated; bounded joints need lo < hi)
+    /// @param steps one per joint, each >= 2
+    /// @throws std::invalid_argument naming the joint and value for bad limits or steps, a size
+    ///         mismatch, no joints, or "lattice too large" (naming the steps) when the product of
+    ///         the steps reaches kIdLimit.
+    JointLattice(std::vector<JointLimits> limits, std::vector<int> steps);
+    /// The same number of steps on every joint.
+    JointLattice(std::vector<JointLimits> limits, int steps);
+
+    int dof() const { return static_cast<int>(limits_.size()); }
+    const std::vector<JointLimits>& limits() const { return limits_; }
+    const std::vector<int>& steps() const { return steps_; }
+    /// Lattice spacing of joint @p j (rad or m).
+    double spacing(int j) const { return spacing_.at(static_cast<std::size_t>(j)); }
+
+    /// Per-joint indices of @p v. @pre isVertex(v)
+    std::vector<int> indices(VertexId v) const;
+    /// The vertex of per-joint indices. @throws std::invalid_argument for a wrong size or an index out of range
+    VertexId id(const std::vector<int>& indices) const;
+    /// Joint value of index @p i on joint @p j.
+    double value(int j, int i) const;
+
+    /// Configuration of @p v; continuous joints in [lo, lo + 2 pi). @pre isVertex(v)
+    Eigen::VectorXd configuration(VertexId v) const;
+    /// The vertex closest to @p q joint by joint: bounded joints clamped into range, continuous
+    /// joints wrapped. @throws std::invalid_argument for a wrong size or non-finite values
+    VertexId nearest(const Eigen::VectorXd& q) const;
+
+    /// Goal groups by task cell (ch. 4.5): groups[c] holds every vertex v with map(q(v)) == c,
+    /// c < cellCount, in id order. @throws std::logic_error when the lattice is not enumerable.
+    std::vector<std::vector<VertexId>> taskGroups(const TaskMap& map, std::size_t cellCount) const;
+    /// Cover-goal goals: one group per task cell that some vertex maps onto.
+    GoalSet coverGoals(const TaskMap& map, std::size_t cellCount) const;
+    /// Find-goal goals: one group of the vertices mapping onto @p cell (none if there are none).
+    GoalSet findGoal(const TaskMap& map, std::size_t cell) const;
+
+    // Graph
+    void neighbors(VertexId v, std::vector<VertexId>& out) const override;
+    std::uint64_t idBound() const override { return idBound_; }
+    std::optional<std::uint64_t> vertexCount() const override;
+    bool isVertex(VertexId v) const override { return v < idBound_; }
+    /// @throws std::logic_error when vertexCount() is std::nullopt
+    void vertices(std::vector<VertexId>& out) const override;
+    /// "[i0, i1, ...]".
+    std::string describe(VertexId v) const override;
+
+  private:
+    std::vector<JointLimits> limits_;
+    std::vector<int> steps_;
+    std::vector<double> spacing_;
+    std::vector<std::uint64_t> stride_;
+    std::uint64_t idBound_ = 1;
+};
+
+}  // namespace sensorplan

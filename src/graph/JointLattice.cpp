@@ -1,0 +1,174 @@
+#include "sensorplan/graph/JointLattice.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace sensorplan {
+namespace {
+
+std::string stepsText(const std::vector<int>& steps) {
+    std::string s;
+    for (std::size_t i = 0; i < steps.size(); ++i) s += (i ? " x " : "") + std::to_string(steps[i]);
+    return s;
+}
+
+}  // namespace
+
+JointLattice::JointLattice(std::vector<JointLimits> limits, int steps)
+    : JointLattice(limits, std::vector<int>(limits.size(), steps)) {}
+
+JointLattice::JointLattice(std::vector<JointLimits> limits, std::vector<int> steps)
+    : limits_(std::move(limits)), steps_(std::move(steps)) {
+    if (limits_.empty()) throw std::invalid_argument("JointLattice: no joints");
+    if (limits_.size() != steps_.size())
+        throw std::invalid_argument("JointLattice: " + std::to_string(steps_.size()) + " step counts for " +
+                                    std::to_string(limits_.size()) + " joints");
+    for (std::size_t j = 0; j < limits_.size(); ++j) {
+        const std::string field = "JointLattice: joint " + std::to_string(j);
+        limits_[j].validate(field);
+        if (steps_[j] < 2)
+            throw std::invalid_argument(field + ": steps is " + std::to_string(steps_[j]) + ", must be >= 2");
+        if (!limits_[j].continuous && !(limits_[j].lo < limits_[j].hi))
+            throw std::invalid_argument(field + ": a lattice needs lo < hi, got [" + formatNumber(limits_[j].lo) +
+                                        ", " + formatNumber(limits_[j].hi) + "]");
+        spacing_.push_back(limits_[j].continuous ? kTwoPi / steps_[j]
+                                                 : (limits_[j].hi - limits_[j].lo) / (steps_[j] - 1));
+        stride_.push_back(idBound_);
+        const std::uint64_t s = static_cast<std::uint64_t>(steps_[j]);
+        if (idBound_ > (kIdLimit - 1) / s)
+            throw std::invalid_argument("JointLattice: lattice too large: steps " + stepsText(steps_) +
+                                        " give at least 2^62 vertices");
+        idBound_ *= s;
+    }
+}
+
+std::optional<std::uint64_t> JointLattice::vertexCount() const {
+    if (idBound_ <= kEnumerableLimit) return idBound_;
+    return std::nullopt;
+}
+
+std::vector<int> JointLattice::indices(VertexId v) const {
+    std::vector<int> out(steps_.size());
+    for (std::size_t j = 0; j < steps_.size(); ++j) {
+        out[j] = static_cast<int>(v % static_cast<std::uint64_t>(steps_[j]));
+        v /= static_cast<std::uint64_t>(steps_[j]);
+    }
+    return out;
+}
+
+VertexId JointLattice::id(const std::vector<int>& indices) const {
+    if (indices.size() != steps_.size())
+        throw std::invalid_argument("JointLattice::id: " + std::to_string(indices.size()) + " indices for " +
+                                    std::to_string(steps_.size()) + " joints");
+    VertexId v = 0;
+    for (std::size_t j = 0; j < steps_.size(); ++j) {
+        if (indices[j] < 0 || indices[j] >= steps_[j])
+            throw std::invalid_argument("JointLattice::id: index " + std::to_string(indices[j]) + " of joint " +
+                                        std::to_string(j) + " is outside [0, " + std::to_string(steps_[j]) + ")");
+        v += static_cast<std::uint64_t>(indices[j]) * stride_[j];
+    }
+    return v;
+}
+
+double JointLattice::value(int j, int i) const {
+    const std::size_t k = static_cast<std::size_t>(j);
+    if (!limits_.at(k).continuous && i == steps_[k] - 1) return limits_[k].hi;  // exact upper limit
+    return limits_[k].lo + i * spacing_[k];
+}
+
+Eigen::VectorXd JointLattice::configuration(VertexId v) const {
+    Eigen::VectorXd q(dof());
+    for (std::size_t j = 0; j < steps_.size(); ++j) {
+        const std::uint64_t s = static_cast<std::uint64_t>(steps_[j]);
+        q[static_cast<Eigen::Index>(j)] = value(static_cast<int>(j), static_cast<int>(v % s));
+        v /= s;
+    }
+    return q;
+}
+
+VertexId JointLattice::nearest(const Eigen::VectorXd& q) const {
+    if (q.size() != dof())
+        throw std::invalid_argument("JointLattice::nearest: configuration has " + std::to_string(q.size()) +
+                                    " values, the lattice " + std::to_string(dof()) + " joints");
+    if (!q.allFinite()) throw std::invalid_argument("JointLattice::nearest: configuration has a non-finite value");
+    VertexId v = 0;
+    for (std::size_t j = 0; j < steps_.size(); ++j) {
+        const double x = q[static_cast<Eigen::Index>(j)];
+        const JointLimits& l = limits_[j];
+        long i;
+        if (l.continuous) {
+            const double t = std::fmod(x - l.lo, kTwoPi);
+            i = std::lround((t < 0 ? t + kTwoPi : t) / spacing_[j]) % steps_[j];
+        } else {
+            i = std::lround((std::clamp(x, l.lo, l.hi) - l.lo) / spacing_[j]);
+            i = std::clamp<long>(i, 0, steps_[j] - 1);
+        }
+        v += static_cast<std::uint64_t>(i) * stride_[j];
+    }
+    return v;
+}
+
+void JointLattice::neighbors(VertexId v, std::vector<VertexId>& out) const {
+    out.clear();
+    VertexId rest = v;
+    for (std::size_t j = 0; j < steps_.size(); ++j) {
+        const std::uint64_t s = static_cast<std::uint64_t>(steps_[j]);
+        const std::uint64_t i = rest % s;
+        rest /= s;
+        const std::uint64_t stride = stride_[j];
+        if (limits_[j].continuous) {
+            const VertexId plus = i + 1 < s ? v + stride : v - i * stride;
+            const VertexId minus = i > 0 ? v - stride : v + (s - 1) * stride;
+            out.push_back(plus);
+            if (minus != plus) out.push_back(minus);
+        } else {
+            if (i + 1 < s) out.push_back(v + stride);
+            if (i > 0) out.push_back(v - stride);
+        }
+    }
+}
+
+void JointLattice::vertices(std::vector<VertexId>& out) const {
+    if (!vertexCount())
+        throw std::logic_error("JointLattice::vertices: " + std::to_string(idBound_) +
+                               " vertices are too many to enumerate");
+    out.resize(static_cast<std::size_t>(idBound_));
+    for (VertexId v = 0; v < idBound_; ++v) out[static_cast<std::size_t>(v)] = v;
+}
+
+std::string JointLattice::describe(VertexId v) const {
+    if (!isVertex(v)) return "invalid vertex " + std::to_string(v);
+    std::string s = "[";
+    const std::vector<int> idx = indices(v);
+    for (std::size_t j = 0; j < idx.size(); ++j) s += (j ? ", " : "") + std::to_string(idx[j]);
+    return s + "]";
+}
+
+std::vector<std::vector<VertexId>> JointLattice::taskGroups(const TaskMap& map, std::size_t cellCount) const {
+    if (!vertexCount())
+        throw std::logic_error("JointLattice::taskGroups: " + std::to_string(idBound_) +
+                               " vertices are too many to enumerate");
+    std::vector<std::vector<VertexId>> groups(cellCount);
+    for (VertexId v = 0; v < idBound_; ++v) {
+        const std::optional<std::size_t> c = map(configuration(v));
+        if (c && *c < cellCount) groups[*c].push_back(v);
+    }
+    return groups;
+}
+
+GoalSet JointLattice::coverGoals(const TaskMap& map, std::size_t cellCount) const {
+    GoalSet goals;
+    for (const std::vector<VertexId>& g : taskGroups(map, cellCount))
+        if (!g.empty()) goals.addGroup(g);
+    return goals;
+}
+
+GoalSet JointLattice::findGoal(const TaskMap& map, std::size_t cell) const {
+    GoalSet goals;
+    std::vector<std::vector<VertexId>> groups = taskGroups(map, cell + 1);
+    if (!groups[cell].empty()) goals.addGroup(groups[cell]);
+    return goals;
+}
+
+}  // namespace sensorplan
