@@ -118,6 +118,15 @@ void SensorBasedPlanner::setGraph(std::shared_ptr<const SheetGraph> sheets) {
     setup_ = false;
 }
 
+void SensorBasedPlanner::setGraph(std::shared_ptr<const Graph> graph,
+                                  std::function<Eigen::VectorXd(VertexId)> configuration,
+                                  std::function<VertexId(const Eigen::VectorXd&)> nearest, int dof) {
+    if (!graph || !configuration || !nearest)
+        throw ompl::Exception(getName() + ": setGraph needs a graph and both maps");
+    userGraph_ = GraphAccess{std::move(graph), std::move(configuration), std::move(nearest), dof};
+    setup_ = false;
+}
+
 void SensorBasedPlanner::setup() {
     ob::Planner::setup();
     freeStates();

@@ -15,7 +15,7 @@ namespace sensorplan {
 /// interpolates at the space's resolution and asks this checker, so every planner in a comparison
 /// pays for the same checks; stateChecks() counts them.
 class ArmValidityChecker : public ompl::base::StateValidityChecker {
-public:
+  public:
     /// @throws ompl::Exception when the world has no arm or its joint count differs from the space's.
     ArmValidityChecker(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const CollisionWorld> world);
 
@@ -25,7 +25,7 @@ public:
     void resetStateChecks() { checks_ = 0; }
     const CollisionWorld& world() const { return *world_; }
 
-private:
+  private:
     std::shared_ptr<const CollisionWorld> world_;
     JointSpaceMapping mapping_;
     mutable std::atomic<std::uint64_t> checks_{0};

@@ -70,6 +70,12 @@ class SensorBasedPlanner : public ompl::base::Planner {
     /// Searches the thesis's IK sheet graph of a planar arm (ch. 4).
     void setGraph(std::shared_ptr<const SheetGraph> sheets);
 
+    /// Searches any graph whose vertices map to joint vectors of this space (e.g. a Scene's):
+    /// @p configuration gives a vertex's joint vector, @p nearest the vertex closest to a joint
+    /// vector. The graph and whatever the functions refer to must outlive the planner's use.
+    void setGraph(std::shared_ptr<const Graph> graph, std::function<Eigen::VectorXd(VertexId)> configuration,
+                  std::function<VertexId(const Eigen::VectorXd&)> nearest, int dof);
+
     /// The graph searched (after setup()).
     const Graph* graph() const { return graph_.get(); }
     /// The last solve()'s agent result (moves, failed moves, marks, trajectory of vertices).
