@@ -75,6 +75,8 @@ file(GLOB SENSORPLAN_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli
 if(SENSORPLAN_CLI_SOURCES)
   add_executable(sensorplan_cli ${SENSORPLAN_CLI_SOURCES})
   set_target_properties(sensorplan_cli PROPERTIES OUTPUT_NAME sensorplan)
+  target_compile_definitions(sensorplan_cli PRIVATE SENSORPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SENSORPLAN_VERSION="${PROJECT_VERSION}")
   target_link_libraries(sensorplan_cli PRIVATE sensorplan::sensorplan sensorplan_viz nlohmann_json::nlohmann_json CLI11::CLI11
     Threads::Threads)
 endif()
@@ -98,6 +100,11 @@ configure_package_config_file(cmake/sensorplanConfig.cmake.in ${CMAKE_BINARY_DIR
 write_basic_package_version_file(${CMAKE_BINARY_DIR}/sensorplanConfigVersion.cmake COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_BINARY_DIR}/sensorplanConfig.cmake ${CMAKE_BINARY_DIR}/sensorplanConfigVersion.cmake
   DESTINATION ${SENSORPLAN_CMAKE_DIR})
+
+option(SENSORPLAN_BUILD_EXAMPLES "Build the example programs" ON)
+if(SENSORPLAN_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
 
 if(SENSORPLAN_BUILD_TESTS)
   enable_testing()

@@ -1,5 +1,5 @@
-// A program outside the sensorplan tree: it finds the installed package, plans with
-// sensorplan::OSP in an ordinary OMPL SimpleSetup, and exits 0 only if the plan succeeds.
+// Example (a): plans with sensorplan::OSP in an ordinary OMPL SimpleSetup, and exits 0 only if
+// the plan succeeds. examples/downstream builds this same file against an installed package.
 //
 // The thesis's 2-link arm (links 5 and 5, joints within +-2pi/3) with capsule links must get past
 // a box that blocks the direct swing; OSP searches the arm's IK sheet graph (ch. 4.3) and learns

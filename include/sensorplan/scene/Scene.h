@@ -1,0 +1,160 @@
+#pragma once
+/// @file A scene file (YAML) turned into what a sensor-based arm search needs: arm, world, graph,
+/// start and goals (thesis ch. 3.4, 4.3-4.5, 7.4.6). The file format is environments/README.md.
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "sensorplan/collision/CollisionWorld.h"
+#include "sensorplan/graph/Graph.h"
+#include "sensorplan/graph/JointLattice.h"
+#include "sensorplan/graph/SheetGraph.h"
+#include "sensorplan/graph/TaskGrid.h"
+#include "sensorplan/kinematics/JointLimits.h"
+#include "sensorplan/kinematics/PlanarArm.h"
+#include "sensorplan/kinematics/ScaraArm.h"
+#include "sensorplan/kinematics/SerialChain.h"
+#include "sensorplan/search/GoalSet.h"
+#include "sensorplan/search/Problem.h"
+
+namespace sensorplan {
+
+/// The arm kinds a scene file can describe (arm.type).
+enum class ArmType {
+    Planar,  ///< N revolute joints about z in the z = 0 plane (thesis ch. 4.3-4.4)
+    Scara,   ///< theta1, theta2, quill z, wrist (the ch. 3.4 lab robot)
+    Serial,  ///< any chain of revolute / prismatic joints (e.g. a 6-DOF industrial arm)
+};
+
+/// The graph a scene searches (graph.type).
+enum class SceneGraphType {
+    Sheets,   ///< SheetGraph: the thesis's IK sheets over the task grid (planar 2-/3-link, SCARA)
+    Lattice,  ///< JointLattice over the joint ranges (any arm)
+};
+
+const char* toString(ArmType type);
+const char* toString(SceneGraphType type);
+
+/// The goal a scene names (goal: point or joints), if any.
+struct SceneGoal {
+    enum class Kind { None, TaskPoint, Joints };
+    Kind kind = Kind::None;
+    Eigen::Vector2d point = Eigen::Vector2d::Zero();  ///< TaskPoint: in the task plane (world x, y), m
+    std::size_t cell = 0;                             ///< TaskPoint: the task cell holding point
+    Eigen::VectorXd joints;                           ///< Joints: as written, rad / m
+};
+
+/// A loaded and validated scene (thesis ch. 4.5's problem set-up).
+///
+/// Holds the arm's kinematics, the CollisionWorld (obstacles plus the arm's link shapes), the search
+/// graph (SheetGraph or JointLattice), the map from vertices to joint configurations and task cells,
+/// the start vertex (the graph vertex nearest the start configuration, reached by a checked straight
+/// motion), the find-goal goals (one goal group: every vertex of the goal cell, i.e. all its IK
+/// solutions, ch. 4.5) and the cover-goal goals (one group per task cell, ch. 7.4.5).
+///
+/// A vertex's task cell is the cell under the tool point (the planar end effector, the SCARA tool, or
+/// the serial chain's tool frame) in the task grid plane; for SCARA and serial arms a tool point
+/// farther than task_grid.height_tolerance from task_grid.z maps onto no cell. On a lattice, joints
+/// given 1 step are held at their start values; configuration() fills them in.
+///
+/// Validation happens in load(): every mistake throws InputError naming the file, the line, the field
+/// (a YAML path such as arm.links[1].length) and the value. The world is static and shared, so
+/// several searches may run on one Scene, also concurrently (each with its own sensor).
+class Scene {
+  public:
+    /// Largest graph a scene may hold: cover goals, task cells and the reachability oracle touch
+    /// every vertex, so bigger lattices are refused at load time ("lattice too large").
+    static constexpr std::uint64_t kMaxGraphVertices = std::uint64_t{1} << 22;
+    /// motion.resolution when the file gives none (rad or m per checked step).
+    static constexpr double kDefaultResolution = 0.02;
+
+    /// Reads and validates a scene file; meshes are found relative to its folder.
+    /// @throws InputError (file, line, field, value) for every mistake in the file or its meshes.
+    static Scene load(const std::string& path);
+    /// The same from text; @p path names it in messages and anchors relative mesh files.
+    static Scene fromYaml(const std::string& text, const std::string& path);
+
+    Scene(Scene&&) noexcept;
+    Scene& operator=(Scene&&) noexcept;
+    ~Scene();
+
+    // ---- what the file says
+    const std::string& path() const;
+    /// name: from the file, else the file name without folder and extension.
+    const std::string& name() const;
+    const std::string& description() const;
+
+    // ---- the arm
+    ArmType armType() const;
+    int dof() const;
+    /// Joint names for messages and output ("joint1", "theta1", "z", a serial joint's name, ...).
+    const std::vector<std::string>& jointNames() const;
+    const std::vector<JointLimits>& limits() const;
+    /// The arm as a serial chain (every type has one; planar and SCARA convert theirs).
+    const SerialChain& chain() const;
+    /// @return the planar arm (arm.type planar), else nullptr.
+    const PlanarArm* planarArm() const;
+    /// @return the SCARA arm (arm.type scara), else nullptr.
+    const ScaraArm* scaraArm() const;
+    /// World position of the tool point at @p q, m. @throws std::invalid_argument for a wrong size.
+    Eigen::Vector3d toolPoint(const Eigen::VectorXd& q) const;
+
+    // ---- the task space
+    const TaskGrid& taskGrid() const;
+    /// The task cell under the tool at @p q, or std::nullopt (outside the grid or the height band).
+    std::optional<std::size_t> taskCell(const Eigen::VectorXd& q) const;
+
+    // ---- the world (the "sensor"'s truth)
+    const CollisionWorld& world() const;
+    /// For OMPL adapters (ArmValidityChecker takes a shared world).
+    std::shared_ptr<const CollisionWorld> sharedWorld() const;
+    /// Largest joint step between checked configurations of a motion, rad or m.
+    double resolution() const;
+
+    // ---- the graph
+    SceneGraphType graphType() const;
+    const Graph& graph() const;
+    /// @return the sheet graph (graph.type sheets), else nullptr. Its configurations are of the
+    ///         planar part only (for SCARA: theta1 measured from world x); use configuration().
+    const SheetGraph* sheetGraph() const;
+    /// @return the lattice (graph.type lattice), else nullptr. It spans activeJoints() only.
+    const JointLattice* lattice() const;
+    /// Joints the graph moves, in joint order; the others stay at their start values.
+    const std::vector<int>& activeJoints() const;
+    std::uint64_t vertexCount() const;
+    /// Full joint configuration of vertex @p v (dof() values). @pre graph().isVertex(v)
+    Eigen::VectorXd configuration(VertexId v) const;
+    /// Task cell of vertex @p v, or std::nullopt. @pre graph().isVertex(v)
+    std::optional<std::size_t> cell(VertexId v) const;
+    /// Number of task cells at least one vertex maps onto (what coverage can hope for at most).
+    std::size_t mappedCellCount() const;
+
+    // ---- start and goal
+    /// The start configuration as written.
+    const Eigen::VectorXd& start() const;
+    /// The graph vertex the search starts from (nearest to start(); the snapping motion is checked).
+    VertexId startVertex() const;
+    const SceneGoal& goal() const;
+    bool hasGoal() const { return goal().kind != SceneGoal::Kind::None; }
+    /// Goal vertices: the one group of the goal cell (every vertex mapping onto it) or the vertex
+    /// nearest the goal joints. @throws InputError naming the file when the scene has no goal.
+    const std::vector<VertexId>& goalVertices() const;
+    /// goalVertices() as joint configurations (e.g. for OMPL's TaskSpaceGoal).
+    std::vector<Eigen::VectorXd> goalConfigurations() const;
+    /// The find-goal problem from startVertex() to the goal group (ch. 4.5). @throws as goalVertices()
+    Problem findGoalProblem() const;
+    /// The cover-goal problem: one group per task cell, the start's cell covered from the outset.
+    Problem coverGoalProblem() const;
+
+  private:
+    struct Impl;
+    explicit Scene(std::unique_ptr<Impl> impl);
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sensorplan

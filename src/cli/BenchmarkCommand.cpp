@@ -1,0 +1,178 @@
+/// @file `sensorplan benchmark`: OMPL's Benchmark over a scene, our planners beside OMPL's.
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl/util/Console.h>
+
+#include "Command.h"
+#include "sensorplan/Error.h"
+#include "sensorplan/planners/SceneSetup.h"
+#include "sensorplan/planners/SensorBasedPlanner.h"
+
+namespace sensorplan::cli {
+
+namespace {
+
+double median(std::vector<double> v) {
+    if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::vector<std::string> splitList(const std::string& text) {
+    std::vector<std::string> out;
+    std::stringstream in(text);
+    std::string item;
+    while (std::getline(in, item, ','))
+        if (!item.empty()) out.push_back(item);
+    return out;
+}
+
+/// Runs a planner and counts the state checks of its solve() alone: OMPL's Benchmark validates the
+/// solution path after each run (correct solution, clearance, ...), with the same checker, so a
+/// count taken in its post-run event would include that bookkeeping. The count is reported as the
+/// planner data property "state_checks INTEGER"; everything else is forwarded to the planner.
+class CheckCountingPlanner : public ompl::base::Planner {
+  public:
+    CheckCountingPlanner(ompl::base::PlannerPtr inner, std::shared_ptr<ArmValidityChecker> checker)
+        : ompl::base::Planner(inner->getSpaceInformation(), inner->getName()),
+          inner_(std::move(inner)),
+          checker_(std::move(checker)) {
+        specs_ = inner_->getSpecs();
+        params_ = inner_->params();
+        for (const auto& [name, fn] : inner_->getPlannerProgressProperties()) addPlannerProgressProperty(name, fn);
+    }
+    void setProblemDefinition(const ompl::base::ProblemDefinitionPtr& pdef) override {
+        ompl::base::Planner::setProblemDefinition(pdef);
+        inner_->setProblemDefinition(pdef);
+    }
+    void setup() override {
+        ompl::base::Planner::setup();
+        inner_->setup();
+    }
+    void checkValidity() override { inner_->checkValidity(); }
+    ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override {
+        checker_->resetStateChecks();
+        const auto status = inner_->solve(ptc);
+        checks_ = checker_->stateChecks();
+        return status;
+    }
+    void clear() override {
+        ompl::base::Planner::clear();
+        inner_->clear();
+    }
+    void clearQuery() override { inner_->clearQuery(); }
+    void getPlannerData(ompl::base::PlannerData& data) const override {
+        inner_->getPlannerData(data);
+        data.properties["state_checks INTEGER"] = std::to_string(checks_);
+    }
+
+  private:
+    ompl::base::PlannerPtr inner_;
+    std::shared_ptr<ArmValidityChecker> checker_;
+    std::uint64_t checks_ = 0;
+};
+
+/// `sensorplan benchmark --scene FILE --planners A,B,... --runs N --time T --log FILE`.
+/// Every planner gets the same SimpleSetup: the scene's joint space, one ArmValidityChecker over
+/// its FCL world, the scene's motion resolution; path simplification is off, so the path length
+/// is what the planner produced (for OSP, PDFS, DFS: the trajectory the arm executed).
+class BenchmarkCommand : public Command {
+  public:
+    CLI::App* add(CLI::App& app) override {
+        std::string names;
+        for (const auto& n : plannerNames()) names += (names.empty() ? "" : ",") + n;
+        sub_ = app.add_subcommand("benchmark", "OMPL Benchmark of sensorplan's and OMPL's planners on a scene");
+        sub_->add_option("--scene", scene_, "Scene file (YAML, see environments/README.md)")->required();
+        sub_->add_option("--planners", planners_, "Comma-separated planner names, from: " + names)
+            ->default_val("OSP,PDFS,RRTConnect,PRM");
+        sub_->add_option("--runs", runs_, "Runs per planner (>= 1)")->default_val(10);
+        sub_->add_option("--time", time_, "Time limit per run, seconds (> 0)")->default_val(10.0);
+        sub_->add_option("--memory", memory_, "Memory limit per run, MB (> 0)")->default_val(4096.0);
+        sub_->add_option("--log", log_, "Where to write OMPL's benchmark log (ompl_benchmark_statistics reads it)")
+            ->required();
+        sub_->footer(
+            "Columns beyond OMPL's: state_checks (ArmValidityChecker calls in solve(), not in OMPL's path checks), and "
+            "for OSP/PDFS/DFS moves,\n"
+            "failed_moves, marks, motion_checks, goal_unreachable. The summary: success % (exact solutions), median\n"
+            "time, median state checks and median path length per planner.");
+        return sub_;
+    }
+
+    int run() override {
+        if (runs_ < 1) throw InputError("--runs " + std::to_string(runs_) + ": must be at least 1");
+        if (!(time_ > 0)) throw InputError("--time " + std::to_string(time_) + ": must be positive seconds");
+        if (!(memory_ > 0)) throw InputError("--memory " + std::to_string(memory_) + ": must be positive MB");
+        const std::vector<std::string> names = splitList(planners_);
+        if (names.empty()) throw InputError("--planners \"" + planners_ + "\": no planner named");
+
+        const Scene scene = Scene::load(scene_);
+        const OmplScene problem = makeOmplScene(scene);
+        std::vector<ompl::base::PlannerPtr> planners;
+        for (const auto& n : names) planners.push_back(makePlanner(n, problem, scene));  // throws on unknown names
+
+        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+        ompl::tools::Benchmark bench(*problem.setup, scene.name());
+        bench.addExperimentParameter("scene", "STRING", scene.path());
+        for (const auto& p : planners) bench.addPlanner(std::make_shared<CheckCountingPlanner>(p, problem.checker));
+        // displayProgress on, console output not captured, path simplification off.
+        ompl::tools::Benchmark::Request request(time_, memory_, static_cast<unsigned>(runs_), 0.05, true, false, false);
+        std::cerr << "benchmark: " << scene.name() << ", " << names.size() << " planners x " << runs_ << " runs, "
+                  << time_ << " s each\n";
+        bench.benchmark(request);
+        if (!bench.saveResultsToFile(log_.c_str())) throw InputError("--log " + log_ + ": cannot write the file");
+        printSummary(bench.getRecordedExperimentData());
+        std::cout << "log written to " << log_ << " (ompl_benchmark_statistics " << log_ << " -d DB.db)\n";
+        return 0;
+    }
+
+  private:
+    static void printSummary(const ompl::tools::Benchmark::CompleteExperiment& exp) {
+        std::printf("%-12s %9s %12s %14s %12s %12s\n", "planner", "success%", "median_ms", "state_checks",
+                    "path_length", "unreachable");  // unreachable: runs that proved it
+        for (const auto& planner : exp.planners) {
+            std::vector<double> times, checks, lengths;
+            int ok = 0, unreachable = 0;
+            for (const auto& run : planner.runs) {
+                auto get = [&run](const char* key) {
+                    auto it = run.find(key);
+                    return it == run.end() || it->second.empty() ? std::string() : it->second;
+                };
+                const bool solved = get("solved BOOLEAN") == "1" && get("approximate solution BOOLEAN") != "1";
+                ok += solved;
+                unreachable += get("goal_unreachable BOOLEAN") == "1";
+                if (!get("time REAL").empty()) times.push_back(1000.0 * std::stod(get("time REAL")));
+                if (!get("state_checks INTEGER").empty()) checks.push_back(std::stod(get("state_checks INTEGER")));
+                if (solved && !get("solution length REAL").empty())
+                    lengths.push_back(std::stod(get("solution length REAL")));
+            }
+            const double n = static_cast<double>(std::max<std::size_t>(1, planner.runs.size()));
+            std::string name = planner.name;
+            if (name.rfind("geometric_", 0) == 0) name = name.substr(10);
+            std::printf("%-12s %9.0f %12.2f %14.0f %12.2f %12d\n", name.c_str(), 100.0 * ok / n, median(times),
+                        median(checks), median(lengths), unreachable);
+        }
+    }
+
+    CLI::App* sub_ = nullptr;
+    std::string scene_;
+    std::string planners_;
+    int runs_ = 10;
+    double time_ = 10.0;
+    double memory_ = 4096.0;
+    std::string log_;
+};
+
+}  // namespace
+
+std::unique_ptr<Command> makeBenchmarkCommand() {
+    return std::make_unique<BenchmarkCommand>();
+}
+
+}  // namespace sensorplan::cli

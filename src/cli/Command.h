@@ -1,0 +1,30 @@
+#pragma once
+/// @file One subcommand of the sensorplan tool; main.cpp registers each and runs the one parsed.
+#include <memory>
+
+namespace CLI {
+class App;
+}
+
+namespace sensorplan::cli {
+
+/// A subcommand (grid, demo, ...). add() declares the subcommand and its options on the
+/// top-level app; after a successful parse main calls run() on the one that was chosen.
+/// Bad values found in run() throw sensorplan::InputError naming the option and the value;
+/// main turns that into a message on stderr and exit code 2.
+class Command {
+  public:
+    virtual ~Command() = default;
+    /// Declares the subcommand on @p app. @return the subcommand, owned by @p app.
+    virtual CLI::App* add(CLI::App& app) = 0;
+    /// @return the process exit code.
+    virtual int run() = 0;
+};
+
+std::unique_ptr<Command> makeGridCommand();
+std::unique_ptr<Command> makeDemoCommand();
+std::unique_ptr<Command> makePlanCommand();
+std::unique_ptr<Command> makeCoverCommand();
+std::unique_ptr<Command> makeBenchmarkCommand();
+
+}  // namespace sensorplan::cli

@@ -1,0 +1,134 @@
+/// @file `sensorplan grid`: one sensor-based run on a Moving AI grid map.
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <iostream>
+
+#include "Command.h"
+#include "GridRun.h"
+#include "sensorplan/Error.h"
+
+namespace sensorplan::cli {
+
+namespace {
+
+/// `sensorplan grid --map FILE --algorithm A --start X,Y [--goal X,Y]... [--json] [--log-moves]`.
+/// The agent knows only the grid's size; every move it tries is checked against the map file
+/// (a GridSensor), as the thesis's ch. 7 grid experiments do.
+class GridCommand : public Command {
+  public:
+    CLI::App* add(CLI::App& app) override {
+        std::string algorithms;
+        for (GridAlgorithm a : gridAlgorithms())
+            algorithms += std::string("  ") + toString(a) + std::string(20 - std::string(toString(a)).size(), ' ') +
+                          describe(a) + "\n";
+        sub_ = app.add_subcommand("grid", "Sensor-based search or coverage on a Moving AI grid map (.map file)");
+        sub_->add_option("--map", map_, "Moving AI map file ('.', 'G', 'S' passable, anything else blocked)")
+            ->required();
+        sub_->add_option("--algorithm", algorithm_,
+                         "One of: osp pdfs dfs cover-osp cover-pdfs cover-pdfs-forget "
+                         "cell-closing (see below)")
+            ->required();
+        sub_->add_option("--start", start_, "Start cell X,Y (x = column, y = row, both from 0)")->required();
+        goalOption_ = sub_->add_option("--goal", goals_,
+                                       "Goal cell X,Y; repeat for a goal set (reaching any one ends the run). "
+                                       "Required by osp, pdfs, dfs; refused by the coverage algorithms");
+        markingOption_ = sub_->add_option("--marking", marking_,
+                                          "How marks are kept: incremental (ch. 6, default) or scratch (full BFS "
+                                          "after every change); not for cell-closing");
+        preferenceOption_ = sub_->add_option("--preference", preference_,
+                                             "cell-closing tie-break: r-f-l-b (default), n-s-w-e or random");
+        seedOption_ =
+            sub_->add_option("--seed", seed_, "Seed of --preference random: an integer 0..2^64-1 (default 1)");
+        sub_->add_flag("--json", json_, "Print one JSON document instead of the summary");
+        sub_->add_flag("--log-moves", logMoves_, "Also list every attempted move (JSON: \"attempts\")");
+        sub_->footer(
+            "Algorithms:\n" + algorithms +
+            "\nJSON fields: algorithm, map, width, height, start [x,y], goals [[x,y]...], problem, marking, reached\n"
+            "(find-goal; null for coverage), unreachable (the algorithm proved no further goal reachable), stopped,\n"
+            "goals_reached, covered (distinct cells visited, start included), reachable (ORACLE figure: cells\n"
+            "reachable from the start by BFS on the true map, which the agent never sees), moves (successful\n"
+            "traversals), failed_moves, marks, plan_seconds (computation only), trajectory [[x,y]...] (every cell\n"
+            "occupied, start first), attempts [{from,to,ok}...] (with --log-moves); cell-closing adds preference,\n"
+            "seed, closed_cells, unreachable_cells, unexplored_doors, stop (doors-exhausted, no-candidate, trapped).\n"
+            "Errors (bad map, option or value) go to stderr with exit code 2.");
+        return sub_;
+    }
+
+    int run() override {
+        GridRunSpec spec;
+        spec.algorithm = parseGridAlgorithm(algorithm_);
+        spec.start = parseCell(start_, "--start");
+        for (const std::string& g : goals_) spec.goals.push_back(parseCell(g, "--goal"));
+        const bool cellClosing = spec.algorithm == GridAlgorithm::CellClosing;
+        if (markingOption_->count() > 0) {
+            if (cellClosing)
+                throw InputError("--marking " + marking_ + ": cell-closing keeps no marks; drop --marking");
+            spec.marking = parseOption<MarkingKind>("--marking", marking_, parseMarkingKind);
+        }
+        if (preferenceOption_->count() > 0) {
+            if (!cellClosing)
+                throw InputError("--preference " + preference_ + ": only cell-closing takes a preference, not " +
+                                 algorithm_);
+            spec.preference = parseOption<Preference>("--preference", preference_, parsePreference);
+        }
+        if (seedOption_->count() > 0 && !(cellClosing && spec.preference == Preference::Random))
+            throw InputError("--seed " + seed_ + ": only --algorithm cell-closing --preference random takes a seed");
+        if (seedOption_->count() > 0) spec.seed = parseSeed(seed_);
+        spec.logMoves = logMoves_;
+
+        const MovingAiMap map = MovingAiMap::load(map_);
+        const GridRunReport report = runGrid(map, spec);
+        if (json_)
+            std::cout << toJson(report, map).dump() << '\n';
+        else
+            printSummary(std::cout, report, map);
+        std::cout.flush();
+        return std::cout ? 0 : 1;
+    }
+
+  private:
+    template <class T, class Parse>
+    static T parseOption(const char* option, const std::string& value, Parse parse) {
+        try {
+            return parse(value);
+        } catch (const std::invalid_argument& e) {
+            throw InputError(std::string(option) + " \"" + value + "\": " + e.what());
+        }
+    }
+
+    static std::uint64_t parseSeed(const std::string& text) {
+        std::uint64_t value = 0;
+        bool ok = !text.empty() && text.size() <= 20;
+        for (char c : text) {
+            if (!ok) break;
+            const auto digit = static_cast<std::uint64_t>(c - '0');
+            ok = c >= '0' && c <= '9' && value <= (UINT64_MAX - digit) / 10;
+            value = value * 10 + digit;
+        }
+        if (!ok) throw InputError("--seed \"" + text + "\": expected an integer from 0 to 18446744073709551615");
+        return value;
+    }
+
+    CLI::App* sub_ = nullptr;
+    CLI::Option* goalOption_ = nullptr;
+    CLI::Option* markingOption_ = nullptr;
+    CLI::Option* preferenceOption_ = nullptr;
+    CLI::Option* seedOption_ = nullptr;
+    std::string map_;
+    std::string algorithm_;
+    std::string start_;
+    std::vector<std::string> goals_;
+    std::string marking_ = "incremental";
+    std::string preference_ = "r-f-l-b";
+    std::string seed_ = "1";
+    bool json_ = false;
+    bool logMoves_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<Command> makeGridCommand() {
+    return std::make_unique<GridCommand>();
+}
+
+}  // namespace sensorplan::cli

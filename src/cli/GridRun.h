@@ -1,0 +1,83 @@
+#pragma once
+/// @file A sensor-based run on a Moving AI grid map, shared by `sensorplan grid` and `sensorplan demo`.
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sensorplan/io/MovingAiMap.h"
+#include "sensorplan/search/CellClosingCoverage.h"
+#include "sensorplan/search/Marker.h"
+
+namespace sensorplan::cli {
+
+/// The algorithms of `sensorplan grid --algorithm`.
+enum class GridAlgorithm {
+    Osp,              ///< find-goal, OSP (ch. 5.4)
+    Pdfs,             ///< find-goal, P-DFS (ch. 5.5)
+    Dfs,              ///< find-goal, DFS without pruning (ch. 7.3)
+    CoverOsp,         ///< cover-goal (every cell a goal), OSP (ch. 7.4.5)
+    CoverPdfs,        ///< cover-goal, P-DFS
+    CoverPdfsForget,  ///< cover-goal, P-DFS forgetting its tree at each goal (fig. 7-21)
+    CellClosing,      ///< cell-closing coverage (ch. 3.3)
+};
+
+/// Every algorithm in the order --help lists them.
+const std::vector<GridAlgorithm>& gridAlgorithms();
+const char* toString(GridAlgorithm algorithm);
+/// One line for --help.
+const char* describe(GridAlgorithm algorithm);
+/// True for osp, pdfs, dfs: they need at least one goal.
+bool isFindGoal(GridAlgorithm algorithm);
+/// @throws InputError "--algorithm NAME: ..." listing the valid names.
+GridAlgorithm parseGridAlgorithm(const std::string& name);
+
+/// A cell, x the column and y the row, both from 0.
+struct Cell {
+    int x = 0;
+    int y = 0;
+    bool operator==(const Cell& o) const { return x == o.x && y == o.y; }
+};
+
+/// Parses "X,Y" (two integers, no spaces) given to @p option.
+/// @throws InputError naming the option and the value.
+Cell parseCell(const std::string& text, const std::string& option);
+
+struct GridRunSpec {
+    GridAlgorithm algorithm = GridAlgorithm::Osp;
+    Cell start;
+    std::vector<Cell> goals;  ///< find-goal only: a goal set, reaching any one ends the run
+    MarkingKind marking = MarkingKind::Incremental;
+    Preference preference = Preference::RightFrontLeftBack;  ///< cell-closing only
+    std::uint64_t seed = 1;                                  ///< cell-closing with Preference::Random
+    bool logMoves = false;
+};
+
+/// What a run did. The cell-closing extras stay zero for the other algorithms.
+struct GridRunReport {
+    GridRunSpec spec;
+    CellClosingResult result;
+    /// Oracle figure: cells reachable from the start by BFS on the true map (not known to the agent).
+    std::uint64_t reachable = 0;
+};
+
+/// Checks @p spec against @p map: start and goals inside the map and on passable cells, goals
+/// present exactly for find-goal algorithms, no goal twice.
+/// @throws InputError naming the option, the coordinates and, for blocked cells, the character.
+void validate(const GridRunSpec& spec, const MovingAiMap& map);
+
+/// Validates, then runs the algorithm with a GridSensor on the map's true grid.
+GridRunReport runGrid(const MovingAiMap& map, const GridRunSpec& spec);
+
+/// Cells reachable from @p start over passable edges (BFS on the true grid), start included.
+std::uint64_t reachableCells(const GridGraph& grid, VertexId start);
+
+/// The JSON document of `sensorplan grid --json` (field names are a contract, see DESIGN.md).
+nlohmann::ordered_json toJson(const GridRunReport& report, const MovingAiMap& map);
+
+/// The short human-readable summary of `sensorplan grid` without --json.
+void printSummary(std::ostream& out, const GridRunReport& report, const MovingAiMap& map);
+
+}  // namespace sensorplan::cli

@@ -1,0 +1,74 @@
+/// @file `sensorplan plan`: find-goal for an arm in a scene file (thesis ch. 4.5, 5).
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "Command.h"
+#include "SceneRun.h"
+#include "sensorplan/Error.h"
+
+namespace sensorplan::cli {
+
+namespace {
+
+/// `sensorplan plan --scene FILE [--planner OSP|PDFS|DFS] [--marking incremental|scratch] [--json]`.
+/// The arm knows its own kinematics and the task grid, not the obstacles: every motion it tries is
+/// checked against the scene's meshes (ArmSensor), and it stops at the goal or when it has proved the
+/// goal unreachable.
+class PlanCommand : public Command {
+  public:
+    CLI::App* add(CLI::App& app) override {
+        sub_ = app.add_subcommand("plan", "Find-goal for an arm in a scene file (the thesis's agents, ch. 5)");
+        sub_->add_option("--scene", scene_, "Scene file (YAML, see environments/README.md) or a bundled scene name")
+            ->required();
+        sub_->add_option("--planner", planner_, "OSP (default), PDFS or DFS; case does not matter");
+        sub_->add_option("--marking", marking_, "incremental (ch. 6, default) or scratch");
+        sub_->add_flag("--json", json_, "Print one JSON document instead of the summary");
+        sub_->footer(
+            "The goal is the scene's goal: every arm solution of its task cell is a goal vertex (one goal group).\n"
+            "Exit code 0 when the run ends, whether the goal was reached (reached: true) or proved unreachable\n"
+            "(unreachable: true, also exit 0); 2 for bad input (scene file, option or value), with the message\n"
+            "on stderr.\n"
+            "JSON fields: scene, name, planner, problem, marking, arm, graph, vertices, start_vertex, reached,\n"
+            "unreachable, stopped, goals_reached, moves (successful traversals), failed_moves (contacts),\n"
+            "marks, state_checks (configurations collision-checked), motion_checks (motions tried),\n"
+            "plan_seconds (computation only), wall_seconds (with sensing), visited_vertices, trajectory\n"
+            "(joint vectors of every vertex occupied, start first).");
+        return sub_;
+    }
+
+    int run() override {
+        SceneRunSpec spec;
+        spec.kind = ProblemKind::FindGoal;
+        spec.planner = parseScenePlanner(planner_, spec.kind);
+        try {
+            spec.marking = parseMarkingKind(marking_);
+        } catch (const std::invalid_argument& e) {
+            throw InputError("--marking \"" + marking_ + "\": " + e.what());
+        }
+        const Scene scene = Scene::load(resolveScenePath(scene_));
+        if (!scene.hasGoal())
+            throw InputError(scene.path() + ": the scene has no goal; plan needs one (cover does not)");
+        const SceneRunReport report = runScene(scene, spec);
+        if (json_)
+            std::cout << toJson(report, scene).dump() << '\n';
+        else
+            printSummary(std::cout, report, scene);
+        std::cout.flush();
+        return std::cout ? 0 : 1;
+    }
+
+  private:
+    CLI::App* sub_ = nullptr;
+    std::string scene_;
+    std::string planner_ = "OSP";
+    std::string marking_ = "incremental";
+    bool json_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<Command> makePlanCommand() {
+    return std::make_unique<PlanCommand>();
+}
+
+}  // namespace sensorplan::cli

@@ -1,0 +1,73 @@
+/// @file The sensorplan command-line tool: parses the command line and runs one subcommand.
+/// Every error a user can cause ends with a message on stderr and exit code 2.
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+#include <vector>
+
+#include "Command.h"
+#include "sensorplan/Error.h"
+
+#ifndef SENSORPLAN_VERSION
+#define SENSORPLAN_VERSION "unknown"
+#endif
+
+namespace {
+
+constexpr int kUsageExit = 2;
+
+int runMain(int argc, char** argv) {
+    using namespace sensorplan::cli;
+    CLI::App app{
+        "sensorplan: sensor-based motion planning (OSP, P-DFS, DFS, cell-closing coverage) after\n"
+        "\"Toward Autonomous Cleaning with Manipulator Arms\"."};
+    app.name("sensorplan");
+    app.set_version_flag("--version", std::string("sensorplan ") + SENSORPLAN_VERSION);
+    // No require_subcommand(): CLI11 would then report "A subcommand is required" even for an
+    // unknown one, instead of naming it.
+    app.failure_message([](const CLI::App*, const CLI::Error& e) {
+        return std::string("sensorplan: error: ") + e.what() + "\nRun with --help for more information.\n";
+    });
+    app.footer("Run 'sensorplan SUBCOMMAND --help' for the options of one subcommand.");
+
+    std::vector<std::pair<std::unique_ptr<Command>, CLI::App*>> commands;
+    for (auto make : {makeGridCommand, makeDemoCommand, makePlanCommand, makeCoverCommand, makeBenchmarkCommand}) {
+        std::unique_ptr<Command> command = make();
+        CLI::App* sub = command->add(app);
+        commands.emplace_back(std::move(command), sub);
+    }
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        // --help and --version exit 0 (printed to stdout); every parse error exits 2.
+        const int code = app.exit(e);
+        return code == 0 ? 0 : kUsageExit;
+    }
+    for (auto& [command, sub] : commands)
+        if (sub->parsed()) return command->run();
+    std::string names;
+    for (auto& [command, sub] : commands) names += (names.empty() ? "" : ", ") + sub->get_name();
+    std::cerr << "sensorplan: error: a subcommand is required (" << names << "); run 'sensorplan --help'\n";
+    return kUsageExit;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    try {
+        return runMain(argc, argv);
+    } catch (const sensorplan::InputError& e) {
+        std::cerr << "sensorplan: error: " << e.what() << '\n';
+    } catch (const std::invalid_argument& e) {
+        std::cerr << "sensorplan: error: " << e.what() << '\n';
+    } catch (const std::bad_alloc&) {
+        std::cerr << "sensorplan: error: out of memory\n";
+    } catch (const std::exception& e) {
+        std::cerr << "sensorplan: internal error: " << e.what() << '\n';
+    } catch (...) {
+        std::cerr << "sensorplan: internal error: unknown exception\n";
+    }
+    return kUsageExit;
+}

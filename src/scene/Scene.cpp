@@ -1,0 +1,674 @@
+/// @file SceneSpec -> Scene: kinematics, collision world, graph, start and goal, with the checks that
+/// need them built (meshes load, start free and within limits, goal within reach, graph size).
+#include "sensorplan/scene/Scene.h"
+
+#include <fcl/geometry/shape/cylinder.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "SceneSpec.h"
+#include "sensorplan/Error.h"
+
+namespace sensorplan {
+
+using scene_detail::LinkSpec;
+using scene_detail::listText;
+using scene_detail::SceneSpec;
+using scene_detail::ShapeSpec;
+using scene_detail::Where;
+
+const char* toString(ArmType type) {
+    switch (type) {
+        case ArmType::Planar:
+            return "planar";
+        case ArmType::Scara:
+            return "scara";
+        case ArmType::Serial:
+            return "serial";
+    }
+    return "?";
+}
+
+const char* toString(SceneGraphType type) {
+    switch (type) {
+        case SceneGraphType::Sheets:
+            return "sheets";
+        case SceneGraphType::Lattice:
+            return "lattice";
+    }
+    return "?";
+}
+
+namespace {
+
+std::string jointsText(const Eigen::VectorXd& q) {
+    return listText(std::vector<double>(q.data(), q.data() + q.size()));
+}
+
+std::string pointText(const Eigen::Vector2d& p) {
+    return listText({p.x(), p.y()});
+}
+
+std::string contactText(const Contact& c) {
+    return c.self ? c.first + " touches " + c.second + " (self-collision)"
+                  : c.first + " touches obstacle \"" + c.second + "\"";
+}
+
+std::string limitsText(const JointLimits& l) {
+    return l.continuous ? "continuous" : "[" + formatNumber(l.lo) + ", " + formatNumber(l.hi) + "]";
+}
+
+}  // namespace
+
+struct Scene::Impl {
+    std::string path, name, description;
+    ArmType armType = ArmType::Planar;
+    std::vector<std::string> jointNames;
+    std::vector<JointLimits> limits;
+    std::optional<PlanarArm> planar;
+    std::optional<ScaraArm> scara;
+    std::optional<SerialChain> chain;
+
+    std::optional<TaskGrid> grid;
+    double planeZ = 0.0;
+    double heightTolerance = 0.0;
+
+    std::shared_ptr<CollisionWorld> world;
+    double resolution = kDefaultResolution;
+
+    SceneGraphType graphType = SceneGraphType::Sheets;
+    std::unique_ptr<SheetGraph> sheets;
+    std::unique_ptr<JointLattice> lattice;
+    std::vector<int> active;
+    double sheetYaw = 0.0;                   // SCARA on sheets: base yaw added to theta1
+    std::vector<std::int32_t> latticeCells;  // lattice: cell per vertex, -1 for none
+    std::size_t mappedCells = 0;
+
+    Eigen::VectorXd start;
+    VertexId startVertex = kNoVertex;
+    SceneGoal goal;
+    std::vector<VertexId> goalVertices;
+
+    const Graph& graph() const {
+        if (sheets) return *sheets;
+        return *lattice;
+    }
+
+    Eigen::VectorXd configuration(VertexId v) const {
+        if (sheets) {
+            const Eigen::VectorXd c = sheets->configuration(v);
+            if (armType == ArmType::Planar) return c;
+            Eigen::VectorXd q = start;
+            q[0] = c[0] - sheetYaw;
+            q[1] = c[1];
+            return q;
+        }
+        Eigen::VectorXd q = start;
+        const Eigen::VectorXd c = lattice->configuration(v);
+        for (std::size_t k = 0; k < active.size(); ++k) q[active[k]] = c[static_cast<Eigen::Index>(k)];
+        return q;
+    }
+
+    std::optional<std::size_t> cell(VertexId v) const {
+        if (sheets) return sheets->cell(v);
+        const std::int32_t c = latticeCells[static_cast<std::size_t>(v)];
+        if (c < 0) return std::nullopt;
+        return static_cast<std::size_t>(c);
+    }
+
+    Eigen::Vector3d toolPoint(const Eigen::VectorXd& q) const {
+        switch (armType) {
+            case ArmType::Planar: {
+                const Eigen::Vector2d p = planar->endEffector(q);
+                return Eigen::Vector3d(p.x(), p.y(), 0.0);
+            }
+            case ArmType::Scara:
+                if (q.size() != 4)
+                    throw std::invalid_argument("Scene::toolPoint: " + std::to_string(q.size()) +
+                                                " values for the 4 joints of a scara");
+                return scara->endEffector(Eigen::Vector4d(q)).translation();
+            case ArmType::Serial:
+                return chain->endEffector(q).translation();
+        }
+        return Eigen::Vector3d::Zero();
+    }
+
+    std::optional<std::size_t> taskCell(const Eigen::VectorXd& q) const {
+        const Eigen::Vector3d p = toolPoint(q);
+        if (std::abs(p.z() - planeZ) > heightTolerance) return std::nullopt;
+        return grid->cellOf(p.head<2>());
+    }
+
+    // ---- building
+    void buildKinematics(const SceneSpec& spec);
+    void buildWorld(const SceneSpec& spec);
+    void buildGrid(const SceneSpec& spec);
+    void buildGraph(const SceneSpec& spec);
+    void buildStart(const SceneSpec& spec);
+    void buildGoal(const SceneSpec& spec);
+    /// Where @p q's straight motion to @p target first touches something, for messages.
+    std::optional<Contact> firstContact(const Eigen::VectorXd& from, const Eigen::VectorXd& to) const;
+};
+
+void Scene::Impl::buildKinematics(const SceneSpec& spec) {
+    armType = spec.arm;
+    const Where& at = spec.armWhere;
+    for (const LinkSpec& l : spec.links) {
+        jointNames.push_back(l.jointName);
+        limits.push_back(l.limits);
+    }
+    try {
+        switch (spec.arm) {
+            case ArmType::Planar: {
+                if (std::abs(spec.base.translation().z()) > 1e-12 ||
+                    !spec.base.linear().isApprox(Eigen::Matrix3d::Identity(), 1e-12))
+                    spec.baseWhere.fail(
+                        "a planar arm lives in the z = 0 plane: its base may only move in x and y (give xyz: [x, y, "
+                        "0] and no rpy)");
+                std::vector<double> lengths;
+                for (const LinkSpec& l : spec.links) lengths.push_back(l.length);
+                planar.emplace(lengths, limits, Eigen::Vector2d(spec.base.translation().head<2>()));
+                chain.emplace(planar->toSerialChain());
+                break;
+            }
+            case ArmType::Scara: {
+                ScaraParameters p;
+                p.a1 = spec.links[0].length;
+                p.a2 = spec.links[1].length;
+                p.theta1 = spec.links[0].limits;
+                p.theta2 = spec.links[1].limits;
+                p.z = spec.links[2].limits;
+                p.wrist = spec.links[3].limits;
+                p.base = spec.base;
+                scara.emplace(p);
+                chain.emplace(scara->toSerialChain());
+                break;
+            }
+            case ArmType::Serial: {
+                std::vector<Joint> joints;
+                for (const LinkSpec& l : spec.links) {
+                    Joint j;
+                    j.name = l.jointName;
+                    j.type = l.type;
+                    j.axis = l.axis;
+                    j.origin = l.origin;
+                    j.limits = l.limits;
+                    joints.push_back(j);
+                }
+                chain.emplace(std::move(joints), spec.base, spec.tool);
+                break;
+            }
+        }
+    } catch (const std::invalid_argument& e) {
+        at.fail(e.what());
+    }
+}
+
+void Scene::Impl::buildWorld(const SceneSpec& spec) {
+    world = std::make_shared<CollisionWorld>();
+    const std::size_t dof = spec.links.size();
+    ForwardKinematics fk;
+    switch (spec.arm) {
+        case ArmType::Planar:
+            fk = [arm = *planar](const Eigen::VectorXd& q) { return arm.linkFrames(q); };
+            break;
+        case ArmType::Scara:
+            fk = [arm = *scara](const Eigen::VectorXd& q) { return arm.linkFrames(Eigen::Vector4d(q)); };
+            break;
+        case ArmType::Serial:
+            fk = [arm = *chain](const Eigen::VectorXd& q) { return arm.linkFrames(q); };
+            break;
+    }
+    ArmCollisionModel model(dof, dof, fk);
+    std::vector<bool> wrap(dof, false);
+    for (std::size_t i = 0; i < dof; ++i)
+        wrap[i] = spec.links[i].limits.continuous && spec.links[i].type == JointType::Revolute;
+    model.setWrap(wrap);
+
+    std::size_t shapes = 0;
+    for (std::size_t i = 0; i < dof; ++i) {
+        const LinkSpec& l = spec.links[i];
+        for (std::size_t k = 0; k < l.geometry.size(); ++k) {
+            const ShapeSpec& s = l.geometry[k];
+            const std::string name =
+                !s.name.empty() ? s.name : (l.geometry.size() == 1 ? l.name : l.name + "#" + std::to_string(k + 1));
+            // A capsule without from/to runs along the link (planar, scara links 1-2) or to the next
+            // joint (serial); the scara quill and tool have no such axis.
+            Eigen::Vector3d from = s.from, to = s.to;
+            if (s.kind == ShapeSpec::Kind::Capsule && !s.hasEnds) {
+                from.setZero();
+                if (spec.arm == ArmType::Planar || (spec.arm == ArmType::Scara && i < 2))
+                    to = Eigen::Vector3d(l.length, 0.0, 0.0);
+                else if (spec.arm == ArmType::Serial)
+                    to = i + 1 < dof ? spec.links[i + 1].origin.translation() : spec.tool.translation();
+                else
+                    s.where.fail("a capsule on the " + l.name +
+                                 " has no default axis: give from: [x, y, z] and to: [x, y, z]");
+            }
+            try {
+                switch (s.kind) {
+                    case ShapeSpec::Kind::Capsule: {
+                        model.addCapsuleBetween(i, s.radius, from, to, name);
+                        break;
+                    }
+                    case ShapeSpec::Kind::Box:
+                        model.addBox(i, s.size, s.pose, name);
+                        break;
+                    case ShapeSpec::Kind::Sphere:
+                        model.addSphere(i, s.radius, s.pose, name);
+                        break;
+                    case ShapeSpec::Kind::Cylinder:
+                        model.addShape(i, std::make_shared<fcl::Cylinderd>(s.radius, s.length), s.pose, name);
+                        break;
+                    case ShapeSpec::Kind::Mesh:
+                        model.addMesh(i, s.file, s.scale, s.pose, name, world->meshCache());
+                        break;
+                }
+            } catch (const InputError& e) {
+                (s.kind == ShapeSpec::Kind::Mesh ? s.fileWhere : s.where).fail(e.what());
+            }
+            ++shapes;
+        }
+    }
+    if (shapes == 0)
+        spec.armWhere.fail(
+            "no link has a geometry, so nothing of the arm can touch anything; give at least one "
+            "link a geometry (e.g. geometry: [{type: capsule, radius: 0.2}])");
+    world->setArm(std::move(model));
+    world->setSelfCollision(spec.selfCollision);
+
+    for (const ShapeSpec& s : spec.obstacles) {
+        try {
+            switch (s.kind) {
+                case ShapeSpec::Kind::Box:
+                    world->addBox(s.size, s.pose, s.name);
+                    break;
+                case ShapeSpec::Kind::Cylinder:
+                    world->addCylinder(s.radius, s.length, s.pose, s.name);
+                    break;
+                case ShapeSpec::Kind::Sphere:
+                    world->addSphere(s.radius, s.pose, s.name);
+                    break;
+                case ShapeSpec::Kind::Mesh:
+                    world->addMesh(s.file, s.pose, s.scale, s.name);
+                    break;
+                case ShapeSpec::Kind::Capsule:  // refused by the parser
+                    throw std::logic_error("Scene: a capsule obstacle got past the parser");
+            }
+        } catch (const InputError& e) {
+            (s.kind == ShapeSpec::Kind::Mesh ? s.fileWhere : s.where).fail(e.what());
+        }
+    }
+    resolution = spec.resolution;
+}
+
+void Scene::Impl::buildGrid(const SceneSpec& spec) {
+    try {
+        grid.emplace(spec.gridCentred
+                         ? TaskGrid::centredOn(spec.gridOrigin, spec.gridWidth, spec.gridHeight, spec.cellSize)
+                         : TaskGrid(spec.gridWidth, spec.gridHeight, spec.gridOrigin, spec.cellSize));
+    } catch (const std::invalid_argument& e) {
+        spec.gridWhere.fail(e.what());
+    }
+    planeZ = spec.planeZ;
+    heightTolerance = spec.heightTolerance;
+}
+
+void Scene::Impl::buildGraph(const SceneSpec& spec) {
+    graphType = spec.graph;
+    const std::size_t dof = spec.links.size();
+    if (spec.graph == SceneGraphType::Sheets) {
+        const bool planarOk = spec.arm == ArmType::Planar && (dof == 2 || dof == 3);
+        if (!planarOk && spec.arm != ArmType::Scara)
+            spec.graphWhere.fail(std::string("type sheets needs a 2- or 3-link planar arm or a scara (the thesis's IK "
+                                             "sheets, ch. 4.3-4.4); this is a ") +
+                                 std::to_string(dof) + "-joint " + toString(spec.arm) + " arm: use type: lattice");
+        if (spec.arm == ArmType::Scara) {
+            const Eigen::Vector3d zAxis = spec.base.linear().col(2);
+            if (!zAxis.isApprox(Eigen::Vector3d::UnitZ(), 1e-9))
+                spec.baseWhere.fail(
+                    "a scara on sheets must stand upright (its task plane is the world's x-y plane); "
+                    "only a yaw is allowed in rpy");
+        }
+        if (spec.sheets.phiSamples != PlanarArm::kDefaultPhiSamples && dof != 3)
+            spec.graphWhere.fail("phi_samples is for 3-link arms only");
+        const std::uint64_t sheetCount = dof == 3 ? 2 * static_cast<std::uint64_t>(spec.sheets.phiSamples) : 2;
+        if (static_cast<std::uint64_t>(grid->cellCount()) * sheetCount > kMaxGraphVertices)
+            spec.gridWhere.fail("graph too large: " + std::to_string(grid->cellCount()) + " task cells x " +
+                                std::to_string(sheetCount) + " sheets may give more than the " +
+                                std::to_string(kMaxGraphVertices) + " vertices a scene may hold; use fewer cells");
+        try {
+            if (spec.arm == ArmType::Planar) {
+                sheets = std::make_unique<SheetGraph>(*grid, *planar, spec.sheets);
+                for (std::size_t i = 0; i < dof; ++i) active.push_back(static_cast<int>(i));
+            } else {
+                const Eigen::Matrix3d r = spec.base.linear();
+                sheetYaw = std::atan2(r(1, 0), r(0, 0));
+                JointLimits t1 = spec.links[0].limits;
+                if (t1.continuous)
+                    t1 = JointLimits::unlimited(t1.lo + sheetYaw);
+                else
+                    t1 = JointLimits::bounded(t1.lo + sheetYaw, t1.hi + sheetYaw);
+                const PlanarArm arm({spec.links[0].length, spec.links[1].length}, {t1, spec.links[1].limits},
+                                    Eigen::Vector2d(spec.base.translation().head<2>()));
+                sheets = std::make_unique<SheetGraph>(*grid, arm, spec.sheets);
+                active = {0, 1};
+            }
+        } catch (const std::invalid_argument& e) {
+            spec.graphWhere.fail(e.what());
+        }
+        mappedCells = 0;
+        for (std::size_t c = 0; c < grid->cellCount(); ++c)
+            if (!sheets->group(c).empty()) ++mappedCells;
+    } else {
+        std::vector<JointLimits> lim;
+        std::vector<int> steps;
+        long double product = 1.0L;
+        std::vector<double> stepsAsNumbers;
+        for (std::size_t i = 0; i < dof; ++i) {
+            stepsAsNumbers.push_back(spec.steps[i]);
+            product *= static_cast<long double>(spec.steps[i]);
+            if (spec.steps[i] < 2) continue;
+            active.push_back(static_cast<int>(i));
+            lim.push_back(spec.links[i].limits);
+            steps.push_back(spec.steps[i]);
+        }
+        if (active.empty())
+            spec.stepsWhere.fail(
+                "every joint has 1 step (held at its start value): the lattice would have one vertex "
+                "and nothing could move; give the joints that should move 2 or more steps");
+        if (product > static_cast<long double>(kMaxGraphVertices)) {
+            std::ostringstream count;
+            count.precision(3);
+            count << static_cast<double>(product);
+            spec.stepsWhere.fail("lattice too large: steps " + listText(stepsAsNumbers) + " give " + count.str() +
+                                 " vertices, more than the " + std::to_string(kMaxGraphVertices) +
+                                 " a scene may hold (cover goals, task cells and the oracle touch every vertex); "
+                                 "use fewer steps, or 1 step for joints that may stay put");
+        }
+        try {
+            lattice = std::make_unique<JointLattice>(lim, steps);
+        } catch (const std::invalid_argument& e) {
+            spec.stepsWhere.fail(e.what());
+        }
+        const std::uint64_t n = lattice->idBound();
+        latticeCells.assign(static_cast<std::size_t>(n), -1);
+        std::vector<char> seen(grid->cellCount(), 0);
+        for (VertexId v = 0; v < n; ++v) {
+            const std::optional<std::size_t> c = taskCell(configuration(v));
+            if (!c) continue;
+            latticeCells[static_cast<std::size_t>(v)] = static_cast<std::int32_t>(*c);
+            if (!seen[*c]) {
+                seen[*c] = 1;
+                ++mappedCells;
+            }
+        }
+    }
+    if (graph().vertexCount().value_or(0) == 0)
+        spec.graphWhere.fail(
+            "the graph has no vertices: no task cell centre of task_grid is within the arm's reach "
+            "and joint limits");
+}
+
+std::optional<Contact> Scene::Impl::firstContact(const Eigen::VectorXd& from, const Eigen::VectorXd& to) const {
+    const std::size_t n = world->motionSteps(from, to, resolution);
+    const Eigen::VectorXd d = jointDifference(limits, from, to);
+    for (std::size_t k = 0; k < n; ++k) {
+        const double t = n == 1 ? 1.0 : static_cast<double>(k) / static_cast<double>(n - 1);
+        if (auto c = world->contact(Eigen::VectorXd(from + t * d))) return c;
+    }
+    return std::nullopt;
+}
+
+void Scene::Impl::buildStart(const SceneSpec& spec) {
+    start = spec.start;
+    for (Eigen::Index i = 0; i < start.size(); ++i) {
+        const JointLimits& l = limits[static_cast<std::size_t>(i)];
+        if (!l.contains(start[i])) {
+            Where w = spec.startWhere;
+            w.field += "[" + std::to_string(i) + "]";
+            w.fail("joint " + jointNames[static_cast<std::size_t>(i)] + " = " + formatNumber(start[i]) +
+                   " is outside its limits " + limitsText(l));
+        }
+    }
+    if (auto c = world->contact(start))
+        spec.startWhere.fail("the start " + jointsText(start) + " is in collision: " + contactText(*c));
+    if (armType == ArmType::Scara && sheets) {
+        const Eigen::Vector3d p = toolPoint(start);
+        if (std::abs(p.z() - planeZ) > heightTolerance)
+            spec.startWhere.fail("the tool is at z = " + formatNumber(p.z()) +
+                                 ", outside the task plane band z = " + formatNumber(planeZ) + " +- " +
+                                 formatNumber(heightTolerance) + " (on sheets the quill stays at its start height)");
+    }
+    if (sheets) {
+        Eigen::VectorXd planarQ = start.head(2);
+        if (armType == ArmType::Planar)
+            planarQ = start;
+        else
+            planarQ[0] = start[0] + sheetYaw;
+        startVertex = sheets->nearest(planarQ);
+    } else {
+        Eigen::VectorXd activeQ(static_cast<Eigen::Index>(active.size()));
+        for (std::size_t k = 0; k < active.size(); ++k) activeQ[static_cast<Eigen::Index>(k)] = start[active[k]];
+        startVertex = lattice->nearest(activeQ);
+    }
+    const Eigen::VectorXd snapped = configuration(startVertex);
+    if (!world->motionValid(start, snapped, resolution)) {
+        const std::optional<Contact> c = firstContact(start, snapped);
+        spec.startWhere.fail("the straight motion from the start " + jointsText(start) +
+                             " to the nearest graph vertex " + graph().describe(startVertex) + " " +
+                             jointsText(snapped) + " collides" + (c ? ": " + contactText(*c) : std::string()) +
+                             "; move the start onto a free graph vertex");
+    }
+}
+
+void Scene::Impl::buildGoal(const SceneSpec& spec) {
+    goal.kind = spec.goal;
+    const Where& at = spec.goalWhere;
+    if (spec.goal == SceneGoal::Kind::None) return;
+    if (spec.goal == SceneGoal::Kind::TaskPoint) {
+        goal.point = spec.goalPoint;
+        const std::optional<std::size_t> c = grid->cellOf(goal.point);
+        if (!c) {
+            const Eigen::Vector2d lo = grid->origin();
+            const Eigen::Vector2d hi = lo + grid->cellSize() * Eigen::Vector2d(grid->width(), grid->height());
+            at.fail(pointText(goal.point) + " lies outside the task grid (x in [" + formatNumber(lo.x()) + ", " +
+                    formatNumber(hi.x()) + "), y in [" + formatNumber(lo.y()) + ", " + formatNumber(hi.y()) + "))");
+        }
+        goal.cell = *c;
+        if (sheets) {
+            goalVertices = sheets->group(*c);
+        } else {
+            for (std::size_t v = 0; v < latticeCells.size(); ++v)
+                if (latticeCells[v] == static_cast<std::int32_t>(*c)) goalVertices.push_back(v);
+        }
+        if (goalVertices.empty())
+            at.fail(pointText(goal.point) + " (task cell " + grid->describe(*c) + ", centre " +
+                    pointText(grid->center(*c)) + ") is out of reach: " +
+                    (sheets ? std::string("no IK solution inside the joint limits")
+                            : std::string("no lattice vertex puts the tool in that cell (within the height band)")) +
+                    ", so the graph has no goal vertex");
+        return;
+    }
+    goal.joints = spec.goalJoints;
+    for (Eigen::Index i = 0; i < goal.joints.size(); ++i) {
+        const std::size_t j = static_cast<std::size_t>(i);
+        Where w = at;
+        w.field += "[" + std::to_string(i) + "]";
+        if (!limits[j].contains(goal.joints[i]))
+            w.fail("joint " + jointNames[j] + " = " + formatNumber(goal.joints[i]) + " is outside its limits " +
+                   limitsText(limits[j]));
+        if (std::find(active.begin(), active.end(), static_cast<int>(i)) == active.end() &&
+            std::abs(goal.joints[i] - start[i]) > 1e-9)
+            w.fail("joint " + jointNames[j] + " is held at its start value " + formatNumber(start[i]) +
+                   " by the graph, so the goal cannot ask " + formatNumber(goal.joints[i]));
+    }
+    VertexId v = kNoVertex;
+    if (sheets) {
+        Eigen::VectorXd planarQ = armType == ArmType::Planar ? goal.joints : Eigen::VectorXd(goal.joints.head(2));
+        if (armType != ArmType::Planar) planarQ[0] += sheetYaw;
+        v = sheets->nearest(planarQ);
+    } else {
+        Eigen::VectorXd activeQ(static_cast<Eigen::Index>(active.size()));
+        for (std::size_t k = 0; k < active.size(); ++k) activeQ[static_cast<Eigen::Index>(k)] = goal.joints[active[k]];
+        v = lattice->nearest(activeQ);
+    }
+    if (v == kNoVertex) at.fail(jointsText(goal.joints) + " is out of reach: the graph has no vertex");
+    goalVertices = {v};
+}
+
+// ---- Scene
+
+Scene::Scene(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Scene::Scene(Scene&&) noexcept = default;
+Scene& Scene::operator=(Scene&&) noexcept = default;
+Scene::~Scene() = default;
+
+Scene Scene::load(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path + ": cannot open the scene file");
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad()) throw InputError(path + ": cannot read the scene file");
+    return fromYaml(text.str(), path);
+}
+
+Scene Scene::fromYaml(const std::string& text, const std::string& path) {
+    const SceneSpec spec = scene_detail::parseScene(text, path);
+    auto impl = std::make_unique<Impl>();
+    impl->path = spec.path;
+    impl->name = spec.name;
+    impl->description = spec.description;
+    impl->buildKinematics(spec);
+    impl->buildWorld(spec);
+    impl->buildGrid(spec);
+    impl->start = spec.start;  // configuration() fills held joints from it while the graph is built
+    impl->buildGraph(spec);
+    impl->buildStart(spec);
+    impl->buildGoal(spec);
+    impl->world->resetCounters();
+    return Scene(std::move(impl));
+}
+
+const std::string& Scene::path() const {
+    return impl_->path;
+}
+const std::string& Scene::name() const {
+    return impl_->name;
+}
+const std::string& Scene::description() const {
+    return impl_->description;
+}
+ArmType Scene::armType() const {
+    return impl_->armType;
+}
+int Scene::dof() const {
+    return static_cast<int>(impl_->limits.size());
+}
+const std::vector<std::string>& Scene::jointNames() const {
+    return impl_->jointNames;
+}
+const std::vector<JointLimits>& Scene::limits() const {
+    return impl_->limits;
+}
+const SerialChain& Scene::chain() const {
+    return *impl_->chain;
+}
+const PlanarArm* Scene::planarArm() const {
+    return impl_->planar ? &*impl_->planar : nullptr;
+}
+const ScaraArm* Scene::scaraArm() const {
+    return impl_->scara ? &*impl_->scara : nullptr;
+}
+Eigen::Vector3d Scene::toolPoint(const Eigen::VectorXd& q) const {
+    return impl_->toolPoint(q);
+}
+const TaskGrid& Scene::taskGrid() const {
+    return *impl_->grid;
+}
+std::optional<std::size_t> Scene::taskCell(const Eigen::VectorXd& q) const {
+    return impl_->taskCell(q);
+}
+const CollisionWorld& Scene::world() const {
+    return *impl_->world;
+}
+std::shared_ptr<const CollisionWorld> Scene::sharedWorld() const {
+    return impl_->world;
+}
+double Scene::resolution() const {
+    return impl_->resolution;
+}
+SceneGraphType Scene::graphType() const {
+    return impl_->graphType;
+}
+const Graph& Scene::graph() const {
+    return impl_->graph();
+}
+const SheetGraph* Scene::sheetGraph() const {
+    return impl_->sheets.get();
+}
+const JointLattice* Scene::lattice() const {
+    return impl_->lattice.get();
+}
+const std::vector<int>& Scene::activeJoints() const {
+    return impl_->active;
+}
+std::uint64_t Scene::vertexCount() const {
+    return impl_->graph().vertexCount().value_or(0);
+}
+Eigen::VectorXd Scene::configuration(VertexId v) const {
+    return impl_->configuration(v);
+}
+std::optional<std::size_t> Scene::cell(VertexId v) const {
+    return impl_->cell(v);
+}
+std::size_t Scene::mappedCellCount() const {
+    return impl_->mappedCells;
+}
+const Eigen::VectorXd& Scene::start() const {
+    return impl_->start;
+}
+VertexId Scene::startVertex() const {
+    return impl_->startVertex;
+}
+const SceneGoal& Scene::goal() const {
+    return impl_->goal;
+}
+
+const std::vector<VertexId>& Scene::goalVertices() const {
+    if (!hasGoal())
+        throw InputError(impl_->path + ": the scene has no goal (add goal: {point: [x, y]} or goal: {joints: [...]})");
+    return impl_->goalVertices;
+}
+
+std::vector<Eigen::VectorXd> Scene::goalConfigurations() const {
+    std::vector<Eigen::VectorXd> out;
+    for (VertexId v : goalVertices()) out.push_back(configuration(v));
+    return out;
+}
+
+Problem Scene::findGoalProblem() const {
+    GoalSet goals;
+    goals.addGroup(goalVertices());
+    return Problem::findGoal(impl_->startVertex, std::move(goals));
+}
+
+Problem Scene::coverGoalProblem() const {
+    GoalSet groups;
+    if (impl_->sheets) {
+        groups = impl_->sheets->coverGoals();
+    } else {
+        std::vector<std::vector<VertexId>> byCell(impl_->grid->cellCount());
+        for (std::size_t v = 0; v < impl_->latticeCells.size(); ++v)
+            if (impl_->latticeCells[v] >= 0) byCell[static_cast<std::size_t>(impl_->latticeCells[v])].push_back(v);
+        for (const std::vector<VertexId>& g : byCell)
+            if (!g.empty()) groups.addGroup(g);
+    }
+    return Problem::coverGoal(impl_->startVertex, std::move(groups));
+}
+
+}  // namespace sensorplan

@@ -1,0 +1,362 @@
+/// @file Scene file -> SceneSpec: every key, type, count and range check of environments/README.md.
+#include <cmath>
+#include <filesystem>
+
+#include "SceneSpec.h"
+#include "sensorplan/Error.h"
+
+namespace sensorplan::scene_detail {
+
+namespace {
+
+using Strings = std::vector<std::string>;
+
+Eigen::Isometry3d parsePose(const Field& xyzField, const Field& rpyField) {
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    if (rpyField.defined()) pose.linear() = rpyRotation(rpyField.vector3());
+    if (xyzField.defined()) pose.translation() = xyzField.vector3();
+    return pose;
+}
+
+/// A {xyz, rpy} map (both optional).
+Eigen::Isometry3d parsePoseMap(const Field& f) {
+    f.expectMap({"xyz", "rpy"});
+    return parsePose(f.child("xyz"), f.child("rpy"));
+}
+
+std::string shapeTypes(bool link) {
+    return link ? "capsule, box, sphere, cylinder, mesh" : "box, cylinder, sphere, mesh";
+}
+
+ShapeSpec parseShape(const Field& f, bool link, const std::filesystem::path& folder) {
+    if (!f.isMap()) f.fail("expected a shape map with a type (" + shapeTypes(link) + "), got " + f.valueText());
+    const Field typeField = f.require("type");
+    const std::string type = typeField.text();
+    ShapeSpec s;
+    s.where = f.where();
+    if (type == "capsule" && link) {
+        s.kind = ShapeSpec::Kind::Capsule;
+        f.expectMap({"type", "name", "radius", "from", "to"});
+        s.radius = f.require("radius").positive();
+        const Field from = f.child("from"), to = f.child("to");
+        if (from.defined() != to.defined())
+            (from.defined() ? to : from).fail("give both from and to, or neither (joint to next joint)");
+        s.hasEnds = from.defined();
+        if (s.hasEnds) {
+            s.from = from.vector3();
+            s.to = to.vector3();
+        }
+    } else if (type == "box") {
+        s.kind = ShapeSpec::Kind::Box;
+        f.expectMap({"type", "name", "size", "xyz", "rpy"});
+        const Field size = f.require("size");
+        size.expectSequence(3);
+        for (std::size_t i = 0; i < 3; ++i) s.size[static_cast<Eigen::Index>(i)] = size.at(i).positive();
+        s.pose = parsePose(f.child("xyz"), f.child("rpy"));
+    } else if (type == "sphere") {
+        s.kind = ShapeSpec::Kind::Sphere;
+        f.expectMap({"type", "name", "radius", "xyz"});
+        s.radius = f.require("radius").positive();
+        s.pose = parsePose(f.child("xyz"), Field(YAML::Node(), f.where()));
+    } else if (type == "cylinder") {
+        s.kind = ShapeSpec::Kind::Cylinder;
+        f.expectMap({"type", "name", "radius", "length", "xyz", "rpy"});
+        s.radius = f.require("radius").positive();
+        s.length = f.require("length").positive();
+        s.pose = parsePose(f.child("xyz"), f.child("rpy"));
+    } else if (type == "mesh") {
+        s.kind = ShapeSpec::Kind::Mesh;
+        f.expectMap({"type", "name", "file", "scale", "xyz", "rpy"});
+        const Field file = f.require("file");
+        const std::string written = file.text();
+        if (written.empty()) file.fail("the mesh file name is empty");
+        const std::filesystem::path p(written);
+        s.file = (p.is_absolute() ? p : folder / p).lexically_normal().string();
+        s.fileWhere = file.where();
+        const Field scale = f.child("scale");
+        if (scale.defined()) {
+            if (scale.isSequence()) {
+                scale.expectSequence(3);
+                for (std::size_t i = 0; i < 3; ++i) s.scale[static_cast<Eigen::Index>(i)] = scale.at(i).positive();
+            } else {
+                s.scale = Eigen::Vector3d::Constant(scale.positive());
+            }
+        }
+        s.pose = parsePose(f.child("xyz"), f.child("rpy"));
+    } else {
+        typeField.fail("unknown shape type \"" + type + "\"; expected one of " + shapeTypes(link));
+    }
+    const Field name = f.child("name");
+    s.name = name.defined() ? name.text() : std::string();
+    return s;
+}
+
+std::vector<ShapeSpec> parseGeometry(const Field& f, const std::filesystem::path& folder) {
+    std::vector<ShapeSpec> out;
+    if (!f.defined()) return out;
+    if (f.isMap()) {
+        out.push_back(parseShape(f, true, folder));
+        return out;
+    }
+    const std::size_t n = f.expectSequence();
+    for (std::size_t i = 0; i < n; ++i) out.push_back(parseShape(f.at(i), true, folder));
+    return out;
+}
+
+/// limits: [lo, hi] or continuous: true (exactly one, unless @p prismatic, which needs limits).
+JointLimits parseLimits(const Field& link, bool prismatic) {
+    const Field limits = link.child("limits"), continuous = link.child("continuous");
+    const bool isContinuous = continuous.defined() && continuous.boolean();
+    if (prismatic && isContinuous) continuous.fail("a prismatic joint cannot be continuous");
+    if (isContinuous && limits.defined())
+        limits.fail("give either limits: [lo, hi] or continuous: true, not both (got " + limits.valueText() + ")");
+    if (isContinuous) return JointLimits::unlimited();
+    if (!limits.defined()) {
+        Where w = link.where();
+        w.field = limits.path();
+        w.fail(prismatic ? "missing required field (the joint's travel [lo, hi], m)"
+                         : "missing required field (give limits: [lo, hi] in rad, or continuous: true)");
+    }
+    const std::vector<double> v = limits.numbers(2);
+    if (v[0] >= v[1]) limits.fail("the lower limit must be below the upper limit, got " + listText(v));
+    return JointLimits::bounded(v[0], v[1]);
+}
+
+std::string fieldName(const std::string& prefix, std::size_t i) {
+    return prefix + std::to_string(i + 1);
+}
+
+void parseArm(const Field& arm, SceneSpec& spec, const std::filesystem::path& folder) {
+    if (!arm.isMap()) arm.fail("expected a map, got " + arm.valueText());
+    const Field typeField = arm.require("type");
+    const std::string type = typeField.text();
+    spec.armWhere = arm.where();
+    if (type == "planar") {
+        spec.arm = ArmType::Planar;
+        arm.expectMap({"type", "base", "links", "self_collision"});
+    } else if (type == "scara") {
+        spec.arm = ArmType::Scara;
+        arm.expectMap({"type", "base", "links", "self_collision"});
+    } else if (type == "serial") {
+        spec.arm = ArmType::Serial;
+        arm.expectMap({"type", "base", "joints", "tool", "self_collision"});
+    } else {
+        typeField.fail("unknown arm type \"" + type + "\"; expected planar, scara or serial");
+    }
+    const Field base = arm.child("base");
+    spec.baseWhere = base.defined() ? base.where() : arm.where();
+    if (base.defined()) spec.base = parsePoseMap(base);
+    if (arm.has("self_collision")) spec.selfCollision = arm.child("self_collision").boolean();
+
+    if (spec.arm == ArmType::Serial) {
+        if (arm.has("tool")) spec.tool = parsePoseMap(arm.child("tool"));
+        const Field joints = arm.require("joints");
+        const std::size_t n = joints.expectSequence();
+        for (std::size_t i = 0; i < n; ++i) {
+            const Field j = joints.at(i);
+            j.expectMap({"name", "type", "axis", "origin", "limits", "continuous", "geometry"});
+            LinkSpec l;
+            l.where = j.where();
+            l.jointName = j.has("name") ? j.child("name").text() : fieldName("joint", i);
+            l.name = l.jointName;
+            if (j.has("type")) {
+                const Field t = j.child("type");
+                const std::string jt = t.text();
+                if (jt == "prismatic")
+                    l.type = JointType::Prismatic;
+                else if (jt != "revolute")
+                    t.fail("unknown joint type \"" + jt + "\"; expected revolute or prismatic");
+            }
+            if (j.has("axis")) {
+                const Field axis = j.child("axis");
+                l.axis = axis.vector3();
+                if (l.axis.norm() < 1e-9) axis.fail("the axis has zero length, got " + axis.valueText());
+            }
+            if (j.has("origin")) l.origin = parsePoseMap(j.child("origin"));
+            l.limits = parseLimits(j, l.type == JointType::Prismatic);
+            l.geometry = parseGeometry(j.child("geometry"), folder);
+            spec.links.push_back(std::move(l));
+        }
+        return;
+    }
+
+    const Field links = arm.require("links");
+    const std::size_t n = spec.arm == ArmType::Scara ? links.expectSequence(4) : links.expectSequence();
+    static const char* const kScaraNames[] = {"link1", "link2", "quill", "tool"};
+    static const char* const kScaraJoints[] = {"theta1", "theta2", "z", "wrist"};
+    for (std::size_t i = 0; i < n; ++i) {
+        const Field f = links.at(i);
+        const bool hasLength = spec.arm == ArmType::Planar || i < 2;
+        const bool prismatic = spec.arm == ArmType::Scara && i == 2;
+        if (hasLength)
+            f.expectMap({"name", "length", "limits", "continuous", "geometry"});
+        else if (prismatic)
+            f.expectMap({"name", "limits", "geometry"});
+        else
+            f.expectMap({"name", "limits", "continuous", "geometry"});
+        LinkSpec l;
+        l.where = f.where();
+        l.type = prismatic ? JointType::Prismatic : JointType::Revolute;
+        l.jointName = spec.arm == ArmType::Scara ? kScaraJoints[i] : fieldName("joint", i);
+        l.name = f.has("name") ? f.child("name").text()
+                               : (spec.arm == ArmType::Scara ? kScaraNames[i] : fieldName("link", i));
+        if (hasLength) l.length = f.require("length").positive();
+        l.limits = parseLimits(f, prismatic);
+        l.geometry = parseGeometry(f.child("geometry"), folder);
+        spec.links.push_back(std::move(l));
+    }
+}
+
+void parseTaskGrid(const Field& g, SceneSpec& spec) {
+    g.expectMap({"origin", "center", "cells", "cell_size", "z", "height_tolerance"});
+    spec.gridWhere = g.where();
+    const Field origin = g.child("origin"), center = g.child("center");
+    if (origin.defined() == center.defined()) {
+        if (origin.defined()) center.fail("give origin (lower-left corner) or center, not both");
+        Where w = g.where();
+        w.field += ".origin";
+        w.fail("missing required field (the lower-left corner [x, y], or center: [x, y])");
+    }
+    spec.gridCentred = center.defined();
+    spec.gridOrigin = (spec.gridCentred ? center : origin).vector2();
+    const Field cells = g.require("cells");
+    cells.expectSequence(2);
+    spec.gridWidth = static_cast<int>(cells.at(0).integer(1, 1 << 20));
+    spec.gridHeight = static_cast<int>(cells.at(1).integer(1, 1 << 20));
+    spec.cellSize = g.require("cell_size").positive();
+    if (g.has("z")) spec.planeZ = g.child("z").number();
+    if (g.has("height_tolerance")) spec.heightTolerance = g.child("height_tolerance").nonNegative();
+}
+
+void parseGraph(const Field& g, SceneSpec& spec) {
+    if (!g.isMap()) g.fail("expected a map with a type (sheets or lattice), got " + g.valueText());
+    spec.graphWhere = g.where();
+    const Field typeField = g.require("type");
+    const std::string type = typeField.text();
+    if (type == "sheets") {
+        spec.graph = SceneGraphType::Sheets;
+        g.expectMap(
+            {"type", "phi_samples", "outer_ring_fraction", "inner_ring_factor", "inner_edges", "max_joint_step"});
+        if (g.has("phi_samples")) spec.sheets.phiSamples = static_cast<int>(g.child("phi_samples").integer(1, 360));
+        if (g.has("outer_ring_fraction")) {
+            const Field f = g.child("outer_ring_fraction");
+            spec.sheets.outerRingFraction = f.nonNegative();
+            if (spec.sheets.outerRingFraction > 1.0)
+                f.fail("must be in [0, 1], got " + formatNumber(spec.sheets.outerRingFraction));
+        }
+        if (g.has("inner_ring_factor")) {
+            const Field f = g.child("inner_ring_factor");
+            spec.sheets.innerRingFactor = f.positive();
+            if (spec.sheets.innerRingFactor < 1.0)
+                f.fail("must be >= 1, got " + formatNumber(spec.sheets.innerRingFactor));
+        }
+        if (g.has("inner_edges")) {
+            const Field f = g.child("inner_edges");
+            const std::string v = f.text();
+            if (v == "auto")
+                spec.sheets.innerEdges = InnerCrossEdges::Auto;
+            else if (v == "always")
+                spec.sheets.innerEdges = InnerCrossEdges::Always;
+            else if (v == "never")
+                spec.sheets.innerEdges = InnerCrossEdges::Never;
+            else
+                f.fail("expected auto, always or never, got \"" + v + "\"");
+        }
+        if (g.has("max_joint_step")) spec.sheets.maxJointStep = g.child("max_joint_step").positive();
+    } else if (type == "lattice") {
+        spec.graph = SceneGraphType::Lattice;
+        g.expectMap({"type", "steps"});
+        const Field steps = g.require("steps");
+        spec.stepsWhere = steps.where();
+        const std::size_t dof = spec.links.size();
+        if (steps.isSequence()) {
+            steps.expectSequence(dof);
+            for (std::size_t i = 0; i < dof; ++i)
+                spec.steps.push_back(static_cast<int>(steps.at(i).integer(1, 1 << 20)));
+        } else {
+            spec.steps.assign(dof, static_cast<int>(steps.integer(2, 1 << 20)));
+        }
+    } else {
+        typeField.fail("unknown graph type \"" + type + "\"; expected sheets or lattice");
+    }
+}
+
+/// One value per joint of @p links.
+Eigen::VectorXd parseJoints(const Field& f, const std::vector<LinkSpec>& links) {
+    const std::size_t dof = links.size();
+    if (f.isSequence() && f.expectSequence() != dof) {
+        std::string names;
+        for (const LinkSpec& l : links) names += (names.empty() ? "" : ", ") + l.jointName;
+        f.fail("expected " + std::to_string(dof) + " values, one per joint (" + names + "), got " + f.valueText());
+    }
+    const std::vector<double> v = f.numbers(dof);
+    return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
+}  // namespace
+
+Eigen::Matrix3d rpyRotation(const Eigen::Vector3d& rpy) {
+    return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+            Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+        .toRotationMatrix();
+}
+
+SceneSpec parseScene(const std::string& text, const std::string& path) {
+    const Field root = parseDocument(text, path);
+    root.expectMap({"name", "description", "arm", "obstacles", "task_grid", "graph", "motion", "start", "goal"});
+    SceneSpec spec;
+    spec.path = path;
+    std::filesystem::path folder = std::filesystem::path(path).parent_path();
+    if (folder.empty()) folder = ".";
+
+    spec.name = root.has("name") ? root.child("name").text() : std::filesystem::path(path).stem().string();
+    if (root.has("description")) spec.description = root.child("description").text();
+
+    parseArm(root.require("arm"), spec, folder);
+
+    const Field obstacles = root.child("obstacles");
+    if (obstacles.defined()) {
+        const std::size_t n = obstacles.expectSequence();
+        for (std::size_t i = 0; i < n; ++i) {
+            ShapeSpec s = parseShape(obstacles.at(i), false, folder);
+            if (s.name.empty()) s.name = obstacles.at(i).path();
+            spec.obstacles.push_back(std::move(s));
+        }
+    }
+
+    parseTaskGrid(root.require("task_grid"), spec);
+    parseGraph(root.require("graph"), spec);
+
+    const Field motion = root.child("motion");
+    if (motion.defined()) {
+        motion.expectMap({"resolution"});
+        if (motion.has("resolution")) spec.resolution = motion.child("resolution").positive();
+    }
+
+    const Field start = root.require("start");
+    spec.startWhere = start.where();
+    spec.start = parseJoints(start, spec.links);
+
+    const Field goal = root.child("goal");
+    if (goal.defined()) {
+        goal.expectMap({"point", "joints"});
+        spec.goalWhere = goal.where();
+        const Field point = goal.child("point"), joints = goal.child("joints");
+        if (point.defined() == joints.defined()) {
+            if (point.defined()) joints.fail("give point (a task point [x, y]) or joints, not both");
+            goal.fail("expected point: [x, y] (a task point) or joints: [...] (a configuration)");
+        }
+        if (point.defined()) {
+            spec.goal = SceneGoal::Kind::TaskPoint;
+            spec.goalPoint = point.vector2();
+            spec.goalWhere = point.where();
+        } else {
+            spec.goal = SceneGoal::Kind::Joints;
+            spec.goalJoints = parseJoints(joints, spec.links);
+            spec.goalWhere = joints.where();
+        }
+    }
+    return spec;
+}
+
+}  // namespace sensorplan::scene_detail

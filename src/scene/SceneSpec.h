@@ -1,0 +1,99 @@
+#pragma once
+/// @file The parsed, type- and range-checked contents of a scene file, before anything is built.
+/// Internal to src/scene. Each item keeps its Where so that errors found while building (a mesh that
+/// does not load, a start in collision, a goal out of reach) still name the file, line and field.
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "YamlField.h"
+#include "sensorplan/graph/SheetGraph.h"
+#include "sensorplan/kinematics/JointLimits.h"
+#include "sensorplan/kinematics/SerialChain.h"
+#include "sensorplan/scene/Scene.h"
+
+namespace sensorplan::scene_detail {
+
+/// A collision shape of a link or an obstacle.
+struct ShapeSpec {
+    enum class Kind { Capsule, Box, Sphere, Cylinder, Mesh };
+    Kind kind = Kind::Box;
+    Where where;       ///< the shape's map
+    std::string name;  ///< as written, or a default naming the field
+    double radius = 0.0;
+    double length = 0.0;                             ///< cylinder
+    Eigen::Vector3d size = Eigen::Vector3d::Ones();  ///< box, m
+    bool hasEnds = false;                            ///< capsule from/to given
+    Eigen::Vector3d from = Eigen::Vector3d::Zero();  ///< capsule, link frame, m
+    Eigen::Vector3d to = Eigen::Vector3d::Zero();
+    std::string file;                                        ///< mesh: resolved path
+    Where fileWhere;                                         ///< mesh: the file field
+    Eigen::Vector3d scale = Eigen::Vector3d::Ones();         ///< mesh
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< in the link frame or the world
+};
+
+/// One link with the joint that moves it (planar and SCARA: arm.links[i]; serial: arm.joints[i]).
+struct LinkSpec {
+    Where where;
+    std::string name;       ///< link name for contacts ("link1", "tool", a serial joint's name)
+    std::string jointName;  ///< joint name for messages
+    double length = 0.0;    ///< planar links, SCARA links 1 and 2
+    JointLimits limits;
+    JointType type = JointType::Revolute;
+    Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();           ///< serial
+    Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  ///< serial
+    std::vector<ShapeSpec> geometry;
+};
+
+struct SceneSpec {
+    std::string path;
+    std::string name;
+    std::string description;
+
+    ArmType arm = ArmType::Planar;
+    Where armWhere;
+    std::vector<LinkSpec> links;
+    Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+    Where baseWhere;
+    Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();
+    bool selfCollision = false;
+
+    std::vector<ShapeSpec> obstacles;
+
+    Where gridWhere;
+    Eigen::Vector2d gridOrigin = Eigen::Vector2d::Zero();  ///< lower-left corner, or the centre
+    bool gridCentred = false;
+    int gridWidth = 0;
+    int gridHeight = 0;
+    double cellSize = 1.0;
+    double planeZ = 0.0;
+    double heightTolerance = std::numeric_limits<double>::infinity();
+
+    SceneGraphType graph = SceneGraphType::Sheets;
+    Where graphWhere;
+    SheetGraphOptions sheets;
+    std::vector<int> steps;  ///< lattice, one per joint
+    Where stepsWhere;
+
+    double resolution = Scene::kDefaultResolution;
+
+    Eigen::VectorXd start;
+    Where startWhere;
+
+    SceneGoal::Kind goal = SceneGoal::Kind::None;
+    Eigen::Vector2d goalPoint = Eigen::Vector2d::Zero();
+    Eigen::VectorXd goalJoints;
+    Where goalWhere;
+};
+
+/// Parses and checks a scene document (types, ranges, keys, counts); nothing is loaded or built.
+/// @throws InputError naming the file, line, field and value.
+SceneSpec parseScene(const std::string& text, const std::string& path);
+
+/// Rotation from roll, pitch, yaw (rad): Rz(yaw) Ry(pitch) Rx(roll), as URDF.
+Eigen::Matrix3d rpyRotation(const Eigen::Vector3d& rpy);
+
+}  // namespace sensorplan::scene_detail

@@ -1,0 +1,233 @@
+#include "YamlField.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <limits>
+#include <set>
+
+#include "sensorplan/Error.h"
+#include "sensorplan/kinematics/JointLimits.h"
+
+namespace sensorplan::scene_detail {
+
+namespace {
+
+int lineOf(const YAML::Node& node) {
+    if (!node.IsDefined()) return 0;
+    const YAML::Mark mark = node.Mark();
+    return mark.is_null() ? 0 : mark.line + 1;
+}
+
+std::size_t editDistance(const std::string& a, const std::string& b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diagonal = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t above = row[j];
+            const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
+                              std::tolower(static_cast<unsigned char>(b[j - 1]));
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (same ? 0 : 1)});
+            diagonal = above;
+        }
+    }
+    return row[b.size()];
+}
+
+std::string joined(const std::vector<std::string>& names) {
+    std::string out;
+    for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+    return out;
+}
+
+std::string lower(std::string s) {
+    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+}
+
+bool quoted(const YAML::Node& node) {
+    return node.IsScalar() && node.Tag() == "!";
+}
+
+}  // namespace
+
+std::string Where::prefix() const {
+    std::string out = file;
+    if (line > 0) out += ":" + std::to_string(line);
+    out += ": ";
+    if (!field.empty()) out += field + ": ";
+    return out;
+}
+
+void Where::fail(const std::string& problem) const {
+    throw InputError(prefix() + problem);
+}
+
+Field::Field(YAML::Node node, Where where) : node_(std::move(node)), where_(std::move(where)) {
+    const int line = lineOf(node_);
+    if (line > 0) where_.line = line;
+}
+
+void Field::expectMap(const std::vector<std::string>& allowed) const {
+    if (!node_.IsMap()) fail("expected a map with keys " + joined(allowed) + ", got " + valueText());
+    std::set<std::string> seen;
+    for (auto it = node_.begin(); it != node_.end(); ++it) {
+        if (!it->first.IsScalar()) fail("keys must be plain names, got " + Field(it->first, where_).valueText());
+        const std::string key = it->first.Scalar();
+        Where at = where_;
+        at.line = lineOf(it->first) > 0 ? lineOf(it->first) : where_.line;
+        if (!seen.insert(key).second) at.fail("key \"" + key + "\" appears twice");
+        if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+        std::string suggestion;
+        std::size_t best = 3;  // suggest only close names
+        for (const std::string& a : allowed) {
+            const std::size_t d = editDistance(key, a);
+            if (d < best && d < std::max<std::size_t>(a.size(), 2)) {
+                best = d;
+                suggestion = a;
+            }
+        }
+        at.fail("unknown key \"" + key + "\"" + (suggestion.empty() ? "" : " (did you mean \"" + suggestion + "\"?)") +
+                "; allowed keys: " + joined(allowed));
+    }
+}
+
+Field Field::child(const std::string& key) const {
+    Where w = where_;
+    w.field = where_.field.empty() ? key : where_.field + "." + key;
+    if (!node_.IsMap()) return Field(YAML::Node(YAML::NodeType::Undefined), w);
+    const YAML::Node& self = node_;
+    return Field(self[key], w);
+}
+
+Field Field::require(const std::string& key) const {
+    Field f = child(key);
+    if (!f.defined()) {
+        Where w = where_;
+        w.field = f.path();
+        w.fail("missing required field");
+    }
+    return f;
+}
+
+std::size_t Field::expectSequence(std::size_t count) const {
+    if (!node_.IsSequence())
+        fail(std::string("expected a list") + (count ? " of " + std::to_string(count) + " entries" : "") + ", got " +
+             valueText());
+    if (node_.size() == 0) fail("the list is empty");
+    if (count > 0 && node_.size() != count)
+        fail("expected " + std::to_string(count) + " entries, got " + std::to_string(node_.size()) + ": " +
+             valueText());
+    return node_.size();
+}
+
+Field Field::at(std::size_t i) const {
+    Where w = where_;
+    w.field += "[" + std::to_string(i) + "]";
+    return Field(node_[i], w);
+}
+
+double Field::rawNumber() const {
+    if (!defined()) fail("missing required field");
+    if (!node_.IsScalar()) fail("expected a number, got " + valueText());
+    if (quoted(node_)) fail("expected a number, got the string " + valueText());
+    const std::string s = lower(node_.Scalar());
+    if (s == "nan" || s == ".nan") return std::numeric_limits<double>::quiet_NaN();
+    if (s == "inf" || s == ".inf" || s == "+inf" || s == "+.inf") return std::numeric_limits<double>::infinity();
+    if (s == "-inf" || s == "-.inf") return -std::numeric_limits<double>::infinity();
+    double value = 0.0;
+    if (!YAML::convert<double>::decode(node_, value)) fail("expected a number, got " + valueText());
+    return value;
+}
+
+double Field::number() const {
+    const double v = rawNumber();
+    if (!std::isfinite(v)) fail("must be a finite number, got " + formatNumber(v));
+    return v;
+}
+
+double Field::positive() const {
+    const double v = rawNumber();
+    if (!std::isfinite(v) || v <= 0.0) fail("must be a positive number, got " + formatNumber(v));
+    return v;
+}
+
+double Field::nonNegative() const {
+    const double v = rawNumber();
+    if (!std::isfinite(v) || v < 0.0) fail("must be a number >= 0, got " + formatNumber(v));
+    return v;
+}
+
+long long Field::integer(long long lo, long long hi) const {
+    if (!defined()) fail("missing required field");
+    if (!node_.IsScalar() || quoted(node_)) fail("expected a whole number, got " + valueText());
+    long long value = 0;
+    if (!YAML::convert<long long>::decode(node_, value)) fail("expected a whole number, got " + valueText());
+    if (value < lo || value > hi)
+        fail("must be between " + std::to_string(lo) + " and " + std::to_string(hi) + ", got " + std::to_string(value));
+    return value;
+}
+
+bool Field::boolean() const {
+    if (!defined()) fail("missing required field");
+    bool value = false;
+    if (!node_.IsScalar() || quoted(node_) || !YAML::convert<bool>::decode(node_, value))
+        fail("expected true or false, got " + valueText());
+    return value;
+}
+
+std::string Field::text() const {
+    if (!defined()) fail("missing required field");
+    if (!node_.IsScalar()) fail("expected a text value, got " + valueText());
+    return node_.Scalar();
+}
+
+std::vector<double> Field::numbers(std::size_t count) const {
+    const std::size_t n = expectSequence(count);
+    std::vector<double> out;
+    for (std::size_t i = 0; i < n; ++i) out.push_back(at(i).number());
+    return out;
+}
+
+Eigen::Vector2d Field::vector2() const {
+    const std::vector<double> v = numbers(2);
+    return Eigen::Vector2d(v[0], v[1]);
+}
+
+Eigen::Vector3d Field::vector3() const {
+    const std::vector<double> v = numbers(3);
+    return Eigen::Vector3d(v[0], v[1], v[2]);
+}
+
+std::string Field::valueText() const {
+    if (!node_.IsDefined() || node_.IsNull()) return "nothing";
+    if (node_.IsScalar()) return quoted(node_) ? "\"" + node_.Scalar() + "\"" : node_.Scalar();
+    YAML::Emitter out;
+    out << YAML::Flow << node_;
+    std::string s = out.c_str();
+    if (s.size() > 60) s = s.substr(0, 57) + "...";
+    return (node_.IsMap() ? "a map " : "a list ") + s;
+}
+
+Field parseDocument(const std::string& text, const std::string& file) {
+    YAML::Node root;
+    try {
+        root = YAML::Load(text);
+    } catch (const YAML::Exception& e) {
+        Where w{file, e.mark.is_null() ? 0 : e.mark.line + 1, ""};
+        w.fail("not valid YAML: " + e.msg);
+    }
+    Where w{file, 0, ""};
+    if (!root.IsDefined() || root.IsNull()) w.fail("the scene file is empty");
+    return Field(root, w);
+}
+
+std::string listText(const std::vector<double>& values) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < values.size(); ++i) out += (i ? ", " : "") + formatNumber(values[i]);
+    return out + "]";
+}
+
+}  // namespace sensorplan::scene_detail

@@ -1,0 +1,175 @@
+// `sensorplan plan` and `sensorplan cover` through the real CLI binary, judged by the oracle and by
+// the scene's own kinematics.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "sensorplan/scene/Scene.h"
+
+namespace {
+
+using namespace sensorplan;
+namespace fs = std::filesystem;
+
+const std::string kData = SENSORPLAN_DATA_DIR;
+
+struct CliResult {
+    int exitCode = -1;
+    std::string out;
+    std::string err;
+};
+
+/// Runs the CLI with @p args (already shell-quoted where needed).
+CliResult runCli(const std::string& args) {
+    const fs::path errFile =
+        fs::temp_directory_path() / ("sensorplan_scene_cli_" + std::to_string(::getpid()) + ".err");
+    const std::string command = std::string("'") + SENSORPLAN_CLI + "' " + args + " 2>'" + errFile.string() + "'";
+    CliResult r;
+    FILE* pipe = ::popen(command.c_str(), "r");
+    if (!pipe) return r;
+    char buffer[4096];
+    std::size_t n;
+    while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
+    const int status = ::pclose(pipe);
+    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    std::ifstream in(errFile);
+    r.err.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    fs::remove(errFile);
+    return r;
+}
+
+nlohmann::json jsonOf(const CliResult& r) {
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    try {
+        return nlohmann::json::parse(r.out);
+    } catch (const std::exception& e) {
+        ADD_FAILURE() << "not JSON: " << e.what() << "\n" << r.out;
+        return {};
+    }
+}
+
+std::string scenePath(const std::string& name) {
+    return (fs::path(kData) / name).string();
+}
+
+GTEST_TEST(CoverCli, TwoLinkSceneCoversEveryReachableCellWithOspAndPdfs) {
+    for (const char* planner : {"OSP", "PDFS", "PDFS-FORGET"}) {
+        SCOPED_TRACE(planner);
+        const nlohmann::json j =
+            jsonOf(runCli("cover --scene '" + scenePath("2link-boxes.yaml") + "' --planner " + planner + " --json"));
+        ASSERT_TRUE(j.contains("covered_cells")) << j.dump();
+        EXPECT_EQ(j["planner"], planner);
+        EXPECT_EQ(j["problem"], "cover-goal");
+        EXPECT_TRUE(j["reached"].is_null());
+        EXPECT_GT(j["reachable_cells"].get<int>(), 100);  // a real coverage, not a trivial one
+        EXPECT_EQ(j["covered_cells"], j["reachable_cells"]);
+        EXPECT_LT(j["covered_cells"].get<int>(), j["mapped_cells"].get<int>());  // the obstacles hide some cells
+        EXPECT_GT(j["failed_moves"].get<int>(), 0);
+        EXPECT_GT(j["motion_checks"].get<int>(), 0);
+        EXPECT_GE(j["state_checks"].get<int>(), j["motion_checks"].get<int>());
+        EXPECT_EQ(j["trajectory"].size(), j["moves"].get<std::size_t>() + 1);
+    }
+}
+
+GTEST_TEST(PlanCli, OspReachesTheGoalInEveryBundledSceneButTheUnreachableOne) {
+    const std::vector<std::string> scenes = {"2link-boxes.yaml",   "2link-unreachable.yaml", "3link-boxes.yaml",
+                                             "scara-buckets.yaml", "conveyor-cleaning.yaml", "workcell-6dof.yaml"};
+    for (const std::string& name : scenes) {
+        SCOPED_TRACE(name);
+        const CliResult r = runCli("plan --scene '" + scenePath(name) + "' --planner OSP --json");
+        ASSERT_EQ(r.exitCode, 0) << r.err;  // proved unreachable is an answer too: exit 0
+        const nlohmann::json j = jsonOf(r);
+        const Scene scene = Scene::load(scenePath(name));
+        const bool unreachable = name.find("unreachable") != std::string::npos;
+        EXPECT_EQ(j["reached"], !unreachable);
+        EXPECT_EQ(j["unreachable"], unreachable);
+        EXPECT_EQ(j["stopped"], false);
+        // The trajectory: joint vectors, from the start vertex; a reached run ends in the goal cell.
+        const nlohmann::json& t = j["trajectory"];
+        ASSERT_EQ(t.size(), j["moves"].get<std::size_t>() + 1);
+        const Eigen::VectorXd first = scene.configuration(scene.startVertex());
+        ASSERT_EQ(t[0].size(), static_cast<std::size_t>(scene.dof()));
+        for (int i = 0; i < scene.dof(); ++i) EXPECT_NEAR(t[0][i].get<double>(), first[i], 1e-12);
+        Eigen::VectorXd last(scene.dof());
+        for (int i = 0; i < scene.dof(); ++i) last[i] = t.back()[i].get<double>();
+        if (!unreachable) {
+            ASSERT_EQ(scene.goal().kind, SceneGoal::Kind::TaskPoint);
+            EXPECT_EQ(scene.taskCell(last), scene.goal().cell);
+            EXPECT_TRUE(scene.world().stateValid(last));
+        } else {
+            EXPECT_GT(j["failed_moves"].get<int>(), 0);
+        }
+        EXPECT_GE(j["plan_seconds"].get<double>(), 0.0);
+    }
+}
+
+GTEST_TEST(PlanCli, PdfsAndDfsAgreeWithOspOnReachability) {
+    for (const char* planner : {"pdfs", "Dfs"}) {  // case does not matter
+        SCOPED_TRACE(planner);
+        const nlohmann::json a =
+            jsonOf(runCli("plan --scene '" + scenePath("2link-boxes.yaml") + "' --planner " + planner + " --json"));
+        EXPECT_EQ(a["reached"], true);
+        const nlohmann::json b = jsonOf(
+            runCli("plan --scene '" + scenePath("2link-unreachable.yaml") + "' --planner " + planner + " --json"));
+        EXPECT_EQ(b["reached"], false);
+        EXPECT_EQ(b["unreachable"], true);
+    }
+}
+
+GTEST_TEST(PlanCli, TheSummaryWithoutJson) {
+    const CliResult r = runCli("plan --scene '" + scenePath("2link-unreachable.yaml") + "'");
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("goal proved unreachable"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("motion checks"), std::string::npos) << r.out;
+    const CliResult c = runCli("cover --scene '" + scenePath("scara-buckets.yaml") + "'");
+    EXPECT_EQ(c.exitCode, 0) << c.err;
+    EXPECT_NE(c.out.find("reachable (oracle)"), std::string::npos) << c.out;
+}
+
+GTEST_TEST(SceneCli, BadInputExitsWithCodeTwoAndAMessage) {
+    const std::string scene = "'" + scenePath("2link-boxes.yaml") + "'";
+    CliResult r = runCli("plan --scene " + scene + " --planner RRT");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("\"RRT\""), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("OSP, PDFS, DFS"), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty());
+
+    r = runCli("cover --scene " + scene + " --planner DFS");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("OSP, PDFS, PDFS-FORGET"), std::string::npos) << r.err;
+
+    r = runCli("plan --scene " + scene + " --marking lazy");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("--marking \"lazy\""), std::string::npos) << r.err;
+
+    r = runCli("plan --scene /nonexistent/scene.yaml");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("/nonexistent/scene.yaml"), std::string::npos) << r.err;
+
+    r = runCli("plan");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("--scene"), std::string::npos) << r.err;
+
+    const fs::path bad =
+        fs::temp_directory_path() / ("sensorplan_scene_cli_bad_" + std::to_string(::getpid()) + ".yaml");
+    std::ofstream(bad) << "arm: {type: planar, links: [{length: -1, continuous: true}]}\n";
+    r = runCli("cover --scene '" + bad.string() + "' --json");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find(bad.string() + ":1: arm.links[0].length"), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty());
+    fs::remove(bad);
+}
+
+GTEST_TEST(SceneCli, ABundledSceneCanBeNamedWithoutItsPath) {
+    const nlohmann::json j = jsonOf(runCli("plan --scene 2link-boxes --json"));
+    EXPECT_EQ(j["name"], "2link-boxes");
+    EXPECT_EQ(j["reached"], true);
+}
+
+}  // namespace
