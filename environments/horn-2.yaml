@@ -6,8 +6,8 @@ description: >
 arm:
   type: planar
   links:
-    - {length: 0.5, limits: [-3.141592653589793, 3.141592653589793], geometry: [{type: capsule, radius: 0.005}]}
-    - {length: 0.5, limits: [-3.141592653589793, 3.141592653589793], geometry: [{type: capsule, radius: 0.005}]}
+    - {length: 0.5, continuous: true, geometry: [{type: capsule, radius: 0.005}]}
+    - {length: 0.5, continuous: true, geometry: [{type: capsule, radius: 0.005}]}
 obstacles:
   - {type: box, name: inner_0, size: [0.200000, 0.01, 0.2], xyz: [0.309014, 0.290986, 0], rpy: [0, 0, 1.570796]}
   - {type: box, name: outer_0, size: [0.800000, 0.01, 0.2], xyz: [0.690986, 0.590986, 0], rpy: [0, 0, 1.570796]}
@@ -17,7 +17,7 @@ task_grid:
   cell_size: 0.1
 graph:
   type: lattice
-  steps: 33
+  steps: 32
 motion:
   resolution: 0.01
 start: [0, 1.5707963267948966]

@@ -6,9 +6,9 @@ description: >
 arm:
   type: planar
   links:
-    - {length: 0.3333333333, limits: [-3.141592653589793, 3.141592653589793], geometry: [{type: capsule, radius: 0.005}]}
-    - {length: 0.3333333333, limits: [-3.141592653589793, 3.141592653589793], geometry: [{type: capsule, radius: 0.005}]}
-    - {length: 0.3333333333, limits: [-3.141592653589793, 3.141592653589793], geometry: [{type: capsule, radius: 0.005}]}
+    - {length: 0.3333333333, continuous: true, geometry: [{type: capsule, radius: 0.005}]}
+    - {length: 0.3333333333, continuous: true, geometry: [{type: capsule, radius: 0.005}]}
+    - {length: 0.3333333333, continuous: true, geometry: [{type: capsule, radius: 0.005}]}
 obstacles:
   - {type: box, name: inner_0, size: [0.133333, 0.01, 0.2], xyz: [0.296761, 0.318627, 0], rpy: [0, 0, 1.047198]}
   - {type: box, name: inner_1, size: [0.133333, 0.01, 0.2], xyz: [0.296761, 0.434097, 0], rpy: [0, 0, 2.094395]}
@@ -20,7 +20,7 @@ task_grid:
   cell_size: 0.1
 graph:
   type: lattice
-  steps: 25
+  steps: 24
 motion:
   resolution: 0.01
 start: [0, 1.0471975511965976, 1.0471975511965976]

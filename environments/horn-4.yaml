@@ -6,10 +6,10 @@ description: >
 arm:
   type: planar
   links:
-    - {length: 0.25, limits: [-3.141592653589793, 3.141592653589793], geometry: [{type: capsule, radius: 0.005}]}
-    - {length: 0.25, limits: [-3.141592653589793, 3.141592653589793], geometry: [{type: capsule, radius: 0.005}]}
-    - {length: 0.25, limits: [-3.141592653589793, 3.141592653589793], geometry: [{type: capsule, radius: 0.005}]}
-    - {length: 0.25, limits: [-3.141592653589793, 3.141592653589793], geometry: [{type: capsule, radius: 0.005}]}
+    - {length: 0.25, continuous: true, geometry: [{type: capsule, radius: 0.005}]}
+    - {length: 0.25, continuous: true, geometry: [{type: capsule, radius: 0.005}]}
+    - {length: 0.25, continuous: true, geometry: [{type: capsule, radius: 0.005}]}
+    - {length: 0.25, continuous: true, geometry: [{type: capsule, radius: 0.005}]}
 obstacles:
   - {type: box, name: inner_0, size: [0.100000, 0.01, 0.2], xyz: [0.285355, 0.305450, 0], rpy: [0, 0, 0.785398]}
   - {type: box, name: inner_1, size: [0.100000, 0.01, 0.2], xyz: [0.320711, 0.390806, 0], rpy: [0, 0, 1.570796]}
@@ -23,7 +23,7 @@ task_grid:
   cell_size: 0.1
 graph:
   type: lattice
-  steps: 17
+  steps: 16
 motion:
   resolution: 0.01
 start: [0, 0.7853981633974483, 0.7853981633974483, 0.7853981633974483]

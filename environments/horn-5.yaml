@@ -6,11 +6,11 @@ description: >
 arm:
   type: planar
   links:
-    - {length: 0.2, limits: [-3.141592653589793, 3.141592653589793], geometry: [{type: capsule, radius: 0.005}]}
-    - {length: 0.2, limits: [-3.141592653589793, 3.141592653589793], geometry: [{type: capsule, radius: 0.005}]}
-    - {length: 0.2, limits: [-3.141592653589793, 3.141592653589793], geometry: [{type: capsule, radius: 0.005}]}
-    - {length: 0.2, limits: [-3.141592653589793, 3.141592653589793], geometry: [{type: capsule, radius: 0.005}]}
-    - {length: 0.2, limits: [-3.141592653589793, 3.141592653589793], geometry: [{type: capsule, radius: 0.005}]}
+    - {length: 0.2, continuous: true, geometry: [{type: capsule, radius: 0.005}]}
+    - {length: 0.2, continuous: true, geometry: [{type: capsule, radius: 0.005}]}
+    - {length: 0.2, continuous: true, geometry: [{type: capsule, radius: 0.005}]}
+    - {length: 0.2, continuous: true, geometry: [{type: capsule, radius: 0.005}]}
+    - {length: 0.2, continuous: true, geometry: [{type: capsule, radius: 0.005}]}
 obstacles:
   - {type: box, name: inner_0, size: [0.080000, 0.01, 0.2], xyz: [0.274613, 0.290281, 0], rpy: [0, 0, 0.628319]}
   - {type: box, name: inner_1, size: [0.080000, 0.01, 0.2], xyz: [0.319334, 0.351835, 0], rpy: [0, 0, 1.256637]}
@@ -26,7 +26,7 @@ task_grid:
   cell_size: 0.1
 graph:
   type: lattice
-  steps: 11
+  steps: 10
 motion:
   resolution: 0.01
 start: [0, 0.6283185307179586, 0.6283185307179586, 0.6283185307179586, 0.6283185307179586]

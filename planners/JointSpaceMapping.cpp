@@ -71,9 +71,12 @@ Eigen::VectorXd JointSpaceMapping::toVector(const ob::State* state) const {
 void JointSpaceMapping::fromVector(const Eigen::VectorXd& q, ob::State* state) const {
     for (const Part& p : parts_) {
         ob::State* s = descend(state, p.path);
-        if (p.so2)
-            s->as<ob::SO2StateSpace::StateType>()->value = wrapAngle(q[p.offset]);
-        else
+        if (p.so2) {
+            // OMPL's SO2 range is [-pi, pi) (and libompl asserts it); wrapAngle gives (-pi, pi].
+            double a = wrapAngle(q[p.offset]);
+            if (a >= kPi) a -= kTwoPi;
+            s->as<ob::SO2StateSpace::StateType>()->value = a;
+        } else
             for (int i = 0; i < p.dims; ++i) s->as<ob::RealVectorStateSpace::StateType>()->values[i] = q[p.offset + i];
     }
 }

@@ -13,15 +13,15 @@ along -x, joint 0 = pi - 0.001), written from that description, not from OMPL's 
     negative length, so here eps = min(ln(N)/N, 0.6/pi).
 
 Walls are thin boxes (1 cm thick, 20 cm tall across the arm's plane z = 0); links are capsules of
-radius 5 mm. Joints are bounded to [-pi, pi] like OMPL's chain; the lattice has 2Nk + 1 values per
-joint so that the start's pi/N is a lattice value.
+radius 5 mm. Joints turn all the way round (SO2, like the demo's chain); the lattice has 2Nk values
+per joint over [-pi, pi) so that the start's pi/N is a lattice value.
 """
 import math
 import os
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 OUT = os.path.join(HERE, "..", "environments")
-STEPS = {2: 33, 3: 25, 4: 17, 5: 11}
+STEPS = {2: 32, 3: 24, 4: 16, 5: 10}
 
 
 def wall(n, side, eps):
@@ -59,8 +59,7 @@ def scene(n):
         "  links:",
     ]
     for _ in range(n):
-        lines.append(f"    - {{length: {1.0 / n:.10g}, limits: [-3.141592653589793, 3.141592653589793], "
-                     "geometry: [{type: capsule, radius: 0.005}]}")
+        lines.append(f"    - {{length: {1.0 / n:.10g}, continuous: true, geometry: [{{type: capsule, radius: 0.005}}]}}")
     lines.append("obstacles:")
     for side, label in ((1, "inner"), (-1, "outer")):
         pts = wall(n, side, eps)
