@@ -1,72 +1,243 @@
-/// @file `sensorplan demo`: the main job. Until the arm scenes exist it compares the thesis's
-/// agents side by side on the bundled room map.
+/// @file `sensorplan demo`: the main job. On the bundled default scene the arm cleans (cover-goal)
+/// with OSP and P-DFS and reaches a goal with OSP, P-DFS and OMPL's RRTConnect and PRM; then the
+/// thesis's grid agents run side by side on the bundled room map. One table each; pictures and a
+/// JSON record go to the output folder.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+
+#include <ompl/base/MotionValidator.h>
+#include <ompl/util/Console.h>
+#include <nlohmann/json.hpp>
 
 #include "Command.h"
 #include "DataPath.h"
 #include "GridRun.h"
+#include "SceneRun.h"
+#include "sensorplan/Error.h"
+#include "sensorplan/planners/SceneSetup.h"
+#include "sensorplan/planners/SensorBasedPlanner.h"
+#include "sensorplan/scene/SceneOracle.h"
+#include "sensorplan/viz/GridPicture.h"
+#include "sensorplan/viz/SheetPicture.h"
 
 namespace sensorplan::cli {
 
 namespace {
 
-/// Runs OSP, P-DFS and DFS from a fixed start to a fixed goal on environments/maps/room-32-32-4.map,
-/// then one coverage run of each coverage algorithm from the same start, and prints one table.
+namespace fs = std::filesystem;
+
+/// One row of the arm table.
+struct ArmRow {
+    std::string planner;
+    std::string problem;
+    std::string result;
+    std::uint64_t moves = 0, failed = 0, motionChecks = 0, stateChecks = 0;
+    double seconds = 0;
+    double coverage = -1;  ///< % of the reachable cells, cover-goal only
+    std::string picture;
+};
+
 class DemoCommand : public Command {
   public:
     CLI::App* add(CLI::App& app) override {
         CLI::App* sub = app.add_subcommand(
-            "demo", "The main job: OSP, P-DFS and DFS side by side on the bundled room map (find-goal and coverage)");
+            "demo",
+            "The main job: an arm cleans and reaches a goal in the default scene (OSP, P-DFS, RRTConnect, PRM), "
+            "then the grid agents on the room map");
+        sub->add_option("--scene", scene_, "Scene file or bundled scene name")->default_val("2link-boxes");
+        sub->add_option("--out", out_, "Folder for the pictures and demo.json")->default_val("demo-output");
+        sub->add_option("--time", time_, "Time limit for each of OMPL's planners, seconds (> 0)")->default_val(5.0);
         sub->footer(
-            "The map is environments/maps/room-32-32-4.map; environments/ is found next to the executable\n"
-            "(../../environments), or where SENSORPLAN_DATA points.");
+            "environments/ is found next to the executable (../../environments), or where SENSORPLAN_DATA points.\n"
+            "Pictures: <out>/arm-*.png (task space and the two IK sheets of a 2-link arm) and <out>/grid-*.png.");
         return sub;
     }
 
     int run() override {
-        const std::string path = (std::filesystem::path(dataDirectory()) / "maps" / "room-32-32-4.map").string();
-        const MovingAiMap map = MovingAiMap::load(path);
-        const Cell start{1, 1}, goal{30, 30};
+        if (!(time_ > 0)) throw InputError("--time " + std::to_string(time_) + ": must be positive seconds");
+        std::error_code ec;
+        fs::create_directories(out_, ec);
+        if (ec || !fs::is_directory(out_)) throw InputError("--out " + out_ + ": cannot create the folder");
+        nlohmann::ordered_json record;
+        record["arm"] = armPart(record);
+        record["grid"] = gridPart();
+        const std::string json = (fs::path(out_) / "demo.json").string();
+        std::ofstream(json) << record.dump(2) << '\n';
+        std::cout << "\nOutput: " << json << " and the pictures listed above, in " << fs::absolute(out_).string()
+                  << "\n";
+        return std::cout ? 0 : 1;
+    }
 
-        std::vector<GridRunReport> reports;
-        for (GridAlgorithm a : gridAlgorithms()) {
-            GridRunSpec spec;
-            spec.algorithm = a;
-            spec.start = start;
-            if (isFindGoal(a)) spec.goals = {goal};
-            reports.push_back(runGrid(map, spec));
+  private:
+    nlohmann::ordered_json armPart(nlohmann::ordered_json&) {
+        (void)dataDirectory();  // a bad SENSORPLAN_DATA is reported as such, before anything runs
+        const std::string path = resolveScenePath(scene_);
+        const Scene scene = Scene::load(path);
+        const std::uint64_t reachable = reachableCells(scene);  // the oracle, for coverage %
+        std::vector<ArmRow> rows;
+
+        for (ProblemKind kind : {ProblemKind::CoverGoal, ProblemKind::FindGoal})
+            for (ScenePlanner planner : {ScenePlanner::Osp, ScenePlanner::Pdfs}) {
+                if (kind == ProblemKind::FindGoal && !scene.hasGoal()) continue;
+                SceneRunSpec spec;
+                spec.kind = kind;
+                spec.planner = planner;
+                const SceneRunReport r = runScene(scene, spec);
+                ArmRow row;
+                row.planner = toString(planner);
+                row.problem = kind == ProblemKind::CoverGoal ? "cover-goal" : "find-goal";
+                row.result = kind == ProblemKind::CoverGoal ? (r.coveredCells == reachable ? "covered all" : "partial")
+                                                            : (r.result.reached       ? "reached"
+                                                               : r.result.unreachable ? "unreachable"
+                                                                                      : "stopped");
+                row.moves = r.result.moves;
+                row.failed = r.result.failedMoves;
+                row.motionChecks = r.motionChecks;
+                row.stateChecks = r.stateChecks;
+                row.seconds = r.wallSeconds;
+                if (kind == ProblemKind::CoverGoal)
+                    row.coverage = 100.0 * r.coveredCells / std::max<std::uint64_t>(1, reachable);
+                if (const SheetGraph* sheets = scene.sheetGraph(); sheets && sheets->arm().dof() == 2) {
+                    row.picture =
+                        (fs::path(out_) / ("arm-" + row.problem + "-" + lower(row.planner) + ".png")).string();
+                    viz::SheetPictureOptions o;
+                    o.title = scene.name() + ": " + row.planner + " " + row.problem;
+                    if (kind == ProblemKind::FindGoal) o.goalCell = scene.goal().cell;
+                    viz::drawSheetExploration(*sheets, r.result, o, row.picture);
+                }
+                rows.push_back(row);
+            }
+
+        if (scene.hasGoal()) {
+            ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+            for (const char* name : {"RRTConnect", "PRM"}) {
+                OmplScene problem = makeOmplScene(scene);
+                problem.setup->setPlanner(makePlanner(name, problem, scene));
+                problem.setup->setup();
+                const auto status = problem.setup->solve(time_);
+                const auto& mv = problem.setup->getSpaceInformation()->getMotionValidator();
+                ArmRow row;
+                row.planner = name;
+                row.problem = "find-goal";
+                row.result = status == ompl::base::PlannerStatus::EXACT_SOLUTION         ? "reached"
+                             : status == ompl::base::PlannerStatus::APPROXIMATE_SOLUTION ? "approximate"
+                                                                                         : "timed out";
+                row.motionChecks = mv->getValidMotionCount() + mv->getInvalidMotionCount();
+                row.failed = mv->getInvalidMotionCount();
+                row.stateChecks = problem.checker->stateChecks();
+                row.seconds = problem.setup->getLastPlanComputationTime();
+                rows.push_back(row);
+            }
         }
 
-        std::cout << "sensorplan demo: sensor-based search on " << path << " (" << map.width() << " x " << map.height()
-                  << ")\n"
-                  << "The agents know only the grid's size and learn walls by trying moves.\n"
-                  << "find-goal: from " << start.x << "," << start.y << " to " << goal.x << "," << goal.y
+        std::cout << "sensorplan demo\n\n1. Arm: " << scene.name() << " (" << path << ")\n   " << scene.description()
+                  << "\n   The arm knows nothing of the obstacles; it learns them from the motions that fail.\n"
+                  << "   cover-goal: clean every task cell it can reach (" << reachable
+                  << " cells by the oracle); find-goal: reach the goal cell with any arm solution.\n\n";
+        char line[256];
+        std::snprintf(line, sizeof line, "%-11s %-10s %-12s %7s %7s %8s %9s %9s %9s\n", "planner", "problem", "result",
+                      "moves", "failed", "motions", "states", "seconds", "coverage");
+        std::cout << line << std::string(92, '-') << '\n';
+        nlohmann::ordered_json out = nlohmann::ordered_json::array();
+        for (const ArmRow& r : rows) {
+            const std::string cov = r.coverage < 0 ? "-" : formatPercent(r.coverage);
+            const std::string moves = r.planner == "RRTConnect" || r.planner == "PRM" ? "-" : std::to_string(r.moves);
+            std::snprintf(line, sizeof line, "%-11s %-10s %-12s %7s %7llu %8llu %9llu %9.4f %9s\n", r.planner.c_str(),
+                          r.problem.c_str(), r.result.c_str(), moves.c_str(), static_cast<unsigned long long>(r.failed),
+                          static_cast<unsigned long long>(r.motionChecks),
+                          static_cast<unsigned long long>(r.stateChecks), r.seconds, cov.c_str());
+            std::cout << line;
+            out.push_back(
+                {{"planner", r.planner},
+                 {"problem", r.problem},
+                 {"result", r.result},
+                 {"moves", r.moves},
+                 {"failed_moves", r.failed},
+                 {"motion_checks", r.motionChecks},
+                 {"state_checks", r.stateChecks},
+                 {"seconds", r.seconds},
+                 {"coverage_percent", r.coverage < 0 ? nlohmann::ordered_json() : nlohmann::ordered_json(r.coverage)},
+                 {"picture", r.picture}});
+        }
+        std::cout
+            << "\nmoves: successful traversals of the graph (OMPL's planners do not move the arm while planning);\n"
+               "failed: motions that met an obstacle; motions / states: motion and state checks made; seconds:\n"
+               "the whole search, sensing included; coverage: task cells cleaned / cells reachable.\n";
+        for (const ArmRow& r : rows)
+            if (!r.picture.empty()) std::cout << "picture: " << r.picture << '\n';
+        return out;
+    }
+
+    nlohmann::ordered_json gridPart() {
+        const std::string path = (fs::path(dataDirectory()) / "maps" / "room-32-32-4.map").string();
+        const MovingAiMap map = MovingAiMap::load(path);
+        const Cell start{1, 1}, goal{30, 30};
+        std::cout << "\n2. Grid: the thesis's agents on " << path << " (" << map.width() << " x " << map.height()
+                  << "); they know only the grid's size.\n"
+                  << "   find-goal: from " << start.x << "," << start.y << " to " << goal.x << "," << goal.y
                   << "; cover-goal: visit every cell reachable from " << start.x << "," << start.y << ".\n\n";
         char line[256];
         std::snprintf(line, sizeof line, "%-18s %-10s %-12s %8s %8s %9s %10s %10s\n", "algorithm", "problem", "result",
                       "moves", "failed", "marks", "seconds", "covered");
         std::cout << line << std::string(92, '-') << '\n';
-        for (const GridRunReport& r : reports) {
-            const bool findGoal = isFindGoal(r.spec.algorithm);
+        nlohmann::ordered_json out = nlohmann::ordered_json::array();
+        for (GridAlgorithm a : gridAlgorithms()) {
+            GridRunSpec spec;
+            spec.algorithm = a;
+            spec.start = start;
+            spec.logMoves = true;  // the pictures draw the closed edges
+            if (isFindGoal(a)) spec.goals = {goal};
+            const GridRunReport r = runGrid(map, spec);
+            const bool findGoal = isFindGoal(a);
             const CellClosingResult& res = r.result;
             const char* outcome = findGoal ? (res.reached ? "reached" : (res.unreachable ? "unreachable" : "failed"))
                                            : (res.covered == r.reachable ? "covered all" : "partial");
             const std::string covered = std::to_string(res.covered) + "/" + std::to_string(r.reachable);
-            std::snprintf(line, sizeof line, "%-18s %-10s %-12s %8llu %8llu %9s %10.6f %10s\n",
-                          toString(r.spec.algorithm), findGoal ? "find-goal" : "cover-goal", outcome,
-                          static_cast<unsigned long long>(res.moves), static_cast<unsigned long long>(res.failedMoves),
-                          r.spec.algorithm == GridAlgorithm::CellClosing ? "-" : std::to_string(res.marks).c_str(),
-                          res.planSeconds, covered.c_str());
+            std::snprintf(line, sizeof line, "%-18s %-10s %-12s %8llu %8llu %9s %10.6f %10s\n", toString(a),
+                          findGoal ? "find-goal" : "cover-goal", outcome, static_cast<unsigned long long>(res.moves),
+                          static_cast<unsigned long long>(res.failedMoves),
+                          a == GridAlgorithm::CellClosing ? "-" : std::to_string(res.marks).c_str(), res.planSeconds,
+                          covered.c_str());
             std::cout << line;
+            const std::string picture = (fs::path(out_) / (std::string("grid-") + toString(a) + ".png")).string();
+            viz::GridPictureOptions o;
+            if (findGoal) o.goals = {map.grid().id(goal.x, goal.y)};
+            o.title = std::string(toString(a)) + " on " + fs::path(path).filename().string();
+            viz::drawGridExploration(map.grid(), res, o, picture);
+            out.push_back({{"algorithm", toString(a)},
+                           {"result", outcome},
+                           {"moves", res.moves},
+                           {"failed_moves", res.failedMoves},
+                           {"marks", res.marks},
+                           {"plan_seconds", res.planSeconds},
+                           {"covered", res.covered},
+                           {"reachable", r.reachable},
+                           {"picture", picture}});
         }
         std::cout << "\nmoves = successful traversals (back-steps included); failed = moves into a wall; marks =\n"
                      "mark assignments (incremental marking); covered = distinct cells visited / cells reachable\n"
-                     "(reachable: BFS on the true map, an oracle figure the agents never see).\n";
-        return std::cout ? 0 : 1;
+                     "(reachable: BFS on the true map, an oracle figure the agents never see).\n"
+                     "pictures: "
+                  << (fs::path(out_) / "grid-<algorithm>.png").string() << '\n';
+        return out;
     }
+
+    static std::string lower(std::string s) {
+        for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        return s;
+    }
+    static std::string formatPercent(double p) {
+        char b[32];
+        std::snprintf(b, sizeof b, "%.1f%%", p);
+        return b;
+    }
+
+    std::string scene_ = "2link-boxes";
+    std::string out_ = "demo-output";
+    double time_ = 5.0;
 };
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "Command.h"
+#include "ReproduceCommand.h"
 #include "sensorplan/Error.h"
 
 #ifndef SENSORPLAN_VERSION
@@ -32,7 +33,8 @@ int runMain(int argc, char** argv) {
     app.footer("Run 'sensorplan SUBCOMMAND --help' for the options of one subcommand.");
 
     std::vector<std::pair<std::unique_ptr<Command>, CLI::App*>> commands;
-    for (auto make : {makeGridCommand, makeDemoCommand, makePlanCommand, makeCoverCommand, makeBenchmarkCommand}) {
+    for (auto make : {makeGridCommand, makeDemoCommand, makePlanCommand, makeCoverCommand, makeBenchmarkCommand,
+                      makeReproduceCommand}) {
         std::unique_ptr<Command> command = make();
         CLI::App* sub = command->add(app);
         commands.emplace_back(std::move(command), sub);

@@ -1,0 +1,41 @@
+#pragma once
+/// @file Output of `sensorplan reproduce`: the aligned table, CSV, the figures' pictures, option parsing.
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "sensorplan/eval/Experiments.h"
+
+namespace sensorplan::eval {
+
+/// Every row of @p results, in order.
+std::vector<ResultRow> allRows(const std::vector<FigureResult>& results);
+
+/// An aligned table (figure, quantity, thesis, measured, trials, a definition key), then each
+/// distinct definition once under its key, then the time each figure took.
+void printTable(std::ostream& out, const std::vector<FigureResult>& results);
+
+/// The same as a Markdown table (figure | quantity | thesis | measured | trials | def), then the
+/// definitions as a list (for docs/RESULTS.md).
+void printMarkdown(std::ostream& out, const std::vector<FigureResult>& results);
+
+/// CSV (RFC 4180 quoting) with the header figure,quantity,thesis,measured,unit,trials,definition.
+void writeCsv(std::ostream& out, const std::vector<ResultRow>& rows);
+/// @throws sensorplan::InputError "--csv PATH: ..." when the file cannot be written.
+void saveCsv(const std::string& path, const std::vector<ResultRow>& rows);
+
+/// Writes every picture of @p results as DIR/NAME.png and DIR/NAME.svg, creating @p dir.
+/// @return the files written. @throws sensorplan::InputError "--plots DIR: ..." when @p dir cannot
+/// be created or written.
+std::vector<std::string> writePictures(const std::vector<FigureResult>& results, const std::string& dir);
+
+/// Parses --trials: a decimal integer in [1, 1000000].
+/// @throws sensorplan::InputError "--trials \"TEXT\": ..." otherwise.
+std::size_t parseTrials(const std::string& text);
+/// Parses --seed: a decimal integer in [0, 2^64 - 1]. @throws sensorplan::InputError naming the value.
+std::uint64_t parseSeed(const std::string& text);
+/// Parses --threads: a decimal integer in [0, 256] (0 = one per core). @throws sensorplan::InputError.
+unsigned parseThreads(const std::string& text);
+
+}  // namespace sensorplan::eval

@@ -1,0 +1,34 @@
+#pragma once
+/// @file A picture of one 2-link arm exploration: task space and the two IK sheets (thesis figs. 4-3, 7-22).
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sensorplan/eval/DiscWorld.h"
+#include "sensorplan/graph/SheetGraph.h"
+#include "sensorplan/search/SearchResult.h"
+
+namespace sensorplan::viz {
+
+struct SheetPictureOptions {
+    std::vector<eval::Disc> discs;        ///< obstacles (task plane, m), drawn and used to shade colliding vertices
+    std::optional<std::size_t> goalCell;  ///< find-goal: the goal's task cell
+    std::string title;                    ///< top line; empty = none
+    std::string caption;                  ///< bottom line; empty = a summary of the result
+    int cellSize = 16;                    ///< px per task cell in each panel, >= 4
+};
+
+/// Three panels side by side: (1) the task space -- grid cells (cells without any IK solution
+/// light grey), the discs, the cells covered (any vertex of the cell visited), the arm drawn at the
+/// start configuration (solid) and at the end (dashed), the goal cell; (2) and (3) the elbow-up
+/// and elbow-down sheets laid out over the task cells -- missing vertices light grey, vertices in
+/// collision dark grey, visited vertices tinted with their visit counts, the path on the sheet
+/// (light to dark), elbow changes (cross edges) as diamonds, failed attempts as red marks.
+/// @throws sensorplan::InputError naming @p path for a bad extension or an unwritable path;
+///         std::invalid_argument for a graph that is not a 2-link sheet graph, a trajectory
+///         vertex outside it or cellSize < 4.
+void drawSheetExploration(const SheetGraph& graph, const SearchResult& result, const SheetPictureOptions& options,
+                          const std::string& path);
+
+}  // namespace sensorplan::viz

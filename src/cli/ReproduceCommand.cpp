@@ -1,0 +1,146 @@
+/// @file `sensorplan reproduce`: runs the ch. 7 experiments (sensorplan::eval) and prints the
+/// results table, JSON or CSV, and optionally writes the figures' plots.
+#include "ReproduceCommand.h"
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <mutex>
+#include <nlohmann/json.hpp>
+
+#include "sensorplan/Error.h"
+#include "sensorplan/eval/Experiments.h"
+#include "sensorplan/eval/Report.h"
+
+namespace sensorplan::cli {
+
+namespace {
+
+/// A one-line progress bar on stderr, redrawn at most every 100 ms and on completion.
+class ProgressBar {
+  public:
+    void update(const std::string& figure, std::size_t done, std::size_t total) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        const auto now = std::chrono::steady_clock::now();
+        if (done != total && figure == figure_ && now - last_ < std::chrono::milliseconds(100)) return;
+        last_ = now;
+        figure_ = figure;
+        constexpr int kWidth = 30;
+        const int filled = total ? static_cast<int>(kWidth * done / total) : kWidth;
+        std::fprintf(stderr, "\r%-9s [%s%s] %zu/%zu ", figure.c_str(), std::string(filled, '#').c_str(),
+                     std::string(kWidth - filled, '.').c_str(), done, total);
+        if (done == total) std::fprintf(stderr, "\n");
+        std::fflush(stderr);
+    }
+
+  private:
+    std::mutex mutex_;
+    std::string figure_;
+    std::chrono::steady_clock::time_point last_{};
+};
+
+nlohmann::json toJson(const std::vector<eval::ResultRow>& rows) {
+    nlohmann::json array = nlohmann::json::array();
+    for (const eval::ResultRow& r : rows)
+        array.push_back({{"figure", r.figure},
+                         {"quantity", r.quantity},
+                         {"thesis", r.thesis.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.thesis)},
+                         {"measured", r.measured},
+                         {"unit", r.unit},
+                         {"trials", r.trials},
+                         {"definition", r.definition}});
+    return array;
+}
+
+class ReproduceCommand : public Command {
+  public:
+    CLI::App* add(CLI::App& app) override {
+        std::string figures;
+        for (const eval::FigureInfo& f : eval::figureCatalogue())
+            figures += "  " + f.id + std::string(6 - f.id.size(), ' ') + f.title + " (" + std::to_string(f.trials) +
+                       " trials)\n";
+        sub_ = app.add_subcommand("reproduce",
+                                  "The thesis's chapter 7 experiments (OSP, P-DFS, DFS; grids and the 2-link arm), "
+                                  "thesis value beside measured value");
+        sub_->add_option("--figure", figures_, "A figure to reproduce, e.g. 7-11; repeat for several (default: all)");
+        trialsOption_ = sub_->add_option("--trials", trials_,
+                                         "Trials per problem set for every figure, 1..1000000 (default: the thesis's "
+                                         "750 or 1000)");
+        sub_->add_option("--seed", seed_,
+                         "Seed of the random problems, 0..2^64-1 (default 1); same seed, same numbers");
+        sub_->add_option("--threads", threads_, "Worker threads, 0 = one per core (default 0)");
+        sub_->add_flag("--json", json_, "Print the rows as one JSON array instead of the table");
+        sub_->add_flag("--markdown", markdown_, "Print the table as Markdown (for docs/RESULTS.md)");
+        csvOption_ = sub_->add_option("--csv", csv_, "Write the rows to this CSV file instead of printing the table");
+        sub_->add_option("--plots", plots_, "Write each figure's plots as PNG and SVG into this directory");
+        sub_->footer("Figures:\n" + figures +
+                     "\nRow fields: figure, quantity, thesis (the thesis's value, null when it gives none), measured\n"
+                     "(a number in unit), unit, trials, definition (how the number is computed and which problems\n"
+                     "count). A progress bar is drawn on stderr when stderr is a terminal.\n"
+                     "Errors (unknown figure, bad --trials, --seed, unwritable --csv or --plots) exit with code 2.");
+        return sub_;
+    }
+
+    int run() override {
+        eval::RunConfig config;
+        if (trialsOption_->count() > 0) config.trials = eval::parseTrials(trials_);
+        config.seed = eval::parseSeed(seed_);
+        config.threads = eval::parseThreads(threads_);
+        if (json_ && csvOption_->count() > 0)
+            throw InputError("--json and --csv \"" + csv_ + "\": choose one output (the JSON goes to stdout)");
+        if (markdown_ && (json_ || csvOption_->count() > 0))
+            throw InputError(std::string("--markdown and ") + (json_ ? "--json" : "--csv \"" + csv_ + "\"") +
+                             ": choose one output");
+        for (const std::string& id : figures_)
+            if (!eval::findFigure(id)) {
+                std::string known;
+                for (const eval::FigureInfo& f : eval::figureCatalogue()) known += (known.empty() ? "" : ", ") + f.id;
+                throw InputError("--figure \"" + id + "\": unknown figure; known figures: " + known);
+            }
+        ProgressBar bar;
+        if (isatty(STDERR_FILENO))
+            config.progress = [&bar](const std::string& f, std::size_t d, std::size_t t) { bar.update(f, d, t); };
+
+        const std::vector<eval::FigureResult> results = eval::runFigures(figures_, config);
+        const std::vector<eval::ResultRow> rows = eval::allRows(results);
+        if (!plots_.empty()) {
+            const std::vector<std::string> written = eval::writePictures(results, plots_);
+            if (!json_) std::cerr << "wrote " << written.size() << " files into " << plots_ << '\n';
+        }
+        if (json_) {
+            std::cout << toJson(rows).dump(2) << '\n';
+        } else if (markdown_) {
+            eval::printMarkdown(std::cout, results);
+        } else if (csvOption_->count() > 0) {
+            eval::saveCsv(csv_, rows);
+        } else {
+            eval::printTable(std::cout, results);
+        }
+        std::cout.flush();
+        return std::cout ? 0 : 1;
+    }
+
+  private:
+    CLI::App* sub_ = nullptr;
+    CLI::Option* trialsOption_ = nullptr;
+    CLI::Option* csvOption_ = nullptr;
+    std::vector<std::string> figures_;
+    std::string trials_;
+    std::string seed_ = "1";
+    std::string threads_ = "0";
+    bool json_ = false;
+    bool markdown_ = false;
+    std::string csv_;
+    std::string plots_;
+};
+
+}  // namespace
+
+std::unique_ptr<Command> makeReproduceCommand() {
+    return std::make_unique<ReproduceCommand>();
+}
+
+}  // namespace sensorplan::cli

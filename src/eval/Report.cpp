@@ -1,0 +1,205 @@
+#include "sensorplan/eval/Report.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <ostream>
+
+#include "sensorplan/Error.h"
+
+namespace sensorplan::eval {
+
+std::vector<ResultRow> allRows(const std::vector<FigureResult>& results) {
+    std::vector<ResultRow> rows;
+    for (const FigureResult& r : results) rows.insert(rows.end(), r.rows.begin(), r.rows.end());
+    return rows;
+}
+
+namespace {
+
+/// Each distinct definition gets a key d1, d2, ... in order of appearance.
+struct Keyed {
+    std::vector<std::string> keys;                                 // per row
+    std::vector<std::pair<std::string, std::string>> definitions;  // (key, text) in order
+};
+
+Keyed keyDefinitions(const std::vector<ResultRow>& rows) {
+    Keyed k;
+    std::map<std::string, std::string> keyOf;
+    for (const ResultRow& r : rows) {
+        auto it = keyOf.find(r.definition);
+        if (it == keyOf.end()) {
+            it = keyOf.emplace(r.definition, "d" + std::to_string(keyOf.size() + 1)).first;
+            k.definitions.emplace_back(it->second, r.definition);
+        }
+        k.keys.push_back(it->second);
+    }
+    return k;
+}
+
+std::string measuredWithUnit(const ResultRow& r) {
+    std::string measured = formatMeasured(r);
+    if (r.unit != "%" && r.unit != "x" && r.unit != "% of problems" && r.unit != "+/-%" && !r.unit.empty())
+        measured += " " + r.unit;
+    return measured;
+}
+
+void printTimes(std::ostream& out, const std::vector<FigureResult>& results) {
+    out << "\nTime per figure (wall clock):";
+    for (const FigureResult& r : results) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, " %s %.1f s;", r.info.id.c_str(), r.seconds);
+        out << buf;
+    }
+    out << '\n';
+}
+
+std::string markdownEscape(const std::string& s) {
+    std::string e;
+    for (char c : s) e += c == '|' ? std::string("\\|") : c == '\n' ? std::string(" ") : std::string(1, c);
+    return e;
+}
+
+}  // namespace
+
+void printMarkdown(std::ostream& out, const std::vector<FigureResult>& results) {
+    const std::vector<ResultRow> rows = allRows(results);
+    const Keyed k = keyDefinitions(rows);
+    out << "| figure | quantity | thesis | measured | trials | def |\n|---|---|---|---:|---:|---|\n";
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        const ResultRow& r = rows[i];
+        out << "| " << r.figure << " | " << markdownEscape(r.quantity) << " | "
+            << (r.thesis.empty() ? "-" : markdownEscape(r.thesis)) << " | " << measuredWithUnit(r) << " | " << r.trials
+            << " | " << k.keys[i] << " |\n";
+    }
+    out << "\nDefinitions:\n\n";
+    for (const auto& [key, text] : k.definitions) out << "- **" << key << "**: " << markdownEscape(text) << '\n';
+    printTimes(out, results);
+}
+
+void printTable(std::ostream& out, const std::vector<FigureResult>& results) {
+    const std::vector<ResultRow> rows = allRows(results);
+    const Keyed k = keyDefinitions(rows);
+    const std::vector<std::string> head{"figure", "quantity", "thesis", "measured", "trials", "def"};
+    std::vector<std::vector<std::string>> cells;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        const ResultRow& r = rows[i];
+        cells.push_back({r.figure, r.quantity, r.thesis.empty() ? "-" : r.thesis, measuredWithUnit(r),
+                         std::to_string(r.trials), k.keys[i]});
+    }
+    std::vector<std::size_t> width(head.size());
+    for (std::size_t c = 0; c < head.size(); ++c) {
+        width[c] = head[c].size();
+        for (const auto& row : cells) width[c] = std::max(width[c], row[c].size());
+    }
+    const auto line = [&](const std::vector<std::string>& row) {
+        std::string s;
+        for (std::size_t c = 0; c < row.size(); ++c) {
+            const bool right = c == 3 || c == 4;
+            const std::string pad(width[c] - row[c].size(), ' ');
+            s += right ? pad + row[c] : row[c] + (c + 1 < row.size() ? pad : "");
+            if (c + 1 < row.size()) s += "  ";
+        }
+        out << s << '\n';
+    };
+    line(head);
+    std::size_t total = 0;
+    for (std::size_t w : width) total += w + 2;
+    out << std::string(total - 2, '-') << '\n';
+    std::string last;
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+        if (!last.empty() && cells[i][0] != last) out << '\n';
+        last = cells[i][0];
+        line(cells[i]);
+    }
+    out << "\nDefinitions:\n";
+    for (const auto& [key, text] : k.definitions) out << "  " << key << ": " << text << '\n';
+    printTimes(out, results);
+}
+
+namespace {
+std::string csvField(const std::string& s) {
+    if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+    std::string q = "\"";
+    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return q + "\"";
+}
+}  // namespace
+
+void writeCsv(std::ostream& out, const std::vector<ResultRow>& rows) {
+    out << "figure,quantity,thesis,measured,unit,trials,definition\n";
+    for (const ResultRow& r : rows) {
+        char measured[64];
+        std::snprintf(measured, sizeof measured, "%.10g", r.measured);
+        out << csvField(r.figure) << ',' << csvField(r.quantity) << ',' << csvField(r.thesis) << ',' << measured << ','
+            << csvField(r.unit) << ',' << r.trials << ',' << csvField(r.definition) << '\n';
+    }
+}
+
+void saveCsv(const std::string& path, const std::vector<ResultRow>& rows) {
+    std::ofstream file(path, std::ios::binary);
+    if (!file) throw InputError("--csv \"" + path + "\": cannot open the file for writing");
+    writeCsv(file, rows);
+    file.flush();
+    if (!file) throw InputError("--csv \"" + path + "\": writing failed");
+}
+
+std::vector<std::string> writePictures(const std::vector<FigureResult>& results, const std::string& dir) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec || !std::filesystem::is_directory(dir))
+        throw InputError("--plots \"" + dir + "\": cannot create the directory" +
+                         (ec ? " (" + ec.message() + ")" : ""));
+    std::vector<std::string> written;
+    for (const FigureResult& r : results)
+        for (const FigurePicture& p : r.pictures)
+            for (const char* ext : {".png", ".svg"}) {
+                const std::string path = (std::filesystem::path(dir) / (p.name + ext)).string();
+                try {
+                    p.draw(path);
+                } catch (const InputError& e) {
+                    throw InputError("--plots \"" + dir + "\": " + e.what());
+                }
+                written.push_back(path);
+            }
+    return written;
+}
+
+namespace {
+bool parseUnsigned(const std::string& text, std::uint64_t& value) {
+    value = 0;
+    if (text.empty() || text.size() > 20) return false;
+    for (char c : text) {
+        if (c < '0' || c > '9') return false;
+        const auto digit = static_cast<std::uint64_t>(c - '0');
+        if (value > (UINT64_MAX - digit) / 10) return false;
+        value = value * 10 + digit;
+    }
+    return true;
+}
+}  // namespace
+
+std::size_t parseTrials(const std::string& text) {
+    std::uint64_t v = 0;
+    if (!parseUnsigned(text, v) || v < 1 || v > 1000000)
+        throw InputError("--trials \"" + text + "\": expected a whole number of trials from 1 to 1000000");
+    return static_cast<std::size_t>(v);
+}
+
+std::uint64_t parseSeed(const std::string& text) {
+    std::uint64_t v = 0;
+    if (!parseUnsigned(text, v))
+        throw InputError("--seed \"" + text + "\": expected an integer from 0 to 18446744073709551615");
+    return v;
+}
+
+unsigned parseThreads(const std::string& text) {
+    std::uint64_t v = 0;
+    if (!parseUnsigned(text, v) || v > 256)
+        throw InputError("--threads \"" + text + "\": expected an integer from 0 (one per core) to 256");
+    return static_cast<unsigned>(v);
+}
+
+}  // namespace sensorplan::eval

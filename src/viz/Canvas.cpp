@@ -1,0 +1,162 @@
+#include "Canvas.h"
+
+#include <cairo-svg.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+
+#include "sensorplan/Error.h"
+
+namespace sensorplan::viz {
+
+ImageFormat imageFormatOf(const std::string& path) {
+    const auto dot = path.find_last_of('.');
+    std::string ext = dot == std::string::npos ? "" : path.substr(dot);
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    if (ext == ".png") return ImageFormat::Png;
+    if (ext == ".svg") return ImageFormat::Svg;
+    throw InputError("picture \"" + path + "\": unknown image format \"" + ext +
+                     "\"; the file name must end in .png or .svg");
+}
+
+Canvas::Canvas(const std::string& path, int width, int height)
+    : path_(path), format_(imageFormatOf(path)), width_(width), height_(height) {
+    surface_ = format_ == ImageFormat::Png ? cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height)
+                                           : cairo_svg_surface_create(path.c_str(), width, height);
+    cr_ = cairo_create(surface_);
+    cairo_set_line_cap(cr_, CAIRO_LINE_CAP_ROUND);
+    cairo_set_line_join(cr_, CAIRO_LINE_JOIN_ROUND);
+}
+
+Canvas::~Canvas() {
+    if (cr_) cairo_destroy(cr_);
+    if (surface_) {
+        if (!finished_) cairo_surface_finish(surface_);
+        cairo_surface_destroy(surface_);
+    }
+}
+
+void Canvas::setColor(const Color& c) {
+    cairo_set_source_rgba(cr_, c.r, c.g, c.b, c.a);
+}
+
+void Canvas::fillBackground(const Color& c) {
+    rect(0, 0, width_, height_, c);
+}
+
+void Canvas::line(double x0, double y0, double x1, double y1, double width, const Color& c, bool dashed) {
+    setColor(c);
+    cairo_set_line_width(cr_, width);
+    if (dashed) {
+        const double dash[] = {5.0, 4.0};
+        cairo_set_dash(cr_, dash, 2, 0.0);
+    }
+    cairo_move_to(cr_, x0, y0);
+    cairo_line_to(cr_, x1, y1);
+    cairo_stroke(cr_);
+    if (dashed) cairo_set_dash(cr_, nullptr, 0, 0.0);
+}
+
+void Canvas::rect(double x, double y, double w, double h, const Color& fill) {
+    setColor(fill);
+    cairo_rectangle(cr_, x, y, w, h);
+    cairo_fill(cr_);
+}
+
+void Canvas::rectOutline(double x, double y, double w, double h, double lineWidth, const Color& c) {
+    setColor(c);
+    cairo_set_line_width(cr_, lineWidth);
+    cairo_rectangle(cr_, x, y, w, h);
+    cairo_stroke(cr_);
+}
+
+void Canvas::circle(double x, double y, double r, const Color& c, bool hollow) {
+    setColor(c);
+    cairo_new_sub_path(cr_);
+    cairo_arc(cr_, x, y, r, 0.0, 6.283185307179586);
+    if (hollow) {
+        cairo_set_line_width(cr_, std::max(1.0, r / 2.5));
+        cairo_stroke(cr_);
+    } else {
+        cairo_fill(cr_);
+    }
+}
+
+void Canvas::arrowHead(double x, double y, double dx, double dy, double size, const Color& c) {
+    const double len = std::hypot(dx, dy);
+    if (len <= 0.0) return;
+    const double ux = dx / len, uy = dy / len;
+    setColor(c);
+    cairo_move_to(cr_, x + ux * size * 0.6, y + uy * size * 0.6);
+    cairo_line_to(cr_, x - ux * size * 0.6 - uy * size * 0.45, y - uy * size * 0.6 + ux * size * 0.45);
+    cairo_line_to(cr_, x - ux * size * 0.6 + uy * size * 0.45, y - uy * size * 0.6 - ux * size * 0.45);
+    cairo_close_path(cr_);
+    cairo_fill(cr_);
+}
+
+namespace {
+void selectFont(cairo_t* cr, double size, bool bold) {
+    cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL,
+                           bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_set_font_size(cr, size);
+}
+}  // namespace
+
+double Canvas::textWidth(const std::string& text, double size, bool bold) {
+    selectFont(cr_, size, bold);
+    cairo_text_extents_t ext;
+    cairo_text_extents(cr_, text.c_str(), &ext);
+    return ext.x_advance;
+}
+
+double Canvas::measureText(const std::string& text, double size, bool bold) {
+    cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
+    cairo_t* cr = cairo_create(surface);
+    selectFont(cr, size, bold);
+    cairo_text_extents_t ext;
+    cairo_text_extents(cr, text.c_str(), &ext);
+    cairo_destroy(cr);
+    cairo_surface_destroy(surface);
+    return ext.x_advance;
+}
+
+void Canvas::text(double x, double y, const std::string& text, double size, const Color& c, HAlign h, VAlign v,
+                  bool bold, double angle) {
+    selectFont(cr_, size, bold);
+    cairo_text_extents_t ext;
+    cairo_text_extents(cr_, text.c_str(), &ext);
+    cairo_font_extents_t font;
+    cairo_font_extents(cr_, &font);
+    double ox = 0.0, oy = 0.0;
+    if (h == HAlign::Center) ox = -ext.x_advance / 2.0;
+    if (h == HAlign::Right) ox = -ext.x_advance;
+    if (v == VAlign::Top) oy = font.ascent;
+    if (v == VAlign::Middle) oy = (font.ascent - font.descent) / 2.0;
+    cairo_save(cr_);
+    cairo_translate(cr_, x, y);
+    cairo_rotate(cr_, angle);
+    setColor(c);
+    cairo_move_to(cr_, ox, oy);
+    cairo_show_text(cr_, text.c_str());
+    cairo_restore(cr_);
+}
+
+void Canvas::finish() {
+    cairo_surface_flush(surface_);
+    cairo_status_t status = cairo_status(cr_);
+    if (status == CAIRO_STATUS_SUCCESS) {
+        if (format_ == ImageFormat::Png) {
+            status = cairo_surface_write_to_png(surface_, path_.c_str());
+            cairo_surface_finish(surface_);
+        } else {
+            cairo_surface_finish(surface_);
+            status = cairo_surface_status(surface_);
+        }
+    }
+    finished_ = true;
+    if (status != CAIRO_STATUS_SUCCESS)
+        throw InputError("picture \"" + path_ + "\": cannot write the file (" + cairo_status_to_string(status) + ")");
+}
+
+}  // namespace sensorplan::viz

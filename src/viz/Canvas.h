@@ -1,0 +1,55 @@
+#pragma once
+// Private to sensorplan_viz: a cairo drawing target (PNG image surface or SVG surface) with the
+// few primitives the plots and pictures need. cairo stays out of the public headers.
+#include <cairo.h>
+
+#include <string>
+
+#include "sensorplan/viz/Image.h"
+
+namespace sensorplan::viz {
+
+enum class HAlign { Left, Center, Right };
+enum class VAlign { Top, Middle, Bottom };
+
+class Canvas {
+  public:
+    /// @throws InputError naming @p path for an extension other than .png / .svg.
+    Canvas(const std::string& path, int width, int height);
+    ~Canvas();
+    Canvas(const Canvas&) = delete;
+    Canvas& operator=(const Canvas&) = delete;
+
+    cairo_t* cr() { return cr_; }
+    int width() const { return width_; }
+    int height() const { return height_; }
+
+    void setColor(const Color& c);
+    void fillBackground(const Color& c);
+    void line(double x0, double y0, double x1, double y1, double width, const Color& c, bool dashed = false);
+    void rect(double x, double y, double w, double h, const Color& fill);
+    void rectOutline(double x, double y, double w, double h, double lineWidth, const Color& c);
+    void circle(double x, double y, double r, const Color& c, bool hollow = false);
+    /// An arrowhead at (x, y) pointing along (dx, dy).
+    void arrowHead(double x, double y, double dx, double dy, double size, const Color& c);
+    /// Draws @p text anchored at (x, y); @p angle in rad (counter-clockwise on screen = negative).
+    void text(double x, double y, const std::string& text, double size, const Color& c, HAlign h = HAlign::Left,
+              VAlign v = VAlign::Bottom, bool bold = false, double angle = 0.0);
+    double textWidth(const std::string& text, double size, bool bold = false);
+    /// Width of @p text without a canvas (to size a picture before drawing it).
+    static double measureText(const std::string& text, double size, bool bold = false);
+
+    /// Writes the file (PNG) or completes it (SVG).
+    /// @throws InputError naming the path when it cannot be written.
+    void finish();
+
+  private:
+    std::string path_;
+    ImageFormat format_;
+    int width_, height_;
+    cairo_surface_t* surface_ = nullptr;
+    cairo_t* cr_ = nullptr;
+    bool finished_ = false;
+};
+
+}  // namespace sensorplan::viz

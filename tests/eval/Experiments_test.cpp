@@ -1,0 +1,176 @@
+// The ch. 7 experiment engine: catalogue, row fields, --trials, determinism per seed and thread count.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "sensorplan/Error.h"
+#include "sensorplan/eval/Experiments.h"
+
+namespace sensorplan::eval {
+namespace {
+
+RunConfig small(std::size_t trials, std::uint64_t seed = 1, unsigned threads = 2) {
+    RunConfig c;
+    c.trials = trials;
+    c.seed = seed;
+    c.threads = threads;
+    return c;
+}
+
+TEST(Experiments, CatalogueHoldsEveryFigureOfTheBrief) {
+    for (const char* id : {"7-1", "7-2", "7-3", "7-4", "7-10", "7-11", "7-12", "7-15", "7-16", "7-17", "7-18", "7-19",
+                           "7-20", "7-21", "7-22", "7-23"}) {
+        const FigureInfo* f = findFigure(id);
+        ASSERT_NE(f, nullptr) << id;
+        EXPECT_EQ(f->trials, std::string(id) == "7-3" || std::string(id) == "7-4" ? 750u : 1000u) << id;
+        EXPECT_FALSE(f->title.empty());
+    }
+    EXPECT_EQ(findFigure("7-5"), nullptr);
+}
+
+TEST(Experiments, UnknownFigureThrowsNamingIt) {
+    try {
+        runFigures({"7-11", "7-99"}, small(2));
+        FAIL() << "no throw";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("7-99"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("7-11"), std::string::npos) << "lists the known ids: " << e.what();
+    }
+    EXPECT_THROW(runFigures({"7-11"}, small(0)), std::invalid_argument);
+}
+
+// Every figure, 3 trials each: every row has its fields, the headline rows carry the thesis value.
+TEST(Experiments, EveryFigureGivesCompleteRows) {
+    std::atomic<std::size_t> progressCalls{0};
+    RunConfig config = small(3);
+    config.progress = [&](const std::string& figure, std::size_t done, std::size_t total) {
+        EXPECT_FALSE(figure.empty());
+        EXPECT_LE(done, total);
+        ++progressCalls;
+    };
+    const std::vector<FigureResult> results = runFigures({}, config);
+    ASSERT_EQ(results.size(), figureCatalogue().size());
+    EXPECT_GT(progressCalls.load(), 0u);
+    for (std::size_t i = 0; i < results.size(); ++i) {
+        const FigureResult& r = results[i];
+        EXPECT_EQ(r.info.id, figureCatalogue()[i].id);
+        ASSERT_FALSE(r.rows.empty()) << r.info.id;
+        for (const ResultRow& row : r.rows) {
+            EXPECT_EQ(row.figure, r.info.id);
+            EXPECT_FALSE(row.quantity.empty()) << r.info.id;
+            EXPECT_FALSE(row.definition.empty()) << r.info.id << " " << row.quantity;
+            EXPECT_GT(row.trials, 0u) << r.info.id << " " << row.quantity;
+            EXPECT_TRUE(std::isfinite(row.measured)) << r.info.id << " " << row.quantity;
+            EXPECT_FALSE(formatMeasured(row).empty());
+        }
+    }
+    const auto headline = [&](const std::string& id) {
+        for (const FigureResult& r : results)
+            if (r.info.id == id) return r.rows.front();
+        return ResultRow{};
+    };
+    EXPECT_EQ(headline("7-11").thesis, "5.23%");
+    EXPECT_EQ(headline("7-19").thesis, "15.49%");
+    EXPECT_EQ(headline("7-22").thesis, "5.87%");
+    EXPECT_EQ(headline("7-23").thesis, "14.3%");
+    EXPECT_EQ(headline("7-11").unit, "%");
+    EXPECT_NE(headline("7-11").definition.find("failed attempts"), std::string::npos);
+    EXPECT_NE(headline("7-11").definition.find("reachable"), std::string::npos);
+}
+
+TEST(Experiments, TrialsOptionIsRespected) {
+    const std::vector<FigureResult> r = runFigures({"7-11", "7-1"}, small(7));
+    ASSERT_EQ(r.size(), 2u);  // catalogue order, whatever the order asked
+    EXPECT_EQ(r[0].info.id, "7-1");
+    EXPECT_EQ(r[1].info.id, "7-11");
+    for (const FigureResult& f : r)
+        for (const ResultRow& row : f.rows)
+            if (row.quantity.rfind("mean of per-problem", 0) != 0 &&
+                row.quantity.find("differently") == std::string::npos) {
+                EXPECT_EQ(row.trials, 7u) << f.info.id << " " << row.quantity;
+            }
+}
+
+std::vector<double> measured(const std::vector<FigureResult>& results) {
+    std::vector<double> v;
+    for (const FigureResult& r : results)
+        for (const ResultRow& row : r.rows) v.push_back(row.measured);
+    return v;
+}
+
+TEST(Experiments, SameSeedSameNumbersWhateverTheThreads) {
+    const std::vector<std::string> ids{"7-3", "7-11", "7-16", "7-17", "7-19", "7-21", "7-22"};
+    const auto one = measured(runFigures(ids, small(12, 42, 1)));
+    const auto two = measured(runFigures(ids, small(12, 42, 2)));
+    const auto four = measured(runFigures(ids, small(12, 42, 4)));
+    EXPECT_EQ(one, two);
+    EXPECT_EQ(one, four);
+    // Another seed draws other problems (the row count may differ: 7-17 lists only non-empty bins).
+    const auto headlines = [](const std::vector<FigureResult>& results) {
+        std::vector<double> v;
+        for (const FigureResult& r : results) v.push_back(r.rows.front().measured);
+        return v;
+    };
+    EXPECT_NE(headlines(runFigures(ids, small(12, 43, 2))), headlines(runFigures(ids, small(12, 42, 2))));
+}
+
+TEST(Experiments, MarkingRowsAreConsistent) {
+    const std::vector<FigureResult> r = runFigures({"7-1", "7-2"}, small(4));
+    ASSERT_EQ(r.size(), 2u);
+    for (const ResultRow& row : r[0].rows) {
+        if (row.quantity.find("differently") != std::string::npos) {
+            EXPECT_EQ(row.measured, 0.0) << "scratch and incremental marks must agree";
+        } else {
+            EXPECT_GE(row.measured, 1.0) << row.quantity << ": incremental marking never marks more";
+        }
+    }
+    EXPECT_EQ(r[0].rows.front().thesis, "~20x");
+}
+
+TEST(Experiments, PicturesDraw) {
+    const std::vector<FigureResult> r = runFigures({"7-11", "7-17", "7-6"}, small(5));
+    const auto dir = std::filesystem::temp_directory_path() / "sensorplan_eval_pictures";
+    std::filesystem::create_directories(dir);
+    std::set<std::string> names;
+    for (const FigureResult& f : r)
+        for (const FigurePicture& p : f.pictures) {
+            names.insert(p.name);
+            const auto path = (dir / (p.name + ".png")).string();
+            p.draw(path);
+            std::ifstream in(path, std::ios::binary);
+            char sig[8] = {};
+            in.read(sig, 8);
+            EXPECT_EQ(std::string(sig + 1, 3), "PNG") << path;
+        }
+    EXPECT_TRUE(names.count("fig7-11"));
+    EXPECT_TRUE(names.count("fig7-17"));
+    EXPECT_TRUE(names.count("fig7-17-scatter"));
+    std::filesystem::remove_all(dir);
+}
+
+TEST(ParallelFor, RunsEveryIndexOnceAndRethrows) {
+    std::vector<std::atomic<int>> hits(1000);
+    std::size_t lastDone = 0;
+    parallelFor(
+        hits.size(), 3, [&](std::size_t i) { ++hits[i]; },
+        [&](std::size_t done, std::size_t total) {
+            EXPECT_EQ(total, 1000u);
+            EXPECT_EQ(done, lastDone + 1);  // calls are serialised and in order
+            lastDone = done;
+        });
+    for (const auto& h : hits) EXPECT_EQ(h.load(), 1);
+    EXPECT_EQ(lastDone, 1000u);
+    EXPECT_THROW(parallelFor(100, 2,
+                             [](std::size_t i) {
+                                 if (i == 37) throw std::runtime_error("trial 37");
+                             }),
+                 std::runtime_error);
+    parallelFor(0, 2, [](std::size_t) { FAIL(); });
+}
+
+}  // namespace
+}  // namespace sensorplan::eval

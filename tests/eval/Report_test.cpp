@@ -1,0 +1,87 @@
+// Output of `sensorplan reproduce`: option parsing, CSV, the table, pictures into a directory.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "sensorplan/Error.h"
+#include "sensorplan/eval/Report.h"
+
+namespace sensorplan::eval {
+namespace {
+
+template <class F>
+std::string inputError(F f) {
+    try {
+        f();
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST(Report, ParseTrials) {
+    EXPECT_EQ(parseTrials("1"), 1u);
+    EXPECT_EQ(parseTrials("750"), 750u);
+    EXPECT_EQ(parseTrials("1000000"), 1000000u);
+    for (const char* bad : {"0", "-1", "abc", "1e3", "", "12x", "1000001", " 5", "99999999999999999999999"}) {
+        const std::string msg = inputError([&] { parseTrials(bad); });
+        EXPECT_NE(msg.find("--trials"), std::string::npos) << bad;
+        EXPECT_NE(msg.find(std::string("\"") + bad + "\""), std::string::npos) << msg;
+    }
+}
+
+TEST(Report, ParseSeedAndThreads) {
+    EXPECT_EQ(parseSeed("0"), 0u);
+    EXPECT_EQ(parseSeed("18446744073709551615"), UINT64_MAX);
+    EXPECT_NE(inputError([] { parseSeed("18446744073709551616"); }).find("--seed"), std::string::npos);
+    EXPECT_NE(inputError([] { parseSeed("-3"); }).find("\"-3\""), std::string::npos);
+    EXPECT_EQ(parseThreads("0"), 0u);
+    EXPECT_EQ(parseThreads("8"), 8u);
+    EXPECT_NE(inputError([] { parseThreads("1000"); }).find("--threads"), std::string::npos);
+}
+
+std::vector<FigureResult> sample() {
+    FigureResult r;
+    r.info = {"7-11", "OSP vs P-DFS", 1000, "setup"};
+    r.rows.push_back({"7-11", "moves, \"quoted\", with commas", "5.23%", 4.5, "%", 1000, "line one\nline two"});
+    r.rows.push_back({"7-11", "mean OSP moves", "", 19.4, "moves", 1000, "plain"});
+    r.seconds = 1.5;
+    return {r};
+}
+
+TEST(Report, CsvQuotesFields) {
+    std::ostringstream out;
+    writeCsv(out, allRows(sample()));
+    const std::string csv = out.str();
+    EXPECT_EQ(csv.rfind("figure,quantity,thesis,measured,unit,trials,definition\n", 0), 0u);
+    EXPECT_NE(csv.find("7-11,\"moves, \"\"quoted\"\", with commas\",5.23%,4.5,%,1000,\"line one\nline two\""),
+              std::string::npos)
+        << csv;
+    EXPECT_NE(csv.find("7-11,mean OSP moves,,19.4,moves,1000,plain\n"), std::string::npos) << csv;
+}
+
+TEST(Report, TableShowsThesisBesideMeasured) {
+    std::ostringstream out;
+    printTable(out, sample());
+    const std::string t = out.str();
+    EXPECT_NE(t.find("5.23%"), std::string::npos);
+    EXPECT_NE(t.find("+4.50%"), std::string::npos);
+    EXPECT_NE(t.find("19.4 moves"), std::string::npos) << t;
+    EXPECT_NE(t.find("d1: line one"), std::string::npos);
+    EXPECT_NE(t.find("7-11 1.5 s"), std::string::npos);
+}
+
+TEST(Report, UnwritableTargetsNameThePath) {
+    const auto tmp = std::filesystem::temp_directory_path() / "sensorplan_report_test_file";
+    { std::ofstream(tmp) << "x"; }
+    const std::string underFile = (tmp / "sub").string();
+    EXPECT_NE(inputError([&] { writePictures(sample(), underFile); }).find(underFile), std::string::npos);
+    EXPECT_NE(inputError([&] { saveCsv(underFile + "/rows.csv", allRows(sample())); }).find(underFile),
+              std::string::npos);
+    std::filesystem::remove(tmp);
+}
+
+}  // namespace
+}  // namespace sensorplan::eval
