@@ -22,6 +22,8 @@ class CoverCommand : public Command {
         sub_->add_option("--marking", marking_, "incremental (ch. 6, default) or scratch");
         sub_->add_flag("--no-oracle", noOracle_, "Skip the reachability oracle (reachable_cells: null)");
         sub_->add_flag("--json", json_, "Print one JSON document instead of the summary");
+        sub_->add_option("--picture", picture_,
+                         "Also draw the run to FILE.png or FILE.svg: task space and both IK sheets (2-link arms)");
         sub_->footer(
             "Exit code 0 when the run ends; 2 for bad input (scene file, option or value).\n"
             "JSON fields: as `plan --json` (reached is null), plus covered_cells (distinct task cells the tool\n"
@@ -42,7 +44,9 @@ class CoverCommand : public Command {
         }
         spec.oracle = !noOracle_;
         const Scene scene = Scene::load(resolveScenePath(scene_));
+        spec.logAttempts = !picture_.empty();
         const SceneRunReport report = runScene(scene, spec);
+        if (!picture_.empty()) drawScenePicture(scene, report, picture_);
         if (json_)
             std::cout << toJson(report, scene).dump() << '\n';
         else
@@ -53,6 +57,7 @@ class CoverCommand : public Command {
 
   private:
     CLI::App* sub_ = nullptr;
+    std::string picture_;
     std::string scene_;
     std::string planner_ = "OSP";
     std::string marking_ = "incremental";

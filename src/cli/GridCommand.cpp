@@ -6,6 +6,7 @@
 #include "Command.h"
 #include "GridRun.h"
 #include "sensorplan/Error.h"
+#include "sensorplan/viz/GridPicture.h"
 
 namespace sensorplan::cli {
 
@@ -41,6 +42,9 @@ class GridCommand : public Command {
             sub_->add_option("--seed", seed_, "Seed of --preference random: an integer 0..2^64-1 (default 1)");
         sub_->add_flag("--json", json_, "Print one JSON document instead of the summary");
         sub_->add_flag("--log-moves", logMoves_, "Also list every attempted move (JSON: \"attempts\")");
+        sub_->add_option("--picture", picture_,
+                         "Also draw the exploration (grid, obstacles, closed edges found, path, visit counts, start, "
+                         "goal) to FILE.png or FILE.svg");
         sub_->footer(
             "Algorithms:\n" + algorithms +
             "\nJSON fields: algorithm, map, width, height, start [x,y], goals [[x,y]...], problem, marking, reached\n"
@@ -74,10 +78,22 @@ class GridCommand : public Command {
         if (seedOption_->count() > 0 && !(cellClosing && spec.preference == Preference::Random))
             throw InputError("--seed " + seed_ + ": only --algorithm cell-closing --preference random takes a seed");
         if (seedOption_->count() > 0) spec.seed = parseSeed(seed_);
-        spec.logMoves = logMoves_;
+        spec.logMoves = logMoves_ || !picture_.empty();  // the picture draws the closed edges found
+        if (!picture_.empty()) {
+            const std::string ext = picture_.size() > 4 ? picture_.substr(picture_.size() - 4) : "";
+            if (ext != ".png" && ext != ".svg")
+                throw InputError("--picture " + picture_ + ": the file name must end in .png or .svg");
+        }
 
         const MovingAiMap map = MovingAiMap::load(map_);
-        const GridRunReport report = runGrid(map, spec);
+        GridRunReport report = runGrid(map, spec);
+        if (!picture_.empty()) {
+            viz::GridPictureOptions o;
+            for (const Cell& g : spec.goals) o.goals.push_back(map.grid().id(g.x, g.y));
+            o.title = algorithm_ + " on " + map_;
+            viz::drawGridExploration(map.grid(), report.result, o, picture_);
+            report.spec.logMoves = logMoves_;
+        }
         if (json_)
             std::cout << toJson(report, map).dump() << '\n';
         else
@@ -115,6 +131,7 @@ class GridCommand : public Command {
     CLI::Option* preferenceOption_ = nullptr;
     CLI::Option* seedOption_ = nullptr;
     std::string map_;
+    std::string picture_;
     std::string algorithm_;
     std::string start_;
     std::vector<std::string> goals_;

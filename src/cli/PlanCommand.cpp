@@ -32,6 +32,8 @@ class PlanCommand : public Command {
         sub_->add_option("--time", time_, "Time limit of OMPL's planners, seconds (> 0)")->default_val(10.0);
         sub_->add_option("--marking", marking_, "incremental (ch. 6, default) or scratch");
         sub_->add_flag("--json", json_, "Print one JSON document instead of the summary");
+        sub_->add_option("--picture", picture_,
+                         "Also draw the run to FILE.png or FILE.svg: task space and both IK sheets (2-link arms)");
         sub_->footer(
             "The goal is the scene's goal: every arm solution of its task cell is a goal vertex (one goal group).\n"
             "Exit code 0 when the run ends, whether the goal was reached (reached: true) or proved unreachable\n"
@@ -68,7 +70,9 @@ class PlanCommand : public Command {
         const Scene scene = Scene::load(resolveScenePath(scene_));
         if (!scene.hasGoal())
             throw InputError(scene.path() + ": the scene has no goal; plan needs one (cover does not)");
+        spec.logAttempts = !picture_.empty();
         const SceneRunReport report = runScene(scene, spec);
+        if (!picture_.empty()) drawScenePicture(scene, report, picture_);
         if (json_)
             std::cout << toJson(report, scene).dump() << '\n';
         else
@@ -145,6 +149,7 @@ class PlanCommand : public Command {
 
     double time_ = 10.0;
     CLI::App* sub_ = nullptr;
+    std::string picture_;
     std::string scene_;
     std::string planner_ = "OSP";
     std::string marking_ = "incremental";

@@ -1,5 +1,7 @@
 #include "SceneRun.h"
 
+#include "sensorplan/viz/SheetPicture.h"
+
 #include <algorithm>
 #include <cctype>
 #include <chrono>
@@ -81,6 +83,7 @@ SceneRunReport runScene(const Scene& scene, const SceneRunSpec& spec) {
     Problem problem = spec.kind == ProblemKind::FindGoal ? scene.findGoalProblem() : scene.coverGoalProblem();
     SearchOptions options;
     options.marking = spec.marking;
+    options.logAttempts = spec.logAttempts;
     ArmSensor sensor(scene);
     const CheckCounters before = scene.world().counters();
     const auto t0 = std::chrono::steady_clock::now();
@@ -167,6 +170,18 @@ void printSummary(std::ostream& out, const SceneRunReport& report, const Scene& 
                   static_cast<unsigned long long>(r.marks), static_cast<unsigned long long>(report.motionChecks),
                   static_cast<unsigned long long>(report.stateChecks), r.planSeconds, report.wallSeconds);
     out << line;
+}
+
+void drawScenePicture(const Scene& scene, const SceneRunReport& report, const std::string& path) {
+    const SheetGraph* sheets = scene.sheetGraph();
+    if (sheets == nullptr || sheets->arm().dof() != 2)
+        throw InputError("--picture " + path + ": pictures are drawn for 2-link arms on sheet graphs only; " +
+                         scene.path() + " is not one");
+    viz::SheetPictureOptions o;
+    o.title = scene.name() + ": " + toString(report.spec.planner) +
+              (report.spec.kind == ProblemKind::CoverGoal ? " cover-goal" : " find-goal");
+    if (report.spec.kind == ProblemKind::FindGoal && scene.hasGoal()) o.goalCell = scene.goal().cell;
+    viz::drawSheetExploration(*sheets, report.result, o, path);
 }
 
 }  // namespace sensorplan::cli

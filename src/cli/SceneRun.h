@@ -45,6 +45,8 @@ struct SceneRunSpec {
     MarkingKind marking = MarkingKind::Incremental;
     /// Also run the reachability oracle (after the search, so its checks are not counted).
     bool oracle = false;
+    /// Keep every attempt in result.attempts (pictures draw the failed ones).
+    bool logAttempts = false;
 };
 
 /// What one run did.
@@ -68,6 +70,11 @@ SceneRunReport runScene(const Scene& scene, const SceneRunSpec& spec);
 /// plan_seconds, wall_seconds, trajectory [[q...]...]; cover adds covered_cells, reachable_cells,
 /// mapped_cells.
 nlohmann::ordered_json toJson(const SceneRunReport& report, const Scene& scene);
+
+/// Draws a 2-link arm's run (task space and both IK sheets, viz::drawSheetExploration) to @p path
+/// (.png or .svg). @throws InputError naming --picture when the scene is not a 2-link sheet graph
+/// or the file cannot be written.
+void drawScenePicture(const Scene& scene, const SceneRunReport& report, const std::string& path);
 
 /// The short human-readable summary.
 void printSummary(std::ostream& out, const SceneRunReport& report, const Scene& scene);

@@ -3,6 +3,8 @@
 /// another on every kind of bundled map and on a generated 1000 x 1000 map.
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -375,6 +377,29 @@ GTEST_TEST(CliGridRun, Large1000x1000MapOspAndPdfs) {
         EXPECT_EQ(j["reached"], true) << a;
         EXPECT_GT(j["reachable"].get<int>(), 700000) << a;
     }
+}
+
+GTEST_TEST(CliGridPicture, DrawsPngAndSvgAndRefusesOtherExtensions) {
+    // A run with --picture writes an image the extension names; its JSON is unchanged (no attempts
+    // list unless --log-moves). Another extension is bad input: exit 2 naming the file.
+    for (const char* ext : {".png", ".svg"}) {
+        const std::string file = (cliScratch() / (std::string("exploration") + ext)).string();
+        const CliRun r = runCli({"grid", "--map", kRoom, "--algorithm", "pdfs", "--start", "1,1", "--goal", "30,30",
+                                 "--json", "--picture", file});
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        std::ifstream in(file, std::ios::binary);
+        std::string head(8, '\0');
+        in.read(&head[0], 8);
+        if (std::string(ext) == ".png")
+            EXPECT_EQ(head.substr(1, 3), "PNG");
+        else
+            EXPECT_NE(head.find("<?xml"), std::string::npos) << head;
+        EXPECT_EQ(r.out.find("\"attempts\""), std::string::npos);
+    }
+    const CliRun bad = runCli(
+        {"grid", "--map", kRoom, "--algorithm", "osp", "--start", "1,1", "--goal", "30,30", "--picture", "x.jpg"});
+    EXPECT_EQ(bad.exitCode, 2);
+    EXPECT_NE(bad.err.find("x.jpg"), std::string::npos) << bad.err;
 }
 
 }  // namespace
