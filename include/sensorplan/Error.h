@@ -8,7 +8,7 @@ namespace sensorplan {
 /// Bad input: a malformed map or scene, a missing mesh, a value out of range. The message names
 /// the file, the line or field, and the offending value. The CLI turns it into exit code 2.
 class InputError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 

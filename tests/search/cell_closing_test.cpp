@@ -4,6 +4,8 @@
 // unexplored-door counter step by step.
 #include <gtest/gtest.h>
 
+#include "common/GridFixtures.h"
+
 #include <algorithm>
 #include <cstdint>
 #include <cstdlib>
@@ -24,22 +26,11 @@ namespace {
 constexpr Preference kPreferences[] = {Preference::RightFrontLeftBack, Preference::NorthSouthWestEast,
                                        Preference::Random};
 
-// --- local oracle and grid generator -----------------------------------------------------------
+// --- oracle and grid generator -----------------------------------------------------------
 
-/// Cells reachable from @p start over passable edges (plain BFS on the true grid).
+/// The shared oracle: cells reachable from @p start over passable edges (plain BFS on the true grid).
 std::vector<char> reachable(const GridGraph& g, VertexId start) {
-    std::vector<char> seen(g.idBound(), 0);
-    std::vector<VertexId> queue{start}, nbrs;
-    seen[start] = 1;
-    for (std::size_t i = 0; i < queue.size(); ++i) {
-        g.trueNeighbors(queue[i], nbrs);
-        for (VertexId w : nbrs)
-            if (!seen[w]) {
-                seen[w] = 1;
-                queue.push_back(w);
-            }
-    }
-    return seen;
+    return testing::reachableSet(g, start);
 }
 
 /// A random grid with a free start cell: cells blocked with probability @p blocked, edges cut with
