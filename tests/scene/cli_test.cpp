@@ -2,6 +2,8 @@
 // the scene's own kinematics.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <sys/wait.h>
 #include <cstdio>
 #include <filesystem>
@@ -78,8 +80,12 @@ GTEST_TEST(CoverCli, TwoLinkSceneCoversEveryReachableCellWithOspAndPdfs) {
 }
 
 GTEST_TEST(PlanCli, OspReachesTheGoalInEveryBundledSceneButTheUnreachableOne) {
-    const std::vector<std::string> scenes = {"2link-boxes.yaml",   "2link-unreachable.yaml", "3link-boxes.yaml",
-                                             "scara-buckets.yaml", "conveyor-cleaning.yaml", "workcell-6dof.yaml"};
+    // Every *.yaml in environments/: those with "unreachable" in the name must be proved unreachable.
+    std::vector<std::string> scenes;
+    for (const auto& entry : std::filesystem::directory_iterator(SENSORPLAN_DATA_DIR))
+        if (entry.path().extension() == ".yaml") scenes.push_back(entry.path().filename().string());
+    std::sort(scenes.begin(), scenes.end());
+    ASSERT_GE(scenes.size(), 11u);
     for (const std::string& name : scenes) {
         SCOPED_TRACE(name);
         const CliResult r = runCli("plan --scene '" + scenePath(name) + "' --planner OSP --json");
@@ -99,8 +105,12 @@ GTEST_TEST(PlanCli, OspReachesTheGoalInEveryBundledSceneButTheUnreachableOne) {
         Eigen::VectorXd last(scene.dof());
         for (int i = 0; i < scene.dof(); ++i) last[i] = t.back()[i].get<double>();
         if (!unreachable) {
-            ASSERT_EQ(scene.goal().kind, SceneGoal::Kind::TaskPoint);
-            EXPECT_EQ(scene.taskCell(last), scene.goal().cell);
+            if (scene.goal().kind == SceneGoal::Kind::TaskPoint) {
+                EXPECT_EQ(scene.taskCell(last), scene.goal().cell);
+            } else {  // a joint goal: the run ends on the goal's vertex
+                ASSERT_EQ(scene.goal().kind, SceneGoal::Kind::Joints);
+                EXPECT_LT((last - scene.configuration(scene.goalVertices().front())).norm(), 1e-9);
+            }
             EXPECT_TRUE(scene.world().stateValid(last));
         } else {
             EXPECT_GT(j["failed_moves"].get<int>(), 0);
@@ -134,11 +144,18 @@ GTEST_TEST(PlanCli, TheSummaryWithoutJson) {
 
 GTEST_TEST(SceneCli, BadInputExitsWithCodeTwoAndAMessage) {
     const std::string scene = "'" + scenePath("2link-boxes.yaml") + "'";
-    CliResult r = runCli("plan --scene " + scene + " --planner RRT");
+    // plan takes OMPL's planners too (step 3), so an unknown name lists both kinds.
+    CliResult r = runCli("plan --scene " + scene + " --planner RRTfoo");
     EXPECT_EQ(r.exitCode, 2);
-    EXPECT_NE(r.err.find("\"RRT\""), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("OSP, PDFS, DFS"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("\"RRTfoo\""), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("OSP, PDFS, DFS, RRT, RRTConnect"), std::string::npos) << r.err;
     EXPECT_TRUE(r.out.empty());
+    r = runCli("plan --scene " + scene + " --planner RRTConnect --json --time 5");
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(jsonOf(r)["reached"], true);
+    r = runCli("plan --scene " + scene + " --planner RRTConnect --time -1");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("--time"), std::string::npos) << r.err;
 
     r = runCli("cover --scene " + scene + " --planner DFS");
     EXPECT_EQ(r.exitCode, 2);

@@ -112,8 +112,8 @@ class CoverGoalOracle : public ::testing::TestWithParam<Algorithm> {};
 
 TEST_P(CoverGoalOracle, VisitsExactlyTheReachableSet) {
     const Algorithm alg = GetParam();
-    const auto cases = makeCases(0xBEEF + static_cast<int>(alg), 12);
-    ASSERT_GT(cases.size(), 300u);
+    const auto cases = makeCases(0xBEEF + static_cast<int>(alg), 28);
+    ASSERT_GT(cases.size(), 1000u);
     for (const Case& c : cases) {
         for (MarkingKind marking : {MarkingKind::Incremental, MarkingKind::Scratch}) {
             GridSensor sensor(c.grid);
