@@ -21,7 +21,6 @@
 #include "sensorplan/planners/SensorBasedPlanner.h"
 #include "sensorplan/scene/SceneOracle.h"
 #include "sensorplan/viz/GridPicture.h"
-#include "sensorplan/viz/SheetPicture.h"
 
 namespace sensorplan::cli {
 
@@ -85,6 +84,7 @@ class DemoCommand : public Command {
                 SceneRunSpec spec;
                 spec.kind = kind;
                 spec.planner = planner;
+                spec.logAttempts = true;  // the pictures mark the failed attempts
                 const SceneRunReport r = runScene(scene, spec);
                 ArmRow row;
                 row.planner = toString(planner);
@@ -103,10 +103,7 @@ class DemoCommand : public Command {
                 if (const SheetGraph* sheets = scene.sheetGraph(); sheets && sheets->arm().dof() == 2) {
                     row.picture =
                         (fs::path(out_) / ("arm-" + row.problem + "-" + lower(row.planner) + ".png")).string();
-                    viz::SheetPictureOptions o;
-                    o.title = scene.name() + ": " + row.planner + " " + row.problem;
-                    if (kind == ProblemKind::FindGoal) o.goalCell = scene.goal().cell;
-                    viz::drawSheetExploration(*sheets, r.result, o, row.picture);
+                    drawScenePicture(scene, r, row.picture);
                 }
                 rows.push_back(row);
             }

@@ -181,6 +181,11 @@ void drawScenePicture(const Scene& scene, const SceneRunReport& report, const st
     o.title = scene.name() + ": " + toString(report.spec.planner) +
               (report.spec.kind == ProblemKind::CoverGoal ? " cover-goal" : " find-goal");
     if (report.spec.kind == ProblemKind::FindGoal && scene.hasGoal()) o.goalCell = scene.goal().cell;
+    for (std::size_t i = 0; i < scene.world().obstacleCount(); ++i) {
+        const fcl::AABBd& box = scene.world().obstacle(i).getAABB();
+        o.footprints.emplace_back(Eigen::Vector2d(box.min_[0], box.min_[1]), Eigen::Vector2d(box.max_[0], box.max_[1]));
+    }
+    o.collides = [&scene](const Eigen::VectorXd& q) { return !scene.world().stateValid(q); };
     viz::drawSheetExploration(*sheets, report.result, o, path);
 }
 

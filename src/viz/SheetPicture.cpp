@@ -74,7 +74,8 @@ void drawSheetExploration(const SheetGraph& graph, const SearchResult& result, c
             const VertexId v = graph.vertexAt(c, 0, e == 0 ? Elbow::Up : Elbow::Down);
             Color fill = palette::kNoVertex;
             if (v != kNoVertex) {
-                if (world.collides(graph.configuration(v)))
+                const Eigen::VectorXd q = graph.configuration(v);
+                if (options.collides ? options.collides(q) : world.collides(q))
                     fill = palette::kBlocked;
                 else if (visits[v] > 0)
                     fill = palette::visitTint(double(visits[v]) / most);
@@ -98,6 +99,9 @@ void drawSheetExploration(const SheetGraph& graph, const SearchResult& result, c
     cairo_clip(cr);
     for (const eval::Disc& d : options.discs)
         canvas.circle(taskX(d.centre.x()), taskY(d.centre.y()), d.radius / grid.cellSize() * cs, palette::kDisc);
+    for (const Eigen::AlignedBox2d& b : options.footprints)
+        canvas.rect(taskX(b.min().x()), taskY(b.max().y()), (b.max().x() - b.min().x()) / grid.cellSize() * cs,
+                    (b.max().y() - b.min().y()) / grid.cellSize() * cs, palette::kDisc);
     cairo_restore(cr);
 
     // Paths: the task-space trace of the end effector, and each sheet's part of the trajectory.
@@ -190,7 +194,10 @@ void drawSheetExploration(const SheetGraph& graph, const SearchResult& result, c
     };
     entry("no IK solution", [&](double x, double y) { canvas.rect(x, y, 16, 14, palette::kNoVertex); });
     entry("vertex in collision", [&](double x, double y) { canvas.rect(x, y, 16, 14, palette::kBlocked); });
-    entry("disc obstacle", [&](double x, double y) { canvas.circle(x + 8, y + 7, 7, palette::kDisc); });
+    if (options.footprints.empty())
+        entry("disc obstacle", [&](double x, double y) { canvas.circle(x + 8, y + 7, 7, palette::kDisc); });
+    else
+        entry("obstacle (bounding box)", [&](double x, double y) { canvas.rect(x + 1, y, 14, 14, palette::kDisc); });
     entry("visited (number = visits)", [&](double x, double y) { canvas.rect(x, y, 16, 14, palette::visitTint(0.6)); });
     entry("failed attempt", [&](double x, double y) { canvas.line(x + 8, y, x + 8, y + 14, 3, palette::kClosed); });
     lx = margin;

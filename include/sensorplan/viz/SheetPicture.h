@@ -1,9 +1,12 @@
 #pragma once
 /// @file A picture of one 2-link arm exploration: task space and the two IK sheets (thesis figs. 4-3, 7-22).
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <Eigen/Geometry>
 
 #include "sensorplan/eval/DiscWorld.h"
 #include "sensorplan/graph/SheetGraph.h"
@@ -12,7 +15,11 @@
 namespace sensorplan::viz {
 
 struct SheetPictureOptions {
-    std::vector<eval::Disc> discs;        ///< obstacles (task plane, m), drawn and used to shade colliding vertices
+    std::vector<eval::Disc> discs;  ///< obstacles (task plane, m), drawn and used to shade colliding vertices
+    /// Other obstacles as their footprints on the task plane (e.g. a scene's bounding boxes, m), drawn only.
+    std::vector<Eigen::AlignedBox2d> footprints;
+    /// When set, decides which vertices are in collision (e.g. a scene's FCL world) instead of the discs.
+    std::function<bool(const Eigen::VectorXd&)> collides;
     std::optional<std::size_t> goalCell;  ///< find-goal: the goal's task cell
     std::string title;                    ///< top line; empty = none
     std::string caption;                  ///< bottom line; empty = a summary of the result
