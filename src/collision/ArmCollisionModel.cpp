@@ -1,5 +1,7 @@
 #include "sensorplan/collision/ArmCollisionModel.h"
 
+#include "Values.h"
+
 #include "sensorplan/Error.h"
 
 #include <fcl/geometry/shape/box.h>
@@ -14,15 +16,8 @@ namespace sensorplan {
 
 namespace {
 
-bool positive(double x) {
-    return std::isfinite(x) && x > 0.0;
-}
-
-std::string number(double x) {
-    std::ostringstream s;
-    s << x;
-    return s.str();
-}
+using collision_detail::number;
+using collision_detail::positive;
 
 }  // namespace
 

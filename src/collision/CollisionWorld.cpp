@@ -1,5 +1,7 @@
 #include "sensorplan/collision/CollisionWorld.h"
 
+#include "Values.h"
+
 #include "sensorplan/Error.h"
 
 #include <fcl/geometry/shape/box.h>
@@ -19,15 +21,8 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kTwoPi = 2.0 * kPi;
 
-bool positive(double x) {
-    return std::isfinite(x) && x > 0.0;
-}
-
-std::string number(double x) {
-    std::ostringstream s;
-    s << x;
-    return s.str();
-}
+using collision_detail::number;
+using collision_detail::positive;
 
 /// Brings an angle into [-pi, pi).
 double wrapAngle(double x) {

@@ -469,6 +469,20 @@ std::vector<FigureResult> dfsExperiment(const RunConfig& config) {
     return {r3, r4};
 }
 
+/// One find-goal problem solved by OSP (a) and P-DFS (b).
+PairOutcome ospVsPdfs(const GridFindProblem& p) {
+    const Problem problem = findGoalProblem(p.start, p.goal);
+    const SearchResult osp = searchGrid(Algorithm::Osp, p.world.grid, problem);
+    const SearchResult pdfs = searchGrid(Algorithm::Pdfs, p.world.grid, problem);
+    PairOutcome o;
+    o.a = static_cast<double>(osp.moves);
+    o.failedA = static_cast<double>(osp.failedMoves);
+    o.b = static_cast<double>(pdfs.moves);
+    o.failedB = static_cast<double>(pdfs.failedMoves);
+    o.rejected = static_cast<double>(p.rejectedDraws);
+    return o;
+}
+
 // OSP vs P-DFS find-goal on one world kind (figs. 7-10, 7-11, 7-12, 7-15, 7-16).
 FigureResult findGoalComparison(const RunConfig& config, const std::string& id, const GridWorldSpec& spec,
                                 const std::string& thesis) {
@@ -478,16 +492,7 @@ FigureResult findGoalComparison(const RunConfig& config, const std::string& id, 
     const auto outcomes = runTrials<PairOutcome>(id, n, config, [&](std::size_t i) {
         Rng rng = Rng::forTrial(config.seed, "find-" + id, i);
         const GridFindProblem p = randomFindProblem(spec, rng);
-        const Problem problem = findGoalProblem(p.start, p.goal);
-        const SearchResult osp = searchGrid(Algorithm::Osp, p.world.grid, problem);
-        const SearchResult pdfs = searchGrid(Algorithm::Pdfs, p.world.grid, problem);
-        PairOutcome o;
-        o.a = static_cast<double>(osp.moves);
-        o.failedA = static_cast<double>(osp.failedMoves);
-        o.b = static_cast<double>(pdfs.moves);
-        o.failedB = static_cast<double>(pdfs.failedMoves);
-        o.rejected = static_cast<double>(p.rejectedDraws);
-        return o;
+        return ospVsPdfs(p);
     });
     const Comparison c{id, thesis, "OSP", "P-DFS", findText(spec), Normalise::ByA, true, false};
     FigureResult r{info, comparisonRows(c, outcomes), {}, 0};
@@ -528,15 +533,7 @@ std::vector<FigureResult> densityExperiment(const RunConfig& config) {
     const auto outcomes = runTrials<PairOutcome>("7-17", n, config, [&](std::size_t i) {
         Rng rng = Rng::forTrial(config.seed, "density", i);
         const GridFindProblem p = randomFindProblem(spec, rng);
-        const Problem problem = findGoalProblem(p.start, p.goal);
-        const SearchResult osp = searchGrid(Algorithm::Osp, p.world.grid, problem);
-        const SearchResult pdfs = searchGrid(Algorithm::Pdfs, p.world.grid, problem);
-        PairOutcome o;
-        o.a = static_cast<double>(osp.moves);
-        o.failedA = static_cast<double>(osp.failedMoves);
-        o.b = static_cast<double>(pdfs.moves);
-        o.failedB = static_cast<double>(pdfs.failedMoves);
-        o.rejected = static_cast<double>(p.rejectedDraws);
+        PairOutcome o = ospVsPdfs(p);
         o.extra = feasiblePathDensity(p.world.grid, p.start, {p.goal});
         return o;
     });

@@ -179,13 +179,17 @@ std::optional<Eigen::VectorXd> PlanarArm::fit(const TwoLinkSolution& s, double p
     return q;
 }
 
-std::vector<PlanarIkSolution> PlanarArm::inverse(const Eigen::Vector2d& p, int phiSamples) const {
+void PlanarArm::checkInverse(int phiSamples) const {
     if (dof() != 2 && dof() != 3)
         throw std::logic_error(
             "PlanarArm::inverse: inverse kinematics is available for 2- and 3-link arms, this arm has " +
             std::to_string(dof()) + " links");
     if (phiSamples < 1)
         throw std::invalid_argument("PlanarArm: phi samples must be >= 1, got " + std::to_string(phiSamples));
+}
+
+std::vector<PlanarIkSolution> PlanarArm::inverse(const Eigen::Vector2d& p, int phiSamples) const {
+    checkInverse(phiSamples);
     std::vector<PlanarIkSolution> out;
     const int phis = dof() == 3 ? phiSamples : 1;
     for (int k = 0; k < phis; ++k) {
@@ -201,12 +205,7 @@ std::vector<PlanarIkSolution> PlanarArm::inverse(const Eigen::Vector2d& p, int p
 
 std::optional<Eigen::VectorXd> PlanarArm::inverse(const Eigen::Vector2d& p, Elbow elbow, int phiIndex,
                                                   int phiSamples) const {
-    if (dof() != 2 && dof() != 3)
-        throw std::logic_error(
-            "PlanarArm::inverse: inverse kinematics is available for 2- and 3-link arms, this arm has " +
-            std::to_string(dof()) + " links");
-    if (phiSamples < 1)
-        throw std::invalid_argument("PlanarArm: phi samples must be >= 1, got " + std::to_string(phiSamples));
+    checkInverse(phiSamples);
     if (phiIndex < 0 || phiIndex >= (dof() == 3 ? phiSamples : 1))
         throw std::invalid_argument("PlanarArm::inverse: phi index " + std::to_string(phiIndex) + " out of range");
     const double phi = dof() == 3 ? phiValue(phiIndex, phiSamples) : 0.0;

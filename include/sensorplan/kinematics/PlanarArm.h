@@ -107,6 +107,8 @@ class PlanarArm {
 
   private:
     void checkSize(const Eigen::VectorXd& q) const;
+    /// @throws std::logic_error for an arm that is not 2- or 3-link, std::invalid_argument for phiSamples < 1.
+    void checkInverse(int phiSamples) const;
     /// Limits-fitted (theta1, theta2[, theta3]) for a raw two-link solution at wrist angle phi.
     std::optional<Eigen::VectorXd> fit(const TwoLinkSolution& s, double phi) const;
 
