@@ -1,0 +1,252 @@
+// kinematic_chain: OMPL's KinematicChainBenchmark demo (/usr/share/ompl/demos/KinematicChainBenchmark.cpp)
+// redone as an OMPL user would, with sensorplan's planners beside RRTConnect. Written from the demo's
+// description (its KinematicChain.h is not shipped by Debian): a planar chain of n links of length
+// 1/n, each joint an SO2; a "horn" of two polylines of n-1 segments around the curled start posture
+// (half-width eps = ln(n)/n, as the demo); start: joint 0 = 0, the others pi/n (curled inside the
+// horn); goal: joint 0 = pi - 0.001, the others 0 (stretched out along -x). Distance: the demo's
+// sum of joint-position displacements (workspace units). Validity: no link crosses another
+// (non-adjacent) link or a wall segment.
+//
+// For n = 3, 5, 7, 10: RRTConnect (baseline) and OSP, PDFS at their default settings, a few runs
+// each under a time limit. Timeouts are reported, not failures; the exit code is 1 only when a
+// planner claims a solution whose path is invalid (PathGeometric::check() or a segment's motion).
+//
+// Usage: kinematic_chain [runs=3] [time_small=10] [time_large=5] [links=3,5,7,10]
+#include <chrono>
+#include <cstdlib>
+
+#include <ompl/base/DiscreteMotionValidator.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/spaces/SO2StateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+
+#include <sensorplan/planners/OSP.h>
+#include <sensorplan/planners/PDFS.h>
+
+#include "common.h"
+
+using namespace ompl_user;
+
+namespace {
+
+struct Segment {
+    double x0, y0, x1, y1;
+};
+
+double cross(double ax, double ay, double bx, double by) { return ax * by - ay * bx; }
+
+/// Proper or touching intersection of two segments (collinear overlaps count).
+bool intersects(const Segment& a, const Segment& b) {
+    const double d1 = cross(a.x1 - a.x0, a.y1 - a.y0, b.x0 - a.x0, b.y0 - a.y0);
+    const double d2 = cross(a.x1 - a.x0, a.y1 - a.y0, b.x1 - a.x0, b.y1 - a.y0);
+    const double d3 = cross(b.x1 - b.x0, b.y1 - b.y0, a.x0 - b.x0, a.y0 - b.y0);
+    const double d4 = cross(b.x1 - b.x0, b.y1 - b.y0, a.x1 - b.x0, a.y1 - b.y0);
+    if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true;
+    auto onSeg = [](double px, double py, double qx, double qy, double rx, double ry) {
+        return std::min(px, qx) <= rx && rx <= std::max(px, qx) && std::min(py, qy) <= ry && ry <= std::max(py, qy);
+    };
+    if (d1 == 0 && onSeg(a.x0, a.y0, a.x1, a.y1, b.x0, b.y0)) return true;
+    if (d2 == 0 && onSeg(a.x0, a.y0, a.x1, a.y1, b.x1, b.y1)) return true;
+    if (d3 == 0 && onSeg(b.x0, b.y0, b.x1, b.y1, a.x0, a.y0)) return true;
+    if (d4 == 0 && onSeg(b.x0, b.y0, b.x1, b.y1, a.x1, a.y1)) return true;
+    return false;
+}
+
+/// The horn: an outer wall (offset -eps, segments scaled up) and an inner wall (offset +eps,
+/// scaled down) following the curled chain from beside its first joint, turning pi/n per segment.
+std::vector<Segment> hornEnvironment(unsigned n, double eps) {
+    std::vector<Segment> env;
+    const double w = 1.0 / n;
+    for (int side : {-1, +1}) {
+        double x = w, y = side * eps, theta = 0.0;
+        const double scale = w * (1.0 - side * M_PI * eps);
+        for (unsigned i = 0; i + 1 < n; ++i) {
+            theta += M_PI / n;
+            const double xn = x + std::cos(theta) * scale, yn = y + std::sin(theta) * scale;
+            env.push_back({x, y, xn, yn});
+            x = xn;
+            y = yn;
+        }
+    }
+    return env;
+}
+
+/// n SO2 joints; distance as the demo's: the summed displacement of the joint positions.
+class ChainSpace : public ob::CompoundStateSpace {
+  public:
+    ChainSpace(unsigned n, std::vector<Segment> env) : n_(n), link_(1.0 / n), env_(std::move(env)) {
+        for (unsigned i = 0; i < n; ++i) addSubspace(std::make_shared<ob::SO2StateSpace>(), 1.0);
+        lock();
+        setName("KinematicChain" + std::to_string(n));
+    }
+    double distance(const ob::State* a, const ob::State* b) const override {
+        const auto* ca = a->as<ob::CompoundState>();
+        const auto* cb = b->as<ob::CompoundState>();
+        double t1 = 0, t2 = 0, dx = 0, dy = 0, d = 0;
+        for (unsigned i = 0; i < n_; ++i) {
+            t1 += ca->as<ob::SO2StateSpace::StateType>(i)->value;
+            t2 += cb->as<ob::SO2StateSpace::StateType>(i)->value;
+            dx += std::cos(t1) - std::cos(t2);
+            dy += std::sin(t1) - std::sin(t2);
+            d += std::sqrt(dx * dx + dy * dy);
+        }
+        return d * link_;
+    }
+    unsigned links() const { return n_; }
+    double linkLength() const { return link_; }
+    const std::vector<Segment>& environment() const { return env_; }
+
+  private:
+    unsigned n_;
+    double link_;
+    std::vector<Segment> env_;
+};
+
+bool chainValid(const ChainSpace& space, const ob::State* s) {
+    const auto* c = s->as<ob::CompoundState>();
+    std::vector<Segment> links;
+    double theta = 0, x = 0, y = 0;
+    for (unsigned i = 0; i < space.links(); ++i) {
+        theta += c->as<ob::SO2StateSpace::StateType>(i)->value;
+        const double xn = x + std::cos(theta) * space.linkLength(), yn = y + std::sin(theta) * space.linkLength();
+        links.push_back({x, y, xn, yn});
+        x = xn;
+        y = yn;
+    }
+    links.push_back({x, y, x + std::cos(theta) * 0.001, y + std::sin(theta) * 0.001});  // the tip, as the demo
+    for (std::size_t i = 0; i < links.size(); ++i)
+        for (std::size_t j = i + 2; j < links.size(); ++j)
+            if (intersects(links[i], links[j])) return false;
+    for (const Segment& l : links)
+        for (const Segment& e : space.environment())
+            if (intersects(l, e)) return false;
+    return true;
+}
+
+/// Counts si->checkMotion() calls (OMPL's discrete validator otherwise).
+class CountingMotionValidator : public ob::DiscreteMotionValidator {
+  public:
+    using ob::DiscreteMotionValidator::DiscreteMotionValidator;
+    bool checkMotion(const ob::State* a, const ob::State* b) const override {
+        ++count;
+        return ob::DiscreteMotionValidator::checkMotion(a, b);
+    }
+    bool checkMotion(const ob::State* a, const ob::State* b, std::pair<ob::State*, double>& last) const override {
+        ++count;
+        return ob::DiscreteMotionValidator::checkMotion(a, b, last);
+    }
+    mutable std::uint64_t count = 0;
+};
+
+double median(std::vector<double> v) {
+    if (v.empty()) return std::nan("");
+    std::sort(v.begin(), v.end());
+    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    const int runs = argc > 1 ? std::atoi(argv[1]) : 3;
+    const double timeSmall = argc > 2 ? std::atof(argv[2]) : 10.0;
+    const double timeLarge = argc > 3 ? std::atof(argv[3]) : 5.0;
+    std::vector<unsigned> sizes = {3, 5, 7, 10};
+    if (argc > 4) {
+        sizes.clear();
+        std::stringstream ss(argv[4]);
+        std::string tok;
+        while (std::getline(ss, tok, ',')) sizes.push_back(static_cast<unsigned>(std::stoul(tok)));
+    }
+
+    bool invalidClaim = false;
+    Table perRun({"links", "planner", "run", "status", "time (s)", "path states", "path length", "path valid",
+                  "motion checks"});
+    Table summary({"links", "planner", "solved", "timeouts", "other", "median time (s)", "median length",
+                   "median motion checks"});
+    for (unsigned n : sizes) {
+        const double eps = std::log(static_cast<double>(n)) / n;
+        auto space = std::make_shared<ChainSpace>(n, hornEnvironment(n, eps));
+        og::SimpleSetup ss(space);
+        auto si = ss.getSpaceInformation();
+        const ChainSpace* raw = space.get();
+        ss.setStateValidityChecker([raw](const ob::State* s) { return chainValid(*raw, s); });
+        auto counter = std::make_shared<CountingMotionValidator>(si);
+        si->setMotionValidator(counter);
+        ob::ScopedState<> start(space), goal(space);
+        std::vector<double> sv(n, M_PI / n), gv(n, 0.0);
+        sv[0] = 0.0;
+        gv[0] = M_PI - 0.001;
+        space->setup();
+        space->copyFromReals(start.get(), sv);
+        space->copyFromReals(goal.get(), gv);
+        ss.setStartAndGoalStates(start, goal);
+        ss.setup();
+        const double limit = n <= 5 ? timeSmall : timeLarge;
+        std::cout << "n = " << n << ": eps = " << fmt(eps, 3) << ", inner wall segment scale "
+                  << fmt(1.0 - M_PI * eps, 3) << (1.0 - M_PI * eps < 0 ? " (negative: the demo's inner wall folds back)" : "")
+                  << ", start valid " << yesno(si->isValid(start.get())) << ", goal valid "
+                  << yesno(si->isValid(goal.get())) << ", time limit " << limit << " s" << std::endl;
+
+        for (const std::string name : {"RRTConnect", "OSP", "PDFS"}) {
+            std::vector<double> times, lengths, checks;
+            int solved = 0, timeouts = 0, other = 0;
+            for (int r = 0; r < runs; ++r) {
+                ob::PlannerPtr planner;
+                if (name == "RRTConnect") planner = std::make_shared<og::RRTConnect>(si);
+                if (name == "OSP") planner = std::make_shared<sensorplan::OSP>(si);
+                if (name == "PDFS") planner = std::make_shared<sensorplan::PDFS>(si);
+                ss.setPlanner(planner);
+                ss.getProblemDefinition()->clearSolutionPaths();
+                ss.setup();
+                counter->count = 0;
+                const auto t0 = std::chrono::steady_clock::now();
+                const ob::PlannerStatus status = ss.solve(limit);
+                const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                const std::uint64_t motionChecks = counter->count;
+                const bool claimed = status == ob::PlannerStatus::EXACT_SOLUTION ||
+                                     status == ob::PlannerStatus::APPROXIMATE_SOLUTION;
+                std::string states = "-", length = "-", valid = "-";
+                if (claimed) {
+                    const PathReport pr = checkPath(si, ss.getProblemDefinition());
+                    states = std::to_string(pr.states);
+                    length = fmt(pr.length);
+                    const bool ok = pr.checkOk && pr.badSegments == 0;
+                    valid = ok ? "yes" : "NO (INVALID)";
+                    if (!ok) invalidClaim = true;
+                    if (status == ob::PlannerStatus::EXACT_SOLUTION) {
+                        ++solved;
+                        times.push_back(secs);
+                        lengths.push_back(pr.length);
+                        checks.push_back(static_cast<double>(motionChecks));
+                    } else {
+                        ++other;
+                    }
+                } else if (status == ob::PlannerStatus::TIMEOUT) {
+                    ++timeouts;
+                } else {
+                    ++other;
+                }
+                perRun.add({std::to_string(n), name, std::to_string(r + 1), statusName(status), fmt(secs, 3), states,
+                            length, valid, std::to_string(motionChecks)});
+                // Ours are deterministic at default settings: a timeout would only repeat.
+                if (name != "RRTConnect" && status == ob::PlannerStatus::TIMEOUT) {
+                    perRun.add({std::to_string(n), name, "-", "(not repeated: deterministic)", "", "", "", "", ""});
+                    break;
+                }
+            }
+            summary.add({std::to_string(n), name, std::to_string(solved), std::to_string(timeouts),
+                         std::to_string(other), fmt(median(times), 3), fmt(median(lengths)), fmt(median(checks), 0)});
+        }
+    }
+    std::cout << "\nPer run (path length before simplification, the demo's workspace distance):\n";
+    perRun.print();
+    std::cout << "\nSummary:\n";
+    summary.print();
+    std::cout << "\n"
+              << (invalidClaim ? "FAILED: a planner returned an INVALID path" : "no invalid paths (timeouts are reported, not failures)")
+              << "\n";
+    return invalidClaim ? 1 : 0;
+}
