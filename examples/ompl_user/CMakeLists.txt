@@ -11,7 +11,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-find_package(sensorplan REQUIRED)
+# OPTIONAL_COMPONENTS planners: a package with components then skips FCL, assimp and yaml-cpp;
+# an older package without components ignores it.
+find_package(sensorplan REQUIRED OPTIONAL_COMPONENTS planners)
 
 # None of these programs needs FCL, assimp or yaml: link only the OMPL planners once the package
 # exports them on their own (sensorplan::planners), the whole package before that.
