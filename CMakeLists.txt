@@ -18,9 +18,6 @@ option(SENSORPLAN_BUILD_BENCH "Build the Google Benchmark programs" ON)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(yaml-cpp REQUIRED)
-find_package(fcl REQUIRED)
-find_package(assimp REQUIRED)
 find_package(Threads REQUIRED)
 
 add_compile_options(-Wall -Wextra)
@@ -33,17 +30,44 @@ add_library(sensorplan_core ${SENSORPLAN_CORE_SOURCES})
 target_include_directories(sensorplan_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(sensorplan_core PUBLIC Eigen3::Eigen)
+set_target_properties(sensorplan_core PROPERTIES EXPORT_NAME core)
+add_library(sensorplan::core ALIAS sensorplan_core)
 
-# --- arm: mesh loading (assimp), collision world (FCL), scene files (YAML).
+# --- planners (sensorplan::planners): the OMPL planners OSP, PDFS, DFS, their goals, the planner
+# registry, on top of core. OMPL, Eigen and Boost only: never FCL, assimp or yaml-cpp.
+find_package(ompl REQUIRED)
+find_package(Boost REQUIRED COMPONENTS serialization filesystem system)
+# Debian's omplConfig gives only variables (OMPL_INCLUDE_DIRS, OMPL_LIBRARIES), no target. In this
+# build sensorplan_ompl carries them; an installed package links sensorplan::ompl instead, which
+# its config file makes from the user's own find_package(ompl) (cmake/sensorplanConfig.cmake.in),
+# so no path of this machine is baked into the exported targets.
+add_library(sensorplan_ompl INTERFACE)
+target_include_directories(sensorplan_ompl INTERFACE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(sensorplan_ompl INTERFACE ${OMPL_LIBRARIES})
+file(GLOB SENSORPLAN_PLANNER_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/planners/*.cpp)
+add_library(sensorplan_planners ${SENSORPLAN_PLANNER_SOURCES})
+target_link_libraries(sensorplan_planners PUBLIC sensorplan_core
+  $<BUILD_INTERFACE:sensorplan_ompl> $<INSTALL_INTERFACE:sensorplan::ompl>
+  Boost::serialization Boost::filesystem Boost::system)
+set_target_properties(sensorplan_planners PROPERTIES EXPORT_NAME planners)
+add_library(sensorplan::planners ALIAS sensorplan_planners)
+
+# --- arm (sensorplan::arm): mesh loading (assimp), collision world (FCL), scene files (YAML), and
+# the OMPL side of them: ArmValidityChecker and SceneSetup (src/scene), on top of planners.
+find_package(yaml-cpp REQUIRED)
+find_package(fcl REQUIRED)
+find_package(assimp REQUIRED)
 file(GLOB_RECURSE SENSORPLAN_ARM_SOURCES CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/src/collision/*.cpp ${PROJECT_SOURCE_DIR}/src/scene/*.cpp)
-if(SENSORPLAN_ARM_SOURCES)
-  add_library(sensorplan_arm ${SENSORPLAN_ARM_SOURCES})
-  target_link_libraries(sensorplan_arm PUBLIC sensorplan_core fcl PRIVATE assimp::assimp yaml-cpp)
-else()
-  add_library(sensorplan_arm INTERFACE)
-  target_link_libraries(sensorplan_arm INTERFACE sensorplan_core)
-endif()
+add_library(sensorplan_arm ${SENSORPLAN_ARM_SOURCES})
+target_link_libraries(sensorplan_arm PUBLIC sensorplan_planners fcl PRIVATE assimp::assimp yaml-cpp)
+set_target_properties(sensorplan_arm PROPERTIES EXPORT_NAME arm)
+add_library(sensorplan::arm ALIAS sensorplan_arm)
+
+# sensorplan::sensorplan: everything (planners and arm).
+add_library(sensorplan INTERFACE)
+target_link_libraries(sensorplan INTERFACE sensorplan_planners sensorplan_arm)
+add_library(sensorplan::sensorplan ALIAS sensorplan)
 
 # --- pictures and plots (cairo: PNG and SVG), and the ch. 7 experiments behind `sensorplan reproduce`.
 find_package(PkgConfig REQUIRED)
@@ -56,19 +80,6 @@ if(SENSORPLAN_VIZ_SOURCES)
 else()
   add_library(sensorplan_viz INTERFACE)
 endif()
-
-# --- the OMPL planners (sensorplan::OSP, ::PDFS, ::DFS). Debian's omplConfig gives only variables.
-find_package(ompl REQUIRED)
-find_package(Boost REQUIRED COMPONENTS serialization filesystem system)
-file(GLOB SENSORPLAN_PLANNER_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/planners/*.cpp)
-add_library(sensorplan_planners ${SENSORPLAN_PLANNER_SOURCES})
-target_include_directories(sensorplan_planners PUBLIC ${OMPL_INCLUDE_DIRS})
-target_link_libraries(sensorplan_planners PUBLIC sensorplan_core sensorplan_arm ${OMPL_LIBRARIES}
-  Boost::serialization Boost::filesystem Boost::system)
-
-add_library(sensorplan INTERFACE)
-target_link_libraries(sensorplan INTERFACE sensorplan_core sensorplan_arm sensorplan_planners)
-add_library(sensorplan::sensorplan ALIAS sensorplan)
 
 # --- the command-line tool
 file(GLOB SENSORPLAN_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
@@ -84,7 +95,13 @@ endif()
 # --- installation: headers, libraries, CLI and a CMake package (find_package(sensorplan)).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS sensorplan sensorplan_core sensorplan_arm sensorplan_planners EXPORT sensorplanTargets
+# Two export sets, so that a user without FCL, assimp or yaml-cpp can still load sensorplan::planners:
+# sensorplanPlannersTargets.cmake (core, planners) and sensorplanArmTargets.cmake (arm, sensorplan),
+# the latter loaded by the config file only when arm's dependencies are found.
+install(TARGETS sensorplan_core sensorplan_planners EXPORT sensorplanPlannersTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS sensorplan_arm sensorplan EXPORT sensorplanArmTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 if(TARGET sensorplan_cli)
@@ -94,7 +111,8 @@ install(DIRECTORY include/sensorplan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
   PATTERN "viz" EXCLUDE PATTERN "eval" EXCLUDE)
 install(DIRECTORY environments/ DESTINATION ${CMAKE_INSTALL_DATADIR}/sensorplan/environments)
 set(SENSORPLAN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/sensorplan)
-install(EXPORT sensorplanTargets NAMESPACE sensorplan:: DESTINATION ${SENSORPLAN_CMAKE_DIR})
+install(EXPORT sensorplanPlannersTargets NAMESPACE sensorplan:: DESTINATION ${SENSORPLAN_CMAKE_DIR})
+install(EXPORT sensorplanArmTargets NAMESPACE sensorplan:: DESTINATION ${SENSORPLAN_CMAKE_DIR})
 configure_package_config_file(cmake/sensorplanConfig.cmake.in ${CMAKE_BINARY_DIR}/sensorplanConfig.cmake
   INSTALL_DESTINATION ${SENSORPLAN_CMAKE_DIR})
 write_basic_package_version_file(${CMAKE_BINARY_DIR}/sensorplanConfigVersion.cmake COMPATIBILITY SameMajorVersion)

@@ -28,8 +28,38 @@ foreach(dir ${SENSORPLAN_TEST_DIRS})
   gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
 
-# The installed package works for a project outside this tree (examples/downstream).
-add_test(NAME downstream_package
-  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream.cmake)
-set_tests_properties(downstream_package PROPERTIES TIMEOUT 900)
+# The installed package works for projects outside this tree (tests/downstream.cmake). One install
+# per ctest run (the fixture), then one test per project:
+#   sensorplan_downstream_test(NAME PROJECT examples/DIR [RUN "prog1;script.sh"] [CONFIGURE_ARGS ...] [NOT_LINKED ...])
+# RUN names programs the project builds, or runner scripts in its folder (called with its build folder).
+set(SENSORPLAN_DOWNSTREAM_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/downstream.cmake)
+set(SENSORPLAN_DOWNSTREAM_ARGS -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR})
+add_test(NAME downstream_install
+  COMMAND ${CMAKE_COMMAND} ${SENSORPLAN_DOWNSTREAM_ARGS} -DMODE=install -P ${SENSORPLAN_DOWNSTREAM_SCRIPT})
+set_tests_properties(downstream_install PROPERTIES FIXTURES_SETUP sensorplan_installed TIMEOUT 300)
+
+function(sensorplan_downstream_test name)
+  cmake_parse_arguments(D "" "PROJECT" "RUN;CONFIGURE_ARGS;NOT_LINKED" ${ARGN})
+  # Lists travel to the script with "," as the separator (a ";" would split the test's command).
+  string(REPLACE ";" "," run "${D_RUN}")
+  string(REPLACE ";" "," configure "${D_CONFIGURE_ARGS}")
+  string(REPLACE ";" "," not_linked "${D_NOT_LINKED}")
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_COMMAND} ${SENSORPLAN_DOWNSTREAM_ARGS} -DPROJECT=${D_PROJECT} "-DRUN=${run}"
+            "-DCONFIGURE_ARGS=${configure}" "-DNOT_LINKED=${not_linked}" -P ${SENSORPLAN_DOWNSTREAM_SCRIPT})
+  # Each builds a project with -j2: let ctest -j2 count it as two.
+  set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED sensorplan_installed TIMEOUT 900 PROCESSORS 2)
+endfunction()
+
+# examples/downstream: everything (sensorplan::sensorplan), example (a) built against the package.
+sensorplan_downstream_test(downstream_package PROJECT examples/downstream RUN downstream)
+# examples/downstream_planners: only sensorplan::planners, on a machine that (as far as
+# find_package can tell) has no FCL, assimp or yaml-cpp; the program must not link them.
+sensorplan_downstream_test(downstream_planners PROJECT examples/downstream_planners RUN box_world
+  CONFIGURE_ARGS -DCMAKE_DISABLE_FIND_PACKAGE_fcl=ON -DCMAKE_DISABLE_FIND_PACKAGE_assimp=ON
+                 -DCMAKE_DISABLE_FIND_PACKAGE_yaml-cpp=ON -DSENSORPLAN_EXPECT_NO_ARM=ON
+  NOT_LINKED fcl assimp yaml-cpp)
+# The config file's components (COMPONENTS planners / arm).
+add_test(NAME downstream_components
+  COMMAND ${CMAKE_COMMAND} ${SENSORPLAN_DOWNSTREAM_ARGS} -DMODE=components -P ${SENSORPLAN_DOWNSTREAM_SCRIPT})
+set_tests_properties(downstream_components PROPERTIES FIXTURES_REQUIRED sensorplan_installed TIMEOUT 300)

@@ -1,5 +1,6 @@
 #pragma once
 /// @file An OMPL state validity checker over the FCL world, shared by OMPL's planners and ours.
+/// Part of sensorplan::arm (FCL), not sensorplan::planners, although it sits with the planners' headers.
 #include <atomic>
 #include <memory>
 

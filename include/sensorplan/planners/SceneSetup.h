@@ -1,5 +1,6 @@
 #pragma once
 /// @file A Scene posed as an OMPL problem, and planners by name, for comparisons and benchmarks.
+/// Part of sensorplan::arm (FCL, assimp, yaml-cpp); the planner table itself is PlannerRegistry.h.
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,16 +27,17 @@ struct OmplScene {
 /// @throws InputError naming the scene file when a find-goal setup is asked of a scene without goal.
 OmplScene makeOmplScene(const Scene& scene, bool cover = false);
 
-/// Planner names makePlanner() knows, in the order the CLI lists them.
+/// The names of the registry's find-goal planners (plannerRegistry(), every entry but
+/// PDFS-FORGET), in registry order: OSP, PDFS, DFS, RRT, RRTConnect, PRM, LazyPRM, RRTstar, EST,
+/// KPIECE1. makePlanner() also knows PDFS-FORGET (cover-goal).
 const std::vector<std::string>& plannerNames();
 
-/// A planner by name: OSP, PDFS, DFS (searching the scene's own graph: its sheets or lattice) or
-/// one of OMPL's RRT, RRTConnect, PRM, LazyPRM, RRTstar, EST, KPIECE1 (given a projection onto the
-/// first two joints; the default projection aborts with this OMPL/Eigen pair). Case-insensitive.
+/// A planner by name (case-insensitive): allocatePlanner() on the problem's space; a sensor-based
+/// one (OSP, PDFS, DFS, PDFS-FORGET) then searches the scene's own graph (its sheets or lattice).
 /// @p scene must outlive the planner. @throws InputError naming the value and the known names.
 ompl::base::PlannerPtr makePlanner(const std::string& name, const OmplScene& problem, const Scene& scene);
 
-/// True for OSP, PDFS, DFS (case-insensitive).
+/// True for the registry's sensor-based planners: OSP, PDFS, DFS, PDFS-FORGET (case-insensitive).
 bool isSensorBasedPlanner(const std::string& name);
 
 }  // namespace sensorplan

@@ -1,26 +1,16 @@
 #include "sensorplan/planners/SceneSetup.h"
 
 #include <algorithm>
-#include <cctype>
 #include <limits>
 
-#include <ompl/base/ProjectionEvaluator.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SO2StateSpace.h>
-#include <ompl/geometric/planners/est/EST.h>
-#include <ompl/geometric/planners/kpiece/KPIECE1.h>
-#include <ompl/geometric/planners/prm/LazyPRM.h>
-#include <ompl/geometric/planners/prm/PRM.h>
-#include <ompl/geometric/planners/rrt/RRT.h>
-#include <ompl/geometric/planners/rrt/RRTConnect.h>
-#include <ompl/geometric/planners/rrt/RRTstar.h>
 
 #include "sensorplan/Error.h"
-#include "sensorplan/planners/DFS.h"
 #include "sensorplan/planners/Goals.h"
-#include "sensorplan/planners/OSP.h"
-#include "sensorplan/planners/PDFS.h"
+#include "sensorplan/planners/PlannerRegistry.h"
+#include "sensorplan/planners/SensorBasedPlanner.h"
 
 namespace sensorplan {
 
@@ -28,34 +18,6 @@ namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
 namespace {
-
-std::string lower(std::string s) {
-    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-    return s;
-}
-
-/// KPIECE1's projection: the first two joints (or the only one), cells of a twentieth of their range.
-class JointProjection : public ob::ProjectionEvaluator {
-  public:
-    explicit JointProjection(const ob::StateSpacePtr& space)
-        : ob::ProjectionEvaluator(space), mapping_(space), dims_(std::min(2, mapping_.dof())) {}
-    unsigned int getDimension() const override { return static_cast<unsigned>(dims_); }
-    void defaultCellSizes() override {
-        cellSizes_.resize(static_cast<std::size_t>(dims_));
-        for (int i = 0; i < dims_; ++i) {
-            const auto& l = mapping_.limits()[static_cast<std::size_t>(i)];
-            cellSizes_[static_cast<std::size_t>(i)] = std::max(1e-6, (l.hi - l.lo) / 20.0);
-        }
-    }
-    void project(const ob::State* state, Eigen::Ref<Eigen::VectorXd> projection) const override {
-        const Eigen::VectorXd q = mapping_.toVector(state);
-        for (int i = 0; i < dims_; ++i) projection[i] = q[i];
-    }
-
-  private:
-    JointSpaceMapping mapping_;
-    int dims_;
-};
 
 bool isActive(const Scene& scene, int joint) {
     const auto& a = scene.activeJoints();
@@ -99,7 +61,8 @@ OmplScene makeOmplScene(const Scene& scene, bool cover) {
         }
         space = compound;
     }
-    space->registerDefaultProjection(std::make_shared<JointProjection>(space));
+    // The registry's KPIECE1 brings its own projection; this one serves any other projection user.
+    space->registerDefaultProjection(makeJointProjection(space));
 
     OmplScene out;
     out.setup = std::make_shared<og::SimpleSetup>(space);
@@ -129,24 +92,23 @@ OmplScene makeOmplScene(const Scene& scene, bool cover) {
 }
 
 const std::vector<std::string>& plannerNames() {
-    static const std::vector<std::string> names{"OSP", "PDFS",    "DFS",     "RRT", "RRTConnect",
-                                                "PRM", "LazyPRM", "RRTstar", "EST", "KPIECE1"};
+    static const std::vector<std::string> names = [] {
+        std::vector<std::string> n;
+        for (const PlannerEntry& e : plannerRegistry())
+            if (e.findGoal) n.push_back(e.name);
+        return n;
+    }();
     return names;
 }
 
 bool isSensorBasedPlanner(const std::string& name) {
-    const std::string n = lower(name);
-    return n == "osp" || n == "pdfs" || n == "dfs";
+    const PlannerEntry* e = findPlanner(name);
+    return e && e->sensorBased;
 }
 
 ob::PlannerPtr makePlanner(const std::string& name, const OmplScene& problem, const Scene& scene) {
-    const auto si = problem.setup->getSpaceInformation();
-    const std::string n = lower(name);
-    if (isSensorBasedPlanner(n)) {
-        std::shared_ptr<SensorBasedPlanner> p;
-        if (n == "osp") p = std::make_shared<OSP>(si);
-        if (n == "pdfs") p = std::make_shared<PDFS>(si);
-        if (n == "dfs") p = std::make_shared<DFS>(si);
+    ob::PlannerPtr planner = allocatePlanner(name, problem.setup->getSpaceInformation());  // throws on unknown names
+    if (auto p = std::dynamic_pointer_cast<SensorBasedPlanner>(planner)) {
         std::function<VertexId(const Eigen::VectorXd&)> nearest;
         if (const JointLattice* lattice = scene.lattice()) {
             const std::vector<int> active = scene.activeJoints();
@@ -173,22 +135,8 @@ ob::PlannerPtr makePlanner(const std::string& name, const OmplScene& problem, co
         p->setGraph(
             std::shared_ptr<const Graph>(&scene.graph(), [](const Graph*) {}),
             [&scene](VertexId v) { return scene.configuration(v); }, nearest, scene.dof());
-        return p;
     }
-    if (n == "rrt") return std::make_shared<og::RRT>(si);
-    if (n == "rrtconnect") return std::make_shared<og::RRTConnect>(si);
-    if (n == "prm") return std::make_shared<og::PRM>(si);
-    if (n == "lazyprm") return std::make_shared<og::LazyPRM>(si);
-    if (n == "rrtstar") return std::make_shared<og::RRTstar>(si);
-    if (n == "est") return std::make_shared<og::EST>(si);
-    if (n == "kpiece1") {
-        auto k = std::make_shared<og::KPIECE1>(si);
-        k->setProjectionEvaluator(std::make_shared<JointProjection>(si->getStateSpace()));
-        return k;
-    }
-    std::string known;
-    for (const auto& k : plannerNames()) known += (known.empty() ? "" : ", ") + k;
-    throw InputError("unknown planner '" + name + "' (known: " + known + ")");
+    return planner;
 }
 
 }  // namespace sensorplan

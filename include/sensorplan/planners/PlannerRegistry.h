@@ -1,0 +1,49 @@
+#pragma once
+/// @file Every planner sensorplan offers by name (ours and OMPL's), in one table. Part of
+/// sensorplan::planners (OMPL only: no FCL, assimp or yaml-cpp).
+#include <string>
+#include <vector>
+
+#include <ompl/base/Planner.h>
+#include <ompl/base/ProjectionEvaluator.h>
+
+#include "sensorplan/search/Problem.h"
+
+namespace sensorplan {
+
+/// One planner: how it is named and listed, what it is, and how to allocate it.
+struct PlannerEntry {
+    std::string name;                       ///< as displayed and listed: "OSP", "PDFS-FORGET", "RRTConnect"
+    bool sensorBased = false;               ///< ours (a SensorBasedPlanner), searching a graph
+    bool findGoal = true;                   ///< accepts find-goal problems (a goal state, region, TaskSpaceGoal)
+    bool coverGoal = true;                  ///< accepts cover-goal problems (CoverageGoal)
+    std::string description;                ///< one line
+    ompl::base::PlannerAllocator allocate;  ///< a fresh planner for a space
+
+    bool accepts(ProblemKind kind) const { return kind == ProblemKind::FindGoal ? findGoal : coverGoal; }
+};
+
+/// The table, in listing order: OSP, PDFS, DFS, PDFS-FORGET, then OMPL's RRT, RRTConnect, PRM,
+/// LazyPRM, RRTstar, EST, KPIECE1. The sensor-based entries allocate a SensorBasedPlanner that
+/// builds its own JointLattice on setup() unless given a graph (SensorBasedPlanner::setGraph).
+/// KPIECE1 comes with a projection onto the first two joints (the default projection aborts
+/// with this OMPL/Eigen pair); the others are OMPL's defaults.
+const std::vector<PlannerEntry>& plannerRegistry();
+
+/// The entry named @p name (case-insensitive), or nullptr.
+const PlannerEntry* findPlanner(const std::string& name);
+
+/// The registry's names, comma-separated ("OSP, PDFS, DFS, ..."), for messages and help texts.
+std::string plannerNameList();
+/// The names of the planners accepting @p kind, comma-separated, in registry order.
+std::string plannerNameList(ProblemKind kind);
+
+/// The projection the registry's KPIECE1 uses: the first two joints of a joint space (RealVector,
+/// SO2 or compounds of them, see JointSpaceMapping), or its only one; cells of 1/20 of their range.
+ompl::base::ProjectionEvaluatorPtr makeJointProjection(const ompl::base::StateSpacePtr& space);
+
+/// A fresh planner by name (case-insensitive).
+/// @throws InputError "unknown planner 'X' (known: OSP, PDFS, ...)".
+ompl::base::PlannerPtr allocatePlanner(const std::string& name, const ompl::base::SpaceInformationPtr& si);
+
+}  // namespace sensorplan
