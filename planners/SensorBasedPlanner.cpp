@@ -1,17 +1,24 @@
 #include "sensorplan/planners/SensorBasedPlanner.h"
 
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <chrono>
 #include <limits>
 #include <set>
 #include <stdexcept>
+#include <thread>
+#include <unordered_set>
 
 #include <ompl/base/PlannerData.h>
+#include <ompl/base/goals/GoalLazySamples.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/goals/GoalStates.h>
-#include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Exception.h>
 
 #include "sensorplan/graph/JointLattice.h"
+#include "sensorplan/graph/Knowledge.h"
 #include "sensorplan/graph/SheetGraph.h"
 #include "sensorplan/graph/ShuffledGraph.h"
 #include "sensorplan/planners/Goals.h"
@@ -19,26 +26,70 @@
 namespace sensorplan {
 
 namespace ob = ompl::base;
+namespace og = ompl::geometric;
 
 namespace {
 
-/// The arm's force sensor, simulated: a trial motion is one OMPL motion check between the
-/// states of two vertices.
+/// The arm's force sensor, simulated: a trial motion is an OMPL motion check between the states
+/// of two vertices. Where the space's interpolation is not symmetric the motion must be valid
+/// both ways, so that the undirected edge the agents learn is true in either direction.
 class MotionSensor : public Sensor {
   public:
-    MotionSensor(std::function<ob::State*(VertexId)> stateOf, const ob::SpaceInformationPtr& si,
+    MotionSensor(std::function<ob::State*(VertexId)> stateOf, const ob::SpaceInformationPtr& si, bool symmetric,
                  std::atomic<std::uint64_t>& checks)
-        : stateOf_(std::move(stateOf)), si_(si), checks_(checks) {}
+        : stateOf_(std::move(stateOf)), si_(si), symmetric_(symmetric), checks_(checks) {}
     bool tryMove(VertexId from, VertexId to) override {
+        ob::State* a = stateOf_(from);
+        ob::State* b = stateOf_(to);
         ++checks_;
-        return si_->checkMotion(stateOf_(from), stateOf_(to));
+        if (!si_->checkMotion(a, b)) return false;
+        if (symmetric_) return true;
+        ++checks_;
+        return si_->checkMotion(b, a);
     }
 
   private:
     std::function<ob::State*(VertexId)> stateOf_;
     ob::SpaceInformationPtr si_;
+    bool symmetric_;
     std::atomic<std::uint64_t>& checks_;
 };
+
+/// True when the space and every subspace interpolate the same way in both directions.
+bool symmetricInterpolation(const ob::StateSpace* space) {
+    if (!space->hasSymmetricInterpolate()) return false;
+    if (space->isCompound()) {
+        const auto* compound = space->as<ob::CompoundStateSpace>();
+        for (unsigned i = 0; i < compound->getSubspaceCount(); ++i)
+            if (!symmetricInterpolation(compound->getSubspace(i).get())) return false;
+    }
+    return true;
+}
+
+std::string trimmed(const std::string& text) {
+    const auto b = text.find_first_not_of(" \t\r\n");
+    if (b == std::string::npos) return "";
+    return text.substr(b, text.find_last_not_of(" \t\r\n") - b + 1);
+}
+
+/// A whole integer in [lo, hi]. @throws std::invalid_argument saying what was expected.
+long long parseInteger(const std::string& text, long long lo, long long hi) {
+    const std::string t = trimmed(text);
+    long long v = 0;
+    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+    if (t.empty() || ec != std::errc() || end != t.data() + t.size() || v < lo || v > hi)
+        throw std::invalid_argument("'" + text + "' is not a whole number in " + std::to_string(lo) + ".." +
+                                    std::to_string(hi));
+    return v;
+}
+
+bool parseBool(const std::string& text) {
+    std::string t = trimmed(text);
+    std::transform(t.begin(), t.end(), t.begin(), [](unsigned char c) { return std::tolower(c); });
+    if (t == "1" || t == "true" || t == "yes" || t == "on") return true;
+    if (t == "0" || t == "false" || t == "no" || t == "off") return false;
+    throw std::invalid_argument("'" + text + "' is not a boolean (true/false/1/0)");
+}
 
 }  // namespace
 
@@ -51,15 +102,7 @@ SensorBasedPlanner::SensorBasedPlanner(const ob::SpaceInformationPtr& si, Algori
     specs_.provingSolutionNonExistence = true;
     specs_.canReportIntermediateSolutions = false;
     specs_.multithreaded = false;
-
-    declareParam<int>("steps_per_joint", this, &SensorBasedPlanner::setStepsPerJoint,
-                      &SensorBasedPlanner::getStepsPerJoint, "2:1:4096");
-    declareParam<std::string>("marking", this, &SensorBasedPlanner::setMarking, &SensorBasedPlanner::getMarking);
-    declareParam<std::string>("preference", this, &SensorBasedPlanner::setPreference,
-                              &SensorBasedPlanner::getPreference);
-    declareParam<unsigned>("seed", this, &SensorBasedPlanner::setSeed, &SensorBasedPlanner::getSeed);
-    declareParam<int>("goal_samples", this, &SensorBasedPlanner::setGoalSamples, &SensorBasedPlanner::getGoalSamples,
-                      "1:1:100000");
+    declareParams();
 
     addPlannerProgressProperty("moves INTEGER", [this] { return std::to_string(progress_.moves.load()); });
     addPlannerProgressProperty("failed_moves INTEGER", [this] { return std::to_string(progress_.failedMoves.load()); });
@@ -67,15 +110,71 @@ SensorBasedPlanner::SensorBasedPlanner(const ob::SpaceInformationPtr& si, Algori
     addPlannerProgressProperty("motion_checks INTEGER", [this] { return std::to_string(motionChecks_.load()); });
 }
 
+void SensorBasedPlanner::declareParams() {
+    // OMPL's setParam() returns false when a setter throws std::invalid_argument; the setters
+    // below say why with OMPL_ERROR first, and never let another exception escape.
+    auto declare = [this](const std::string& key, std::function<void(const std::string&)> set,
+                          std::function<std::string()> get, const std::string& range) {
+        auto guarded = [this, key, set](const std::string& value) {
+            try {
+                set(value);
+            } catch (const std::exception& e) {
+                OMPL_ERROR("%s: parameter %s = '%s' rejected: %s", getName().c_str(), key.c_str(), value.c_str(),
+                           e.what());
+                throw std::invalid_argument(e.what());
+            }
+        };
+        params_.declareParam<std::string>(key, guarded, get);
+        if (!range.empty()) params_[key].setRangeSuggestion(range);
+    };
+    declare(
+        "steps_per_joint",
+        [this](const std::string& v) { setStepsPerJoint(static_cast<int>(parseInteger(v, kMinSteps, kMaxSteps))); },
+        [this] { return std::to_string(steps_); }, std::to_string(kMinSteps) + ":1:" + std::to_string(kMaxSteps));
+    declare(
+        "anchor_lattice", [this](const std::string& v) { setAnchorLattice(parseBool(v)); },
+        [this] { return std::string(anchor_ ? "1" : "0"); }, "0,1");
+    declare(
+        "marking", [this](const std::string& v) { setMarking(trimmed(v)); }, [this] { return getMarking(); },
+        "incremental,scratch");
+    declare(
+        "preference", [this](const std::string& v) { setPreference(trimmed(v)); }, [this] { return getPreference(); },
+        "graph,random");
+    declare(
+        "seed",
+        [this](const std::string& v) {
+            setSeed(static_cast<unsigned>(parseInteger(v, 0, std::numeric_limits<unsigned>::max())));
+        },
+        [this] { return std::to_string(seed_); }, "");
+    declare(
+        "goal_samples",
+        [this](const std::string& v) { setGoalSamples(static_cast<int>(parseInteger(v, 1, 100000))); },
+        [this] { return std::to_string(goalSamples_); }, "1:1:100000");
+    declare(
+        "connect_candidates",
+        [this](const std::string& v) { setConnectCandidates(static_cast<int>(parseInteger(v, 1, 100000))); },
+        [this] { return std::to_string(connectCandidates_); }, "1:1:100000");
+    declare(
+        "solution", [this](const std::string& v) { setSolution(trimmed(v)); }, [this] { return getSolution(); },
+        "known_shortest,executed");
+}
+
 SensorBasedPlanner::~SensorBasedPlanner() {
+    forgetQuery();
     freeStates();
 }
 
 void SensorBasedPlanner::setStepsPerJoint(int steps) {
-    if (steps < 2)
-        throw ompl::Exception(getName() + ": steps_per_joint must be at least 2, got " + std::to_string(steps));
+    if (steps < kMinSteps || steps > kMaxSteps)
+        throw ompl::Exception(getName() + ": steps_per_joint must be in " + std::to_string(kMinSteps) + ".." +
+                              std::to_string(kMaxSteps) + ", got " + std::to_string(steps));
+    if (steps != steps_) setup_ = false;
     steps_ = steps;
-    setup_ = false;
+}
+
+void SensorBasedPlanner::setAnchorLattice(bool anchor) {
+    if (anchor != anchor_) setup_ = false;
+    anchor_ = anchor;
 }
 
 void SensorBasedPlanner::setMarking(const std::string& marking) {
@@ -99,9 +198,30 @@ void SensorBasedPlanner::setSeed(unsigned seed) {
 }
 
 void SensorBasedPlanner::setGoalSamples(int samples) {
-    if (samples < 1)
-        throw ompl::Exception(getName() + ": goal_samples must be positive, got " + std::to_string(samples));
+    if (samples < 1 || samples > 100000)
+        throw ompl::Exception(getName() + ": goal_samples must be in 1..100000, got " + std::to_string(samples));
     goalSamples_ = samples;
+}
+
+void SensorBasedPlanner::setConnectCandidates(int candidates) {
+    if (candidates < 1 || candidates > 100000)
+        throw ompl::Exception(getName() + ": connect_candidates must be in 1..100000, got " +
+                              std::to_string(candidates));
+    connectCandidates_ = candidates;
+}
+
+void SensorBasedPlanner::setSolution(const std::string& solution) {
+    if (solution == "known_shortest")
+        solution_ = SolutionKind::KnownShortest;
+    else if (solution == "executed")
+        solution_ = SolutionKind::Executed;
+    else
+        throw ompl::Exception(getName() + ": unknown solution '" + solution +
+                              "' (expected known_shortest or executed)");
+}
+
+std::string SensorBasedPlanner::getSolution() const {
+    return solution_ == SolutionKind::KnownShortest ? "known_shortest" : "executed";
 }
 
 void SensorBasedPlanner::setGraph(std::shared_ptr<const JointLattice> lattice) {
@@ -127,10 +247,43 @@ void SensorBasedPlanner::setGraph(std::shared_ptr<const Graph> graph,
     setup_ = false;
 }
 
+std::shared_ptr<const JointLattice> SensorBasedPlanner::buildLattice() const {
+    std::vector<JointLimits> limits = mapping_->limits();
+    std::vector<int> steps(limits.size(), steps_);
+    // Anchor the lattice at the first start state: continuous joints start their circle of values
+    // there; a bounded joint's values keep their spacing but are shifted so one falls on the start
+    // (the ones outside the bounds dropped), as long as two or more values remain.
+    if (anchor_ && pdef_ && pdef_->getStartStateCount() > 0) {
+        const Eigen::VectorXd q = mapping_->toVector(pdef_->getStartState(0));
+        for (std::size_t j = 0; j < limits.size(); ++j) {
+            JointLimits& l = limits[j];
+            const double s = q[static_cast<Eigen::Index>(j)];
+            if (!std::isfinite(s)) continue;
+            if (l.continuous) {
+                l = JointLimits::unlimited(s);
+                continue;
+            }
+            if (s < l.lo || s > l.hi || !(l.hi > l.lo)) continue;
+            const double h = (l.hi - l.lo) / (steps_ - 1);
+            const double below = std::floor((s - l.lo) / h + 1e-9);
+            const double above = std::floor((l.hi - s) / h + 1e-9);
+            const int count = static_cast<int>(below + above) + 1;
+            if (count < 2) continue;
+            const double lo = std::max(l.lo, s - below * h), hi = std::min(l.hi, s + above * h);
+            l = JointLimits::bounded(lo, hi);
+            steps[j] = count;
+        }
+    }
+    return std::make_shared<JointLattice>(limits, steps);
+}
+
 void SensorBasedPlanner::setup() {
     ob::Planner::setup();
+    forgetQuery();
+    knowledge_.reset();
     freeStates();
     mapping_ = std::make_unique<JointSpaceMapping>(si_->getStateSpace());
+    symmetric_ = symmetricInterpolation(si_->getStateSpace().get());
     if (userGraph_) {
         if (userGraph_->dof != mapping_->dof())
             throw ompl::Exception(getName() + ": the graph has " + std::to_string(userGraph_->dof) +
@@ -139,7 +292,7 @@ void SensorBasedPlanner::setup() {
     } else {
         std::shared_ptr<const JointLattice> lattice;
         try {
-            lattice = std::make_shared<JointLattice>(mapping_->limits(), steps_);
+            lattice = buildLattice();
         } catch (const std::invalid_argument& e) {
             throw ompl::Exception(getName() + ": cannot build the joint lattice: " + e.what());
         }
@@ -161,11 +314,10 @@ ob::State* SensorBasedPlanner::stateOf(VertexId v) {
 void SensorBasedPlanner::freeStates() {
     for (auto& kv : states_) si_->freeState(kv.second);
     states_.clear();
+    failedFrom_.clear();
 }
 
-void SensorBasedPlanner::clear() {
-    ob::Planner::clear();
-    freeStates();
+void SensorBasedPlanner::forgetQuery() {
     result_ = SearchResult{};
     progress_.moves = 0;
     progress_.failedMoves = 0;
@@ -174,35 +326,98 @@ void SensorBasedPlanner::clear() {
     coveredCells_ = 0;
     cover_ = false;
     startVertex_ = kNoVertex;
+    goalVertex_ = kNoVertex;
+    if (startState_) si_->freeState(startState_);
+    if (goalState_) si_->freeState(goalState_);
+    startState_ = goalState_ = nullptr;
+    executed_.reset();
+}
+
+void SensorBasedPlanner::clear() {
+    ob::Planner::clear();
+    forgetQuery();
+    knowledge_.reset();
+    freeStates();
+}
+
+void SensorBasedPlanner::clearQuery() {
+    ob::Planner::clear();  // the input states only (OMPL's clearQuery() would call our clear())
+    forgetQuery();
+}
+
+std::uint64_t SensorBasedPlanner::knownEdges() const {
+    return knowledge_ ? knowledge_->knownEdgeCount() : 0;
+}
+
+VertexId SensorBasedPlanner::connect(const ob::State* state, Connect direction) {
+    VertexId nearest = kNoVertex;
+    try {
+        nearest = access_.nearest(mapping_->toVector(state));
+    } catch (const std::exception& e) {
+        OMPL_ERROR("%s: no graph vertex near a %s state: %s", getName().c_str(),
+                   direction == Connect::FromState ? "start" : "goal", e.what());
+        return kNoVertex;
+    }
+    if (nearest == kNoVertex || !graph_->isVertex(nearest)) return kNoVertex;
+    // Candidates: the nearest vertex and the graph around it, breadth-first, tried nearest first.
+    const std::size_t limit = static_cast<std::size_t>(connectCandidates_);
+    std::vector<VertexId> candidates{nearest};
+    std::unordered_set<VertexId> seen{nearest};
+    std::vector<VertexId> nbrs;
+    for (std::size_t i = 0; i < candidates.size() && candidates.size() < limit; ++i) {
+        graph_->neighbors(candidates[i], nbrs);
+        for (VertexId w : nbrs)
+            if (candidates.size() < limit && seen.insert(w).second) candidates.push_back(w);
+    }
+    std::vector<std::pair<double, VertexId>> order;
+    order.reserve(candidates.size());
+    for (VertexId v : candidates) {
+        ob::State* vs = stateOf(v);
+        order.emplace_back(direction == Connect::FromState ? si_->distance(state, vs) : si_->distance(vs, state), v);
+    }
+    std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& [d, v] : order) {
+        ob::State* vs = stateOf(v);
+        if (!si_->isValid(vs)) continue;
+        if (si_->equalStates(state, vs)) return v;
+        if (direction == Connect::FromState ? si_->checkMotion(state, vs) : si_->checkMotion(vs, state)) return v;
+    }
+    return kNoVertex;
 }
 
 ob::PlannerStatus SensorBasedPlanner::solve(const ob::PlannerTerminationCondition& ptc) {
     checkValidity();
-    clear();
+    forgetQuery();
+    pis_.restart();  // a repeated solve() on the same problem definition sees its start again
     const ob::State* start = pis_.nextStart();
     if (start == nullptr || !si_->isValid(start)) {
-        OMPL_ERROR("%s: the start state is invalid", getName().c_str());
+        OMPL_ERROR("%s: the start state is invalid (in collision or out of bounds)", getName().c_str());
         return ob::PlannerStatus::INVALID_START;
     }
-    startVertex_ = access_.nearest(mapping_->toVector(start));
-    ob::State* startState = stateOf(startVertex_);
-    if (!si_->isValid(startState) || !si_->checkMotion(start, startState)) {
-        OMPL_ERROR("%s: the start state cannot reach its nearest graph vertex %s", getName().c_str(),
-                   graph_->describe(startVertex_).c_str());
+    if (!knowledge_) knowledge_ = std::make_unique<Knowledge>(*graph_);
+    startVertex_ = connect(start, Connect::FromState);
+    if (startVertex_ == kNoVertex) {
+        OMPL_ERROR(
+            "%s: the start state connects to none of the %d graph vertices nearest to it (each is invalid or the "
+            "motion to it is not); try more steps_per_joint or connect_candidates",
+            getName().c_str(), connectCandidates_);
         return ob::PlannerStatus::INVALID_START;
     }
+    startState_ = si_->cloneState(start);
 
     // --- goals
     const ob::GoalPtr& goal = pdef_->getGoal();
     Problem problem;
     std::unordered_map<VertexId, const ob::State*> goalStates;  // exact goal state of each goal vertex
     std::vector<ob::State*> sampled;
+    auto freeSampled = [&] {
+        for (ob::State* s : sampled) si_->freeState(s);
+        sampled.clear();
+    };
     auto addGoalState = [&](const ob::State* g, std::vector<VertexId>& group) {
         if (!si_->isValid(g)) return;
-        const VertexId v = access_.nearest(mapping_->toVector(g));
-        if (goalStates.count(v)) return;
-        ob::State* vs = stateOf(v);
-        if (!si_->isValid(vs) || !si_->checkMotion(vs, g)) return;
+        const VertexId v = connect(g, Connect::ToState);
+        if (v == kNoVertex || goalStates.count(v)) return;
         goalStates.emplace(v, g);
         group.push_back(v);
     };
@@ -217,8 +432,11 @@ ob::PlannerStatus SensorBasedPlanner::solve(const ob::PlannerTerminationConditio
         std::vector<VertexId> all;
         graph_->vertices(all);
         std::vector<std::vector<VertexId>> groups(cover->cellCount());
-        for (VertexId v : all)
-            if (auto c = cover->taskMap()(access_.configuration(v)); c && *c < groups.size()) groups[*c].push_back(v);
+        for (std::size_t i = 0; i < all.size(); ++i) {
+            if (i % 4096 == 0 && ptc()) return ob::PlannerStatus::TIMEOUT;
+            if (auto c = cover->taskMap()(access_.configuration(all[i])); c && *c < groups.size())
+                groups[*c].push_back(all[i]);
+        }
         GoalSet goals;
         for (auto& g : groups)
             if (!g.empty()) goals.addGroup(g);
@@ -227,11 +445,14 @@ ob::PlannerStatus SensorBasedPlanner::solve(const ob::PlannerTerminationConditio
     } else {
         std::vector<VertexId> group;
         if (auto* states = dynamic_cast<const ob::GoalStates*>(goal.get())) {
+            if (auto* lazy = dynamic_cast<const ob::GoalLazySamples*>(goal.get()))
+                while (lazy->getStateCount() == 0 && lazy->isSampling() && !ptc())
+                    std::this_thread::sleep_for(std::chrono::milliseconds(1));
             for (std::size_t i = 0; i < states->getStateCount(); ++i) addGoalState(states->getState(i), group);
         } else if (auto* one = dynamic_cast<const ob::GoalState*>(goal.get())) {
             addGoalState(one->getState(), group);
         } else if (auto* region = dynamic_cast<const ob::GoalSampleableRegion*>(goal.get())) {
-            for (int i = 0; i < goalSamples_ && region->canSample(); ++i) {
+            for (int i = 0; i < goalSamples_ && region->canSample() && !ptc(); ++i) {
                 sampled.push_back(si_->allocState());
                 region->sampleGoal(sampled.back());
                 addGoalState(sampled.back(), group);
@@ -244,28 +465,46 @@ ob::PlannerStatus SensorBasedPlanner::solve(const ob::PlannerTerminationConditio
             return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
         }
         if (group.empty()) {
-            OMPL_ERROR("%s: no goal state is valid and connected to a graph vertex", getName().c_str());
-            for (ob::State* s : sampled) si_->freeState(s);
-            return ob::PlannerStatus::INVALID_GOAL;
+            OMPL_ERROR(
+                "%s: no goal state is valid and connected to one of its %d nearest graph vertices by a valid motion",
+                getName().c_str(), connectCandidates_);
+            freeSampled();
+            return ptc() ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::INVALID_GOAL;
         }
         GoalSet goals;
         goals.addGroup(group);
         problem = Problem::findGoal(startVertex_, std::move(goals));
     }
 
-    // --- search
-    MotionSensor sensor([this](VertexId v) { return stateOf(v); }, si_, motionChecks_);
+    // --- search, on what earlier queries learnt
+    MotionSensor sensor([this](VertexId v) { return stateOf(v); }, si_, symmetric_, motionChecks_);
     SearchOptions options;
     options.marking = marking_;
-    options.logAttempts = true;  // getPlannerData() exports every edge tried
+    options.logAttempts = true;  // pictures and the failed-attempt tags of getPlannerData()
     options.progress = &progress_;
     options.shouldStop = [&ptc] { return ptc(); };
+    options.knowledge = knowledge_.get();
     result_ = runSearch(algorithm_, *graph_, sensor, std::move(problem), options);
+    for (const Attempt& a : result_.attempts)
+        if (!a.ok) ++failedFrom_[a.from];
     OMPL_INFORM("%s: %llu moves, %llu failed moves, %llu marks, %llu motion checks", getName().c_str(),
                 static_cast<unsigned long long>(result_.moves), static_cast<unsigned long long>(result_.failedMoves),
                 static_cast<unsigned long long>(result_.marks), static_cast<unsigned long long>(motionChecks_.load()));
 
-    ob::PlannerStatus status = ob::PlannerStatus::TIMEOUT;
+    // --- the executed trajectory, and the solution
+    auto appendDistinct = [this](og::PathGeometric& path, const ob::State* s) {
+        if (path.getStateCount() == 0 || !si_->equalStates(path.getStates().back(), s)) path.append(s);
+    };
+    executed_ = std::make_shared<og::PathGeometric>(si_);
+    executed_->append(startState_);
+    for (VertexId v : result_.trajectory) appendDistinct(*executed_, stateOf(v));
+    if (result_.reached) {
+        goalVertex_ = result_.trajectory.back();
+        goalState_ = si_->cloneState(goalStates.at(goalVertex_));
+        appendDistinct(*executed_, goalState_);
+    }
+    freeSampled();
+
     if (cover_) {
         auto* cover = static_cast<const CoverageGoal*>(goal.get());
         std::set<std::size_t> cells;
@@ -273,19 +512,24 @@ ob::PlannerStatus SensorBasedPlanner::solve(const ob::PlannerTerminationConditio
             if (auto c = cover->taskMap()(access_.configuration(v))) cells.insert(*c);
         coveredCells_ = cells.size();
     }
+    ob::PlannerStatus status = ob::PlannerStatus::TIMEOUT;
     if (!result_.stopped && (result_.reached || cover_)) {
-        auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
-        path->append(start);
-        for (VertexId v : result_.trajectory) path->append(stateOf(v));
-        if (result_.reached) path->append(goalStates.at(result_.trajectory.back()));
+        og::PathGeometricPtr path = executed_;
+        if (result_.reached && solution_ == SolutionKind::KnownShortest) {
+            path = std::make_shared<og::PathGeometric>(si_);
+            path->append(startState_);
+            for (VertexId v : knowledge_->shortestOpenPath(startVertex_, goalVertex_)) appendDistinct(*path, stateOf(v));
+            appendDistinct(*path, goalState_);
+        }
         pdef_->addSolutionPath(path, false, 0.0, getName());
         status = ob::PlannerStatus::EXACT_SOLUTION;
     } else if (provedUnreachable()) {
-        OMPL_INFORM("%s: the goal is unreachable: every path to it is blocked (proved by the search)",
-                    getName().c_str());
+        OMPL_INFORM(
+            "%s: no path on this graph: every path to the goal through its %s is blocked (proved by the search; "
+            "a finer lattice or a sampling planner may still find one in the continuous space)",
+            getName().c_str(), userGraph_ ? "vertices" : "lattice");
         status = kUnreachableStatus;
     }
-    for (ob::State* s : sampled) si_->freeState(s);
     return status;
 }
 
@@ -296,33 +540,49 @@ void SensorBasedPlanner::exportProperties(ob::PlannerData& data) const {
     data.properties["motion_checks INTEGER"] = std::to_string(motionChecks_.load());
     data.properties["goal_unreachable BOOLEAN"] = provedUnreachable() ? "1" : "0";
     data.properties["covered_vertices INTEGER"] = std::to_string(result_.covered);
+    data.properties["executed_length REAL"] = std::to_string(executed_ ? executed_->length() : 0.0);
+    std::uint64_t failed = 0;
+    for (const auto& kv : failedFrom_) failed += kv.second;
+    data.properties["failed_attempts INTEGER"] = std::to_string(failed);
+    data.properties["known_edges INTEGER"] = std::to_string(knownEdges());
     if (cover_) data.properties["covered_cells INTEGER"] = std::to_string(coveredCells_);
 }
 
 void SensorBasedPlanner::getPlannerData(ob::PlannerData& data) const {
     ob::Planner::getPlannerData(data);
     exportProperties(data);
-    // The explored graph: every vertex tried, edges weighted 1 when open and +inf when closed;
-    // vertex tag 1 = visited, 0 = only tried.
+    if (!knowledge_) return;
     std::unordered_map<VertexId, unsigned> index;
-    std::set<VertexId> visited(result_.trajectory.begin(), result_.trajectory.end());
     auto vertex = [&](VertexId v) {
         auto it = index.find(v);
         if (it != index.end()) return it->second;
-        auto s = states_.find(v);
-        if (s == states_.end()) return ob::PlannerData::INVALID_INDEX;
-        const unsigned i = v == startVertex_ ? data.addStartVertex(ob::PlannerDataVertex(s->second, visited.count(v)))
-                                             : data.addVertex(ob::PlannerDataVertex(s->second, visited.count(v)));
+        auto f = failedFrom_.find(v);
+        const int tag = 1 + static_cast<int>(f == failedFrom_.end() ? 0 : f->second);
+        const unsigned i = data.addVertex(ob::PlannerDataVertex(states_.at(v), tag));
         index.emplace(v, i);
         return i;
     };
-    for (VertexId v : result_.trajectory) vertex(v);
-    for (const Attempt& a : result_.attempts) {
-        const unsigned i = vertex(a.from), j = vertex(a.to);
-        if (i == ob::PlannerData::INVALID_INDEX || j == ob::PlannerData::INVALID_INDEX) continue;
-        data.addEdge(i, j, ob::PlannerDataEdge(), ob::Cost(a.ok ? 1.0 : std::numeric_limits<double>::infinity()));
+    const ob::PlannerDataEdge edge;
+    const ob::Cost one(1.0);
+    knowledge_->forEachKnownEdge([&](VertexId u, VertexId v, EdgeStatus status) {
+        if (status != EdgeStatus::Open) return;
+        const unsigned i = vertex(u), j = vertex(v);
+        data.addEdge(i, j, edge, one);
+        data.addEdge(j, i, edge, one);
+    });
+    // The connections to the exact start and goal states were checked in the direction travelled.
+    if (startState_ && startVertex_ != kNoVertex) {
+        const unsigned s = data.addStartVertex(ob::PlannerDataVertex(startState_, 0));
+        const unsigned v = vertex(startVertex_);
+        data.addEdge(s, v, edge, one);
+        if (symmetric_) data.addEdge(v, s, edge, one);
     }
-    if (result_.reached && !result_.trajectory.empty()) data.markGoalState(states_.at(result_.trajectory.back()));
+    if (goalState_ && goalVertex_ != kNoVertex) {
+        const unsigned g = data.addGoalVertex(ob::PlannerDataVertex(goalState_, 0));
+        const unsigned v = vertex(goalVertex_);
+        data.addEdge(v, g, edge, one);
+        if (symmetric_) data.addEdge(g, v, edge, one);
+    }
 }
 
 }  // namespace sensorplan

@@ -1,5 +1,7 @@
 #include "sensorplan/graph/Knowledge.h"
 
+#include <algorithm>
+#include <deque>
 #include <stdexcept>
 
 namespace sensorplan {
@@ -34,6 +36,36 @@ void Knowledge::visit(VertexId v) {
     const std::uint32_t n = visits_.get(v);
     if (n == 0) ++visitedCount_;
     visits_.set(v, n + 1);
+}
+
+void Knowledge::forgetVisits() {
+    visits_.clear();
+    visitedCount_ = 0;
+    for (VertexId v : treeMembers_) treeSource_.set(v, kNoVertex);
+    treeMembers_.clear();
+    trunk_.clear();
+}
+
+std::vector<VertexId> Knowledge::shortestOpenPath(VertexId from, VertexId to) const {
+    std::unordered_map<VertexId, VertexId> parent{{from, from}};
+    std::deque<VertexId> queue{from};
+    std::vector<VertexId> nbrs;
+    while (!queue.empty() && !parent.count(to)) {
+        const VertexId v = queue.front();
+        queue.pop_front();
+        graph_.neighbors(v, nbrs);
+        for (VertexId w : nbrs)
+            if (!parent.count(w) && edge(v, w) == EdgeStatus::Open) {
+                parent.emplace(w, v);
+                queue.push_back(w);
+            }
+    }
+    std::vector<VertexId> path;
+    if (!parent.count(to)) return path;
+    for (VertexId v = to; v != from; v = parent.at(v)) path.push_back(v);
+    path.push_back(from);
+    std::reverse(path.begin(), path.end());
+    return path;
 }
 
 void Knowledge::resetTree(VertexId root) {

@@ -1,6 +1,7 @@
 #include "sensorplan/search/Agents.h"
 
 #include <chrono>
+#include <memory>
 #include <stdexcept>
 
 #include "sensorplan/graph/Knowledge.h"
@@ -17,9 +18,17 @@ using Clock = std::chrono::steady_clock;
 class Run {
   public:
     Run(const Graph& graph, Sensor& sensor, Problem problem, const SearchOptions& options, MarkPolicy policy)
-        : graph_(graph), sensor_(sensor), problem_(std::move(problem)), options_(options), knowledge_(graph) {
+        : graph_(graph),
+          sensor_(sensor),
+          problem_(std::move(problem)),
+          options_(options),
+          owned_(options.knowledge ? nullptr : std::make_unique<Knowledge>(graph)),
+          knowledge_(options.knowledge ? *options.knowledge : *owned_) {
         if (!graph.isVertex(problem_.start))
             throw std::invalid_argument("search: the start " + std::to_string(problem_.start) + " is not a vertex");
+        if (&knowledge_.graph() != &graph)
+            throw std::invalid_argument("search: the knowledge handed over belongs to another graph");
+        if (options.knowledge) knowledge_.forgetVisits();
         std::unique_ptr<Marker> m = makeMarker(options.marking, knowledge_, problem_.goals, policy);
         marker_ = options.checkMarks ? std::make_unique<CheckedMarker>(std::move(m)) : std::move(m);
         if (options.shouldStop) marker_->setInterrupt(options.shouldStop);
@@ -111,7 +120,8 @@ class Run {
     Sensor& sensor_;
     Problem problem_;
     const SearchOptions& options_;
-    Knowledge knowledge_;
+    std::unique_ptr<Knowledge> owned_;  // when the caller hands over no knowledge
+    Knowledge& knowledge_;
     std::unique_ptr<Marker> marker_;
     VertexId current_;
     SearchResult result_;

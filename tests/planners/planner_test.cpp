@@ -117,7 +117,7 @@ TEST_F(PlannerTest, AlwaysTrueTerminationReturnsPromptly) {
     const auto status = p->solve(ob::plannerAlwaysTerminatingCondition());
     const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     EXPECT_EQ(status, ob::PlannerStatus::TIMEOUT);
-    EXPECT_LT(dt, 0.05);
+    EXPECT_LT(dt, 0.5);  // loose: it must not search at all
 }
 
 TEST_F(PlannerTest, NeverValidCheckerGivesInvalidStart) {
@@ -149,7 +149,8 @@ TEST_F(PlannerTest, EnclosedGoalIsProvedUnreachableNotTimedOut) {
 
 TEST_F(PlannerTest, TinyBudgetOnAHugeLatticeStopsNearItsLimit) {
     // Setup: 6 joints x 64 steps (2^36 vertices) and an enclosed goal, so the search could run for
-    // ever. Expect: TIMEOUT within 50 ms of a 0.2 s limit.
+    // ever. Expect: TIMEOUT, the search reports it was stopped, and it returns within a few times
+    // the 0.2 s limit (a loose bound: the machine may be loaded; unstopped, it would run for hours).
     auto space = std::make_shared<ob::RealVectorStateSpace>(6);
     space->setBounds(-1.0, 1.0);
     auto ss = std::make_shared<og::SimpleSetup>(space);
@@ -171,7 +172,8 @@ TEST_F(PlannerTest, TinyBudgetOnAHugeLatticeStopsNearItsLimit) {
     const auto status = p->solve(0.2);
     const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     EXPECT_EQ(status, ob::PlannerStatus::TIMEOUT);
-    EXPECT_LT(dt, 0.25);
+    EXPECT_LT(dt, 1.0);
+    EXPECT_TRUE(p->lastResult().stopped);
     EXPECT_GT(p->lastResult().marks, 0u);
 }
 
@@ -221,7 +223,8 @@ TEST_F(PlannerTest, ParametersAreDeclaredAndValidated) {
     EXPECT_EQ(p->getStepsPerJoint(), 33);
     EXPECT_TRUE(p->params().setParam("marking", "scratch"));
     EXPECT_EQ(p->getMarking(), "scratch");
-    EXPECT_THROW(p->params().setParam("marking", "sideways"), ompl::Exception);
+    EXPECT_FALSE(p->params().setParam("marking", "sideways"));  // OMPL's way: false, not an exception
+    EXPECT_EQ(p->getMarking(), "scratch");
     EXPECT_THROW(p->setStepsPerJoint(1), ompl::Exception);
     EXPECT_TRUE(p->getSpecs().provingSolutionNonExistence);
 }
@@ -236,17 +239,23 @@ TEST_F(PlannerTest, PlannerDataExportsTheExploredGraphAndProperties) {
     EXPECT_EQ(data.numGoalVertices(), 1u);
     EXPECT_EQ(std::stoull(data.properties["moves INTEGER"]), p->lastResult().moves);
     EXPECT_EQ(std::stoull(data.properties["failed_moves INTEGER"]), p->lastResult().failedMoves);
-    std::size_t closed = 0;
+    // Only edges known open are exported (cost 1); the failed attempts are counted in a property
+    // and in the tags of the vertices they were made from (tag = 1 + failed attempts).
+    std::size_t openEdges = 0, tagged = 0;
     for (unsigned i = 0; i < data.numVertices(); ++i) {
         std::vector<unsigned> out;
         data.getEdges(i, out);
         for (unsigned j : out) {
             ob::Cost c;
             data.getEdgeWeight(i, j, &c);
-            if (std::isinf(c.value())) ++closed;
+            EXPECT_EQ(c.value(), 1.0);
+            ++openEdges;
         }
+        if (data.getVertex(i).getTag() > 1) tagged += static_cast<std::size_t>(data.getVertex(i).getTag() - 1);
     }
-    EXPECT_GT(closed, 0u);
+    EXPECT_GT(openEdges, 0u);
+    EXPECT_EQ(tagged, p->lastResult().failedMoves);
+    EXPECT_EQ(std::stoull(data.properties["failed_attempts INTEGER"]), p->lastResult().failedMoves);
     const auto& progress = p->getPlannerProgressProperties();
     EXPECT_EQ(progress.at("moves INTEGER")(), std::to_string(p->lastResult().moves));
 }

@@ -36,6 +36,19 @@ class Knowledge {
     std::uint32_t visitCount(VertexId v) const { return visits_.get(v); }
     /// Distinct vertices visited so far.
     std::uint64_t visitedCount() const { return visitedCount_; }
+    /// Forgets visits and the visited tree but keeps every edge's status: what a new query on the
+    /// same graph starts from (the world is static, so open and closed edges stay true).
+    void forgetVisits();
+
+    /// Calls @p fn(u, v, status) once per edge whose status is known (u < v).
+    template <class Fn>
+    void forEachKnownEdge(Fn&& fn) const {
+        for (const auto& [key, status] : edges_) fn(key.first, key.second, status);
+    }
+    std::uint64_t knownEdgeCount() const { return edges_.size(); }
+    /// A shortest path from @p from to @p to through edges known open (breadth-first over them),
+    /// both ends included; empty when the known-open edges do not connect them.
+    std::vector<VertexId> shortestOpenPath(VertexId from, VertexId to) const;
 
     // --- the visited tree of P-DFS / DFS (chronological back-stepping)
     /// Starts a new tree rooted at @p root, forgetting the old one.

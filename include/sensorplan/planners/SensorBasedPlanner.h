@@ -6,8 +6,11 @@
 #include <optional>
 #include <string>
 #include <unordered_map>
+#include <vector>
 
 #include <ompl/base/Planner.h>
+#include <ompl/config.h>
+#include <ompl/geometric/PathGeometric.h>
 #include <Eigen/Core>
 
 #include "sensorplan/graph/Graph.h"
@@ -17,29 +20,64 @@
 namespace sensorplan {
 
 class JointLattice;
+class Knowledge;
 class SheetGraph;
 
-/// A sensor-based planner (thesis ch. 5) as an ompl::base::Planner. On setup() it builds a
-/// JointLattice over the joint space (RealVector, SO2 or compounds of them; `steps_per_joint`
-/// values per joint) unless a graph was handed over with setGraph(). The start and goal states
-/// snap to their nearest vertices (the connecting motions checked). Validity is discovered lazily:
-/// an edge costs one si->checkMotion() only when the agent tries it, as the arm's force sensor
-/// would report a contact.
+/// A sensor-based planner (thesis ch. 5) as an ompl::base::Planner.
 ///
-/// Goals: GoalState, GoalStates (each state a goal vertex, all one goal group, e.g. both elbow
-/// solutions), TaskSpaceGoal (all IK solutions of a task point as one group), any other
-/// GoalSampleableRegion (`goal_samples` samples snapped to vertices) and CoverageGoal (the
-/// cover-goal problem: the solution path is the covering trajectory).
+/// **Graph.** On setup() it builds a JointLattice over the joint space (RealVector, SO2, or
+/// compounds of them such as SE2, Dubins and Reeds-Shepp spaces; `steps_per_joint` values per
+/// joint) unless a graph was handed over with setGraph(). With `anchor_lattice` (default on) the
+/// lattice is shifted so that the problem's first start state is a vertex. The start and goal
+/// states connect to the nearest graph vertex that is valid and reachable by a valid motion,
+/// trying up to `connect_candidates` vertices near them in order of distance.
 ///
-/// Outcomes: EXACT_SOLUTION with the executed trajectory as the path (start state first, the
-/// goal state last); TIMEOUT when the termination condition fired; INVALID_START / INVALID_GOAL
-/// when the start / every goal state is invalid or cannot reach its vertex. OMPL 1.5 has no
-/// "infeasible" status: when the search *proves* that no goal can be reached it returns
-/// kUnreachableStatus (ABORT), provedUnreachable() is true and the planner data property
-/// "goal_unreachable BOOLEAN" is "1". A solve() that did not finish starts afresh next time.
+/// **Sensing.** Validity is discovered lazily: an edge costs si->checkMotion() only when the agent
+/// first tries it, as the arm's force sensor would report a contact. When the space's
+/// interpolation is not symmetric (Dubins), an edge is open only when the motion is valid in
+/// both directions, so every traversal the planner reports — back-steps included — was checked
+/// in the direction travelled.
+///
+/// **Goals.** GoalState, GoalStates (all one goal group, e.g. both elbow solutions),
+/// TaskSpaceGoal (all IK solutions of a task point as one group), any other GoalSampleableRegion
+/// (`goal_samples` samples; a GoalLazySamples is waited for while the termination condition
+/// allows) and CoverageGoal (the cover-goal problem).
+///
+/// **Solution.** EXACT_SOLUTION with, by default (`solution` = known_shortest), the shortest path
+/// from the start to the reached goal through edges known open (every one was traversed);
+/// `solution` = executed gives the trajectory the arm executed while learning (back-steps and
+/// dead ends included; the thesis's quantity). Both are available after a solve: solutionKind
+/// aside, executedPath() always holds the executed one. Cover-goal solutions are the covering
+/// (executed) trajectory. TIMEOUT when the termination condition fired; INVALID_START /
+/// INVALID_GOAL when the start / every goal state is invalid or connects to no vertex.
+///
+/// **Unreachable.** When the search proves that no goal can be reached *on this graph at its
+/// resolution* (no path on this lattice: a finer lattice or a sampling planner may still find
+/// one) it returns kUnreachableStatus — INFEASIBLE on OMPL >= 1.6, ABORT on OMPL 1.5, which has
+/// no such status — provedUnreachable() is true and the planner data property
+/// "goal_unreachable BOOLEAN" is "1".
+///
+/// **Knowledge between queries.** What the planner learnt (open and closed edges) is kept across
+/// solve() calls, LazyPRM-style: clearQuery() forgets the start and goals only (and
+/// setProblemDefinition() keeps the knowledge), clear() forgets everything. If the validity
+/// checker or the environment changes, call clear().
 class SensorBasedPlanner : public ompl::base::Planner {
   public:
+#if OMPL_VERSION_VALUE >= 1006000
+    static constexpr ompl::base::PlannerStatus::StatusType kUnreachableStatus =
+        ompl::base::PlannerStatus::INFEASIBLE;
+#else
     static constexpr ompl::base::PlannerStatus::StatusType kUnreachableStatus = ompl::base::PlannerStatus::ABORT;
+#endif
+    /// Limits of `steps_per_joint`.
+    static constexpr int kMinSteps = 2;
+    static constexpr int kMaxSteps = 4096;
+
+    /// Which path solve() reports.
+    enum class SolutionKind {
+        KnownShortest,  ///< shortest path through edges known open (default)
+        Executed,       ///< the trajectory executed while learning
+    };
 
     SensorBasedPlanner(const ompl::base::SpaceInformationPtr& si, Algorithm algorithm, const std::string& name);
     ~SensorBasedPlanner() override;
@@ -47,12 +85,25 @@ class SensorBasedPlanner : public ompl::base::Planner {
     void setup() override;
     using ompl::base::Planner::solve;
     ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
+    /// Forgets everything learnt (edge status, states) and the query.
     void clear() override;
+    /// Forgets the query (start, goals, last result) and keeps what was learnt.
+    void clearQuery() override;
+    /// Vertices: the start and goal states of the last query (tagged 0) and every graph vertex
+    /// the arm occupied in any query (tag = 1 + the number of failed motion attempts made from
+    /// it, across queries). Edges: every edge known open, both ways (cost 1; the connections
+    /// start → first vertex and last vertex → goal state included). Failed attempts are not
+    /// edges: their number is the property "failed_attempts INTEGER" and lastResult().attempts
+    /// lists those of the last query.
     void getPlannerData(ompl::base::PlannerData& data) const override;
 
-    /// Lattice values per joint (>= 2); used when no graph was set.
+    /// Lattice values per joint, kMinSteps..kMaxSteps; used when no graph was set.
+    /// @throws ompl::Exception naming the value when out of range (setParam returns false instead)
     void setStepsPerJoint(int steps);
     int getStepsPerJoint() const { return steps_; }
+    /// Shift the lattice so the first start state is a vertex (default true).
+    void setAnchorLattice(bool anchor);
+    bool getAnchorLattice() const { return anchor_; }
     /// "incremental" (ch. 6, default) or "scratch".
     void setMarking(const std::string& marking);
     std::string getMarking() const { return toString(marking_); }
@@ -61,9 +112,16 @@ class SensorBasedPlanner : public ompl::base::Planner {
     std::string getPreference() const { return randomOrder_ ? "random" : "graph"; }
     void setSeed(unsigned seed);
     unsigned getSeed() const { return seed_; }
-    /// Samples drawn from a GoalSampleableRegion that is not a GoalState(s).
+    /// Samples drawn from a GoalSampleableRegion that is not a GoalState(s), 1..100000.
     void setGoalSamples(int samples);
     int getGoalSamples() const { return goalSamples_; }
+    /// Vertices tried, nearest first, when connecting a start or goal state, 1..100000 (default 64).
+    void setConnectCandidates(int candidates);
+    int getConnectCandidates() const { return connectCandidates_; }
+    /// "known_shortest" (default) or "executed".
+    void setSolution(const std::string& solution);
+    std::string getSolution() const;
+    SolutionKind solutionKind() const { return solution_; }
 
     /// Searches this lattice instead of building one (its joints must match the space).
     void setGraph(std::shared_ptr<const JointLattice> lattice);
@@ -80,10 +138,16 @@ class SensorBasedPlanner : public ompl::base::Planner {
     const Graph* graph() const { return graph_.get(); }
     /// The last solve()'s agent result (moves, failed moves, marks, trajectory of vertices).
     const SearchResult& lastResult() const { return result_; }
+    /// The trajectory the last solve() executed (start state first; the goal state last when
+    /// one was reached); null before a solve that got past its start.
+    const ompl::geometric::PathGeometricPtr& executedPath() const { return executed_; }
     bool provedUnreachable() const { return result_.unreachable && !result_.stopped; }
+    /// Motion checks (si->checkMotion calls) the last solve() made to try edges.
     std::uint64_t motionChecks() const { return motionChecks_.load(); }
     /// Distinct task cells visited by the last cover-goal solve.
     std::uint64_t coveredCells() const { return coveredCells_; }
+    /// Edges whose status is known (open or closed), across queries.
+    std::uint64_t knownEdges() const;
 
   private:
     struct GraphAccess {
@@ -92,29 +156,49 @@ class SensorBasedPlanner : public ompl::base::Planner {
         std::function<VertexId(const Eigen::VectorXd&)> nearest;
         int dof = 0;
     };
+    enum class Connect { FromState, ToState };
     ompl::base::State* stateOf(VertexId v);
     void freeStates();
+    void forgetQuery();
+    /// The first of the connect candidates near @p state that is valid and joined to @p state by a
+    /// valid motion (state -> vertex for FromState, vertex -> state for ToState); kNoVertex if none.
+    VertexId connect(const ompl::base::State* state, Connect direction);
+    std::shared_ptr<const JointLattice> buildLattice() const;
     void exportProperties(ompl::base::PlannerData& data) const;
+    void declareParams();
 
     Algorithm algorithm_;
     int steps_ = 16;
+    bool anchor_ = true;
     MarkingKind marking_ = MarkingKind::Incremental;
     bool randomOrder_ = false;
     unsigned seed_ = 1;
     int goalSamples_ = 16;
+    int connectCandidates_ = 64;
+    SolutionKind solution_ = SolutionKind::KnownShortest;
 
     std::optional<GraphAccess> userGraph_;
     GraphAccess access_;
     std::shared_ptr<const Graph> graph_;  // access_.graph, possibly shuffled
     std::unique_ptr<JointSpaceMapping> mapping_;
+    bool symmetric_ = true;  // the space's interpolation is symmetric
 
+    // What was learnt (kept between queries)
+    std::unique_ptr<Knowledge> knowledge_;
+    std::unordered_map<VertexId, ompl::base::State*> states_;
+    std::unordered_map<VertexId, std::uint64_t> failedFrom_;  // failed attempts per vertex
+
+    // The last query
     SearchResult result_;
     SearchProgress progress_;
     std::atomic<std::uint64_t> motionChecks_{0};
     std::uint64_t coveredCells_ = 0;
     bool cover_ = false;
     VertexId startVertex_ = kNoVertex;
-    std::unordered_map<VertexId, ompl::base::State*> states_;
+    VertexId goalVertex_ = kNoVertex;
+    ompl::base::State* startState_ = nullptr;  // copies of the last query's start and goal states
+    ompl::base::State* goalState_ = nullptr;
+    ompl::geometric::PathGeometricPtr executed_;
 };
 
 }  // namespace sensorplan

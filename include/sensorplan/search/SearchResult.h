@@ -10,6 +10,8 @@
 
 namespace sensorplan {
 
+class Knowledge;
+
 /// One trial motion, in the order made.
 struct Attempt {
     VertexId from = kNoVertex;
@@ -34,6 +36,11 @@ struct SearchOptions {
     std::function<bool()> shouldStop;
     /// Optional live counters.
     SearchProgress* progress = nullptr;
+    /// Knowledge carried over from earlier searches of the same graph (same object as the graph
+    /// passed to the agent): known open and closed edges are kept, visits and the visited tree are
+    /// forgotten when the search starts, and what the search learns is written back. Null: the
+    /// search starts knowing nothing.
+    Knowledge* knowledge = nullptr;
 };
 
 struct SearchResult {
