@@ -11,7 +11,8 @@ namespace sensorplan::cli {
 namespace {
 
 /// `sensorplan cover --scene FILE [--planner OSP|PDFS|PDFS-FORGET] [--json]`: every task cell is a goal
-/// group; the arm visits cells until it has proved no further cell reachable.
+/// group (a CoverageGoal through OMPL, sensed as `plan` senses); the arm visits cells until it has
+/// proved no further cell reachable.
 class CoverCommand : public Command {
   public:
     CLI::App* add(CLI::App& app) override {
@@ -44,7 +45,6 @@ class CoverCommand : public Command {
         }
         spec.oracle = !noOracle_;
         const Scene scene = Scene::load(resolveScenePath(scene_));
-        spec.logAttempts = !picture_.empty();
         const SceneRunReport report = runScene(scene, spec);
         if (!picture_.empty()) drawScenePicture(scene, report, picture_);
         if (json_)

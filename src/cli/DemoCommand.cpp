@@ -8,8 +8,9 @@
 #include <fstream>
 #include <iostream>
 
-#include <ompl/base/MotionValidator.h>
-#include <ompl/util/Console.h>
+#include <optional>
+#include <stdexcept>
+
 #include <nlohmann/json.hpp>
 
 #include "Command.h"
@@ -18,7 +19,6 @@
 #include "SceneRun.h"
 #include "sensorplan/Error.h"
 #include "sensorplan/planners/SceneSetup.h"
-#include "sensorplan/planners/SensorBasedPlanner.h"
 #include "sensorplan/scene/SceneOracle.h"
 #include "sensorplan/viz/GridPicture.h"
 
@@ -36,6 +36,7 @@ struct ArmRow {
     std::uint64_t moves = 0, failed = 0, motionChecks = 0, stateChecks = 0;
     double seconds = 0;
     double coverage = -1;  ///< % of the reachable cells, cover-goal only
+    std::string checker;   ///< how the row sensed (SceneRunReport::checker)
     std::string picture;
 };
 
@@ -78,62 +79,60 @@ class DemoCommand : public Command {
         const std::uint64_t reachable = reachableCells(scene);  // the oracle, for coverage %
         std::vector<ArmRow> rows;
 
-        for (ProblemKind kind : {ProblemKind::CoverGoal, ProblemKind::FindGoal})
-            for (ScenePlanner planner : {ScenePlanner::Osp, ScenePlanner::Pdfs}) {
-                if (kind == ProblemKind::FindGoal && !scene.hasGoal()) continue;
-                SceneRunSpec spec;
-                spec.kind = kind;
-                spec.planner = planner;
-                spec.logAttempts = true;  // the pictures mark the failed attempts
-                const SceneRunReport r = runScene(scene, spec);
-                ArmRow row;
-                row.planner = toString(planner);
-                row.problem = kind == ProblemKind::CoverGoal ? "cover-goal" : "find-goal";
-                row.result = kind == ProblemKind::CoverGoal ? (r.coveredCells == reachable ? "covered all" : "partial")
-                                                            : (r.result.reached       ? "reached"
-                                                               : r.result.unreachable ? "unreachable"
-                                                                                      : "stopped");
-                row.moves = r.result.moves;
-                row.failed = r.result.failedMoves;
-                row.motionChecks = r.motionChecks;
-                row.stateChecks = r.stateChecks;
-                row.seconds = r.wallSeconds;
-                if (kind == ProblemKind::CoverGoal)
-                    row.coverage = 100.0 * r.coveredCells / std::max<std::uint64_t>(1, reachable);
-                if (const SheetGraph* sheets = scene.sheetGraph(); sheets && sheets->arm().dof() == 2) {
-                    row.picture =
-                        (fs::path(out_) / ("arm-" + row.problem + "-" + lower(row.planner) + ".png")).string();
-                    drawScenePicture(scene, r, row.picture);
-                }
-                rows.push_back(row);
+        // Every row senses alike (runScene): OMPL's motion validator at the scene's resolution over
+        // an ArmValidityChecker; the rows of one problem share the one problem and its checker.
+        struct Run {
+            ProblemKind kind;
+            const char* planner;
+        };
+        std::vector<Run> runs = {{ProblemKind::CoverGoal, "OSP"}, {ProblemKind::CoverGoal, "PDFS"}};
+        if (scene.hasGoal())
+            for (const char* p : {"OSP", "PDFS", "RRTConnect", "PRM"}) runs.push_back({ProblemKind::FindGoal, p});
+        const OmplScene cover = makeOmplScene(scene, true);
+        std::optional<OmplScene> find;
+        if (scene.hasGoal()) find = makeOmplScene(scene);
+        std::string checker;
+        for (const Run& run : runs) {
+            SceneRunSpec spec;
+            spec.kind = run.kind;
+            spec.planner = run.planner;
+            const bool ours = isSensorBasedPlanner(run.planner);
+            if (!ours) spec.timeLimit = time_;
+            const SceneRunReport r = runScene(run.kind == ProblemKind::CoverGoal ? cover : *find, scene, spec);
+            ArmRow row;
+            row.planner = r.spec.planner;
+            row.problem = run.kind == ProblemKind::CoverGoal ? "cover-goal" : "find-goal";
+            if (ours)
+                row.result = run.kind == ProblemKind::CoverGoal
+                                 ? (r.coveredCells == reachable ? "covered all" : "partial")
+                                 : (r.result.reached                        ? "reached"
+                                    : r.result.unreachable || r.goalRefused ? "unreachable"
+                                                                            : "stopped");
+            else
+                row.result = r.exact ? "reached" : r.approximate ? "approximate" : "timed out";
+            row.moves = r.result.moves;
+            row.failed = ours ? r.result.failedMoves : r.invalidMotions;
+            row.motionChecks = r.motionChecks;
+            row.stateChecks = r.stateChecks;
+            row.seconds = r.wallSeconds;
+            row.checker = r.checker;
+            if (checker.empty()) checker = r.checker;
+            if (r.checker != checker)  // cannot happen: every problem is makeOmplScene()'s
+                throw std::logic_error("demo: the rows sense differently: " + checker + " vs " + r.checker);
+            if (run.kind == ProblemKind::CoverGoal)
+                row.coverage = 100.0 * r.coveredCells / std::max<std::uint64_t>(1, reachable);
+            if (const SheetGraph* sheets = scene.sheetGraph(); ours && sheets && sheets->arm().dof() == 2) {
+                row.picture = (fs::path(out_) / ("arm-" + row.problem + "-" + lower(row.planner) + ".png")).string();
+                drawScenePicture(scene, r, row.picture);
             }
-
-        if (scene.hasGoal()) {
-            ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-            for (const char* name : {"RRTConnect", "PRM"}) {
-                OmplScene problem = makeOmplScene(scene);
-                problem.setup->setPlanner(makePlanner(name, problem, scene));
-                problem.setup->setup();
-                const auto status = problem.setup->solve(time_);
-                const auto& mv = problem.setup->getSpaceInformation()->getMotionValidator();
-                ArmRow row;
-                row.planner = name;
-                row.problem = "find-goal";
-                row.result = status == ompl::base::PlannerStatus::EXACT_SOLUTION         ? "reached"
-                             : status == ompl::base::PlannerStatus::APPROXIMATE_SOLUTION ? "approximate"
-                                                                                         : "timed out";
-                row.motionChecks = mv->getValidMotionCount() + mv->getInvalidMotionCount();
-                row.failed = mv->getInvalidMotionCount();
-                row.stateChecks = problem.checker->stateChecks();
-                row.seconds = problem.setup->getLastPlanComputationTime();
-                rows.push_back(row);
-            }
+            rows.push_back(row);
         }
 
         std::cout << "sensorplan demo\n\n1. Arm: " << scene.name() << " (" << path << ")\n   " << scene.description()
                   << "\n   The arm knows nothing of the obstacles; it learns them from the motions that fail.\n"
                   << "   cover-goal: clean every task cell it can reach (" << reachable
-                  << " cells by the oracle); find-goal: reach the goal cell with any arm solution.\n\n";
+                  << " cells by the oracle); find-goal: reach the goal cell with any arm solution.\n"
+                  << "   Every row senses through one checker: " << checker << ".\n\n";
         char line[256];
         std::snprintf(line, sizeof line, "%-11s %-10s %-12s %7s %7s %8s %9s %9s %9s\n", "planner", "problem", "result",
                       "moves", "failed", "motions", "states", "seconds", "coverage");
@@ -156,13 +155,15 @@ class DemoCommand : public Command {
                  {"motion_checks", r.motionChecks},
                  {"state_checks", r.stateChecks},
                  {"seconds", r.seconds},
+                 {"checker", r.checker},
                  {"coverage_percent", r.coverage < 0 ? nlohmann::ordered_json() : nlohmann::ordered_json(r.coverage)},
                  {"picture", r.picture}});
         }
         std::cout
             << "\nmoves: successful traversals of the graph (OMPL's planners do not move the arm while planning);\n"
-               "failed: motions that met an obstacle; motions / states: motion and state checks made; seconds:\n"
-               "the whole search, sensing included; coverage: task cells cleaned / cells reachable.\n";
+               "failed: motions that met an obstacle; motions / states: motion and state checks made during the\n"
+               "solve, on the one checker above, as `sensorplan benchmark` counts them; seconds: the whole solve,\n"
+               "sensing included; coverage: task cells cleaned / cells reachable.\n";
         for (const ArmRow& r : rows)
             if (!r.picture.empty()) std::cout << "picture: " << r.picture << '\n';
         return out;

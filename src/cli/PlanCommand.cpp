@@ -2,14 +2,9 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
-#include <ompl/base/MotionValidator.h>
-#include <ompl/util/Console.h>
-#include <nlohmann/json.hpp>
-
 #include "Command.h"
 #include "SceneRun.h"
 #include "sensorplan/Error.h"
-#include "sensorplan/planners/JointSpaceMapping.h"
 #include "sensorplan/planners/SceneSetup.h"
 
 namespace sensorplan::cli {
@@ -18,8 +13,9 @@ namespace {
 
 /// `sensorplan plan --scene FILE [--planner OSP|PDFS|DFS] [--marking incremental|scratch] [--json]`.
 /// The arm knows its own kinematics and the task grid, not the obstacles: every motion it tries is
-/// checked against the scene's meshes (ArmSensor), and it stops at the goal or when it has proved the
-/// goal unreachable.
+/// checked against the scene's meshes through OMPL's motion validator at the scene's resolution (the
+/// same checks `benchmark` counts), and it stops at the goal or when it has proved the goal
+/// unreachable. OMPL's planners run on the same problem (runScene).
 class PlanCommand : public Command {
   public:
     CLI::App* add(CLI::App& app) override {
@@ -41,7 +37,8 @@ class PlanCommand : public Command {
             "on stderr.\n"
             "JSON fields: scene, name, planner, problem, marking, arm, graph, vertices, start_vertex, reached,\n"
             "unreachable, stopped, goals_reached, moves (successful traversals), failed_moves (contacts),\n"
-            "marks, state_checks (configurations collision-checked), motion_checks (motions tried),\n"
+            "marks, state_checks (configurations collision-checked during solve(), as `benchmark` counts\n"
+            "them), motion_checks (edges tried, each one OMPL motion check at the scene's resolution),\n"
             "plan_seconds (computation only), wall_seconds (with sensing), visited_vertices, trajectory\n"
             "(joint vectors of every vertex occupied, start first).\n"
             "OMPL's planners (same scene, same FCL world through an ArmValidityChecker) print: scene, name,\n"
@@ -52,29 +49,30 @@ class PlanCommand : public Command {
     }
 
     int run() override {
-        if (!isSensorBasedPlanner(planner_)) {
-            if (isOmplPlanner(planner_)) return runOmpl();
-            std::string known;
-            for (const auto& n : plannerNames()) known += (known.empty() ? "" : ", ") + n;
-            throw InputError("--planner \"" + planner_ + "\": unknown planner for plan; accepted: " + known +
-                             " (case does not matter)");
-        }
         SceneRunSpec spec;
         spec.kind = ProblemKind::FindGoal;
         spec.planner = parseScenePlanner(planner_, spec.kind);
-        try {
-            spec.marking = parseMarkingKind(marking_);
-        } catch (const std::invalid_argument& e) {
-            throw InputError("--marking \"" + marking_ + "\": " + e.what());
+        const bool sensorBased = isSensorBasedPlanner(spec.planner);
+        if (sensorBased) {
+            try {
+                spec.marking = parseMarkingKind(marking_);
+            } catch (const std::invalid_argument& e) {
+                throw InputError("--marking \"" + marking_ + "\": " + e.what());
+            }
+        } else {
+            if (!(time_ > 0)) throw InputError("--time " + std::to_string(time_) + ": must be positive seconds");
+            if (!picture_.empty())
+                throw InputError("--picture " + picture_ + ": pictures draw the runs of OSP, PDFS and DFS, not " +
+                                 spec.planner + "'s");
+            spec.timeLimit = time_;
         }
         const Scene scene = Scene::load(resolveScenePath(scene_));
         if (!scene.hasGoal())
             throw InputError(scene.path() + ": the scene has no goal; plan needs one (cover does not)");
-        spec.logAttempts = !picture_.empty();
         const SceneRunReport report = runScene(scene, spec);
         if (!picture_.empty()) drawScenePicture(scene, report, picture_);
         if (json_)
-            std::cout << toJson(report, scene).dump() << '\n';
+            std::cout << (sensorBased ? toJson(report, scene) : toOmplJson(report, scene)).dump() << '\n';
         else
             printSummary(std::cout, report, scene);
         std::cout.flush();
@@ -82,71 +80,6 @@ class PlanCommand : public Command {
     }
 
   private:
-    static bool isOmplPlanner(const std::string& name) {
-        for (const auto& n : plannerNames())
-            if (lower(n) == lower(name)) return true;
-        return false;
-    }
-    static std::string lower(std::string s) {
-        for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-        return s;
-    }
-
-    /// One of OMPL's planners on the scene: plans (the arm would then execute the path).
-    int runOmpl() {
-        if (!(time_ > 0)) throw InputError("--time " + std::to_string(time_) + ": must be positive seconds");
-        const Scene scene = Scene::load(resolveScenePath(scene_));
-        if (!scene.hasGoal())
-            throw InputError(scene.path() + ": the scene has no goal; plan needs one (cover does not)");
-        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-        OmplScene problem = makeOmplScene(scene);
-        auto planner = makePlanner(planner_, problem, scene);
-        problem.setup->setPlanner(planner);
-        problem.setup->setup();
-        const auto status = problem.setup->solve(time_);
-        const bool exact = status == ompl::base::PlannerStatus::EXACT_SOLUTION;
-        const bool approximate = status == ompl::base::PlannerStatus::APPROXIMATE_SOLUTION;
-        const auto& mv = problem.setup->getSpaceInformation()->getMotionValidator();
-        nlohmann::ordered_json j;
-        j["scene"] = scene.path();
-        j["name"] = scene.name();
-        j["planner"] = planner->getName();
-        j["problem"] = "find-goal";
-        j["reached"] = exact;
-        j["approximate"] = approximate;
-        j["unreachable"] = false;
-        j["stopped"] = !exact;
-        j["state_checks"] = problem.checker->stateChecks();
-        j["motion_checks"] = mv->getValidMotionCount() + mv->getInvalidMotionCount();
-        j["plan_seconds"] = problem.setup->getLastPlanComputationTime();
-        nlohmann::ordered_json trajectory = nlohmann::ordered_json::array();
-        double length = 0;
-        if (exact || approximate) {
-            auto& path = problem.setup->getSolutionPath();
-            length = path.length();
-            const JointSpaceMapping mapping(problem.setup->getStateSpace());
-            for (const auto* state : path.getStates()) {
-                const Eigen::VectorXd q = mapping.toVector(state);
-                trajectory.push_back(std::vector<double>(q.data(), q.data() + q.size()));
-            }
-        }
-        j["path_length"] = length;
-        j["trajectory"] = trajectory;
-        if (json_) {
-            std::cout << j.dump() << '\n';
-        } else {
-            std::cout << "scene " << scene.name() << " (" << scene.path() << "): " << planner->getName()
-                      << (exact         ? " reached the goal"
-                          : approximate ? " found only an approximate path"
-                                        : " found no path")
-                      << " in " << j["plan_seconds"].get<double>() << " s\n"
-                      << "state checks " << j["state_checks"] << ", motion checks " << j["motion_checks"]
-                      << ", path length " << length << "\n";
-        }
-        std::cout.flush();
-        return std::cout ? 0 : 1;
-    }
-
     double time_ = 10.0;
     CLI::App* sub_ = nullptr;
     std::string picture_;

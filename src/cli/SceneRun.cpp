@@ -9,58 +9,27 @@
 #include <filesystem>
 #include <ostream>
 
+#include <ompl/base/DiscreteMotionValidator.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Console.h>
+
 #include "DataPath.h"
 #include "sensorplan/Error.h"
-#include "sensorplan/scene/ArmSensor.h"
+#include "sensorplan/planners/JointSpaceMapping.h"
+#include "sensorplan/planners/PlannerRegistry.h"
+#include "sensorplan/planners/SensorBasedPlanner.h"
 #include "sensorplan/scene/SceneOracle.h"
 
 namespace sensorplan::cli {
 
-const char* toString(ScenePlanner planner) {
-    switch (planner) {
-        case ScenePlanner::Osp:
-            return "OSP";
-        case ScenePlanner::Pdfs:
-            return "PDFS";
-        case ScenePlanner::Dfs:
-            return "DFS";
-        case ScenePlanner::PdfsForget:
-            return "PDFS-FORGET";
-    }
-    return "?";
-}
+namespace og = ompl::geometric;
 
-const std::vector<ScenePlanner>& scenePlanners(ProblemKind kind) {
-    static const std::vector<ScenePlanner> find = {ScenePlanner::Osp, ScenePlanner::Pdfs, ScenePlanner::Dfs};
-    static const std::vector<ScenePlanner> cover = {ScenePlanner::Osp, ScenePlanner::Pdfs, ScenePlanner::PdfsForget};
-    return kind == ProblemKind::FindGoal ? find : cover;
-}
-
-ScenePlanner parseScenePlanner(const std::string& name, ProblemKind kind) {
-    std::string upper = name;
-    for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-    std::string names;
-    for (ScenePlanner p : scenePlanners(kind)) {
-        if (upper == toString(p)) return p;
-        names += (names.empty() ? "" : ", ") + std::string(toString(p));
-    }
+std::string parseScenePlanner(const std::string& name, ProblemKind kind) {
+    if (const PlannerEntry* e = findPlanner(name); e && e->accepts(kind)) return e->name;
     throw InputError("--planner \"" + name + "\": unknown planner for " +
-                     (kind == ProblemKind::FindGoal ? "plan" : "cover") + "; accepted: " + names +
+                     (kind == ProblemKind::FindGoal ? "plan" : "cover") + "; accepted: " + plannerNameList(kind) +
                      " (case does not matter)");
-}
-
-Algorithm toAlgorithm(ScenePlanner planner) {
-    switch (planner) {
-        case ScenePlanner::Osp:
-            return Algorithm::Osp;
-        case ScenePlanner::Pdfs:
-            return Algorithm::Pdfs;
-        case ScenePlanner::Dfs:
-            return Algorithm::Dfs;
-        case ScenePlanner::PdfsForget:
-            return Algorithm::PdfsForget;
-    }
-    return Algorithm::Osp;
 }
 
 std::string resolveScenePath(const std::string& scene) {
@@ -77,30 +46,99 @@ std::string resolveScenePath(const std::string& scene) {
     return scene;
 }
 
-SceneRunReport runScene(const Scene& scene, const SceneRunSpec& spec) {
+namespace {
+
+std::string sensorBasedNames() {
+    std::string names;
+    for (const PlannerEntry& e : plannerRegistry())
+        if (e.sensorBased) names += (names.empty() ? "" : ", ") + e.name;
+    return names;
+}
+
+/// How @p problem senses, read off its SpaceInformation (after setup()).
+std::string describeChecker(const OmplScene& problem, const Scene& scene) {
+    const auto si = problem.setup->getSpaceInformation();
+    const ompl::base::StateValidityChecker* svc = si->getStateValidityChecker().get();
+    const ompl::base::MotionValidator* mv = si->getMotionValidator().get();
+    const std::string states = svc == problem.checker.get() ? "ArmValidityChecker" : "another state validity checker";
+    const std::string motions = dynamic_cast<const ompl::base::DiscreteMotionValidator*>(mv) != nullptr
+                                    ? "OMPL's DiscreteMotionValidator"
+                                    : "another motion validator";
+    char b[256];
+    std::snprintf(b, sizeof b, "%s through %s, a state every %.4g (scene resolution %.4g)", states.c_str(),
+                  motions.c_str(), si->getStateSpace()->getLongestValidSegmentLength(), scene.resolution());
+    return b;
+}
+
+}  // namespace
+
+SceneRunReport runScene(const OmplScene& problem, const Scene& scene, const SceneRunSpec& spec) {
+    namespace ob = ompl::base;
     SceneRunReport report;
     report.spec = spec;
-    Problem problem = spec.kind == ProblemKind::FindGoal ? scene.findGoalProblem() : scene.coverGoalProblem();
-    SearchOptions options;
-    options.marking = spec.marking;
-    options.logAttempts = spec.logAttempts;
-    ArmSensor sensor(scene);
-    const CheckCounters before = scene.world().counters();
-    const auto t0 = std::chrono::steady_clock::now();
-    report.result = runSearch(toAlgorithm(spec.planner), scene.graph(), sensor, std::move(problem), options);
-    report.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const CheckCounters after = scene.world().counters();
-    report.stateChecks = after.stateChecks - before.stateChecks;
-    report.motionChecks = sensor.motionChecks();
+    report.spec.planner = parseScenePlanner(spec.planner, spec.kind);
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 
-    std::vector<bool> seen(scene.taskGrid().cellCount(), false);
-    for (VertexId v : report.result.trajectory)
-        if (const std::optional<std::size_t> c = scene.cell(v); c && !seen[*c]) {
-            seen[*c] = true;
-            ++report.coveredCells;
+    const ob::PlannerPtr planner = makePlanner(report.spec.planner, problem, scene);
+    const auto sensorBased = std::dynamic_pointer_cast<SensorBasedPlanner>(planner);
+    report.sensorBased = sensorBased != nullptr;
+    if (sensorBased) sensorBased->setMarking(toString(spec.marking));
+    if (!sensorBased && !(spec.timeLimit > 0))  // a sampling planner never ends by itself
+        throw InputError(report.spec.planner + " needs a time limit (--time SECONDS)");
+
+    og::SimpleSetup& setup = *problem.setup;
+    setup.setPlanner(planner);
+    setup.setup();
+    setup.getProblemDefinition()->clearSolutionPaths();
+    report.checker = describeChecker(problem, scene);
+    const ob::MotionValidatorPtr& mv = setup.getSpaceInformation()->getMotionValidator();
+    mv->resetMotionCounter();
+    const ob::PlannerTerminationCondition ptc = spec.timeLimit > 0
+                                                    ? ob::timedPlannerTerminationCondition(spec.timeLimit)
+                                                    : ob::plannerNonTerminatingCondition();
+    // Counted exactly as `benchmark`'s CheckCountingPlanner counts: the solve() alone.
+    problem.checker->resetStateChecks();
+    const auto t0 = std::chrono::steady_clock::now();
+    report.status = planner->solve(ptc);
+    report.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    report.stateChecks = problem.checker->stateChecks();
+
+    if (sensorBased) {
+        if (report.status == ob::PlannerStatus::INVALID_START)
+            throw InputError(scene.path() + ": " + report.spec.planner +
+                             " cannot start: the start configuration is in collision or cannot reach a graph vertex");
+        report.goalRefused = report.status == ob::PlannerStatus::INVALID_GOAL;
+        report.result = sensorBased->lastResult();
+        // Refused before moving: the arm stayed where it was, and the trajectory says so.
+        if (report.goalRefused && report.result.trajectory.empty()) report.result.trajectory = {scene.startVertex()};
+        report.motionChecks = sensorBased->motionChecks();
+        report.planSeconds = report.result.planSeconds;
+        std::vector<bool> seen(scene.taskGrid().cellCount(), false);
+        for (VertexId v : report.result.trajectory)
+            if (const std::optional<std::size_t> c = scene.cell(v); c && !seen[*c]) {
+                seen[*c] = true;
+                ++report.coveredCells;
+            }
+    } else {
+        report.motionChecks = mv->getValidMotionCount() + mv->getInvalidMotionCount();
+        report.invalidMotions = mv->getInvalidMotionCount();
+        report.planSeconds = report.wallSeconds;
+        report.exact = report.status == ob::PlannerStatus::EXACT_SOLUTION;
+        report.approximate = report.status == ob::PlannerStatus::APPROXIMATE_SOLUTION;
+        if (const ob::PathPtr solution = setup.getProblemDefinition()->getSolutionPath()) {
+            auto& path = static_cast<og::PathGeometric&>(*solution);  // getStates() is non-const in OMPL 1.5
+            report.pathLength = path.length();
+            const JointSpaceMapping mapping(setup.getStateSpace());
+            for (const ob::State* state : path.getStates()) report.path.push_back(mapping.toVector(state));
         }
+    }
     if (spec.oracle) report.reachableCells = reachableCells(scene);
     return report;
+}
+
+SceneRunReport runScene(const Scene& scene, const SceneRunSpec& spec) {
+    const OmplScene problem = makeOmplScene(scene, spec.kind == ProblemKind::CoverGoal);
+    return runScene(problem, scene, spec);
 }
 
 nlohmann::ordered_json toJson(const SceneRunReport& report, const Scene& scene) {
@@ -109,18 +147,20 @@ nlohmann::ordered_json toJson(const SceneRunReport& report, const Scene& scene) 
     nlohmann::ordered_json j;
     j["scene"] = scene.path();
     j["name"] = scene.name();
-    j["planner"] = toString(report.spec.planner);
+    j["planner"] = report.spec.planner;
     j["problem"] = find ? "find-goal" : "cover-goal";
     j["marking"] = toString(report.spec.marking);
     j["arm"] = toString(scene.armType());
     j["graph"] = toString(scene.graphType());
     j["vertices"] = scene.vertexCount();
-    j["start_vertex"] = scene.startVertex();
+    // The vertex the run started from: the planner connects the start state to a nearest vertex,
+    // which on a tie (a start midway between lattice values) may not be scene.startVertex().
+    j["start_vertex"] = r.trajectory.empty() ? scene.startVertex() : r.trajectory.front();
     if (find)
         j["reached"] = r.reached;
     else
         j["reached"] = nullptr;
-    j["unreachable"] = r.unreachable;
+    j["unreachable"] = r.unreachable || report.goalRefused;
     j["stopped"] = r.stopped;
     j["goals_reached"] = r.goalsReached;
     j["moves"] = r.moves;
@@ -148,27 +188,64 @@ nlohmann::ordered_json toJson(const SceneRunReport& report, const Scene& scene) 
     return j;
 }
 
+nlohmann::ordered_json toOmplJson(const SceneRunReport& report, const Scene& scene) {
+    nlohmann::ordered_json j;
+    j["scene"] = scene.path();
+    j["name"] = scene.name();
+    j["planner"] = report.spec.planner;
+    j["problem"] = report.spec.kind == ProblemKind::FindGoal ? "find-goal" : "cover-goal";
+    j["reached"] = report.exact;
+    j["approximate"] = report.approximate;
+    j["unreachable"] = false;
+    j["stopped"] = !report.exact;
+    j["state_checks"] = report.stateChecks;
+    j["motion_checks"] = report.motionChecks;
+    j["plan_seconds"] = report.planSeconds;
+    j["path_length"] = report.pathLength;
+    nlohmann::ordered_json trajectory = nlohmann::ordered_json::array();
+    for (const Eigen::VectorXd& q : report.path)
+        trajectory.push_back(std::vector<double>(q.data(), q.data() + q.size()));
+    j["trajectory"] = std::move(trajectory);
+    return j;
+}
+
 void printSummary(std::ostream& out, const SceneRunReport& report, const Scene& scene) {
+    if (!report.sensorBased) {
+        out << "scene " << scene.name() << " (" << scene.path() << "): " << report.spec.planner
+            << (report.exact         ? " reached the goal"
+                : report.approximate ? " found only an approximate path"
+                                     : " found no path")
+            << " in " << report.planSeconds << " s\n"
+            << "state checks " << report.stateChecks << ", motion checks " << report.motionChecks << ", path length "
+            << report.pathLength << "\n"
+            << "sensing: " << report.checker << '\n';
+        return;
+    }
     const bool find = report.spec.kind == ProblemKind::FindGoal;
     const SearchResult& r = report.result;
     out << "scene " << scene.name() << " (" << scene.path() << "): " << toString(scene.armType()) << " arm, "
         << scene.dof() << " joints, " << toString(scene.graphType()) << " graph of " << scene.vertexCount()
         << " vertices\n";
-    out << toString(report.spec.planner) << ' ' << (find ? "find-goal" : "cover-goal") << ": ";
+    out << report.spec.planner << ' ' << (find ? "find-goal" : "cover-goal") << ": ";
     if (find)
-        out << (r.reached ? "goal reached" : r.unreachable ? "goal proved unreachable" : "stopped");
+        out << (r.reached            ? "goal reached"
+                : r.unreachable      ? "goal proved unreachable"
+                : report.goalRefused ? "goal proved unreachable: no goal configuration is free (checked before moving)"
+                                     : "stopped");
     else
         out << "covered " << report.coveredCells << " task cells"
             << (report.reachableCells ? " of " + std::to_string(*report.reachableCells) + " reachable (oracle)" : "")
             << (r.stopped ? ", stopped" : "");
     out << '\n';
-    char line[256];
+    char line[512];
     std::snprintf(line, sizeof line,
                   "moves %llu, failed moves %llu, marks %llu, motion checks %llu, state checks %llu\n"
-                  "plan %.6f s (computation), %.6f s with sensing\n",
+                  "plan %.6f s (computation), %.6f s with sensing\n"
+                  "sensing: %s\n",
                   static_cast<unsigned long long>(r.moves), static_cast<unsigned long long>(r.failedMoves),
                   static_cast<unsigned long long>(r.marks), static_cast<unsigned long long>(report.motionChecks),
-                  static_cast<unsigned long long>(report.stateChecks), r.planSeconds, report.wallSeconds);
+                  static_cast<unsigned long long>(report.stateChecks), r.planSeconds, report.wallSeconds,
+                  report.checker.c_str());
     out << line;
 }
 
@@ -177,8 +254,11 @@ void drawScenePicture(const Scene& scene, const SceneRunReport& report, const st
     if (sheets == nullptr || sheets->arm().dof() != 2)
         throw InputError("--picture " + path + ": pictures are drawn for 2-link arms on sheet graphs only; " +
                          scene.path() + " is not one");
+    if (!report.sensorBased)
+        throw InputError("--picture " + path + ": pictures draw the runs of the sensor-based planners (" +
+                         sensorBasedNames() + "), not " + report.spec.planner + "'s");
     viz::SheetPictureOptions o;
-    o.title = scene.name() + ": " + toString(report.spec.planner) +
+    o.title = scene.name() + ": " + report.spec.planner +
               (report.spec.kind == ProblemKind::CoverGoal ? " cover-goal" : " find-goal");
     if (report.spec.kind == ProblemKind::FindGoal && scene.hasGoal()) o.goalCell = scene.goal().cell;
     for (std::size_t i = 0; i < scene.world().obstacleCount(); ++i) {

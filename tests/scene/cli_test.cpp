@@ -99,7 +99,15 @@ GTEST_TEST(PlanCli, OspReachesTheGoalInEveryBundledSceneButTheUnreachableOne) {
         // The trajectory: joint vectors, from the start vertex; a reached run ends in the goal cell.
         const nlohmann::json& t = j["trajectory"];
         ASSERT_EQ(t.size(), j["moves"].get<std::size_t>() + 1);
-        const Eigen::VectorXd first = scene.configuration(scene.startVertex());
+        // It starts at a vertex nearest the start configuration: scene.startVertex(), or on a tie (a
+        // start midway between lattice values, as in workcell-6dof) one as near, which the planner
+        // chose by OMPL's distance.
+        const VertexId startVertex = j["start_vertex"].get<VertexId>();
+        const Eigen::VectorXd first = scene.configuration(startVertex);
+        if (startVertex != scene.startVertex()) {
+            EXPECT_NEAR((first - scene.start()).norm(),
+                        (scene.configuration(scene.startVertex()) - scene.start()).norm(), 1e-9);
+        }
         ASSERT_EQ(t[0].size(), static_cast<std::size_t>(scene.dof()));
         for (int i = 0; i < scene.dof(); ++i) EXPECT_NEAR(t[0][i].get<double>(), first[i], 1e-12);
         Eigen::VectorXd last(scene.dof());
@@ -112,7 +120,13 @@ GTEST_TEST(PlanCli, OspReachesTheGoalInEveryBundledSceneButTheUnreachableOne) {
                 EXPECT_LT((last - scene.configuration(scene.goalVertices().front())).norm(), 1e-9);
             }
             EXPECT_TRUE(scene.world().stateValid(last));
-        } else {
+        } else if (name == "2link-unreachable.yaml") {
+            // Every goal configuration has a link through a wall: the planner (like every planner
+            // posed through OMPL) checks the goal states first and refuses them without a move.
+            EXPECT_EQ(j["moves"], 0);
+            EXPECT_EQ(j["failed_moves"], 0);
+            EXPECT_GT(j["state_checks"].get<int>(), 0);
+        } else {  // a free goal walled off: proved by exploring
             EXPECT_GT(j["failed_moves"].get<int>(), 0);
         }
         EXPECT_GE(j["plan_seconds"].get<double>(), 0.0);
