@@ -414,8 +414,14 @@ ob::PlannerStatus SensorBasedPlanner::solve(const ob::PlannerTerminationConditio
         for (ob::State* s : sampled) si_->freeState(s);
         sampled.clear();
     };
+    std::size_t goalsSeen = 0, goalsInvalid = 0;
+    bool goalsComplete = false;  // every goal state is known (not samples of a region)
     auto addGoalState = [&](const ob::State* g, std::vector<VertexId>& group) {
-        if (!si_->isValid(g)) return;
+        ++goalsSeen;
+        if (!si_->isValid(g)) {
+            ++goalsInvalid;
+            return;
+        }
         const VertexId v = connect(g, Connect::ToState);
         if (v == kNoVertex || goalStates.count(v)) return;
         goalStates.emplace(v, g);
@@ -448,8 +454,10 @@ ob::PlannerStatus SensorBasedPlanner::solve(const ob::PlannerTerminationConditio
             if (auto* lazy = dynamic_cast<const ob::GoalLazySamples*>(goal.get()))
                 while (lazy->getStateCount() == 0 && lazy->isSampling() && !ptc())
                     std::this_thread::sleep_for(std::chrono::milliseconds(1));
+            goalsComplete = dynamic_cast<const ob::GoalLazySamples*>(goal.get()) == nullptr;
             for (std::size_t i = 0; i < states->getStateCount(); ++i) addGoalState(states->getState(i), group);
         } else if (auto* one = dynamic_cast<const ob::GoalState*>(goal.get())) {
+            goalsComplete = true;
             addGoalState(one->getState(), group);
         } else if (auto* region = dynamic_cast<const ob::GoalSampleableRegion*>(goal.get())) {
             for (int i = 0; i < goalSamples_ && region->canSample() && !ptc(); ++i) {
@@ -465,10 +473,19 @@ ob::PlannerStatus SensorBasedPlanner::solve(const ob::PlannerTerminationConditio
             return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
         }
         if (group.empty()) {
-            OMPL_ERROR(
-                "%s: no goal state is valid and connected to one of its %d nearest graph vertices by a valid motion",
-                getName().c_str(), connectCandidates_);
             freeSampled();
+            if (goalsComplete && goalsSeen > 0 && goalsInvalid == goalsSeen) {
+                // Every goal state is itself in collision (or out of bounds): no path can end there.
+                OMPL_INFORM("%s: every goal state (%zu) is invalid: the goal is unreachable", getName().c_str(),
+                            goalsSeen);
+                result_.unreachable = true;
+                result_.trajectory.push_back(startVertex_);
+                return ob::PlannerStatus::INVALID_GOAL;
+            }
+            OMPL_ERROR(
+                "%s: no goal state is valid and connected to one of the %d graph vertices nearest to it by a valid "
+                "motion",
+                getName().c_str(), connectCandidates_);
             return ptc() ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::INVALID_GOAL;
         }
         GoalSet goals;

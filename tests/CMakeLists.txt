@@ -59,6 +59,10 @@ sensorplan_downstream_test(downstream_planners PROJECT examples/downstream_plann
   CONFIGURE_ARGS -DCMAKE_DISABLE_FIND_PACKAGE_fcl=ON -DCMAKE_DISABLE_FIND_PACKAGE_assimp=ON
                  -DCMAKE_DISABLE_FIND_PACKAGE_yaml-cpp=ON -DSENSORPLAN_EXPECT_NO_ARM=ON
   NOT_LINKED fcl assimp yaml-cpp)
+# examples/ompl_user: what an outside OMPL user writes (OMPL's KinematicChain and Point2D demos with
+# OSP/PDFS added, every kind of space with path and PlannerData checks), on sensorplan::planners only.
+sensorplan_downstream_test(downstream_ompl_user PROJECT examples/ompl_user RUN run_all.sh
+  NOT_LINKED fcl assimp yaml-cpp)
 # The config file's components (COMPONENTS planners / arm).
 add_test(NAME downstream_components
   COMMAND ${CMAKE_COMMAND} ${SENSORPLAN_DOWNSTREAM_ARGS} -DMODE=components -P ${SENSORPLAN_DOWNSTREAM_SCRIPT})

@@ -6,10 +6,12 @@
 // checking resolution is one pixel (1 / maximum extent). Start and goal: the centres of the free
 // cells in opposite corners.
 //
-// Acceptance criterion: OSP's path length (default settings, before simplification) within 1.5x
-// of RRTConnect's median; PDFS is reported beside it, and OSP/PDFS with lattices that fit the maze
-// (33, 65 and 129 values per axis) as information. Exit code 1 when the criterion fails or any planner
-// returns an invalid path.
+// Acceptance criterion: OSP's path length (default `solution`, before simplification) within 1.5x
+// of RRTConnect's median, with the lattice chosen as the README says (spacing about half the
+// narrowest passage: corridors of 2 cells = 2k px, so spacing k px, 128/4 + 1 = 33 values per axis);
+// PDFS is reported beside it, and OSP/PDFS at the default 16 steps (spacing 8.5 px: wider than the
+// corridors, so "no path on this lattice" is the expected answer) and at 65 and 129 steps as
+// information. Exit code 1 when the criterion fails or any planner returns an invalid path.
 //
 // Usage: point2d_maze [map|- (the installed maze-32-32-2.map)] [k=4] [ppm=maze.ppm] [rrt_runs=9]
 #include <chrono>
@@ -186,9 +188,19 @@ int main(int argc, char** argv) {
         const Row& r = run(std::make_shared<og::RRTConnect>(si), "run " + std::to_string(i + 1), 10.0);
         if (r.status == ob::PlannerStatus::EXACT_SOLUTION) rrtLengths.push_back(r.path.length);
     }
-    const Row osp = run(std::make_shared<sensorplan::OSP>(si), "default", 30.0);
-    const Row pdfs = run(std::make_shared<sensorplan::PDFS>(si), "default", 30.0);
-    for (int steps : {33, 65, 129}) {  // lattices on the cell corners (33), corners + centres (65), every k/4 px (129)
+    // The README's rule: lattice spacing about half the narrowest passage (corridors are 2 cells).
+    const int ruleSteps = static_cast<int>(std::lround(std::max(env.width(), env.height()) / double(k))) + 1;
+    auto withSteps = [](std::shared_ptr<sensorplan::SensorBasedPlanner> p, int steps) {
+        p->setStepsPerJoint(steps);
+        return p;
+    };
+    const Row osp = run(withSteps(std::make_shared<sensorplan::OSP>(si), ruleSteps),
+                        "steps_per_joint " + std::to_string(ruleSteps) + " (README rule)", 30.0);
+    const Row pdfs = run(withSteps(std::make_shared<sensorplan::PDFS>(si), ruleSteps),
+                         "steps_per_joint " + std::to_string(ruleSteps) + " (README rule)", 30.0);
+    run(std::make_shared<sensorplan::OSP>(si), "default (16)", 30.0);
+    run(std::make_shared<sensorplan::PDFS>(si), "default (16)", 30.0);
+    for (int steps : {65, 129}) {  // lattices on corners + centres (65), every k/4 px (129)
         for (int which = 0; which < 2; ++which) {
             std::shared_ptr<sensorplan::SensorBasedPlanner> p;
             if (which == 0) p = std::make_shared<sensorplan::OSP>(si);
@@ -217,9 +229,9 @@ int main(int argc, char** argv) {
     const bool ospSolved = osp.status == ob::PlannerStatus::EXACT_SOLUTION && osp.path.present;
     const double ratio = ospSolved ? osp.path.length / rrtMedian : std::nan("");
     const bool criterion = ospSolved && !std::isnan(rrtMedian) && ratio <= 1.5;
-    std::cout << "criterion: OSP (default settings) length <= 1.5 x RRTConnect median: "
+    std::cout << "criterion: OSP (README rule steps, default solution) length <= 1.5 x RRTConnect median: "
               << (ospSolved ? fmt(osp.path.length, 1) + " px = " + fmt(ratio, 2) + "x" : std::string("OSP ") + statusName(osp.status))
-              << " -> " << (criterion ? "MET" : "NOT MET") << "; PDFS (default) "
+              << " -> " << (criterion ? "MET" : "NOT MET") << "; PDFS "
               << (pdfs.path.present ? fmt(pdfs.path.length / rrtMedian, 2) + "x" : statusName(pdfs.status)) << "\n";
     if (invalid) std::cout << "FAILED: a planner returned an INVALID path\n";
     return criterion && !invalid ? 0 : 1;

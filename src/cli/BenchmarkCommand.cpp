@@ -120,6 +120,7 @@ class BenchmarkCommand : public Command {
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
         ompl::tools::Benchmark bench(*problem.setup, scene.name());
         bench.addExperimentParameter("scene", "STRING", scene.path());
+        bench.addExperimentParameter("sensorplan_version", "STRING", SENSORPLAN_VERSION);
         for (const auto& p : planners) bench.addPlanner(std::make_shared<CheckCountingPlanner>(p, problem.checker));
         // displayProgress on, console output not captured, path simplification off.
         ompl::tools::Benchmark::Request request(time_, memory_, static_cast<unsigned>(runs_), 0.05, true, false, false);

@@ -160,7 +160,7 @@ nlohmann::ordered_json toJson(const SceneRunReport& report, const Scene& scene) 
         j["reached"] = r.reached;
     else
         j["reached"] = nullptr;
-    j["unreachable"] = r.unreachable || report.goalRefused;
+    j["unreachable"] = r.unreachable;  // the planner proves it (goal states all in collision, or by searching)
     j["stopped"] = r.stopped;
     j["goals_reached"] = r.goalsReached;
     j["moves"] = r.moves;
@@ -228,10 +228,11 @@ void printSummary(std::ostream& out, const SceneRunReport& report, const Scene& 
         << " vertices\n";
     out << report.spec.planner << ' ' << (find ? "find-goal" : "cover-goal") << ": ";
     if (find)
-        out << (r.reached            ? "goal reached"
-                : r.unreachable      ? "goal proved unreachable"
-                : report.goalRefused ? "goal proved unreachable: no goal configuration is free (checked before moving)"
-                                     : "stopped");
+        out << (r.reached                          ? "goal reached"
+                : r.unreachable && report.goalRefused ? "goal proved unreachable: no goal configuration is free (checked before moving)"
+                : r.unreachable                        ? "goal proved unreachable: no path on this graph"
+                : report.goalRefused                   ? "goal refused: no goal configuration connects to the graph"
+                                                       : "stopped");
     else
         out << "covered " << report.coveredCells << " task cells"
             << (report.reachableCells ? " of " + std::to_string(*report.reachableCells) + " reachable (oracle)" : "")

@@ -2,6 +2,7 @@
 // The binary is SENSORPLAN_CLI, or the environment variable of that name when set.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -30,7 +31,8 @@ CliRun reproduce(const std::string& args) {
     std::string cli = "sensorplan";
 #endif
     if (const char* env = std::getenv("SENSORPLAN_CLI")) cli = env;
-    const fs::path dir = fs::temp_directory_path() / "sensorplan_reproduce_cli";
+    // One folder per test process: ctest -j runs the cases of this file side by side.
+    const fs::path dir = fs::temp_directory_path() / ("sensorplan_reproduce_cli-" + std::to_string(::getpid()));
     fs::create_directories(dir);
     const fs::path out = dir / "stdout", err = dir / "stderr";
     const std::string command =
@@ -85,7 +87,7 @@ TEST(ReproduceCli, JsonRowsCarryEveryFieldAndRepeatPerSeed) {
 }
 
 TEST(ReproduceCli, WritesCsvAndPlots) {
-    const fs::path dir = fs::temp_directory_path() / "sensorplan_reproduce_files";
+    const fs::path dir = fs::temp_directory_path() / ("sensorplan_reproduce_files-" + std::to_string(::getpid()));
     fs::remove_all(dir);
     const fs::path csv = dir / "rows.csv", plots = dir / "plots";
     fs::create_directories(dir);
