@@ -22,10 +22,11 @@ find_package(Threads REQUIRED)
 
 add_compile_options(-Wall -Wextra)
 
-# --- core: graphs, knowledge, marking, agents, kinematics, map files. Knows nothing of FCL or OMPL.
+# --- core: types and text (core/), graphs, knowledge, marking, agents, kinematics, configuration graphs
+# (cspace/), map files. Knows nothing of FCL or OMPL.
 file(GLOB_RECURSE SENSORPLAN_CORE_SOURCES CONFIGURE_DEPENDS
-  ${PROJECT_SOURCE_DIR}/src/graph/*.cpp ${PROJECT_SOURCE_DIR}/src/search/*.cpp
-  ${PROJECT_SOURCE_DIR}/src/kinematics/*.cpp ${PROJECT_SOURCE_DIR}/src/io/*.cpp)
+  ${PROJECT_SOURCE_DIR}/src/core/*.cpp ${PROJECT_SOURCE_DIR}/src/graph/*.cpp ${PROJECT_SOURCE_DIR}/src/search/*.cpp
+  ${PROJECT_SOURCE_DIR}/src/kinematics/*.cpp ${PROJECT_SOURCE_DIR}/src/cspace/*.cpp ${PROJECT_SOURCE_DIR}/src/io/*.cpp)
 add_library(sensorplan_core ${SENSORPLAN_CORE_SOURCES})
 target_include_directories(sensorplan_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)

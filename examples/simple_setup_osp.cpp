@@ -12,7 +12,7 @@
 #include <ompl/geometric/SimpleSetup.h>
 
 #include <sensorplan/collision/CollisionWorld.h>
-#include <sensorplan/graph/SheetGraph.h>
+#include <sensorplan/cspace/SheetGraph.h>
 #include <sensorplan/planners/ArmValidityChecker.h>
 #include <sensorplan/planners/Goals.h>
 #include <sensorplan/planners/OSP.h>

@@ -14,7 +14,7 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 
-#include "sensorplan/Error.h"
+#include "sensorplan/core/Error.h"
 #include "sensorplan/planners/DFS.h"
 #include "sensorplan/planners/JointSpaceMapping.h"
 #include "sensorplan/planners/OSP.h"

@@ -17,9 +17,9 @@
 #include <ompl/base/goals/GoalStates.h>
 #include <ompl/util/Exception.h>
 
-#include "sensorplan/graph/JointLattice.h"
-#include "sensorplan/graph/Knowledge.h"
-#include "sensorplan/graph/SheetGraph.h"
+#include "sensorplan/cspace/JointLattice.h"
+#include "sensorplan/search/Knowledge.h"
+#include "sensorplan/cspace/SheetGraph.h"
 #include "sensorplan/graph/ShuffledGraph.h"
 #include "sensorplan/planners/Goals.h"
 

@@ -10,7 +10,7 @@
 #include <ompl/util/Console.h>
 
 #include "Command.h"
-#include "sensorplan/Error.h"
+#include "sensorplan/core/Error.h"
 #include "sensorplan/planners/SceneSetup.h"
 #include "sensorplan/planners/SensorBasedPlanner.h"
 

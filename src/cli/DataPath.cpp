@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "sensorplan/Error.h"
+#include "sensorplan/core/Error.h"
 
 namespace sensorplan::cli {
 

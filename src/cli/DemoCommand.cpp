@@ -17,7 +17,7 @@
 #include "DataPath.h"
 #include "GridRun.h"
 #include "SceneRun.h"
-#include "sensorplan/Error.h"
+#include "sensorplan/core/Error.h"
 #include "sensorplan/planners/SceneSetup.h"
 #include "sensorplan/scene/SceneOracle.h"
 #include "sensorplan/viz/GridPicture.h"

@@ -5,7 +5,7 @@
 
 #include "Command.h"
 #include "GridRun.h"
-#include "sensorplan/Error.h"
+#include "sensorplan/core/Error.h"
 #include "sensorplan/viz/GridPicture.h"
 
 namespace sensorplan::cli {

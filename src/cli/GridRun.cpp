@@ -6,7 +6,7 @@
 #include <limits>
 #include <ostream>
 
-#include "sensorplan/Error.h"
+#include "sensorplan/core/Error.h"
 #include "sensorplan/search/Agents.h"
 #include "sensorplan/search/Problem.h"
 #include "sensorplan/search/Sensor.h"

@@ -4,7 +4,7 @@
 
 #include "Command.h"
 #include "SceneRun.h"
-#include "sensorplan/Error.h"
+#include "sensorplan/core/Error.h"
 #include "sensorplan/planners/SceneSetup.h"
 
 namespace sensorplan::cli {

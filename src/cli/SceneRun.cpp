@@ -15,7 +15,7 @@
 #include <ompl/util/Console.h>
 
 #include "DataPath.h"
-#include "sensorplan/Error.h"
+#include "sensorplan/core/Error.h"
 #include "sensorplan/planners/JointSpaceMapping.h"
 #include "sensorplan/planners/PlannerRegistry.h"
 #include "sensorplan/planners/SensorBasedPlanner.h"

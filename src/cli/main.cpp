@@ -8,7 +8,7 @@
 
 #include "Command.h"
 #include "ReproduceCommand.h"
-#include "sensorplan/Error.h"
+#include "sensorplan/core/Error.h"
 
 #ifndef SENSORPLAN_VERSION
 #define SENSORPLAN_VERSION "unknown"

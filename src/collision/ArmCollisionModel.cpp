@@ -2,7 +2,7 @@
 
 #include "Values.h"
 
-#include "sensorplan/Error.h"
+#include "sensorplan/core/Error.h"
 
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>

@@ -1,6 +1,6 @@
 #include "sensorplan/collision/TriangleMesh.h"
 
-#include "sensorplan/Error.h"
+#include "sensorplan/core/Error.h"
 
 #include <assimp/config.h>
 #include <assimp/postprocess.h>

@@ -1,4 +1,5 @@
 #include "sensorplan/eval/DiscWorld.h"
+#include "sensorplan/core/Text.h"
 
 #include <algorithm>
 #include <cmath>

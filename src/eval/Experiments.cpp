@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "sensorplan/Error.h"
+#include "sensorplan/core/Error.h"
 #include "sensorplan/eval/DiscWorld.h"
 #include "sensorplan/eval/EffectiveResistance.h"
 #include "sensorplan/eval/GridWorlds.h"
@@ -727,11 +727,11 @@ std::vector<FigureResult> armExperiment(const RunConfig& config, bool coverage) 
         if (coverage) {
             ArmCoverProblem p = randomArmCoverProblem(spec, graph, rng);
             discs = p.discs;
-            problem = Problem::coverGoal(p.start, graph.coverGoals());
+            problem = Problem::coverGoal(p.start, GoalSet::fromGroups(graph.taskGroups().groups()));
         } else {
             ArmFindProblem p = randomArmFindProblem(spec, graph, rng);
             discs = p.discs;
-            problem = Problem::findGoal(p.start, graph.findGoal(p.goalCell));
+            problem = Problem::findGoal(p.start, GoalSet::fromGroups({graph.group(p.goalCell)}));
             o.rejected = static_cast<double>(p.rejectedDraws);
         }
         const DiscWorld world(arm, discs);
@@ -779,12 +779,12 @@ std::vector<FigureResult> armExperiment(const RunConfig& config, bool coverage) 
                                   if (coverage) {
                                       ArmCoverProblem p = randomArmCoverProblem(s, g, rng);
                                       options.discs = p.discs;
-                                      problem = Problem::coverGoal(p.start, g.coverGoals());
+                                      problem = Problem::coverGoal(p.start, GoalSet::fromGroups(g.taskGroups().groups()));
                                   } else {
                                       ArmFindProblem p = randomArmFindProblem(s, g, rng);
                                       options.discs = p.discs;
                                       options.goalCell = p.goalCell;
-                                      problem = Problem::findGoal(p.start, g.findGoal(p.goalCell));
+                                      problem = Problem::findGoal(p.start, GoalSet::fromGroups({g.group(p.goalCell)}));
                                   }
                                   const DiscWorld world(arm2, options.discs);
                                   SheetDiscSensor sensor(g, world, s.motionStep);

@@ -7,7 +7,7 @@
 #include <map>
 #include <ostream>
 
-#include "sensorplan/Error.h"
+#include "sensorplan/core/Error.h"
 
 namespace sensorplan::eval {
 

@@ -1,8 +1,7 @@
 #include "sensorplan/graph/GridGraph.h"
 
+#include <cstdlib>
 #include <stdexcept>
-
-#include "sensorplan/search/Sensor.h"
 
 namespace sensorplan {
 
@@ -66,10 +65,6 @@ void GridGraph::vertices(std::vector<VertexId>& out) const {
 
 std::string GridGraph::describe(VertexId v) const {
     return "(" + std::to_string(x(v)) + ", " + std::to_string(y(v)) + ")";
-}
-
-bool GridSensor::tryMove(VertexId from, VertexId to) {
-    return grid_.passable(from, to);
 }
 
 }  // namespace sensorplan

@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <string_view>
 
-#include "sensorplan/Error.h"
+#include "sensorplan/core/Error.h"
 
 namespace sensorplan {
 

@@ -2,16 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
-namespace sensorplan {
+#include "sensorplan/core/Text.h"
 
-double wrapAngle(double angle) {
-    double r = std::remainder(angle, kTwoPi);  // in [-pi, pi]
-    if (r <= -kPi) r += kTwoPi;
-    return r;
-}
+namespace sensorplan {
 
 bool JointLimits::contains(double value, double tolerance) const {
     if (!std::isfinite(value)) return false;
@@ -74,13 +69,6 @@ Eigen::VectorXd interpolateJoints(const std::vector<JointLimits>& limits, const 
     for (Eigen::Index i = 0; i < q.size(); ++i)
         if (limits[static_cast<std::size_t>(i)].continuous) q[i] = wrapAngle(q[i]);
     return q;
-}
-
-std::string formatNumber(double value) {
-    std::ostringstream s;
-    s.precision(10);
-    s << value;
-    return s.str();
 }
 
 }  // namespace sensorplan

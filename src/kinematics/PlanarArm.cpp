@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "sensorplan/core/Text.h"
+
 namespace sensorplan {
 
 const char* toString(Elbow elbow) {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sensorplan/core/Text.h"
+
 namespace sensorplan {
 
 ScaraArm::ScaraArm(const ScaraParameters& parameters) : p_(parameters) {

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sensorplan/core/Text.h"
+
 namespace sensorplan {
 namespace {
 

@@ -11,7 +11,8 @@
 #include <stdexcept>
 
 #include "SceneSpec.h"
-#include "sensorplan/Error.h"
+#include "sensorplan/core/Error.h"
+#include "sensorplan/core/Text.h"
 
 namespace sensorplan {
 
@@ -660,7 +661,7 @@ Problem Scene::findGoalProblem() const {
 Problem Scene::coverGoalProblem() const {
     GoalSet groups;
     if (impl_->sheets) {
-        groups = impl_->sheets->coverGoals();
+        groups = GoalSet::fromGroups(impl_->sheets->taskGroups().groups());
     } else {
         std::vector<std::vector<VertexId>> byCell(impl_->grid->cellCount());
         for (std::size_t v = 0; v < impl_->latticeCells.size(); ++v)

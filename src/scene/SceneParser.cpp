@@ -3,7 +3,8 @@
 #include <filesystem>
 
 #include "SceneSpec.h"
-#include "sensorplan/Error.h"
+#include "sensorplan/core/Error.h"
+#include "sensorplan/core/Text.h"
 
 namespace sensorplan::scene_detail {
 

@@ -7,7 +7,7 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SO2StateSpace.h>
 
-#include "sensorplan/Error.h"
+#include "sensorplan/core/Error.h"
 #include "sensorplan/planners/Goals.h"
 #include "sensorplan/planners/PlannerRegistry.h"
 #include "sensorplan/planners/SensorBasedPlanner.h"

@@ -10,7 +10,7 @@
 #include <Eigen/Geometry>
 
 #include "YamlField.h"
-#include "sensorplan/graph/SheetGraph.h"
+#include "sensorplan/cspace/SheetGraph.h"
 #include "sensorplan/kinematics/JointLimits.h"
 #include "sensorplan/kinematics/SerialChain.h"
 #include "sensorplan/scene/Scene.h"

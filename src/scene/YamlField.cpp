@@ -6,8 +6,9 @@
 #include <limits>
 #include <set>
 
-#include "sensorplan/Error.h"
+#include "sensorplan/core/Error.h"
 #include "sensorplan/kinematics/JointLimits.h"
+#include "sensorplan/core/Text.h"
 
 namespace sensorplan::scene_detail {
 

@@ -4,7 +4,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "sensorplan/graph/Knowledge.h"
+#include "sensorplan/search/Knowledge.h"
 #include "sensorplan/search/IncrementalMarker.h"
 
 namespace sensorplan {

@@ -19,6 +19,13 @@ std::size_t GoalSet::addGroup(const std::vector<VertexId>& vertices) {
     return g;
 }
 
+GoalSet GoalSet::fromGroups(const std::vector<std::vector<VertexId>>& groups) {
+    GoalSet goals;
+    for (const std::vector<VertexId>& g : groups)
+        if (!g.empty()) goals.addGroup(g);
+    return goals;
+}
+
 std::size_t GoalSet::groupOf(VertexId v) const {
     auto it = groupOf_.find(v);
     return it == groupOf_.end() ? npos : it->second;

@@ -6,7 +6,7 @@
 #include <cctype>
 #include <cmath>
 
-#include "sensorplan/Error.h"
+#include "sensorplan/core/Error.h"
 
 namespace sensorplan::viz {
 

@@ -1,6 +1,6 @@
 // CollisionWorld: link shapes against obstacles, motions, counters, self-collision, mesh vs primitive.
 #include "sensorplan/collision/CollisionWorld.h"
-#include "sensorplan/Error.h"
+#include "sensorplan/core/Error.h"
 
 #include <gtest/gtest.h>
 

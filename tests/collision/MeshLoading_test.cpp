@@ -1,5 +1,5 @@
 // Mesh loading (assimp) and the mesh cache: formats, node transforms, scale and pose, bad files.
-#include "sensorplan/Error.h"
+#include "sensorplan/core/Error.h"
 #include "sensorplan/collision/MeshCache.h"
 #include "sensorplan/collision/TriangleMesh.h"
 

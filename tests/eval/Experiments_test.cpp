@@ -7,7 +7,7 @@
 #include <fstream>
 #include <set>
 
-#include "sensorplan/Error.h"
+#include "sensorplan/core/Error.h"
 #include "sensorplan/eval/Experiments.h"
 
 namespace sensorplan::eval {

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "sensorplan/Error.h"
+#include "sensorplan/core/Error.h"
 #include "sensorplan/eval/Report.h"
 
 namespace sensorplan::eval {

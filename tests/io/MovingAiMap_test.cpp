@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "sensorplan/Error.h"
+#include "sensorplan/core/Error.h"
 
 namespace {
 

@@ -14,7 +14,7 @@
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/util/Console.h>
 
-#include "sensorplan/graph/JointLattice.h"
+#include "sensorplan/cspace/JointLattice.h"
 #include "sensorplan/planners/DFS.h"
 #include "sensorplan/planners/Goals.h"
 #include "sensorplan/planners/OSP.h"

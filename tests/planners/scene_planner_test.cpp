@@ -6,7 +6,7 @@
 
 #include <ompl/util/Console.h>
 
-#include "sensorplan/Error.h"
+#include "sensorplan/core/Error.h"
 #include "sensorplan/planners/SceneSetup.h"
 #include "sensorplan/planners/SensorBasedPlanner.h"
 #include "sensorplan/scene/SceneOracle.h"

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <string>
 
-#include "sensorplan/Error.h"
+#include "sensorplan/core/Error.h"
 #include "sensorplan/scene/Scene.h"
 
 namespace {

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <iterator>
 
-#include "sensorplan/Error.h"
+#include "sensorplan/core/Error.h"
 #include "sensorplan/eval/DiscWorld.h"
 #include "sensorplan/search/Agents.h"
 #include "sensorplan/viz/GridPicture.h"
@@ -201,7 +201,7 @@ TEST(SheetPicture, DrawsTwoLinkExplorations) {
     ASSERT_FALSE(graph.group(*o.goalCell).empty());
     SearchOptions so;
     so.logAttempts = true;
-    const SearchResult r = runPdfs(graph, sensor, Problem::findGoal(start, graph.findGoal(*o.goalCell)), so);
+    const SearchResult r = runPdfs(graph, sensor, Problem::findGoal(start, GoalSet::fromGroups({graph.group(*o.goalCell)})), so);
     EXPECT_GT(r.moves, 0u);
     const fs::path png = tempDir() / "sheets.png", svg = tempDir() / "sheets.svg";
     drawSheetExploration(graph, r, o, png.string());

@@ -7,7 +7,7 @@
 #include <Eigen/Core>
 
 #include "sensorplan/eval/Random.h"
-#include "sensorplan/graph/SheetGraph.h"
+#include "sensorplan/cspace/SheetGraph.h"
 #include "sensorplan/kinematics/PlanarArm.h"
 #include "sensorplan/search/Sensor.h"
 

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "sensorplan/graph/Types.h"
+#include "sensorplan/core/Types.h"
 
 namespace sensorplan {
 

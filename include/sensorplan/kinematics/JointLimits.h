@@ -1,22 +1,18 @@
 #pragma once
-/// @file Joint ranges, angle wrapping and joint-space differences shared by every arm model.
+/// @file Joint ranges and joint-space differences shared by every arm model (angles: core/Angles.h).
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
-namespace sensorplan {
+#include "sensorplan/core/Angles.h"
 
-inline constexpr double kPi = 3.14159265358979323846;
-inline constexpr double kTwoPi = 2.0 * kPi;
+namespace sensorplan {
 
 /// Slack (rad or m) allowed when a value computed by inverse kinematics lands on a limit; values
 /// within it are clamped onto the limit rather than dropped.
 inline constexpr double kLimitTolerance = 1e-12;
-
-/// Wraps an angle into (-pi, pi].
-double wrapAngle(double angle);
 
 /// Range of one joint: [lo, hi] in rad (revolute) or m (prismatic). A continuous joint (a
 /// revolute joint without stops) accepts every angle; its lo is only the origin of angle grids
@@ -62,8 +58,5 @@ double jointDistance(const std::vector<JointLimits>& limits, const Eigen::Vector
 /// The point at fraction @p t of the straight motion from @p from to @p to (see jointDifference).
 Eigen::VectorXd interpolateJoints(const std::vector<JointLimits>& limits, const Eigen::VectorXd& from,
                                   const Eigen::VectorXd& to, double t);
-
-/// Formats a number for error messages ("-2", "nan", "0.35").
-std::string formatNumber(double value);
 
 }  // namespace sensorplan

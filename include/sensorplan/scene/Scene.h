@@ -12,9 +12,9 @@
 
 #include "sensorplan/collision/CollisionWorld.h"
 #include "sensorplan/graph/Graph.h"
-#include "sensorplan/graph/JointLattice.h"
-#include "sensorplan/graph/SheetGraph.h"
-#include "sensorplan/graph/TaskGrid.h"
+#include "sensorplan/cspace/JointLattice.h"
+#include "sensorplan/cspace/SheetGraph.h"
+#include "sensorplan/cspace/TaskGrid.h"
 #include "sensorplan/kinematics/JointLimits.h"
 #include "sensorplan/kinematics/PlanarArm.h"
 #include "sensorplan/kinematics/ScaraArm.h"

@@ -4,7 +4,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "sensorplan/graph/Types.h"
+#include "sensorplan/core/Types.h"
 
 namespace sensorplan {
 
@@ -18,6 +18,12 @@ class GoalSet {
     /// @return the group's index.
     std::size_t addGroup(const std::vector<VertexId>& vertices);
     std::size_t addGoal(VertexId v) { return addGroup({v}); }
+
+    /// One group per non-empty vertex list of @p groups, in order; empty lists (task cells no
+    /// vertex maps onto) are skipped. The cover-goal goals of TaskGroups::groups(), and with one
+    /// list the find-goal goals of a task cell (no goal when it is out of reach).
+    /// @throws std::invalid_argument for a vertex in two groups.
+    static GoalSet fromGroups(const std::vector<std::vector<VertexId>>& groups);
 
     /// True when @p v is a goal of a group that has not been retired.
     bool isGoal(VertexId v) const;

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "sensorplan/graph/Knowledge.h"
+#include "sensorplan/search/Knowledge.h"
 #include "sensorplan/search/GoalSet.h"
 
 namespace sensorplan {

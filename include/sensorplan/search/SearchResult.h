@@ -5,7 +5,7 @@
 #include <functional>
 #include <vector>
 
-#include "sensorplan/graph/Types.h"
+#include "sensorplan/core/Types.h"
 #include "sensorplan/search/Marker.h"
 
 namespace sensorplan {

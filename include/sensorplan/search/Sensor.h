@@ -1,6 +1,6 @@
 #pragma once
 /// @file The robot's only contact with the world: try a motion, learn whether it succeeded.
-#include "sensorplan/graph/Types.h"
+#include "sensorplan/core/Types.h"
 
 namespace sensorplan {
 

@@ -9,7 +9,7 @@
 #include <Eigen/Geometry>
 
 #include "sensorplan/eval/DiscWorld.h"
-#include "sensorplan/graph/SheetGraph.h"
+#include "sensorplan/cspace/SheetGraph.h"
 #include "sensorplan/search/SearchResult.h"
 
 namespace sensorplan::viz {

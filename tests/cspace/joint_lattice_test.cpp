@@ -7,9 +7,10 @@
 #include <stdexcept>
 #include <string>
 
-#include "sensorplan/graph/JointLattice.h"
-#include "sensorplan/graph/TaskGrid.h"
+#include "sensorplan/cspace/JointLattice.h"
+#include "sensorplan/cspace/TaskGrid.h"
 #include "sensorplan/kinematics/PlanarArm.h"
+#include "sensorplan/search/GoalSet.h"
 
 namespace sensorplan {
 namespace {
@@ -168,7 +169,9 @@ GTEST_TEST(JointLattice, TaskGroupsFromForwardKinematics) {
     const TaskGrid grid(4, 4, Eigen::Vector2d(-2.02, -2.02), 1.01);
     const JointLattice l(arm.limits(), 24);
     const JointLattice::TaskMap map = [&](const Eigen::VectorXd& q) { return grid.cellOf(arm.endEffector(q)); };
-    const auto groups = l.taskGroups(map, grid.cellCount());
+    const std::optional<TaskGroups> task = l.taskGroups(map, grid.cellCount());
+    ASSERT_TRUE(task);
+    const std::vector<std::vector<VertexId>>& groups = task->groups();
     std::size_t members = 0, nonEmpty = 0;
     for (std::size_t c = 0; c < groups.size(); ++c) {
         for (VertexId v : groups[c]) EXPECT_EQ(grid.cellOf(arm.endEffector(l.configuration(v))), c);
@@ -176,8 +179,10 @@ GTEST_TEST(JointLattice, TaskGroupsFromForwardKinematics) {
         nonEmpty += !groups[c].empty();
     }
     EXPECT_EQ(members, 24u * 24u);  // every pose lands within reach 2, inside the grid
-    EXPECT_EQ(l.coverGoals(map, grid.cellCount()).groupCount(), nonEmpty);
-    EXPECT_EQ(l.findGoal(map, grid.index(1, 1)).activeGoals().size(), groups[grid.index(1, 1)].size());
+    EXPECT_EQ(task->mappedCellCount(), nonEmpty);
+    EXPECT_EQ(GoalSet::fromGroups(groups).groupCount(), nonEmpty);
+    for (VertexId v = 0; v < l.idBound(); ++v) EXPECT_EQ(task->cellOf(v), grid.cellOf(arm.endEffector(l.configuration(v))));
+    EXPECT_FALSE(l.taskGroups(map, grid.cellCount(), [] { return true; }));
     EXPECT_THROW(JointLattice(std::vector<JointLimits>(6, JointLimits::unlimited()), 32).taskGroups(map, 16),
                  std::logic_error);
 }

@@ -1,8 +1,10 @@
-#include "sensorplan/graph/JointLattice.h"
+#include "sensorplan/cspace/JointLattice.h"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+
+#include "sensorplan/core/Text.h"
 
 namespace sensorplan {
 namespace {
@@ -143,32 +145,6 @@ std::string JointLattice::describe(VertexId v) const {
     const std::vector<int> idx = indices(v);
     for (std::size_t j = 0; j < idx.size(); ++j) s += (j ? ", " : "") + std::to_string(idx[j]);
     return s + "]";
-}
-
-std::vector<std::vector<VertexId>> JointLattice::taskGroups(const TaskMap& map, std::size_t cellCount) const {
-    if (!vertexCount())
-        throw std::logic_error("JointLattice::taskGroups: " + std::to_string(idBound_) +
-                               " vertices are too many to enumerate");
-    std::vector<std::vector<VertexId>> groups(cellCount);
-    for (VertexId v = 0; v < idBound_; ++v) {
-        const std::optional<std::size_t> c = map(configuration(v));
-        if (c && *c < cellCount) groups[*c].push_back(v);
-    }
-    return groups;
-}
-
-GoalSet JointLattice::coverGoals(const TaskMap& map, std::size_t cellCount) const {
-    GoalSet goals;
-    for (const std::vector<VertexId>& g : taskGroups(map, cellCount))
-        if (!g.empty()) goals.addGroup(g);
-    return goals;
-}
-
-GoalSet JointLattice::findGoal(const TaskMap& map, std::size_t cell) const {
-    GoalSet goals;
-    std::vector<std::vector<VertexId>> groups = taskGroups(map, cell + 1);
-    if (!groups[cell].empty()) goals.addGroup(groups[cell]);
-    return goals;
 }
 
 }  // namespace sensorplan

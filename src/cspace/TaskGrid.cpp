@@ -1,9 +1,9 @@
-#include "sensorplan/graph/TaskGrid.h"
+#include "sensorplan/cspace/TaskGrid.h"
 
 #include <cmath>
 #include <stdexcept>
 
-#include "sensorplan/kinematics/JointLimits.h"
+#include "sensorplan/core/Text.h"
 
 namespace sensorplan {
 

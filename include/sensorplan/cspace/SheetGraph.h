@@ -8,10 +8,9 @@
 
 #include <Eigen/Core>
 
-#include "sensorplan/graph/Graph.h"
-#include "sensorplan/graph/TaskGrid.h"
+#include "sensorplan/cspace/ConfigurationGraph.h"
+#include "sensorplan/cspace/TaskGrid.h"
 #include "sensorplan/kinematics/PlanarArm.h"
-#include "sensorplan/search/GoalSet.h"
 
 namespace sensorplan {
 
@@ -59,7 +58,7 @@ struct SheetGraphOptions {
 /// turn (e.g. [-pi, pi] with stops) has the same jump but cannot move the short way: such edges
 /// move a joint by nearly 2 pi and are dropped by maxJointStep -- the sheet is cut along that
 /// line. With the thesis's limits [-2 pi/3, 2 pi/3] no edge is dropped.
-class SheetGraph : public Graph {
+class SheetGraph : public ConfigurationGraph {
   public:
     /// Largest number of vertices accepted.
     static constexpr std::uint64_t kMaxVertices = std::uint64_t{1} << 26;
@@ -91,8 +90,6 @@ class SheetGraph : public Graph {
     int phiIndex(VertexId v) const { return info(v).phiIndex; }
     Elbow elbow(VertexId v) const { return info(v).elbow; }
     int sheet(VertexId v) const { return sheetIndex(info(v).phiIndex, info(v).elbow); }
-    /// Joint configuration, rad (size arm().dof()).
-    Eigen::VectorXd configuration(VertexId v) const;
     /// Task point (the cell centre), m.
     Eigen::Vector2d point(VertexId v) const { return grid_.center(cell(v)); }
     /// 3-link: tool angle phi of the vertex's sheet, rad; 2-link: 0.
@@ -103,17 +100,24 @@ class SheetGraph : public Graph {
 
     /// Goal group of a task cell (ch. 4.5): every vertex mapping onto @p cell, in id order
     /// (possibly empty). @throws std::out_of_range for a cell outside the grid.
+    /// A cell whose group is empty is out of reach of every arm solution.
     std::vector<VertexId> group(std::size_t cell) const;
-    /// Cover-goal goals: one group per task cell that has at least one vertex (cell order).
-    GoalSet coverGoals() const;
-    /// Find-goal goals for task cell @p cell: one group (none when the cell has no vertex, i.e.
-    /// the goal is out of reach of every arm solution). @throws std::out_of_range
-    GoalSet findGoal(std::size_t cell) const;
+    /// Every task cell's group (cell order): the cover-goal goals are GoalSet::fromGroups(taskGroups().groups()).
+    TaskGroups taskGroups() const;
 
+    // ConfigurationGraph: the arm's joints and limits.
+    int dof() const override { return arm_.dof(); }
+    const std::vector<JointLimits>& limits() const override { return arm_.limits(); }
+    /// Joint configuration, rad (size arm().dof()).
+    Eigen::VectorXd configuration(VertexId v) const override;
     /// The vertex whose configuration is closest to @p q (jointDistance: continuous joints
     /// wrapped), ties to the lower id; kNoVertex for an empty graph.
-    /// @throws std::invalid_argument when q.size() != arm().dof()
-    VertexId nearest(const Eigen::VectorXd& q) const;
+    /// @throws std::invalid_argument when q.size() != arm().dof() or q is not finite
+    VertexId nearest(const Eigen::VectorXd& q) const override;
+    /// The vertices' own cells, taskGroups(): each vertex is an IK solution at its cell's centre,
+    /// so @p map is not called. @throws std::invalid_argument when @p cellCount is not the grid's
+    std::optional<TaskGroups> taskGroups(const TaskMap& map, std::size_t cellCount,
+                                         const std::function<bool()>& shouldStop = {}) const override;
 
     // --- edge statistics (each undirected edge counted once)
     std::uint64_t edgeCount() const { return adjacency_.size() / 2; }

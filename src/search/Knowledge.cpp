@@ -1,4 +1,4 @@
-#include "sensorplan/graph/Knowledge.h"
+#include "sensorplan/search/Knowledge.h"
 
 #include <algorithm>
 #include <deque>

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "sensorplan/graph/Graph.h"
-#include "sensorplan/graph/VertexMap.h"
+#include "sensorplan/search/VertexMap.h"
 
 namespace sensorplan {
 

@@ -1,8 +1,10 @@
-#include "sensorplan/graph/SheetGraph.h"
+#include "sensorplan/cspace/SheetGraph.h"
 
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+
+#include "sensorplan/core/Text.h"
 
 namespace sensorplan {
 
@@ -136,20 +138,18 @@ std::vector<VertexId> SheetGraph::group(std::size_t cell) const {
     return out;
 }
 
-GoalSet SheetGraph::coverGoals() const {
-    GoalSet goals;
-    for (std::size_t c = 0; c < grid_.cellCount(); ++c) {
-        const std::vector<VertexId> g = group(c);
-        if (!g.empty()) goals.addGroup(g);
-    }
-    return goals;
+TaskGroups SheetGraph::taskGroups() const {
+    TaskGroups groups(grid_.cellCount(), info_.size());
+    for (VertexId v = 0; v < info_.size(); ++v) groups.add(v, info_[v].cell);  // cell-major ids: id order per cell
+    return groups;
 }
 
-GoalSet SheetGraph::findGoal(std::size_t cell) const {
-    GoalSet goals;
-    const std::vector<VertexId> g = group(cell);
-    if (!g.empty()) goals.addGroup(g);
-    return goals;
+std::optional<TaskGroups> SheetGraph::taskGroups(const TaskMap&, std::size_t cellCount,
+                                                 const std::function<bool()>&) const {
+    if (cellCount != grid_.cellCount())
+        throw std::invalid_argument("SheetGraph::taskGroups: " + std::to_string(cellCount) + " cells asked of a graph over " +
+                                    std::to_string(grid_.cellCount()));
+    return taskGroups();
 }
 
 VertexId SheetGraph::nearest(const Eigen::VectorXd& q) const {

@@ -5,7 +5,7 @@
 #include <random>
 #include <unordered_map>
 
-#include "sensorplan/graph/VertexMap.h"
+#include "sensorplan/search/VertexMap.h"
 
 namespace sensorplan {
 namespace {

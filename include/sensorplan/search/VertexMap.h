@@ -5,8 +5,8 @@
 #include <utility>
 #include <vector>
 
-#include "sensorplan/graph/HugePageAllocator.h"
-#include "sensorplan/graph/Types.h"
+#include "sensorplan/search/HugePageAllocator.h"
+#include "sensorplan/core/Types.h"
 
 namespace sensorplan {
 

@@ -2,16 +2,14 @@
 /// @file An implicit N-D regular lattice over joint space: the graph of the OMPL-facing planners.
 #include <cstddef>
 #include <cstdint>
-#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
-#include "sensorplan/graph/Graph.h"
+#include "sensorplan/cspace/ConfigurationGraph.h"
 #include "sensorplan/kinematics/JointLimits.h"
-#include "sensorplan/search/GoalSet.h"
 
 namespace sensorplan {
 
@@ -26,16 +24,12 @@ namespace sensorplan {
 /// Neighbours, in this order: joint 0 +1, joint 0 -1, joint 1 +1, joint 1 -1, ... (up to 2N;
 /// missing at a bound; on a continuous joint of 2 steps the +1 and -1 neighbour coincide and is
 /// listed once). Every edge is the straight motion jointDifference(limits(), q(u), q(v)).
-class JointLattice : public Graph {
+class JointLattice : public ConfigurationGraph {
   public:
     /// vertexCount() is reported (and vertices() allowed) up to this many vertices.
     static constexpr std::uint64_t kEnumerableLimit = std::uint64_t{1} << 26;
     /// Products of steps at or above this are refused.
     static constexpr std::uint64_t kIdLimit = std::uint64_t{1} << 62;
-
-    /// Maps a configuration to a task cell (e.g. forward kinematics then TaskGrid::cellOf), or
-    /// std::nullopt when it maps onto none.
-    using TaskMap = std::function<std::optional<std::size_t>(const Eigen::VectorXd&)>;
 
     /// @param limits one per joint (validated; bounded joints need lo < hi)
     /// @param steps one per joint, each >= 2
@@ -46,8 +40,6 @@ class JointLattice : public Graph {
     /// The same number of steps on every joint.
     JointLattice(std::vector<JointLimits> limits, int steps);
 
-    int dof() const { return static_cast<int>(limits_.size()); }
-    const std::vector<JointLimits>& limits() const { return limits_; }
     const std::vector<int>& steps() const { return steps_; }
     /// Lattice spacing of joint @p j (rad or m).
     double spacing(int j) const { return spacing_.at(static_cast<std::size_t>(j)); }
@@ -59,19 +51,14 @@ class JointLattice : public Graph {
     /// Joint value of index @p i on joint @p j.
     double value(int j, int i) const;
 
+    // ConfigurationGraph (taskGroups: the enumerating one; @throws std::logic_error above kEnumerableLimit)
+    int dof() const override { return static_cast<int>(limits_.size()); }
+    const std::vector<JointLimits>& limits() const override { return limits_; }
     /// Configuration of @p v; continuous joints in [lo, lo + 2 pi). @pre isVertex(v)
-    Eigen::VectorXd configuration(VertexId v) const;
+    Eigen::VectorXd configuration(VertexId v) const override;
     /// The vertex closest to @p q joint by joint: bounded joints clamped into range, continuous
     /// joints wrapped. @throws std::invalid_argument for a wrong size or non-finite values
-    VertexId nearest(const Eigen::VectorXd& q) const;
-
-    /// Goal groups by task cell (ch. 4.5): groups[c] holds every vertex v with map(q(v)) == c,
-    /// c < cellCount, in id order. @throws std::logic_error when the lattice is not enumerable.
-    std::vector<std::vector<VertexId>> taskGroups(const TaskMap& map, std::size_t cellCount) const;
-    /// Cover-goal goals: one group per task cell that some vertex maps onto.
-    GoalSet coverGoals(const TaskMap& map, std::size_t cellCount) const;
-    /// Find-goal goals: one group of the vertices mapping onto @p cell (none if there are none).
-    GoalSet findGoal(const TaskMap& map, std::size_t cell) const;
+    VertexId nearest(const Eigen::VectorXd& q) const override;
 
     // Graph
     void neighbors(VertexId v, std::vector<VertexId>& out) const override;

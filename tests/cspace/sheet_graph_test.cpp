@@ -9,8 +9,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "sensorplan/graph/SheetGraph.h"
-#include "sensorplan/graph/TaskGrid.h"
+#include "sensorplan/cspace/SheetGraph.h"
+#include "sensorplan/cspace/TaskGrid.h"
+#include "sensorplan/search/GoalSet.h"
 
 namespace sensorplan {
 namespace {
@@ -177,7 +178,7 @@ GTEST_TEST(SheetGraph, TwoLinkThesisArmMatchesIndependentCounts) {
     EXPECT_EQ(g.droppedEdgeCount(), 0u);
     EXPECT_GT(cross, 20u);
     EXPECT_EQ(g.sheetCount(), 2);
-    expectWellFormed(g);
+    ASSERT_NO_FATAL_FAILURE(expectWellFormed(g));
     expectVerticesSolveIk(g);
 }
 
@@ -224,7 +225,7 @@ GTEST_TEST(SheetGraph, TwoLinkUnlimitedHasInnerEdges) {
         }
     }
     EXPECT_TRUE(wrapEdge);
-    expectWellFormed(g);
+    ASSERT_NO_FATAL_FAILURE(expectWellFormed(g));
     expectVerticesSolveIk(g);
     // Never: the same graph without eq. 4.5 edges.
     SheetGraphOptions never;
@@ -253,7 +254,7 @@ GTEST_TEST(SheetGraph, TwoLinkBoundedFullTurnCutsTheSheet) {
             }
         }
     }
-    expectWellFormed(g);
+    ASSERT_NO_FATAL_FAILURE(expectWellFormed(g));
 }
 
 // ---------------------------------------------------------------- three links
@@ -293,7 +294,7 @@ GTEST_TEST(SheetGraph, ThreeLinkMatchesIndependentCounts) {
     EXPECT_EQ(g.droppedEdgeCount(), 0u);
     EXPECT_GT(inner, 0u);
     EXPECT_GT(outer, 0u);
-    expectWellFormed(g);
+    ASSERT_NO_FATAL_FAILURE(expectWellFormed(g));
     expectVerticesSolveIk(g);
 }
 
@@ -318,7 +319,7 @@ GTEST_TEST(SheetGraph, ThreeLinkLimitedVertices) {
     EXPECT_EQ(*g.vertexCount(), vertices);
     EXPECT_FALSE(g.innerEdgesEnabled());
     EXPECT_EQ(g.innerCrossEdgeCount(), 0u);
-    expectWellFormed(g);
+    ASSERT_NO_FATAL_FAILURE(expectWellFormed(g));
     expectVerticesSolveIk(g);
 }
 
@@ -328,7 +329,7 @@ GTEST_TEST(SheetGraph, FewPhiSamples) {
     two.phiSamples = 2;  // phi + 1 and phi - 1 are the same sheet: one phi neighbour
     const SheetGraph g(grid, PlanarArm({4.0, 3.0, 2.0}), two);
     EXPECT_EQ(g.sheetCount(), 4);
-    expectWellFormed(g);
+    ASSERT_NO_FATAL_FAILURE(expectWellFormed(g));
     SheetGraphOptions one;
     one.phiSamples = 1;
     EXPECT_EQ(SheetGraph(grid, PlanarArm({4.0, 3.0, 2.0}), one).phiEdgeCount(), 0u);
@@ -348,21 +349,21 @@ GTEST_TEST(SheetGraph, GoalGroupsByTaskCell) {
         EXPECT_LE(group.size(), 16u);
     }
     EXPECT_EQ(members, *g.vertexCount());
-    GoalSet cover = g.coverGoals();
+    GoalSet cover = GoalSet::fromGroups(g.taskGroups().groups());
     EXPECT_EQ(cover.groupCount(), covered);
     // A cell with all 16 solutions (r = |(3.5, 0.5)|, every G inside 1..7): reaching one
     // vertex retires the other 15.
     const std::size_t full = *grid.cellOf(Eigen::Vector2d(3.5, 0.5));
     ASSERT_EQ(g.group(full).size(), 16u);
-    GoalSet find = g.findGoal(full);
+    GoalSet find = GoalSet::fromGroups({g.group(full)});
     EXPECT_EQ(find.groupCount(), 1u);
     EXPECT_EQ(find.retire(g.group(full)[5]).size(), 16u);
     EXPECT_FALSE(find.anyActive());
     // The corner cell is out of reach (|(9.5, 9.5)| > 9): no group at all.
     EXPECT_TRUE(g.group(grid.index(19, 19)).empty());
-    EXPECT_EQ(g.findGoal(grid.index(19, 19)).groupCount(), 0u);
+    EXPECT_EQ(GoalSet::fromGroups({g.group(grid.index(19, 19))}).groupCount(), 0u);
     EXPECT_THROW(g.group(grid.cellCount()), std::out_of_range);
-    EXPECT_THROW(g.findGoal(grid.cellCount()), std::out_of_range);
+    EXPECT_THROW(g.taskGroups().group(grid.cellCount()), std::out_of_range);
 }
 
 GTEST_TEST(SheetGraph, NearestVertexSnapsConfigurations) {
@@ -409,7 +410,7 @@ GTEST_TEST(SheetGraph, EmptyWhenNothingIsReachable) {
     const SheetGraph g(far, PlanarArm({1.0, 1.0}));
     EXPECT_EQ(*g.vertexCount(), 0u);
     EXPECT_EQ(g.nearest(Eigen::Vector2d::Zero()), kNoVertex);
-    EXPECT_EQ(g.coverGoals().groupCount(), 0u);
+    EXPECT_EQ(GoalSet::fromGroups(g.taskGroups().groups()).groupCount(), 0u);
 }
 
 GTEST_TEST(SheetGraph, BadParametersThrow) {
