@@ -70,17 +70,19 @@ add_library(sensorplan INTERFACE)
 target_link_libraries(sensorplan INTERFACE sensorplan_planners sensorplan_arm)
 add_library(sensorplan::sensorplan ALIAS sensorplan)
 
-# --- pictures and plots (cairo: PNG and SVG), and the ch. 7 experiments behind `sensorplan reproduce`.
+# --- pictures and plots (cairo: PNG and SVG) of graphs, explorations and numbers. Knows nothing of
+# the experiments: eval uses viz, never the other way round.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-file(GLOB_RECURSE SENSORPLAN_VIZ_SOURCES CONFIGURE_DEPENDS
-  ${PROJECT_SOURCE_DIR}/src/viz/*.cpp ${PROJECT_SOURCE_DIR}/src/eval/*.cpp)
-if(SENSORPLAN_VIZ_SOURCES)
-  add_library(sensorplan_viz ${SENSORPLAN_VIZ_SOURCES})
-  target_link_libraries(sensorplan_viz PUBLIC sensorplan_core sensorplan_arm PRIVATE PkgConfig::CAIRO Threads::Threads)
-else()
-  add_library(sensorplan_viz INTERFACE)
-endif()
+file(GLOB_RECURSE SENSORPLAN_VIZ_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/viz/*.cpp)
+add_library(sensorplan_viz ${SENSORPLAN_VIZ_SOURCES})
+target_link_libraries(sensorplan_viz PUBLIC sensorplan_core PRIVATE PkgConfig::CAIRO)
+
+# --- the ch. 7 experiments behind `sensorplan reproduce`: random worlds, trials, the results table, and
+# the figures' plots and pictures (through viz).
+file(GLOB_RECURSE SENSORPLAN_EVAL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/eval/*.cpp)
+add_library(sensorplan_eval ${SENSORPLAN_EVAL_SOURCES})
+target_link_libraries(sensorplan_eval PUBLIC sensorplan_core sensorplan_viz PRIVATE Threads::Threads)
 
 # --- the command-line tool
 file(GLOB SENSORPLAN_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
@@ -89,7 +91,7 @@ if(SENSORPLAN_CLI_SOURCES)
   set_target_properties(sensorplan_cli PROPERTIES OUTPUT_NAME sensorplan)
   target_compile_definitions(sensorplan_cli PRIVATE SENSORPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SENSORPLAN_VERSION="${PROJECT_VERSION}")
-  target_link_libraries(sensorplan_cli PRIVATE sensorplan::sensorplan sensorplan_viz nlohmann_json::nlohmann_json CLI11::CLI11
+  target_link_libraries(sensorplan_cli PRIVATE sensorplan::sensorplan sensorplan_viz sensorplan_eval nlohmann_json::nlohmann_json CLI11::CLI11
     Threads::Threads)
 endif()
 

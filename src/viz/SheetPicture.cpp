@@ -54,7 +54,6 @@ void drawSheetExploration(const SheetGraph& graph, const SearchResult& result, c
     const auto taskX = [&](double x) { return panelX[0] + (x - grid.origin().x()) / grid.cellSize() * cs; };
     const auto taskY = [&](double y) { return top + panelH - (y - grid.origin().y()) / grid.cellSize() * cs; };
 
-    const eval::DiscWorld world(graph.arm(), options.discs);
     std::vector<std::uint32_t> visits(static_cast<std::size_t>(graph.idBound()), 0), cellVisits(grid.cellCount(), 0);
     for (VertexId v : result.trajectory) {
         ++visits[v];
@@ -75,7 +74,7 @@ void drawSheetExploration(const SheetGraph& graph, const SearchResult& result, c
             Color fill = palette::kNoVertex;
             if (v != kNoVertex) {
                 const Eigen::VectorXd q = graph.configuration(v);
-                if (options.collides ? options.collides(q) : world.collides(q))
+                if (options.collides && options.collides(q))
                     fill = palette::kBlocked;
                 else if (visits[v] > 0)
                     fill = palette::visitTint(double(visits[v]) / most);
@@ -97,7 +96,7 @@ void drawSheetExploration(const SheetGraph& graph, const SearchResult& result, c
     cairo_save(cr);
     cairo_rectangle(cr, panelX[0], top, panelW, panelH);
     cairo_clip(cr);
-    for (const eval::Disc& d : options.discs)
+    for (const Circle& d : options.discs)
         canvas.circle(taskX(d.centre.x()), taskY(d.centre.y()), d.radius / grid.cellSize() * cs, palette::kDisc);
     for (const Eigen::AlignedBox2d& b : options.footprints)
         canvas.rect(taskX(b.min().x()), taskY(b.max().y()), (b.max().x() - b.min().x()) / grid.cellSize() * cs,

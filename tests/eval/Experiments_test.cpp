@@ -9,6 +9,7 @@
 
 #include "sensorplan/core/Error.h"
 #include "sensorplan/eval/Experiments.h"
+#include "sensorplan/eval/Parallel.h"
 
 namespace sensorplan::eval {
 namespace {

@@ -7,6 +7,7 @@
 #include <iterator>
 
 #include "sensorplan/core/Error.h"
+#include "sensorplan/eval/ArmPicture.h"
 #include "sensorplan/eval/DiscWorld.h"
 #include "sensorplan/search/Agents.h"
 #include "sensorplan/viz/GridPicture.h"
@@ -192,9 +193,9 @@ TEST(SheetPicture, DrawsTwoLinkExplorations) {
     const eval::ArmWorldSpec spec;
     const PlanarArm arm = eval::thesisArm(spec);
     const SheetGraph graph(eval::thesisTaskGrid(spec), arm);
-    SheetPictureOptions o;
-    o.discs = {{Eigen::Vector2d(6.5, 1.0), 1.2}};
-    eval::SheetDiscSensor sensor(graph, eval::DiscWorld(arm, o.discs));
+    const eval::DiscWorld world(arm, {{Eigen::Vector2d(6.5, 1.0), 1.2}});
+    SheetPictureOptions o = eval::discPictureOptions(world);
+    eval::SheetDiscSensor sensor(graph, world);
     VertexId start = 0;
     while (!sensor.free(start)) ++start;
     o.goalCell = graph.grid().index(10, 17);  // task point (0.5, 7.5)

@@ -1,5 +1,6 @@
 #pragma once
 /// @file The thesis's chapter 7 experiments, one per figure, behind `sensorplan reproduce`.
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -7,21 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "sensorplan/eval/ResultRow.h"
+
 namespace sensorplan::eval {
-
-/// One line of the results table: the thesis's value beside ours.
-struct ResultRow {
-    std::string figure;      ///< "7-11"
-    std::string quantity;    ///< what is measured, e.g. "moves (PDFS - OSP) / OSP"
-    std::string thesis;      ///< the thesis's value as it states it ("5.23%", "~20x"); empty when it gives none
-    double measured = 0.0;   ///< in `unit`
-    std::string unit;        ///< "%", "x", "moves", "marks", "problems", "" (a plain number)
-    std::size_t trials = 0;  ///< problems behind the number
-    std::string definition;  ///< how the number is computed, which problems count, what a move is
-};
-
-/// "5.12%", "23.4x", "123.4".
-std::string formatMeasured(const ResultRow& row);
 
 /// Called after each finished trial (from worker threads, one call at a time).
 using ProgressFn = std::function<void(const std::string& figure, std::size_t done, std::size_t total)>;
@@ -34,16 +23,29 @@ struct RunConfig {
     ProgressFn progress;     ///< optional
 };
 
+/// A value the thesis states for a figure, as it states it.
+struct ThesisValue {
+    std::string quantity;  ///< which of the figure's numbers: empty = the headline, else e.g. "100 vertices"
+    std::string text;      ///< "5.23%", "~20x", "> 0 (P-DFS gains at low density)"
+    /// Where the value is drawn in the figure's plot (x, y), when it is (fig. 7-1's reference points).
+    std::optional<std::array<double, 2>> point;
+};
+
 /// A figure the engine can reproduce.
 struct FigureInfo {
     std::string id;          ///< "7-1" ... "7-23"
     std::string title;       ///< the thesis's caption, shortened
     std::size_t trials = 0;  ///< the thesis's trial count per problem set
     std::string setup;       ///< the problems, in one sentence
+    std::vector<ThesisValue> thesis{};  ///< what the thesis reports for it; empty for the single explorations
+
+    /// The text of the thesis value for @p quantity (empty = the headline); "" when it gives none.
+    const std::string& thesisValue(const std::string& quantity = "") const;
 };
 
 /// Every figure, in thesis order: 7-1, 7-2, 7-3, 7-4, 7-6, 7-7, 7-8, 7-9 (single explorations),
-/// 7-10, 7-11, 7-12, 7-15, 7-16, 7-17, 7-18, 7-19, 7-20, 7-21, 7-22, 7-23.
+/// 7-10, 7-11, 7-12, 7-15, 7-16, 7-17, 7-18, 7-19, 7-20, 7-21, 7-22, 7-23, with the thesis's values:
+/// the one table of what the thesis reports.
 const std::vector<FigureInfo>& figureCatalogue();
 /// The figure with this id, or nullptr.
 const FigureInfo* findFigure(const std::string& id);
@@ -68,11 +70,5 @@ struct FigureResult {
 /// trial count. An empty @p ids means every figure.
 /// @throws sensorplan::InputError naming an unknown id; std::invalid_argument for trials == 0.
 std::vector<FigureResult> runFigures(const std::vector<std::string>& ids, const RunConfig& config);
-
-/// Runs @p count calls of @p work(index) on @p threads threads (0 = hardware concurrency),
-/// reporting each finished index to @p progress (may be empty) as (done, count). An exception
-/// in any call is rethrown after every thread has stopped.
-void parallelFor(std::size_t count, unsigned threads, const std::function<void(std::size_t)>& work,
-                 const std::function<void(std::size_t done, std::size_t total)>& progress = {});
 
 }  // namespace sensorplan::eval

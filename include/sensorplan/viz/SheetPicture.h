@@ -8,17 +8,24 @@
 
 #include <Eigen/Geometry>
 
-#include "sensorplan/eval/DiscWorld.h"
 #include "sensorplan/cspace/SheetGraph.h"
 #include "sensorplan/search/SearchResult.h"
 
 namespace sensorplan::viz {
 
+/// A round obstacle's outline on the task plane (m).
+struct Circle {
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    double radius = 0.0;
+};
+
+/// What drawSheetExploration shows besides the graph and the result. The picture knows no
+/// obstacle model: it draws the shapes it is given and asks @c collides which vertices to shade.
 struct SheetPictureOptions {
-    std::vector<eval::Disc> discs;  ///< obstacles (task plane, m), drawn and used to shade colliding vertices
+    std::vector<Circle> discs;  ///< round obstacles (task plane, m), drawn only
     /// Other obstacles as their footprints on the task plane (e.g. a scene's bounding boxes, m), drawn only.
     std::vector<Eigen::AlignedBox2d> footprints;
-    /// When set, decides which vertices are in collision (e.g. a scene's FCL world) instead of the discs.
+    /// Decides which vertices are in collision (e.g. a scene's FCL world, a DiscWorld); empty = none.
     std::function<bool(const Eigen::VectorXd&)> collides;
     std::optional<std::size_t> goalCell;  ///< find-goal: the goal's task cell
     std::string title;                    ///< top line; empty = none

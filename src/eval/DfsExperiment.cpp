@@ -1,0 +1,43 @@
+// Figs. 7-3, 7-4: P-DFS and OSP against DFS without pruning (ch. 7.3), on the same problems.
+#include "Comparison.h"
+#include "ExperimentList.h"
+#include "ProblemText.h"
+#include "Trials.h"
+
+namespace sensorplan::eval::detail {
+
+std::vector<FigureResult> dfsExperiment(const RunConfig& config) {
+    const auto t0 = Clock::now();
+    const FigureInfo& f3 = *findFigure("7-3");
+    const FigureInfo& f4 = *findFigure("7-4");
+    const std::size_t n = trialsOf(f3, config);
+    const GridWorldSpec spec;
+    struct Outcome {
+        PairOutcome pdfs, osp;  // a = P-DFS or OSP, b = DFS
+    };
+    const auto outcomes = runTrials<Outcome>("7-3/7-4", n, config, [&](std::size_t i) {
+        Rng rng = Rng::forTrial(config.seed, "dfs", i);
+        const GridFindProblem p = randomFindProblem(spec, rng);
+        const Problem problem = findGoalProblem(p.start, p.goal);
+        const SearchResult osp = searchGrid(Algorithm::Osp, p.world.grid, problem);
+        const SearchResult pdfs = searchGrid(Algorithm::Pdfs, p.world.grid, problem);
+        const SearchResult dfs = searchGrid(Algorithm::Dfs, p.world.grid, problem);
+        Outcome o{pairOutcome(pdfs, dfs), pairOutcome(osp, dfs)};
+        o.pdfs.rejected = o.osp.rejected = static_cast<double>(p.rejectedDraws);
+        return o;
+    });
+    std::vector<PairOutcome> pdfs, osp;
+    for (const Outcome& o : outcomes) {
+        pdfs.push_back(o.pdfs);
+        osp.push_back(o.osp);
+    }
+    const Comparison c3{"7-3", f3.thesisValue(), "P-DFS", "DFS", findText(spec), Normalise::SavingByB};
+    const Comparison c4{"7-4", f4.thesisValue(), "OSP", "DFS", findText(spec), Normalise::SavingByB};
+    FigureResult r3{f3, comparisonRows(c3, pdfs), {}, 0}, r4{f4, comparisonRows(c4, osp), {}, 0};
+    r3.pictures.push_back(scatterPicture(f3, c3, pdfs, r3.rows, config.seed));
+    r4.pictures.push_back(scatterPicture(f4, c4, osp, r4.rows, config.seed));
+    r3.seconds = r4.seconds = since(t0) / 2;
+    return {r3, r4};
+}
+
+}  // namespace sensorplan::eval::detail

@@ -1,0 +1,152 @@
+// Figs. 7-1, 7-2: how many marks scratch and incremental marking make, OSP and P-DFS, five sizes.
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "ExperimentList.h"
+#include "FigureStyle.h"
+#include "ProblemText.h"
+#include "Trials.h"
+
+namespace sensorplan::eval::detail {
+
+namespace {
+
+const std::vector<int> kSides{10, 20, 30, 40, 60};
+const char* const kNames[2] = {"OSP", "P-DFS"};
+
+/// One problem, each algorithm with both markings.
+struct MarkingOutcome {
+    double marks[2][2] = {{0, 0}, {0, 0}};  // [algorithm: OSP, P-DFS][marking: scratch, incremental]
+    bool sameMoves = true;
+};
+
+/// n problems per size in kSides, size after size.
+std::vector<MarkingOutcome> runMarkingTrials(std::size_t n, const RunConfig& config) {
+    return runTrials<MarkingOutcome>("7-1/7-2", n * kSides.size(), config, [&](std::size_t i) {
+        const int side = kSides[i / n];
+        GridWorldSpec spec;
+        spec.width = spec.height = side;
+        Rng rng = Rng::forTrial(config.seed, "marking-" + std::to_string(side), i % n);
+        const GridFindProblem p = randomFindProblem(spec, rng);
+        MarkingOutcome o;
+        const Algorithm algorithms[2] = {Algorithm::Osp, Algorithm::Pdfs};
+        for (int a = 0; a < 2; ++a) {
+            const SearchResult s =
+                searchGrid(algorithms[a], p.world.grid, findGoalProblem(p.start, p.goal), MarkingKind::Scratch);
+            const SearchResult r =
+                searchGrid(algorithms[a], p.world.grid, findGoalProblem(p.start, p.goal), MarkingKind::Incremental);
+            o.marks[a][0] = static_cast<double>(s.marks);
+            o.marks[a][1] = static_cast<double>(r.marks);
+            o.sameMoves = o.sameMoves && s.trajectory == r.trajectory && s.failedMoves == r.failedMoves;
+        }
+        return o;
+    });
+}
+
+/// Per size and algorithm: the reduction factor (scratch / incremental marks) and the mean
+/// incremental marks, the plots' data.
+struct MarkingSeries {
+    std::vector<double> factor[2], meanMarks[2];
+};
+
+/// The rows of both figures, one size after the other; fills @p series.
+MarkingSeries markingRows(const std::vector<MarkingOutcome>& outcomes, std::size_t n, FigureResult& r1,
+                          FigureResult& r2) {
+    GridWorldSpec base;
+    const std::string problems = "Find-goal problems: " + findText(base, "square grid of the size named,");
+    MarkingSeries series;
+    double differing = 0;
+    for (std::size_t s = 0; s < kSides.size(); ++s) {
+        double total[2][2] = {{0, 0}, {0, 0}};
+        for (std::size_t k = 0; k < n; ++k) {
+            const MarkingOutcome& o = outcomes[s * n + k];
+            for (int a = 0; a < 2; ++a)
+                for (int m = 0; m < 2; ++m) total[a][m] += o.marks[a][m];
+            differing += o.sameMoves ? 0 : 1;
+        }
+        const int vertices = kSides[s] * kSides[s];
+        const std::string size = std::to_string(vertices) + " vertices";
+        for (int a = 0; a < 2; ++a) {
+            series.factor[a].push_back(total[a][1] > 0 ? total[a][0] / total[a][1] : 0.0);
+            series.meanMarks[a].push_back(total[a][1] / static_cast<double>(n));
+            r1.rows.push_back({"7-1", std::string("marking reduction factor, ") + kNames[a] + ", " + size,
+                               r1.info.thesisValue(size), series.factor[a].back(), "x", n,
+                               "total marks with from-scratch marking (full BFS whenever knowledge changed) / total "
+                               "marks with ch. 6 incremental repair, same problems; a mark = one assignment of a "
+                               "mark value, goals' zeros included. " +
+                                   problems});
+        }
+        r2.rows.push_back({"7-2", "marks P-DFS / OSP, " + size + " (incremental marking)", r2.info.thesisValue(),
+                           series.meanMarks[1].back() / std::max(1e-9, series.meanMarks[0].back()), "x", n,
+                           "mean marks of P-DFS / mean marks of OSP, both with ch. 6 incremental marking, same "
+                           "problems as fig. 7-1"});
+        for (int a = 0; a < 2; ++a)
+            r2.rows.push_back({"7-2", std::string("mean marks, ") + kNames[a] + ", " + size, "",
+                               series.meanMarks[a].back(), "marks", n, "incremental marking; marks per search"});
+    }
+    r1.rows.push_back({"7-1", "runs where scratch and incremental marking moved differently", "", differing, "runs",
+                       n * kSides.size(),
+                       "trajectories (and failed attempts) compared between the two markings of each algorithm; the "
+                       "marks are the same, so expected 0"});
+    return series;
+}
+
+/// Fig. 7-1: the reduction factor against the graph size, the thesis's values as rings.
+viz::PlotSpec reductionPlot(const MarkingSeries& series, const FigureInfo& info, std::size_t n, std::uint64_t seed) {
+    std::vector<double> xs;
+    for (int s : kSides) xs.push_back(s * s);
+    viz::Series thesis{"thesis (approx.)", viz::SeriesKind::Scatter, {}, {}, kGrey, 5, true};
+    for (const ThesisValue& v : info.thesis)
+        if (v.point) {
+            thesis.x.push_back((*v.point)[0]);
+            thesis.y.push_back((*v.point)[1]);
+        }
+    viz::PlotSpec p;
+    p.title = "Fig. 7-1: marking reduction, incremental vs from scratch";
+    p.subtitle =
+        std::to_string(n) + " problems per size, seed " + std::to_string(seed) + "; factor = scratch marks / incremental marks";
+    p.xLabel = "graph size (vertices)";
+    p.yLabel = "reduction factor";
+    p.series.push_back({"OSP", viz::SeriesKind::Line, xs, series.factor[0], kBlueSolid, 3.5});
+    p.series.push_back({"P-DFS", viz::SeriesKind::Line, xs, series.factor[1], kOrangeSolid, 3.5});
+    p.series.push_back(std::move(thesis));
+    p.yMin = 0;
+    return p;
+}
+
+/// Fig. 7-2: mean marks per search, bars per size.
+viz::PlotSpec marksPlot(const MarkingSeries& series, std::size_t n, std::uint64_t seed) {
+    std::vector<double> idx;
+    std::vector<std::string> categories;
+    for (std::size_t s = 0; s < kSides.size(); ++s) {
+        idx.push_back(static_cast<double>(s));
+        categories.push_back(std::to_string(kSides[s] * kSides[s]));
+    }
+    viz::PlotSpec p;
+    p.title = "Fig. 7-2: marks per search, OSP vs P-DFS (incremental marking)";
+    p.subtitle = std::to_string(n) + " problems per size, seed " + std::to_string(seed);
+    p.xLabel = "graph size (vertices)";
+    p.yLabel = "mean marks per search";
+    p.xCategories = categories;
+    p.legend = viz::LegendPosition::TopLeft;
+    p.series.push_back({"OSP", viz::SeriesKind::Bars, idx, series.meanMarks[0], kBlueSolid});
+    p.series.push_back({"P-DFS", viz::SeriesKind::Bars, idx, series.meanMarks[1], kOrangeSolid});
+    return p;
+}
+
+}  // namespace
+
+std::vector<FigureResult> markingExperiment(const RunConfig& config) {
+    const auto t0 = Clock::now();
+    FigureResult r1{*findFigure("7-1"), {}, {}, 0}, r2{*findFigure("7-2"), {}, {}, 0};
+    const std::size_t n = trialsOf(r1.info, config);
+    const std::vector<MarkingOutcome> outcomes = runMarkingTrials(n, config);
+    const MarkingSeries series = markingRows(outcomes, n, r1, r2);
+    r1.pictures.push_back(plotPicture("fig7-1", reductionPlot(series, r1.info, n, config.seed)));
+    r2.pictures.push_back(plotPicture("fig7-2", marksPlot(series, n, config.seed)));
+    r1.seconds = r2.seconds = since(t0) / 2;
+    return {r1, r2};
+}
+
+}  // namespace sensorplan::eval::detail

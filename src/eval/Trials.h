@@ -1,0 +1,48 @@
+#pragma once
+// Private to sensorplan_eval: what every experiment does with its trials -- run them in parallel,
+// search a grid problem, count and time them.
+#include <chrono>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "sensorplan/eval/Experiments.h"
+#include "sensorplan/eval/GridWorlds.h"
+#include "sensorplan/eval/Parallel.h"
+#include "sensorplan/search/Agents.h"
+#include "sensorplan/search/Problem.h"
+
+namespace sensorplan::eval::detail {
+
+/// Runs @p n trials fn(i) -> T on the configured threads, reporting progress under @p label.
+template <class T, class Fn>
+std::vector<T> runTrials(const std::string& label, std::size_t n, const RunConfig& config, Fn fn) {
+    std::vector<T> out(n);
+    parallelFor(
+        n, config.threads, [&](std::size_t i) { out[i] = fn(i); },
+        [&](std::size_t done, std::size_t total) {
+            if (config.progress) config.progress(label, done, total);
+        });
+    return out;
+}
+
+/// The trial count of @p info: the configured override, else the thesis's.
+std::size_t trialsOf(const FigureInfo& info, const RunConfig& config);
+
+/// @p algorithm on @p grid with a GridSensor on the true grid.
+SearchResult searchGrid(Algorithm algorithm, const GridGraph& grid, const Problem& problem,
+                        MarkingKind marking = MarkingKind::Incremental, bool logAttempts = false);
+
+/// A find-goal problem with the one goal @p goal.
+Problem findGoalProblem(VertexId start, VertexId goal);
+
+/// A square grid world of @p side cells.
+GridWorldSpec square(int side, ObstacleKind kind = ObstacleKind::CutEdges);
+
+double mean(const std::vector<double>& v);
+
+using Clock = std::chrono::steady_clock;
+/// Seconds since @p t0.
+double since(Clock::time_point t0);
+
+}  // namespace sensorplan::eval::detail
