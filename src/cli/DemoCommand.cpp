@@ -190,7 +190,7 @@ class DemoCommand : public Command {
             if (isFindGoal(a)) spec.goals = {goal};
             const GridRunReport r = runGrid(map, spec);
             const bool findGoal = isFindGoal(a);
-            const CellClosingResult& res = r.result;
+            const SearchResult& res = r.result;
             const char* outcome = findGoal ? (res.reached ? "reached" : (res.unreachable ? "unreachable" : "failed"))
                                            : (res.covered == r.reachable ? "covered all" : "partial");
             const std::string covered = std::to_string(res.covered) + "/" + std::to_string(r.reachable);

@@ -189,17 +189,18 @@ GridRunReport runGrid(const MovingAiMap& map, const GridRunSpec& spec) {
             base = runOsp(grid, sensor, Problem::coverGoal(grid, start), options);
             break;
         case GridAlgorithm::CoverPdfs:
-            base = runPdfs(grid, sensor, Problem::coverGoal(grid, start), options, false);
+            base = runPdfs(grid, sensor, Problem::coverGoal(grid, start), options);
             break;
         case GridAlgorithm::CoverPdfsForget:
-            base = runPdfs(grid, sensor, Problem::coverGoal(grid, start), options, true);
+            base = runSearch(Algorithm::PdfsForget, grid, sensor, Problem::coverGoal(grid, start), options);
             break;
         case GridAlgorithm::CellClosing: {
             CellClosingOptions cc;
             cc.preference = spec.preference;
             cc.seed = spec.seed;
             cc.logAttempts = spec.logMoves;
-            report.result = runCellClosing(grid, sensor, start, cc);
+            report.cellClosing = runCellClosing(grid, sensor, start, cc);
+            static_cast<RunRecord&>(report.result) = std::move(report.cellClosing);
             break;
         }
     }
@@ -210,7 +211,8 @@ GridRunReport runGrid(const MovingAiMap& map, const GridRunSpec& spec) {
 nlohmann::ordered_json toJson(const GridRunReport& report, const MovingAiMap& map) {
     const GridGraph& grid = map.grid();
     const GridRunSpec& spec = report.spec;
-    const CellClosingResult& r = report.result;
+    const SearchResult& r = report.result;
+    const CellClosingResult& closing = report.cellClosing;
     const bool findGoal = isFindGoal(spec.algorithm);
     const bool cellClosing = spec.algorithm == GridAlgorithm::CellClosing;
 
@@ -239,10 +241,10 @@ nlohmann::ordered_json toJson(const GridRunReport& report, const MovingAiMap& ma
     j["marks"] = r.marks;
     j["plan_seconds"] = r.planSeconds;
     if (cellClosing) {
-        j["closed_cells"] = r.closedCells;
-        j["unreachable_cells"] = r.unreachableCells;
-        j["unexplored_doors"] = r.unexploredDoors;
-        j["stop"] = sensorplan::toString(r.stop);
+        j["closed_cells"] = closing.closedCells;
+        j["unreachable_cells"] = closing.unreachableCells;
+        j["unexplored_doors"] = closing.unexploredDoors;
+        j["stop"] = sensorplan::toString(closing.stop);
     }
     nlohmann::ordered_json trajectory = nlohmann::ordered_json::array();
     for (VertexId v : r.trajectory) trajectory.push_back(cellJson(grid, v));
@@ -259,7 +261,8 @@ nlohmann::ordered_json toJson(const GridRunReport& report, const MovingAiMap& ma
 void printSummary(std::ostream& out, const GridRunReport& report, const MovingAiMap& map) {
     const GridGraph& grid = map.grid();
     const GridRunSpec& spec = report.spec;
-    const CellClosingResult& r = report.result;
+    const SearchResult& r = report.result;
+    const CellClosingResult& closing = report.cellClosing;
     const bool findGoal = isFindGoal(spec.algorithm);
     out << toString(spec.algorithm) << " on " << map.name() << " (" << grid.width() << " x " << grid.height()
         << "), start " << cellText(spec.start);
@@ -280,9 +283,9 @@ void printSummary(std::ostream& out, const GridRunReport& report, const MovingAi
         out << "  reached at    " << grid.x(r.trajectory.back()) << "," << grid.y(r.trajectory.back()) << '\n';
     out << "  moves         " << r.moves << " (failed moves " << r.failedMoves << ")\n";
     if (spec.algorithm == GridAlgorithm::CellClosing)
-        out << "  marks         none (cell closing; " << r.closedCells << " cells closed, " << r.unreachableCells
-            << " found unreachable, unexplored doors " << r.unexploredDoors
-            << ", stop: " << sensorplan::toString(r.stop) << ")\n";
+        out << "  marks         none (cell closing; " << closing.closedCells << " cells closed, " << closing.unreachableCells
+            << " found unreachable, unexplored doors " << closing.unexploredDoors
+            << ", stop: " << sensorplan::toString(closing.stop) << ")\n";
     else
         out << "  marks         " << r.marks << " (" << sensorplan::toString(spec.marking) << " marking)\n";
     out << "  covered       " << r.covered << " cells of " << report.reachable

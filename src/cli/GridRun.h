@@ -55,10 +55,14 @@ struct GridRunSpec {
     bool logMoves = false;
 };
 
-/// What a run did. The cell-closing extras stay zero for the other algorithms.
+/// What a run did.
 struct GridRunReport {
     GridRunSpec spec;
-    CellClosingResult result;
+    /// The run; for cell closing its moves, with reached, unreachable, marks and goalsReached unused.
+    SearchResult result;
+    /// Cell closing only: closedCells, unreachableCells, unexploredDoors, stop (its moves are in
+    /// result). Zero for the other algorithms.
+    CellClosingResult cellClosing;
     /// Oracle figure: cells reachable from the start by BFS on the true map (not known to the agent).
     std::uint64_t reachable = 0;
 };

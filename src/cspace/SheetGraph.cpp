@@ -10,6 +10,22 @@ namespace sensorplan {
 
 SheetGraph::SheetGraph(const TaskGrid& grid, const PlanarArm& arm, const SheetGraphOptions& options)
     : grid_(grid), arm_(arm), options_(options) {
+    checkArmAndOptions();
+    const int phis = arm_.dof() == 3 ? options_.phiSamples : 1;
+    sheetCount_ = 2 * phis;
+    const std::size_t cells = grid_.cellCount();
+    if (static_cast<std::uint64_t>(cells) * static_cast<std::uint64_t>(sheetCount_) > kMaxVertices)
+        throw std::invalid_argument("SheetGraph: " + std::to_string(cells) + " task cells x " +
+                                    std::to_string(sheetCount_) + " sheets exceeds the limit of " +
+                                    std::to_string(kMaxVertices) + " vertices");
+    const std::vector<JointLimits>& lim = arm_.limits();
+    innerEnabled_ = options_.innerEdges == InnerCrossEdges::Always ||
+                    (options_.innerEdges == InnerCrossEdges::Auto && lim[0].fullTurn() && lim[1].fullTurn());
+    addVertices(phis);
+    addEdges(phis);
+}
+
+void SheetGraph::checkArmAndOptions() const {
     if (arm_.dof() != 2 && arm_.dof() != 3)
         throw std::invalid_argument("SheetGraph: the arm has " + std::to_string(arm_.dof()) +
                                     " links; sheet graphs exist for 2- and 3-link planar arms");
@@ -25,20 +41,12 @@ SheetGraph::SheetGraph(const TaskGrid& grid, const PlanarArm& arm, const SheetGr
     if (!(options_.maxJointStep > 0.0))
         throw std::invalid_argument("SheetGraph: maxJointStep is " + formatNumber(options_.maxJointStep) +
                                     ", must be positive");
+}
 
-    const int phis = arm_.dof() == 3 ? options_.phiSamples : 1;
-    sheetCount_ = 2 * phis;
+void SheetGraph::addVertices(int phis) {
+    // Cell-major, then sheet (phi, elbow), as PlanarArm::inverse orders its solutions.
     const std::size_t S = static_cast<std::size_t>(sheetCount_);
     const std::size_t cells = grid_.cellCount();
-    if (static_cast<std::uint64_t>(cells) * S > kMaxVertices)
-        throw std::invalid_argument("SheetGraph: " + std::to_string(cells) + " task cells x " + std::to_string(S) +
-                                    " sheets exceeds the limit of " + std::to_string(kMaxVertices) + " vertices");
-    const double a1 = arm_.length(0), a2 = arm_.length(1);
-    const std::vector<JointLimits>& lim = arm_.limits();
-    innerEnabled_ = options_.innerEdges == InnerCrossEdges::Always ||
-                    (options_.innerEdges == InnerCrossEdges::Auto && lim[0].fullTurn() && lim[1].fullTurn());
-
-    // Vertices: cell-major, then sheet (phi, elbow), as PlanarArm::inverse orders its solutions.
     const int dof = arm_.dof();
     slot_.assign(cells * S, kNoVertex);
     for (std::size_t c = 0; c < cells; ++c) {
@@ -49,7 +57,12 @@ SheetGraph::SheetGraph(const TaskGrid& grid, const PlanarArm& arm, const SheetGr
             for (int j = 0; j < dof; ++j) q_.push_back(s.q[j]);
         }
     }
+}
 
+void SheetGraph::addEdges(int phis) {
+    const std::size_t S = static_cast<std::size_t>(sheetCount_);
+    const int dof = arm_.dof();
+    const double a1 = arm_.length(0), a2 = arm_.length(1);
     // Eq. 4.4 / 4.5 on r = |G - base|, with the same relative slack as the IK's reach test.
     const double outer = a1 + a2, inner = std::abs(a1 - a2), slack = 1e-12 * (a1 + a2);
     auto ringRadius = [&](VertexId v) {

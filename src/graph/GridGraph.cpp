@@ -41,7 +41,6 @@ bool GridGraph::passable(VertexId u, VertexId v) const {
 }
 
 void GridGraph::neighbors(VertexId v, std::vector<VertexId>& out) const {
-    // Order: east, south, west, north (x+1, y+1, x-1, y-1). This is every agent's tie-break order.
     out.clear();
     const int cx = x(v), cy = y(v);
     if (cx + 1 < width_) out.push_back(v + 1);
@@ -56,6 +55,21 @@ void GridGraph::trueNeighbors(VertexId v, std::vector<VertexId>& out) const {
     for (VertexId w : out)
         if (passable(v, w)) out[k++] = w;
     out.resize(k);
+}
+
+std::vector<char> GridGraph::reachableFrom(VertexId start) const {
+    std::vector<char> seen(static_cast<std::size_t>(idBound()), 0);
+    std::vector<VertexId> queue{start}, nbrs;
+    seen[static_cast<std::size_t>(start)] = 1;
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+        trueNeighbors(queue[head], nbrs);
+        for (VertexId w : nbrs)
+            if (!seen[static_cast<std::size_t>(w)]) {
+                seen[static_cast<std::size_t>(w)] = 1;
+                queue.push_back(w);
+            }
+    }
+    return seen;
 }
 
 void GridGraph::vertices(std::vector<VertexId>& out) const {

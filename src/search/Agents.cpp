@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "sensorplan/search/Knowledge.h"
-#include "sensorplan/search/IncrementalMarker.h"
+#include "sensorplan/search/detail/IncrementalMarker.h"
 
 namespace sensorplan {
 namespace {
@@ -18,8 +18,7 @@ using Clock = std::chrono::steady_clock;
 class Run {
   public:
     Run(const Graph& graph, Sensor& sensor, Problem problem, const SearchOptions& options, MarkPolicy policy)
-        : graph_(graph),
-          sensor_(sensor),
+        : sensor_(sensor),
           problem_(std::move(problem)),
           options_(options),
           owned_(options.knowledge ? nullptr : std::make_unique<Knowledge>(graph)),
@@ -41,7 +40,6 @@ class Run {
     Knowledge& knowledge() { return knowledge_; }
     Marker& marker() { return *marker_; }
     VertexId current() const { return current_; }
-    SearchResult& result() { return result_; }
     bool findGoal() const { return problem_.kind == ProblemKind::FindGoal; }
     GoalSet& goals() { return problem_.goals; }
 
@@ -116,7 +114,6 @@ class Run {
     }
 
   private:
-    const Graph& graph_;
     Sensor& sensor_;
     Problem problem_;
     const SearchOptions& options_;
@@ -148,6 +145,38 @@ bool backtrackToMarked(Run& run) {
     return true;
 }
 
+/// What P-DFS does with its visited tree when it reaches a goal of a cover-goal problem.
+enum class TreeAtGoal { Keep, Forget };
+
+SearchResult pdfs(const Graph& graph, Sensor& sensor, Problem problem, const SearchOptions& options,
+                  TreeAtGoal atGoal) {
+    Run run(graph, sensor, std::move(problem), options, MarkPolicy::UnvisitedOnly);
+    run.knowledge().resetTree(run.current());
+    run.marker().reset();
+    if (run.arrived()) return run.finish();
+    run.guard([&] {
+        while (!run.shouldStop()) {
+            const auto next = run.marker().lowestNeighbor(run.current());
+            if (next) {
+                const VertexId from = run.current();
+                if (!run.tryMove(next->vertex)) continue;  // ch. 5.5 (b): a closed edge needs no remarking
+                run.knowledge().treeEnter(run.current(), from);
+                run.marker().onTreeEntered(run.current());
+                const bool goal = run.goals().isGoal(run.current());
+                if (run.arrived()) break;
+                if (goal && atGoal == TreeAtGoal::Forget) {
+                    run.knowledge().resetTree(run.current());
+                    run.marker().reset();
+                }
+            } else if (!backtrackToMarked(run)) {
+                run.exhausted();
+                break;
+            }
+        }
+    });
+    return run.finish();
+}
+
 }  // namespace
 
 SearchResult runOsp(const Graph& graph, Sensor& sensor, Problem problem, const SearchOptions& options) {
@@ -166,33 +195,8 @@ SearchResult runOsp(const Graph& graph, Sensor& sensor, Problem problem, const S
     return run.finish();
 }
 
-SearchResult runPdfs(const Graph& graph, Sensor& sensor, Problem problem, const SearchOptions& options,
-                     bool forgetAtGoal) {
-    Run run(graph, sensor, std::move(problem), options, MarkPolicy::UnvisitedOnly);
-    run.knowledge().resetTree(run.current());
-    run.marker().reset();
-    if (run.arrived()) return run.finish();
-    run.guard([&] {
-        while (!run.shouldStop()) {
-            const auto next = run.marker().lowestNeighbor(run.current());
-            if (next) {
-                const VertexId from = run.current();
-                if (!run.tryMove(next->vertex)) continue;  // ch. 5.5 (b): a closed edge needs no remarking
-                run.knowledge().treeEnter(run.current(), from);
-                run.marker().onTreeEntered(run.current());
-                const bool goal = run.goals().isGoal(run.current());
-                if (run.arrived()) break;
-                if (goal && forgetAtGoal) {
-                    run.knowledge().resetTree(run.current());
-                    run.marker().reset();
-                }
-            } else if (!backtrackToMarked(run)) {
-                run.exhausted();
-                break;
-            }
-        }
-    });
-    return run.finish();
+SearchResult runPdfs(const Graph& graph, Sensor& sensor, Problem problem, const SearchOptions& options) {
+    return pdfs(graph, sensor, std::move(problem), options, TreeAtGoal::Keep);
 }
 
 SearchResult runDfs(const Graph& graph, Sensor& sensor, Problem problem, const SearchOptions& options) {
@@ -240,9 +244,9 @@ SearchResult runSearch(Algorithm algorithm, const Graph& graph, Sensor& sensor, 
         case Algorithm::Osp:
             return runOsp(graph, sensor, std::move(problem), options);
         case Algorithm::Pdfs:
-            return runPdfs(graph, sensor, std::move(problem), options, false);
+            return runPdfs(graph, sensor, std::move(problem), options);
         case Algorithm::PdfsForget:
-            return runPdfs(graph, sensor, std::move(problem), options, true);
+            return pdfs(graph, sensor, std::move(problem), options, TreeAtGoal::Forget);
         case Algorithm::Dfs:
             return runDfs(graph, sensor, std::move(problem), options);
     }

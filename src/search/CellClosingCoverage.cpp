@@ -12,7 +12,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Directions in clockwise order, so that right = heading + 1 and left = heading + 3.
+// Directions in clockwise order, so that right = heading + 1 and left = heading + 3. Compass names
+// as in GridGraph: north is y - 1.
 enum Direction : int { kNorth = 0, kEast = 1, kSouth = 2, kWest = 3 };
 constexpr std::array<int, 4> kDx = {0, 1, 0, -1};
 constexpr std::array<int, 4> kDy = {-1, 0, 1, 0};

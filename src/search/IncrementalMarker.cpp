@@ -1,4 +1,4 @@
-#include "sensorplan/search/IncrementalMarker.h"
+#include "sensorplan/search/detail/IncrementalMarker.h"
 
 #include <stdexcept>
 #include <string>
@@ -49,27 +49,27 @@ void IncrementalMarker::reset() {
     // "mark all goals with zero; mark_stack = goals; clear_stack = ()"
     for (VertexId v : touched_) marks_map_.set(v, kUnmarked);
     touched_.clear();
-    clear_stack.clear();
-    mark_stack.clear();
+    clear_stack_.clear();
+    mark_stack_.clear();
     for (VertexId g : goals_.activeGoals()) {
         if (!markable(g) || marks_map_.get(g) != kUnmarked) continue;
         setMark(g, 0);
         ++marks_;
-        mark_stack.push(g, 0);
+        mark_stack_.push(g, 0);
     }
 }
 
-bool IncrementalMarker::hasLowNeighbor(VertexId v, Mark m, VertexId except) {
+bool IncrementalMarker::hasLowNeighbor(VertexId v, Mark m) {
     knowledge_.liveNeighbors(v, nbrs2_);
     for (VertexId w : nbrs2_)
-        if (w != except && marks_map_.get(w) == m - 1 && markable(w)) return true;
+        if (marks_map_.get(w) == m - 1 && markable(w)) return true;
     return false;
 }
 
 void IncrementalMarker::checkSupport(VertexId v) {
     const Mark m = marks_map_.get(v);
     if (m == kUnmarked || m == 0 || !markable(v)) return;
-    if (!hasLowNeighbor(v, m, kNoVertex)) clear_stack.push(v, m);
+    if (!hasLowNeighbor(v, m)) clear_stack_.push(v, m);
 }
 
 void IncrementalMarker::onEdgeClosed(VertexId u, VertexId v) {
@@ -85,12 +85,12 @@ void IncrementalMarker::onTreeEntered(VertexId v) {
     // vertices that depended on it: the invalid roots of ch. 6.3.
     if (policy_ != MarkPolicy::UnvisitedOnly) return;
     const Mark m = marks_map_.get(v);
-    if (m != kUnmarked) clear_stack.push(v, m);
+    if (m != kUnmarked) clear_stack_.push(v, m);
 }
 
 void IncrementalMarker::onGoalsRetired(const std::vector<VertexId>& vertices) {
     for (VertexId v : vertices)
-        if (marks_map_.get(v) == 0) clear_stack.push(v, 0);
+        if (marks_map_.get(v) == 0) clear_stack_.push(v, 0);
 }
 
 namespace {
@@ -115,7 +115,7 @@ void settle(MarkStack& stack, std::vector<VertexId>& scratch, MarkOf markOf) {
 
 void IncrementalMarker::clear_next() {
     // clear_frontier = pop lowest vertices from clear_stack
-    const Mark m = clear_stack.popLowest(frontier_);
+    const Mark m = clear_stack_.popLowest(frontier_);
     std::size_t k = 0;
     for (VertexId v : frontier_)
         if (marks_map_.get(v) == m) {
@@ -129,17 +129,17 @@ void IncrementalMarker::clear_next() {
         for (VertexId w : nbrs_) {
             const Mark mw = marks_map_.get(w);
             if (mw == kUnmarked || !markable(w)) continue;
-            if (mw == m + 1 && !goals_.isGoal(w) && !hasLowNeighbor(w, mw, kNoVertex))
-                clear_stack.push(w, mw);  // more_to_clear: dependent neighbours
+            if (mw == m + 1 && !goals_.isGoal(w) && !hasLowNeighbor(w, mw))
+                clear_stack_.push(w, mw);  // more_to_clear: dependent neighbours
             else
-                mark_stack.push(w, mw);  // marked_boundary: other marked neighbours
+                mark_stack_.push(w, mw);  // marked_boundary: other marked neighbours
         }
     }
 }
 
 void IncrementalMarker::mark_next() {
     // mark_frontier = pop all lowest vertices from mark_stack; remove unmarked ones
-    const Mark m = mark_stack.popLowest(frontier_);
+    const Mark m = mark_stack_.popLowest(frontier_);
     for (VertexId v : frontier_) {
         if (marks_map_.get(v) != m || !markable(v)) continue;
         poll();
@@ -148,7 +148,7 @@ void IncrementalMarker::mark_next() {
             if (marks_map_.get(w) != kUnmarked || !markable(w)) continue;
             setMark(w, m + 1);  // more_to_mark
             ++marks_;
-            mark_stack.push(w, m + 1);
+            mark_stack_.push(w, m + 1);
         }
     }
 }
@@ -156,21 +156,21 @@ void IncrementalMarker::mark_next() {
 bool IncrementalMarker::propagate_marks() {
     auto markOf = [this](VertexId v) { return marks_map_.get(v); };
     for (;;) {
-        settle(clear_stack, frontier_, markOf);
-        settle(mark_stack, frontier_, markOf);
-        while (mark_stack.empty() && !clear_stack.empty()) {
+        settle(clear_stack_, frontier_, markOf);
+        settle(mark_stack_, frontier_, markOf);
+        while (mark_stack_.empty() && !clear_stack_.empty()) {
             clear_next();
-            settle(clear_stack, frontier_, markOf);
-            settle(mark_stack, frontier_, markOf);
+            settle(clear_stack_, frontier_, markOf);
+            settle(mark_stack_, frontier_, markOf);
         }
-        if (mark_stack.empty()) return true;  // marking complete
-        while (!clear_stack.empty() && clear_stack.lowest() <= mark_stack.lowest() + 2) {
+        if (mark_stack_.empty()) return true;  // marking complete
+        while (!clear_stack_.empty() && clear_stack_.lowest() <= mark_stack_.lowest() + 2) {
             clear_next();
-            settle(clear_stack, frontier_, markOf);
-            settle(mark_stack, frontier_, markOf);
-            if (mark_stack.empty()) break;
+            settle(clear_stack_, frontier_, markOf);
+            settle(mark_stack_, frontier_, markOf);
+            if (mark_stack_.empty()) break;
         }
-        if (mark_stack.empty()) continue;  // the clearing invalidated the whole boundary: start over
+        if (mark_stack_.empty()) continue;  // the clearing invalidated the whole boundary: start over
         mark_next();
         return false;
     }
@@ -179,18 +179,12 @@ bool IncrementalMarker::propagate_marks() {
 std::optional<MarkedNeighbor> IncrementalMarker::lowestNeighbor(VertexId v) {
     auto markOf = [this](VertexId x) { return marks_map_.get(x); };
     for (;;) {
-        settle(clear_stack, frontier_, markOf);
-        settle(mark_stack, frontier_, markOf);
-        knowledge_.liveNeighbors(v, nbrs_);
-        std::optional<MarkedNeighbor> best;
-        for (VertexId w : nbrs_) {
-            const Mark m = marks_map_.get(w);
-            if (m == kUnmarked || !markable(w)) continue;
-            if (!best || m < best->mark) best = MarkedNeighbor{w, m};
-        }
-        if (clear_stack.empty() && mark_stack.empty()) return best;
-        if (best && (clear_stack.empty() || best->mark < clear_stack.lowest()) &&
-            (mark_stack.empty() || best->mark <= mark_stack.lowest() + 1))
+        settle(clear_stack_, frontier_, markOf);
+        settle(mark_stack_, frontier_, markOf);
+        const std::optional<MarkedNeighbor> best = lowestMarked(v, marks_map_, nbrs_);
+        if (clear_stack_.empty() && mark_stack_.empty()) return best;
+        if (best && (clear_stack_.empty() || best->mark < clear_stack_.lowest()) &&
+            (mark_stack_.empty() || best->mark <= mark_stack_.lowest() + 1))
             return best;
         propagate_marks();
     }
@@ -206,13 +200,7 @@ std::optional<MarkedNeighbor> CheckedMarker::lowestNeighbor(VertexId v) {
     const auto got = inner_->lowestNeighbor(v);
     ++checks_;
     const VertexMap<Mark> ref = referenceMarks(knowledge_, goals_, policy_);
-    knowledge_.liveNeighbors(v, nbrs_);
-    std::optional<MarkedNeighbor> want;
-    for (VertexId w : nbrs_) {
-        const Mark m = ref.get(w);
-        if (m == kUnmarked || !markable(w)) continue;
-        if (!want || m < want->mark) want = MarkedNeighbor{w, m};
-    }
+    const std::optional<MarkedNeighbor> want = lowestMarked(v, ref, nbrs_);
     const auto show = [](const std::optional<MarkedNeighbor>& n) {
         return n ? "vertex " + std::to_string(n->vertex) + " mark " + std::to_string(n->mark) : std::string("none");
     };

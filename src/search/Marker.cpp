@@ -3,7 +3,7 @@
 #include <deque>
 #include <stdexcept>
 
-#include "sensorplan/search/IncrementalMarker.h"
+#include "sensorplan/search/detail/IncrementalMarker.h"
 
 namespace sensorplan {
 namespace {
@@ -62,14 +62,7 @@ Mark ScratchMarker::mark(VertexId v) {
 
 std::optional<MarkedNeighbor> ScratchMarker::lowestNeighbor(VertexId v) {
     if (dirty_) recompute();
-    knowledge_.liveNeighbors(v, buffer_);
-    std::optional<MarkedNeighbor> best;
-    for (VertexId w : buffer_) {
-        const Mark m = marks_map_.get(w);
-        if (m == kUnmarked || !markable(w)) continue;
-        if (!best || m < best->mark) best = MarkedNeighbor{w, m};
-    }
-    return best;
+    return lowestMarked(v, marks_map_, buffer_);
 }
 
 VertexMap<Mark> referenceMarks(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy) {
@@ -84,16 +77,6 @@ std::unique_ptr<Marker> makeMarker(MarkingKind kind, const Knowledge& knowledge,
                                    MarkPolicy policy) {
     if (kind == MarkingKind::Scratch) return std::make_unique<ScratchMarker>(knowledge, goals, policy);
     return std::make_unique<IncrementalMarker>(knowledge, goals, policy);
-}
-
-MarkingKind parseMarkingKind(const std::string& name) {
-    if (name == "incremental") return MarkingKind::Incremental;
-    if (name == "scratch") return MarkingKind::Scratch;
-    throw std::invalid_argument("unknown marking '" + name + "' (expected incremental or scratch)");
-}
-
-const char* toString(MarkingKind kind) {
-    return kind == MarkingKind::Scratch ? "scratch" : "incremental";
 }
 
 }  // namespace sensorplan

@@ -130,8 +130,6 @@ CellClosingResult checkedRun(const GridGraph& g, VertexId start, CellClosingOpti
     EXPECT_EQ(r.covered, visited.size());
     for (VertexId v : visited) EXPECT_TRUE(reach[v]) << g.describe(v) << " visited but not reachable";
     EXPECT_LE(r.closedCells, r.covered);
-    EXPECT_FALSE(r.unreachable);
-    EXPECT_FALSE(r.reached);
     EXPECT_GE(r.planSeconds, 0.0);
     // The counter is checked before anything else, so it is zero exactly when the run says so.
     EXPECT_EQ(r.unexploredDoors == 0, r.stop == CellClosingStop::DoorsExhausted);

@@ -49,8 +49,8 @@ struct SheetGraphOptions {
 ///    or eq. 4.5 (see InnerCrossEdges); G is the task point (2 links) or the wrist point
 ///    P - a3 (cos phi, sin phi) (3 links, eq. 4.7);
 ///  - phi edges (3 links), same cell and elbow, phi index k <-> k +- 1 mod phiSamples.
-/// Neighbour order (the agents' tie-break): east, north, west, south on the same sheet (task x+1,
-/// y+1, x-1, y-1), then the other elbow, then phi + 1, then phi - 1.
+/// Neighbour order (the agents' tie-break): on the same sheet task x + 1, y + 1, x - 1, y - 1
+/// (TaskGrid::neighbors), then the other elbow, then phi + 1, then phi - 1.
 ///
 /// Continuity: configurations are fitted into the limits (JointLimits::fitAngle), so a
 /// continuous joint's value jumps from +pi to -pi across a line in task space; the edge there is
@@ -142,6 +142,12 @@ class SheetGraph : public ConfigurationGraph {
     std::string describe(VertexId v) const override;
 
   private:
+    /// @throws std::invalid_argument as the constructor
+    void checkArmAndOptions() const;
+    /// The IK solutions at every cell centre, on @p phis tool angles (1 for 2 links).
+    void addVertices(int phis);
+    /// Same-sheet, cross and phi edges (CSR), with their counts.
+    void addEdges(int phis);
     bool local(VertexId u, VertexId v) const;
     void checkCell(std::size_t cell) const;
 

@@ -48,8 +48,8 @@ class TaskGrid {
     /// The cell containing @p p, or std::nullopt outside the grid.
     std::optional<std::size_t> cellOf(const Eigen::Vector2d& p) const;
 
-    /// The 4-neighbours of @p cell inside the grid, in the order east (x + 1), north (y + 1),
-    /// west (x - 1), south (y - 1) -- the same index order as GridGraph (x+1, y+1, x-1, y-1).
+    /// The 4-neighbours of @p cell inside the grid, in the order x + 1, y + 1, x - 1, y - 1 (the
+    /// index order of GridGraph::neighbors; no compass names here, as y points up the task plane).
     void neighbors(std::size_t cell, std::vector<std::size_t>& out) const;
 
     /// "(x, y)".

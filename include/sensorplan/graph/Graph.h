@@ -1,5 +1,5 @@
 #pragma once
-/// @file The topology interface every agent searches (DESIGN.md: "Graph (topology only)").
+/// @file The topology interface every agent searches: graph/ holds topology only (docs/ARCHITECTURE.md).
 #include <optional>
 #include <string>
 #include <vector>

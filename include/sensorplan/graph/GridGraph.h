@@ -11,8 +11,12 @@ namespace sensorplan {
 
 /// A 4-connected grid of width x height cells. The topology (Graph::neighbors) is the full grid,
 /// as the robot assumes; the blocked cells and cut edges are the true world, read only by a
-/// GridSensor and by the oracle (trueNeighbors). Vertex id = y * width + x; x is the column, y
-/// the row, both from 0.
+/// GridSensor and by the oracle (trueNeighbors, reachableFrom). Vertex id = y * width + x; x is
+/// the column, y the row, both from 0.
+///
+/// Compass names, the one convention of the library (cell-closing's preference schemes and
+/// headings use them): as a map file is printed, row 0 first, north is y - 1, south y + 1, east
+/// x + 1, west x - 1. Task-space grids (TaskGrid, SheetGraph) name axes, not compass points.
 class GridGraph : public Graph {
   public:
     /// Largest grid accepted (cells); larger ones are refused so a bad map cannot exhaust memory.
@@ -42,8 +46,12 @@ class GridGraph : public Graph {
 
     /// Neighbours over passable edges (the true graph the oracle searches).
     void trueNeighbors(VertexId v, std::vector<VertexId>& out) const;
+    /// The oracle: per cell, 1 when it is reachable from @p start over passable edges
+    /// (breadth-first over trueNeighbors), start included (even when blocked). Agents never see it.
+    std::vector<char> reachableFrom(VertexId start) const;
 
     // Graph
+    /// Order: east, south, west, north (x + 1, y + 1, x - 1, y - 1), every agent's tie-break order.
     void neighbors(VertexId v, std::vector<VertexId>& out) const override;
     std::uint64_t idBound() const override { return static_cast<std::uint64_t>(width_) * height_; }
     std::optional<std::uint64_t> vertexCount() const override { return idBound(); }

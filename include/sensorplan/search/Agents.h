@@ -22,10 +22,9 @@ SearchResult runOsp(const Graph& graph, Sensor& sensor, Problem problem, const S
 
 /// P-DFS (ch. 5.5): marks through unvisited vertices only; move to the lowest marked neighbour,
 /// else back-step chronologically along the trunk to the first vertex with a marked neighbour,
-/// else stop. Unmarked unvisited neighbours are pruned. With @p forgetAtGoal the visited tree is
-/// forgotten each time a goal is reached (the cover-goal variant of fig. 7-21).
-SearchResult runPdfs(const Graph& graph, Sensor& sensor, Problem problem, const SearchOptions& options = {},
-                     bool forgetAtGoal = false);
+/// else stop. Unmarked unvisited neighbours are pruned. The variant that forgets its visited tree
+/// each time a goal is reached (fig. 7-21) is runSearch(Algorithm::PdfsForget, ...).
+SearchResult runPdfs(const Graph& graph, Sensor& sensor, Problem problem, const SearchOptions& options = {});
 
 /// DFS without pruning (ch. 7.3 baseline). Same heuristic as P-DFS: among unvisited neighbours
 /// over live edges it tries the lowest marked first; unmarked unvisited neighbours (the branches

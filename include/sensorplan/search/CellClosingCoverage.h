@@ -13,8 +13,8 @@ namespace sensorplan {
 
 /// Tie-break among equally-visited admissible neighbours (ch. 3.3.2 "arbitrary preference scheme").
 enum class Preference {
-    RightFrontLeftBack,  ///< r-f-l-b, relative to the current heading (initial heading: north, y-1)
-    NorthSouthWestEast,  ///< absolute N-S-W-E, north being y-1
+    RightFrontLeftBack,  ///< r-f-l-b, relative to the current heading (initial heading: north)
+    NorthSouthWestEast,  ///< absolute N-S-W-E (compass names as in GridGraph: north is y - 1)
     Random,              ///< uniformly random, seeded
 };
 
@@ -65,7 +65,8 @@ struct CellClosingOptions {
     std::function<void(const CellClosingView&)> observer;
 };
 
-struct CellClosingResult : SearchResult {
+/// What a cell-closing run did: the moves (RunRecord) and the closing bookkeeping.
+struct CellClosingResult : RunRecord {
     std::uint64_t closedCells = 0;       ///< cells closed by criteria 1 and 2 at termination
     std::uint64_t unreachableCells = 0;  ///< cells found unreachable (one failed move each)
     std::int64_t unexploredDoors = 0;    ///< the door counter at termination (0 on complete coverage)
@@ -85,7 +86,6 @@ struct CellClosingResult : SearchResult {
 /// with result.stop telling why not: no admissible neighbour (NoCandidate), or - a safeguard the
 /// thesis does not need under its assumption - no unknown cell reachable through the open visited
 /// cells (Trapped, checked after a stretch of moves that taught nothing new), or shouldStop.
-/// SearchResult::unreachable and ::reached are not used.
 /// @throws std::invalid_argument when @p start is not a cell of @p grid.
 CellClosingResult runCellClosing(const GridGraph& grid, Sensor& sensor, VertexId start,
                                  const CellClosingOptions& options = {});

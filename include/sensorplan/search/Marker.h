@@ -10,6 +10,7 @@
 
 #include "sensorplan/search/Knowledge.h"
 #include "sensorplan/search/GoalSet.h"
+#include "sensorplan/search/MarkingKind.h"
 
 namespace sensorplan {
 
@@ -23,12 +24,6 @@ struct SearchInterrupted : std::exception {
 enum class MarkPolicy {
     AllVertices,    ///< OSP (ch. 5.4): every vertex, visited or not.
     UnvisitedOnly,  ///< P-DFS (ch. 5.5 (a)): only vertices outside the visited tree; tree vertices stay unmarked.
-};
-
-/// How marks are kept.
-enum class MarkingKind {
-    Scratch,      ///< full breadth-first marking, redone whenever knowledge changed
-    Incremental,  ///< ch. 6: repair only invalid subgraphs, only as far as the next move needs
 };
 
 struct MarkedNeighbor {
@@ -70,6 +65,21 @@ class Marker {
 
     /// True when @p v may carry a mark under the policy.
     bool markable(VertexId v) const { return policy_ == MarkPolicy::AllVertices || !knowledge_.inTree(v); }
+
+    /// The lowest marked neighbour of @p v over live edges under @p marks (kUnmarked: none), the
+    /// first in graph order on ties; only markable() neighbours count. The one scan behind every
+    /// marker's lowestNeighbor(). @p buffer is scratch space.
+    template <class Marks>
+    std::optional<MarkedNeighbor> lowestMarked(VertexId v, const Marks& marks, std::vector<VertexId>& buffer) const {
+        knowledge_.liveNeighbors(v, buffer);
+        std::optional<MarkedNeighbor> best;
+        for (VertexId w : buffer) {
+            const Mark m = marks.get(w);
+            if (m == kUnmarked || !markable(w)) continue;
+            if (!best || m < best->mark) best = MarkedNeighbor{w, m};
+        }
+        return best;
+    }
 
   protected:
     const Knowledge& knowledge_;
@@ -118,9 +128,5 @@ VertexMap<Mark> referenceMarks(const Knowledge& knowledge, const GoalSet& goals,
 
 std::unique_ptr<Marker> makeMarker(MarkingKind kind, const Knowledge& knowledge, const GoalSet& goals,
                                    MarkPolicy policy);
-
-/// Parses "incremental" / "scratch". @throws std::invalid_argument naming the value.
-MarkingKind parseMarkingKind(const std::string& name);
-const char* toString(MarkingKind kind);
 
 }  // namespace sensorplan

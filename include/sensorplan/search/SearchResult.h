@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "sensorplan/core/Types.h"
-#include "sensorplan/search/Marker.h"
+#include "sensorplan/search/MarkingKind.h"
 
 namespace sensorplan {
 
@@ -43,19 +43,25 @@ struct SearchOptions {
     Knowledge* knowledge = nullptr;
 };
 
-struct SearchResult {
-    bool reached = false;           ///< find-goal: a goal was reached
-    bool unreachable = false;       ///< the algorithm proved that no (further) goal can be reached
-    bool stopped = false;           ///< interrupted by SearchOptions::shouldStop
-    std::uint64_t moves = 0;        ///< successful traversals (back-steps included)
-    std::uint64_t failedMoves = 0;  ///< attempts that failed (each closed an edge)
-    std::uint64_t marks = 0;        ///< marks made by the marker
-    std::uint64_t goalsReached = 0;
+/// What every sensor-based run reports, a search agent's (SearchResult) or cell-closing
+/// coverage's (CellClosingResult): its moves and where they went.
+struct RunRecord {
+    bool stopped = false;              ///< interrupted (SearchOptions::shouldStop, CellClosingOptions::shouldStop)
+    std::uint64_t moves = 0;           ///< successful traversals (back-steps included)
+    std::uint64_t failedMoves = 0;     ///< attempts that failed (each closed an edge)
     std::uint64_t covered = 0;         ///< distinct vertices visited, start included
     double planSeconds = 0.0;          ///< computation only: time spent in the sensor is excluded
     std::vector<VertexId> trajectory;  ///< every vertex occupied, in order, start first
     std::vector<Attempt> attempts;     ///< with SearchOptions::logAttempts
     std::uint64_t attemptCount() const { return moves + failedMoves; }
+};
+
+/// What a search agent (OSP, P-DFS, DFS) did.
+struct SearchResult : RunRecord {
+    bool reached = false;      ///< find-goal: a goal was reached
+    bool unreachable = false;  ///< the algorithm proved that no (further) goal can be reached
+    std::uint64_t marks = 0;   ///< marks made by the marker
+    std::uint64_t goalsReached = 0;
 };
 
 }  // namespace sensorplan

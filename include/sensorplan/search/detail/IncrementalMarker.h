@@ -49,22 +49,22 @@ class IncrementalMarker : public Marker {
     void onGoalsRetired(const std::vector<VertexId>& vertices) override;
     std::optional<MarkedNeighbor> lowestNeighbor(VertexId v) override;
 
+    /// The mark @p v carries now (possibly stale or not yet propagated).
+    Mark mark(VertexId v) const { return marks_map_.get(v); }
+
+  private:
+    // Ch. 6 as written; the thesis's names are kept.
     /// One incremental propagation (ch. 6 propagate_marks). @return marking_complete.
     bool propagate_marks();
     void clear_next();
     void mark_next();
-
-    Mark mark(VertexId v) const { return marks_map_.get(v); }
-    bool markingComplete() const { return clear_stack.empty() && mark_stack.empty(); }
-
-    MarkStack clear_stack;  ///< marked vertices that have lost their support (low marks on top)
-    MarkStack mark_stack;   ///< marked vertices that may have unmarked neighbours (low marks on top)
-
-  private:
     void setMark(VertexId v, Mark m);
-    bool hasLowNeighbor(VertexId v, Mark m, VertexId except);
+    /// True when a live neighbour of @p v carries mark @p m - 1 (supports @p v's mark @p m).
+    bool hasLowNeighbor(VertexId v, Mark m);
     /// Pushes @p v onto clear_stack when it is marked, not a goal and has no low neighbour.
     void checkSupport(VertexId v);
+    MarkStack clear_stack_;  // ch. 6 clear_stack: marked vertices that have lost their support (low marks on top)
+    MarkStack mark_stack_;   // ch. 6 mark_stack: marked vertices that may have unmarked neighbours (low marks on top)
     VertexMap<Mark> marks_map_;
     std::vector<VertexId> touched_;  // ever marked, so reset() need not sweep a dense map
     std::vector<VertexId> frontier_;
