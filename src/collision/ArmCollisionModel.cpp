@@ -9,7 +9,6 @@
 #include <fcl/geometry/shape/sphere.h>
 
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
 namespace sensorplan {
@@ -18,6 +17,7 @@ namespace {
 
 using collision_detail::number;
 using collision_detail::positive;
+using collision_detail::vectorText;
 
 }  // namespace
 
@@ -41,8 +41,8 @@ std::string ArmCollisionModel::defaultName(std::size_t link, std::string name) c
 
 void ArmCollisionModel::checkLink(std::size_t link, const std::string& what) const {
     if (link >= links_)
-        throw InputError(what + ": link index " + std::to_string(link) + " out of range (the arm has " +
-                         std::to_string(links_) + " links)");
+        throw std::out_of_range(what + ": link index " + std::to_string(link) + " out of range (the arm has " +
+                                std::to_string(links_) + " links)");
 }
 
 std::size_t ArmCollisionModel::addShape(std::size_t link, std::shared_ptr<fcl::CollisionGeometryd> geometry,
@@ -85,8 +85,7 @@ std::size_t ArmCollisionModel::addBox(std::size_t link, const Eigen::Vector3d& s
                                       std::string name) {
     name = defaultName(link, std::move(name));
     if (!positive(size.x()) || !positive(size.y()) || !positive(size.z()))
-        throw InputError("link shape \"" + name + "\": box size must be positive, got (" + number(size.x()) + ", " +
-                         number(size.y()) + ", " + number(size.z()) + ")");
+        throw InputError("link shape \"" + name + "\": box size must be positive, got " + vectorText(size));
     return addShape(link, std::make_shared<fcl::Boxd>(size), offset, std::move(name));
 }
 

@@ -11,7 +11,6 @@
 #include <fcl/narrowphase/collision_result.h>
 
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
 namespace sensorplan {
@@ -23,6 +22,7 @@ constexpr double kTwoPi = 2.0 * kPi;
 
 using collision_detail::number;
 using collision_detail::positive;
+using collision_detail::vectorText;
 
 /// Brings an angle into [-pi, pi).
 double wrapAngle(double x) {
@@ -107,8 +107,7 @@ std::size_t CollisionWorld::addMesh(const std::string& path, const Eigen::Isomet
 std::size_t CollisionWorld::addBox(const Eigen::Vector3d& size, const Eigen::Isometry3d& pose, std::string name) {
     if (name.empty()) name = "obstacle" + std::to_string(obstacles_.size());
     if (!positive(size.x()) || !positive(size.y()) || !positive(size.z()))
-        throw InputError("obstacle \"" + name + "\": box size must be positive, got (" + number(size.x()) + ", " +
-                         number(size.y()) + ", " + number(size.z()) + ")");
+        throw InputError("obstacle \"" + name + "\": box size must be positive, got " + vectorText(size));
     return addObstacleChecked(std::make_shared<fcl::Boxd>(size), pose, std::move(name));
 }
 
@@ -149,7 +148,7 @@ const ArmCollisionModel& CollisionWorld::arm() const {
 // @pre an arm is set and frames holds one frame per link.
 std::optional<Contact> CollisionWorld::contactUncounted(const LinkFrames& frames) const {
     const auto& shapes = arm_->shapes();
-    // Reused per thread so that a check allocates nothing after the first.
+    // Reused per thread, so that the shape poses are not allocated anew on every check.
     thread_local std::vector<ShapePose> poses;
     poses.resize(shapes.size());
     for (std::size_t s = 0; s < shapes.size(); ++s) {

@@ -1,5 +1,7 @@
 #include "sensorplan/collision/TriangleMesh.h"
 
+#include "Values.h"
+
 #include "sensorplan/core/Error.h"
 
 #include <assimp/config.h>
@@ -8,21 +10,16 @@
 #include <assimp/Importer.hpp>
 
 #include <filesystem>
-#include <sstream>
 #include <system_error>
 
 namespace sensorplan {
 
 namespace {
 
+using collision_detail::vectorText;
+
 std::string prefix(const std::string& path) {
     return "mesh file \"" + path + "\": ";
-}
-
-std::string vectorText(const Eigen::Vector3d& v) {
-    std::ostringstream s;
-    s << "(" << v.x() << ", " << v.y() << ", " << v.z() << ")";
-    return s.str();
 }
 
 Eigen::Matrix4d toEigen(const aiMatrix4x4& m) {

@@ -9,6 +9,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -383,7 +384,8 @@ GTEST_TEST(CollisionWorld, ConcurrentChecks) {
     EXPECT_EQ(world.counters().stateChecks, 4000u);
 }
 
-// Setup: bad obstacle and link-shape values. Expect InputErrors naming the obstacle/shape and the value.
+// Setup: bad obstacle and link-shape values. Expect InputErrors naming the obstacle/shape and the value;
+// for a link index the arm does not have, std::out_of_range naming it.
 GTEST_TEST(CollisionWorld, BadObstaclesAndShapesThrow) {
     CollisionWorld world;
     const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -412,13 +414,21 @@ GTEST_TEST(CollisionWorld, BadObstaclesAndShapesThrow) {
     EXPECT_NE(m.find("-1"), std::string::npos) << m;
     m = inputError([&] { arm.addBox(0, Eigen::Vector3d(0.1, -0.1, 0.1), Eigen::Isometry3d::Identity(), "hand"); });
     EXPECT_NE(m.find("hand"), std::string::npos) << m;
-    m = inputError([&] { arm.addSphere(3, 0.1, Eigen::Isometry3d::Identity(), "tip"); });
-    EXPECT_NE(m.find("link index 3"), std::string::npos) << m;
+    try {  // a link the arm does not have: the caller's mistake, not the user's
+        arm.addSphere(3, 0.1, Eigen::Isometry3d::Identity(), "tip");
+        ADD_FAILURE() << "no exception for link index 3";
+    } catch (const std::out_of_range& e) {
+        EXPECT_NE(std::string(e.what()).find("link index 3"), std::string::npos) << e.what();
+    }
     m = inputError(
         [&] { arm.addMesh(0, meshPath("box.obj"), Eigen::Vector3d(1, 1, 0), Eigen::Isometry3d::Identity()); });
     EXPECT_NE(m.find("scale"), std::string::npos) << m;
-    m = inputError([&] { arm.allowCollision(0, 7); });
-    EXPECT_NE(m.find("7"), std::string::npos) << m;
+    try {
+        arm.allowCollision(0, 7);
+        ADD_FAILURE() << "no exception for link index 7";
+    } catch (const std::out_of_range& e) {
+        EXPECT_NE(std::string(e.what()).find("7"), std::string::npos) << e.what();
+    }
     EXPECT_EQ(arm.shapes().size(), 1u);
 }
 

@@ -36,7 +36,8 @@ struct LinkShape {
 /// Links are a serial chain: links i and i+1 are adjacent and never tested against each other for
 /// self-collision (they meet at their joint); allowCollision() exempts further pairs.
 /// Joints may be marked as wrapping (continuous revolute joints): motions then take the shorter arc.
-/// Shape sizes are user input and are validated (InputError naming the shape and the value).
+/// Shape sizes are user input and are validated (InputError naming the shape and the value); a link
+/// index the arm does not have is the caller's mistake (std::out_of_range).
 class ArmCollisionModel {
   public:
     /// @throw std::invalid_argument when dof or links is 0 or fk is empty.
@@ -70,7 +71,7 @@ class ArmCollisionModel {
     std::size_t addShape(std::size_t link, std::shared_ptr<fcl::CollisionGeometryd> geometry,
                          const Eigen::Isometry3d& offset, std::string name = "");
 
-    /// Exempts the link pair (a, b) from self-collision tests. @throw InputError for a bad index.
+    /// Exempts the link pair (a, b) from self-collision tests. @throw std::out_of_range for a bad index.
     void allowCollision(std::size_t a, std::size_t b);
     /// @return true when links a and b are never tested against each other: same link, adjacent, or allowed.
     bool collisionAllowed(std::size_t a, std::size_t b) const;

@@ -100,7 +100,9 @@ class CollisionWorld {
     /// moves more than resolution (radians or metres) from one checked configuration to the next.
     /// q0 == q1 checks one configuration. The endpoints are used as given; interpolated angles of
     /// wrapping joints are brought into [-pi, pi). The order (q1, q0, then bisection) only makes
-    /// failures cheap to find; the answer does not depend on it. No allocation beyond the FK calls.
+    /// failures cheap to find; the answer does not depend on it. Allocates per call: the joint
+    /// difference (twice: once to count the steps, once to interpolate), one interpolated
+    /// configuration reused for every step between the endpoints, and the link frames of each FK call.
     /// @return false when any checked configuration has a contact.
     /// @throw std::invalid_argument for a wrong size, non-finite q, or resolution not > 0.
     bool motionValid(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1, double resolution) const;
