@@ -54,14 +54,16 @@ set_target_properties(sensorplan_planners PROPERTIES EXPORT_NAME planners)
 add_library(sensorplan::planners ALIAS sensorplan_planners)
 
 # --- arm (sensorplan::arm): mesh loading (assimp), collision world (FCL), scene files (YAML), and
-# the OMPL side of them: ArmValidityChecker and SceneSetup (src/scene), on top of planners.
+# the OMPL side of them: ArmValidityChecker, SceneSetup and the scene runner with its JSON record
+# (nlohmann_json, src/scene), on top of planners.
 find_package(yaml-cpp REQUIRED)
 find_package(fcl REQUIRED)
 find_package(assimp REQUIRED)
 file(GLOB_RECURSE SENSORPLAN_ARM_SOURCES CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/src/collision/*.cpp ${PROJECT_SOURCE_DIR}/src/scene/*.cpp)
 add_library(sensorplan_arm ${SENSORPLAN_ARM_SOURCES})
-target_link_libraries(sensorplan_arm PUBLIC sensorplan_planners fcl PRIVATE assimp::assimp yaml-cpp)
+target_link_libraries(sensorplan_arm PUBLIC sensorplan_planners fcl nlohmann_json::nlohmann_json
+  PRIVATE assimp::assimp yaml-cpp)
 set_target_properties(sensorplan_arm PROPERTIES EXPORT_NAME arm)
 add_library(sensorplan::arm ALIAS sensorplan_arm)
 

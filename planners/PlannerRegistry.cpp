@@ -1,7 +1,6 @@
 #include "sensorplan/planners/PlannerRegistry.h"
 
 #include <algorithm>
-#include <cctype>
 #include <memory>
 
 #include <ompl/base/ProjectionEvaluator.h>
@@ -15,6 +14,7 @@
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 
 #include "sensorplan/core/Error.h"
+#include "sensorplan/core/Text.h"
 #include "sensorplan/planners/DFS.h"
 #include "sensorplan/planners/JointSpaceMapping.h"
 #include "sensorplan/planners/OSP.h"
@@ -27,11 +27,6 @@ namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
 namespace {
-
-std::string lower(std::string s) {
-    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-    return s;
-}
 
 /// KPIECE1's projection: the first two joints (or the only one), cells of a twentieth of their range.
 class JointProjection : public ob::ProjectionEvaluator {
@@ -106,9 +101,9 @@ const std::vector<PlannerEntry>& plannerRegistry() {
 }
 
 const PlannerEntry* findPlanner(const std::string& name) {
-    const std::string n = lower(name);
+    const std::string n = toLower(name);
     for (const PlannerEntry& e : plannerRegistry())
-        if (lower(e.name) == n) return &e;
+        if (toLower(e.name) == n) return &e;
     return nullptr;
 }
 

@@ -17,6 +17,7 @@
 #include <ompl/base/goals/GoalStates.h>
 #include <ompl/util/Exception.h>
 
+#include "sensorplan/cspace/ConfigurationGraph.h"
 #include "sensorplan/cspace/JointLattice.h"
 #include "sensorplan/search/Knowledge.h"
 #include "sensorplan/cspace/SheetGraph.h"
@@ -90,6 +91,32 @@ bool parseBool(const std::string& text) {
     if (t == "0" || t == "false" || t == "no" || t == "off") return false;
     throw std::invalid_argument("'" + text + "' is not a boolean (true/false/1/0)");
 }
+
+/// The graph searched, in the space's joints (a GraphAccess), as a ConfigurationGraph: the cover goals
+/// are grouped by the one implementation, ConfigurationGraph::taskGroups.
+class SearchedGraph final : public ConfigurationGraph {
+  public:
+    template <typename Access>
+    SearchedGraph(const Graph& graph, const Access& access, std::vector<JointLimits> limits)
+        : graph_(graph), configuration_(access.configuration), nearest_(access.nearest), limits_(std::move(limits)) {}
+
+    int dof() const override { return static_cast<int>(limits_.size()); }
+    const std::vector<JointLimits>& limits() const override { return limits_; }
+    Eigen::VectorXd configuration(VertexId v) const override { return configuration_(v); }
+    VertexId nearest(const Eigen::VectorXd& q) const override { return nearest_(q); }
+    void neighbors(VertexId v, std::vector<VertexId>& out) const override { graph_.neighbors(v, out); }
+    std::uint64_t idBound() const override { return graph_.idBound(); }
+    std::optional<std::uint64_t> vertexCount() const override { return graph_.vertexCount(); }
+    bool isVertex(VertexId v) const override { return graph_.isVertex(v); }
+    void vertices(std::vector<VertexId>& out) const override { graph_.vertices(out); }
+    std::string describe(VertexId v) const override { return graph_.describe(v); }
+
+  private:
+    const Graph& graph_;
+    const std::function<Eigen::VectorXd(VertexId)>& configuration_;
+    const std::function<VertexId(const Eigen::VectorXd&)>& nearest_;
+    std::vector<JointLimits> limits_;
+};
 
 }  // namespace
 
@@ -435,18 +462,12 @@ ob::PlannerStatus SensorBasedPlanner::solve(const ob::PlannerTerminationConditio
                 getName().c_str(), static_cast<unsigned long long>(graph_->idBound()));
             return ob::PlannerStatus::ABORT;
         }
-        std::vector<VertexId> all;
-        graph_->vertices(all);
-        std::vector<std::vector<VertexId>> groups(cover->cellCount());
-        for (std::size_t i = 0; i < all.size(); ++i) {
-            if (i % 4096 == 0 && ptc()) return ob::PlannerStatus::TIMEOUT;
-            if (auto c = cover->taskMap()(access_.configuration(all[i])); c && *c < groups.size())
-                groups[*c].push_back(all[i]);
-        }
-        GoalSet goals;
-        for (auto& g : groups)
-            if (!g.empty()) goals.addGroup(g);
-        problem = Problem::coverGoal(startVertex_, std::move(goals));
+        // FK over every vertex: the termination condition is polled as it goes.
+        const SearchedGraph searched(*graph_, access_, mapping_->limits());
+        const std::optional<TaskGroups> groups =
+            searched.taskGroups(cover->taskMap(), cover->cellCount(), [&ptc] { return ptc(); });
+        if (!groups) return ob::PlannerStatus::TIMEOUT;
+        problem = Problem::coverGoal(startVertex_, GoalSet::fromGroups(groups->groups()));
         cover_ = true;
     } else {
         std::vector<VertexId> group;

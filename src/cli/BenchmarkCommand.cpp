@@ -113,7 +113,9 @@ class BenchmarkCommand : public Command {
         if (names.empty()) throw InputError("--planners \"" + planners_ + "\": no planner named");
 
         const Scene scene = Scene::load(scene_);
-        const OmplScene problem = makeOmplScene(scene);
+        if (!scene.hasGoal())
+            throw InputError(scene.path() + ": the scene has no goal (field 'goal'), so it cannot be planned to");
+        const OmplScene problem = makeOmplScene(scene, ProblemKind::FindGoal);
         std::vector<ompl::base::PlannerPtr> planners;
         for (const auto& n : names) planners.push_back(makePlanner(n, problem, scene));  // throws on unknown names
 

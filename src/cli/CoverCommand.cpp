@@ -4,7 +4,6 @@
 
 #include "Command.h"
 #include "SceneRun.h"
-#include "sensorplan/core/Error.h"
 
 namespace sensorplan::cli {
 
@@ -38,19 +37,12 @@ class CoverCommand : public Command {
         SceneRunSpec spec;
         spec.kind = ProblemKind::CoverGoal;
         spec.planner = parseScenePlanner(planner_, spec.kind);
-        try {
-            spec.marking = parseMarkingKind(marking_);
-        } catch (const std::invalid_argument& e) {
-            throw InputError("--marking \"" + marking_ + "\": " + e.what());
-        }
+        spec.marking = parseMarkingOption(marking_);
         spec.oracle = !noOracle_;
         const Scene scene = Scene::load(resolveScenePath(scene_));
         const SceneRunReport report = runScene(scene, spec);
         if (!picture_.empty()) drawScenePicture(scene, report, picture_);
-        if (json_)
-            std::cout << toJson(report, scene).dump() << '\n';
-        else
-            printSummary(std::cout, report, scene);
+        printSceneRun(std::cout, report, scene, json_);
         std::cout.flush();
         return std::cout ? 0 : 1;
     }

@@ -18,6 +18,7 @@
 #include "GridRun.h"
 #include "SceneRun.h"
 #include "sensorplan/core/Error.h"
+#include "sensorplan/core/Text.h"
 #include "sensorplan/planners/SceneSetup.h"
 #include "sensorplan/scene/SceneOracle.h"
 #include "sensorplan/viz/GridPicture.h"
@@ -62,7 +63,7 @@ class DemoCommand : public Command {
         fs::create_directories(out_, ec);
         if (ec || !fs::is_directory(out_)) throw InputError("--out " + out_ + ": cannot create the folder");
         nlohmann::ordered_json record;
-        record["arm"] = armPart(record);
+        record["arm"] = armPart();
         record["grid"] = gridPart();
         const std::string json = (fs::path(out_) / "demo.json").string();
         std::ofstream(json) << record.dump(2) << '\n';
@@ -72,93 +73,23 @@ class DemoCommand : public Command {
     }
 
   private:
-    nlohmann::ordered_json armPart(nlohmann::ordered_json&) {
+    /// Part 1: the arm rows on the scene, their table, their JSON.
+    nlohmann::ordered_json armPart() {
         (void)dataDirectory();  // a bad SENSORPLAN_DATA is reported as such, before anything runs
         const std::string path = resolveScenePath(scene_);
         const Scene scene = Scene::load(path);
         const std::uint64_t reachable = reachableCells(scene);  // the oracle, for coverage %
-        std::vector<ArmRow> rows;
-
-        // Every row senses alike (runScene): OMPL's motion validator at the scene's resolution over
-        // an ArmValidityChecker; the rows of one problem share the one problem and its checker.
-        struct Run {
-            ProblemKind kind;
-            const char* planner;
-        };
-        std::vector<Run> runs = {{ProblemKind::CoverGoal, "OSP"}, {ProblemKind::CoverGoal, "PDFS"}};
-        if (scene.hasGoal())
-            for (const char* p : {"OSP", "PDFS", "RRTConnect", "PRM"}) runs.push_back({ProblemKind::FindGoal, p});
-        const OmplScene cover = makeOmplScene(scene, true);
-        std::optional<OmplScene> find;
-        if (scene.hasGoal()) find = makeOmplScene(scene);
-        std::string checker;
-        for (const Run& run : runs) {
-            SceneRunSpec spec;
-            spec.kind = run.kind;
-            spec.planner = run.planner;
-            const bool ours = isSensorBasedPlanner(run.planner);
-            if (!ours) spec.timeLimit = time_;
-            const SceneRunReport r = runScene(run.kind == ProblemKind::CoverGoal ? cover : *find, scene, spec);
-            ArmRow row;
-            row.planner = r.spec.planner;
-            row.problem = run.kind == ProblemKind::CoverGoal ? "cover-goal" : "find-goal";
-            if (ours)
-                row.result = run.kind == ProblemKind::CoverGoal
-                                 ? (r.coveredCells == reachable ? "covered all" : "partial")
-                                 : (r.result.reached                        ? "reached"
-                                    : r.result.unreachable || r.goalRefused ? "unreachable"
-                                                                            : "stopped");
-            else
-                row.result = r.exact ? "reached" : r.approximate ? "approximate" : "timed out";
-            row.moves = r.result.moves;
-            row.failed = ours ? r.result.failedMoves : r.invalidMotions;
-            row.motionChecks = r.motionChecks;
-            row.stateChecks = r.stateChecks;
-            row.seconds = r.wallSeconds;
-            row.checker = r.checker;
-            if (checker.empty()) checker = r.checker;
-            if (r.checker != checker)  // cannot happen: every problem is makeOmplScene()'s
-                throw std::logic_error("demo: the rows sense differently: " + checker + " vs " + r.checker);
-            if (run.kind == ProblemKind::CoverGoal)
-                row.coverage = 100.0 * r.coveredCells / std::max<std::uint64_t>(1, reachable);
-            if (const SheetGraph* sheets = scene.sheetGraph(); ours && sheets && sheets->arm().dof() == 2) {
-                row.picture = (fs::path(out_) / ("arm-" + row.problem + "-" + lower(row.planner) + ".png")).string();
-                drawScenePicture(scene, r, row.picture);
-            }
-            rows.push_back(row);
-        }
+        const std::vector<ArmRow> rows = runArmRows(scene, reachable);
+        const std::string& checker = rows.front().checker;  // every row's (runArmRows checks)
 
         std::cout << "sensorplan demo\n\n1. Arm: " << scene.name() << " (" << path << ")\n   " << scene.description()
                   << "\n   The arm knows nothing of the obstacles; it learns them from the motions that fail.\n"
                   << "   cover-goal: clean every task cell it can reach (" << reachable
                   << " cells by the oracle); find-goal: reach the goal cell with any arm solution.\n"
                   << "   Every row senses through one checker: " << checker << ".\n\n";
-        char line[256];
-        std::snprintf(line, sizeof line, "%-11s %-10s %-12s %7s %7s %8s %9s %9s %9s\n", "planner", "problem", "result",
-                      "moves", "failed", "motions", "states", "seconds", "coverage");
-        std::cout << line << std::string(92, '-') << '\n';
+        printArmTable(rows);
         nlohmann::ordered_json out = nlohmann::ordered_json::array();
-        for (const ArmRow& r : rows) {
-            const std::string cov = r.coverage < 0 ? "-" : formatPercent(r.coverage);
-            const std::string moves = r.planner == "RRTConnect" || r.planner == "PRM" ? "-" : std::to_string(r.moves);
-            std::snprintf(line, sizeof line, "%-11s %-10s %-12s %7s %7llu %8llu %9llu %9.4f %9s\n", r.planner.c_str(),
-                          r.problem.c_str(), r.result.c_str(), moves.c_str(), static_cast<unsigned long long>(r.failed),
-                          static_cast<unsigned long long>(r.motionChecks),
-                          static_cast<unsigned long long>(r.stateChecks), r.seconds, cov.c_str());
-            std::cout << line;
-            out.push_back(
-                {{"planner", r.planner},
-                 {"problem", r.problem},
-                 {"result", r.result},
-                 {"moves", r.moves},
-                 {"failed_moves", r.failed},
-                 {"motion_checks", r.motionChecks},
-                 {"state_checks", r.stateChecks},
-                 {"seconds", r.seconds},
-                 {"checker", r.checker},
-                 {"coverage_percent", r.coverage < 0 ? nlohmann::ordered_json() : nlohmann::ordered_json(r.coverage)},
-                 {"picture", r.picture}});
-        }
+        for (const ArmRow& r : rows) out.push_back(armRowJson(r));
         std::cout
             << "\nmoves: successful traversals of the graph (OMPL's planners do not move the arm while planning);\n"
                "failed: motions that met an obstacle; motions / states: motion and state checks made during the\n"
@@ -169,10 +100,98 @@ class DemoCommand : public Command {
         return out;
     }
 
+    /// Cover-goal with OSP and PDFS, then (when the scene has a goal) find-goal with OSP, PDFS,
+    /// RRTConnect and PRM. Every row senses alike (runScene): OMPL's motion validator at the scene's
+    /// resolution over an ArmValidityChecker; the rows of one problem share the one problem and its checker.
+    std::vector<ArmRow> runArmRows(const Scene& scene, std::uint64_t reachable) const {
+        struct Run {
+            ProblemKind kind;
+            const char* planner;
+        };
+        std::vector<Run> runs = {{ProblemKind::CoverGoal, "OSP"}, {ProblemKind::CoverGoal, "PDFS"}};
+        if (scene.hasGoal())
+            for (const char* p : {"OSP", "PDFS", "RRTConnect", "PRM"}) runs.push_back({ProblemKind::FindGoal, p});
+        const OmplScene cover = makeOmplScene(scene, ProblemKind::CoverGoal);
+        std::optional<OmplScene> find;
+        if (scene.hasGoal()) find = makeOmplScene(scene, ProblemKind::FindGoal);
+        std::vector<ArmRow> rows;
+        for (const Run& run : runs) {
+            SceneRunSpec spec;
+            spec.kind = run.kind;
+            spec.planner = run.planner;
+            if (!isSensorBasedPlanner(run.planner)) spec.timeLimit = time_;
+            const SceneRunReport r = runScene(run.kind == ProblemKind::CoverGoal ? cover : *find, scene, spec);
+            ArmRow row = armRow(r, reachable);
+            // Cannot happen: every problem is makeOmplScene()'s.
+            if (!rows.empty() && row.checker != rows.front().checker)
+                throw std::logic_error("demo: the rows sense differently: " + rows.front().checker + " vs " +
+                                       row.checker);
+            if (const SheetGraph* sheets = scene.sheetGraph(); r.sensorBased && sheets && sheets->arm().dof() == 2) {
+                row.picture = (fs::path(out_) / ("arm-" + row.problem + "-" + toLower(row.planner) + ".png")).string();
+                drawScenePicture(scene, r, row.picture);
+            }
+            rows.push_back(row);
+        }
+        return rows;
+    }
+
+    /// The table row of run @p r; @p reachable cells (the oracle's) make cover-goal's coverage.
+    static ArmRow armRow(const SceneRunReport& r, std::uint64_t reachable) {
+        const bool cover = r.spec.kind == ProblemKind::CoverGoal;
+        ArmRow row;
+        row.planner = r.spec.planner;
+        row.problem = cover ? "cover-goal" : "find-goal";
+        if (r.sensorBased)
+            row.result = cover ? (r.coveredCells == reachable ? "covered all" : "partial")
+                               : (r.result.reached                        ? "reached"
+                                  : r.result.unreachable || r.goalRefused ? "unreachable"
+                                                                          : "stopped");
+        else
+            row.result = r.exact ? "reached" : r.approximate ? "approximate" : "timed out";
+        row.moves = r.result.moves;
+        row.failed = r.sensorBased ? r.result.failedMoves : r.invalidMotions;
+        row.motionChecks = r.motionChecks;
+        row.stateChecks = r.stateChecks;
+        row.seconds = r.wallSeconds;
+        row.checker = r.checker;
+        if (cover) row.coverage = 100.0 * r.coveredCells / std::max<std::uint64_t>(1, reachable);
+        return row;
+    }
+
+    static void printArmTable(const std::vector<ArmRow>& rows) {
+        char line[256];
+        std::snprintf(line, sizeof line, "%-11s %-10s %-12s %7s %7s %8s %9s %9s %9s\n", "planner", "problem", "result",
+                      "moves", "failed", "motions", "states", "seconds", "coverage");
+        std::cout << line << std::string(92, '-') << '\n';
+        for (const ArmRow& r : rows) {
+            const std::string cov = r.coverage < 0 ? "-" : formatPercent(r.coverage);
+            const std::string moves = r.planner == "RRTConnect" || r.planner == "PRM" ? "-" : std::to_string(r.moves);
+            std::snprintf(line, sizeof line, "%-11s %-10s %-12s %7s %7llu %8llu %9llu %9.4f %9s\n", r.planner.c_str(),
+                          r.problem.c_str(), r.result.c_str(), moves.c_str(), static_cast<unsigned long long>(r.failed),
+                          static_cast<unsigned long long>(r.motionChecks),
+                          static_cast<unsigned long long>(r.stateChecks), r.seconds, cov.c_str());
+            std::cout << line;
+        }
+    }
+
+    static nlohmann::ordered_json armRowJson(const ArmRow& r) {
+        return {{"planner", r.planner},
+                {"problem", r.problem},
+                {"result", r.result},
+                {"moves", r.moves},
+                {"failed_moves", r.failed},
+                {"motion_checks", r.motionChecks},
+                {"state_checks", r.stateChecks},
+                {"seconds", r.seconds},
+                {"checker", r.checker},
+                {"coverage_percent", r.coverage < 0 ? nlohmann::ordered_json() : nlohmann::ordered_json(r.coverage)},
+                {"picture", r.picture}};
+    }
+
     nlohmann::ordered_json gridPart() {
         const std::string path = (fs::path(dataDirectory()) / "maps" / "room-32-32-4.map").string();
         const MovingAiMap map = MovingAiMap::load(path);
-        const Cell start{1, 1}, goal{30, 30};
+        const GridCell start{1, 1}, goal{30, 30};
         std::cout << "\n2. Grid: the thesis's agents on " << path << " (" << map.width() << " x " << map.height()
                   << "); they know only the grid's size.\n"
                   << "   find-goal: from " << start.x << "," << start.y << " to " << goal.x << "," << goal.y
@@ -223,10 +242,6 @@ class DemoCommand : public Command {
         return out;
     }
 
-    static std::string lower(std::string s) {
-        for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-        return s;
-    }
     static std::string formatPercent(double p) {
         char b[32];
         std::snprintf(b, sizeof b, "%.1f%%", p);

@@ -54,11 +54,7 @@ class PlanCommand : public Command {
         spec.planner = parseScenePlanner(planner_, spec.kind);
         const bool sensorBased = isSensorBasedPlanner(spec.planner);
         if (sensorBased) {
-            try {
-                spec.marking = parseMarkingKind(marking_);
-            } catch (const std::invalid_argument& e) {
-                throw InputError("--marking \"" + marking_ + "\": " + e.what());
-            }
+            spec.marking = parseMarkingOption(marking_);
         } else {
             if (!(time_ > 0)) throw InputError("--time " + std::to_string(time_) + ": must be positive seconds");
             if (!picture_.empty())
@@ -71,10 +67,7 @@ class PlanCommand : public Command {
             throw InputError(scene.path() + ": the scene has no goal; plan needs one (cover does not)");
         const SceneRunReport report = runScene(scene, spec);
         if (!picture_.empty()) drawScenePicture(scene, report, picture_);
-        if (json_)
-            std::cout << (sensorBased ? toJson(report, scene) : toOmplJson(report, scene)).dump() << '\n';
-        else
-            printSummary(std::cout, report, scene);
+        printSceneRun(std::cout, report, scene, json_);
         std::cout.flush();
         return std::cout ? 0 : 1;
     }

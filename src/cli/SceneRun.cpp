@@ -2,28 +2,17 @@
 
 #include "sensorplan/viz/SheetPicture.h"
 
-#include <algorithm>
-#include <cctype>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <ostream>
-
-#include <ompl/base/DiscreteMotionValidator.h>
-#include <ompl/base/PlannerTerminationCondition.h>
-#include <ompl/geometric/PathGeometric.h>
-#include <ompl/util/Console.h>
+#include <stdexcept>
 
 #include "DataPath.h"
 #include "sensorplan/core/Error.h"
-#include "sensorplan/planners/JointSpaceMapping.h"
+#include "sensorplan/collision/CollisionWorld.h"
 #include "sensorplan/planners/PlannerRegistry.h"
-#include "sensorplan/planners/SensorBasedPlanner.h"
-#include "sensorplan/scene/SceneOracle.h"
 
 namespace sensorplan::cli {
-
-namespace og = ompl::geometric;
 
 std::string parseScenePlanner(const std::string& name, ProblemKind kind) {
     if (const PlannerEntry* e = findPlanner(name); e && e->accepts(kind)) return e->name;
@@ -55,159 +44,7 @@ std::string sensorBasedNames() {
     return names;
 }
 
-/// How @p problem senses, read off its SpaceInformation (after setup()).
-std::string describeChecker(const OmplScene& problem, const Scene& scene) {
-    const auto si = problem.setup->getSpaceInformation();
-    const ompl::base::StateValidityChecker* svc = si->getStateValidityChecker().get();
-    const ompl::base::MotionValidator* mv = si->getMotionValidator().get();
-    const std::string states = svc == problem.checker.get() ? "ArmValidityChecker" : "another state validity checker";
-    const std::string motions = dynamic_cast<const ompl::base::DiscreteMotionValidator*>(mv) != nullptr
-                                    ? "OMPL's DiscreteMotionValidator"
-                                    : "another motion validator";
-    char b[256];
-    std::snprintf(b, sizeof b, "%s through %s, a state every %.4g (scene resolution %.4g)", states.c_str(),
-                  motions.c_str(), si->getStateSpace()->getLongestValidSegmentLength(), scene.resolution());
-    return b;
-}
-
 }  // namespace
-
-SceneRunReport runScene(const OmplScene& problem, const Scene& scene, const SceneRunSpec& spec) {
-    namespace ob = ompl::base;
-    SceneRunReport report;
-    report.spec = spec;
-    report.spec.planner = parseScenePlanner(spec.planner, spec.kind);
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-
-    const ob::PlannerPtr planner = makePlanner(report.spec.planner, problem, scene);
-    const auto sensorBased = std::dynamic_pointer_cast<SensorBasedPlanner>(planner);
-    report.sensorBased = sensorBased != nullptr;
-    if (sensorBased) sensorBased->setMarking(toString(spec.marking));
-    if (!sensorBased && !(spec.timeLimit > 0))  // a sampling planner never ends by itself
-        throw InputError(report.spec.planner + " needs a time limit (--time SECONDS)");
-
-    og::SimpleSetup& setup = *problem.setup;
-    setup.setPlanner(planner);
-    setup.setup();
-    setup.getProblemDefinition()->clearSolutionPaths();
-    report.checker = describeChecker(problem, scene);
-    const ob::MotionValidatorPtr& mv = setup.getSpaceInformation()->getMotionValidator();
-    mv->resetMotionCounter();
-    const ob::PlannerTerminationCondition ptc = spec.timeLimit > 0
-                                                    ? ob::timedPlannerTerminationCondition(spec.timeLimit)
-                                                    : ob::plannerNonTerminatingCondition();
-    // Counted exactly as `benchmark`'s CheckCountingPlanner counts: the solve() alone.
-    problem.checker->resetStateChecks();
-    const auto t0 = std::chrono::steady_clock::now();
-    report.status = planner->solve(ptc);
-    report.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    report.stateChecks = problem.checker->stateChecks();
-
-    if (sensorBased) {
-        if (report.status == ob::PlannerStatus::INVALID_START)
-            throw InputError(scene.path() + ": " + report.spec.planner +
-                             " cannot start: the start configuration is in collision or cannot reach a graph vertex");
-        report.goalRefused = report.status == ob::PlannerStatus::INVALID_GOAL;
-        report.result = sensorBased->lastResult();
-        // Refused before moving: the arm stayed where it was, and the trajectory says so.
-        if (report.goalRefused && report.result.trajectory.empty()) report.result.trajectory = {scene.startVertex()};
-        report.motionChecks = sensorBased->motionChecks();
-        report.planSeconds = report.result.planSeconds;
-        std::vector<bool> seen(scene.taskGrid().cellCount(), false);
-        for (VertexId v : report.result.trajectory)
-            if (const std::optional<std::size_t> c = scene.cell(v); c && !seen[*c]) {
-                seen[*c] = true;
-                ++report.coveredCells;
-            }
-    } else {
-        report.motionChecks = mv->getValidMotionCount() + mv->getInvalidMotionCount();
-        report.invalidMotions = mv->getInvalidMotionCount();
-        report.planSeconds = report.wallSeconds;
-        report.exact = report.status == ob::PlannerStatus::EXACT_SOLUTION;
-        report.approximate = report.status == ob::PlannerStatus::APPROXIMATE_SOLUTION;
-        if (const ob::PathPtr solution = setup.getProblemDefinition()->getSolutionPath()) {
-            auto& path = static_cast<og::PathGeometric&>(*solution);  // getStates() is non-const in OMPL 1.5
-            report.pathLength = path.length();
-            const JointSpaceMapping mapping(setup.getStateSpace());
-            for (const ob::State* state : path.getStates()) report.path.push_back(mapping.toVector(state));
-        }
-    }
-    if (spec.oracle) report.reachableCells = reachableCells(scene);
-    return report;
-}
-
-SceneRunReport runScene(const Scene& scene, const SceneRunSpec& spec) {
-    const OmplScene problem = makeOmplScene(scene, spec.kind == ProblemKind::CoverGoal);
-    return runScene(problem, scene, spec);
-}
-
-nlohmann::ordered_json toJson(const SceneRunReport& report, const Scene& scene) {
-    const bool find = report.spec.kind == ProblemKind::FindGoal;
-    const SearchResult& r = report.result;
-    nlohmann::ordered_json j;
-    j["scene"] = scene.path();
-    j["name"] = scene.name();
-    j["planner"] = report.spec.planner;
-    j["problem"] = find ? "find-goal" : "cover-goal";
-    j["marking"] = toString(report.spec.marking);
-    j["arm"] = toString(scene.armType());
-    j["graph"] = toString(scene.graphType());
-    j["vertices"] = scene.vertexCount();
-    // The vertex the run started from: the planner connects the start state to a nearest vertex,
-    // which on a tie (a start midway between lattice values) may not be scene.startVertex().
-    j["start_vertex"] = r.trajectory.empty() ? scene.startVertex() : r.trajectory.front();
-    if (find)
-        j["reached"] = r.reached;
-    else
-        j["reached"] = nullptr;
-    j["unreachable"] = r.unreachable;  // the planner proves it (goal states all in collision, or by searching)
-    j["stopped"] = r.stopped;
-    j["goals_reached"] = r.goalsReached;
-    j["moves"] = r.moves;
-    j["failed_moves"] = r.failedMoves;
-    j["marks"] = r.marks;
-    j["state_checks"] = report.stateChecks;
-    j["motion_checks"] = report.motionChecks;
-    j["plan_seconds"] = r.planSeconds;
-    j["wall_seconds"] = report.wallSeconds;
-    j["visited_vertices"] = r.covered;
-    if (!find) {
-        j["covered_cells"] = report.coveredCells;
-        if (report.reachableCells)
-            j["reachable_cells"] = *report.reachableCells;
-        else
-            j["reachable_cells"] = nullptr;
-        j["mapped_cells"] = scene.mappedCellCount();
-    }
-    nlohmann::ordered_json trajectory = nlohmann::ordered_json::array();
-    for (VertexId v : r.trajectory) {
-        const Eigen::VectorXd q = scene.configuration(v);
-        trajectory.push_back(std::vector<double>(q.data(), q.data() + q.size()));
-    }
-    j["trajectory"] = std::move(trajectory);
-    return j;
-}
-
-nlohmann::ordered_json toOmplJson(const SceneRunReport& report, const Scene& scene) {
-    nlohmann::ordered_json j;
-    j["scene"] = scene.path();
-    j["name"] = scene.name();
-    j["planner"] = report.spec.planner;
-    j["problem"] = report.spec.kind == ProblemKind::FindGoal ? "find-goal" : "cover-goal";
-    j["reached"] = report.exact;
-    j["approximate"] = report.approximate;
-    j["unreachable"] = false;
-    j["stopped"] = !report.exact;
-    j["state_checks"] = report.stateChecks;
-    j["motion_checks"] = report.motionChecks;
-    j["plan_seconds"] = report.planSeconds;
-    j["path_length"] = report.pathLength;
-    nlohmann::ordered_json trajectory = nlohmann::ordered_json::array();
-    for (const Eigen::VectorXd& q : report.path)
-        trajectory.push_back(std::vector<double>(q.data(), q.data() + q.size()));
-    j["trajectory"] = std::move(trajectory);
-    return j;
-}
 
 void printSummary(std::ostream& out, const SceneRunReport& report, const Scene& scene) {
     if (!report.sensorBased) {
@@ -248,6 +85,21 @@ void printSummary(std::ostream& out, const SceneRunReport& report, const Scene& 
                   static_cast<unsigned long long>(report.stateChecks), r.planSeconds, report.wallSeconds,
                   report.checker.c_str());
     out << line;
+}
+
+MarkingKind parseMarkingOption(const std::string& marking) {
+    try {
+        return parseMarkingKind(marking);
+    } catch (const std::invalid_argument& e) {
+        throw InputError("--marking \"" + marking + "\": " + e.what());
+    }
+}
+
+void printSceneRun(std::ostream& out, const SceneRunReport& report, const Scene& scene, bool json) {
+    if (json)
+        out << (report.sensorBased ? toJson(report, scene) : toOmplJson(report, scene)).dump() << '\n';
+    else
+        printSummary(out, report, scene);
 }
 
 void drawScenePicture(const Scene& scene, const SceneRunReport& report, const std::string& path) {

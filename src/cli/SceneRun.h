@@ -1,22 +1,14 @@
 #pragma once
-/// @file An arm run in a scene file through OMPL, shared by `sensorplan plan`, `sensorplan cover` and
-/// `sensorplan demo`; `sensorplan benchmark` poses the scene the same way (makeOmplScene), so the
-/// same planner on the same scene makes the same state and motion checks in all four.
-#include <cstdint>
+/// @file The CLI's side of an arm run in a scene file (`sensorplan plan`, `cover`, `demo`): naming the
+/// planner and the scene, the summary and the picture. The run itself and its JSON record are the
+/// library's (sensorplan/scene/SceneRunner.h).
 #include <iosfwd>
-#include <optional>
 #include <string>
-#include <vector>
 
-#include <ompl/base/PlannerStatus.h>
-#include <Eigen/Core>
-#include <nlohmann/json.hpp>
-
-#include "sensorplan/planners/SceneSetup.h"
 #include "sensorplan/scene/Scene.h"
+#include "sensorplan/scene/SceneRunner.h"
 #include "sensorplan/search/Marker.h"
 #include "sensorplan/search/Problem.h"
-#include "sensorplan/search/SearchResult.h"
 
 namespace sensorplan::cli {
 
@@ -31,71 +23,6 @@ std::string parseScenePlanner(const std::string& name, ProblemKind kind);
 /// so that loading it reports the missing file.
 std::string resolveScenePath(const std::string& scene);
 
-struct SceneRunSpec {
-    ProblemKind kind = ProblemKind::FindGoal;
-    /// A registry name (PlannerRegistry.h) accepting @ref kind: OSP, PDFS, DFS, PDFS-FORGET or one of OMPL's.
-    std::string planner = "OSP";
-    MarkingKind marking = MarkingKind::Incremental;  ///< sensor-based planners only
-    /// Time limit of the solve, seconds; <= 0: none (the sensor-based planners end by themselves;
-    /// OMPL's planners need one).
-    double timeLimit = 0.0;
-    /// Also run the reachability oracle (after the search, so its checks are not counted).
-    bool oracle = false;
-};
-
-/// What one run did.
-struct SceneRunReport {
-    SceneRunSpec spec;
-    bool sensorBased = true;  ///< OSP, PDFS, DFS, PDFS-FORGET: result holds the agent's run
-    ompl::base::PlannerStatus::StatusType status = ompl::base::PlannerStatus::UNKNOWN;
-    SearchResult result;  ///< sensor-based: the agent's run (trajectory of vertices, attempts, counts)
-    /// Sensor-based find-goal: the planner refused the goal before moving (INVALID_GOAL: no goal
-    /// configuration is collision-free and joined to a graph vertex), so it cannot be reached;
-    /// reported as unreachable with no moves.
-    bool goalRefused = false;
-    bool exact = false;                 ///< OMPL's planners: an exact solution path
-    bool approximate = false;           ///< OMPL's planners: only an approximate one
-    std::vector<Eigen::VectorXd> path;  ///< OMPL's planners: the solution path's states (exact or approximate)
-    double pathLength = 0.0;            ///< OMPL's planners: its length
-    /// ArmValidityChecker calls during solve() (reset right before it, as `benchmark` counts them).
-    std::uint64_t stateChecks = 0;
-    /// Sensor-based: edges tried (SensorBasedPlanner::motionChecks(), as `benchmark` logs them);
-    /// OMPL's planners: the motion validator's checks during solve().
-    std::uint64_t motionChecks = 0;
-    std::uint64_t invalidMotions = 0;             ///< OMPL's planners: motion checks that failed
-    std::uint64_t coveredCells = 0;               ///< distinct task cells of the vertices occupied, start included
-    std::optional<std::uint64_t> reachableCells;  ///< oracle (spec.oracle): cells reachable from the start
-    double planSeconds = 0.0;  ///< sensor-based: computation only (result.planSeconds); OMPL's: the solve
-    double wallSeconds = 0.0;  ///< the whole solve(), sensing included
-    /// How the run sensed, read off the problem it ran on, e.g. "ArmValidityChecker through
-    /// DiscreteMotionValidator, a state every 0.02 (scene resolution 0.02)".
-    std::string checker;
-};
-
-/// Runs the planner through OMPL on @p problem (makeOmplScene(scene, cover-goal?)): makePlanner(),
-/// the marking set, setup(), the checker's count reset, solve(). Every command's arm runs go
-/// through here, so they sense alike: OMPL's motion validator at the scene's resolution over the
-/// problem's ArmValidityChecker. The problem may serve several runs in turn (its solutions are
-/// cleared first).
-/// @throws InputError for a planner that does not accept spec.kind, or when a sensor-based planner
-/// finds the scene's start invalid (INVALID_START).
-SceneRunReport runScene(const OmplScene& problem, const Scene& scene, const SceneRunSpec& spec);
-/// The same on a fresh makeOmplScene(scene, spec.kind == cover-goal).
-/// @throws InputError when a find-goal run is asked of a scene without a goal.
-SceneRunReport runScene(const Scene& scene, const SceneRunSpec& spec);
-
-/// A sensor-based run's JSON document of `plan --json` / `cover --json` (field names are a
-/// contract, see DESIGN.md): scene, planner, problem, marking, graph, vertices, start_vertex, reached (null for
-/// coverage), unreachable, stopped, goals_reached, moves, failed_moves, marks, state_checks, motion_checks,
-/// plan_seconds, wall_seconds, trajectory [[q...]...]; cover adds covered_cells, reachable_cells,
-/// mapped_cells.
-nlohmann::ordered_json toJson(const SceneRunReport& report, const Scene& scene);
-
-/// The JSON document of `plan --json` with one of OMPL's planners: scene, name, planner, problem,
-/// reached (exact solution), approximate, unreachable (always false), stopped, state_checks,
-/// motion_checks, plan_seconds, path_length, trajectory (the path's states).
-nlohmann::ordered_json toOmplJson(const SceneRunReport& report, const Scene& scene);
-
 /// Draws a 2-link arm's run (task space and both IK sheets, viz::drawSheetExploration) to @p path
 /// (.png or .svg). @throws InputError naming --picture when the scene is not a 2-link sheet graph
 /// or the file cannot be written.
@@ -103,5 +30,12 @@ void drawScenePicture(const Scene& scene, const SceneRunReport& report, const st
 
 /// The short human-readable summary (sensor-based runs and OMPL's alike).
 void printSummary(std::ostream& out, const SceneRunReport& report, const Scene& scene);
+
+/// --marking of `plan` and `cover`. @throws InputError naming the option and the value.
+MarkingKind parseMarkingOption(const std::string& marking);
+
+/// What `plan` and `cover` print: the run's JSON document on one line (@p json: toJson, or
+/// toOmplJson for one of OMPL's planners), else printSummary().
+void printSceneRun(std::ostream& out, const SceneRunReport& report, const Scene& scene, bool json);
 
 }  // namespace sensorplan::cli

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "sensorplan/scene/Scene.h"
+#include "sensorplan/collision/CollisionWorld.h"
 
 namespace sensorplan {
 

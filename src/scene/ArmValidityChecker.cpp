@@ -3,6 +3,8 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/util/Exception.h>
 
+#include "sensorplan/collision/CollisionWorld.h"
+
 namespace sensorplan {
 
 ArmValidityChecker::ArmValidityChecker(const ompl::base::SpaceInformationPtr& si,

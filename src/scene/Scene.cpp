@@ -11,8 +11,10 @@
 #include <stdexcept>
 
 #include "SceneSpec.h"
+#include "sensorplan/collision/CollisionWorld.h"
 #include "sensorplan/core/Error.h"
 #include "sensorplan/core/Text.h"
+#include "sensorplan/cspace/ConfigurationGraph.h"
 
 namespace sensorplan {
 
@@ -82,44 +84,42 @@ struct Scene::Impl {
     double resolution = kDefaultResolution;
 
     SceneGraphType graphType = SceneGraphType::Sheets;
-    std::unique_ptr<SheetGraph> sheets;
-    std::unique_ptr<JointLattice> lattice;
+    /// The SheetGraph or JointLattice. Its joints are the arm's active ones, theta1 shifted by
+    /// sheetYaw: graphJoints() and armJoints() translate.
+    std::unique_ptr<ConfigurationGraph> configGraph;
     std::vector<int> active;
-    double sheetYaw = 0.0;                   // SCARA on sheets: base yaw added to theta1
-    std::vector<std::int32_t> latticeCells;  // lattice: cell per vertex, -1 for none
-    std::size_t mappedCells = 0;
+    double sheetYaw = 0.0;  // SCARA on sheets: base yaw added to theta1
+    TaskGroups groups;      // the vertices of each task cell
 
     Eigen::VectorXd start;
     VertexId startVertex = kNoVertex;
     SceneGoal goal;
     std::vector<VertexId> goalVertices;
 
-    const Graph& graph() const {
-        if (sheets) return *sheets;
-        return *lattice;
+    const Graph& graph() const { return *configGraph; }
+
+    /// The arm's joints @p q (dof() values) as the graph's: the active joints, theta1 + sheetYaw.
+    Eigen::VectorXd graphJoints(const Eigen::VectorXd& q) const {
+        if (q.size() != static_cast<Eigen::Index>(limits.size()))
+            throw std::invalid_argument("Scene: " + std::to_string(q.size()) + " joint values for an arm of " +
+                                        std::to_string(limits.size()) + " joints");
+        Eigen::VectorXd c(static_cast<Eigen::Index>(active.size()));
+        for (std::size_t k = 0; k < active.size(); ++k) c[static_cast<Eigen::Index>(k)] = q[active[k]];
+        if (sheetYaw != 0.0) c[0] += sheetYaw;
+        return c;
     }
 
-    Eigen::VectorXd configuration(VertexId v) const {
-        if (sheets) {
-            const Eigen::VectorXd c = sheets->configuration(v);
-            if (armType == ArmType::Planar) return c;
-            Eigen::VectorXd q = start;
-            q[0] = c[0] - sheetYaw;
-            q[1] = c[1];
-            return q;
-        }
+    /// The graph's joints @p c as the arm's, the joints the graph holds at their start values.
+    Eigen::VectorXd armJoints(const Eigen::VectorXd& c) const {
         Eigen::VectorXd q = start;
-        const Eigen::VectorXd c = lattice->configuration(v);
         for (std::size_t k = 0; k < active.size(); ++k) q[active[k]] = c[static_cast<Eigen::Index>(k)];
+        if (sheetYaw != 0.0) q[active[0]] = c[0] - sheetYaw;
         return q;
     }
 
-    std::optional<std::size_t> cell(VertexId v) const {
-        if (sheets) return sheets->cell(v);
-        const std::int32_t c = latticeCells[static_cast<std::size_t>(v)];
-        if (c < 0) return std::nullopt;
-        return static_cast<std::size_t>(c);
-    }
+    Eigen::VectorXd configuration(VertexId v) const { return armJoints(configGraph->configuration(v)); }
+    VertexId nearestVertex(const Eigen::VectorXd& q) const { return configGraph->nearest(graphJoints(q)); }
+    std::optional<std::size_t> cell(VertexId v) const { return groups.cellOf(v); }
 
     Eigen::Vector3d toolPoint(const Eigen::VectorXd& q) const {
         switch (armType) {
@@ -147,8 +147,15 @@ struct Scene::Impl {
     // ---- building
     void buildKinematics(const SceneSpec& spec);
     void buildWorld(const SceneSpec& spec);
+    /// The arm's collision model without shapes: forward kinematics and wrapping joints.
+    ArmCollisionModel armModel(const SceneSpec& spec) const;
+    /// The file's link geometry on @p model (meshes through the world's cache).
+    void addLinkShapes(const SceneSpec& spec, ArmCollisionModel& model) const;
+    void addObstacles(const SceneSpec& spec);
     void buildGrid(const SceneSpec& spec);
     void buildGraph(const SceneSpec& spec);
+    void buildSheets(const SceneSpec& spec);
+    void buildLattice(const SceneSpec& spec);
     void buildStart(const SceneSpec& spec);
     void buildGoal(const SceneSpec& spec);
     /// Where @p q's straight motion to @p target first touches something, for messages.
@@ -211,6 +218,15 @@ void Scene::Impl::buildKinematics(const SceneSpec& spec) {
 
 void Scene::Impl::buildWorld(const SceneSpec& spec) {
     world = std::make_shared<CollisionWorld>();
+    ArmCollisionModel model = armModel(spec);
+    addLinkShapes(spec, model);
+    world->setArm(std::move(model));
+    world->setSelfCollision(spec.selfCollision);
+    addObstacles(spec);
+    resolution = spec.resolution;
+}
+
+ArmCollisionModel Scene::Impl::armModel(const SceneSpec& spec) const {
     const std::size_t dof = spec.links.size();
     ForwardKinematics fk;
     switch (spec.arm) {
@@ -229,46 +245,62 @@ void Scene::Impl::buildWorld(const SceneSpec& spec) {
     for (std::size_t i = 0; i < dof; ++i)
         wrap[i] = spec.links[i].limits.continuous && spec.links[i].type == JointType::Revolute;
     model.setWrap(wrap);
+    return model;
+}
 
+namespace {
+
+/// A capsule without from/to runs along the link (planar, scara links 1-2) or to the next joint
+/// (serial); the scara quill and tool have no such axis. @return its end points in the link frame.
+std::pair<Eigen::Vector3d, Eigen::Vector3d> capsuleEnds(const SceneSpec& spec, std::size_t link, const ShapeSpec& s) {
+    if (s.hasEnds) return {s.from, s.to};
+    const LinkSpec& l = spec.links[link];
+    if (spec.arm == ArmType::Planar || (spec.arm == ArmType::Scara && link < 2))
+        return {Eigen::Vector3d::Zero(), Eigen::Vector3d(l.length, 0.0, 0.0)};
+    if (spec.arm == ArmType::Serial)
+        return {Eigen::Vector3d::Zero(),
+                link + 1 < spec.links.size() ? spec.links[link + 1].origin.translation() : spec.tool.translation()};
+    s.where.fail("a capsule on the " + l.name + " has no default axis: give from: [x, y, z] and to: [x, y, z]");
+}
+
+/// Adds the link shape @p s to @p model on link @p link, named @p shapeName; a capsule runs from
+/// @p ends.first to @p ends.second.
+void addLinkShape(std::size_t link, const ShapeSpec& s, const std::string& shapeName,
+                  const std::pair<Eigen::Vector3d, Eigen::Vector3d>& ends, ArmCollisionModel& model,
+                  const std::shared_ptr<MeshCache>& cache) {
+    switch (s.kind) {
+        case ShapeSpec::Kind::Capsule:
+            model.addCapsuleBetween(link, s.radius, ends.first, ends.second, shapeName);
+            break;
+        case ShapeSpec::Kind::Box:
+            model.addBox(link, s.size, s.pose, shapeName);
+            break;
+        case ShapeSpec::Kind::Sphere:
+            model.addSphere(link, s.radius, s.pose, shapeName);
+            break;
+        case ShapeSpec::Kind::Cylinder:
+            model.addShape(link, std::make_shared<fcl::Cylinderd>(s.radius, s.length), s.pose, shapeName);
+            break;
+        case ShapeSpec::Kind::Mesh:
+            model.addMesh(link, s.file, s.scale, s.pose, shapeName, cache);
+            break;
+    }
+}
+
+}  // namespace
+
+void Scene::Impl::addLinkShapes(const SceneSpec& spec, ArmCollisionModel& model) const {
     std::size_t shapes = 0;
-    for (std::size_t i = 0; i < dof; ++i) {
+    for (std::size_t i = 0; i < spec.links.size(); ++i) {
         const LinkSpec& l = spec.links[i];
         for (std::size_t k = 0; k < l.geometry.size(); ++k) {
             const ShapeSpec& s = l.geometry[k];
-            const std::string name =
+            const std::string shapeName =
                 !s.name.empty() ? s.name : (l.geometry.size() == 1 ? l.name : l.name + "#" + std::to_string(k + 1));
-            // A capsule without from/to runs along the link (planar, scara links 1-2) or to the next
-            // joint (serial); the scara quill and tool have no such axis.
-            Eigen::Vector3d from = s.from, to = s.to;
-            if (s.kind == ShapeSpec::Kind::Capsule && !s.hasEnds) {
-                from.setZero();
-                if (spec.arm == ArmType::Planar || (spec.arm == ArmType::Scara && i < 2))
-                    to = Eigen::Vector3d(l.length, 0.0, 0.0);
-                else if (spec.arm == ArmType::Serial)
-                    to = i + 1 < dof ? spec.links[i + 1].origin.translation() : spec.tool.translation();
-                else
-                    s.where.fail("a capsule on the " + l.name +
-                                 " has no default axis: give from: [x, y, z] and to: [x, y, z]");
-            }
+            std::pair<Eigen::Vector3d, Eigen::Vector3d> ends(s.from, s.to);
+            if (s.kind == ShapeSpec::Kind::Capsule) ends = capsuleEnds(spec, i, s);
             try {
-                switch (s.kind) {
-                    case ShapeSpec::Kind::Capsule: {
-                        model.addCapsuleBetween(i, s.radius, from, to, name);
-                        break;
-                    }
-                    case ShapeSpec::Kind::Box:
-                        model.addBox(i, s.size, s.pose, name);
-                        break;
-                    case ShapeSpec::Kind::Sphere:
-                        model.addSphere(i, s.radius, s.pose, name);
-                        break;
-                    case ShapeSpec::Kind::Cylinder:
-                        model.addShape(i, std::make_shared<fcl::Cylinderd>(s.radius, s.length), s.pose, name);
-                        break;
-                    case ShapeSpec::Kind::Mesh:
-                        model.addMesh(i, s.file, s.scale, s.pose, name, world->meshCache());
-                        break;
-                }
+                addLinkShape(i, s, shapeName, ends, model, world->meshCache());
             } catch (const InputError& e) {
                 (s.kind == ShapeSpec::Kind::Mesh ? s.fileWhere : s.where).fail(e.what());
             }
@@ -279,9 +311,9 @@ void Scene::Impl::buildWorld(const SceneSpec& spec) {
         spec.armWhere.fail(
             "no link has a geometry, so nothing of the arm can touch anything; give at least one "
             "link a geometry (e.g. geometry: [{type: capsule, radius: 0.2}])");
-    world->setArm(std::move(model));
-    world->setSelfCollision(spec.selfCollision);
+}
 
+void Scene::Impl::addObstacles(const SceneSpec& spec) {
     for (const ShapeSpec& s : spec.obstacles) {
         try {
             switch (s.kind) {
@@ -304,7 +336,6 @@ void Scene::Impl::buildWorld(const SceneSpec& spec) {
             (s.kind == ShapeSpec::Kind::Mesh ? s.fileWhere : s.where).fail(e.what());
         }
     }
-    resolution = spec.resolution;
 }
 
 void Scene::Impl::buildGrid(const SceneSpec& spec) {
@@ -321,98 +352,91 @@ void Scene::Impl::buildGrid(const SceneSpec& spec) {
 
 void Scene::Impl::buildGraph(const SceneSpec& spec) {
     graphType = spec.graph;
-    const std::size_t dof = spec.links.size();
-    if (spec.graph == SceneGraphType::Sheets) {
-        const bool planarOk = spec.arm == ArmType::Planar && (dof == 2 || dof == 3);
-        if (!planarOk && spec.arm != ArmType::Scara)
-            spec.graphWhere.fail(std::string("type sheets needs a 2- or 3-link planar arm or a scara (the thesis's IK "
-                                             "sheets, ch. 4.3-4.4); this is a ") +
-                                 std::to_string(dof) + "-joint " + toString(spec.arm) + " arm: use type: lattice");
-        if (spec.arm == ArmType::Scara) {
-            const Eigen::Vector3d zAxis = spec.base.linear().col(2);
-            if (!zAxis.isApprox(Eigen::Vector3d::UnitZ(), 1e-9))
-                spec.baseWhere.fail(
-                    "a scara on sheets must stand upright (its task plane is the world's x-y plane); "
-                    "only a yaw is allowed in rpy");
-        }
-        if (spec.sheets.phiSamples != PlanarArm::kDefaultPhiSamples && dof != 3)
-            spec.graphWhere.fail("phi_samples is for 3-link arms only");
-        const std::uint64_t sheetCount = dof == 3 ? 2 * static_cast<std::uint64_t>(spec.sheets.phiSamples) : 2;
-        if (static_cast<std::uint64_t>(grid->cellCount()) * sheetCount > kMaxGraphVertices)
-            spec.gridWhere.fail("graph too large: " + std::to_string(grid->cellCount()) + " task cells x " +
-                                std::to_string(sheetCount) + " sheets may give more than the " +
-                                std::to_string(kMaxGraphVertices) + " vertices a scene may hold; use fewer cells");
-        try {
-            if (spec.arm == ArmType::Planar) {
-                sheets = std::make_unique<SheetGraph>(*grid, *planar, spec.sheets);
-                for (std::size_t i = 0; i < dof; ++i) active.push_back(static_cast<int>(i));
-            } else {
-                const Eigen::Matrix3d r = spec.base.linear();
-                sheetYaw = std::atan2(r(1, 0), r(0, 0));
-                JointLimits t1 = spec.links[0].limits;
-                if (t1.continuous)
-                    t1 = JointLimits::unlimited(t1.lo + sheetYaw);
-                else
-                    t1 = JointLimits::bounded(t1.lo + sheetYaw, t1.hi + sheetYaw);
-                const PlanarArm arm({spec.links[0].length, spec.links[1].length}, {t1, spec.links[1].limits},
-                                    Eigen::Vector2d(spec.base.translation().head<2>()));
-                sheets = std::make_unique<SheetGraph>(*grid, arm, spec.sheets);
-                active = {0, 1};
-            }
-        } catch (const std::invalid_argument& e) {
-            spec.graphWhere.fail(e.what());
-        }
-        mappedCells = 0;
-        for (std::size_t c = 0; c < grid->cellCount(); ++c)
-            if (!sheets->group(c).empty()) ++mappedCells;
-    } else {
-        std::vector<JointLimits> lim;
-        std::vector<int> steps;
-        long double product = 1.0L;
-        std::vector<double> stepsAsNumbers;
-        for (std::size_t i = 0; i < dof; ++i) {
-            stepsAsNumbers.push_back(spec.steps[i]);
-            product *= static_cast<long double>(spec.steps[i]);
-            if (spec.steps[i] < 2) continue;
-            active.push_back(static_cast<int>(i));
-            lim.push_back(spec.links[i].limits);
-            steps.push_back(spec.steps[i]);
-        }
-        if (active.empty())
-            spec.stepsWhere.fail(
-                "every joint has 1 step (held at its start value): the lattice would have one vertex "
-                "and nothing could move; give the joints that should move 2 or more steps");
-        if (product > static_cast<long double>(kMaxGraphVertices)) {
-            std::ostringstream count;
-            count.precision(3);
-            count << static_cast<double>(product);
-            spec.stepsWhere.fail("lattice too large: steps " + listText(stepsAsNumbers) + " give " + count.str() +
-                                 " vertices, more than the " + std::to_string(kMaxGraphVertices) +
-                                 " a scene may hold (cover goals, task cells and the oracle touch every vertex); "
-                                 "use fewer steps, or 1 step for joints that may stay put");
-        }
-        try {
-            lattice = std::make_unique<JointLattice>(lim, steps);
-        } catch (const std::invalid_argument& e) {
-            spec.stepsWhere.fail(e.what());
-        }
-        const std::uint64_t n = lattice->idBound();
-        latticeCells.assign(static_cast<std::size_t>(n), -1);
-        std::vector<char> seen(grid->cellCount(), 0);
-        for (VertexId v = 0; v < n; ++v) {
-            const std::optional<std::size_t> c = taskCell(configuration(v));
-            if (!c) continue;
-            latticeCells[static_cast<std::size_t>(v)] = static_cast<std::int32_t>(*c);
-            if (!seen[*c]) {
-                seen[*c] = 1;
-                ++mappedCells;
-            }
-        }
-    }
+    if (spec.graph == SceneGraphType::Sheets)
+        buildSheets(spec);
+    else
+        buildLattice(spec);
+    groups = *configGraph->taskGroups([this](const Eigen::VectorXd& c) { return taskCell(armJoints(c)); },
+                                      grid->cellCount());
     if (graph().vertexCount().value_or(0) == 0)
         spec.graphWhere.fail(
             "the graph has no vertices: no task cell centre of task_grid is within the arm's reach "
             "and joint limits");
+}
+
+void Scene::Impl::buildSheets(const SceneSpec& spec) {
+    const std::size_t dof = spec.links.size();
+    const bool planarOk = spec.arm == ArmType::Planar && (dof == 2 || dof == 3);
+    if (!planarOk && spec.arm != ArmType::Scara)
+        spec.graphWhere.fail(std::string("type sheets needs a 2- or 3-link planar arm or a scara (the thesis's IK "
+                                         "sheets, ch. 4.3-4.4); this is a ") +
+                             std::to_string(dof) + "-joint " + toString(spec.arm) + " arm: use type: lattice");
+    if (spec.arm == ArmType::Scara) {
+        const Eigen::Vector3d zAxis = spec.base.linear().col(2);
+        if (!zAxis.isApprox(Eigen::Vector3d::UnitZ(), 1e-9))
+            spec.baseWhere.fail(
+                "a scara on sheets must stand upright (its task plane is the world's x-y plane); "
+                "only a yaw is allowed in rpy");
+    }
+    if (spec.sheets.phiSamples != PlanarArm::kDefaultPhiSamples && dof != 3)
+        spec.graphWhere.fail("phi_samples is for 3-link arms only");
+    const std::uint64_t sheetCount = dof == 3 ? 2 * static_cast<std::uint64_t>(spec.sheets.phiSamples) : 2;
+    if (static_cast<std::uint64_t>(grid->cellCount()) * sheetCount > kMaxGraphVertices)
+        spec.gridWhere.fail("graph too large: " + std::to_string(grid->cellCount()) + " task cells x " +
+                            std::to_string(sheetCount) + " sheets may give more than the " +
+                            std::to_string(kMaxGraphVertices) + " vertices a scene may hold; use fewer cells");
+    try {
+        if (spec.arm == ArmType::Planar) {
+            configGraph = std::make_unique<SheetGraph>(*grid, *planar, spec.sheets);
+            for (std::size_t i = 0; i < dof; ++i) active.push_back(static_cast<int>(i));
+        } else {
+            const Eigen::Matrix3d r = spec.base.linear();
+            sheetYaw = std::atan2(r(1, 0), r(0, 0));
+            JointLimits t1 = spec.links[0].limits;
+            if (t1.continuous)
+                t1 = JointLimits::unlimited(t1.lo + sheetYaw);
+            else
+                t1 = JointLimits::bounded(t1.lo + sheetYaw, t1.hi + sheetYaw);
+            const PlanarArm arm({spec.links[0].length, spec.links[1].length}, {t1, spec.links[1].limits},
+                                Eigen::Vector2d(spec.base.translation().head<2>()));
+            configGraph = std::make_unique<SheetGraph>(*grid, arm, spec.sheets);
+            active = {0, 1};
+        }
+    } catch (const std::invalid_argument& e) {
+        spec.graphWhere.fail(e.what());
+    }
+}
+
+void Scene::Impl::buildLattice(const SceneSpec& spec) {
+    const std::size_t dof = spec.links.size();
+    std::vector<JointLimits> lim;
+    std::vector<int> steps;
+    long double product = 1.0L;
+    std::vector<double> stepsAsNumbers;
+    for (std::size_t i = 0; i < dof; ++i) {
+        stepsAsNumbers.push_back(spec.steps[i]);
+        product *= static_cast<long double>(spec.steps[i]);
+        if (spec.steps[i] < 2) continue;
+        active.push_back(static_cast<int>(i));
+        lim.push_back(spec.links[i].limits);
+        steps.push_back(spec.steps[i]);
+    }
+    if (active.empty())
+        spec.stepsWhere.fail(
+            "every joint has 1 step (held at its start value): the lattice would have one vertex "
+            "and nothing could move; give the joints that should move 2 or more steps");
+    if (product > static_cast<long double>(kMaxGraphVertices)) {
+        spec.stepsWhere.fail("lattice too large: steps " + listText(stepsAsNumbers) + " give " +
+                             formatNumber(static_cast<double>(product), 3) + " vertices, more than the " +
+                             std::to_string(kMaxGraphVertices) +
+                             " a scene may hold (cover goals, task cells and the oracle touch every vertex); "
+                             "use fewer steps, or 1 step for joints that may stay put");
+    }
+    try {
+        configGraph = std::make_unique<JointLattice>(lim, steps);
+    } catch (const std::invalid_argument& e) {
+        spec.stepsWhere.fail(e.what());
+    }
 }
 
 std::optional<Contact> Scene::Impl::firstContact(const Eigen::VectorXd& from, const Eigen::VectorXd& to) const {
@@ -438,25 +462,14 @@ void Scene::Impl::buildStart(const SceneSpec& spec) {
     }
     if (auto c = world->contact(start))
         spec.startWhere.fail("the start " + jointsText(start) + " is in collision: " + contactText(*c));
-    if (armType == ArmType::Scara && sheets) {
+    if (armType == ArmType::Scara && graphType == SceneGraphType::Sheets) {
         const Eigen::Vector3d p = toolPoint(start);
         if (std::abs(p.z() - planeZ) > heightTolerance)
             spec.startWhere.fail("the tool is at z = " + formatNumber(p.z()) +
                                  ", outside the task plane band z = " + formatNumber(planeZ) + " +- " +
                                  formatNumber(heightTolerance) + " (on sheets the quill stays at its start height)");
     }
-    if (sheets) {
-        Eigen::VectorXd planarQ = start.head(2);
-        if (armType == ArmType::Planar)
-            planarQ = start;
-        else
-            planarQ[0] = start[0] + sheetYaw;
-        startVertex = sheets->nearest(planarQ);
-    } else {
-        Eigen::VectorXd activeQ(static_cast<Eigen::Index>(active.size()));
-        for (std::size_t k = 0; k < active.size(); ++k) activeQ[static_cast<Eigen::Index>(k)] = start[active[k]];
-        startVertex = lattice->nearest(activeQ);
-    }
+    startVertex = nearestVertex(start);
     const Eigen::VectorXd snapped = configuration(startVertex);
     if (!world->motionValid(start, snapped, resolution)) {
         const std::optional<Contact> c = firstContact(start, snapped);
@@ -481,17 +494,13 @@ void Scene::Impl::buildGoal(const SceneSpec& spec) {
                     formatNumber(hi.x()) + "), y in [" + formatNumber(lo.y()) + ", " + formatNumber(hi.y()) + "))");
         }
         goal.cell = *c;
-        if (sheets) {
-            goalVertices = sheets->group(*c);
-        } else {
-            for (std::size_t v = 0; v < latticeCells.size(); ++v)
-                if (latticeCells[v] == static_cast<std::int32_t>(*c)) goalVertices.push_back(v);
-        }
+        goalVertices = groups.group(*c);
         if (goalVertices.empty())
             at.fail(pointText(goal.point) + " (task cell " + grid->describe(*c) + ", centre " +
                     pointText(grid->center(*c)) + ") is out of reach: " +
-                    (sheets ? std::string("no IK solution inside the joint limits")
-                            : std::string("no lattice vertex puts the tool in that cell (within the height band)")) +
+                    (graphType == SceneGraphType::Sheets
+                         ? std::string("no IK solution inside the joint limits")
+                         : std::string("no lattice vertex puts the tool in that cell (within the height band)")) +
                     ", so the graph has no goal vertex");
         return;
     }
@@ -508,16 +517,7 @@ void Scene::Impl::buildGoal(const SceneSpec& spec) {
             w.fail("joint " + jointNames[j] + " is held at its start value " + formatNumber(start[i]) +
                    " by the graph, so the goal cannot ask " + formatNumber(goal.joints[i]));
     }
-    VertexId v = kNoVertex;
-    if (sheets) {
-        Eigen::VectorXd planarQ = armType == ArmType::Planar ? goal.joints : Eigen::VectorXd(goal.joints.head(2));
-        if (armType != ArmType::Planar) planarQ[0] += sheetYaw;
-        v = sheets->nearest(planarQ);
-    } else {
-        Eigen::VectorXd activeQ(static_cast<Eigen::Index>(active.size()));
-        for (std::size_t k = 0; k < active.size(); ++k) activeQ[static_cast<Eigen::Index>(k)] = goal.joints[active[k]];
-        v = lattice->nearest(activeQ);
-    }
+    const VertexId v = nearestVertex(goal.joints);
     if (v == kNoVertex) at.fail(jointsText(goal.joints) + " is out of reach: the graph has no vertex");
     goalVertices = {v};
 }
@@ -610,10 +610,10 @@ const Graph& Scene::graph() const {
     return impl_->graph();
 }
 const SheetGraph* Scene::sheetGraph() const {
-    return impl_->sheets.get();
+    return dynamic_cast<const SheetGraph*>(impl_->configGraph.get());
 }
 const JointLattice* Scene::lattice() const {
-    return impl_->lattice.get();
+    return dynamic_cast<const JointLattice*>(impl_->configGraph.get());
 }
 const std::vector<int>& Scene::activeJoints() const {
     return impl_->active;
@@ -624,11 +624,14 @@ std::uint64_t Scene::vertexCount() const {
 Eigen::VectorXd Scene::configuration(VertexId v) const {
     return impl_->configuration(v);
 }
+VertexId Scene::nearestVertex(const Eigen::VectorXd& q) const {
+    return impl_->nearestVertex(q);
+}
 std::optional<std::size_t> Scene::cell(VertexId v) const {
     return impl_->cell(v);
 }
 std::size_t Scene::mappedCellCount() const {
-    return impl_->mappedCells;
+    return impl_->groups.mappedCellCount();
 }
 const Eigen::VectorXd& Scene::start() const {
     return impl_->start;
@@ -642,7 +645,7 @@ const SceneGoal& Scene::goal() const {
 
 const std::vector<VertexId>& Scene::goalVertices() const {
     if (!hasGoal())
-        throw InputError(impl_->path + ": the scene has no goal (add goal: {point: [x, y]} or goal: {joints: [...]})");
+        throw std::logic_error("Scene::goalVertices: " + impl_->path + " has no goal (check hasGoal() first)");
     return impl_->goalVertices;
 }
 
@@ -659,17 +662,7 @@ Problem Scene::findGoalProblem() const {
 }
 
 Problem Scene::coverGoalProblem() const {
-    GoalSet groups;
-    if (impl_->sheets) {
-        groups = GoalSet::fromGroups(impl_->sheets->taskGroups().groups());
-    } else {
-        std::vector<std::vector<VertexId>> byCell(impl_->grid->cellCount());
-        for (std::size_t v = 0; v < impl_->latticeCells.size(); ++v)
-            if (impl_->latticeCells[v] >= 0) byCell[static_cast<std::size_t>(impl_->latticeCells[v])].push_back(v);
-        for (const std::vector<VertexId>& g : byCell)
-            if (!g.empty()) groups.addGroup(g);
-    }
-    return Problem::coverGoal(impl_->startVertex, std::move(groups));
+    return Problem::coverGoal(impl_->startVertex, GoalSet::fromGroups(impl_->groups.groups()));
 }
 
 }  // namespace sensorplan

@@ -1,13 +1,12 @@
 #include "sensorplan/planners/SceneSetup.h"
 
 #include <algorithm>
-#include <limits>
+#include <stdexcept>
 
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SO2StateSpace.h>
 
-#include "sensorplan/core/Error.h"
 #include "sensorplan/planners/Goals.h"
 #include "sensorplan/planners/PlannerRegistry.h"
 #include "sensorplan/planners/SensorBasedPlanner.h"
@@ -26,7 +25,7 @@ bool isActive(const Scene& scene, int joint) {
 
 }  // namespace
 
-OmplScene makeOmplScene(const Scene& scene, bool cover) {
+OmplScene makeOmplScene(const Scene& scene, ProblemKind kind) {
     const int dof = scene.dof();
     const Eigen::VectorXd& start = scene.start();
     bool anyContinuous = false;
@@ -75,11 +74,12 @@ OmplScene makeOmplScene(const Scene& scene, bool cover) {
     ob::ScopedState<> s(space);
     mapping.fromVector(start, s.get());
     out.setup->setStartState(s);
-    if (cover) {
+    if (kind == ProblemKind::CoverGoal) {
         out.setup->setGoal(std::make_shared<CoverageGoal>(
             si, [&scene](const Eigen::VectorXd& q) { return scene.taskCell(q); }, scene.taskGrid().cellCount()));
     } else if (!scene.hasGoal()) {
-        throw InputError(scene.path() + ": the scene has no goal (field 'goal'), so it cannot be planned to");
+        throw std::logic_error("makeOmplScene: a find-goal problem of " + scene.path() +
+                               ", which has no goal (check Scene::hasGoal() first)");
     } else if (scene.goal().kind == SceneGoal::Kind::Joints) {
         ob::ScopedState<> g(space);
         mapping.fromVector(scene.goal().joints, g.get());
@@ -108,34 +108,11 @@ bool isSensorBasedPlanner(const std::string& name) {
 
 ob::PlannerPtr makePlanner(const std::string& name, const OmplScene& problem, const Scene& scene) {
     ob::PlannerPtr planner = allocatePlanner(name, problem.setup->getSpaceInformation());  // throws on unknown names
-    if (auto p = std::dynamic_pointer_cast<SensorBasedPlanner>(planner)) {
-        std::function<VertexId(const Eigen::VectorXd&)> nearest;
-        if (const JointLattice* lattice = scene.lattice()) {
-            const std::vector<int> active = scene.activeJoints();
-            nearest = [lattice, active](const Eigen::VectorXd& q) {
-                Eigen::VectorXd a(static_cast<Eigen::Index>(active.size()));
-                for (std::size_t i = 0; i < active.size(); ++i) a[static_cast<Eigen::Index>(i)] = q[active[i]];
-                return lattice->nearest(a);
-            };
-        } else {
-            // Sheet graphs are small (thousands of vertices): the nearest by a plain scan.
-            auto configs = std::make_shared<std::vector<Eigen::VectorXd>>();
-            for (VertexId v = 0; v < scene.graph().idBound(); ++v) configs->push_back(scene.configuration(v));
-            const std::vector<JointLimits> limits = scene.limits();
-            nearest = [configs, limits](const Eigen::VectorXd& q) {
-                VertexId best = kNoVertex;
-                double bestD = std::numeric_limits<double>::infinity();
-                for (std::size_t v = 0; v < configs->size(); ++v) {
-                    const double d = jointDistance(limits, q, (*configs)[v]);
-                    if (d < bestD) bestD = d, best = v;
-                }
-                return best;
-            };
-        }
+    if (auto p = std::dynamic_pointer_cast<SensorBasedPlanner>(planner))
         p->setGraph(
             std::shared_ptr<const Graph>(&scene.graph(), [](const Graph*) {}),
-            [&scene](VertexId v) { return scene.configuration(v); }, nearest, scene.dof());
-    }
+            [&scene](VertexId v) { return scene.configuration(v); },
+            [&scene](const Eigen::VectorXd& q) { return scene.nearestVertex(q); }, scene.dof());
     return planner;
 }
 

@@ -43,11 +43,6 @@ std::string joined(const std::vector<std::string>& names) {
     return out;
 }
 
-std::string lower(std::string s) {
-    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return s;
-}
-
 bool quoted(const YAML::Node& node) {
     return node.IsScalar() && node.Tag() == "!";
 }
@@ -134,7 +129,7 @@ double Field::rawNumber() const {
     if (!defined()) fail("missing required field");
     if (!node_.IsScalar()) fail("expected a number, got " + valueText());
     if (quoted(node_)) fail("expected a number, got the string " + valueText());
-    const std::string s = lower(node_.Scalar());
+    const std::string s = toLower(node_.Scalar());
     if (s == "nan" || s == ".nan") return std::numeric_limits<double>::quiet_NaN();
     if (s == "inf" || s == ".inf" || s == "+inf" || s == "+.inf") return std::numeric_limits<double>::infinity();
     if (s == "-inf" || s == "-.inf") return -std::numeric_limits<double>::infinity();

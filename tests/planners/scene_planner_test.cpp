@@ -29,7 +29,7 @@ TEST_F(ScenePlanner, CoverageGoalCoversEveryReachableCell) {
     const Scene scene = Scene::load(scenePath("2link-boxes.yaml"));
     const std::uint64_t reachable = reachableCells(scene);
     for (const char* name : {"OSP", "PDFS"}) {
-        OmplScene problem = makeOmplScene(scene, true);
+        OmplScene problem = makeOmplScene(scene, ProblemKind::CoverGoal);
         auto planner = makePlanner(name, problem, scene);
         problem.setup->setPlanner(planner);
         ASSERT_EQ(problem.setup->solve(30.0), ompl::base::PlannerStatus::EXACT_SOLUTION) << name;

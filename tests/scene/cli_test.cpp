@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sensorplan/collision/CollisionWorld.h"
 #include "sensorplan/scene/Scene.h"
 
 namespace {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "sensorplan/collision/CollisionWorld.h"
 #include "sensorplan/scene/ArmSensor.h"
 #include "sensorplan/scene/Scene.h"
 

@@ -5,6 +5,7 @@
 #include <set>
 #include <string>
 
+#include "sensorplan/collision/CollisionWorld.h"
 #include "sensorplan/scene/ArmSensor.h"
 #include "sensorplan/scene/Scene.h"
 #include "sensorplan/scene/SceneOracle.h"

@@ -2,14 +2,16 @@
 /// @file An OMPL state validity checker over the FCL world, shared by OMPL's planners and ours.
 /// Part of sensorplan::arm (FCL), not sensorplan::planners, although it sits with the planners' headers.
 #include <atomic>
+#include <cstdint>
 #include <memory>
 
 #include <ompl/base/StateValidityChecker.h>
 
-#include "sensorplan/collision/CollisionWorld.h"
 #include "sensorplan/planners/JointSpaceMapping.h"
 
 namespace sensorplan {
+
+class CollisionWorld;  // sensorplan/collision/CollisionWorld.h (FCL), for those who check against it
 
 /// A state is valid when no link of the arm touches an obstacle (CollisionWorld::stateValid) and
 /// the joints are inside the space's bounds. Motions are left to OMPL's motion validator, which

@@ -10,6 +10,7 @@
 
 #include "sensorplan/planners/ArmValidityChecker.h"
 #include "sensorplan/scene/Scene.h"
+#include "sensorplan/search/Problem.h"
 
 namespace sensorplan {
 
@@ -23,9 +24,10 @@ struct OmplScene {
 /// order; joints the scene's graph holds fixed get a degenerate range at their start value), the
 /// ArmValidityChecker over its world, a motion resolution equal to the scene's (rad or m between
 /// checked states), its start state and its goal: a TaskSpaceGoal with every IK solution of the
-/// goal cell (the scene's goal vertices), or a CoverageGoal when @p cover.
-/// @throws InputError naming the scene file when a find-goal setup is asked of a scene without goal.
-OmplScene makeOmplScene(const Scene& scene, bool cover = false);
+/// goal cell (the scene's goal vertices) for ProblemKind::FindGoal, or a CoverageGoal over the task
+/// cells for ProblemKind::CoverGoal.
+/// @throws std::logic_error for a find-goal setup of a scene without goal (check Scene::hasGoal()).
+OmplScene makeOmplScene(const Scene& scene, ProblemKind kind = ProblemKind::FindGoal);
 
 /// The names of the registry's find-goal planners (plannerRegistry(), every entry but
 /// PDFS-FORGET), in registry order: OSP, PDFS, DFS, RRT, RRTConnect, PRM, LazyPRM, RRTstar, EST,

@@ -10,7 +10,6 @@
 
 #include <Eigen/Core>
 
-#include "sensorplan/collision/CollisionWorld.h"
 #include "sensorplan/graph/Graph.h"
 #include "sensorplan/cspace/JointLattice.h"
 #include "sensorplan/cspace/SheetGraph.h"
@@ -23,6 +22,10 @@
 #include "sensorplan/search/Problem.h"
 
 namespace sensorplan {
+
+/// The scene's collision world (sensorplan/collision/CollisionWorld.h, FCL): included only by
+/// those who check against it, so that Scene.h does not pull FCL in.
+class CollisionWorld;
 
 /// The arm kinds a scene file can describe (arm.type).
 enum class ArmType {
@@ -129,6 +132,10 @@ class Scene {
     std::uint64_t vertexCount() const;
     /// Full joint configuration of vertex @p v (dof() values). @pre graph().isVertex(v)
     Eigen::VectorXd configuration(VertexId v) const;
+    /// The graph vertex nearest the joint configuration @p q (dof() values; the joints the graph
+    /// holds are ignored), in the graph's sense (SheetGraph::nearest, JointLattice::nearest).
+    /// @throws std::invalid_argument for a wrong size or a non-finite value.
+    VertexId nearestVertex(const Eigen::VectorXd& q) const;
     /// Task cell of vertex @p v, or std::nullopt. @pre graph().isVertex(v)
     std::optional<std::size_t> cell(VertexId v) const;
     /// Number of task cells at least one vertex maps onto (what coverage can hope for at most).
@@ -142,7 +149,7 @@ class Scene {
     const SceneGoal& goal() const;
     bool hasGoal() const { return goal().kind != SceneGoal::Kind::None; }
     /// Goal vertices: the one group of the goal cell (every vertex mapping onto it) or the vertex
-    /// nearest the goal joints. @throws InputError naming the file when the scene has no goal.
+    /// nearest the goal joints. @throws std::logic_error when the scene has no goal (check hasGoal()).
     const std::vector<VertexId>& goalVertices() const;
     /// goalVertices() as joint configurations (e.g. for OMPL's TaskSpaceGoal).
     std::vector<Eigen::VectorXd> goalConfigurations() const;
