@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "Command.h"
-#include "GridRun.h"
+#include "GridReport.h"
 #include "sensorplan/core/Error.h"
 #include "sensorplan/viz/GridPicture.h"
 
@@ -89,7 +89,7 @@ class GridCommand : public Command {
         GridRunReport report = runGrid(map, spec);
         if (!picture_.empty()) {
             viz::GridPictureOptions o;
-            for (const Cell& g : spec.goals) o.goals.push_back(map.grid().id(g.x, g.y));
+            for (const GridCell& g : spec.goals) o.goals.push_back(map.grid().id(g.x, g.y));
             o.title = algorithm_ + " on " + map_;
             viz::drawGridExploration(map.grid(), report.result, o, picture_);
             report.spec.logMoves = logMoves_;

@@ -85,19 +85,8 @@ GridWorld randomGridWorld(const GridWorldSpec& spec, Rng& rng) {
 }
 
 std::vector<char> reachableCells(const GridGraph& grid, VertexId start) {
-    std::vector<char> seen(grid.idBound(), 0);
-    if (start >= grid.idBound() || grid.blocked(start)) return seen;
-    std::vector<VertexId> queue{start}, nbrs;
-    seen[start] = 1;
-    for (std::size_t i = 0; i < queue.size(); ++i) {
-        grid.trueNeighbors(queue[i], nbrs);
-        for (VertexId w : nbrs)
-            if (!seen[w]) {
-                seen[w] = 1;
-                queue.push_back(w);
-            }
-    }
-    return seen;
+    if (start >= grid.idBound() || grid.blocked(start)) return std::vector<char>(grid.idBound(), 0);
+    return grid.reachableFrom(start);
 }
 
 GridFindProblem randomFindProblem(const GridWorldSpec& spec, Rng& rng) {

@@ -64,7 +64,8 @@ struct GridCoverProblem {
 };
 GridCoverProblem randomCoverProblem(const GridWorldSpec& spec, Rng& rng);
 
-/// The oracle: 1 for every cell reachable from @p start over passable edges (BFS on the true grid).
+/// The oracle: 1 for every cell reachable from @p start over passable edges (GridGraph::reachableFrom),
+/// except that a blocked start, or one outside the grid, reaches nothing.
 std::vector<char> reachableCells(const GridGraph& grid, VertexId start);
 
 }  // namespace sensorplan::eval

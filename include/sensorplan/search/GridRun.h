@@ -1,19 +1,18 @@
 #pragma once
-/// @file A sensor-based run on a Moving AI grid map, shared by `sensorplan grid` and `sensorplan demo`.
+/// @file One sensor-based run on a Moving AI grid map (`sensorplan grid`, `sensorplan demo`): the
+/// algorithms by name, the run's specification, its checks against the map, and the run itself.
 #include <cstdint>
-#include <iosfwd>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "sensorplan/io/MovingAiMap.h"
 #include "sensorplan/search/CellClosingCoverage.h"
 #include "sensorplan/search/Marker.h"
+#include "sensorplan/search/SearchResult.h"
 
-namespace sensorplan::cli {
+namespace sensorplan {
 
-/// The algorithms of `sensorplan grid --algorithm`.
+/// The algorithms of a grid run (`sensorplan grid --algorithm`).
 enum class GridAlgorithm {
     Osp,              ///< find-goal, OSP (ch. 5.4)
     Pdfs,             ///< find-goal, P-DFS (ch. 5.5)
@@ -35,20 +34,19 @@ bool isFindGoal(GridAlgorithm algorithm);
 GridAlgorithm parseGridAlgorithm(const std::string& name);
 
 /// A cell, x the column and y the row, both from 0.
-struct Cell {
+struct GridCell {
     int x = 0;
     int y = 0;
-    bool operator==(const Cell& o) const { return x == o.x && y == o.y; }
+    bool operator==(const GridCell& o) const { return x == o.x && y == o.y; }
 };
 
-/// Parses "X,Y" (two integers, no spaces) given to @p option.
-/// @throws InputError naming the option and the value.
-Cell parseCell(const std::string& text, const std::string& option);
+/// "X,Y".
+std::string toString(const GridCell& cell);
 
 struct GridRunSpec {
     GridAlgorithm algorithm = GridAlgorithm::Osp;
-    Cell start;
-    std::vector<Cell> goals;  ///< find-goal only: a goal set, reaching any one ends the run
+    GridCell start;
+    std::vector<GridCell> goals;  ///< find-goal only: a goal set, reaching any one ends the run
     MarkingKind marking = MarkingKind::Incremental;
     Preference preference = Preference::RightFrontLeftBack;  ///< cell-closing only
     std::uint64_t seed = 1;                                  ///< cell-closing with Preference::Random
@@ -75,13 +73,4 @@ void validate(const GridRunSpec& spec, const MovingAiMap& map);
 /// Validates, then runs the algorithm with a GridSensor on the map's true grid.
 GridRunReport runGrid(const MovingAiMap& map, const GridRunSpec& spec);
 
-/// Cells reachable from @p start over passable edges (BFS on the true grid), start included.
-std::uint64_t reachableCells(const GridGraph& grid, VertexId start);
-
-/// The JSON document of `sensorplan grid --json` (field names are a contract, see DESIGN.md).
-nlohmann::ordered_json toJson(const GridRunReport& report, const MovingAiMap& map);
-
-/// The short human-readable summary of `sensorplan grid` without --json.
-void printSummary(std::ostream& out, const GridRunReport& report, const MovingAiMap& map);
-
-}  // namespace sensorplan::cli
+}  // namespace sensorplan

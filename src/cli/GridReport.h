@@ -1,0 +1,24 @@
+#pragma once
+/// @file What `sensorplan grid` reads and prints around a grid run (sensorplan/search/GridRun.h):
+/// cells given as X,Y, the JSON document and the summary.
+#include <iosfwd>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "sensorplan/io/MovingAiMap.h"
+#include "sensorplan/search/GridRun.h"
+
+namespace sensorplan::cli {
+
+/// Parses "X,Y" (two integers, no spaces) given to @p option.
+/// @throws InputError naming the option and the value.
+GridCell parseCell(const std::string& text, const std::string& option);
+
+/// The JSON document of `sensorplan grid --json` (field names are a contract, see DESIGN.md).
+nlohmann::ordered_json toJson(const GridRunReport& report, const MovingAiMap& map);
+
+/// The short human-readable summary of `sensorplan grid` without --json.
+void printSummary(std::ostream& out, const GridRunReport& report, const MovingAiMap& map);
+
+}  // namespace sensorplan::cli

@@ -1,0 +1,156 @@
+#include "sensorplan/search/GridRun.h"
+
+#include <algorithm>
+
+#include "sensorplan/core/Error.h"
+#include "sensorplan/search/Agents.h"
+#include "sensorplan/search/Problem.h"
+#include "sensorplan/search/Sensor.h"
+
+namespace sensorplan {
+
+const std::vector<GridAlgorithm>& gridAlgorithms() {
+    static const std::vector<GridAlgorithm> all = {
+        GridAlgorithm::Osp,         GridAlgorithm::Pdfs,      GridAlgorithm::Dfs,
+        GridAlgorithm::CoverOsp,    GridAlgorithm::CoverPdfs, GridAlgorithm::CoverPdfsForget,
+        GridAlgorithm::CellClosing,
+    };
+    return all;
+}
+
+const char* toString(GridAlgorithm algorithm) {
+    switch (algorithm) {
+        case GridAlgorithm::Osp:
+            return "osp";
+        case GridAlgorithm::Pdfs:
+            return "pdfs";
+        case GridAlgorithm::Dfs:
+            return "dfs";
+        case GridAlgorithm::CoverOsp:
+            return "cover-osp";
+        case GridAlgorithm::CoverPdfs:
+            return "cover-pdfs";
+        case GridAlgorithm::CoverPdfsForget:
+            return "cover-pdfs-forget";
+        case GridAlgorithm::CellClosing:
+            return "cell-closing";
+    }
+    return "?";
+}
+
+const char* describe(GridAlgorithm algorithm) {
+    switch (algorithm) {
+        case GridAlgorithm::Osp:
+            return "find-goal, optimistic shortest path (thesis ch. 5.4)";
+        case GridAlgorithm::Pdfs:
+            return "find-goal, pruned depth-first search (ch. 5.5)";
+        case GridAlgorithm::Dfs:
+            return "find-goal, depth-first search without pruning (ch. 7.3 baseline)";
+        case GridAlgorithm::CoverOsp:
+            return "cover-goal: every cell a goal, OSP (ch. 7.4.5)";
+        case GridAlgorithm::CoverPdfs:
+            return "cover-goal, P-DFS";
+        case GridAlgorithm::CoverPdfsForget:
+            return "cover-goal, P-DFS forgetting its tree at each goal (fig. 7-21)";
+        case GridAlgorithm::CellClosing:
+            return "cell-closing coverage with unexplored-door counter (ch. 3.3)";
+    }
+    return "?";
+}
+
+bool isFindGoal(GridAlgorithm algorithm) {
+    return algorithm == GridAlgorithm::Osp || algorithm == GridAlgorithm::Pdfs || algorithm == GridAlgorithm::Dfs;
+}
+
+GridAlgorithm parseGridAlgorithm(const std::string& name) {
+    std::string names;
+    for (GridAlgorithm a : gridAlgorithms()) {
+        if (name == toString(a)) return a;
+        names += names.empty() ? "" : ", ";
+        names += toString(a);
+    }
+    throw InputError("--algorithm \"" + name + "\": unknown algorithm; expected one of " + names);
+}
+
+std::string toString(const GridCell& cell) {
+    return std::to_string(cell.x) + "," + std::to_string(cell.y);
+}
+
+void validate(const GridRunSpec& spec, const MovingAiMap& map) {
+    const GridGraph& grid = map.grid();
+    auto check = [&](const GridCell& c, const char* option) {
+        if (!grid.inside(c.x, c.y))
+            throw InputError(std::string(option) + " " + toString(c) + " is outside the map " + map.name() + " (" +
+                             std::to_string(grid.width()) + " x " + std::to_string(grid.height()) + ": x 0.." +
+                             std::to_string(grid.width() - 1) + ", y 0.." + std::to_string(grid.height() - 1) + ")");
+        if (grid.blocked(grid.id(c.x, c.y)))
+            throw InputError(std::string(option) + " " + toString(c) + " is on a blocked cell '" +
+                             std::string(1, map.cell(c.x, c.y)) + "' of the map " + map.name());
+    };
+    check(spec.start, "--start");
+    if (isFindGoal(spec.algorithm) && spec.goals.empty())
+        throw InputError(std::string("--algorithm ") + toString(spec.algorithm) +
+                         " is a find-goal algorithm and needs at least one --goal X,Y");
+    if (!isFindGoal(spec.algorithm) && !spec.goals.empty())
+        throw InputError("--goal " + toString(spec.goals.front()) + ": --algorithm " + toString(spec.algorithm) +
+                         " covers the map and takes no --goal");
+    for (std::size_t i = 0; i < spec.goals.size(); ++i) {
+        check(spec.goals[i], "--goal");
+        for (std::size_t j = 0; j < i; ++j)
+            if (spec.goals[j] == spec.goals[i])
+                throw InputError("--goal " + toString(spec.goals[i]) + " is given more than once");
+    }
+}
+
+GridRunReport runGrid(const MovingAiMap& map, const GridRunSpec& spec) {
+    validate(spec, map);
+    const GridGraph& grid = map.grid();
+    const VertexId start = grid.id(spec.start.x, spec.start.y);
+    GridSensor sensor(grid);
+    SearchOptions options;
+    options.marking = spec.marking;
+    options.logAttempts = spec.logMoves;
+
+    GridRunReport report;
+    report.spec = spec;
+    SearchResult& base = report.result;
+    auto findGoal = [&]() {
+        GoalSet goals;
+        for (const GridCell& c : spec.goals) goals.addGoal(grid.id(c.x, c.y));
+        return Problem::findGoal(start, std::move(goals));
+    };
+    switch (spec.algorithm) {
+        case GridAlgorithm::Osp:
+            base = runOsp(grid, sensor, findGoal(), options);
+            break;
+        case GridAlgorithm::Pdfs:
+            base = runPdfs(grid, sensor, findGoal(), options);
+            break;
+        case GridAlgorithm::Dfs:
+            base = runDfs(grid, sensor, findGoal(), options);
+            break;
+        case GridAlgorithm::CoverOsp:
+            base = runOsp(grid, sensor, Problem::coverGoal(grid, start), options);
+            break;
+        case GridAlgorithm::CoverPdfs:
+            base = runPdfs(grid, sensor, Problem::coverGoal(grid, start), options);
+            break;
+        case GridAlgorithm::CoverPdfsForget:
+            base = runSearch(Algorithm::PdfsForget, grid, sensor, Problem::coverGoal(grid, start), options);
+            break;
+        case GridAlgorithm::CellClosing: {
+            CellClosingOptions cc;
+            cc.preference = spec.preference;
+            cc.seed = spec.seed;
+            cc.logAttempts = spec.logMoves;
+            report.cellClosing = runCellClosing(grid, sensor, start, cc);
+            static_cast<RunRecord&>(report.result) = std::move(report.cellClosing);
+            break;
+        }
+    }
+    const std::vector<char> reachable = grid.reachableFrom(start);
+    report.reachable = static_cast<std::uint64_t>(std::count(reachable.begin(), reachable.end(), 1));
+    return report;
+}
+
+}  // namespace sensorplan
