@@ -15,7 +15,7 @@
 
 #include "Command.h"
 #include "DataPath.h"
-#include "GridRun.h"
+#include "GridReport.h"
 #include "SceneRun.h"
 #include "sensorplan/core/Error.h"
 #include "sensorplan/core/Text.h"
