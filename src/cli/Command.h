@@ -11,7 +11,8 @@ namespace sensorplan::cli {
 /// A subcommand (grid, demo, ...). add() declares the subcommand and its options on the
 /// top-level app; after a successful parse main calls run() on the one that was chosen.
 /// Bad values found in run() throw sensorplan::InputError naming the option and the value;
-/// main turns that into a message on stderr and exit code 2.
+/// main turns that into a message on stderr and exit code 2; any other exception is a bug
+/// (exit code 1, "internal error").
 class Command {
   public:
     virtual ~Command() = default;

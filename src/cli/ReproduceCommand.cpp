@@ -94,16 +94,11 @@ class ReproduceCommand : public Command {
         if (markdown_ && (json_ || csvOption_->count() > 0))
             throw InputError(std::string("--markdown and ") + (json_ ? "--json" : "--csv \"" + csv_ + "\"") +
                              ": choose one output");
-        for (const std::string& id : figures_)
-            if (!eval::findFigure(id)) {
-                std::string known;
-                for (const eval::FigureInfo& f : eval::figureCatalogue()) known += (known.empty() ? "" : ", ") + f.id;
-                throw InputError("--figure \"" + id + "\": unknown figure; known figures: " + known);
-            }
         ProgressBar bar;
         if (isatty(STDERR_FILENO))
             config.progress = [&bar](const std::string& f, std::size_t d, std::size_t t) { bar.update(f, d, t); };
 
+        // runFigures names an unknown --figure (InputError) before running anything.
         const std::vector<eval::FigureResult> results = eval::runFigures(figures_, config);
         const std::vector<eval::ResultRow> rows = eval::allRows(results);
         if (!plots_.empty()) {

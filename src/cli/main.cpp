@@ -1,9 +1,11 @@
 /// @file The sensorplan command-line tool: parses the command line and runs one subcommand.
-/// Every error a user can cause ends with a message on stderr and exit code 2.
+/// Every error a user can cause ends with a message on stderr and exit code 2; a bug ends with
+/// "internal error: ..." and exit code 1.
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <exception>
 #include <memory>
-#include <stdexcept>
+#include <new>
 #include <vector>
 
 #include "Command.h"
@@ -16,7 +18,8 @@
 
 namespace {
 
-constexpr int kUsageExit = 2;
+constexpr int kUsageExit = 2;     ///< the user's input is wrong (InputError, a bad command line)
+constexpr int kInternalExit = 1;  ///< a bug of ours, or the machine (out of memory)
 
 int runMain(int argc, char** argv) {
     using namespace sensorplan::cli;
@@ -58,12 +61,14 @@ int runMain(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    // A user's bad file, option or value is an InputError, thrown where the input is read: exit 2
+    // with its message. Anything else is a bug of ours (a broken precondition, a logic_error, a
+    // std::invalid_argument from inside the library): exit 1, never blamed on the input.
     try {
         return runMain(argc, argv);
     } catch (const sensorplan::InputError& e) {
         std::cerr << "sensorplan: error: " << e.what() << '\n';
-    } catch (const std::invalid_argument& e) {
-        std::cerr << "sensorplan: error: " << e.what() << '\n';
+        return kUsageExit;
     } catch (const std::bad_alloc&) {
         std::cerr << "sensorplan: error: out of memory\n";
     } catch (const std::exception& e) {
@@ -71,5 +76,5 @@ int main(int argc, char** argv) {
     } catch (...) {
         std::cerr << "sensorplan: internal error: unknown exception\n";
     }
-    return kUsageExit;
+    return kInternalExit;
 }
