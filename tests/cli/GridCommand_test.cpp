@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "cli/CliRunner.h"
+#include "common/CliRunner.h"
 #include "sensorplan/io/MovingAiMap.h"
 
 namespace {
@@ -207,7 +207,6 @@ void checkConsistent(const json& j, const MovingAiMap& map, bool findGoal, bool 
     }
     EXPECT_EQ(j["covered"].get<std::uint64_t>(), distinct.size());
     EXPECT_LE(j["covered"].get<std::uint64_t>(), j["reachable"].get<std::uint64_t>());
-    EXPECT_GE(j["plan_seconds"].get<double>(), 0.0);
     if (findGoal) {
         ASSERT_TRUE(j["reached"].is_boolean());
         EXPECT_FALSE(j["goals"].empty());
@@ -243,7 +242,14 @@ json runJson(const std::vector<std::string>& args) {
     EXPECT_EQ(r.exitCode, 0) << describe(args) << "\nstderr: " << r.err;
     EXPECT_TRUE(r.err.empty()) << r.err;
     try {
-        return json::parse(r.out);
+        json j = json::parse(r.out);
+        // Computation only, within the process's wall time (and not negative: cell closing's is
+        // not clamped).
+        if (j.contains("plan_seconds")) {
+            EXPECT_GE(j["plan_seconds"].get<double>(), 0.0) << describe(args);
+            EXPECT_LE(j["plan_seconds"].get<double>(), r.seconds) << describe(args);
+        }
+        return j;
     } catch (const json::exception& e) {
         ADD_FAILURE() << describe(args) << ": not JSON (" << e.what() << "): " << r.out.substr(0, 200);
         return json::object();
@@ -262,17 +268,17 @@ GTEST_TEST(CliGridRun, JsonHasEveryFieldWithTheRightValues) {
     EXPECT_EQ(j["reached"], true);
     EXPECT_GT(j["moves"].get<int>(), 0);
     EXPECT_GT(j["marks"].get<int>(), 0);
-    checkConsistent(j, room, true, true, "osp on room");
+    ASSERT_NO_FATAL_FAILURE(checkConsistent(j, room, true, true, "osp on room"));
 
     const json s = runJson(grid(kRoom, "pdfs", "1,1", {"--goal", "30,30", "--marking", "scratch", "--json"}));
     EXPECT_EQ(s["marking"], "scratch");
-    checkConsistent(s, room, true, false, "pdfs scratch on room");
+    ASSERT_NO_FATAL_FAILURE(checkConsistent(s, room, true, false, "pdfs scratch on room"));
 
     const json c = runJson(grid(kRoom, "cell-closing", "1,1", {"--preference", "random", "--seed", "9", "--json"}));
     EXPECT_EQ(c["preference"], "random");
     EXPECT_EQ(c["seed"], 9);
     EXPECT_TRUE(c["reached"].is_null());
-    checkConsistent(c, room, false, false, "cell-closing on room");
+    ASSERT_NO_FATAL_FAILURE(checkConsistent(c, room, false, false, "cell-closing on room"));
 }
 
 GTEST_TEST(CliGridRun, SummaryWithoutJson) {
@@ -308,7 +314,7 @@ GTEST_TEST(CliGridRun, EveryAlgorithmOnEveryBundledMapKind) {
             if (findGoal) more.insert(more.end(), {"--goal", goal});
             const json j = runJson(grid(path, a, start, more));
             if (j.empty()) continue;
-            checkConsistent(j, map, findGoal, true, std::string(a) + " on " + name);
+            ASSERT_NO_FATAL_FAILURE(checkConsistent(j, map, findGoal, true, std::string(a) + " on " + name));
             // A find-goal run ends either at the goal or with a proof that it cannot be reached;
             // the coverage algorithms visit every reachable cell on these maps.
             if (findGoal)
@@ -323,7 +329,7 @@ GTEST_TEST(CliGridRun, GoalSetEndsAtTheFirstGoalReached) {
     const MovingAiMap room = MovingAiMap::load(kRoom);
     // (2,1) is next to the start; (30,30) far away: reaching (2,1) must end the run after one move.
     const json j = runJson(grid(kRoom, "pdfs", "1,1", {"--goal", "30,30", "--goal", "2,1", "--json"}));
-    checkConsistent(j, room, true, false, "goal set");
+    ASSERT_NO_FATAL_FAILURE(checkConsistent(j, room, true, false, "goal set"));
     EXPECT_EQ(j["reached"], true);
     EXPECT_EQ(j["trajectory"].back(), json::array({2, 1}));
     EXPECT_EQ(j["moves"], 1);
@@ -335,7 +341,7 @@ GTEST_TEST(CliGridRun, UnreachableGoalIsProved) {
     const MovingAiMap map = MovingAiMap::load(path);
     for (const char* a : {"osp", "pdfs", "dfs"}) {
         const json j = runJson(grid(path, a, "0,0", {"--goal", "4,1", "--json"}));
-        checkConsistent(j, map, true, false, a);
+        ASSERT_NO_FATAL_FAILURE(checkConsistent(j, map, true, false, a));
         EXPECT_EQ(j["reached"], false) << a;
         EXPECT_EQ(j["unreachable"], true) << a;
         EXPECT_EQ(j["reachable"], 9) << a;
@@ -373,7 +379,7 @@ GTEST_TEST(CliGridRun, Large1000x1000MapOspAndPdfs) {
     for (const char* a : {"osp", "pdfs"}) {
         const json j = runJson(grid(path, a, "2,3", {"--goal", "996,997", "--json", "--log-moves"}));
         if (j.empty()) continue;
-        checkConsistent(j, map, true, true, std::string(a) + " on 1000 x 1000");
+        ASSERT_NO_FATAL_FAILURE(checkConsistent(j, map, true, true, std::string(a) + " on 1000 x 1000"));
         EXPECT_EQ(j["reached"], true) << a;
         EXPECT_GT(j["reachable"].get<int>(), 700000) << a;
     }

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/CliRunner.h"
+#include "common/CliRunner.h"
 
 namespace {
 

@@ -15,7 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/CliRunner.h"
+#include "common/CliRunner.h"
 #include "sensorplan/scene/Scene.h"
 
 namespace {

@@ -1,8 +1,10 @@
 #pragma once
-/// @file Runs the real sensorplan binary (SENSORPLAN_CLI) and captures its exit code, stdout and stderr.
+/// @file Runs the real sensorplan binary and captures its exit code, stdout and stderr: the one CLI
+/// runner of the tests. The binary is SENSORPLAN_CLI (the build's), or the environment variable of
+/// that name when set (to test an installed binary).
 #include <sys/wait.h>
-#include <unistd.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -10,27 +12,21 @@
 #include <string>
 #include <vector>
 
+#include "common/ScratchDir.h"
+
 namespace sensorplan::test {
 
 struct CliRun {
     int exitCode = -1;  ///< the process's exit status; 128 + signal number when it was killed
     std::string out;
     std::string err;
+    double seconds = 0.0;  ///< wall time of the whole run, shell included: bounds any time it reports
 };
 
-/// A scratch folder for this test program (one per process), removed at exit.
+/// A scratch folder for this test process (unique to it), removed at exit.
 inline const std::filesystem::path& cliScratch() {
-    static const std::filesystem::path dir = [] {
-        auto d = std::filesystem::temp_directory_path() / ("sensorplan-cli-test-" + std::to_string(::getpid()));
-        std::filesystem::create_directories(d);
-        std::atexit([] {
-            std::error_code ec;
-            std::filesystem::remove_all(
-                std::filesystem::temp_directory_path() / ("sensorplan-cli-test-" + std::to_string(::getpid())), ec);
-        });
-        return d;
-    }();
-    return dir;
+    static const sensorplan::testing::ScratchDir dir("cli-test");
+    return dir.path();
 }
 
 inline std::string shellQuote(const std::string& s) {
@@ -46,17 +42,28 @@ inline std::string readWhole(const std::filesystem::path& p) {
     return s.str();
 }
 
-/// Runs `SENSORPLAN_CLI args...` through the shell with stdin from /dev/null. @p envPrefix is put
-/// before the command verbatim (e.g. "SENSORPLAN_DATA=/x").
+inline std::string cliBinary() {
+    if (const char* env = std::getenv("SENSORPLAN_CLI")) return env;
+#ifdef SENSORPLAN_CLI
+    return SENSORPLAN_CLI;
+#else
+    return "sensorplan";
+#endif
+}
+
+/// Runs `sensorplan args...` through the shell (every argument quoted) with stdin from /dev/null.
+/// @p envPrefix is put before the command verbatim (e.g. "SENSORPLAN_DATA=/x").
 inline CliRun runCli(const std::vector<std::string>& args, const std::string& envPrefix = "") {
     static int counter = 0;
     const auto base = cliScratch() / ("run" + std::to_string(++counter));
     std::string cmd = envPrefix.empty() ? "" : envPrefix + " ";
-    cmd += shellQuote(SENSORPLAN_CLI);
+    cmd += shellQuote(cliBinary());
     for (const std::string& a : args) cmd += " " + shellQuote(a);
     cmd += " </dev/null >" + shellQuote(base.string() + ".out") + " 2>" + shellQuote(base.string() + ".err");
+    const auto t0 = std::chrono::steady_clock::now();
     const int status = std::system(cmd.c_str());
     CliRun r;
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (status != -1 && WIFEXITED(status)) r.exitCode = WEXITSTATUS(status);
     if (status != -1 && WIFSIGNALED(status)) r.exitCode = 128 + WTERMSIG(status);
     r.out = readWhole(base.string() + ".out");

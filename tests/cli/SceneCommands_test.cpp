@@ -3,51 +3,28 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-
-#include <sys/wait.h>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "common/CliRunner.h"
 #include "sensorplan/collision/CollisionWorld.h"
 #include "sensorplan/scene/Scene.h"
 
 namespace {
 
 using namespace sensorplan;
+using sensorplan::test::CliRun;
+using sensorplan::test::cliScratch;
+using sensorplan::test::runCli;
 namespace fs = std::filesystem;
 
 const std::string kData = SENSORPLAN_DATA_DIR;
 
-struct CliResult {
-    int exitCode = -1;
-    std::string out;
-    std::string err;
-};
-
-/// Runs the CLI with @p args (already shell-quoted where needed).
-CliResult runCli(const std::string& args) {
-    const fs::path errFile =
-        fs::temp_directory_path() / ("sensorplan_scene_cli_" + std::to_string(::getpid()) + ".err");
-    const std::string command = std::string("'") + SENSORPLAN_CLI + "' " + args + " 2>'" + errFile.string() + "'";
-    CliResult r;
-    FILE* pipe = ::popen(command.c_str(), "r");
-    if (!pipe) return r;
-    char buffer[4096];
-    std::size_t n;
-    while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
-    const int status = ::pclose(pipe);
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    std::ifstream in(errFile);
-    r.err.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    fs::remove(errFile);
-    return r;
-}
-
-nlohmann::json jsonOf(const CliResult& r) {
+nlohmann::json jsonOf(const CliRun& r) {
     EXPECT_EQ(r.exitCode, 0) << r.err;
     try {
         return nlohmann::json::parse(r.out);
@@ -61,11 +38,11 @@ std::string scenePath(const std::string& name) {
     return (fs::path(kData) / name).string();
 }
 
-GTEST_TEST(CoverCli, TwoLinkSceneCoversEveryReachableCellWithOspAndPdfs) {
+GTEST_TEST(CliCover, TwoLinkSceneCoversEveryReachableCellWithOspAndPdfs) {
     for (const char* planner : {"OSP", "PDFS", "PDFS-FORGET"}) {
         SCOPED_TRACE(planner);
         const nlohmann::json j =
-            jsonOf(runCli("cover --scene '" + scenePath("2link-boxes.yaml") + "' --planner " + planner + " --json"));
+            jsonOf(runCli({"cover", "--scene", scenePath("2link-boxes.yaml"), "--planner", planner, "--json"}));
         ASSERT_TRUE(j.contains("covered_cells")) << j.dump();
         EXPECT_EQ(j["planner"], planner);
         EXPECT_EQ(j["problem"], "cover-goal");
@@ -80,7 +57,7 @@ GTEST_TEST(CoverCli, TwoLinkSceneCoversEveryReachableCellWithOspAndPdfs) {
     }
 }
 
-GTEST_TEST(PlanCli, OspReachesTheGoalInEveryBundledSceneButTheUnreachableOne) {
+GTEST_TEST(CliPlan, OspReachesTheGoalInEveryBundledSceneButTheUnreachableOne) {
     // Every *.yaml in environments/: those with "unreachable" in the name must be proved unreachable.
     std::vector<std::string> scenes;
     for (const auto& entry : std::filesystem::directory_iterator(SENSORPLAN_DATA_DIR))
@@ -89,7 +66,7 @@ GTEST_TEST(PlanCli, OspReachesTheGoalInEveryBundledSceneButTheUnreachableOne) {
     ASSERT_GE(scenes.size(), 11u);
     for (const std::string& name : scenes) {
         SCOPED_TRACE(name);
-        const CliResult r = runCli("plan --scene '" + scenePath(name) + "' --planner OSP --json");
+        const CliRun r = runCli({"plan", "--scene", scenePath(name), "--planner", "OSP", "--json"});
         ASSERT_EQ(r.exitCode, 0) << r.err;  // proved unreachable is an answer too: exit 0
         const nlohmann::json j = jsonOf(r);
         const Scene scene = Scene::load(scenePath(name));
@@ -130,76 +107,76 @@ GTEST_TEST(PlanCli, OspReachesTheGoalInEveryBundledSceneButTheUnreachableOne) {
         } else {  // a free goal walled off: proved by exploring
             EXPECT_GT(j["failed_moves"].get<int>(), 0);
         }
-        EXPECT_GE(j["plan_seconds"].get<double>(), 0.0);
+        // Computation only is part of the solve's wall time, which is part of the process's.
+        EXPECT_LE(j["plan_seconds"].get<double>(), j["wall_seconds"].get<double>());
+        EXPECT_LE(j["wall_seconds"].get<double>(), r.seconds);
     }
 }
 
-GTEST_TEST(PlanCli, PdfsAndDfsAgreeWithOspOnReachability) {
+GTEST_TEST(CliPlan, PdfsAndDfsAgreeWithOspOnReachability) {
     for (const char* planner : {"pdfs", "Dfs"}) {  // case does not matter
         SCOPED_TRACE(planner);
         const nlohmann::json a =
-            jsonOf(runCli("plan --scene '" + scenePath("2link-boxes.yaml") + "' --planner " + planner + " --json"));
+            jsonOf(runCli({"plan", "--scene", scenePath("2link-boxes.yaml"), "--planner", planner, "--json"}));
         EXPECT_EQ(a["reached"], true);
-        const nlohmann::json b = jsonOf(
-            runCli("plan --scene '" + scenePath("2link-unreachable.yaml") + "' --planner " + planner + " --json"));
+        const nlohmann::json b =
+            jsonOf(runCli({"plan", "--scene", scenePath("2link-unreachable.yaml"), "--planner", planner, "--json"}));
         EXPECT_EQ(b["reached"], false);
         EXPECT_EQ(b["unreachable"], true);
     }
 }
 
-GTEST_TEST(PlanCli, TheSummaryWithoutJson) {
-    const CliResult r = runCli("plan --scene '" + scenePath("2link-unreachable.yaml") + "'");
+GTEST_TEST(CliPlan, TheSummaryWithoutJson) {
+    const CliRun r = runCli({"plan", "--scene", scenePath("2link-unreachable.yaml")});
     EXPECT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find("goal proved unreachable"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("motion checks"), std::string::npos) << r.out;
-    const CliResult c = runCli("cover --scene '" + scenePath("scara-buckets.yaml") + "'");
+    const CliRun c = runCli({"cover", "--scene", scenePath("scara-buckets.yaml")});
     EXPECT_EQ(c.exitCode, 0) << c.err;
     EXPECT_NE(c.out.find("reachable (oracle)"), std::string::npos) << c.out;
 }
 
-GTEST_TEST(SceneCli, BadInputExitsWithCodeTwoAndAMessage) {
-    const std::string scene = "'" + scenePath("2link-boxes.yaml") + "'";
+GTEST_TEST(CliScene, BadInputExitsWithCodeTwoAndAMessage) {
+    const std::string scene = scenePath("2link-boxes.yaml");
     // plan takes OMPL's planners too (step 3), so an unknown name lists both kinds.
-    CliResult r = runCli("plan --scene " + scene + " --planner RRTfoo");
+    CliRun r = runCli({"plan", "--scene", scene, "--planner", "RRTfoo"});
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_NE(r.err.find("\"RRTfoo\""), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("OSP, PDFS, DFS, RRT, RRTConnect"), std::string::npos) << r.err;
     EXPECT_TRUE(r.out.empty());
-    r = runCli("plan --scene " + scene + " --planner RRTConnect --json --time 5");
+    r = runCli({"plan", "--scene", scene, "--planner", "RRTConnect", "--json", "--time", "5"});
     EXPECT_EQ(r.exitCode, 0) << r.err;
     EXPECT_EQ(jsonOf(r)["reached"], true);
-    r = runCli("plan --scene " + scene + " --planner RRTConnect --time -1");
+    r = runCli({"plan", "--scene", scene, "--planner", "RRTConnect", "--time", "-1"});
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_NE(r.err.find("--time"), std::string::npos) << r.err;
 
-    r = runCli("cover --scene " + scene + " --planner DFS");
+    r = runCli({"cover", "--scene", scene, "--planner", "DFS"});
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_NE(r.err.find("OSP, PDFS, PDFS-FORGET"), std::string::npos) << r.err;
 
-    r = runCli("plan --scene " + scene + " --marking lazy");
+    r = runCli({"plan", "--scene", scene, "--marking", "lazy"});
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_NE(r.err.find("--marking \"lazy\""), std::string::npos) << r.err;
 
-    r = runCli("plan --scene /nonexistent/scene.yaml");
+    r = runCli({"plan", "--scene", "/nonexistent/scene.yaml"});
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_NE(r.err.find("/nonexistent/scene.yaml"), std::string::npos) << r.err;
 
-    r = runCli("plan");
+    r = runCli({"plan"});
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_NE(r.err.find("--scene"), std::string::npos) << r.err;
 
-    const fs::path bad =
-        fs::temp_directory_path() / ("sensorplan_scene_cli_bad_" + std::to_string(::getpid()) + ".yaml");
+    const fs::path bad = cliScratch() / "bad-scene.yaml";
     std::ofstream(bad) << "arm: {type: planar, links: [{length: -1, continuous: true}]}\n";
-    r = runCli("cover --scene '" + bad.string() + "' --json");
+    r = runCli({"cover", "--scene", bad.string(), "--json"});
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_NE(r.err.find(bad.string() + ":1: arm.links[0].length"), std::string::npos) << r.err;
     EXPECT_TRUE(r.out.empty());
-    fs::remove(bad);
 }
 
-GTEST_TEST(SceneCli, ABundledSceneCanBeNamedWithoutItsPath) {
-    const nlohmann::json j = jsonOf(runCli("plan --scene 2link-boxes --json"));
+GTEST_TEST(CliScene, ABundledSceneCanBeNamedWithoutItsPath) {
+    const nlohmann::json j = jsonOf(runCli({"plan", "--scene", "2link-boxes", "--json"}));
     EXPECT_EQ(j["name"], "2link-boxes");
     EXPECT_EQ(j["reached"], true);
 }
