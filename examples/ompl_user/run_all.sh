@@ -1,7 +1,9 @@
 #!/bin/sh
 # Runs the ompl_user programs built in BINDIR (default: the current directory) and exits non-zero
 # if any of them fails (every program still runs). Environment: OMPL_USER_CHAIN_ARGS, the
-# kinematic_chain arguments (default "3 10 5": runs, time limit for 3/5 links, for 7/10 links);
+# kinematic_chain arguments (default "3 10 1": runs, time limit in s for 3/5 links, for 7/10 links;
+# OSP and PDFS time out at 7 and 10 links whatever the limit: what the run shows is that their
+# claims stay valid, and 1 s shows it as well as 5);
 # OMPL_USER_WORKDIR, where point2d_maze writes its PPM (default: a temporary directory).
 #   examples/ompl_user/run_all.sh build-ompl-user
 set -u
@@ -35,7 +37,7 @@ run() {
 }
 run spaces_check
 # shellcheck disable=SC2086
-run kinematic_chain ${OMPL_USER_CHAIN_ARGS:-3 10 5}
+run kinematic_chain ${OMPL_USER_CHAIN_ARGS:-3 10 1}
 run point2d_maze - 4 "$WORK/maze.ppm"
 if [ $status -eq 0 ]; then echo "run_all: all programs passed"; else echo "run_all: FAILED"; fi
 exit $status

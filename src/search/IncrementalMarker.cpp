@@ -193,11 +193,23 @@ std::optional<MarkedNeighbor> IncrementalMarker::lowestNeighbor(VertexId v) {
 // ---------------------------------------------------------------------------------------------
 // CheckedMarker
 
-CheckedMarker::CheckedMarker(std::unique_ptr<Marker> inner)
-    : Marker(inner->knowledge(), inner->goals(), inner->policy()), inner_(std::move(inner)) {}
+CheckedMarker::CheckedMarker(std::unique_ptr<Marker> inner, std::uint64_t checkOneIn)
+    : Marker(inner->knowledge(), inner->goals(), inner->policy()),
+      inner_(std::move(inner)),
+      checkOneIn_(checkOneIn == 0 ? 1 : checkOneIn) {}
 
 std::optional<MarkedNeighbor> CheckedMarker::lowestNeighbor(VertexId v) {
     const auto got = inner_->lowestNeighbor(v);
+    if (checkOneIn_ > 1) {
+        // splitmix64 of the read's number: a fixed subset of about one read in checkOneIn_,
+        // spread without a stride a periodic error could slip between.
+        std::uint64_t z = reads_++ + 0x9E3779B97F4A7C15ull;
+        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+        if ((z ^ (z >> 31)) % checkOneIn_ != 0) return got;
+    } else {
+        ++reads_;
+    }
     ++checks_;
     const VertexMap<Mark> ref = referenceMarks(knowledge_, goals_, policy_);
     const std::optional<MarkedNeighbor> want = lowestMarked(v, ref, nbrs_);

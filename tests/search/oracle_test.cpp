@@ -61,12 +61,27 @@ void checkAttempts(const Case& c, const SearchResult& r) {
     for (VertexId v : distinct) ASSERT_TRUE(c.reach[v]);
 }
 
+/// Incremental marks are checked read by read against a from-scratch BFS of the same knowledge
+/// (CheckedMarker): one BFS per read, so a run costs O(V^2) and the larger grids would take most of
+/// the suite. Grids of up to kFullCheckVertices (the 5x5 and 10x10 ones) have every read checked;
+/// a larger grid a fixed pseudo-random subset of about one read in V / kFullCheckVertices (one in 4
+/// on 20x20, one in 9 on 30x30), i.e. about as many checked reads per run as a 10x10 grid gets
+/// (CheckedMarker's own tests show a sample catches a wrong read that recurs). The problems are the
+/// same, and every run still has all its attempts, its trajectory and its outcome checked against
+/// the true grid.
+constexpr std::uint64_t kFullCheckVertices = 100;
+
+std::uint64_t checkOneIn(const GridGraph& g) {
+    return g.idBound() <= kFullCheckVertices ? 1 : g.idBound() / kFullCheckVertices;
+}
+
 /// Stops a run that exceeds any sensible number of moves, so a non-terminating agent fails the
 /// test instead of hanging it.
-SearchOptions options(MarkingKind marking, std::uint64_t limit, std::uint64_t& steps) {
+SearchOptions options(MarkingKind marking, std::uint64_t limit, std::uint64_t& steps, std::uint64_t checkEvery = 1) {
     SearchOptions o;
     o.marking = marking;
-    o.checkMarks = marking == MarkingKind::Incremental;  // every mark read is compared to a fresh BFS
+    o.checkMarks = marking == MarkingKind::Incremental;  // mark reads are compared to a fresh BFS
+    o.checkMarksOneIn = checkEvery;
     o.logAttempts = true;
     o.shouldStop = [&steps, limit] { return ++steps > limit; };
     return o;
@@ -85,8 +100,8 @@ TEST_P(FindGoalOracle, ReachedExactlyWhenBfsReachesAndBoundsHold) {
             goals.addGoal(c.goal);
             std::uint64_t steps = 0;
             const auto r = runSearch(alg, c.grid, sensor, Problem::findGoal(c.start, goals),
-                                     options(marking, 100 * c.grid.idBound() + 100, steps));
-            checkAttempts(c, r);
+                                     options(marking, 100 * c.grid.idBound() + 100, steps, checkOneIn(c.grid)));
+            ASSERT_NO_FATAL_FAILURE(checkAttempts(c, r));
             const bool reachable = c.reach[c.goal];
             ASSERT_EQ(r.reached, reachable) << toString(alg) << " on case with start " << c.grid.describe(c.start);
             ASSERT_EQ(r.unreachable, !reachable);
@@ -119,8 +134,8 @@ TEST_P(CoverGoalOracle, VisitsExactlyTheReachableSet) {
             GridSensor sensor(c.grid);
             std::uint64_t steps = 0;
             const auto r = runSearch(alg, c.grid, sensor, Problem::coverGoal(c.grid, c.start),
-                                     options(marking, 100 * c.grid.idBound() + 100, steps));
-            checkAttempts(c, r);
+                                     options(marking, 100 * c.grid.idBound() + 100, steps, checkOneIn(c.grid)));
+            ASSERT_NO_FATAL_FAILURE(checkAttempts(c, r));
             ASSERT_EQ(r.covered, c.size.n) << toString(alg) << " covered " << r.covered << " of " << c.size.n;
             ASSERT_EQ(r.goalsReached, c.size.n - 1);
             ASSERT_EQ(r.unreachable, c.size.n < c.grid.idBound());
@@ -150,7 +165,7 @@ TEST(OspMarking, ScratchAndIncrementalGiveTheSameTrajectory) {
         std::uint64_t s1 = 0, s2 = 0;
         GridSensor a(c.grid), b(c.grid);
         const auto inc =
-            runOsp(c.grid, a, Problem::findGoal(c.start, goals), options(MarkingKind::Incremental, 1u << 30, s1));
+            runOsp(c.grid, a, Problem::findGoal(c.start, goals), options(MarkingKind::Incremental, 1u << 30, s1, checkOneIn(c.grid)));
         const auto scr =
             runOsp(c.grid, b, Problem::findGoal(c.start, goals), options(MarkingKind::Scratch, 1u << 30, s2));
         ASSERT_EQ(inc.trajectory, scr.trajectory);

@@ -28,8 +28,11 @@ struct SearchProgress {
 
 struct SearchOptions {
     MarkingKind marking = MarkingKind::Incremental;
-    /// Verify every mark read against a from-scratch BFS (tests); throws std::logic_error on a mismatch.
+    /// Verify mark reads against a from-scratch BFS (tests); throws std::logic_error on a mismatch.
     bool checkMarks = false;
+    /// With checkMarks: 1 checks every read, k > 1 a fixed pseudo-random subset of about one read
+    /// in k (CheckedMarker), for graphs too large to pay one BFS per read.
+    std::uint64_t checkMarksOneIn = 1;
     /// Keep the list of attempts (grid --log-moves).
     bool logAttempts = false;
     /// Polled between moves; returning true stops the search (result.stopped).

@@ -72,23 +72,29 @@ class IncrementalMarker : public Marker {
     std::vector<VertexId> nbrs2_;
 };
 
-/// Wraps a marker and verifies every answer it gives against a from-scratch BFS of the same
-/// knowledge: the mark read must equal the reference mark, and the chosen neighbour must be the
-/// first lowest one. Used by the tests ("checking mode"); slow by design.
+/// Wraps a marker and verifies its answers against a from-scratch BFS of the same knowledge: the
+/// mark read must equal the reference mark, and the chosen neighbour must be the first lowest one.
+/// Used by the tests ("checking mode"); slow by design (one BFS per checked read). With
+/// @p checkOneIn = 1 every read is checked; with k > 1 a deterministic pseudo-random subset of
+/// about one read in k (the same reads on every run of the same problem), so large graphs can be
+/// checked at a bounded cost.
 /// @throws std::logic_error on the first disagreement, naming the vertex and both marks.
 class CheckedMarker : public Marker {
   public:
-    explicit CheckedMarker(std::unique_ptr<Marker> inner);
+    explicit CheckedMarker(std::unique_ptr<Marker> inner, std::uint64_t checkOneIn = 1);
     void reset() override { inner_->reset(); }
     void onEdgeClosed(VertexId u, VertexId v) override { inner_->onEdgeClosed(u, v); }
     void onTreeEntered(VertexId v) override { inner_->onTreeEntered(v); }
     void onGoalsRetired(const std::vector<VertexId>& vertices) override { inner_->onGoalsRetired(vertices); }
     std::optional<MarkedNeighbor> lowestNeighbor(VertexId v) override;
-    std::uint64_t checks() const { return checks_; }
+    std::uint64_t checks() const { return checks_; }  ///< reads compared with the BFS
+    std::uint64_t reads() const { return reads_; }    ///< reads answered, checked or not
     std::uint64_t marksMade() const override { return inner_->marksMade(); }
 
   private:
     std::unique_ptr<Marker> inner_;
+    std::uint64_t checkOneIn_ = 1;
+    std::uint64_t reads_ = 0;
     std::uint64_t checks_ = 0;
     std::vector<VertexId> nbrs_;
 };
