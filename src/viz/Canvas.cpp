@@ -3,17 +3,16 @@
 #include <cairo-svg.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 
 #include "sensorplan/core/Error.h"
+#include "sensorplan/core/Text.h"
 
 namespace sensorplan::viz {
 
 ImageFormat imageFormatOf(const std::string& path) {
     const auto dot = path.find_last_of('.');
-    std::string ext = dot == std::string::npos ? "" : path.substr(dot);
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    const std::string ext = toLower(dot == std::string::npos ? "" : path.substr(dot));
     if (ext == ".png") return ImageFormat::Png;
     if (ext == ".svg") return ImageFormat::Svg;
     throw InputError("picture \"" + path + "\": unknown image format \"" + ext +
