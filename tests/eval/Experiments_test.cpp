@@ -7,6 +7,8 @@
 #include <fstream>
 #include <set>
 
+#include "common/ScratchDir.h"
+#include "common/ThesisTable.h"
 #include "sensorplan/core/Error.h"
 #include "sensorplan/eval/Experiments.h"
 #include "sensorplan/eval/Parallel.h"
@@ -74,10 +76,26 @@ TEST(Experiments, EveryFigureGivesCompleteRows) {
             if (r.info.id == id) return r.rows.front();
         return ResultRow{};
     };
-    EXPECT_EQ(headline("7-11").thesis, "5.23%");
-    EXPECT_EQ(headline("7-19").thesis, "15.49%");
-    EXPECT_EQ(headline("7-22").thesis, "5.87%");
-    EXPECT_EQ(headline("7-23").thesis, "14.3%");
+    // The thesis values the rows carry are those docs/RESULTS.md records (an independent copy):
+    // a plain value exactly (a row may add a gloss: "~1 (about the same)"), a range
+    // ("~20x -> ~200x") as one of its ends.
+    const auto thesis = testing::thesisTable();
+    std::size_t compared = 0;
+    for (const FigureResult& r : results) {
+        const std::string& value = r.rows.front().thesis;
+        if (value.empty()) continue;
+        ASSERT_TRUE(thesis.count(r.info.id)) << r.info.id << " (thesis " << value << ") is not in docs/RESULTS.md";
+        const std::string& documented = thesis.at(r.info.id);
+        if (documented.find(' ') == std::string::npos) {
+            EXPECT_TRUE(value == documented || value.rfind(documented + " (", 0) == 0)
+                << r.info.id << ": " << value << " vs " << documented;
+        } else {
+            EXPECT_NE(documented.find(value), std::string::npos) << r.info.id << ": " << value << " vs " << documented;
+        }
+        ++compared;
+    }
+    EXPECT_GE(compared, 10u);
+    for (const char* id : {"7-11", "7-19", "7-22", "7-23"}) EXPECT_FALSE(headline(id).thesis.empty()) << id;
     EXPECT_EQ(headline("7-11").unit, "%");
     EXPECT_NE(headline("7-11").definition.find("failed attempts"), std::string::npos);
     EXPECT_NE(headline("7-11").definition.find("reachable"), std::string::npos);
@@ -129,13 +147,17 @@ TEST(Experiments, MarkingRowsAreConsistent) {
             EXPECT_GE(row.measured, 1.0) << row.quantity << ": incremental marking never marks more";
         }
     }
-    EXPECT_EQ(r[0].rows.front().thesis, "~20x");
+    // Its thesis values (~20x at 100 vertices, ~200x at 3600) are the ends of docs/RESULTS.md's range.
+    const auto thesis = testing::thesisTable();
+    ASSERT_TRUE(thesis.count("7-1"));
+    EXPECT_FALSE(r[0].rows.front().thesis.empty());
+    for (const ResultRow& row : r[0].rows)
+        if (!row.thesis.empty()) EXPECT_NE(thesis.at("7-1").find(row.thesis), std::string::npos) << row.quantity;
 }
 
 TEST(Experiments, PicturesDraw) {
     const std::vector<FigureResult> r = runFigures({"7-11", "7-17", "7-6"}, small(5));
-    const auto dir = std::filesystem::temp_directory_path() / "sensorplan_eval_pictures";
-    std::filesystem::create_directories(dir);
+    const testing::ScratchDir dir("eval-pictures");
     std::set<std::string> names;
     for (const FigureResult& f : r)
         for (const FigurePicture& p : f.pictures) {
@@ -150,7 +172,6 @@ TEST(Experiments, PicturesDraw) {
     EXPECT_TRUE(names.count("fig7-11"));
     EXPECT_TRUE(names.count("fig7-17"));
     EXPECT_TRUE(names.count("fig7-17-scatter"));
-    std::filesystem::remove_all(dir);
 }
 
 TEST(ParallelFor, RunsEveryIndexOnceAndRethrows) {

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/ScratchDir.h"
 #include "sensorplan/core/Error.h"
 #include "sensorplan/eval/Report.h"
 
@@ -74,13 +75,13 @@ TEST(Report, TableShowsThesisBesideMeasured) {
 }
 
 TEST(Report, UnwritableTargetsNameThePath) {
-    const auto tmp = std::filesystem::temp_directory_path() / "sensorplan_report_test_file";
+    const testing::ScratchDir dir("report-test");
+    const auto tmp = dir / "file";
     { std::ofstream(tmp) << "x"; }
     const std::string underFile = (tmp / "sub").string();
     EXPECT_NE(inputError([&] { writePictures(sample(), underFile); }).find(underFile), std::string::npos);
     EXPECT_NE(inputError([&] { saveCsv(underFile + "/rows.csv", allRows(sample())); }).find(underFile),
               std::string::npos);
-    std::filesystem::remove(tmp);
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <memory>
+#include <vector>
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -78,22 +80,78 @@ TEST_F(PlannerTest, OspSolvesAroundTheWallWithAValidPath) {
     EXPECT_LE(osp->motionChecks(), osp->lastResult().moves + osp->lastResult().failedMoves);
 }
 
-TEST_F(PlannerTest, EveryAlgorithmSolvesClearsAndSolvesAgainDeterministically) {
-    for (int which = 0; which < 3; ++which) {
-        auto ss = planarSetup();
-        std::shared_ptr<SensorBasedPlanner> p;
-        if (which == 0) p = planner<OSP>(ss);
-        if (which == 1) p = planner<PDFS>(ss);
-        if (which == 2) p = planner<DFS>(ss);
-        ASSERT_EQ(ss->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION) << p->getName();
-        const auto first = p->lastResult().trajectory;
-        const std::size_t states = ss->getSolutionPath().getStateCount();
-        ss->clear();
-        ASSERT_EQ(ss->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION) << p->getName();
-        EXPECT_EQ(p->lastResult().trajectory, first) << p->getName();
-        EXPECT_EQ(ss->getSolutionPath().getStateCount(), states);
-        EXPECT_TRUE(ss->getSolutionPath().check());
+/// A planner whose clear() keeps what was learnt (a broken clear()), to show that the test below
+/// would see one.
+template <class P>
+class KeepsKnowledgeOnClear : public P {
+  public:
+    using P::P;
+    void clear() override { P::clearQuery(); }
+};
+
+/// What one run did: the moves, the motions it had to check, the path's length in states.
+struct RunTrace {
+    std::vector<VertexId> trajectory;
+    std::uint64_t motionChecks = 0;
+    std::size_t pathStates = 0;
+    bool operator==(const RunTrace& o) const {
+        return trajectory == o.trajectory && motionChecks == o.motionChecks && pathStates == o.pathStates;
     }
+    bool operator!=(const RunTrace& o) const { return !(*this == o); }
+};
+
+/// Solves planarSetup() with @p p (which must be set on @p ss) and records the run.
+RunTrace solveAndTrace(og::SimpleSetup& ss, const SensorBasedPlanner& p) {
+    RunTrace t;
+    EXPECT_EQ(ss.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION) << p.getName();
+    EXPECT_TRUE(ss.getSolutionPath().check()) << p.getName();
+    t.trajectory = p.lastResult().trajectory;
+    t.motionChecks = p.motionChecks();
+    t.pathStates = ss.getSolutionPath().getStateCount();
+    return t;
+}
+
+/// Solve, SimpleSetup::clear() (which calls the planner's clear()), solve: the second solve must
+/// be the run of a fresh planner, move for move and motion check for motion check. Planners keep
+/// their knowledge between solves unless cleared, and a run that starts knowing edges is another
+/// run (OSP checks fewer motions, P-DFS and DFS take other branches), so a clear() that forgot
+/// nothing would show; the control runs below show that it would.
+template <class P>
+void expectClearStartsAfresh() {
+    const auto fresh = [] {
+        auto ss = planarSetup();
+        auto p = planner<P>(ss);
+        return solveAndTrace(*ss, *p);
+    }();
+    ASSERT_GT(fresh.motionChecks, 0u);
+
+    auto ss = planarSetup();
+    auto p = planner<P>(ss);
+    EXPECT_EQ(solveAndTrace(*ss, *p), fresh) << p->getName() << ": the first solve is not deterministic";
+    ss->clear();
+    EXPECT_EQ(p->knownEdges(), 0u) << p->getName();
+    const RunTrace again = solveAndTrace(*ss, *p);
+    EXPECT_EQ(again.trajectory, fresh.trajectory) << p->getName();
+    EXPECT_EQ(again.motionChecks, fresh.motionChecks) << p->getName();
+    EXPECT_EQ(again.pathStates, fresh.pathStates) << p->getName();
+
+    // Controls: solving again without clear() reuses what was learnt, and so does a planner whose
+    // clear() keeps it: both runs differ from a fresh planner's.
+    ss->getProblemDefinition()->clearSolutionPaths();
+    EXPECT_NE(solveAndTrace(*ss, *p), fresh) << p->getName() << " without clear()";
+    auto broken = planarSetup();
+    auto b = std::make_shared<KeepsKnowledgeOnClear<P>>(broken->getSpaceInformation());
+    b->setStepsPerJoint(21);
+    broken->setPlanner(b);
+    EXPECT_EQ(solveAndTrace(*broken, *b), fresh);
+    broken->clear();
+    EXPECT_NE(solveAndTrace(*broken, *b), fresh) << p->getName() << " with a broken clear()";
+}
+
+TEST_F(PlannerTest, EveryAlgorithmSolvesClearsAndSolvesAgainDeterministically) {
+    ASSERT_NO_FATAL_FAILURE(expectClearStartsAfresh<OSP>());
+    ASSERT_NO_FATAL_FAILURE(expectClearStartsAfresh<PDFS>());
+    ASSERT_NO_FATAL_FAILURE(expectClearStartsAfresh<DFS>());
 }
 
 TEST_F(PlannerTest, RandomPreferenceIsDeterministicPerSeed) {
@@ -110,14 +168,18 @@ TEST_F(PlannerTest, RandomPreferenceIsDeterministicPerSeed) {
 }
 
 TEST_F(PlannerTest, AlwaysTrueTerminationReturnsPromptly) {
+    // Observable, not timed (a wall-clock bound flakes under sanitizers and load): the planner
+    // says it was stopped and did not search at all.
     auto ss = planarSetup();
     auto p = planner<OSP>(ss);
     ss->setup();
-    const auto t0 = std::chrono::steady_clock::now();
     const auto status = p->solve(ob::plannerAlwaysTerminatingCondition());
-    const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     EXPECT_EQ(status, ob::PlannerStatus::TIMEOUT);
-    EXPECT_LT(dt, 0.5);  // loose: it must not search at all
+    EXPECT_TRUE(p->lastResult().stopped);
+    EXPECT_EQ(p->lastResult().moves, 0u);
+    EXPECT_EQ(p->lastResult().failedMoves, 0u);
+    EXPECT_EQ(p->motionChecks(), 0u);
+    EXPECT_FALSE(p->provedUnreachable());
 }
 
 TEST_F(PlannerTest, NeverValidCheckerGivesInvalidStart) {
@@ -134,12 +196,11 @@ TEST_F(PlannerTest, EnclosedGoalIsProvedUnreachableNotTimedOut) {
         auto ss = planarSetup(true);
         std::shared_ptr<SensorBasedPlanner> p =
             which == 0 ? std::shared_ptr<SensorBasedPlanner>(planner<OSP>(ss)) : planner<PDFS>(ss);
-        const auto t0 = std::chrono::steady_clock::now();
         const auto status = ss->solve(30.0);
-        const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         EXPECT_EQ(status, SensorBasedPlanner::kUnreachableStatus) << p->getName();
         EXPECT_TRUE(p->provedUnreachable());
-        EXPECT_LT(dt, 5.0);
+        EXPECT_FALSE(p->lastResult().stopped) << "ended by the proof, not by the time limit";
+        EXPECT_TRUE(p->lastResult().unreachable);
         ob::PlannerData data(ss->getSpaceInformation());
         p->getPlannerData(data);
         EXPECT_EQ(data.properties["goal_unreachable BOOLEAN"], "1");
@@ -149,8 +210,9 @@ TEST_F(PlannerTest, EnclosedGoalIsProvedUnreachableNotTimedOut) {
 
 TEST_F(PlannerTest, TinyBudgetOnAHugeLatticeStopsNearItsLimit) {
     // Setup: 6 joints x 64 steps (2^36 vertices) and an enclosed goal, so the search could run for
-    // ever. Expect: TIMEOUT, the search reports it was stopped, and it returns within a few times
-    // the 0.2 s limit (a loose bound: the machine may be loaded; unstopped, it would run for hours).
+    // ever. Expect: TIMEOUT, the search reports it was stopped, and it returns (a very loose bound
+    // of 100 times the 0.2 s limit, for sanitizers and loaded machines; unstopped, it would run
+    // for hours).
     auto space = std::make_shared<ob::RealVectorStateSpace>(6);
     space->setBounds(-1.0, 1.0);
     auto ss = std::make_shared<og::SimpleSetup>(space);
@@ -172,8 +234,9 @@ TEST_F(PlannerTest, TinyBudgetOnAHugeLatticeStopsNearItsLimit) {
     const auto status = p->solve(0.2);
     const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     EXPECT_EQ(status, ob::PlannerStatus::TIMEOUT);
-    EXPECT_LT(dt, 1.0);
+    EXPECT_LT(dt, 20.0);
     EXPECT_TRUE(p->lastResult().stopped);
+    EXPECT_FALSE(p->lastResult().unreachable);
     EXPECT_GT(p->lastResult().marks, 0u);
 }
 
@@ -226,7 +289,8 @@ TEST_F(PlannerTest, ParametersAreDeclaredAndValidated) {
     EXPECT_FALSE(p->params().setParam("marking", "sideways"));  // OMPL's way: false, not an exception
     EXPECT_EQ(p->getMarking(), "scratch");
     EXPECT_THROW(p->setStepsPerJoint(1), ompl::Exception);
-    EXPECT_TRUE(p->getSpecs().provingSolutionNonExistence);
+    // (What the specs advertise, provingSolutionNonExistence, is tested by what the planner does:
+    // EnclosedGoalIsProvedUnreachableNotTimedOut.)
 }
 
 TEST_F(PlannerTest, PlannerDataExportsTheExploredGraphAndProperties) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "common/ScratchDir.h"
 #include "sensorplan/collision/CollisionWorld.h"
 #include "sensorplan/scene/ArmSensor.h"
 #include "sensorplan/scene/Scene.h"
@@ -170,8 +171,7 @@ GTEST_TEST(SceneProblems, FindGoalHasOneGroupAndCoverGoalOnePerMappedCell) {
 GTEST_TEST(SceneProblems, ScaraBaseYawTurnsTheSheetsWithIt) {
     // A SCARA whose base is turned by 90 degrees: theta1 = 0 then points along world +y. The sheet
     // graph works in world angles; configuration() must give the arm's own joint values back.
-    const fs::path dir = fs::temp_directory_path() / "sensorplan_scene_load_test";
-    fs::create_directories(dir);
+    const sensorplan::testing::ScratchDir dir("scene-load");
     const fs::path file = dir / "yawed-scara.yaml";
     std::ofstream(file) << R"(
 arm:
@@ -200,7 +200,6 @@ goal: {point: [0.05, 0.35]}
     // 0.4 cos 1 = 0.216 m north of the base.
     for (VertexId v : all)
         EXPECT_GT(scene.chain().linkFrames(scene.configuration(v))[1].translation().y(), -0.2 + 0.216);
-    fs::remove_all(dir);
 }
 
 GTEST_TEST(ArmSensor, AMotionThroughAnObstacleFailsBothWaysAndIsCounted) {

@@ -3,8 +3,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
 
+#include "common/ScratchDir.h"
 #include "sensorplan/core/Error.h"
 #include "sensorplan/scene/Scene.h"
 
@@ -34,12 +36,10 @@ goal: {point: [-3.5, 6.5]}
 class SceneValidation : public ::testing::Test {
   protected:
     void SetUp() override {
-        dir_ =
-            fs::temp_directory_path() / ("sensorplan_scene_validation_" +
-                                         std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-        fs::create_directories(dir_);
+        scratch_ = std::make_unique<sensorplan::testing::ScratchDir>("scene-validation");
+        dir_ = scratch_->path();
     }
-    void TearDown() override { fs::remove_all(dir_); }
+    void TearDown() override { scratch_.reset(); }
 
     /// @p text (default: kBase) with the first @p from replaced by @p to (which must occur).
     static std::string edited(const std::string& from, const std::string& to, std::string text = kBase) {
@@ -69,6 +69,7 @@ class SceneValidation : public ::testing::Test {
         return "";
     }
 
+    std::unique_ptr<sensorplan::testing::ScratchDir> scratch_;  // unique to the process and test
     fs::path dir_;
 };
 

@@ -7,6 +7,7 @@
 #include "common/GridFixtures.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdint>
 #include <cstdlib>
 #include <iostream>
@@ -106,7 +107,9 @@ CellClosingResult checkedRun(const GridGraph& g, VertexId start, CellClosingOpti
                 if (view.closed(v) && view.visits(v) == 0) ++closedUnvisited;
         };
     GridSensor sensor(g);
+    const auto t0 = std::chrono::steady_clock::now();
     CellClosingResult r = runCellClosing(g, sensor, start, options);
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
     const std::vector<char> reach = reachable(g, start);
     EXPECT_EQ(r.attempts.size(), r.moves + r.failedMoves);
@@ -130,7 +133,9 @@ CellClosingResult checkedRun(const GridGraph& g, VertexId start, CellClosingOpti
     EXPECT_EQ(r.covered, visited.size());
     for (VertexId v : visited) EXPECT_TRUE(reach[v]) << g.describe(v) << " visited but not reachable";
     EXPECT_LE(r.closedCells, r.covered);
+    // Computation only (sensing excluded, not clamped): within the run's own wall time.
     EXPECT_GE(r.planSeconds, 0.0);
+    EXPECT_LE(r.planSeconds, elapsed);
     // The counter is checked before anything else, so it is zero exactly when the run says so.
     EXPECT_EQ(r.unexploredDoors == 0, r.stop == CellClosingStop::DoorsExhausted);
     EXPECT_GE(r.unexploredDoors, 0);

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "common/ScratchDir.h"
 #include "sensorplan/core/Error.h"
 #include "sensorplan/eval/ArmPicture.h"
 #include "sensorplan/eval/DiscWorld.h"
@@ -19,10 +20,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path tempDir() {
-    const fs::path dir = fs::temp_directory_path() / "sensorplan_viz_test";
-    fs::create_directories(dir);
-    return dir;
+/// This process's scratch folder (removed at exit).
+const fs::path& tempDir() {
+    static const sensorplan::testing::ScratchDir dir("viz-test");
+    return dir.path();
 }
 
 std::string readFile(const fs::path& path) {
