@@ -2,6 +2,7 @@
 
 #include "Values.h"
 
+#include "sensorplan/core/Angles.h"
 #include "sensorplan/core/Error.h"
 
 #include <fcl/geometry/shape/box.h>
@@ -17,17 +18,9 @@ namespace sensorplan {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kTwoPi = 2.0 * kPi;
-
 using collision_detail::number;
 using collision_detail::positive;
 using collision_detail::vectorText;
-
-/// Brings an angle into [-pi, pi).
-double wrapAngle(double x) {
-    return x - kTwoPi * std::floor((x + kPi) / kTwoPi);
-}
 
 /// Tight world AABB of a geometry's local AABB under tf (centre moved, half extents through |R|).
 fcl::AABBd worldBox(const fcl::CollisionGeometryd& geometry, const Eigen::Isometry3d& tf) {

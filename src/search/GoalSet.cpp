@@ -3,8 +3,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "sensorplan/search/Problem.h"
-
 namespace sensorplan {
 
 std::size_t GoalSet::addGroup(const std::vector<VertexId>& vertices) {
@@ -49,37 +47,6 @@ std::vector<VertexId> GoalSet::activeGoals() const {
     for (std::size_t g = 0; g < groups_.size(); ++g)
         if (active_[g]) out.insert(out.end(), groups_[g].begin(), groups_[g].end());
     return out;
-}
-
-Problem Problem::findGoal(VertexId start, GoalSet goals) {
-    Problem p;
-    p.kind = ProblemKind::FindGoal;
-    p.start = start;
-    p.goals = std::move(goals);
-    return p;
-}
-
-Problem Problem::coverGoal(const Graph& graph, VertexId start) {
-    if (!graph.vertexCount()) throw std::invalid_argument("Problem::coverGoal: the graph cannot be enumerated");
-    std::vector<VertexId> all;
-    graph.vertices(all);
-    GoalSet goals;
-    for (VertexId v : all)
-        if (v != start) goals.addGoal(v);
-    Problem p;
-    p.kind = ProblemKind::CoverGoal;
-    p.start = start;
-    p.goals = std::move(goals);
-    return p;
-}
-
-Problem Problem::coverGoal(VertexId start, GoalSet groups) {
-    Problem p;
-    p.kind = ProblemKind::CoverGoal;
-    p.start = start;
-    p.goals = std::move(groups);
-    p.goals.retire(start);
-    return p;
 }
 
 }  // namespace sensorplan
