@@ -287,9 +287,9 @@ GTEST_TEST(CollisionWorld, MeshBoxMatchesPrimitiveBoxInEveryFormat) {
     const Eigen::Isometry3d pose = at(0.1, -0.2, 0.05, Eigen::Vector3d(0.3, -1, 2), 0.9);
     for (const std::string format : {".stl", "_binary.stl", ".obj", ".ply", ".dae"}) {
         SCOPED_TRACE("box" + format);
-        compareOverGrid(
+        ASSERT_NO_FATAL_FAILURE(compareOverGrid(
             "box" + format, [&](CollisionWorld& w) { w.addBox(Eigen::Vector3d(1.0, 0.6, 0.4), pose); }, pose,
-            standardProbes());
+            standardProbes()));
     }
 }
 
@@ -298,8 +298,8 @@ GTEST_TEST(CollisionWorld, MeshCylinderMatchesPrimitiveCylinderInEveryFormat) {
     const Eigen::Isometry3d pose = at(-0.1, 0.05, 0.2, Eigen::Vector3d(1, 1, 0), 0.6);
     for (const std::string format : {".stl", "_binary.stl", ".obj", ".ply", ".dae"}) {
         SCOPED_TRACE("cylinder" + format);
-        compareOverGrid(
-            "cylinder" + format, [&](CollisionWorld& w) { w.addCylinder(0.3, 0.8, pose); }, pose, standardProbes());
+        ASSERT_NO_FATAL_FAILURE(compareOverGrid(
+            "cylinder" + format, [&](CollisionWorld& w) { w.addCylinder(0.3, 0.8, pose); }, pose, standardProbes()));
     }
 }
 
