@@ -9,8 +9,10 @@
 
 namespace sensorplan::viz {
 
-void drawSheetExploration(const SheetGraph& graph, const SearchResult& result, const SheetPictureOptions& options,
-                          const std::string& path) {
+namespace {
+
+void checkInputs(const SheetGraph& graph, const SearchResult& result, const SheetPictureOptions& options,
+                 const std::string& path) {
     imageFormatOf(path);
     if (graph.arm().dof() != 2 || graph.sheetCount() != 2)
         throw std::invalid_argument("drawSheetExploration: the graph is not a 2-link arm's sheet graph (" +
@@ -21,54 +23,89 @@ void drawSheetExploration(const SheetGraph& graph, const SearchResult& result, c
         if (!graph.isVertex(v))
             throw std::invalid_argument("drawSheetExploration: trajectory vertex " + std::to_string(v) +
                                         " is not a vertex of the sheet graph");
-    const TaskGrid& grid = graph.grid();
-    if (options.goalCell && *options.goalCell >= grid.cellCount())
+    if (options.goalCell && *options.goalCell >= graph.grid().cellCount())
         throw std::invalid_argument("drawSheetExploration: goal cell " + std::to_string(*options.goalCell) +
                                     " is not a cell of the task grid");
+}
 
-    const int W = grid.width(), H = grid.height();
-    const double cs = options.cellSize, gap = 34, margin = 18;
-    const double titleH = options.title.empty() ? 0 : 30, headH = 22, legendH = 46, captionH = 24;
-    const double panelW = W * cs, panelH = H * cs;
-    const double titleW = options.title.empty() ? 0.0 : Canvas::measureText(options.title, 15, true) + 2 * margin;
-    const int width = static_cast<int>(std::ceil(std::max({2 * margin + 3 * panelW + 2 * gap, 760.0, titleW})));
-    const int height = static_cast<int>(std::ceil(titleH + headH + panelH + legendH + captionH + margin));
-    Canvas canvas(path, width, height);
+/// Where things go: three panels (task space, elbow-up sheet, elbow-down sheet) side by side.
+/// Cell (x, y) is drawn with the task y axis pointing up.
+struct Layout {
+    const TaskGrid& grid;
+    double cs, margin = 18, gap = 34, titleH, headH = 22, legendH = 46, captionH = 24;
+    int W, H;
+    double panelW, panelH;
+    int width = 0, height = 0;
+    double top = 0, panelX[3] = {0, 0, 0};
+
+    Layout(const TaskGrid& g, const SheetPictureOptions& options)
+        : grid(g),
+          cs(options.cellSize),
+          titleH(options.title.empty() ? 0 : 30),
+          W(g.width()),
+          H(g.height()),
+          panelW(W * cs),
+          panelH(H * cs) {
+        const double titleW = options.title.empty() ? 0.0 : Canvas::measureText(options.title, 15, true) + 2 * margin;
+        width = static_cast<int>(std::ceil(std::max({2 * margin + 3 * panelW + 2 * gap, 760.0, titleW})));
+        height = static_cast<int>(std::ceil(titleH + headH + panelH + legendH + captionH + margin));
+        top = titleH + headH;
+        const double left = (width - (3 * panelW + 2 * gap)) / 2.0;
+        panelX[0] = left;
+        panelX[1] = left + panelW + gap;
+        panelX[2] = left + 2 * (panelW + gap);
+    }
+    double cellX(int panel, std::size_t c) const { return panelX[panel] + grid.x(c) * cs; }
+    double cellY(std::size_t c) const { return top + (H - 1 - grid.y(c)) * cs; }
+    double centreX(int panel, std::size_t c) const { return cellX(panel, c) + cs / 2; }
+    double centreY(std::size_t c) const { return cellY(c) + cs / 2; }
+    double taskX(double x) const { return panelX[0] + (x - grid.origin().x()) / grid.cellSize() * cs; }
+    double taskY(double y) const { return top + panelH - (y - grid.origin().y()) / grid.cellSize() * cs; }
+};
+
+/// The sheet panel (1 or 2) of vertex @p v.
+int panelOf(const SheetGraph& graph, VertexId v) {
+    return graph.elbow(v) == Elbow::Up ? 1 : 2;
+}
+
+/// Visits per vertex and per task cell, and the most visits of a cell (at least 1).
+struct Visits {
+    std::vector<std::uint32_t> vertex, cell;
+    std::uint32_t most = 1;
+};
+
+Visits countVisits(const SheetGraph& graph, const SearchResult& result) {
+    Visits v{std::vector<std::uint32_t>(static_cast<std::size_t>(graph.idBound()), 0),
+             std::vector<std::uint32_t>(graph.grid().cellCount(), 0), 1};
+    for (VertexId x : result.trajectory) {
+        ++v.vertex[x];
+        ++v.cell[graph.cell(x)];
+    }
+    for (std::uint32_t c : v.cell) v.most = std::max(v.most, c);
+    return v;
+}
+
+void drawHeader(Canvas& canvas, const Layout& l, const SheetPictureOptions& options) {
     canvas.fillBackground(palette::kBackground);
     if (!options.title.empty())
-        canvas.text(width / 2.0, 10, options.title, 15, palette::kText, HAlign::Center, VAlign::Top, true);
-
-    const double top = titleH + headH;
-    const double left = (width - (3 * panelW + 2 * gap)) / 2.0;
-    const double panelX[3] = {left, left + panelW + gap, left + 2 * (panelW + gap)};
+        canvas.text(l.width / 2.0, 10, options.title, 15, palette::kText, HAlign::Center, VAlign::Top, true);
     const char* heads[3] = {"task space", "elbow-up sheet", "elbow-down sheet"};
     for (int k = 0; k < 3; ++k)
-        canvas.text(panelX[k] + panelW / 2, top - 6, heads[k], 12, palette::kText, HAlign::Center, VAlign::Bottom,
-                    true);
+        canvas.text(l.panelX[k] + l.panelW / 2, l.top - 6, heads[k], 12, palette::kText, HAlign::Center,
+                    VAlign::Bottom, true);
+}
 
-    // Cell (x, y) is drawn with the task y axis pointing up.
-    const auto cellX = [&](int panel, std::size_t c) { return panelX[panel] + grid.x(c) * cs; };
-    const auto cellY = [&](std::size_t c) { return top + (H - 1 - grid.y(c)) * cs; };
-    const auto centreX = [&](int panel, std::size_t c) { return cellX(panel, c) + cs / 2; };
-    const auto centreY = [&](std::size_t c) { return cellY(c) + cs / 2; };
-    const auto taskX = [&](double x) { return panelX[0] + (x - grid.origin().x()) / grid.cellSize() * cs; };
-    const auto taskY = [&](double y) { return top + panelH - (y - grid.origin().y()) / grid.cellSize() * cs; };
-
-    std::vector<std::uint32_t> visits(static_cast<std::size_t>(graph.idBound()), 0), cellVisits(grid.cellCount(), 0);
-    for (VertexId v : result.trajectory) {
-        ++visits[v];
-        ++cellVisits[graph.cell(v)];
-    }
-    std::uint32_t most = 1;
-    for (std::uint32_t c : cellVisits) most = std::max(most, c);
-
-    // Panel cells.
-    for (std::size_t c = 0; c < grid.cellCount(); ++c) {
+/// Task cells (no IK solution, visited, free) and sheet vertices (missing, in collision, visited,
+/// free), then the grid lines of all three panels.
+void drawCells(Canvas& canvas, const Layout& l, const SheetGraph& graph, const Visits& visits,
+               const SheetPictureOptions& options) {
+    const double cs = l.cs;
+    for (std::size_t c = 0; c < l.grid.cellCount(); ++c) {
         const bool any = !graph.group(c).empty();
-        canvas.rect(cellX(0, c), cellY(c), cs, cs,
+        canvas.rect(l.cellX(0, c), l.cellY(c), cs, cs,
                     !any                ? palette::kNoVertex
-                    : cellVisits[c] > 0 ? palette::visitTint(double(cellVisits[c]) / most)
-                                        : palette::kFree);
+                    : visits.cell[c] > 0 ? palette::visitTint(double(visits.cell[c]) / visits.most)
+                                         : palette::kFree);
         for (int e = 0; e < 2; ++e) {
             const VertexId v = graph.vertexAt(c, 0, e == 0 ? Elbow::Up : Elbow::Down);
             Color fill = palette::kNoVertex;
@@ -76,47 +113,55 @@ void drawSheetExploration(const SheetGraph& graph, const SearchResult& result, c
                 const Eigen::VectorXd q = graph.configuration(v);
                 if (options.collides && options.collides(q))
                     fill = palette::kBlocked;
-                else if (visits[v] > 0)
-                    fill = palette::visitTint(double(visits[v]) / most);
+                else if (visits.vertex[v] > 0)
+                    fill = palette::visitTint(double(visits.vertex[v]) / visits.most);
                 else
                     fill = palette::kFree;
             }
-            canvas.rect(cellX(1 + e, c), cellY(c), cs, cs, fill);
+            canvas.rect(l.cellX(1 + e, c), l.cellY(c), cs, cs, fill);
         }
     }
     for (int k = 0; k < 3; ++k) {
-        for (int x = 0; x <= W; ++x)
-            canvas.line(panelX[k] + x * cs, top, panelX[k] + x * cs, top + panelH, 0.5, palette::kGridLine);
-        for (int y = 0; y <= H; ++y)
-            canvas.line(panelX[k], top + y * cs, panelX[k] + panelW, top + y * cs, 0.5, palette::kGridLine);
+        for (int x = 0; x <= l.W; ++x)
+            canvas.line(l.panelX[k] + x * cs, l.top, l.panelX[k] + x * cs, l.top + l.panelH, 0.5, palette::kGridLine);
+        for (int y = 0; y <= l.H; ++y)
+            canvas.line(l.panelX[k], l.top + y * cs, l.panelX[k] + l.panelW, l.top + y * cs, 0.5, palette::kGridLine);
     }
+}
 
-    // Discs, clipped to the task panel.
+/// Discs and footprints, clipped to the task panel.
+void drawObstacles(Canvas& canvas, const Layout& l, const SheetPictureOptions& options) {
+    const double cs = l.cs, size = l.grid.cellSize();
     cairo_t* cr = canvas.cr();
     cairo_save(cr);
-    cairo_rectangle(cr, panelX[0], top, panelW, panelH);
+    cairo_rectangle(cr, l.panelX[0], l.top, l.panelW, l.panelH);
     cairo_clip(cr);
     for (const Circle& d : options.discs)
-        canvas.circle(taskX(d.centre.x()), taskY(d.centre.y()), d.radius / grid.cellSize() * cs, palette::kDisc);
+        canvas.circle(l.taskX(d.centre.x()), l.taskY(d.centre.y()), d.radius / size * cs, palette::kDisc);
     for (const Eigen::AlignedBox2d& b : options.footprints)
-        canvas.rect(taskX(b.min().x()), taskY(b.max().y()), (b.max().x() - b.min().x()) / grid.cellSize() * cs,
-                    (b.max().y() - b.min().y()) / grid.cellSize() * cs, palette::kDisc);
+        canvas.rect(l.taskX(b.min().x()), l.taskY(b.max().y()), (b.max().x() - b.min().x()) / size * cs,
+                    (b.max().y() - b.min().y()) / size * cs, palette::kDisc);
     cairo_restore(cr);
+}
 
-    // Paths: the task-space trace of the end effector, and each sheet's part of the trajectory.
+/// The task-space trace of the end effector, and each sheet's part of the trajectory; an elbow
+/// change is a diamond on both sheets.
+void drawPaths(Canvas& canvas, const Layout& l, const SheetGraph& graph, const SearchResult& result) {
+    const double cs = l.cs;
+    cairo_t* cr = canvas.cr();
     const std::size_t segments = result.trajectory.empty() ? 0 : result.trajectory.size() - 1;
     const double lw = std::max(1.5, cs * 0.12);
     for (std::size_t i = 0; i < segments; ++i) {
         const VertexId a = result.trajectory[i], b = result.trajectory[i + 1];
         const Color col = palette::pathColor(segments > 1 ? double(i) / (segments - 1) : 1.0);
         const std::size_t ca = graph.cell(a), cb = graph.cell(b);
-        if (ca != cb) canvas.line(centreX(0, ca), centreY(ca), centreX(0, cb), centreY(cb), lw, col);
-        const int sa = graph.elbow(a) == Elbow::Up ? 1 : 2, sb = graph.elbow(b) == Elbow::Up ? 1 : 2;
+        if (ca != cb) canvas.line(l.centreX(0, ca), l.centreY(ca), l.centreX(0, cb), l.centreY(cb), lw, col);
+        const int sa = panelOf(graph, a), sb = panelOf(graph, b);
         if (sa == sb) {
-            canvas.line(centreX(sa, ca), centreY(ca), centreX(sa, cb), centreY(cb), lw, col);
-        } else {  // an elbow change: a diamond on both sheets
+            canvas.line(l.centreX(sa, ca), l.centreY(ca), l.centreX(sa, cb), l.centreY(cb), lw, col);
+        } else {
             for (int panel : {sa, sb}) {
-                const double x = centreX(panel, ca), y = centreY(ca), r = cs * 0.35;
+                const double x = l.centreX(panel, ca), y = l.centreY(ca), r = cs * 0.35;
                 canvas.setColor(col);
                 cairo_move_to(cr, x, y - r);
                 cairo_line_to(cr, x + r, y);
@@ -127,65 +172,76 @@ void drawSheetExploration(const SheetGraph& graph, const SearchResult& result, c
             }
         }
     }
+}
 
-    // Failed attempts: a red bar between the cells (same sheet) or a red cross (elbow change).
+/// Failed attempts: a red bar between the cells (same sheet) or a red cross (elbow change).
+void drawFailedAttempts(Canvas& canvas, const Layout& l, const SheetGraph& graph, const SearchResult& result) {
+    const double cs = l.cs;
     for (const Attempt& at : result.attempts) {
         if (at.ok || !graph.isVertex(at.from) || !graph.isVertex(at.to)) continue;
         const std::size_t ca = graph.cell(at.from), cb = graph.cell(at.to);
-        const int panel = graph.elbow(at.from) == Elbow::Up ? 1 : 2;
+        const int panel = panelOf(graph, at.from);
         if (ca == cb) {
-            const double x = centreX(panel, ca), y = centreY(ca), r = cs * 0.25;
+            const double x = l.centreX(panel, ca), y = l.centreY(ca), r = cs * 0.25;
             canvas.line(x - r, y - r, x + r, y + r, 2, palette::kClosed);
             canvas.line(x - r, y + r, x + r, y - r, 2, palette::kClosed);
         } else {
-            const double mx = (centreX(panel, ca) + centreX(panel, cb)) / 2, my = (centreY(ca) + centreY(cb)) / 2;
-            const double dx = centreX(panel, cb) - centreX(panel, ca), dy = centreY(cb) - centreY(ca);
+            const double mx = (l.centreX(panel, ca) + l.centreX(panel, cb)) / 2, my = (l.centreY(ca) + l.centreY(cb)) / 2;
+            const double dx = l.centreX(panel, cb) - l.centreX(panel, ca), dy = l.centreY(cb) - l.centreY(ca);
             const double len = std::hypot(dx, dy), h = cs * 0.4;
             if (len > 0)
                 canvas.line(mx - dy / len * h, my + dx / len * h, mx + dy / len * h, my - dx / len * h, 3,
                             palette::kClosed);
         }
     }
+}
 
-    // The arm at the start (solid) and at the end (dashed).
+/// The arm at the start (solid) and at the end (dashed).
+void drawArms(Canvas& canvas, const Layout& l, const SheetGraph& graph, const SearchResult& result) {
+    const double cs = l.cs;
     const auto drawArm = [&](VertexId v, bool dashed) {
         const std::vector<Eigen::Vector2d> joints = graph.arm().jointPositions(graph.configuration(v));
         for (std::size_t i = 0; i + 1 < joints.size(); ++i)
-            canvas.line(taskX(joints[i].x()), taskY(joints[i].y()), taskX(joints[i + 1].x()), taskY(joints[i + 1].y()),
-                        std::max(2.0, cs * 0.2), dashed ? Color{0.1, 0.1, 0.1, 0.7} : palette::kStart, dashed);
+            canvas.line(l.taskX(joints[i].x()), l.taskY(joints[i].y()), l.taskX(joints[i + 1].x()),
+                        l.taskY(joints[i + 1].y()), std::max(2.0, cs * 0.2),
+                        dashed ? Color{0.1, 0.1, 0.1, 0.7} : palette::kStart, dashed);
         for (const Eigen::Vector2d& p : joints)
-            canvas.circle(taskX(p.x()), taskY(p.y()), std::max(2.5, cs * 0.18), palette::kText);
+            canvas.circle(l.taskX(p.x()), l.taskY(p.y()), std::max(2.5, cs * 0.18), palette::kText);
     };
     if (!result.trajectory.empty()) {
         if (result.trajectory.size() > 1) drawArm(result.trajectory.back(), true);
         drawArm(result.trajectory.front(), false);
     }
+}
 
-    // Visit counts on the sheets, then start and goal markers.
+/// Visit counts on the sheets, then the goal and start markers.
+void drawMarkers(Canvas& canvas, const Layout& l, const SheetGraph& graph, const SearchResult& result,
+                 const Visits& visits, const SheetPictureOptions& options) {
+    const double cs = l.cs;
     if (cs >= 14)
         for (VertexId v = 0; v < graph.idBound(); ++v)
-            if (visits[v] > 0) {
-                const int panel = graph.elbow(v) == Elbow::Up ? 1 : 2;
-                canvas.text(cellX(panel, graph.cell(v)) + 1.5, cellY(graph.cell(v)) + 0.5, std::to_string(visits[v]),
-                            cs * 0.38, palette::kCount, HAlign::Left, VAlign::Top);
-            }
+            if (visits.vertex[v] > 0)
+                canvas.text(l.cellX(panelOf(graph, v), graph.cell(v)) + 1.5, l.cellY(graph.cell(v)) + 0.5,
+                            std::to_string(visits.vertex[v]), cs * 0.38, palette::kCount, HAlign::Left, VAlign::Top);
     const double r = std::max(3.0, cs * 0.32);
     if (options.goalCell) {
         const std::size_t g = *options.goalCell;
-        canvas.rectOutline(cellX(0, g) + 1, cellY(g) + 1, cs - 2, cs - 2, 2.5, palette::kGoal);
+        canvas.rectOutline(l.cellX(0, g) + 1, l.cellY(g) + 1, cs - 2, cs - 2, 2.5, palette::kGoal);
         for (VertexId v : graph.group(g)) {
-            const int panel = graph.elbow(v) == Elbow::Up ? 1 : 2;
-            canvas.rect(centreX(panel, g) - r, centreY(g) - r, 2 * r, 2 * r, palette::kGoal);
+            const int panel = panelOf(graph, v);
+            canvas.rect(l.centreX(panel, g) - r, l.centreY(g) - r, 2 * r, 2 * r, palette::kGoal);
         }
     }
     if (!result.trajectory.empty()) {
         const VertexId s = result.trajectory.front();
-        const int panel = graph.elbow(s) == Elbow::Up ? 1 : 2;
-        canvas.circle(centreX(panel, graph.cell(s)), centreY(graph.cell(s)), r, palette::kStart);
+        canvas.circle(l.centreX(panelOf(graph, s), graph.cell(s)), l.centreY(graph.cell(s)), r, palette::kStart);
     }
+}
 
-    // Legend and caption.
-    double lx = margin, ly = top + panelH + 12;
+/// Two legend lines, then the caption (a summary of the result unless given).
+void drawLegendAndCaption(Canvas& canvas, const Layout& l, const SearchResult& result, const Visits& visits,
+                          const SheetPictureOptions& options) {
+    double lx = l.margin, ly = l.top + l.panelH + 12;
     const auto entry = [&](const std::string& label, auto swatch) {
         swatch(lx, ly);
         canvas.text(lx + 22, ly + 7, label, 11, palette::kText, HAlign::Left, VAlign::Middle);
@@ -199,7 +255,7 @@ void drawSheetExploration(const SheetGraph& graph, const SearchResult& result, c
         entry("obstacle (bounding box)", [&](double x, double y) { canvas.rect(x + 1, y, 14, 14, palette::kDisc); });
     entry("visited (number = visits)", [&](double x, double y) { canvas.rect(x, y, 16, 14, palette::visitTint(0.6)); });
     entry("failed attempt", [&](double x, double y) { canvas.line(x + 8, y, x + 8, y + 14, 3, palette::kClosed); });
-    lx = margin;
+    lx = l.margin;
     ly += 20;
     entry("path (early -> late)", [&](double x, double y) {
         canvas.line(x, y + 7, x + 8, y + 7, 3, palette::pathColor(0));
@@ -213,13 +269,31 @@ void drawSheetExploration(const SheetGraph& graph, const SearchResult& result, c
     std::string caption = options.caption;
     if (caption.empty()) {
         std::size_t cells = 0;
-        for (std::uint32_t c : cellVisits) cells += c > 0 ? 1 : 0;
+        for (std::uint32_t c : visits.cell) cells += c > 0 ? 1 : 0;
         caption = std::to_string(result.moves) + " moves, " + std::to_string(result.failedMoves) +
                   " failed attempts, " + std::to_string(cells) + " task cells visited";
         if (result.reached) caption += ", goal reached";
         if (result.unreachable && options.goalCell) caption += ", goal proved unreachable";
     }
-    canvas.text(margin, ly + 24, caption, 12, palette::kText, HAlign::Left, VAlign::Top);
+    canvas.text(l.margin, ly + 24, caption, 12, palette::kText, HAlign::Left, VAlign::Top);
+}
+
+}  // namespace
+
+void drawSheetExploration(const SheetGraph& graph, const SearchResult& result, const SheetPictureOptions& options,
+                          const std::string& path) {
+    checkInputs(graph, result, options, path);
+    const Layout layout(graph.grid(), options);
+    Canvas canvas(path, layout.width, layout.height);
+    drawHeader(canvas, layout, options);
+    const Visits visits = countVisits(graph, result);
+    drawCells(canvas, layout, graph, visits, options);
+    drawObstacles(canvas, layout, options);
+    drawPaths(canvas, layout, graph, result);
+    drawFailedAttempts(canvas, layout, graph, result);
+    drawArms(canvas, layout, graph, result);
+    drawMarkers(canvas, layout, graph, result, visits, options);
+    drawLegendAndCaption(canvas, layout, result, visits, options);
     canvas.finish();
 }
 
