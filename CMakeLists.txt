@@ -113,7 +113,7 @@ if(TARGET sensorplan_cli)
   install(TARGETS sensorplan_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 install(DIRECTORY include/sensorplan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-  PATTERN "viz" EXCLUDE PATTERN "eval" EXCLUDE)
+  PATTERN "viz" EXCLUDE PATTERN "eval" EXCLUDE PATTERN "detail" EXCLUDE)
 install(DIRECTORY environments/ DESTINATION ${CMAKE_INSTALL_DATADIR}/sensorplan/environments)
 set(SENSORPLAN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/sensorplan)
 install(EXPORT sensorplanPlannersTargets NAMESPACE sensorplan:: DESTINATION ${SENSORPLAN_CMAKE_DIR})

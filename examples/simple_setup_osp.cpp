@@ -13,7 +13,7 @@
 
 #include <sensorplan/collision/CollisionWorld.h>
 #include <sensorplan/cspace/SheetGraph.h>
-#include <sensorplan/planners/ArmValidityChecker.h>
+#include <sensorplan/scene/ArmValidityChecker.h>
 #include <sensorplan/planners/Goals.h>
 #include <sensorplan/planners/OSP.h>
 

@@ -67,3 +67,9 @@ sensorplan_downstream_test(downstream_ompl_user PROJECT examples/ompl_user RUN r
 add_test(NAME downstream_components
   COMMAND ${CMAKE_COMMAND} ${SENSORPLAN_DOWNSTREAM_ARGS} -DMODE=components -P ${SENSORPLAN_DOWNSTREAM_SCRIPT})
 set_tests_properties(downstream_components PROPERTIES FIXTURES_REQUIRED sensorplan_installed TIMEOUT 300)
+
+# The folder dependency graph (from #include lines) is acyclic and as docs/ARCHITECTURE.md draws it.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME folder_dependencies COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/folder_deps.py --check)
+endif()

@@ -11,7 +11,7 @@
 
 #include "Command.h"
 #include "sensorplan/core/Error.h"
-#include "sensorplan/planners/SceneSetup.h"
+#include "sensorplan/scene/SceneSetup.h"
 #include "sensorplan/planners/SensorBasedPlanner.h"
 
 namespace sensorplan::cli {

@@ -19,7 +19,7 @@
 #include "SceneRun.h"
 #include "sensorplan/core/Error.h"
 #include "sensorplan/core/Text.h"
-#include "sensorplan/planners/SceneSetup.h"
+#include "sensorplan/scene/SceneSetup.h"
 #include "sensorplan/scene/SceneOracle.h"
 #include "sensorplan/viz/GridPicture.h"
 

@@ -5,7 +5,7 @@
 #include "Command.h"
 #include "SceneRun.h"
 #include "sensorplan/core/Error.h"
-#include "sensorplan/planners/SceneSetup.h"
+#include "sensorplan/scene/SceneSetup.h"
 
 namespace sensorplan::cli {
 

@@ -1,4 +1,4 @@
-#include "sensorplan/planners/SceneSetup.h"
+#include "sensorplan/scene/SceneSetup.h"
 
 #include <algorithm>
 #include <stdexcept>

@@ -151,8 +151,11 @@ TEST(Experiments, MarkingRowsAreConsistent) {
     const auto thesis = testing::thesisTable();
     ASSERT_TRUE(thesis.count("7-1"));
     EXPECT_FALSE(r[0].rows.front().thesis.empty());
-    for (const ResultRow& row : r[0].rows)
-        if (!row.thesis.empty()) EXPECT_NE(thesis.at("7-1").find(row.thesis), std::string::npos) << row.quantity;
+    for (const ResultRow& row : r[0].rows) {
+        if (!row.thesis.empty()) {
+            EXPECT_NE(thesis.at("7-1").find(row.thesis), std::string::npos) << row.quantity;
+        }
+    }
 }
 
 TEST(Experiments, PicturesDraw) {

@@ -246,10 +246,10 @@ INSTANTIATE_TEST_SUITE_P(AllSpaces, SpacesTest,
                                                               SpaceKind::Compound, SpaceKind::Se2, SpaceKind::Dubins,
                                                               SpaceKind::DubinsValidator, SpaceKind::ReedsShepp),
                                             ::testing::Values(0, 1, 2)),
-                         [](const auto& info) {
-                             return std::string(name(std::get<0>(info.param))) +
-                                    (std::get<1>(info.param) == 0   ? "_OSP"
-                                     : std::get<1>(info.param) == 1 ? "_PDFS"
+                         [](const auto& param_info) {
+                             return std::string(name(std::get<0>(param_info.param))) +
+                                    (std::get<1>(param_info.param) == 0   ? "_OSP"
+                                     : std::get<1>(param_info.param) == 1 ? "_PDFS"
                                                                     : "_DFS");
                          });
 

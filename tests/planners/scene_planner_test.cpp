@@ -7,7 +7,7 @@
 #include <ompl/util/Console.h>
 
 #include "sensorplan/core/Error.h"
-#include "sensorplan/planners/SceneSetup.h"
+#include "sensorplan/scene/SceneSetup.h"
 #include "sensorplan/planners/SensorBasedPlanner.h"
 #include "sensorplan/scene/SceneOracle.h"
 

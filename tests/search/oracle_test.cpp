@@ -121,7 +121,7 @@ TEST_P(FindGoalOracle, ReachedExactlyWhenBfsReachesAndBoundsHold) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Agents, FindGoalOracle, ::testing::Values(Algorithm::Osp, Algorithm::Pdfs, Algorithm::Dfs),
-                         [](const auto& info) { return std::string(toString(info.param)); });
+                         [](const auto& param_info) { return std::string(toString(param_info.param)); });
 
 class CoverGoalOracle : public ::testing::TestWithParam<Algorithm> {};
 
@@ -149,10 +149,10 @@ TEST_P(CoverGoalOracle, VisitsExactlyTheReachableSet) {
 
 INSTANTIATE_TEST_SUITE_P(Agents, CoverGoalOracle,
                          ::testing::Values(Algorithm::Osp, Algorithm::Pdfs, Algorithm::PdfsForget),
-                         [](const auto& info) {
-                             return std::string(toString(info.param)) == "pdfs-forget"
+                         [](const auto& param_info) {
+                             return std::string(toString(param_info.param)) == "pdfs-forget"
                                         ? std::string("pdfs_forget")
-                                        : std::string(toString(info.param));
+                                        : std::string(toString(param_info.param));
                          });
 
 // OSP's moves depend only on the marks it reads and its tie-break, so exact incremental marks must

@@ -95,11 +95,11 @@ class CollisionWorld {
     bool stateValid(const Eigen::VectorXd& q) const { return !contact(q); }
 
     /// The straight joint-space segment q0 -> q1 (on wrapping joints the shorter arc, the difference
-    /// taken in [-pi, pi)) is checked at n + 1 configurations q0 + (k/n)(q1 - q0), k = 0..n, where
+    /// taken in (-pi, pi]) is checked at n + 1 configurations q0 + (k/n)(q1 - q0), k = 0..n, where
     /// n = ceil(max_i |q1_i - q0_i| / resolution): both endpoints and enough between them that no joint
     /// moves more than resolution (radians or metres) from one checked configuration to the next.
     /// q0 == q1 checks one configuration. The endpoints are used as given; interpolated angles of
-    /// wrapping joints are brought into [-pi, pi). The order (q1, q0, then bisection) only makes
+    /// wrapping joints are brought into (-pi, pi]. The order (q1, q0, then bisection) only makes
     /// failures cheap to find; the answer does not depend on it. Allocates per call: the joint
     /// difference (twice: once to count the steps, once to interpolate), one interpolated
     /// configuration reused for every step between the endpoints, and the link frames of each FK call.

@@ -11,7 +11,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
-#include "sensorplan/planners/SceneSetup.h"
+#include "sensorplan/scene/SceneSetup.h"
 #include "sensorplan/scene/Scene.h"
 #include "sensorplan/search/Marker.h"
 #include "sensorplan/search/Problem.h"

@@ -8,7 +8,7 @@
 #include <ompl/base/Planner.h>
 #include <ompl/geometric/SimpleSetup.h>
 
-#include "sensorplan/planners/ArmValidityChecker.h"
+#include "sensorplan/scene/ArmValidityChecker.h"
 #include "sensorplan/scene/Scene.h"
 #include "sensorplan/search/Problem.h"
 
