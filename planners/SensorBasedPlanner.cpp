@@ -412,11 +412,34 @@ VertexId SensorBasedPlanner::connect(const ob::State* state, Connect direction) 
     return kNoVertex;
 }
 
+/// The goals of one query, posed on the graph: the agent's problem, the exact goal state behind each
+/// goal vertex, and the region samples drawn (freed with the pose).
+struct SensorBasedPlanner::GoalPose {
+    explicit GoalPose(ob::SpaceInformationPtr space) : si(std::move(space)) {}
+    ~GoalPose() {
+        for (ob::State* s : sampled) si->freeState(s);
+    }
+    GoalPose(const GoalPose&) = delete;
+    GoalPose& operator=(const GoalPose&) = delete;
+
+    ob::SpaceInformationPtr si;
+    Problem problem;
+    std::unordered_map<VertexId, const ob::State*> states;
+    std::vector<ob::State*> sampled;
+};
+
 ob::PlannerStatus SensorBasedPlanner::solve(const ob::PlannerTerminationCondition& ptc) {
     checkValidity();
     forgetQuery();
     pis_.restart();  // a repeated solve() on the same problem definition sees its start again
-    const ob::State* start = pis_.nextStart();
+    if (const auto refused = connectStart(pis_.nextStart())) return *refused;
+    GoalPose pose(si_);
+    if (const auto ended = poseGoals(ptc, pose)) return *ended;
+    runAgent(ptc, std::move(pose.problem));
+    return finishQuery(pose);
+}
+
+std::optional<ob::PlannerStatus> SensorBasedPlanner::connectStart(const ob::State* start) {
     if (start == nullptr || !si_->isValid(start)) {
         OMPL_ERROR("%s: the start state is invalid (in collision or out of bounds)", getName().c_str());
         return ob::PlannerStatus::INVALID_START;
@@ -431,30 +454,13 @@ ob::PlannerStatus SensorBasedPlanner::solve(const ob::PlannerTerminationConditio
         return ob::PlannerStatus::INVALID_START;
     }
     startState_ = si_->cloneState(start);
+    return std::nullopt;
+}
 
-    // --- goals
-    const ob::GoalPtr& goal = pdef_->getGoal();
-    Problem problem;
-    std::unordered_map<VertexId, const ob::State*> goalStates;  // exact goal state of each goal vertex
-    std::vector<ob::State*> sampled;
-    auto freeSampled = [&] {
-        for (ob::State* s : sampled) si_->freeState(s);
-        sampled.clear();
-    };
-    std::size_t goalsSeen = 0, goalsInvalid = 0;
-    bool goalsComplete = false;  // every goal state is known (not samples of a region)
-    auto addGoalState = [&](const ob::State* g, std::vector<VertexId>& group) {
-        ++goalsSeen;
-        if (!si_->isValid(g)) {
-            ++goalsInvalid;
-            return;
-        }
-        const VertexId v = connect(g, Connect::ToState);
-        if (v == kNoVertex || goalStates.count(v)) return;
-        goalStates.emplace(v, g);
-        group.push_back(v);
-    };
-    if (auto* cover = dynamic_cast<const CoverageGoal*>(goal.get())) {
+std::optional<ob::PlannerStatus> SensorBasedPlanner::poseGoals(const ob::PlannerTerminationCondition& ptc,
+                                                               GoalPose& pose) {
+    const ob::Goal* goal = pdef_->getGoal().get();
+    if (auto* cover = dynamic_cast<const CoverageGoal*>(goal)) {
         if (!graph_->vertexCount()) {
             OMPL_ERROR(
                 "%s: the cover-goal problem needs a graph whose vertices can be enumerated; this one has %llu "
@@ -467,54 +473,69 @@ ob::PlannerStatus SensorBasedPlanner::solve(const ob::PlannerTerminationConditio
         const std::optional<TaskGroups> groups =
             searched.taskGroups(cover->taskMap(), cover->cellCount(), [&ptc] { return ptc(); });
         if (!groups) return ob::PlannerStatus::TIMEOUT;
-        problem = Problem::coverGoal(startVertex_, GoalSet::fromGroups(groups->groups()));
+        pose.problem = Problem::coverGoal(startVertex_, GoalSet::fromGroups(groups->groups()));
         cover_ = true;
-    } else {
-        std::vector<VertexId> group;
-        if (auto* states = dynamic_cast<const ob::GoalStates*>(goal.get())) {
-            if (auto* lazy = dynamic_cast<const ob::GoalLazySamples*>(goal.get()))
-                while (lazy->getStateCount() == 0 && lazy->isSampling() && !ptc())
-                    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-            goalsComplete = dynamic_cast<const ob::GoalLazySamples*>(goal.get()) == nullptr;
-            for (std::size_t i = 0; i < states->getStateCount(); ++i) addGoalState(states->getState(i), group);
-        } else if (auto* one = dynamic_cast<const ob::GoalState*>(goal.get())) {
-            goalsComplete = true;
-            addGoalState(one->getState(), group);
-        } else if (auto* region = dynamic_cast<const ob::GoalSampleableRegion*>(goal.get())) {
-            for (int i = 0; i < goalSamples_ && region->canSample() && !ptc(); ++i) {
-                sampled.push_back(si_->allocState());
-                region->sampleGoal(sampled.back());
-                addGoalState(sampled.back(), group);
-            }
-        } else {
-            OMPL_ERROR(
-                "%s: unrecognized goal type (use GoalState, GoalStates, a GoalSampleableRegion, TaskSpaceGoal "
-                "or CoverageGoal)",
-                getName().c_str());
-            return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
-        }
-        if (group.empty()) {
-            freeSampled();
-            if (goalsComplete && goalsSeen > 0 && goalsInvalid == goalsSeen) {
-                // Every goal state is itself in collision (or out of bounds): no path can end there.
-                OMPL_INFORM("%s: every goal state (%zu) is invalid: the goal is unreachable", getName().c_str(),
-                            goalsSeen);
-                result_.unreachable = true;
-                result_.trajectory.push_back(startVertex_);
-                return ob::PlannerStatus::INVALID_GOAL;
-            }
-            OMPL_ERROR(
-                "%s: no goal state is valid and connected to one of the %d graph vertices nearest to it by a valid "
-                "motion",
-                getName().c_str(), connectCandidates_);
-            return ptc() ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::INVALID_GOAL;
-        }
-        GoalSet goals;
-        goals.addGroup(group);
-        problem = Problem::findGoal(startVertex_, std::move(goals));
+        return std::nullopt;
     }
 
-    // --- search, on what earlier queries learnt
+    std::vector<VertexId> group;
+    std::size_t seen = 0, invalid = 0;
+    bool complete = false;  // every goal state is known (not samples of a region)
+    auto add = [&](const ob::State* g) {
+        ++seen;
+        if (!si_->isValid(g)) {
+            ++invalid;
+            return;
+        }
+        const VertexId v = connect(g, Connect::ToState);
+        if (v == kNoVertex || pose.states.count(v)) return;
+        pose.states.emplace(v, g);
+        group.push_back(v);
+    };
+    if (auto* states = dynamic_cast<const ob::GoalStates*>(goal)) {
+        auto* lazy = dynamic_cast<const ob::GoalLazySamples*>(goal);
+        while (lazy && lazy->getStateCount() == 0 && lazy->isSampling() && !ptc())
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        complete = lazy == nullptr;
+        for (std::size_t i = 0; i < states->getStateCount(); ++i) add(states->getState(i));
+    } else if (auto* one = dynamic_cast<const ob::GoalState*>(goal)) {
+        complete = true;
+        add(one->getState());
+    } else if (auto* region = dynamic_cast<const ob::GoalSampleableRegion*>(goal)) {
+        for (int i = 0; i < goalSamples_ && region->canSample() && !ptc(); ++i) {
+            pose.sampled.push_back(si_->allocState());
+            region->sampleGoal(pose.sampled.back());
+            add(pose.sampled.back());
+        }
+    } else {
+        OMPL_ERROR(
+            "%s: unrecognized goal type (use GoalState, GoalStates, a GoalSampleableRegion, TaskSpaceGoal or "
+            "CoverageGoal)",
+            getName().c_str());
+        return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+    }
+    if (group.empty()) {
+        if (complete && seen > 0 && invalid == seen) {
+            // Every goal state is itself in collision (or out of bounds): no path can end there.
+            OMPL_INFORM("%s: every goal state (%zu) is invalid: the goal is unreachable", getName().c_str(), seen);
+            result_.unreachable = true;
+            result_.trajectory.push_back(startVertex_);
+            return ob::PlannerStatus::INVALID_GOAL;
+        }
+        OMPL_ERROR(
+            "%s: no goal state is valid and connected to one of the %d graph vertices nearest to it by a valid "
+            "motion",
+            getName().c_str(), connectCandidates_);
+        return ptc() ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::INVALID_GOAL;
+    }
+    GoalSet goals;
+    goals.addGroup(group);
+    pose.problem = Problem::findGoal(startVertex_, std::move(goals));
+    return std::nullopt;
+}
+
+void SensorBasedPlanner::runAgent(const ob::PlannerTerminationCondition& ptc, Problem problem) {
+    // The search goes on from what earlier queries learnt.
     MotionSensor sensor([this](VertexId v) { return stateOf(v); }, si_, symmetric_, motionChecks_);
     SearchOptions options;
     options.marking = marking_;
@@ -528,8 +549,9 @@ ob::PlannerStatus SensorBasedPlanner::solve(const ob::PlannerTerminationConditio
     OMPL_INFORM("%s: %llu moves, %llu failed moves, %llu marks, %llu motion checks", getName().c_str(),
                 static_cast<unsigned long long>(result_.moves), static_cast<unsigned long long>(result_.failedMoves),
                 static_cast<unsigned long long>(result_.marks), static_cast<unsigned long long>(motionChecks_.load()));
+}
 
-    // --- the executed trajectory, and the solution
+ob::PlannerStatus SensorBasedPlanner::finishQuery(const GoalPose& pose) {
     auto appendDistinct = [this](og::PathGeometric& path, const ob::State* s) {
         if (path.getStateCount() == 0 || !si_->equalStates(path.getStates().back(), s)) path.append(s);
     };
@@ -538,19 +560,16 @@ ob::PlannerStatus SensorBasedPlanner::solve(const ob::PlannerTerminationConditio
     for (VertexId v : result_.trajectory) appendDistinct(*executed_, stateOf(v));
     if (result_.reached) {
         goalVertex_ = result_.trajectory.back();
-        goalState_ = si_->cloneState(goalStates.at(goalVertex_));
+        goalState_ = si_->cloneState(pose.states.at(goalVertex_));
         appendDistinct(*executed_, goalState_);
     }
-    freeSampled();
-
     if (cover_) {
-        auto* cover = static_cast<const CoverageGoal*>(goal.get());
+        auto* cover = static_cast<const CoverageGoal*>(pdef_->getGoal().get());
         std::set<std::size_t> cells;
         for (VertexId v : result_.trajectory)
             if (auto c = cover->taskMap()(access_.configuration(v))) cells.insert(*c);
         coveredCells_ = cells.size();
     }
-    ob::PlannerStatus status = ob::PlannerStatus::TIMEOUT;
     if (!result_.stopped && (result_.reached || cover_)) {
         og::PathGeometricPtr path = executed_;
         if (result_.reached && solution_ == SolutionKind::KnownShortest) {
@@ -560,15 +579,16 @@ ob::PlannerStatus SensorBasedPlanner::solve(const ob::PlannerTerminationConditio
             appendDistinct(*path, goalState_);
         }
         pdef_->addSolutionPath(path, false, 0.0, getName());
-        status = ob::PlannerStatus::EXACT_SOLUTION;
-    } else if (provedUnreachable()) {
+        return ob::PlannerStatus::EXACT_SOLUTION;
+    }
+    if (provedUnreachable()) {
         OMPL_INFORM(
             "%s: no path on this graph: every path to the goal through its %s is blocked (proved by the search; "
             "a finer lattice or a sampling planner may still find one in the continuous space)",
             getName().c_str(), userGraph_ ? "vertices" : "lattice");
-        status = kUnreachableStatus;
+        return kUnreachableStatus;
     }
-    return status;
+    return ob::PlannerStatus::TIMEOUT;
 }
 
 void SensorBasedPlanner::exportProperties(ob::PlannerData& data) const {

@@ -157,6 +157,13 @@ class SensorBasedPlanner : public ompl::base::Planner {
         int dof = 0;
     };
     enum class Connect { FromState, ToState };
+    struct GoalPose;
+    // The steps of solve(): each returns a status when the query ends there.
+    std::optional<ompl::base::PlannerStatus> connectStart(const ompl::base::State* start);
+    std::optional<ompl::base::PlannerStatus> poseGoals(const ompl::base::PlannerTerminationCondition& ptc,
+                                                       GoalPose& pose);
+    void runAgent(const ompl::base::PlannerTerminationCondition& ptc, Problem problem);
+    ompl::base::PlannerStatus finishQuery(const GoalPose& pose);
     ompl::base::State* stateOf(VertexId v);
     void freeStates();
     void forgetQuery();
