@@ -62,9 +62,10 @@ std::vector<PlannerEntry> makeRegistry() {
     r.push_back({"OSP", true, true, true,
                  "optimistic shortest path: assumes unknown edges open, replans when a move fails (ch. 5.4)",
                  plain<OSP>()});
-    r.push_back({"PDFS", true, true, true,
-                 "pruned depth-first search: marks through unvisited vertices only, back-steps along its trunk (ch. 5.5)",
-                 plain<PDFS>()});
+    r.push_back(
+        {"PDFS", true, true, true,
+         "pruned depth-first search: marks through unvisited vertices only, back-steps along its trunk (ch. 5.5)",
+         plain<PDFS>()});
     r.push_back({"DFS", true, true, false, "depth-first search without pruning, the baseline of P-DFS (ch. 7.3)",
                  plain<DFS>()});
     r.push_back({"PDFS-FORGET", true, false, true,

@@ -19,10 +19,10 @@
 
 #include "sensorplan/cspace/ConfigurationGraph.h"
 #include "sensorplan/cspace/JointLattice.h"
-#include "sensorplan/search/Knowledge.h"
 #include "sensorplan/cspace/SheetGraph.h"
 #include "sensorplan/graph/ShuffledGraph.h"
 #include "sensorplan/planners/Goals.h"
+#include "sensorplan/search/Knowledge.h"
 
 namespace sensorplan {
 
@@ -174,8 +174,7 @@ void SensorBasedPlanner::declareParams() {
         },
         [this] { return std::to_string(seed_); }, "");
     declare(
-        "goal_samples",
-        [this](const std::string& v) { setGoalSamples(static_cast<int>(parseInteger(v, 1, 100000))); },
+        "goal_samples", [this](const std::string& v) { setGoalSamples(static_cast<int>(parseInteger(v, 1, 100000))); },
         [this] { return std::to_string(goalSamples_); }, "1:1:100000");
     declare(
         "connect_candidates",
@@ -575,7 +574,8 @@ ob::PlannerStatus SensorBasedPlanner::finishQuery(const GoalPose& pose) {
         if (result_.reached && solution_ == SolutionKind::KnownShortest) {
             path = std::make_shared<og::PathGeometric>(si_);
             path->append(startState_);
-            for (VertexId v : knowledge_->shortestOpenPath(startVertex_, goalVertex_)) appendDistinct(*path, stateOf(v));
+            for (VertexId v : knowledge_->shortestOpenPath(startVertex_, goalVertex_))
+                appendDistinct(*path, stateOf(v));
             appendDistinct(*path, goalState_);
         }
         pdef_->addSolutionPath(path, false, 0.0, getName());

@@ -56,8 +56,7 @@ int main() {
     auto osp = std::make_shared<sensorplan::OSP>(ss.getSpaceInformation());
     osp->setStepsPerJoint(21);  // a lattice vertex every 0.5
     const bool ospOk = solveWith(osp, ss);
-    std::cout << "  OSP: " << osp->lastResult().moves << " moves, " << osp->lastResult().failedMoves
-              << " failed\n";
+    std::cout << "  OSP: " << osp->lastResult().moves << " moves, " << osp->lastResult().failedMoves << " failed\n";
 
     const ob::PlannerPtr pdfs = sensorplan::allocatePlanner("pdfs", ss.getSpaceInformation());
     std::static_pointer_cast<sensorplan::SensorBasedPlanner>(pdfs)->setStepsPerJoint(21);

@@ -65,7 +65,9 @@ inline std::string fmt(double v, int precision = 2) {
     s << std::fixed << std::setprecision(precision) << v;
     return s.str();
 }
-inline std::string yesno(bool b) { return b ? "yes" : "NO"; }
+inline std::string yesno(bool b) {
+    return b ? "yes" : "NO";
+}
 
 /// PlannerStatus::asString(), except ABORT, which OMPL 1.5's asString() prints as "Unknown status".
 inline std::string statusName(const ob::PlannerStatus& s) {
@@ -87,14 +89,14 @@ inline long long motionChecksOf(const ob::Planner& planner) {
 /// Checks of a returned solution path, each counted.
 struct PathReport {
     bool present = false;
-    bool checkOk = false;          // PathGeometric::check()
+    bool checkOk = false;  // PathGeometric::check()
     std::size_t states = 0;
-    double length = 0.0;           // PathGeometric::length(), before any simplification
+    double length = 0.0;  // PathGeometric::length(), before any simplification
     std::size_t segments = 0;
-    std::size_t badSegments = 0;   // consecutive (a, b) failing si->checkMotion(a, b)
-    std::size_t badReverse = 0;    // ... whose reverse (b, a) passes: direction matters (Dubins)
-    bool startOk = false;          // first state equals the start state
-    bool goalOk = false;           // last state satisfies the goal
+    std::size_t badSegments = 0;  // consecutive (a, b) failing si->checkMotion(a, b)
+    std::size_t badReverse = 0;   // ... whose reverse (b, a) passes: direction matters (Dubins)
+    bool startOk = false;         // first state equals the start state
+    bool goalOk = false;          // last state satisfies the goal
     bool ok() const { return present && checkOk && badSegments == 0 && startOk && goalOk; }
 };
 
@@ -123,11 +125,11 @@ inline PathReport checkPath(const ob::SpaceInformationPtr& si, const ob::Problem
 /// Checks of the planner data an OMPL user would visualise or reuse.
 struct DataReport {
     std::size_t vertices = 0, invalidVertices = 0, taggedVisited = 0;
-    std::size_t edges = 0, badEdges = 0;        // edge (u, v) failing si->checkMotion(u, v)
-    std::size_t infEdges = 0;                    // edges the planner weighted +inf (before computeEdgeWeights)
-    std::size_t badFiniteEdges = 0;              // failing edges that had a finite weight
-    bool haveStartGoal = false;                  // a start and a goal vertex are marked
-    bool shortestFound = false;                  // Dijkstra over computeEdgeWeights() weights reached the goal
+    std::size_t edges = 0, badEdges = 0;  // edge (u, v) failing si->checkMotion(u, v)
+    std::size_t infEdges = 0;             // edges the planner weighted +inf (before computeEdgeWeights)
+    std::size_t badFiniteEdges = 0;       // failing edges that had a finite weight
+    bool haveStartGoal = false;           // a start and a goal vertex are marked
+    bool shortestFound = false;           // Dijkstra over computeEdgeWeights() weights reached the goal
     std::size_t shortestEdges = 0, shortestBad = 0;
     double shortestLength = 0.0;
     bool ok() const {

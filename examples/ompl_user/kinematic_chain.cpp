@@ -35,7 +35,9 @@ struct Segment {
     double x0, y0, x1, y1;
 };
 
-double cross(double ax, double ay, double bx, double by) { return ax * by - ay * bx; }
+double cross(double ax, double ay, double bx, double by) {
+    return ax * by - ay * bx;
+}
 
 /// Proper or touching intersection of two segments (collinear overlaps count).
 bool intersects(const Segment& a, const Segment& b) {
@@ -162,8 +164,8 @@ int main(int argc, char** argv) {
     }
 
     bool invalidClaim = false;
-    Table perRun({"links", "planner", "run", "status", "time (s)", "path states", "path length", "path valid",
-                  "motion checks"});
+    Table perRun(
+        {"links", "planner", "run", "status", "time (s)", "path states", "path length", "path valid", "motion checks"});
     Table summary({"links", "planner", "solved", "timeouts", "other", "median time (s)", "median length",
                    "median motion checks"});
     for (unsigned n : sizes) {
@@ -186,9 +188,10 @@ int main(int argc, char** argv) {
         ss.setup();
         const double limit = n <= 5 ? timeSmall : timeLarge;
         std::cout << "n = " << n << ": eps = " << fmt(eps, 3) << ", inner wall segment scale "
-                  << fmt(1.0 - M_PI * eps, 3) << (1.0 - M_PI * eps < 0 ? " (negative: the demo's inner wall folds back)" : "")
-                  << ", start valid " << yesno(si->isValid(start.get())) << ", goal valid "
-                  << yesno(si->isValid(goal.get())) << ", time limit " << limit << " s" << std::endl;
+                  << fmt(1.0 - M_PI * eps, 3)
+                  << (1.0 - M_PI * eps < 0 ? " (negative: the demo's inner wall folds back)" : "") << ", start valid "
+                  << yesno(si->isValid(start.get())) << ", goal valid " << yesno(si->isValid(goal.get()))
+                  << ", time limit " << limit << " s" << std::endl;
 
         for (const std::string name : {"RRTConnect", "OSP", "PDFS"}) {
             std::vector<double> times, lengths, checks;
@@ -206,8 +209,8 @@ int main(int argc, char** argv) {
                 const ob::PlannerStatus status = ss.solve(limit);
                 const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
                 const std::uint64_t motionChecks = counter->count;
-                const bool claimed = status == ob::PlannerStatus::EXACT_SOLUTION ||
-                                     status == ob::PlannerStatus::APPROXIMATE_SOLUTION;
+                const bool claimed =
+                    status == ob::PlannerStatus::EXACT_SOLUTION || status == ob::PlannerStatus::APPROXIMATE_SOLUTION;
                 std::string states = "-", length = "-", valid = "-";
                 if (claimed) {
                     const PathReport pr = checkPath(si, ss.getProblemDefinition());
@@ -246,7 +249,8 @@ int main(int argc, char** argv) {
     std::cout << "\nSummary:\n";
     summary.print();
     std::cout << "\n"
-              << (invalidClaim ? "FAILED: a planner returned an INVALID path" : "no invalid paths (timeouts are reported, not failures)")
+              << (invalidClaim ? "FAILED: a planner returned an INVALID path"
+                               : "no invalid paths (timeouts are reported, not failures)")
               << "\n";
     return invalidClaim ? 1 : 0;
 }

@@ -53,9 +53,12 @@ Grid readMovingAi(const std::string& file) {
     Grid g;
     std::string word;
     while (in >> word && word != "map") {
-        if (word == "height") in >> g.height;
-        else if (word == "width") in >> g.width;
-        else if (word == "type") in >> word;
+        if (word == "height")
+            in >> g.height;
+        else if (word == "width")
+            in >> g.width;
+        else if (word == "type")
+            in >> word;
     }
     std::string line;
     std::getline(in, line);
@@ -140,7 +143,8 @@ int main(int argc, char** argv) {
         for (int d = 0; d < grid.width + grid.height; ++d)
             for (int i = 0; i <= d; ++i) {
                 const int c = c0 + dc * i, r = r0 + dr * (d - i);
-                if (c >= 0 && c < grid.width && r >= 0 && r < grid.height && grid.free(c, r)) return std::make_pair(c, r);
+                if (c >= 0 && c < grid.width && r >= 0 && r < grid.height && grid.free(c, r))
+                    return std::make_pair(c, r);
             }
         throw std::runtime_error("no free cell");
     };
@@ -203,24 +207,26 @@ int main(int argc, char** argv) {
     for (int steps : {65, 129}) {  // lattices on corners + centres (65), every k/4 px (129)
         for (int which = 0; which < 2; ++which) {
             std::shared_ptr<sensorplan::SensorBasedPlanner> p;
-            if (which == 0) p = std::make_shared<sensorplan::OSP>(si);
-            else p = std::make_shared<sensorplan::PDFS>(si);
+            if (which == 0)
+                p = std::make_shared<sensorplan::OSP>(si);
+            else
+                p = std::make_shared<sensorplan::PDFS>(si);
             p->setStepsPerJoint(steps);
             run(p, "steps_per_joint " + std::to_string(steps), 30.0);
         }
     }
 
     bool invalid = false;
-    Table t({"planner", "setting", "status", "time (s)", "path states", "path length (px)", "valid",
-             "motion checks", "length / RRTConnect median"});
+    Table t({"planner", "setting", "status", "time (s)", "path states", "path length (px)", "valid", "motion checks",
+             "length / RRTConnect median"});
     const double rrtMedian = median(rrtLengths);
     for (const Row& r : rows) {
         const bool claimed = r.path.present;
         const bool ok = claimed && r.path.checkOk && r.path.badSegments == 0 && r.path.startOk && r.path.goalOk;
         if (claimed && !ok) invalid = true;
-        t.add({r.planner, r.setting, statusName(r.status), fmt(r.secs, 3), claimed ? std::to_string(r.path.states) : "-",
-               claimed ? fmt(r.path.length, 1) : "-", claimed ? (ok ? "yes" : "NO (INVALID)") : "-",
-               r.checks < 0 ? "-" : std::to_string(r.checks),
+        t.add({r.planner, r.setting, statusName(r.status), fmt(r.secs, 3),
+               claimed ? std::to_string(r.path.states) : "-", claimed ? fmt(r.path.length, 1) : "-",
+               claimed ? (ok ? "yes" : "NO (INVALID)") : "-", r.checks < 0 ? "-" : std::to_string(r.checks),
                claimed && !std::isnan(rrtMedian) ? fmt(r.path.length / rrtMedian, 2) : "-"});
     }
     t.print();
@@ -230,7 +236,8 @@ int main(int argc, char** argv) {
     const double ratio = ospSolved ? osp.path.length / rrtMedian : std::nan("");
     const bool criterion = ospSolved && !std::isnan(rrtMedian) && ratio <= 1.5;
     std::cout << "criterion: OSP (README rule steps, default solution) length <= 1.5 x RRTConnect median: "
-              << (ospSolved ? fmt(osp.path.length, 1) + " px = " + fmt(ratio, 2) + "x" : std::string("OSP ") + statusName(osp.status))
+              << (ospSolved ? fmt(osp.path.length, 1) + " px = " + fmt(ratio, 2) + "x"
+                            : std::string("OSP ") + statusName(osp.status))
               << " -> " << (criterion ? "MET" : "NOT MET") << "; PDFS "
               << (pdfs.path.present ? fmt(pdfs.path.length / rrtMedian, 2) + "x" : statusName(pdfs.status)) << "\n";
     if (invalid) std::cout << "FAILED: a planner returned an INVALID path\n";

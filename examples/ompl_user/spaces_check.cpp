@@ -147,7 +147,8 @@ std::vector<Case> makeCases() {
     return cases;
 }
 
-std::shared_ptr<sensorplan::SensorBasedPlanner> makePlanner(const std::string& name, const ob::SpaceInformationPtr& si) {
+std::shared_ptr<sensorplan::SensorBasedPlanner> makePlanner(const std::string& name,
+                                                            const ob::SpaceInformationPtr& si) {
     std::shared_ptr<sensorplan::SensorBasedPlanner> p;
     if (name == "OSP") p = std::make_shared<sensorplan::OSP>(si);
     if (name == "PDFS") p = std::make_shared<sensorplan::PDFS>(si);
@@ -222,9 +223,10 @@ int main(int argc, char** argv) {
     }
     std::cout << "Feasible queries ([0,10]^2 walls, SO2 wrap, compound, SE2, Dubins, ReedsShepp):\n";
     t.print();
-    std::cout << "  bad segs (rev ok): consecutive path states (a,b) failing si->checkMotion(a,b); in brackets those\n"
-                 "  whose reverse (b,a) passes. PD edges (bad: inf/finite): edges failing checkMotion(u,v), split by the\n"
-                 "  weight the planner gave them. shortest PD path: Dijkstra after pd.computeEdgeWeights().\n\n";
+    std::cout
+        << "  bad segs (rev ok): consecutive path states (a,b) failing si->checkMotion(a,b); in brackets those\n"
+           "  whose reverse (b,a) passes. PD edges (bad: inf/finite): edges failing checkMotion(u,v), split by the\n"
+           "  weight the planner gave them. shortest PD path: Dijkstra after pd.computeEdgeWeights().\n\n";
 
     // --- a goal walled in, then a new reachable goal on the same planner
     Table u({"planner", "1st query (goal walled in)", "expect ABORT", "proved", "motion checks 1st",
@@ -257,7 +259,8 @@ int main(int argc, char** argv) {
             failures.push_back("walled-in goal/" + pname);
         }
         u.add({pname, statusName(first), yesno(first == ob::PlannerStatus::ABORT), yesno(proved),
-               std::to_string(checks1), statusName(second), yesno(pr.ok()), std::to_string(checks2), ok ? "ok" : "FAIL"});
+               std::to_string(checks1), statusName(second), yesno(pr.ok()), std::to_string(checks2),
+               ok ? "ok" : "FAIL"});
     }
     std::cout << "Unreachable goal (RealVector(2), goal (8,8) inside a ring), then goal (2,8) on the same planner:\n";
     u.print();

@@ -11,8 +11,8 @@
 
 #include "Command.h"
 #include "sensorplan/core/Error.h"
-#include "sensorplan/scene/SceneSetup.h"
 #include "sensorplan/planners/SensorBasedPlanner.h"
+#include "sensorplan/scene/SceneSetup.h"
 
 namespace sensorplan::cli {
 

@@ -19,8 +19,8 @@
 #include "SceneRun.h"
 #include "sensorplan/core/Error.h"
 #include "sensorplan/core/Text.h"
-#include "sensorplan/scene/SceneSetup.h"
 #include "sensorplan/scene/SceneOracle.h"
+#include "sensorplan/scene/SceneSetup.h"
 #include "sensorplan/viz/GridPicture.h"
 
 namespace sensorplan::cli {

@@ -120,8 +120,8 @@ void printSummary(std::ostream& out, const GridRunReport& report, const MovingAi
         out << "  reached at    " << grid.x(r.trajectory.back()) << "," << grid.y(r.trajectory.back()) << '\n';
     out << "  moves         " << r.moves << " (failed moves " << r.failedMoves << ")\n";
     if (spec.algorithm == GridAlgorithm::CellClosing)
-        out << "  marks         none (cell closing; " << closing.closedCells << " cells closed, " << closing.unreachableCells
-            << " found unreachable, unexplored doors " << closing.unexploredDoors
+        out << "  marks         none (cell closing; " << closing.closedCells << " cells closed, "
+            << closing.unreachableCells << " found unreachable, unexplored doors " << closing.unexploredDoors
             << ", stop: " << sensorplan::toString(closing.stop) << ")\n";
     else
         out << "  marks         " << r.marks << " (" << sensorplan::toString(spec.marking) << " marking)\n";

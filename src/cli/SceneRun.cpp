@@ -8,8 +8,8 @@
 #include <stdexcept>
 
 #include "DataPath.h"
-#include "sensorplan/core/Error.h"
 #include "sensorplan/collision/CollisionWorld.h"
+#include "sensorplan/core/Error.h"
 #include "sensorplan/planners/PlannerRegistry.h"
 
 namespace sensorplan::cli {
@@ -65,11 +65,12 @@ void printSummary(std::ostream& out, const SceneRunReport& report, const Scene& 
         << " vertices\n";
     out << report.spec.planner << ' ' << (find ? "find-goal" : "cover-goal") << ": ";
     if (find)
-        out << (r.reached                          ? "goal reached"
-                : r.unreachable && report.goalRefused ? "goal proved unreachable: no goal configuration is free (checked before moving)"
-                : r.unreachable                        ? "goal proved unreachable: no path on this graph"
-                : report.goalRefused                   ? "goal refused: no goal configuration connects to the graph"
-                                                       : "stopped");
+        out << (r.reached ? "goal reached"
+                : r.unreachable && report.goalRefused
+                    ? "goal proved unreachable: no goal configuration is free (checked before moving)"
+                : r.unreachable      ? "goal proved unreachable: no path on this graph"
+                : report.goalRefused ? "goal refused: no goal configuration connects to the graph"
+                                     : "stopped");
     else
         out << "covered " << report.coveredCells << " task cells"
             << (report.reachableCells ? " of " + std::to_string(*report.reachableCells) + " reachable (oracle)" : "")

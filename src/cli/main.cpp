@@ -2,8 +2,8 @@
 /// Every error a user can cause ends with a message on stderr and exit code 2; a bug ends with
 /// "internal error: ..." and exit code 1.
 #include <CLI/CLI.hpp>
-#include <iostream>
 #include <exception>
+#include <iostream>
 #include <memory>
 #include <new>
 #include <vector>

@@ -39,8 +39,8 @@ ArmProblem drawArmProblem(ProblemKind kind, const ArmWorldSpec& spec, const Shee
 }
 
 /// Complete coverage: every task cell with a reachable vertex has a vertex visited by both runs.
-bool coverageIncomplete(const SheetGraph& graph, const SheetDiscSensor& sensor, VertexId start,
-                        const SearchResult& osp, const SearchResult& pdfs) {
+bool coverageIncomplete(const SheetGraph& graph, const SheetDiscSensor& sensor, VertexId start, const SearchResult& osp,
+                        const SearchResult& pdfs) {
     const std::vector<char> reach = sensor.reachable(start);
     std::vector<char> need(graph.grid().cellCount(), 0), gotA(need), gotB(need);
     for (VertexId v = 0; v < graph.idBound(); ++v)
@@ -114,7 +114,8 @@ std::vector<FigureResult> armExperiment(const RunConfig& config, ProblemKind kin
                        coverage ? ExtraRow::IncompleteRuns : ExtraRow::DrawsRejected};
     FigureResult r{info, comparisonRows(c, outcomes), {}, 0};
     r.pictures.push_back(scatterPicture(info, c, outcomes, r.rows, config.seed));
-    for (Algorithm a : {Algorithm::Osp, Algorithm::Pdfs}) r.pictures.push_back(examplePicture(info, kind, a, config.seed));
+    for (Algorithm a : {Algorithm::Osp, Algorithm::Pdfs})
+        r.pictures.push_back(examplePicture(info, kind, a, config.seed));
     r.seconds = since(t0);
     return {r};
 }

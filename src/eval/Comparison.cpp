@@ -71,12 +71,12 @@ std::vector<ResultRow> comparisonRows(const Comparison& c, const std::vector<Pai
     rows.push_back(
         {c.figure, headline, c.thesis, difference(ma, mb, c.normalise), "%", n,
          formula(c, c.normalise) + " over " + std::to_string(n) + " problems; " + kMoveDefinition + ". " + c.problems});
-    rows.push_back({c.figure,
-                    "standard error of the " +
-                        std::string(c.normalise == Normalise::ByA ? "average difference" : "moves saved"),
-                    "", standardError(c.normalise, a, b, ma, mb), "+/-%", n,
-                    "delta-method standard error of the row above: repeating the experiment with other seeds, the "
-                    "value falls within 2 standard errors of its long-run mean about 95% of the time"});
+    rows.push_back(
+        {c.figure,
+         "standard error of the " + std::string(c.normalise == Normalise::ByA ? "average difference" : "moves saved"),
+         "", standardError(c.normalise, a, b, ma, mb), "+/-%", n,
+         "delta-method standard error of the row above: repeating the experiment with other seeds, the "
+         "value falls within 2 standard errors of its long-run mean about 95% of the time"});
     if (c.normalise == Normalise::SavingByB)
         rows.push_back({c.figure, "moves: " + c.nameB + " vs " + c.nameA + ", normalised by " + c.nameA, "",
                         difference(ma, mb, Normalise::ByA), "%", n,

@@ -114,13 +114,13 @@ std::vector<FigureResult> densityExperiment(const RunConfig& config) {
         o.extra = feasiblePathDensity(p.world.grid, p.start, {p.goal});
         return o;
     });
-    const Comparison c{"7-17", info.thesisValue(), "OSP", "P-DFS", findText(spec) + ". " + kDensityDefinition,
+    const Comparison c{"7-17",        info.thesisValue(), "OSP", "P-DFS", findText(spec) + ". " + kDensityDefinition,
                        Normalise::ByA};
     FigureResult r{info, comparisonRows(c, outcomes), {}, 0};
     const viz::PlotSpec bars = binRowsAndPlot(outcomes, r, n, config.seed);
     const DensityFit fit = fitDensity(outcomes);
-    r.rows.push_back({"7-17", "slope of per-problem difference on density", info.thesisValue("slope"),
-                      fit.slope / 10.0, "% per 0.1 density", n,
+    r.rows.push_back({"7-17", "slope of per-problem difference on density", info.thesisValue("slope"), fit.slope / 10.0,
+                      "% per 0.1 density", n,
                       "least-squares slope of (P-DFS moves - OSP moves) / OSP moves (in %) against the density, "
                       "per 0.1 of density; positive = P-DFS gains as the density falls"});
     r.rows.push_back({"7-17", "mean density of feasible paths", "", fit.meanDensity, "", n, kDensityDefinition});

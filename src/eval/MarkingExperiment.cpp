@@ -104,8 +104,8 @@ viz::PlotSpec reductionPlot(const MarkingSeries& series, const FigureInfo& info,
         }
     viz::PlotSpec p;
     p.title = "Fig. 7-1: marking reduction, incremental vs from scratch";
-    p.subtitle =
-        std::to_string(n) + " problems per size, seed " + std::to_string(seed) + "; factor = scratch marks / incremental marks";
+    p.subtitle = std::to_string(n) + " problems per size, seed " + std::to_string(seed) +
+                 "; factor = scratch marks / incremental marks";
     p.xLabel = "graph size (vertices)";
     p.yLabel = "reduction factor";
     p.series.push_back({"OSP", viz::SeriesKind::Line, xs, series.factor[0], kBlueSolid, 3.5});

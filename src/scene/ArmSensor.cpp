@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "sensorplan/scene/Scene.h"
 #include "sensorplan/collision/CollisionWorld.h"
+#include "sensorplan/scene/Scene.h"
 
 namespace sensorplan {
 

@@ -7,8 +7,8 @@
 #include <set>
 
 #include "sensorplan/core/Error.h"
-#include "sensorplan/kinematics/JointLimits.h"
 #include "sensorplan/core/Text.h"
+#include "sensorplan/kinematics/JointLimits.h"
 
 namespace sensorplan::scene_detail {
 

@@ -29,8 +29,8 @@ class Run {
             throw std::invalid_argument("search: the knowledge handed over belongs to another graph");
         if (options.knowledge) knowledge_.forgetVisits();
         std::unique_ptr<Marker> m = makeMarker(options.marking, knowledge_, problem_.goals, policy);
-        marker_ = options.checkMarks ? std::make_unique<CheckedMarker>(std::move(m), options.checkMarksOneIn)
-                                     : std::move(m);
+        marker_ =
+            options.checkMarks ? std::make_unique<CheckedMarker>(std::move(m), options.checkMarksOneIn) : std::move(m);
         if (options.shouldStop) marker_->setInterrupt(options.shouldStop);
         current_ = problem_.start;
         knowledge_.visit(current_);

@@ -91,8 +91,8 @@ void drawHeader(Canvas& canvas, const Layout& l, const SheetPictureOptions& opti
         canvas.text(l.width / 2.0, 10, options.title, 15, palette::kText, HAlign::Center, VAlign::Top, true);
     const char* heads[3] = {"task space", "elbow-up sheet", "elbow-down sheet"};
     for (int k = 0; k < 3; ++k)
-        canvas.text(l.panelX[k] + l.panelW / 2, l.top - 6, heads[k], 12, palette::kText, HAlign::Center,
-                    VAlign::Bottom, true);
+        canvas.text(l.panelX[k] + l.panelW / 2, l.top - 6, heads[k], 12, palette::kText, HAlign::Center, VAlign::Bottom,
+                    true);
 }
 
 /// Task cells (no IK solution, visited, free) and sheet vertices (missing, in collision, visited,
@@ -103,7 +103,7 @@ void drawCells(Canvas& canvas, const Layout& l, const SheetGraph& graph, const V
     for (std::size_t c = 0; c < l.grid.cellCount(); ++c) {
         const bool any = !graph.group(c).empty();
         canvas.rect(l.cellX(0, c), l.cellY(c), cs, cs,
-                    !any                ? palette::kNoVertex
+                    !any                 ? palette::kNoVertex
                     : visits.cell[c] > 0 ? palette::visitTint(double(visits.cell[c]) / visits.most)
                                          : palette::kFree);
         for (int e = 0; e < 2; ++e) {
@@ -186,7 +186,8 @@ void drawFailedAttempts(Canvas& canvas, const Layout& l, const SheetGraph& graph
             canvas.line(x - r, y - r, x + r, y + r, 2, palette::kClosed);
             canvas.line(x - r, y + r, x + r, y - r, 2, palette::kClosed);
         } else {
-            const double mx = (l.centreX(panel, ca) + l.centreX(panel, cb)) / 2, my = (l.centreY(ca) + l.centreY(cb)) / 2;
+            const double mx = (l.centreX(panel, ca) + l.centreX(panel, cb)) / 2,
+                         my = (l.centreY(ca) + l.centreY(cb)) / 2;
             const double dx = l.centreX(panel, cb) - l.centreX(panel, ca), dy = l.centreY(cb) - l.centreY(ca);
             const double len = std::hypot(dx, dy), h = cs * 0.4;
             if (len > 0)

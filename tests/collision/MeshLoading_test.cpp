@@ -1,7 +1,7 @@
 // Mesh loading (assimp) and the mesh cache: formats, node transforms, scale and pose, bad files.
-#include "sensorplan/core/Error.h"
 #include "sensorplan/collision/MeshCache.h"
 #include "sensorplan/collision/TriangleMesh.h"
+#include "sensorplan/core/Error.h"
 
 #include <gtest/gtest.h>
 

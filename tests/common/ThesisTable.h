@@ -32,7 +32,7 @@ inline std::map<std::string, std::string> thesisTable() {
             cells.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
         }
         if (cells.size() < 3 || cells[0].empty() || cells[0][0] == '-') continue;  // the |---| line
-        table.emplace(cells[0], cells[2]);                                          // first row wins
+        table.emplace(cells[0], cells[2]);                                         // first row wins
     }
     return table;
 }

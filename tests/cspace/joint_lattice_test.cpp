@@ -181,7 +181,8 @@ GTEST_TEST(JointLattice, TaskGroupsFromForwardKinematics) {
     EXPECT_EQ(members, 24u * 24u);  // every pose lands within reach 2, inside the grid
     EXPECT_EQ(task->mappedCellCount(), nonEmpty);
     EXPECT_EQ(GoalSet::fromGroups(groups).groupCount(), nonEmpty);
-    for (VertexId v = 0; v < l.idBound(); ++v) EXPECT_EQ(task->cellOf(v), grid.cellOf(arm.endEffector(l.configuration(v))));
+    for (VertexId v = 0; v < l.idBound(); ++v)
+        EXPECT_EQ(task->cellOf(v), grid.cellOf(arm.endEffector(l.configuration(v))));
     EXPECT_FALSE(l.taskGroups(map, grid.cellCount(), [] { return true; }));
     EXPECT_THROW(JointLattice(std::vector<JointLimits>(6, JointLimits::unlimited()), 32).taskGroups(map, 16),
                  std::logic_error);

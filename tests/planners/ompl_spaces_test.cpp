@@ -151,7 +151,8 @@ std::shared_ptr<SensorBasedPlanner> makePlanner(int which, const ob::SpaceInform
 }
 
 /// Every motion of @p path is valid in the direction travelled.
-void expectEverySegmentValid(const ob::SpaceInformationPtr& si, const og::PathGeometric& path, const std::string& what) {
+void expectEverySegmentValid(const ob::SpaceInformationPtr& si, const og::PathGeometric& path,
+                             const std::string& what) {
     EXPECT_TRUE(path.check()) << what;
     const std::size_t n = path.getStateCount();
     std::size_t bad = 0;
@@ -250,7 +251,7 @@ INSTANTIATE_TEST_SUITE_P(AllSpaces, SpacesTest,
                              return std::string(name(std::get<0>(param_info.param))) +
                                     (std::get<1>(param_info.param) == 0   ? "_OSP"
                                      : std::get<1>(param_info.param) == 1 ? "_PDFS"
-                                                                    : "_DFS");
+                                                                          : "_DFS");
                          });
 
 class OmplConventionsTest : public ::testing::Test {

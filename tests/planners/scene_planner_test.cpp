@@ -7,9 +7,9 @@
 #include <ompl/util/Console.h>
 
 #include "sensorplan/core/Error.h"
-#include "sensorplan/scene/SceneSetup.h"
 #include "sensorplan/planners/SensorBasedPlanner.h"
 #include "sensorplan/scene/SceneOracle.h"
+#include "sensorplan/scene/SceneSetup.h"
 
 namespace sensorplan {
 namespace {

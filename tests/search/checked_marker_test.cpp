@@ -6,8 +6,8 @@
 #include <stdexcept>
 
 #include "sensorplan/graph/GridGraph.h"
-#include "sensorplan/search/detail/IncrementalMarker.h"
 #include "sensorplan/search/Knowledge.h"
+#include "sensorplan/search/detail/IncrementalMarker.h"
 
 namespace sensorplan {
 namespace {

@@ -164,8 +164,8 @@ TEST(OspMarking, ScratchAndIncrementalGiveTheSameTrajectory) {
         goals.addGoal(c.goal);
         std::uint64_t s1 = 0, s2 = 0;
         GridSensor a(c.grid), b(c.grid);
-        const auto inc =
-            runOsp(c.grid, a, Problem::findGoal(c.start, goals), options(MarkingKind::Incremental, 1u << 30, s1, checkOneIn(c.grid)));
+        const auto inc = runOsp(c.grid, a, Problem::findGoal(c.start, goals),
+                                options(MarkingKind::Incremental, 1u << 30, s1, checkOneIn(c.grid)));
         const auto scr =
             runOsp(c.grid, b, Problem::findGoal(c.start, goals), options(MarkingKind::Scratch, 1u << 30, s2));
         ASSERT_EQ(inc.trajectory, scr.trajectory);

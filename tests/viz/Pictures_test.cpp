@@ -203,7 +203,8 @@ TEST(SheetPicture, DrawsTwoLinkExplorations) {
     ASSERT_FALSE(graph.group(*o.goalCell).empty());
     SearchOptions so;
     so.logAttempts = true;
-    const SearchResult r = runPdfs(graph, sensor, Problem::findGoal(start, GoalSet::fromGroups({graph.group(*o.goalCell)})), so);
+    const SearchResult r =
+        runPdfs(graph, sensor, Problem::findGoal(start, GoalSet::fromGroups({graph.group(*o.goalCell)})), so);
     EXPECT_GT(r.moves, 0u);
     const fs::path png = tempDir() / "sheets.png", svg = tempDir() / "sheets.svg";
     drawSheetExploration(graph, r, o, png.string());

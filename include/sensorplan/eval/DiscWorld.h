@@ -6,8 +6,8 @@
 
 #include <Eigen/Core>
 
-#include "sensorplan/eval/Random.h"
 #include "sensorplan/cspace/SheetGraph.h"
+#include "sensorplan/eval/Random.h"
 #include "sensorplan/kinematics/PlanarArm.h"
 #include "sensorplan/search/Sensor.h"
 

@@ -33,10 +33,10 @@ struct ThesisValue {
 
 /// A figure the engine can reproduce.
 struct FigureInfo {
-    std::string id;          ///< "7-1" ... "7-23"
-    std::string title;       ///< the thesis's caption, shortened
-    std::size_t trials = 0;  ///< the thesis's trial count per problem set
-    std::string setup;       ///< the problems, in one sentence
+    std::string id;                     ///< "7-1" ... "7-23"
+    std::string title;                  ///< the thesis's caption, shortened
+    std::size_t trials = 0;             ///< the thesis's trial count per problem set
+    std::string setup;                  ///< the problems, in one sentence
     std::vector<ThesisValue> thesis{};  ///< what the thesis reports for it; empty for the single explorations
 
     /// The text of the thesis value for @p quantity (empty = the headline); "" when it gives none.

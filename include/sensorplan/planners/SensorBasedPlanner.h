@@ -64,8 +64,7 @@ class SheetGraph;
 class SensorBasedPlanner : public ompl::base::Planner {
   public:
 #if OMPL_VERSION_VALUE >= 1006000
-    static constexpr ompl::base::PlannerStatus::StatusType kUnreachableStatus =
-        ompl::base::PlannerStatus::INFEASIBLE;
+    static constexpr ompl::base::PlannerStatus::StatusType kUnreachableStatus = ompl::base::PlannerStatus::INFEASIBLE;
 #else
     static constexpr ompl::base::PlannerStatus::StatusType kUnreachableStatus = ompl::base::PlannerStatus::ABORT;
 #endif
@@ -100,28 +99,44 @@ class SensorBasedPlanner : public ompl::base::Planner {
     /// Lattice values per joint, kMinSteps..kMaxSteps; used when no graph was set.
     /// @throws ompl::Exception naming the value when out of range (setParam returns false instead)
     void setStepsPerJoint(int steps);
-    int getStepsPerJoint() const { return steps_; }
+    int getStepsPerJoint() const {
+        return steps_;
+    }
     /// Shift the lattice so the first start state is a vertex (default true).
     void setAnchorLattice(bool anchor);
-    bool getAnchorLattice() const { return anchor_; }
+    bool getAnchorLattice() const {
+        return anchor_;
+    }
     /// "incremental" (ch. 6, default) or "scratch".
     void setMarking(const std::string& marking);
-    std::string getMarking() const { return toString(marking_); }
+    std::string getMarking() const {
+        return toString(marking_);
+    }
     /// Tie-break among equally marked neighbours: "graph" (the graph's order) or "random" (seeded).
     void setPreference(const std::string& preference);
-    std::string getPreference() const { return randomOrder_ ? "random" : "graph"; }
+    std::string getPreference() const {
+        return randomOrder_ ? "random" : "graph";
+    }
     void setSeed(unsigned seed);
-    unsigned getSeed() const { return seed_; }
+    unsigned getSeed() const {
+        return seed_;
+    }
     /// Samples drawn from a GoalSampleableRegion that is not a GoalState(s), 1..100000.
     void setGoalSamples(int samples);
-    int getGoalSamples() const { return goalSamples_; }
+    int getGoalSamples() const {
+        return goalSamples_;
+    }
     /// Vertices tried, nearest first, when connecting a start or goal state, 1..100000 (default 64).
     void setConnectCandidates(int candidates);
-    int getConnectCandidates() const { return connectCandidates_; }
+    int getConnectCandidates() const {
+        return connectCandidates_;
+    }
     /// "known_shortest" (default) or "executed".
     void setSolution(const std::string& solution);
     std::string getSolution() const;
-    SolutionKind solutionKind() const { return solution_; }
+    SolutionKind solutionKind() const {
+        return solution_;
+    }
 
     /// Searches this lattice instead of building one (its joints must match the space).
     void setGraph(std::shared_ptr<const JointLattice> lattice);
@@ -135,17 +150,29 @@ class SensorBasedPlanner : public ompl::base::Planner {
                   std::function<VertexId(const Eigen::VectorXd&)> nearest, int dof);
 
     /// The graph searched (after setup()).
-    const Graph* graph() const { return graph_.get(); }
+    const Graph* graph() const {
+        return graph_.get();
+    }
     /// The last solve()'s agent result (moves, failed moves, marks, trajectory of vertices).
-    const SearchResult& lastResult() const { return result_; }
+    const SearchResult& lastResult() const {
+        return result_;
+    }
     /// The trajectory the last solve() executed (start state first; the goal state last when
     /// one was reached); null before a solve that got past its start.
-    const ompl::geometric::PathGeometricPtr& executedPath() const { return executed_; }
-    bool provedUnreachable() const { return result_.unreachable && !result_.stopped; }
+    const ompl::geometric::PathGeometricPtr& executedPath() const {
+        return executed_;
+    }
+    bool provedUnreachable() const {
+        return result_.unreachable && !result_.stopped;
+    }
     /// Motion checks (si->checkMotion calls) the last solve() made to try edges.
-    std::uint64_t motionChecks() const { return motionChecks_.load(); }
+    std::uint64_t motionChecks() const {
+        return motionChecks_.load();
+    }
     /// Distinct task cells visited by the last cover-goal solve.
-    std::uint64_t coveredCells() const { return coveredCells_; }
+    std::uint64_t coveredCells() const {
+        return coveredCells_;
+    }
     /// Edges whose status is known (open or closed), across queries.
     std::uint64_t knownEdges() const;
 

@@ -10,10 +10,10 @@
 
 #include <Eigen/Core>
 
-#include "sensorplan/graph/Graph.h"
 #include "sensorplan/cspace/JointLattice.h"
 #include "sensorplan/cspace/SheetGraph.h"
 #include "sensorplan/cspace/TaskGrid.h"
+#include "sensorplan/graph/Graph.h"
 #include "sensorplan/kinematics/JointLimits.h"
 #include "sensorplan/kinematics/PlanarArm.h"
 #include "sensorplan/kinematics/ScaraArm.h"

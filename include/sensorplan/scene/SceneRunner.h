@@ -11,8 +11,8 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
-#include "sensorplan/scene/SceneSetup.h"
 #include "sensorplan/scene/Scene.h"
+#include "sensorplan/scene/SceneSetup.h"
 #include "sensorplan/search/Marker.h"
 #include "sensorplan/search/Problem.h"
 #include "sensorplan/search/SearchResult.h"

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "sensorplan/search/Knowledge.h"
 #include "sensorplan/search/GoalSet.h"
+#include "sensorplan/search/Knowledge.h"
 #include "sensorplan/search/MarkingKind.h"
 
 namespace sensorplan {

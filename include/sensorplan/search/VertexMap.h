@@ -5,8 +5,8 @@
 #include <utility>
 #include <vector>
 
-#include "sensorplan/search/HugePageAllocator.h"
 #include "sensorplan/core/Types.h"
+#include "sensorplan/search/HugePageAllocator.h"
 
 namespace sensorplan {
 
