@@ -25,6 +25,13 @@
 namespace ompl_user {
 
 namespace ob = ompl::base;
+
+/// The median of @p v (NaN when empty).
+inline double median(std::vector<double> v) {
+    if (v.empty()) return std::nan("");
+    std::sort(v.begin(), v.end());
+    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
 namespace og = ompl::geometric;
 
 /// A fixed-width text table: header, rows, printed with columns as wide as their widest cell.

@@ -142,12 +142,6 @@ class CountingMotionValidator : public ob::DiscreteMotionValidator {
     mutable std::uint64_t count = 0;
 };
 
-double median(std::vector<double> v) {
-    if (v.empty()) return std::nan("");
-    std::sort(v.begin(), v.end());
-    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
