@@ -1,7 +1,6 @@
 #include "sensorplan/planners/SensorBasedPlanner.h"
 
 #include <algorithm>
-#include <cctype>
 #include <charconv>
 #include <chrono>
 #include <limits>
@@ -17,6 +16,7 @@
 #include <ompl/base/goals/GoalStates.h>
 #include <ompl/util/Exception.h>
 
+#include "sensorplan/core/Text.h"
 #include "sensorplan/cspace/ConfigurationGraph.h"
 #include "sensorplan/cspace/JointLattice.h"
 #include "sensorplan/cspace/SheetGraph.h"
@@ -85,8 +85,7 @@ long long parseInteger(const std::string& text, long long lo, long long hi) {
 }
 
 bool parseBool(const std::string& text) {
-    std::string t = trimmed(text);
-    std::transform(t.begin(), t.end(), t.begin(), [](unsigned char c) { return std::tolower(c); });
+    const std::string t = toLower(trimmed(text));
     if (t == "1" || t == "true" || t == "yes" || t == "on") return true;
     if (t == "0" || t == "false" || t == "no" || t == "off") return false;
     throw std::invalid_argument("'" + text + "' is not a boolean (true/false/1/0)");
