@@ -131,6 +131,19 @@ void JointLattice::neighbors(VertexId v, std::vector<VertexId>& out) const {
     }
 }
 
+std::uint64_t JointLattice::distanceLowerBound(VertexId a, VertexId b) const {
+    std::uint64_t d = 0;
+    for (std::size_t j = 0; j < steps_.size(); ++j) {
+        const std::uint64_t s = static_cast<std::uint64_t>(steps_[j]);
+        const std::uint64_t i = a % s, k = b % s;
+        a /= s;
+        b /= s;
+        const std::uint64_t diff = i > k ? i - k : k - i;
+        d += limits_[j].continuous ? std::min(diff, s - diff) : diff;
+    }
+    return d;
+}
+
 void JointLattice::vertices(std::vector<VertexId>& out) const {
     if (!vertexCount())
         throw std::logic_error("JointLattice::vertices: " + std::to_string(idBound_) +

@@ -40,6 +40,11 @@ bool GridGraph::passable(VertexId u, VertexId v) const {
     return !blocked(u) && !blocked(v) && !cut(u, v);
 }
 
+std::uint64_t GridGraph::distanceLowerBound(VertexId a, VertexId b) const {
+    const int dx = x(a) - x(b), dy = y(a) - y(b);
+    return static_cast<std::uint64_t>(dx < 0 ? -dx : dx) + static_cast<std::uint64_t>(dy < 0 ? -dy : dy);
+}
+
 void GridGraph::neighbors(VertexId v, std::vector<VertexId>& out) const {
     out.clear();
     const int cx = x(v), cy = y(v);

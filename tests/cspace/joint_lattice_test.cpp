@@ -190,3 +190,38 @@ GTEST_TEST(JointLattice, TaskGroupsFromForwardKinematics) {
 
 }  // namespace
 }  // namespace sensorplan
+
+namespace sensorplan {
+namespace {
+
+/// Breadth-first edge distances from @p from over the whole (enumerable) lattice.
+std::vector<std::uint64_t> bfsDistances(const Graph& g, VertexId from) {
+    std::vector<std::uint64_t> d(static_cast<std::size_t>(g.idBound()), ~std::uint64_t{0});
+    std::vector<VertexId> queue{from}, nbrs;
+    d[from] = 0;
+    for (std::size_t i = 0; i < queue.size(); ++i) {
+        g.neighbors(queue[i], nbrs);
+        for (VertexId w : nbrs)
+            if (d[w] == ~std::uint64_t{0}) {
+                d[w] = d[queue[i]] + 1;
+                queue.push_back(w);
+            }
+    }
+    return d;
+}
+
+// The focused markers' heuristic: exactly the edge distance on a full lattice (so admissible and
+// consistent), the short way round on continuous joints, including the 2-step continuous joint
+// whose two neighbours coincide.
+TEST(JointLatticeDistance, LowerBoundIsTheEdgeDistance) {
+    const JointLattice lattice({JointLimits::bounded(-1.0, 1.0), JointLimits::unlimited(), JointLimits::unlimited()},
+                               std::vector<int>{4, 5, 2});
+    for (VertexId a = 0; a < lattice.idBound(); ++a) {
+        const auto d = bfsDistances(lattice, a);
+        for (VertexId b = 0; b < lattice.idBound(); ++b)
+            ASSERT_EQ(lattice.distanceLowerBound(a, b), d[b]) << lattice.describe(a) << " to " << lattice.describe(b);
+    }
+}
+
+}  // namespace
+}  // namespace sensorplan

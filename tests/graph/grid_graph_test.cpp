@@ -30,5 +30,13 @@ TEST(GridGraph, ReachableFromFollowsPassableEdgesOnly) {
     EXPECT_EQ(g.reachableFrom(g.id(1, 0)), (std::vector<char>{0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}));
 }
 
+TEST(GridGraph, DistanceLowerBoundIsManhattan) {
+    GridGraph g(7, 5);
+    EXPECT_EQ(g.distanceLowerBound(g.id(0, 0), g.id(6, 4)), 10u);
+    EXPECT_EQ(g.distanceLowerBound(g.id(6, 4), g.id(0, 0)), 10u);
+    EXPECT_EQ(g.distanceLowerBound(g.id(3, 1), g.id(1, 3)), 4u);
+    EXPECT_EQ(g.distanceLowerBound(g.id(2, 2), g.id(2, 2)), 0u);
+}
+
 }  // namespace
 }  // namespace sensorplan

@@ -65,6 +65,8 @@ class JointLattice : public ConfigurationGraph {
     std::uint64_t idBound() const override { return idBound_; }
     std::optional<std::uint64_t> vertexCount() const override;
     bool isVertex(VertexId v) const override { return v < idBound_; }
+    /// L1 over joint indices; on a continuous joint the short way round.
+    std::uint64_t distanceLowerBound(VertexId a, VertexId b) const override;
     /// @throws std::logic_error when vertexCount() is std::nullopt
     void vertices(std::vector<VertexId>& out) const override;
     /// "[i0, i1, ...]".

@@ -34,6 +34,18 @@ class Graph {
     /// @pre vertexCount().has_value()
     virtual void vertices(std::vector<VertexId>& out) const = 0;
 
+    /// A lower bound on the number of edges between @p a and @p b in this topology (every edge
+    /// assumed open), for the focused markers and D* Lite: admissible (never more than the true
+    /// distance) and consistent (neighbours' bounds to the same vertex differ by at most 1), and a
+    /// metric (symmetric, triangle inequality). 0 when the graph knows none, which makes focused
+    /// search a plain breadth-first wavefront. Grids: Manhattan; joint lattices: L1 over joint
+    /// indices, the short way round on continuous joints.
+    virtual std::uint64_t distanceLowerBound(VertexId a, VertexId b) const {
+        (void)a;
+        (void)b;
+        return 0;
+    }
+
     /// A short human-readable name of @p v, e.g. "(3, 4)" on a grid.
     virtual std::string describe(VertexId v) const { return std::to_string(v); }
 };

@@ -56,6 +56,8 @@ class GridGraph : public Graph {
     std::uint64_t idBound() const override { return static_cast<std::uint64_t>(width_) * height_; }
     std::optional<std::uint64_t> vertexCount() const override { return idBound(); }
     bool isVertex(VertexId v) const override { return v < idBound(); }
+    /// Manhattan distance.
+    std::uint64_t distanceLowerBound(VertexId a, VertexId b) const override;
     void vertices(std::vector<VertexId>& out) const override;
     std::string describe(VertexId v) const override;
 

@@ -25,6 +25,7 @@ class ShuffledGraph : public Graph {
     bool isVertex(VertexId v) const override { return base_->isVertex(v); }
     void vertices(std::vector<VertexId>& out) const override { base_->vertices(out); }
     std::string describe(VertexId v) const override { return base_->describe(v); }
+    std::uint64_t distanceLowerBound(VertexId a, VertexId b) const override { return base_->distanceLowerBound(a, b); }
 
   private:
     std::shared_ptr<const Graph> base_;
