@@ -44,7 +44,8 @@ void Canvas::fillBackground(const Color& c) {
     rect(0, 0, width_, height_, c);
 }
 
-void Canvas::line(double x0, double y0, double x1, double y1, double width, const Color& c, bool dashed) {
+void Canvas::line(double x0, double y0, double x1, double y1, double width, const Color& c, Stroke stroke) {
+    const bool dashed = stroke == Stroke::Dashed;
     setColor(c);
     cairo_set_line_width(cr_, width);
     if (dashed) {
@@ -70,7 +71,8 @@ void Canvas::rectOutline(double x, double y, double w, double h, double lineWidt
     cairo_stroke(cr_);
 }
 
-void Canvas::circle(double x, double y, double r, const Color& c, bool hollow) {
+void Canvas::circle(double x, double y, double r, const Color& c, Fill fill) {
+    const bool hollow = fill == Fill::Hollow;
     setColor(c);
     cairo_new_sub_path(cr_);
     cairo_arc(cr_, x, y, r, 0.0, 6.283185307179586);
@@ -95,24 +97,25 @@ void Canvas::arrowHead(double x, double y, double dx, double dy, double size, co
 }
 
 namespace {
-void selectFont(cairo_t* cr, double size, bool bold) {
+void selectFont(cairo_t* cr, double size, Weight weight) {
+    const bool bold = weight == Weight::Bold;
     cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL,
                            bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
     cairo_set_font_size(cr, size);
 }
 }  // namespace
 
-double Canvas::textWidth(const std::string& text, double size, bool bold) {
-    selectFont(cr_, size, bold);
+double Canvas::textWidth(const std::string& text, double size, Weight weight) {
+    selectFont(cr_, size, weight);
     cairo_text_extents_t ext;
     cairo_text_extents(cr_, text.c_str(), &ext);
     return ext.x_advance;
 }
 
-double Canvas::measureText(const std::string& text, double size, bool bold) {
+double Canvas::measureText(const std::string& text, double size, Weight weight) {
     cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
     cairo_t* cr = cairo_create(surface);
-    selectFont(cr, size, bold);
+    selectFont(cr, size, weight);
     cairo_text_extents_t ext;
     cairo_text_extents(cr, text.c_str(), &ext);
     cairo_destroy(cr);
@@ -121,8 +124,8 @@ double Canvas::measureText(const std::string& text, double size, bool bold) {
 }
 
 void Canvas::text(double x, double y, const std::string& text, double size, const Color& c, HAlign h, VAlign v,
-                  bool bold, double angle) {
-    selectFont(cr_, size, bold);
+                  Weight weight, double angle) {
+    selectFont(cr_, size, weight);
     cairo_text_extents_t ext;
     cairo_text_extents(cr_, text.c_str(), &ext);
     cairo_font_extents_t font;

@@ -11,6 +11,9 @@ namespace sensorplan::viz {
 
 enum class HAlign { Left, Center, Right };
 enum class VAlign { Top, Middle, Bottom };
+enum class Stroke { Solid, Dashed };
+enum class Fill { Filled, Hollow };
+enum class Weight { Normal, Bold };
 
 class Canvas {
   public:
@@ -26,18 +29,18 @@ class Canvas {
 
     void setColor(const Color& c);
     void fillBackground(const Color& c);
-    void line(double x0, double y0, double x1, double y1, double width, const Color& c, bool dashed = false);
+    void line(double x0, double y0, double x1, double y1, double width, const Color& c, Stroke stroke = Stroke::Solid);
     void rect(double x, double y, double w, double h, const Color& fill);
     void rectOutline(double x, double y, double w, double h, double lineWidth, const Color& c);
-    void circle(double x, double y, double r, const Color& c, bool hollow = false);
+    void circle(double x, double y, double r, const Color& c, Fill fill = Fill::Filled);
     /// An arrowhead at (x, y) pointing along (dx, dy).
     void arrowHead(double x, double y, double dx, double dy, double size, const Color& c);
     /// Draws @p text anchored at (x, y); @p angle in rad (counter-clockwise on screen = negative).
     void text(double x, double y, const std::string& text, double size, const Color& c, HAlign h = HAlign::Left,
-              VAlign v = VAlign::Bottom, bool bold = false, double angle = 0.0);
-    double textWidth(const std::string& text, double size, bool bold = false);
+              VAlign v = VAlign::Bottom, Weight weight = Weight::Normal, double angle = 0.0);
+    double textWidth(const std::string& text, double size, Weight weight = Weight::Normal);
     /// Width of @p text without a canvas (to size a picture before drawing it).
-    static double measureText(const std::string& text, double size, bool bold = false);
+    static double measureText(const std::string& text, double size, Weight weight = Weight::Normal);
 
     /// Writes the file (PNG) or completes it (SVG).
     /// @throws InputError naming the path when it cannot be written.

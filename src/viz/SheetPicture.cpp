@@ -46,7 +46,8 @@ struct Layout {
           H(g.height()),
           panelW(W * cs),
           panelH(H * cs) {
-        const double titleW = options.title.empty() ? 0.0 : Canvas::measureText(options.title, 15, true) + 2 * margin;
+        const double titleW =
+            options.title.empty() ? 0.0 : Canvas::measureText(options.title, 15, Weight::Bold) + 2 * margin;
         width = static_cast<int>(std::ceil(std::max({2 * margin + 3 * panelW + 2 * gap, 760.0, titleW})));
         height = static_cast<int>(std::ceil(titleH + headH + panelH + legendH + captionH + margin));
         top = titleH + headH;
@@ -88,11 +89,11 @@ Visits countVisits(const SheetGraph& graph, const SearchResult& result) {
 void drawHeader(Canvas& canvas, const Layout& l, const SheetPictureOptions& options) {
     canvas.fillBackground(palette::kBackground);
     if (!options.title.empty())
-        canvas.text(l.width / 2.0, 10, options.title, 15, palette::kText, HAlign::Center, VAlign::Top, true);
+        canvas.text(l.width / 2.0, 10, options.title, 15, palette::kText, HAlign::Center, VAlign::Top, Weight::Bold);
     const char* heads[3] = {"task space", "elbow-up sheet", "elbow-down sheet"};
     for (int k = 0; k < 3; ++k)
         canvas.text(l.panelX[k] + l.panelW / 2, l.top - 6, heads[k], 12, palette::kText, HAlign::Center, VAlign::Bottom,
-                    true);
+                    Weight::Bold);
 }
 
 /// Task cells (no IK solution, visited, free) and sheet vertices (missing, in collision, visited,
@@ -200,18 +201,19 @@ void drawFailedAttempts(Canvas& canvas, const Layout& l, const SheetGraph& graph
 /// The arm at the start (solid) and at the end (dashed).
 void drawArms(Canvas& canvas, const Layout& l, const SheetGraph& graph, const SearchResult& result) {
     const double cs = l.cs;
-    const auto drawArm = [&](VertexId v, bool dashed) {
+    const auto drawArm = [&](VertexId v, Stroke stroke) {
+        const bool dashed = stroke == Stroke::Dashed;
         const std::vector<Eigen::Vector2d> joints = graph.arm().jointPositions(graph.configuration(v));
         for (std::size_t i = 0; i + 1 < joints.size(); ++i)
             canvas.line(l.taskX(joints[i].x()), l.taskY(joints[i].y()), l.taskX(joints[i + 1].x()),
                         l.taskY(joints[i + 1].y()), std::max(2.0, cs * 0.2),
-                        dashed ? Color{0.1, 0.1, 0.1, 0.7} : palette::kStart, dashed);
+                        dashed ? Color{0.1, 0.1, 0.1, 0.7} : palette::kStart, stroke);
         for (const Eigen::Vector2d& p : joints)
             canvas.circle(l.taskX(p.x()), l.taskY(p.y()), std::max(2.5, cs * 0.18), palette::kText);
     };
     if (!result.trajectory.empty()) {
-        if (result.trajectory.size() > 1) drawArm(result.trajectory.back(), true);
-        drawArm(result.trajectory.front(), false);
+        if (result.trajectory.size() > 1) drawArm(result.trajectory.back(), Stroke::Dashed);
+        drawArm(result.trajectory.front(), Stroke::Solid);
     }
 }
 
