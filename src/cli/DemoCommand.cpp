@@ -164,7 +164,7 @@ class DemoCommand : public Command {
                       "moves", "failed", "motions", "states", "seconds", "coverage");
         std::cout << line << std::string(92, '-') << '\n';
         for (const ArmRow& r : rows) {
-            const std::string cov = r.coverage < 0 ? "-" : formatPercent(r.coverage);
+            const std::string cov = r.coverage < 0 ? "-" : formatFixed(r.coverage, 1) + "%";
             const std::string moves = r.planner == "RRTConnect" || r.planner == "PRM" ? "-" : std::to_string(r.moves);
             std::snprintf(line, sizeof line, "%-11s %-10s %-12s %7s %7llu %8llu %9llu %9.4f %9s\n", r.planner.c_str(),
                           r.problem.c_str(), r.result.c_str(), moves.c_str(), static_cast<unsigned long long>(r.failed),
@@ -240,12 +240,6 @@ class DemoCommand : public Command {
                      "pictures: "
                   << (fs::path(out_) / "grid-<algorithm>.png").string() << '\n';
         return out;
-    }
-
-    static std::string formatPercent(double p) {
-        char b[32];
-        std::snprintf(b, sizeof b, "%.1f%%", p);
-        return b;
     }
 
     std::string scene_ = "2link-boxes";

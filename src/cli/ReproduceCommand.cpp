@@ -9,7 +9,6 @@
 #include <cstdio>
 #include <iostream>
 #include <mutex>
-#include <nlohmann/json.hpp>
 
 #include "sensorplan/core/Error.h"
 #include "sensorplan/eval/Experiments.h"
@@ -41,19 +40,6 @@ class ProgressBar {
     std::string figure_;
     std::chrono::steady_clock::time_point last_{};
 };
-
-nlohmann::json toJson(const std::vector<eval::ResultRow>& rows) {
-    nlohmann::json array = nlohmann::json::array();
-    for (const eval::ResultRow& r : rows)
-        array.push_back({{"figure", r.figure},
-                         {"quantity", r.quantity},
-                         {"thesis", r.thesis.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.thesis)},
-                         {"measured", r.measured},
-                         {"unit", r.unit},
-                         {"trials", r.trials},
-                         {"definition", r.definition}});
-    return array;
-}
 
 class ReproduceCommand : public Command {
   public:
@@ -106,7 +92,7 @@ class ReproduceCommand : public Command {
             if (!json_) std::cerr << "wrote " << written.size() << " files into " << plots_ << '\n';
         }
         if (json_) {
-            std::cout << toJson(rows).dump(2) << '\n';
+            eval::writeJson(std::cout, rows);
         } else if (markdown_) {
             eval::printMarkdown(std::cout, results);
         } else if (csvOption_->count() > 0) {

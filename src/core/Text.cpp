@@ -1,6 +1,7 @@
 #include "sensorplan/core/Text.h"
 
 #include <cctype>
+#include <cstdio>
 #include <sstream>
 
 namespace sensorplan {
@@ -10,6 +11,14 @@ std::string formatNumber(double value, int significantDigits) {
     s.precision(significantDigits);
     s << value;
     return s.str();
+}
+
+std::string formatFixed(double value, int decimals) {
+    char buffer[512];  // fits any double in %f with up to 100 decimals
+    if (decimals < 0) decimals = 0;
+    if (decimals > 100) decimals = 100;
+    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+    return buffer;
 }
 
 std::string toLower(std::string text) {

@@ -56,8 +56,9 @@ viz::PlotSpec binRowsAndPlot(const std::vector<PairOutcome>& outcomes, FigureRes
     std::vector<double> binX, binDiff;
     std::vector<std::string> categories;
     for (int b = 0; b < kBins; ++b) {
-        const std::string range = "[" + number(b / 10.0) + ", " + number((b + 1) / 10.0) + (b + 1 == kBins ? "]" : ")");
-        categories.push_back(number((b + 0.5) / 10.0, 2));
+        const std::string range =
+            "[" + formatFixed(b / 10.0, 1) + ", " + formatFixed((b + 1) / 10.0, 1) + (b + 1 == kBins ? "]" : ")");
+        categories.push_back(formatFixed((b + 0.5) / 10.0, 2));
         const double d = difference(binA[b], binB[b], Normalise::ByA);
         binX.push_back(b);
         binDiff.push_back(binN[b] > 0 ? d : std::nan(""));
@@ -86,7 +87,7 @@ viz::PlotSpec scatterPlot(const DensityFit& f, std::size_t n, std::uint64_t seed
     viz::PlotSpec scatter;
     scatter.title = "Fig. 7-17 (per problem): difference against density";
     scatter.subtitle = std::to_string(n) + " problems (20x20), seed " + std::to_string(seed) + "; slope " +
-                       number(f.slope / 10.0, 2) + "% per 0.1 density";
+                       formatFixed(f.slope / 10.0, 2) + "% per 0.1 density";
     scatter.xLabel = "density of feasible paths";
     scatter.yLabel = "(P-DFS moves - OSP moves) / OSP moves (%)";
     scatter.horizontalLines = {0.0};

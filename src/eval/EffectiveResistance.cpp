@@ -89,7 +89,8 @@ double effectiveResistance(const ResistorNetwork& network, std::size_t source, c
     return voltage(0);
 }
 
-ResistorNetwork gridNetwork(const GridGraph& grid, bool actual) {
+ResistorNetwork gridNetwork(const GridGraph& grid, GridEdges edges) {
+    const bool actual = edges == GridEdges::Actual;
     ResistorNetwork network;
     network.nodeCount = static_cast<std::size_t>(grid.idBound());
     for (int y = 0; y < grid.height(); ++y)
@@ -106,8 +107,8 @@ ResistorNetwork gridNetwork(const GridGraph& grid, bool actual) {
 double feasiblePathDensity(const GridGraph& grid, VertexId start, const std::vector<VertexId>& goals,
                            ResistanceSolver solver) {
     const std::vector<std::size_t> grounds(goals.begin(), goals.end());
-    const double optimistic = effectiveResistance(gridNetwork(grid, false), start, grounds, solver);
-    const double actual = effectiveResistance(gridNetwork(grid, true), start, grounds, solver);
+    const double optimistic = effectiveResistance(gridNetwork(grid, GridEdges::Assumed), start, grounds, solver);
+    const double actual = effectiveResistance(gridNetwork(grid, GridEdges::Actual), start, grounds, solver);
     if (actual == std::numeric_limits<double>::infinity()) return 0.0;
     return actual > 0.0 ? optimistic / actual : 1.0;
 }

@@ -59,8 +59,9 @@ void drawExample(FigureResult& r, const ExampleRole& k, const Found& found, cons
     const std::string name = k.algorithm == Algorithm::Osp ? "OSP" : "P-DFS";
     Rng rng = Rng::forTrial(seed, "examples", found.index);
     const GridFindProblem p = randomFindProblem(spec, rng);
-    const SearchResult res =
-        searchGrid(k.algorithm, p.world.grid, findGoalProblem(p.start, p.goal), MarkingKind::Incremental, true);
+    SearchOptions logged;
+    logged.logAttempts = true;  // the picture draws the failed attempts
+    const SearchResult res = searchGrid(k.algorithm, p.world.grid, findGoalProblem(p.start, p.goal), logged);
     r.rows.push_back({id, name + " moves in the example (" + k.role + ")", "", double(res.moves), "moves", 1,
                       "example = problem " + std::to_string(found.index) + " of the stream, the first where " +
                           (k.ospWins ? "P-DFS needs >= 30% and >= 6 more moves than OSP"

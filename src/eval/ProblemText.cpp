@@ -1,7 +1,5 @@
 #include "ProblemText.h"
 
-#include <cstdio>
-
 #include "sensorplan/core/Angles.h"
 
 namespace sensorplan::eval::detail {
@@ -11,19 +9,13 @@ const char* const kMoveDefinition =
     "counted";
 const char* const kAttemptDefinition = "moves + failed attempts: every trial motion counts";
 
-std::string number(double v, int digits) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-    return buf;
-}
-
 std::string gridText(int side) {
     return std::to_string(side) + "x" + std::to_string(side);
 }
 
 std::string worldText(const GridWorldSpec& spec, const std::string& size) {
     std::string s = (size.empty() ? gridText(spec.width) : size) + " 4-connected grid; a fraction f ~ U[0, " +
-                    number(spec.maxClosedFraction, 2) + "] of its edges closed by ";
+                    formatFixed(spec.maxClosedFraction, 2) + "] of its edges closed by ";
     if (spec.obstacles == ObstacleKind::CutEdges)
         s += "small obstacles that each cut one edge (f E distinct random edges cut)";
     else
@@ -46,18 +38,20 @@ std::string coverText(const GridWorldSpec& spec) {
 }
 
 std::string armText(const ArmWorldSpec& s, const SheetGraph& g) {
-    return "planar 2-link arm, links " + number(s.link1, 0) + " and " + number(s.link2, 0) + ", both joints in [-" +
-           number(s.jointLimit / kPi * 3, 0) + "pi/3, " + number(s.jointLimit / kPi * 3, 0) +
-           "pi/3], base at the centre of a " + gridText(s.gridSide) + " task grid of " + number(s.cellSize, 1) +
+    return "planar 2-link arm, links " + formatFixed(s.link1, 0) + " and " + formatFixed(s.link2, 0) +
+           ", both joints in [-" + formatFixed(s.jointLimit / kPi * 3, 0) + "pi/3, " +
+           formatFixed(s.jointLimit / kPi * 3, 0) + "pi/3], base at the centre of a " + gridText(s.gridSide) +
+           " task grid of " + formatFixed(s.cellSize, 1) +
            " m cells; joint graph = SheetGraph (elbow-up and elbow-down sheets, " + std::to_string(g.idBound()) +
            " vertices, " + std::to_string(g.edgeCount()) + " edges incl. " + std::to_string(g.crossEdgeCount()) +
-           " cross edges). Obstacles: random discs in the task plane (radius " + number(s.minRadius, 1) + ".." +
-           number(s.maxRadius, 1) + " m, centre uniform over the grid, at least " + number(s.baseClearance, 1) +
-           " m clear of the base), added until a fraction f ~ U[0, " + number(s.maxClosedFraction, 2) +
+           " cross edges). Obstacles: random discs in the task plane (radius " + formatFixed(s.minRadius, 1) + ".." +
+           formatFixed(s.maxRadius, 1) + " m, centre uniform over the grid, at least " +
+           formatFixed(s.baseClearance, 1) + " m clear of the base), added until a fraction f ~ U[0, " +
+           formatFixed(s.maxClosedFraction, 2) +
            "] of the joint graph's edges is closed (as the grid worlds); the sensor closes a joint-space edge when a "
            "link segment touches a disc anywhere "
            "along the straight joint motion (sampled every " +
-           number(s.motionStep, 2) + " rad)";
+           formatFixed(s.motionStep, 2) + " rad)";
 }
 
 }  // namespace sensorplan::eval::detail

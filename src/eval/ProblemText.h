@@ -3,6 +3,7 @@
 // problems were drawn and what was counted.
 #include <string>
 
+#include "sensorplan/core/Text.h"
 #include "sensorplan/eval/DiscWorld.h"
 #include "sensorplan/eval/GridWorlds.h"
 
@@ -11,8 +12,6 @@ namespace sensorplan::eval::detail {
 extern const char* const kMoveDefinition;     ///< what a move is
 extern const char* const kAttemptDefinition;  ///< what an attempt is
 
-/// @p v with @p digits decimals ("%.*f").
-std::string number(double v, int digits = 1);
 /// "20x20".
 std::string gridText(int side);
 /// The grid world of @p spec; @p size replaces "WxW" when given.

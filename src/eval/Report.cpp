@@ -7,6 +7,8 @@
 #include <map>
 #include <ostream>
 
+#include <nlohmann/json.hpp>
+
 #include "sensorplan/core/Error.h"
 
 namespace sensorplan::eval {
@@ -127,6 +129,19 @@ std::string csvField(const std::string& s) {
     return q + "\"";
 }
 }  // namespace
+
+void writeJson(std::ostream& out, const std::vector<ResultRow>& rows) {
+    nlohmann::json array = nlohmann::json::array();
+    for (const ResultRow& r : rows)
+        array.push_back({{"figure", r.figure},
+                         {"quantity", r.quantity},
+                         {"thesis", r.thesis.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.thesis)},
+                         {"measured", r.measured},
+                         {"unit", r.unit},
+                         {"trials", r.trials},
+                         {"definition", r.definition}});
+    out << array.dump(2) << '\n';
+}
 
 void writeCsv(std::ostream& out, const std::vector<ResultRow>& rows) {
     out << "figure,quantity,thesis,measured,unit,trials,definition\n";

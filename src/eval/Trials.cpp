@@ -8,13 +8,16 @@ std::size_t trialsOf(const FigureInfo& info, const RunConfig& config) {
     return config.trials ? *config.trials : info.trials;
 }
 
-SearchResult searchGrid(Algorithm algorithm, const GridGraph& grid, const Problem& problem, MarkingKind marking,
-                        bool logAttempts) {
+SearchResult searchGrid(Algorithm algorithm, const GridGraph& grid, const Problem& problem,
+                        const SearchOptions& options) {
     GridSensor sensor(grid);
+    return runSearch(algorithm, grid, sensor, problem, options);
+}
+
+SearchResult searchGrid(Algorithm algorithm, const GridGraph& grid, const Problem& problem, MarkingKind marking) {
     SearchOptions options;
     options.marking = marking;
-    options.logAttempts = logAttempts;
-    return runSearch(algorithm, grid, sensor, problem, options);
+    return searchGrid(algorithm, grid, problem, options);
 }
 
 Problem findGoalProblem(VertexId start, VertexId goal) {

@@ -31,7 +31,9 @@ std::size_t trialsOf(const FigureInfo& info, const RunConfig& config);
 
 /// @p algorithm on @p grid with a GridSensor on the true grid.
 SearchResult searchGrid(Algorithm algorithm, const GridGraph& grid, const Problem& problem,
-                        MarkingKind marking = MarkingKind::Incremental, bool logAttempts = false);
+                        const SearchOptions& options = {});
+/// The same with marks kept the way @p marking says (fig. 7-1's scratch baseline).
+SearchResult searchGrid(Algorithm algorithm, const GridGraph& grid, const Problem& problem, MarkingKind marking);
 
 /// A find-goal problem with the one goal @p goal.
 Problem findGoalProblem(VertexId start, VertexId goal);

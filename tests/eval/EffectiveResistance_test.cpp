@@ -106,10 +106,10 @@ TEST(EffectiveResistance, GridAgainstDenseSolve) {
         const std::vector<char> reach = reachableCells(world.grid, 0);
         if (std::count(reach.begin(), reach.end(), 1) != 42) continue;  // the dense reference needs a connected graph
         const VertexId t = 1 + rng.below(41);
-        const ResistorNetwork actual = gridNetwork(world.grid, true);
+        const ResistorNetwork actual = gridNetwork(world.grid, GridEdges::Actual);
         const double dense = denseResistance(actual, 0, t);
         for (ResistanceSolver solver : kSolvers) EXPECT_NEAR(effectiveResistance(actual, 0, {t}, solver), dense, 1e-8);
-        const ResistorNetwork optimistic = gridNetwork(world.grid, false);
+        const ResistorNetwork optimistic = gridNetwork(world.grid, GridEdges::Assumed);
         EXPECT_NEAR(effectiveResistance(optimistic, 0, {t}), denseResistance(optimistic, 0, t), 1e-8);
         ++checked;
     }

@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "common/ScratchDir.h"
 #include "sensorplan/core/Error.h"
 #include "sensorplan/eval/Report.h"
@@ -61,6 +63,27 @@ TEST(Report, CsvQuotesFields) {
               std::string::npos)
         << csv;
     EXPECT_NE(csv.find("7-11,mean OSP moves,,19.4,moves,1000,plain\n"), std::string::npos) << csv;
+}
+
+TEST(Report, JsonHasEveryFieldAndNullForNoThesisValue) {
+    std::ostringstream out;
+    writeJson(out, allRows(sample()));
+    const nlohmann::json rows = nlohmann::json::parse(out.str());
+    ASSERT_TRUE(rows.is_array());
+    ASSERT_EQ(rows.size(), allRows(sample()).size());
+    bool sawNull = false, sawQuoted = false;
+    for (const auto& r : rows) {
+        for (const char* key : {"figure", "quantity", "thesis", "measured", "unit", "trials", "definition"})
+            EXPECT_TRUE(r.contains(key)) << key << " missing in " << r.dump();
+        if (r["quantity"] == "mean OSP moves") {
+            sawNull = true;
+            EXPECT_TRUE(r["thesis"].is_null());
+            EXPECT_DOUBLE_EQ(r["measured"].get<double>(), 19.4);
+        }
+        if (r["thesis"] == "5.23%") sawQuoted = r["quantity"] == "moves, \"quoted\", with commas";
+    }
+    EXPECT_TRUE(sawNull);
+    EXPECT_TRUE(sawQuoted);
 }
 
 TEST(Report, TableShowsThesisBesideMeasured) {

@@ -1,5 +1,5 @@
 #pragma once
-/// @file Text helpers for messages and names: the one number formatter and the one case fold.
+/// @file Text helpers for messages and names: the number formatters and the one case fold.
 #include <string>
 
 namespace sensorplan {
@@ -7,6 +7,10 @@ namespace sensorplan {
 /// A number as a user would write it, for messages: the shortest form with at most
 /// @p significantDigits significant digits ("-2", "nan", "0.35", "1e+07"), as std::ostream prints it.
 std::string formatNumber(double value, int significantDigits = 10);
+
+/// A number with exactly @p decimals digits after the point ("0.35", "12.0"), for tables and
+/// reports where columns must line up; non-finite values as "nan", "inf", "-inf".
+std::string formatFixed(double value, int decimals);
 
 /// @p text with ASCII letters in lower case (names compared case-insensitively: options, file
 /// extensions, planner names). Other bytes are kept.

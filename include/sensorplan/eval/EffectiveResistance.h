@@ -32,10 +32,14 @@ enum class ResistanceSolver {
 double effectiveResistance(const ResistorNetwork& network, std::size_t source, const std::vector<std::size_t>& grounds,
                            ResistanceSolver solver = ResistanceSolver::SimplicialLDLT);
 
-/// The grid as a circuit, node = vertex id. Optimistic (@p actual false): every edge of the
-/// 4-connected grid, as the robot assumes before it moves (freespace assumption). Actual: only
-/// passable edges (no blocked end, not cut).
-ResistorNetwork gridNetwork(const GridGraph& grid, bool actual);
+/// Which edges of a grid become resistors.
+enum class GridEdges {
+    Assumed,  ///< every edge of the 4-connected grid, as the robot assumes before it moves (freespace assumption)
+    Actual,   ///< only passable edges (no blocked end, not cut)
+};
+
+/// The grid as a circuit, node = vertex id, one unit resistor per edge of @p edges.
+ResistorNetwork gridNetwork(const GridGraph& grid, GridEdges edges);
 
 /// Fig. 7-17's density of feasible paths: effective resistance from @p start to the grounded
 /// @p goals in the optimistic graph divided by that in the actual graph; in [0, 1] (Rayleigh's

@@ -20,6 +20,10 @@ void printTable(std::ostream& out, const std::vector<FigureResult>& results);
 /// definitions as a list (for docs/RESULTS.md).
 void printMarkdown(std::ostream& out, const std::vector<FigureResult>& results);
 
+/// One JSON array (indented by 2), an object per row with the fields figure, quantity, thesis (null
+/// when the thesis gives none), measured, unit, trials, definition; then a newline.
+void writeJson(std::ostream& out, const std::vector<ResultRow>& rows);
+
 /// CSV (RFC 4180 quoting) with the header figure,quantity,thesis,measured,unit,trials,definition.
 void writeCsv(std::ostream& out, const std::vector<ResultRow>& rows);
 /// @throws sensorplan::InputError "--csv PATH: ..." when the file cannot be written.
