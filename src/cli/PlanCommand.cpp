@@ -20,16 +20,10 @@ class PlanCommand : public Command {
   public:
     CLI::App* add(CLI::App& app) override {
         sub_ = app.add_subcommand("plan", "Find-goal for an arm in a scene file (the thesis's agents, ch. 5)");
-        sub_->add_option("--scene", scene_, "Scene file (YAML, see environments/README.md) or a bundled scene name")
-            ->required();
-        sub_->add_option("--planner", planner_,
+        options_.declare(*sub_,
                          "OSP (default), PDFS or DFS, or one of OMPL's RRT, RRTConnect, PRM, LazyPRM, RRTstar, EST, "
                          "KPIECE1; case does not matter");
         sub_->add_option("--time", time_, "Time limit of OMPL's planners, seconds (> 0)")->default_val(10.0);
-        sub_->add_option("--marking", marking_, "incremental (ch. 6, default) or scratch");
-        sub_->add_flag("--json", json_, "Print one JSON document instead of the summary");
-        sub_->add_option("--picture", picture_,
-                         "Also draw the run to FILE.png or FILE.svg: task space and both IK sheets (2-link arms)");
         sub_->footer(
             "The goal is the scene's goal: every arm solution of its task cell is a goal vertex (one goal group).\n"
             "Exit code 0 when the run ends, whether the goal was reached (reached: true) or proved unreachable\n"
@@ -51,35 +45,23 @@ class PlanCommand : public Command {
     int run() override {
         SceneRunSpec spec;
         spec.kind = ProblemKind::FindGoal;
-        spec.planner = parseScenePlanner(planner_, spec.kind);
-        const bool sensorBased = isSensorBasedPlanner(spec.planner);
-        if (sensorBased) {
-            spec.marking = parseMarkingOption(marking_);
+        spec.planner = parseScenePlanner(options_.planner, spec.kind);
+        if (isSensorBasedPlanner(spec.planner)) {
+            spec.marking = parseMarkingOption(options_.marking);
         } else {
             if (!(time_ > 0)) throw InputError("--time " + std::to_string(time_) + ": must be positive seconds");
-            if (!picture_.empty())
-                throw InputError("--picture " + picture_ + ": pictures draw the runs of OSP, PDFS and DFS, not " +
-                                 spec.planner + "'s");
+            if (!options_.picture.empty())
+                throw InputError("--picture " + options_.picture +
+                                 ": pictures draw the runs of OSP, PDFS and DFS, not " + spec.planner + "'s");
             spec.timeLimit = time_;
         }
-        const Scene scene = Scene::load(resolveScenePath(scene_));
-        if (!scene.hasGoal())
-            throw InputError(scene.path() + ": the scene has no goal; plan needs one (cover does not)");
-        const SceneRunReport report = runScene(scene, spec);
-        if (!picture_.empty()) drawScenePicture(scene, report, picture_);
-        printSceneRun(std::cout, report, scene, json_);
-        std::cout.flush();
-        return std::cout ? 0 : 1;
+        return options_.runAndPrint(options_.loadScene(spec), spec);
     }
 
   private:
-    double time_ = 10.0;
     CLI::App* sub_ = nullptr;
-    std::string picture_;
-    std::string scene_;
-    std::string planner_ = "OSP";
-    std::string marking_ = "incremental";
-    bool json_ = false;
+    SceneRunOptions options_;
+    double time_ = 10.0;
 };
 
 }  // namespace

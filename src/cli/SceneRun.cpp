@@ -2,8 +2,10 @@
 
 #include "sensorplan/viz/SheetPicture.h"
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
+#include <iostream>
 #include <ostream>
 #include <stdexcept>
 
@@ -96,8 +98,8 @@ MarkingKind parseMarkingOption(const std::string& marking) {
     }
 }
 
-void printSceneRun(std::ostream& out, const SceneRunReport& report, const Scene& scene, bool json) {
-    if (json)
+void printSceneRun(std::ostream& out, const SceneRunReport& report, const Scene& scene, ReportFormat format) {
+    if (format == ReportFormat::Json)
         out << (report.sensorBased ? toJson(report, scene) : toOmplJson(report, scene)).dump() << '\n';
     else
         printSummary(out, report, scene);
@@ -121,6 +123,31 @@ void drawScenePicture(const Scene& scene, const SceneRunReport& report, const st
     }
     o.collides = [&scene](const Eigen::VectorXd& q) { return !scene.world().stateValid(q); };
     viz::drawSheetExploration(*sheets, report.result, o, path);
+}
+
+void SceneRunOptions::declare(CLI::App& sub, const std::string& plannerHelp) {
+    sub.add_option("--scene", scene, "Scene file (YAML, see environments/README.md) or a bundled scene name")
+        ->required();
+    sub.add_option("--planner", planner, plannerHelp);
+    sub.add_option("--marking", marking, "incremental (ch. 6, default) or scratch");
+    sub.add_flag("--json", json, "Print one JSON document instead of the summary");
+    sub.add_option("--picture", picture,
+                   "Also draw the run to FILE.png or FILE.svg: task space and both IK sheets (2-link arms)");
+}
+
+Scene SceneRunOptions::loadScene(const SceneRunSpec& spec) const {
+    Scene loaded = Scene::load(resolveScenePath(scene));
+    if (spec.kind == ProblemKind::FindGoal && !loaded.hasGoal())
+        throw InputError(loaded.path() + ": the scene has no goal; plan needs one (cover does not)");
+    return loaded;
+}
+
+int SceneRunOptions::runAndPrint(const Scene& loaded, const SceneRunSpec& spec) const {
+    const SceneRunReport report = runScene(loaded, spec);
+    if (!picture.empty()) drawScenePicture(loaded, report, picture);
+    printSceneRun(std::cout, report, loaded, json ? ReportFormat::Json : ReportFormat::Summary);
+    std::cout.flush();
+    return std::cout ? 0 : 1;
 }
 
 }  // namespace sensorplan::cli

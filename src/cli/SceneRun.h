@@ -10,6 +10,10 @@
 #include "sensorplan/search/Marker.h"
 #include "sensorplan/search/Problem.h"
 
+namespace CLI {
+class App;
+}
+
 namespace sensorplan::cli {
 
 /// The planner named by --planner of `plan` (@p kind find-goal: ours and OMPL's) or `cover`
@@ -34,8 +38,28 @@ void printSummary(std::ostream& out, const SceneRunReport& report, const Scene& 
 /// --marking of `plan` and `cover`. @throws InputError naming the option and the value.
 MarkingKind parseMarkingOption(const std::string& marking);
 
-/// What `plan` and `cover` print: the run's JSON document on one line (@p json: toJson, or
-/// toOmplJson for one of OMPL's planners), else printSummary().
-void printSceneRun(std::ostream& out, const SceneRunReport& report, const Scene& scene, bool json);
+enum class ReportFormat { Summary, Json };
+
+/// What `plan` and `cover` print: the run's JSON document on one line (toJson, or toOmplJson for one
+/// of OMPL's planners), or printSummary().
+void printSceneRun(std::ostream& out, const SceneRunReport& report, const Scene& scene, ReportFormat format);
+
+/// The options `plan` and `cover` share, and what both do with them once the run is specified.
+struct SceneRunOptions {
+    std::string scene;
+    std::string planner = "OSP";
+    std::string marking = "incremental";
+    std::string picture;
+    bool json = false;
+
+    /// Declares --scene (required), --planner (described by @p plannerHelp), --marking, --json and
+    /// --picture on @p sub.
+    void declare(CLI::App& sub, const std::string& plannerHelp);
+    /// Loads the scene (resolveScenePath), refusing a goal-less one when @p spec is find-goal.
+    /// @throws InputError naming the scene file
+    Scene loadScene(const SceneRunSpec& spec) const;
+    /// Runs @p spec on @p scene, draws --picture if given and prints the run. @return the exit code.
+    int runAndPrint(const Scene& scene, const SceneRunSpec& spec) const;
+};
 
 }  // namespace sensorplan::cli
