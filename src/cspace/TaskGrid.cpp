@@ -3,18 +3,14 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sensorplan/core/Checks.h"
 #include "sensorplan/core/Text.h"
 
 namespace sensorplan {
 
 TaskGrid::TaskGrid(int width, int height, const Eigen::Vector2d& origin, double cellSize)
     : width_(width), height_(height), origin_(origin), cellSize_(cellSize) {
-    if (width <= 0 || height <= 0)
-        throw std::invalid_argument("TaskGrid: width and height must be positive, got " + std::to_string(width) +
-                                    " x " + std::to_string(height));
-    if (static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height) > kMaxCells)
-        throw std::invalid_argument("TaskGrid: " + std::to_string(width) + " x " + std::to_string(height) +
-                                    " cells exceeds the limit of " + std::to_string(kMaxCells));
+    checkGridSize("TaskGrid", width, height, kMaxCells);
     if (!std::isfinite(cellSize) || cellSize <= 0.0)
         throw std::invalid_argument("TaskGrid: cell size is " + formatNumber(cellSize) +
                                     ", must be positive and finite");

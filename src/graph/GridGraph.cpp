@@ -3,15 +3,12 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "sensorplan/core/Checks.h"
+
 namespace sensorplan {
 
 GridGraph::GridGraph(int width, int height) : width_(width), height_(height) {
-    if (width <= 0 || height <= 0)
-        throw std::invalid_argument("GridGraph: width and height must be positive, got " + std::to_string(width) +
-                                    " x " + std::to_string(height));
-    if (static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height) > kMaxCells)
-        throw std::invalid_argument("GridGraph: " + std::to_string(width) + " x " + std::to_string(height) +
-                                    " cells exceeds the limit of " + std::to_string(kMaxCells));
+    checkGridSize("GridGraph", width, height, kMaxCells);
     blocked_.assign(static_cast<std::size_t>(width) * height, 0);
 }
 

@@ -47,6 +47,13 @@ void JointLimits::validate(const std::string& field) const {
                                     formatNumber(hi));
 }
 
+bool withinLimits(const std::vector<JointLimits>& limits, const Eigen::VectorXd& q) {
+    if (q.size() != static_cast<Eigen::Index>(limits.size())) return false;
+    for (std::size_t i = 0; i < limits.size(); ++i)
+        if (!limits[i].contains(q[static_cast<Eigen::Index>(i)])) return false;
+    return true;
+}
+
 Eigen::VectorXd jointDifference(const std::vector<JointLimits>& limits, const Eigen::VectorXd& from,
                                 const Eigen::VectorXd& to) {
     if (from.size() != to.size() || static_cast<std::size_t>(from.size()) != limits.size())

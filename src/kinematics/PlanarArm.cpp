@@ -60,10 +60,7 @@ double PlanarArm::reach() const {
 }
 
 bool PlanarArm::withinLimits(const Eigen::VectorXd& q) const {
-    if (q.size() != dof()) return false;
-    for (int i = 0; i < dof(); ++i)
-        if (!limits_[static_cast<std::size_t>(i)].contains(q[i])) return false;
-    return true;
+    return sensorplan::withinLimits(limits_, q);
 }
 
 void PlanarArm::checkSize(const Eigen::VectorXd& q) const {

@@ -68,10 +68,7 @@ SerialChain SerialChain::fromDh(const std::vector<DhRow>& rows, const Eigen::Iso
 }
 
 bool SerialChain::withinLimits(const Eigen::VectorXd& q) const {
-    if (q.size() != dof()) return false;
-    for (int i = 0; i < dof(); ++i)
-        if (!limits_[static_cast<std::size_t>(i)].contains(q[i])) return false;
-    return true;
+    return sensorplan::withinLimits(limits_, q);
 }
 
 void SerialChain::checkSize(const Eigen::VectorXd& q) const {

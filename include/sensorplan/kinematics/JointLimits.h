@@ -45,6 +45,10 @@ struct JointLimits {
     void validate(const std::string& field) const;
 };
 
+/// True when @p q has one value per joint and every value is within its joint's limits
+/// (JointLimits::contains).
+bool withinLimits(const std::vector<JointLimits>& limits, const Eigen::VectorXd& q);
+
 /// The joint-space motion from @p from to @p to: to - from, with the difference on continuous
 /// joints wrapped into (-pi, pi] (the short way round). Every edge of SheetGraph and
 /// JointLattice is this straight motion.
