@@ -25,12 +25,16 @@ Eigen::Isometry3d parsePoseMap(const Field& f) {
     return parsePose(f.child("xyz"), f.child("rpy"));
 }
 
-std::string shapeTypes(bool link) {
-    return link ? "capsule, box, sphere, cylinder, mesh" : "box, cylinder, sphere, mesh";
+/// What a shape is for: a link's collision geometry (capsules allowed) or an obstacle.
+enum class ShapeUse { Link, Obstacle };
+
+std::string shapeTypes(ShapeUse use) {
+    return use == ShapeUse::Link ? "capsule, box, sphere, cylinder, mesh" : "box, cylinder, sphere, mesh";
 }
 
-ShapeSpec parseShape(const Field& f, bool link, const std::filesystem::path& folder) {
-    if (!f.isMap()) f.fail("expected a shape map with a type (" + shapeTypes(link) + "), got " + f.valueText());
+ShapeSpec parseShape(const Field& f, ShapeUse use, const std::filesystem::path& folder) {
+    const bool link = use == ShapeUse::Link;
+    if (!f.isMap()) f.fail("expected a shape map with a type (" + shapeTypes(use) + "), got " + f.valueText());
     const Field typeField = f.require("type");
     const std::string type = typeField.text();
     ShapeSpec s;
@@ -85,7 +89,7 @@ ShapeSpec parseShape(const Field& f, bool link, const std::filesystem::path& fol
         }
         s.pose = parsePose(f.child("xyz"), f.child("rpy"));
     } else {
-        typeField.fail("unknown shape type \"" + type + "\"; expected one of " + shapeTypes(link));
+        typeField.fail("unknown shape type \"" + type + "\"; expected one of " + shapeTypes(use));
     }
     const Field name = f.child("name");
     s.name = name.defined() ? name.text() : std::string();
@@ -96,11 +100,11 @@ std::vector<ShapeSpec> parseGeometry(const Field& f, const std::filesystem::path
     std::vector<ShapeSpec> out;
     if (!f.defined()) return out;
     if (f.isMap()) {
-        out.push_back(parseShape(f, true, folder));
+        out.push_back(parseShape(f, ShapeUse::Link, folder));
         return out;
     }
     const std::size_t n = f.expectSequence();
-    for (std::size_t i = 0; i < n; ++i) out.push_back(parseShape(f.at(i), true, folder));
+    for (std::size_t i = 0; i < n; ++i) out.push_back(parseShape(f.at(i), ShapeUse::Link, folder));
     return out;
 }
 
@@ -319,7 +323,7 @@ SceneSpec parseScene(const std::string& text, const std::string& path) {
     if (obstacles.defined()) {
         const std::size_t n = obstacles.expectSequence();
         for (std::size_t i = 0; i < n; ++i) {
-            ShapeSpec s = parseShape(obstacles.at(i), false, folder);
+            ShapeSpec s = parseShape(obstacles.at(i), ShapeUse::Obstacle, folder);
             if (s.name.empty()) s.name = obstacles.at(i).path();
             spec.obstacles.push_back(std::move(s));
         }
