@@ -20,7 +20,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
-add_compile_options(-Wall -Wextra)
+add_compile_options(-Wall -Wextra -Wunused -Wshadow)
 
 # --- core: types and text (core/), graphs, knowledge, marking, agents, kinematics, configuration graphs
 # (cspace/), map files. Knows nothing of FCL or OMPL.
@@ -43,7 +43,7 @@ find_package(Boost REQUIRED COMPONENTS serialization filesystem system)
 # its config file makes from the user's own find_package(ompl) (cmake/sensorplanConfig.cmake.in),
 # so no path of this machine is baked into the exported targets.
 add_library(sensorplan_ompl INTERFACE)
-target_include_directories(sensorplan_ompl INTERFACE ${OMPL_INCLUDE_DIRS})
+target_include_directories(sensorplan_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(sensorplan_ompl INTERFACE ${OMPL_LIBRARIES})
 file(GLOB SENSORPLAN_PLANNER_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/planners/*.cpp)
 add_library(sensorplan_planners ${SENSORPLAN_PLANNER_SOURCES})
@@ -84,7 +84,7 @@ target_link_libraries(sensorplan_viz PUBLIC sensorplan_core PRIVATE PkgConfig::C
 # the figures' plots and pictures (through viz).
 file(GLOB_RECURSE SENSORPLAN_EVAL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/eval/*.cpp)
 add_library(sensorplan_eval ${SENSORPLAN_EVAL_SOURCES})
-target_link_libraries(sensorplan_eval PUBLIC sensorplan_core sensorplan_viz PRIVATE Threads::Threads)
+target_link_libraries(sensorplan_eval PUBLIC sensorplan_core sensorplan_viz PRIVATE Threads::Threads nlohmann_json::nlohmann_json)
 
 # --- the command-line tool
 file(GLOB SENSORPLAN_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
