@@ -1,7 +1,8 @@
 # The thesis's 2-link arm (ch. 7.4.6) with its goal walled in: four boxes rising out of the arm's
-# plane enclose the goal cell, so every arm solution of the goal has a link through a wall. A
-# sensor-based planner cannot know this in advance; it must explore until it has proved that no
-# goal vertex can be reached (unreachable: true).
+# plane enclose the goal cell, so every arm solution of the goal has a link through a wall. The
+# planners check the goal configurations before they move (as OMPL checks a goal state): all of
+# them collide, so `plan` answers unreachable: true with 0 moves after 11 state checks. The
+# exploration case -- a free goal that no path reaches -- is 2link-unreachable-wall.yaml.
 name: 2link-unreachable
 description: >
   Thesis 2-link planar arm (a1 = a2 = 5, joint limits +-2pi/3), 20 x 20 task grid; the goal
