@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <chrono>
+#include <cmath>
 #include <limits>
 #include <set>
 #include <stdexcept>
@@ -16,6 +17,7 @@
 #include <ompl/base/goals/GoalStates.h>
 #include <ompl/util/Exception.h>
 
+#include "sensorplan/core/Angles.h"
 #include "sensorplan/core/Text.h"
 #include "sensorplan/cspace/ConfigurationGraph.h"
 #include "sensorplan/cspace/JointLattice.h"
@@ -155,8 +157,10 @@ void SensorBasedPlanner::declareParams() {
     };
     declare(
         "steps_per_joint",
-        [this](const std::string& v) { setStepsPerJoint(static_cast<int>(parseInteger(v, kMinSteps, kMaxSteps))); },
-        [this] { return std::to_string(steps_); }, std::to_string(kMinSteps) + ":1:" + std::to_string(kMaxSteps));
+        [this](const std::string& v) {
+            setStepsPerJoint(static_cast<int>(parseInteger(v, kStepsFromSpace, kMaxSteps)));
+        },
+        [this] { return std::to_string(steps_); }, std::to_string(kStepsFromSpace) + ":1:" + std::to_string(kMaxSteps));
     declare(
         "anchor_lattice", [this](const std::string& v) { setAnchorLattice(parseBool(v)); },
         [this] { return std::string(anchor_ ? "1" : "0"); }, "0,1");
@@ -190,8 +194,9 @@ SensorBasedPlanner::~SensorBasedPlanner() {
 }
 
 void SensorBasedPlanner::setStepsPerJoint(int steps) {
-    if (steps < kMinSteps || steps > kMaxSteps)
-        throw ompl::Exception(getName() + ": steps_per_joint must be in " + std::to_string(kMinSteps) + ".." +
+    if (steps != kStepsFromSpace && (steps < kMinSteps || steps > kMaxSteps))
+        throw ompl::Exception(getName() + ": steps_per_joint must be " + std::to_string(kStepsFromSpace) +
+                              " (from the space) or in " + std::to_string(kMinSteps) + ".." +
                               std::to_string(kMaxSteps) + ", got " + std::to_string(steps));
     if (steps != steps_) setup_ = false;
     steps_ = steps;
@@ -272,9 +277,56 @@ void SensorBasedPlanner::setGraph(std::shared_ptr<const Graph> graph,
     setup_ = false;
 }
 
+std::vector<int> SensorBasedPlanner::latticeSteps() const {
+    if (!mapping_) throw ompl::Exception(getName() + ": latticeSteps() needs setup() first");
+    const std::vector<JointLimits>& limits = mapping_->limits();
+    if (steps_ != kStepsFromSpace) return std::vector<int>(limits.size(), steps_);
+    const ob::StateSpacePtr& space = si_->getStateSpace();
+    const double segment = space->getLongestValidSegmentLength();
+    Eigen::VectorXd q(static_cast<Eigen::Index>(limits.size()));
+    for (std::size_t j = 0; j < limits.size(); ++j)
+        q[static_cast<Eigen::Index>(j)] = limits[j].continuous ? 0.0 : 0.5 * (limits[j].lo + limits[j].hi);
+    if (pdef_ && pdef_->getStartStateCount() > 0) {
+        const Eigen::VectorXd s = mapping_->toVector(pdef_->getStartState(0));
+        if (s.allFinite()) q = s;
+    }
+    ob::State* a = si_->allocState();
+    ob::State* b = si_->allocState();
+    std::vector<int> steps(limits.size(), kMinStepsFromSpace);
+    for (std::size_t j = 0; j < limits.size(); ++j) {
+        const JointLimits& l = limits[j];
+        const double range = l.continuous ? kTwoPi : l.hi - l.lo;
+        if (!(range > 0) || !std::isfinite(range)) continue;
+        // Distance per unit of this joint, measured with a small move from q.
+        const Eigen::Index k = static_cast<Eigen::Index>(j);
+        Eigen::VectorXd moved = q;
+        const double delta = 1e-3 * range;
+        moved[k] = (l.continuous || q[k] + delta <= l.hi) ? q[k] + delta : q[k] - delta;
+        mapping_->fromVector(q, a);
+        mapping_->fromVector(moved, b);
+        const double perUnit = space->distance(a, b) / delta;
+        if (!(perUnit > 0) || !std::isfinite(perUnit) || !(segment > 0)) continue;
+        const double spacing = kEdgeSegments * segment / perUnit;
+        const double values = l.continuous ? std::ceil(range / spacing) : std::ceil(range / spacing) + 1;
+        steps[j] = static_cast<int>(std::clamp(values, double(kMinStepsFromSpace), double(kMaxSteps)));
+    }
+    si_->freeState(a);
+    si_->freeState(b);
+    // Ids must fit the lattice: thin every joint alike until they do.
+    for (;;) {
+        long double ids = 1;
+        for (int s : steps) ids *= s;
+        const bool thinnest = std::all_of(steps.begin(), steps.end(), [](int s) { return s <= kMinSteps; });
+        if (ids < static_cast<long double>(JointLattice::kIdLimit) || thinnest)
+            break;  // JointLattice refuses the latter
+        for (int& s : steps) s = std::max(kMinSteps, s * 3 / 4);
+    }
+    return steps;
+}
+
 std::shared_ptr<const JointLattice> SensorBasedPlanner::buildLattice() const {
     std::vector<JointLimits> limits = mapping_->limits();
-    std::vector<int> steps(limits.size(), steps_);
+    std::vector<int> steps = latticeSteps();
     // Anchor the lattice at the first start state: continuous joints start their circle of values
     // there; a bounded joint's values keep their spacing but are shifted so one falls on the start
     // (the ones outside the bounds dropped), as long as two or more values remain.
@@ -289,7 +341,7 @@ std::shared_ptr<const JointLattice> SensorBasedPlanner::buildLattice() const {
                 continue;
             }
             if (s < l.lo || s > l.hi || !(l.hi > l.lo)) continue;
-            const double h = (l.hi - l.lo) / (steps_ - 1);
+            const double h = (l.hi - l.lo) / (steps[j] - 1);
             const double below = std::floor((s - l.lo) / h + 1e-9);
             const double above = std::floor((l.hi - s) / h + 1e-9);
             const int count = static_cast<int>(below + above) + 1;

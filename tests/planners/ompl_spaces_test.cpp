@@ -12,6 +12,7 @@
 #include <thread>
 
 #include <ompl/base/PlannerData.h>
+#include <ompl/base/ScopedState.h>
 #include <ompl/base/goals/GoalLazySamples.h>
 #include <ompl/base/spaces/DubinsStateSpace.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -384,6 +385,7 @@ TEST_F(OmplConventionsTest, ValidStartNextToACollidingVertexConnects) {
     ss->setStartAndGoalStates(start, goal);
     auto p = std::make_shared<OSP>(ss->getSpaceInformation());
     p->setAnchorLattice(false);
+    p->setStepsPerJoint(16);
     ss->setPlanner(p);
 
     p->setConnectCandidates(1);  // only the nearest vertex: refused, as before
@@ -428,15 +430,59 @@ TEST_F(OmplConventionsTest, TenLinkChainStartOffTheUnanchoredLatticeIsAVertex) {
     for (int j = 1; j < 10; ++j) EXPECT_NEAR(std::remainder(q0[j] - M_PI / 10, 2 * M_PI), 0.0, 1e-9);
 }
 
+// Default steps come from the space: an edge spans about kEdgeSegments validity segments of the
+// space's own distance, so a joint whose motion the distance weighs twice gets twice the values,
+// and a finer checking resolution gives a finer lattice. An explicit steps_per_joint wins.
+TEST(StepsFromSpace, FollowTheResolutionAndEachJointsDistanceWeight) {
+    auto space = std::make_shared<ob::CompoundStateSpace>();
+    auto x = std::make_shared<ob::RealVectorStateSpace>(1), y = std::make_shared<ob::RealVectorStateSpace>(1);
+    x->setBounds(0.0, 1.0);
+    y->setBounds(0.0, 1.0);
+    space->addSubspace(x, 1.0);
+    space->addSubspace(y, 2.0);  // moving y by h covers 2h of distance
+    og::SimpleSetup ss(space);
+    ss.setStateValidityChecker([](const ob::State*) { return true; });
+    ss.getSpaceInformation()->setStateValidityCheckingResolution(0.01);
+    ob::ScopedState<> start(space), goal(space);
+    start[0] = start[1] = 0.1;
+    goal[0] = goal[1] = 0.9;
+    ss.setStartAndGoalStates(start, goal);
+    auto p = std::make_shared<OSP>(ss.getSpaceInformation());
+    p->setProblemDefinition(ss.getProblemDefinition());
+    EXPECT_EQ(p->getStepsPerJoint(), SensorBasedPlanner::kStepsFromSpace);
+    EXPECT_THROW(p->latticeSteps(), ompl::Exception);  // needs setup()
+    p->setup();
+    const double segment = space->getLongestValidSegmentLength();  // 0.01 x extent 3
+    const auto expected = [&](double weight) {
+        return static_cast<int>(std::ceil(1.0 / (SensorBasedPlanner::kEdgeSegments * segment / weight))) + 1;
+    };
+    const std::vector<int> steps = p->latticeSteps();
+    ASSERT_EQ(steps.size(), 2u);
+    EXPECT_EQ(steps[0], expected(1.0));
+    EXPECT_EQ(steps[1], expected(2.0));
+    EXPECT_GT(steps[1], steps[0]);
+    ss.getSpaceInformation()->setStateValidityCheckingResolution(0.002);
+    ss.getSpaceInformation()->setup();
+    p->setup();
+    EXPECT_GT(p->latticeSteps()[0], 4 * steps[0]);
+    p->setStepsPerJoint(21);
+    p->setup();
+    EXPECT_EQ(p->latticeSteps(), (std::vector<int>{21, 21}));
+    ss.setPlanner(p);
+    EXPECT_EQ(ss.solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+}
+
 TEST_F(OmplConventionsTest, BadParameterValuesReturnFalseAndKeepTheOldValue) {
     auto ss = makeSetup(SpaceKind::RealVector);
     auto p = std::make_shared<OSP>(ss->getSpaceInformation());
     auto& params = p->params();
     EXPECT_TRUE(params.setParam("steps_per_joint", "33"));
-    for (const char* bad : {"1", "0", "-3", "100000", "4097", "abc", "12abc", "", "99999999999999999999"})
+    for (const char* bad : {"1", "-3", "100000", "4097", "abc", "12abc", "", "99999999999999999999"})
         EXPECT_FALSE(params.setParam("steps_per_joint", bad)) << bad;
     EXPECT_EQ(p->getStepsPerJoint(), 33);
     EXPECT_TRUE(params.setParam("steps_per_joint", "4096"));
+    EXPECT_TRUE(params.setParam("steps_per_joint", "0"));  // from the space
+    EXPECT_EQ(p->getStepsPerJoint(), SensorBasedPlanner::kStepsFromSpace);
     EXPECT_TRUE(params.setParam("seed", "7"));
     EXPECT_FALSE(params.setParam("seed", "-1"));
     EXPECT_FALSE(params.setParam("seed", "4294967296"));
@@ -448,7 +494,7 @@ TEST_F(OmplConventionsTest, BadParameterValuesReturnFalseAndKeepTheOldValue) {
     EXPECT_FALSE(params.setParam("anchor_lattice", "maybe"));
     EXPECT_TRUE(params.setParam("anchor_lattice", "false"));
     EXPECT_FALSE(p->getAnchorLattice());
-    EXPECT_EQ(params.getParam("steps_per_joint")->getRangeSuggestion(), "2:1:4096");
+    EXPECT_EQ(params.getParam("steps_per_joint")->getRangeSuggestion(), "0:1:4096");
     // The C++ setters throw, naming the value.
     try {
         p->setStepsPerJoint(100000);

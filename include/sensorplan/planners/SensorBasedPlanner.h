@@ -27,7 +27,8 @@ class SheetGraph;
 ///
 /// **Graph.** On setup() it builds a JointLattice over the joint space (RealVector, SO2, or
 /// compounds of them such as SE2, Dubins and Reeds-Shepp spaces; `steps_per_joint` values per
-/// joint) unless a graph was handed over with setGraph(). With `anchor_lattice` (default on) the
+/// joint, by default chosen from the space's extent and validity-checking resolution, see
+/// latticeSteps()) unless a graph was handed over with setGraph(). With `anchor_lattice` (default on) the
 /// lattice is shifted so that the problem's first start state is a vertex. The start and goal
 /// states connect to the nearest graph vertex that is valid and reachable by a valid motion,
 /// trying up to `connect_candidates` vertices near them in order of distance.
@@ -71,6 +72,13 @@ class SensorBasedPlanner : public ompl::base::Planner {
     /// Limits of `steps_per_joint`.
     static constexpr int kMinSteps = 2;
     static constexpr int kMaxSteps = 4096;
+    /// `steps_per_joint` = this (the default): chosen per joint from the space (stepsFromSpace()).
+    static constexpr int kStepsFromSpace = 0;
+    /// With steps from the space, one lattice edge spans about this many of the motion validator's
+    /// segments (StateSpace::getLongestValidSegmentLength()), so an edge's check tests a few states.
+    static constexpr double kEdgeSegments = 2.0;
+    /// With steps from the space, no joint gets fewer values than this.
+    static constexpr int kMinStepsFromSpace = 8;
 
     /// Which path solve() reports.
     enum class SolutionKind {
@@ -96,12 +104,20 @@ class SensorBasedPlanner : public ompl::base::Planner {
     /// lists those of the last query.
     void getPlannerData(ompl::base::PlannerData& data) const override;
 
-    /// Lattice values per joint, kMinSteps..kMaxSteps; used when no graph was set.
+    /// Lattice values per joint, kMinSteps..kMaxSteps, or kStepsFromSpace (0, the default) to
+    /// choose them from the space; used when no graph was set.
     /// @throws ompl::Exception naming the value when out of range (setParam returns false instead)
     void setStepsPerJoint(int steps);
     int getStepsPerJoint() const {
         return steps_;
     }
+    /// The values per joint a lattice built now would have: steps_per_joint on every joint, or with
+    /// kStepsFromSpace, per joint the spacing at which moving that joint alone covers about
+    /// kEdgeSegments validity-checking segments of the space's distance (measured at the first
+    /// start state, else the centre of the bounds), at least kMinStepsFromSpace and at most
+    /// kMaxSteps values, and fewer on every joint if the lattice's ids would not fit.
+    /// @throws ompl::Exception before setup()
+    std::vector<int> latticeSteps() const;
     /// Shift the lattice so the first start state is a vertex (default true).
     void setAnchorLattice(bool anchor);
     bool getAnchorLattice() const {
@@ -202,7 +218,7 @@ class SensorBasedPlanner : public ompl::base::Planner {
     void declareParams();
 
     Algorithm algorithm_;
-    int steps_ = 16;
+    int steps_ = kStepsFromSpace;
     bool anchor_ = true;
     MarkingKind marking_ = MarkingKind::Incremental;
     bool randomOrder_ = false;
