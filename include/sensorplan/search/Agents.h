@@ -14,6 +14,7 @@ enum class Algorithm {
     Pdfs,        ///< pruned depth-first search (ch. 5.5)
     Dfs,         ///< depth-first search without pruning (the ch. 7.3 baseline)
     PdfsForget,  ///< P-DFS that forgets its tree whenever a goal is found (ch. 7.4.5, fig. 7-21)
+    DStarLite,   ///< D* Lite (Koenig & Likhachev 2002), the incremental-search baseline of OSP (DStarLite.h)
 };
 
 /// OSP (ch. 5.4): move to the lowest marked neighbour, marks through all vertices; stop when no

@@ -59,12 +59,16 @@ struct RunRecord {
     std::uint64_t attemptCount() const { return moves + failedMoves; }
 };
 
-/// What a search agent (OSP, P-DFS, DFS) did.
+/// What a search agent (OSP, P-DFS, DFS, D* Lite) did.
 struct SearchResult : RunRecord {
     bool reached = false;      ///< find-goal: a goal was reached
     bool unreachable = false;  ///< the algorithm proved that no (further) goal can be reached
-    std::uint64_t marks = 0;   ///< marks made by the marker
+    /// Marks made by the marker; for D* Lite the g and rhs values it wrote (search/DStarLite.h).
+    std::uint64_t marks = 0;
     std::uint64_t goalsReached = 0;
+    /// D* Lite only: vertices expanded (taken off its priority queue and made consistent or
+    /// reset to infinity; key updates excluded). 0 for the marker agents.
+    std::uint64_t expansions = 0;
 };
 
 }  // namespace sensorplan

@@ -1,0 +1,160 @@
+#pragma once
+/// @file The state one run of an agent shares across its steps (internal: src/search/Agents.cpp and
+/// src/search/DStarLite.cpp).
+#include <algorithm>
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sensorplan/graph/Graph.h"
+#include "sensorplan/search/Knowledge.h"
+#include "sensorplan/search/Marker.h"
+#include "sensorplan/search/Problem.h"
+#include "sensorplan/search/SearchResult.h"
+#include "sensorplan/search/Sensor.h"
+#include "sensorplan/search/detail/IncrementalMarker.h"
+
+namespace sensorplan::detail {
+
+/// Knowledge, marker, position and result of one run. Moves along edges already known open need
+/// no sensing (the world is static); they are still moves and are logged as attempts that
+/// succeeded. The marker agents (OSP, P-DFS, DFS) give a MarkPolicy and get a marker that hears of
+/// every closed edge and retired goal; an agent with its own distance estimates (D* Lite) gives
+/// none, handles those events itself and names its mark counter (countMarksWith).
+class AgentRun {
+  public:
+    using Clock = std::chrono::steady_clock;
+
+    AgentRun(const Graph& graph, Sensor& sensor, Problem problem, const SearchOptions& options,
+             std::optional<MarkPolicy> policy)
+        : sensor_(sensor),
+          problem_(std::move(problem)),
+          options_(options),
+          owned_(options.knowledge ? nullptr : std::make_unique<Knowledge>(graph)),
+          knowledge_(options.knowledge ? *options.knowledge : *owned_) {
+        if (!graph.isVertex(problem_.start))
+            throw std::invalid_argument("search: the start " + std::to_string(problem_.start) + " is not a vertex");
+        if (&knowledge_.graph() != &graph)
+            throw std::invalid_argument("search: the knowledge handed over belongs to another graph");
+        if (options.knowledge) knowledge_.forgetVisits();
+        if (policy) {
+            std::unique_ptr<Marker> m = makeMarker(options.marking, knowledge_, problem_.goals, *policy);
+            marker_ = options.checkMarks ? std::make_unique<CheckedMarker>(std::move(m), options.checkMarksOneIn)
+                                         : std::move(m);
+            if (options.shouldStop) marker_->setInterrupt(options.shouldStop);
+        }
+        current_ = problem_.start;
+        knowledge_.visit(current_);
+        result_.trajectory.push_back(current_);
+        started_ = Clock::now();
+    }
+
+    Knowledge& knowledge() { return knowledge_; }
+    /// @pre the run was made with a MarkPolicy
+    Marker& marker() { return *marker_; }
+    VertexId current() const { return current_; }
+    bool findGoal() const { return problem_.kind == ProblemKind::FindGoal; }
+    GoalSet& goals() { return problem_.goals; }
+    const SearchOptions& options() const { return options_; }
+
+    /// For a run without a marker: the counter reported as result.marks (and progress marks).
+    void countMarksWith(const std::uint64_t* marks) { externalMarks_ = marks; }
+
+    bool shouldStop() {
+        if (options_.shouldStop && options_.shouldStop()) {
+            result_.stopped = true;
+            return true;
+        }
+        return false;
+    }
+
+    /// Tries to move to the neighbour @p to. @return true when the robot is now there.
+    bool tryMove(VertexId to) {
+        const VertexId from = current_;
+        bool ok = true;
+        if (knowledge_.edge(from, to) != EdgeStatus::Open) {
+            const auto t0 = Clock::now();
+            ok = sensor_.tryMove(from, to);
+            sensorTime_ += Clock::now() - t0;
+            knowledge_.setEdge(from, to, ok ? EdgeStatus::Open : EdgeStatus::Closed);
+        }
+        if (options_.logAttempts) result_.attempts.push_back({from, to, ok});
+        if (ok) {
+            ++result_.moves;
+            current_ = to;
+            knowledge_.visit(to);
+            result_.trajectory.push_back(to);
+        } else {
+            ++result_.failedMoves;
+            if (marker_) marker_->onEdgeClosed(from, to);
+        }
+        if (options_.progress) {
+            options_.progress->moves = result_.moves;
+            options_.progress->failedMoves = result_.failedMoves;
+            options_.progress->marks = marksMade();
+        }
+        return ok;
+    }
+
+    /// Called after every successful move. @return true when the search is over (find-goal
+    /// reached). In a cover-goal problem a reached goal's group is retired (the marker is told);
+    /// its vertices are written to @p retired when given.
+    bool arrived(std::vector<VertexId>* retired = nullptr) {
+        if (!problem_.goals.isGoal(current_)) return false;
+        ++result_.goalsReached;
+        if (findGoal()) {
+            result_.reached = true;
+            return true;
+        }
+        std::vector<VertexId> gone = problem_.goals.retire(current_);
+        if (marker_) marker_->onGoalsRetired(gone);
+        if (retired) *retired = std::move(gone);
+        return false;
+    }
+
+    /// Runs the agent's loop, turning an interrupted marking into result.stopped.
+    template <class Loop>
+    void guard(Loop loop) {
+        try {
+            loop();
+        } catch (const SearchInterrupted&) {
+            result_.stopped = true;
+        }
+    }
+
+    /// The search has run out of marked neighbours: whatever goal is left is unreachable.
+    void exhausted() { result_.unreachable = problem_.goals.anyActive(); }
+
+    SearchResult finish() {
+        result_.marks = marksMade();
+        result_.covered = knowledge_.visitedCount();
+        const std::chrono::duration<double> total = Clock::now() - started_;
+        result_.planSeconds = std::max(0.0, total.count() - sensorTime_.count());
+        if (options_.progress) options_.progress->marks = result_.marks;
+        return std::move(result_);
+    }
+
+  private:
+    std::uint64_t marksMade() const {
+        if (marker_) return marker_->marksMade();
+        return externalMarks_ ? *externalMarks_ : 0;
+    }
+
+    Sensor& sensor_;
+    Problem problem_;
+    const SearchOptions& options_;
+    std::unique_ptr<Knowledge> owned_;  // when the caller hands over no knowledge
+    Knowledge& knowledge_;
+    std::unique_ptr<Marker> marker_;  // null for an agent with its own estimates (D* Lite)
+    const std::uint64_t* externalMarks_ = nullptr;
+    VertexId current_;
+    SearchResult result_;
+    Clock::time_point started_;
+    std::chrono::duration<double> sensorTime_{0};
+};
+
+}  // namespace sensorplan::detail
