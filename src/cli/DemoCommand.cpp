@@ -202,6 +202,7 @@ class DemoCommand : public Command {
         std::cout << line << std::string(92, '-') << '\n';
         nlohmann::ordered_json out = nlohmann::ordered_json::array();
         for (GridAlgorithm a : gridAlgorithms()) {
+            if (a == GridAlgorithm::DStarLite) continue;  // the thesis's agents only; D* Lite is `grid`'s baseline
             GridRunSpec spec;
             spec.algorithm = a;
             spec.start = start;

@@ -27,7 +27,7 @@ class GridCommand : public Command {
             ->required();
         sub_->add_option("--algorithm", algorithm_,
                          "One of: osp pdfs dfs cover-osp cover-pdfs cover-pdfs-forget "
-                         "cell-closing (see below)")
+                         "cell-closing dstar-lite (see below)")
             ->required();
         sub_->add_option("--start", start_, "Start cell X,Y (x = column, y = row, both from 0)")->required();
         goalOption_ = sub_->add_option("--goal", goals_,
@@ -35,7 +35,7 @@ class GridCommand : public Command {
                                        "Required by osp, pdfs, dfs; refused by the coverage algorithms");
         markingOption_ = sub_->add_option("--marking", marking_,
                                           "How marks are kept: incremental (ch. 6, default) or scratch (full BFS "
-                                          "after every change); not for cell-closing");
+                                          "after every change); not for cell-closing or dstar-lite");
         preferenceOption_ = sub_->add_option("--preference", preference_,
                                              "cell-closing tie-break: r-f-l-b (default), n-s-w-e or random");
         seedOption_ =
@@ -53,7 +53,9 @@ class GridCommand : public Command {
             "reachable from the start by BFS on the true map, which the agent never sees), moves (successful\n"
             "traversals), failed_moves, marks, plan_seconds (computation only), trajectory [[x,y]...] (every cell\n"
             "occupied, start first), attempts [{from,to,ok}...] (with --log-moves); cell-closing adds preference,\n"
-            "seed, closed_cells, unreachable_cells, unexplored_doors, stop (doors-exhausted, no-candidate, trapped).\n"
+            "seed, closed_cells, unreachable_cells, unexplored_doors, stop (doors-exhausted, no-candidate, trapped);\n"
+            "dstar-lite adds expansions (vertices expanded), its marks are the g and rhs values it wrote and its\n"
+            "marking is none.\n"
             "Errors (bad map, option or value) go to stderr with exit code 2.");
         return sub_;
     }
@@ -67,6 +69,9 @@ class GridCommand : public Command {
         if (markingOption_->count() > 0) {
             if (cellClosing)
                 throw InputError("--marking " + marking_ + ": cell-closing keeps no marks; drop --marking");
+            if (spec.algorithm == GridAlgorithm::DStarLite)
+                throw InputError("--marking " + marking_ +
+                                 ": dstar-lite keeps its own g and rhs values, not marks; drop --marking");
             spec.marking = parseOption<MarkingKind>("--marking", marking_, parseMarkingKind);
         }
         if (preferenceOption_->count() > 0) {

@@ -52,6 +52,7 @@ nlohmann::ordered_json toJson(const GridRunReport& report, const MovingAiMap& ma
     const CellClosingResult& closing = report.cellClosing;
     const bool findGoal = isFindGoal(spec.algorithm);
     const bool cellClosing = spec.algorithm == GridAlgorithm::CellClosing;
+    const bool dstarLite = spec.algorithm == GridAlgorithm::DStarLite;
 
     nlohmann::ordered_json j;
     j["algorithm"] = toString(spec.algorithm);
@@ -62,7 +63,7 @@ nlohmann::ordered_json toJson(const GridRunReport& report, const MovingAiMap& ma
     j["goals"] = nlohmann::ordered_json::array();
     for (const GridCell& c : spec.goals) j["goals"].push_back(nlohmann::ordered_json::array({c.x, c.y}));
     j["problem"] = findGoal ? "find-goal" : "cover-goal";
-    j["marking"] = cellClosing ? "none" : sensorplan::toString(spec.marking);
+    j["marking"] = cellClosing || dstarLite ? "none" : sensorplan::toString(spec.marking);
     if (cellClosing) {
         j["preference"] = sensorplan::toString(spec.preference);
         j["seed"] = spec.seed;
@@ -76,6 +77,7 @@ nlohmann::ordered_json toJson(const GridRunReport& report, const MovingAiMap& ma
     j["moves"] = r.moves;
     j["failed_moves"] = r.failedMoves;
     j["marks"] = r.marks;
+    if (dstarLite) j["expansions"] = r.expansions;  // only here, so the other algorithms' documents stay as they were
     j["plan_seconds"] = r.planSeconds;
     if (cellClosing) {
         j["closed_cells"] = closing.closedCells;
@@ -123,6 +125,9 @@ void printSummary(std::ostream& out, const GridRunReport& report, const MovingAi
         out << "  marks         none (cell closing; " << closing.closedCells << " cells closed, "
             << closing.unreachableCells << " found unreachable, unexplored doors " << closing.unexploredDoors
             << ", stop: " << sensorplan::toString(closing.stop) << ")\n";
+    else if (spec.algorithm == GridAlgorithm::DStarLite)
+        out << "  marks         " << r.marks << " (D* Lite: g and rhs values written)\n"
+            << "  expansions    " << r.expansions << '\n';
     else
         out << "  marks         " << r.marks << " (" << sensorplan::toString(spec.marking) << " marking)\n";
     out << "  covered       " << r.covered << " cells of " << report.reachable

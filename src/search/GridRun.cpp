@@ -4,6 +4,7 @@
 
 #include "sensorplan/core/Error.h"
 #include "sensorplan/search/Agents.h"
+#include "sensorplan/search/DStarLite.h"
 #include "sensorplan/search/Problem.h"
 #include "sensorplan/search/Sensor.h"
 
@@ -13,7 +14,7 @@ const std::vector<GridAlgorithm>& gridAlgorithms() {
     static const std::vector<GridAlgorithm> all = {
         GridAlgorithm::Osp,         GridAlgorithm::Pdfs,      GridAlgorithm::Dfs,
         GridAlgorithm::CoverOsp,    GridAlgorithm::CoverPdfs, GridAlgorithm::CoverPdfsForget,
-        GridAlgorithm::CellClosing,
+        GridAlgorithm::CellClosing, GridAlgorithm::DStarLite,
     };
     return all;
 }
@@ -34,6 +35,8 @@ const char* toString(GridAlgorithm algorithm) {
             return "cover-pdfs-forget";
         case GridAlgorithm::CellClosing:
             return "cell-closing";
+        case GridAlgorithm::DStarLite:
+            return "dstar-lite";
     }
     return "?";
 }
@@ -54,12 +57,15 @@ const char* describe(GridAlgorithm algorithm) {
             return "cover-goal, P-DFS forgetting its tree at each goal (fig. 7-21)";
         case GridAlgorithm::CellClosing:
             return "cell-closing coverage with unexplored-door counter (ch. 3.3)";
+        case GridAlgorithm::DStarLite:
+            return "find-goal, D* Lite (Koenig & Likhachev 2002), the baseline of OSP";
     }
     return "?";
 }
 
 bool isFindGoal(GridAlgorithm algorithm) {
-    return algorithm == GridAlgorithm::Osp || algorithm == GridAlgorithm::Pdfs || algorithm == GridAlgorithm::Dfs;
+    return algorithm == GridAlgorithm::Osp || algorithm == GridAlgorithm::Pdfs || algorithm == GridAlgorithm::Dfs ||
+           algorithm == GridAlgorithm::DStarLite;
 }
 
 GridAlgorithm parseGridAlgorithm(const std::string& name) {
@@ -128,6 +134,9 @@ GridRunReport runGrid(const MovingAiMap& map, const GridRunSpec& spec) {
             break;
         case GridAlgorithm::Dfs:
             base = runDfs(grid, sensor, findGoal(), options);
+            break;
+        case GridAlgorithm::DStarLite:
+            base = runDStarLite(grid, sensor, findGoal(), options);
             break;
         case GridAlgorithm::CoverOsp:
             base = runOsp(grid, sensor, Problem::coverGoal(grid, start), options);

@@ -409,3 +409,57 @@ GTEST_TEST(CliGridPicture, DrawsPngAndSvgAndRefusesOtherExtensions) {
 }
 
 }  // namespace
+
+// --- dstar-lite: D* Lite, the baseline of OSP (search/DStarLite.h)
+
+GTEST_TEST(CliGridDStarLite, JsonAddsExpansionsAndMatchesOspMoves) {
+    for (const char* name : {"room-32-32-4.map", "maze-32-32-2.map", "random-64-64-20.map"}) {
+        const std::string path = mapPath(name);
+        const MovingAiMap map = MovingAiMap::load(path);
+        const auto [start, goal] = corners(map);
+        const json d = runJson(grid(path, "dstar-lite", start, {"--goal", goal, "--json", "--log-moves"}));
+        ASSERT_FALSE(d.empty()) << name;
+        ASSERT_NO_FATAL_FAILURE(checkConsistent(d, map, true, true, std::string("dstar-lite on ") + name));
+        EXPECT_EQ(d["algorithm"], "dstar-lite");
+        EXPECT_EQ(d["marking"], "none");
+        EXPECT_EQ(d["problem"], "find-goal");
+        ASSERT_TRUE(d.contains("expansions"));
+        EXPECT_TRUE(d["reached"].get<bool>() || d["unreachable"].get<bool>()) << name;
+        if (d["reached"].get<bool>()) {
+            EXPECT_GT(d["expansions"].get<std::uint64_t>(), 0u) << name;
+            EXPECT_GT(d["marks"].get<std::uint64_t>(), 0u) << name;
+        }
+        // OSP's document has no "expansions"; the runs agree on the outcome (and, with the same
+        // tie-break, move for move: see tests/search/dstar_lite_test.cpp).
+        const json o = runJson(grid(path, "osp", start, {"--goal", goal, "--json"}));
+        EXPECT_FALSE(o.contains("expansions"));
+        EXPECT_EQ(o["reached"], d["reached"]) << name;
+        EXPECT_EQ(o["reachable"], d["reachable"]) << name;
+    }
+}
+
+GTEST_TEST(CliGridDStarLite, SummaryGoalSetUnreachableAndRefusals) {
+    const CliRun r = runCli(grid(kRoom, "dstar-lite", "1,1", {"--goal", "30,30"}));
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    for (const char* word : {"dstar-lite", "goal reached", "moves", "expansions", "g and rhs"})
+        EXPECT_NE(r.out.find(word), std::string::npos) << word << "\n" << r.out;
+
+    const MovingAiMap room = MovingAiMap::load(kRoom);
+    const json j = runJson(grid(kRoom, "dstar-lite", "1,1", {"--goal", "30,30", "--goal", "2,1", "--json"}));
+    ASSERT_NO_FATAL_FAILURE(checkConsistent(j, room, true, false, "dstar-lite goal set"));
+    EXPECT_EQ(j["trajectory"].back(), json::array({2, 1}));
+    EXPECT_EQ(j["moves"], 1);
+
+    const std::string walled =
+        writeText("walled-dstar.map", "type octile\nheight 3\nwidth 5\nmap\n...@.\n...@.\n...@.\n");
+    const json u = runJson(grid(walled, "dstar-lite", "0,0", {"--goal", "4,1", "--json"}));
+    EXPECT_EQ(u["reached"], false);
+    EXPECT_EQ(u["unreachable"], true);
+
+    expectUsageError(grid(kRoom, "dstar-lite", "1,1"), {"dstar-lite", "--goal"});
+    expectUsageError(grid(kRoom, "dstar-lite", "1,1", {"--goal", "30,30", "--marking", "scratch"}),
+                     {"--marking scratch", "dstar-lite"});
+    const CliRun help = runCli({"grid", "--help"});
+    EXPECT_NE(help.out.find("dstar-lite"), std::string::npos);
+    EXPECT_NE(help.out.find("expansions"), std::string::npos);
+}

@@ -21,14 +21,15 @@ enum class GridAlgorithm {
     CoverPdfs,        ///< cover-goal, P-DFS
     CoverPdfsForget,  ///< cover-goal, P-DFS forgetting its tree at each goal (fig. 7-21)
     CellClosing,      ///< cell-closing coverage (ch. 3.3)
+    DStarLite,        ///< find-goal, D* Lite (Koenig & Likhachev 2002), the baseline of OSP
 };
 
-/// Every algorithm in the order --help lists them.
+/// Every algorithm in the order --help lists them (dstar-lite last).
 const std::vector<GridAlgorithm>& gridAlgorithms();
 const char* toString(GridAlgorithm algorithm);
 /// One line for --help.
 const char* describe(GridAlgorithm algorithm);
-/// True for osp, pdfs, dfs: they need at least one goal.
+/// True for osp, pdfs, dfs, dstar-lite: they need at least one goal.
 bool isFindGoal(GridAlgorithm algorithm);
 /// @throws InputError "--algorithm NAME: ..." listing the valid names.
 GridAlgorithm parseGridAlgorithm(const std::string& name);
@@ -46,8 +47,8 @@ std::string toString(const GridCell& cell);
 struct GridRunSpec {
     GridAlgorithm algorithm = GridAlgorithm::Osp;
     GridCell start;
-    std::vector<GridCell> goals;  ///< find-goal only: a goal set, reaching any one ends the run
-    MarkingKind marking = MarkingKind::Incremental;
+    std::vector<GridCell> goals;                     ///< find-goal only: a goal set, reaching any one ends the run
+    MarkingKind marking = MarkingKind::Incremental;  ///< osp, pdfs, dfs and the cover-goal agents
     Preference preference = Preference::RightFrontLeftBack;  ///< cell-closing only
     std::uint64_t seed = 1;                                  ///< cell-closing with Preference::Random
     bool logMoves = false;
