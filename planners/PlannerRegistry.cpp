@@ -16,6 +16,7 @@
 #include "sensorplan/core/Error.h"
 #include "sensorplan/core/Text.h"
 #include "sensorplan/planners/DFS.h"
+#include "sensorplan/planners/DStarLite.h"
 #include "sensorplan/planners/JointSpaceMapping.h"
 #include "sensorplan/planners/OSP.h"
 #include "sensorplan/planners/PDFS.h"
@@ -73,6 +74,9 @@ std::vector<PlannerEntry> makeRegistry() {
                  [](const ob::SpaceInformationPtr& si) -> ob::PlannerPtr {
                      return std::make_shared<SensorBasedPlanner>(si, Algorithm::PdfsForget, "PDFS-FORGET");
                  }});
+    r.push_back({"DStarLite", true, true, true,
+                 "D* Lite (Koenig & Likhachev 2002): incremental heuristic search, OSP's baseline; ignores marking",
+                 plain<DStarLite>()});
     r.push_back({"RRT", false, true, false, "OMPL's rapidly-exploring random tree", plain<og::RRT>()});
     r.push_back({"RRTConnect", false, true, false, "OMPL's bidirectional RRT", plain<og::RRTConnect>()});
     r.push_back({"PRM", false, true, false, "OMPL's probabilistic roadmap", plain<og::PRM>()});

@@ -9,7 +9,7 @@ namespace sensorplan::cli {
 
 namespace {
 
-/// `sensorplan cover --scene FILE [--planner OSP|PDFS|PDFS-FORGET] [--json]`: every task cell is a goal
+/// `sensorplan cover --scene FILE [--planner OSP|PDFS|PDFS-FORGET|DStarLite] [--json]`: every task cell is a goal
 /// group (a CoverageGoal through OMPL, sensed as `plan` senses); the arm visits cells until it has
 /// proved no further cell reachable.
 class CoverCommand : public Command {
@@ -18,7 +18,7 @@ class CoverCommand : public Command {
         sub_ = app.add_subcommand("cover", "Cover (clean) the reachable task cells of a scene file (ch. 4.5, 7.4.5)");
         sub_->add_option("--scene", scene_, "Scene file (YAML, see environments/README.md) or a bundled scene name")
             ->required();
-        sub_->add_option("--planner", planner_, "OSP (default), PDFS or PDFS-FORGET; case does not matter");
+        sub_->add_option("--planner", planner_, "OSP (default), PDFS, PDFS-FORGET or DStarLite; case does not matter");
         sub_->add_option("--marking", marking_, "incremental (ch. 6, default) or scratch");
         sub_->add_flag("--no-oracle", noOracle_, "Skip the reachability oracle (reachable_cells: null)");
         sub_->add_flag("--json", json_, "Print one JSON document instead of the summary");

@@ -23,7 +23,8 @@ class PlanCommand : public Command {
         sub_->add_option("--scene", scene_, "Scene file (YAML, see environments/README.md) or a bundled scene name")
             ->required();
         sub_->add_option("--planner", planner_,
-                         "OSP (default), PDFS or DFS, or one of OMPL's RRT, RRTConnect, PRM, LazyPRM, RRTstar, EST, "
+                         "OSP (default), PDFS, DFS or DStarLite (D* Lite, OSP's baseline), or one of OMPL's RRT, "
+                         "RRTConnect, PRM, LazyPRM, RRTstar, EST, "
                          "KPIECE1; case does not matter");
         sub_->add_option("--time", time_, "Time limit of OMPL's planners, seconds (> 0)")->default_val(10.0);
         sub_->add_option("--marking", marking_, "incremental (ch. 6, default) or scratch");

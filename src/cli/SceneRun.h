@@ -13,7 +13,7 @@
 namespace sensorplan::cli {
 
 /// The planner named by --planner of `plan` (@p kind find-goal: ours and OMPL's) or `cover`
-/// (cover-goal: the registry's cover-goal planners OSP, PDFS, PDFS-FORGET), case-insensitive.
+/// (cover-goal: the registry's cover-goal planners OSP, PDFS, PDFS-FORGET, DStarLite), case-insensitive.
 /// @return the registry's spelling ("PDFS-FORGET", "RRTConnect").
 /// @throws InputError "--planner \"NAME\": unknown planner for plan; accepted: ..." listing them.
 std::string parseScenePlanner(const std::string& name, ProblemKind kind);

@@ -39,7 +39,7 @@ std::string scenePath(const std::string& name) {
 }
 
 GTEST_TEST(CliCover, TwoLinkSceneCoversEveryReachableCellWithOspAndPdfs) {
-    for (const char* planner : {"OSP", "PDFS", "PDFS-FORGET"}) {
+    for (const char* planner : {"OSP", "PDFS", "PDFS-FORGET", "DStarLite"}) {
         SCOPED_TRACE(planner);
         const nlohmann::json j =
             jsonOf(runCli({"cover", "--scene", scenePath("2link-boxes.yaml"), "--planner", planner, "--json"}));
@@ -142,7 +142,7 @@ GTEST_TEST(CliScene, BadInputExitsWithCodeTwoAndAMessage) {
     CliRun r = runCli({"plan", "--scene", scene, "--planner", "RRTfoo"});
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_NE(r.err.find("\"RRTfoo\""), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("OSP, PDFS, DFS, RRT, RRTConnect"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("OSP, PDFS, DFS, DStarLite, RRT, RRTConnect"), std::string::npos) << r.err;
     EXPECT_TRUE(r.out.empty());
     r = runCli({"plan", "--scene", scene, "--planner", "RRTConnect", "--json", "--time", "5"});
     EXPECT_EQ(r.exitCode, 0) << r.err;

@@ -23,6 +23,7 @@
 
 #include "sensorplan/cspace/JointLattice.h"
 #include "sensorplan/planners/DFS.h"
+#include "sensorplan/planners/DStarLite.h"
 #include "sensorplan/planners/OSP.h"
 #include "sensorplan/planners/PDFS.h"
 
@@ -147,6 +148,7 @@ std::shared_ptr<og::SimpleSetup> makeSetup(SpaceKind kind) {
 std::shared_ptr<SensorBasedPlanner> makePlanner(int which, const ob::SpaceInformationPtr& si) {
     if (which == 0) return std::make_shared<OSP>(si);
     if (which == 1) return std::make_shared<PDFS>(si);
+    if (which == 3) return std::make_shared<DStarLite>(si);
     return std::make_shared<DFS>(si);
 }
 
@@ -246,12 +248,13 @@ INSTANTIATE_TEST_SUITE_P(AllSpaces, SpacesTest,
                          ::testing::Combine(::testing::Values(SpaceKind::RealVector, SpaceKind::So2Chain,
                                                               SpaceKind::Compound, SpaceKind::Se2, SpaceKind::Dubins,
                                                               SpaceKind::DubinsValidator, SpaceKind::ReedsShepp),
-                                            ::testing::Values(0, 1, 2)),
+                                            ::testing::Values(0, 1, 2, 3)),
                          [](const auto& param_info) {
                              return std::string(name(std::get<0>(param_info.param))) +
                                     (std::get<1>(param_info.param) == 0   ? "_OSP"
                                      : std::get<1>(param_info.param) == 1 ? "_PDFS"
-                                                                          : "_DFS");
+                                     : std::get<1>(param_info.param) == 2 ? "_DFS"
+                                                                          : "_DStarLite");
                          });
 
 class OmplConventionsTest : public ::testing::Test {

@@ -1,4 +1,4 @@
-// OMPL-style tests of sensorplan::OSP, ::PDFS and ::DFS: they plan in SimpleSetup like any OMPL
+// OMPL-style tests of sensorplan::OSP, ::PDFS, ::DFS and ::DStarLite: they plan in SimpleSetup like any OMPL
 // planner, honour termination conditions, report invalid starts and prove unreachable goals.
 #include <gtest/gtest.h>
 
@@ -18,6 +18,7 @@
 
 #include "sensorplan/cspace/JointLattice.h"
 #include "sensorplan/planners/DFS.h"
+#include "sensorplan/planners/DStarLite.h"
 #include "sensorplan/planners/Goals.h"
 #include "sensorplan/planners/OSP.h"
 #include "sensorplan/planners/PDFS.h"
@@ -152,6 +153,23 @@ TEST_F(PlannerTest, EveryAlgorithmSolvesClearsAndSolvesAgainDeterministically) {
     ASSERT_NO_FATAL_FAILURE(expectClearStartsAfresh<OSP>());
     ASSERT_NO_FATAL_FAILURE(expectClearStartsAfresh<PDFS>());
     ASSERT_NO_FATAL_FAILURE(expectClearStartsAfresh<DFS>());
+    ASSERT_NO_FATAL_FAILURE(expectClearStartsAfresh<DStarLite>());
+}
+
+// D* Lite keeps g and rhs values, not marks: the `marking` parameter is accepted (any planner of the
+// registry takes it) and changes nothing, move for move and motion check for motion check.
+TEST_F(PlannerTest, DStarLiteIgnoresTheMarkingParameter) {
+    std::vector<RunTrace> traces;
+    for (const char* marking : {"incremental", "scratch"}) {
+        auto ss = planarSetup();
+        auto p = planner<DStarLite>(ss);
+        ASSERT_TRUE(p->params().setParam("marking", marking));
+        traces.push_back(solveAndTrace(*ss, *p));
+        EXPECT_GT(p->lastResult().failedMoves, 0u);  // it felt the wall
+        EXPECT_GT(p->lastResult().expansions, 0u);
+        EXPECT_GT(p->lastResult().marks, 0u);
+    }
+    EXPECT_EQ(traces[0], traces[1]);
 }
 
 TEST_F(PlannerTest, RandomPreferenceIsDeterministicPerSeed) {
@@ -192,10 +210,11 @@ TEST_F(PlannerTest, NeverValidCheckerGivesInvalidStart) {
 TEST_F(PlannerTest, EnclosedGoalIsProvedUnreachableNotTimedOut) {
     // Setup: the goal inside a closed shell. Expect: the search ends on its own with the
     // documented status, well within the time limit, and says so in the planner data.
-    for (int which = 0; which < 2; ++which) {
+    for (int which = 0; which < 3; ++which) {
         auto ss = planarSetup(true);
-        std::shared_ptr<SensorBasedPlanner> p =
-            which == 0 ? std::shared_ptr<SensorBasedPlanner>(planner<OSP>(ss)) : planner<PDFS>(ss);
+        std::shared_ptr<SensorBasedPlanner> p = which == 0   ? std::shared_ptr<SensorBasedPlanner>(planner<OSP>(ss))
+                                                : which == 1 ? std::shared_ptr<SensorBasedPlanner>(planner<PDFS>(ss))
+                                                             : planner<DStarLite>(ss);
         const auto status = ss->solve(30.0);
         EXPECT_EQ(status, SensorBasedPlanner::kUnreachableStatus) << p->getName();
         EXPECT_TRUE(p->provedUnreachable());

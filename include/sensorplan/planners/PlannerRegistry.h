@@ -23,7 +23,7 @@ struct PlannerEntry {
     bool accepts(ProblemKind kind) const { return kind == ProblemKind::FindGoal ? findGoal : coverGoal; }
 };
 
-/// The table, in listing order: OSP, PDFS, DFS, PDFS-FORGET, then OMPL's RRT, RRTConnect, PRM,
+/// The table, in listing order: OSP, PDFS, DFS, PDFS-FORGET, DStarLite, then OMPL's RRT, RRTConnect, PRM,
 /// LazyPRM, RRTstar, EST, KPIECE1. The sensor-based entries allocate a SensorBasedPlanner that
 /// builds its own JointLattice on setup() unless given a graph (SensorBasedPlanner::setGraph).
 /// KPIECE1 comes with a projection onto the first two joints (the default projection aborts
