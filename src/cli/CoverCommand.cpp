@@ -9,14 +9,14 @@ namespace sensorplan::cli {
 
 namespace {
 
-/// `sensorplan cover --scene FILE [--planner OSP|PDFS|PDFS-FORGET] [--json]`: every task cell is a goal
+/// `sensorplan cover --scene FILE [--planner OSP|PDFS|PDFS-FORGET|DStarLite] [--json]`: every task cell is a goal
 /// group (a CoverageGoal through OMPL, sensed as `plan` senses); the arm visits cells until it has
 /// proved no further cell reachable.
 class CoverCommand : public Command {
   public:
     CLI::App* add(CLI::App& app) override {
         sub_ = app.add_subcommand("cover", "Cover (clean) the reachable task cells of a scene file (ch. 4.5, 7.4.5)");
-        options_.declare(*sub_, "OSP (default), PDFS or PDFS-FORGET; case does not matter");
+        options_.declare(*sub_, "OSP (default), PDFS, PDFS-FORGET or DStarLite; case does not matter");
         sub_->add_flag("--no-oracle", noOracle_, "Skip the reachability oracle (reachable_cells: null)");
         sub_->footer(
             "Exit code 0 when the run ends; 2 for bad input (scene file, option or value).\n"

@@ -21,7 +21,8 @@ class PlanCommand : public Command {
     CLI::App* add(CLI::App& app) override {
         sub_ = app.add_subcommand("plan", "Find-goal for an arm in a scene file (the thesis's agents, ch. 5)");
         options_.declare(*sub_,
-                         "OSP (default), PDFS or DFS, or one of OMPL's RRT, RRTConnect, PRM, LazyPRM, RRTstar, EST, "
+                         "OSP (default), PDFS, DFS or DStarLite (D* Lite, OSP's baseline), or one of OMPL's RRT, "
+                         "RRTConnect, PRM, LazyPRM, RRTstar, EST, "
                          "KPIECE1; case does not matter");
         sub_->add_option("--time", time_, "Time limit of OMPL's planners, seconds (> 0)")->default_val(10.0);
         sub_->footer(
