@@ -12,6 +12,8 @@
 // planner claims a solution whose path is invalid (PathGeometric::check() or a segment's motion).
 //
 // Usage: kinematic_chain [runs=3] [time_small=10] [time_large=5] [links=3,5,7,10]
+//                        [planners=RRTConnect,OSP,PDFS]
+// A planner may name a marking, e.g. OSP:scratch, PDFS:incremental (the planner's `marking` parameter).
 #include <chrono>
 #include <cstdlib>
 
@@ -157,6 +159,14 @@ int main(int argc, char** argv) {
         while (std::getline(ss, tok, ',')) sizes.push_back(static_cast<unsigned>(std::stoul(tok)));
     }
 
+    std::vector<std::string> planners = {"RRTConnect", "OSP", "PDFS"};
+    if (argc > 5) {
+        planners.clear();
+        std::stringstream ss(argv[5]);
+        std::string tok;
+        while (std::getline(ss, tok, ',')) planners.push_back(tok);
+    }
+
     bool invalidClaim = false;
     Table perRun(
         {"links", "planner", "run", "status", "time (s)", "path states", "path length", "path valid", "motion checks"});
@@ -187,14 +197,24 @@ int main(int argc, char** argv) {
                   << yesno(si->isValid(start.get())) << ", goal valid " << yesno(si->isValid(goal.get()))
                   << ", time limit " << limit << " s" << std::endl;
 
-        for (const std::string name : {"RRTConnect", "OSP", "PDFS"}) {
+        for (const std::string& name : planners) {
+            const std::string base = name.substr(0, name.find(':'));
+            const std::string marking = name.find(':') == std::string::npos ? "" : name.substr(name.find(':') + 1);
             std::vector<double> times, lengths, checks;
             int solved = 0, timeouts = 0, other = 0;
             for (int r = 0; r < runs; ++r) {
                 ob::PlannerPtr planner;
-                if (name == "RRTConnect") planner = std::make_shared<og::RRTConnect>(si);
-                if (name == "OSP") planner = std::make_shared<sensorplan::OSP>(si);
-                if (name == "PDFS") planner = std::make_shared<sensorplan::PDFS>(si);
+                if (base == "RRTConnect") planner = std::make_shared<og::RRTConnect>(si);
+                if (base == "OSP") planner = std::make_shared<sensorplan::OSP>(si);
+                if (base == "PDFS") planner = std::make_shared<sensorplan::PDFS>(si);
+                if (!planner) {
+                    std::cerr << "unknown planner " << name << " (RRTConnect, OSP, PDFS)\n";
+                    return 2;
+                }
+                if (!marking.empty() && !planner->params().setParam("marking", marking)) {
+                    std::cerr << "planner " << name << ": marking " << marking << " refused\n";
+                    return 2;
+                }
                 ss.setPlanner(planner);
                 ss.getProblemDefinition()->clearSolutionPaths();
                 ss.setup();
@@ -229,7 +249,7 @@ int main(int argc, char** argv) {
                 perRun.add({std::to_string(n), name, std::to_string(r + 1), statusName(status), fmt(secs, 3), states,
                             length, valid, std::to_string(motionChecks)});
                 // Ours are deterministic at default settings: a timeout would only repeat.
-                if (name != "RRTConnect" && status == ob::PlannerStatus::TIMEOUT) {
+                if (base != "RRTConnect" && status == ob::PlannerStatus::TIMEOUT) {
                     perRun.add({std::to_string(n), name, "-", "(not repeated: deterministic)", "", "", "", "", ""});
                     break;
                 }
