@@ -1,6 +1,8 @@
 #include "sensorplan/search/HugePageAllocator.h"
 
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <new>
 
 #if defined(__linux__)
@@ -34,6 +36,61 @@ void* allocateHugePageArray(std::size_t bytes) {
 
 void freeHugePageArray(void* p) noexcept {
     std::free(p);
+}
+
+namespace {
+
+std::size_t roundedUp(std::size_t bytes) {
+    return (bytes + kHuge - 1) / kHuge * kHuge;
+}
+
+}  // namespace
+
+// Why: a table that doubles must not stop the search while its new half is filled. A fresh
+// anonymous mapping reads as zero and is filled one page at a time when first written, so the
+// cost of a large allocation is spread over the operations that use it (VertexMap stores a free
+// slot as zero for this reason).
+void* allocateZeroedHugePageArray(std::size_t bytes) {
+#if defined(__linux__)
+    if (bytes >= kHuge) {
+        const std::size_t rounded = roundedUp(bytes);
+        void* raw = mmap(nullptr, rounded + kHuge, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+        if (raw == MAP_FAILED) throw std::bad_alloc();
+        // Trim to a 2 MiB-aligned window so the kernel can back it with huge pages.
+        const auto base = reinterpret_cast<std::uintptr_t>(raw);
+        const std::uintptr_t aligned = (base + kHuge - 1) / kHuge * kHuge;
+        const std::size_t head = aligned - base, tail = kHuge - head;
+        if (head > 0) munmap(raw, head);
+        if (tail > 0) munmap(reinterpret_cast<void*>(aligned + rounded), tail);
+        void* p = reinterpret_cast<void*>(aligned);
+#if defined(MADV_HUGEPAGE)
+        madvise(p, rounded, MADV_HUGEPAGE);
+#endif
+        return p;
+    }
+#endif
+    void* p = std::calloc(bytes == 0 ? 1 : bytes, 1);
+    if (p == nullptr) throw std::bad_alloc();
+    return p;
+}
+
+void freeZeroedHugePageArray(void* p, std::size_t bytes) noexcept {
+    if (p == nullptr) return;
+#if defined(__linux__)
+    if (bytes >= kHuge) {
+        munmap(p, roundedUp(bytes));
+        return;
+    }
+#endif
+    std::free(p);
+}
+
+void zeroHugePageArray(void* p, std::size_t bytes) noexcept {
+    if (p == nullptr) return;
+#if defined(__linux__)
+    if (bytes >= kHuge && madvise(p, roundedUp(bytes), MADV_DONTNEED) == 0) return;
+#endif
+    std::memset(p, 0, bytes);
 }
 
 }  // namespace sensorplan

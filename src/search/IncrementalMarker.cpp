@@ -41,22 +41,28 @@ IncrementalMarker::IncrementalMarker(const Knowledge& knowledge, const GoalSet& 
 }
 
 void IncrementalMarker::setMark(VertexId v, Mark m) {
-    if (marks_map_.get(v) == kUnmarked && m != kUnmarked) touched_.push_back(v);
+    if (marks_map_.dense() && m != kUnmarked && marks_map_.get(v) == kUnmarked) touched_.push_back(v);
     marks_map_.set(v, m);
 }
 
 void IncrementalMarker::reset() {
     // "mark all goals with zero; mark_stack = goals; clear_stack = ()"
-    for (VertexId v : touched_) marks_map_.set(v, kUnmarked);
-    touched_.clear();
+    // A dense map is reset vertex by vertex (clearing it whole costs its size); a hashed one gives
+    // its table back, so marks cost no list of marked vertices on a huge lattice.
+    if (marks_map_.dense()) {
+        for (VertexId v : touched_) marks_map_.set(v, kUnmarked);
+        touched_.clear();
+    } else {
+        marks_map_.clear();
+    }
     clear_stack_.clear();
     mark_stack_.clear();
-    for (VertexId g : goals_.activeGoals()) {
-        if (!markable(g) || marks_map_.get(g) != kUnmarked) continue;
+    goals_.forEachActiveGoal([&](VertexId g) {
+        if (!markable(g) || marks_map_.get(g) != kUnmarked) return;
         setMark(g, 0);
         ++marks_;
         mark_stack_.push(g, 0);
-    }
+    });
 }
 
 bool IncrementalMarker::hasLowNeighbor(VertexId v, Mark m) {

@@ -3,45 +3,147 @@
 #include <algorithm>
 #include <deque>
 #include <stdexcept>
+#include <string>
 
 namespace sensorplan {
+namespace {
 
-Knowledge::Knowledge(const Graph& graph)
-    : graph_(graph), visits_(graph.idBound(), 0u), treeSource_(graph.idBound(), kNoVertex) {}
+/// Scratch neighbour lists for the const lookups (thread_local: a Knowledge may be read from
+/// several threads, each with its own buffers).
+std::vector<VertexId>& scratch(int which) {
+    thread_local std::vector<VertexId> buffers[2];
+    return buffers[which];
+}
+
+std::size_t firstIndex(const std::vector<VertexId>& nbrs, VertexId w) {
+    for (std::size_t i = 0; i < nbrs.size(); ++i)
+        if (nbrs[i] == w) return i;
+    return nbrs.size();
+}
+
+EdgeStatus statusAt(std::uint32_t edges, std::size_t direction) {
+    return static_cast<EdgeStatus>((edges >> (2 * direction)) & 3u);
+}
+
+constexpr std::uint32_t kClosedBits = 0xAAAAAAAAu;  // the high bit of every 2-bit field (Closed = 2)
+static_assert(static_cast<unsigned>(EdgeStatus::Closed) == 2 && static_cast<unsigned>(EdgeStatus::Open) == 1,
+              "the record's 2-bit edge fields hold EdgeStatus values");
+
+}  // namespace
+
+Knowledge::Knowledge(const Graph& graph) : graph_(graph), records_(graph.idBound(), Record{}) {}
 
 EdgeStatus Knowledge::edge(VertexId u, VertexId v) const {
-    if (u > v) std::swap(u, v);
-    auto it = edges_.find({u, v});
-    return it == edges_.end() ? EdgeStatus::Unknown : it->second;
+    const Record ru = records_.get(u);
+    if (ru.edges == 0 && !oneSided_ && overflow_.empty()) return EdgeStatus::Unknown;
+    std::vector<VertexId>& nbrs = scratch(0);
+    graph_.neighbors(u, nbrs);
+    const std::size_t i = firstIndex(nbrs, v);
+    if (i < nbrs.size() && i < kMaxDirections) return statusAt(ru.edges, i);  // u keeps every such edge
+    if (oneSided_) {
+        graph_.neighbors(v, nbrs);
+        const std::size_t j = firstIndex(nbrs, u);
+        if (j < nbrs.size() && j < kMaxDirections) return statusAt(records_.get(v).edges, j);
+    }
+    const auto it = overflow_.find({std::min(u, v), std::max(u, v)});
+    return it == overflow_.end() ? EdgeStatus::Unknown : it->second;
+}
+
+bool Knowledge::setSide(VertexId u, VertexId v, EdgeStatus status) {
+    std::vector<VertexId>& nbrs = scratch(1);
+    graph_.neighbors(u, nbrs);
+    Record r = records_.get(u);
+    bool found = false;
+    for (std::size_t i = 0; i < nbrs.size() && i < kMaxDirections; ++i)
+        if (nbrs[i] == v) {
+            r.edges = (r.edges & ~(3u << (2 * i))) | (static_cast<std::uint32_t>(status) << (2 * i));
+            found = true;
+        }
+    if (found) records_.set(u, r);
+    return found;
 }
 
 void Knowledge::setEdge(VertexId u, VertexId v, EdgeStatus status) {
-    if (u > v) std::swap(u, v);
-    EdgeStatus& s = edges_[{u, v}];
-    if (s == EdgeStatus::Closed) --closedCount_;
-    s = status;
-    if (s == EdgeStatus::Closed) ++closedCount_;
+    const EdgeStatus old = edge(u, v);
+    if (old == status) return;
+    const bool atU = setSide(u, v, status);
+    const bool atV = u == v ? atU : setSide(v, u, status);
+    if (!atU && !atV) {
+        const std::pair<VertexId, VertexId> key{std::min(u, v), std::max(u, v)};
+        if (status == EdgeStatus::Unknown)
+            overflow_.erase(key);
+        else
+            overflow_[key] = status;
+    } else if (atU != atV) {
+        oneSided_ = true;
+    }
+    if (old == EdgeStatus::Unknown) ++knownCount_;
+    if (status == EdgeStatus::Unknown) --knownCount_;
+    if (old == EdgeStatus::Closed) --closedCount_;
+    if (status == EdgeStatus::Closed) ++closedCount_;
 }
 
 void Knowledge::liveNeighbors(VertexId v, std::vector<VertexId>& out) const {
     graph_.neighbors(v, out);
     if (closedCount_ == 0) return;
+    const std::uint32_t edges = records_.get(v).edges;
+    // Directions past the record's are looked up edge by edge (high-degree graphs only).
+    const bool beyond = out.size() > kMaxDirections && (oneSided_ || !overflow_.empty());
+    if ((edges & kClosedBits) == 0 && !beyond) return;
     std::size_t k = 0;
-    for (VertexId w : out)
-        if (!closed(v, w)) out[k++] = w;
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        const bool isClosed = i < kMaxDirections ? statusAt(edges, i) == EdgeStatus::Closed
+                                                 : beyond && edge(v, out[i]) == EdgeStatus::Closed;
+        if (!isClosed) out[k++] = out[i];
+    }
     out.resize(k);
 }
 
+void Knowledge::forEachKnownEdgeImpl(const std::function<void(VertexId, VertexId, EdgeStatus)>& fn) const {
+    std::vector<VertexId> nbrs, other;
+    records_.forEach([&](VertexId u, const Record& r) {
+        if (r.edges == 0) return;
+        graph_.neighbors(u, nbrs);
+        for (std::size_t i = 0; i < nbrs.size() && i < kMaxDirections; ++i) {
+            const EdgeStatus status = statusAt(r.edges, i);
+            const VertexId w = nbrs[i];
+            if (status == EdgeStatus::Unknown || w == u || firstIndex(nbrs, w) != i) continue;
+            if (u < w) {
+                fn(u, w, status);  // from the lower end, at its first direction to the other
+            } else if (oneSided_) {
+                // Reported here only when the lower end keeps no record of it.
+                graph_.neighbors(w, other);
+                const std::size_t j = firstIndex(other, u);
+                if (j >= other.size() || j >= kMaxDirections) fn(w, u, status);
+            }
+        }
+    });
+    for (const auto& [key, status] : overflow_) fn(key.first, key.second, status);
+}
+
 void Knowledge::visit(VertexId v) {
-    const std::uint32_t n = visits_.get(v);
-    if (n == 0) ++visitedCount_;
-    visits_.set(v, n + 1);
+    Record r = records_.get(v);
+    if (r.visits == 0) ++visitedCount_;
+    ++r.visits;
+    records_.set(v, r);
+}
+
+void Knowledge::forgetTree() {
+    for (VertexId v : treeMembers_) {
+        Record r = records_.get(v);
+        r.tree = kNotInTree;
+        records_.set(v, r);
+    }
+    treeMembers_.clear();
+    trunk_.clear();
 }
 
 void Knowledge::forgetVisits() {
-    visits_.clear();
+    records_.updateEach([](Record& r) {
+        r.visits = 0;
+        r.tree = kNotInTree;
+    });
     visitedCount_ = 0;
-    for (VertexId v : treeMembers_) treeSource_.set(v, kNoVertex);
     treeMembers_.clear();
     trunk_.clear();
 }
@@ -69,15 +171,25 @@ std::vector<VertexId> Knowledge::shortestOpenPath(VertexId from, VertexId to) co
 }
 
 void Knowledge::resetTree(VertexId root) {
-    for (VertexId v : treeMembers_) treeSource_.set(v, kNoVertex);
-    treeMembers_.clear();
-    trunk_.clear();
+    forgetTree();
     treeEnter(root, root);
 }
 
 void Knowledge::treeEnter(VertexId v, VertexId from) {
-    if (inTree(v)) throw std::logic_error("Knowledge::treeEnter: vertex already in the tree");
-    treeSource_.set(v, from);
+    Record r = records_.get(v);
+    if (r.tree != kNotInTree) throw std::logic_error("Knowledge::treeEnter: vertex already in the tree");
+    if (from == v) {
+        r.tree = kTreeRoot;
+    } else {
+        std::vector<VertexId>& nbrs = scratch(0);
+        graph_.neighbors(v, nbrs);
+        const std::size_t i = firstIndex(nbrs, from);
+        if (i == nbrs.size())
+            throw std::invalid_argument("Knowledge::treeEnter: " + graph_.describe(from) + " is not a neighbour of " +
+                                        graph_.describe(v));
+        r.tree = kTreeRoot + 1 + static_cast<std::uint32_t>(i);
+    }
+    records_.set(v, r);
     treeMembers_.push_back(v);
     trunk_.push_back(v);
 }
@@ -86,6 +198,22 @@ VertexId Knowledge::treeBackstep() {
     if (trunk_.size() < 2) throw std::logic_error("Knowledge::treeBackstep: at the root");
     trunk_.pop_back();
     return trunk_.back();
+}
+
+VertexId Knowledge::source(VertexId v) const {
+    const std::uint32_t tree = records_.get(v).tree;
+    if (tree == kNotInTree) return kNoVertex;
+    if (tree == kTreeRoot) return v;
+    std::vector<VertexId>& nbrs = scratch(0);
+    graph_.neighbors(v, nbrs);
+    return nbrs[tree - kTreeRoot - 1];
+}
+
+std::size_t Knowledge::bytes() const {
+    // An unordered_map node: next pointer, key, value and cached hash, rounded up by malloc.
+    constexpr std::size_t kNodeBytes = 48;
+    return records_.bytes() + overflow_.size() * kNodeBytes + overflow_.bucket_count() * sizeof(void*) +
+           (trunk_.capacity() + treeMembers_.capacity()) * sizeof(VertexId);
 }
 
 }  // namespace sensorplan

@@ -1,5 +1,7 @@
 #include "sensorplan/search/Marker.h"
 
+#include <algorithm>
+#include <cstdint>
 #include <deque>
 #include <stdexcept>
 
@@ -9,24 +11,28 @@ namespace sensorplan {
 namespace {
 
 /// One breadth-first sweep from the active goals (the marking algorithms of ch. 5.4 / 5.5).
-/// Calls @p onMark(v, mark) for every vertex marked, in BFS order.
+/// Calls @p onMark(v, mark) for every vertex marked, in BFS order. @p buffers are scratch space
+/// kept by the caller, so a sweep allocates nothing once they have grown.
 template <class OnMark, class Poll>
 void sweep(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy, VertexMap<Mark>& marks,
-           std::vector<VertexId>& buffer, OnMark onMark, Poll poll) {
+           SweepBuffers& buffers, OnMark onMark, Poll poll) {
     auto markable = [&](VertexId v) { return policy == MarkPolicy::AllVertices || !knowledge.inTree(v); };
-    std::vector<VertexId> frontier, next;
-    for (VertexId g : goals.activeGoals()) {
-        if (!markable(g) || marks.get(g) != kUnmarked) continue;
+    std::vector<VertexId>& frontier = buffers.frontier;
+    std::vector<VertexId>& next = buffers.next;
+    std::vector<VertexId>& nbrs = buffers.neighbors;
+    frontier.clear();
+    goals.forEachActiveGoal([&](VertexId g) {
+        if (!markable(g) || marks.get(g) != kUnmarked) return;
         marks.set(g, 0);
         onMark(g, 0);
         frontier.push_back(g);
-    }
+    });
     for (Mark d = 1; !frontier.empty(); ++d) {
         next.clear();
         for (VertexId v : frontier) {
             poll();
-            knowledge.liveNeighbors(v, buffer);
-            for (VertexId w : buffer) {
+            knowledge.liveNeighbors(v, nbrs);
+            for (VertexId w : nbrs) {
                 if (marks.get(w) != kUnmarked || !markable(w)) continue;
                 marks.set(w, d);
                 onMark(w, d);
@@ -43,13 +49,29 @@ ScratchMarker::ScratchMarker(const Knowledge& knowledge, const GoalSet& goals, M
     : Marker(knowledge, goals, policy), marks_map_(knowledge.graph().idBound(), kUnmarked) {}
 
 void ScratchMarker::recompute() {
-    for (VertexId v : touched_) marks_map_.set(v, kUnmarked);
+    // The marks of the last sweep are undone one by one, or, once they were many (a sweep over
+    // most of a dense map), by clearing the whole map: a memset, or fresh zero pages when large,
+    // no slower than the sweep that made them, and no list of them to keep.
+    if (clearAll_ || !marks_map_.dense()) {  // a hashed map gives its table back and lists nothing
+        marks_map_.clear();
+        clearAll_ = false;
+    } else {
+        for (VertexId v : touched_) marks_map_.set(v, kUnmarked);
+    }
     touched_.clear();
+    const bool dense = marks_map_.dense();
+    const std::size_t listLimit = marks_map_.dense() ? std::max<std::size_t>(64, marks_map_.bytes() / 64) : SIZE_MAX;
     sweep(
-        knowledge_, goals_, policy_, marks_map_, buffer_,
+        knowledge_, goals_, policy_, marks_map_, buffers_,
         [&](VertexId v, Mark) {
-            touched_.push_back(v);
             ++marks_;
+            if (clearAll_ || !dense) return;
+            if (touched_.size() < listLimit) {
+                touched_.push_back(v);
+            } else {
+                clearAll_ = true;
+                touched_.clear();
+            }
         },
         [this] { poll(); });
     dirty_ = false;
@@ -62,14 +84,14 @@ Mark ScratchMarker::mark(VertexId v) {
 
 std::optional<MarkedNeighbor> ScratchMarker::lowestNeighbor(VertexId v) {
     if (dirty_) recompute();
-    return lowestMarked(v, marks_map_, buffer_);
+    return lowestMarked(v, marks_map_, buffers_.neighbors);
 }
 
 VertexMap<Mark> referenceMarks(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy) {
     VertexMap<Mark> marks(knowledge.graph().idBound(), kUnmarked);
-    std::vector<VertexId> buffer;
+    SweepBuffers buffers;
     sweep(
-        knowledge, goals, policy, marks, buffer, [](VertexId, Mark) {}, [] {});
+        knowledge, goals, policy, marks, buffers, [](VertexId, Mark) {}, [] {});
     return marks;
 }
 

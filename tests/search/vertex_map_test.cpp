@@ -2,6 +2,7 @@
 // like a map with a default value.
 #include <gtest/gtest.h>
 
+#include <map>
 #include <random>
 #include <unordered_map>
 
@@ -44,6 +45,108 @@ GTEST_TEST(VertexMap, DenseFormForSmallBounds) {
     EXPECT_EQ(map.get(42), 1);
     map.clear();
     EXPECT_EQ(map.get(42), 7);
+}
+
+GTEST_TEST(VertexMap, GrowsIncrementallyWithEveryGetRightDuringTheMove) {
+    // Setup: a hashed map filled one key at a time, with updates of old keys mixed in.
+    // Expect: a growth is spread over many sets (growing() stays true for a while, each set moves
+    // at most kMigrateSlots old slots, so it lasts at least old capacity / kMigrateSlots sets),
+    // and during it every get, forEach and storedCount agree with a reference map.
+    VertexMap<std::uint32_t> map(std::uint64_t{1} << 50, 77);
+    std::map<VertexId, std::uint32_t> ref;
+    std::vector<VertexId> keys;  // ref's keys, to pick one at random
+    std::mt19937_64 rng(11);
+    std::size_t growths = 0, setsWhileGrowing = 0, longestGrowth = 0, run = 0, capacityAtStart = 0;
+    for (std::uint32_t i = 0; i < 40000; ++i) {
+        const bool update = !keys.empty() && rng() % 3 == 0;
+        const VertexId v = update ? keys[rng() % keys.size()] : (rng() >> 16) * 3;  // ids below 2^50
+        if (!ref.count(v)) keys.push_back(v);
+        const bool wasGrowing = map.growing();
+        const std::size_t bytesBefore = map.bytes();
+        map.set(v, i);
+        ref[v] = i;
+        if (map.growing()) {
+            if (!wasGrowing) {
+                ++growths;
+                run = 0;
+                capacityAtStart = bytesBefore / (sizeof(VertexId) + sizeof(std::uint32_t));
+            }
+            ++setsWhileGrowing;
+            longestGrowth = std::max(longestGrowth, ++run);
+            if (capacityAtStart >= 1024) {
+                ASSERT_LE(run * VertexMap<std::uint32_t>::kMigrateSlots,
+                          capacityAtStart + VertexMap<std::uint32_t>::kMigrateSlots);
+            }
+            // Spot checks while two tables are in use: a key just set, an old one, an absent one.
+            ASSERT_EQ(map.get(v), i);
+            const VertexId old = keys[rng() % keys.size()];
+            ASSERT_EQ(map.get(old), ref[old]);
+            ASSERT_EQ(map.get(v + 1), ref.count(v + 1) ? ref[v + 1] : 77u);
+        }
+        ASSERT_EQ(map.storedCount(), ref.size());
+        if (i % 4999 == 0) {
+            std::map<VertexId, std::uint32_t> seen;
+            map.forEach([&](VertexId w, std::uint32_t x) { ASSERT_TRUE(seen.emplace(w, x).second) << w; });
+            ASSERT_EQ(seen, ref);
+        }
+    }
+    EXPECT_GE(growths, 10u);
+    EXPECT_GT(longestGrowth, 1000u);  // the largest growth was spread over many sets
+    EXPECT_GT(setsWhileGrowing, longestGrowth);
+    for (const auto& [v, x] : ref) ASSERT_EQ(map.get(v), x);
+    // At most 3/4 full: bytes stay within (4/3 .. 16/3) x entries x slot size, counting a growth.
+    EXPECT_LE(map.bytes(), ref.size() * (sizeof(VertexId) + sizeof(std::uint32_t)) * 16 / 3);
+}
+
+GTEST_TEST(VertexMap, UpdateEachAndCopiesDuringGrowth) {
+    VertexMap<std::uint32_t> map(std::uint64_t{1} << 40, 0);
+    std::uint32_t n = 0;
+    while (!map.growing() || n < 2000) {  // stop in the middle of a growth
+        map.set(VertexId{n} * 7919, n + 1);
+        ++n;
+    }
+    ASSERT_TRUE(map.growing());
+    const VertexMap<std::uint32_t> copy = map;
+    map.updateEach([](std::uint32_t& x) { x *= 2; });
+    for (std::uint32_t i = 1; i <= n; ++i) {
+        ASSERT_EQ(map.get(VertexId{i - 1} * 7919), 2 * i);
+        ASSERT_EQ(copy.get(VertexId{i - 1} * 7919), i);
+    }
+    EXPECT_EQ(map.get(5), 0u);
+}
+
+GTEST_TEST(VertexMap, DenseFormOfARecordWithANonZeroDefault) {
+    // Non-integral values with a default other than zero bytes are filled at construction.
+    struct Pair {
+        std::int32_t a;
+        std::int32_t b;
+    };
+    VertexMap<Pair> map(1000, Pair{-1, 3});
+    EXPECT_EQ(map.get(999).a, -1);
+    map.set(10, Pair{4, 5});
+    std::size_t stored = 0;
+    map.forEach([&](VertexId v, const Pair& p) {
+        ++stored;
+        EXPECT_EQ(v, 10u);
+        EXPECT_EQ(p.b, 5);
+    });
+    EXPECT_EQ(stored, 1u);
+    map.clear();
+    EXPECT_EQ(map.get(10).b, 3);
+    EXPECT_EQ(map.bytes(), 1000 * sizeof(Pair));
+}
+
+GTEST_TEST(VertexMap, LargeDenseFormReadsTheDefaultAfterClear) {
+    // 2^24 ids of 4 bytes: the array comes from fresh zero pages and clear() gives them back.
+    VertexMap<std::int32_t> map(VertexMap<std::int32_t>::kDenseLimit, -5);
+    ASSERT_TRUE(map.dense());
+    EXPECT_EQ(map.get(12345678), -5);
+    map.set(12345678, 0);
+    map.set(0, 9);
+    EXPECT_EQ(map.get(12345678), 0);
+    map.clear();
+    EXPECT_EQ(map.get(12345678), -5);
+    EXPECT_EQ(map.get(0), -5);
 }
 
 }  // namespace

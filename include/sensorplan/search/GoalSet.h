@@ -34,6 +34,14 @@ class GoalSet {
 
     /// Active goal vertices, group by group.
     std::vector<VertexId> activeGoals() const;
+    /// Calls @p fn(v) for every active goal vertex in activeGoals() order, without building the list
+    /// (the markers' sweeps start from every goal of a cover-goal problem on every recompute).
+    template <class Fn>
+    void forEachActiveGoal(Fn&& fn) const {
+        for (std::size_t g = 0; g < groups_.size(); ++g)
+            if (active_[g])
+                for (VertexId v : groups_[g]) fn(v);
+    }
     std::size_t activeGroupCount() const { return activeGroups_; }
     std::size_t groupCount() const { return groups_.size(); }
     bool anyActive() const { return activeGroups_ > 0; }

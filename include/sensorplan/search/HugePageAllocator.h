@@ -12,6 +12,18 @@ void* allocateHugePageArray(std::size_t bytes);
 /// Frees what allocateHugePageArray returned.
 void freeHugePageArray(void* p) noexcept;
 
+/// Allocates @p bytes that read as zero without being written first: arrays of 2 MiB or more are
+/// fresh anonymous mappings (2 MiB-aligned, advised MADV_HUGEPAGE), so allocating costs no time
+/// proportional to the size and a page costs memory (resident set) only once it is written;
+/// smaller ones come from calloc. What VertexMap's tables grow into without a pause.
+/// @throws std::bad_alloc when no memory is left
+void* allocateZeroedHugePageArray(std::size_t bytes);
+/// Frees what allocateZeroedHugePageArray(@p bytes) returned.
+void freeZeroedHugePageArray(void* p, std::size_t bytes) noexcept;
+/// Makes an array from allocateZeroedHugePageArray(@p bytes) read as zero again; a large one
+/// gives its pages back (they are zero-filled again when next touched) instead of being written.
+void zeroHugePageArray(void* p, std::size_t bytes) noexcept;
+
 /// A standard allocator over allocateHugePageArray; all instances are interchangeable.
 template <class T>
 class HugePageAllocator {

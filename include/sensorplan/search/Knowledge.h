@@ -1,6 +1,7 @@
 #pragma once
 /// @file What the robot has learnt: edge status, visits and the P-DFS visited tree (ch. 5.2, 5.5).
 #include <cstdint>
+#include <functional>
 #include <unordered_map>
 #include <vector>
 
@@ -16,8 +17,19 @@ enum class EdgeStatus : std::uint8_t { Unknown, Open, Closed };
 /// Graph. Besides edge status and visit counts it holds the P-DFS visited tree: each tree vertex's
 /// source neighbour and the chronological trunk (root ... current). The tree can be forgotten
 /// (fig. 7-21) while visit counts and closed edges are kept.
+///
+/// Storage: one 12-byte record per touched vertex in a VertexMap (dense on small graphs, hashed on
+/// implicit lattices): its visit count, its tree source as a direction, and the status of its
+/// edges as 2 bits per direction, a direction being the index of the neighbour in
+/// graph().neighbors(u) order (fixed per vertex, ShuffledGraph's permutation included). An edge's
+/// status is kept on both endpoints, so liveNeighbors(v) reads one record. Directions from
+/// kMaxDirections on (graphs of higher degree: a JointLattice of more than 8 joints) and pairs
+/// that are not neighbours keep their status in an overflow hash map instead: slower, still exact.
 class Knowledge {
   public:
+    /// Directions per vertex whose edge status lives in the vertex's record.
+    static constexpr std::size_t kMaxDirections = 16;
+
     explicit Knowledge(const Graph& graph);
 
     const Graph& graph() const { return graph_; }
@@ -32,20 +44,23 @@ class Knowledge {
 
     /// Records that the robot occupies @p v (again).
     void visit(VertexId v);
-    bool visited(VertexId v) const { return visits_.get(v) > 0; }
-    std::uint32_t visitCount(VertexId v) const { return visits_.get(v); }
+    bool visited(VertexId v) const { return records_.get(v).visits > 0; }
+    std::uint32_t visitCount(VertexId v) const { return records_.get(v).visits; }
     /// Distinct vertices visited so far.
     std::uint64_t visitedCount() const { return visitedCount_; }
     /// Forgets visits and the visited tree but keeps every edge's status: what a new query on the
     /// same graph starts from (the world is static, so open and closed edges stay true).
     void forgetVisits();
 
-    /// Calls @p fn(u, v, status) once per edge whose status is known (u < v).
+    /// Calls @p fn(u, v, status) once per edge whose status is known, with u < v. Order: by the
+    /// record of u in storage order (vertex id order on a dense graph, table order on a hashed
+    /// one), then by direction in graph().neighbors(u) order; then the overflow edges. The order is
+    /// deterministic for a given sequence of operations, not sorted.
     template <class Fn>
     void forEachKnownEdge(Fn&& fn) const {
-        for (const auto& [key, status] : edges_) fn(key.first, key.second, status);
+        forEachKnownEdgeImpl(std::function<void(VertexId, VertexId, EdgeStatus)>(std::forward<Fn>(fn)));
     }
-    std::uint64_t knownEdgeCount() const { return edges_.size(); }
+    std::uint64_t knownEdgeCount() const { return knownCount_; }
     /// A shortest path from @p from to @p to through edges known open (breadth-first over them),
     /// both ends included; empty when the known-open edges do not connect them.
     std::vector<VertexId> shortestOpenPath(VertexId from, VertexId to) const;
@@ -54,28 +69,52 @@ class Knowledge {
     /// Starts a new tree rooted at @p root, forgetting the old one.
     void resetTree(VertexId root);
     /// True when @p v belongs to the current tree (is "visited" for P-DFS marking).
-    bool inTree(VertexId v) const { return treeSource_.get(v) != kNoVertex; }
-    /// @p v enters the tree from @p from (its source neighbour) and becomes the top of the trunk.
+    bool inTree(VertexId v) const { return records_.get(v).tree != kNotInTree; }
+    /// @p v enters the tree from @p from (its source neighbour, or @p v itself for a root) and
+    /// becomes the top of the trunk.
+    /// @throws std::invalid_argument when @p from is neither @p v nor a neighbour of @p v
     void treeEnter(VertexId v, VertexId from);
     /// Pops the top of the trunk (a chronological back-step); @return the new top.
     VertexId treeBackstep();
-    VertexId source(VertexId v) const { return treeSource_.get(v); }
+    /// The source of @p v in the tree (@p v itself for the root), kNoVertex outside the tree.
+    VertexId source(VertexId v) const;
     const std::vector<VertexId>& trunk() const { return trunk_; }
 
+    /// Bytes held by the knowledge: the record table, the overflow map (estimated per node), the
+    /// trunk and the list of tree members.
+    std::size_t bytes() const;
+
   private:
+    /// All zero = an untouched vertex (VertexMap stores it for free).
+    struct Record {
+        std::uint32_t visits = 0;
+        std::uint32_t edges = 0;  // 2 bits per direction: EdgeStatus
+        std::uint32_t tree = 0;   // kNotInTree, kTreeRoot, or kTreeRoot + 1 + direction of the source
+    };
+    static constexpr std::uint32_t kNotInTree = 0;
+    static constexpr std::uint32_t kTreeRoot = 1;
+
     struct PairHash {
         std::size_t operator()(const std::pair<VertexId, VertexId>& p) const {
             return std::hash<std::uint64_t>()(p.first * 0x9E3779B97F4A7C15ULL ^ p.second);
         }
     };
+
+    void forEachKnownEdgeImpl(const std::function<void(VertexId, VertexId, EdgeStatus)>& fn) const;
+    /// Writes @p status into @p u's record at every direction below kMaxDirections that leads to
+    /// @p v. @return whether there was one.
+    bool setSide(VertexId u, VertexId v, EdgeStatus status);
+    void forgetTree();
+
     const Graph& graph_;
-    std::unordered_map<std::pair<VertexId, VertexId>, EdgeStatus, PairHash> edges_;
+    VertexMap<Record> records_;
+    std::unordered_map<std::pair<VertexId, VertexId>, EdgeStatus, PairHash> overflow_;  // (u < v)
     std::uint64_t closedCount_ = 0;
-    VertexMap<std::uint32_t> visits_;
+    std::uint64_t knownCount_ = 0;
     std::uint64_t visitedCount_ = 0;
-    VertexMap<VertexId> treeSource_;  // kNoVertex = not in tree; the root is its own source
+    bool oneSided_ = false;  // some edge is kept in one endpoint's record only (degree > kMaxDirections)
     std::vector<VertexId> trunk_;
-    std::vector<VertexId> treeMembers_;  // to forget a tree without sweeping a dense map
+    std::vector<VertexId> treeMembers_;  // to forget a tree without sweeping every record
 };
 
 }  // namespace sensorplan

@@ -97,6 +97,13 @@ class Marker {
     std::uint32_t polls_ = 0;
 };
 
+/// Scratch space of a breadth-first sweep (kept by a marker so its sweeps allocate nothing).
+struct SweepBuffers {
+    std::vector<VertexId> frontier;
+    std::vector<VertexId> next;
+    std::vector<VertexId> neighbors;
+};
+
 /// Breadth-first marks from the goals (the marking algorithms of ch. 5.4 and 5.5), recomputed
 /// in full whenever the agent asks after knowledge changed. The baseline of fig. 7-1.
 class ScratchMarker : public Marker {
@@ -118,8 +125,9 @@ class ScratchMarker : public Marker {
     void recompute();
     bool dirty_ = true;
     VertexMap<Mark> marks_map_;
-    std::vector<VertexId> touched_;
-    std::vector<VertexId> buffer_;
+    std::vector<VertexId> touched_;  // marked by the last sweep, unless clearAll_
+    bool clearAll_ = false;          // the last sweep marked too many to list: clear the whole map
+    SweepBuffers buffers_;
 };
 
 /// Marks one full BFS from the goals over the current knowledge without counting anything: the

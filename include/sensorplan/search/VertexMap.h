@@ -2,106 +2,240 @@
 /// @file Per-vertex storage that costs nothing for vertices never touched on huge implicit graphs.
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
+#include <type_traits>
 #include <utility>
-#include <vector>
 
 #include "sensorplan/core/Types.h"
 #include "sensorplan/search/HugePageAllocator.h"
 
 namespace sensorplan {
 
-/// Maps vertices to values with a default for untouched vertices. Dense (a vector) when the id
-/// bound is small, hashed otherwise, so a 6-DOF lattice with 32 steps per joint (2^30 ids) stores
-/// only what the search touched.
+/// Maps vertices to values with a default for untouched vertices. Dense (an array by id) when
+/// the id bound is small, hashed otherwise, so a 6-DOF lattice with 32 steps per joint (2^30 ids)
+/// stores only what the search touched.
 ///
-/// The hashed form is an open-addressing table (linear probing, kNoVertex marks a free slot, no
-/// erasure: entries are only set or all cleared). It lives in a few flat arrays, so building and
-/// freeing a table of millions of entries is cheap; a node-based map took tens of milliseconds
-/// just to free after a long search, which a planner's time limit must not pay for. The arrays
-/// use huge pages (HugePageAllocator), which makes growing them cheap too.
+/// Both forms live in flat arrays from allocateZeroedHugePageArray: memory that reads as zero
+/// until written, so allocating even a large array takes no time proportional to its size and
+/// untouched pages cost no memory. Zero therefore has to mean "default": the dense form stores an
+/// integral value XOR the default (a non-integral T whose default is not all zero bytes is filled
+/// once at construction), and the hashed form stores key v + 1, 0 marking a free slot.
+///
+/// The hashed form is an open-addressing table (linear probing, Fibonacci hashing, load factor at
+/// most 3/4, no erasure: entries are only set or all cleared). It grows without a pause: when full
+/// it allocates a table twice the size and from then on every set() moves the entries of the next
+/// kMigrateSlots slots of the old table, so no operation does more than a bounded amount of work
+/// (the old table is gone long before the new one fills; get() looks in both meanwhile). A
+/// rehash-everything growth took 1.6 s on a planner with a time limit of 8 s.
 template <class T>
 class VertexMap {
+    static_assert(std::is_trivially_copyable<T>::value, "VertexMap stores plain values");
+
   public:
     /// Id bounds up to this many entries are stored densely.
     static constexpr std::uint64_t kDenseLimit = std::uint64_t{1} << 24;
+    /// Old-table slots a set() migrates while the hashed form grows (any value >= 2 keeps the new
+    /// table from filling before the old one is empty).
+    static constexpr std::size_t kMigrateSlots = 8;
 
     VertexMap(std::uint64_t idBound, T defaultValue) : dense_(idBound <= kDenseLimit), default_(defaultValue) {
-        if (dense_) values_.assign(static_cast<std::size_t>(idBound), defaultValue);
+        if (!dense_) return;
+        dense_values_ = Array<T>(static_cast<std::size_t>(idBound));
+        if (!zeroMeansDefault()) std::fill(dense_values_.data, dense_values_.data + dense_values_.size, default_);
     }
 
     T get(VertexId v) const {
-        if (dense_) return values_[static_cast<std::size_t>(v)];
-        if (keys_.empty()) return default_;
-        for (std::size_t i = slot(v);; i = (i + 1) & mask_) {
-            if (keys_[i] == v) return values_[i];
-            if (keys_[i] == kNoVertex) return default_;
-        }
+        if (dense_) return decode(dense_values_.data[static_cast<std::size_t>(v)]);
+        const VertexId key = v + 1;
+        std::size_t i = cur_.find(key);
+        if (i != npos) return cur_.values.data[i];
+        if (old_.capacity() != 0 && (i = old_.find(key)) != npos) return old_.values.data[i];
+        return default_;
     }
 
     void set(VertexId v, T value) {
         if (dense_) {
-            values_[static_cast<std::size_t>(v)] = value;
+            dense_values_.data[static_cast<std::size_t>(v)] = encode(value);
             return;
         }
-        if (2 * (size_ + 1) > keys_.size()) grow();  // load factor at most 1/2
-        std::size_t i = slot(v);
-        while (keys_[i] != v && keys_[i] != kNoVertex) i = (i + 1) & mask_;
-        if (keys_[i] == kNoVertex) {
-            keys_[i] = v;
-            ++size_;
+        if (old_.capacity() != 0) migrateStep();
+        const VertexId key = v + 1;
+        std::size_t i = cur_.probe(key);
+        if (i == npos || cur_.keys.data[i] == 0) {  // a vertex new to the current table
+            if (4 * (cur_.count + 1) > 3 * cur_.capacity()) {
+                startGrowth();
+                i = cur_.probe(key);
+            }
+            if (old_.capacity() == 0 || old_.find(key) == npos) ++size_;
+            cur_.keys.data[i] = key;
+            ++cur_.count;
         }
-        values_[i] = value;
+        cur_.values.data[i] = value;
     }
 
-    /// Resets every vertex to the default value.
+    /// Resets every vertex to the default value (the hashed form gives its tables back).
     void clear() {
         if (dense_) {
-            std::fill(values_.begin(), values_.end(), default_);
+            if (zeroMeansDefault())
+                dense_values_.zero();
+            else
+                std::fill(dense_values_.data, dense_values_.data + dense_values_.size, default_);
         } else {
-            keys_.clear();
-            values_.clear();
+            cur_ = Table();
+            old_ = Table();
             size_ = 0;
-            mask_ = 0;
-            shift_ = 64;
+            migrated_ = 0;
         }
+    }
+
+    /// Calls @p fn(v, value) for every vertex the map stores: in the dense form every id whose
+    /// value is not the default, in id order; in the hashed form every vertex ever set since the
+    /// last clear() (set back to the default or not), in table order. Each vertex once.
+    template <class Fn>
+    void forEach(Fn&& fn) const {
+        if (dense_) {
+            for (std::size_t i = 0; i < dense_values_.size; ++i) {
+                const T value = decode(dense_values_.data[i]);
+                if (!sameBytes(value, default_)) fn(static_cast<VertexId>(i), value);
+            }
+            return;
+        }
+        for (std::size_t i = 0; i < cur_.capacity(); ++i)
+            if (cur_.keys.data[i] != 0) fn(cur_.keys.data[i] - 1, cur_.values.data[i]);
+        for (std::size_t i = migrated_; i < old_.capacity(); ++i)
+            if (old_.keys.data[i] != 0 && cur_.find(old_.keys.data[i]) == npos)
+                fn(old_.keys.data[i] - 1, old_.values.data[i]);
+    }
+
+    /// Applies @p fn(T&) to the value of every vertex forEach() would visit, and, in the dense
+    /// form, to no other (a whole-map update without a set() per vertex).
+    template <class Fn>
+    void updateEach(Fn&& fn) {
+        if (dense_) {
+            for (std::size_t i = 0; i < dense_values_.size; ++i) {
+                T value = decode(dense_values_.data[i]);
+                if (sameBytes(value, default_)) continue;
+                fn(value);
+                dense_values_.data[i] = encode(value);
+            }
+            return;
+        }
+        for (std::size_t i = 0; i < cur_.capacity(); ++i)
+            if (cur_.keys.data[i] != 0) fn(cur_.values.data[i]);
+        for (std::size_t i = migrated_; i < old_.capacity(); ++i)
+            if (old_.keys.data[i] != 0) fn(old_.values.data[i]);  // a copy in cur_ (if any) was updated above
     }
 
     bool dense() const { return dense_; }
     /// Vertices stored by the hashed form (0 for the dense form).
     std::size_t storedCount() const { return size_; }
+    /// True while the hashed form is moving entries into a larger table.
+    bool growing() const { return old_.capacity() != 0; }
+    /// Bytes of the arrays the map holds (allocated; pages never written are not resident).
+    std::size_t bytes() const {
+        if (dense_) return dense_values_.size * sizeof(T);
+        return (cur_.capacity() + old_.capacity()) * (sizeof(VertexId) + sizeof(T));
+    }
 
   private:
-    std::size_t slot(VertexId v) const {
-        // Fibonacci hashing: the high bits of the product spread lattice ids (regular strides) evenly.
-        return static_cast<std::size_t>((v * 0x9E3779B97F4A7C15ULL) >> shift_);
-    }
+    static constexpr std::size_t npos = static_cast<std::size_t>(-1);
 
-    void grow() {
-        Array<VertexId> keys;
-        Array<T> values;
-        keys.swap(keys_);
-        values.swap(values_);
-        const std::size_t capacity = std::max<std::size_t>(16, 2 * keys.size());
-        keys_.assign(capacity, kNoVertex);
-        values_.assign(capacity, default_);
-        mask_ = capacity - 1;
-        shift_ = 64;
-        for (std::size_t c = capacity; c > 1; c >>= 1) --shift_;
-        size_ = 0;
-        for (std::size_t i = 0; i < keys.size(); ++i)
-            if (keys[i] != kNoVertex) set(keys[i], values[i]);
-    }
-
+    /// A zero-initialised array (allocateZeroedHugePageArray); moves, copies deeply.
     template <class U>
-    using Array = std::vector<U, HugePageAllocator<U>>;
+    struct Array {
+        U* data = nullptr;
+        std::size_t size = 0;
+        Array() = default;
+        explicit Array(std::size_t n)
+            : data(n ? static_cast<U*>(allocateZeroedHugePageArray(n * sizeof(U))) : nullptr), size(n) {}
+        Array(const Array& o) : Array(o.size) {
+            if (size) std::memcpy(static_cast<void*>(data), o.data, size * sizeof(U));
+        }
+        Array(Array&& o) noexcept : data(std::exchange(o.data, nullptr)), size(std::exchange(o.size, 0)) {}
+        Array& operator=(Array o) noexcept {
+            std::swap(data, o.data);
+            std::swap(size, o.size);
+            return *this;
+        }
+        ~Array() { freeZeroedHugePageArray(data, size * sizeof(U)); }
+        void zero() { zeroHugePageArray(data, size * sizeof(U)); }
+    };
+
+    struct Table {
+        Array<VertexId> keys;  // v + 1; 0 = free
+        Array<T> values;
+        std::size_t count = 0;
+        std::size_t mask = 0;
+        unsigned shift = 64;  // 64 - log2(capacity)
+
+        Table() = default;
+        explicit Table(std::size_t capacity) : keys(capacity), values(capacity), mask(capacity - 1) {
+            for (std::size_t c = capacity; c > 1; c >>= 1) --shift;
+        }
+        std::size_t capacity() const { return keys.size; }
+        /// The slot holding @p key or the free slot where it would go; npos for an empty table.
+        std::size_t probe(VertexId key) const {
+            if (keys.size == 0) return npos;
+            // Fibonacci hashing: the high bits of the product spread lattice ids (regular strides) evenly.
+            std::size_t i = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ULL) >> shift);
+            while (keys.data[i] != key && keys.data[i] != 0) i = (i + 1) & mask;
+            return i;
+        }
+        std::size_t find(VertexId key) const {
+            const std::size_t i = probe(key);
+            return i != npos && keys.data[i] == key ? i : npos;
+        }
+    };
+
+    static bool sameBytes(const T& a, const T& b) { return std::memcmp(&a, &b, sizeof(T)) == 0; }
+    bool zeroMeansDefault() const {
+        if (std::is_integral<T>::value) return true;
+        T zero;
+        std::memset(static_cast<void*>(&zero), 0, sizeof(T));
+        return sameBytes(zero, default_);
+    }
+    T encode(T value) const {
+        if constexpr (std::is_integral<T>::value)
+            return static_cast<T>(value ^ default_);
+        else
+            return value;
+    }
+    T decode(T stored) const { return encode(stored); }
+
+    void startGrowth() {
+        if (old_.capacity() != 0)  // cannot happen with kMigrateSlots >= 2; kept as a guarantee
+            while (old_.capacity() != 0) migrateStep();
+        const std::size_t capacity = std::max<std::size_t>(16, 2 * cur_.capacity());
+        old_ = std::move(cur_);
+        cur_ = Table(capacity);
+        migrated_ = 0;
+        if (old_.count == 0) old_ = Table();
+    }
+
+    void migrateStep() {
+        const std::size_t end = std::min(old_.capacity(), migrated_ + kMigrateSlots);
+        for (; migrated_ < end; ++migrated_) {
+            const VertexId key = old_.keys.data[migrated_];
+            if (key == 0) continue;
+            const std::size_t i = cur_.probe(key);
+            if (cur_.keys.data[i] == key) continue;  // set since the growth began: the newer value
+            cur_.keys.data[i] = key;
+            cur_.values.data[i] = old_.values.data[migrated_];
+            ++cur_.count;
+        }
+        if (migrated_ == old_.capacity()) {
+            old_ = Table();
+            migrated_ = 0;
+        }
+    }
 
     bool dense_;
     T default_;
-    Array<T> values_;       // dense: by id; hashed: by slot
-    Array<VertexId> keys_;  // hashed only: the vertex in each slot, kNoVertex when free
-    std::size_t size_ = 0;
-    std::size_t mask_ = 0;
-    unsigned shift_ = 64;  // 64 - log2(capacity)
+    Array<T> dense_values_;     // dense only: encode(value) by id
+    Table cur_;                 // hashed only: where sets go
+    Table old_;                 // hashed only, while growing: the table being emptied into cur_
+    std::size_t migrated_ = 0;  // old_ slots below this have been moved
+    std::size_t size_ = 0;      // distinct vertices stored (hashed)
 };
 
 }  // namespace sensorplan

@@ -66,7 +66,7 @@ class IncrementalMarker : public Marker {
     MarkStack clear_stack_;  // ch. 6 clear_stack: marked vertices that have lost their support (low marks on top)
     MarkStack mark_stack_;   // ch. 6 mark_stack: marked vertices that may have unmarked neighbours (low marks on top)
     VertexMap<Mark> marks_map_;
-    std::vector<VertexId> touched_;  // ever marked, so reset() need not sweep a dense map
+    std::vector<VertexId> touched_;  // dense map only: ever marked, so reset() need not sweep the map
     std::vector<VertexId> frontier_;
     std::vector<VertexId> nbrs_;
     std::vector<VertexId> nbrs2_;
