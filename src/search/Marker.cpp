@@ -3,6 +3,7 @@
 #include <deque>
 #include <stdexcept>
 
+#include "sensorplan/search/detail/FocusedMarker.h"
 #include "sensorplan/search/detail/IncrementalMarker.h"
 
 namespace sensorplan {
@@ -76,6 +77,7 @@ VertexMap<Mark> referenceMarks(const Knowledge& knowledge, const GoalSet& goals,
 std::unique_ptr<Marker> makeMarker(MarkingKind kind, const Knowledge& knowledge, const GoalSet& goals,
                                    MarkPolicy policy) {
     if (kind == MarkingKind::Scratch) return std::make_unique<ScratchMarker>(knowledge, goals, policy);
+    if (kind == MarkingKind::Focused) return std::make_unique<FocusedMarker>(knowledge, goals, policy);
     return std::make_unique<IncrementalMarker>(knowledge, goals, policy);
 }
 

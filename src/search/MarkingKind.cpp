@@ -7,11 +7,20 @@ namespace sensorplan {
 MarkingKind parseMarkingKind(const std::string& name) {
     if (name == "incremental") return MarkingKind::Incremental;
     if (name == "scratch") return MarkingKind::Scratch;
-    throw std::invalid_argument("unknown marking '" + name + "' (expected incremental or scratch)");
+    if (name == "focused") return MarkingKind::Focused;
+    throw std::invalid_argument("unknown marking '" + name + "' (expected incremental, scratch or focused)");
 }
 
 const char* toString(MarkingKind kind) {
-    return kind == MarkingKind::Scratch ? "scratch" : "incremental";
+    switch (kind) {
+        case MarkingKind::Scratch:
+            return "scratch";
+        case MarkingKind::Incremental:
+            return "incremental";
+        case MarkingKind::Focused:
+            return "focused";
+    }
+    return "?";
 }
 
 }  // namespace sensorplan

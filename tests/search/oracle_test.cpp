@@ -75,12 +75,29 @@ std::uint64_t checkOneIn(const GridGraph& g) {
     return g.idBound() <= kFullCheckVertices ? 1 : g.idBound() / kFullCheckVertices;
 }
 
+/// Focused marks are checked more sparsely in the oracles (one read in kFocusedSparser times as
+/// many), which keeps the third marking's cost to a few seconds: the runs are also compared move
+/// for move with the scratch run of the same case (equal trajectories need exact answers), and
+/// FocusedAgents / FocusedMarker check every read on their own problems.
+constexpr std::uint64_t kFocusedSparser = 8;
+constexpr std::size_t kFocusedCoverEvery = 4;
+
+std::uint64_t checkOneIn(const GridGraph& g, MarkingKind marking) {
+    return marking == MarkingKind::Focused ? checkOneIn(g) * kFocusedSparser : checkOneIn(g);
+}
+
+/// Equal runs: a lazy marker's moves must be scratch's.
+void expectSameMoves(const SearchResult& a, const SearchResult& scratch) {
+    ASSERT_EQ(a.trajectory, scratch.trajectory);
+    ASSERT_EQ(a.failedMoves, scratch.failedMoves);
+}
+
 /// Stops a run that exceeds any sensible number of moves, so a non-terminating agent fails the
 /// test instead of hanging it.
 SearchOptions options(MarkingKind marking, std::uint64_t limit, std::uint64_t& steps, std::uint64_t checkEvery = 1) {
     SearchOptions o;
     o.marking = marking;
-    o.checkMarks = marking == MarkingKind::Incremental;  // mark reads are compared to a fresh BFS
+    o.checkMarks = marking != MarkingKind::Scratch;  // lazy marks' reads are compared to a fresh BFS
     o.checkMarksOneIn = checkEvery;
     o.logAttempts = true;
     o.shouldStop = [&steps, limit] { return ++steps > limit; };
@@ -94,13 +111,19 @@ TEST_P(FindGoalOracle, ReachedExactlyWhenBfsReachesAndBoundsHold) {
     const auto cases = makeCases(0xC0FFEE + static_cast<int>(alg), 30);
     ASSERT_GT(cases.size(), 1000u);
     for (const Case& c : cases) {
-        for (MarkingKind marking : {MarkingKind::Incremental, MarkingKind::Scratch}) {
+        SearchResult scratch;
+        for (MarkingKind marking : {MarkingKind::Incremental, MarkingKind::Scratch, MarkingKind::Focused}) {
             GridSensor sensor(c.grid);
             GoalSet goals;
             goals.addGoal(c.goal);
             std::uint64_t steps = 0;
-            const auto r = runSearch(alg, c.grid, sensor, Problem::findGoal(c.start, goals),
-                                     options(marking, 100 * c.grid.idBound() + 100, steps, checkOneIn(c.grid)));
+            const auto r =
+                runSearch(alg, c.grid, sensor, Problem::findGoal(c.start, goals),
+                          options(marking, 100 * c.grid.idBound() + 100, steps, checkOneIn(c.grid, marking)));
+            if (marking == MarkingKind::Scratch) scratch = r;
+            if (marking == MarkingKind::Focused) {
+                ASSERT_NO_FATAL_FAILURE(expectSameMoves(r, scratch));
+            }
             ASSERT_NO_FATAL_FAILURE(checkAttempts(c, r));
             const bool reachable = c.reach[c.goal];
             ASSERT_EQ(r.reached, reachable) << toString(alg) << " on case with start " << c.grid.describe(c.start);
@@ -129,12 +152,22 @@ TEST_P(CoverGoalOracle, VisitsExactlyTheReachableSet) {
     const Algorithm alg = GetParam();
     const auto cases = makeCases(0xBEEF + static_cast<int>(alg), 28);
     ASSERT_GT(cases.size(), 1000u);
-    for (const Case& c : cases) {
-        for (MarkingKind marking : {MarkingKind::Incremental, MarkingKind::Scratch}) {
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+        const Case& c = cases[i];
+        SearchResult scratch;
+        for (MarkingKind marking : {MarkingKind::Incremental, MarkingKind::Scratch, MarkingKind::Focused}) {
+            // Focused runs cost what incremental ones do (cover-goal resets and marks every goal
+            // often); one case in kFocusedCoverEvery keeps the third marking to a few seconds.
+            if (marking == MarkingKind::Focused && i % kFocusedCoverEvery != 0) continue;
             GridSensor sensor(c.grid);
             std::uint64_t steps = 0;
-            const auto r = runSearch(alg, c.grid, sensor, Problem::coverGoal(c.grid, c.start),
-                                     options(marking, 100 * c.grid.idBound() + 100, steps, checkOneIn(c.grid)));
+            const auto r =
+                runSearch(alg, c.grid, sensor, Problem::coverGoal(c.grid, c.start),
+                          options(marking, 100 * c.grid.idBound() + 100, steps, checkOneIn(c.grid, marking)));
+            if (marking == MarkingKind::Scratch) scratch = r;
+            if (marking == MarkingKind::Focused) {
+                ASSERT_NO_FATAL_FAILURE(expectSameMoves(r, scratch));
+            }
             ASSERT_NO_FATAL_FAILURE(checkAttempts(c, r));
             ASSERT_EQ(r.covered, c.size.n) << toString(alg) << " covered " << r.covered << " of " << c.size.n;
             ASSERT_EQ(r.goalsReached, c.size.n - 1);
@@ -155,21 +188,25 @@ INSTANTIATE_TEST_SUITE_P(Agents, CoverGoalOracle,
                                         : std::string(toString(param_info.param));
                          });
 
-// OSP's moves depend only on the marks it reads and its tie-break, so exact incremental marks must
-// give the scratch trajectory move for move.
-TEST(OspMarking, ScratchAndIncrementalGiveTheSameTrajectory) {
+// OSP's moves depend only on the marks it reads and its tie-break, so exact incremental and focused
+// marks must give the scratch trajectory move for move.
+TEST(OspMarking, ScratchIncrementalAndFocusedGiveTheSameTrajectory) {
     const auto cases = makeCases(77, 20);
     for (const Case& c : cases) {
         GoalSet goals;
         goals.addGoal(c.goal);
-        std::uint64_t s1 = 0, s2 = 0;
-        GridSensor a(c.grid), b(c.grid);
+        std::uint64_t s1 = 0, s2 = 0, s3 = 0;
+        GridSensor a(c.grid), b(c.grid), d(c.grid);
         const auto inc = runOsp(c.grid, a, Problem::findGoal(c.start, goals),
                                 options(MarkingKind::Incremental, 1u << 30, s1, checkOneIn(c.grid)));
         const auto scr =
             runOsp(c.grid, b, Problem::findGoal(c.start, goals), options(MarkingKind::Scratch, 1u << 30, s2));
+        const auto foc = runOsp(c.grid, d, Problem::findGoal(c.start, goals),
+                                options(MarkingKind::Focused, 1u << 30, s3, checkOneIn(c.grid, MarkingKind::Focused)));
         ASSERT_EQ(inc.trajectory, scr.trajectory);
         ASSERT_EQ(inc.failedMoves, scr.failedMoves);
+        ASSERT_EQ(foc.trajectory, scr.trajectory);
+        ASSERT_EQ(foc.failedMoves, scr.failedMoves);
     }
 }
 

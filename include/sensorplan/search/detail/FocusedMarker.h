@@ -1,0 +1,150 @@
+#pragma once
+/// @file Focused incremental marking: LPA* / D* Lite over the marks, guided toward the vertex asked about.
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "sensorplan/search/Marker.h"
+
+namespace sensorplan {
+
+/// Marks computed only as far as the next answer needs: a backward LPA* from the goals with the
+/// heuristic h(x) = graph.distanceLowerBound(x, t) toward the vertex t whose lowest neighbour is
+/// asked for (the agent), repaired incrementally when knowledge changes, with D* Lite's key
+/// modifier km when t moves. Answers are exact: the same as ScratchMarker's, read for read.
+///
+/// Per vertex s: g(s), the mark computed so far, and rhs(s), its one-step look-ahead: 0 for a
+/// markable active goal, infinity for a vertex the policy does not mark, otherwise
+/// min over live markable neighbours x of g(x) + 1. s is consistent when g(s) = rhs(s); every
+/// inconsistent vertex is in the queue with key k(s) = min(g, rhs)(s) + H(s), H(s) = h(s, t) + km.
+/// Keys are kept in slots 2 k + (g > rhs): at equal key the underconsistent vertices (g < rhs,
+/// whose marks must be raised) come before the overconsistent ones (g > rhs, whose marks can be
+/// lowered). A bucket queue by slot, LIFO inside a slot: on the plateau of equal keys that an L1
+/// heuristic gives in free space, the last vertex pushed is the deepest one (largest g), so the
+/// search runs straight to the agent instead of sweeping the box between goal and agent (which
+/// smaller-g-first order, D* Lite's k2, would do).
+///
+/// Why the answers are exact. Let d(s) be the true mark (BFS distance from the active goals over
+/// live edges through markable vertices, infinity if none). The stored key of a queued vertex is
+/// never above its current key: when t moves from t0 to t1, km grows by h(t0, t1) and
+/// h(s, t0) <= h(s, t1) + h(t1, t0) (h is a metric); a vertex is re-pushed whenever min(g, rhs)
+/// changes. Let T be the lowest stored key in the queue (infinity when empty), so every
+/// inconsistent vertex has a current key >= T; and H is consistent (H(x) <= H(y) + 1 for
+/// neighbours), because h is.
+///  (L1) d(s) + H(s) < T  =>  s is consistent and g(s) <= d(s). Induction on d(s): a goal has
+///       rhs 0, so inconsistent it would have key H(s) < T. Otherwise the predecessor p of s on
+///       a shortest path has d(p) + H(p) <= d(s) + H(s) < T, so g(p) <= d(p) and
+///       rhs(s) <= d(s); inconsistent, s would have key <= rhs(s) + H(s) < T.
+///  (L2) s consistent, g(s) finite, and g(s) + H(s) < T, or = T with no underconsistent vertex
+///       of key T (the lowest slot is odd)  =>  g(s) = d(s). g(s) >= d(s) by induction on g:
+///       g(s) = rhs(s) = g(q) + 1 for a live markable neighbour q with g(q) + H(q) <= g(s) + H(s);
+///       q is consistent (overconsistent its key would be < T, underconsistent <= T, and strictly
+///       below T when g(s) + H(s) < T), so g(q) >= d(q) and g(s) >= d(s). And d(s) < g(s) would
+///       give d(s) + H(s) < T, so g(s) <= d(s) by (L1).
+///  (L3) s overconsistent with key T and no underconsistent vertex of key T  =>  rhs(s) = d(s):
+///       rhs(s) = g(q) + 1 with q as in (L2) exact, so rhs(s) >= d(s); d(s) < rhs(s) would put
+///       s under (L1), which makes it consistent.
+/// Hence a popped overconsistent vertex gets its true mark (it is at the lowest slot, odd, and
+/// its key is checked current before it is expanded), and since knowledge only ever loses edges,
+/// markable vertices and goals between resets, true marks never decrease: every finite g(s) is a
+/// lower bound of d(s) from then on. A vertex s that (L2) or (L3) does not settle is bounded
+/// below by d(s) >= T - H(s) (the contrapositive of (L1)), by d(s) >= g(s) when g(s) is finite,
+/// and by d(s) >= min over active goals of h(goal, s) (h is admissible).
+///
+/// The stopping rule of lowestNeighbor(v) (t = v, so H(w) <= km + 1 for a neighbour w): the
+/// markable live neighbours are split into settled ones (exact marks) and the others (lower
+/// bounds). Let best be the lowest settled mark, the first in graph order on ties. The answer
+/// is known when every unsettled neighbour before best's in graph order has a bound > best and
+/// every one after it a bound >= best: none of them can then beat best or tie with it earlier.
+/// When the queue is empty every vertex is consistent and exact, and no finite mark among the
+/// neighbours proves that none can be marked. Otherwise the queue's top is expanded and the
+/// rule tested again (only when T or a neighbour's state changed). So ties among neighbours are
+/// resolved as soon as the neighbour that wins is settled, without sweeping the plateau.
+///
+/// Events: a closed edge re-derives rhs of an end that it supported; a vertex entering the P-DFS
+/// tree becomes unmarkable at once (g = rhs = infinity, as if all its edges closed) and its
+/// dependants re-derive rhs; a retired goal re-derives its rhs; reset() starts over.
+class FocusedMarker : public Marker {
+  public:
+    FocusedMarker(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy);
+
+    void reset() override;
+    void onEdgeClosed(VertexId u, VertexId v) override;
+    void onTreeEntered(VertexId v) override;
+    void onGoalsRetired(const std::vector<VertexId>& vertices) override;
+    std::optional<MarkedNeighbor> lowestNeighbor(VertexId v) override;
+
+    /// The mark computed for @p v so far (kUnmarked when none): a lower bound of its true mark,
+    /// exact where the search has settled it.
+    Mark mark(VertexId v) const;
+    /// Queue pops that expanded a vertex (for measurements).
+    std::uint64_t expansions() const { return expansions_; }
+    /// Entries in the queue, stale ones included.
+    std::size_t queued() const { return queued_; }
+
+  private:
+    static constexpr Mark kInf = std::numeric_limits<Mark>::max() / 4;
+    static constexpr std::int32_t kNoSlot = -1;
+    enum : std::uint8_t { kGoalFlag = 1, kWatchFlag = 2, kTouchedFlag = 4 };
+    struct State {
+        Mark g = kInf;
+        Mark rhs = kInf;
+        std::int32_t slot = kNoSlot;  // slot of the vertex's valid queue entry, kNoSlot when consistent
+        std::uint8_t flags = 0;
+    };
+    struct Entry {
+        VertexId vertex;
+        std::int32_t next;  // next entry of the same slot, or the next free entry; -1 ends
+    };
+    struct Candidate {
+        VertexId vertex;
+        std::int64_t h;      // H(w) = h(w, t) + km
+        std::int64_t hGoal;  // min over active goals of h(goal, w), -1 until computed
+        bool settled;        // decide(): the mark is known exactly
+        std::int64_t value;  // decide(): the exact mark when settled, else a lower bound
+    };
+
+    State state(VertexId v) const { return states_.get(v); }
+    /// Stores @p s (records first touches; a write to a watched neighbour dirties the answer).
+    void write(VertexId v, State s);
+    /// Re-queues @p v after its g or rhs changed (or drops it from the queue when consistent).
+    void update(VertexId v, State s);
+    Mark computeRhs(VertexId v);
+    std::int64_t heuristic(VertexId v) const;
+    std::int32_t slotOf(VertexId v, const State& s) const;
+
+    void push(VertexId v, std::int32_t slot);
+    /// Drops stale entries at the top. @return false when the queue is empty.
+    bool settleTop();
+    /// Pops the top (after settleTop()) and expands it, or re-queues it when its key is out of date.
+    void expandTop();
+    void retarget(VertexId t);
+    /// Restarts the key arithmetic at km = 0 (keys lower bounds with h = 0) so keys never overflow.
+    void rebase();
+    /// Whether the answer for the current candidates is known; fills @p out when it is.
+    bool decide(std::optional<MarkedNeighbor>& out);
+    std::int64_t goalBound(Candidate& c);
+
+    VertexMap<State> states_;
+    std::vector<VertexId> touched_;  // ever written, so reset() need not sweep a dense map
+    std::vector<Entry> entries_;
+    std::vector<std::int32_t> heads_;  // per slot: the last entry pushed, -1 when none
+    std::int32_t free_ = -1;
+    std::size_t queued_ = 0;
+    std::int64_t lowest_ = 0;  // no slot below this holds an entry
+    VertexId target_ = kNoVertex;
+    std::int64_t km_ = 0;
+    bool dirty_ = false;
+    std::uint64_t expansions_ = 0;
+    // Goal vertices for the goal-distance bound (used only while there are few of them).
+    std::vector<VertexId> goalCache_;
+    bool goalCacheBuilt_ = false;
+    std::size_t activeGoalVertices_ = 0;
+    std::vector<Candidate> candidates_;
+    std::vector<VertexId> nbrs_;     // lowestNeighbor's and the events' neighbour lists
+    std::vector<VertexId> expand_;   // expandTop's
+    std::vector<VertexId> rhsNbrs_;  // computeRhs's
+    std::vector<std::pair<VertexId, std::int32_t>> rebaseScratch_;
+};
+
+}  // namespace sensorplan

@@ -1,0 +1,372 @@
+#include "sensorplan/search/detail/FocusedMarker.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace sensorplan {
+namespace {
+constexpr std::int64_t kNoTop = std::numeric_limits<std::int64_t>::max();
+/// km above this is folded back to 0 (rebase()), so slots 2 (mark + h + km) + 1 stay in 32 bits.
+constexpr std::int64_t kRebaseKm = std::int64_t{1} << 27;
+/// The goal-distance bound scans the active goals; with more than this many it is not used.
+constexpr std::size_t kGoalBoundLimit = 64;
+}  // namespace
+
+FocusedMarker::FocusedMarker(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy)
+    : Marker(knowledge, goals, policy), states_(knowledge.graph().idBound(), State{}) {
+    reset();
+}
+
+Mark FocusedMarker::mark(VertexId v) const {
+    const Mark g = state(v).g;
+    return g >= kInf ? kUnmarked : g;
+}
+
+void FocusedMarker::write(VertexId v, State s) {
+    if (!(s.flags & kTouchedFlag)) {
+        s.flags |= kTouchedFlag;
+        touched_.push_back(v);
+    }
+    if (s.flags & kWatchFlag) dirty_ = true;
+    states_.set(v, s);
+}
+
+std::int64_t FocusedMarker::heuristic(VertexId v) const {
+    return target_ == kNoVertex ? 0 : static_cast<std::int64_t>(knowledge_.graph().distanceLowerBound(v, target_));
+}
+
+std::int32_t FocusedMarker::slotOf(VertexId v, const State& s) const {
+    const std::int64_t slot = 2 * (std::min(s.g, s.rhs) + heuristic(v) + km_) + (s.g > s.rhs ? 1 : 0);
+    if (slot >= std::numeric_limits<std::int32_t>::max())
+        throw std::overflow_error("FocusedMarker: key of vertex " + std::to_string(v) + " out of range");
+    return static_cast<std::int32_t>(slot);
+}
+
+void FocusedMarker::update(VertexId v, State s) {
+    if (s.g == s.rhs) {
+        s.slot = kNoSlot;
+    } else {
+        const std::int32_t slot = slotOf(v, s);
+        if (slot != s.slot) {
+            push(v, slot);
+            s.slot = slot;
+        }
+    }
+    write(v, s);
+}
+
+Mark FocusedMarker::computeRhs(VertexId v) {
+    if (!markable(v)) return kInf;
+    if (state(v).flags & kGoalFlag) return 0;
+    knowledge_.liveNeighbors(v, rhsNbrs_);
+    Mark best = kInf;
+    for (VertexId x : rhsNbrs_) {
+        const Mark g = state(x).g;
+        if (g + 1 < best && markable(x)) best = g + 1;
+    }
+    return best;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The bucket queue: one LIFO list per slot, entries in a pool with a free list (no allocation in
+// steady state). Entries are never removed early: an entry is valid while its vertex's state
+// still names its slot, and stale ones are dropped when they reach the top.
+
+void FocusedMarker::push(VertexId v, std::int32_t slot) {
+    std::int32_t i;
+    if (free_ >= 0) {
+        i = free_;
+        free_ = entries_[static_cast<std::size_t>(i)].next;
+    } else {
+        i = static_cast<std::int32_t>(entries_.size());
+        entries_.push_back({});
+    }
+    const auto s = static_cast<std::size_t>(slot);
+    if (s >= heads_.size()) heads_.resize(std::max(s + 1, 2 * heads_.size()), -1);
+    entries_[static_cast<std::size_t>(i)] = {v, heads_[s]};
+    heads_[s] = i;
+    if (queued_ == 0 || slot < lowest_) lowest_ = slot;
+    ++queued_;
+}
+
+bool FocusedMarker::settleTop() {
+    while (queued_ > 0) {
+        while (heads_[static_cast<std::size_t>(lowest_)] < 0) ++lowest_;
+        std::int32_t& head = heads_[static_cast<std::size_t>(lowest_)];
+        Entry& e = entries_[static_cast<std::size_t>(head)];
+        if (state(e.vertex).slot == lowest_) return true;
+        const std::int32_t i = head;
+        head = e.next;
+        e.next = free_;
+        free_ = i;
+        --queued_;
+    }
+    return false;
+}
+
+void FocusedMarker::expandTop() {
+    const std::int32_t slot = static_cast<std::int32_t>(lowest_);
+    std::int32_t& head = heads_[static_cast<std::size_t>(slot)];
+    const std::int32_t i = head;
+    Entry& e = entries_[static_cast<std::size_t>(i)];
+    const VertexId u = e.vertex;
+    head = e.next;
+    e.next = free_;
+    free_ = i;
+    --queued_;
+
+    State su = state(u);
+    const std::int32_t current = slotOf(u, su);
+    if (current > slot) {  // D* Lite: the agent moved since u was queued; its key only grew
+        push(u, current);
+        su.slot = current;
+        write(u, su);
+        return;
+    }
+    ++expansions_;
+    knowledge_.liveNeighbors(u, expand_);
+    if (su.g > su.rhs) {
+        // Overconsistent at the lowest (odd) slot: rhs(u) is u's true mark (L3).
+        su.g = su.rhs;
+        su.slot = kNoSlot;
+        write(u, su);
+        if (!(su.flags & kGoalFlag)) ++marks_;  // goals' zeros were counted by reset()
+        const Mark m = su.g + 1;
+        for (VertexId s : expand_) {
+            State ss = state(s);
+            if (m >= ss.rhs || (ss.flags & kGoalFlag) || !markable(s)) continue;
+            ss.rhs = m;
+            update(s, ss);
+        }
+    } else {
+        // Underconsistent: u's mark is no longer supported; raise it and re-derive its dependants.
+        const Mark old = su.g;
+        su.g = kInf;
+        update(u, su);
+        for (VertexId s : expand_) {
+            State ss = state(s);
+            if (ss.rhs != old + 1 || (ss.flags & kGoalFlag) || !markable(s)) continue;
+            ss.rhs = computeRhs(s);
+            update(s, ss);
+        }
+    }
+}
+
+void FocusedMarker::rebase() {
+    rebaseScratch_.clear();
+    for (std::size_t s = 0; s < heads_.size(); ++s)
+        for (std::int32_t i = heads_[s]; i >= 0; i = entries_[static_cast<std::size_t>(i)].next) {
+            const VertexId v = entries_[static_cast<std::size_t>(i)].vertex;
+            if (state(v).slot == static_cast<std::int32_t>(s)) rebaseScratch_.emplace_back(v, 0);
+        }
+    std::fill(heads_.begin(), heads_.end(), -1);
+    entries_.clear();
+    free_ = -1;
+    queued_ = 0;
+    km_ = 0;
+    const VertexId t = target_;
+    target_ = kNoVertex;  // h = 0: a lower bound for every target, so stored keys stay lower bounds
+    for (auto& [v, unused] : rebaseScratch_) {
+        State s = state(v);
+        if (s.slot == kNoSlot) continue;  // a duplicate already re-queued
+        s.slot = kNoSlot;
+        write(v, s);
+    }
+    for (auto& [v, unused] : rebaseScratch_) {
+        State s = state(v);
+        if (s.slot != kNoSlot) continue;
+        update(v, s);
+    }
+    target_ = t;
+}
+
+void FocusedMarker::retarget(VertexId t) {
+    if (t == target_) return;
+    if (target_ != kNoVertex) km_ += static_cast<std::int64_t>(knowledge_.graph().distanceLowerBound(target_, t));
+    target_ = t;
+    if (km_ > kRebaseKm) rebase();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Events
+
+void FocusedMarker::reset() {
+    if (states_.dense()) {
+        for (VertexId v : touched_) states_.set(v, State{});
+    } else {
+        states_.clear();
+    }
+    touched_.clear();
+    std::fill(heads_.begin(), heads_.end(), -1);
+    entries_.clear();
+    free_ = -1;
+    queued_ = 0;
+    km_ = 0;  // the target is kept: keys relative to it are lower bounds for any later one
+    goalCache_.clear();
+    goalCacheBuilt_ = false;
+    const std::vector<VertexId> goals = goals_.activeGoals();
+    activeGoalVertices_ = goals.size();
+    for (VertexId g : goals) {
+        State s = state(g);
+        s.flags |= kGoalFlag;
+        if (markable(g)) {
+            s.rhs = 0;
+            ++marks_;  // a goal's zero counts as a mark when it is set, as the other markers count it
+        }
+        update(g, s);
+    }
+}
+
+void FocusedMarker::onEdgeClosed(VertexId u, VertexId v) {
+    const State su = state(u), sv = state(v);
+    // Each end re-derives its rhs when the other end's mark supported it through this edge.
+    if (su.rhs < kInf && sv.g + 1 == su.rhs && !(su.flags & kGoalFlag)) {
+        State s = su;
+        s.rhs = computeRhs(u);
+        update(u, s);
+    }
+    if (sv.rhs < kInf && su.g + 1 == sv.rhs && !(sv.flags & kGoalFlag)) {
+        State s = state(v);
+        s.rhs = computeRhs(v);
+        update(v, s);
+    }
+}
+
+void FocusedMarker::onTreeEntered(VertexId v) {
+    if (policy_ != MarkPolicy::UnvisitedOnly) return;
+    State s = state(v);
+    const Mark old = s.g;
+    s.g = kInf;
+    s.rhs = kInf;
+    update(v, s);
+    if (old >= kInf) return;
+    knowledge_.liveNeighbors(v, nbrs_);
+    for (VertexId w : nbrs_) {
+        State sw = state(w);
+        if (sw.rhs != old + 1 || (sw.flags & kGoalFlag) || !markable(w)) continue;
+        sw.rhs = computeRhs(w);
+        update(w, sw);
+    }
+}
+
+void FocusedMarker::onGoalsRetired(const std::vector<VertexId>& vertices) {
+    for (VertexId v : vertices) {
+        State s = state(v);
+        if (!(s.flags & kGoalFlag)) continue;
+        s.flags &= static_cast<std::uint8_t>(~kGoalFlag);
+        --activeGoalVertices_;
+        write(v, s);
+        s.rhs = computeRhs(v);
+        update(v, s);
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The query
+
+std::int64_t FocusedMarker::goalBound(Candidate& c) {
+    if (c.hGoal >= 0) return c.hGoal;
+    c.hGoal = 0;
+    if (activeGoalVertices_ > kGoalBoundLimit) return 0;
+    if (!goalCacheBuilt_) {
+        goalCache_ = goals_.activeGoals();
+        goalCacheBuilt_ = true;
+    }
+    std::size_t k = 0;  // drop retired goals
+    for (VertexId g : goalCache_)
+        if (state(g).flags & kGoalFlag) goalCache_[k++] = g;
+    goalCache_.resize(k);
+    std::int64_t best = kInf;
+    for (VertexId g : goalCache_)
+        best = std::min(best, static_cast<std::int64_t>(knowledge_.graph().distanceLowerBound(g, c.vertex)));
+    c.hGoal = best;
+    return best;
+}
+
+bool FocusedMarker::decide(std::optional<MarkedNeighbor>& out) {
+    const bool empty = queued_ == 0;
+    const std::int64_t top = empty ? kNoTop : lowest_ / 2;
+    const bool underAtTop = !empty && lowest_ % 2 == 0;
+    // Settled neighbours and the best of them (the first in graph order on ties); the others get
+    // their lower bound T - H, raised to g when g is finite.
+    std::int64_t best = kInf;
+    std::size_t bestAt = candidates_.size();
+    for (std::size_t i = 0; i < candidates_.size(); ++i) {
+        Candidate& c = candidates_[i];
+        const State s = state(c.vertex);
+        c.settled = false;
+        if (empty) {
+            c.settled = true;  // every vertex consistent: g is the true mark
+            c.value = s.g;
+        } else if (s.g == s.rhs && s.g < kInf) {
+            const std::int64_t key = s.g + c.h;
+            c.settled = key < top || (key == top && !underAtTop);  // (L2)
+            c.value = s.g;
+        } else if (s.rhs < s.g && s.rhs + c.h == top && !underAtTop) {
+            c.settled = true;  // (L3)
+            c.value = s.rhs;
+        }
+        if (!c.settled) c.value = s.g < kInf ? std::max<std::int64_t>(s.g, top - c.h) : top - c.h;
+        if (c.settled && c.value < best) {
+            best = c.value;
+            bestAt = i;
+        }
+    }
+    if (empty) {
+        if (bestAt == candidates_.size()) {
+            out.reset();
+        } else {
+            out = MarkedNeighbor{candidates_[bestAt].vertex, static_cast<Mark>(best)};
+        }
+        return true;
+    }
+    if (bestAt == candidates_.size()) return false;  // nothing settled, nothing proved unmarkable
+    // Every other neighbour must be proved no better, and not equal when before best in graph order.
+    for (std::size_t i = 0; i < candidates_.size(); ++i) {
+        Candidate& c = candidates_[i];
+        const std::int64_t need = i < bestAt ? best + 1 : best;
+        if (i == bestAt || c.value >= need) continue;
+        if (c.settled || std::max(c.value, goalBound(c)) < need) return false;
+    }
+    out = MarkedNeighbor{candidates_[bestAt].vertex, static_cast<Mark>(best)};
+    return true;
+}
+
+std::optional<MarkedNeighbor> FocusedMarker::lowestNeighbor(VertexId v) {
+    if (!goals_.anyActive()) return std::nullopt;  // nothing can be marked
+    retarget(v);
+    knowledge_.liveNeighbors(v, nbrs_);
+    candidates_.clear();
+    for (VertexId w : nbrs_) {
+        if (!markable(w)) continue;
+        candidates_.push_back(
+            {w, static_cast<std::int64_t>(knowledge_.graph().distanceLowerBound(w, v)) + km_, -1, false, 0});
+        State s = state(w);
+        s.flags |= kWatchFlag;
+        write(w, s);
+    }
+    std::optional<MarkedNeighbor> out;
+    if (!candidates_.empty()) {
+        dirty_ = true;
+        std::int64_t lastTop = -1;
+        for (;;) {
+            const std::int64_t top = settleTop() ? lowest_ : kNoTop;
+            if (dirty_ || top != lastTop) {
+                dirty_ = false;
+                lastTop = top;
+                if (decide(out)) break;
+            }
+            poll();
+            expandTop();
+        }
+    }
+    for (const Candidate& c : candidates_) {
+        State s = state(c.vertex);
+        s.flags &= static_cast<std::uint8_t>(~kWatchFlag);
+        states_.set(c.vertex, s);
+    }
+    return out;
+}
+
+}  // namespace sensorplan

@@ -1,0 +1,330 @@
+// FocusedMarker (LPA* / D* Lite marking) event by event: after every edge closing, tree entry, goal
+// retirement and reset its answers must equal ScratchMarker's (a full BFS) read for read, wherever
+// the agent asks from; it must stay focused (mark far fewer vertices than a wavefront) and survive
+// an interrupt.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <memory>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sensorplan/cspace/JointLattice.h"
+#include "sensorplan/graph/GridGraph.h"
+#include "sensorplan/search/Knowledge.h"
+#include "sensorplan/search/detail/FocusedMarker.h"
+
+namespace sensorplan {
+namespace {
+
+std::string show(const std::optional<MarkedNeighbor>& n) {
+    return n ? "vertex " + std::to_string(n->vertex) + " mark " + std::to_string(n->mark) : std::string("none");
+}
+
+/// Asks both markers for the lowest neighbour of each vertex of @p order, in that order.
+void expectSameAnswers(Marker& focused, Marker& scratch, const std::vector<VertexId>& order, const std::string& when) {
+    for (VertexId v : order) {
+        const auto a = focused.lowestNeighbor(v);
+        const auto b = scratch.lowestNeighbor(v);
+        ASSERT_EQ(show(a), show(b)) << "lowest neighbour of " << v << " " << when;
+    }
+}
+
+std::vector<VertexId> allVertices(const Graph& g) {
+    std::vector<VertexId> all;
+    g.vertices(all);
+    return all;
+}
+
+std::vector<VertexId> shuffled(std::vector<VertexId> v, std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    std::shuffle(v.begin(), v.end(), rng);
+    return v;
+}
+
+TEST(FocusedMarker, ParsesAndNamesItsKind) {
+    EXPECT_EQ(parseMarkingKind("focused"), MarkingKind::Focused);
+    EXPECT_STREQ(toString(MarkingKind::Focused), "focused");
+    try {
+        parseMarkingKind("focussed");
+        FAIL() << "no exception";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("'focussed'"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("focused"), std::string::npos) << e.what();
+    }
+    GridGraph grid(3, 3);
+    Knowledge k(grid);
+    GoalSet goals;
+    goals.addGoal(0);
+    EXPECT_NE(dynamic_cast<FocusedMarker*>(makeMarker(MarkingKind::Focused, k, goals, MarkPolicy::AllVertices).get()),
+              nullptr);
+}
+
+TEST(FocusedMarker, AnswersEqualAFullBfsFromEveryVertexInAnyOrder) {
+    std::mt19937_64 rng(5);
+    for (int trial = 0; trial < 20; ++trial) {
+        GridGraph grid(9 + trial % 5, 7 + trial % 3);
+        std::bernoulli_distribution cut(0.15);
+        for (VertexId v = 0; v < grid.idBound(); ++v) {
+            const int x = grid.x(v), y = grid.y(v);
+            if (x + 1 < grid.width() && cut(rng)) grid.cutEdge(v, v + 1);
+            if (y + 1 < grid.height() && cut(rng)) grid.cutEdge(v, v + static_cast<VertexId>(grid.width()));
+        }
+        Knowledge k(grid);
+        // The cut edges known closed from the outset; several goals, one group of two.
+        std::vector<VertexId> nbrs;
+        for (VertexId v = 0; v < grid.idBound(); ++v) {
+            grid.neighbors(v, nbrs);
+            for (VertexId w : nbrs)
+                if (!grid.passable(v, w)) k.setEdge(v, w, EdgeStatus::Closed);
+        }
+        std::uniform_int_distribution<VertexId> pick(0, grid.idBound() - 1);
+        GoalSet goals;
+        goals.addGoal(pick(rng));
+        const VertexId a = pick(rng), b = pick(rng);
+        if (!goals.isGoal(a) && !goals.isGoal(b) && a != b) goals.addGroup({a, b});
+        FocusedMarker focused(k, goals, MarkPolicy::AllVertices);
+        ScratchMarker scratch(k, goals, MarkPolicy::AllVertices);
+        ASSERT_NO_FATAL_FAILURE(expectSameAnswers(focused, scratch, shuffled(allVertices(grid), trial), "at first"));
+        ASSERT_NO_FATAL_FAILURE(expectSameAnswers(focused, scratch, allVertices(grid), "in id order"));
+    }
+}
+
+TEST(FocusedMarker, EdgesClosedOnThePathAreRepaired) {
+    // OSP-like: the agent keeps finding the edge to its lowest neighbour closed; after each closing
+    // the answers here and everywhere equal the BFS's, until the goal is cut off.
+    GridGraph grid(12, 12);
+    Knowledge k(grid);
+    GoalSet goals;
+    goals.addGoal(grid.id(8, 9));
+    FocusedMarker focused(k, goals, MarkPolicy::AllVertices);
+    ScratchMarker scratch(k, goals, MarkPolicy::AllVertices);
+    const auto everyone = shuffled(allVertices(grid), 1);
+    std::mt19937_64 rng(9);
+    std::uniform_int_distribution<VertexId> pick(0, grid.idBound() - 1);
+    int closings = 0, stuck = 0;
+    for (VertexId at = grid.id(1, 2); closings < 80 && stuck < 1000;) {
+        const auto next = focused.lowestNeighbor(at);
+        ASSERT_EQ(show(next), show(scratch.lowestNeighbor(at))) << "at " << grid.describe(at);
+        if (!next) {  // cut off: ask from elsewhere
+            at = pick(rng);
+            ++stuck;
+            continue;
+        }
+        if (rng() % 3 == 0 && !goals.isGoal(next->vertex)) {
+            at = next->vertex;  // the move succeeds now and then: the agent walks on
+            continue;
+        }
+        k.setEdge(at, next->vertex, EdgeStatus::Closed);
+        focused.onEdgeClosed(at, next->vertex);
+        scratch.onEdgeClosed(at, next->vertex);
+        ++closings;
+        if (closings % 7 == 0) {
+            ASSERT_NO_FATAL_FAILURE(
+                expectSameAnswers(focused, scratch, everyone, "after " + std::to_string(closings) + " closings"));
+        }
+    }
+    EXPECT_EQ(closings, 80);
+    ASSERT_NO_FATAL_FAILURE(expectSameAnswers(focused, scratch, everyone, "at the end"));
+}
+
+TEST(FocusedMarker, TreeVerticesLoseTheirMarks) {
+    // P-DFS-like: a walk into lowest neighbours, each vertex entering the tree (unmarkable, as if
+    // all its edges closed); answers compared everywhere after each entry.
+    for (std::uint64_t seed = 0; seed < 4; ++seed) {
+        GridGraph grid(9, 8);
+        Knowledge k(grid);
+        GoalSet goals;
+        goals.addGoal(grid.id(7, 6));
+        goals.addGoal(grid.id(2, 7));
+        const VertexId start = grid.id(static_cast<int>(seed), 0);
+        k.resetTree(start);
+        FocusedMarker focused(k, goals, MarkPolicy::UnvisitedOnly);
+        ScratchMarker scratch(k, goals, MarkPolicy::UnvisitedOnly);
+        focused.reset();
+        scratch.reset();
+        std::mt19937_64 rng(seed);
+        const auto everyone = shuffled(allVertices(grid), seed);
+        VertexId at = start;
+        int entries = 0;
+        for (;;) {
+            // Wander off the lowest neighbour now and then, so the tree walls off pockets.
+            std::vector<VertexId> nbrs;
+            k.liveNeighbors(at, nbrs);
+            const auto best = focused.lowestNeighbor(at);
+            ASSERT_EQ(show(best), show(scratch.lowestNeighbor(at)));
+            VertexId next = best ? best->vertex : kNoVertex;
+            if (rng() % 2 == 0)
+                for (VertexId w : nbrs)
+                    if (!k.inTree(w) && !goals.isGoal(w)) next = w;
+            if (next == kNoVertex || goals.isGoal(next)) break;
+            k.treeEnter(next, at);
+            focused.onTreeEntered(next);
+            scratch.onTreeEntered(next);
+            at = next;
+            ++entries;
+            ASSERT_NO_FATAL_FAILURE(
+                expectSameAnswers(focused, scratch, everyone, "after " + std::to_string(entries) + " tree entries"));
+        }
+        EXPECT_GT(entries, 3);
+    }
+}
+
+TEST(FocusedMarker, RetiredGoalsLoseMarkZeroGroupByGroup) {
+    GridGraph grid(10, 10);
+    Knowledge k(grid);
+    GoalSet goals;
+    goals.addGroup({grid.id(9, 9), grid.id(0, 9)});
+    goals.addGroup({grid.id(5, 5)});
+    goals.addGroup({grid.id(9, 0), grid.id(8, 0), grid.id(7, 0)});
+    k.setEdge(grid.id(5, 5), grid.id(5, 4), EdgeStatus::Closed);
+    FocusedMarker focused(k, goals, MarkPolicy::AllVertices);
+    ScratchMarker scratch(k, goals, MarkPolicy::AllVertices);
+    const auto everyone = shuffled(allVertices(grid), 3);
+    ASSERT_NO_FATAL_FAILURE(expectSameAnswers(focused, scratch, everyone, "with three groups"));
+    for (VertexId reached : {grid.id(5, 5), grid.id(8, 0), grid.id(0, 9)}) {
+        const auto retired = goals.retire(reached);
+        ASSERT_FALSE(retired.empty());
+        focused.onGoalsRetired(retired);
+        scratch.onGoalsRetired(retired);
+        ASSERT_NO_FATAL_FAILURE(
+            expectSameAnswers(focused, scratch, everyone, "after retiring " + grid.describe(reached)));
+    }
+    EXPECT_FALSE(goals.anyActive());
+    for (VertexId v : everyone) EXPECT_FALSE(focused.lowestNeighbor(v)) << v;
+}
+
+TEST(FocusedMarker, ResetForgetsTheTreeAndStartsOver) {
+    GridGraph grid(8, 8);
+    Knowledge k(grid);
+    GoalSet goals;
+    goals.addGoal(grid.id(7, 7));
+    k.resetTree(grid.id(0, 0));
+    FocusedMarker focused(k, goals, MarkPolicy::UnvisitedOnly);
+    ScratchMarker scratch(k, goals, MarkPolicy::UnvisitedOnly);
+    // A wall of tree vertices across the grid: no mark can pass it.
+    for (int y = 0; y < 8; ++y) {
+        const VertexId v = grid.id(4, y);
+        k.treeEnter(v, y == 0 ? grid.id(0, 0) : grid.id(4, y - 1));
+        focused.onTreeEntered(v);
+        scratch.onTreeEntered(v);
+    }
+    const auto everyone = shuffled(allVertices(grid), 4);
+    ASSERT_NO_FATAL_FAILURE(expectSameAnswers(focused, scratch, everyone, "behind the tree wall"));
+    EXPECT_FALSE(focused.lowestNeighbor(grid.id(1, 1)));
+    const std::uint64_t before = focused.marksMade();
+    k.resetTree(grid.id(1, 1));
+    focused.reset();
+    scratch.reset();
+    ASSERT_NO_FATAL_FAILURE(expectSameAnswers(focused, scratch, everyone, "after the reset"));
+    ASSERT_TRUE(focused.lowestNeighbor(grid.id(0, 0)));
+    EXPECT_EQ(focused.lowestNeighbor(grid.id(0, 0))->mark, 13);
+    EXPECT_GT(focused.marksMade(), before);
+}
+
+TEST(FocusedMarker, AWalledInGoalIsProvedUnreachable) {
+    GridGraph grid(30, 30);
+    Knowledge k(grid);
+    GoalSet goals;
+    const VertexId goal = grid.id(20, 20);
+    goals.addGoal(goal);
+    // A closed ring of edges around the 3x3 block centred on the goal.
+    for (int i = 19; i <= 21; ++i) {
+        k.setEdge(grid.id(i, 18), grid.id(i, 19), EdgeStatus::Closed);
+        k.setEdge(grid.id(i, 21), grid.id(i, 22), EdgeStatus::Closed);
+        k.setEdge(grid.id(18, i), grid.id(19, i), EdgeStatus::Closed);
+        k.setEdge(grid.id(21, i), grid.id(22, i), EdgeStatus::Closed);
+    }
+    FocusedMarker focused(k, goals, MarkPolicy::AllVertices);
+    ScratchMarker scratch(k, goals, MarkPolicy::AllVertices);
+    EXPECT_FALSE(focused.lowestNeighbor(grid.id(0, 0)));
+    EXPECT_FALSE(focused.lowestNeighbor(grid.id(22, 20)));
+    ASSERT_TRUE(focused.lowestNeighbor(grid.id(19, 19)));
+    EXPECT_EQ(focused.lowestNeighbor(grid.id(19, 19))->mark, 1);
+    ASSERT_NO_FATAL_FAILURE(expectSameAnswers(focused, scratch, shuffled(allVertices(grid), 5), "walled in"));
+}
+
+TEST(FocusedMarker, MarksOnlyTowardTheAgent) {
+    // A free 200x200 grid, goal and agent at opposite corners: a wavefront marks all 40000
+    // vertices before the first move; the focused search runs along one shortest path and the
+    // answers stay those of the BFS along the whole walk to the goal.
+    GridGraph grid(200, 200);
+    Knowledge k(grid);
+    GoalSet goals;
+    goals.addGoal(grid.id(199, 199));
+    FocusedMarker focused(k, goals, MarkPolicy::AllVertices);
+    ScratchMarker scratch(k, goals, MarkPolicy::AllVertices);
+    VertexId at = grid.id(0, 0);
+    int moves = 0;
+    while (!goals.isGoal(at)) {
+        const auto next = focused.lowestNeighbor(at);
+        ASSERT_TRUE(next);
+        if (moves % 50 == 0) {
+            ASSERT_EQ(show(next), show(scratch.lowestNeighbor(at)));
+        }
+        at = next->vertex;
+        ++moves;
+    }
+    EXPECT_EQ(moves, 398);
+    EXPECT_LT(focused.marksMade(), 2000u) << "of " << grid.idBound() << " vertices";
+}
+
+TEST(FocusedMarker, AnInterruptLeavesAUsableMarker) {
+    GridGraph grid(300, 300);
+    Knowledge k(grid);
+    GoalSet goals;
+    goals.addGoal(grid.id(299, 150));
+    for (int y = 1; y < 300; ++y) k.setEdge(grid.id(150, y), grid.id(151, y), EdgeStatus::Closed);  // a wall
+    FocusedMarker focused(k, goals, MarkPolicy::AllVertices);
+    ScratchMarker scratch(k, goals, MarkPolicy::AllVertices);
+    int polls = 0;
+    focused.setInterrupt([&polls] { return ++polls >= 3; });
+    EXPECT_THROW(focused.lowestNeighbor(grid.id(0, 150)), SearchInterrupted);
+    EXPECT_EQ(polls, 3);
+    focused.setInterrupt(nullptr);
+    const VertexId from = grid.id(0, 150);
+    EXPECT_EQ(show(focused.lowestNeighbor(from)), show(scratch.lowestNeighbor(from)));
+    k.setEdge(grid.id(150, 0), grid.id(151, 0), EdgeStatus::Closed);  // the wall's only gap
+    focused.onEdgeClosed(grid.id(150, 0), grid.id(151, 0));
+    scratch.onEdgeClosed(grid.id(150, 0), grid.id(151, 0));
+    EXPECT_FALSE(focused.lowestNeighbor(from));
+    EXPECT_EQ(show(focused.lowestNeighbor(grid.id(200, 10))), show(scratch.lowestNeighbor(grid.id(200, 10))));
+}
+
+TEST(FocusedMarker, JointLatticesWithWrapAndClosedEdges) {
+    // Continuous joints wrap (the heuristic goes the short way round), one of them with 2 steps
+    // (one neighbour both ways); closed edges at random; goals in two groups.
+    const JointLattice lattice(
+        {JointLimits::unlimited(), JointLimits::bounded(-1.0, 1.0), JointLimits::unlimited(), JointLimits::unlimited()},
+        {7, 5, 6, 2});
+    std::mt19937_64 rng(11);
+    for (int trial = 0; trial < 6; ++trial) {
+        Knowledge k(lattice);
+        std::vector<VertexId> nbrs;
+        for (VertexId v = 0; v < lattice.idBound(); ++v) {
+            lattice.neighbors(v, nbrs);
+            for (VertexId w : nbrs)
+                if (w > v && rng() % 100 < 20u + 5u * static_cast<unsigned>(trial)) k.setEdge(v, w, EdgeStatus::Closed);
+        }
+        std::uniform_int_distribution<VertexId> pick(0, lattice.idBound() - 1);
+        GoalSet goals;
+        const VertexId a = pick(rng), b = pick(rng), c = pick(rng);
+        goals.addGoal(a);
+        if (b != a && c != a && c != b) goals.addGroup({b, c});
+        const MarkPolicy policy = trial % 2 ? MarkPolicy::UnvisitedOnly : MarkPolicy::AllVertices;
+        k.resetTree(pick(rng));
+        FocusedMarker focused(k, goals, policy);
+        ScratchMarker scratch(k, goals, policy);
+        ASSERT_NO_FATAL_FAILURE(expectSameAnswers(focused, scratch, shuffled(allVertices(lattice), trial), "lattice"));
+        const auto retired = goals.retire(a);
+        focused.onGoalsRetired(retired);
+        scratch.onGoalsRetired(retired);
+        ASSERT_NO_FATAL_FAILURE(
+            expectSameAnswers(focused, scratch, shuffled(allVertices(lattice), trial + 1), "retired"));
+    }
+}
+
+}  // namespace
+}  // namespace sensorplan
