@@ -162,7 +162,7 @@ void SensorBasedPlanner::declareParams() {
         [this] { return std::string(anchor_ ? "1" : "0"); }, "0,1");
     declare(
         "marking", [this](const std::string& v) { setMarking(trimmed(v)); }, [this] { return getMarking(); },
-        "incremental,scratch");
+        "incremental,scratch,focused");
     declare(
         "preference", [this](const std::string& v) { setPreference(trimmed(v)); }, [this] { return getPreference(); },
         "graph,random");

@@ -11,7 +11,11 @@
 // each under a time limit. Timeouts are reported, not failures; the exit code is 1 only when a
 // planner claims a solution whose path is invalid (PathGeometric::check() or a segment's motion).
 //
-// Usage: kinematic_chain [runs=3] [time_small=10] [time_large=5] [links=3,5,7,10]
+// With a fifth argument, a list of markings (the planners' "marking" parameter: incremental,
+// scratch, focused), OSP and PDFS run once per marking ("OSP[focused]") and the per-run table gets
+// the planner's "marks" progress property as a last column; without it the output is as before.
+//
+// Usage: kinematic_chain [runs=3] [time_small=10] [time_large=5] [links=3,5,7,10] [markings]
 #include <chrono>
 #include <cstdlib>
 
@@ -156,10 +160,22 @@ int main(int argc, char** argv) {
         std::string tok;
         while (std::getline(ss, tok, ',')) sizes.push_back(static_cast<unsigned>(std::stoul(tok)));
     }
+    // Planner rows: {name, marking ("" = the planner's default)}.
+    std::vector<std::pair<std::string, std::string>> planners = {{"RRTConnect", ""}, {"OSP", ""}, {"PDFS", ""}};
+    const bool showMarks = argc > 5;
+    if (showMarks) {
+        planners = {{"RRTConnect", ""}};
+        std::stringstream ss(argv[5]);
+        std::string tok;
+        while (std::getline(ss, tok, ','))
+            for (const char* p : {"OSP", "PDFS"}) planners.emplace_back(p, tok);
+    }
 
     bool invalidClaim = false;
-    Table perRun(
-        {"links", "planner", "run", "status", "time (s)", "path states", "path length", "path valid", "motion checks"});
+    std::vector<std::string> perRunColumns = {"links",       "planner",     "run",        "status",       "time (s)",
+                                              "path states", "path length", "path valid", "motion checks"};
+    if (showMarks) perRunColumns.push_back("marks");
+    Table perRun(perRunColumns);
     Table summary({"links", "planner", "solved", "timeouts", "other", "median time (s)", "median length",
                    "median motion checks"});
     for (unsigned n : sizes) {
@@ -187,7 +203,8 @@ int main(int argc, char** argv) {
                   << yesno(si->isValid(start.get())) << ", goal valid " << yesno(si->isValid(goal.get()))
                   << ", time limit " << limit << " s" << std::endl;
 
-        for (const std::string name : {"RRTConnect", "OSP", "PDFS"}) {
+        for (const auto& [name, marking] : planners) {
+            const std::string label = marking.empty() ? name : name + "[" + marking + "]";
             std::vector<double> times, lengths, checks;
             int solved = 0, timeouts = 0, other = 0;
             for (int r = 0; r < runs; ++r) {
@@ -195,6 +212,10 @@ int main(int argc, char** argv) {
                 if (name == "RRTConnect") planner = std::make_shared<og::RRTConnect>(si);
                 if (name == "OSP") planner = std::make_shared<sensorplan::OSP>(si);
                 if (name == "PDFS") planner = std::make_shared<sensorplan::PDFS>(si);
+                if (!marking.empty() && !planner->params().setParam("marking", marking)) {
+                    std::cerr << "unknown marking " << marking << "\n";
+                    return 2;
+                }
                 ss.setPlanner(planner);
                 ss.getProblemDefinition()->clearSolutionPaths();
                 ss.setup();
@@ -226,15 +247,31 @@ int main(int argc, char** argv) {
                 } else {
                     ++other;
                 }
-                perRun.add({std::to_string(n), name, std::to_string(r + 1), statusName(status), fmt(secs, 3), states,
-                            length, valid, std::to_string(motionChecks)});
+                std::vector<std::string> row = {std::to_string(n),
+                                                label,
+                                                std::to_string(r + 1),
+                                                statusName(status),
+                                                fmt(secs, 3),
+                                                states,
+                                                length,
+                                                valid,
+                                                std::to_string(motionChecks)};
+                if (showMarks) {
+                    const auto& progress = planner->getPlannerProgressProperties();
+                    const auto it = progress.find("marks INTEGER");
+                    row.push_back(it == progress.end() ? "-" : it->second());
+                }
+                perRun.add(row);
                 // Ours are deterministic at default settings: a timeout would only repeat.
                 if (name != "RRTConnect" && status == ob::PlannerStatus::TIMEOUT) {
-                    perRun.add({std::to_string(n), name, "-", "(not repeated: deterministic)", "", "", "", "", ""});
+                    std::vector<std::string> skip = {
+                        std::to_string(n), label, "-", "(not repeated: deterministic)", "", "", "", "", ""};
+                    if (showMarks) skip.push_back("");
+                    perRun.add(skip);
                     break;
                 }
             }
-            summary.add({std::to_string(n), name, std::to_string(solved), std::to_string(timeouts),
+            summary.add({std::to_string(n), label, std::to_string(solved), std::to_string(timeouts),
                          std::to_string(other), fmt(median(times), 3), fmt(median(lengths)), fmt(median(checks), 0)});
         }
     }

@@ -19,7 +19,8 @@ class CoverCommand : public Command {
         sub_->add_option("--scene", scene_, "Scene file (YAML, see environments/README.md) or a bundled scene name")
             ->required();
         sub_->add_option("--planner", planner_, "OSP (default), PDFS or PDFS-FORGET; case does not matter");
-        sub_->add_option("--marking", marking_, "incremental (ch. 6, default) or scratch");
+        sub_->add_option("--marking", marking_,
+                         "incremental (ch. 6, default), scratch or focused (LPA*/D* Lite toward the agent)");
         sub_->add_flag("--no-oracle", noOracle_, "Skip the reachability oracle (reachable_cells: null)");
         sub_->add_flag("--json", json_, "Print one JSON document instead of the summary");
         sub_->add_option("--picture", picture_,

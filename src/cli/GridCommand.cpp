@@ -34,8 +34,9 @@ class GridCommand : public Command {
                                        "Goal cell X,Y; repeat for a goal set (reaching any one ends the run). "
                                        "Required by osp, pdfs, dfs; refused by the coverage algorithms");
         markingOption_ = sub_->add_option("--marking", marking_,
-                                          "How marks are kept: incremental (ch. 6, default) or scratch (full BFS "
-                                          "after every change); not for cell-closing");
+                                          "How marks are kept: incremental (ch. 6, default), scratch (full BFS "
+                                          "after every change) or focused (LPA*/D* Lite toward the agent: marks only "
+                                          "what the next move needs, same moves); not for cell-closing");
         preferenceOption_ = sub_->add_option("--preference", preference_,
                                              "cell-closing tie-break: r-f-l-b (default), n-s-w-e or random");
         seedOption_ =

@@ -11,7 +11,7 @@ namespace sensorplan::cli {
 
 namespace {
 
-/// `sensorplan plan --scene FILE [--planner OSP|PDFS|DFS] [--marking incremental|scratch] [--json]`.
+/// `sensorplan plan --scene FILE [--planner OSP|PDFS|DFS] [--marking incremental|scratch|focused] [--json]`.
 /// The arm knows its own kinematics and the task grid, not the obstacles: every motion it tries is
 /// checked against the scene's meshes through OMPL's motion validator at the scene's resolution (the
 /// same checks `benchmark` counts), and it stops at the goal or when it has proved the goal
@@ -26,7 +26,8 @@ class PlanCommand : public Command {
                          "OSP (default), PDFS or DFS, or one of OMPL's RRT, RRTConnect, PRM, LazyPRM, RRTstar, EST, "
                          "KPIECE1; case does not matter");
         sub_->add_option("--time", time_, "Time limit of OMPL's planners, seconds (> 0)")->default_val(10.0);
-        sub_->add_option("--marking", marking_, "incremental (ch. 6, default) or scratch");
+        sub_->add_option("--marking", marking_,
+                         "incremental (ch. 6, default), scratch or focused (LPA*/D* Lite toward the agent)");
         sub_->add_flag("--json", json_, "Print one JSON document instead of the summary");
         sub_->add_option("--picture", picture_,
                          "Also draw the run to FILE.png or FILE.svg: task space and both IK sheets (2-link arms)");

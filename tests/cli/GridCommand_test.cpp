@@ -274,6 +274,17 @@ GTEST_TEST(CliGridRun, JsonHasEveryFieldWithTheRightValues) {
     EXPECT_EQ(s["marking"], "scratch");
     ASSERT_NO_FATAL_FAILURE(checkConsistent(s, room, true, false, "pdfs scratch on room"));
 
+    // Focused marking: the same moves as the other markings, with its name in the record.
+    for (const std::string alg : {"osp", "pdfs"}) {
+        const json f = runJson(grid(kRoom, alg, "1,1", {"--goal", "30,30", "--marking", "focused", "--json"}));
+        const json i = runJson(grid(kRoom, alg, "1,1", {"--goal", "30,30", "--json"}));
+        EXPECT_EQ(f["marking"], "focused");
+        EXPECT_EQ(f["trajectory"], i["trajectory"]) << alg;
+        EXPECT_EQ(f["failed_moves"], i["failed_moves"]) << alg;
+        EXPECT_GT(f["marks"].get<int>(), 0);
+        ASSERT_NO_FATAL_FAILURE(checkConsistent(f, room, true, false, alg + " focused on room"));
+    }
+
     const json c = runJson(grid(kRoom, "cell-closing", "1,1", {"--preference", "random", "--seed", "9", "--json"}));
     EXPECT_EQ(c["preference"], "random");
     EXPECT_EQ(c["seed"], 9);

@@ -5,6 +5,8 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <string>
+#include <type_traits>
 #include <vector>
 
 #include <ompl/base/PlannerData.h>
@@ -154,6 +156,33 @@ TEST_F(PlannerTest, EveryAlgorithmSolvesClearsAndSolvesAgainDeterministically) {
     ASSERT_NO_FATAL_FAILURE(expectClearStartsAfresh<DFS>());
 }
 
+TEST_F(PlannerTest, FocusedMarkingMakesTheIncrementalMoves) {
+    // Exact marks either way: the same trajectory, motion checks and path; and an enclosed goal is
+    // still proved unreachable.
+    auto run = [](auto tag, const std::string& marking, bool enclose) {
+        using P = typename decltype(tag)::type;
+        auto ss = planarSetup(enclose);
+        auto p = planner<P>(ss);
+        EXPECT_TRUE(p->params().setParam("marking", marking));
+        EXPECT_EQ(p->getMarking(), marking);
+        if (enclose) {
+            EXPECT_EQ(ss->solve(30.0), SensorBasedPlanner::kUnreachableStatus) << p->getName() << " " << marking;
+            EXPECT_TRUE(p->lastResult().unreachable);
+            return RunTrace{};
+        }
+        return solveAndTrace(*ss, *p);
+    };
+    auto both = [&](auto tag) {
+        const RunTrace inc = run(tag, "incremental", false), foc = run(tag, "focused", false);
+        EXPECT_FALSE(foc.trajectory.empty());
+        EXPECT_EQ(foc, inc);
+        run(tag, "focused", true);
+    };
+    both(std::common_type<OSP>{});
+    both(std::common_type<PDFS>{});
+    both(std::common_type<DFS>{});
+}
+
 TEST_F(PlannerTest, RandomPreferenceIsDeterministicPerSeed) {
     auto run = [](unsigned seed) {
         auto ss = planarSetup();
@@ -284,6 +313,8 @@ TEST_F(PlannerTest, ParametersAreDeclaredAndValidated) {
     auto p = planner<OSP>(ss);
     EXPECT_TRUE(p->params().setParam("steps_per_joint", "33"));
     EXPECT_EQ(p->getStepsPerJoint(), 33);
+    EXPECT_TRUE(p->params().setParam("marking", "focused"));
+    EXPECT_EQ(p->getMarking(), "focused");
     EXPECT_TRUE(p->params().setParam("marking", "scratch"));
     EXPECT_EQ(p->getMarking(), "scratch");
     EXPECT_FALSE(p->params().setParam("marking", "sideways"));  // OMPL's way: false, not an exception

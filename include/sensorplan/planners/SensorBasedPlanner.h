@@ -107,7 +107,7 @@ class SensorBasedPlanner : public ompl::base::Planner {
     bool getAnchorLattice() const {
         return anchor_;
     }
-    /// "incremental" (ch. 6, default) or "scratch".
+    /// "incremental" (ch. 6, default), "scratch" or "focused" (LPA* / D* Lite toward the agent).
     void setMarking(const std::string& marking);
     std::string getMarking() const {
         return toString(marking_);
