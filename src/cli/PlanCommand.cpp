@@ -11,7 +11,7 @@ namespace sensorplan::cli {
 
 namespace {
 
-/// `sensorplan plan --scene FILE [--planner OSP|PDFS|DFS] [--marking incremental|scratch] [--json]`.
+/// `sensorplan plan --scene FILE [--planner OSP|PDFS|DFS] [--marking incremental|scratch|focused] [--json]`.
 /// The arm knows its own kinematics and the task grid, not the obstacles: every motion it tries is
 /// checked against the scene's meshes through OMPL's motion validator at the scene's resolution (the
 /// same checks `benchmark` counts), and it stops at the goal or when it has proved the goal

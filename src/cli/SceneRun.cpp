@@ -129,7 +129,8 @@ void SceneRunOptions::declare(CLI::App& sub, const std::string& plannerHelp) {
     sub.add_option("--scene", scene, "Scene file (YAML, see environments/README.md) or a bundled scene name")
         ->required();
     sub.add_option("--planner", planner, plannerHelp);
-    sub.add_option("--marking", marking, "incremental (ch. 6, default) or scratch");
+    sub.add_option("--marking", marking,
+                   "incremental (ch. 6, default), scratch or focused (LPA*/D* Lite toward the agent)");
     sub.add_flag("--json", json, "Print one JSON document instead of the summary");
     sub.add_option("--picture", picture,
                    "Also draw the run to FILE.png or FILE.svg: task space and both IK sheets (2-link arms)");
