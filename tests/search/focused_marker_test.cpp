@@ -204,12 +204,17 @@ TEST(FocusedMarker, ResetForgetsTheTreeAndStartsOver) {
     k.resetTree(grid.id(0, 0));
     FocusedMarker focused(k, goals, MarkPolicy::UnvisitedOnly);
     ScratchMarker scratch(k, goals, MarkPolicy::UnvisitedOnly);
-    // A wall of tree vertices across the grid: no mark can pass it.
-    for (int y = 0; y < 8; ++y) {
-        const VertexId v = grid.id(4, y);
-        k.treeEnter(v, y == 0 ? grid.id(0, 0) : grid.id(4, y - 1));
+    // A wall of tree vertices across the grid (the tree runs along row 0, then down column 4): no
+    // mark can pass it.
+    std::vector<VertexId> path;
+    for (int x = 1; x <= 4; ++x) path.push_back(grid.id(x, 0));
+    for (int y = 1; y < 8; ++y) path.push_back(grid.id(4, y));
+    VertexId from = grid.id(0, 0);
+    for (VertexId v : path) {
+        k.treeEnter(v, from);
         focused.onTreeEntered(v);
         scratch.onTreeEntered(v);
+        from = v;
     }
     const auto everyone = shuffled(allVertices(grid), 4);
     ASSERT_NO_FATAL_FAILURE(expectSameAnswers(focused, scratch, everyone, "behind the tree wall"));
