@@ -123,7 +123,9 @@ class SensorBasedPlanner : public ompl::base::Planner {
     bool getAnchorLattice() const {
         return anchor_;
     }
-    /// "incremental" (ch. 6, default), "scratch" or "focused" (LPA* / D* Lite toward the agent).
+    /// "focused" (default: LPA* / D* Lite toward the agent, marks only what the next move needs),
+    /// "incremental" (ch. 6) or "scratch" (ch. 5, a full BFS after every change). All three give the
+    /// same moves; the CLI passes the thesis's incremental unless told otherwise.
     void setMarking(const std::string& marking);
     std::string getMarking() const {
         return toString(marking_);
@@ -220,7 +222,7 @@ class SensorBasedPlanner : public ompl::base::Planner {
     Algorithm algorithm_;
     int steps_ = kStepsFromSpace;
     bool anchor_ = true;
-    MarkingKind marking_ = MarkingKind::Incremental;
+    MarkingKind marking_ = MarkingKind::Focused;
     bool randomOrder_ = false;
     unsigned seed_ = 1;
     int goalSamples_ = 16;
