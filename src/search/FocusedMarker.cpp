@@ -11,6 +11,12 @@ constexpr std::int64_t kNoTop = std::numeric_limits<std::int64_t>::max();
 constexpr std::int64_t kRebaseKm = std::int64_t{1} << 27;
 /// The goal-distance bound scans the active goals; with more than this many it is not used.
 constexpr std::size_t kGoalBoundLimit = 64;
+/// ... and inside the local search (once per vertex) with more than this many.
+constexpr std::size_t kLocalGoalLimit = 8;
+/// The local search around an undecided neighbour visits at least kLocalMin vertices and at most
+/// as many as the query has expanded (so it never costs more than the main search), up to kLocalMax.
+constexpr std::uint64_t kLocalMin = 64;
+constexpr std::uint64_t kLocalMax = std::uint64_t{1} << 22;
 }  // namespace
 
 FocusedMarker::FocusedMarker(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy)
@@ -125,6 +131,7 @@ void FocusedMarker::expandTop() {
         return;
     }
     ++expansions_;
+    ++queryExpansions_;
     knowledge_.liveNeighbors(u, expand_);
     if (su.g > su.rhs) {
         // Overconsistent at the lowest (odd) slot: rhs(u) is u's true mark (L3).
@@ -205,6 +212,7 @@ void FocusedMarker::reset() {
     km_ = 0;  // the target is kept: keys relative to it are lower bounds for any later one
     goalCache_.clear();
     goalCacheBuilt_ = false;
+    goalCacheStale_ = false;
     const std::vector<VertexId> goals = goals_.activeGoals();
     activeGoalVertices_ = goals.size();
     for (VertexId g : goals) {
@@ -256,6 +264,7 @@ void FocusedMarker::onGoalsRetired(const std::vector<VertexId>& vertices) {
         if (!(s.flags & kGoalFlag)) continue;
         s.flags &= static_cast<std::uint8_t>(~kGoalFlag);
         --activeGoalVertices_;
+        goalCacheStale_ = true;
         write(v, s);
         s.rhs = computeRhs(v);
         update(v, s);
@@ -265,29 +274,103 @@ void FocusedMarker::onGoalsRetired(const std::vector<VertexId>& vertices) {
 // ---------------------------------------------------------------------------------------------
 // The query
 
-std::int64_t FocusedMarker::goalBound(Candidate& c) {
-    if (c.hGoal >= 0) return c.hGoal;
-    c.hGoal = 0;
-    if (activeGoalVertices_ > kGoalBoundLimit) return 0;
+std::int64_t FocusedMarker::goalDistance(VertexId v) {
     if (!goalCacheBuilt_) {
         goalCache_ = goals_.activeGoals();
         goalCacheBuilt_ = true;
     }
-    std::size_t k = 0;  // drop retired goals
-    for (VertexId g : goalCache_)
-        if (state(g).flags & kGoalFlag) goalCache_[k++] = g;
-    goalCache_.resize(k);
+    if (goalCacheStale_) {
+        std::size_t k = 0;  // drop retired goals
+        for (VertexId g : goalCache_)
+            if (state(g).flags & kGoalFlag) goalCache_[k++] = g;
+        goalCache_.resize(k);
+        goalCacheStale_ = false;
+    }
     std::int64_t best = kInf;
     for (VertexId g : goalCache_)
-        best = std::min(best, static_cast<std::int64_t>(knowledge_.graph().distanceLowerBound(g, c.vertex)));
-    c.hGoal = best;
+        best = std::min(best, static_cast<std::int64_t>(knowledge_.graph().distanceLowerBound(g, v)));
     return best;
+}
+
+bool FocusedMarker::settled(const State& s, std::int64_t h) const {
+    if (queued_ == 0) return true;
+    if (s.g != s.rhs || s.g >= kInf) return false;
+    const std::int64_t key = s.g + h;
+    return key < top_ || (key == top_ && !underAtTop_);  // (L2)
+}
+
+std::int64_t FocusedMarker::lowerBound(VertexId x) {
+    const State s = state(x);
+    const std::int64_t h = static_cast<std::int64_t>(knowledge_.graph().distanceLowerBound(x, target_)) + km_;
+    if (settled(s, h)) return s.g;
+    std::int64_t lb = top_ - h;
+    if (s.g < kInf) lb = std::max<std::int64_t>(lb, s.g);
+    if (activeGoalVertices_ <= kLocalGoalLimit) lb = std::max(lb, goalDistance(x));
+    return lb;
+}
+
+std::int64_t FocusedMarker::localBound(Candidate& c, std::int64_t need) {
+    const std::uint64_t budget = std::clamp<std::uint64_t>(queryExpansions_, kLocalMin, kLocalMax);
+    const bool fresh = c.localBudget == 0 || budget >= 2 * c.localBudget ||
+                       (top_ != c.localTop && queryExpansions_ >= c.localAt + c.localBudget);
+    if (!fresh) return c.localValue;
+    c.localBudget = budget;
+    c.localTop = top_;
+    c.localAt = queryExpansions_;
+    // Breadth-first from w over live edges through markable vertices. A shortest path from a goal
+    // to w either lies within distance r - 1 of w (then its goal was met at distance <= r - 1) or
+    // crosses the layer at distance exactly r at some x, and then is >= r + d(x) >= r + LB(x); so
+    // each layer r gives the bound min(nearest goal met, min over the layer of r + LB(x)), and an
+    // exhausted component the exact mark (its nearest goal, or none).
+    std::size_t capacity = 16;
+    while (capacity < 4 * budget) capacity *= 2;
+    localSeen_.assign(capacity, kNoVertex);
+    auto insert = [this, capacity](VertexId x) {
+        std::size_t i = static_cast<std::size_t>((x * 0x9E3779B97F4A7C15ULL) >> 20) & (capacity - 1);
+        while (localSeen_[i] != kNoVertex) {
+            if (localSeen_[i] == x) return false;
+            i = (i + 1) & (capacity - 1);
+        }
+        localSeen_[i] = x;
+        return true;
+    };
+    localFrontier_.assign(1, c.vertex);
+    insert(c.vertex);
+    std::uint64_t seen = 1;
+    std::int64_t bound = 0, nearestGoal = state(c.vertex).flags & kGoalFlag ? 0 : kInf;
+    for (std::int64_t r = 1;; ++r) {
+        localNext_.clear();
+        for (VertexId x : localFrontier_) {
+            poll();
+            knowledge_.liveNeighbors(x, localNbrs_);
+            for (VertexId y : localNbrs_) {
+                if (!markable(y) || !insert(y)) continue;
+                ++seen;
+                localNext_.push_back(y);
+                if (state(y).flags & kGoalFlag) nearestGoal = std::min(nearestGoal, r);
+            }
+        }
+        if (localNext_.empty()) {  // the whole component: its nearest goal is w's mark
+            c.localValue = nearestGoal;
+            return nearestGoal;
+        }
+        std::int64_t layer = nearestGoal;
+        for (VertexId x : localNext_) {
+            layer = std::min(layer, r + lowerBound(x));
+            if (layer <= bound) break;
+        }
+        bound = std::max(bound, layer);
+        if (bound >= need || seen >= budget) break;
+        localFrontier_.swap(localNext_);
+    }
+    c.localValue = bound;
+    return bound;
 }
 
 bool FocusedMarker::decide(std::optional<MarkedNeighbor>& out) {
     const bool empty = queued_ == 0;
-    const std::int64_t top = empty ? kNoTop : lowest_ / 2;
-    const bool underAtTop = !empty && lowest_ % 2 == 0;
+    top_ = empty ? kNoTop : lowest_ / 2;
+    underAtTop_ = !empty && lowest_ % 2 == 0;
     // Settled neighbours and the best of them (the first in graph order on ties); the others get
     // their lower bound T - H, raised to g when g is finite.
     std::int64_t best = kInf;
@@ -295,41 +378,36 @@ bool FocusedMarker::decide(std::optional<MarkedNeighbor>& out) {
     for (std::size_t i = 0; i < candidates_.size(); ++i) {
         Candidate& c = candidates_[i];
         const State s = state(c.vertex);
-        c.settled = false;
-        if (empty) {
-            c.settled = true;  // every vertex consistent: g is the true mark
-            c.value = s.g;
-        } else if (s.g == s.rhs && s.g < kInf) {
-            const std::int64_t key = s.g + c.h;
-            c.settled = key < top || (key == top && !underAtTop);  // (L2)
-            c.value = s.g;
-        } else if (s.rhs < s.g && s.rhs + c.h == top && !underAtTop) {
+        c.settled = settled(s, c.h);
+        if (c.settled) {
+            c.value = s.g;  // with an empty queue possibly infinite: no mark
+        } else if (s.rhs < s.g && s.rhs + c.h == top_ && !underAtTop_) {
             c.settled = true;  // (L3)
             c.value = s.rhs;
+        } else {
+            c.value = s.g < kInf ? std::max<std::int64_t>(s.g, top_ - c.h) : top_ - c.h;
         }
-        if (!c.settled) c.value = s.g < kInf ? std::max<std::int64_t>(s.g, top - c.h) : top - c.h;
         if (c.settled && c.value < best) {
             best = c.value;
             bestAt = i;
         }
     }
-    if (empty) {
-        if (bestAt == candidates_.size()) {
-            out.reset();
-        } else {
-            out = MarkedNeighbor{candidates_[bestAt].vertex, static_cast<Mark>(best)};
-        }
-        return true;
-    }
-    if (bestAt == candidates_.size()) return false;  // nothing settled, nothing proved unmarkable
-    // Every other neighbour must be proved no better, and not equal when before best in graph order.
+    // Every other neighbour must be proved no better, and not equal when before best in graph
+    // order; with nothing settled, every neighbour must be proved unmarkable.
     for (std::size_t i = 0; i < candidates_.size(); ++i) {
         Candidate& c = candidates_[i];
-        const std::int64_t need = i < bestAt ? best + 1 : best;
+        const std::int64_t need = bestAt == candidates_.size() ? kInf : i < bestAt ? best + 1 : best;
         if (i == bestAt || c.value >= need) continue;
-        if (c.settled || std::max(c.value, goalBound(c)) < need) return false;
+        if (c.settled) return false;  // (cannot happen: a settled one below need would be best)
+        if (c.hGoal < 0) c.hGoal = activeGoalVertices_ <= kGoalBoundLimit ? goalDistance(c.vertex) : 0;
+        if (c.hGoal >= need) continue;
+        if (localBound(c, need) < need) return false;
     }
-    out = MarkedNeighbor{candidates_[bestAt].vertex, static_cast<Mark>(best)};
+    if (bestAt == candidates_.size()) {
+        out.reset();
+    } else {
+        out = MarkedNeighbor{candidates_[bestAt].vertex, static_cast<Mark>(best)};
+    }
     return true;
 }
 
@@ -340,8 +418,10 @@ std::optional<MarkedNeighbor> FocusedMarker::lowestNeighbor(VertexId v) {
     candidates_.clear();
     for (VertexId w : nbrs_) {
         if (!markable(w)) continue;
-        candidates_.push_back(
-            {w, static_cast<std::int64_t>(knowledge_.graph().distanceLowerBound(w, v)) + km_, -1, false, 0});
+        Candidate c;
+        c.vertex = w;
+        c.h = static_cast<std::int64_t>(knowledge_.graph().distanceLowerBound(w, v)) + km_;
+        candidates_.push_back(c);
         State s = state(w);
         s.flags |= kWatchFlag;
         write(w, s);
@@ -349,6 +429,7 @@ std::optional<MarkedNeighbor> FocusedMarker::lowestNeighbor(VertexId v) {
     std::optional<MarkedNeighbor> out;
     if (!candidates_.empty()) {
         dirty_ = true;
+        queryExpansions_ = 0;
         std::int64_t lastTop = -1;
         for (;;) {
             const std::int64_t top = settleTop() ? lowest_ : kNoTop;

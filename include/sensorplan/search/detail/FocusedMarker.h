@@ -2,6 +2,7 @@
 /// @file Focused incremental marking: LPA* / D* Lite over the marks, guided toward the vertex asked about.
 #include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "sensorplan/search/Marker.h"
@@ -49,7 +50,11 @@ namespace sensorplan {
 /// markable vertices and goals between resets, true marks never decrease: every finite g(s) is a
 /// lower bound of d(s) from then on. A vertex s that (L2) or (L3) does not settle is bounded
 /// below by d(s) >= T - H(s) (the contrapositive of (L1)), by d(s) >= g(s) when g(s) is finite,
-/// and by d(s) >= min over active goals of h(goal, s) (h is admissible).
+/// by d(s) >= min over active goals of h(goal, s) (h is admissible), and by a bounded
+/// breadth-first search around s over live markable edges: a shortest goal path to s either
+/// meets a goal within distance r - 1 or crosses the layer at distance r at some x, so
+/// d(s) >= min(nearest goal met, min over the layer of r + bound(x)) for every r; a component
+/// exhausted without a goal proves s unmarkable (pockets walled off by the P-DFS tree).
 ///
 /// The stopping rule of lowestNeighbor(v) (t = v, so H(w) <= km + 1 for a neighbour w): the
 /// markable live neighbours are split into settled ones (exact marks) and the others (lower
@@ -97,11 +102,16 @@ class FocusedMarker : public Marker {
         std::int32_t next;  // next entry of the same slot, or the next free entry; -1 ends
     };
     struct Candidate {
-        VertexId vertex;
-        std::int64_t h;      // H(w) = h(w, t) + km
-        std::int64_t hGoal;  // min over active goals of h(goal, w), -1 until computed
-        bool settled;        // decide(): the mark is known exactly
-        std::int64_t value;  // decide(): the exact mark when settled, else a lower bound
+        VertexId vertex = kNoVertex;
+        std::int64_t h = 0;       // H(w) = h(w, t) + km
+        std::int64_t hGoal = -1;  // min over active goals of h(goal, w), -1 until computed
+        bool settled = false;     // decide(): the mark is known exactly
+        std::int64_t value = 0;   // decide(): the exact mark when settled, else a lower bound
+        // The last local search around w: its budget (0: none yet), T and expansion count then, result.
+        std::uint64_t localBudget = 0;
+        std::int64_t localTop = 0;
+        std::uint64_t localAt = 0;
+        std::int64_t localValue = 0;
     };
 
     State state(VertexId v) const { return states_.get(v); }
@@ -123,7 +133,15 @@ class FocusedMarker : public Marker {
     void rebase();
     /// Whether the answer for the current candidates is known; fills @p out when it is.
     bool decide(std::optional<MarkedNeighbor>& out);
-    std::int64_t goalBound(Candidate& c);
+    /// (L2) with the queue's current top (decide() sets top_, underAtTop_).
+    bool settled(const State& s, std::int64_t h) const;
+    /// A lower bound of the true mark of @p x: exact when settled, else T - H, g, goal distance.
+    std::int64_t lowerBound(VertexId x);
+    /// min over active goals of h(goal, @p v).
+    std::int64_t goalDistance(VertexId v);
+    /// A lower bound of @p c's true mark from a bounded breadth-first search around it (exact, or
+    /// none, when its component is small); stops once the bound reaches @p need.
+    std::int64_t localBound(Candidate& c, std::int64_t need);
 
     VertexMap<State> states_;
     std::vector<VertexId> touched_;  // ever written, so reset() need not sweep a dense map
@@ -139,12 +157,17 @@ class FocusedMarker : public Marker {
     // Goal vertices for the goal-distance bound (used only while there are few of them).
     std::vector<VertexId> goalCache_;
     bool goalCacheBuilt_ = false;
+    bool goalCacheStale_ = false;
     std::size_t activeGoalVertices_ = 0;
     std::vector<Candidate> candidates_;
     std::vector<VertexId> nbrs_;     // lowestNeighbor's and the events' neighbour lists
     std::vector<VertexId> expand_;   // expandTop's
     std::vector<VertexId> rhsNbrs_;  // computeRhs's
     std::vector<std::pair<VertexId, std::int32_t>> rebaseScratch_;
+    std::int64_t top_ = 0;               // decide(): the lowest key in the queue (T), and whether an
+    bool underAtTop_ = false;            // underconsistent vertex has it
+    std::uint64_t queryExpansions_ = 0;  // expansions in the current lowestNeighbor()
+    std::vector<VertexId> localSeen_, localFrontier_, localNext_, localNbrs_;  // localBound()'s
 };
 
 }  // namespace sensorplan
