@@ -345,7 +345,10 @@ std::int64_t FocusedMarker::localBound(Candidate& c, std::int64_t need) {
             knowledge_.liveNeighbors(x, localNbrs_);
             for (VertexId y : localNbrs_) {
                 if (!markable(y) || !insert(y)) continue;
-                ++seen;
+                if (++seen >= 2 * budget) {  // the layer outgrows the table: keep the complete layers' bound
+                    c.localValue = bound;
+                    return bound;
+                }
                 localNext_.push_back(y);
                 if (state(y).flags & kGoalFlag) nearestGoal = std::min(nearestGoal, r);
             }
