@@ -179,6 +179,7 @@ def main():
     ap.add_argument("--chain", help="kinematic_chain built from examples/ompl_user")
     ap.add_argument("--out", required=True)
     ap.add_argument("--quick", action="store_true", help="one seed, grids up to 316x316, chain 2..7")
+    ap.add_argument("--chain-runs", type=int, default=3, help="runs per planner and chain length (default 3)")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     sides = [32, 100, 316] if a.quick else [32, 100, 256, 316, 1024]
@@ -188,7 +189,7 @@ def main():
     chain = []
     if a.chain:
         links = list(range(2, 8)) if a.quick else list(range(2, 11))
-        chain = run_chain(a.chain, links, ["focused", "incremental"], 1 if a.quick else 5, 5)
+        chain = run_chain(a.chain, links, ["focused", "incremental"], 1 if a.quick else a.chain_runs, 5)
         json.dump(chain, open(os.path.join(a.out, "chain.json"), "w"), indent=1)
         md += ["\n## KinematicChain horn\n", chain_markdown(chain)]
     open(os.path.join(a.out, "tables.md"), "w").write("\n".join(md) + "\n")
