@@ -2,8 +2,8 @@
 # Runs the ompl_user programs built in BINDIR (default: the current directory) and exits non-zero
 # if any of them fails (every program still runs). Environment: OMPL_USER_CHAIN_ARGS, the
 # kinematic_chain arguments (default "3 10 1": runs, time limit in s for 3/5 links, for 7/10 links;
-# OSP and PDFS time out at 7 and 10 links whatever the limit: what the run shows is that their
-# claims stay valid, and 1 s shows it as well as 5);
+# at 1 s OSP solves 7 links and PDFS and both at 10 links time out (docs/PERFORMANCE.md has the
+# 5 s runs): what this run checks is that every claim stays valid, which 1 s shows as well as 5);
 # OMPL_USER_WORKDIR, where point2d_maze writes its PPM (default: a temporary directory).
 #   examples/ompl_user/run_all.sh build-ompl-user
 set -u
