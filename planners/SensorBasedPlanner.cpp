@@ -11,6 +11,7 @@
 #include <unordered_set>
 
 #include <ompl/base/PlannerData.h>
+#include <ompl/base/ScopedState.h>
 #include <ompl/base/goals/GoalLazySamples.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/goals/GoalState.h>
@@ -290,8 +291,8 @@ std::vector<int> SensorBasedPlanner::latticeSteps() const {
         const Eigen::VectorXd s = mapping_->toVector(pdef_->getStartState(0));
         if (s.allFinite()) q = s;
     }
-    ob::State* a = si_->allocState();
-    ob::State* b = si_->allocState();
+    ob::ScopedState<> a(si_), b(si_);  // freed on every way out
+    mapping_->fromVector(q, a.get());
     std::vector<int> steps(limits.size(), kMinStepsFromSpace);
     for (std::size_t j = 0; j < limits.size(); ++j) {
         const JointLimits& l = limits[j];
@@ -302,16 +303,13 @@ std::vector<int> SensorBasedPlanner::latticeSteps() const {
         Eigen::VectorXd moved = q;
         const double delta = 1e-3 * range;
         moved[k] = (l.continuous || q[k] + delta <= l.hi) ? q[k] + delta : q[k] - delta;
-        mapping_->fromVector(q, a);
-        mapping_->fromVector(moved, b);
-        const double perUnit = space->distance(a, b) / delta;
+        mapping_->fromVector(moved, b.get());
+        const double perUnit = space->distance(a.get(), b.get()) / delta;
         if (!(perUnit > 0) || !std::isfinite(perUnit) || !(segment > 0)) continue;
         const double spacing = kEdgeSegments * segment / perUnit;
         const double values = l.continuous ? std::ceil(range / spacing) : std::ceil(range / spacing) + 1;
         steps[j] = static_cast<int>(std::clamp(values, double(kMinStepsFromSpace), double(kMaxSteps)));
     }
-    si_->freeState(a);
-    si_->freeState(b);
     // Ids must fit the lattice: thin every joint alike until they do.
     for (;;) {
         long double ids = 1;
