@@ -7,8 +7,9 @@
 namespace sensorplan {
 namespace {
 constexpr std::int64_t kNoTop = std::numeric_limits<std::int64_t>::max();
-/// km above this is folded back to 0 (rebase()), so slots 2 (mark + h + km) + 1 stay in 32 bits.
-constexpr std::int64_t kRebaseKm = std::int64_t{1} << 27;
+/// km above this is folded back to 0 (rebase()), so slots 2 (mark + h + km) + 1 stay in 32 bits
+/// and the queue's per-slot table small (a rebase costs one pass over the queue).
+constexpr std::int64_t kRebaseKm = std::int64_t{1} << 22;
 /// The goal-distance bound scans the active goals; with more than this many it is not used.
 constexpr std::size_t kGoalBoundLimit = 64;
 /// ... and inside the local search (once per vertex) with more than this many.
@@ -42,21 +43,23 @@ std::int64_t FocusedMarker::heuristic(VertexId v) const {
     return target_ == kNoVertex ? 0 : static_cast<std::int64_t>(knowledge_.graph().distanceLowerBound(v, target_));
 }
 
-std::int32_t FocusedMarker::slotOf(VertexId v, const State& s) const {
+std::uint32_t FocusedMarker::slotOf(VertexId v, const State& s) const {
     const std::int64_t slot = 2 * (std::min(s.g, s.rhs) + heuristic(v) + km_) + (s.g > s.rhs ? 1 : 0);
     if (slot >= std::numeric_limits<std::int32_t>::max())
         throw std::overflow_error("FocusedMarker: key of vertex " + std::to_string(v) + " out of range");
-    return static_cast<std::int32_t>(slot);
+    return static_cast<std::uint32_t>(slot);
 }
 
 void FocusedMarker::update(VertexId v, State s) {
     if (s.g == s.rhs) {
-        s.slot = kNoSlot;
+        if (s.entry != BucketQueue::kNone) queue_.erase(s.entry);
+        s.entry = BucketQueue::kNone;
     } else {
-        const std::int32_t slot = slotOf(v, s);
-        if (slot != s.slot) {
-            push(v, slot);
-            s.slot = slot;
+        const std::uint32_t slot = slotOf(v, s);
+        if (s.entry == BucketQueue::kNone) {
+            s.entry = queue_.insert(v, slot);
+        } else if (queue_.slot(s.entry) != slot) {
+            queue_.move(s.entry, slot);
         }
     }
     write(v, s);
@@ -74,69 +77,24 @@ Mark FocusedMarker::computeRhs(VertexId v) {
     return best;
 }
 
-// ---------------------------------------------------------------------------------------------
-// The bucket queue: one LIFO list per slot, entries in a pool with a free list (no allocation in
-// steady state). Entries are never removed early: an entry is valid while its vertex's state
-// still names its slot, and stale ones are dropped when they reach the top.
-
-void FocusedMarker::push(VertexId v, std::int32_t slot) {
-    std::int32_t i;
-    if (free_ >= 0) {
-        i = free_;
-        free_ = entries_[static_cast<std::size_t>(i)].next;
-    } else {
-        i = static_cast<std::int32_t>(entries_.size());
-        entries_.push_back({});
-    }
-    const auto s = static_cast<std::size_t>(slot);
-    if (s >= heads_.size()) heads_.resize(std::max(s + 1, 2 * heads_.size()), -1);
-    entries_[static_cast<std::size_t>(i)] = {v, heads_[s]};
-    heads_[s] = i;
-    if (queued_ == 0 || slot < lowest_) lowest_ = slot;
-    ++queued_;
-}
-
-bool FocusedMarker::settleTop() {
-    while (queued_ > 0) {
-        while (heads_[static_cast<std::size_t>(lowest_)] < 0) ++lowest_;
-        std::int32_t& head = heads_[static_cast<std::size_t>(lowest_)];
-        Entry& e = entries_[static_cast<std::size_t>(head)];
-        if (state(e.vertex).slot == lowest_) return true;
-        const std::int32_t i = head;
-        head = e.next;
-        e.next = free_;
-        free_ = i;
-        --queued_;
-    }
-    return false;
-}
-
 void FocusedMarker::expandTop() {
-    const std::int32_t slot = static_cast<std::int32_t>(lowest_);
-    std::int32_t& head = heads_[static_cast<std::size_t>(slot)];
-    const std::int32_t i = head;
-    Entry& e = entries_[static_cast<std::size_t>(i)];
-    const VertexId u = e.vertex;
-    head = e.next;
-    e.next = free_;
-    free_ = i;
-    --queued_;
-
+    const BucketQueue::Handle top = queue_.top();
+    const std::uint32_t slot = queue_.slot(top);
+    const VertexId u = queue_.vertex(top);
     State su = state(u);
-    const std::int32_t current = slotOf(u, su);
+    const std::uint32_t current = slotOf(u, su);
     if (current > slot) {  // D* Lite: the agent moved since u was queued; its key only grew
-        push(u, current);
-        su.slot = current;
-        write(u, su);
+        queue_.move(top, current);
         return;
     }
+    queue_.erase(top);
+    su.entry = BucketQueue::kNone;
     ++expansions_;
     ++queryExpansions_;
     knowledge_.liveNeighbors(u, expand_);
     if (su.g > su.rhs) {
         // Overconsistent at the lowest (odd) slot: rhs(u) is u's true mark (L3).
         su.g = su.rhs;
-        su.slot = kNoSlot;
         write(u, su);
         if (!(su.flags & kGoalFlag)) ++marks_;  // goals' zeros were counted by reset()
         const Mark m = su.g + 1;
@@ -161,29 +119,14 @@ void FocusedMarker::expandTop() {
 }
 
 void FocusedMarker::rebase() {
-    rebaseScratch_.clear();
-    for (std::size_t s = 0; s < heads_.size(); ++s)
-        for (std::int32_t i = heads_[s]; i >= 0; i = entries_[static_cast<std::size_t>(i)].next) {
-            const VertexId v = entries_[static_cast<std::size_t>(i)].vertex;
-            if (state(v).slot == static_cast<std::int32_t>(s)) rebaseScratch_.emplace_back(v, 0);
-        }
-    std::fill(heads_.begin(), heads_.end(), -1);
-    entries_.clear();
-    free_ = -1;
-    queued_ = 0;
     km_ = 0;
     const VertexId t = target_;
     target_ = kNoVertex;  // h = 0: a lower bound for every target, so stored keys stay lower bounds
-    for (auto& [v, unused] : rebaseScratch_) {
-        State s = state(v);
-        if (s.slot == kNoSlot) continue;  // a duplicate already re-queued
-        s.slot = kNoSlot;
-        write(v, s);
-    }
-    for (auto& [v, unused] : rebaseScratch_) {
-        State s = state(v);
-        if (s.slot != kNoSlot) continue;
-        update(v, s);
+    rebaseScratch_.clear();
+    queue_.forEach([this](BucketQueue::Handle h) { rebaseScratch_.push_back(h); });
+    for (BucketQueue::Handle h : rebaseScratch_) {
+        const VertexId v = queue_.vertex(h);
+        queue_.move(h, slotOf(v, state(v)));
     }
     target_ = t;
 }
@@ -205,10 +148,7 @@ void FocusedMarker::reset() {
         states_.clear();
     }
     touched_.clear();
-    std::fill(heads_.begin(), heads_.end(), -1);
-    entries_.clear();
-    free_ = -1;
-    queued_ = 0;
+    queue_.clear();
     km_ = 0;  // the target is kept: keys relative to it are lower bounds for any later one
     goalCache_.clear();
     goalCacheBuilt_ = false;
@@ -293,7 +233,7 @@ std::int64_t FocusedMarker::goalDistance(VertexId v) {
 }
 
 bool FocusedMarker::settled(const State& s, std::int64_t h) const {
-    if (queued_ == 0) return true;
+    if (queue_.empty()) return true;
     if (s.g != s.rhs || s.g >= kInf) return false;
     const std::int64_t key = s.g + h;
     return key < top_ || (key == top_ && !underAtTop_);  // (L2)
@@ -371,9 +311,10 @@ std::int64_t FocusedMarker::localBound(Candidate& c, std::int64_t need) {
 }
 
 bool FocusedMarker::decide(std::optional<MarkedNeighbor>& out) {
-    const bool empty = queued_ == 0;
-    top_ = empty ? kNoTop : lowest_ / 2;
-    underAtTop_ = !empty && lowest_ % 2 == 0;
+    const bool empty = queue_.empty();
+    const std::int64_t lowest = empty ? 0 : queue_.topSlot();
+    top_ = empty ? kNoTop : lowest / 2;
+    underAtTop_ = !empty && lowest % 2 == 0;
     // Settled neighbours and the best of them (the first in graph order on ties); the others get
     // their lower bound T - H, raised to g when g is finite.
     std::int64_t best = kInf;
@@ -435,12 +376,13 @@ std::optional<MarkedNeighbor> FocusedMarker::lowestNeighbor(VertexId v) {
         queryExpansions_ = 0;
         std::int64_t lastTop = -1;
         for (;;) {
-            const std::int64_t top = settleTop() ? lowest_ : kNoTop;
+            const std::int64_t top = queue_.empty() ? kNoTop : queue_.topSlot();
             if (dirty_ || top != lastTop) {
                 dirty_ = false;
                 lastTop = top;
                 if (decide(out)) break;
             }
+            if (queue_.empty()) throw std::logic_error("FocusedMarker: undecided with every vertex consistent");
             poll();
             expandTop();
         }

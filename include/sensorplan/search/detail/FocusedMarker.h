@@ -2,10 +2,10 @@
 /// @file Focused incremental marking: LPA* / D* Lite over the marks, guided toward the vertex asked about.
 #include <cstdint>
 #include <limits>
-#include <utility>
 #include <vector>
 
 #include "sensorplan/search/Marker.h"
+#include "sensorplan/search/detail/BucketQueue.h"
 
 namespace sensorplan {
 
@@ -20,7 +20,7 @@ namespace sensorplan {
 /// inconsistent vertex is in the queue with key k(s) = min(g, rhs)(s) + H(s), H(s) = h(s, t) + km.
 /// Keys are kept in slots 2 k + (g > rhs): at equal key the underconsistent vertices (g < rhs,
 /// whose marks must be raised) come before the overconsistent ones (g > rhs, whose marks can be
-/// lowered). A bucket queue by slot, LIFO inside a slot: on the plateau of equal keys that an L1
+/// lowered). An addressable bucket queue by slot (one entry per vertex), LIFO inside a slot: on the plateau of equal keys that an L1
 /// heuristic gives in free space, the last vertex pushed is the deepest one (largest g), so the
 /// search runs straight to the agent instead of sweeping the box between goal and agent (which
 /// smaller-g-first order, D* Lite's k2, would do).
@@ -84,22 +84,17 @@ class FocusedMarker : public Marker {
     Mark mark(VertexId v) const;
     /// Queue pops that expanded a vertex (for measurements).
     std::uint64_t expansions() const { return expansions_; }
-    /// Entries in the queue, stale ones included.
-    std::size_t queued() const { return queued_; }
+    /// Vertices in the queue (the inconsistent ones).
+    std::size_t queued() const { return queue_.size(); }
 
   private:
     static constexpr Mark kInf = std::numeric_limits<Mark>::max() / 4;
-    static constexpr std::int32_t kNoSlot = -1;
     enum : std::uint8_t { kGoalFlag = 1, kWatchFlag = 2, kTouchedFlag = 4 };
     struct State {
         Mark g = kInf;
         Mark rhs = kInf;
-        std::int32_t slot = kNoSlot;  // slot of the vertex's valid queue entry, kNoSlot when consistent
+        BucketQueue::Handle entry = BucketQueue::kNone;  // the vertex's queue entry, kNone when consistent
         std::uint8_t flags = 0;
-    };
-    struct Entry {
-        VertexId vertex;
-        std::int32_t next;  // next entry of the same slot, or the next free entry; -1 ends
     };
     struct Candidate {
         VertexId vertex = kNoVertex;
@@ -121,12 +116,9 @@ class FocusedMarker : public Marker {
     void update(VertexId v, State s);
     Mark computeRhs(VertexId v);
     std::int64_t heuristic(VertexId v) const;
-    std::int32_t slotOf(VertexId v, const State& s) const;
+    std::uint32_t slotOf(VertexId v, const State& s) const;
 
-    void push(VertexId v, std::int32_t slot);
-    /// Drops stale entries at the top. @return false when the queue is empty.
-    bool settleTop();
-    /// Pops the top (after settleTop()) and expands it, or re-queues it when its key is out of date.
+    /// Pops the top (the queue is not empty) and expands it, or re-queues it when its key is out of date.
     void expandTop();
     void retarget(VertexId t);
     /// Restarts the key arithmetic at km = 0 (keys lower bounds with h = 0) so keys never overflow.
@@ -145,11 +137,7 @@ class FocusedMarker : public Marker {
 
     VertexMap<State> states_;
     std::vector<VertexId> touched_;  // ever written, so reset() need not sweep a dense map
-    std::vector<Entry> entries_;
-    std::vector<std::int32_t> heads_;  // per slot: the last entry pushed, -1 when none
-    std::int32_t free_ = -1;
-    std::size_t queued_ = 0;
-    std::int64_t lowest_ = 0;  // no slot below this holds an entry
+    BucketQueue queue_;
     VertexId target_ = kNoVertex;
     std::int64_t km_ = 0;
     bool dirty_ = false;
@@ -163,7 +151,7 @@ class FocusedMarker : public Marker {
     std::vector<VertexId> nbrs_;     // lowestNeighbor's and the events' neighbour lists
     std::vector<VertexId> expand_;   // expandTop's
     std::vector<VertexId> rhsNbrs_;  // computeRhs's
-    std::vector<std::pair<VertexId, std::int32_t>> rebaseScratch_;
+    std::vector<BucketQueue::Handle> rebaseScratch_;
     std::int64_t top_ = 0;               // decide(): the lowest key in the queue (T), and whether an
     bool underAtTop_ = false;            // underconsistent vertex has it
     std::uint64_t queryExpansions_ = 0;  // expansions in the current lowestNeighbor()

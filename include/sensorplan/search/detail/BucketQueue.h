@@ -1,0 +1,168 @@
+#pragma once
+/// @file An addressable bucket queue over small integer priorities (the focused marker's queue).
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+#include "sensorplan/core/Types.h"
+
+namespace sensorplan {
+
+/// A min-priority queue of vertices whose priorities ("slots") are small non-negative integers:
+/// one doubly linked list per slot, LIFO inside a slot, and a two-level bitmap of the non-empty
+/// slots so the lowest one is found in a few word scans however far apart the slots are.
+/// Addressable: insert() returns a handle the caller keeps (in its per-vertex state) to move() or
+/// erase() the entry later, so the queue holds at most one entry per vertex and never a stale one.
+/// Entries live in a pool with a free list: no allocation in steady state.
+class BucketQueue {
+  public:
+    using Handle = std::int32_t;
+    static constexpr Handle kNone = -1;
+
+    bool empty() const { return size_ == 0; }
+    std::size_t size() const { return size_; }
+
+    /// @throws std::length_error when the pool would outgrow 2^31 entries.
+    Handle insert(VertexId vertex, std::uint32_t slot) {
+        Handle h;
+        if (free_ != kNone) {
+            h = free_;
+            free_ = pool_[index(h)].next;
+        } else {
+            if (pool_.size() >= static_cast<std::size_t>(std::numeric_limits<Handle>::max()))
+                throw std::length_error("BucketQueue: more than 2^31 queued vertices");
+            h = static_cast<Handle>(pool_.size());
+            pool_.push_back({});
+        }
+        pool_[index(h)].vertex = vertex;
+        link(h, slot);
+        ++size_;
+        return h;
+    }
+
+    /// Moves entry @p h to @p slot (to the front of that slot's list, even when it is the same).
+    void move(Handle h, std::uint32_t slot) {
+        unlink(h);
+        link(h, slot);
+    }
+
+    void erase(Handle h) {
+        unlink(h);
+        pool_[index(h)].next = free_;
+        free_ = h;
+        --size_;
+    }
+
+    /// @pre !empty()
+    std::uint32_t topSlot() const {
+        if (heads_[lowest_] == kNone) lowest_ = findFrom(lowest_);
+        return static_cast<std::uint32_t>(lowest_);
+    }
+    /// The entry last linked into the lowest slot. @pre !empty()
+    Handle top() const { return heads_[topSlot()]; }
+
+    VertexId vertex(Handle h) const { return pool_[index(h)].vertex; }
+    std::uint32_t slot(Handle h) const { return pool_[index(h)].slot; }
+
+    /// Calls f(handle) for every entry (any order; f must not change the queue).
+    template <class F>
+    void forEach(F&& f) const {
+        for (std::size_t w = 0; w < words_.size(); ++w)
+            for (std::uint64_t bits = words_[w]; bits != 0; bits &= bits - 1) {
+                const std::size_t s = 64 * w + lowestBit(bits);
+                for (Handle h = heads_[s]; h != kNone; h = pool_[index(h)].next) f(h);
+            }
+    }
+
+    void clear() {
+        for (std::size_t w = 0; w < words_.size(); ++w)
+            for (std::uint64_t bits = words_[w]; bits != 0; bits &= bits - 1)
+                heads_[64 * w + lowestBit(bits)] = kNone;
+        std::fill(words_.begin(), words_.end(), 0);
+        std::fill(summary_.begin(), summary_.end(), 0);
+        pool_.clear();
+        free_ = kNone;
+        size_ = 0;
+        lowest_ = 0;
+    }
+
+  private:
+    struct Entry {
+        VertexId vertex = kNoVertex;
+        std::uint32_t slot = 0;
+        Handle prev = kNone;  // kNone: the slot's head
+        Handle next = kNone;  // in the slot's list, or in the free list
+    };
+    static std::size_t index(Handle h) { return static_cast<std::size_t>(h); }
+    /// @pre bits != 0
+    static std::size_t lowestBit(std::uint64_t bits) { return static_cast<std::size_t>(__builtin_ctzll(bits)); }
+
+    void link(Handle h, std::uint32_t slot) {
+        const std::size_t s = slot;
+        if (s >= heads_.size()) grow(s);
+        Entry& e = pool_[index(h)];
+        e.slot = slot;
+        e.prev = kNone;
+        e.next = heads_[s];
+        if (e.next != kNone) {
+            pool_[index(e.next)].prev = h;
+        } else {
+            words_[s / 64] |= std::uint64_t{1} << (s % 64);
+            summary_[s / 4096] |= std::uint64_t{1} << (s / 64 % 64);
+        }
+        heads_[s] = h;
+        if (size_ == 0 || s < lowest_) lowest_ = s;
+    }
+
+    void unlink(Handle h) {
+        const Entry& e = pool_[index(h)];
+        const std::size_t s = e.slot;
+        if (e.prev != kNone) {
+            pool_[index(e.prev)].next = e.next;
+        } else {
+            heads_[s] = e.next;
+        }
+        if (e.next != kNone) pool_[index(e.next)].prev = e.prev;
+        if (heads_[s] == kNone) {
+            words_[s / 64] &= ~(std::uint64_t{1} << (s % 64));
+            if (words_[s / 64] == 0) summary_[s / 4096] &= ~(std::uint64_t{1} << (s / 64 % 64));
+        }
+    }
+
+    void grow(std::size_t s) {
+        std::size_t n = std::max<std::size_t>(4096, heads_.size());
+        while (n <= s) n *= 2;
+        heads_.resize(n, kNone);
+        words_.resize(n / 64, 0);
+        summary_.resize(n / 4096, 0);
+    }
+
+    /// The lowest non-empty slot at or above @p from. @pre some slot at or above it is non-empty
+    std::size_t findFrom(std::size_t from) const {
+        std::size_t w = from / 64;
+        std::uint64_t bits = words_[w] & (~std::uint64_t{0} << (from % 64));
+        if (bits != 0) return 64 * w + lowestBit(bits);
+        ++w;  // the next non-empty word, through the summary
+        std::size_t g = w / 64;
+        if (g >= summary_.size()) throw std::logic_error("BucketQueue: no entry above the lowest slot");
+        std::uint64_t sum = summary_[g] & (~std::uint64_t{0} << (w % 64));
+        while (sum == 0) {
+            if (++g >= summary_.size()) throw std::logic_error("BucketQueue: no entry above the lowest slot");
+            sum = summary_[g];
+        }
+        w = 64 * g + lowestBit(sum);
+        return 64 * w + lowestBit(words_[w]);
+    }
+
+    std::vector<Entry> pool_;
+    std::vector<Handle> heads_;           // per slot: the entry linked last, kNone when empty
+    std::vector<std::uint64_t> words_;    // bit s: slot s is non-empty
+    std::vector<std::uint64_t> summary_;  // bit w: words_[w] != 0
+    Handle free_ = kNone;
+    std::size_t size_ = 0;
+    mutable std::size_t lowest_ = 0;  // no slot below holds an entry
+};
+
+}  // namespace sensorplan

@@ -1,0 +1,98 @@
+// BucketQueue (the focused marker's queue) against a plain reference: a list of (slot, vertex,
+// order linked) triples, the lowest slot first and the last linked first inside a slot.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <map>
+#include <random>
+#include <stdexcept>
+#include <vector>
+
+#include "sensorplan/search/detail/BucketQueue.h"
+
+namespace sensorplan {
+namespace {
+
+struct Ref {
+    std::uint32_t slot = 0;
+    std::uint64_t linked = 0;  // when it was last linked: larger is nearer the slot's front
+};
+
+TEST(BucketQueue, AgreesWithAReferenceThroughRandomInsertMoveAndErase) {
+    std::mt19937_64 rng(7);
+    for (int round = 0; round < 20; ++round) {
+        BucketQueue q;
+        std::map<BucketQueue::Handle, Ref> ref;
+        std::uint64_t clock = 0;
+        // Slots near each other (ties) in some rounds, spread over 2^20 (far apart words) in others.
+        const std::uint32_t spread = round % 2 == 0 ? 40 : (1u << 20);
+        std::uniform_int_distribution<std::uint32_t> slotOf(0, spread);
+        for (int op = 0; op < 4000; ++op) {
+            const unsigned kind = rng() % 10;
+            if (ref.empty() || kind < 4) {
+                const std::uint32_t s = slotOf(rng);
+                const BucketQueue::Handle h = q.insert(static_cast<VertexId>(op), s);
+                ASSERT_EQ(ref.count(h), 0u) << "handle " << h << " handed out twice";
+                ref[h] = {s, ++clock};
+                ASSERT_EQ(q.vertex(h), static_cast<VertexId>(op));
+            } else {
+                auto it = ref.begin();
+                std::advance(it, static_cast<long>(rng() % ref.size()));
+                if (kind < 7) {
+                    const std::uint32_t s = slotOf(rng);
+                    q.move(it->first, s);
+                    it->second = {s, ++clock};
+                } else if (kind < 9) {
+                    q.erase(it->first);
+                    ref.erase(it);
+                } else {  // pop the top
+                    const BucketQueue::Handle top = q.top();
+                    q.erase(top);
+                    ref.erase(top);
+                }
+            }
+            ASSERT_EQ(q.size(), ref.size());
+            ASSERT_EQ(q.empty(), ref.empty());
+            if (ref.empty()) continue;
+            const auto best = std::min_element(ref.begin(), ref.end(), [](const auto& a, const auto& b) {
+                return a.second.slot != b.second.slot ? a.second.slot < b.second.slot
+                                                      : a.second.linked > b.second.linked;
+            });
+            ASSERT_EQ(q.topSlot(), best->second.slot) << "round " << round << " op " << op;
+            ASSERT_EQ(q.top(), best->first) << "round " << round << " op " << op;
+            ASSERT_EQ(q.slot(best->first), best->second.slot);
+        }
+        std::size_t seen = 0;
+        q.forEach([&](BucketQueue::Handle h) {
+            ++seen;
+            ASSERT_EQ(ref.count(h), 1u);
+            ASSERT_EQ(q.slot(h), ref[h].slot);
+        });
+        EXPECT_EQ(seen, ref.size());
+        q.clear();
+        EXPECT_TRUE(q.empty());
+        EXPECT_EQ(q.size(), 0u);
+        const BucketQueue::Handle h = q.insert(1, 3);  // usable after clear
+        EXPECT_EQ(q.top(), h);
+        EXPECT_EQ(q.topSlot(), 3u);
+    }
+}
+
+TEST(BucketQueue, FreedEntriesAreReused) {
+    BucketQueue q;
+    const BucketQueue::Handle a = q.insert(10, 5);
+    const BucketQueue::Handle b = q.insert(11, 5);
+    EXPECT_EQ(q.top(), b);  // LIFO inside a slot
+    q.erase(b);
+    EXPECT_EQ(q.top(), a);
+    EXPECT_EQ(q.insert(12, 9), b);  // the freed entry, not a new one
+    q.move(a, 100000);
+    EXPECT_EQ(q.topSlot(), 9u);
+    q.erase(b);
+    EXPECT_EQ(q.topSlot(), 100000u);
+    EXPECT_EQ(q.vertex(q.top()), 10u);
+}
+
+}  // namespace
+}  // namespace sensorplan
