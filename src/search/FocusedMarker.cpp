@@ -15,7 +15,11 @@ constexpr std::size_t kGoalBoundLimit = 64;
 /// ... and inside the local search (once per vertex) with more than this many.
 constexpr std::size_t kLocalGoalLimit = 8;
 /// The local search around an undecided neighbour visits at least kLocalMin vertices and at most
-/// as many as the query has expanded (so it never costs more than the main search), up to kLocalMax.
+/// 1/kLocalShare of what the query has expanded, up to kLocalMax; it is redone when that budget
+/// has doubled, so its cost stays a fraction of the main search's. (At share 1, equal work, it
+/// tripled OSP's plan time on 1024^2 random grids, where it rarely concludes; at 4 the grids pay
+/// ~10% and the lattices keep its pocket proofs. Measured in docs/PERFORMANCE.md.)
+constexpr std::uint64_t kLocalShare = 4;
 constexpr std::uint64_t kLocalMin = 64;
 constexpr std::uint64_t kLocalMax = std::uint64_t{1} << 22;
 }  // namespace
@@ -250,7 +254,7 @@ std::int64_t FocusedMarker::lowerBound(VertexId x) {
 }
 
 std::int64_t FocusedMarker::localBound(Candidate& c, std::int64_t need) {
-    const std::uint64_t budget = std::clamp<std::uint64_t>(queryExpansions_, kLocalMin, kLocalMax);
+    const std::uint64_t budget = std::clamp<std::uint64_t>(queryExpansions_ / kLocalShare, kLocalMin, kLocalMax);
     const bool fresh = c.localBudget == 0 || budget >= 2 * c.localBudget ||
                        (top_ != c.localTop && queryExpansions_ >= c.localAt + c.localBudget);
     if (!fresh) return c.localValue;
@@ -262,9 +266,17 @@ std::int64_t FocusedMarker::localBound(Candidate& c, std::int64_t need) {
     // crosses the layer at distance exactly r at some x, and then is >= r + d(x) >= r + LB(x); so
     // each layer r gives the bound min(nearest goal met, min over the layer of r + LB(x)), and an
     // exhausted component the exact mark (its nearest goal, or none).
+    // The open-addressing table of vertices seen: kept between calls (only the slots the last call
+    // used are cleared, so a call costs what it visits, not the table's size).
     std::size_t capacity = 16;
     while (capacity < 4 * budget) capacity *= 2;
-    localSeen_.assign(capacity, kNoVertex);
+    if (localSeen_.size() < capacity) {
+        localSeen_.assign(capacity, kNoVertex);
+    } else {
+        capacity = localSeen_.size();
+        for (std::size_t i : localUsed_) localSeen_[i] = kNoVertex;
+    }
+    localUsed_.clear();
     auto insert = [this, capacity](VertexId x) {
         std::size_t i = static_cast<std::size_t>((x * 0x9E3779B97F4A7C15ULL) >> 20) & (capacity - 1);
         while (localSeen_[i] != kNoVertex) {
@@ -272,6 +284,7 @@ std::int64_t FocusedMarker::localBound(Candidate& c, std::int64_t need) {
             i = (i + 1) & (capacity - 1);
         }
         localSeen_[i] = x;
+        localUsed_.push_back(i);
         return true;
     };
     localFrontier_.assign(1, c.vertex);
@@ -364,7 +377,7 @@ std::optional<MarkedNeighbor> FocusedMarker::lowestNeighbor(VertexId v) {
         if (!markable(w)) continue;
         Candidate c;
         c.vertex = w;
-        c.h = static_cast<std::int64_t>(knowledge_.graph().distanceLowerBound(w, v)) + km_;
+        c.h = heuristic(w) + km_;
         candidates_.push_back(c);
         State s = state(w);
         s.flags |= kWatchFlag;

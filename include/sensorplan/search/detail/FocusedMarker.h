@@ -156,6 +156,7 @@ class FocusedMarker : public Marker {
     bool underAtTop_ = false;            // underconsistent vertex has it
     std::uint64_t queryExpansions_ = 0;  // expansions in the current lowestNeighbor()
     std::vector<VertexId> localSeen_, localFrontier_, localNext_, localNbrs_;  // localBound()'s
+    std::vector<std::size_t> localUsed_;  // the slots of localSeen_ the last localBound() filled
 };
 
 }  // namespace sensorplan
