@@ -60,10 +60,12 @@ void FocusedMarker::update(VertexId v, State s) {
         s.entry = BucketQueue::kNone;
     } else {
         const std::uint32_t slot = slotOf(v, s);
+        const auto base = static_cast<std::uint32_t>(std::min(s.g, s.rhs));  // the entry's tag
         if (s.entry == BucketQueue::kNone) {
-            s.entry = queue_.insert(v, slot);
-        } else if (queue_.slot(s.entry) != slot) {
-            queue_.move(s.entry, slot);
+            s.entry = queue_.insert(v, slot, base);
+        } else {
+            if (queue_.slot(s.entry) != slot) queue_.move(s.entry, slot);
+            queue_.setTag(s.entry, base);
         }
     }
     write(v, s);
@@ -85,12 +87,15 @@ void FocusedMarker::expandTop() {
     const BucketQueue::Handle top = queue_.top();
     const std::uint32_t slot = queue_.slot(top);
     const VertexId u = queue_.vertex(top);
-    State su = state(u);
-    const std::uint32_t current = slotOf(u, su);
+    // The current slot from the entry's tag (min(g, rhs)) and parity, without reading u's state.
+    const std::int64_t current = 2 * (std::int64_t{queue_.tag(top)} + heuristic(u) + km_) + (slot & 1);
     if (current > slot) {  // D* Lite: the agent moved since u was queued; its key only grew
-        queue_.move(top, current);
+        if (current >= std::numeric_limits<std::int32_t>::max())
+            throw std::overflow_error("FocusedMarker: key of vertex " + std::to_string(u) + " out of range");
+        queue_.move(top, static_cast<std::uint32_t>(current));
         return;
     }
+    State su = state(u);
     queue_.erase(top);
     su.entry = BucketQueue::kNone;
     ++expansions_;

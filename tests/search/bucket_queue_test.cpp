@@ -92,6 +92,13 @@ TEST(BucketQueue, FreedEntriesAreReused) {
     q.erase(b);
     EXPECT_EQ(q.topSlot(), 100000u);
     EXPECT_EQ(q.vertex(q.top()), 10u);
+    const BucketQueue::Handle c = q.insert(13, 7, 42);  // the caller's tag travels with the entry
+    EXPECT_EQ(q.tag(c), 42u);
+    q.move(c, 8);
+    EXPECT_EQ(q.tag(c), 42u);
+    q.setTag(c, 43);
+    EXPECT_EQ(q.tag(c), 43u);
+    EXPECT_EQ(q.slot(c), 8u);
 }
 
 }  // namespace

@@ -15,6 +15,8 @@ namespace sensorplan {
 /// slots so the lowest one is found in a few word scans however far apart the slots are.
 /// Addressable: insert() returns a handle the caller keeps (in its per-vertex state) to move() or
 /// erase() the entry later, so the queue holds at most one entry per vertex and never a stale one.
+/// Each entry carries a 32-bit tag for the caller (the focused marker keeps the vertex's
+/// min(g, rhs) there, so a stale key is recomputed without reading the vertex's state).
 /// Entries live in a pool with a free list: no allocation in steady state.
 class BucketQueue {
   public:
@@ -25,7 +27,7 @@ class BucketQueue {
     std::size_t size() const { return size_; }
 
     /// @throws std::length_error when the pool would outgrow 2^31 entries.
-    Handle insert(VertexId vertex, std::uint32_t slot) {
+    Handle insert(VertexId vertex, std::uint32_t slot, std::uint32_t tag = 0) {
         Handle h;
         if (free_ != kNone) {
             h = free_;
@@ -37,6 +39,7 @@ class BucketQueue {
             pool_.push_back({});
         }
         pool_[index(h)].vertex = vertex;
+        pool_[index(h)].tag = tag;
         link(h, slot);
         ++size_;
         return h;
@@ -47,6 +50,7 @@ class BucketQueue {
         unlink(h);
         link(h, slot);
     }
+    void setTag(Handle h, std::uint32_t tag) { pool_[index(h)].tag = tag; }
 
     void erase(Handle h) {
         unlink(h);
@@ -65,6 +69,7 @@ class BucketQueue {
 
     VertexId vertex(Handle h) const { return pool_[index(h)].vertex; }
     std::uint32_t slot(Handle h) const { return pool_[index(h)].slot; }
+    std::uint32_t tag(Handle h) const { return pool_[index(h)].tag; }
 
     /// Calls f(handle) for every entry (any order; f must not change the queue).
     template <class F>
@@ -92,6 +97,7 @@ class BucketQueue {
     struct Entry {
         VertexId vertex = kNoVertex;
         std::uint32_t slot = 0;
+        std::uint32_t tag = 0;
         Handle prev = kNone;  // kNone: the slot's head
         Handle next = kNone;  // in the slot's list, or in the free list
     };
