@@ -10,7 +10,8 @@ every algorithm through `sensorplan grid --json`: plan_seconds (computation only
 expansions too), moves, and the process's peak RSS (/usr/bin/time). Scratch marking is measured
 up to 256x256 only (it redoes a full BFS after every failed move).
 Arms: OMPL's KinematicChainBenchmark horn (examples/ompl_user/kinematic_chain, built against the
-installed package) for 2..10 links: RRTConnect beside OSP and PDFS with each marking.
+installed package) for 2..10 links: RRTConnect beside OSP and PDFS with each marking, under the
+demo's own 60 s limit per run (--chain-time).
 The plots need matplotlib (Debian: python3-matplotlib); without it only the tables are written.
 """
 import argparse
@@ -180,6 +181,10 @@ def main():
     ap.add_argument("--out", required=True)
     ap.add_argument("--quick", action="store_true", help="one seed, grids up to 316x316, chain 2..7")
     ap.add_argument("--chain-runs", type=int, default=3, help="runs per planner and chain length (default 3)")
+    ap.add_argument("--chain-time", type=float, default=60,
+                    help="time limit per chain run in s (default 60, KinematicChainBenchmark's own)")
+    ap.add_argument("--chain-markings", default="focused,incremental",
+                    help="markings of OSP and PDFS on the chain (default focused,incremental)")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     sides = [32, 100, 316] if a.quick else [32, 100, 256, 316, 1024]
@@ -189,7 +194,8 @@ def main():
     chain = []
     if a.chain:
         links = list(range(2, 8)) if a.quick else list(range(2, 11))
-        chain = run_chain(a.chain, links, ["focused", "incremental"], 1 if a.quick else a.chain_runs, 5)
+        chain = run_chain(a.chain, links, a.chain_markings.split(","), 1 if a.quick else a.chain_runs,
+                          5 if a.quick else a.chain_time)
         json.dump(chain, open(os.path.join(a.out, "chain.json"), "w"), indent=1)
         md += ["\n## KinematicChain horn\n", chain_markdown(chain)]
     open(os.path.join(a.out, "tables.md"), "w").write("\n".join(md) + "\n")

@@ -33,7 +33,7 @@ constexpr Key kInfKey{std::numeric_limits<std::uint64_t>::max(), std::numeric_li
 /// so Update and Remove of any vertex are O(log n).
 class KeyedHeap {
   public:
-    explicit KeyedHeap(std::uint64_t idBound) : position_(idBound, 0u) {}
+    explicit KeyedHeap(const Graph& graph) : position_(graph.idBound(), 0u, storageFor(graph)) {}
 
     bool contains(VertexId v) const { return position_.get(v) != 0; }
     Key topKey() const { return heap_.empty() ? kInfKey : heap_.front().key; }
@@ -128,8 +128,8 @@ class DStarLiteSearch {
     DStarLiteSearch(const Knowledge& knowledge, const GoalSet& goals, VertexId start, std::function<bool()> interrupt)
         : knowledge_(knowledge),
           graph_(knowledge.graph()),
-          values_(graph_.idBound(), Values{}),
-          queue_(graph_.idBound()),
+          values_(graph_.idBound(), Values{}, storageFor(graph_)),
+          queue_(graph_),
           start_(start),
           last_(start),
           interrupt_(std::move(interrupt)) {

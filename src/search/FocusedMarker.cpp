@@ -25,7 +25,7 @@ constexpr std::uint64_t kLocalMax = std::uint64_t{1} << 22;
 }  // namespace
 
 FocusedMarker::FocusedMarker(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy)
-    : Marker(knowledge, goals, policy), states_(knowledge.graph().idBound(), State{}) {
+    : Marker(knowledge, goals, policy), states_(knowledge.graph().idBound(), State{}, storageFor(knowledge.graph())) {
     reset();
 }
 

@@ -36,7 +36,7 @@ void MarkStack::clear() {
 // IncrementalMarker
 
 IncrementalMarker::IncrementalMarker(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy)
-    : Marker(knowledge, goals, policy), marks_map_(knowledge.graph().idBound(), kUnmarked) {
+    : Marker(knowledge, goals, policy), marks_map_(knowledge.graph().idBound(), kUnmarked, storageFor(knowledge.graph())) {
     reset();
 }
 

@@ -31,7 +31,7 @@ static_assert(static_cast<unsigned>(EdgeStatus::Closed) == 2 && static_cast<unsi
 
 }  // namespace
 
-Knowledge::Knowledge(const Graph& graph) : graph_(graph), records_(graph.idBound(), Record{}) {}
+Knowledge::Knowledge(const Graph& graph) : graph_(graph), records_(graph.idBound(), Record{}, storageFor(graph)) {}
 
 EdgeStatus Knowledge::edge(VertexId u, VertexId v) const {
     const Record ru = records_.get(u);

@@ -47,7 +47,7 @@ void sweep(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy, 
 }  // namespace
 
 ScratchMarker::ScratchMarker(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy)
-    : Marker(knowledge, goals, policy), marks_map_(knowledge.graph().idBound(), kUnmarked) {}
+    : Marker(knowledge, goals, policy), marks_map_(knowledge.graph().idBound(), kUnmarked, storageFor(knowledge.graph())) {}
 
 void ScratchMarker::recompute() {
     // The marks of the last sweep are undone one by one, or, once they were many (a sweep over
@@ -89,7 +89,7 @@ std::optional<MarkedNeighbor> ScratchMarker::lowestNeighbor(VertexId v) {
 }
 
 VertexMap<Mark> referenceMarks(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy) {
-    VertexMap<Mark> marks(knowledge.graph().idBound(), kUnmarked);
+    VertexMap<Mark> marks(knowledge.graph().idBound(), kUnmarked, storageFor(knowledge.graph()));
     SweepBuffers buffers;
     sweep(
         knowledge, goals, policy, marks, buffers, [](VertexId, Mark) {}, [] {});

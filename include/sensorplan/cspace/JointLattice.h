@@ -71,6 +71,10 @@ class JointLattice : public ConfigurationGraph {
     void vertices(std::vector<VertexId>& out) const override;
     /// "[i0, i1, ...]".
     std::string describe(VertexId v) const override;
+    /// Three or more joints and more than kDenseIds ids.
+    bool scatteredIds() const override { return dof() >= 3 && idBound_ > kDenseIds; }
+    /// Lattices up to this many ids keep dense per-vertex tables whatever their joints.
+    static constexpr std::uint64_t kDenseIds = std::uint64_t{1} << 16;
 
   private:
     std::vector<JointLimits> limits_;

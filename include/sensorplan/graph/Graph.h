@@ -48,6 +48,12 @@ class Graph {
 
     /// A short human-readable name of @p v, e.g. "(3, 4)" on a grid.
     virtual std::string describe(VertexId v) const { return std::to_string(v); }
+
+    /// True when a search touches a small, scattered share of the ids (a lattice of three or more
+    /// joints, whose neighbours lie steps^j ids apart): per-vertex tables are then hashed even
+    /// where the id bound would allow a dense array, so memory follows the vertices touched
+    /// instead of one page per touched vertex.
+    virtual bool scatteredIds() const { return false; }
 };
 
 }  // namespace sensorplan

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "sensorplan/core/Types.h"
+#include "sensorplan/graph/Graph.h"
 #include "sensorplan/search/HugePageAllocator.h"
 
 namespace sensorplan {
@@ -27,6 +28,12 @@ namespace sensorplan {
 /// kMigrateSlots slots of the old table, so no operation does more than a bounded amount of work
 /// (the old table is gone long before the new one fills; get() looks in both meanwhile). A
 /// rehash-everything growth took 1.6 s on a planner with a time limit of 8 s.
+/// How a VertexMap may store its values.
+enum class VertexStorage {
+    DenseWhenSmall,  ///< dense up to kDenseLimit ids, hashed above
+    Hashed,          ///< hashed whatever the id bound
+};
+
 template <class T>
 class VertexMap {
     static_assert(std::is_trivially_copyable<T>::value, "VertexMap stores plain values");
@@ -38,7 +45,8 @@ class VertexMap {
     /// table from filling before the old one is empty).
     static constexpr std::size_t kMigrateSlots = 8;
 
-    VertexMap(std::uint64_t idBound, T defaultValue) : dense_(idBound <= kDenseLimit), default_(defaultValue) {
+    VertexMap(std::uint64_t idBound, T defaultValue, VertexStorage storage = VertexStorage::DenseWhenSmall)
+        : dense_(storage == VertexStorage::DenseWhenSmall && idBound <= kDenseLimit), default_(defaultValue) {
         if (!dense_) return;
         dense_values_ = Array<T>(static_cast<std::size_t>(idBound));
         if (!zeroMeansDefault()) std::fill(dense_values_.data, dense_values_.data + dense_values_.size, default_);
@@ -237,5 +245,10 @@ class VertexMap {
     std::size_t migrated_ = 0;  // old_ slots below this have been moved
     std::size_t size_ = 0;      // distinct vertices stored (hashed)
 };
+
+/// The storage a per-vertex table of @p graph should use (hashed for scattered ids).
+inline VertexStorage storageFor(const Graph& graph) {
+    return graph.scatteredIds() ? VertexStorage::Hashed : VertexStorage::DenseWhenSmall;
+}
 
 }  // namespace sensorplan
