@@ -221,7 +221,10 @@ int main(int argc, char** argv) {
                 ss.setup();
                 counter->count = 0;
                 const auto t0 = std::chrono::steady_clock::now();
-                const ob::PlannerStatus status = ss.solve(limit);
+                // The clock read on every check: ss.solve(seconds) would use OMPL's threaded
+                // condition for limits of 1 s or more, which looks at the clock only every
+                // min(limit / 100, 0.1) s, so every planner would seem up to 100 ms late.
+                const ob::PlannerStatus status = ss.solve(ob::timedPlannerTerminationCondition(limit));
                 const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
                 const std::uint64_t motionChecks = counter->count;
                 const bool claimed =
