@@ -4,6 +4,9 @@
 #include <deque>
 #include <stdexcept>
 #include <string>
+#include <typeinfo>
+
+#include "sensorplan/graph/GridGraph.h"
 
 namespace sensorplan {
 namespace {
@@ -31,7 +34,15 @@ static_assert(static_cast<unsigned>(EdgeStatus::Closed) == 2 && static_cast<unsi
 
 }  // namespace
 
-Knowledge::Knowledge(const Graph& graph) : graph_(graph), records_(graph.idBound(), Record{}, storageFor(graph)) {}
+Knowledge::Knowledge(const Graph& graph) : graph_(graph), records_(graph.idBound(), Record{}, storageFor(graph)) {
+    // Only the exact type: a class derived from GridGraph may list its neighbours otherwise.
+    if (typeid(graph) == typeid(GridGraph)) {
+        const auto& grid = static_cast<const GridGraph&>(graph);
+        static_assert(GridGraph::kMaxCells <= std::uint64_t{1} << 32, "grid ids fit forEachLiveNeighbor's 32 bits");
+        gridWidth_ = static_cast<std::uint32_t>(grid.width());
+        gridHeight_ = static_cast<std::uint32_t>(grid.height());
+    }
+}
 
 EdgeStatus Knowledge::edge(VertexId u, VertexId v) const {
     const Record ru = records_.get(u);
@@ -84,6 +95,11 @@ void Knowledge::setEdge(VertexId u, VertexId v, EdgeStatus status) {
 }
 
 void Knowledge::liveNeighbors(VertexId v, std::vector<VertexId>& out) const {
+    if (gridWidth_ != 0) {  // a plain grid: the same list, without the virtual call and the filter pass
+        out.clear();
+        forEachLiveNeighbor(v, out, [&out](VertexId w) { out.push_back(w); });
+        return;
+    }
     graph_.neighbors(v, out);
     if (closedCount_ == 0) return;
     const std::uint32_t edges = records_.get(v).edges;

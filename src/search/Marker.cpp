@@ -32,13 +32,12 @@ void sweep(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy, 
         next.clear();
         for (VertexId v : frontier) {
             poll();
-            knowledge.liveNeighbors(v, nbrs);
-            for (VertexId w : nbrs) {
-                if (marks.get(w) != kUnmarked || !markable(w)) continue;
+            knowledge.forEachLiveNeighbor(v, nbrs, [&](VertexId w) {
+                if (marks.get(w) != kUnmarked || !markable(w)) return;
                 marks.set(w, d);
                 onMark(w, d);
                 next.push_back(w);
-            }
+            });
         }
         frontier.swap(next);
     }

@@ -41,6 +41,36 @@ class Knowledge {
 
     /// Neighbours of @p v over edges that are not closed (thesis: "neighbour"), in graph order.
     void liveNeighbors(VertexId v, std::vector<VertexId>& out) const;
+    /// Calls @p fn(w) for every neighbour liveNeighbors(v, ...) lists, in the same order. On a
+    /// plain GridGraph (its exact type: the suite's and the CLI's grids) they are computed here,
+    /// inline, from the grid's width and height (the order of GridGraph::neighbors) and the
+    /// record's edge bits, with no virtual call and no list; on any other graph through
+    /// liveNeighbors() into @p buffer (scratch space, not to be touched by @p fn). Why: the
+    /// breadth-first sweeps of ScratchMarker and of CheckedMarker's reference visit every vertex
+    /// per recomputation, and listing neighbours was most of their time.
+    template <class Fn>
+    void forEachLiveNeighbor(VertexId v, std::vector<VertexId>& buffer, Fn&& fn) const {
+        if (gridWidth_ == 0) {
+            liveNeighbors(v, buffer);
+            for (VertexId w : buffer) fn(w);
+            return;
+        }
+        // Directions as GridGraph::neighbors numbers them: east, south, west, north, skipping
+        // the ones off the grid. An edge is closed when its 2-bit field holds EdgeStatus::Closed.
+        const std::uint32_t edges = closedCount_ == 0 ? 0 : records_.get(v).edges;
+        // Grid ids are below GridGraph::kMaxCells (2^26): a 32-bit division, several times faster.
+        const auto id = static_cast<std::uint32_t>(v);
+        const std::uint32_t x = id % gridWidth_, y = id / gridWidth_;
+        unsigned field = 0;
+        auto offer = [&](VertexId w) {
+            if (((edges >> field) & 3u) != static_cast<std::uint32_t>(EdgeStatus::Closed)) fn(w);
+            field += 2;
+        };
+        if (x + 1 < gridWidth_) offer(v + 1);
+        if (y + 1 < gridHeight_) offer(v + gridWidth_);
+        if (x > 0) offer(v - 1);
+        if (y > 0) offer(v - gridWidth_);
+    }
 
     /// Records that the robot occupies @p v (again).
     void visit(VertexId v);
@@ -107,6 +137,9 @@ class Knowledge {
     void forgetTree();
 
     const Graph& graph_;
+    // Width and height when graph_ is exactly a GridGraph (forEachLiveNeighbor's inline path), else 0.
+    std::uint32_t gridWidth_ = 0;
+    std::uint32_t gridHeight_ = 0;
     VertexMap<Record> records_;
     std::unordered_map<std::pair<VertexId, VertexId>, EdgeStatus, PairHash> overflow_;  // (u < v)
     std::uint64_t closedCount_ = 0;
