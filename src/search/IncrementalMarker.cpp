@@ -202,7 +202,8 @@ std::optional<MarkedNeighbor> IncrementalMarker::lowestNeighbor(VertexId v) {
 CheckedMarker::CheckedMarker(std::unique_ptr<Marker> inner, std::uint64_t checkOneIn)
     : Marker(inner->knowledge(), inner->goals(), inner->policy()),
       inner_(std::move(inner)),
-      checkOneIn_(checkOneIn == 0 ? 1 : checkOneIn) {}
+      checkOneIn_(checkOneIn == 0 ? 1 : checkOneIn),
+      ref_(knowledge_.graph().idBound(), kUnmarked, storageFor(knowledge_.graph())) {}
 
 std::optional<MarkedNeighbor> CheckedMarker::lowestNeighbor(VertexId v) {
     const auto got = inner_->lowestNeighbor(v);
@@ -217,8 +218,14 @@ std::optional<MarkedNeighbor> CheckedMarker::lowestNeighbor(VertexId v) {
         ++reads_;
     }
     ++checks_;
-    const VertexMap<Mark> ref = referenceMarks(knowledge_, goals_, policy_);
-    const std::optional<MarkedNeighbor> want = lowestMarked(v, ref, nbrs_);
+    referenceMarks(knowledge_, goals_, policy_, ref_, refBuffers_, refMarked_);
+    const std::optional<MarkedNeighbor> want = lowestMarked(v, ref_, nbrs_);
+    // Back to no marks for the next check: vertex by vertex (a hashed map gives its table back).
+    if (ref_.dense())
+        for (VertexId w : refMarked_) ref_.set(w, kUnmarked);
+    else
+        ref_.clear();
+    refMarked_.clear();
     const auto show = [](const std::optional<MarkedNeighbor>& n) {
         return n ? "vertex " + std::to_string(n->vertex) + " mark " + std::to_string(n->mark) : std::string("none");
     };

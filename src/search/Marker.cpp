@@ -95,6 +95,12 @@ VertexMap<Mark> referenceMarks(const Knowledge& knowledge, const GoalSet& goals,
     return marks;
 }
 
+void referenceMarks(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy, VertexMap<Mark>& marks,
+                    SweepBuffers& buffers, std::vector<VertexId>& marked) {
+    sweep(
+        knowledge, goals, policy, marks, buffers, [&marked](VertexId v, Mark) { marked.push_back(v); }, [] {});
+}
+
 std::unique_ptr<Marker> makeMarker(MarkingKind kind, const Knowledge& knowledge, const GoalSet& goals,
                                    MarkPolicy policy) {
     if (kind == MarkingKind::Scratch) return std::make_unique<ScratchMarker>(knowledge, goals, policy);

@@ -133,6 +133,11 @@ class ScratchMarker : public Marker {
 /// Marks one full BFS from the goals over the current knowledge without counting anything: the
 /// reference every incremental mark is checked against.
 VertexMap<Mark> referenceMarks(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy);
+/// The same BFS into @p marks, which must carry no mark on entry, with @p buffers as scratch
+/// space; every vertex it marks is appended to @p marked, so the caller can unmark them again.
+/// For a checker that runs one BFS per read: once the buffers have grown it allocates nothing.
+void referenceMarks(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy, VertexMap<Mark>& marks,
+                    SweepBuffers& buffers, std::vector<VertexId>& marked);
 
 std::unique_ptr<Marker> makeMarker(MarkingKind kind, const Knowledge& knowledge, const GoalSet& goals,
                                    MarkPolicy policy);

@@ -97,6 +97,11 @@ class CheckedMarker : public Marker {
     std::uint64_t reads_ = 0;
     std::uint64_t checks_ = 0;
     std::vector<VertexId> nbrs_;
+    // The reference BFS's marks, buffers and marked vertices, kept across checks (a check undoes
+    // its marks afterwards) so that a check allocates nothing.
+    VertexMap<Mark> ref_;
+    SweepBuffers refBuffers_;
+    std::vector<VertexId> refMarked_;
 };
 
 }  // namespace sensorplan
