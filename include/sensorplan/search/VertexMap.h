@@ -66,19 +66,7 @@ class VertexMap {
             dense_values_.data[static_cast<std::size_t>(v)] = encode(value);
             return;
         }
-        if (old_.capacity() != 0) migrateStep();
-        const VertexId key = v + 1;
-        std::size_t i = cur_.probe(key);
-        if (i == npos || cur_.keys.data[i] == 0) {  // a vertex new to the current table
-            if (4 * (cur_.count + 1) > 3 * cur_.capacity()) {
-                startGrowth();
-                i = cur_.probe(key);
-            }
-            if (old_.capacity() == 0 || old_.find(key) == npos) ++size_;
-            cur_.keys.data[i] = key;
-            ++cur_.count;
-        }
-        cur_.values.data[i] = value;
+        setHashed(v, value);
     }
 
     /// Resets every vertex to the default value (the hashed form gives its tables back).
@@ -209,6 +197,24 @@ class VertexMap {
             return value;
     }
     T decode(T stored) const { return encode(stored); }
+
+    /// set() on the hashed form; kept out of line so that set() on the dense form, one store,
+    /// inlines into the markers' loops (with this body inlined into it, set() was a call).
+    [[gnu::noinline]] void setHashed(VertexId v, T value) {
+        if (old_.capacity() != 0) migrateStep();
+        const VertexId key = v + 1;
+        std::size_t i = cur_.probe(key);
+        if (i == npos || cur_.keys.data[i] == 0) {  // a vertex new to the current table
+            if (4 * (cur_.count + 1) > 3 * cur_.capacity()) {
+                startGrowth();
+                i = cur_.probe(key);
+            }
+            if (old_.capacity() == 0 || old_.find(key) == npos) ++size_;
+            cur_.keys.data[i] = key;
+            ++cur_.count;
+        }
+        cur_.values.data[i] = value;
+    }
 
     void startGrowth() {
         if (old_.capacity() != 0)  // cannot happen with kMigrateSlots >= 2; kept as a guarantee
