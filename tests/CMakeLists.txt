@@ -30,8 +30,10 @@ endforeach()
 
 # The installed package works for projects outside this tree (tests/downstream.cmake). One install
 # per ctest run (the fixture), then one test per project:
-#   sensorplan_downstream_test(NAME PROJECT examples/DIR [RUN "prog1;script.sh"] [CONFIGURE_ARGS ...] [NOT_LINKED ...])
-# RUN names programs the project builds, or runner scripts in its folder (called with its build folder).
+#   sensorplan_downstream_test(NAME PROJECT examples/DIR [RUN "prog1;script.sh"] [CONFIGURE_ARGS ...] [NOT_LINKED ...]
+#                              [ENVIRONMENT VAR=value ...])
+# RUN names programs the project builds, or runner scripts in its folder (called with its build folder);
+# ENVIRONMENT is set for the whole test (the runner scripts read their settings from it).
 set(SENSORPLAN_DOWNSTREAM_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/downstream.cmake)
 set(SENSORPLAN_DOWNSTREAM_ARGS -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR})
 add_test(NAME downstream_install
@@ -39,7 +41,7 @@ add_test(NAME downstream_install
 set_tests_properties(downstream_install PROPERTIES FIXTURES_SETUP sensorplan_installed TIMEOUT 300)
 
 function(sensorplan_downstream_test name)
-  cmake_parse_arguments(D "" "PROJECT" "RUN;CONFIGURE_ARGS;NOT_LINKED" ${ARGN})
+  cmake_parse_arguments(D "" "PROJECT" "RUN;CONFIGURE_ARGS;NOT_LINKED;ENVIRONMENT" ${ARGN})
   # Lists travel to the script with "," as the separator (a ";" would split the test's command).
   string(REPLACE ";" "," run "${D_RUN}")
   string(REPLACE ";" "," configure "${D_CONFIGURE_ARGS}")
@@ -49,6 +51,9 @@ function(sensorplan_downstream_test name)
             "-DCONFIGURE_ARGS=${configure}" "-DNOT_LINKED=${not_linked}" -P ${SENSORPLAN_DOWNSTREAM_SCRIPT})
   # Each builds a project with -j2: let ctest -j2 count it as two.
   set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED sensorplan_installed TIMEOUT 900 PROCESSORS 2)
+  if(D_ENVIRONMENT)
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "${D_ENVIRONMENT}")
+  endif()
 endfunction()
 
 # examples/downstream: everything (sensorplan::sensorplan), example (a) built against the package.
@@ -61,8 +66,14 @@ sensorplan_downstream_test(downstream_planners PROJECT examples/downstream_plann
   NOT_LINKED fcl assimp yaml-cpp)
 # examples/ompl_user: what an outside OMPL user writes (OMPL's KinematicChain and Point2D demos with
 # OSP/PDFS added, every kind of space with path and PlannerData checks), on sensorplan::planners only.
+# The chain runs with a 0.25 s limit at 7 and 10 links instead of run_all.sh's 1 s: this test checks
+# that every claim is valid and that a planner stops at its limit, not how far it gets in a second
+# (that is the benchmarks' job, docs/PERFORMANCE.md). 3 and 5 links still keep 10 s and are solved
+# by all three planners; at 7 and 10 links RRTConnect's solutions are checked and OSP and PDFS time
+# out, as most of them do at 1 s too; the 3 s they spent timing out there are saved.
 sensorplan_downstream_test(downstream_ompl_user PROJECT examples/ompl_user RUN run_all.sh
-  NOT_LINKED fcl assimp yaml-cpp)
+  NOT_LINKED fcl assimp yaml-cpp
+  ENVIRONMENT "OMPL_USER_CHAIN_ARGS=3 10 0.25")
 # The config file's components (COMPONENTS planners / arm).
 add_test(NAME downstream_components
   COMMAND ${CMAKE_COMMAND} ${SENSORPLAN_DOWNSTREAM_ARGS} -DMODE=components -P ${SENSORPLAN_DOWNSTREAM_SCRIPT})
