@@ -1,5 +1,4 @@
 find_package(GTest REQUIRED)
-include(GoogleTest)
 
 # One test program per folder (tests mirror the source folders). Shared fixtures live in tests/common.
 file(GLOB SENSORPLAN_TEST_COMMON CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/common/*.cpp)
@@ -25,7 +24,24 @@ foreach(dir ${SENSORPLAN_TEST_DIRS})
     target_compile_definitions(test_${name} PRIVATE SENSORPLAN_CLI="$<TARGET_FILE:sensorplan_cli>")
     add_dependencies(test_${name} sensorplan_cli)
   endif()
-  gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  # One CTest test per GoogleTest suite, named after the suite (tests/discover_suites.cmake says
+  # why), found after each link as gtest_discover_tests() does it; until the program is built its
+  # place is held by a test test_NAME_NOT_BUILT that fails.
+  set(suites_file ${CMAKE_CURRENT_BINARY_DIR}/test_${name}_suites.cmake)
+  add_custom_command(TARGET test_${name} POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:test_${name}> -DOUTPUT=${suites_file}
+            -DWORKING_DIRECTORY=${CMAKE_CURRENT_BINARY_DIR} -DTIMEOUT=600 -DDISCOVERY_TIMEOUT=60
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/discover_suites.cmake
+    BYPRODUCTS ${suites_file}
+    VERBATIM)
+  set(include_file ${CMAKE_CURRENT_BINARY_DIR}/test_${name}_include.cmake)
+  file(WRITE ${include_file}
+    "if(EXISTS \"${suites_file}\")\n"
+    "  include(\"${suites_file}\")\n"
+    "else()\n"
+    "  add_test(test_${name}_NOT_BUILT test_${name}_NOT_BUILT)\n"
+    "endif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${include_file})
 endforeach()
 
 # The installed package works for projects outside this tree (tests/downstream.cmake). One install
