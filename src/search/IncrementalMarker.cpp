@@ -8,14 +8,6 @@ namespace sensorplan {
 // ---------------------------------------------------------------------------------------------
 // MarkStack
 
-void MarkStack::push(VertexId v, Mark m) {
-    const auto i = static_cast<std::size_t>(m);
-    if (i >= buckets_.size()) buckets_.resize(i + 1);
-    buckets_[i].push_back(v);
-    if (size_ == 0 || m < lowest_) lowest_ = m;
-    ++size_;
-}
-
 Mark MarkStack::popLowest(std::vector<VertexId>& out) {
     const Mark m = lowest_;
     out.clear();

@@ -11,7 +11,15 @@ namespace sensorplan {
 /// entry whose vertex no longer carries that mark is stale and skipped when popped.
 class MarkStack {
   public:
-    void push(VertexId v, Mark m);
+    /// Inline: a reset of a cover-goal marker pushes every goal (perf: a call per push was 6-18%
+    /// of the cover oracles and of `sensorplan grid --algorithm cover-pdfs-forget`).
+    void push(VertexId v, Mark m) {
+        const auto i = static_cast<std::size_t>(m);
+        if (i >= buckets_.size()) buckets_.resize(i + 1);
+        buckets_[i].push_back(v);
+        if (size_ == 0 || m < lowest_) lowest_ = m;
+        ++size_;
+    }
     bool empty() const { return size_ == 0; }
     /// Lowest mark among the entries (stale ones included). @pre !empty()
     Mark lowest() const { return lowest_; }
