@@ -35,12 +35,18 @@ static_assert(static_cast<unsigned>(EdgeStatus::Closed) == 2 && static_cast<unsi
 }  // namespace
 
 Knowledge::Knowledge(const Graph& graph) : graph_(graph), records_(graph.idBound(), Record{}, storageFor(graph)) {
-    // Only the exact type: a class derived from GridGraph may list its neighbours otherwise.
+    // Only the exact type: a class derived from GridGraph may list its neighbours otherwise. A
+    // width of 0 (no grid) makes forEachLiveNeighbor take the general path.
     if (typeid(graph) == typeid(GridGraph)) {
         const auto& grid = static_cast<const GridGraph&>(graph);
-        static_assert(GridGraph::kMaxCells <= std::uint64_t{1} << 32, "grid ids fit forEachLiveNeighbor's 32 bits");
-        gridWidth_ = static_cast<std::uint32_t>(grid.width());
-        gridHeight_ = static_cast<std::uint32_t>(grid.height());
+        // forEachLiveNeighbor's row = id * c >> F is exact for ids below 2^26 when 2^F >= width * 2^26.
+        static_assert(GridGraph::kMaxCells <= std::uint64_t{1} << 26, "grid ids below 2^26");
+        gridWidth_ = static_cast<std::uint64_t>(grid.width());
+        gridCells_ = grid.idBound();
+        unsigned log2Width = 0;  // ceil(log2 width)
+        while ((std::uint64_t{1} << log2Width) < gridWidth_) ++log2Width;
+        gridShift_ = 26 + log2Width;
+        gridReciprocal_ = ((std::uint64_t{1} << gridShift_) + gridWidth_ - 1) / gridWidth_;
     }
 }
 

@@ -58,18 +58,22 @@ class Knowledge {
         // Directions as GridGraph::neighbors numbers them: east, south, west, north, skipping
         // the ones off the grid. An edge is closed when its 2-bit field holds EdgeStatus::Closed.
         const std::uint32_t edges = closedCount_ == 0 ? 0 : records_.get(v).edges;
-        // Grid ids are below GridGraph::kMaxCells (2^26): a 32-bit division, several times faster.
-        const auto id = static_cast<std::uint32_t>(v);
-        const std::uint32_t x = id % gridWidth_, y = id / gridWidth_;
+        // The row without a division (the sweeps' costliest instruction): grid ids are below
+        // GridGraph::kMaxCells = 2^26, and for n < 2^26, with 2^F >= width * 2^26 and
+        // c = ceil(2^F / width), floor(n * c / 2^F) = floor(n / width) (Lemire, Kaser, Kurz,
+        // "Faster remainder by direct computation", 2019); n * c < 2^54 fits 64 bits.
+        const std::uint64_t id = v;
+        const std::uint64_t row = (id * gridReciprocal_) >> gridShift_;
+        const std::uint64_t x = id - row * gridWidth_;
         unsigned field = 0;
         auto offer = [&](VertexId w) {
             if (((edges >> field) & 3u) != static_cast<std::uint32_t>(EdgeStatus::Closed)) fn(w);
             field += 2;
         };
         if (x + 1 < gridWidth_) offer(v + 1);
-        if (y + 1 < gridHeight_) offer(v + gridWidth_);
+        if (id + gridWidth_ < gridCells_) offer(v + gridWidth_);
         if (x > 0) offer(v - 1);
-        if (y > 0) offer(v - gridWidth_);
+        if (id >= gridWidth_) offer(v - gridWidth_);
     }
 
     /// Records that the robot occupies @p v (again).
@@ -137,9 +141,12 @@ class Knowledge {
     void forgetTree();
 
     const Graph& graph_;
-    // Width and height when graph_ is exactly a GridGraph (forEachLiveNeighbor's inline path), else 0.
-    std::uint32_t gridWidth_ = 0;
-    std::uint32_t gridHeight_ = 0;
+    // When graph_ is exactly a GridGraph (forEachLiveNeighbor's inline path): its width (else 0), cells, and
+    // the reciprocal that gives a vertex's row without a division.
+    std::uint64_t gridWidth_ = 0;
+    std::uint64_t gridCells_ = 0;       // width * height
+    std::uint64_t gridReciprocal_ = 0;  // ceil(2^gridShift_ / width): row = id * it >> gridShift_
+    unsigned gridShift_ = 0;
     VertexMap<Record> records_;
     std::unordered_map<std::pair<VertexId, VertexId>, EdgeStatus, PairHash> overflow_;  // (u < v)
     std::uint64_t closedCount_ = 0;
