@@ -32,13 +32,12 @@ void sweep(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy, 
         next.clear();
         for (VertexId v : frontier) {
             poll();
-            knowledge.liveNeighbors(v, nbrs);
-            for (VertexId w : nbrs) {
-                if (marks.get(w) != kUnmarked || !markable(w)) continue;
+            knowledge.forEachLiveNeighbor(v, nbrs, [&](VertexId w) {
+                if (marks.get(w) != kUnmarked || !markable(w)) return;
                 marks.set(w, d);
                 onMark(w, d);
                 next.push_back(w);
-            }
+            });
         }
         frontier.swap(next);
     }
@@ -94,6 +93,12 @@ VertexMap<Mark> referenceMarks(const Knowledge& knowledge, const GoalSet& goals,
     sweep(
         knowledge, goals, policy, marks, buffers, [](VertexId, Mark) {}, [] {});
     return marks;
+}
+
+void referenceMarks(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy, VertexMap<Mark>& marks,
+                    SweepBuffers& buffers, std::vector<VertexId>& marked) {
+    sweep(
+        knowledge, goals, policy, marks, buffers, [&marked](VertexId v, Mark) { marked.push_back(v); }, [] {});
 }
 
 std::unique_ptr<Marker> makeMarker(MarkingKind kind, const Knowledge& knowledge, const GoalSet& goals,
