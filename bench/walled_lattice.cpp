@@ -79,10 +79,11 @@ int main(int argc, char** argv) {
     const JointLattice lattice(std::vector<JointLimits>(kJoints, JointLimits::bounded(-3.0, 3.0)), steps);
     const VertexId start = lattice.id(std::vector<int>(kJoints, 0));
     const VertexId goal = lattice.id(std::vector<int>(kJoints, kGoalIndex));
-    std::printf("6-joint lattice, %d steps per joint (%llu vertices), goal %s walled in by 728 vertices\n\n",
-                steps, static_cast<unsigned long long>(lattice.idBound()), lattice.describe(goal).c_str());
-    std::printf("| algorithm | marking | verdict | moves | failed moves | marks | plan s | knowledge MB | "
-                "peak RSS growth MB |\n|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("6-joint lattice, %d steps per joint (%llu vertices), goal %s walled in by 728 vertices\n\n", steps,
+                static_cast<unsigned long long>(lattice.idBound()), lattice.describe(goal).c_str());
+    std::printf(
+        "| algorithm | marking | verdict | moves | failed moves | marks | plan s | knowledge MB | "
+        "peak RSS growth MB |\n|---|---|---|---|---|---|---|---|---|\n");
     int status = 0;
     for (const std::string& name : algorithms) {
         const Algorithm alg = algorithmNamed(name);
@@ -102,11 +103,13 @@ int main(int argc, char** argv) {
             std::printf("| %s | %s | %s | %llu | %llu | %llu | %.3f | %.1f | %.1f |\n", toString(alg), marking.c_str(),
                         verdict, static_cast<unsigned long long>(r.moves),
                         static_cast<unsigned long long>(r.failedMoves), static_cast<unsigned long long>(r.marks),
-                        r.planSeconds, static_cast<double>(knowledge.bytes()) / 1e6, static_cast<double>(peakRssKb() - before) / 1024.0);
+                        r.planSeconds, static_cast<double>(knowledge.bytes()) / 1e6,
+                        static_cast<double>(peakRssKb() - before) / 1024.0);
             std::fflush(stdout);
         }
     }
-    std::printf("\n(peak RSS growth: how far the process's peak rose during the run; runs after the first reuse"
-                " memory freed by earlier ones, so read the first row of a kind as its cost)\n");
+    std::printf(
+        "\n(peak RSS growth: how far the process's peak rose during the run; runs after the first reuse"
+        " memory freed by earlier ones, so read the first row of a kind as its cost)\n");
     return status;
 }

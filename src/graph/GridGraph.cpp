@@ -10,6 +10,11 @@ namespace sensorplan {
 GridGraph::GridGraph(int width, int height) : width_(width), height_(height) {
     checkGridSize("GridGraph", width, height, kMaxCells);
     blocked_.assign(static_cast<std::size_t>(width) * height, 0);
+    static_assert(kMaxCells <= std::uint64_t{1} << 26, "forEachNeighbor's row is exact for ids below 2^26");
+    unsigned log2Width = 0;  // ceil(log2 width)
+    while ((std::uint64_t{1} << log2Width) < static_cast<std::uint64_t>(width)) ++log2Width;
+    rowShift_ = 26 + log2Width;
+    rowReciprocal_ = ((std::uint64_t{1} << rowShift_) + width - 1) / static_cast<std::uint64_t>(width);
 }
 
 void GridGraph::setBlocked(VertexId v, bool blocked) {
@@ -44,11 +49,7 @@ std::uint64_t GridGraph::distanceLowerBound(VertexId a, VertexId b) const {
 
 void GridGraph::neighbors(VertexId v, std::vector<VertexId>& out) const {
     out.clear();
-    const int cx = x(v), cy = y(v);
-    if (cx + 1 < width_) out.push_back(v + 1);
-    if (cy + 1 < height_) out.push_back(v + width_);
-    if (cx > 0) out.push_back(v - 1);
-    if (cy > 0) out.push_back(v - width_);
+    forEachNeighbor(v, [&out](VertexId w) { out.push_back(w); });
 }
 
 void GridGraph::trueNeighbors(VertexId v, std::vector<VertexId>& out) const {

@@ -33,7 +33,7 @@ constexpr Key kInfKey{std::numeric_limits<std::uint64_t>::max(), std::numeric_li
 /// so Update and Remove of any vertex are O(log n).
 class KeyedHeap {
   public:
-    explicit KeyedHeap(const Graph& graph) : position_(graph.idBound(), 0u, storageFor(graph)) {}
+    explicit KeyedHeap(const Graph& graph) : position_(graph, 0u) {}
 
     bool contains(VertexId v) const { return position_.get(v) != 0; }
     Key topKey() const { return heap_.empty() ? kInfKey : heap_.front().key; }
@@ -128,7 +128,7 @@ class DStarLiteSearch {
     DStarLiteSearch(const Knowledge& knowledge, const GoalSet& goals, VertexId start, std::function<bool()> interrupt)
         : knowledge_(knowledge),
           graph_(knowledge.graph()),
-          values_(graph_.idBound(), Values{}, storageFor(graph_)),
+          values_(graph_, Values{}),
           queue_(graph_),
           start_(start),
           last_(start),

@@ -25,7 +25,7 @@ constexpr std::uint64_t kLocalMax = std::uint64_t{1} << 22;
 }  // namespace
 
 FocusedMarker::FocusedMarker(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy)
-    : Marker(knowledge, goals, policy), states_(knowledge.graph().idBound(), State{}, storageFor(knowledge.graph())) {
+    : Marker(knowledge, goals, policy), states_(knowledge.graph(), State{}) {
     reset();
 }
 
@@ -47,11 +47,15 @@ std::int64_t FocusedMarker::heuristic(VertexId v) const {
     return target_ == kNoVertex ? 0 : static_cast<std::int64_t>(knowledge_.graph().distanceLowerBound(v, target_));
 }
 
-std::uint32_t FocusedMarker::slotOf(VertexId v, const State& s) const {
-    const std::int64_t slot = 2 * (std::min(s.g, s.rhs) + heuristic(v) + km_) + (s.g > s.rhs ? 1 : 0);
+std::uint32_t FocusedMarker::slotOf(VertexId v, std::int64_t base, bool overconsistent) const {
+    const std::int64_t slot = 2 * (base + heuristic(v) + km_) + (overconsistent ? 1 : 0);
     if (slot >= std::numeric_limits<std::int32_t>::max())
         throw std::overflow_error("FocusedMarker: key of vertex " + std::to_string(v) + " out of range");
     return static_cast<std::uint32_t>(slot);
+}
+
+std::uint32_t FocusedMarker::slotOf(VertexId v, const State& s) const {
+    return slotOf(v, std::min(s.g, s.rhs), s.g > s.rhs);
 }
 
 void FocusedMarker::update(VertexId v, State s) {
@@ -88,11 +92,9 @@ void FocusedMarker::expandTop() {
     const std::uint32_t slot = queue_.slot(top);
     const VertexId u = queue_.vertex(top);
     // The current slot from the entry's tag (min(g, rhs)) and parity, without reading u's state.
-    const std::int64_t current = 2 * (std::int64_t{queue_.tag(top)} + heuristic(u) + km_) + (slot & 1);
+    const std::uint32_t current = slotOf(u, queue_.tag(top), (slot & 1) != 0);
     if (current > slot) {  // D* Lite: the agent moved since u was queued; its key only grew
-        if (current >= std::numeric_limits<std::int32_t>::max())
-            throw std::overflow_error("FocusedMarker: key of vertex " + std::to_string(u) + " out of range");
-        queue_.move(top, static_cast<std::uint32_t>(current));
+        queue_.move(top, current);
         return;
     }
     State su = state(u);

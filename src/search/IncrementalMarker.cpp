@@ -28,7 +28,7 @@ void MarkStack::clear() {
 // IncrementalMarker
 
 IncrementalMarker::IncrementalMarker(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy)
-    : Marker(knowledge, goals, policy), marks_map_(knowledge.graph().idBound(), kUnmarked, storageFor(knowledge.graph())) {
+    : Marker(knowledge, goals, policy), marks_map_(knowledge.graph(), kUnmarked) {
     reset();
 }
 
@@ -195,7 +195,7 @@ CheckedMarker::CheckedMarker(std::unique_ptr<Marker> inner, std::uint64_t checkO
     : Marker(inner->knowledge(), inner->goals(), inner->policy()),
       inner_(std::move(inner)),
       checkOneIn_(checkOneIn == 0 ? 1 : checkOneIn),
-      ref_(knowledge_.graph().idBound(), kUnmarked, storageFor(knowledge_.graph())) {}
+      ref_(knowledge_.graph(), kUnmarked) {}
 
 std::optional<MarkedNeighbor> CheckedMarker::lowestNeighbor(VertexId v) {
     const auto got = inner_->lowestNeighbor(v);

@@ -6,8 +6,6 @@
 #include <string>
 #include <typeinfo>
 
-#include "sensorplan/graph/GridGraph.h"
-
 namespace sensorplan {
 namespace {
 
@@ -34,20 +32,9 @@ static_assert(static_cast<unsigned>(EdgeStatus::Closed) == 2 && static_cast<unsi
 
 }  // namespace
 
-Knowledge::Knowledge(const Graph& graph) : graph_(graph), records_(graph.idBound(), Record{}, storageFor(graph)) {
-    // Only the exact type: a class derived from GridGraph may list its neighbours otherwise. A
-    // width of 0 (no grid) makes forEachLiveNeighbor take the general path.
-    if (typeid(graph) == typeid(GridGraph)) {
-        const auto& grid = static_cast<const GridGraph&>(graph);
-        // forEachLiveNeighbor's row = id * c >> F is exact for ids below 2^26 when 2^F >= width * 2^26.
-        static_assert(GridGraph::kMaxCells <= std::uint64_t{1} << 26, "grid ids below 2^26");
-        gridWidth_ = static_cast<std::uint64_t>(grid.width());
-        gridCells_ = grid.idBound();
-        unsigned log2Width = 0;  // ceil(log2 width)
-        while ((std::uint64_t{1} << log2Width) < gridWidth_) ++log2Width;
-        gridShift_ = 26 + log2Width;
-        gridReciprocal_ = ((std::uint64_t{1} << gridShift_) + gridWidth_ - 1) / gridWidth_;
-    }
+Knowledge::Knowledge(const Graph& graph) : graph_(graph), records_(graph, Record{}) {
+    // Only the exact type: a class derived from GridGraph may list its neighbours otherwise.
+    if (typeid(graph) == typeid(GridGraph)) grid_ = static_cast<const GridGraph*>(&graph);
 }
 
 EdgeStatus Knowledge::edge(VertexId u, VertexId v) const {
@@ -101,7 +88,7 @@ void Knowledge::setEdge(VertexId u, VertexId v, EdgeStatus status) {
 }
 
 void Knowledge::liveNeighbors(VertexId v, std::vector<VertexId>& out) const {
-    if (gridWidth_ != 0) {  // a plain grid: the same list, without the virtual call and the filter pass
+    if (grid_ != nullptr) {  // a plain grid: the same list, without the virtual call and the filter pass
         out.clear();
         forEachLiveNeighbor(v, out, [&out](VertexId w) { out.push_back(w); });
         return;

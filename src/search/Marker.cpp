@@ -46,7 +46,7 @@ void sweep(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy, 
 }  // namespace
 
 ScratchMarker::ScratchMarker(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy)
-    : Marker(knowledge, goals, policy), marks_map_(knowledge.graph().idBound(), kUnmarked, storageFor(knowledge.graph())) {}
+    : Marker(knowledge, goals, policy), marks_map_(knowledge.graph(), kUnmarked) {}
 
 void ScratchMarker::recompute() {
     // The marks of the last sweep are undone one by one, or, once they were many (a sweep over
@@ -88,7 +88,7 @@ std::optional<MarkedNeighbor> ScratchMarker::lowestNeighbor(VertexId v) {
 }
 
 VertexMap<Mark> referenceMarks(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy) {
-    VertexMap<Mark> marks(knowledge.graph().idBound(), kUnmarked, storageFor(knowledge.graph()));
+    VertexMap<Mark> marks(knowledge.graph(), kUnmarked);
     SweepBuffers buffers;
     sweep(
         knowledge, goals, policy, marks, buffers, [](VertexId, Mark) {}, [] {});

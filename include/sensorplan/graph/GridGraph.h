@@ -53,6 +53,22 @@ class GridGraph : public Graph {
     // Graph
     /// Order: east, south, west, north (x + 1, y + 1, x - 1, y - 1), every agent's tie-break order.
     void neighbors(VertexId v, std::vector<VertexId>& out) const override;
+    /// Calls @p fn(w) for each neighbour in neighbors()'s order, inline and without a list (the
+    /// markers' breadth-first sweeps visit every vertex per recomputation; the virtual call, the
+    /// list and the division by the width were most of their time). The column comes without a
+    /// division: for ids n < 2^26 = kMaxCells and 2^F >= width 2^26, c = ceil(2^F / width) gives
+    /// floor(n c / 2^F) = floor(n / width) (Lemire, Kaser, Kurz, "Faster remainder by direct
+    /// computation", 2019), and n c < 2^54 fits 64 bits.
+    template <class Fn>
+    void forEachNeighbor(VertexId v, Fn&& fn) const {
+        const std::uint64_t w = static_cast<std::uint64_t>(width_);
+        const std::uint64_t row = (v * rowReciprocal_) >> rowShift_;
+        const std::uint64_t x = v - row * w;
+        if (x + 1 < w) fn(v + 1);
+        if (v + w < idBound()) fn(v + w);
+        if (x > 0) fn(v - 1);
+        if (v >= w) fn(v - w);
+    }
     std::uint64_t idBound() const override { return static_cast<std::uint64_t>(width_) * height_; }
     std::optional<std::uint64_t> vertexCount() const override { return idBound(); }
     bool isVertex(VertexId v) const override { return v < idBound(); }
@@ -65,6 +81,8 @@ class GridGraph : public Graph {
     static std::uint64_t edgeKey(VertexId u, VertexId v);
     int width_;
     int height_;
+    unsigned rowShift_ = 0;            // F: 26 + ceil(log2 width)
+    std::uint64_t rowReciprocal_ = 0;  // ceil(2^F / width): row = id * it >> F
     std::vector<std::uint8_t> blocked_;
     std::unordered_set<std::uint64_t> cut_;
 };

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "sensorplan/graph/Graph.h"
+#include "sensorplan/graph/GridGraph.h"
 #include "sensorplan/search/VertexMap.h"
 
 namespace sensorplan {
@@ -42,38 +43,26 @@ class Knowledge {
     /// Neighbours of @p v over edges that are not closed (thesis: "neighbour"), in graph order.
     void liveNeighbors(VertexId v, std::vector<VertexId>& out) const;
     /// Calls @p fn(w) for every neighbour liveNeighbors(v, ...) lists, in the same order. On a
-    /// plain GridGraph (its exact type: the suite's and the CLI's grids) they are computed here,
-    /// inline, from the grid's width and height (the order of GridGraph::neighbors) and the
-    /// record's edge bits, with no virtual call and no list; on any other graph through
-    /// liveNeighbors() into @p buffer (scratch space, not to be touched by @p fn). Why: the
-    /// breadth-first sweeps of ScratchMarker and of CheckedMarker's reference visit every vertex
-    /// per recomputation, and listing neighbours was most of their time.
+    /// plain GridGraph (its exact type: the suite's and the CLI's grids) through
+    /// GridGraph::forEachNeighbor and the record's edge bits, inline, with no virtual call and no
+    /// list; on any other graph through liveNeighbors() into @p buffer (scratch space, not to be
+    /// touched by @p fn). Why: the breadth-first sweeps of ScratchMarker and of CheckedMarker's
+    /// reference visit every vertex per recomputation, and listing neighbours was most of their time.
     template <class Fn>
     void forEachLiveNeighbor(VertexId v, std::vector<VertexId>& buffer, Fn&& fn) const {
-        if (gridWidth_ == 0) {
+        if (grid_ == nullptr) {
             liveNeighbors(v, buffer);
             for (VertexId w : buffer) fn(w);
             return;
         }
-        // Directions as GridGraph::neighbors numbers them: east, south, west, north, skipping
-        // the ones off the grid. An edge is closed when its 2-bit field holds EdgeStatus::Closed.
+        // Direction d of the record is the d-th neighbour listed; closed when its 2-bit field
+        // holds EdgeStatus::Closed.
         const std::uint32_t edges = closedCount_ == 0 ? 0 : records_.get(v).edges;
-        // The row without a division (the sweeps' costliest instruction): grid ids are below
-        // GridGraph::kMaxCells = 2^26, and for n < 2^26, with 2^F >= width * 2^26 and
-        // c = ceil(2^F / width), floor(n * c / 2^F) = floor(n / width) (Lemire, Kaser, Kurz,
-        // "Faster remainder by direct computation", 2019); n * c < 2^54 fits 64 bits.
-        const std::uint64_t id = v;
-        const std::uint64_t row = (id * gridReciprocal_) >> gridShift_;
-        const std::uint64_t x = id - row * gridWidth_;
         unsigned field = 0;
-        auto offer = [&](VertexId w) {
+        grid_->forEachNeighbor(v, [&](VertexId w) {
             if (((edges >> field) & 3u) != static_cast<std::uint32_t>(EdgeStatus::Closed)) fn(w);
             field += 2;
-        };
-        if (x + 1 < gridWidth_) offer(v + 1);
-        if (id + gridWidth_ < gridCells_) offer(v + gridWidth_);
-        if (x > 0) offer(v - 1);
-        if (id >= gridWidth_) offer(v - gridWidth_);
+        });
     }
 
     /// Records that the robot occupies @p v (again).
@@ -141,12 +130,7 @@ class Knowledge {
     void forgetTree();
 
     const Graph& graph_;
-    // When graph_ is exactly a GridGraph (forEachLiveNeighbor's inline path): its width (else 0), cells, and
-    // the reciprocal that gives a vertex's row without a division.
-    std::uint64_t gridWidth_ = 0;
-    std::uint64_t gridCells_ = 0;       // width * height
-    std::uint64_t gridReciprocal_ = 0;  // ceil(2^gridShift_ / width): row = id * it >> gridShift_
-    unsigned gridShift_ = 0;
+    const GridGraph* grid_ = nullptr;  // graph_ when it is exactly a GridGraph (forEachLiveNeighbor's inline path)
     VertexMap<Record> records_;
     std::unordered_map<std::pair<VertexId, VertexId>, EdgeStatus, PairHash> overflow_;  // (u < v)
     std::uint64_t closedCount_ = 0;

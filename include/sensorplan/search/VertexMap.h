@@ -45,6 +45,10 @@ class VertexMap {
     /// table from filling before the old one is empty).
     static constexpr std::size_t kMigrateSlots = 8;
 
+    /// A table for every id of @p graph, hashed when its ids are scattered (Graph::scatteredIds()).
+    VertexMap(const Graph& graph, T defaultValue)
+        : VertexMap(graph.idBound(), defaultValue,
+                    graph.scatteredIds() ? VertexStorage::Hashed : VertexStorage::DenseWhenSmall) {}
     VertexMap(std::uint64_t idBound, T defaultValue, VertexStorage storage = VertexStorage::DenseWhenSmall)
         : dense_(storage == VertexStorage::DenseWhenSmall && idBound <= kDenseLimit), default_(defaultValue) {
         if (!dense_) return;
@@ -251,10 +255,5 @@ class VertexMap {
     std::size_t migrated_ = 0;  // old_ slots below this have been moved
     std::size_t size_ = 0;      // distinct vertices stored (hashed)
 };
-
-/// The storage a per-vertex table of @p graph should use (hashed for scattered ids).
-inline VertexStorage storageFor(const Graph& graph) {
-    return graph.scatteredIds() ? VertexStorage::Hashed : VertexStorage::DenseWhenSmall;
-}
 
 }  // namespace sensorplan

@@ -83,8 +83,7 @@ class BucketQueue {
 
     void clear() {
         for (std::size_t w = 0; w < words_.size(); ++w)
-            for (std::uint64_t bits = words_[w]; bits != 0; bits &= bits - 1)
-                heads_[64 * w + lowestBit(bits)] = kNone;
+            for (std::uint64_t bits = words_[w]; bits != 0; bits &= bits - 1) heads_[64 * w + lowestBit(bits)] = kNone;
         std::fill(words_.begin(), words_.end(), 0);
         std::fill(summary_.begin(), summary_.end(), 0);
         pool_.clear();

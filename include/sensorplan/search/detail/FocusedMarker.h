@@ -20,10 +20,10 @@ namespace sensorplan {
 /// inconsistent vertex is in the queue with key k(s) = min(g, rhs)(s) + H(s), H(s) = h(s, t) + km.
 /// Keys are kept in slots 2 k + (g > rhs): at equal key the underconsistent vertices (g < rhs,
 /// whose marks must be raised) come before the overconsistent ones (g > rhs, whose marks can be
-/// lowered). An addressable bucket queue by slot (one entry per vertex), LIFO inside a slot: on the plateau of equal keys that an L1
-/// heuristic gives in free space, the last vertex pushed is the deepest one (largest g), so the
-/// search runs straight to the agent instead of sweeping the box between goal and agent (which
-/// smaller-g-first order, D* Lite's k2, would do).
+/// lowered). An addressable bucket queue by slot (one entry per vertex), LIFO inside a slot: on
+/// the plateau of equal keys that an L1 heuristic gives in free space, the last vertex pushed is
+/// the deepest one (largest g), so the search runs straight to the agent instead of sweeping the
+/// box between goal and agent (which smaller-g-first order, D* Lite's k2, would do).
 ///
 /// Why the answers are exact. Let d(s) be the true mark (BFS distance from the active goals over
 /// live edges through markable vertices, infinity if none). The stored key of a queued vertex is
@@ -116,6 +116,9 @@ class FocusedMarker : public Marker {
     void update(VertexId v, State s);
     Mark computeRhs(VertexId v);
     std::int64_t heuristic(VertexId v) const;
+    /// The queue slot 2 (base + H(v)) + (overconsistent ? 1 : 0), base = min(g, rhs).
+    /// @throws std::overflow_error when it does not fit 31 bits
+    std::uint32_t slotOf(VertexId v, std::int64_t base, bool overconsistent) const;
     std::uint32_t slotOf(VertexId v, const State& s) const;
 
     /// Pops the top (the queue is not empty) and expands it, or re-queues it when its key is out of date.
