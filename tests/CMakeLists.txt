@@ -51,7 +51,9 @@ endforeach()
 # RUN names programs the project builds, or runner scripts in its folder (called with its build folder);
 # ENVIRONMENT is set for the whole test (the runner scripts read their settings from it).
 set(SENSORPLAN_DOWNSTREAM_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/downstream.cmake)
-set(SENSORPLAN_DOWNSTREAM_ARGS -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR})
+# The projects build with CMAKE_BUILD_TYPE=None, as Debian's packaging does (no optimisation flags):
+# a third less compile time than Release for the same check.
+set(SENSORPLAN_DOWNSTREAM_ARGS -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_TYPE=None)
 add_test(NAME downstream_install
   COMMAND ${CMAKE_COMMAND} ${SENSORPLAN_DOWNSTREAM_ARGS} -DMODE=install -P ${SENSORPLAN_DOWNSTREAM_SCRIPT})
 set_tests_properties(downstream_install PROPERTIES FIXTURES_SETUP sensorplan_installed TIMEOUT 300)

@@ -11,6 +11,10 @@
 #                  script, executable), run as `<file> <project build folder>` in that folder.
 #                  Default: the project folder's name.
 #   CONFIGURE_ARGS extra arguments for the project's configure step (a list, "," also separates).
+#   BUILD_TYPE     the project's CMAKE_BUILD_TYPE (default Release, what a user builds; the test
+#                  suite passes None, Debian's packaging type: no optimisation flags compile the
+#                  OMPL-heavy programs a third faster, and what these tests check, that the package
+#                  works from outside, does not depend on it).
 #   NOT_LINKED     library names (e.g. "fcl;assimp;yaml-cpp") that must appear neither in `ldd` of
 #                  any program the project built (the executables at the top of its build folder),
 #                  nor in its link command lines, nor in the installed sensorplanPlannersTargets*.cmake.
@@ -25,6 +29,9 @@ if(NOT PREFIX)
 endif()
 if(NOT MODE)
   set(MODE project)
+endif()
+if(NOT BUILD_TYPE)
+  set(BUILD_TYPE Release)
 endif()
 foreach(var RUN CONFIGURE_ARGS NOT_LINKED)
   string(REPLACE "," ";" ${var} "${${var}}")
@@ -119,7 +126,7 @@ set(build ${BUILD_DIR}/downstream/${name}-build)
 file(REMOVE_RECURSE ${build})
 
 step(COMMAND ${CMAKE_COMMAND} -S ${project_dir} -B ${build} -DCMAKE_PREFIX_PATH=${PREFIX}
-  -DCMAKE_BUILD_TYPE=Release ${CONFIGURE_ARGS})
+  -DCMAKE_BUILD_TYPE=${BUILD_TYPE} ${CONFIGURE_ARGS})
 step(COMMAND ${CMAKE_COMMAND} --build ${build} -j2)
 
 # Run: a program of the build folder, or a runner script of the project's folder.

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "common/CliRunner.h"
+#include "common/ParallelCases.h"
 #include "sensorplan/io/MovingAiMap.h"
 
 namespace {
@@ -314,26 +315,31 @@ std::pair<std::string, std::string> corners(const MovingAiMap& map) {
 }
 
 GTEST_TEST(CliGridRun, EveryAlgorithmOnEveryBundledMapKind) {
-    for (const char* name : {"random-32-32-20.map", "random-64-64-20.map", "maze-32-32-2.map", "room-32-32-4.map",
-                             "warehouse-10-20-10-2-1.map", "game-128-128.map", "empty-16-16.map"}) {
+    const std::vector<const char*> maps = {"random-32-32-20.map", "random-64-64-20.map",        "maze-32-32-2.map",
+                                           "room-32-32-4.map",    "warehouse-10-20-10-2-1.map", "game-128-128.map",
+                                           "empty-16-16.map"};
+    const std::vector<const char*> algorithms = {
+        "osp", "pdfs", "dfs", "cover-osp", "cover-pdfs", "cover-pdfs-forget", "cell-closing"};
+    // One CLI process per (map, algorithm), as many at once as the machine has hardware threads.
+    sensorplan::testing::forEachCase(maps.size() * algorithms.size(), [&](std::size_t k) {
+        const char* name = maps[k / algorithms.size()];
+        const char* a = algorithms[k % algorithms.size()];
         const std::string path = mapPath(name);
         const MovingAiMap map = MovingAiMap::load(path);
         const auto [start, goal] = corners(map);
-        for (const char* a : {"osp", "pdfs", "dfs", "cover-osp", "cover-pdfs", "cover-pdfs-forget", "cell-closing"}) {
-            const bool findGoal = std::string(a) == "osp" || std::string(a) == "pdfs" || std::string(a) == "dfs";
-            std::vector<std::string> more = {"--json", "--log-moves"};
-            if (findGoal) more.insert(more.end(), {"--goal", goal});
-            const json j = runJson(grid(path, a, start, more));
-            if (j.empty()) continue;
-            ASSERT_NO_FATAL_FAILURE(checkConsistent(j, map, findGoal, true, std::string(a) + " on " + name));
-            // A find-goal run ends either at the goal or with a proof that it cannot be reached;
-            // the coverage algorithms visit every reachable cell on these maps.
-            if (findGoal)
-                EXPECT_TRUE(j["reached"].get<bool>() || j["unreachable"].get<bool>()) << a << " on " << name;
-            else
-                EXPECT_EQ(j["covered"], j["reachable"]) << a << " on " << name;
-        }
-    }
+        const bool findGoal = std::string(a) == "osp" || std::string(a) == "pdfs" || std::string(a) == "dfs";
+        std::vector<std::string> more = {"--json", "--log-moves"};
+        if (findGoal) more.insert(more.end(), {"--goal", goal});
+        const json j = runJson(grid(path, a, start, more));
+        if (j.empty()) return;
+        ASSERT_NO_FATAL_FAILURE(checkConsistent(j, map, findGoal, true, std::string(a) + " on " + name));
+        // A find-goal run ends either at the goal or with a proof that it cannot be reached;
+        // the coverage algorithms visit every reachable cell on these maps.
+        if (findGoal)
+            EXPECT_TRUE(j["reached"].get<bool>() || j["unreachable"].get<bool>()) << a << " on " << name;
+        else
+            EXPECT_EQ(j["covered"], j["reachable"]) << a << " on " << name;
+    });
 }
 
 GTEST_TEST(CliGridRun, GoalSetEndsAtTheFirstGoalReached) {

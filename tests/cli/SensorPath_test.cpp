@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <cstdint>
 #include <filesystem>
@@ -16,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/CliRunner.h"
+#include "common/ParallelCases.h"
 #include "sensorplan/scene/Scene.h"
 
 namespace {
@@ -95,9 +97,10 @@ std::vector<fs::path> bundledScenes() {
 GTEST_TEST(SensorPath, BenchmarkLogsWhatPlanJsonReportsForOspOnEveryBundledSceneWithAGoal) {
     const std::vector<fs::path> scenes = bundledScenes();
     ASSERT_GE(scenes.size(), 11u);
-    int checked = 0;
-    for (const fs::path& scene : scenes) {
-        if (!sensorplan::Scene::load(scene.string()).hasGoal()) continue;
+    std::atomic<int> checked{0};
+    sensorplan::testing::forEachCase(scenes.size(), [&](std::size_t k) {
+        const fs::path& scene = scenes[k];
+        if (!sensorplan::Scene::load(scene.string()).hasGoal()) return;
         SCOPED_TRACE(scene.filename().string());
         const nlohmann::json plan = jsonOf(runCli({"plan", "--scene", scene.string(), "--planner", "OSP", "--json"}));
         ASSERT_TRUE(plan.contains("state_checks")) << plan.dump();
@@ -120,8 +123,8 @@ GTEST_TEST(SensorPath, BenchmarkLogsWhatPlanJsonReportsForOspOnEveryBundledScene
         }
         EXPECT_GT(plan["state_checks"].get<std::uint64_t>(), 0u);
         ++checked;
-    }
-    EXPECT_GE(checked, 10);
+    });
+    EXPECT_GE(checked.load(), 10);
 }
 
 GTEST_TEST(SensorPath, TheDemosRowsSenseThroughOneCheckerAndCountAsPlanAndCoverDo) {

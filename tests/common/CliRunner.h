@@ -4,6 +4,7 @@
 /// that name when set (to test an installed binary).
 #include <sys/wait.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -52,9 +53,10 @@ inline std::string cliBinary() {
 }
 
 /// Runs `sensorplan args...` through the shell (every argument quoted) with stdin from /dev/null.
-/// @p envPrefix is put before the command verbatim (e.g. "SENSORPLAN_DATA=/x").
+/// @p envPrefix is put before the command verbatim (e.g. "SENSORPLAN_DATA=/x"). Safe to call from
+/// several threads at once (each run has its own output files).
 inline CliRun runCli(const std::vector<std::string>& args, const std::string& envPrefix = "") {
-    static int counter = 0;
+    static std::atomic<int> counter{0};
     const auto base = cliScratch() / ("run" + std::to_string(++counter));
     std::string cmd = envPrefix.empty() ? "" : envPrefix + " ";
     cmd += shellQuote(cliBinary());

@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 
 #include "common/GridFixtures.h"
+#include "common/ParallelCases.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <cstdlib>
@@ -158,10 +160,13 @@ std::uint64_t countReachable(const GridGraph& g, VertexId start) {
 GTEST_TEST(CellClosing, CoversExactlyTheReachableCellsOnRandomGrids) {
     for (Preference p : kPreferences) {
         std::mt19937_64 rng(20240 + static_cast<int>(p));
-        int complete = 0;
         const int kGrids = 1500;
-        for (int i = 0; i < kGrids; ++i) {
-            const RandomCase c = randomCase(rng, 5, 30, 0.4, 0.0);
+        std::vector<RandomCase> cases;
+        for (int i = 0; i < kGrids; ++i) cases.push_back(randomCase(rng, 5, 30, 0.4, 0.0));
+        std::atomic<int> complete{0};
+        testing::forEachCase(cases.size(), [&](std::size_t k) {
+            const int i = static_cast<int>(k);
+            const RandomCase& c = cases[k];
             CellClosingOptions options;
             options.preference = p;
             options.seed = static_cast<std::uint64_t>(i);
@@ -177,8 +182,8 @@ GTEST_TEST(CellClosing, CoversExactlyTheReachableCellsOnRandomGrids) {
             // Under the cell-obstacle assumption every failed move finds a new unreachable cell.
             EXPECT_EQ(r.unreachableCells, r.failedMoves);
             if (visited == expected) ++complete;
-        }
-        EXPECT_EQ(complete, kGrids) << toString(p) << ": some reachable cells were left unvisited";
+        });
+        EXPECT_EQ(complete.load(), kGrids) << toString(p) << ": some reachable cells were left unvisited";
     }
 }
 
@@ -201,8 +206,8 @@ GTEST_TEST(CellClosing, DoorCounterEqualsVisitedUnknownPairsAfterEveryAttempt) {
 // all three schemes: 31,457,280 runs.)
 GTEST_TEST(CellClosing, ExhaustiveFourByFourNeverLeavesAReachableCell) {
     const int w = 4, h = 4;
-    std::uint64_t runs = 0, incomplete = 0, notDone = 0;
-    for (std::uint32_t mask = 0; mask < (1u << (w * h)); ++mask) {
+    std::atomic<std::uint64_t> runs{0}, incomplete{0}, notDone{0};
+    testing::forEachCase(std::size_t{1} << (w * h), [&](std::size_t mask) {
         GridGraph g(w, h);
         for (int i = 0; i < w * h; ++i)
             if ((mask >> i) & 1u) g.setBlocked(static_cast<VertexId>(i));
@@ -219,10 +224,10 @@ GTEST_TEST(CellClosing, ExhaustiveFourByFourNeverLeavesAReachableCell) {
                 notDone += r.stop != CellClosingStop::DoorsExhausted ? 1 : 0;
             }
         }
-    }
-    EXPECT_EQ(runs, 2u * 16u * (1u << 15));  // each cell is free in half the patterns
-    EXPECT_EQ(incomplete, 0u);
-    EXPECT_EQ(notDone, 0u);
+    });
+    EXPECT_EQ(runs.load(), 2u * 16u * (1u << 15));  // each cell is free in half the patterns
+    EXPECT_EQ(incomplete.load(), 0u);
+    EXPECT_EQ(notDone.load(), 0u);
 }
 
 GTEST_TEST(CellClosing, ClosingMakesFewerMovesThanPlainLeastVisited) {

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "common/GridFixtures.h"
+#include "common/ParallelCases.h"
 #include "sensorplan/search/Agents.h"
 
 namespace sensorplan {
@@ -110,7 +111,8 @@ TEST_P(FindGoalOracle, ReachedExactlyWhenBfsReachesAndBoundsHold) {
     const Algorithm alg = GetParam();
     const auto cases = makeCases(0xC0FFEE + static_cast<int>(alg), 30);
     ASSERT_GT(cases.size(), 1000u);
-    for (const Case& c : cases) {
+    testing::forEachCase(cases.size(), [&](std::size_t i) {
+        const Case& c = cases[i];
         SearchResult scratch;
         for (MarkingKind marking : {MarkingKind::Incremental, MarkingKind::Scratch, MarkingKind::Focused}) {
             GridSensor sensor(c.grid);
@@ -140,7 +142,7 @@ TEST_P(FindGoalOracle, ReachedExactlyWhenBfsReachesAndBoundsHold) {
                 ASSERT_GT(r.marks, 0u);
             }
         }
-    }
+    });
 }
 
 INSTANTIATE_TEST_SUITE_P(Agents, FindGoalOracle, ::testing::Values(Algorithm::Osp, Algorithm::Pdfs, Algorithm::Dfs),
@@ -152,7 +154,7 @@ TEST_P(CoverGoalOracle, VisitsExactlyTheReachableSet) {
     const Algorithm alg = GetParam();
     const auto cases = makeCases(0xBEEF + static_cast<int>(alg), 28);
     ASSERT_GT(cases.size(), 1000u);
-    for (std::size_t i = 0; i < cases.size(); ++i) {
+    testing::forEachCase(cases.size(), [&](std::size_t i) {
         const Case& c = cases[i];
         SearchResult scratch;
         for (MarkingKind marking : {MarkingKind::Incremental, MarkingKind::Scratch, MarkingKind::Focused}) {
@@ -177,7 +179,7 @@ TEST_P(CoverGoalOracle, VisitsExactlyTheReachableSet) {
                 ASSERT_LE(r.moves + r.failedMoves, c.size.m + c.size.n - 1);
             }
         }
-    }
+    });
 }
 
 INSTANTIATE_TEST_SUITE_P(Agents, CoverGoalOracle,
@@ -192,7 +194,8 @@ INSTANTIATE_TEST_SUITE_P(Agents, CoverGoalOracle,
 // marks must give the scratch trajectory move for move.
 TEST(OspMarking, ScratchIncrementalAndFocusedGiveTheSameTrajectory) {
     const auto cases = makeCases(77, 20);
-    for (const Case& c : cases) {
+    testing::forEachCase(cases.size(), [&](std::size_t i) {
+        const Case& c = cases[i];
         GoalSet goals;
         goals.addGoal(c.goal);
         std::uint64_t s1 = 0, s2 = 0, s3 = 0;
@@ -207,7 +210,7 @@ TEST(OspMarking, ScratchIncrementalAndFocusedGiveTheSameTrajectory) {
         ASSERT_EQ(inc.failedMoves, scr.failedMoves);
         ASSERT_EQ(foc.trajectory, scr.trajectory);
         ASSERT_EQ(foc.failedMoves, scr.failedMoves);
-    }
+    });
 }
 
 }  // namespace
