@@ -113,6 +113,7 @@ class BenchmarkCommand : public Command {
         if (names.empty()) throw InputError("--planners \"" + planners_ + "\": no planner named");
 
         const Scene scene = Scene::load(scene_);
+        for (const std::string& w : scene.warnings()) std::cerr << "warning: " << w << "\n";
         if (!scene.hasGoal())
             throw InputError(scene.path() + ": the scene has no goal (field 'goal'), so it cannot be planned to");
         const OmplScene problem = makeOmplScene(scene, ProblemKind::FindGoal);

@@ -138,6 +138,7 @@ void SceneRunOptions::declare(CLI::App& sub, const std::string& plannerHelp) {
 
 Scene SceneRunOptions::loadScene(const SceneRunSpec& spec) const {
     Scene loaded = Scene::load(resolveScenePath(scene));
+    for (const std::string& w : loaded.warnings()) std::cerr << "warning: " << w << "\n";
     if (spec.kind == ProblemKind::FindGoal && !loaded.hasGoal())
         throw InputError(loaded.path() + ": the scene has no goal; plan needs one (cover does not)");
     return loaded;

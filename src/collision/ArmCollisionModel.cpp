@@ -99,11 +99,11 @@ std::size_t ArmCollisionModel::addSphere(std::size_t link, double radius, const 
 
 std::size_t ArmCollisionModel::addMesh(std::size_t link, const std::string& path, const Eigen::Vector3d& scale,
                                        const Eigen::Isometry3d& offset, std::string name,
-                                       const std::shared_ptr<MeshCache>& cache) {
+                                       const std::shared_ptr<MeshCache>& cache, MeshConvention convention) {
     if (name.empty()) name = path;
     checkLink(link, "link shape \"" + name + "\"");
     if (!cache) throw std::invalid_argument("ArmCollisionModel::addMesh: no mesh cache");
-    return addShape(link, cache->bvh(path, scale), offset, std::move(name));
+    return addShape(link, cache->bvh(path, scale, convention), offset, std::move(name));
 }
 
 void ArmCollisionModel::allowCollision(std::size_t a, std::size_t b) {

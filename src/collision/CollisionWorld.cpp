@@ -91,10 +91,15 @@ std::size_t CollisionWorld::addObstacle(std::shared_ptr<fcl::CollisionGeometryd>
 }
 
 std::size_t CollisionWorld::addMesh(const std::string& path, const Eigen::Isometry3d& pose,
-                                    const Eigen::Vector3d& scale, std::string name) {
+                                    const Eigen::Vector3d& scale, std::string name, MeshConvention convention) {
     if (name.empty()) name = "obstacle" + std::to_string(obstacles_.size());
     if (!pose.matrix().allFinite()) throw InputError("obstacle \"" + name + "\" (" + path + "): pose is not finite");
-    return addObstacleChecked(cache_->bvh(path, scale), pose, std::move(name));
+    return addObstacleChecked(cache_->bvh(path, scale, convention), pose, std::move(name));
+}
+
+Eigen::AlignedBox3d CollisionWorld::obstacleBounds(std::size_t i) const {
+    const fcl::AABBd& box = obstacles_.at(i).box;
+    return Eigen::AlignedBox3d(box.min_, box.max_);
 }
 
 std::size_t CollisionWorld::addBox(const Eigen::Vector3d& size, const Eigen::Isometry3d& pose, std::string name) {

@@ -17,17 +17,17 @@ std::shared_ptr<MeshBvh> buildBvh(const TriangleMesh& mesh) {
     return bvh;
 }
 
-MeshCache::Entry MeshCache::get(const std::string& path, const Eigen::Vector3d& scale) {
+MeshCache::Entry MeshCache::get(const std::string& path, const Eigen::Vector3d& scale, MeshConvention convention) {
     std::error_code ec;
     std::string canonical = std::filesystem::weakly_canonical(std::filesystem::absolute(path, ec), ec).string();
     if (ec || canonical.empty()) canonical = path;
-    const Key key{canonical, scale.x(), scale.y(), scale.z()};
+    const Key key{canonical, scale.x(), scale.y(), scale.z(), convention};
 
     std::lock_guard<std::mutex> lock(mutex_);
     const auto found = entries_.find(key);
     if (found != entries_.end()) return found->second;
     // Loading under the lock: two threads asking for the same new file must not both read it.
-    auto mesh = std::make_shared<const TriangleMesh>(loadMesh(path, scale));
+    auto mesh = std::make_shared<const TriangleMesh>(loadMesh(path, scale, Eigen::Isometry3d::Identity(), convention));
     ++fileLoads_;
     Entry entry{mesh, buildBvh(*mesh)};
     entries_.emplace(key, entry);

@@ -107,7 +107,18 @@ Eigen::AlignedBox3d TriangleMesh::bounds() const {
     return box;
 }
 
-TriangleMesh loadMesh(const std::string& path, const Eigen::Vector3d& scale, const Eigen::Isometry3d& pose) {
+const char* toString(MeshConvention convention) {
+    return convention == MeshConvention::OmplApp ? "ompl_app" : "ros";
+}
+
+std::optional<MeshConvention> parseMeshConvention(std::string_view text) {
+    if (text == "ros") return MeshConvention::Ros;
+    if (text == "ompl_app") return MeshConvention::OmplApp;
+    return std::nullopt;
+}
+
+TriangleMesh loadMesh(const std::string& path, const Eigen::Vector3d& scale, const Eigen::Isometry3d& pose,
+                      MeshConvention convention) {
     if (!scale.allFinite() || (scale.array() <= 0.0).any())
         throw InputError(prefix(path) + "scale must be positive and finite, got " + vectorText(scale));
     if (!pose.matrix().allFinite()) throw InputError(prefix(path) + "pose is not finite");
@@ -122,8 +133,9 @@ TriangleMesh loadMesh(const std::string& path, const Eigen::Vector3d& scale, con
     if (bytes == 0) throw InputError(prefix(path) + "file is empty (0 bytes)");
 
     Assimp::Importer importer;
-    // sensorplan is z-up; take Collada coordinates as written instead of letting assimp turn them y-up.
-    importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
+    // sensorplan is z-up: take Collada coordinates as written (ros) instead of letting assimp turn
+    // them y-up, unless the file is to be read as OMPL.app reads it.
+    importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, convention == MeshConvention::Ros);
     // Read first, then post-process: a file of only points or lines should be reported as that, not as
     // the validation failure ("mesh contains no faces") the post-processing step would turn it into.
     const aiScene* scene = importer.ReadFile(path, 0);

@@ -95,6 +95,7 @@ struct Scene::Impl {
     VertexId startVertex = kNoVertex;
     SceneGoal goal;
     std::vector<VertexId> goalVertices;
+    std::vector<std::string> warnings;
 
     const Graph& graph() const { return *configGraph; }
 
@@ -152,6 +153,7 @@ struct Scene::Impl {
     /// The file's link geometry on @p model (meshes through the world's cache).
     void addLinkShapes(const SceneSpec& spec, ArmCollisionModel& model) const;
     void addObstacles(const SceneSpec& spec);
+    void warnAboutMeshOutOfReach(const ShapeSpec& s, std::size_t obstacle);
     void buildGrid(const SceneSpec& spec);
     void buildGraph(const SceneSpec& spec);
     void buildSheets(const SceneSpec& spec);
@@ -282,7 +284,7 @@ void addLinkShape(std::size_t link, const ShapeSpec& s, const std::string& shape
             model.addShape(link, std::make_shared<fcl::Cylinderd>(s.radius, s.length), s.pose, shapeName);
             break;
         case ShapeSpec::Kind::Mesh:
-            model.addMesh(link, s.file, s.scale, s.pose, shapeName, cache);
+            model.addMesh(link, s.file, s.scale, s.pose, shapeName, cache, s.convention);
             break;
     }
 }
@@ -327,7 +329,7 @@ void Scene::Impl::addObstacles(const SceneSpec& spec) {
                     world->addSphere(s.radius, s.pose, s.name);
                     break;
                 case ShapeSpec::Kind::Mesh:
-                    world->addMesh(s.file, s.pose, s.scale, s.name);
+                    warnAboutMeshOutOfReach(s, world->addMesh(s.file, s.pose, s.scale, s.name, s.convention));
                     break;
                 case ShapeSpec::Kind::Capsule:  // refused by the parser
                     throw std::logic_error("Scene: a capsule obstacle got past the parser");
@@ -335,6 +337,73 @@ void Scene::Impl::addObstacles(const SceneSpec& spec) {
         } catch (const InputError& e) {
             (s.kind == ShapeSpec::Kind::Mesh ? s.fileWhere : s.where).fail(e.what());
         }
+    }
+}
+
+namespace {
+
+/// An upper bound on how far any point of the arm's geometry gets from the base frame's origin, m:
+/// every joint's offset and a prismatic joint's whole travel, plus the farthest any shape reaches
+/// from its link frame (FCL's bounding radius about the shape's AABB centre).
+double reachBound(const SerialChain& chain, const ArmCollisionModel& model) {
+    double joints = 0.0;
+    for (const Joint& j : chain.joints()) {
+        joints += j.origin.translation().norm();
+        if (j.type == JointType::Prismatic) joints += std::max(std::abs(j.limits.lo), std::abs(j.limits.hi));
+    }
+    double shapes = 0.0;
+    for (const LinkShape& s : model.shapes())
+        shapes = std::max(shapes, (s.offset * s.geometry->aabb_center).norm() + s.geometry->aabb_radius);
+    return joints + shapes;
+}
+
+/// How far the arm's shapes stick out of their link frames' plane (z = 0 in each link frame), m:
+/// for a planar arm, whose link frames all lie in z = 0, half the slab its geometry sweeps (the
+/// corners of each shape's local AABB, placed in its link frame).
+double planeHalfThickness(const ArmCollisionModel& model) {
+    double t = 0.0;
+    for (const LinkShape& s : model.shapes()) {
+        const fcl::AABBd& box = s.geometry->aabb_local;
+        for (int corner = 0; corner < 8; ++corner) {
+            const Eigen::Vector3d local((corner & 1) ? box.max_.x() : box.min_.x(),
+                                        (corner & 2) ? box.max_.y() : box.min_.y(),
+                                        (corner & 4) ? box.max_.z() : box.min_.z());
+            t = std::max(t, std::abs((s.offset * local).z()));
+        }
+    }
+    return t;
+}
+
+std::string pointText(const Eigen::Vector3d& p) {
+    return listText({p.x(), p.y(), p.z()});
+}
+
+std::string boxText(const Eigen::AlignedBox3d& b) {
+    return pointText(b.min()) + " .. " + pointText(b.max());
+}
+
+}  // namespace
+
+void Scene::Impl::warnAboutMeshOutOfReach(const ShapeSpec& s, std::size_t obstacle) {
+    // A mesh in other units, another up axis (convention) or a wrong pose usually lands where the arm
+    // never goes; the scene is still valid (the obstacle just never touches), so this is a warning.
+    const Eigen::AlignedBox3d box = world->obstacleBounds(obstacle);
+    const Eigen::Vector3d base = chain->base().translation();
+    const double reach = reachBound(*chain, world->arm());
+    const std::string what = "mesh obstacle \"" + world->obstacleName(obstacle) + "\" (" + s.file + ", convention " +
+                             toString(s.convention) + ", bounds " + boxText(box) + ")";
+    const std::string hint = "; check its units and scale, its xyz/rpy and its convention (ros or ompl_app)";
+    if (box.exteriorDistance(base) > reach) {
+        warnings.push_back(s.fileWhere.prefix() + what + " lies wholly outside the arm's reach (" +
+                           formatNumber(reach, 4) + " m around the base at " + pointText(base) + ")" + hint);
+        return;
+    }
+    if (armType == ArmType::Planar) {
+        const double t = planeHalfThickness(world->arm());
+        if (box.min().z() > base.z() + t || box.max().z() < base.z() - t)
+            warnings.push_back(s.fileWhere.prefix() + what +
+                               " does not cross the planar arm's plane z = " + formatNumber(base.z()) +
+                               " (its links reach " + formatNumber(t, 4) + " m off it)" + hint);
     }
 }
 
@@ -575,6 +644,9 @@ const std::vector<std::string>& Scene::jointNames() const {
 }
 const std::vector<JointLimits>& Scene::limits() const {
     return impl_->limits;
+}
+const std::vector<std::string>& Scene::warnings() const {
+    return impl_->warnings;
 }
 const SerialChain& Scene::chain() const {
     return *impl_->chain;

@@ -71,7 +71,7 @@ ShapeSpec parseShape(const Field& f, ShapeUse use, const std::filesystem::path& 
         s.pose = parsePose(f.child("xyz"), f.child("rpy"));
     } else if (type == "mesh") {
         s.kind = ShapeSpec::Kind::Mesh;
-        f.expectMap({"type", "name", "file", "scale", "xyz", "rpy"});
+        f.expectMap({"type", "name", "file", "scale", "xyz", "rpy", "convention"});
         const Field file = f.require("file");
         const std::string written = file.text();
         if (written.empty()) file.fail("the mesh file name is empty");
@@ -88,6 +88,16 @@ ShapeSpec parseShape(const Field& f, ShapeUse use, const std::filesystem::path& 
             }
         }
         s.pose = parsePose(f.child("xyz"), f.child("rpy"));
+        const Field convention = f.child("convention");
+        if (convention.defined()) {
+            const std::string text = convention.text();
+            const auto parsed = parseMeshConvention(text);
+            if (!parsed)
+                convention.fail("unknown mesh convention \"" + text +
+                                "\"; expected ros (coordinates as written, z up: the default) or ompl_app (assimp's "
+                                "y-up rotation of Z_UP Collada files, as OMPL.app loads them)");
+            s.convention = *parsed;
+        }
     } else {
         typeField.fail("unknown shape type \"" + type + "\"; expected one of " + shapeTypes(use));
     }

@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 
 #include "YamlField.h"
+#include "sensorplan/collision/TriangleMesh.h"
 #include "sensorplan/cspace/SheetGraph.h"
 #include "sensorplan/kinematics/JointLimits.h"
 #include "sensorplan/kinematics/SerialChain.h"
@@ -32,6 +33,7 @@ struct ShapeSpec {
     std::string file;                                        ///< mesh: resolved path
     Where fileWhere;                                         ///< mesh: the file field
     Eigen::Vector3d scale = Eigen::Vector3d::Ones();         ///< mesh
+    MeshConvention convention = MeshConvention::Ros;         ///< mesh: how its axes are read
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< in the link frame or the world
 };
 

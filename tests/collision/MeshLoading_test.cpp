@@ -23,7 +23,7 @@ const std::vector<std::string> kFormats = {".stl", "_binary.stl", ".obj", ".ply"
 std::string meshPath(const std::string& name) {
     return std::string(SENSORPLAN_DATA_DIR) + "/meshes/" + name;
 }
-std::string badMeshPath(const std::string& name) {
+std::string testMeshPath(const std::string& name) {
     return std::string(SENSORPLAN_SOURCE_DIR) + "/tests/data/meshes/" + name;
 }
 
@@ -136,14 +136,14 @@ GTEST_TEST(MeshLoading, BadFilesThrowNamingTheFile) {
         std::string path, problem;
     };
     const std::vector<Case> cases = {
-        {badMeshPath("no_such_mesh.stl"), "does not exist"},
-        {badMeshPath(""), "not a regular file"},  // the directory itself
-        {badMeshPath("empty.stl"), "empty"},
-        {badMeshPath("corrupt.stl"), "cannot be read: "},
-        {badMeshPath("corrupt.dae"), "cannot be read: "},
-        {badMeshPath("points.ply"), "no triangles"},
-        {badMeshPath("lines.obj"), "no triangles"},
-        {badMeshPath("nan.stl"), "not finite"},
+        {testMeshPath("no_such_mesh.stl"), "does not exist"},
+        {testMeshPath(""), "not a regular file"},  // the directory itself
+        {testMeshPath("empty.stl"), "empty"},
+        {testMeshPath("corrupt.stl"), "cannot be read: "},
+        {testMeshPath("corrupt.dae"), "cannot be read: "},
+        {testMeshPath("points.ply"), "no triangles"},
+        {testMeshPath("lines.obj"), "no triangles"},
+        {testMeshPath("nan.stl"), "not finite"},
     };
     for (const auto& c : cases) {
         const std::string message = inputError([&] { loadMesh(c.path); });
@@ -151,7 +151,7 @@ GTEST_TEST(MeshLoading, BadFilesThrowNamingTheFile) {
         EXPECT_NE(message.find(c.problem), std::string::npos) << message;
     }
     // assimp's own reason is passed on, not only our prefix
-    const std::string corrupt = inputError([&] { loadMesh(badMeshPath("corrupt.dae")); });
+    const std::string corrupt = inputError([&] { loadMesh(testMeshPath("corrupt.dae")); });
     EXPECT_GT(corrupt.size(), corrupt.find("cannot be read: ") + std::string("cannot be read: ").size() + 5) << corrupt;
 }
 
@@ -173,6 +173,43 @@ GTEST_TEST(MeshLoading, BadScaleOrPoseThrows) {
 
 // Setup: one cache; the same file twice (once through a different spelling of its path), then another
 // scale. Expect one load and one shared BVH for the first two, a second load and BVH for the new scale.
+// Setup: one Z_UP Collada box, x 0..1, y 0..2, z 0..3 as written. Expect ros (the default) to keep
+// those coordinates and ompl_app to apply assimp's y-up rotation (x, y, z) -> (x, z, -y), as
+// OMPL.app loads its environments: x 0..1, y 0..3, z -2..0.
+GTEST_TEST(MeshLoading, ZUpColladaInBothConventions) {
+    const std::string path = testMeshPath("zup-box.dae");
+    expectBounds(loadMesh(path), {0, 0, 0}, {1, 2, 3}, 1e-9);
+    expectBounds(loadMesh(path, Eigen::Vector3d::Ones(), Eigen::Isometry3d::Identity(), MeshConvention::Ros), {0, 0, 0},
+                 {1, 2, 3}, 1e-9);
+    expectBounds(loadMesh(path, Eigen::Vector3d::Ones(), Eigen::Isometry3d::Identity(), MeshConvention::OmplApp),
+                 {0, 0, -2}, {1, 3, 0}, 1e-9);
+    // The file's unit applies in both: the same box written in centimetres.
+    const std::string cm = testMeshPath("zup-box-cm.dae");
+    expectBounds(loadMesh(cm), {0, 0, 0}, {0.01, 0.02, 0.03}, 1e-8);  // assimp keeps floats
+    expectBounds(loadMesh(cm, Eigen::Vector3d::Ones(), Eigen::Isometry3d::Identity(), MeshConvention::OmplApp),
+                 {0, 0, -0.02}, {0.01, 0.03, 0}, 1e-8);
+    // Formats without an up axis read the same either way.
+    const TriangleMesh obj =
+        loadMesh(meshPath("box.obj"), Eigen::Vector3d::Ones(), Eigen::Isometry3d::Identity(), MeshConvention::OmplApp);
+    EXPECT_TRUE(obj.bounds().isApprox(loadMesh(meshPath("box.obj")).bounds(), 1e-12));
+    EXPECT_STREQ(toString(MeshConvention::OmplApp), "ompl_app");
+    EXPECT_EQ(parseMeshConvention("ros"), MeshConvention::Ros);
+    EXPECT_EQ(parseMeshConvention("ompl_app"), MeshConvention::OmplApp);
+    EXPECT_FALSE(parseMeshConvention("ROS").has_value());
+}
+
+GTEST_TEST(MeshCache, ConventionsAreCachedApart) {
+    MeshCache cache;
+    const std::string path = testMeshPath("zup-box.dae");
+    const auto ros = cache.bvh(path);
+    const auto app = cache.bvh(path, Eigen::Vector3d::Ones(), MeshConvention::OmplApp);
+    EXPECT_NE(ros.get(), app.get());
+    EXPECT_EQ(cache.fileLoads(), 2u);
+    EXPECT_NEAR(ros->aabb_local.max_.z(), 3.0, 1e-9);
+    EXPECT_NEAR(app->aabb_local.min_.z(), -2.0, 1e-9);
+    EXPECT_EQ(cache.bvh(path, Eigen::Vector3d::Ones(), MeshConvention::OmplApp).get(), app.get());
+}
+
 GTEST_TEST(MeshCache, SameFileAndScaleLoadedOnce) {
     MeshCache cache;
     const auto a = cache.bvh(meshPath("box.obj"));
@@ -193,8 +230,8 @@ GTEST_TEST(MeshCache, SameFileAndScaleLoadedOnce) {
 // a file is read again and the old geometry stays valid for its holders.
 GTEST_TEST(MeshCache, FailuresNotCachedAndClearReloads) {
     MeshCache cache;
-    EXPECT_THROW(cache.get(badMeshPath("no_such_mesh.stl")), InputError);
-    EXPECT_THROW(cache.get(badMeshPath("no_such_mesh.stl")), InputError);
+    EXPECT_THROW(cache.get(testMeshPath("no_such_mesh.stl")), InputError);
+    EXPECT_THROW(cache.get(testMeshPath("no_such_mesh.stl")), InputError);
     EXPECT_EQ(cache.size(), 0u);
     const auto first = cache.bvh(meshPath("cylinder.ply"));
     cache.clear();

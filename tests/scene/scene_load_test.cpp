@@ -63,6 +63,8 @@ GTEST_TEST(BundledScenes, EveryOneLoadsWithAGoalAndAFreeStart) {
         EXPECT_EQ(scene.goalConfigurations().size(), scene.goalVertices().size());
         EXPECT_GT(scene.mappedCellCount(), 0u);
         EXPECT_GT(scene.world().obstacleCount(), 0u);
+        // Every bundled mesh sits where the arm can meet it.
+        EXPECT_TRUE(scene.warnings().empty()) << scene.warnings().front();
     }
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "common/ScratchDir.h"
+#include "sensorplan/collision/CollisionWorld.h"
 #include "sensorplan/core/Error.h"
 #include "sensorplan/scene/Scene.h"
 
@@ -162,6 +163,46 @@ TEST_F(SceneValidation, AMissingMeshNamesTheFieldAndTheFile) {
         edited("geometry: [{type: capsule, radius: 0.2}]", "geometry: [{type: mesh, file: link.obj, scale: 0.1}]"));
     EXPECT_MENTIONS(link, "arm.links[0].geometry[0].file");
     EXPECT_MENTIONS(link, "link.obj");
+}
+
+// Setup: the Z_UP box of tests/data/meshes (x 0..1, y 0..2, z 0..3 as written) beside the planar
+// arm, whose plane is z = 0 and whose reach is 10.2 m. Expect: read as written (ros) and raised 1 m
+// it misses the plane, a warning naming the field, file and convention; read as OMPL.app does
+// (z becomes -y: -2..0, then -1..1) it crosses the plane, no warning; 50 m away it is out of reach.
+TEST_F(SceneValidation, AMeshConventionIsReadAndAMeshTheArmNeverMeetsIsWarnedAbout) {
+    const std::string box = kTestMeshes + "/zup-box.dae";
+    auto scene = [&](const std::string& extra) {
+        return Scene::load(
+            write(edited("obstacles:\n", "obstacles:\n  - {type: mesh, name: zup, file: " + box + extra + "}\n")));
+    };
+    const Scene asWritten = scene(", xyz: [3, -4, 1]");
+    ASSERT_EQ(asWritten.warnings().size(), 1u);
+    const std::string w = asWritten.warnings().front();
+    EXPECT_MENTIONS(w, "obstacles[0].file");
+    EXPECT_MENTIONS(w, "zup-box.dae");
+    EXPECT_MENTIONS(w, "convention ros");
+    EXPECT_MENTIONS(w, "does not cross the planar arm's plane z = 0");
+    EXPECT_MENTIONS(w, "ompl_app");
+    EXPECT_NEAR(asWritten.world().obstacleBounds(0).min().z(), 1.0, 1e-9);
+
+    const Scene asOmplApp = scene(", xyz: [3, -4, 1], convention: ompl_app");
+    EXPECT_TRUE(asOmplApp.warnings().empty()) << asOmplApp.warnings().front();
+    EXPECT_NEAR(asOmplApp.world().obstacleBounds(0).min().z(), -1.0, 1e-9);
+    EXPECT_NEAR(asOmplApp.world().obstacleBounds(0).max().y(), -1.0, 1e-9);
+
+    const Scene crossing = scene(", xyz: [3, -4, -1], convention: ros");
+    EXPECT_TRUE(crossing.warnings().empty()) << crossing.warnings().front();
+
+    const Scene far = scene(", xyz: [50, 0, 0]");
+    ASSERT_EQ(far.warnings().size(), 1u);
+    EXPECT_MENTIONS(far.warnings().front(), "lies wholly outside the arm's reach");
+    EXPECT_TRUE(Scene::load(write(kBase)).warnings().empty());
+
+    const std::string m =
+        errorOf(edited("obstacles:\n", "obstacles:\n  - {type: mesh, file: " + box + ", convention: y_up}\n"));
+    EXPECT_MENTIONS(m, "obstacles[0].convention");
+    EXPECT_MENTIONS(m, "\"y_up\"");
+    EXPECT_MENTIONS(m, "ompl_app");
 }
 
 TEST_F(SceneValidation, ACorruptMeshNamesTheFieldAndTheFile) {

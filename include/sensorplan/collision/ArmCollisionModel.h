@@ -63,10 +63,12 @@ class ArmCollisionModel {
     std::size_t addBox(std::size_t link, const Eigen::Vector3d& size, const Eigen::Isometry3d& offset,
                        std::string name = "");
     std::size_t addSphere(std::size_t link, double radius, const Eigen::Isometry3d& offset, std::string name = "");
-    /// A mesh file, scaled along its own axes, placed at offset; geometry is shared through cache.
+    /// A mesh file read in @p convention, scaled along its own axes, placed at offset; geometry is
+    /// shared through cache.
     std::size_t addMesh(std::size_t link, const std::string& path, const Eigen::Vector3d& scale,
                         const Eigen::Isometry3d& offset, std::string name = "",
-                        const std::shared_ptr<MeshCache>& cache = MeshCache::global());
+                        const std::shared_ptr<MeshCache>& cache = MeshCache::global(),
+                        MeshConvention convention = MeshConvention::Ros);
     /// Adds any FCL geometry (its local AABB is computed here).
     std::size_t addShape(std::size_t link, std::shared_ptr<fcl::CollisionGeometryd> geometry,
                          const Eigen::Isometry3d& offset, std::string name = "");

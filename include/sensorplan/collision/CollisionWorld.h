@@ -57,10 +57,13 @@ class CollisionWorld {
     CollisionWorld& operator=(const CollisionWorld&) = delete;
 
     // ---- obstacles. Each returns the obstacle's index; an empty name becomes "obstacle<index>".
-    /// A mesh file placed at pose, scaled along the file's axes first (see loadMesh()).
-    /// @throw InputError as loadMesh does.
+    /// A mesh file read in @p convention, placed at pose, scaled along the file's axes first (see
+    /// loadMesh()). @throw InputError as loadMesh does.
     std::size_t addMesh(const std::string& path, const Eigen::Isometry3d& pose = Eigen::Isometry3d::Identity(),
-                        const Eigen::Vector3d& scale = Eigen::Vector3d::Ones(), std::string name = "");
+                        const Eigen::Vector3d& scale = Eigen::Vector3d::Ones(), std::string name = "",
+                        MeshConvention convention = MeshConvention::Ros);
+    /// The world AABB of obstacle @p i (as the broad phase uses it).
+    Eigen::AlignedBox3d obstacleBounds(std::size_t i) const;
     /// A box of edge lengths size (metres), centred at pose. @throw InputError for a size <= 0 or not finite.
     std::size_t addBox(const Eigen::Vector3d& size, const Eigen::Isometry3d& pose, std::string name = "");
     /// A cylinder along pose's z axis, centred at pose. @throw InputError for a bad radius or length.

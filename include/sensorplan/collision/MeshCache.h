@@ -21,7 +21,7 @@ using MeshBvh = fcl::BVHModel<fcl::OBBRSSd>;
 /// @pre mesh has at least one triangle.
 std::shared_ptr<MeshBvh> buildBvh(const TriangleMesh& mesh);
 
-/// A cache of loaded meshes keyed by (canonical file path, scale), so that one file used by many
+/// A cache of loaded meshes keyed by (canonical file path, scale, convention), so that one file used by many
 /// obstacles or links is read and turned into a BVH once, and all of them share the same geometry
 /// (FCL keeps shape apart from placement, so sharing is safe: poses live in the objects).
 /// Thread-safe. A file changed on disk after it was loaded is not re-read until clear().
@@ -35,18 +35,21 @@ class MeshCache {
         std::shared_ptr<MeshBvh> bvh;              ///< built on mesh
     };
 
-    /// @return the cached entry for path at scale, loading the file on first use.
+    /// @return the cached entry for path at scale read in @p convention, loading the file on first use.
     /// @throw InputError as loadMesh does (failures are not cached).
-    Entry get(const std::string& path, const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());
+    Entry get(const std::string& path, const Eigen::Vector3d& scale = Eigen::Vector3d::Ones(),
+              MeshConvention convention = MeshConvention::Ros);
     std::shared_ptr<const TriangleMesh> mesh(const std::string& path,
-                                             const Eigen::Vector3d& scale = Eigen::Vector3d::Ones()) {
-        return get(path, scale).mesh;
+                                             const Eigen::Vector3d& scale = Eigen::Vector3d::Ones(),
+                                             MeshConvention convention = MeshConvention::Ros) {
+        return get(path, scale, convention).mesh;
     }
-    std::shared_ptr<MeshBvh> bvh(const std::string& path, const Eigen::Vector3d& scale = Eigen::Vector3d::Ones()) {
-        return get(path, scale).bvh;
+    std::shared_ptr<MeshBvh> bvh(const std::string& path, const Eigen::Vector3d& scale = Eigen::Vector3d::Ones(),
+                                 MeshConvention convention = MeshConvention::Ros) {
+        return get(path, scale, convention).bvh;
     }
 
-    std::size_t size() const;       ///< number of (file, scale) entries held
+    std::size_t size() const;       ///< number of (file, scale, convention) entries held
     std::size_t fileLoads() const;  ///< how many times a file was actually read since construction
     void clear();                   ///< drops all entries (geometry still in use stays alive)
 
@@ -54,7 +57,7 @@ class MeshCache {
     static std::shared_ptr<MeshCache> global();
 
   private:
-    using Key = std::tuple<std::string, double, double, double>;
+    using Key = std::tuple<std::string, double, double, double, MeshConvention>;
     mutable std::mutex mutex_;
     std::map<Key, Entry> entries_;
     std::size_t fileLoads_ = 0;

@@ -3,7 +3,9 @@
 #include <Eigen/Geometry>
 
 #include <array>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace sensorplan {
@@ -20,17 +22,37 @@ struct TriangleMesh {
     Eigen::AlignedBox3d bounds() const;
 };
 
+/// How a mesh file's axes become sensorplan's (z up). The two conventions differ only for files that
+/// declare an up axis other than their own z (Collada's <up_axis>): STL, OBJ and PLY have none and
+/// load the same either way.
+enum class MeshConvention {
+    /// Coordinates as written, the file's up axis ignored: what RViz, MoveIt's geometric_shapes and
+    /// Tesseract do, so URDF meshes come in right. The default.
+    Ros,
+    /// assimp's default, as OMPL.app loads its environments: a Z_UP Collada file is turned y-up,
+    /// (x, y, z) -> (x, z, -y), so OMPL.app's 2D floor plans (drawn in x-z) lie in the x-y plane and
+    /// its .cfg bounds apply.
+    OmplApp,
+};
+
+/// "ros" or "ompl_app", as scene files write them.
+const char* toString(MeshConvention convention);
+/// The convention named @p text ("ros", "ompl_app"), or nothing.
+std::optional<MeshConvention> parseMeshConvention(std::string_view text);
+
 /// Reads every triangle of a mesh file with assimp (triangulating polygons, joining identical
 /// vertices), walks the node tree applying each node's transform, and returns one vertex/triangle
 /// list. A vertex v of the file (in its node's frame, node transform N) ends up at
 /// pose * (scale ⊙ (N v)): scale acts along the file's axes, then pose places the result.
-/// Collada: the file's <up_axis> is ignored (coordinates are taken as written, z up as in the rest
-/// of sensorplan); its <unit meter="..."> is honoured, so results are in metres. Formats without
+/// Collada: with MeshConvention::Ros the file's <up_axis> is ignored (coordinates are taken as
+/// written, z up as in the rest of sensorplan), with OmplApp assimp applies it; its
+/// <unit meter="..."> is honoured either way, so results are in metres. Formats without
 /// units (STL, OBJ, PLY) are taken to be in metres. Points and lines in a file are skipped.
 /// @throw InputError naming the file and the problem: the file does not exist or is not a regular
 ///        file, is empty, cannot be parsed (assimp's message included), contains no triangles, has
 ///        a non-finite vertex; or scale is not positive and finite, or pose is not finite.
 TriangleMesh loadMesh(const std::string& path, const Eigen::Vector3d& scale = Eigen::Vector3d::Ones(),
-                      const Eigen::Isometry3d& pose = Eigen::Isometry3d::Identity());
+                      const Eigen::Isometry3d& pose = Eigen::Isometry3d::Identity(),
+                      MeshConvention convention = MeshConvention::Ros);
 
 }  // namespace sensorplan

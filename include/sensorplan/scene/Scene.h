@@ -91,6 +91,10 @@ class Scene {
     /// name: from the file, else the file name without folder and extension.
     const std::string& name() const;
     const std::string& description() const;
+    /// What the scene says that is legal but probably not meant, one message each naming the file,
+    /// line and field (the CLI prints them to stderr): a mesh obstacle wholly outside the arm's reach
+    /// or, for a planar arm, off its plane (wrong units, pose or mesh convention).
+    const std::vector<std::string>& warnings() const;
 
     // ---- the arm
     ArmType armType() const;
