@@ -16,6 +16,7 @@
 #include "Command.h"
 #include "DataPath.h"
 #include "GridReport.h"
+#include "ScenePicture.h"
 #include "SceneRun.h"
 #include "sensorplan/core/Error.h"
 #include "sensorplan/core/Text.h"

@@ -51,9 +51,6 @@ class PlanCommand : public Command {
             spec.marking = parseMarkingOption(options_.marking);
         } else {
             if (!(time_ > 0)) throw InputError("--time " + std::to_string(time_) + ": must be positive seconds");
-            if (!options_.picture.empty())
-                throw InputError("--picture " + options_.picture +
-                                 ": pictures draw the runs of OSP, PDFS and DFS, not " + spec.planner + "'s");
             spec.timeLimit = time_;
         }
         return options_.runAndPrint(options_.loadScene(spec), spec);

@@ -1,7 +1,5 @@
 #include "SceneRun.h"
 
-#include "sensorplan/viz/SheetPicture.h"
-
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +8,7 @@
 #include <stdexcept>
 
 #include "DataPath.h"
+#include "ScenePicture.h"
 #include "sensorplan/collision/CollisionWorld.h"
 #include "sensorplan/core/Error.h"
 #include "sensorplan/planners/PlannerRegistry.h"
@@ -36,17 +35,6 @@ std::string resolveScenePath(const std::string& scene) {
     }
     return scene;
 }
-
-namespace {
-
-std::string sensorBasedNames() {
-    std::string names;
-    for (const PlannerEntry& e : plannerRegistry())
-        if (e.sensorBased) names += (names.empty() ? "" : ", ") + e.name;
-    return names;
-}
-
-}  // namespace
 
 void printSummary(std::ostream& out, const SceneRunReport& report, const Scene& scene) {
     if (!report.sensorBased) {
@@ -105,26 +93,6 @@ void printSceneRun(std::ostream& out, const SceneRunReport& report, const Scene&
         printSummary(out, report, scene);
 }
 
-void drawScenePicture(const Scene& scene, const SceneRunReport& report, const std::string& path) {
-    const SheetGraph* sheets = scene.sheetGraph();
-    if (sheets == nullptr || sheets->arm().dof() != 2)
-        throw InputError("--picture " + path + ": pictures are drawn for 2-link arms on sheet graphs only; " +
-                         scene.path() + " is not one");
-    if (!report.sensorBased)
-        throw InputError("--picture " + path + ": pictures draw the runs of the sensor-based planners (" +
-                         sensorBasedNames() + "), not " + report.spec.planner + "'s");
-    viz::SheetPictureOptions o;
-    o.title = scene.name() + ": " + report.spec.planner +
-              (report.spec.kind == ProblemKind::CoverGoal ? " cover-goal" : " find-goal");
-    if (report.spec.kind == ProblemKind::FindGoal && scene.hasGoal()) o.goalCell = scene.goal().cell;
-    for (std::size_t i = 0; i < scene.world().obstacleCount(); ++i) {
-        const fcl::AABBd& box = scene.world().obstacle(i).getAABB();
-        o.footprints.emplace_back(Eigen::Vector2d(box.min_[0], box.min_[1]), Eigen::Vector2d(box.max_[0], box.max_[1]));
-    }
-    o.collides = [&scene](const Eigen::VectorXd& q) { return !scene.world().stateValid(q); };
-    viz::drawSheetExploration(*sheets, report.result, o, path);
-}
-
 void SceneRunOptions::declare(CLI::App& sub, const std::string& plannerHelp) {
     sub.add_option("--scene", scene, "Scene file (YAML, see environments/README.md) or a bundled scene name")
         ->required();
@@ -133,7 +101,9 @@ void SceneRunOptions::declare(CLI::App& sub, const std::string& plannerHelp) {
                    "incremental (ch. 6, default), scratch or focused (LPA*/D* Lite toward the agent)");
     sub.add_flag("--json", json, "Print one JSON document instead of the summary");
     sub.add_option("--picture", picture,
-                   "Also draw the run to FILE.png or FILE.svg: task space and both IK sheets (2-link arms)");
+                   "Also draw the run to FILE.png or FILE.svg (after the result is printed): the task space "
+                   "(cells cleaned, obstacles cut at the task height, the tool's path, arm poses), and both IK "
+                   "sheets for 2-link planar arms");
 }
 
 Scene SceneRunOptions::loadScene(const SceneRunSpec& spec) const {
@@ -145,10 +115,12 @@ Scene SceneRunOptions::loadScene(const SceneRunSpec& spec) const {
 }
 
 int SceneRunOptions::runAndPrint(const Scene& loaded, const SceneRunSpec& spec) const {
+    if (!picture.empty()) checkPicturePath(picture);
     const SceneRunReport report = runScene(loaded, spec);
-    if (!picture.empty()) drawScenePicture(loaded, report, picture);
+    // The result first: a picture that cannot be written must not lose it.
     printSceneRun(std::cout, report, loaded, json ? ReportFormat::Json : ReportFormat::Summary);
     std::cout.flush();
+    if (!picture.empty()) drawScenePicture(loaded, report, picture);
     return std::cout ? 0 : 1;
 }
 

@@ -27,11 +27,6 @@ std::string parseScenePlanner(const std::string& name, ProblemKind kind);
 /// so that loading it reports the missing file.
 std::string resolveScenePath(const std::string& scene);
 
-/// Draws a 2-link arm's run (task space and both IK sheets, viz::drawSheetExploration) to @p path
-/// (.png or .svg). @throws InputError naming --picture when the scene is not a 2-link sheet graph
-/// or the file cannot be written.
-void drawScenePicture(const Scene& scene, const SceneRunReport& report, const std::string& path);
-
 /// The short human-readable summary (sensor-based runs and OMPL's alike).
 void printSummary(std::ostream& out, const SceneRunReport& report, const Scene& scene);
 

@@ -702,6 +702,12 @@ VertexId Scene::nearestVertex(const Eigen::VectorXd& q) const {
 std::optional<std::size_t> Scene::cell(VertexId v) const {
     return impl_->cell(v);
 }
+double Scene::taskHeight() const {
+    return impl_->planeZ;
+}
+bool Scene::cellMapped(std::size_t cell) const {
+    return !impl_->groups.group(cell).empty();
+}
 std::size_t Scene::mappedCellCount() const {
     return impl_->groups.mappedCellCount();
 }

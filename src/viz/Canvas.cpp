@@ -71,6 +71,23 @@ void Canvas::rectOutline(double x, double y, double w, double h, double lineWidt
     cairo_stroke(cr_);
 }
 
+void Canvas::fillEvenOdd(const std::vector<std::array<Eigen::Vector2d, 2>>& edges, double top, double bottom,
+                         const Color& c) {
+    std::vector<double> xs;
+    for (double y = std::floor(top) + 0.5; y < bottom; y += 1.0) {
+        xs.clear();
+        for (const auto& e : edges) {
+            const Eigen::Vector2d& a = e[0];
+            const Eigen::Vector2d& b = e[1];
+            if ((a.y() <= y) == (b.y() <= y)) continue;
+            xs.push_back(a.x() + (y - a.y()) * (b.x() - a.x()) / (b.y() - a.y()));
+        }
+        std::sort(xs.begin(), xs.end());
+        for (std::size_t i = 0; i + 1 < xs.size(); i += 2)
+            if (xs[i + 1] > xs[i]) rect(xs[i], y - 0.5, xs[i + 1] - xs[i], 1.0, c);
+    }
+}
+
 void Canvas::circle(double x, double y, double r, const Color& c, Fill fill) {
     const bool hollow = fill == Fill::Hollow;
     setColor(c);

@@ -3,7 +3,11 @@
 // few primitives the plots and pictures need. cairo stays out of the public headers.
 #include <cairo.h>
 
+#include <array>
 #include <string>
+#include <vector>
+
+#include <Eigen/Core>
 
 #include "sensorplan/viz/Image.h"
 
@@ -35,6 +39,11 @@ class Canvas {
     void circle(double x, double y, double r, const Color& c, Fill fill = Fill::Filled);
     /// An arrowhead at (x, y) pointing along (dx, dy).
     void arrowHead(double x, double y, double dx, double dy, double size, const Color& c);
+    /// Shades the inside of the closed polylines made of @p edges (picture coordinates, px) by the
+    /// even-odd rule, one pixel row at a time between rows @p top and @p bottom. Works on edge soups
+    /// (a sliced mesh's pieces need not be chained into loops).
+    void fillEvenOdd(const std::vector<std::array<Eigen::Vector2d, 2>>& edges, double top, double bottom,
+                     const Color& c);
     /// Draws @p text anchored at (x, y); @p angle in rad (counter-clockwise on screen = negative).
     void text(double x, double y, const std::string& text, double size, const Color& c, HAlign h = HAlign::Left,
               VAlign v = VAlign::Bottom, Weight weight = Weight::Normal, double angle = 0.0);

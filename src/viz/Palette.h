@@ -18,6 +18,11 @@ inline const Color kStart{0.10, 0.60, 0.20, 1};
 inline const Color kGoal{0.80, 0.35, 0.00, 1};
 inline const Color kCount{0.15, 0.15, 0.40, 1};
 inline const Color kDisc{0.45, 0.45, 0.50, 0.85};
+/// Obstacles drawn as themselves (a cross-section), apart from kBlocked (a vertex in collision).
+inline const Color kObstacle{0.45, 0.30, 0.22, 0.70};
+inline const Color kObstacleEdge{0.30, 0.18, 0.12, 1};
+inline const Color kArmEnd{0.15, 0.15, 0.40, 1};
+inline const Color kArmAlong{0.45, 0.45, 0.52, 0.55};
 
 /// Light to dark blue-violet along the path: t = 0 at the start, 1 at the end.
 inline Color pathColor(double t) {

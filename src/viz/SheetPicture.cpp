@@ -142,6 +142,16 @@ void drawObstacles(Canvas& canvas, const Layout& l, const SheetPictureOptions& o
     for (const Eigen::AlignedBox2d& b : options.footprints)
         canvas.rect(l.taskX(b.min().x()), l.taskY(b.max().y()), (b.max().x() - b.min().x()) / size * cs,
                     (b.max().y() - b.min().y()) / size * cs, palette::kDisc);
+    std::size_t obstacles = 0;
+    for (const OutlineEdge& e : options.outline) obstacles = std::max(obstacles, e.obstacle + 1);
+    std::vector<std::vector<std::array<Eigen::Vector2d, 2>>> byObstacle(obstacles);
+    for (const OutlineEdge& e : options.outline)
+        byObstacle[e.obstacle].push_back({Eigen::Vector2d(l.taskX(e.ends[0].x()), l.taskY(e.ends[0].y())),
+                                          Eigen::Vector2d(l.taskX(e.ends[1].x()), l.taskY(e.ends[1].y()))});
+    for (const auto& edges : byObstacle) canvas.fillEvenOdd(edges, l.top, l.top + l.panelH, palette::kObstacle);
+    for (const OutlineEdge& e : options.outline)
+        canvas.line(l.taskX(e.ends[0].x()), l.taskY(e.ends[0].y()), l.taskX(e.ends[1].x()), l.taskY(e.ends[1].y()), 1.2,
+                    palette::kObstacleEdge);
     cairo_restore(cr);
 }
 
@@ -252,10 +262,15 @@ void drawLegendAndCaption(Canvas& canvas, const Layout& l, const SearchResult& r
     };
     entry("no IK solution", [&](double x, double y) { canvas.rect(x, y, 16, 14, palette::kNoVertex); });
     entry("vertex in collision", [&](double x, double y) { canvas.rect(x, y, 16, 14, palette::kBlocked); });
-    if (options.footprints.empty())
+    if (!options.discs.empty())
         entry("disc obstacle", [&](double x, double y) { canvas.circle(x + 8, y + 7, 7, palette::kDisc); });
-    else
+    if (!options.footprints.empty())
         entry("obstacle (bounding box)", [&](double x, double y) { canvas.rect(x + 1, y, 14, 14, palette::kDisc); });
+    if (!options.outline.empty())
+        entry("obstacle cut at the arm's plane", [&](double x, double y) {
+            canvas.rect(x, y, 16, 14, palette::kObstacle);
+            canvas.rectOutline(x, y, 16, 14, 1.2, palette::kObstacleEdge);
+        });
     entry("visited (number = visits)", [&](double x, double y) { canvas.rect(x, y, 16, 14, palette::visitTint(0.6)); });
     entry("failed attempt", [&](double x, double y) { canvas.line(x + 8, y, x + 8, y + 14, 3, palette::kClosed); });
     lx = l.margin;
@@ -268,7 +283,7 @@ void drawLegendAndCaption(Canvas& canvas, const Layout& l, const SearchResult& r
     entry("arm at start / end (dashed)",
           [&](double x, double y) { canvas.line(x, y + 7, x + 16, y + 7, 3, palette::kStart); });
     entry("start", [&](double x, double y) { canvas.circle(x + 8, y + 7, 6, palette::kStart); });
-    entry("goal", [&](double x, double y) { canvas.rect(x + 2, y + 1, 12, 12, palette::kGoal); });
+    if (options.goalCell) entry("goal", [&](double x, double y) { canvas.rect(x + 2, y + 1, 12, 12, palette::kGoal); });
     std::string caption = options.caption;
     if (caption.empty()) {
         std::size_t cells = 0;

@@ -115,6 +115,10 @@ class Scene {
     const TaskGrid& taskGrid() const;
     /// The task cell under the tool at @p q, or std::nullopt (outside the grid or the height band).
     std::optional<std::size_t> taskCell(const Eigen::VectorXd& q) const;
+    /// The task plane's height (task_grid.z, default 0), m: where the tool cleans.
+    double taskHeight() const;
+    /// True when some graph vertex maps onto task cell @p cell. @throws std::out_of_range for a bad cell
+    bool cellMapped(std::size_t cell) const;
 
     // ---- the world (the "sensor"'s truth)
     const CollisionWorld& world() const;

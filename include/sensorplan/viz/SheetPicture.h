@@ -10,6 +10,7 @@
 
 #include "sensorplan/cspace/SheetGraph.h"
 #include "sensorplan/search/SearchResult.h"
+#include "sensorplan/viz/Outline.h"
 
 namespace sensorplan::viz {
 
@@ -23,8 +24,10 @@ struct Circle {
 /// obstacle model: it draws the shapes it is given and asks @c collides which vertices to shade.
 struct SheetPictureOptions {
     std::vector<Circle> discs;  ///< round obstacles (task plane, m), drawn only
-    /// Other obstacles as their footprints on the task plane (e.g. a scene's bounding boxes, m), drawn only.
+    /// Other obstacles as their footprints on the task plane (e.g. bounding boxes, m), drawn only.
     std::vector<Eigen::AlignedBox2d> footprints;
+    /// Obstacles as their true outline where they cut the arm's plane (m), drawn only.
+    std::vector<OutlineEdge> outline;
     /// Decides which vertices are in collision (e.g. a scene's FCL world, a DiscWorld); empty = none.
     std::function<bool(const Eigen::VectorXd&)> collides;
     std::optional<std::size_t> goalCell;  ///< find-goal: the goal's task cell

@@ -1,0 +1,164 @@
+#include "ScenePicture.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "sensorplan/collision/CollisionWorld.h"
+#include "sensorplan/collision/CrossSection.h"
+#include "sensorplan/core/Angles.h"
+#include "sensorplan/core/Error.h"
+#include "sensorplan/core/Text.h"
+#include "sensorplan/viz/Image.h"
+#include "sensorplan/viz/SheetPicture.h"
+#include "sensorplan/viz/TaskPicture.h"
+
+namespace sensorplan::cli {
+namespace {
+
+constexpr std::size_t kPosesAlong = 4;       // arm poses drawn between the start and the end
+constexpr double kInterpolationStep = 0.05;  // rad or m between drawn states of an OMPL path
+
+std::vector<viz::OutlineEdge> outlineAt(const Scene& scene, double z) {
+    std::vector<viz::OutlineEdge> out;
+    for (const SectionEdge& e : crossSection(scene.world(), z)) out.push_back({e.ends, e.obstacle});
+    return out;
+}
+
+std::string title(const Scene& scene, const SceneRunReport& report) {
+    return scene.name() + ": " + report.spec.planner +
+           (report.spec.kind == ProblemKind::CoverGoal ? " cover-goal" : " find-goal");
+}
+
+/// A configuration of the graph's joints (an OMPL state over activeJoints()) or of all joints, as
+/// all joints.
+Eigen::VectorXd fullConfiguration(const Scene& scene, const Eigen::VectorXd& q) {
+    if (q.size() == scene.dof()) return q;
+    const std::vector<int>& active = scene.activeJoints();
+    if (q.size() != static_cast<Eigen::Index>(active.size()))
+        throw std::logic_error("drawScenePicture: a state of " + std::to_string(q.size()) + " values for an arm of " +
+                               std::to_string(scene.dof()) + " joints");
+    Eigen::VectorXd full = scene.start();
+    for (std::size_t k = 0; k < active.size(); ++k) full[active[k]] = q[static_cast<Eigen::Index>(k)];
+    return full;
+}
+
+/// The arm at @p q seen from above: base, every joint, the tool point.
+viz::TaskPicture::Pose pose(const Scene& scene, const Eigen::VectorXd& q, viz::TaskPicture::Pose::Kind kind) {
+    viz::TaskPicture::Pose p;
+    p.kind = kind;
+    p.points.push_back(scene.chain().base().translation().head<2>());
+    for (const Eigen::Isometry3d& frame : scene.chain().linkFrames(q))
+        p.points.push_back(frame.translation().head<2>());
+    p.points.push_back(scene.toolPoint(q).head<2>());
+    return p;
+}
+
+/// The straight joint-space motion a -> b (the short way round on continuous joints) in steps of
+/// at most kInterpolationStep, b included, a not.
+void interpolate(const Scene& scene, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                 std::vector<Eigen::VectorXd>& out) {
+    Eigen::VectorXd d = b - a;
+    for (int j = 0; j < d.size(); ++j)
+        if (scene.limits()[static_cast<std::size_t>(j)].continuous) d[j] = std::remainder(d[j], kTwoPi);
+    const int steps = std::max(1, static_cast<int>(std::ceil(d.cwiseAbs().maxCoeff() / kInterpolationStep)));
+    for (int k = 1; k <= steps; ++k) out.push_back(a + d * (double(k) / steps));
+}
+
+viz::TaskPicture taskPicture(const Scene& scene, const SceneRunReport& report) {
+    const TaskGrid& grid = scene.taskGrid();
+    viz::TaskPicture p;
+    p.title = title(scene, report);
+    p.origin = grid.origin();
+    p.cellSize = grid.cellSize();
+    p.cols = grid.width();
+    p.rows = grid.height();
+    p.mapped.resize(grid.cellCount());
+    for (std::size_t c = 0; c < grid.cellCount(); ++c) p.mapped[c] = scene.cellMapped(c) ? 1 : 0;
+    p.sectionZ = scene.taskHeight();
+    p.obstacleEdges = outlineAt(scene, p.sectionZ);
+    if (report.spec.kind == ProblemKind::FindGoal && scene.hasGoal()) {
+        if (scene.goal().kind == SceneGoal::Kind::TaskPoint)
+            p.goalCell = scene.goal().cell;
+        else
+            p.goalPoint = scene.toolPoint(scene.goal().joints).head<2>();
+    }
+
+    std::vector<Eigen::VectorXd> states;  // what the arm (or the planner's path) went through
+    if (report.sensorBased) {
+        p.visits.assign(grid.cellCount(), 0);
+        for (VertexId v : report.result.trajectory) {
+            states.push_back(scene.configuration(v));
+            if (const auto c = scene.cell(v)) ++p.visits[*c];
+        }
+        for (const Attempt& a : report.result.attempts)
+            if (!a.ok) p.failed.push_back(scene.toolPoint(scene.configuration(a.to)).head<2>());
+        p.pathLabel = "tool path";
+        p.caption =
+            std::to_string(report.result.moves) + " moves, " + std::to_string(report.result.failedMoves) + " failed, " +
+            std::to_string(report.coveredCells) + " task cells cleaned" +
+            (report.reachableCells ? " of " + std::to_string(*report.reachableCells) + " reachable" : "") +
+            (report.result.reached ? ", goal reached" : "") +
+            (report.result.unreachable && report.spec.kind == ProblemKind::FindGoal ? ", goal proved unreachable" : "");
+    } else {
+        for (const Eigen::VectorXd& q : report.path) {
+            const Eigen::VectorXd full = fullConfiguration(scene, q);
+            if (states.empty()) {
+                states.push_back(full);
+            } else {
+                const Eigen::VectorXd from = states.back();  // a copy: interpolate() grows states
+                interpolate(scene, from, full, states);
+            }
+        }
+        p.pathLabel = report.spec.planner + "'s path";
+        p.caption = report.spec.planner + ": " +
+                    (report.exact         ? "exact solution"
+                     : report.approximate ? "approximate solution"
+                                          : "no solution") +
+                    (report.path.empty() ? std::string()
+                                         : ", " + std::to_string(report.path.size()) + " states, length " +
+                                               formatNumber(report.pathLength, 4) + " in joint space") +
+                    ", " + std::to_string(report.motionChecks) + " motion checks";
+    }
+    for (const Eigen::VectorXd& q : states) p.toolPath.push_back(scene.toolPoint(q).head<2>());
+    if (!states.empty()) {
+        p.poses.push_back(pose(scene, states.front(), viz::TaskPicture::Pose::Kind::Start));
+        for (std::size_t k = 1; k <= kPosesAlong && states.size() > 2; ++k)
+            p.poses.push_back(
+                pose(scene, states[k * (states.size() - 1) / (kPosesAlong + 1)], viz::TaskPicture::Pose::Kind::Along));
+        if (states.size() > 1) p.poses.push_back(pose(scene, states.back(), viz::TaskPicture::Pose::Kind::End));
+    } else {
+        p.poses.push_back(pose(scene, scene.start(), viz::TaskPicture::Pose::Kind::Start));
+    }
+    return p;
+}
+
+}  // namespace
+
+void checkPicturePath(const std::string& path) {
+    try {
+        viz::imageFormatOf(path);
+    } catch (const InputError& e) {
+        throw InputError(std::string("--picture: ") + e.what());
+    }
+}
+
+void drawScenePicture(const Scene& scene, const SceneRunReport& report, const std::string& path) {
+    try {
+        const SheetGraph* sheets = scene.sheetGraph();
+        if (sheets != nullptr && scene.armType() == ArmType::Planar && sheets->arm().dof() == 2 && report.sensorBased) {
+            viz::SheetPictureOptions o;
+            o.title = title(scene, report);
+            if (report.spec.kind == ProblemKind::FindGoal && scene.hasGoal()) o.goalCell = scene.goal().cell;
+            o.outline = outlineAt(scene, 0.0);  // a planar arm lives in z = 0
+            o.collides = [&scene](const Eigen::VectorXd& q) { return !scene.world().stateValid(q); };
+            viz::drawSheetExploration(*sheets, report.result, o, path);
+            return;
+        }
+        viz::drawTaskPicture(taskPicture(scene, report), path);
+    } catch (const InputError& e) {
+        throw InputError(std::string("--picture: ") + e.what());
+    }
+}
+
+}  // namespace sensorplan::cli

@@ -1,0 +1,103 @@
+// --picture on plan and cover: every bundled scene draws, with the sensor-based planners and OMPL's,
+// and a picture never exits 0 without writing nor loses the printed result.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "common/CliRunner.h"
+#include "common/ParallelCases.h"
+
+namespace {
+
+using sensorplan::test::cliScratch;
+using sensorplan::test::readWhole;
+using sensorplan::test::runCli;
+namespace fs = std::filesystem;
+
+/// True for a PNG file (signature, IHDR) of at least 300 x 200 px and 10 kB: a blank picture of that
+/// size compresses to a few kB, every real one here is above 20 kB.
+::testing::AssertionResult isPicture(const fs::path& path) {
+    if (!fs::exists(path)) return ::testing::AssertionFailure() << path << " was not written";
+    const std::string b = readWhole(path);
+    if (b.size() < 24 || b.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0 || b.compare(12, 4, "IHDR") != 0)
+        return ::testing::AssertionFailure() << path << " is not a PNG";
+    const auto be32 = [&](std::size_t at) {
+        return (static_cast<unsigned>(static_cast<unsigned char>(b[at])) << 24) |
+               (static_cast<unsigned>(static_cast<unsigned char>(b[at + 1])) << 16) |
+               (static_cast<unsigned>(static_cast<unsigned char>(b[at + 2])) << 8) |
+               static_cast<unsigned>(static_cast<unsigned char>(b[at + 3]));
+    };
+    if (be32(16) < 300 || be32(20) < 200 || b.size() < 10000)
+        return ::testing::AssertionFailure()
+               << path << ": " << be32(16) << " x " << be32(20) << " px, " << b.size() << " bytes";
+    return ::testing::AssertionSuccess();
+}
+
+std::vector<std::string> bundledSceneNames() {
+    std::vector<std::string> out;
+    for (const auto& e : fs::directory_iterator(SENSORPLAN_DATA_DIR))
+        if (e.path().extension() == ".yaml") out.push_back(e.path().stem().string());
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+// Setup: every bundled scene, planned with OSP and with RRTConnect (0.3 s), and covered with OSP
+// where that takes well under a second (the 4- and 5-joint horns and the 6-DOF cell take seconds).
+// Expect exit 0, the JSON result on stdout and a picture written for each.
+GTEST_TEST(ScenePictures, EveryBundledSceneDrawsWithSensorBasedAndOmplPlanners) {
+    const std::vector<std::string> scenes = bundledSceneNames();
+    ASSERT_GE(scenes.size(), 11u);
+    struct Run {
+        std::string scene, command, planner;
+    };
+    std::vector<Run> runs;
+    for (const std::string& s : scenes) {
+        runs.push_back({s, "plan", "OSP"});
+        runs.push_back({s, "plan", "RRTConnect"});
+        if (s != "horn-4" && s != "horn-5" && s != "workcell-6dof") runs.push_back({s, "cover", "OSP"});
+    }
+    std::atomic<int> drawn{0};
+    sensorplan::testing::forEachCase(runs.size(), [&](std::size_t k) {
+        const Run& r = runs[k];
+        const fs::path png = cliScratch() / (r.scene + "-" + r.command + "-" + r.planner + ".png");
+        std::vector<std::string> args = {r.command, "--scene", r.scene,     "--planner",
+                                         r.planner, "--json",  "--picture", png.string()};
+        if (r.planner == "RRTConnect") args.insert(args.end(), {"--time", "0.3"});
+        const auto run = runCli(args);
+        ASSERT_EQ(run.exitCode, 0) << r.command << " " << r.scene << " " << r.planner << ": " << run.err;
+        EXPECT_TRUE(nlohmann::json::accept(run.out)) << run.out;
+        EXPECT_TRUE(isPicture(png)) << r.command << " " << r.scene << " " << r.planner;
+        ++drawn;
+    });
+    EXPECT_EQ(drawn.load(), static_cast<int>(runs.size()));
+}
+
+// Setup: a picture path with a bad extension, and one in a folder that does not exist. Expect the
+// first refused before anything runs (exit 2, nothing on stdout); the second to print the result
+// first and then exit 2 naming --picture and the path.
+GTEST_TEST(ScenePictures, ABadPicturePathNeverPassesSilentlyNorLosesTheResult) {
+    const auto jpg = runCli({"plan", "--scene", "2link-boxes", "--picture", (cliScratch() / "x.jpg").string()});
+    EXPECT_EQ(jpg.exitCode, 2) << jpg.err;
+    EXPECT_NE(jpg.err.find("--picture"), std::string::npos) << jpg.err;
+    EXPECT_NE(jpg.err.find(".png or .svg"), std::string::npos) << jpg.err;
+    EXPECT_TRUE(jpg.out.empty()) << jpg.out;
+    for (const char* planner : {"OSP", "RRTConnect"}) {
+        const std::string missing = "/nonexistent-dir-sensorplan/run.png";
+        const auto run = runCli(
+            {"plan", "--scene", "3link-boxes", "--planner", planner, "--json", "--time", "0.3", "--picture", missing});
+        EXPECT_EQ(run.exitCode, 2) << planner << ": " << run.err;
+        EXPECT_NE(run.err.find("--picture"), std::string::npos) << run.err;
+        EXPECT_NE(run.err.find(missing), std::string::npos) << run.err;
+        const auto result = nlohmann::json::parse(run.out, nullptr, false);
+        ASSERT_FALSE(result.is_discarded()) << planner << ": the result was lost: " << run.out;
+        EXPECT_EQ(result.at("planner"), planner);
+    }
+}
+
+}  // namespace
