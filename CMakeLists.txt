@@ -53,17 +53,22 @@ target_link_libraries(sensorplan_planners PUBLIC sensorplan_core
 set_target_properties(sensorplan_planners PROPERTIES EXPORT_NAME planners)
 add_library(sensorplan::planners ALIAS sensorplan_planners)
 
-# --- arm (sensorplan::arm): mesh loading (assimp), collision world (FCL), scene files (YAML), and
-# the OMPL side of them: ArmValidityChecker, SceneSetup and the scene runner with its JSON record
-# (nlohmann_json, src/scene), on top of planners.
+# --- arm (sensorplan::arm): mesh loading (assimp), collision world (FCL), scene files (YAML), URDF
+# arms (urdfdom, SRDF through tinyxml2), and the OMPL side of them: ArmValidityChecker, SceneSetup and
+# the scene runner with its JSON record (nlohmann_json, src/scene), on top of planners.
 find_package(yaml-cpp REQUIRED)
 find_package(fcl REQUIRED)
 find_package(assimp REQUIRED)
+find_package(tinyxml2 REQUIRED)
+include(cmake/sensorplanUrdfdom.cmake)
+if(NOT sensorplan_urdfdom_FOUND)
+  message(FATAL_ERROR "urdfdom not found by pkg-config (Debian: apt-get install liburdfdom-dev)")
+endif()
 file(GLOB_RECURSE SENSORPLAN_ARM_SOURCES CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/src/collision/*.cpp ${PROJECT_SOURCE_DIR}/src/scene/*.cpp)
 add_library(sensorplan_arm ${SENSORPLAN_ARM_SOURCES})
 target_link_libraries(sensorplan_arm PUBLIC sensorplan_planners fcl nlohmann_json::nlohmann_json
-  PRIVATE assimp::assimp yaml-cpp)
+  PRIVATE assimp::assimp yaml-cpp tinyxml2::tinyxml2 sensorplan::urdfdom)
 set_target_properties(sensorplan_arm PROPERTIES EXPORT_NAME arm)
 add_library(sensorplan::arm ALIAS sensorplan_arm)
 
@@ -122,7 +127,7 @@ configure_package_config_file(cmake/sensorplanConfig.cmake.in ${CMAKE_BINARY_DIR
   INSTALL_DESTINATION ${SENSORPLAN_CMAKE_DIR})
 write_basic_package_version_file(${CMAKE_BINARY_DIR}/sensorplanConfigVersion.cmake COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_BINARY_DIR}/sensorplanConfig.cmake ${CMAKE_BINARY_DIR}/sensorplanConfigVersion.cmake
-  DESTINATION ${SENSORPLAN_CMAKE_DIR})
+  cmake/sensorplanUrdfdom.cmake DESTINATION ${SENSORPLAN_CMAKE_DIR})
 
 option(SENSORPLAN_BUILD_EXAMPLES "Build the example programs" ON)
 if(SENSORPLAN_BUILD_EXAMPLES)
