@@ -220,6 +220,7 @@ void Scene::Impl::buildWorld(const SceneSpec& spec) {
     world = std::make_shared<CollisionWorld>();
     ArmCollisionModel model = armModel(spec);
     addLinkShapes(spec, model);
+    for (const auto& [a, b] : spec.allowedPairs) model.allowCollision(a, b);
     world->setArm(std::move(model));
     world->setSelfCollision(spec.selfCollision);
     addObstacles(spec);
@@ -240,7 +241,13 @@ ArmCollisionModel Scene::Impl::armModel(const SceneSpec& spec) const {
             fk = [arm = *chain](const Eigen::VectorXd& q) { return arm.linkFrames(q); };
             break;
     }
-    ArmCollisionModel model(dof, dof, fk);
+    if (spec.fixedBaseLink)  // link 0 does not move
+        fk = [chainFk = std::move(fk), base = spec.base](const Eigen::VectorXd& q) {
+            LinkFrames frames = chainFk(q);
+            frames.insert(frames.begin(), base);
+            return frames;
+        };
+    ArmCollisionModel model(dof, spec.fixedBaseLink ? dof + 1 : dof, fk);
     std::vector<bool> wrap(dof, false);
     for (std::size_t i = 0; i < dof; ++i)
         wrap[i] = spec.links[i].limits.continuous && spec.links[i].type == JointType::Revolute;
@@ -291,22 +298,29 @@ void addLinkShape(std::size_t link, const ShapeSpec& s, const std::string& shape
 
 void Scene::Impl::addLinkShapes(const SceneSpec& spec, ArmCollisionModel& model) const {
     std::size_t shapes = 0;
-    for (std::size_t i = 0; i < spec.links.size(); ++i) {
-        const LinkSpec& l = spec.links[i];
-        for (std::size_t k = 0; k < l.geometry.size(); ++k) {
-            const ShapeSpec& s = l.geometry[k];
+    // The shapes of spec.links[specLink] (or of the URDF base link) on the model's link modelLink.
+    auto add = [&](std::size_t modelLink, std::size_t specLink, const std::vector<ShapeSpec>& geometry,
+                   const std::string& linkName) {
+        for (std::size_t k = 0; k < geometry.size(); ++k) {
+            const ShapeSpec& s = geometry[k];
             const std::string shapeName =
-                !s.name.empty() ? s.name : (l.geometry.size() == 1 ? l.name : l.name + "#" + std::to_string(k + 1));
+                !s.name.empty() ? s.name : (geometry.size() == 1 ? linkName : linkName + "#" + std::to_string(k + 1));
             std::pair<Eigen::Vector3d, Eigen::Vector3d> ends(s.from, s.to);
-            if (s.kind == ShapeSpec::Kind::Capsule) ends = capsuleEnds(spec, i, s);
+            if (s.kind == ShapeSpec::Kind::Capsule) ends = capsuleEnds(spec, specLink, s);
             try {
-                addLinkShape(i, s, shapeName, ends, model, world->meshCache());
+                addLinkShape(modelLink, s, shapeName, ends, model, world->meshCache());
             } catch (const InputError& e) {
                 (s.kind == ShapeSpec::Kind::Mesh ? s.fileWhere : s.where).fail(e.what());
             }
             ++shapes;
         }
-    }
+    };
+    const std::size_t first = spec.fixedBaseLink ? 1 : 0;
+    if (spec.fixedBaseLink) add(0, 0, spec.baseGeometry, spec.baseLinkName);  // a URDF has no capsules
+    for (std::size_t i = 0; i < spec.links.size(); ++i) add(i + first, i, spec.links[i].geometry, spec.links[i].name);
+    if (shapes == 0 && !spec.urdfPath.empty())
+        spec.armWhere.fail("no link on the chain in " + spec.urdfPath +
+                           " has a <collision>, so nothing of the arm can touch anything");
     if (shapes == 0)
         spec.armWhere.fail(
             "no link has a geometry, so nothing of the arm can touch anything; give at least one "

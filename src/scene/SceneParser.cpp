@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "SceneSpec.h"
+#include "UrdfArm.h"
 #include "sensorplan/core/Error.h"
 #include "sensorplan/core/Text.h"
 
@@ -145,13 +146,21 @@ void parseArm(const Field& arm, SceneSpec& spec, const std::filesystem::path& fo
     } else if (type == "serial") {
         spec.arm = ArmType::Serial;
         arm.expectMap({"type", "base", "joints", "tool", "self_collision"});
+    } else if (type == "urdf") {
+        spec.arm = ArmType::Serial;  // a serial chain from then on, read from the file
+        arm.expectMap(
+            {"type", "urdf", "base_link", "tip_link", "srdf", "disabled_collisions", "base", "self_collision"});
     } else {
-        typeField.fail("unknown arm type \"" + type + "\"; expected planar, scara or serial");
+        typeField.fail("unknown arm type \"" + type + "\"; expected planar, scara, serial or urdf");
     }
     const Field base = arm.child("base");
     spec.baseWhere = base.defined() ? base.where() : arm.where();
     if (base.defined()) spec.base = parsePoseMap(base);
     if (arm.has("self_collision")) spec.selfCollision = arm.child("self_collision").boolean();
+    if (type == "urdf") {
+        parseUrdfArm(arm, folder, spec);
+        return;
+    }
 
     if (spec.arm == ArmType::Serial) {
         if (arm.has("tool")) spec.tool = parsePoseMap(arm.child("tool"));

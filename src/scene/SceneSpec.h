@@ -4,6 +4,7 @@
 /// does not load, a start in collision, a goal out of reach) still name the file, line and field.
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -60,6 +61,15 @@ struct SceneSpec {
     Where baseWhere;
     Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();
     bool selfCollision = false;
+
+    /// URDF arms (UrdfArm.h): the file, and a collision link that does not move, the base link with
+    /// the links fixed to it, posed at @c base; the collision model's link 0, links[i] its link i + 1.
+    std::string urdfPath;
+    bool fixedBaseLink = false;
+    std::string baseLinkName;
+    std::vector<ShapeSpec> baseGeometry;
+    /// Collision-model link pairs never tested for self-collision (SRDF, disabled_collisions).
+    std::vector<std::pair<std::size_t, std::size_t>> allowedPairs;
 
     std::vector<ShapeSpec> obstacles;
 

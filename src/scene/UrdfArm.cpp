@@ -1,0 +1,444 @@
+/// @file URDF (urdfdom) and SRDF (tinyxml2) -> the LinkSpecs of a serial arm; see UrdfArm.h and the
+/// "URDF arms" section of environments/README.md.
+#include "UrdfArm.h"
+
+#include <console_bridge/console.h>
+#include <tinyxml2.h>
+#include <urdf_model/model.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <sstream>
+
+#include "sensorplan/core/Error.h"
+#include "sensorplan/core/Text.h"
+
+namespace sensorplan::scene_detail {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string inQuotes(const std::string& s) {
+    return "\"" + s + "\"";
+}
+
+/// A place in a URDF or SRDF file: "FILE:LINE: WHAT: ".
+Where inFile(const std::string& file, int line, const std::string& what) {
+    Where w;
+    w.file = file;
+    w.line = line;
+    w.field = what;
+    return w;
+}
+
+fs::path resolved(const fs::path& folder, const std::string& written) {
+    const fs::path p(written);
+    return (p.is_absolute() ? p : folder / p).lexically_normal();
+}
+
+/// An XML file read with tinyxml2, which knows the line of every element (for messages).
+struct XmlFile {
+    std::string path;
+    std::string text;
+    tinyxml2::XMLDocument doc;
+    const tinyxml2::XMLElement* root = nullptr;
+};
+
+/// Reads @p path (a @p kind file, named by the scene field @p from) and checks that its root is <robot>.
+void readXml(const std::string& path, const std::string& kind, const Field& from, XmlFile& out) {
+    out.path = path;
+    std::ifstream in(path, std::ios::binary);
+    if (!in || fs::is_directory(path)) from.fail("cannot open the " + kind + " file " + path);
+    std::ostringstream text;
+    text << in.rdbuf();
+    out.text = text.str();
+    if (out.doc.Parse(out.text.c_str(), out.text.size()) != tinyxml2::XML_SUCCESS)
+        inFile(path, out.doc.ErrorLineNum(), "").fail("malformed XML: " + std::string(out.doc.ErrorStr()));
+    out.root = out.doc.RootElement();
+    if (out.root == nullptr || std::string(out.root->Name()) != "robot")
+        inFile(path, out.root ? out.root->GetLineNum() : 0, "")
+            .fail("the root element is <" + std::string(out.root ? out.root->Name() : "") + ">, expected <robot>");
+}
+
+std::string attribute(const tinyxml2::XMLElement* e, const char* name) {
+    const char* v = e->Attribute(name);
+    return v ? v : "";
+}
+
+/// Where each <link> and <joint> of a URDF sits, and the joints' <limit> elements.
+struct UrdfLines {
+    std::map<std::string, int> link, joint;
+    std::map<std::string, std::vector<int>> collision;  ///< per link, one per <collision>
+    std::map<std::string, const tinyxml2::XMLElement*> limit;
+};
+
+UrdfLines scanUrdf(const XmlFile& urdf) {
+    UrdfLines lines;
+    for (const tinyxml2::XMLElement* e = urdf.root->FirstChildElement("link"); e; e = e->NextSiblingElement("link")) {
+        const std::string name = attribute(e, "name");
+        lines.link[name] = e->GetLineNum();
+        for (const tinyxml2::XMLElement* c = e->FirstChildElement("collision"); c;
+             c = c->NextSiblingElement("collision"))
+            lines.collision[name].push_back(c->GetLineNum());
+    }
+    for (const tinyxml2::XMLElement* e = urdf.root->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
+        const std::string name = attribute(e, "name"), type = attribute(e, "type");
+        lines.joint[name] = e->GetLineNum();
+        const tinyxml2::XMLElement* limit = e->FirstChildElement("limit");
+        lines.limit[name] = limit;
+        // urdfdom refuses these without saying which file; say it here, with the line.
+        if ((type == "revolute" || type == "prismatic") && limit == nullptr)
+            inFile(urdf.path, e->GetLineNum(), "joint " + inQuotes(name))
+                .fail("a " + type + " joint needs <limit lower=\"...\" upper=\"...\"/> (no <limit> given)");
+    }
+    return lines;
+}
+
+/// Collects urdfdom's complaints (console_bridge) instead of printing them.
+class MessageCapture : public console_bridge::OutputHandler {
+  public:
+    void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+        if (level < console_bridge::CONSOLE_BRIDGE_LOG_WARN) return;
+        if (!messages.empty()) messages += "; ";
+        messages += text;
+    }
+    std::string messages;
+};
+
+urdf::ModelInterfaceSharedPtr parseWithUrdfdom(const XmlFile& urdf) {
+    // console_bridge's handler is global: one URDF at a time.
+    static std::mutex mutex;
+    const std::lock_guard<std::mutex> lock(mutex);
+    MessageCapture capture;
+    console_bridge::useOutputHandler(&capture);
+    urdf::ModelInterfaceSharedPtr model;
+    try {
+        model = urdf::parseURDF(urdf.text);
+    } catch (const std::exception& e) {
+        capture.messages += (capture.messages.empty() ? "" : "; ") + std::string(e.what());
+    }
+    console_bridge::restorePreviousOutputHandler();
+    if (!model)
+        inFile(urdf.path, 0, "")
+            .fail("urdfdom cannot read the model: " +
+                  (capture.messages.empty() ? std::string("no reason given") : capture.messages));
+    return model;
+}
+
+Eigen::Isometry3d toIsometry(const urdf::Pose& p) {
+    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+    t.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).toRotationMatrix();
+    t.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+    return t;
+}
+
+Eigen::Vector3d toVector(const urdf::Vector3& v) {
+    return Eigen::Vector3d(v.x, v.y, v.z);
+}
+
+std::vector<std::string> packagePath() {
+    std::vector<std::string> out;
+    const char* env = std::getenv("SENSORPLAN_PACKAGE_PATH");
+    std::string rest = env ? env : "";
+    while (!rest.empty()) {
+        const std::size_t colon = rest.find(':');
+        const std::string entry = rest.substr(0, colon);
+        if (!entry.empty()) out.push_back(entry);
+        rest = colon == std::string::npos ? "" : rest.substr(colon + 1);
+    }
+    return out;
+}
+
+/// Everything a mesh file name needs to become a path.
+struct MeshFolders {
+    fs::path urdf;   ///< the URDF file's folder
+    fs::path scene;  ///< the scene file's folder
+};
+
+/// The folder of package @p name: NAME/ inside a SENSORPLAN_PACKAGE_PATH entry, the scene's folder or
+/// the URDF's folder (in that order), or such an entry or an ancestor of the URDF's folder that is
+/// itself named NAME.
+fs::path findPackage(const std::string& name, const std::string& uri, const MeshFolders& folders, const Where& w) {
+    std::vector<fs::path> search;
+    for (const std::string& entry : packagePath()) search.emplace_back(entry);
+    search.push_back(folders.scene);
+    search.push_back(folders.urdf);
+    for (const fs::path& f : search) {
+        if (fs::is_directory(f / name)) return f / name;
+        if (f.lexically_normal().filename() == name && fs::is_directory(f)) return f;
+    }
+    for (fs::path f = fs::absolute(folders.urdf).lexically_normal(); f.has_relative_path(); f = f.parent_path())
+        if (f.filename() == name) return f;
+    std::string searched;
+    for (const fs::path& f : search) searched += (searched.empty() ? "" : ", ") + f.string();
+    w.fail("unknown package " + inQuotes(name) + " in " + inQuotes(uri) + ": no folder " + name +
+           "/ in SENSORPLAN_PACKAGE_PATH, the scene's or the URDF's folder (searched " + searched +
+           "), and no folder above the URDF is named " + name);
+}
+
+/// The path of the mesh @p uri: a file name (relative to the URDF's folder), file://PATH or
+/// package://NAME/REST. @throws InputError at @p w when the package or the file is not found.
+std::string meshPath(const std::string& uri, const MeshFolders& folders, const Where& w) {
+    static const std::string kPackage = "package://", kFile = "file://";
+    fs::path path;
+    if (uri.rfind(kPackage, 0) == 0) {
+        const std::string rest = uri.substr(kPackage.size());
+        const std::size_t slash = rest.find('/');
+        if (slash == 0 || slash == std::string::npos || slash + 1 == rest.size())
+            w.fail("malformed mesh URI " + inQuotes(uri) + " (expected package://NAME/PATH)");
+        path = findPackage(rest.substr(0, slash), uri, folders, w) / rest.substr(slash + 1);
+    } else if (uri.rfind(kFile, 0) == 0) {
+        path = resolved(folders.urdf, uri.substr(kFile.size()));
+    } else if (uri.find("://") != std::string::npos) {
+        w.fail("unsupported mesh URI " + inQuotes(uri) + " (use a file name, file:// or package://)");
+    } else {
+        path = resolved(folders.urdf, uri);
+    }
+    path = path.lexically_normal();
+    if (!fs::is_regular_file(path))
+        w.fail("mesh file " + inQuotes(uri) + " not found (looked for " + path.string() + ")");
+    return path.string();
+}
+
+/// The chain walk of parseUrdfArm: the links, tool and geometry of spec, and the collision-model
+/// link every URDF link on the chain belongs to.
+class ChainBuilder {
+  public:
+    ChainBuilder(const XmlFile& urdf, const UrdfLines& lines, const MeshFolders& folders, SceneSpec& spec)
+        : urdf_(urdf), lines_(lines), folders_(folders), spec_(spec) {}
+
+    void walk(const urdf::ModelInterface& model, const urdf::Link& base,
+              const std::vector<urdf::JointConstSharedPtr>& joints) {
+        modelLink_[base.name] = 0;
+        addCollisions(base, spec_.baseGeometry);
+        for (const urdf::JointConstSharedPtr& j : joints) {
+            const urdf::Link& child = *model.getLink(j->child_link_name);
+            const Eigen::Isometry3d origin = pending_ * toIsometry(j->parent_to_joint_origin_transform);
+            if (j->type == urdf::Joint::FIXED) {
+                pending_ = origin;
+            } else {
+                spec_.links.push_back(movingLink(*j, child, origin));
+                pending_ = Eigen::Isometry3d::Identity();
+            }
+            modelLink_[child.name] = spec_.links.size();
+            addCollisions(child, spec_.links.empty() ? spec_.baseGeometry : spec_.links.back().geometry);
+        }
+        spec_.tool = pending_;
+    }
+
+    /// The collision-model link of URDF link @p name; none for links off the chain.
+    std::optional<std::size_t> modelLink(const std::string& name) const {
+        const auto it = modelLink_.find(name);
+        if (it == modelLink_.end()) return std::nullopt;
+        return it->second;
+    }
+
+  private:
+    Where jointWhere(const std::string& name) const {
+        const auto it = lines_.joint.find(name);
+        return inFile(urdf_.path, it == lines_.joint.end() ? 0 : it->second, "joint " + inQuotes(name));
+    }
+
+    /// lower and upper of the joint's <limit>, as written (urdfdom reads a missing one as 0).
+    JointLimits boundedLimits(const urdf::Joint& j, const Where& w) const {
+        const auto it = lines_.limit.find(j.name);
+        const tinyxml2::XMLElement* limit = it == lines_.limit.end() ? nullptr : it->second;
+        for (const char* key : {"lower", "upper"})
+            if (limit == nullptr || limit->Attribute(key) == nullptr)
+                w.fail(std::string("<limit> has no ") + key + " (a revolute or prismatic joint needs both lower and " +
+                       "upper; use type=\"continuous\" for a joint without stops)");
+        if (!(j.limits->lower < j.limits->upper))
+            w.fail("<limit> lower " + formatNumber(j.limits->lower) + " must be below upper " +
+                   formatNumber(j.limits->upper));
+        return JointLimits::bounded(j.limits->lower, j.limits->upper);
+    }
+
+    LinkSpec movingLink(const urdf::Joint& j, const urdf::Link& child, const Eigen::Isometry3d& origin) const {
+        const Where w = jointWhere(j.name);
+        LinkSpec l;
+        l.where = w;
+        l.name = child.name;
+        l.jointName = j.name;
+        l.origin = origin;
+        switch (j.type) {
+            case urdf::Joint::REVOLUTE:
+                l.limits = boundedLimits(j, w);
+                break;
+            case urdf::Joint::CONTINUOUS:
+                l.limits = JointLimits::unlimited();
+                break;
+            case urdf::Joint::PRISMATIC:
+                l.type = JointType::Prismatic;
+                l.limits = boundedLimits(j, w);
+                break;
+            default: {
+                static const std::map<int, std::string> kNames = {{urdf::Joint::FLOATING, "floating"},
+                                                                  {urdf::Joint::PLANAR, "planar"}};
+                const auto it = kNames.find(j.type);
+                w.fail("type " + (it == kNames.end() ? std::string("unknown") : it->second) +
+                       " is not supported on the chain (only revolute, continuous, prismatic and fixed joints)");
+            }
+        }
+        if (j.mimic)
+            w.fail("mimics joint " + inQuotes(j.mimic->joint_name) +
+                   "; mimic joints are not supported on the chain (every moving joint is a joint of the arm)");
+        l.axis = toVector(j.axis);
+        if (!(l.axis.norm() > 1e-9)) w.fail("the axis has zero length");
+        return l;
+    }
+
+    /// The <collision> shapes of @p link, posed by pending_ (the link's pose in its moving link's frame).
+    void addCollisions(const urdf::Link& link, std::vector<ShapeSpec>& out) const {
+        const auto lineIt = lines_.collision.find(link.name);
+        const std::size_t n = link.collision_array.size();
+        for (std::size_t k = 0; k < n; ++k) {
+            const urdf::Collision& c = *link.collision_array[k];
+            if (!c.geometry) continue;
+            const int line = lineIt != lines_.collision.end() && k < lineIt->second.size() ? lineIt->second[k] : 0;
+            ShapeSpec s;
+            s.where = inFile(urdf_.path, line,
+                             "link " + inQuotes(link.name) + (n > 1 ? " <collision> " + std::to_string(k + 1) : ""));
+            s.name = !c.name.empty() ? c.name : (n > 1 ? link.name + "#" + std::to_string(k + 1) : link.name);
+            s.pose = pending_ * toIsometry(c.origin);
+            switch (c.geometry->type) {
+                case urdf::Geometry::SPHERE:
+                    s.kind = ShapeSpec::Kind::Sphere;
+                    s.radius = static_cast<const urdf::Sphere&>(*c.geometry).radius;
+                    break;
+                case urdf::Geometry::BOX:
+                    s.kind = ShapeSpec::Kind::Box;
+                    s.size = toVector(static_cast<const urdf::Box&>(*c.geometry).dim);
+                    break;
+                case urdf::Geometry::CYLINDER: {
+                    const auto& cyl = static_cast<const urdf::Cylinder&>(*c.geometry);
+                    s.kind = ShapeSpec::Kind::Cylinder;
+                    s.radius = cyl.radius;
+                    s.length = cyl.length;
+                    break;
+                }
+                case urdf::Geometry::MESH: {
+                    const auto& mesh = static_cast<const urdf::Mesh&>(*c.geometry);
+                    s.kind = ShapeSpec::Kind::Mesh;
+                    s.file = meshPath(mesh.filename, folders_, s.where);
+                    s.fileWhere = s.where;
+                    s.scale = toVector(mesh.scale);
+                    break;
+                }
+            }
+            out.push_back(std::move(s));
+        }
+    }
+
+    const XmlFile& urdf_;
+    const UrdfLines& lines_;
+    const MeshFolders& folders_;
+    SceneSpec& spec_;
+    Eigen::Isometry3d pending_ = Eigen::Isometry3d::Identity();  ///< current link in its moving link's frame
+    std::map<std::string, std::size_t> modelLink_;
+};
+
+std::string linkNames(const urdf::ModelInterface& model) {
+    std::vector<urdf::LinkSharedPtr> links;
+    model.getLinks(links);
+    std::vector<std::string> names;
+    for (const urdf::LinkSharedPtr& l : links) names.push_back(l->name);
+    std::sort(names.begin(), names.end());
+    std::string out;
+    for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+    return out;
+}
+
+const urdf::Link& requireLink(const urdf::ModelInterface& model, const Field& f, const std::string& file) {
+    const std::string name = f.text();
+    const urdf::LinkConstSharedPtr link = model.getLink(name);
+    if (!link) f.fail("no link " + inQuotes(name) + " in " + file + " (its links: " + linkNames(model) + ")");
+    return *link;
+}
+
+/// The joints from @p base down to @p tip, base first.
+std::vector<urdf::JointConstSharedPtr> chainJoints(const urdf::ModelInterface& model, const urdf::Link& base,
+                                                   const urdf::Link& tip, const Field& tipField,
+                                                   const std::string& file) {
+    std::vector<urdf::JointConstSharedPtr> joints;
+    std::string ancestors;
+    for (const urdf::Link* l = &tip; l->name != base.name;) {
+        const urdf::JointConstSharedPtr j = l->parent_joint;
+        if (!j)
+            tipField.fail("no chain from base_link " + inQuotes(base.name) + " down to tip_link " + inQuotes(tip.name) +
+                          " in " + file + ": " + base.name + " is not among the tip's ancestors (" +
+                          (ancestors.empty() ? std::string("none") : ancestors) + ")");
+        joints.push_back(j);
+        l = model.getLink(j->parent_link_name).get();
+        ancestors += (ancestors.empty() ? "" : ", ") + l->name;
+    }
+    std::reverse(joints.begin(), joints.end());
+    return joints;
+}
+
+/// Exempts URDF links @p a and @p b from self-collision. @p w places the pair for messages.
+void disablePair(const std::string& a, const std::string& b, const urdf::ModelInterface& model,
+                 const ChainBuilder& chain, const std::string& urdfFile, const Where& w, SceneSpec& spec) {
+    for (const std::string& name : {a, b})
+        if (!model.getLink(name)) w.fail("no link " + inQuotes(name) + " in " + urdfFile);
+    const std::optional<std::size_t> i = chain.modelLink(a), j = chain.modelLink(b);
+    if (!i || !j || *i == *j) return;  // off the chain (no geometry here), or one rigid body
+    spec.allowedPairs.emplace_back(std::min(*i, *j), std::max(*i, *j));
+}
+
+void readSrdf(const Field& f, const fs::path& folder, const urdf::ModelInterface& model, const ChainBuilder& chain,
+              const std::string& urdfFile, SceneSpec& spec) {
+    XmlFile srdf;
+    readXml(resolved(folder, f.text()).string(), "SRDF", f, srdf);
+    for (const tinyxml2::XMLElement* e = srdf.root->FirstChildElement("disable_collisions"); e;
+         e = e->NextSiblingElement("disable_collisions")) {
+        const Where w = inFile(srdf.path, e->GetLineNum(), "<disable_collisions>");
+        if (!e->Attribute("link1") || !e->Attribute("link2")) w.fail("needs both link1 and link2");
+        disablePair(attribute(e, "link1"), attribute(e, "link2"), model, chain, urdfFile, w, spec);
+    }
+}
+
+}  // namespace
+
+void parseUrdfArm(const Field& arm, const fs::path& folder, SceneSpec& spec) {
+    const Field file = arm.require("urdf");
+    XmlFile urdf;
+    readXml(resolved(folder, file.text()).string(), "URDF", file, urdf);
+    spec.urdfPath = urdf.path;
+    const UrdfLines lines = scanUrdf(urdf);
+    const urdf::ModelInterfaceSharedPtr model = parseWithUrdfdom(urdf);
+
+    const Field baseField = arm.require("base_link"), tipField = arm.require("tip_link");
+    const urdf::Link& base = requireLink(*model, baseField, urdf.path);
+    const urdf::Link& tip = requireLink(*model, tipField, urdf.path);
+    const std::vector<urdf::JointConstSharedPtr> joints = chainJoints(*model, base, tip, tipField, urdf.path);
+
+    MeshFolders folders;
+    folders.urdf = fs::path(urdf.path).parent_path();
+    folders.scene = folder;
+    ChainBuilder chain(urdf, lines, folders, spec);
+    chain.walk(*model, base, joints);
+    if (spec.links.empty())
+        tipField.fail("the chain from " + base.name + " to " + tip.name + " in " + urdf.path +
+                      " has no revolute, continuous or prismatic joint: nothing moves");
+    spec.fixedBaseLink = true;
+    spec.baseLinkName = base.name;
+
+    if (arm.has("srdf")) readSrdf(arm.child("srdf"), folder, *model, chain, urdf.path, spec);
+    const Field disabled = arm.child("disabled_collisions");
+    if (disabled.defined()) {
+        const std::size_t n = disabled.expectSequence();
+        for (std::size_t i = 0; i < n; ++i) {
+            const Field pair = disabled.at(i);
+            pair.expectSequence(2);
+            disablePair(pair.at(0).text(), pair.at(1).text(), *model, chain, urdf.path, pair.where(), spec);
+        }
+    }
+}
+
+}  // namespace sensorplan::scene_detail
