@@ -77,11 +77,12 @@ endfunction()
 # examples/downstream: everything (sensorplan::sensorplan), example (a) built against the package.
 sensorplan_downstream_test(downstream_package PROJECT examples/downstream RUN downstream)
 # examples/downstream_planners: only sensorplan::planners, on a machine that (as far as
-# find_package can tell) has no FCL, assimp or yaml-cpp; the program must not link them.
+# find_package can tell) has no FCL, assimp or yaml-cpp; the program must not link them, nor the
+# URDF parser (urdfdom, tinyxml2).
 sensorplan_downstream_test(downstream_planners PROJECT examples/downstream_planners RUN box_world
   CONFIGURE_ARGS -DCMAKE_DISABLE_FIND_PACKAGE_fcl=ON -DCMAKE_DISABLE_FIND_PACKAGE_assimp=ON
                  -DCMAKE_DISABLE_FIND_PACKAGE_yaml-cpp=ON -DSENSORPLAN_EXPECT_NO_ARM=ON
-  NOT_LINKED fcl assimp yaml-cpp)
+  NOT_LINKED fcl assimp yaml-cpp urdfdom tinyxml)
 # examples/ompl_user: what an outside OMPL user writes (OMPL's KinematicChain and Point2D demos with
 # OSP/PDFS added, every kind of space with path and PlannerData checks), on sensorplan::planners only.
 # The chain runs with a 0.25 s limit at 7 and 10 links instead of run_all.sh's 1 s: this test checks

@@ -332,6 +332,20 @@ TEST_F(UrdfScenes, PackageNextToTheSceneAndFileUrisAreFound) {
     EXPECT_NO_THROW(Scene::load(sceneFor(urdf, "", "link1", "[0]")));
 }
 
+TEST_F(UrdfScenes, PackageAboveTheUrdfIsFound) {
+    // NAME/urdf/robot.urdf with its meshes in NAME/meshes, the scene elsewhere, no package path.
+    const PackagePath none("");
+    const fs::path package = scratch_->path() / "sp_test_pkg";
+    fs::copy(kUrdfData / "packages" / "sp_test_pkg", package, fs::copy_options::recursive);
+    fs::create_directory(package / "urdf");
+    fs::copy_file(kUrdfData / "pkg_arm.urdf", package / "urdf" / "pkg_arm.urdf");
+    const std::string scene = sceneFor(package / "urdf" / "pkg_arm.urdf", "", "link1", "[0]");
+    const fs::path elsewhere = scratch_->path() / "scenes";
+    fs::create_directory(elsewhere);
+    fs::rename(scene, elsewhere / "scene.yaml");
+    EXPECT_NO_THROW(Scene::load((elsewhere / "scene.yaml").string()));
+}
+
 // ---- bad URDFs: one test each
 
 TEST_F(UrdfScenes, MissingUrdfFile) {
