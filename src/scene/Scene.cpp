@@ -93,6 +93,7 @@ struct Scene::Impl {
 
     Eigen::VectorXd start;
     VertexId startVertex = kNoVertex;
+    std::optional<std::string> startProblem;  // SceneLoadOptions::requireFreeStart false only
     SceneGoal goal;
     std::vector<VertexId> goalVertices;
 
@@ -156,7 +157,7 @@ struct Scene::Impl {
     void buildGraph(const SceneSpec& spec);
     void buildSheets(const SceneSpec& spec);
     void buildLattice(const SceneSpec& spec);
-    void buildStart(const SceneSpec& spec);
+    void buildStart(const SceneSpec& spec, const SceneLoadOptions& options);
     void buildGoal(const SceneSpec& spec);
     /// Where @p q's straight motion to @p target first touches something, for messages.
     std::optional<Contact> firstContact(const Eigen::VectorXd& from, const Eigen::VectorXd& to) const;
@@ -449,7 +450,18 @@ std::optional<Contact> Scene::Impl::firstContact(const Eigen::VectorXd& from, co
     return std::nullopt;
 }
 
-void Scene::Impl::buildStart(const SceneSpec& spec) {
+void Scene::Impl::buildStart(const SceneSpec& spec, const SceneLoadOptions& options) {
+    // A start that collides is an InputError, or (options.requireFreeStart false) the first such
+    // message kept in startProblem; the limits are checked either way.
+    auto unusable = [&](const std::string& problem) {
+        if (options.requireFreeStart) spec.startWhere.fail(problem);
+        if (startProblem) return;
+        try {
+            spec.startWhere.fail(problem);
+        } catch (const InputError& e) {
+            startProblem = e.what();
+        }
+    };
     start = spec.start;
     for (Eigen::Index i = 0; i < start.size(); ++i) {
         const JointLimits& l = limits[static_cast<std::size_t>(i)];
@@ -461,22 +473,21 @@ void Scene::Impl::buildStart(const SceneSpec& spec) {
         }
     }
     if (auto c = world->contact(start))
-        spec.startWhere.fail("the start " + jointsText(start) + " is in collision: " + contactText(*c));
+        unusable("the start " + jointsText(start) + " is in collision: " + contactText(*c));
     if (armType == ArmType::Scara && graphType == SceneGraphType::Sheets) {
         const Eigen::Vector3d p = toolPoint(start);
         if (std::abs(p.z() - planeZ) > heightTolerance)
-            spec.startWhere.fail("the tool is at z = " + formatNumber(p.z()) +
-                                 ", outside the task plane band z = " + formatNumber(planeZ) + " +- " +
-                                 formatNumber(heightTolerance) + " (on sheets the quill stays at its start height)");
+            unusable("the tool is at z = " + formatNumber(p.z()) +
+                     ", outside the task plane band z = " + formatNumber(planeZ) + " +- " +
+                     formatNumber(heightTolerance) + " (on sheets the quill stays at its start height)");
     }
     startVertex = nearestVertex(start);
     const Eigen::VectorXd snapped = configuration(startVertex);
     if (!world->motionValid(start, snapped, resolution)) {
         const std::optional<Contact> c = firstContact(start, snapped);
-        spec.startWhere.fail("the straight motion from the start " + jointsText(start) +
-                             " to the nearest graph vertex " + graph().describe(startVertex) + " " +
-                             jointsText(snapped) + " collides" + (c ? ": " + contactText(*c) : std::string()) +
-                             "; move the start onto a free graph vertex");
+        unusable("the straight motion from the start " + jointsText(start) + " to the nearest graph vertex " +
+                 graph().describe(startVertex) + " " + jointsText(snapped) + " collides" +
+                 (c ? ": " + contactText(*c) : std::string()) + "; move the start onto a free graph vertex");
     }
 }
 
@@ -529,16 +540,16 @@ Scene::Scene(Scene&&) noexcept = default;
 Scene& Scene::operator=(Scene&&) noexcept = default;
 Scene::~Scene() = default;
 
-Scene Scene::load(const std::string& path) {
+Scene Scene::load(const std::string& path, const SceneLoadOptions& options) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path + ": cannot open the scene file");
     std::ostringstream text;
     text << in.rdbuf();
     if (in.bad()) throw InputError(path + ": cannot read the scene file");
-    return fromYaml(text.str(), path);
+    return fromYaml(text.str(), path, options);
 }
 
-Scene Scene::fromYaml(const std::string& text, const std::string& path) {
+Scene Scene::fromYaml(const std::string& text, const std::string& path, const SceneLoadOptions& options) {
     const SceneSpec spec = scene_detail::parseScene(text, path);
     auto impl = std::make_unique<Impl>();
     impl->path = spec.path;
@@ -549,7 +560,7 @@ Scene Scene::fromYaml(const std::string& text, const std::string& path) {
     impl->buildGrid(spec);
     impl->start = spec.start;  // configuration() fills held joints from it while the graph is built
     impl->buildGraph(spec);
-    impl->buildStart(spec);
+    impl->buildStart(spec, options);
     impl->buildGoal(spec);
     impl->world->resetCounters();
     return Scene(std::move(impl));
@@ -638,6 +649,9 @@ const Eigen::VectorXd& Scene::start() const {
 }
 VertexId Scene::startVertex() const {
     return impl_->startVertex;
+}
+const std::optional<std::string>& Scene::startProblem() const {
+    return impl_->startProblem;
 }
 const SceneGoal& Scene::goal() const {
     return impl_->goal;

@@ -52,6 +52,15 @@ struct SceneGoal {
     Eigen::VectorXd joints;                           ///< Joints: as written, rad / m
 };
 
+/// How Scene::load() treats the start.
+struct SceneLoadOptions {
+    /// true (default): a start in collision, whose straight motion to its nearest graph vertex
+    /// collides, or (SCARA on sheets) whose tool is outside the task plane band is an InputError.
+    /// false: the scene loads anyway and Scene::startProblem() holds that message; such a scene
+    /// can be inspected (`sensorplan scene check`) but must not be searched from its start.
+    bool requireFreeStart = true;
+};
+
 /// A loaded and validated scene (thesis ch. 4.5's problem set-up).
 ///
 /// Holds the arm's kinematics, the CollisionWorld (obstacles plus the arm's link shapes), the search
@@ -78,9 +87,9 @@ class Scene {
 
     /// Reads and validates a scene file; meshes are found relative to its folder.
     /// @throws InputError (file, line, field, value) for every mistake in the file or its meshes.
-    static Scene load(const std::string& path);
+    static Scene load(const std::string& path, const SceneLoadOptions& options = {});
     /// The same from text; @p path names it in messages and anchors relative mesh files.
-    static Scene fromYaml(const std::string& text, const std::string& path);
+    static Scene fromYaml(const std::string& text, const std::string& path, const SceneLoadOptions& options = {});
 
     Scene(Scene&&) noexcept;
     Scene& operator=(Scene&&) noexcept;
@@ -146,6 +155,9 @@ class Scene {
     const Eigen::VectorXd& start() const;
     /// The graph vertex the search starts from (nearest to start(); the snapping motion is checked).
     VertexId startVertex() const;
+    /// Loaded with SceneLoadOptions::requireFreeStart false: why the start is unusable (the message
+    /// load() would have thrown), else std::nullopt.
+    const std::optional<std::string>& startProblem() const;
     const SceneGoal& goal() const;
     bool hasGoal() const { return goal().kind != SceneGoal::Kind::None; }
     /// Goal vertices: the one group of the goal cell (every vertex mapping onto it) or the vertex
