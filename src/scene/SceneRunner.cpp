@@ -7,6 +7,7 @@
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include "sensorplan/core/Error.h"
 #include "sensorplan/planners/JointSpaceMapping.h"
@@ -89,10 +90,21 @@ void readOmplRun(const og::SimpleSetup& setup, SceneRunReport& report) {
     }
 }
 
+std::vector<double> values(const Eigen::VectorXd& q) {
+    return std::vector<double>(q.data(), q.data() + q.size());
+}
+
 nlohmann::ordered_json trajectoryJson(const std::vector<Eigen::VectorXd>& states) {
     nlohmann::ordered_json trajectory = nlohmann::ordered_json::array();
-    for (const Eigen::VectorXd& q : states) trajectory.push_back(std::vector<double>(q.data(), q.data() + q.size()));
+    for (const Eigen::VectorXd& q : states) trajectory.push_back(values(q));
     return trajectory;
+}
+
+/// The fields before the trajectory that every arm run's document ends with: which joint each
+/// trajectory column is, and where the arm really started.
+void addJointFields(nlohmann::ordered_json& j, const Scene& scene) {
+    j["joint_names"] = scene.jointNames();
+    j["start_configuration"] = values(scene.start());
 }
 
 }  // namespace
@@ -126,10 +138,12 @@ SceneRunReport runScene(const OmplScene& problem, const Scene& scene, const Scen
     report.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     report.stateChecks = problem.checker->stateChecks();
 
-    if (sensorBased)
+    if (sensorBased) {
         readSensorBasedRun(*sensorBased, scene, report);
-    else
+    } else {
         readOmplRun(setup, report);
+        report.seed = ompl::RNG::getSeed();
+    }
     if (spec.oracle) report.reachableCells = reachableCells(scene);
     return report;
 }
@@ -176,7 +190,14 @@ nlohmann::ordered_json toJson(const SceneRunReport& report, const Scene& scene) 
         else
             j["reachable_cells"] = nullptr;
         j["mapped_cells"] = scene.mappedCellCount();
+        // `unreachable` (as in grid's cover-* documents): the run ended having proved that the goal
+        // groups left, i.e. the mapped cells it did not cover, cannot be reached. This is how many.
+        if (r.stopped)
+            j["unreachable_cells"] = nullptr;
+        else
+            j["unreachable_cells"] = scene.mappedCellCount() - report.coveredCells;
     }
+    addJointFields(j, scene);
     std::vector<Eigen::VectorXd> states;
     states.reserve(r.trajectory.size());
     for (VertexId v : r.trajectory) states.push_back(scene.configuration(v));
@@ -194,10 +215,12 @@ nlohmann::ordered_json toOmplJson(const SceneRunReport& report, const Scene& sce
     j["approximate"] = report.approximate;
     j["unreachable"] = false;
     j["stopped"] = !report.exact;
+    j["seed"] = report.seed;
     j["state_checks"] = report.stateChecks;
     j["motion_checks"] = report.motionChecks;
     j["plan_seconds"] = report.planSeconds;
     j["path_length"] = report.pathLength;
+    addJointFields(j, scene);
     j["trajectory"] = trajectoryJson(report.path);
     return j;
 }

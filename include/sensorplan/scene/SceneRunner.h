@@ -46,6 +46,10 @@ struct SceneRunReport {
     bool approximate = false;           ///< OMPL's planners: only an approximate one
     std::vector<Eigen::VectorXd> path;  ///< OMPL's planners: the solution path's states (exact or approximate)
     double pathLength = 0.0;            ///< OMPL's planners: its length
+    /// OMPL's planners: ompl::RNG::getSeed() after the run, the seed of the process's random numbers
+    /// (ompl::RNG::setSeed's, or the one OMPL drew from the clock, 64 bits wide on Linux); given to
+    /// ompl::RNG::setSeed first in another process, it repeats the run.
+    std::uint64_t seed = 0;
     /// ArmValidityChecker calls during solve() (reset right before it, as `benchmark` counts them).
     std::uint64_t stateChecks = 0;
     /// Sensor-based: edges tried (SensorBasedPlanner::motionChecks(), as `benchmark` logs them);
@@ -75,15 +79,20 @@ SceneRunReport runScene(const OmplScene& problem, const Scene& scene, const Scen
 SceneRunReport runScene(const Scene& scene, const SceneRunSpec& spec);
 
 /// A sensor-based run's JSON document of `plan --json` / `cover --json` (the field names are a
-/// contract: the CLI's help lists them): scene, name, planner, problem, marking, arm, graph, vertices,
-/// start_vertex, reached (null for coverage), unreachable, stopped, goals_reached, moves,
-/// failed_moves, marks, state_checks, motion_checks, plan_seconds, wall_seconds, visited_vertices;
-/// cover-goal adds covered_cells, reachable_cells, mapped_cells; last the trajectory [[q...]...].
+/// contract: the CLI's help and README.md list them): scene, name, planner, problem, marking, arm,
+/// graph, vertices, start_vertex, reached (null for coverage), unreachable, stopped, goals_reached,
+/// moves, failed_moves, marks, state_checks, motion_checks, plan_seconds, wall_seconds,
+/// visited_vertices; cover-goal adds covered_cells, reachable_cells, mapped_cells and
+/// unreachable_cells (mapped cells the finished run proved unreachable; null when stopped); then
+/// joint_names, start_configuration (the scene's start as written; the arm moves from it to
+/// trajectory[0], the start vertex, by a checked straight motion) and last the trajectory [[q...]...]
+/// (the configurations of the vertices occupied, start vertex first: moves + 1 entries).
 nlohmann::ordered_json toJson(const SceneRunReport& report, const Scene& scene);
 
 /// The JSON document of `plan --json` with one of OMPL's planners: scene, name, planner, problem,
-/// reached (exact solution), approximate, unreachable (always false), stopped, state_checks,
-/// motion_checks, plan_seconds, path_length, trajectory (the path's states).
+/// reached (exact solution), approximate, unreachable (always false), stopped, seed (SceneRunReport::seed),
+/// state_checks, motion_checks, plan_seconds, path_length, joint_names, start_configuration,
+/// trajectory (the path's states, start_configuration first).
 nlohmann::ordered_json toOmplJson(const SceneRunReport& report, const Scene& scene);
 
 }  // namespace sensorplan
