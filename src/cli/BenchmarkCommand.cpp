@@ -10,6 +10,7 @@
 #include <ompl/util/Console.h>
 
 #include "Command.h"
+#include "SceneRun.h"
 #include "sensorplan/core/Error.h"
 #include "sensorplan/planners/SensorBasedPlanner.h"
 #include "sensorplan/scene/SceneSetup.h"
@@ -89,30 +90,35 @@ class BenchmarkCommand : public Command {
         std::string names;
         for (const auto& n : plannerNames()) names += (names.empty() ? "" : ",") + n;
         sub_ = app.add_subcommand("benchmark", "OMPL Benchmark of sensorplan's and OMPL's planners on a scene");
-        sub_->add_option("--scene", scene_, "Scene file (YAML, see environments/README.md)")->required();
+        sub_->add_option("--scene", scene_, "Scene file (YAML, see environments/README.md) or a bundled scene name")
+            ->required();
         sub_->add_option("--planners", planners_, "Comma-separated planner names, from: " + names)
             ->default_val("OSP,PDFS,RRTConnect,PRM");
         sub_->add_option("--runs", runs_, "Runs per planner (>= 1)")->default_val(10);
         sub_->add_option("--time", time_, "Time limit per run, seconds (> 0)")->default_val(10.0);
         sub_->add_option("--memory", memory_, "Memory limit per run, MB (> 0)")->default_val(4096.0);
+        seedOption_ = declareSeedOption(*sub_, seed_);
         sub_->add_option("--log", log_, "Where to write OMPL's benchmark log (ompl_benchmark_statistics reads it)")
             ->required();
         sub_->footer(
             "Columns beyond OMPL's: state_checks (ArmValidityChecker calls in solve(), not in OMPL's path checks), and "
             "for OSP/PDFS/DFS moves,\n"
             "failed_moves, marks, motion_checks, goal_unreachable. The summary: success % (exact solutions), median\n"
-            "time, median state checks and median path length per planner.");
+            "time, median state checks and median path length per planner.\n"
+            "--seed: the log's \"is the random seed\" line (and stderr) gives the seed, drawn afresh when none is\n"
+            "given; the same seed repeats the runs of planners that stop at their first solution.");
         return sub_;
     }
 
     int run() override {
+        const std::uint32_t seed = seedOmpl(seedOption_, seed_);  // before anything of OMPL's exists
         if (runs_ < 1) throw InputError("--runs " + std::to_string(runs_) + ": must be at least 1");
         if (!(time_ > 0)) throw InputError("--time " + std::to_string(time_) + ": must be positive seconds");
         if (!(memory_ > 0)) throw InputError("--memory " + std::to_string(memory_) + ": must be positive MB");
         const std::vector<std::string> names = splitList(planners_);
         if (names.empty()) throw InputError("--planners \"" + planners_ + "\": no planner named");
 
-        const Scene scene = Scene::load(scene_);
+        const Scene scene = loadSceneArgument(scene_);
         if (!scene.hasGoal())
             throw InputError(scene.path() + ": the scene has no goal (field 'goal'), so it cannot be planned to");
         const OmplScene problem = makeOmplScene(scene, ProblemKind::FindGoal);
@@ -127,7 +133,7 @@ class BenchmarkCommand : public Command {
         // displayProgress on, console output not captured, path simplification off.
         ompl::tools::Benchmark::Request request(time_, memory_, static_cast<unsigned>(runs_), 0.05, true, false, false);
         std::cerr << "benchmark: " << scene.name() << ", " << names.size() << " planners x " << runs_ << " runs, "
-                  << time_ << " s each\n";
+                  << time_ << " s each, seed " << seed << "\n";
         bench.benchmark(request);
         if (!bench.saveResultsToFile(log_.c_str())) throw InputError("--log " + log_ + ": cannot write the file");
         printSummary(bench.getRecordedExperimentData());
@@ -170,6 +176,8 @@ class BenchmarkCommand : public Command {
     double time_ = 10.0;
     double memory_ = 4096.0;
     std::string log_;
+    CLI::Option* seedOption_ = nullptr;
+    std::uint32_t seed_ = 0;
 };
 
 }  // namespace

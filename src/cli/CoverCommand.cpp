@@ -23,7 +23,10 @@ class CoverCommand : public Command {
             "JSON fields: as `plan --json` (reached is null), plus covered_cells (distinct task cells the tool\n"
             "visited, start included), reachable_cells (ORACLE: cells reachable from the start by BFS on the\n"
             "true graph, every edge collision-checked -- the arm never knows this) and mapped_cells (cells\n"
-            "that some graph vertex maps onto).");
+            "that some graph vertex maps onto), unreachable_cells (mapped cells the finished run proved it cannot\n"
+            "reach: mapped_cells - covered_cells; null when stopped). unreachable is true when that count is\n"
+            "above 0, as in grid's cover-* documents: the run covered every cell it could reach and proved the\n"
+            "rest unreachable (the oracle's reachable_cells equals covered_cells then); it is not a failure.");
         return sub_;
     }
 

@@ -1,5 +1,6 @@
 #include "DataPath.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <vector>
@@ -36,6 +37,39 @@ std::string dataDirectory() {
     }
     throw InputError("cannot find the bundled environments/ folder (tried " + (tried.empty() ? "nothing" : tried) +
                      "); set SENSORPLAN_DATA to its path");
+}
+
+std::vector<std::string> bundledSceneNames() {
+    namespace fs = std::filesystem;
+    std::vector<std::string> names;
+    std::error_code ec;
+    try {
+        for (const fs::directory_entry& e : fs::directory_iterator(dataDirectory(), ec))
+            if (e.path().extension() == ".yaml" && e.is_regular_file(ec)) names.push_back(e.path().stem().string());
+    } catch (const InputError&) {
+        return {};
+    }
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+std::string resolveScenePath(const std::string& scene, const std::string& option) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (fs::exists(scene, ec) || scene.find('/') != std::string::npos) return scene;
+    const std::string prefix = option + " " + scene + ": no such file";
+    fs::path dir;
+    try {
+        dir = dataDirectory();
+    } catch (const InputError& e) {
+        throw InputError(prefix + ", and the bundled scenes cannot be looked up: " + e.what());
+    }
+    for (const fs::path& candidate : {dir / scene, dir / (scene + ".yaml")})
+        if (fs::is_regular_file(candidate, ec)) return candidate.string();
+    std::string names;
+    for (const std::string& n : bundledSceneNames()) names += (names.empty() ? "" : ", ") + n;
+    throw InputError(prefix + " and no bundled scene of that name in " + dir.string() +
+                     " (bundled: " + (names.empty() ? "none" : names) + ")");
 }
 
 }  // namespace sensorplan::cli

@@ -76,8 +76,8 @@ class DemoCommand : public Command {
     /// Part 1: the arm rows on the scene, their table, their JSON.
     nlohmann::ordered_json armPart() {
         (void)dataDirectory();  // a bad SENSORPLAN_DATA is reported as such, before anything runs
-        const std::string path = resolveScenePath(scene_);
-        const Scene scene = Scene::load(path);
+        const Scene scene = loadSceneArgument(scene_);
+        const std::string& path = scene.path();
         const std::uint64_t reachable = reachableCells(scene);  // the oracle, for coverage %
         const std::vector<ArmRow> rows = runArmRows(scene, reachable);
         const std::string& checker = rows.front().checker;  // every row's (runArmRows checks)

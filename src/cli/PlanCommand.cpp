@@ -1,5 +1,6 @@
 /// @file `sensorplan plan`: find-goal for an arm in a scene file (thesis ch. 4.5, 5).
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <iostream>
 
 #include "Command.h"
@@ -25,6 +26,7 @@ class PlanCommand : public Command {
                          "RRTConnect, PRM, LazyPRM, RRTstar, EST, "
                          "KPIECE1; case does not matter");
         sub_->add_option("--time", time_, "Time limit of OMPL's planners, seconds (> 0)")->default_val(10.0);
+        seedOption_ = declareSeedOption(*sub_, seed_);
         sub_->footer(
             "The goal is the scene's goal: every arm solution of its task cell is a goal vertex (one goal group).\n"
             "Exit code 0 when the run ends, whether the goal was reached (reached: true) or proved unreachable\n"
@@ -34,16 +36,26 @@ class PlanCommand : public Command {
             "unreachable, stopped, goals_reached, moves (successful traversals), failed_moves (contacts),\n"
             "marks, state_checks (configurations collision-checked during solve(), as `benchmark` counts\n"
             "them), motion_checks (edges tried, each one OMPL motion check at the scene's resolution),\n"
-            "plan_seconds (computation only), wall_seconds (with sensing), visited_vertices, trajectory\n"
-            "(joint vectors of every vertex occupied, start first).\n"
+            "plan_seconds (computation only), wall_seconds (with sensing), visited_vertices, joint_names (one\n"
+            "per trajectory column), start_configuration (the scene's start as written: the arm moves from it\n"
+            "to the start vertex by a checked straight motion), trajectory (joint vectors of every vertex\n"
+            "occupied, start vertex first, moves + 1 of them).\n"
             "OMPL's planners (same scene, same FCL world through an ArmValidityChecker) print: scene, name,\n"
             "planner, problem, reached (exact solution), approximate, unreachable (always false: a sampling\n"
-            "planner cannot prove it), stopped (time limit), state_checks, motion_checks, plan_seconds,\n"
-            "path_length, trajectory (the path's states).");
+            "planner cannot prove it), stopped (time limit), seed (of OMPL's random numbers: --seed, or the one\n"
+            "drawn afresh when none is given; passing it as --seed repeats the run), state_checks, motion_checks,\n"
+            "plan_seconds, path_length, joint_names, start_configuration, trajectory (the path's states,\n"
+            "start_configuration first).\n"
+            "--seed: without it each run draws a fresh seed (std::random_device), so sampling planners differ from\n"
+            "run to run. With\n"
+            "it, planners that stop at their first solution (RRT, RRTConnect, EST, KPIECE1, LazyPRM) repeat\n"
+            "exactly; RRTstar (runs until --time) and PRM (grows its roadmap in a second thread) still depend\n"
+            "on timing. OSP, PDFS, DFS and DStarLite draw no random numbers: every run is the same.");
         return sub_;
     }
 
     int run() override {
+        seedOmpl(seedOption_, seed_);  // before anything of OMPL's exists
         SceneRunSpec spec;
         spec.kind = ProblemKind::FindGoal;
         spec.planner = parseScenePlanner(options_.planner, spec.kind);
@@ -63,6 +75,8 @@ class PlanCommand : public Command {
     CLI::App* sub_ = nullptr;
     SceneRunOptions options_;
     double time_ = 10.0;
+    CLI::Option* seedOption_ = nullptr;
+    std::uint32_t seed_ = 0;
 };
 
 }  // namespace

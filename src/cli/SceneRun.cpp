@@ -4,10 +4,13 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
+#include <limits>
 #include <ostream>
+#include <random>
 #include <stdexcept>
+
+#include <ompl/util/RandomNumbers.h>
 
 #include "DataPath.h"
 #include "sensorplan/collision/CollisionWorld.h"
@@ -23,18 +26,8 @@ std::string parseScenePlanner(const std::string& name, ProblemKind kind) {
                      " (case does not matter)");
 }
 
-std::string resolveScenePath(const std::string& scene) {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    if (fs::exists(scene, ec) || scene.find('/') != std::string::npos) return scene;
-    // A bare name: try the bundled scenes, else report the path as given (Scene::load names it).
-    try {
-        const fs::path dir = dataDirectory();
-        for (const fs::path& candidate : {dir / scene, dir / (scene + ".yaml")})
-            if (fs::is_regular_file(candidate, ec)) return candidate.string();
-    } catch (const InputError&) {
-    }
-    return scene;
+Scene loadSceneArgument(const std::string& scene, const SceneLoadOptions& options, const std::string& option) {
+    return Scene::load(resolveScenePath(scene, option), options);
 }
 
 namespace {
@@ -76,7 +69,9 @@ void printSummary(std::ostream& out, const SceneRunReport& report, const Scene& 
     else
         out << "covered " << report.coveredCells << " task cells"
             << (report.reachableCells ? " of " + std::to_string(*report.reachableCells) + " reachable (oracle)" : "")
-            << (r.stopped ? ", stopped" : "");
+            << (r.stopped ? ", stopped"
+                          : "; " + std::to_string(scene.mappedCellCount() - report.coveredCells) + " of the " +
+                                std::to_string(scene.mappedCellCount()) + " mapped cells proved unreachable");
     out << '\n';
     char line[512];
     std::snprintf(line, sizeof line,
@@ -125,6 +120,23 @@ void drawScenePicture(const Scene& scene, const SceneRunReport& report, const st
     viz::drawSheetExploration(*sheets, report.result, o, path);
 }
 
+CLI::Option* declareSeedOption(CLI::App& sub, std::uint32_t& seed) {
+    return sub
+        .add_option("--seed", seed,
+                    "Seed of OMPL's random numbers (1..4294967295): the same seed repeats a sampling planner's run "
+                    "(default: a fresh seed each run, reported as the JSON's seed)")
+        ->check(CLI::Range(std::uint32_t{1}, std::uint32_t{4294967295u}));
+}
+
+std::uint32_t seedOmpl(const CLI::Option* option, std::uint32_t seed) {
+    if (option == nullptr || option->count() == 0) {
+        std::random_device device;
+        seed = std::uniform_int_distribution<std::uint32_t>(1, std::numeric_limits<std::uint32_t>::max())(device);
+    }
+    ompl::RNG::setSeed(seed);
+    return seed;
+}
+
 void SceneRunOptions::declare(CLI::App& sub, const std::string& plannerHelp) {
     sub.add_option("--scene", scene, "Scene file (YAML, see environments/README.md) or a bundled scene name")
         ->required();
@@ -137,7 +149,7 @@ void SceneRunOptions::declare(CLI::App& sub, const std::string& plannerHelp) {
 }
 
 Scene SceneRunOptions::loadScene(const SceneRunSpec& spec) const {
-    Scene loaded = Scene::load(resolveScenePath(scene));
+    Scene loaded = loadSceneArgument(scene);
     if (spec.kind == ProblemKind::FindGoal && !loaded.hasGoal())
         throw InputError(loaded.path() + ": the scene has no goal; plan needs one (cover does not)");
     return loaded;

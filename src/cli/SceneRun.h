@@ -2,6 +2,7 @@
 /// @file The CLI's side of an arm run in a scene file (`sensorplan plan`, `cover`, `demo`): naming the
 /// planner and the scene, the summary and the picture. The run itself and its JSON record are the
 /// library's (sensorplan/scene/SceneRunner.h).
+#include <cstdint>
 #include <iosfwd>
 #include <string>
 
@@ -12,7 +13,8 @@
 
 namespace CLI {
 class App;
-}
+class Option;
+}  // namespace CLI
 
 namespace sensorplan::cli {
 
@@ -22,10 +24,10 @@ namespace sensorplan::cli {
 /// @throws InputError "--planner \"NAME\": unknown planner for plan; accepted: ..." listing them.
 std::string parseScenePlanner(const std::string& name, ProblemKind kind);
 
-/// Resolves --scene: an existing path is used as given; a bare name that is not a file is looked up
-/// among the bundled scenes (environments/NAME, environments/NAME.yaml). Otherwise returned as given,
-/// so that loading it reports the missing file.
-std::string resolveScenePath(const std::string& scene);
+/// Loads the scene a --scene value names (resolveScenePath(): a file or a bundled name), as every
+/// subcommand does; @p option names the value in messages. @throws InputError naming the value or the file.
+Scene loadSceneArgument(const std::string& scene, const SceneLoadOptions& options = {},
+                        const std::string& option = "--scene");
 
 /// Draws a 2-link arm's run (task space and both IK sheets, viz::drawSheetExploration) to @p path
 /// (.png or .svg). @throws InputError naming --picture when the scene is not a 2-link sheet graph
@@ -37,6 +39,18 @@ void printSummary(std::ostream& out, const SceneRunReport& report, const Scene& 
 
 /// --marking of `plan` and `cover`. @throws InputError naming the option and the value.
 MarkingKind parseMarkingOption(const std::string& marking);
+
+/// --seed of `plan` and `benchmark` (the subcommands that run OMPL's sampling planners): an integer
+/// 1..4294967295 into @p seed. @return the option, to ask whether it was given.
+CLI::Option* declareSeedOption(CLI::App& sub, std::uint32_t& seed);
+
+/// Seeds OMPL's random numbers (ompl::RNG::setSeed) with --seed when @p option was given, else with
+/// a fresh seed from std::random_device, so that every run has a seed it can report and be repeated
+/// with (OMPL's own clock seed is 64 bits wide on Linux, too wide for JSON readers that hold numbers
+/// as doubles). OMPL seeds every RNG from one generator, which takes a seed only before the first RNG
+/// of the process exists (later it is refused with an error message), so this runs first in a
+/// subcommand's run(), before any scene or planner is built. @return the seed set.
+std::uint32_t seedOmpl(const CLI::Option* option, std::uint32_t seed);
 
 enum class ReportFormat { Summary, Json };
 
