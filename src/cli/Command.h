@@ -27,5 +27,6 @@ std::unique_ptr<Command> makeDemoCommand();
 std::unique_ptr<Command> makePlanCommand();
 std::unique_ptr<Command> makeCoverCommand();
 std::unique_ptr<Command> makeBenchmarkCommand();
+std::unique_ptr<Command> makeSceneCommand();
 
 }  // namespace sensorplan::cli
