@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "Canvas.h"
+#include "Outlines.h"
 #include "Palette.h"
 
 namespace sensorplan::viz {
@@ -142,16 +143,10 @@ void drawObstacles(Canvas& canvas, const Layout& l, const SheetPictureOptions& o
     for (const Eigen::AlignedBox2d& b : options.footprints)
         canvas.rect(l.taskX(b.min().x()), l.taskY(b.max().y()), (b.max().x() - b.min().x()) / size * cs,
                     (b.max().y() - b.min().y()) / size * cs, palette::kDisc);
-    std::size_t obstacles = 0;
-    for (const OutlineEdge& e : options.outline) obstacles = std::max(obstacles, e.obstacle + 1);
-    std::vector<std::vector<std::array<Eigen::Vector2d, 2>>> byObstacle(obstacles);
-    for (const OutlineEdge& e : options.outline)
-        byObstacle[e.obstacle].push_back({Eigen::Vector2d(l.taskX(e.ends[0].x()), l.taskY(e.ends[0].y())),
-                                          Eigen::Vector2d(l.taskX(e.ends[1].x()), l.taskY(e.ends[1].y()))});
-    for (const auto& edges : byObstacle) canvas.fillEvenOdd(edges, l.top, l.top + l.panelH, palette::kObstacle);
-    for (const OutlineEdge& e : options.outline)
-        canvas.line(l.taskX(e.ends[0].x()), l.taskY(e.ends[0].y()), l.taskX(e.ends[1].x()), l.taskY(e.ends[1].y()), 1.2,
-                    palette::kObstacleEdge);
+    drawOutlines(
+        canvas, options.outline,
+        [&l](const Eigen::Vector2d& p) { return Eigen::Vector2d(l.taskX(p.x()), l.taskY(p.y())); }, l.top,
+        l.top + l.panelH);
     cairo_restore(cr);
 }
 

@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "Canvas.h"
+#include "Outlines.h"
 #include "Palette.h"
 #include "sensorplan/core/Angles.h"
 #include "sensorplan/core/Text.h"
@@ -109,21 +110,6 @@ void drawCells(Canvas& c, const Layout& l, const TaskPicture& p, std::uint32_t m
     }
     c.rectOutline(l.x(p.origin.x()), l.y(p.origin.y() + p.rows * p.cellSize), p.cols * cs, p.rows * cs, 1.0,
                   palette::kCut);
-}
-
-/// Shades each obstacle's inside (even-odd over its own edges, so overlapping obstacles do not
-/// cancel), then draws the edges.
-void drawObstacles(Canvas& c, const Layout& l, const TaskPicture& p) {
-    std::size_t obstacles = 0;
-    for (const OutlineEdge& e : p.obstacleEdges) obstacles = std::max(obstacles, e.obstacle + 1);
-    std::vector<std::vector<std::array<Eigen::Vector2d, 2>>> byObstacle(obstacles);
-    for (const OutlineEdge& e : p.obstacleEdges)
-        byObstacle[e.obstacle].push_back({Eigen::Vector2d(l.x(e.ends[0].x()), l.y(e.ends[0].y())),
-                                          Eigen::Vector2d(l.x(e.ends[1].x()), l.y(e.ends[1].y()))});
-    for (const auto& edges : byObstacle) c.fillEvenOdd(edges, l.top, l.top + l.panelH, palette::kObstacle);
-    for (const OutlineEdge& e : p.obstacleEdges)
-        c.line(l.x(e.ends[0].x()), l.y(e.ends[0].y()), l.x(e.ends[1].x()), l.y(e.ends[1].y()), 1.2,
-               palette::kObstacleEdge);
 }
 
 void drawPolyline(Canvas& c, const Layout& l, const std::vector<Eigen::Vector2d>& pts, double width, const Color& col,
@@ -276,7 +262,9 @@ void drawTaskPicture(const TaskPicture& p, const std::string& path) {
     cairo_rectangle(cr, l.left, l.top, l.panelW, l.panelH);
     cairo_clip(cr);
     drawCells(canvas, l, p, most);
-    drawObstacles(canvas, l, p);
+    drawOutlines(
+        canvas, p.obstacleEdges, [&l](const Eigen::Vector2d& q) { return Eigen::Vector2d(l.x(q.x()), l.y(q.y())); },
+        l.top, l.top + l.panelH);
     drawRun(canvas, l, p);
     cairo_restore(cr);
     drawAxes(canvas, l);
