@@ -39,13 +39,21 @@ std::string dataDirectory() {
                      "); set SENSORPLAN_DATA to its path");
 }
 
+namespace {
+/// The real-arm scenes (URDF arms on lattices of a million vertices and more): a folder of their own,
+/// since their runs take seconds to minutes, not the milliseconds of the scenes the suite loops over.
+constexpr const char* kArmScenes = "arms";
+}  // namespace
+
 std::vector<std::string> bundledSceneNames() {
     namespace fs = std::filesystem;
     std::vector<std::string> names;
     std::error_code ec;
     try {
-        for (const fs::directory_entry& e : fs::directory_iterator(dataDirectory(), ec))
-            if (e.path().extension() == ".yaml" && e.is_regular_file(ec)) names.push_back(e.path().stem().string());
+        const fs::path dir = dataDirectory();
+        for (const fs::path& folder : {dir, dir / kArmScenes})
+            for (const fs::directory_entry& e : fs::directory_iterator(folder, ec))
+                if (e.path().extension() == ".yaml" && e.is_regular_file(ec)) names.push_back(e.path().stem().string());
     } catch (const InputError&) {
         return {};
     }
@@ -64,7 +72,8 @@ std::string resolveScenePath(const std::string& scene, const std::string& option
     } catch (const InputError& e) {
         throw InputError(prefix + ", and the bundled scenes cannot be looked up: " + e.what());
     }
-    for (const fs::path& candidate : {dir / scene, dir / (scene + ".yaml")})
+    for (const fs::path& candidate :
+         {dir / scene, dir / (scene + ".yaml"), dir / kArmScenes / scene, dir / kArmScenes / (scene + ".yaml")})
         if (fs::is_regular_file(candidate, ec)) return candidate.string();
     std::string names;
     for (const std::string& n : bundledSceneNames()) names += (names.empty() ? "" : ", ") + n;

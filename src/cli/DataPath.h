@@ -16,12 +16,13 @@ std::string dataDirectory();
 /// The one resolver of every scene argument (`--scene` of plan, cover, benchmark, demo and the
 /// argument of `scene check`): an existing path is used as given, and so is anything with a '/' in
 /// it (loading it then names the missing file); a bare name that is not a file is a bundled scene,
-/// dataDirectory()/NAME or dataDirectory()/NAME.yaml.
+/// dataDirectory()/NAME, dataDirectory()/NAME.yaml, or the same in dataDirectory()/arms/ (the
+/// real-arm scenes).
 /// @throws InputError "OPTION NAME: no such file and no bundled scene of that name (bundled: ...)".
 std::string resolveScenePath(const std::string& scene, const std::string& option = "--scene");
 
-/// The bundled scene names (environments/*.yaml without the extension), sorted; empty when the
-/// folder cannot be found.
+/// The bundled scene names (environments/*.yaml and environments/arms/*.yaml without the
+/// extension), sorted; empty when the folder cannot be found.
 std::vector<std::string> bundledSceneNames();
 
 }  // namespace sensorplan::cli
