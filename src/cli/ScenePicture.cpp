@@ -1,12 +1,10 @@
 #include "ScenePicture.h"
 
 #include <algorithm>
-#include <cmath>
-#include <stdexcept>
 
+#include "TaskSpace.h"
 #include "sensorplan/collision/CollisionWorld.h"
 #include "sensorplan/collision/CrossSection.h"
-#include "sensorplan/core/Angles.h"
 #include "sensorplan/core/Error.h"
 #include "sensorplan/core/Text.h"
 #include "sensorplan/viz/Image.h"
@@ -30,39 +28,12 @@ std::string title(const Scene& scene, const SceneRunReport& report) {
            (report.spec.kind == ProblemKind::CoverGoal ? " cover-goal" : " find-goal");
 }
 
-/// A configuration of the graph's joints (an OMPL state over activeJoints()) or of all joints, as
-/// all joints.
-Eigen::VectorXd fullConfiguration(const Scene& scene, const Eigen::VectorXd& q) {
-    if (q.size() == scene.dof()) return q;
-    const std::vector<int>& active = scene.activeJoints();
-    if (q.size() != static_cast<Eigen::Index>(active.size()))
-        throw std::logic_error("drawScenePicture: a state of " + std::to_string(q.size()) + " values for an arm of " +
-                               std::to_string(scene.dof()) + " joints");
-    Eigen::VectorXd full = scene.start();
-    for (std::size_t k = 0; k < active.size(); ++k) full[active[k]] = q[static_cast<Eigen::Index>(k)];
-    return full;
-}
-
 /// The arm at @p q seen from above: base, every joint, the tool point.
 viz::TaskPicture::Pose pose(const Scene& scene, const Eigen::VectorXd& q, viz::TaskPicture::Pose::Kind kind) {
     viz::TaskPicture::Pose p;
     p.kind = kind;
-    p.points.push_back(scene.chain().base().translation().head<2>());
-    for (const Eigen::Isometry3d& frame : scene.chain().linkFrames(q))
-        p.points.push_back(frame.translation().head<2>());
-    p.points.push_back(scene.toolPoint(q).head<2>());
+    p.points = armOutline(scene, q);
     return p;
-}
-
-/// The straight joint-space motion a -> b (the short way round on continuous joints) in steps of
-/// at most kInterpolationStep, b included, a not.
-void interpolate(const Scene& scene, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
-                 std::vector<Eigen::VectorXd>& out) {
-    Eigen::VectorXd d = b - a;
-    for (int j = 0; j < d.size(); ++j)
-        if (scene.limits()[static_cast<std::size_t>(j)].continuous) d[j] = std::remainder(d[j], kTwoPi);
-    const int steps = std::max(1, static_cast<int>(std::ceil(d.cwiseAbs().maxCoeff() / kInterpolationStep)));
-    for (int k = 1; k <= steps; ++k) out.push_back(a + d * (double(k) / steps));
 }
 
 viz::TaskPicture taskPicture(const Scene& scene, const SceneRunReport& report) {
@@ -107,7 +78,7 @@ viz::TaskPicture taskPicture(const Scene& scene, const SceneRunReport& report) {
                 states.push_back(full);
             } else {
                 const Eigen::VectorXd from = states.back();  // a copy: interpolate() grows states
-                interpolate(scene, from, full, states);
+                interpolateMotion(scene, from, full, kInterpolationStep, states);
             }
         }
         p.pathLabel = report.spec.planner + "'s path";

@@ -1,0 +1,40 @@
+#include "TaskSpace.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "sensorplan/core/Angles.h"
+
+namespace sensorplan::cli {
+
+Eigen::VectorXd fullConfiguration(const Scene& scene, const Eigen::VectorXd& q) {
+    if (q.size() == scene.dof()) return q;
+    const std::vector<int>& active = scene.activeJoints();
+    if (q.size() != static_cast<Eigen::Index>(active.size()))
+        throw std::logic_error("fullConfiguration: a state of " + std::to_string(q.size()) + " values for an arm of " +
+                               std::to_string(scene.dof()) + " joints");
+    Eigen::VectorXd full = scene.start();
+    for (std::size_t k = 0; k < active.size(); ++k) full[active[k]] = q[static_cast<Eigen::Index>(k)];
+    return full;
+}
+
+std::vector<Eigen::Vector2d> armOutline(const Scene& scene, const Eigen::VectorXd& q) {
+    std::vector<Eigen::Vector2d> points;
+    points.push_back(scene.chain().base().translation().head<2>());
+    for (const Eigen::Isometry3d& frame : scene.chain().linkFrames(q)) points.push_back(frame.translation().head<2>());
+    points.push_back(scene.toolPoint(q).head<2>());
+    return points;
+}
+
+void interpolateMotion(const Scene& scene, const Eigen::VectorXd& a, const Eigen::VectorXd& b, double step,
+                       std::vector<Eigen::VectorXd>& out) {
+    Eigen::VectorXd d = b - a;
+    for (int j = 0; j < d.size(); ++j)
+        if (scene.limits()[static_cast<std::size_t>(j)].continuous) d[j] = std::remainder(d[j], kTwoPi);
+    const int steps = std::max(1, static_cast<int>(std::ceil(d.cwiseAbs().maxCoeff() / step)));
+    for (int k = 1; k <= steps; ++k) out.push_back(a + d * (double(k) / steps));
+}
+
+}  // namespace sensorplan::cli
