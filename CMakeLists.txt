@@ -100,6 +100,19 @@ if(SENSORPLAN_CLI_SOURCES)
     SENSORPLAN_VERSION="${PROJECT_VERSION}")
   target_link_libraries(sensorplan_cli PRIVATE sensorplan::sensorplan sensorplan_viz sensorplan_eval nlohmann_json::nlohmann_json CLI11::CLI11
     Threads::Threads)
+  # --viewer's page is src/cli/viewer.html, compiled in as one raw string (ViewerPage.cpp.in); editing
+  # the page re-runs this configure step.
+  set(SENSORPLAN_VIEWER_PAGE ${PROJECT_SOURCE_DIR}/src/cli/viewer.html)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SENSORPLAN_VIEWER_PAGE})
+  file(READ ${SENSORPLAN_VIEWER_PAGE} SENSORPLAN_VIEWER_HTML)
+  string(FIND "${SENSORPLAN_VIEWER_HTML}" ")sp_viewer_page" SENSORPLAN_VIEWER_DELIMITER_AT)
+  if(NOT SENSORPLAN_VIEWER_DELIMITER_AT EQUAL -1)
+    message(FATAL_ERROR "${SENSORPLAN_VIEWER_PAGE} contains \")sp_viewer_page\", the end of its raw string")
+  endif()
+  configure_file(${PROJECT_SOURCE_DIR}/src/cli/ViewerPage.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/ViewerPage.cpp
+    @ONLY)
+  target_sources(sensorplan_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/ViewerPage.cpp)
+  target_include_directories(sensorplan_cli PRIVATE ${PROJECT_SOURCE_DIR}/src/cli)
 endif()
 
 # --- installation: headers, libraries, CLI and a CMake package (find_package(sensorplan)).

@@ -5,6 +5,7 @@
 
 #include "Command.h"
 #include "GridReport.h"
+#include "Viewer.h"
 #include "sensorplan/core/Error.h"
 #include "sensorplan/viz/GridPicture.h"
 
@@ -46,6 +47,10 @@ class GridCommand : public Command {
         sub_->add_option("--picture", picture_,
                          "Also draw the exploration (grid, obstacles, closed edges found, path, visit counts, start, "
                          "goal) to FILE.png or FILE.svg");
+        sub_->add_option("--viewer", viewer_,
+                         "Also write FILE.html (after the result is printed): one self-contained page that plays the "
+                         "run back, one frame per trajectory entry (blocked cells, the agent, cells visited, failed "
+                         "moves; hover a cell for its coordinates and visits)");
         sub_->footer(
             "Algorithms:\n" + algorithms +
             "\nJSON fields: algorithm, map, width, height, start [x,y], goals [[x,y]...], problem, marking, reached\n"
@@ -84,12 +89,14 @@ class GridCommand : public Command {
         if (seedOption_->count() > 0 && !(cellClosing && spec.preference == Preference::Random))
             throw InputError("--seed " + seed_ + ": only --algorithm cell-closing --preference random takes a seed");
         if (seedOption_->count() > 0) spec.seed = parseSeed(seed_);
-        spec.logMoves = logMoves_ || !picture_.empty();  // the picture draws the closed edges found
+        // The picture draws the closed edges found, the viewer the failed moves.
+        spec.logMoves = logMoves_ || !picture_.empty() || !viewer_.empty();
         if (!picture_.empty()) {
             const std::string ext = picture_.size() > 4 ? picture_.substr(picture_.size() - 4) : "";
             if (ext != ".png" && ext != ".svg")
                 throw InputError("--picture " + picture_ + ": the file name must end in .png or .svg");
         }
+        if (!viewer_.empty()) checkViewerPath(viewer_);
 
         const MovingAiMap map = MovingAiMap::load(map_);
         GridRunReport report = runGrid(map, spec);
@@ -98,13 +105,15 @@ class GridCommand : public Command {
             for (const GridCell& g : spec.goals) o.goals.push_back(map.grid().id(g.x, g.y));
             o.title = algorithm_ + " on " + map_;
             viz::drawGridExploration(map.grid(), report.result, o, picture_);
-            report.spec.logMoves = logMoves_;
         }
+        report.spec.logMoves = logMoves_;  // the attempts are printed only when asked for
         if (json_)
             std::cout << toJson(report, map).dump() << '\n';
         else
             printSummary(std::cout, report, map);
         std::cout.flush();
+        // The result first: a viewer that cannot be written must not lose it.
+        if (!viewer_.empty()) writeViewer(viewer_, gridViewerData(report, map, algorithm_ + " on " + map_));
         return std::cout ? 0 : 1;
     }
 
@@ -138,6 +147,7 @@ class GridCommand : public Command {
     CLI::Option* seedOption_ = nullptr;
     std::string map_;
     std::string picture_;
+    std::string viewer_;
     std::string algorithm_;
     std::string start_;
     std::vector<std::string> goals_;

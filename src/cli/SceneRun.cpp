@@ -12,6 +12,7 @@
 
 #include "DataPath.h"
 #include "ScenePicture.h"
+#include "Viewer.h"
 #include "sensorplan/collision/CollisionWorld.h"
 #include "sensorplan/core/Error.h"
 #include "sensorplan/planners/PlannerRegistry.h"
@@ -118,6 +119,10 @@ void SceneRunOptions::declare(CLI::App& sub, const std::string& plannerHelp) {
                    "Also draw the run to FILE.png or FILE.svg (after the result is printed): the task space "
                    "(cells cleaned, obstacles cut at the task height, the tool's path, arm poses), and both IK "
                    "sheets for 2-link planar arms");
+    sub.add_option("--viewer", viewer,
+                   "Also write FILE.html (after the result is printed): one self-contained page that plays the run "
+                   "back frame by frame, one frame per trajectory entry (the task plane from above: cells cleaned, "
+                   "obstacles, the arm, failed moves)");
 }
 
 Scene SceneRunOptions::loadScene(const SceneRunSpec& spec) const {
@@ -129,11 +134,13 @@ Scene SceneRunOptions::loadScene(const SceneRunSpec& spec) const {
 
 int SceneRunOptions::runAndPrint(const Scene& loaded, const SceneRunSpec& spec) const {
     if (!picture.empty()) checkPicturePath(picture);
+    if (!viewer.empty()) checkViewerPath(viewer);
     const SceneRunReport report = runScene(loaded, spec);
     // The result first: a picture that cannot be written must not lose it.
     printSceneRun(std::cout, report, loaded, json ? ReportFormat::Json : ReportFormat::Summary);
     std::cout.flush();
     if (!picture.empty()) drawScenePicture(loaded, report, picture);
+    if (!viewer.empty()) writeViewer(viewer, sceneViewerData(loaded, report));
     return std::cout ? 0 : 1;
 }
 

@@ -59,15 +59,17 @@ struct SceneRunOptions {
     std::string planner = "OSP";
     std::string marking = "incremental";
     std::string picture;
+    std::string viewer;
     bool json = false;
 
-    /// Declares --scene (required), --planner (described by @p plannerHelp), --marking, --json and
-    /// --picture on @p sub.
+    /// Declares --scene (required), --planner (described by @p plannerHelp), --marking, --json,
+    /// --picture and --viewer on @p sub.
     void declare(CLI::App& sub, const std::string& plannerHelp);
     /// Loads the scene (resolveScenePath), refusing a goal-less one when @p spec is find-goal.
     /// @throws InputError naming the scene file
     Scene loadScene(const SceneRunSpec& spec) const;
-    /// Runs @p spec on @p scene, draws --picture if given and prints the run. @return the exit code.
+    /// Runs @p spec on @p scene, prints the run, then draws --picture and writes --viewer if given
+    /// (both paths checked before the run). @return the exit code.
     int runAndPrint(const Scene& scene, const SceneRunSpec& spec) const;
 };
 

@@ -1,0 +1,239 @@
+#include "Viewer.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <stdexcept>
+#include <vector>
+
+#include "TaskSpace.h"
+#include "ViewerPage.h"
+#include "sensorplan/collision/CollisionWorld.h"
+#include "sensorplan/collision/CrossSection.h"
+#include "sensorplan/core/Error.h"
+
+namespace sensorplan::cli {
+namespace {
+
+using nlohmann::ordered_json;
+
+constexpr double kInterpolationStep = 0.05;  // rad or m between the drawn states of an OMPL path, as --picture
+
+/// Metres to 0.01 mm: the page needs no more, and the file stays small.
+double rounded(double v) {
+    return std::round(v * 1e5) / 1e5;
+}
+
+void append(ordered_json& flat, const Eigen::Vector2d& p) {
+    flat.push_back(rounded(p.x()));
+    flat.push_back(rounded(p.y()));
+}
+
+ordered_json flatPoints(const std::vector<Eigen::Vector2d>& points) {
+    ordered_json flat = ordered_json::array();
+    for (const Eigen::Vector2d& p : points) append(flat, p);
+    return flat;
+}
+
+Eigen::Vector2d tool(const Scene& scene, const Eigen::VectorXd& q) {
+    return scene.toolPoint(q).head<2>();
+}
+
+/// The frame (1-based) on which each failed attempt was made: the agent was at trajectory entry k
+/// (0-based) after k successful moves, so a failure after k of them was tried on frame k + 1.
+template <class Emit>
+void forEachFailure(const SearchResult& r, Emit emit) {
+    std::size_t ok = 0;
+    const std::size_t last = r.trajectory.empty() ? 0 : r.trajectory.size() - 1;
+    for (const Attempt& a : r.attempts) {
+        if (a.ok) {
+            ++ok;
+            continue;
+        }
+        emit(std::min(ok, last) + 1, a);
+    }
+}
+
+}  // namespace
+
+void checkViewerPath(const std::string& path) {
+    std::string ext = path.size() > 5 ? path.substr(path.size() - 5) : "";
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    if (ext != ".html") throw InputError("--viewer \"" + path + "\": the file name must end in .html");
+}
+
+ordered_json sceneViewerData(const Scene& scene, const SceneRunReport& report) {
+    const TaskGrid& grid = scene.taskGrid();
+    const bool find = report.spec.kind == ProblemKind::FindGoal;
+    ordered_json j;
+    j["kind"] = "scene";
+    j["title"] = scene.name() + ": " + report.spec.planner + (find ? " find-goal" : " cover-goal");
+    j["planner"] = report.spec.planner;
+    j["problem"] = find ? "find-goal" : "cover-goal";
+    j["cleans"] = report.sensorBased;  // OMPL's planners only play their path
+    std::string mapped(grid.cellCount(), '0');
+    for (std::size_t c = 0; c < grid.cellCount(); ++c)
+        if (scene.cellMapped(c)) mapped[c] = '1';
+    j["grid"] = {{"origin", {rounded(grid.origin().x()), rounded(grid.origin().y())}},
+                 {"cell_size", grid.cellSize()},
+                 {"cols", grid.width()},
+                 {"rows", grid.height()},
+                 {"mapped", mapped}};
+    j["section_z"] = scene.taskHeight();
+    ordered_json obstacles = ordered_json::array();
+    for (const SectionEdge& e : crossSection(scene.world(), scene.taskHeight())) {
+        append(obstacles, e.ends[0]);
+        append(obstacles, e.ends[1]);
+    }
+    j["obstacles"] = std::move(obstacles);
+    j["goal_cell"] = nullptr;
+    j["goal_point"] = nullptr;
+    if (find && scene.hasGoal()) {
+        if (scene.goal().kind == SceneGoal::Kind::TaskPoint)
+            j["goal_cell"] = scene.goal().cell;
+        else
+            j["goal_point"] = flatPoints({tool(scene, scene.goal().joints)});
+    }
+    j["start_arm"] = flatPoints(armOutline(scene, scene.start()));
+
+    // One frame per trajectory entry, as the JSON's trajectory has them.
+    ordered_json arms = ordered_json::array(), traces = ordered_json::array(), cells = ordered_json::array();
+    ordered_json failed = ordered_json::array();
+    std::string caption;
+    if (report.sensorBased) {
+        const SearchResult& r = report.result;
+        for (VertexId v : r.trajectory) {
+            const Eigen::VectorXd q = scene.configuration(v);
+            arms.push_back(flatPoints(armOutline(scene, q)));
+            traces.push_back(flatPoints({tool(scene, q)}));
+            const std::optional<std::size_t> c = scene.cell(v);
+            cells.push_back(c ? static_cast<long long>(*c) : -1LL);
+        }
+        forEachFailure(r, [&](std::size_t frame, const Attempt& a) {
+            failed.push_back(frame);
+            append(failed, tool(scene, scene.configuration(a.to)));
+        });
+        caption = std::to_string(r.moves) + " moves, " + std::to_string(r.failedMoves) + " failed, " +
+                  std::to_string(report.coveredCells) + " task cells cleaned" +
+                  (report.reachableCells ? " of " + std::to_string(*report.reachableCells) + " reachable" : "") +
+                  (r.reached               ? "; goal reached"
+                   : r.unreachable && find ? "; goal proved unreachable"
+                   : r.stopped             ? "; stopped"
+                                           : "");
+    } else {
+        std::optional<Eigen::VectorXd> previous;
+        for (const Eigen::VectorXd& state : report.path) {
+            const Eigen::VectorXd q = fullConfiguration(scene, state);
+            arms.push_back(flatPoints(armOutline(scene, q)));
+            std::vector<Eigen::VectorXd> between;
+            if (previous)
+                interpolateMotion(scene, *previous, q, kInterpolationStep, between);
+            else
+                between.push_back(q);
+            std::vector<Eigen::Vector2d> points;
+            for (const Eigen::VectorXd& b : between) points.push_back(tool(scene, b));
+            traces.push_back(flatPoints(points));
+            cells.push_back(-1);
+            previous = q;
+        }
+        caption = report.spec.planner + ": " +
+                  (report.exact         ? "exact solution"
+                   : report.approximate ? "approximate solution"
+                                        : "no solution") +
+                  ", " + std::to_string(report.path.size()) + " path states (interpolated in joint space between " +
+                  "frames), " + std::to_string(report.motionChecks) + " motion checks; nothing is cleaned";
+    }
+    j["caption"] = caption;
+    j["arms"] = std::move(arms);
+    j["traces"] = std::move(traces);
+    j["cells"] = std::move(cells);
+    j["failed"] = std::move(failed);
+    return j;
+}
+
+ordered_json gridViewerData(const GridRunReport& report, const MovingAiMap& map, const std::string& title) {
+    const GridGraph& grid = map.grid();
+    const SearchResult& r = report.result;
+    const bool find = isFindGoal(report.spec.algorithm);
+    ordered_json j;
+    j["kind"] = "grid";
+    j["title"] = title;
+    j["algorithm"] = toString(report.spec.algorithm);
+    j["problem"] = find ? "find-goal" : "cover-goal";
+    j["caption"] = std::to_string(r.moves) + " moves, " + std::to_string(r.failedMoves) + " failed, covered " +
+                   std::to_string(r.covered) + " cells of " + std::to_string(report.reachable) + " reachable" +
+                   (r.stopped               ? "; stopped"
+                    : find && r.reached     ? "; goal reached"
+                    : find && r.unreachable ? "; goal proved unreachable"
+                    : find                  ? "; goal not reached"
+                                            : "; coverage finished");
+    j["width"] = grid.width();
+    j["height"] = grid.height();
+    std::string blocked(static_cast<std::size_t>(grid.width()) * grid.height(), '0');
+    for (VertexId v = 0; v < grid.idBound(); ++v)
+        if (grid.blocked(v)) blocked[v] = '1';
+    j["blocked"] = std::move(blocked);
+    j["start"] = grid.id(report.spec.start.x, report.spec.start.y);
+    j["goals"] = ordered_json::array();
+    for (const GridCell& g : report.spec.goals) j["goals"].push_back(grid.id(g.x, g.y));
+    // The run keeps its total of marks, not the marks per cell: the page says so on hover.
+    j["marks"] = r.marks;
+    j["marks_per_cell"] = nullptr;
+    j["trajectory"] = r.trajectory;
+    ordered_json failed = ordered_json::array();
+    forEachFailure(r, [&](std::size_t frame, const Attempt& a) {
+        failed.push_back(frame);
+        failed.push_back(a.from);
+        failed.push_back(a.to);
+    });
+    j["failed"] = std::move(failed);
+    return j;
+}
+
+std::string viewerPage(const ordered_json& data) {
+    // '<' only occurs inside JSON strings, where \u003c means the same: no "</script>" or "<!--" can
+    // end the data block early.
+    std::string json;
+    for (char c : data.dump(-1, ' ', false, ordered_json::error_handler_t::replace)) {
+        if (c == '<')
+            json += "\\u003c";
+        else
+            json += c;
+    }
+    std::string page = viewerPageTemplate();
+    const std::size_t at = page.find(kViewerDataPlaceholder);
+    if (at == std::string::npos) throw std::logic_error("viewer.html has no " + std::string(kViewerDataPlaceholder));
+    page.replace(at, std::strlen(kViewerDataPlaceholder), json);
+    return page;
+}
+
+void writeViewer(const std::string& path, const ordered_json& data) {
+    const std::string page = viewerPage(data);
+    const std::string tmp = path + ".tmp";
+    const std::string prefix = "--viewer \"" + path + "\": ";
+    {
+        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+        if (!out) throw InputError(prefix + "cannot write " + tmp + ": " + std::strerror(errno));
+        out.write(page.data(), static_cast<std::streamsize>(page.size()));
+        out.close();
+        if (!out) {
+            std::error_code ignored;
+            std::filesystem::remove(tmp, ignored);
+            throw InputError(prefix + "writing " + tmp + " failed");
+        }
+    }
+    std::error_code ec;
+    std::filesystem::rename(tmp, path, ec);
+    if (ec) {
+        std::error_code ignored;
+        std::filesystem::remove(tmp, ignored);
+        throw InputError(prefix + "cannot rename " + tmp + " to it: " + ec.message());
+    }
+}
+
+}  // namespace sensorplan::cli
