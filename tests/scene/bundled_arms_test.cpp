@@ -4,7 +4,9 @@
 
 #include <cmath>
 #include <string>
+#include <tuple>
 
+#include "sensorplan/collision/CollisionWorld.h"
 #include "sensorplan/scene/Scene.h"
 
 namespace {
@@ -15,7 +17,7 @@ Scene armScene(const std::string& urdf, const std::string& base, const std::stri
     std::string start = "[";
     for (int i = 0; i < dof; ++i) start += (i ? ", " : "") + std::string(i == 3 && dof == 7 ? "-1.5" : "0");
     start += "]";
-    const std::string yaml = "arm: {type: urdf, urdf: " + std::string(SENSORPLAN_DATA_DIR) + "/urdf/" + urdf +
+    const std::string yaml = "arm: {type: urdf, urdf: " + std::string(SENSORPLAN_DATA_DIR) + "/arms/urdf/" + urdf +
                              ", base_link: " + base + ", tip_link: " + tip +
                              "}\n"
                              "task_grid: {center: [0, 0], cells: [40, 40], cell_size: 0.05}\n"
@@ -48,6 +50,31 @@ GTEST_TEST(BundledArms, PandaFlangeMatchesFrankasDhParameters) {
     EXPECT_NEAR(zero.x(), 0.088, 1e-9) << zero.transpose();
     EXPECT_NEAR(zero.y(), 0.0, 1e-9) << zero.transpose();
     EXPECT_NEAR(zero.z(), 0.333 + 0.316 + 0.384 - 0.107, 1e-9) << zero.transpose();
+}
+
+// Setup: the three real-arm scenes of environments/arms. Expect each to load with every joint on
+// the lattice, at least a million vertices, a free start and goal, and no mesh warning; their runs
+// (seconds to a minute) are measured in docs/BENCHMARKS.md, not here.
+GTEST_TEST(BundledArms, TheRealArmScenesMoveEveryJointOnAMillionVerticesOrMore) {
+    const std::string dir = std::string(SENSORPLAN_DATA_DIR) + "/arms/";
+    for (const auto& [file, dof, vertices] :
+         {std::tuple<const char*, int, std::uint64_t>{"ur5-table-bins.yaml", 6, 1105920},
+          {"panda-shelf.yaml", 7, 2097152},
+          {"ur5-pillar-unreachable.yaml", 6, 1105920}}) {
+        SCOPED_TRACE(file);
+        const Scene s = Scene::load(dir + file);
+        EXPECT_EQ(s.dof(), dof);
+        EXPECT_EQ(s.activeJoints().size(), static_cast<std::size_t>(dof));
+        EXPECT_EQ(s.vertexCount(), vertices);
+        EXPECT_GE(s.vertexCount(), 1000000u);
+        EXPECT_TRUE(s.world().stateValid(s.start()));
+        EXPECT_TRUE(s.world().stateValid(s.configuration(s.startVertex())));
+        ASSERT_TRUE(s.hasGoal());
+        bool anyFreeGoal = false;
+        for (const Eigen::VectorXd& g : s.goalConfigurations()) anyFreeGoal = anyFreeGoal || s.world().stateValid(g);
+        EXPECT_TRUE(anyFreeGoal);
+        EXPECT_TRUE(s.warnings().empty()) << s.warnings().front();
+    }
 }
 
 }  // namespace
