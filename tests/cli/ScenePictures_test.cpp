@@ -12,11 +12,11 @@
 
 #include "common/CliRunner.h"
 #include "common/ParallelCases.h"
+#include "common/PngHeader.h"
 
 namespace {
 
 using sensorplan::test::cliScratch;
-using sensorplan::test::readWhole;
 using sensorplan::test::runCli;
 namespace fs = std::filesystem;
 
@@ -24,18 +24,11 @@ namespace fs = std::filesystem;
 /// size compresses to a few kB, every real one here is above 20 kB.
 ::testing::AssertionResult isPicture(const fs::path& path) {
     if (!fs::exists(path)) return ::testing::AssertionFailure() << path << " was not written";
-    const std::string b = readWhole(path);
-    if (b.size() < 24 || b.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0 || b.compare(12, 4, "IHDR") != 0)
-        return ::testing::AssertionFailure() << path << " is not a PNG";
-    const auto be32 = [&](std::size_t at) {
-        return (static_cast<unsigned>(static_cast<unsigned char>(b[at])) << 24) |
-               (static_cast<unsigned>(static_cast<unsigned char>(b[at + 1])) << 16) |
-               (static_cast<unsigned>(static_cast<unsigned char>(b[at + 2])) << 8) |
-               static_cast<unsigned>(static_cast<unsigned char>(b[at + 3]));
-    };
-    if (be32(16) < 300 || be32(20) < 200 || b.size() < 10000)
+    const sensorplan::testing::PngHeader h = sensorplan::testing::readPngHeader(path);
+    if (!h.png) return ::testing::AssertionFailure() << path << " is not a PNG";
+    if (h.width < 300 || h.height < 200 || h.bytes < 10000)
         return ::testing::AssertionFailure()
-               << path << ": " << be32(16) << " x " << be32(20) << " px, " << b.size() << " bytes";
+               << path << ": " << h.width << " x " << h.height << " px, " << h.bytes << " bytes";
     return ::testing::AssertionSuccess();
 }
 

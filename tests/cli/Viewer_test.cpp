@@ -13,6 +13,7 @@
 
 #include "common/CliRunner.h"
 #include "common/ParallelCases.h"
+#include "common/PngHeader.h"
 
 namespace {
 
@@ -71,17 +72,10 @@ long bodyData(const std::string& dom, const std::string& name) {
 /// that size is 3.3 kB; these pages' are 30-60 kB (measured), so 12 kB leaves room both ways.
 ::testing::AssertionResult isDrawnScreenshot(const fs::path& path) {
     if (!fs::exists(path)) return ::testing::AssertionFailure() << path << " was not written";
-    const std::string b = readWhole(path);
-    if (b.size() < 24 || b.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0 || b.compare(12, 4, "IHDR") != 0)
-        return ::testing::AssertionFailure() << path << " is not a PNG";
-    const auto be32 = [&](std::size_t at) {
-        return (static_cast<unsigned>(static_cast<unsigned char>(b[at])) << 24) |
-               (static_cast<unsigned>(static_cast<unsigned char>(b[at + 1])) << 16) |
-               (static_cast<unsigned>(static_cast<unsigned char>(b[at + 2])) << 8) |
-               static_cast<unsigned>(static_cast<unsigned char>(b[at + 3]));
-    };
-    if (be32(16) != 900 || be32(20) != 700 || b.size() < 12000)
-        return ::testing::AssertionFailure() << path << ": " << be32(16) << " x " << be32(20) << " px, " << b.size()
+    const sensorplan::testing::PngHeader h = sensorplan::testing::readPngHeader(path);
+    if (!h.png) return ::testing::AssertionFailure() << path << " is not a PNG";
+    if (h.width != 900 || h.height != 700 || h.bytes < 12000)
+        return ::testing::AssertionFailure() << path << ": " << h.width << " x " << h.height << " px, " << h.bytes
                                              << " bytes (a blank page gives about 3300)";
     return ::testing::AssertionSuccess();
 }
