@@ -48,11 +48,14 @@ foreach(dir ${SENSORPLAN_TEST_DIRS})
 endforeach()
 
 # The installed package works for projects outside this tree (tests/downstream.cmake). One install
-# per ctest run (the fixture), then one test per project:
+# per ctest run (the fixture), then the projects, each declared by
 #   sensorplan_downstream_test(NAME PROJECT examples/DIR [RUN "prog1;script.sh"] [CONFIGURE_ARGS ...] [NOT_LINKED ...]
 #                              [ENVIRONMENT VAR=value ...])
 # RUN names programs the project builds, or runner scripts in its folder (called with its build folder);
-# ENVIRONMENT is set for the whole test (the runner scripts read their settings from it).
+# ENVIRONMENT is set for that project's run (the runner scripts read their settings from it). Each
+# declaration writes a job file; one test, downstream_projects, runs all jobs at once
+# (tests/downstream_all.cmake): each project is a configure, a build of one to three programs and a
+# run, mostly single-threaded compiles, so run one after another they left a core idle for 20 s.
 set(SENSORPLAN_DOWNSTREAM_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/downstream.cmake)
 # The projects build with CMAKE_BUILD_TYPE=None, as Debian's packaging does (no optimisation flags):
 # a third less compile time than Release for the same check.
@@ -61,20 +64,23 @@ add_test(NAME downstream_install
   COMMAND ${CMAKE_COMMAND} ${SENSORPLAN_DOWNSTREAM_ARGS} -DMODE=install -P ${SENSORPLAN_DOWNSTREAM_SCRIPT})
 set_tests_properties(downstream_install PROPERTIES FIXTURES_SETUP sensorplan_installed TIMEOUT 300)
 
+set(SENSORPLAN_DOWNSTREAM_JOBS "")
 function(sensorplan_downstream_test name)
   cmake_parse_arguments(D "" "PROJECT" "RUN;CONFIGURE_ARGS;NOT_LINKED;ENVIRONMENT" ${ARGN})
-  # Lists travel to the script with "," as the separator (a ";" would split the test's command).
-  string(REPLACE ";" "," run "${D_RUN}")
-  string(REPLACE ";" "," configure "${D_CONFIGURE_ARGS}")
-  string(REPLACE ";" "," not_linked "${D_NOT_LINKED}")
-  add_test(NAME ${name}
-    COMMAND ${CMAKE_COMMAND} ${SENSORPLAN_DOWNSTREAM_ARGS} -DPROJECT=${D_PROJECT} "-DRUN=${run}"
-            "-DCONFIGURE_ARGS=${configure}" "-DNOT_LINKED=${not_linked}" -P ${SENSORPLAN_DOWNSTREAM_SCRIPT})
-  # Each builds a project with -j2: let ctest -j2 count it as two.
-  set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED sensorplan_installed TIMEOUT 900 PROCESSORS 2)
-  if(D_ENVIRONMENT)
-    set_tests_properties(${name} PROPERTIES ENVIRONMENT "${D_ENVIRONMENT}")
-  endif()
+  set(job ${CMAKE_BINARY_DIR}/downstream/jobs/${name}.cmake)
+  set(text "# Written by tests/CMakeLists.txt: the downstream project ${name} (read by tests/downstream.cmake).\n")
+  foreach(var PROJECT RUN CONFIGURE_ARGS NOT_LINKED)
+    string(APPEND text "set(${var} [==[${D_${var}}]==])\n")
+  endforeach()
+  foreach(assignment IN LISTS D_ENVIRONMENT)
+    string(FIND "${assignment}" "=" at)
+    string(SUBSTRING "${assignment}" 0 ${at} key)
+    math(EXPR from "${at} + 1")
+    string(SUBSTRING "${assignment}" ${from} -1 value)
+    string(APPEND text "set(ENV{${key}} [==[${value}]==])\n")
+  endforeach()
+  file(WRITE ${job} "${text}")
+  set(SENSORPLAN_DOWNSTREAM_JOBS ${SENSORPLAN_DOWNSTREAM_JOBS} ${job} PARENT_SCOPE)
 endfunction()
 
 # examples/downstream: everything (sensorplan::sensorplan), example (a) built against the package.
@@ -96,6 +102,13 @@ sensorplan_downstream_test(downstream_planners PROJECT examples/downstream_plann
 sensorplan_downstream_test(downstream_ompl_user PROJECT examples/ompl_user RUN run_all.sh
   NOT_LINKED fcl assimp yaml-cpp
   ENVIRONMENT "OMPL_USER_CHAIN_ARGS=3 10 0.25")
+# All of them at once; its output (ctest --output-on-failure) names each project that failed and
+# shows its log.
+string(REPLACE ";" "," jobs "${SENSORPLAN_DOWNSTREAM_JOBS}")
+add_test(NAME downstream_projects
+  COMMAND ${CMAKE_COMMAND} ${SENSORPLAN_DOWNSTREAM_ARGS} -DSCRIPT=${SENSORPLAN_DOWNSTREAM_SCRIPT} "-DJOBS=${jobs}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream_all.cmake)
+set_tests_properties(downstream_projects PROPERTIES FIXTURES_REQUIRED sensorplan_installed TIMEOUT 900 PROCESSORS 2)
 # The config file's components (COMPONENTS planners / arm).
 add_test(NAME downstream_components
   COMMAND ${CMAKE_COMMAND} ${SENSORPLAN_DOWNSTREAM_ARGS} -DMODE=components -P ${SENSORPLAN_DOWNSTREAM_SCRIPT})

@@ -21,6 +21,11 @@
 # MODE=components  the config file's components: COMPONENTS planners never looks for FCL, assimp
 #                  or yaml-cpp; COMPONENTS arm with fcl hidden fails saying so.
 # PREFIX           the install prefix (default BUILD_DIR/downstream-prefix).
+# JOB           a file of set() lines for PROJECT, RUN, CONFIGURE_ARGS, NOT_LINKED (and ENV{...}),
+#                as tests/CMakeLists.txt writes them for downstream_all.cmake; read before the rest.
+if(JOB)
+  include(${JOB})
+endif()
 if(NOT BUILD_DIR OR NOT SOURCE_DIR)
   message(FATAL_ERROR "downstream.cmake needs -DBUILD_DIR=... and -DSOURCE_DIR=...")
 endif()
