@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/CliRunner.h"
+#include "common/ParallelCases.h"
 #include "sensorplan/collision/CollisionWorld.h"
 #include "sensorplan/scene/Scene.h"
 
@@ -64,7 +65,8 @@ GTEST_TEST(CliPlan, OspReachesTheGoalInEveryBundledSceneButTheUnreachableOne) {
         if (entry.path().extension() == ".yaml") scenes.push_back(entry.path().filename().string());
     std::sort(scenes.begin(), scenes.end());
     ASSERT_GE(scenes.size(), 11u);
-    for (const std::string& name : scenes) {
+    sensorplan::testing::forEachCase(scenes.size(), [&](std::size_t k) {
+        const std::string& name = scenes[k];
         SCOPED_TRACE(name);
         const CliRun r = runCli({"plan", "--scene", scenePath(name), "--planner", "OSP", "--json"});
         ASSERT_EQ(r.exitCode, 0) << r.err;  // proved unreachable is an answer too: exit 0
@@ -110,7 +112,7 @@ GTEST_TEST(CliPlan, OspReachesTheGoalInEveryBundledSceneButTheUnreachableOne) {
         // Computation only is part of the solve's wall time, which is part of the process's.
         EXPECT_LE(j["plan_seconds"].get<double>(), j["wall_seconds"].get<double>());
         EXPECT_LE(j["wall_seconds"].get<double>(), r.seconds);
-    }
+    });
 }
 
 GTEST_TEST(CliPlan, PdfsAndDfsAgreeWithOspOnReachability) {

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <string>
 #include <tuple>
+#include <vector>
 
+#include "common/ParallelCases.h"
 #include "sensorplan/collision/CollisionWorld.h"
 #include "sensorplan/scene/Scene.h"
 
@@ -57,10 +59,12 @@ GTEST_TEST(BundledArms, PandaFlangeMatchesFrankasDhParameters) {
 // (seconds to a minute) are measured in docs/BENCHMARKS.md, not here.
 GTEST_TEST(BundledArms, TheRealArmScenesMoveEveryJointOnAMillionVerticesOrMore) {
     const std::string dir = std::string(SENSORPLAN_DATA_DIR) + "/arms/";
-    for (const auto& [file, dof, vertices] :
-         {std::tuple<const char*, int, std::uint64_t>{"ur5-table-bins.yaml", 6, 1105920},
-          {"panda-shelf.yaml", 7, 2097152},
-          {"ur5-pillar-unreachable.yaml", 6, 1105920}}) {
+    const std::vector<std::tuple<const char*, int, std::uint64_t>> scenes = {
+        {"ur5-table-bins.yaml", 6, 1105920},
+        {"panda-shelf.yaml", 7, 2097152},
+        {"ur5-pillar-unreachable.yaml", 6, 1105920}};
+    sensorplan::testing::forEachCase(scenes.size(), [&](std::size_t k) {
+        const auto& [file, dof, vertices] = scenes[k];
         SCOPED_TRACE(file);
         const Scene s = Scene::load(dir + file);
         EXPECT_EQ(s.dof(), dof);
@@ -74,7 +78,7 @@ GTEST_TEST(BundledArms, TheRealArmScenesMoveEveryJointOnAMillionVerticesOrMore) 
         for (const Eigen::VectorXd& g : s.goalConfigurations()) anyFreeGoal = anyFreeGoal || s.world().stateValid(g);
         EXPECT_TRUE(anyFreeGoal);
         EXPECT_TRUE(s.warnings().empty()) << s.warnings().front();
-    }
+    });
 }
 
 }  // namespace
