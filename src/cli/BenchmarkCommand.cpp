@@ -99,7 +99,8 @@ class BenchmarkCommand : public Command {
         sub_->add_option("--memory", memory_, "Memory limit per run, MB (> 0)")->default_val(4096.0);
         seedOption_ = declareSeedOption(*sub_, seed_);
         sub_->add_option("--log", log_, "Where to write OMPL's benchmark log (ompl_benchmark_statistics reads it)")
-            ->required();
+            ->required()
+            ->check(nonEmptyPath());
         sub_->footer(
             "Columns beyond OMPL's: state_checks (ArmValidityChecker calls in solve(), not in OMPL's path checks), and "
             "for OSP/PDFS/DFS moves,\n"

@@ -4,9 +4,14 @@
 
 namespace CLI {
 class App;
-}
+class Validator;
+}  // namespace CLI
 
 namespace sensorplan::cli {
+
+/// For options naming an output file or folder: an explicit empty name ("--picture ''") is refused
+/// with exit 2; it would otherwise read as "not given", and the command would exit 0 without writing.
+CLI::Validator nonEmptyPath();
 
 /// A subcommand (grid, demo, ...). add() declares the subcommand and its options on the
 /// top-level app; after a successful parse main calls run() on the one that was chosen.

@@ -50,7 +50,9 @@ class DemoCommand : public Command {
             "The main job: an arm cleans and reaches a goal in the default scene (OSP, P-DFS, RRTConnect, PRM), "
             "then the grid agents on the room map");
         sub->add_option("--scene", scene_, "Scene file or bundled scene name")->default_val("2link-boxes");
-        sub->add_option("--out", out_, "Folder for the pictures and demo.json")->default_val("demo-output");
+        sub->add_option("--out", out_, "Folder for the pictures and demo.json")
+            ->default_val("demo-output")
+            ->check(nonEmptyPath());
         sub->add_option("--time", time_, "Time limit for each of OMPL's planners, seconds (> 0)")->default_val(5.0);
         sub->footer(
             "environments/ is found next to the executable (../../environments), or where SENSORPLAN_DATA points.\n"

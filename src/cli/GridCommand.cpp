@@ -46,11 +46,13 @@ class GridCommand : public Command {
         sub_->add_flag("--log-moves", logMoves_, "Also list every attempted move (JSON: \"attempts\")");
         sub_->add_option("--picture", picture_,
                          "Also draw the exploration (grid, obstacles, closed edges found, path, visit counts, start, "
-                         "goal) to FILE.png or FILE.svg");
+                         "goal) to FILE.png or FILE.svg")
+            ->check(nonEmptyPath());
         sub_->add_option("--viewer", viewer_,
                          "Also write FILE.html (after the result is printed): one self-contained page that plays the "
                          "run back, one frame per trajectory entry (blocked cells, the agent, cells visited, failed "
-                         "moves; hover a cell for its coordinates and visits)");
+                         "moves; hover a cell for its coordinates and visits)")
+            ->check(nonEmptyPath());
         sub_->footer(
             "Algorithms:\n" + algorithms +
             "\nJSON fields: algorithm, map, width, height, start [x,y], goals [[x,y]...], problem, marking, reached\n"

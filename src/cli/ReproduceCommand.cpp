@@ -60,8 +60,10 @@ class ReproduceCommand : public Command {
         sub_->add_option("--threads", threads_, "Worker threads, 0 = one per core (default 0)");
         sub_->add_flag("--json", json_, "Print the rows as one JSON array instead of the table");
         sub_->add_flag("--markdown", markdown_, "Print the table as Markdown (for docs/RESULTS.md)");
-        csvOption_ = sub_->add_option("--csv", csv_, "Write the rows to this CSV file instead of printing the table");
-        sub_->add_option("--plots", plots_, "Write each figure's plots as PNG and SVG into this directory");
+        csvOption_ = sub_->add_option("--csv", csv_, "Write the rows to this CSV file instead of printing the table")
+                         ->check(nonEmptyPath());
+        sub_->add_option("--plots", plots_, "Write each figure's plots as PNG and SVG into this directory")
+            ->check(nonEmptyPath());
         sub_->footer("Figures:\n" + figures +
                      "\nRow fields: figure, quantity, thesis (the thesis's value, null when it gives none), measured\n"
                      "(a number in unit), unit, trials, definition (how the number is computed and which problems\n"

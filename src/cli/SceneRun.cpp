@@ -26,6 +26,11 @@ std::string parseScenePlanner(const std::string& name, ProblemKind kind) {
                      " (case does not matter)");
 }
 
+CLI::Validator nonEmptyPath() {
+    return CLI::Validator(
+        [](std::string& s) { return s.empty() ? std::string("the file name is empty") : std::string(); }, "PATH");
+}
+
 Scene loadSceneArgument(const std::string& scene, const SceneLoadOptions& options, const std::string& option) {
     Scene loaded = Scene::load(resolveScenePath(scene, option), options);
     for (const std::string& w : loaded.warnings()) std::cerr << "warning: " << w << "\n";
@@ -118,11 +123,13 @@ void SceneRunOptions::declare(CLI::App& sub, const std::string& plannerHelp) {
     sub.add_option("--picture", picture,
                    "Also draw the run to FILE.png or FILE.svg (after the result is printed): the task space "
                    "(cells cleaned, obstacles cut at the task height, the tool's path, arm poses), and both IK "
-                   "sheets for 2-link planar arms");
+                   "sheets for 2-link planar arms")
+        ->check(nonEmptyPath());
     sub.add_option("--viewer", viewer,
                    "Also write FILE.html (after the result is printed): one self-contained page that plays the run "
                    "back frame by frame, one frame per trajectory entry (the task plane from above: cells cleaned, "
-                   "obstacles, the arm, failed moves)");
+                   "obstacles, the arm, failed moves)")
+        ->check(nonEmptyPath());
 }
 
 Scene SceneRunOptions::loadScene(const SceneRunSpec& spec) const {

@@ -71,15 +71,28 @@ GTEST_TEST(ScenePictures, EveryBundledSceneDrawsWithSensorBasedAndOmplPlanners) 
     EXPECT_EQ(drawn.load(), static_cast<int>(runs.size()));
 }
 
-// Setup: a picture path with a bad extension, and one in a folder that does not exist. Expect the
-// first refused before anything runs (exit 2, nothing on stdout); the second to print the result
-// first and then exit 2 naming --picture and the path.
+// Setup: a picture path with a bad extension, an empty output name (every command's output
+// options), and a picture in a folder that does not exist. Expect the first two refused before
+// anything runs (exit 2, nothing on stdout); the last to print the result first and then exit 2
+// naming --picture and the path.
 GTEST_TEST(ScenePictures, ABadPicturePathNeverPassesSilentlyNorLosesTheResult) {
     const auto jpg = runCli({"plan", "--scene", "2link-boxes", "--picture", (cliScratch() / "x.jpg").string()});
     EXPECT_EQ(jpg.exitCode, 2) << jpg.err;
     EXPECT_NE(jpg.err.find("--picture"), std::string::npos) << jpg.err;
     EXPECT_NE(jpg.err.find(".png or .svg"), std::string::npos) << jpg.err;
     EXPECT_TRUE(jpg.out.empty()) << jpg.out;
+    // An explicit empty name is refused too (it would otherwise read as "no picture"): every output option.
+    for (const std::vector<std::string>& args :
+         {std::vector<std::string>{"plan", "--scene", "2link-boxes", "--picture", ""},
+          {"cover", "--scene", "2link-boxes", "--viewer", ""},
+          {"grid", "--map", "room-32-32-4", "--algorithm", "osp", "--start", "1,1", "--goal", "2,1", "--picture", ""},
+          {"reproduce", "--figure", "7-1", "--csv", ""},
+          {"demo", "--out", ""}}) {
+        const auto empty = runCli(args);
+        EXPECT_EQ(empty.exitCode, 2) << args.front() << ": " << empty.err;
+        EXPECT_NE(empty.err.find("the file name is empty"), std::string::npos) << empty.err;
+        EXPECT_TRUE(empty.out.empty()) << empty.out;
+    }
     for (const char* planner : {"OSP", "RRTConnect"}) {
         const std::string missing = "/nonexistent-dir-sensorplan/run.png";
         const auto run = runCli(
