@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/CliJson.h"
 #include "common/CliRunner.h"
 #include "sensorplan/scene/Scene.h"
 
@@ -25,12 +26,7 @@ namespace fs = std::filesystem;
 const std::string kData = SENSORPLAN_DATA_DIR;
 
 nlohmann::json parsed(const CliRun& r) {
-    try {
-        return nlohmann::json::parse(r.out);
-    } catch (const std::exception& e) {
-        ADD_FAILURE() << "not JSON: " << e.what() << "\n" << r.out << "\n" << r.err;
-        return {};
-    }
+    return sensorplan::test::jsonOutput(r);
 }
 
 /// 2link-boxes without its mesh pillar (so that the copy loads from the scratch folder) and with

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/CliJson.h"
 #include "common/CliRunner.h"
 #include "common/ParallelCases.h"
 #include "sensorplan/collision/CollisionWorld.h"
@@ -26,13 +27,7 @@ namespace fs = std::filesystem;
 const std::string kData = SENSORPLAN_DATA_DIR;
 
 nlohmann::json jsonOf(const CliRun& r) {
-    EXPECT_EQ(r.exitCode, 0) << r.err;
-    try {
-        return nlohmann::json::parse(r.out);
-    } catch (const std::exception& e) {
-        ADD_FAILURE() << "not JSON: " << e.what() << "\n" << r.out;
-        return {};
-    }
+    return sensorplan::test::jsonOfSuccess(r);
 }
 
 std::string scenePath(const std::string& name) {

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/CliJson.h"
 #include "common/CliRunner.h"
 #include "sensorplan/scene/Scene.h"
 
@@ -24,14 +25,7 @@ namespace fs = std::filesystem;
 const std::string kData = SENSORPLAN_DATA_DIR;
 
 nlohmann::json jsonRun(const std::vector<std::string>& args) {
-    const CliRun r = runCli(args);
-    EXPECT_EQ(r.exitCode, 0) << r.err;
-    try {
-        return nlohmann::json::parse(r.out);
-    } catch (const std::exception& e) {
-        ADD_FAILURE() << "not JSON: " << e.what() << "\n" << r.out;
-        return {};
-    }
+    return sensorplan::test::jsonOfSuccess(runCli(args));
 }
 
 Eigen::VectorXd vectorOf(const nlohmann::json& values) {

@@ -16,6 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/CliJson.h"
 #include "common/CliRunner.h"
 #include "common/ParallelCases.h"
 #include "sensorplan/scene/Scene.h"
@@ -77,13 +78,7 @@ std::vector<std::map<std::string, std::string>> runsOf(const std::string& log, c
 }
 
 nlohmann::json jsonOf(const CliRun& r) {
-    EXPECT_EQ(r.exitCode, 0) << r.err;
-    try {
-        return nlohmann::json::parse(r.out);
-    } catch (const std::exception& e) {
-        ADD_FAILURE() << "not JSON: " << e.what() << "\n" << r.out << r.err;
-        return {};
-    }
+    return sensorplan::test::jsonOfSuccess(r);
 }
 
 std::vector<fs::path> bundledScenes() {
