@@ -23,11 +23,6 @@ std::vector<viz::OutlineEdge> outlineAt(const Scene& scene, double z) {
     return out;
 }
 
-std::string title(const Scene& scene, const SceneRunReport& report) {
-    return scene.name() + ": " + report.spec.planner +
-           (report.spec.kind == ProblemKind::CoverGoal ? " cover-goal" : " find-goal");
-}
-
 /// The arm at @p q seen from above: base, every joint, the tool point.
 viz::TaskPicture::Pose pose(const Scene& scene, const Eigen::VectorXd& q, viz::TaskPicture::Pose::Kind kind) {
     viz::TaskPicture::Pose p;
@@ -39,7 +34,7 @@ viz::TaskPicture::Pose pose(const Scene& scene, const Eigen::VectorXd& q, viz::T
 viz::TaskPicture taskPicture(const Scene& scene, const SceneRunReport& report) {
     const TaskGrid& grid = scene.taskGrid();
     viz::TaskPicture p;
-    p.title = title(scene, report);
+    p.title = runTitle(scene, report);
     p.origin = grid.origin();
     p.cellSize = grid.cellSize();
     p.cols = grid.width();
@@ -48,12 +43,9 @@ viz::TaskPicture taskPicture(const Scene& scene, const SceneRunReport& report) {
     for (std::size_t c = 0; c < grid.cellCount(); ++c) p.mapped[c] = scene.cellMapped(c) ? 1 : 0;
     p.sectionZ = scene.taskHeight();
     p.obstacleEdges = outlineAt(scene, p.sectionZ);
-    if (report.spec.kind == ProblemKind::FindGoal && scene.hasGoal()) {
-        if (scene.goal().kind == SceneGoal::Kind::TaskPoint)
-            p.goalCell = scene.goal().cell;
-        else
-            p.goalPoint = scene.toolPoint(scene.goal().joints).head<2>();
-    }
+    const TaskGoal goal = taskGoal(scene, report);
+    p.goalCell = goal.cell;
+    p.goalPoint = goal.point;
 
     std::vector<Eigen::VectorXd> states;  // what the arm (or the planner's path) went through
     if (report.sensorBased) {
@@ -65,12 +57,7 @@ viz::TaskPicture taskPicture(const Scene& scene, const SceneRunReport& report) {
         for (const Attempt& a : report.result.attempts)
             if (!a.ok) p.failed.push_back(scene.toolPoint(scene.configuration(a.to)).head<2>());
         p.pathLabel = "tool path";
-        p.caption =
-            std::to_string(report.result.moves) + " moves, " + std::to_string(report.result.failedMoves) + " failed, " +
-            std::to_string(report.coveredCells) + " task cells cleaned" +
-            (report.reachableCells ? " of " + std::to_string(*report.reachableCells) + " reachable" : "") +
-            (report.result.reached ? ", goal reached" : "") +
-            (report.result.unreachable && report.spec.kind == ProblemKind::FindGoal ? ", goal proved unreachable" : "");
+        p.caption = agentRunCaption(report);
     } else {
         for (const Eigen::VectorXd& q : report.path) {
             const Eigen::VectorXd full = fullConfiguration(scene, q);
@@ -119,7 +106,7 @@ void drawScenePicture(const Scene& scene, const SceneRunReport& report, const st
         const SheetGraph* sheets = scene.sheetGraph();
         if (sheets != nullptr && scene.armType() == ArmType::Planar && sheets->arm().dof() == 2 && report.sensorBased) {
             viz::SheetPictureOptions o;
-            o.title = title(scene, report);
+            o.title = runTitle(scene, report);
             if (report.spec.kind == ProblemKind::FindGoal && scene.hasGoal()) o.goalCell = scene.goal().cell;
             o.outline = outlineAt(scene, 0.0);  // a planar arm lives in z = 0
             o.collides = [&scene](const Eigen::VectorXd& q) { return !scene.world().stateValid(q); };

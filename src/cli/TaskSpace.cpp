@@ -37,4 +37,31 @@ void interpolateMotion(const Scene& scene, const Eigen::VectorXd& a, const Eigen
     for (int k = 1; k <= steps; ++k) out.push_back(a + d * (double(k) / steps));
 }
 
+std::string runTitle(const Scene& scene, const SceneRunReport& report) {
+    return scene.name() + ": " + report.spec.planner +
+           (report.spec.kind == ProblemKind::CoverGoal ? " cover-goal" : " find-goal");
+}
+
+TaskGoal taskGoal(const Scene& scene, const SceneRunReport& report) {
+    TaskGoal g;
+    if (report.spec.kind != ProblemKind::FindGoal || !scene.hasGoal()) return g;
+    if (scene.goal().kind == SceneGoal::Kind::TaskPoint)
+        g.cell = scene.goal().cell;
+    else
+        g.point = scene.toolPoint(scene.goal().joints).head<2>();
+    return g;
+}
+
+std::string agentRunCaption(const SceneRunReport& report) {
+    const SearchResult& r = report.result;
+    const bool find = report.spec.kind == ProblemKind::FindGoal;
+    return std::to_string(r.moves) + " moves, " + std::to_string(r.failedMoves) + " failed, " +
+           std::to_string(report.coveredCells) + " task cells cleaned" +
+           (report.reachableCells ? " of " + std::to_string(*report.reachableCells) + " reachable" : "") +
+           (r.reached               ? "; goal reached"
+            : r.unreachable && find ? "; goal proved unreachable"
+            : r.stopped             ? "; stopped"
+                                    : "");
+}
+
 }  // namespace sensorplan::cli

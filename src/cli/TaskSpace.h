@@ -1,11 +1,14 @@
 #pragma once
 /// @file An arm run seen from above, as both the task picture (--picture) and the viewer (--viewer)
 /// draw it: configurations as all joints, the arm's outline, an OMPL path interpolated in joint space.
+#include <optional>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "sensorplan/scene/Scene.h"
+#include "sensorplan/scene/SceneRunner.h"
 
 namespace sensorplan::cli {
 
@@ -20,5 +23,20 @@ std::vector<Eigen::Vector2d> armOutline(const Scene& scene, const Eigen::VectorX
 /// steps of at most @p step (rad or m), appended to @p out: b included, a not.
 void interpolateMotion(const Scene& scene, const Eigen::VectorXd& a, const Eigen::VectorXd& b, double step,
                        std::vector<Eigen::VectorXd>& out);
+
+/// "SCENE: PLANNER find-goal" (or cover-goal): the top line of both.
+std::string runTitle(const Scene& scene, const SceneRunReport& report);
+
+/// A find-goal run's goal on the task plane: its cell (a task-point goal) or the tool point at the
+/// goal joints; neither for a cover-goal run or a scene without a goal.
+struct TaskGoal {
+    std::optional<std::size_t> cell;
+    std::optional<Eigen::Vector2d> point;
+};
+TaskGoal taskGoal(const Scene& scene, const SceneRunReport& report);
+
+/// A sensor-based run in one line: moves, failed moves, cells cleaned (of the reachable ones when
+/// the oracle ran), and how it ended.
+std::string agentRunCaption(const SceneRunReport& report);
 
 }  // namespace sensorplan::cli

@@ -72,7 +72,7 @@ ordered_json sceneViewerData(const Scene& scene, const SceneRunReport& report) {
     const bool find = report.spec.kind == ProblemKind::FindGoal;
     ordered_json j;
     j["kind"] = "scene";
-    j["title"] = scene.name() + ": " + report.spec.planner + (find ? " find-goal" : " cover-goal");
+    j["title"] = runTitle(scene, report);
     j["planner"] = report.spec.planner;
     j["problem"] = find ? "find-goal" : "cover-goal";
     j["cleans"] = report.sensorBased;  // OMPL's planners only play their path
@@ -93,12 +93,9 @@ ordered_json sceneViewerData(const Scene& scene, const SceneRunReport& report) {
     j["obstacles"] = std::move(obstacles);
     j["goal_cell"] = nullptr;
     j["goal_point"] = nullptr;
-    if (find && scene.hasGoal()) {
-        if (scene.goal().kind == SceneGoal::Kind::TaskPoint)
-            j["goal_cell"] = scene.goal().cell;
-        else
-            j["goal_point"] = flatPoints({tool(scene, scene.goal().joints)});
-    }
+    const TaskGoal goal = taskGoal(scene, report);
+    if (goal.cell) j["goal_cell"] = *goal.cell;
+    if (goal.point) j["goal_point"] = flatPoints({*goal.point});
     j["start_arm"] = flatPoints(armOutline(scene, scene.start()));
 
     // One frame per trajectory entry, as the JSON's trajectory has them.
@@ -118,13 +115,7 @@ ordered_json sceneViewerData(const Scene& scene, const SceneRunReport& report) {
             failed.push_back(frame);
             append(failed, tool(scene, scene.configuration(a.to)));
         });
-        caption = std::to_string(r.moves) + " moves, " + std::to_string(r.failedMoves) + " failed, " +
-                  std::to_string(report.coveredCells) + " task cells cleaned" +
-                  (report.reachableCells ? " of " + std::to_string(*report.reachableCells) + " reachable" : "") +
-                  (r.reached               ? "; goal reached"
-                   : r.unreachable && find ? "; goal proved unreachable"
-                   : r.stopped             ? "; stopped"
-                                           : "");
+        caption = agentRunCaption(report);
     } else {
         std::optional<Eigen::VectorXd> previous;
         for (const Eigen::VectorXd& state : report.path) {
