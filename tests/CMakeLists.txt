@@ -17,8 +17,8 @@ foreach(dir ${SENSORPLAN_TEST_DIRS})
   target_include_directories(test_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(test_${name} PRIVATE sensorplan::sensorplan sensorplan_viz sensorplan_eval GTest::gtest GTest::gtest_main
     nlohmann_json::nlohmann_json)
-  if(name STREQUAL "viz")
-    target_link_libraries(test_${name} PRIVATE PkgConfig::CAIRO)  # reads the pictures' pixels back
+  if(name STREQUAL "viz" OR name STREQUAL "cli")
+    target_link_libraries(test_${name} PRIVATE PkgConfig::CAIRO)  # reads the pictures' (cli: the viewer's screenshots') pixels back
   endif()
   target_compile_definitions(test_${name} PRIVATE
     SENSORPLAN_DATA_DIR="${SENSORPLAN_TEST_DATA}"

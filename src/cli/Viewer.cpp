@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -23,6 +24,7 @@ namespace {
 using nlohmann::ordered_json;
 
 constexpr double kInterpolationStep = 0.05;  // rad or m between the drawn states of an OMPL path, as --picture
+constexpr std::uint64_t kMarkCellFrames = std::uint64_t{1} << 22;  // cells x frames of a grid run whose marks the page gets (~4 M: a 64 x 64 map over 1000 frames)
 
 /// Metres to 0.01 mm: the page needs no more, and the file stays small.
 double rounded(double v) {
@@ -172,9 +174,26 @@ ordered_json gridViewerData(const GridRunReport& report, const MovingAiMap& map,
     j["start"] = grid.id(report.spec.start.x, report.spec.start.y);
     j["goals"] = ordered_json::array();
     for (const GridCell& g : report.spec.goals) j["goals"].push_back(grid.id(g.x, g.y));
-    // The run keeps its total of marks, not the marks per cell: the page says so on hover.
+    // The marks per cell on hover, frame by frame: each frame's changes as [cell, mark, ...] (mark
+    // -1: unmarked), replayed from the attempts (search/GridRun.h); for runs of more than
+    // kMarkCellFrames cells x frames only the total, with the reason.
     j["marks"] = r.marks;
-    j["marks_per_cell"] = nullptr;
+    const GridMarkFrames marks = marksByFrame(map, report, kMarkCellFrames);
+    if (marks.unavailable.empty()) {
+        ordered_json frames = ordered_json::array();
+        for (const auto& changes : marks.frames) {
+            ordered_json flat = ordered_json::array();
+            for (const auto& [cell, mark] : changes) {
+                flat.push_back(cell);
+                flat.push_back(mark);
+            }
+            frames.push_back(std::move(flat));
+        }
+        j["marks_by_frame"] = std::move(frames);
+    } else {
+        j["marks_by_frame"] = nullptr;
+        j["marks_note"] = marks.unavailable;
+    }
     j["trajectory"] = r.trajectory;
     ordered_json failed = ordered_json::array();
     forEachFailure(r, [&](std::size_t frame, const Attempt& a) {

@@ -1,9 +1,11 @@
 #include "sensorplan/search/GridRun.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "sensorplan/core/Error.h"
 #include "sensorplan/search/Agents.h"
+#include "sensorplan/search/Knowledge.h"
 #include "sensorplan/search/DStarLite.h"
 #include "sensorplan/search/Problem.h"
 #include "sensorplan/search/Sensor.h"
@@ -160,6 +162,79 @@ GridRunReport runGrid(const MovingAiMap& map, const GridRunSpec& spec) {
     const std::vector<char> reachable = grid.reachableFrom(start);
     report.reachable = static_cast<std::uint64_t>(std::count(reachable.begin(), reachable.end(), 1));
     return report;
+}
+
+GridMarkFrames marksByFrame(const MovingAiMap& map, const GridRunReport& report, std::uint64_t maxCellFrames) {
+    GridMarkFrames out;
+    const GridAlgorithm algorithm = report.spec.algorithm;
+    if (algorithm == GridAlgorithm::Dfs || algorithm == GridAlgorithm::CellClosing) {
+        out.unavailable = std::string(toString(algorithm)) + " keeps no marks";
+        return out;
+    }
+    const SearchResult& r = report.result;
+    if (r.trajectory.empty() || r.attempts.size() + 1 < r.trajectory.size()) {
+        out.unavailable = "the run's attempts were not logged";
+        return out;
+    }
+    const GridGraph& grid = map.grid();
+    const std::uint64_t cells = grid.idBound();
+    if (cells * r.trajectory.size() > maxCellFrames) {
+        out.unavailable = "too large a run to record marks per frame (" + std::to_string(r.trajectory.size()) +
+                          " frames of " + std::to_string(cells) + " cells)";
+        return out;
+    }
+    const bool pdfs = algorithm == GridAlgorithm::Pdfs || algorithm == GridAlgorithm::CoverPdfs ||
+                      algorithm == GridAlgorithm::CoverPdfsForget;
+    const bool cover = !isFindGoal(algorithm);
+    const MarkPolicy policy = pdfs ? MarkPolicy::UnvisitedOnly : MarkPolicy::AllVertices;
+    const VertexId start = r.trajectory.front();
+    GoalSet goals;
+    if (cover) {
+        goals = Problem::coverGoal(grid, start).goals;
+    } else {
+        for (const GridCell& c : report.spec.goals) goals.addGoal(grid.id(c.x, c.y));
+    }
+    Knowledge knowledge(grid);
+    knowledge.visit(start);
+    if (pdfs) knowledge.resetTree(start);
+
+    std::vector<Mark> previous(static_cast<std::size_t>(cells), kUnmarked);
+    std::uint64_t kept = 0;
+    std::size_t next = 0;  // the next attempt to replay
+    for (std::size_t k = 0; k < r.trajectory.size(); ++k) {
+        // The attempts that failed on this frame, then the marks the agent chose by.
+        for (; next < r.attempts.size() && !r.attempts[next].ok; ++next)
+            knowledge.setEdge(r.attempts[next].from, r.attempts[next].to, EdgeStatus::Closed);
+        const VertexMap<Mark> marks = referenceMarks(knowledge, goals, policy);
+        std::vector<std::pair<VertexId, Mark>> changed;
+        for (VertexId v = 0; v < cells; ++v) {
+            const Mark m = marks.get(v);
+            if (m != previous[v]) changed.emplace_back(v, m);
+            previous[v] = m;
+        }
+        kept += changed.size();
+        if (kept > maxCellFrames) {
+            out.frames.clear();
+            out.unavailable = "too many mark changes to record (more than " + std::to_string(maxCellFrames) + ")";
+            return out;
+        }
+        out.frames.push_back(std::move(changed));
+        if (k + 1 == r.trajectory.size()) break;
+        // The move to the next trajectory entry.
+        if (next >= r.attempts.size() || r.attempts[next].from != r.trajectory[k] ||
+            r.attempts[next].to != r.trajectory[k + 1])
+            throw std::logic_error("marksByFrame: the logged attempts do not make the trajectory at entry " +
+                                   std::to_string(k + 1));
+        const VertexId from = r.trajectory[k], to = r.trajectory[k + 1];
+        ++next;
+        knowledge.setEdge(from, to, EdgeStatus::Open);
+        knowledge.visit(to);
+        const bool goal = goals.isGoal(to);
+        if (pdfs && !knowledge.inTree(to)) knowledge.treeEnter(to, from);
+        if (cover) goals.retire(to);
+        if (goal && algorithm == GridAlgorithm::CoverPdfsForget) knowledge.resetTree(to);
+    }
+    return out;
 }
 
 }  // namespace sensorplan

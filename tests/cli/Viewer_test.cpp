@@ -3,12 +3,16 @@
 // frames as the run's trajectory has entries, shows the frame #frame=K asks for, and draws something.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdlib>
+#include <fstream>
 #include <filesystem>
 #include <regex>
 #include <string>
 #include <vector>
 
+#include <cairo.h>
 #include <nlohmann/json.hpp>
 
 #include "common/CliRunner.h"
@@ -37,47 +41,119 @@ const char* const kNoChromium =
     "`apt-get install -y chromium` (it is on the README's install line and in .ci/run), or point "
     "SENSORPLAN_CHROMIUM at a Chromium binary.";
 
+/// The pages of several runs in one headless chromium (its own profile under cliScratch()): a harness
+/// page holds them in 900 x 700 frames, two to a row, and once everything has loaded copies each
+/// page's body data (frames, frame) and text into its own DOM, which chromium dumps; then it takes
+/// one screenshot of them all. One browser start for every page: the start is most of a run's time.
+struct BrowsedPage {
+    long frames = -1, frame = -1;  ///< the page's body data-frames and data-frame, -1 if absent
+    std::string text;              ///< the page's body text (innerText), HTML-escaped as dumped
+};
 struct Browsed {
     int status = -1;
-    std::string dom;
-    std::string log;
+    std::vector<BrowsedPage> pages;
+    std::string dom, log;
 };
+constexpr int kPageWidth = 900, kPageHeight = 700, kPagesPerRow = 2;
+// The share of a page's area inked (inkedShare) for a page that played: these pages give 0.19-0.27
+// (measured), a page whose script failed 0.01 (only its text), chromium's error page for a missing
+// file 0.98.
+constexpr double kMinInkedShare = 0.08, kMaxInkedShare = 0.6;
 
-/// Opens file://@p page#frame=@p frame in headless chromium (its own profile under cliScratch()),
-/// dumps the DOM once the page has loaded and takes a 900 x 700 screenshot to @p png, in one run.
-Browsed browse(const fs::path& page, long frame, const fs::path& png, const std::string& tag) {
-    const fs::path base = cliScratch() / ("chromium-" + tag);
+/// Opens each of @p addresses ("file.html#frame=K...", relative to cliScratch()) in the harness;
+/// the screenshot goes to @p png.
+Browsed browse(const std::vector<std::string>& addresses, const fs::path& png) {
+    std::string frames;
+    for (std::size_t i = 0; i < addresses.size(); ++i)
+        frames += "<iframe id=\"page" + std::to_string(i) + "\" src=\"" + addresses[i] + "\"></iframe>";
+    const std::string harness =
+        "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><style>body{margin:0;width:" +
+        std::to_string(kPageWidth * kPagesPerRow) + "px} iframe{width:" + std::to_string(kPageWidth) +
+        "px;height:" + std::to_string(kPageHeight) + "px;border:0;float:left;display:block}</style></head><body>" +
+        frames +
+        "<script>window.addEventListener(\"load\", () => {\n"
+        "  for (const f of document.querySelectorAll(\"iframe\")) {\n"
+        "    const d = f.contentDocument, out = document.createElement(\"pre\");\n"
+        "    out.id = \"result-\" + f.id;\n"
+        "    if (d && d.body) {\n"
+        "      out.dataset.frames = d.body.dataset.frames || \"-1\";\n"
+        "      out.dataset.frame = d.body.dataset.frame || \"-1\";\n"
+        "      out.textContent = d.body.innerText;\n"
+        "    }\n"
+        "    document.body.appendChild(out);\n"
+        "  }\n"
+        "});</script></body></html>\n";
+    const fs::path page = cliScratch() / "viewer-harness.html";
+    {
+        std::ofstream out(page);
+        out << harness;
+    }
+    const fs::path base = cliScratch() / "chromium";
+    const int rows = static_cast<int>((addresses.size() + kPagesPerRow - 1) / kPagesPerRow);
     // With no D-Bus on the machine chromium waits for one at start; "disabled:" saves ~0.6 s a run.
+    // --allow-file-access-from-files lets the harness read its file:// frames.
     const std::string cmd =
         "DBUS_SESSION_BUS_ADDRESS=disabled: DBUS_SYSTEM_BUS_ADDRESS=disabled: timeout 60 " + shellQuote(chromium()) +
-        " --headless --no-sandbox --disable-gpu --hide-scrollbars --user-data-dir=" +
-        shellQuote((base.string() + ".profile")) + " --window-size=900,700 --screenshot=" + shellQuote(png.string()) +
-        " --dump-dom " + shellQuote("file://" + page.string() + "#frame=" + std::to_string(frame)) + " </dev/null >" +
-        shellQuote(base.string() + ".dom") + " 2>" + shellQuote(base.string() + ".log");
+        " --headless --no-sandbox --disable-gpu --hide-scrollbars --allow-file-access-from-files --user-data-dir=" +
+        shellQuote((base.string() + ".profile")) + " --window-size=" + std::to_string(kPageWidth * kPagesPerRow) +
+        "," + std::to_string(kPageHeight * rows) + " --screenshot=" + shellQuote(png.string()) + " --dump-dom " +
+        shellQuote("file://" + page.string()) + " </dev/null >" + shellQuote(base.string() + ".dom") + " 2>" +
+        shellQuote(base.string() + ".log");
     Browsed b;
     b.status = std::system(cmd.c_str());
     b.dom = readWhole(base.string() + ".dom");
     b.log = readWhole(base.string() + ".log");
+    for (std::size_t i = 0; i < addresses.size(); ++i) {
+        BrowsedPage p;
+        std::smatch m;
+        const std::regex pre("<pre id=\"result-page" + std::to_string(i) +
+                             "\"([^>]*)>([\\s\\S]*?)</pre>");
+        if (std::regex_search(b.dom, m, pre)) {
+            const std::string attributes = m[1].str();
+            p.text = m[2].str();
+            std::smatch a;
+            if (std::regex_search(attributes, a, std::regex("data-frames=\"(-?[0-9]+)\""))) p.frames = std::stol(a[1]);
+            if (std::regex_search(attributes, a, std::regex("data-frame=\"(-?[0-9]+)\""))) p.frame = std::stol(a[1]);
+        }
+        b.pages.push_back(std::move(p));
+    }
     return b;
 }
 
-/// The value of data-NAME="..." on the dumped <body>, or -1.
-long bodyData(const std::string& dom, const std::string& name) {
-    std::smatch m;
-    if (!std::regex_search(dom, m, std::regex("<body[^>]*\\sdata-" + name + "=\"(-?[0-9]+)\""))) return -1;
-    return std::stol(m[1].str());
+/// The share of page @p i's area in @p png (the harness's screenshot) drawn in colour: pixels far
+/// from both white and the page's background (#f6f6f4). A page whose drawing failed (white, or only
+/// its text) gives a few per cent at most.
+double inkedShare(const fs::path& png, std::size_t i) {
+    cairo_surface_t* s = cairo_image_surface_create_from_png(png.c_str());
+    if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS) {
+        cairo_surface_destroy(s);
+        return -1;
+    }
+    const int w = cairo_image_surface_get_width(s), h = cairo_image_surface_get_height(s);
+    const int stride = cairo_image_surface_get_stride(s);
+    const unsigned char* data = cairo_image_surface_get_data(s);
+    const int x0 = static_cast<int>(i % kPagesPerRow) * kPageWidth, y0 = static_cast<int>(i / kPagesPerRow) * kPageHeight;
+    long inked = 0, total = 0;
+    for (int y = y0; y < std::min(h, y0 + kPageHeight); ++y)
+        for (int x = x0; x < std::min(w, x0 + kPageWidth); ++x) {
+            const std::uint32_t px = *reinterpret_cast<const std::uint32_t*>(data + y * stride + 4 * x);
+            const int r = (px >> 16) & 0xff, g = (px >> 8) & 0xff, bl = px & 0xff;
+            const int fromWhite = (255 - r) + (255 - g) + (255 - bl);
+            const int fromBackground = std::abs(r - 246) + std::abs(g - 246) + std::abs(bl - 244);
+            ++total;
+            if (std::min(fromWhite, fromBackground) > 24) ++inked;
+        }
+    cairo_surface_destroy(s);
+    return total ? static_cast<double>(inked) / static_cast<double>(total) : 0.0;
 }
 
-/// A 900 x 700 PNG well above what a blank page gives: chromium's screenshot of an empty page at
-/// that size is 3.3 kB; these pages' are 30-60 kB (measured), so 12 kB leaves room both ways.
-::testing::AssertionResult isDrawnScreenshot(const fs::path& path) {
-    if (!fs::exists(path)) return ::testing::AssertionFailure() << path << " was not written";
-    const sensorplan::testing::PngHeader h = sensorplan::testing::readPngHeader(path);
-    if (!h.png) return ::testing::AssertionFailure() << path << " is not a PNG";
-    if (h.width != 900 || h.height != 700 || h.bytes < 12000)
-        return ::testing::AssertionFailure() << path << ": " << h.width << " x " << h.height << " px, " << h.bytes
-                                             << " bytes (a blank page gives about 3300)";
-    return ::testing::AssertionSuccess();
+/// The viewer data of a page written by --viewer (its <script type="application/json"> block).
+nlohmann::json pageData(const std::string& html) {
+    const std::string open = "<script type=\"application/json\" id=\"run-data\">";
+    const std::size_t a = html.find(open);
+    if (a == std::string::npos) return nlohmann::json();
+    const std::size_t from = a + open.size(), to = html.find("</script>", from);
+    return nlohmann::json::parse(html.substr(from, to - from), nullptr, false);
 }
 
 /// Nothing the page would fetch: no address, no src= attribute, no stylesheet link or CSS import.
@@ -95,26 +171,33 @@ long bodyData(const std::string& dom, const std::string& name) {
 
 // Setup: a grid run with failed moves (osp across room-32-32-4), plan on 2link-boxes with OSP and
 // with RRTConnect (an OMPL planner: its path, nothing cleaned), and cover on 2link-boxes, each with
-// --json and --viewer; then each page in headless chromium at #frame=K (a middle frame; the last
-// one for RRTConnect's short path). Expect the result JSON printed, the page self-contained with
-// no .tmp left beside it, data-frames equal to the JSON trajectory's length, data-frame equal to K
-// and a screenshot that is not blank.
+// --json and --viewer; then every page in one headless chromium at #frame=K (a middle frame; the
+// last one for RRTConnect's short path), the grid page also at #cell=X,Y, the agent's cell there.
+// Expect the result JSON printed, the page self-contained with no .tmp left beside it, data-frames
+// equal to the JSON trajectory's length, data-frame equal to K, the counter "K / N", most of each
+// page's area drawn in the screenshot, and on the grid page the hover line giving the cell's mark at
+// frame K as the page's per-frame mark changes add up to.
 GTEST_TEST(Viewer, EveryKindOfRunPlaysInAHeadlessBrowserFrameByFrame) {
     ASSERT_TRUE(haveChromium()) << kNoChromium;
     struct Case {
         std::string name;
         std::vector<std::string> args;
     };
+    struct Outcome {  // of the run, for the browser
+        long frames = 0, frame = 0;
+        std::string address, expectedHover;
+    };
     const std::string room = (fs::path(SENSORPLAN_DATA_DIR) / "maps" / "room-32-32-4.map").string();
     const std::vector<Case> cases = {
         {"grid", {"grid", "--map", room, "--algorithm", "osp", "--start", "1,1", "--goal", "30,30"}},
         {"plan-osp", {"plan", "--scene", "2link-boxes"}},
-        {"plan-rrtconnect",
-         {"plan", "--scene", "2link-boxes", "--planner", "RRTConnect", "--seed", "7", "--time", "2"}},
+        {"plan-rrtconnect", {"plan", "--scene", "2link-boxes", "--planner", "RRTConnect", "--seed", "7", "--time", "2"}},
         {"cover-osp", {"cover", "--scene", "2link-boxes", "--no-oracle"}},
     };
+    std::vector<Outcome> outcomes(cases.size());
     sensorplan::testing::forEachCase(cases.size(), [&](std::size_t k) {
         const Case& c = cases[k];
+        Outcome& o = outcomes[k];
         const fs::path page = cliScratch() / ("viewer-" + c.name + ".html");
         std::vector<std::string> args = c.args;
         args.insert(args.end(), {"--json", "--viewer", page.string()});
@@ -122,26 +205,61 @@ GTEST_TEST(Viewer, EveryKindOfRunPlaysInAHeadlessBrowserFrameByFrame) {
         ASSERT_EQ(run.exitCode, 0) << c.name << ": " << run.err;
         const auto result = nlohmann::json::parse(run.out, nullptr, false);
         ASSERT_FALSE(result.is_discarded()) << c.name << ": " << run.out;
-        const long n = static_cast<long>(result.at("trajectory").size());
-        ASSERT_GE(n, 2) << c.name << ": too short a run to step through";
-        if (c.name == "grid") {
-            EXPECT_GT(result.at("failed_moves").get<int>(), 0) << "no failed move to flash";
-        }
-
+        o.frames = static_cast<long>(result.at("trajectory").size());
+        ASSERT_GE(o.frames, 2) << c.name << ": too short a run to step through";
         ASSERT_TRUE(fs::exists(page)) << c.name;
         EXPECT_FALSE(fs::exists(page.string() + ".tmp")) << c.name;
-        EXPECT_TRUE(isSelfContained(readWhole(page))) << c.name;
-
-        const long frame = c.name == "plan-rrtconnect" ? n : (n + 1) / 2;
-        const fs::path png = cliScratch() / ("viewer-" + c.name + ".png");
-        const Browsed b = browse(page, frame, png, c.name);
-        ASSERT_EQ(b.status, 0) << c.name << ": chromium failed:\n" << b.log;
-        EXPECT_EQ(bodyData(b.dom, "frames"), n) << c.name << ": the DOM:\n" << b.dom.substr(0, 2000);
-        EXPECT_EQ(bodyData(b.dom, "frame"), frame) << c.name;
-        EXPECT_NE(b.dom.find(std::to_string(frame) + " / " + std::to_string(n)), std::string::npos)
-            << c.name << ": no frame counter \"" << frame << " / " << n << "\"";
-        EXPECT_TRUE(isDrawnScreenshot(png)) << c.name;
+        const std::string html = readWhole(page);
+        EXPECT_TRUE(isSelfContained(html)) << c.name;
+        o.frame = c.name == "plan-rrtconnect" ? o.frames : (o.frames + 1) / 2;
+        o.address = page.filename().string() + "#frame=" + std::to_string(o.frame);
+        if (c.name != "grid") return;
+        EXPECT_GT(result.at("failed_moves").get<int>(), 0) << "no failed move to flash";
+        // The agent's cell at frame K and its mark there: frame K's marks are frames 1..K's changes.
+        const auto& at = result.at("trajectory").at(static_cast<std::size_t>(o.frame - 1));
+        const long x = at.at(0).get<long>(), y = at.at(1).get<long>();
+        const nlohmann::json data = pageData(html);
+        ASSERT_TRUE(data.is_object()) << "no viewer data in the grid page";
+        ASSERT_TRUE(data.at("marks_by_frame").is_array()) << data.value("marks_note", std::string("?"));
+        ASSERT_EQ(static_cast<long>(data.at("marks_by_frame").size()), o.frames);
+        const long cell = y * data.at("width").get<long>() + x;
+        long mark = -1;
+        for (long f = 0; f < o.frame; ++f) {
+            const auto& changes = data.at("marks_by_frame").at(static_cast<std::size_t>(f));
+            for (std::size_t i = 0; i + 1 < changes.size(); i += 2)
+                if (changes[i].get<long>() == cell) mark = changes[i + 1].get<long>();
+        }
+        ASSERT_GT(mark, 0) << "the agent's cell is unmarked or the goal before the last frame";
+        o.address += "&cell=" + std::to_string(x) + "," + std::to_string(y);
+        o.expectedHover = "cell (" + std::to_string(x) + ", " + std::to_string(y) + "): free, visits 1 up to frame " +
+                          std::to_string(o.frame) + ", mark " + std::to_string(mark) + " at frame " +
+                          std::to_string(o.frame);
     });
+
+    std::vector<std::string> addresses;
+    for (const Outcome& o : outcomes) addresses.push_back(o.address);
+    const fs::path png = cliScratch() / "viewer-pages.png";
+    const Browsed b = browse(addresses, png);
+    ASSERT_EQ(b.status, 0) << "chromium failed:\n" << b.log;
+    const sensorplan::testing::PngHeader h = sensorplan::testing::readPngHeader(png);
+    ASSERT_TRUE(h.png) << png << " is not a PNG";
+    ASSERT_EQ(h.width, static_cast<unsigned>(kPageWidth * kPagesPerRow));
+    for (std::size_t k = 0; k < cases.size(); ++k) {
+        const Case& c = cases[k];
+        const Outcome& o = outcomes[k];
+        const BrowsedPage& p = b.pages[k];
+        EXPECT_EQ(p.frames, o.frames) << c.name << ": the DOM:\n" << b.dom.substr(0, 2000);
+        EXPECT_EQ(p.frame, o.frame) << c.name;
+        EXPECT_NE(p.text.find(std::to_string(o.frame) + " / " + std::to_string(o.frames)), std::string::npos)
+            << c.name << ": no frame counter \"" << o.frame << " / " << o.frames << "\" in:\n" << p.text;
+        if (!o.expectedHover.empty()) {
+            EXPECT_NE(p.text.find(o.expectedHover), std::string::npos)
+                << c.name << ": no \"" << o.expectedHover << "\" in:\n" << p.text;
+        }
+        const double inked = inkedShare(png, k);
+        EXPECT_GT(inked, kMinInkedShare) << c.name << ": too little of the page drawn in " << png;
+        EXPECT_LT(inked, kMaxInkedShare) << c.name << ": not the viewer's picture in " << png;
+    }
 }
 
 // Setup: --viewer with a path not ending in .html, and one in a folder that does not exist, on

@@ -3,6 +3,7 @@
 /// algorithms by name, the run's specification, its checks against the map, and the run itself.
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sensorplan/io/MovingAiMap.h"
@@ -73,5 +74,25 @@ void validate(const GridRunSpec& spec, const MovingAiMap& map);
 
 /// Validates, then runs the algorithm with a GridSensor on the map's true grid.
 GridRunReport runGrid(const MovingAiMap& map, const GridRunSpec& spec);
+
+/// The marks of every cell, frame by frame, of a run made with `spec.logMoves` (for the viewer's
+/// hover). Frame k (1-based) is the agent on trajectory entry k - 1 after every attempt it made
+/// there: the marks by which it chose the move it then made. They are the marks of a
+/// from-scratch breadth-first sweep (referenceMarks) over the knowledge the run's attempts give
+/// at that frame, with the run's mark policy and goals (the retired ones gone); the incremental
+/// and focused markers read the same values (the oracle tests check it on every read).
+struct GridMarkFrames {
+    /// frames[k - 1]: the cells whose mark at frame k differs from frame k - 1 (at frame 1: every
+    /// marked cell), as (cell id, mark), kUnmarked for a mark lost.
+    std::vector<std::vector<std::pair<VertexId, Mark>>> frames;
+    /// Empty when frames are given; otherwise why not (the algorithm keeps no marks, no attempt
+    /// log, or more than the budget of work).
+    std::string unavailable;
+};
+
+/// GridMarkFrames of @p report on @p map, within @p maxCellFrames (frames x cells swept, and
+/// changes kept): beyond it, or for dfs and cell-closing (no marks), `unavailable` says why.
+/// @throws std::logic_error when the attempts do not make the trajectory (a bug).
+GridMarkFrames marksByFrame(const MovingAiMap& map, const GridRunReport& report, std::uint64_t maxCellFrames);
 
 }  // namespace sensorplan
