@@ -7,6 +7,8 @@
 #include "Canvas.h"
 #include "Outlines.h"
 #include "Palette.h"
+#include "Ticks.h"
+#include "sensorplan/core/Angles.h"
 
 namespace sensorplan::viz {
 
@@ -29,11 +31,12 @@ void checkInputs(const SheetGraph& graph, const SearchResult& result, const Shee
                                     " is not a cell of the task grid");
 }
 
-/// Where things go: three panels (task space, elbow-up sheet, elbow-down sheet) side by side.
-/// Cell (x, y) is drawn with the task y axis pointing up.
+/// Where things go: three panels (task space, elbow-up sheet, elbow-down sheet) side by side, each
+/// with the task grid's x axis in metres below it (a sheet vertex sits at its tool point's cell),
+/// the y axis in metres left of the first. Cell (x, y) is drawn with the task y axis pointing up.
 struct Layout {
     const TaskGrid& grid;
-    double cs, margin = 18, gap = 34, titleH, headH = 22, legendH = 46, captionH = 24;
+    double cs, margin = 18, gap = 44, titleH, headH = 22, axisH = 34, axisW = 44, legendH = 46, captionH = 24;
     int W, H;
     double panelW, panelH;
     int width = 0, height = 0;
@@ -49,10 +52,10 @@ struct Layout {
           panelH(H * cs) {
         const double titleW =
             options.title.empty() ? 0.0 : Canvas::measureText(options.title, 15, Weight::Bold) + 2 * margin;
-        width = static_cast<int>(std::ceil(std::max({2 * margin + 3 * panelW + 2 * gap, 760.0, titleW})));
-        height = static_cast<int>(std::ceil(titleH + headH + panelH + legendH + captionH + margin));
+        width = static_cast<int>(std::ceil(std::max({2 * margin + axisW + 3 * panelW + 2 * gap, 760.0, titleW})));
+        height = static_cast<int>(std::ceil(titleH + headH + panelH + axisH + legendH + captionH + margin));
         top = titleH + headH;
-        const double left = (width - (3 * panelW + 2 * gap)) / 2.0;
+        const double left = axisW + (width - axisW - (3 * panelW + 2 * gap)) / 2.0;
         panelX[0] = left;
         panelX[1] = left + panelW + gap;
         panelX[2] = left + 2 * (panelW + gap);
@@ -91,7 +94,8 @@ void drawHeader(Canvas& canvas, const Layout& l, const SheetPictureOptions& opti
     canvas.fillBackground(palette::kBackground);
     if (!options.title.empty())
         canvas.text(l.width / 2.0, 10, options.title, 15, palette::kText, HAlign::Center, VAlign::Top, Weight::Bold);
-    const char* heads[3] = {"task space", "elbow-up sheet", "elbow-down sheet"};
+    // PlanarArm: elbow up is theta2 < 0, elbow down theta2 > 0 (thesis fig. 4-2).
+    const char* heads[3] = {"task space", "elbow-up sheet (\u03b82 < 0)", "elbow-down sheet (\u03b82 > 0)"};
     for (int k = 0; k < 3; ++k)
         canvas.text(l.panelX[k] + l.panelW / 2, l.top - 6, heads[k], 12, palette::kText, HAlign::Center, VAlign::Bottom,
                     Weight::Bold);
@@ -215,6 +219,11 @@ void drawArms(Canvas& canvas, const Layout& l, const SheetGraph& graph, const Se
                         dashed ? Color{0.1, 0.1, 0.1, 0.7} : palette::kStart, stroke);
         for (const Eigen::Vector2d& p : joints)
             canvas.circle(l.taskX(p.x()), l.taskY(p.y()), std::max(2.5, cs * 0.18), palette::kText);
+        if (dashed) return;
+        // The joints named at the start pose: theta1 at the shoulder, theta2 at the elbow.
+        for (std::size_t i = 0; i + 1 < joints.size(); ++i)
+            canvas.text(l.taskX(joints[i].x()) + 5, l.taskY(joints[i].y()) - 4, "\u03b8" + std::to_string(i + 1), 11,
+                        palette::kText, HAlign::Left, VAlign::Bottom, Weight::Bold);
     };
     if (!result.trajectory.empty()) {
         if (result.trajectory.size() > 1) drawArm(result.trajectory.back(), Stroke::Dashed);
@@ -246,10 +255,33 @@ void drawMarkers(Canvas& canvas, const Layout& l, const SheetGraph& graph, const
     }
 }
 
+/// Metre ticks: x below every panel (the sheets' cells are task cells), y left of the task panel.
+void drawAxes(Canvas& canvas, const Layout& l) {
+    const Eigen::Vector2d lo = l.grid.origin();
+    const Eigen::Vector2d hi = lo + l.grid.cellSize() * Eigen::Vector2d(l.W, l.H);
+    const double step = tickStep(std::max(hi.x() - lo.x(), hi.y() - lo.y()), 6);
+    const double bottom = l.top + l.panelH;
+    for (int k = 0; k < 3; ++k) {
+        const double shift = l.panelX[k] - l.panelX[0];
+        forEachTick(lo.x(), hi.x(), step, [&](double v, const std::string& label) {
+            const double x = l.taskX(v) + shift;
+            canvas.line(x, bottom, x, bottom + 4, 1.0, palette::kText);
+            canvas.text(x, bottom + 5, label, 9, palette::kText, HAlign::Center, VAlign::Top);
+        });
+        canvas.text(l.panelX[k] + l.panelW / 2, bottom + 18, "x (m)", 10, palette::kText, HAlign::Center, VAlign::Top);
+    }
+    forEachTick(lo.y(), hi.y(), step, [&](double v, const std::string& label) {
+        canvas.line(l.panelX[0] - 4, l.taskY(v), l.panelX[0], l.taskY(v), 1.0, palette::kText);
+        canvas.text(l.panelX[0] - 6, l.taskY(v), label, 9, palette::kText, HAlign::Right, VAlign::Middle);
+    });
+    canvas.text(l.panelX[0] - l.axisW + 4, l.top + l.panelH / 2, "y (m)", 10, palette::kText, HAlign::Center,
+                VAlign::Middle, Weight::Normal, -kPi / 2);
+}
+
 /// Two legend lines, then the caption (a summary of the result unless given).
 void drawLegendAndCaption(Canvas& canvas, const Layout& l, const SearchResult& result, const Visits& visits,
                           const SheetPictureOptions& options) {
-    double lx = l.margin, ly = l.top + l.panelH + 12;
+    double lx = l.margin, ly = l.top + l.panelH + l.axisH + 8;
     const auto entry = [&](const std::string& label, auto swatch) {
         swatch(lx, ly);
         canvas.text(lx + 22, ly + 7, label, 11, palette::kText, HAlign::Left, VAlign::Middle);
@@ -306,6 +338,7 @@ void drawSheetExploration(const SheetGraph& graph, const SearchResult& result, c
     drawFailedAttempts(canvas, layout, graph, result);
     drawArms(canvas, layout, graph, result);
     drawMarkers(canvas, layout, graph, result, visits, options);
+    drawAxes(canvas, layout);
     drawLegendAndCaption(canvas, layout, result, visits, options);
     canvas.finish();
 }

@@ -10,6 +10,7 @@
 #include "Canvas.h"
 #include "Outlines.h"
 #include "Palette.h"
+#include "Ticks.h"
 #include "sensorplan/core/Angles.h"
 #include "sensorplan/core/Text.h"
 
@@ -35,15 +36,6 @@ void checkInputs(const TaskPicture& p, const std::string& path) {
                                     " is outside the grid");
     if (p.pixelsPerCell != 0 && p.pixelsPerCell < 2)
         throw std::invalid_argument("drawTaskPicture: pixelsPerCell " + std::to_string(p.pixelsPerCell) + " < 2");
-}
-
-/// A round tick spacing (1, 2 or 5 times a power of ten) giving about @p count ticks over @p span.
-double tickStep(double span, int count) {
-    const double raw = span / count;
-    const double p = std::pow(10.0, std::floor(std::log10(raw)));
-    for (double m : {1.0, 2.0, 5.0})
-        if (m * p >= raw) return m * p;
-    return 10.0 * p;
 }
 
 /// World (m) to picture (px): the view box (the grid, the poses and the paths) scaled to fit.
@@ -155,16 +147,14 @@ void drawAxes(Canvas& c, const Layout& l) {
     const double bottom = l.top + l.panelH;
     c.rectOutline(l.left, l.top, l.panelW, l.panelH, 1.0, palette::kText);
     const double step = tickStep(l.view.sizes().maxCoeff(), 8);
-    for (double v = std::ceil(l.view.min().x() / step) * step; v <= l.view.max().x() + 1e-9; v += step) {
+    forEachTick(l.view.min().x(), l.view.max().x(), step, [&](double v, const std::string& label) {
         c.line(l.x(v), bottom, l.x(v), bottom + 5, 1.0, palette::kText);
-        c.text(l.x(v), bottom + 7, formatNumber(std::abs(v) < step * 1e-9 ? 0.0 : v, 6), 10, palette::kText,
-               HAlign::Center, VAlign::Top);
-    }
-    for (double v = std::ceil(l.view.min().y() / step) * step; v <= l.view.max().y() + 1e-9; v += step) {
+        c.text(l.x(v), bottom + 7, label, 10, palette::kText, HAlign::Center, VAlign::Top);
+    });
+    forEachTick(l.view.min().y(), l.view.max().y(), step, [&](double v, const std::string& label) {
         c.line(l.left - 5, l.y(v), l.left, l.y(v), 1.0, palette::kText);
-        c.text(l.left - 7, l.y(v), formatNumber(std::abs(v) < step * 1e-9 ? 0.0 : v, 6), 10, palette::kText,
-               HAlign::Right, VAlign::Middle);
-    }
+        c.text(l.left - 7, l.y(v), label, 10, palette::kText, HAlign::Right, VAlign::Middle);
+    });
     c.text(l.left + l.panelW / 2, bottom + 22, "x (m)", 11, palette::kText, HAlign::Center, VAlign::Top);
     c.text(l.left - 46, l.top + l.panelH / 2, "y (m)", 11, palette::kText, HAlign::Center, VAlign::Middle,
            Weight::Normal, -kPi / 2);

@@ -32,20 +32,32 @@ namespace fs = std::filesystem;
     return ::testing::AssertionSuccess();
 }
 
-std::vector<std::string> bundledSceneNames() {
+/// The bundled scenes by name: environments/*.yaml, and environments/arms/*.yaml (the URDF arms).
+std::vector<std::string> bundledSceneNames(const fs::path& folder) {
     std::vector<std::string> out;
-    for (const auto& e : fs::directory_iterator(SENSORPLAN_DATA_DIR))
+    for (const auto& e : fs::directory_iterator(folder))
         if (e.path().extension() == ".yaml") out.push_back(e.path().stem().string());
     std::sort(out.begin(), out.end());
     return out;
 }
 
-// Setup: every bundled scene, planned with OSP and with RRTConnect (0.3 s), and covered with OSP
-// where that takes well under a second (the 4- and 5-joint horns and the 6-DOF cell take seconds).
-// Expect exit 0, the JSON result on stdout and a picture written for each.
+/// Every planner `plan --planner` takes: the sensor-based ones, then OMPL's.
+const std::vector<std::string> kPlanners = {"OSP", "PDFS",    "DFS", "DStarLite", "RRT",    "RRTConnect",
+                                            "PRM", "LazyPRM", "RRTstar", "EST", "KPIECE1"};
+
+// Setup: every bundled scene, planned with OSP and with RRTConnect (0.2 s, as every OMPL planner
+// here), and covered with OSP
+// where that takes well under a second (the 4- and 5-joint horns and the 6-DOF cell take seconds);
+// the URDF arm scenes (environments/arms) with RRTConnect (their OSP and PDFS pictures are drawn
+// by ArmScenes; the pillar's proof of unreachability takes 12 s, docs/BENCHMARKS.md); and every
+// planner on 2link-boxes (the sheet picture for the sensor-based planners, the task picture for
+// OMPL's) and on scara-buckets (the task picture of a 4-joint arm). Expect exit 0, the JSON result
+// on stdout and a picture written for each.
 GTEST_TEST(ScenePictures, EveryBundledSceneDrawsWithSensorBasedAndOmplPlanners) {
-    const std::vector<std::string> scenes = bundledSceneNames();
+    const std::vector<std::string> scenes = bundledSceneNames(SENSORPLAN_DATA_DIR);
+    const std::vector<std::string> arms = bundledSceneNames(fs::path(SENSORPLAN_DATA_DIR) / "arms");
     ASSERT_GE(scenes.size(), 11u);
+    ASSERT_GE(arms.size(), 3u);
     struct Run {
         std::string scene, command, planner;
     };
@@ -55,13 +67,18 @@ GTEST_TEST(ScenePictures, EveryBundledSceneDrawsWithSensorBasedAndOmplPlanners) 
         runs.push_back({s, "plan", "RRTConnect"});
         if (s != "horn-4" && s != "horn-5" && s != "workcell-6dof") runs.push_back({s, "cover", "OSP"});
     }
+    for (const std::string& s : arms) runs.push_back({s, "plan", "RRTConnect"});
+    for (const char* s : {"2link-boxes", "scara-buckets"})
+        for (const std::string& p : kPlanners)
+            if (p != "OSP" && p != "RRTConnect") runs.push_back({s, "plan", p});
     std::atomic<int> drawn{0};
     sensorplan::testing::forEachCase(runs.size(), [&](std::size_t k) {
         const Run& r = runs[k];
         const fs::path png = cliScratch() / (r.scene + "-" + r.command + "-" + r.planner + ".png");
         std::vector<std::string> args = {r.command, "--scene", r.scene,     "--planner",
                                          r.planner, "--json",  "--picture", png.string()};
-        if (r.planner == "RRTConnect") args.insert(args.end(), {"--time", "0.3"});
+        const bool ompl = std::find(kPlanners.begin(), kPlanners.end(), r.planner) - kPlanners.begin() >= 4;
+        if (ompl) args.insert(args.end(), {"--time", "0.2", "--seed", "1"});
         const auto run = runCli(args);
         ASSERT_EQ(run.exitCode, 0) << r.command << " " << r.scene << " " << r.planner << ": " << run.err;
         EXPECT_TRUE(nlohmann::json::accept(run.out)) << run.out;
