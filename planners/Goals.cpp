@@ -1,5 +1,7 @@
 #include "sensorplan/planners/Goals.h"
 
+#include <string>
+
 #include <ompl/base/ScopedState.h>
 #include <ompl/util/Exception.h>
 
@@ -16,7 +18,13 @@ TaskSpaceGoal::TaskSpaceGoal(const ompl::base::SpaceInformationPtr& si, const Ei
                               ") has no arm solution: it is out of reach");
     const JointSpaceMapping mapping(si->getStateSpace());
     ompl::base::ScopedState<> s(si);
-    for (const auto& q : solutions) {
+    for (std::size_t i = 0; i < solutions.size(); ++i) {
+        const Eigen::VectorXd& q = solutions[i];
+        if (q.size() != mapping.dof())
+            throw ompl::Exception("TaskSpaceGoal: solution " + std::to_string(i) + " has " + std::to_string(q.size()) +
+                                  " joint values, the space has " + std::to_string(mapping.dof()) + " joints");
+        if (!q.allFinite())
+            throw ompl::Exception("TaskSpaceGoal: solution " + std::to_string(i) + " has a value that is not finite");
         mapping.fromVector(q, s.get());
         addState(s);
     }
@@ -26,6 +34,10 @@ CoverageGoal::CoverageGoal(const ompl::base::SpaceInformationPtr& si, TaskMap ta
     : ompl::base::Goal(si), taskMap_(std::move(taskMap)), cellCount_(cellCount) {
     if (!taskMap_) throw ompl::Exception("CoverageGoal: no task map");
     if (cellCount_ == 0) throw ompl::Exception("CoverageGoal: no task cells");
+    if (cellCount_ > kMaxCells)
+        throw ompl::Exception("CoverageGoal: " + std::to_string(cellCount_) + " task cells, more than the " +
+                              std::to_string(kMaxCells) + " a cover-goal problem may have (its goal groups alone " +
+                              "would take " + std::to_string(cellCount_ * 24 / (1u << 20)) + " MiB)");
 }
 
 }  // namespace sensorplan

@@ -69,6 +69,9 @@ Eigen::VectorXd JointSpaceMapping::toVector(const ob::State* state) const {
 }
 
 void JointSpaceMapping::fromVector(const Eigen::VectorXd& q, ob::State* state) const {
+    if (q.size() != dof())
+        throw ompl::Exception("JointSpaceMapping: a joint vector of " + std::to_string(q.size()) +
+                              " values for a space of " + std::to_string(dof()) + " joints");
     for (const Part& p : parts_) {
         ob::State* s = descend(state, p.path);
         if (p.so2) {

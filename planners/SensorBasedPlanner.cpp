@@ -364,6 +364,15 @@ void SensorBasedPlanner::setup() {
             throw ompl::Exception(getName() + ": the graph has " + std::to_string(userGraph_->dof) +
                                   " joints but the state space has " + std::to_string(mapping_->dof()));
         access_ = *userGraph_;
+        // One configuration read before any solve: a map giving vectors of another length than the
+        // space's joints is refused here, naming both (every later read is checked by fromVector).
+        if (access_.graph->isVertex(0)) {
+            const Eigen::VectorXd q = access_.configuration(0);
+            if (q.size() != mapping_->dof())
+                throw ompl::Exception(getName() + ": the graph's configuration of vertex 0 has " +
+                                      std::to_string(q.size()) + " values, the state space has " +
+                                      std::to_string(mapping_->dof()) + " joints");
+        }
     } else {
         std::shared_ptr<const JointLattice> lattice;
         try {
@@ -479,17 +488,43 @@ struct SensorBasedPlanner::GoalPose {
 ob::PlannerStatus SensorBasedPlanner::solve(const ob::PlannerTerminationCondition& ptc) {
     checkValidity();
     forgetQuery();
-    pis_.restart();  // a repeated solve() on the same problem definition sees its start again
-    if (const auto refused = connectStart(pis_.nextStart())) return *refused;
-    GoalPose pose(si_);
-    if (const auto ended = poseGoals(ptc, pose)) return *ended;
-    runAgent(ptc, std::move(pose.problem));
-    return finishQuery(pose);
+    if (pdef_->getSpaceInformation() != si_) {
+        OMPL_ERROR("%s: the problem definition was made for another SpaceInformation than the planner's",
+                   getName().c_str());
+        return ob::PlannerStatus::ABORT;
+    }
+    try {
+        pis_.restart();  // a repeated solve() on the same problem definition sees its start again
+        if (const auto refused = connectStart(pis_.nextStart())) return *refused;
+        GoalPose pose(si_);
+        if (const auto ended = poseGoals(ptc, pose)) return *ended;
+        runAgent(ptc, std::move(pose.problem));
+        return finishQuery(pose);
+    } catch (const ompl::Exception& e) {
+        // A user's graph whose configuration function gives vectors of another length than the
+        // space's (JointSpaceMapping::fromVector refuses them): bad input, not a crash.
+        OMPL_ERROR("%s: %s", getName().c_str(), e.what());
+        forgetQuery();
+        return ob::PlannerStatus::ABORT;
+    }
+}
+
+/// Why @p state cannot be a start or a goal before any collision check: a value that is not
+/// finite, or outside the space's bounds; empty when it can.
+std::string SensorBasedPlanner::unusable(const ob::State* state) const {
+    if (state == nullptr) return "no state";
+    if (!mapping_->toVector(state).allFinite()) return "a joint value is not finite";
+    if (!si_->satisfiesBounds(state)) return "it is outside the state space's bounds";
+    return "";
 }
 
 std::optional<ob::PlannerStatus> SensorBasedPlanner::connectStart(const ob::State* start) {
-    if (start == nullptr || !si_->isValid(start)) {
-        OMPL_ERROR("%s: the start state is invalid (in collision or out of bounds)", getName().c_str());
+    if (const std::string why = unusable(start); !why.empty()) {
+        OMPL_ERROR("%s: the start state is invalid: %s", getName().c_str(), why.c_str());
+        return ob::PlannerStatus::INVALID_START;
+    }
+    if (!si_->isValid(start)) {
+        OMPL_ERROR("%s: the start state is invalid (in collision)", getName().c_str());
         return ob::PlannerStatus::INVALID_START;
     }
     if (!knowledge_) knowledge_ = std::make_unique<Knowledge>(*graph_);
@@ -527,10 +562,17 @@ std::optional<ob::PlannerStatus> SensorBasedPlanner::poseGoals(const ob::Planner
     }
 
     std::vector<VertexId> group;
-    std::size_t seen = 0, invalid = 0;
+    std::size_t seen = 0, invalid = 0, unusableGoals = 0;
+    std::string whyUnusable;
     bool complete = false;  // every goal state is known (not samples of a region)
     auto add = [&](const ob::State* g) {
         ++seen;
+        if (const std::string why = unusable(g); !why.empty()) {
+            // Not a goal the arm could be at: no claim either way about reaching it.
+            ++unusableGoals;
+            whyUnusable = why;
+            return;
+        }
         if (!si_->isValid(g)) {
             ++invalid;
             return;
@@ -563,6 +605,11 @@ std::optional<ob::PlannerStatus> SensorBasedPlanner::poseGoals(const ob::Planner
         return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
     }
     if (group.empty()) {
+        if (unusableGoals > 0 && unusableGoals + invalid == seen) {
+            OMPL_ERROR("%s: %zu of the %zu goal states are invalid: %s", getName().c_str(), unusableGoals, seen,
+                       whyUnusable.c_str());
+            return ob::PlannerStatus::INVALID_GOAL;
+        }
         if (complete && seen > 0 && invalid == seen) {
             // Every goal state is itself in collision (or out of bounds): no path can end there.
             OMPL_INFORM("%s: every goal state (%zu) is invalid: the goal is unreachable", getName().c_str(), seen);

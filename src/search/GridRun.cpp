@@ -5,8 +5,8 @@
 
 #include "sensorplan/core/Error.h"
 #include "sensorplan/search/Agents.h"
-#include "sensorplan/search/Knowledge.h"
 #include "sensorplan/search/DStarLite.h"
+#include "sensorplan/search/Knowledge.h"
 #include "sensorplan/search/Problem.h"
 #include "sensorplan/search/Sensor.h"
 

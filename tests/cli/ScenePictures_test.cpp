@@ -42,8 +42,8 @@ std::vector<std::string> bundledSceneNames(const fs::path& folder) {
 }
 
 /// Every planner `plan --planner` takes: the sensor-based ones, then OMPL's.
-const std::vector<std::string> kPlanners = {"OSP", "PDFS",    "DFS", "DStarLite", "RRT",    "RRTConnect",
-                                            "PRM", "LazyPRM", "RRTstar", "EST", "KPIECE1"};
+const std::vector<std::string> kPlanners = {"OSP", "PDFS",    "DFS",     "DStarLite", "RRT",    "RRTConnect",
+                                            "PRM", "LazyPRM", "RRTstar", "EST",       "KPIECE1"};
 
 // Setup: every bundled scene, planned with OSP and with RRTConnect (0.2 s, as every OMPL planner
 // here), and covered with OSP

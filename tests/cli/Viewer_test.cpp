@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdlib>
-#include <fstream>
 #include <filesystem>
+#include <fstream>
 #include <regex>
 #include <string>
 #include <vector>
@@ -66,23 +66,23 @@ Browsed browse(const std::vector<std::string>& addresses, const fs::path& png) {
     std::string frames;
     for (std::size_t i = 0; i < addresses.size(); ++i)
         frames += "<iframe id=\"page" + std::to_string(i) + "\" src=\"" + addresses[i] + "\"></iframe>";
-    const std::string harness =
-        "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><style>body{margin:0;width:" +
-        std::to_string(kPageWidth * kPagesPerRow) + "px} iframe{width:" + std::to_string(kPageWidth) +
-        "px;height:" + std::to_string(kPageHeight) + "px;border:0;float:left;display:block}</style></head><body>" +
-        frames +
-        "<script>window.addEventListener(\"load\", () => {\n"
-        "  for (const f of document.querySelectorAll(\"iframe\")) {\n"
-        "    const d = f.contentDocument, out = document.createElement(\"pre\");\n"
-        "    out.id = \"result-\" + f.id;\n"
-        "    if (d && d.body) {\n"
-        "      out.dataset.frames = d.body.dataset.frames || \"-1\";\n"
-        "      out.dataset.frame = d.body.dataset.frame || \"-1\";\n"
-        "      out.textContent = d.body.innerText;\n"
-        "    }\n"
-        "    document.body.appendChild(out);\n"
-        "  }\n"
-        "});</script></body></html>\n";
+    const std::string harness = "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><style>body{margin:0;width:" +
+                                std::to_string(kPageWidth * kPagesPerRow) +
+                                "px} iframe{width:" + std::to_string(kPageWidth) +
+                                "px;height:" + std::to_string(kPageHeight) +
+                                "px;border:0;float:left;display:block}</style></head><body>" + frames +
+                                "<script>window.addEventListener(\"load\", () => {\n"
+                                "  for (const f of document.querySelectorAll(\"iframe\")) {\n"
+                                "    const d = f.contentDocument, out = document.createElement(\"pre\");\n"
+                                "    out.id = \"result-\" + f.id;\n"
+                                "    if (d && d.body) {\n"
+                                "      out.dataset.frames = d.body.dataset.frames || \"-1\";\n"
+                                "      out.dataset.frame = d.body.dataset.frame || \"-1\";\n"
+                                "      out.textContent = d.body.innerText;\n"
+                                "    }\n"
+                                "    document.body.appendChild(out);\n"
+                                "  }\n"
+                                "});</script></body></html>\n";
     const fs::path page = cliScratch() / "viewer-harness.html";
     {
         std::ofstream out(page);
@@ -95,8 +95,8 @@ Browsed browse(const std::vector<std::string>& addresses, const fs::path& png) {
     const std::string cmd =
         "DBUS_SESSION_BUS_ADDRESS=disabled: DBUS_SYSTEM_BUS_ADDRESS=disabled: timeout 60 " + shellQuote(chromium()) +
         " --headless --no-sandbox --disable-gpu --hide-scrollbars --allow-file-access-from-files --user-data-dir=" +
-        shellQuote((base.string() + ".profile")) + " --window-size=" + std::to_string(kPageWidth * kPagesPerRow) +
-        "," + std::to_string(kPageHeight * rows) + " --screenshot=" + shellQuote(png.string()) + " --dump-dom " +
+        shellQuote((base.string() + ".profile")) + " --window-size=" + std::to_string(kPageWidth * kPagesPerRow) + "," +
+        std::to_string(kPageHeight * rows) + " --screenshot=" + shellQuote(png.string()) + " --dump-dom " +
         shellQuote("file://" + page.string()) + " </dev/null >" + shellQuote(base.string() + ".dom") + " 2>" +
         shellQuote(base.string() + ".log");
     Browsed b;
@@ -106,8 +106,7 @@ Browsed browse(const std::vector<std::string>& addresses, const fs::path& png) {
     for (std::size_t i = 0; i < addresses.size(); ++i) {
         BrowsedPage p;
         std::smatch m;
-        const std::regex pre("<pre id=\"result-page" + std::to_string(i) +
-                             "\"([^>]*)>([\\s\\S]*?)</pre>");
+        const std::regex pre("<pre id=\"result-page" + std::to_string(i) + "\"([^>]*)>([\\s\\S]*?)</pre>");
         if (std::regex_search(b.dom, m, pre)) {
             const std::string attributes = m[1].str();
             p.text = m[2].str();
@@ -132,7 +131,8 @@ double inkedShare(const fs::path& png, std::size_t i) {
     const int w = cairo_image_surface_get_width(s), h = cairo_image_surface_get_height(s);
     const int stride = cairo_image_surface_get_stride(s);
     const unsigned char* data = cairo_image_surface_get_data(s);
-    const int x0 = static_cast<int>(i % kPagesPerRow) * kPageWidth, y0 = static_cast<int>(i / kPagesPerRow) * kPageHeight;
+    const int x0 = static_cast<int>(i % kPagesPerRow) * kPageWidth,
+              y0 = static_cast<int>(i / kPagesPerRow) * kPageHeight;
     long inked = 0, total = 0;
     for (int y = y0; y < std::min(h, y0 + kPageHeight); ++y)
         for (int x = x0; x < std::min(w, x0 + kPageWidth); ++x) {
@@ -191,7 +191,8 @@ GTEST_TEST(Viewer, EveryKindOfRunPlaysInAHeadlessBrowserFrameByFrame) {
     const std::vector<Case> cases = {
         {"grid", {"grid", "--map", room, "--algorithm", "osp", "--start", "1,1", "--goal", "30,30"}},
         {"plan-osp", {"plan", "--scene", "2link-boxes"}},
-        {"plan-rrtconnect", {"plan", "--scene", "2link-boxes", "--planner", "RRTConnect", "--seed", "7", "--time", "2"}},
+        {"plan-rrtconnect",
+         {"plan", "--scene", "2link-boxes", "--planner", "RRTConnect", "--seed", "7", "--time", "2"}},
         {"cover-osp", {"cover", "--scene", "2link-boxes", "--no-oracle"}},
     };
     std::vector<Outcome> outcomes(cases.size());
@@ -251,10 +252,12 @@ GTEST_TEST(Viewer, EveryKindOfRunPlaysInAHeadlessBrowserFrameByFrame) {
         EXPECT_EQ(p.frames, o.frames) << c.name << ": the DOM:\n" << b.dom.substr(0, 2000);
         EXPECT_EQ(p.frame, o.frame) << c.name;
         EXPECT_NE(p.text.find(std::to_string(o.frame) + " / " + std::to_string(o.frames)), std::string::npos)
-            << c.name << ": no frame counter \"" << o.frame << " / " << o.frames << "\" in:\n" << p.text;
+            << c.name << ": no frame counter \"" << o.frame << " / " << o.frames << "\" in:\n"
+            << p.text;
         if (!o.expectedHover.empty()) {
             EXPECT_NE(p.text.find(o.expectedHover), std::string::npos)
-                << c.name << ": no \"" << o.expectedHover << "\" in:\n" << p.text;
+                << c.name << ": no \"" << o.expectedHover << "\" in:\n"
+                << p.text;
         }
         const double inked = inkedShare(png, k);
         EXPECT_GT(inked, kMinInkedShare) << c.name << ": too little of the page drawn in " << png;

@@ -17,7 +17,8 @@ namespace sensorplan {
 class TaskSpaceGoal : public ompl::base::GoalStates {
   public:
     /// @param solutions joint vectors, one per arm solution (as the space's JointSpaceMapping orders joints)
-    /// @throws ompl::Exception when @p solutions is empty (the point is out of reach)
+    /// @throws ompl::Exception when @p solutions is empty (the point is out of reach), or a solution
+    /// has not as many values as the space has joints, or one that is not finite
     TaskSpaceGoal(const ompl::base::SpaceInformationPtr& si, const Eigen::Vector3d& point,
                   const std::vector<Eigen::VectorXd>& solutions);
     const Eigen::Vector3d& point() const { return point_; }
@@ -34,6 +35,11 @@ class CoverageGoal : public ompl::base::Goal {
     /// Maps a joint vector to its task cell, or std::nullopt outside the task grid.
     using TaskMap = std::function<std::optional<std::size_t>(const Eigen::VectorXd&)>;
 
+    /// The most task cells a cover-goal problem may have (16 M: its goal groups take 24 B a cell
+    /// before any vertex is grouped).
+    static constexpr std::size_t kMaxCells = std::size_t{1} << 24;
+
+    /// @throws ompl::Exception without a task map, with no cells or more than kMaxCells
     CoverageGoal(const ompl::base::SpaceInformationPtr& si, TaskMap taskMap, std::size_t cellCount);
     bool isSatisfied(const ompl::base::State*) const override { return false; }
     const TaskMap& taskMap() const { return taskMap_; }

@@ -205,6 +205,7 @@ class SensorBasedPlanner : public ompl::base::Planner {
     struct GoalPose;
     // The steps of solve(): each returns a status when the query ends there.
     std::optional<ompl::base::PlannerStatus> connectStart(const ompl::base::State* start);
+    std::string unusable(const ompl::base::State* state) const;
     std::optional<ompl::base::PlannerStatus> poseGoals(const ompl::base::PlannerTerminationCondition& ptc,
                                                        GoalPose& pose);
     void runAgent(const ompl::base::PlannerTerminationCondition& ptc, Problem problem);
