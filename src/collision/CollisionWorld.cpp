@@ -213,7 +213,18 @@ std::size_t CollisionWorld::motionSteps(const Eigen::VectorXd& q0, const Eigen::
         throw std::invalid_argument("CollisionWorld: motion resolution must be positive, got " + number(resolution));
     const double largest = difference(q0, q1).cwiseAbs().maxCoeff();
     if (largest == 0.0) return 1;
-    return static_cast<std::size_t>(std::ceil(largest / resolution)) + 1;
+    // The one place that decides how many states a motion checks: never fewer than its length and
+    // the resolution require (a resolution of 5e-324 made this inf, cast to size_t: one state).
+    const double intervals = std::ceil(largest / resolution);
+    if (!(intervals <= static_cast<double>(kMaxMotionStates - 1)))
+        throw std::invalid_argument("CollisionWorld: a motion of " + number(largest) + " at resolution " +
+                                    number(resolution) + " needs " + number(intervals + 1) +
+                                    " checked states, more than " + std::to_string(kMaxMotionStates));
+    const std::size_t states = static_cast<std::size_t>(intervals) + 1;
+    if (static_cast<double>(states - 1) * resolution < largest * (1 - 1e-12))
+        throw std::logic_error("CollisionWorld::motionSteps: " + std::to_string(states) + " states do not cover " +
+                               number(largest) + " at resolution " + number(resolution));
+    return states;
 }
 
 bool CollisionWorld::motionValid(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1, double resolution) const {

@@ -446,6 +446,11 @@ void Scene::Impl::buildGraph(const SceneSpec& spec) {
         spec.graphWhere.fail(
             "the graph has no vertices: no task cell centre of task_grid is within the arm's reach "
             "and joint limits");
+    const auto& cells = groups.groups();
+    if (std::all_of(cells.begin(), cells.end(), [](const auto& g) { return g.empty(); }))
+        spec.gridWhere.fail("no configuration of the graph puts the tool in any of the " +
+                            std::to_string(grid->cellCount()) +
+                            " task cells (at the task plane's height): nothing to reach or cover");
 }
 
 void Scene::Impl::buildSheets(const SceneSpec& spec) {

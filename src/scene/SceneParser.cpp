@@ -11,6 +11,9 @@ namespace sensorplan::scene_detail {
 
 namespace {
 
+constexpr double kMaxSize = Scene::kMaxSize, kMaxScale = Scene::kMaxScale;
+constexpr double kMinResolution = Scene::kMinResolution, kMaxResolution = Scene::kMaxResolution;
+
 using Strings = std::vector<std::string>;
 
 Eigen::Isometry3d parsePose(const Field& xyzField, const Field& rpyField) {
@@ -43,7 +46,7 @@ ShapeSpec parseShape(const Field& f, ShapeUse use, const std::filesystem::path& 
     if (type == "capsule" && link) {
         s.kind = ShapeSpec::Kind::Capsule;
         f.expectMap({"type", "name", "radius", "from", "to"});
-        s.radius = f.require("radius").positive();
+        s.radius = f.require("radius").positiveAtMost(kMaxSize, " m");
         const Field from = f.child("from"), to = f.child("to");
         if (from.defined() != to.defined())
             (from.defined() ? to : from).fail("give both from and to, or neither (joint to next joint)");
@@ -57,18 +60,19 @@ ShapeSpec parseShape(const Field& f, ShapeUse use, const std::filesystem::path& 
         f.expectMap({"type", "name", "size", "xyz", "rpy"});
         const Field size = f.require("size");
         size.expectSequence(3);
-        for (std::size_t i = 0; i < 3; ++i) s.size[static_cast<Eigen::Index>(i)] = size.at(i).positive();
+        for (std::size_t i = 0; i < 3; ++i)
+            s.size[static_cast<Eigen::Index>(i)] = size.at(i).positiveAtMost(kMaxSize, " m");
         s.pose = parsePose(f.child("xyz"), f.child("rpy"));
     } else if (type == "sphere") {
         s.kind = ShapeSpec::Kind::Sphere;
         f.expectMap({"type", "name", "radius", "xyz"});
-        s.radius = f.require("radius").positive();
+        s.radius = f.require("radius").positiveAtMost(kMaxSize, " m");
         s.pose = parsePose(f.child("xyz"), Field(YAML::Node(), f.where()));
     } else if (type == "cylinder") {
         s.kind = ShapeSpec::Kind::Cylinder;
         f.expectMap({"type", "name", "radius", "length", "xyz", "rpy"});
-        s.radius = f.require("radius").positive();
-        s.length = f.require("length").positive();
+        s.radius = f.require("radius").positiveAtMost(kMaxSize, " m");
+        s.length = f.require("length").positiveAtMost(kMaxSize, " m");
         s.pose = parsePose(f.child("xyz"), f.child("rpy"));
     } else if (type == "mesh") {
         s.kind = ShapeSpec::Kind::Mesh;
@@ -83,9 +87,10 @@ ShapeSpec parseShape(const Field& f, ShapeUse use, const std::filesystem::path& 
         if (scale.defined()) {
             if (scale.isSequence()) {
                 scale.expectSequence(3);
-                for (std::size_t i = 0; i < 3; ++i) s.scale[static_cast<Eigen::Index>(i)] = scale.at(i).positive();
+                for (std::size_t i = 0; i < 3; ++i)
+                    s.scale[static_cast<Eigen::Index>(i)] = scale.at(i).positiveAtMost(kMaxScale, "");
             } else {
-                s.scale = Eigen::Vector3d::Constant(scale.positive());
+                s.scale = Eigen::Vector3d::Constant(scale.positiveAtMost(kMaxScale, ""));
             }
         }
         s.pose = parsePose(f.child("xyz"), f.child("rpy"));
@@ -224,7 +229,7 @@ void parseArm(const Field& arm, SceneSpec& spec, const std::filesystem::path& fo
         l.jointName = spec.arm == ArmType::Scara ? kScaraJoints[i] : fieldName("joint", i);
         l.name = f.has("name") ? f.child("name").text()
                                : (spec.arm == ArmType::Scara ? kScaraNames[i] : fieldName("link", i));
-        if (hasLength) l.length = f.require("length").positive();
+        if (hasLength) l.length = f.require("length").positiveAtMost(kMaxSize, " m");
         l.limits = parseLimits(f, prismatic);
         l.geometry = parseGeometry(f.child("geometry"), folder);
         spec.links.push_back(std::move(l));
@@ -247,7 +252,7 @@ void parseTaskGrid(const Field& g, SceneSpec& spec) {
     cells.expectSequence(2);
     spec.gridWidth = static_cast<int>(cells.at(0).integer(1, 1 << 20));
     spec.gridHeight = static_cast<int>(cells.at(1).integer(1, 1 << 20));
-    spec.cellSize = g.require("cell_size").positive();
+    spec.cellSize = g.require("cell_size").positiveAtMost(kMaxSize, " m");
     if (g.has("z")) spec.planeZ = g.child("z").number();
     if (g.has("height_tolerance")) spec.heightTolerance = g.child("height_tolerance").nonNegative();
 }
@@ -354,7 +359,8 @@ SceneSpec parseScene(const std::string& text, const std::string& path) {
     const Field motion = root.child("motion");
     if (motion.defined()) {
         motion.expectMap({"resolution"});
-        if (motion.has("resolution")) spec.resolution = motion.child("resolution").positive();
+        if (motion.has("resolution"))
+            spec.resolution = motion.child("resolution").between(kMinResolution, kMaxResolution, " (rad or m)");
     }
 
     const Field start = root.require("start");

@@ -150,6 +150,20 @@ double Field::positive() const {
     return v;
 }
 
+double Field::positiveAtMost(double most, const std::string& unit) const {
+    const double v = rawNumber();
+    if (!std::isfinite(v) || v <= 0.0 || v > most)
+        fail("must be a positive number of at most " + formatNumber(most) + unit + ", got " + formatNumber(v));
+    return v;
+}
+
+double Field::between(double lo, double hi, const std::string& unit) const {
+    const double v = rawNumber();
+    if (!std::isfinite(v) || v < lo || v > hi)
+        fail("must be between " + formatNumber(lo) + " and " + formatNumber(hi) + unit + ", got " + formatNumber(v));
+    return v;
+}
+
 double Field::nonNegative() const {
     const double v = rawNumber();
     if (!std::isfinite(v) || v < 0.0) fail("must be a number >= 0, got " + formatNumber(v));
@@ -194,6 +208,9 @@ Eigen::Vector2d Field::vector2() const {
 
 Eigen::Vector3d Field::vector3() const {
     const std::vector<double> v = numbers(3);
+    for (std::size_t i = 0; i < 3; ++i)
+        if (std::abs(v[i]) > kMaxCoordinate)
+            at(i).fail("must be of magnitude at most " + formatNumber(kMaxCoordinate) + ", got " + formatNumber(v[i]));
     return Eigen::Vector3d(v[0], v[1], v[2]);
 }
 

@@ -55,7 +55,12 @@ class Field {
 
     /// A finite number. @p what describes the expectation for messages ("a length in m").
     double number() const;
-    double positive() const;     ///< finite and > 0
+    double positive() const;  ///< finite and > 0
+    /// Finite and in (0, @p most]: a size, radius, length or scale the collision checker can serve
+    /// (FCL's boxes of 1e308 m contain the arm without a contact). @p unit ends the message.
+    double positiveAtMost(double most, const std::string& unit) const;
+    /// Finite and in [@p lo, @p hi].
+    double between(double lo, double hi, const std::string& unit) const;
     double nonNegative() const;  ///< finite and >= 0
     /// A whole number in [lo, hi].
     long long integer(long long lo, long long hi) const;
@@ -65,7 +70,10 @@ class Field {
     /// A list of exactly @p count finite numbers (count 0: any length >= 1).
     std::vector<double> numbers(std::size_t count = 0) const;
     Eigen::Vector2d vector2() const;
+    /// Three finite numbers, each of magnitude at most kMaxCoordinate.
     Eigen::Vector3d vector3() const;
+    /// The largest magnitude of a coordinate, angle or axis component (vector3()).
+    static constexpr double kMaxCoordinate = 1e6;
 
     /// The node as written, short ("-5", "\"five\"", "[1, 2]", "a map"), for messages.
     std::string valueText() const;

@@ -277,11 +277,41 @@ TEST_F(SceneValidation, AGoalOutOfReachIsRefused) {
     m = errorOf(edited("goal: {point: [-3.5, 6.5]}", "goal: {joints: [3, 0]}"));
     EXPECT_MENTIONS(m, "goal.joints[0]");
     EXPECT_MENTIONS(m, "joint1 = 3");
-    // On a lattice: no vertex puts the tool in the cell (a band far above the arm's plane).
+    // On a lattice whose task grid no vertex reaches (a band far above the arm's plane): refused as
+    // a whole, before the goal (it used to load with nothing to reach or cover; sheets refused it).
     m = errorOf(edited("graph: {type: sheets}", "graph: {type: lattice, steps: 20}",
                        edited("cell_size: 1}", "cell_size: 1, z: 5, height_tolerance: 0.5}")));
-    EXPECT_MENTIONS(m, "goal.point");
-    EXPECT_MENTIONS(m, "no lattice vertex");
+    EXPECT_MENTIONS(m, "task_grid");
+    EXPECT_MENTIONS(m, "no configuration of the graph puts the tool in any of the 400 task cells");
+}
+
+// Setup: numbers the collision check cannot serve: motion resolutions of 5e-324, 1e-9 and 1e300;
+// a box of 1e308 m, a capsule radius of 1e308, a link of 1e300 m, a cell size of 1e30, a mesh
+// scale of 1e308 and a joint axis of [1e200, 0, 0] (whose norm overflowed to inf and passed). Expect each refused
+// naming the file, the field, the value and the range.
+TEST_F(SceneValidation, NumbersBeyondWhatTheSensorCanServeAreRefusedWithTheirRange) {
+    for (const char* r : {"5e-324", "1e-9", "1e300"}) {
+        const std::string m = errorOf(edited("resolution: 0.02", std::string("resolution: ") + r));
+        EXPECT_MENTIONS(m, "motion.resolution");
+        EXPECT_MENTIONS(m, "between 0.0001 and 1");
+    }
+    const std::string box = errorOf(edited("size: [1,", "size: [1e308,"));
+    EXPECT_MENTIONS(box, "size[0]");
+    EXPECT_MENTIONS(box, "at most 10000 m, got 1e+308");
+    const std::string capsule = errorOf(edited("radius: 0.2", "radius: 1e308"));
+    EXPECT_MENTIONS(capsule, "radius");
+    EXPECT_MENTIONS(capsule, "at most 10000 m");
+    const std::string link = errorOf(edited("{length: 5,", "{length: 1e300,"));
+    EXPECT_MENTIONS(link, "length");
+    EXPECT_MENTIONS(link, "at most 10000 m, got 1e+300");
+    const std::string cell = errorOf(edited("cell_size: 1}", "cell_size: 1e30}"));
+    EXPECT_MENTIONS(cell, "task_grid.cell_size");
+    EXPECT_MENTIONS(cell, "at most 10000 m, got 1e+30");
+    const std::string mesh = (fs::path(SENSORPLAN_DATA_DIR) / "meshes" / "box.dae").string();
+    const std::string scale = errorOf(edited("obstacles:\n", "obstacles:\n  - {type: mesh, name: m, file: \"" + mesh +
+                                                                 "\", scale: 1e308, xyz: [7, 5, 0]}\n"));
+    EXPECT_MENTIONS(scale, "scale");
+    EXPECT_MENTIONS(scale, "at most 1000000, got 1e+308");
 }
 
 TEST_F(SceneValidation, ALatticeTooLargeIsRefusedBeforeAnythingIsAllocated) {
@@ -366,6 +396,10 @@ start: [0, 0]
 
     std::string m = errorOf(edited("axis: [0, 1, 0]", "axis: [0, 0, 0]", serial));
     EXPECT_MENTIONS(m, "arm.joints[1].axis");
+    // An axis whose norm overflows: refused by its size, not normalised to nothing.
+    const std::string huge = errorOf(edited("axis: [0, 1, 0]", "axis: [1e200, 0, 0]", serial));
+    EXPECT_MENTIONS(huge, "arm.joints[1].axis[0]");
+    EXPECT_MENTIONS(huge, "magnitude at most 1000000, got 1e+200");
     EXPECT_MENTIONS(m, "zero length");
     m = errorOf(edited("{name: pan,", "{name: pan, type: spherical,", serial));
     EXPECT_MENTIONS(m, "arm.joints[0].type");

@@ -111,7 +111,12 @@ class CollisionWorld {
     bool motionValid(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1, double resolution) const;
     /// @return n + 1 (or 1 when q0 == q1): the configurations motionValid(q0, q1, resolution) checks
     ///         when the motion is free. Does not count as a check.
+    /// @throws std::invalid_argument for a resolution that is not positive, or a motion needing
+    ///         more than kMaxMotionStates states
     std::size_t motionSteps(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1, double resolution) const;
+
+    /// The most states one motion may check (10 M: a full turn at a resolution of 1e-6).
+    static constexpr std::size_t kMaxMotionStates = 10'000'000;
 
     CheckCounters counters() const;
     void resetCounters();

@@ -84,6 +84,14 @@ class Scene {
     static constexpr std::uint64_t kMaxGraphVertices = std::uint64_t{1} << 22;
     /// motion.resolution when the file gives none (rad or m per checked step).
     static constexpr double kDefaultResolution = 0.02;
+    /// The range of `motion: resolution` (rad or m between checked states): below 1e-4 a motion
+    /// of a full turn takes more than 60,000 checks, above 1 a motion is checked at its ends only.
+    static constexpr double kMinResolution = 1e-4, kMaxResolution = 1.0;
+    /// The largest size, radius, length or cell size a scene may give (m): a box of 1e308 m around
+    /// the arm is in FCL no contact at all, which would switch the sensor off.
+    static constexpr double kMaxSize = 1e4;
+    /// The largest mesh scale factor.
+    static constexpr double kMaxScale = 1e6;
 
     /// Reads and validates a scene file; meshes are found relative to its folder.
     /// @throws InputError (file, line, field, value) for every mistake in the file or its meshes.
