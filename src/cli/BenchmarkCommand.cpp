@@ -10,6 +10,7 @@
 #include <ompl/util/Console.h>
 
 #include "Command.h"
+#include "Output.h"
 #include "SceneRun.h"
 #include "sensorplan/core/Error.h"
 #include "sensorplan/planners/SensorBasedPlanner.h"
@@ -114,7 +115,7 @@ class BenchmarkCommand : public Command {
     int run() override {
         const std::uint32_t seed = seedOmpl(seedOption_, seed_);  // before anything of OMPL's exists
         if (runs_ < 1) throw InputError("--runs " + std::to_string(runs_) + ": must be at least 1");
-        if (!(time_ > 0)) throw InputError("--time " + std::to_string(time_) + ": must be positive seconds");
+        checkedSeconds("--time", time_);
         if (!(memory_ > 0)) throw InputError("--memory " + std::to_string(memory_) + ": must be positive MB");
         const std::vector<std::string> names = splitList(planners_);
         if (names.empty()) throw InputError("--planners \"" + planners_ + "\": no planner named");
@@ -136,7 +137,11 @@ class BenchmarkCommand : public Command {
         std::cerr << "benchmark: " << scene.name() << ", " << names.size() << " planners x " << runs_ << " runs, "
                   << time_ << " s each, seed " << seed << "\n";
         bench.benchmark(request);
-        if (!bench.saveResultsToFile(log_.c_str())) throw InputError("--log " + log_ + ": cannot write the file");
+        // Through our own stream: OMPL's saveResultsToFile falls back to ./ompl_HOST_DATE.log when it
+        // cannot open the path, and the user would be told of a log that is not there.
+        writeOutputFile("--log", log_, [&](std::ostream& out) {
+            if (!bench.saveResultsToStream(out)) throw InputError("--log \"" + log_ + "\": OMPL wrote no results");
+        });
         printSummary(bench.getRecordedExperimentData());
         std::cout << "log written to " << log_ << " (ompl_benchmark_statistics " << log_ << " -d DB.db)\n";
         return 0;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "sensorplan/core/Error.h"
+#include "sensorplan/core/Text.h"
 
 namespace sensorplan::cli {
 
@@ -64,8 +65,13 @@ std::vector<std::string> bundledSceneNames() {
 std::string resolveScenePath(const std::string& scene, const std::string& option) {
     namespace fs = std::filesystem;
     std::error_code ec;
-    if (fs::exists(scene, ec) || scene.find('/') != std::string::npos) return scene;
-    const std::string prefix = option + " " + scene + ": no such file";
+    const bool exists = fs::exists(scene, ec);
+    if (ec && ec != std::errc::no_such_file_or_directory)
+        throw InputError(option + " " + quotedPrefix(scene) + ": " + ec.message());  // ENAMETOOLONG, EACCES, ...
+    if (exists || scene.find('/') != std::string::npos) return scene;
+    // A bundled name is a plain name: anything with a folder part was taken as a path above, so a
+    // name never reaches outside the data folder.
+    const std::string prefix = option + " " + quotedPrefix(scene) + ": no such file";
     fs::path dir;
     try {
         dir = dataDirectory();

@@ -16,6 +16,7 @@
 #include "Command.h"
 #include "DataPath.h"
 #include "GridReport.h"
+#include "Output.h"
 #include "ScenePicture.h"
 #include "SceneRun.h"
 #include "sensorplan/core/Error.h"
@@ -61,7 +62,7 @@ class DemoCommand : public Command {
     }
 
     int run() override {
-        if (!(time_ > 0)) throw InputError("--time " + std::to_string(time_) + ": must be positive seconds");
+        checkedSeconds("--time", time_);
         std::error_code ec;
         fs::create_directories(out_, ec);
         if (ec || !fs::is_directory(out_)) throw InputError("--out " + out_ + ": cannot create the folder");
@@ -69,7 +70,7 @@ class DemoCommand : public Command {
         record["arm"] = armPart();
         record["grid"] = gridPart();
         const std::string json = (fs::path(out_) / "demo.json").string();
-        std::ofstream(json) << record.dump(2) << '\n';
+        writeOutputFile("demo.json", json, [&](std::ostream& out) { out << record.dump(2) << '\n'; });
         std::cout << "\nOutput: " << json << " and the pictures listed above, in " << fs::absolute(out_).string()
                   << "\n";
         return std::cout ? 0 : 1;

@@ -5,6 +5,7 @@
 #include <ostream>
 
 #include "sensorplan/core/Error.h"
+#include "sensorplan/core/Text.h"
 
 namespace sensorplan::cli {
 
@@ -33,15 +34,15 @@ nlohmann::ordered_json cellJson(const GridGraph& grid, VertexId v) {
 }  // namespace
 
 GridCell parseCell(const std::string& text, const std::string& option) {
-    const std::string prefix = option + " \"" + text + "\": ";
+    const std::string prefix = option + " \"" + quotedPrefix(text, 40) + "\": ";
     const std::size_t comma = text.find(',');
     if (comma == std::string::npos) throw InputError(prefix + "expected X,Y (column,row), e.g. 3,4");
     if (text.find(',', comma + 1) != std::string::npos)
         throw InputError(prefix + "expected exactly two numbers X,Y, got more");
     const std::string xs = text.substr(0, comma), ys = text.substr(comma + 1);
     GridCell c;
-    if (!parseInt(xs, c.x)) throw InputError(prefix + "X \"" + xs + "\" is not an integer in range");
-    if (!parseInt(ys, c.y)) throw InputError(prefix + "Y \"" + ys + "\" is not an integer in range");
+    if (!parseInt(xs, c.x)) throw InputError(prefix + "X \"" + quotedPrefix(xs, 40) + "\" is not an integer in range");
+    if (!parseInt(ys, c.y)) throw InputError(prefix + "Y \"" + quotedPrefix(ys, 40) + "\" is not an integer in range");
     return c;
 }
 

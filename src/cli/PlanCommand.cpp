@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "Command.h"
+#include "Output.h"
 #include "SceneRun.h"
 #include "sensorplan/core/Error.h"
 #include "sensorplan/scene/SceneSetup.h"
@@ -62,7 +63,7 @@ class PlanCommand : public Command {
         if (isSensorBasedPlanner(spec.planner)) {
             spec.marking = parseMarkingOption(options_.marking);
         } else {
-            if (!(time_ > 0)) throw InputError("--time " + std::to_string(time_) + ": must be positive seconds");
+            checkedSeconds("--time", time_);
             spec.timeLimit = time_;
         }
         return options_.runAndPrint(options_.loadScene(spec), spec);

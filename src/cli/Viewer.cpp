@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "Output.h"
 #include "TaskSpace.h"
 #include "ViewerPage.h"
 #include "sensorplan/collision/CollisionWorld.h"
@@ -226,26 +227,8 @@ std::string viewerPage(const ordered_json& data) {
 
 void writeViewer(const std::string& path, const ordered_json& data) {
     const std::string page = viewerPage(data);
-    const std::string tmp = path + ".tmp";
-    const std::string prefix = "--viewer \"" + path + "\": ";
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) throw InputError(prefix + "cannot write " + tmp + ": " + std::strerror(errno));
-        out.write(page.data(), static_cast<std::streamsize>(page.size()));
-        out.close();
-        if (!out) {
-            std::error_code ignored;
-            std::filesystem::remove(tmp, ignored);
-            throw InputError(prefix + "writing " + tmp + " failed");
-        }
-    }
-    std::error_code ec;
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) {
-        std::error_code ignored;
-        std::filesystem::remove(tmp, ignored);
-        throw InputError(prefix + "cannot rename " + tmp + " to it: " + ec.message());
-    }
+    writeOutputFile("--viewer", path,
+                    [&](std::ostream& out) { out.write(page.data(), static_cast<std::streamsize>(page.size())); });
 }
 
 }  // namespace sensorplan::cli

@@ -9,8 +9,10 @@
 #include <vector>
 
 #include "Command.h"
+#include "Output.h"
 #include "ReproduceCommand.h"
 #include "sensorplan/core/Error.h"
+#include "sensorplan/core/Text.h"
 
 #ifndef SENSORPLAN_VERSION
 #define SENSORPLAN_VERSION "unknown"
@@ -51,7 +53,11 @@ int runMain(int argc, char** argv) {
         return code == 0 ? 0 : kUsageExit;
     }
     for (auto& [command, sub] : commands)
-        if (sub->parsed()) return command->run();
+        if (sub->parsed()) {
+            const int code = command->run();
+            // A result that never reached stdout (a full device, a closed descriptor) is no success.
+            return flushStandardOutput() ? code : kUsageExit;
+        }
     std::string names;
     for (auto& [command, sub] : commands) names += (names.empty() ? "" : ", ") + sub->get_name();
     std::cerr << "sensorplan: error: a subcommand is required (" << names << "); run 'sensorplan --help'\n";
@@ -67,7 +73,8 @@ int main(int argc, char** argv) {
     try {
         return runMain(argc, argv);
     } catch (const sensorplan::InputError& e) {
-        std::cerr << "sensorplan: error: " << e.what() << '\n';
+        // Messages quote bounded prefixes of the user's values; this bounds the rest.
+        std::cerr << "sensorplan: error: " << sensorplan::quotedPrefix(e.what(), 4000) << '\n';
         return kUsageExit;
     } catch (const std::bad_alloc&) {
         std::cerr << "sensorplan: error: out of memory\n";

@@ -21,6 +21,11 @@ std::string formatFixed(double value, int decimals) {
     return buffer;
 }
 
+std::string quotedPrefix(const std::string& value, std::size_t most) {
+    if (value.size() <= most) return value;
+    return value.substr(0, most) + "... (" + std::to_string(value.size()) + " characters)";
+}
+
 std::string toLower(std::string text) {
     for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     return text;

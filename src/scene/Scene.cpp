@@ -5,7 +5,10 @@
 #include <fcl/geometry/shape/cylinder.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -629,8 +632,22 @@ Scene& Scene::operator=(Scene&&) noexcept = default;
 Scene::~Scene() = default;
 
 Scene Scene::load(const std::string& path, const SceneLoadOptions& options) {
+    // What the file is, before reading it: a folder, a FIFO or a device is no scene file (and
+    // /dev/zero or a pipe would be read forever), nor is one larger than any scene.
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::file_status st = fs::status(path, ec);
+    if (ec || !fs::exists(st))
+        throw InputError(
+            path + ": cannot open the scene file: " + (ec ? ec.message() : std::string("No such file or directory")));
+    if (fs::is_directory(st)) throw InputError(path + ": is a folder, not a scene file");
+    if (!fs::is_regular_file(st)) throw InputError(path + ": is not a regular file (a scene is a YAML file)");
+    const std::uintmax_t bytes = fs::file_size(path, ec);
+    if (!ec && bytes > kMaxSceneBytes)
+        throw InputError(path + ": " + std::to_string(bytes) + " bytes, larger than any scene file (at most " +
+                         std::to_string(kMaxSceneBytes) + ")");
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path + ": cannot open the scene file");
+    if (!in) throw InputError(path + ": cannot open the scene file: " + std::strerror(errno));
     std::ostringstream text;
     text << in.rdbuf();
     if (in.bad()) throw InputError(path + ": cannot read the scene file");

@@ -216,7 +216,12 @@ Eigen::Vector3d Field::vector3() const {
 
 std::string Field::valueText() const {
     if (!node_.IsDefined() || node_.IsNull()) return "nothing";
-    if (node_.IsScalar()) return quoted(node_) ? "\"" + node_.Scalar() + "\"" : node_.Scalar();
+    if (node_.IsScalar()) {
+        // At most a bounded prefix of the user's value (a 100 kB scalar is not echoed whole).
+        std::string v = node_.Scalar();
+        if (v.size() > 80) v = v.substr(0, 77) + "... (" + std::to_string(node_.Scalar().size()) + " characters)";
+        return quoted(node_) ? "\"" + v + "\"" : v;
+    }
     YAML::Emitter out;
     out << YAML::Flow << node_;
     std::string s = out.c_str();
@@ -227,7 +232,14 @@ std::string Field::valueText() const {
 Field parseDocument(const std::string& text, const std::string& file) {
     YAML::Node root;
     try {
-        root = YAML::Load(text);
+        // Every document, so that a second one is refused rather than silently ignored.
+        const std::vector<YAML::Node> documents = YAML::LoadAll(text);
+        if (documents.size() > 1) {
+            Where w{file, static_cast<int>(documents[1].Mark().line) + 1, ""};
+            w.fail("the file holds " + std::to_string(documents.size()) +
+                   " YAML documents (a second one starts here); a scene is one document");
+        }
+        if (!documents.empty()) root = documents.front();
     } catch (const YAML::Exception& e) {
         Where w{file, e.mark.is_null() ? 0 : e.mark.line + 1, ""};
         w.fail("not valid YAML: " + e.msg);

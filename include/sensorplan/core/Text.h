@@ -1,5 +1,6 @@
 #pragma once
 /// @file Text helpers for messages and names: the number formatters and the one case fold.
+#include <cstddef>
 #include <string>
 
 namespace sensorplan {
@@ -15,5 +16,9 @@ std::string formatFixed(double value, int decimals);
 /// @p text with ASCII letters in lower case (names compared case-insensitively: options, file
 /// extensions, planner names). Other bytes are kept.
 std::string toLower(std::string text);
+
+/// A user's value as an error message quotes it: whole up to @p most characters, else its first
+/// ones and "... (N characters)" (a 100 kB option value is not echoed whole).
+std::string quotedPrefix(const std::string& value, std::size_t most = 120);
 
 }  // namespace sensorplan

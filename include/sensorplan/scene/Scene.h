@@ -92,6 +92,8 @@ class Scene {
     static constexpr double kMaxSize = 1e4;
     /// The largest mesh scale factor.
     static constexpr double kMaxScale = 1e6;
+    /// The largest scene file (bytes): a scene is a page of YAML; anything larger is refused unread.
+    static constexpr std::uintmax_t kMaxSceneBytes = 16u << 20;
 
     /// Reads and validates a scene file; meshes are found relative to its folder.
     /// @throws InputError (file, line, field, value) for every mistake in the file or its meshes.
