@@ -4,6 +4,7 @@
 #include <cmath>
 #include <functional>
 #include <stdexcept>
+#include <string>
 
 #include <Eigen/Geometry>
 
@@ -112,6 +113,19 @@ void drawCells(Canvas& c, const Layout& l, const TaskPicture& p, std::uint32_t m
                   palette::kCut);
 }
 
+void drawVisitNumbers(Canvas& c, const Layout& l, const TaskPicture& p) {
+    const double cs = p.cellSize * l.scale;
+    if (p.visits.empty() || cs < 8) return;  // too small to read
+    for (std::size_t k = 0; k < p.visits.size(); ++k) {
+        if (p.visits[k] == 0) continue;
+        const int col = static_cast<int>(k % static_cast<std::size_t>(p.cols));
+        const int row = static_cast<int>(k / static_cast<std::size_t>(p.cols));
+        c.text(l.x(p.origin.x() + (col + 0.5) * p.cellSize), l.y(p.origin.y() + (row + 0.5) * p.cellSize),
+               std::to_string(p.visits[k]), std::min(12.0, 0.45 * cs), palette::kText, HAlign::Center, VAlign::Middle,
+               Weight::Bold);
+    }
+}
+
 void drawPolyline(Canvas& c, const Layout& l, const std::vector<Eigen::Vector2d>& pts, double width, const Color& col,
                   Stroke stroke) {
     for (std::size_t i = 1; i < pts.size(); ++i)
@@ -198,7 +212,7 @@ std::vector<LegendEntry> legendEntries(const TaskPicture& p) {
                            c.line(x + 8, y + 7, x + 16, y + 7, 3, palette::pathColor(1));
                        }});
     if (!p.failed.empty())
-        out.push_back({"failed move (its target)", [](Canvas& c, double x, double y) {
+        out.push_back({p.failedLabel, [](Canvas& c, double x, double y) {
                            c.line(x + 4, y + 3, x + 12, y + 11, 2, palette::kClosed);
                            c.line(x + 4, y + 11, x + 12, y + 3, 2, palette::kClosed);
                        }});
@@ -266,6 +280,7 @@ void drawTaskPicture(const TaskPicture& p, const std::string& path) {
         canvas, p.obstacleEdges, [&l](const Eigen::Vector2d& q) { return Eigen::Vector2d(l.x(q.x()), l.y(q.y())); },
         l.top, l.top + l.panelH);
     drawRun(canvas, l, p);
+    if (p.visitNumbers) drawVisitNumbers(canvas, l, p);
     cairo_restore(cr);
     drawAxes(canvas, l);
     placeLegend(&canvas, entries, l.width, 16, l.top + l.panelH + l.bottomAxis + 4);

@@ -28,6 +28,8 @@ struct TaskPicture {
     int cols = 0, rows = 0;
     /// Per cell: how often the run occupied it (0 = not cleaned); empty = no coverage drawn.
     std::vector<std::uint32_t> visits;
+    /// Write each visited cell's count in it, as the thesis's fig. 3-4 does (needs visits).
+    bool visitNumbers = false;
     /// Per cell: whether any configuration of the arm's graph maps to it; empty = all do.
     std::vector<char> mapped;
 
@@ -41,10 +43,11 @@ struct TaskPicture {
         enum class Kind { Start, Along, End } kind = Kind::Along;
     };
     std::vector<Pose> poses;
-    std::vector<Eigen::Vector2d> toolPath;  ///< the tool point along the run (or the planner's path)
-    std::string pathLabel = "tool path";    ///< its legend entry
-    std::vector<Eigen::Vector2d> failed;    ///< tool points of the configurations a failed move aimed at
-    std::optional<std::size_t> goalCell;    ///< find-goal: the goal's task cell
+    std::vector<Eigen::Vector2d> toolPath;                 ///< the tool point along the run (or the planner's path)
+    std::string pathLabel = "tool path";                   ///< its legend entry
+    std::vector<Eigen::Vector2d> failed;                   ///< tool points of the configurations a failed move aimed at
+    std::string failedLabel = "failed move (its target)";  ///< their legend entry
+    std::optional<std::size_t> goalCell;                   ///< find-goal: the goal's task cell
     std::optional<Eigen::Vector2d> goalPoint;
     int pixelsPerCell = 0;  ///< 0 = chosen so the grid is about 640 px across; else >= 2
 };
