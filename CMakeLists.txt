@@ -72,9 +72,17 @@ target_link_libraries(sensorplan_arm PUBLIC sensorplan_planners fcl nlohmann_jso
 set_target_properties(sensorplan_arm PROPERTIES EXPORT_NAME arm)
 add_library(sensorplan::arm ALIAS sensorplan_arm)
 
-# sensorplan::sensorplan: everything (planners and arm).
+# --- reactive (sensorplan::reactive): the ch. 3 reactive controller (subsumption layers, the simulated
+# force sensor through FCL contacts, the cell-closing Plan layer) over a scene, on top of arm.
+file(GLOB_RECURSE SENSORPLAN_REACTIVE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/reactive/*.cpp)
+add_library(sensorplan_reactive ${SENSORPLAN_REACTIVE_SOURCES})
+target_link_libraries(sensorplan_reactive PUBLIC sensorplan_arm)
+set_target_properties(sensorplan_reactive PROPERTIES EXPORT_NAME reactive)
+add_library(sensorplan::reactive ALIAS sensorplan_reactive)
+
+# sensorplan::sensorplan: everything (planners, arm and reactive).
 add_library(sensorplan INTERFACE)
-target_link_libraries(sensorplan INTERFACE sensorplan_planners sensorplan_arm)
+target_link_libraries(sensorplan INTERFACE sensorplan_planners sensorplan_arm sensorplan_reactive)
 add_library(sensorplan::sensorplan ALIAS sensorplan)
 
 # --- pictures and plots (cairo: PNG and SVG) of graphs, explorations and numbers. Knows nothing of
@@ -119,12 +127,12 @@ endif()
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 # Two export sets, so that a user without FCL, assimp or yaml-cpp can still load sensorplan::planners:
-# sensorplanPlannersTargets.cmake (core, planners) and sensorplanArmTargets.cmake (arm, sensorplan),
+# sensorplanPlannersTargets.cmake (core, planners) and sensorplanArmTargets.cmake (arm, reactive, sensorplan),
 # the latter loaded by the config file only when arm's dependencies are found.
 install(TARGETS sensorplan_core sensorplan_planners EXPORT sensorplanPlannersTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS sensorplan_arm sensorplan EXPORT sensorplanArmTargets
+install(TARGETS sensorplan_arm sensorplan_reactive sensorplan EXPORT sensorplanArmTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 if(TARGET sensorplan_cli)

@@ -28,8 +28,9 @@ ALLOWED = {
     "scene": {"core", "graph", "search", "cspace", "kinematics", "collision", "planners"},
     "viz": {"core", "graph", "search", "cspace"},
     "eval": {"core", "graph", "search", "cspace", "kinematics", "viz"},
+    "reactive": {"core", "graph", "search", "cspace", "kinematics", "collision", "scene"},
     "cli": {"core", "graph", "search", "cspace", "kinematics", "io", "collision", "scene", "planners", "viz",
-            "eval"},
+            "eval", "reactive"},
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s+"sensorplan/([a-z_]+)/')
 

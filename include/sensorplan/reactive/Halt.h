@@ -1,0 +1,45 @@
+#pragma once
+/// @file Layer 1's Halt (thesis fig. 3-1): stop on contact, then move away along the force.
+#include <optional>
+
+#include <Eigen/Core>
+
+#include "sensorplan/reactive/Calcforce.h"
+
+namespace sensorplan {
+
+/// Halt's outputs for one control step.
+struct HaltOutput {
+    /// True on the step a contact is felt: the motors are inhibited at once (the arm does not move
+    /// this step, whatever any layer asks).
+    bool halt = false;
+    /// The heading to move away on ("send a heading for the arm to move away"): the force direction
+    /// felt at the last contact, for the retreat's steps after it; none otherwise.
+    std::optional<Eigen::Vector2d> away;
+};
+
+/// Halt (ch. 3.2.1): "If contact with an obstacle occurs, then the robot arm will halt, then move away".
+/// Input: Calcforce's Force. A contact halts the arm for that step and starts a retreat of
+/// retreatSteps steps along the contact's force direction (away from the obstacle). A contact felt
+/// during the retreat (the arm is still pressed, or meets something else on the way) does not halt
+/// again, which would hold the arm pressed for ever: it turns the retreat along the force now felt
+/// and restarts its count.
+class Halt {
+  public:
+    /// @param retreatSteps >= 1 control steps of moving away after a contact. @throws std::invalid_argument for 0.
+    explicit Halt(int retreatSteps);
+
+    HaltOutput step(const Force& force);
+    /// True while a retreat is under way (the step after a contact up to retreatSteps steps later).
+    bool retreating() const { return remaining_ > 0; }
+    /// Contacts felt since construction.
+    long contacts() const { return contacts_; }
+
+  private:
+    int retreatSteps_;
+    int remaining_ = 0;
+    long contacts_ = 0;
+    Eigen::Vector2d away_ = Eigen::Vector2d::Zero();
+};
+
+}  // namespace sensorplan
