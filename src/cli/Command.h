@@ -33,5 +33,6 @@ std::unique_ptr<Command> makePlanCommand();
 std::unique_ptr<Command> makeCoverCommand();
 std::unique_ptr<Command> makeBenchmarkCommand();
 std::unique_ptr<Command> makeSceneCommand();
+std::unique_ptr<Command> makeReactiveCommand();
 
 }  // namespace sensorplan::cli

@@ -37,7 +37,7 @@ int runMain(int argc, char** argv) {
 
     std::vector<std::pair<std::unique_ptr<Command>, CLI::App*>> commands;
     for (auto make : {makeGridCommand, makeDemoCommand, makePlanCommand, makeCoverCommand, makeBenchmarkCommand,
-                      makeReproduceCommand, makeSceneCommand}) {
+                      makeReproduceCommand, makeSceneCommand, makeReactiveCommand}) {
         std::unique_ptr<Command> command = make();
         CLI::App* sub = command->add(app);
         commands.emplace_back(std::move(command), sub);
