@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <mutex>
 #include <random>
@@ -50,10 +51,19 @@ std::string scaraScene(const std::string& obstacles, const std::string& extra = 
            "start: [2.0, 0.9, -0.45, 0]\n";
 }
 
-/// The tests' controller: 20 Hz (5 mm a step) instead of the lab's 300 Hz, to stay fast.
+/// A positive number from the environment variable @p name, else @p fallback: scripts/reactive_sweep.sh
+/// runs the random layouts at the lab's rate and in larger numbers than the suite does.
+double fromEnvironment(const char* name, double fallback) {
+    const char* v = std::getenv(name);
+    const double x = v ? std::atof(v) : 0.0;
+    return x > 0.0 ? x : fallback;
+}
+
+/// The tests' controller: 20 Hz (5 mm a step) instead of the lab's 300 Hz, to stay fast
+/// (SENSORPLAN_REACTIVE_RATE overrides it).
 ReactiveOptions testOptions(std::uint64_t seed) {
     ReactiveOptions o;
-    o.controlRate = 20.0;
+    o.controlRate = fromEnvironment("SENSORPLAN_REACTIVE_RATE", 20.0);
     o.seed = seed;
     o.sensor.seed = seed;
     return o;
@@ -202,19 +212,20 @@ Layout randomLayout(std::mt19937_64& rng, const Scene& empty) {
     }
 }
 
-// Setup: 100 random layouts of four buckets (seeded), each run at 20 Hz with its own seed.
+// Setup: 100 random layouts of four buckets (seeded), each run at 20 Hz with its own seed
+// (SENSORPLAN_REACTIVE_LAYOUTS and SENSORPLAN_REACTIVE_RATE change both, for scripts/reactive_sweep.sh).
 // Expect: in every one, every reachable cell is visited (and no other) and the run ends by the door
 // counter. Prints the histogram of visits per cell over the runs.
 GTEST_TEST(ReactiveRun, HundredRandomBucketLayoutsAreCoveredAndEndByTheDoorCounter) {
-    constexpr std::size_t kLayouts = 100;
+    const std::size_t layoutCount = static_cast<std::size_t>(fromEnvironment("SENSORPLAN_REACTIVE_LAYOUTS", 100));
     const Scene empty = Scene::load(kData + "/scara-empty.yaml");
     std::vector<Layout> layouts;
     std::mt19937_64 rng(20261218);
-    for (std::size_t i = 0; i < kLayouts; ++i) layouts.push_back(randomLayout(rng, empty));
+    for (std::size_t i = 0; i < layoutCount; ++i) layouts.push_back(randomLayout(rng, empty));
     std::mutex m;
     std::vector<std::uint64_t> histogram(8, 0);
     std::atomic<int> byDoors{0}, complete{0};
-    testing::forEachCase(kLayouts, [&](std::size_t i) {
+    testing::forEachCase(layoutCount, [&](std::size_t i) {
         const Judged j = runAndJudge(layouts[i].scene, testOptions(i + 1));
         expectComplete(j, "layout " + std::to_string(i) + ":\n" + layouts[i].obstacles);
         byDoors += j.result.terminatedBy == "doors" ? 1 : 0;
@@ -223,8 +234,8 @@ GTEST_TEST(ReactiveRun, HundredRandomBucketLayoutsAreCoveredAndEndByTheDoorCount
         for (std::uint32_t v : j.result.visits)
             if (v > 0) ++histogram[std::min<std::size_t>(v, histogram.size() - 1)];
     });
-    std::cout << "100 random layouts: " << byDoors << " ended by doors, " << complete
-              << " covered == reachable; visits per cell:";
+    std::cout << layoutCount << " random layouts at " << testOptions(1).controlRate << " Hz: " << byDoors
+              << " ended by doors, " << complete << " covered == reachable; visits per cell:";
     for (std::size_t v = 1; v < histogram.size(); ++v) std::cout << ' ' << v << "x " << histogram[v];
     std::cout << "\n";
 }
