@@ -12,17 +12,16 @@ Halt::Halt(int retreatSteps) : retreatSteps_(retreatSteps) {
 
 HaltOutput Halt::step(const Force& force) {
     HaltOutput out;
-    if (force.contact && remaining_ == 0) {
+    const bool onset = force.contact && !touching_;
+    touching_ = force.contact;
+    if (onset && remaining_ == 0) {
         ++contacts_;
         away_ = force.direction;
         remaining_ = retreatSteps_;
         out.halt = true;
         return out;
     }
-    if (force.contact) {  // still pressed while moving away: away along the force now felt, for longer
-        away_ = force.direction;
-        remaining_ = retreatSteps_;
-    }
+    if (force.contact && remaining_ > 0) away_ = force.direction;  // pressed while moving away: along it now
     if (remaining_ > 0) {
         --remaining_;
         out.away = away_;

@@ -79,6 +79,7 @@ struct ReactiveController::Impl {
     Plan plan;
     Suppressor<Eigen::Vector2d> planOverWander;     // layer 3 over layer 2, at Deciding's heading input
     Suppressor<Eigen::Vector2d> decidingOverAvoid;  // layer 2 over layer 1, at the motors
+    Suppressor<Eigen::Vector2d> retraceOverAll;     // layer 3's way back over layers 1 and 2, at the motors
     Eigen::Vector4d q;
     Eigen::Vector2d tool;
     Eigen::Vector2d drawn;  // the tool path's last point
@@ -124,8 +125,11 @@ struct ReactiveController::Impl {
         const std::optional<Eigen::Vector2d> heading = planOverWander.step(wandering, planned);
         const std::optional<Eigen::Vector2d> decided =
             o.layers >= 2 ? deciding.step(heading, force, stop) : std::nullopt;
-        // Deciding's heading suppresses Halt's away heading; Halt's halt inhibits the motors.
-        const std::optional<Eigen::Vector2d> motor = decidingOverAvoid.step(stop.away, decided);
+        // Deciding's heading suppresses Halt's away heading; Plan's way back after a given-up move
+        // (positions known free and within reach) suppresses both; Halt's halt inhibits the motors.
+        const std::optional<Eigen::Vector2d> retrace = plan.state() == PlanState::Returning ? planned : std::nullopt;
+        const std::optional<Eigen::Vector2d> motor =
+            retraceOverAll.step(decidingOverAvoid.step(stop.away, decided), retrace);
         ++result.controlSteps;
         if (stop.halt || !motor || motor->squaredNorm() == 0.0) return;
         const Eigen::Vector2d next = tool + stepLength * *motor;

@@ -59,9 +59,10 @@ GTEST_TEST(Halt, AContactHaltsThenRetreatsAlongTheForce) {
     EXPECT_FALSE(halt.retreating());
 }
 
-// Setup: a retreat under way along +y when a contact along +x is felt; later, after the retreat, another.
+// Setup: a retreat (2 steps) under way along +y when a contact along +x is felt; then free steps;
+// then another contact.
 // Expect: the contact during the retreat does not halt (the arm keeps moving away) but turns the
-// retreat along +x and restarts its count; the contact after it halts again.
+// retreat along +x, which still ends on time; the contact after a free step halts again.
 GTEST_TEST(Halt, AContactDuringTheRetreatTurnsItWithoutHaltingAgain) {
     Halt halt(2);
     const Force free = Calcforce(1.0).step(Eigen::Vector3d::Zero());
@@ -71,10 +72,30 @@ GTEST_TEST(Halt, AContactDuringTheRetreatTurnsItWithoutHaltingAgain) {
     EXPECT_FALSE(pressed.halt);
     ASSERT_TRUE(pressed.away);
     EXPECT_NEAR(pressed.away->x(), 1.0, 1e-12);
-    ASSERT_TRUE(halt.step(free).away);  // the pressed step was the first of the two
     EXPECT_FALSE(halt.step(free).away);
     EXPECT_EQ(halt.contacts(), 1);
     EXPECT_TRUE(halt.step(contactAlong(Eigen::Vector2d(1.0, 0.0))).halt);
+    EXPECT_EQ(halt.contacts(), 2);
+}
+
+// Setup: a contact that lasts well past the 2-step retreat (the motors could not move the arm away).
+// Expect: one halt and the 2 retreat steps; then neither halt nor heading while the contact lasts; a
+// contact after a free step halts again.
+GTEST_TEST(Halt, AContactThatOutlastsTheRetreatDoesNotHaltAgain) {
+    Halt halt(2);
+    const Force pressed = contactAlong(Eigen::Vector2d(0.0, -1.0));
+    const Force free = Calcforce(1.0).step(Eigen::Vector3d::Zero());
+    EXPECT_TRUE(halt.step(pressed).halt);
+    EXPECT_TRUE(halt.step(pressed).away);
+    EXPECT_TRUE(halt.step(pressed).away);
+    for (int k = 0; k < 5; ++k) {
+        const HaltOutput o = halt.step(pressed);
+        EXPECT_FALSE(o.halt) << k;
+        EXPECT_FALSE(o.away) << k;
+    }
+    EXPECT_EQ(halt.contacts(), 1);
+    EXPECT_FALSE(halt.step(free).halt);
+    EXPECT_TRUE(halt.step(pressed).halt);
     EXPECT_EQ(halt.contacts(), 2);
 }
 
@@ -125,9 +146,10 @@ GTEST_TEST(Suppressor, AHigherLayersOutputReplacesALowerOnes) {
 }
 
 // Setup: Deciding with a 4-step memory; a contact whose force points along +x (the surface faces
-// +x), then headings (-1, 0.5), (-1, 0) and (0, 1).
-// Expect: the part into the surface is removed (length kept); straight in becomes the tangent of the
-// side chosen first; a heading off the surface passes; after the memory the heading passes unchanged.
+// +x) with heading (-1, 0.5), then free readings with headings (-1, 0.5), (-1, 0), (0, 1), (-1, 0).
+// Expect: while pressed, the heading slides and pushes off (+x and +y); afterwards the part into the
+// surface is removed (length kept); straight in becomes the tangent of the side chosen first; a
+// heading off the surface passes; after the memory the heading passes unchanged.
 GTEST_TEST(Deciding, SlidesAlongATouchedSurfaceInsteadOfPressingOnIt) {
     Deciding d(4);
     const Force touch = contactAlong(Eigen::Vector2d(1.0, 0.0));
@@ -136,14 +158,19 @@ GTEST_TEST(Deciding, SlidesAlongATouchedSurfaceInsteadOfPressingOnIt) {
     const Eigen::Vector2d in(-1.0, 0.5);
     std::optional<Eigen::Vector2d> out = d.step(in, touch, none);
     ASSERT_TRUE(out);
+    EXPECT_GT(out->x(), 0.0);
+    EXPECT_GT(out->y(), 0.0);
+    EXPECT_NEAR(out->norm(), in.norm(), 1e-12);
+    out = d.step(in, free, none);
+    ASSERT_TRUE(out);
     EXPECT_NEAR(out->x(), 0.0, 1e-12);
     EXPECT_GT(out->y(), 0.0);
     EXPECT_NEAR(out->norm(), in.norm(), 1e-12);
     out = d.step(Eigen::Vector2d(-1.0, 0.0), free, none);  // straight in: the side chosen above (+y)
     ASSERT_TRUE(out);
     EXPECT_NEAR(out->y(), 1.0, 1e-12);
-    EXPECT_EQ(*d.step(Eigen::Vector2d(0.0, 1.0), free, none), Eigen::Vector2d(0.0, 1.0));
-    d.step(Eigen::Vector2d(0.0, 1.0), free, none);  // the memory's last step
+    EXPECT_EQ(*d.step(Eigen::Vector2d(0.0, 1.0), free, none), Eigen::Vector2d(0.0, 1.0));  // the memory's last step
+    EXPECT_FALSE(d.sliding());
     EXPECT_EQ(*d.step(Eigen::Vector2d(-1.0, 0.0), free, none), Eigen::Vector2d(-1.0, 0.0));
     EXPECT_FALSE(d.step(std::nullopt, free, none));
 }

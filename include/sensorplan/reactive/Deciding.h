@@ -16,11 +16,13 @@ namespace sensorplan {
 ///
 /// - While Halt retreats, the output is Halt's away heading (the retreat is not overridden).
 /// - A contact's force direction is remembered as a surface normal for memorySteps steps (a force
-///   below the threshold is not: it cannot be told from the sensor's noise). While one is remembered, the heading's
-///   part into the surface is removed, so the arm slides along the obstacle instead of pressing on it again; a heading
-///   straight into the surface becomes the tangent on the side first chosen for that surface (counter-clockwise unless
-///   the heading leaned the other way). Without this memory, halt and retreat alone would bounce the arm on one spot
-///   for ever.
+///   below the threshold is not: it cannot be told from the sensor's noise). While one is remembered,
+///   the heading's part into the surface is removed, so the arm slides along the obstacle instead of
+///   pressing on it again; a heading straight into the surface becomes the tangent on the side first
+///   chosen for that surface (counter-clockwise unless the heading leaned the other way). Without this
+///   memory, halt and retreat alone would bounce the arm on one spot for ever.
+/// - A contact felt outside Halt's retreat (it could not move the arm away, e.g. at the end of the
+///   arm's reach) adds the surface normal to that heading: the arm slides off the surface.
 class Deciding {
   public:
     /// @param memorySteps >= 1. @throws std::invalid_argument for 0.

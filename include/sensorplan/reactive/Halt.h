@@ -19,11 +19,13 @@ struct HaltOutput {
 };
 
 /// Halt (ch. 3.2.1): "If contact with an obstacle occurs, then the robot arm will halt, then move away".
-/// Input: Calcforce's Force. A contact halts the arm for that step and starts a retreat of
-/// retreatSteps steps along the contact's force direction (away from the obstacle). A contact felt
-/// during the retreat (the arm is still pressed, or meets something else on the way) does not halt
-/// again, which would hold the arm pressed for ever: it turns the retreat along the force now felt
-/// and restarts its count.
+/// Input: Calcforce's Force. The first step of a contact halts the arm for that step and starts a
+/// retreat of retreatSteps steps along the contact's force direction (away from the obstacle). A
+/// contact felt during the retreat (the arm is still pressed, or meets something else on the way)
+/// does not halt again, which would hold the arm pressed for ever: it turns the retreat along the
+/// force now felt. Nor does a contact that outlasts the retreat (the motors could not move the arm
+/// away, e.g. at the end of its reach); Deciding then pushes it off along the force. Halt halts
+/// again at the next contact after a step free of contact.
 class Halt {
   public:
     /// @param retreatSteps >= 1 control steps of moving away after a contact. @throws std::invalid_argument for 0.
@@ -32,12 +34,13 @@ class Halt {
     HaltOutput step(const Force& force);
     /// True while a retreat is under way (the step after a contact up to retreatSteps steps later).
     bool retreating() const { return remaining_ > 0; }
-    /// Contacts felt since construction.
+    /// Contacts felt since construction (each lasting contact once).
     long contacts() const { return contacts_; }
 
   private:
     int retreatSteps_;
     int remaining_ = 0;
+    bool touching_ = false;  // the last step felt a contact
     long contacts_ = 0;
     Eigen::Vector2d away_ = Eigen::Vector2d::Zero();
 };

@@ -71,10 +71,12 @@ struct ReactiveResult {
 /// The controller of fig. 3-1 over one scene. Every control step: the ForceSensor reads the force at
 /// the arm's pose; layer 1: Calcforce turns it into a Force and Halt halts on contact, then heads
 /// away; layer 2: Wander's random heading, suppressed by Plan's (layer 3) when Plan has one, goes
-/// through Deciding with the Force; Deciding's heading suppresses Halt's; Halt's halt inhibits the
-/// motors; ToolMotion moves the tool speed / controlRate along the heading through the IK. Layer 3's
-/// Plan runs the cell-closing coverage of ch. 3.3 on the scene's task grid, one move per cell,
-/// until the unexplored-door counter reaches zero.
+/// through Deciding with the Force; Deciding's heading suppresses Halt's; while Plan retraces the
+/// way back from a given-up move (positions known free of contact and within reach), its heading
+/// suppresses both, so that neither a contact nor the end of the arm's reach can trap the arm there;
+/// Halt's halt inhibits the motors; ToolMotion moves the tool speed / controlRate along the heading through the IK.
+/// Layer 3's Plan runs the cell-closing coverage of ch. 3.3 on the scene's task grid, one move per cell, until the
+/// unexplored-door counter reaches zero.
 ///
 /// The scene must be a SCARA (arm.type scara) whose only geometry is on its tool (ch. 3.1,
 /// assumption 3) and whose start puts the tool over the task grid; obstacles are what the tool
