@@ -261,8 +261,8 @@ GTEST_TEST(ReactiveRun, WanderAloneMovesTheToolAndIsSeeded) {
     EXPECT_NE(a.toolPath, c.toolPath);
 }
 
-// Setup: scenes the controller cannot run: a planar arm, a SCARA with geometry on link 1, a tool
-// without geometry.
+// Setup: scenes the controller cannot run: a planar arm, a SCARA with geometry on link 1, an
+// obstacle on the centre of the start's cell.
 // Expect: InputError naming the file and the field.
 GTEST_TEST(ReactiveRun, RefusesScenesItCannotRunNamingFileAndField) {
     const std::string file = kData + "/reactive-bad.yaml";
@@ -287,6 +287,19 @@ GTEST_TEST(ReactiveRun, RefusesScenesItCannotRunNamingFileAndField) {
             << e.what();
     }
     EXPECT_THROW(reactiveReachability(linked), InputError);
+    // A 1 cm ball on the start cell's centre (-0.55, 0.55); the start's tool (-0.596, 0.550) is clear of it.
+    const Scene blocked =
+        Scene::fromYaml(scaraScene("  - {type: sphere, name: pebble, radius: 0.01, xyz: [-0.55, 0.55, 0.10]}\n"), file,
+                        SceneLoadOptions{false});
+    try {
+        ReactiveController(blocked, testOptions(1)).run();
+        ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("reactive-bad.yaml: start: the tool cannot reach the centre of its start "
+                                             "cell (3, 14)"),
+                  std::string::npos)
+            << e.what();
+    }
 }
 
 }  // namespace
