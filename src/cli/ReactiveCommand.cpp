@@ -42,19 +42,6 @@ std::string caption(const ReactiveReport& r) {
            " m, ended by " + r.result.terminatedBy;
 }
 
-double rounded(double v) {
-    return std::round(v * 1e5) / 1e5;  // 0.01 mm
-}
-
-ordered_json flat(const std::vector<Eigen::Vector2d>& points) {
-    ordered_json out = ordered_json::array();
-    for (const Eigen::Vector2d& p : points) {
-        out.push_back(rounded(p.x()));
-        out.push_back(rounded(p.y()));
-    }
-    return out;
-}
-
 ordered_json toJson(const Scene& scene, const ReactiveReport& r) {
     const ReactiveResult& x = r.result;
     ordered_json j;
@@ -144,33 +131,19 @@ ordered_json viewerData(const Scene& scene, const ReactiveReport& r) {
     j["planner"] = "reactive";
     j["problem"] = "cover-goal";
     j["cleans"] = true;
-    std::string mapped(grid.cellCount(), '0');
-    for (std::size_t c = 0; c < grid.cellCount(); ++c)
-        if (r.oracle.withinReach[c]) mapped[c] = '1';
-    j["grid"] = {{"origin", {rounded(grid.origin().x()), rounded(grid.origin().y())}},
-                 {"cell_size", grid.cellSize()},
-                 {"cols", grid.width()},
-                 {"rows", grid.height()},
-                 {"mapped", mapped}};
-    j["section_z"] = scene.taskHeight();
-    std::vector<Eigen::Vector2d> obstacles;
-    for (const SectionEdge& e : crossSection(scene.world(), scene.taskHeight())) {
-        obstacles.push_back(e.ends[0]);
-        obstacles.push_back(e.ends[1]);
-    }
-    j["obstacles"] = flat(obstacles);
+    addSceneFrame(j, scene, [&](std::size_t c) { return r.oracle.withinReach[c] != 0; });
     j["goal_cell"] = nullptr;
     j["goal_point"] = nullptr;
-    j["start_arm"] = flat(outline(scene, x.startConfiguration));
+    j["start_arm"] = viewerPoints(outline(scene, x.startConfiguration));
     ordered_json arms = ordered_json::array(), traces = ordered_json::array(), cells = ordered_json::array();
     ordered_json failed = ordered_json::array();
     // Frame 1: the walk from the start configuration to the start cell's centre.
     std::size_t from = 0;
     const auto frame = [&](const Eigen::Vector4d& q, std::size_t cell, std::size_t pathEnd) {
         const std::size_t begin = from == 0 ? 0 : from - 1;  // overlap one point so the trace is continuous
-        arms.push_back(flat(outline(scene, q)));
-        traces.push_back(flat(std::vector<Eigen::Vector2d>(x.toolPath.begin() + static_cast<long>(begin),
-                                                           x.toolPath.begin() + static_cast<long>(pathEnd))));
+        arms.push_back(viewerPoints(outline(scene, q)));
+        traces.push_back(viewerPoints(std::vector<Eigen::Vector2d>(x.toolPath.begin() + static_cast<long>(begin),
+                                                                   x.toolPath.begin() + static_cast<long>(pathEnd))));
         cells.push_back(cell);
         from = pathEnd;
     };
@@ -180,8 +153,7 @@ ordered_json viewerData(const Scene& scene, const ReactiveReport& r) {
             frame(m.configuration, m.to, m.pathEnd);
         } else {
             failed.push_back(arms.size());
-            failed.push_back(rounded(grid.center(m.to).x()));
-            failed.push_back(rounded(grid.center(m.to).y()));
+            for (const auto& xy : viewerPoints({grid.center(m.to)})) failed.push_back(xy);
         }
     }
     j["caption"] = caption(r);

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <vector>
@@ -72,8 +73,30 @@ void checkViewerPath(const std::string& path) {
     if (ext != ".html") throw InputError("--viewer \"" + path + "\": the file name must end in .html");
 }
 
-ordered_json sceneViewerData(const Scene& scene, const SceneRunReport& report) {
+ordered_json viewerPoints(const std::vector<Eigen::Vector2d>& points) {
+    return flatPoints(points);
+}
+
+void addSceneFrame(ordered_json& data, const Scene& scene, const std::function<bool(std::size_t)>& mapped) {
     const TaskGrid& grid = scene.taskGrid();
+    std::string cells(grid.cellCount(), '0');
+    for (std::size_t c = 0; c < grid.cellCount(); ++c)
+        if (mapped(c)) cells[c] = '1';
+    data["grid"] = {{"origin", {rounded(grid.origin().x()), rounded(grid.origin().y())}},
+                    {"cell_size", grid.cellSize()},
+                    {"cols", grid.width()},
+                    {"rows", grid.height()},
+                    {"mapped", cells}};
+    data["section_z"] = scene.taskHeight();
+    ordered_json obstacles = ordered_json::array();
+    for (const SectionEdge& e : crossSection(scene.world(), scene.taskHeight())) {
+        append(obstacles, e.ends[0]);
+        append(obstacles, e.ends[1]);
+    }
+    data["obstacles"] = std::move(obstacles);
+}
+
+ordered_json sceneViewerData(const Scene& scene, const SceneRunReport& report) {
     const bool find = report.spec.kind == ProblemKind::FindGoal;
     ordered_json j;
     j["kind"] = "scene";
@@ -81,21 +104,7 @@ ordered_json sceneViewerData(const Scene& scene, const SceneRunReport& report) {
     j["planner"] = report.spec.planner;
     j["problem"] = find ? "find-goal" : "cover-goal";
     j["cleans"] = report.sensorBased;  // OMPL's planners only play their path
-    std::string mapped(grid.cellCount(), '0');
-    for (std::size_t c = 0; c < grid.cellCount(); ++c)
-        if (scene.cellMapped(c)) mapped[c] = '1';
-    j["grid"] = {{"origin", {rounded(grid.origin().x()), rounded(grid.origin().y())}},
-                 {"cell_size", grid.cellSize()},
-                 {"cols", grid.width()},
-                 {"rows", grid.height()},
-                 {"mapped", mapped}};
-    j["section_z"] = scene.taskHeight();
-    ordered_json obstacles = ordered_json::array();
-    for (const SectionEdge& e : crossSection(scene.world(), scene.taskHeight())) {
-        append(obstacles, e.ends[0]);
-        append(obstacles, e.ends[1]);
-    }
-    j["obstacles"] = std::move(obstacles);
+    addSceneFrame(j, scene, [&](std::size_t c) { return scene.cellMapped(c); });
     j["goal_cell"] = nullptr;
     j["goal_point"] = nullptr;
     const TaskGoal goal = taskGoal(scene, report);

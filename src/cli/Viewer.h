@@ -1,7 +1,12 @@
 #pragma once
 /// @file --viewer of plan, cover and grid: one self-contained HTML page (viewer.html, the run's data
 /// embedded as JSON) that plays the run back frame by frame, one frame per trajectory entry.
+#include <cstddef>
+#include <functional>
 #include <string>
+#include <vector>
+
+#include <Eigen/Core>
 
 #include <nlohmann/json.hpp>
 
@@ -21,6 +26,14 @@ void checkViewerPath(const std::string& path);
 /// from above, the tool's path since the entry before (an OMPL planner's path interpolated in joint
 /// space) and the task cell cleaned (sensor-based planners only); the failed moves with the frame
 /// they were tried on.
+/// Points as the page reads them: [x0, y0, x1, y1, ...] in metres, rounded to 0.01 mm.
+nlohmann::ordered_json viewerPoints(const std::vector<Eigen::Vector2d>& points);
+
+/// The scene's part of a page's data, the same for every run on it: "grid" (the task grid, with
+/// "mapped" a 0/1 string of the cells @p mapped says some configuration reaches), "section_z" and
+/// "obstacles" (the cross-section at the task height, as segment end points).
+void addSceneFrame(nlohmann::ordered_json& data, const Scene& scene, const std::function<bool(std::size_t)>& mapped);
+
 nlohmann::ordered_json sceneViewerData(const Scene& scene, const SceneRunReport& report);
 
 /// The page's data for a grid run: the map's blocked cells, start, goals, the trajectory of cells
