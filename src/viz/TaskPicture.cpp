@@ -188,6 +188,16 @@ std::vector<LegendEntry> legendEntries(const TaskPicture& p) {
     if (!p.visits.empty())
         out.push_back({"cleaned (darker: more visits)",
                        [](Canvas& c, double x, double y) { c.rect(x, y, 16, 14, palette::visitTint(0.6)); }});
+    // A white cell: some configuration reaches it, and it was not cleaned (or nothing is cleaned).
+    bool white = false;
+    for (std::size_t k = 0; k < static_cast<std::size_t>(p.rows) * static_cast<std::size_t>(p.cols) && !white; ++k)
+        white = (p.mapped.empty() || p.mapped[k]) && (p.visits.empty() || p.visits[k] == 0);
+    if (white)
+        out.push_back(
+            {p.visits.empty() ? "within reach" : "within reach, not cleaned", [](Canvas& c, double x, double y) {
+                 c.rect(x, y, 16, 14, palette::kFree);
+                 c.rectOutline(x, y, 16, 14, 0.8, palette::kGridLine);
+             }});
     if (!p.mapped.empty() && std::find(p.mapped.begin(), p.mapped.end(), 0) != p.mapped.end())
         out.push_back({"no configuration reaches the cell",
                        [](Canvas& c, double x, double y) { c.rect(x, y, 16, 14, palette::kNoVertex); }});
