@@ -45,8 +45,11 @@ void sweep(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy, 
 
 }  // namespace
 
-ScratchMarker::ScratchMarker(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy)
-    : Marker(knowledge, goals, policy), marks_map_(knowledge.graph(), kUnmarked) {}
+ScratchMarker::ScratchMarker(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy,
+                             bool remarkOnEveryChange)
+    : Marker(knowledge, goals, policy),
+      remarkOnEveryChange_(remarkOnEveryChange),
+      marks_map_(knowledge.graph(), kUnmarked) {}
 
 void ScratchMarker::recompute() {
     // The marks of the last sweep are undone one by one, or, once they were many (a sweep over
@@ -102,8 +105,9 @@ void referenceMarks(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy
 }
 
 std::unique_ptr<Marker> makeMarker(MarkingKind kind, const Knowledge& knowledge, const GoalSet& goals,
-                                   MarkPolicy policy) {
-    if (kind == MarkingKind::Scratch) return std::make_unique<ScratchMarker>(knowledge, goals, policy);
+                                   MarkPolicy policy, bool scratchRemarkOnEveryChange) {
+    if (kind == MarkingKind::Scratch)
+        return std::make_unique<ScratchMarker>(knowledge, goals, policy, scratchRemarkOnEveryChange);
     if (kind == MarkingKind::Focused) return std::make_unique<FocusedMarker>(knowledge, goals, policy);
     return std::make_unique<IncrementalMarker>(knowledge, goals, policy);
 }

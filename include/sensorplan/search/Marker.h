@@ -105,12 +105,22 @@ struct SweepBuffers {
 };
 
 /// Breadth-first marks from the goals (the marking algorithms of ch. 5.4 and 5.5), recomputed
-/// in full whenever the agent asks after knowledge changed. The baseline of fig. 7-1.
+/// in full whenever the agent asks after a change of knowledge its marks can depend on. The
+/// baseline of fig. 7-1: it marks when the algorithm itself would. Under MarkPolicy::UnvisitedOnly
+/// an edge with a visited end carries no mark (marks run through unvisited vertices only), so
+/// P-DFS's failed moves, always from the current, visited vertex, need no re-marking (ch. 5.5 (b));
+/// with @p remarkOnEveryChange they cause one anyway (the baseline before issue 12, kept for
+/// fig. 7-1's sensitivity row).
 class ScratchMarker : public Marker {
   public:
-    ScratchMarker(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy);
+    ScratchMarker(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy,
+                  bool remarkOnEveryChange = false);
     void reset() override { dirty_ = true; }
-    void onEdgeClosed(VertexId, VertexId) override { dirty_ = true; }
+    void onEdgeClosed(VertexId u, VertexId v) override {
+        if (remarkOnEveryChange_ || policy_ == MarkPolicy::AllVertices ||
+            !(knowledge_.inTree(u) || knowledge_.inTree(v)))
+            dirty_ = true;
+    }
     void onTreeEntered(VertexId) override {
         if (policy_ == MarkPolicy::UnvisitedOnly) dirty_ = true;
     }
@@ -123,6 +133,7 @@ class ScratchMarker : public Marker {
 
   private:
     void recompute();
+    bool remarkOnEveryChange_;
     bool dirty_ = true;
     VertexMap<Mark> marks_map_;
     std::vector<VertexId> touched_;  // marked by the last sweep, unless clearAll_
@@ -139,7 +150,8 @@ VertexMap<Mark> referenceMarks(const Knowledge& knowledge, const GoalSet& goals,
 void referenceMarks(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy, VertexMap<Mark>& marks,
                     SweepBuffers& buffers, std::vector<VertexId>& marked);
 
+/// The marker of @p kind; @p scratchRemarkOnEveryChange is ScratchMarker's knob (ignored otherwise).
 std::unique_ptr<Marker> makeMarker(MarkingKind kind, const Knowledge& knowledge, const GoalSet& goals,
-                                   MarkPolicy policy);
+                                   MarkPolicy policy, bool scratchRemarkOnEveryChange = false);
 
 }  // namespace sensorplan

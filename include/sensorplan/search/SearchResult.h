@@ -28,6 +28,10 @@ struct SearchProgress {
 
 struct SearchOptions {
     MarkingKind marking = MarkingKind::Incremental;
+    /// With MarkingKind::Scratch: re-mark after every change of knowledge, also those the marks
+    /// cannot depend on (P-DFS's failed moves, ch. 5.5 (b)). Off: the baseline marks only when the
+    /// algorithm needs it (fig. 7-1); on: the old baseline, for fig. 7-1's sensitivity row.
+    bool scratchRemarkOnEveryChange = false;
     /// Verify mark reads against a from-scratch BFS (tests); throws std::logic_error on a mismatch.
     bool checkMarks = false;
     /// With checkMarks: 1 checks every read, k > 1 a fixed pseudo-random subset of about one read

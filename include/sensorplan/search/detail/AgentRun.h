@@ -42,7 +42,8 @@ class AgentRun {
             throw std::invalid_argument("search: the knowledge handed over belongs to another graph");
         if (options.knowledge) knowledge_.forgetVisits();
         if (policy) {
-            std::unique_ptr<Marker> m = makeMarker(options.marking, knowledge_, problem_.goals, *policy);
+            std::unique_ptr<Marker> m =
+                makeMarker(options.marking, knowledge_, problem_.goals, *policy, options.scratchRemarkOnEveryChange);
             marker_ = options.checkMarks ? std::make_unique<CheckedMarker>(std::move(m), options.checkMarksOneIn)
                                          : std::move(m);
             if (options.shouldStop) marker_->setInterrupt(options.shouldStop);
