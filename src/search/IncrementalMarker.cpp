@@ -175,6 +175,10 @@ bool IncrementalMarker::propagate_marks() {
 }
 
 std::optional<MarkedNeighbor> IncrementalMarker::lowestNeighbor(VertexId v) {
+    // The replacement of ch. 6's stopping rule ("propagate while the current vertex has no marked
+    // neighbour"), which reads stale marks and livelocks OSP (the 3x2 case in the header): a
+    // neighbour's mark is returned only once it is exact -- below every mark still to be cleared
+    // and at most one above the re-marking frontier.
     auto markOf = [this](VertexId x) { return marks_map_.get(x); };
     for (;;) {
         settle(clear_stack_, frontier_, markOf);

@@ -47,6 +47,16 @@ class MarkStack {
 /// L < lowest(clear_stack) and L <= lowest(mark_stack) + 1; until then propagate_marks runs.
 /// (Ch. 6's loop stops as soon as any neighbour is marked, which may read a stale mark; this
 /// condition is the one the text's intent needs, and CheckedMarker verifies it.)
+///
+/// Why not the literal rule: it livelocks. On a 3x2 grid, start (2,1), goal (0,1), edges
+/// (0,1)-(1,1) and (1,1)-(2,1) cut, OSP's failed move west leaves (2,1) an invalid root still
+/// carrying its stale mark 2; the robot has a marked neighbour ((2,0), 3), so nothing is cleared;
+/// at (2,0) the stale 2 ties with (1,0)'s 2 and comes first in graph order, and the robot shuttles
+/// between (2,1) and (2,0) forever (tests/search/marker_stopping_rule_test.cpp, which runs the
+/// literal rule in a test-only copy; issue 12 reports the same on 76 of 200 ch. 7 problems on
+/// 10x10 and 118 of 200 on 20x20). An equivalent fix is to clear the whole invalid subgraph
+/// (clear_next until clear_stack is empty) before any mark is read; the rule above keeps the
+/// clearing lazy instead and reads a mark only once it is provably exact.
 class IncrementalMarker : public Marker {
   public:
     IncrementalMarker(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy);
