@@ -8,7 +8,15 @@
 namespace sensorplan::eval {
 
 const char* toString(ObstacleKind kind) {
-    return kind == ObstacleKind::CutEdges ? "cut-edges" : "blocked-clusters";
+    switch (kind) {
+        case ObstacleKind::CutEdges:
+            return "cut-edges";
+        case ObstacleKind::BlockedClusters:
+            return "blocked-clusters";
+        case ObstacleKind::CutWalls:
+            return "cut-walls";
+    }
+    return "?";
 }
 
 namespace {
@@ -22,6 +30,8 @@ void checkSpec(const GridWorldSpec& s) {
     if (!(s.maxClosedFraction >= 0.0 && s.maxClosedFraction <= 1.0)) bad("maxClosedFraction", s.maxClosedFraction);
     if (s.minClusterSide < 1) bad("minClusterSide", s.minClusterSide);
     if (s.maxClusterSide < s.minClusterSide) bad("maxClusterSide", s.maxClusterSide);
+    if (s.minWallLength < 1) bad("minWallLength", s.minWallLength);
+    if (s.maxWallLength < s.minWallLength) bad("maxWallLength", s.maxWallLength);
 }
 
 /// Every edge of the full grid, each once, lower id first.
@@ -68,6 +78,21 @@ GridWorld randomGridWorld(const GridWorldSpec& spec, Rng& rng) {
             g.cutEdge(edges[i].first, edges[i].second);
         }
         world.obstacleCount = target;
+    } else if (spec.obstacles == ObstacleKind::CutWalls) {
+        // A horizontal wall lies between rows y and y + 1 and cuts the vertical edges of columns
+        // x0 .. x0 + L - 1; a vertical one lies between columns x and x + 1 likewise.
+        while (g.cutEdgeCount() < target) {
+            const bool horizontal = rng.below(2) == 0;
+            const int along = horizontal ? spec.width : spec.height, across = horizontal ? spec.height : spec.width;
+            const int length = std::min(rng.between(spec.minWallLength, spec.maxWallLength), along);
+            const int start = rng.between(0, along - length), line = rng.between(0, across - 2);
+            for (int k = start; k < start + length; ++k)
+                if (horizontal)
+                    g.cutEdge(g.id(k, line), g.id(k, line + 1));
+                else
+                    g.cutEdge(g.id(line, k), g.id(line + 1, k));
+            ++world.obstacleCount;
+        }
     } else {
         std::size_t closed = 0;
         while (closed < target) {

@@ -18,6 +18,9 @@ std::string worldText(const GridWorldSpec& spec, const std::string& size) {
                     formatFixed(spec.maxClosedFraction, 2) + "] of its edges closed by ";
     if (spec.obstacles == ObstacleKind::CutEdges)
         s += "small obstacles that each cut one edge (f E distinct random edges cut)";
+    else if (spec.obstacles == ObstacleKind::CutWalls)
+        s += "big obstacles read as walls: straight runs of " + std::to_string(spec.minWallLength) + ".." +
+             std::to_string(spec.maxWallLength) + " consecutive cut edges, added until f E edges are cut";
     else
         s += "big obstacles: random " + std::to_string(spec.minClusterSide) + ".." +
              std::to_string(spec.maxClusterSide) +

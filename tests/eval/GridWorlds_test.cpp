@@ -62,6 +62,46 @@ TEST(GridWorlds, BlockedClustersCloseAtLeastTheTarget) {
     }
 }
 
+GTEST_TEST(GridWorlds, CutWallsAreStraightRunsOfCutEdgesUpToTheTarget) {
+    // Setup: 20 worlds of walls of 3..5 cut edges on 20x20. Expect: no blocked cell; at least
+    // round(f E) edges cut, and fewer than one wall more (a wall adds at most 5); every cut edge
+    // has a parallel cut neighbour along its wall line (no wall is a single edge), so they are
+    // not the small obstacles of fig. 7-15.
+    for (std::uint64_t i = 0; i < 20; ++i) {
+        Rng rng = Rng::forTrial(5, "walls", i);
+        GridWorldSpec spec;
+        spec.obstacles = ObstacleKind::CutWalls;
+        spec.minWallLength = 3;
+        spec.maxWallLength = 5;
+        const GridWorld w = randomGridWorld(spec, rng);
+        const GridGraph& g = w.grid;
+        const auto target = static_cast<std::size_t>(std::llround(w.targetFraction * 760.0));
+        EXPECT_GE(w.closedEdgeCount, target);
+        EXPECT_LT(w.closedEdgeCount, target + 5);
+        EXPECT_EQ(w.grid.cutEdgeCount(), w.closedEdgeCount);
+        for (VertexId v = 0; v < g.idBound(); ++v) EXPECT_FALSE(g.blocked(v));
+        for (int y = 0; y < 20; ++y)
+            for (int x = 0; x < 20; ++x) {
+                // A vertical edge (x,y)-(x,y+1) lies on a horizontal wall: its row neighbours x-1, x+1.
+                if (y + 1 < 20 && g.cut(g.id(x, y), g.id(x, y + 1))) {
+                    const bool left = x > 0 && g.cut(g.id(x - 1, y), g.id(x - 1, y + 1));
+                    const bool right = x + 1 < 20 && g.cut(g.id(x + 1, y), g.id(x + 1, y + 1));
+                    EXPECT_TRUE(left || right) << "world " << i << ": lone cut at " << x << "," << y;
+                }
+                if (x + 1 < 20 && g.cut(g.id(x, y), g.id(x + 1, y))) {
+                    const bool up = y > 0 && g.cut(g.id(x, y - 1), g.id(x + 1, y - 1));
+                    const bool down = y + 1 < 20 && g.cut(g.id(x, y + 1), g.id(x + 1, y + 1));
+                    EXPECT_TRUE(up || down) << "world " << i << ": lone cut at " << x << "," << y;
+                }
+            }
+    }
+    GridWorldSpec bad;
+    bad.minWallLength = 4;
+    bad.maxWallLength = 3;
+    Rng rng(1);
+    EXPECT_THROW(randomGridWorld(bad, rng), std::invalid_argument);
+}
+
 TEST(GridWorlds, FindProblemsHaveReachableGoalsAndRepeatPerSeed) {
     for (std::uint64_t i = 0; i < 30; ++i) {
         Rng a = Rng::forTrial(11, "find", i), b = Rng::forTrial(11, "find", i);

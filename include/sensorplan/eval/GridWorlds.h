@@ -13,6 +13,9 @@ namespace sensorplan::eval {
 enum class ObstacleKind {
     CutEdges,         ///< small obstacles: each obstacle cuts exactly one edge (figs. 7-13, 7-15)
     BlockedClusters,  ///< big obstacles: each blocks a rectangle of cells, cutting every edge into it (7-14, 7-16)
+    /// Big obstacles read the other way: each is a wall, a straight run of consecutive cut edges
+    /// (fig. 7-16's sensitivity rows; the thesis's "each obstacle cuts several edges" allows both).
+    CutWalls,
 };
 
 const char* toString(ObstacleKind kind);
@@ -23,7 +26,10 @@ const char* toString(ObstacleKind kind);
 ///  - CutEdges: round(f E) distinct edges chosen uniformly are cut;
 ///  - BlockedClusters: rectangles with sides drawn uniformly from [minClusterSide, maxClusterSide]
 ///    cells, placed uniformly inside the grid (they may overlap), are blocked one after another
-///    until the edges touching a blocked cell number at least round(f E).
+///    until the edges touching a blocked cell number at least round(f E);
+///  - CutWalls: walls, each a straight run of [minWallLength, maxWallLength] (uniform) consecutive
+///    parallel edges cut across one grid line, horizontal or vertical with equal chance, placed
+///    uniformly inside the grid (they may overlap), are added until at least round(f E) edges are cut.
 struct GridWorldSpec {
     int width = 20;   ///< cells, >= 2
     int height = 20;  ///< cells, >= 2
@@ -31,12 +37,14 @@ struct GridWorldSpec {
     double maxClosedFraction = 0.4;  ///< in [0, 1]
     int minClusterSide = 2;          ///< cells, >= 1
     int maxClusterSide = 4;          ///< cells, >= minClusterSide
+    int minWallLength = 2;           ///< cut edges per wall, >= 1
+    int maxWallLength = 4;           ///< cut edges per wall, >= minWallLength
 };
 
 struct GridWorld {
     GridGraph grid;
     double targetFraction = 0.0;      ///< f as drawn
-    std::size_t obstacleCount = 0;    ///< cut edges, or rectangles placed
+    std::size_t obstacleCount = 0;    ///< cut edges, rectangles or walls placed
     std::size_t closedEdgeCount = 0;  ///< grid edges that are not passable
 };
 
