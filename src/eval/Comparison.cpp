@@ -24,21 +24,16 @@ std::string formula(const Comparison& c, Normalise n, const std::string& what = 
     return n == Normalise::ByA ? "(" + B + " - " + A + ") / " + A : "(" + B + " - " + A + ") / " + B;
 }
 
-/// Delta method: D = mB / mA - 1 (or 1 - mA / mB); its variance is that of the mean of the
-/// residuals b - (mB / mA) a (or a - (mA / mB) b), divided by mA^2 (or mB^2). In % of the base.
-double standardError(Normalise normalise, const std::vector<double>& a, const std::vector<double>& b, double ma,
-                     double mb) {
-    const std::size_t n = a.size();
-    double var = 0;
-    const double ratio = normalise == Normalise::ByA ? (ma > 0 ? mb / ma : 0) : (mb > 0 ? ma / mb : 0);
-    std::vector<double> residual;
-    for (std::size_t i = 0; i < n; ++i)
-        residual.push_back(normalise == Normalise::ByA ? b[i] - ratio * a[i] : a[i] - ratio * b[i]);
-    const double mr = mean(residual);
-    for (double r : residual) var += (r - mr) * (r - mr);
-    var = n > 1 ? var / static_cast<double>(n - 1) : 0.0;
-    const double base = normalise == Normalise::ByA ? ma : mb;
-    return base > 0 && n > 0 ? 100.0 * std::sqrt(var / static_cast<double>(n)) / base : 0.0;
+/// Delta-method standard error of the difference of @p n, in % of the base: D = mB / mA - 1 (ByA)
+/// or 1 - mA / mB (SavingByB), so se(D) = se(mB / mA) or se(mA / mB).
+double standardError(Normalise n, const std::vector<double>& a, const std::vector<double>& b) {
+    return 100.0 * (n == Normalise::ByA ? ratioStandardError(b, a) : ratioStandardError(a, b));
+}
+
+std::string headlineName(const Comparison& c, Normalise n) {
+    if (n == Normalise::SavingByB) return "moves saved by " + c.nameA + " vs " + c.nameB;
+    return c.savingRow ? "moves: " + c.nameB + " vs " + c.nameA + ", normalised by " + c.nameA
+                       : "moves: " + c.nameB + " vs " + c.nameA + " (average difference)";
 }
 
 }  // namespace
@@ -64,32 +59,42 @@ std::vector<ResultRow> comparisonRows(const Comparison& c, const std::vector<Pai
     }
     const std::size_t n = outcomes.size();
     const double ma = mean(a), mb = mean(b);
+    const Normalise headN = c.normalise;
+    const Normalise otherN = headN == Normalise::ByA ? Normalise::SavingByB : Normalise::ByA;
+    const auto seName = [](Normalise k) {
+        return std::string("standard error of the ") + (k == Normalise::ByA ? "average difference" : "moves saved");
+    };
+    const std::string seDefinition =
+        "delta-method standard error of the row above: repeating the experiment with other seeds, the value falls "
+        "within 2 standard errors of its long-run mean about 95% of the time";
     std::vector<ResultRow> rows;
-    const std::string headline = c.normalise == Normalise::ByA
-                                     ? "moves: " + c.nameB + " vs " + c.nameA + " (average difference)"
-                                     : "moves saved by " + c.nameA + " vs " + c.nameB;
+    const double headSe = standardError(headN, a, b);
     rows.push_back(
-        {c.figure, headline, c.thesis, difference(ma, mb, c.normalise), "%", n,
-         formula(c, c.normalise) + " over " + std::to_string(n) + " problems; " + kMoveDefinition + ". " + c.problems});
-    rows.push_back(
-        {c.figure,
-         "standard error of the " + std::string(c.normalise == Normalise::ByA ? "average difference" : "moves saved"),
-         "", standardError(c.normalise, a, b, ma, mb), "+/-%", n,
-         "delta-method standard error of the row above: repeating the experiment with other seeds, the "
-         "value falls within 2 standard errors of its long-run mean about 95% of the time"});
-    if (c.normalise == Normalise::SavingByB)
-        rows.push_back({c.figure, "moves: " + c.nameB + " vs " + c.nameA + ", normalised by " + c.nameA, "",
-                        difference(ma, mb, Normalise::ByA), "%", n,
-                        formula(c, Normalise::ByA) + " (the other reading of \"X% better\"); same problems and moves"});
-    rows.push_back({c.figure, "moves + failed attempts: " + c.nameB + " vs " + c.nameA, "",
-                    difference(mean(fa), mean(fb), c.normalise), "%", n,
-                    formula(c, c.normalise, "attempts") + "; " + kAttemptDefinition + "; same problems"});
-    rows.push_back({c.figure, "mean of per-problem (" + c.nameB + " - " + c.nameA + ") / " + c.nameA, "", mean(rel),
-                    "%", rel.size(),
+        {c.figure, headlineName(c, headN), c.thesis, difference(ma, mb, headN), "%", n,
+         formula(c, headN) + " over " + std::to_string(n) + " problems; " + kMoveDefinition + ". " + c.problems, headSe,
+         RowRole::Headline});
+    rows.push_back({c.figure, seName(headN), "", headSe, "+/-%", n, seDefinition});
+    if (c.savingRow) {
+        const double otherSe = standardError(otherN, a, b);
+        rows.push_back({c.figure, headlineName(c, otherN), c.thesis, difference(ma, mb, otherN), "%", n,
+                        formula(c, otherN) + ": the share of " + c.nameB + "'s moves that " + c.nameA +
+                            " saves (the other reading of \"X% better\"); same problems and moves",
+                        otherSe, RowRole::Alternative});
+        rows.push_back({c.figure, seName(otherN), "", otherSe, "+/-%", n, seDefinition});
+    }
+    rows.push_back({c.figure, "moves + failed attempts: " + c.nameB + " vs " + c.nameA, c.thesis,
+                    difference(mean(fa), mean(fb), headN), "%", n,
+                    formula(c, headN, "attempts") + "; " + kAttemptDefinition + "; same problems",
+                    standardError(headN, fa, fb), RowRole::Alternative});
+    rows.push_back({c.figure, "mean of per-problem (" + c.nameB + " - " + c.nameA + ") / " + c.nameA, c.thesis,
+                    mean(rel), "%", rel.size(),
                     "average over problems of (" + c.nameB + " moves - " + c.nameA + " moves) / " + c.nameA +
-                        " moves, problems where " + c.nameA + " made 0 moves left out"});
-    rows.push_back({c.figure, "mean " + c.nameA + " moves", "", ma, "moves", n, kMoveDefinition});
-    rows.push_back({c.figure, "mean " + c.nameB + " moves", "", mb, "moves", n, kMoveDefinition});
+                        " moves, problems where " + c.nameA + " made 0 moves left out",
+                    standardErrorOfMean(rel), RowRole::Alternative});
+    rows.push_back(
+        {c.figure, "mean " + c.nameA + " moves", "", ma, "moves", n, kMoveDefinition, standardErrorOfMean(a)});
+    rows.push_back(
+        {c.figure, "mean " + c.nameB + " moves", "", mb, "moves", n, kMoveDefinition, standardErrorOfMean(b)});
     rows.push_back({c.figure, "problems where " + c.nameB + " made fewer moves", "",
                     n ? 100.0 * bFewer / static_cast<double>(n) : 0.0, "% of problems", n,
                     "share of problems with " + c.nameB + " moves < " + c.nameA + " moves (" +
@@ -103,6 +108,26 @@ std::vector<ResultRow> comparisonRows(const Comparison& c, const std::vector<Pai
                         "problems where " + c.nameA + " or " + c.nameB +
                             " ended with a reachable vertex unvisited (oracle: BFS on the true graph); expected 0"});
     return rows;
+}
+
+ResultRow sensitivityRow(const Comparison& c, const std::vector<PairOutcome>& outcomes, const std::string& setting,
+                         const std::string& problems) {
+    std::vector<double> a, b;
+    for (const PairOutcome& o : outcomes) {
+        a.push_back(o.a);
+        b.push_back(o.b);
+    }
+    const std::size_t n = outcomes.size();
+    return {c.figure,
+            "sensitivity, " + setting + ": " + headlineName(c, c.normalise),
+            c.thesis,
+            difference(mean(a), mean(b), c.normalise),
+            "%",
+            n,
+            formula(c, c.normalise) + " over " + std::to_string(n) +
+                " problems drawn with one guessed setting changed; " + kMoveDefinition + ". " + problems,
+            standardError(c.normalise, a, b),
+            RowRole::Sensitivity};
 }
 
 FigurePicture scatterPicture(const FigureInfo& info, const Comparison& c, const std::vector<PairOutcome>& outcomes,

@@ -38,8 +38,13 @@ enum class ExtraRow {
 
 struct Comparison {
     std::string figure, thesis, nameA, nameB, problems;
+    /// The headline's normalisation. Every figure uses ByA, the better algorithm's moves (the
+    /// thesis's "OSP performs 5% better than P-DFS" of 7-10 .. 7-23 read the same way in 7-3, 7-4).
     Normalise normalise = Normalise::ByA;
     ExtraRow extra = ExtraRow::DrawsRejected;
+    /// Adds the other normalisation (SavingByB: the share of B's moves A saves) as an alternative
+    /// row with its standard error (figs. 7-3, 7-4, where the thesis's phrase allows both).
+    bool savingRow = false;
 };
 
 /// 100 (meanB - meanA) / base, base by @p n; 0 for base 0.
@@ -48,6 +53,12 @@ double difference(double meanA, double meanB, Normalise n);
 /// The rows of a comparison: headline difference, its standard error, attempts, per-problem mean,
 /// both means, the share where B did better, and @p c's extra row.
 std::vector<ResultRow> comparisonRows(const Comparison& c, const std::vector<PairOutcome>& outcomes);
+
+/// The headline statistic of @p c on @p outcomes with one guessed setting changed: quantity
+/// "sensitivity, SETTING: HEADLINE", the thesis's value, the standard error; @p problems describes
+/// the changed problems.
+ResultRow sensitivityRow(const Comparison& c, const std::vector<PairOutcome>& outcomes, const std::string& setting,
+                         const std::string& problems);
 
 /// The per-problem scatter (A moves against B moves, y = x drawn) of a comparison figure.
 FigurePicture scatterPicture(const FigureInfo& info, const Comparison& c, const std::vector<PairOutcome>& outcomes,

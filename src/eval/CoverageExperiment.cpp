@@ -2,23 +2,62 @@
 // forgets its tree at each goal.
 #include <algorithm>
 #include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "Comparison.h"
 #include "ExperimentList.h"
 #include "ProblemText.h"
 #include "Trials.h"
+#include "sensorplan/graph/GridGraph.h"
+#include "sensorplan/search/Sensor.h"
 
 namespace sensorplan::eval::detail {
 
 namespace {
 
 /// One cover-goal problem: OSP against @p bAlgorithm, and (only for P-DFS-forget) OSP against
-/// plain P-DFS for the reference row.
+/// plain P-DFS for the reference row; and OSP against @p bAlgorithm with random tie-breaks (the
+/// sensitivity row).
 struct CoverOutcome {
-    PairOutcome forget, plain;
+    PairOutcome forget, plain, shuffled;
 };
 
-CoverOutcome coverTrial(const GridCoverProblem& p, Algorithm bAlgorithm) {
+/// A grid whose neighbour lists (the agents' tie-break order, graph order east, south, west,
+/// north in the headline) are each in one of the 24 orders, drawn per vertex: ties between equally
+/// marked neighbours broken at random, the same way at every visit of the vertex. A table of
+/// one order per vertex, so the markers' neighbour scans stay cheap (ShuffledGraph seeds a
+/// generator per scan).
+class RandomOrderGrid : public Graph {
+  public:
+    RandomOrderGrid(const GridGraph& grid, Rng& rng) : grid_(grid), order_(grid.idBound()) {
+        for (auto& o : order_) o = static_cast<unsigned char>(rng.below(24));
+    }
+    void neighbors(VertexId v, std::vector<VertexId>& out) const override {
+        grid_.neighbors(v, out);
+        // The order-th permutation in the factorial number system.
+        unsigned code = order_[v];
+        for (std::size_t i = 0; i + 1 < out.size(); ++i) {
+            const std::size_t left = out.size() - i;
+            std::swap(out[i], out[i + code % left]);
+            code /= static_cast<unsigned>(left);
+        }
+    }
+    std::uint64_t idBound() const override { return grid_.idBound(); }
+    std::optional<std::uint64_t> vertexCount() const override { return grid_.vertexCount(); }
+    bool isVertex(VertexId v) const override { return grid_.isVertex(v); }
+    void vertices(std::vector<VertexId>& out) const override { grid_.vertices(out); }
+    std::uint64_t distanceLowerBound(VertexId a, VertexId b) const override { return grid_.distanceLowerBound(a, b); }
+    std::string describe(VertexId v) const override { return grid_.describe(v); }
+
+  private:
+    const GridGraph& grid_;
+    std::vector<unsigned char> order_;
+};
+
+CoverOutcome coverTrial(const GridCoverProblem& p, Algorithm bAlgorithm, Rng& rng) {
     const Problem problem = Problem::coverGoal(p.world.grid, p.start);
     const std::vector<char> reach = reachableCells(p.world.grid, p.start);
     const auto reachable = static_cast<std::uint64_t>(std::count(reach.begin(), reach.end(), 1));
@@ -32,6 +71,12 @@ CoverOutcome coverTrial(const GridCoverProblem& p, Algorithm bAlgorithm) {
         o.plain = pairOutcome(osp, plain);
         o.plain.incomplete = osp.covered != reachable || plain.covered != reachable;
     }
+    const RandomOrderGrid shuffled(p.world.grid, rng);
+    GridSensor sensor(p.world.grid);
+    const SearchResult ospR = runSearch(Algorithm::Osp, shuffled, sensor, problem);
+    const SearchResult bR = runSearch(bAlgorithm, shuffled, sensor, problem);
+    o.shuffled = pairOutcome(ospR, bR);
+    o.shuffled.incomplete = ospR.covered != reachable || bR.covered != reachable;
     return o;
 }
 
@@ -46,6 +91,7 @@ ResultRow referenceRow(const std::string& id, const std::vector<PairOutcome>& pl
                          ExtraRow::None};
     ResultRow row = comparisonRows(ref, plain)[0];
     row.quantity = "reference: moves, P-DFS (keeping its tree) vs OSP, same problems";
+    row.role = RowRole::Detail;  // another comparison, not a reading of the figure's
     return row;
 }
 
@@ -59,12 +105,14 @@ FigureResult coverageFigure(const RunConfig& config, const std::string& id, int 
     const bool forget = bAlgorithm == Algorithm::PdfsForget;
     const auto outcomes = runTrials<CoverOutcome>(id, n, config, [&](std::size_t i) {
         Rng rng = Rng::forTrial(config.seed, "cover-" + id, i);
-        return coverTrial(randomCoverProblem(spec, rng), bAlgorithm);
+        const GridCoverProblem problem = randomCoverProblem(spec, rng);
+        return coverTrial(problem, bAlgorithm, rng);
     });
-    std::vector<PairOutcome> pairs, plain;
+    std::vector<PairOutcome> pairs, plain, shuffled;
     for (const CoverOutcome& o : outcomes) {
         pairs.push_back(o.forget);
         plain.push_back(o.plain);
+        shuffled.push_back(o.shuffled);
     }
     const std::string nameB = forget ? "P-DFS-forget" : "P-DFS";
     const std::string problems =
@@ -74,6 +122,10 @@ FigureResult coverageFigure(const RunConfig& config, const std::string& id, int 
     const Comparison c{id, info.thesisValue(), "OSP", nameB, problems, Normalise::ByA, ExtraRow::IncompleteRuns};
     FigureResult r{info, comparisonRows(c, pairs), {}, 0};
     if (forget) r.rows.push_back(referenceRow(id, plain));
+    r.rows.push_back(sensitivityRow(c, shuffled, "random tie-break order",
+                                    "same problems; each vertex lists its neighbours in one of the 24 orders, drawn "
+                                    "at random per vertex (headline: graph order east, south, west, north, i.e. "
+                                    "x + 1, y + 1, x - 1, y - 1)"));
     r.pictures.push_back(scatterPicture(info, c, pairs, r.rows, config.seed));
     r.seconds = since(t0);
     return r;

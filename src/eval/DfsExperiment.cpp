@@ -31,8 +31,13 @@ std::vector<FigureResult> dfsExperiment(const RunConfig& config) {
         pdfs.push_back(o.pdfs);
         osp.push_back(o.osp);
     }
-    const Comparison c3{"7-3", f3.thesisValue(), "P-DFS", "DFS", findText(spec), Normalise::SavingByB};
-    const Comparison c4{"7-4", f4.thesisValue(), "OSP", "DFS", findText(spec), Normalise::SavingByB};
+    // Normalised by the better algorithm, as 7-10 .. 7-23 are ("P-DFS performs about 40% better than
+    // DFS" read like "OSP performs about 5% better than P-DFS"); the share of DFS's moves saved is
+    // the alternative row (docs/RESULTS.md, "What difference means here").
+    const Comparison c3{"7-3",          f3.thesisValue(),        "P-DFS", "DFS", findText(spec),
+                        Normalise::ByA, ExtraRow::DrawsRejected, true};
+    const Comparison c4{"7-4",          f4.thesisValue(),        "OSP", "DFS", findText(spec),
+                        Normalise::ByA, ExtraRow::DrawsRejected, true};
     FigureResult r3{f3, comparisonRows(c3, pdfs), {}, 0}, r4{f4, comparisonRows(c4, osp), {}, 0};
     r3.pictures.push_back(scatterPicture(f3, c3, pdfs, r3.rows, config.seed));
     r4.pictures.push_back(scatterPicture(f4, c4, osp, r4.rows, config.seed));

@@ -22,9 +22,17 @@ std::vector<FigureResult> dfsExperiment(const RunConfig& config);
 /// (ExampleExperiment.cpp).
 std::vector<FigureResult> examplesExperiment(const RunConfig& config);
 
+/// A guessed setting of a figure changed: the worlds of @p spec instead of the figure's.
+struct WorldSensitivity {
+    std::string setting;  ///< e.g. "f ~ U[0, 0.1]"
+    GridWorldSpec spec;
+};
+
 /// OSP vs P-DFS find-goal on the worlds of @p spec: figs. 7-10, 7-11, 7-12, 7-15, 7-16
-/// (FindGoalExperiment.cpp).
-FigureResult findGoalFigure(const RunConfig& config, const std::string& id, const GridWorldSpec& spec);
+/// (FindGoalExperiment.cpp); then, per entry of @p sensitivities, the headline on as many
+/// problems drawn from its spec (a sensitivity row).
+FigureResult findGoalFigure(const RunConfig& config, const std::string& id, const GridWorldSpec& spec,
+                            const std::vector<WorldSensitivity>& sensitivities = {});
 
 /// Fig. 7-17: the OSP - P-DFS difference against the density of feasible paths (DensityExperiment.cpp).
 std::vector<FigureResult> densityExperiment(const RunConfig& config);

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <utility>
 
 #include "ExperimentList.h"
 #include "Trials.h"
@@ -15,6 +16,31 @@ namespace sensorplan::eval {
 namespace {
 
 using detail::square;
+using detail::WorldSensitivity;
+
+/// Figs. 7-10 .. 7-12's guessed setting: the range of the closed fraction f ("various densities").
+std::vector<WorldSensitivity> densityRanges(int side) {
+    std::vector<WorldSensitivity> out;
+    for (double top : {0.1, 0.2}) {
+        GridWorldSpec s = square(side);
+        s.maxClosedFraction = top;
+        out.push_back({top == 0.1 ? "f ~ U[0, 0.1]" : "f ~ U[0, 0.2]", s});
+    }
+    return out;
+}
+
+/// Fig. 7-16's guessed setting: what "each obstacle cuts several edges" is (blocked rectangles in
+/// the headline).
+std::vector<WorldSensitivity> bigObstacleModels() {
+    std::vector<WorldSensitivity> out;
+    for (const auto& [lo, hi] : {std::pair<int, int>{2, 4}, std::pair<int, int>{5, 8}}) {
+        GridWorldSpec s = square(20, ObstacleKind::CutWalls);
+        s.minWallLength = lo;
+        s.maxWallLength = hi;
+        out.push_back({"walls of " + std::to_string(lo) + ".." + std::to_string(hi) + " cut edges", s});
+    }
+    return out;
+}
 
 using Experiment = std::vector<FigureResult> (*)(const RunConfig&);
 
@@ -29,13 +55,22 @@ const std::vector<ExperimentEntry>& experiments() {
         {{"7-1", "7-2"}, detail::markingExperiment},
         {{"7-3", "7-4"}, detail::dfsExperiment},
         {{"7-6", "7-7", "7-8", "7-9"}, detail::examplesExperiment},
-        {{"7-10"}, [](C c) -> std::vector<FigureResult> { return {detail::findGoalFigure(c, "7-10", square(10))}; }},
-        {{"7-11"}, [](C c) -> std::vector<FigureResult> { return {detail::findGoalFigure(c, "7-11", square(20))}; }},
-        {{"7-12"}, [](C c) -> std::vector<FigureResult> { return {detail::findGoalFigure(c, "7-12", square(30))}; }},
+        {{"7-10"},
+         [](C c) -> std::vector<FigureResult> {
+             return {detail::findGoalFigure(c, "7-10", square(10), densityRanges(10))};
+         }},
+        {{"7-11"},
+         [](C c) -> std::vector<FigureResult> {
+             return {detail::findGoalFigure(c, "7-11", square(20), densityRanges(20))};
+         }},
+        {{"7-12"},
+         [](C c) -> std::vector<FigureResult> {
+             return {detail::findGoalFigure(c, "7-12", square(30), densityRanges(30))};
+         }},
         {{"7-15"}, [](C c) -> std::vector<FigureResult> { return {detail::findGoalFigure(c, "7-15", square(20))}; }},
         {{"7-16"},
          [](C c) -> std::vector<FigureResult> {
-             return {detail::findGoalFigure(c, "7-16", square(20, ObstacleKind::BlockedClusters))};
+             return {detail::findGoalFigure(c, "7-16", square(20, ObstacleKind::BlockedClusters), bigObstacleModels())};
          }},
         {{"7-17"}, detail::densityExperiment},
         {{"7-18"},

@@ -16,7 +16,8 @@ const std::vector<FigureInfo>& figureCatalogue() {
         {"7-1",
          "marking reduction, incremental vs from scratch",
          1000,
-         "1000 find-goal problems on each of 10x10, 20x20, 30x30, 40x40, 60x60 grids; OSP and P-DFS",
+         "1000 find-goal problems on each of 10x10, 20x20, 30x30, 40x40, 60x60 grids; OSP and P-DFS; the "
+         "\"on-average factor\" = the mean of per-search factors scratch / incremental marks",
          {{"100 vertices", "~20x", std::array<double, 2>{100, 20}},
           {"3600 vertices", "~200x", std::array<double, 2>{3600, 200}}}},
         {"7-2",
@@ -27,7 +28,8 @@ const std::vector<FigureInfo>& figureCatalogue() {
         {"7-3",
          "P-DFS vs DFS without pruning",
          750,
-         "750 find-goal problems, 20x20, random cut edges",
+         "750 find-goal problems, 20x20, random cut edges; \"X% better\" normalised by the better algorithm, "
+         "as in 7-10 .. 7-23",
          {{"", "~40%", {}}}},
         {"7-4", "OSP vs DFS without pruning", 750, "the problems of fig. 7-3", {{"", "~45%", {}}}},
         {"7-6", "an efficient OSP exploration", 1000, "first 10x10 problem where OSP beats P-DFS clearly", {}},
@@ -42,7 +44,8 @@ const std::vector<FigureInfo>& figureCatalogue() {
         {"7-11",
          "OSP vs P-DFS, 20x20 grid",
          1000,
-         "1000 find-goal problems, 20x20, random cut edges",
+         "1000 find-goal problems, 20x20, small obstacles (each cuts one edge; ch. 7.4.2 names no obstacle model, "
+         "7.4.3 calls its small-obstacle results consistent with these): the generator of fig. 7-15",
          {{"", "5.23%", {}}}},
         {"7-12",
          "OSP vs P-DFS, 30x30 grid",
@@ -52,7 +55,8 @@ const std::vector<FigureInfo>& figureCatalogue() {
         {"7-15",
          "OSP vs P-DFS, small obstacles",
          1000,
-         "1000 find-goal problems, 20x20, each obstacle cuts one edge",
+         "1000 find-goal problems, 20x20, small obstacles, each cuts one edge (fig. 7-13): the generator of fig. "
+         "7-11 (the same experiment in the thesis's text), an independent sample",
          {{"", "5.01%", {}}}},
         {"7-16",
          "OSP vs P-DFS, big obstacles",
@@ -92,7 +96,9 @@ const std::vector<FigureInfo>& figureCatalogue() {
         {"7-23",
          "2-link arm coverage, OSP vs P-DFS",
          1000,
-         "1000 cover-goal problems on the 2-link arm's sheet graph, random disc obstacles",
+         "1000 cover-goal problems on the 2-link arm's sheet graph, random disc obstacles; thesis value 14.3%: "
+         "ch. 7.4.6 says \"14.3% for Fig 7-19, while it was 15.49% for Fig. 7-23\", but 15.49% is 7-19's value "
+         "in ch. 7.4.5, so the sentence swapped the figures and 14.3% is 7-23's",
          {{"", "14.3%", {}}}},
     };
     return all;

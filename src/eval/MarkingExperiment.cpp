@@ -18,6 +18,8 @@ const char* const kNames[2] = {"OSP", "P-DFS"};
 /// One problem, each algorithm with both markings.
 struct MarkingOutcome {
     double marks[2][2] = {{0, 0}, {0, 0}};  // [algorithm: OSP, P-DFS][marking: scratch, incremental]
+    /// P-DFS's scratch baseline re-marking after its failed moves too (the sensitivity row).
+    double pdfsScratchEveryChange = 0;
     bool sameMoves = true;
 };
 
@@ -40,15 +42,34 @@ std::vector<MarkingOutcome> runMarkingTrials(std::size_t n, const RunConfig& con
             o.marks[a][1] = static_cast<double>(r.marks);
             o.sameMoves = o.sameMoves && s.trajectory == r.trajectory && s.failedMoves == r.failedMoves;
         }
+        SearchOptions everyChange;
+        everyChange.marking = MarkingKind::Scratch;
+        everyChange.scratchRemarkOnEveryChange = true;
+        const SearchResult e = searchGrid(Algorithm::Pdfs, p.world.grid, findGoalProblem(p.start, p.goal), everyChange);
+        o.pdfsScratchEveryChange = static_cast<double>(e.marks);
         return o;
     });
 }
 
-/// Per size and algorithm: the reduction factor (scratch / incremental marks) and the mean
+/// Per size and algorithm: the reduction factor (the mean of per-search factors scratch /
+/// incremental, the thesis's "on-average factor"; and the ratio of the totals) and the mean
 /// incremental marks, the plots' data.
 struct MarkingSeries {
-    std::vector<double> factor[2], meanMarks[2];
+    std::vector<double> factor[2], totalsRatio[2], meanMarks[2];
 };
+
+const char* const kFactorDefinition =
+    "mean over the searches of each search's factor (marks with from-scratch marking / marks with ch. 6 "
+    "incremental repair), the thesis's \"on-average factor of improvement\"; from scratch = a full BFS marking "
+    "whenever knowledge changed in a way the algorithm's marks depend on (OSP: after a failed move; P-DFS: after "
+    "every successful move, not after a failed one, ch. 5.5 (b)); a mark = one assignment of a mark value, goals' "
+    "zeros included. ";
+const char* const kTotalsDefinition =
+    "total marks with from-scratch marking / total marks with ch. 6 incremental repair over the same searches "
+    "(the ratio of totals: large searches weigh more); same baseline as the headline. ";
+const char* const kEveryChangeDefinition =
+    "mean of per-search factors as the headline, but P-DFS's scratch baseline also re-marks after each failed "
+    "move, which its marks cannot depend on (ch. 5.5 (b)): the baseline used before issue 12. ";
 
 /// The rows of both figures, one size after the other; fills @p series.
 MarkingSeries markingRows(const std::vector<MarkingOutcome>& outcomes, std::size_t n, FigureResult& r1,
@@ -58,32 +79,46 @@ MarkingSeries markingRows(const std::vector<MarkingOutcome>& outcomes, std::size
     MarkingSeries series;
     double differing = 0;
     for (std::size_t s = 0; s < kSides.size(); ++s) {
-        double total[2][2] = {{0, 0}, {0, 0}};
+        std::vector<double> scratch[2], incremental[2], factors[2], everyChange;
         for (std::size_t k = 0; k < n; ++k) {
             const MarkingOutcome& o = outcomes[s * n + k];
-            for (int a = 0; a < 2; ++a)
-                for (int m = 0; m < 2; ++m) total[a][m] += o.marks[a][m];
+            for (int a = 0; a < 2; ++a) {
+                scratch[a].push_back(o.marks[a][0]);
+                incremental[a].push_back(o.marks[a][1]);
+                factors[a].push_back(o.marks[a][0] / std::max(1.0, o.marks[a][1]));
+            }
+            everyChange.push_back(o.pdfsScratchEveryChange / std::max(1.0, o.marks[1][1]));
             differing += o.sameMoves ? 0 : 1;
         }
         const int vertices = kSides[s] * kSides[s];
         const std::string size = std::to_string(vertices) + " vertices";
         for (int a = 0; a < 2; ++a) {
-            series.factor[a].push_back(total[a][1] > 0 ? total[a][0] / total[a][1] : 0.0);
-            series.meanMarks[a].push_back(total[a][1] / static_cast<double>(n));
-            r1.rows.push_back({"7-1", std::string("marking reduction factor, ") + kNames[a] + ", " + size,
-                               r1.info.thesisValue(size), series.factor[a].back(), "x", n,
-                               "total marks with from-scratch marking (full BFS whenever knowledge changed) / total "
-                               "marks with ch. 6 incremental repair, same problems; a mark = one assignment of a "
-                               "mark value, goals' zeros included. " +
-                                   problems});
+            const std::string name = std::string(kNames[a]) + ", " + size;
+            series.factor[a].push_back(mean(factors[a]));
+            series.totalsRatio[a].push_back(mean(incremental[a]) > 0 ? mean(scratch[a]) / mean(incremental[a]) : 0.0);
+            series.meanMarks[a].push_back(mean(incremental[a]));
+            r1.rows.push_back({"7-1", "marking reduction factor, " + name, r1.info.thesisValue(size),
+                               series.factor[a].back(), "x", n, kFactorDefinition + problems,
+                               standardErrorOfMean(factors[a]), RowRole::Headline});
+            r1.rows.push_back({"7-1", "marking reduction factor, ratio of totals, " + name, r1.info.thesisValue(size),
+                               series.totalsRatio[a].back(), "x", n, kTotalsDefinition + problems,
+                               ratioStandardError(scratch[a], incremental[a]), RowRole::Alternative});
         }
+        r1.rows.push_back({"7-1",
+                           "sensitivity, P-DFS scratch baseline re-marking after failed moves too: marking reduction "
+                           "factor, P-DFS, " +
+                               size,
+                           r1.info.thesisValue(size), mean(everyChange), "x", n, kEveryChangeDefinition + problems,
+                           standardErrorOfMean(everyChange), RowRole::Sensitivity});
         r2.rows.push_back({"7-2", "marks P-DFS / OSP, " + size + " (incremental marking)", r2.info.thesisValue(),
                            series.meanMarks[1].back() / std::max(1e-9, series.meanMarks[0].back()), "x", n,
                            "mean marks of P-DFS / mean marks of OSP, both with ch. 6 incremental marking, same "
-                           "problems as fig. 7-1"});
+                           "problems as fig. 7-1",
+                           ratioStandardError(incremental[1], incremental[0]), RowRole::Headline});
         for (int a = 0; a < 2; ++a)
             r2.rows.push_back({"7-2", std::string("mean marks, ") + kNames[a] + ", " + size, "",
-                               series.meanMarks[a].back(), "marks", n, "incremental marking; marks per search"});
+                               series.meanMarks[a].back(), "marks", n, "incremental marking; marks per search",
+                               standardErrorOfMean(incremental[a])});
     }
     r1.rows.push_back({"7-1", "runs where scratch and incremental marking moved differently", "", differing, "runs",
                        n * kSides.size(),
@@ -105,11 +140,13 @@ viz::PlotSpec reductionPlot(const MarkingSeries& series, const FigureInfo& info,
     viz::PlotSpec p;
     p.title = "Fig. 7-1: marking reduction, incremental vs from scratch";
     p.subtitle = std::to_string(n) + " problems per size, seed " + std::to_string(seed) +
-                 "; factor = scratch marks / incremental marks";
+                 "; mean of per-search factors scratch / incremental marks (dashed: ratio of totals)";
     p.xLabel = "graph size (vertices)";
     p.yLabel = "reduction factor";
     p.series.push_back({"OSP", viz::SeriesKind::Line, xs, series.factor[0], kBlueSolid, 3.5});
     p.series.push_back({"P-DFS", viz::SeriesKind::Line, xs, series.factor[1], kOrangeSolid, 3.5});
+    p.series.push_back({"", viz::SeriesKind::Line, xs, series.totalsRatio[0], kBlueSolid, 3.5, false, true});
+    p.series.push_back({"", viz::SeriesKind::Line, xs, series.totalsRatio[1], kOrangeSolid, 3.5, false, true});
     p.series.push_back(std::move(thesis));
     p.yMin = 0;
     return p;

@@ -58,6 +58,11 @@ void printTimes(std::ostream& out, const std::vector<FigureResult>& results) {
     out << '\n';
 }
 
+/// The role as the table shows it: the figure's own rows named, supporting rows left blank.
+std::string roleText(RowRole role) {
+    return role == RowRole::Detail ? "" : toString(role);
+}
+
 std::string markdownEscape(const std::string& s) {
     std::string e;
     for (char c : s) e += c == '|' ? std::string("\\|") : c == '\n' ? std::string(" ") : std::string(1, c);
@@ -69,12 +74,14 @@ std::string markdownEscape(const std::string& s) {
 void printMarkdown(std::ostream& out, const std::vector<FigureResult>& results) {
     const std::vector<ResultRow> rows = allRows(results);
     const Keyed k = keyDefinitions(rows);
-    out << "| figure | quantity | thesis | measured | trials | def |\n|---|---|---|---:|---:|---|\n";
+    out << "| figure | quantity | thesis | measured | s.e. | trials | role | def |\n"
+           "|---|---|---|---:|---:|---:|---|---|\n";
     for (std::size_t i = 0; i < rows.size(); ++i) {
         const ResultRow& r = rows[i];
+        const std::string se = formatStandardError(r);
         out << "| " << r.figure << " | " << markdownEscape(r.quantity) << " | "
-            << (r.thesis.empty() ? "-" : markdownEscape(r.thesis)) << " | " << measuredWithUnit(r) << " | " << r.trials
-            << " | " << k.keys[i] << " |\n";
+            << (r.thesis.empty() ? "-" : markdownEscape(r.thesis)) << " | " << measuredWithUnit(r) << " | "
+            << (se.empty() ? "" : se) << " | " << r.trials << " | " << roleText(r.role) << " | " << k.keys[i] << " |\n";
     }
     out << "\nDefinitions:\n\n";
     for (const auto& [key, text] : k.definitions) out << "- **" << key << "**: " << markdownEscape(text) << '\n';
@@ -84,12 +91,12 @@ void printMarkdown(std::ostream& out, const std::vector<FigureResult>& results) 
 void printTable(std::ostream& out, const std::vector<FigureResult>& results) {
     const std::vector<ResultRow> rows = allRows(results);
     const Keyed k = keyDefinitions(rows);
-    const std::vector<std::string> head{"figure", "quantity", "thesis", "measured", "trials", "def"};
+    const std::vector<std::string> head{"figure", "quantity", "thesis", "measured", "s.e.", "trials", "role", "def"};
     std::vector<std::vector<std::string>> cells;
     for (std::size_t i = 0; i < rows.size(); ++i) {
         const ResultRow& r = rows[i];
         cells.push_back({r.figure, r.quantity, r.thesis.empty() ? "-" : r.thesis, measuredWithUnit(r),
-                         std::to_string(r.trials), k.keys[i]});
+                         formatStandardError(r), std::to_string(r.trials), roleText(r.role), k.keys[i]});
     }
     std::vector<std::size_t> width(head.size());
     for (std::size_t c = 0; c < head.size(); ++c) {
@@ -99,7 +106,7 @@ void printTable(std::ostream& out, const std::vector<FigureResult>& results) {
     const auto line = [&](const std::vector<std::string>& row) {
         std::string s;
         for (std::size_t c = 0; c < row.size(); ++c) {
-            const bool right = c == 3 || c == 4;
+            const bool right = c == 3 || c == 4 || c == 5;
             const std::string pad(width[c] - row[c].size(), ' ');
             s += right ? pad + row[c] : row[c] + (c + 1 < row.size() ? pad : "");
             if (c + 1 < row.size()) s += "  ";
@@ -133,23 +140,28 @@ std::string csvField(const std::string& s) {
 void writeJson(std::ostream& out, const std::vector<ResultRow>& rows) {
     nlohmann::json array = nlohmann::json::array();
     for (const ResultRow& r : rows)
-        array.push_back({{"figure", r.figure},
-                         {"quantity", r.quantity},
-                         {"thesis", r.thesis.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.thesis)},
-                         {"measured", r.measured},
-                         {"unit", r.unit},
-                         {"trials", r.trials},
-                         {"definition", r.definition}});
+        array.push_back(
+            {{"figure", r.figure},
+             {"quantity", r.quantity},
+             {"thesis", r.thesis.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.thesis)},
+             {"measured", r.measured},
+             {"unit", r.unit},
+             {"trials", r.trials},
+             {"definition", r.definition},
+             {"standard_error", r.standardError ? nlohmann::json(*r.standardError) : nlohmann::json(nullptr)},
+             {"role", toString(r.role)}});
     out << array.dump(2) << '\n';
 }
 
 void writeCsv(std::ostream& out, const std::vector<ResultRow>& rows) {
-    out << "figure,quantity,thesis,measured,unit,trials,definition\n";
+    out << "figure,quantity,thesis,measured,unit,trials,definition,standard_error,role\n";
     for (const ResultRow& r : rows) {
-        char measured[64];
+        char measured[64], se[64] = "";
         std::snprintf(measured, sizeof measured, "%.10g", r.measured);
+        if (r.standardError) std::snprintf(se, sizeof se, "%.10g", *r.standardError);
         out << csvField(r.figure) << ',' << csvField(r.quantity) << ',' << csvField(r.thesis) << ',' << measured << ','
-            << csvField(r.unit) << ',' << r.trials << ',' << csvField(r.definition) << '\n';
+            << csvField(r.unit) << ',' << r.trials << ',' << csvField(r.definition) << ',' << se << ','
+            << toString(r.role) << '\n';
     }
 }
 

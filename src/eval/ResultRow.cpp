@@ -4,6 +4,20 @@
 
 namespace sensorplan::eval {
 
+const char* toString(RowRole role) {
+    switch (role) {
+        case RowRole::Headline:
+            return "headline";
+        case RowRole::Alternative:
+            return "alternative";
+        case RowRole::Sensitivity:
+            return "sensitivity";
+        case RowRole::Detail:
+            return "detail";
+    }
+    return "?";
+}
+
 std::string formatMeasured(const ResultRow& row) {
     char buf[64];
     if (row.unit == "%")
@@ -20,6 +34,18 @@ std::string formatMeasured(const ResultRow& row) {
         std::snprintf(buf, sizeof buf, "%.3f", row.measured);
     else
         std::snprintf(buf, sizeof buf, "%.1f", row.measured);
+    return buf;
+}
+
+std::string formatStandardError(const ResultRow& row) {
+    if (!row.standardError) return "";
+    char buf[64];
+    if (row.unit == "%" || row.unit == "+/-%")
+        std::snprintf(buf, sizeof buf, "%.2f", *row.standardError);
+    else if (row.unit == "x")
+        std::snprintf(buf, sizeof buf, "%.2f", *row.standardError);
+    else
+        std::snprintf(buf, sizeof buf, "%.3g", *row.standardError);
     return buf;
 }
 

@@ -1,5 +1,7 @@
 #include "Trials.h"
 
+#include <cmath>
+
 #include "sensorplan/search/Sensor.h"
 
 namespace sensorplan::eval::detail {
@@ -37,6 +39,24 @@ double mean(const std::vector<double>& v) {
     double s = 0;
     for (double x : v) s += x;
     return v.empty() ? 0.0 : s / static_cast<double>(v.size());
+}
+
+double standardErrorOfMean(const std::vector<double>& v) {
+    const std::size_t n = v.size();
+    if (n < 2) return 0.0;
+    const double m = mean(v);
+    double ss = 0;
+    for (double x : v) ss += (x - m) * (x - m);
+    return std::sqrt(ss / static_cast<double>(n - 1) / static_cast<double>(n));
+}
+
+double ratioStandardError(const std::vector<double>& num, const std::vector<double>& den) {
+    const double mn = mean(num), md = mean(den);
+    if (md <= 0 || num.size() != den.size()) return 0.0;
+    std::vector<double> residual;
+    residual.reserve(num.size());
+    for (std::size_t i = 0; i < num.size(); ++i) residual.push_back(num[i] - mn / md * den[i]);
+    return standardErrorOfMean(residual) / md;
 }
 
 double since(Clock::time_point t0) {

@@ -42,6 +42,11 @@ Problem findGoalProblem(VertexId start, VertexId goal);
 GridWorldSpec square(int side, ObstacleKind kind = ObstacleKind::CutEdges);
 
 double mean(const std::vector<double>& v);
+/// Standard error of mean(@p v): sample standard deviation / sqrt(n); 0 for fewer than 2 values.
+double standardErrorOfMean(const std::vector<double>& v);
+/// Delta-method standard error of mean(@p num) / mean(@p den) over paired samples: that of the mean
+/// of the residuals num - R den (R the ratio), divided by mean(den); 0 when mean(den) is 0.
+double ratioStandardError(const std::vector<double>& num, const std::vector<double>& den);
 
 using Clock = std::chrono::steady_clock;
 /// Seconds since @p t0.

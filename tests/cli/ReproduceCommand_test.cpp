@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -50,11 +51,27 @@ TEST(CliReproduce, JsonRowsCarryEveryFieldAndRepeatPerSeed) {
     ASSERT_TRUE(rows.is_array());
     ASSERT_GE(rows.size(), 10u);
     for (const auto& row : rows) {
-        for (const char* key : {"figure", "quantity", "thesis", "measured", "unit", "trials", "definition"})
+        for (const char* key :
+             {"figure", "quantity", "thesis", "measured", "unit", "trials", "definition", "standard_error", "role"})
             EXPECT_TRUE(row.contains(key)) << key << " in " << row.dump();
         EXPECT_TRUE(row["measured"].is_number());
         EXPECT_TRUE(row["thesis"].is_string() || row["thesis"].is_null());
+        EXPECT_TRUE(row["standard_error"].is_number() || row["standard_error"].is_null());
+        // Every row the figure reports as its number, another statistic or a sensitivity carries
+        // a standard error and the thesis's value beside it.
+        if (row["role"] != "detail") {
+            EXPECT_TRUE(row["standard_error"].is_number()) << row.dump();
+            EXPECT_TRUE(row["thesis"].is_string()) << row.dump();
+        }
     }
+    std::map<std::string, std::map<std::string, int>> roles;  // figure -> role -> rows
+    for (const auto& row : rows) ++roles[row["figure"].get<std::string>()][row["role"].get<std::string>()];
+    for (const char* figure : {"7-11", "7-21"}) {
+        EXPECT_EQ(roles[figure]["headline"], 1) << figure;
+        EXPECT_GE(roles[figure]["alternative"], 2) << figure;
+        EXPECT_GE(roles[figure]["sensitivity"], 1) << figure;
+    }
+    EXPECT_EQ(rows[0]["role"], "headline");
     EXPECT_EQ(rows[0]["figure"], "7-11");
     // The headline's thesis value is the one docs/RESULTS.md records for the figure.
     const auto thesis = sensorplan::testing::thesisTable();
@@ -72,7 +89,10 @@ TEST(CliReproduce, WritesCsvAndPlots) {
     const fs::path csv = dir / "rows.csv", plots = dir / "plots";
     const CliRun r = reproduce({"--figure", "7-10", "--trials", "4", "--csv", csv.string(), "--plots", plots.string()});
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    EXPECT_EQ(readWhole(csv).rfind("figure,quantity,thesis,measured,unit,trials,definition\n7-10,", 0), 0u);
+    EXPECT_EQ(
+        readWhole(csv).rfind("figure,quantity,thesis,measured,unit,trials,definition,standard_error,role\n7-10,", 0),
+        0u);
+    EXPECT_NE(readWhole(csv).find(",sensitivity\n"), std::string::npos) << "the sensitivity rows are in the CSV";
     EXPECT_EQ(readWhole(plots / "fig7-10.png").substr(1, 3), "PNG");
     EXPECT_NE(readWhole(plots / "fig7-10.svg").find("<svg"), std::string::npos);
     const CliRun table = reproduce({"--figure", "7-10", "--trials", "4"});
@@ -81,6 +101,7 @@ TEST(CliReproduce, WritesCsvAndPlots) {
     ASSERT_TRUE(thesis.count("7-10")) << "docs/RESULTS.md's summary table lacks 7-10";
     EXPECT_NE(table.out.find(thesis.at("7-10")), std::string::npos) << table.out;
     EXPECT_NE(table.out.find("Definitions:"), std::string::npos);
+    EXPECT_NE(table.out.find("sensitivity, f ~ U[0, 0.1]"), std::string::npos) << table.out;
 }
 
 }  // namespace

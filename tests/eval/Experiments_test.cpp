@@ -6,12 +6,17 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <string>
+#include <utility>
 
 #include "common/ScratchDir.h"
 #include "common/ThesisTable.h"
 #include "sensorplan/core/Error.h"
 #include "sensorplan/eval/Experiments.h"
+#include "sensorplan/eval/GridWorlds.h"
 #include "sensorplan/eval/Parallel.h"
+#include "sensorplan/search/Agents.h"
+#include "sensorplan/search/Sensor.h"
 
 namespace sensorplan::eval {
 namespace {
@@ -156,6 +161,136 @@ TEST(Experiments, MarkingRowsAreConsistent) {
             EXPECT_NE(thesis.at("7-1").find(row.thesis), std::string::npos) << row.quantity;
         }
     }
+}
+
+/// The row of @p results named @p quantity in figure @p figure; fails the test when there is none.
+const ResultRow& row(const std::vector<FigureResult>& results, const std::string& figure, const std::string& quantity) {
+    for (const FigureResult& r : results)
+        for (const ResultRow& x : r.rows)
+            if (x.figure == figure && x.quantity == quantity) return x;
+    ADD_FAILURE() << figure << ": no row \"" << quantity << "\"";
+    static const ResultRow none;
+    return none;
+}
+
+GTEST_TEST(Experiments, MarkingHeadlineIsTheMeanOfPerSearchFactors) {
+    // Setup: fig. 7-1 with 6 trials; the same 6 problems of the 100-vertex set redrawn here from
+    // their trial streams, each searched by OSP and P-DFS with both markings. Expect: the headline
+    // is the mean of the per-search factors scratch / incremental computed here, the ratio-of-totals
+    // row is total / total, the two differ; the old P-DFS baseline (re-marking after failed moves)
+    // never gives a smaller factor than the need-based one.
+    const std::size_t n = 6;
+    const std::vector<FigureResult> r = runFigures({"7-1"}, small(n));
+    const Algorithm algorithms[2] = {Algorithm::Osp, Algorithm::Pdfs};
+    const char* names[2] = {"OSP", "P-DFS"};
+    for (int a = 0; a < 2; ++a) {
+        double factors = 0, scratch = 0, incremental = 0;
+        for (std::size_t k = 0; k < n; ++k) {
+            Rng rng = Rng::forTrial(1, "marking-10", k);
+            GridWorldSpec spec;
+            spec.width = spec.height = 10;
+            const GridFindProblem p = randomFindProblem(spec, rng);
+            GoalSet goals;
+            goals.addGoal(p.goal);
+            double marks[2];
+            for (const MarkingKind kind : {MarkingKind::Scratch, MarkingKind::Incremental}) {
+                GridSensor sensor(p.world.grid);
+                SearchOptions options;
+                options.marking = kind;
+                marks[kind == MarkingKind::Scratch ? 0 : 1] = static_cast<double>(
+                    runSearch(algorithms[a], p.world.grid, sensor, Problem::findGoal(p.start, goals), options).marks);
+            }
+            factors += marks[0] / marks[1];
+            scratch += marks[0];
+            incremental += marks[1];
+        }
+        const std::string name = std::string(names[a]) + ", 100 vertices";
+        const ResultRow& headline = row(r, "7-1", "marking reduction factor, " + name);
+        const ResultRow& totals = row(r, "7-1", "marking reduction factor, ratio of totals, " + name);
+        EXPECT_EQ(headline.role, RowRole::Headline);
+        EXPECT_NEAR(headline.measured, factors / static_cast<double>(n), 1e-9) << name;
+        EXPECT_NEAR(totals.measured, scratch / incremental, 1e-9) << name;
+        EXPECT_NE(headline.measured, totals.measured) << name;
+        ASSERT_TRUE(headline.standardError && totals.standardError);
+        EXPECT_GT(*headline.standardError, 0.0);
+    }
+    for (int side : {10, 20, 30, 40, 60}) {
+        const std::string size = std::to_string(side * side) + " vertices";
+        const ResultRow& need = row(r, "7-1", "marking reduction factor, P-DFS, " + size);
+        const ResultRow& old = row(r, "7-1",
+                                   "sensitivity, P-DFS scratch baseline re-marking after failed moves too: marking "
+                                   "reduction factor, P-DFS, " +
+                                       size);
+        EXPECT_EQ(old.role, RowRole::Sensitivity);
+        EXPECT_GE(old.measured, need.measured) << size;
+    }
+}
+
+GTEST_TEST(Experiments, PruningFiguresAreNormalisedByTheBetterAlgorithm) {
+    // Setup: figs. 7-3, 7-4 with 40 problems. Expect: the headline is (mean DFS - mean other) /
+    // mean other, from the figure's own mean rows, like 7-10 .. 7-23's (P-DFS - OSP) / OSP; the
+    // share of DFS's moves saved is an alternative row, never larger (DFS >= the other on average).
+    const std::vector<FigureResult> r = runFigures({"7-3", "7-4"}, small(40));
+    for (const auto& [figure, other] : {std::pair<std::string, std::string>{"7-3", "P-DFS"}, {"7-4", "OSP"}}) {
+        const double dfs = row(r, figure, "mean DFS moves").measured;
+        const double m = row(r, figure, "mean " + other + " moves").measured;
+        const ResultRow& headline = r[figure == "7-3" ? 0 : 1].rows.front();
+        EXPECT_EQ(headline.quantity, "moves: DFS vs " + other + ", normalised by " + other);
+        EXPECT_EQ(headline.role, RowRole::Headline);
+        EXPECT_FALSE(headline.thesis.empty());
+        EXPECT_NEAR(headline.measured, 100.0 * (dfs - m) / m, 1e-6);
+        const ResultRow& saved = row(r, figure, "moves saved by " + other + " vs DFS");
+        EXPECT_EQ(saved.role, RowRole::Alternative);
+        EXPECT_NEAR(saved.measured, 100.0 * (dfs - m) / dfs, 1e-6);
+        EXPECT_LE(saved.measured, headline.measured);
+    }
+}
+
+GTEST_TEST(Experiments, StandardErrorIsPositiveAndShrinksWithTrials) {
+    // Setup: fig. 7-18 (coverage, 10x10: every problem differs, so the per-problem differences are
+    // not heavy-tailed as find-goal's are) at 8 and at 128 trials (16x: the standard error should
+    // fall about 4x); fig. 7-10 at 20 trials. Expect: the headline's standard error is positive
+    // and smaller at 128 trials; every sensitivity row has the figure's trial count, a standard
+    // error and the thesis's value.
+    const ResultRow a = runFigures({"7-18"}, small(8))[0].rows.front();
+    const ResultRow b = runFigures({"7-18"}, small(128))[0].rows.front();
+    ASSERT_TRUE(a.standardError && b.standardError);
+    EXPECT_GT(*b.standardError, 0.0);
+    EXPECT_LT(*b.standardError, *a.standardError);
+    const std::vector<FigureResult> find = runFigures({"7-10"}, small(20));
+    std::size_t sensitivities = 0;
+    for (const ResultRow& x : find[0].rows)
+        if (x.role == RowRole::Sensitivity) {
+            ++sensitivities;
+            EXPECT_EQ(x.trials, 20u) << x.quantity;
+            EXPECT_TRUE(x.standardError) << x.quantity;
+            EXPECT_EQ(x.thesis, find[0].rows.front().thesis) << x.quantity;
+        }
+    EXPECT_EQ(sensitivities, 2u);
+}
+
+GTEST_TEST(Experiments, EveryGuessedSettingHasItsSensitivityRow) {
+    // Setup: the figures whose setting the thesis leaves open, 3 trials each. Expect: the closed
+    // fraction's range for 7-10 .. 7-12, walls for 7-16's big obstacles, random tie-breaks for
+    // coverage 7-18 .. 7-21, each as a sensitivity row of its figure.
+    const std::vector<FigureResult> r =
+        runFigures({"7-10", "7-11", "7-12", "7-16", "7-18", "7-19", "7-20", "7-21"}, small(3));
+    for (const char* figure : {"7-10", "7-11", "7-12"})
+        for (const char* range : {"f ~ U[0, 0.1]", "f ~ U[0, 0.2]"})
+            EXPECT_EQ(
+                row(r, figure, std::string("sensitivity, ") + range + ": moves: P-DFS vs OSP (average difference)")
+                    .role,
+                RowRole::Sensitivity);
+    for (const char* walls : {"walls of 2..4 cut edges", "walls of 5..8 cut edges"})
+        EXPECT_EQ(
+            row(r, "7-16", std::string("sensitivity, ") + walls + ": moves: P-DFS vs OSP (average difference)").role,
+            RowRole::Sensitivity);
+    for (const char* figure : {"7-18", "7-19", "7-20"})
+        EXPECT_EQ(row(r, figure, "sensitivity, random tie-break order: moves: P-DFS vs OSP (average difference)").role,
+                  RowRole::Sensitivity);
+    EXPECT_EQ(
+        row(r, "7-21", "sensitivity, random tie-break order: moves: P-DFS-forget vs OSP (average difference)").role,
+        RowRole::Sensitivity);
 }
 
 TEST(Experiments, PicturesDraw) {

@@ -48,7 +48,8 @@ TEST(Report, ParseSeedAndThreads) {
 std::vector<FigureResult> sample() {
     FigureResult r;
     r.info = {"7-11", "OSP vs P-DFS", 1000, "setup"};
-    r.rows.push_back({"7-11", "moves, \"quoted\", with commas", "5.23%", 4.5, "%", 1000, "line one\nline two"});
+    r.rows.push_back({"7-11", "moves, \"quoted\", with commas", "5.23%", 4.5, "%", 1000, "line one\nline two", 1.25,
+                      RowRole::Headline});
     r.rows.push_back({"7-11", "mean OSP moves", "", 19.4, "moves", 1000, "plain"});
     r.seconds = 1.5;
     return {r};
@@ -58,11 +59,12 @@ TEST(Report, CsvQuotesFields) {
     std::ostringstream out;
     writeCsv(out, allRows(sample()));
     const std::string csv = out.str();
-    EXPECT_EQ(csv.rfind("figure,quantity,thesis,measured,unit,trials,definition\n", 0), 0u);
-    EXPECT_NE(csv.find("7-11,\"moves, \"\"quoted\"\", with commas\",5.23%,4.5,%,1000,\"line one\nline two\""),
+    EXPECT_EQ(csv.rfind("figure,quantity,thesis,measured,unit,trials,definition,standard_error,role\n", 0), 0u);
+    EXPECT_NE(csv.find("7-11,\"moves, \"\"quoted\"\", with commas\",5.23%,4.5,%,1000,\"line one\nline "
+                       "two\",1.25,headline\n"),
               std::string::npos)
         << csv;
-    EXPECT_NE(csv.find("7-11,mean OSP moves,,19.4,moves,1000,plain\n"), std::string::npos) << csv;
+    EXPECT_NE(csv.find("7-11,mean OSP moves,,19.4,moves,1000,plain,,detail\n"), std::string::npos) << csv;
 }
 
 TEST(Report, JsonHasEveryFieldAndNullForNoThesisValue) {
@@ -73,14 +75,21 @@ TEST(Report, JsonHasEveryFieldAndNullForNoThesisValue) {
     ASSERT_EQ(rows.size(), allRows(sample()).size());
     bool sawNull = false, sawQuoted = false;
     for (const auto& r : rows) {
-        for (const char* key : {"figure", "quantity", "thesis", "measured", "unit", "trials", "definition"})
+        for (const char* key :
+             {"figure", "quantity", "thesis", "measured", "unit", "trials", "definition", "standard_error", "role"})
             EXPECT_TRUE(r.contains(key)) << key << " missing in " << r.dump();
         if (r["quantity"] == "mean OSP moves") {
             sawNull = true;
             EXPECT_TRUE(r["thesis"].is_null());
             EXPECT_DOUBLE_EQ(r["measured"].get<double>(), 19.4);
+            EXPECT_TRUE(r["standard_error"].is_null());
+            EXPECT_EQ(r["role"], "detail");
         }
-        if (r["thesis"] == "5.23%") sawQuoted = r["quantity"] == "moves, \"quoted\", with commas";
+        if (r["thesis"] == "5.23%") {
+            sawQuoted = r["quantity"] == "moves, \"quoted\", with commas";
+            EXPECT_DOUBLE_EQ(r["standard_error"].get<double>(), 1.25);
+            EXPECT_EQ(r["role"], "headline");
+        }
     }
     EXPECT_TRUE(sawNull);
     EXPECT_TRUE(sawQuoted);
@@ -92,6 +101,8 @@ TEST(Report, TableShowsThesisBesideMeasured) {
     const std::string t = out.str();
     EXPECT_NE(t.find("5.23%"), std::string::npos);
     EXPECT_NE(t.find("+4.50%"), std::string::npos);
+    EXPECT_NE(t.find("1.25"), std::string::npos) << "the standard error beside the value: " << t;
+    EXPECT_NE(t.find("headline"), std::string::npos) << t;
     EXPECT_NE(t.find("19.4 moves"), std::string::npos) << t;
     EXPECT_NE(t.find("d1: line one"), std::string::npos);
     EXPECT_NE(t.find("7-11 1.5 s"), std::string::npos);

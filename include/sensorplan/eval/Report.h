@@ -12,19 +12,23 @@ namespace sensorplan::eval {
 /// Every row of @p results, in order.
 std::vector<ResultRow> allRows(const std::vector<FigureResult>& results);
 
-/// An aligned table (figure, quantity, thesis, measured, trials, a definition key), then each
+/// An aligned table (figure, quantity, thesis, measured, its standard error, trials, the row's role
+/// when it is not a detail, a definition key), then each
 /// distinct definition once under its key, then the time each figure took.
 void printTable(std::ostream& out, const std::vector<FigureResult>& results);
 
-/// The same as a Markdown table (figure | quantity | thesis | measured | trials | def), then the
+/// The same as a Markdown table (figure | quantity | thesis | measured | s.e. | trials | role | def), then the
 /// definitions as a list (for docs/RESULTS.md).
 void printMarkdown(std::ostream& out, const std::vector<FigureResult>& results);
 
 /// One JSON array (indented by 2), an object per row with the fields figure, quantity, thesis (null
-/// when the thesis gives none), measured, unit, trials, definition; then a newline.
+/// when the thesis gives none), measured, unit, trials, definition, standard_error (in unit; null when
+/// the row has none), role ("headline", "alternative", "sensitivity", "detail"); then a newline.
 void writeJson(std::ostream& out, const std::vector<ResultRow>& rows);
 
-/// CSV (RFC 4180 quoting) with the header figure,quantity,thesis,measured,unit,trials,definition.
+/// CSV (RFC 4180 quoting) with the header
+/// figure,quantity,thesis,measured,unit,trials,definition,standard_error,role (the JSON's fields in its
+/// order; standard_error empty when the row has none).
 void writeCsv(std::ostream& out, const std::vector<ResultRow>& rows);
 /// @throws sensorplan::InputError "--csv PATH: ..." when the file cannot be written.
 void saveCsv(const std::string& path, const std::vector<ResultRow>& rows);
