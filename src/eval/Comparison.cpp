@@ -124,8 +124,8 @@ ResultRow sensitivityRow(const Comparison& c, const std::vector<PairOutcome>& ou
             difference(mean(a), mean(b), c.normalise),
             "%",
             n,
-            formula(c, c.normalise) + " over " + std::to_string(n) +
-                " problems drawn with one guessed setting changed; " + kMoveDefinition + ". " + problems,
+            formula(c, c.normalise) + " over " + std::to_string(n) + " problems with one guessed setting changed; " +
+                kMoveDefinition + ". " + problems,
             standardError(c.normalise, a, b),
             RowRole::Sensitivity};
 }

@@ -123,9 +123,10 @@ FigureResult coverageFigure(const RunConfig& config, const std::string& id, int 
     FigureResult r{info, comparisonRows(c, pairs), {}, 0};
     if (forget) r.rows.push_back(referenceRow(id, plain));
     r.rows.push_back(sensitivityRow(c, shuffled, "random tie-break order",
-                                    "same problems; each vertex lists its neighbours in one of the 24 orders, drawn "
-                                    "at random per vertex (headline: graph order east, south, west, north, i.e. "
-                                    "x + 1, y + 1, x - 1, y - 1)"));
+                                    "the figure's problems; ties between equally marked neighbours broken at random: "
+                                    "each vertex lists its neighbours in one of the 24 orders, drawn per vertex "
+                                    "(the headline: graph order x + 1, y + 1, x - 1, y - 1, i.e. east, south, west, "
+                                    "north with north = y - 1)"));
     r.pictures.push_back(scatterPicture(info, c, pairs, r.rows, config.seed));
     r.seconds = since(t0);
     return r;

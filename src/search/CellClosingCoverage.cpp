@@ -62,6 +62,8 @@ class CellClosingRun {
     std::vector<std::uint32_t> visits_;
     std::vector<std::uint8_t> flags_;
     VertexId current_;
+    // The initial heading of r-f-l-b: the thesis gives none (ch. 3.3.2 names the scheme only);
+    // north (y - 1) is our choice, so the first tie goes east, then north, west, south.
     int heading_ = kNorth;
     std::int64_t doors_ = 0;
     std::uint64_t idleMoves_ = 0;  // successful moves since something new was learnt
@@ -164,6 +166,9 @@ void CellClosingRun::enter(VertexId v, int direction) {
     result_.trajectory.push_back(v);
     if (visits_[v] == 0) {
         // Rule 1: the doors to unknown cells become unexplored, those to visited cells explored.
+        // "A door that leads to an unvisited cell" is read as one to a cell of unknown status: a
+        // door to a cell already known unreachable is not an unexplored door (rule 2 has already
+        // settled its doors), so it is not counted.
         for (int d = 0; d < 4; ++d) {
             const VertexId n = step(v, d);
             if (n == kNoVertex) continue;

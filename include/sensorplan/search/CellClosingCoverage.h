@@ -81,8 +81,10 @@ struct CellClosingResult : RunRecord {
 /// and 2 (two adjacent neighbours unreachable or closed and the opposite corner visited, open and
 /// not unreachable) are applied to (a) its neighbours, (b) its corner cells, (c) its neighbours
 /// again; the current cell is never closed. The unexplored-door counter starts at the number of
-/// in-grid neighbours of the start and follows rules 1 and 2; it always equals the number of
-/// adjacent (visited, unknown) cell pairs. Terminates when it reaches zero (complete coverage), or
+/// in-grid neighbours of the start and follows rules 1 and 2 (rule 1 read as: count up the doors
+/// to cells of unknown status -- not to cells already known unreachable -- and down those to
+/// visited cells); it always equals the number of adjacent (visited, unknown) cell pairs. The
+/// r-f-l-b scheme starts heading north (the thesis names no initial heading). Terminates when it reaches zero (complete coverage), or
 /// with result.stop telling why not: no admissible neighbour (NoCandidate), or - a safeguard the
 /// thesis does not need under its assumption - no unknown cell reachable through the open visited
 /// cells (Trapped, checked after a stretch of moves that taught nothing new), or shouldStop.
