@@ -3,10 +3,14 @@
 // IncrementalMarker reads a mark only once it is exact (detail/IncrementalMarker.h) and terminates.
 #include <gtest/gtest.h>
 
+#include <iostream>
 #include <map>
 #include <optional>
+#include <string>
 #include <vector>
 
+#include "sensorplan/eval/GridWorlds.h"
+#include "sensorplan/eval/Random.h"
 #include "sensorplan/graph/GridGraph.h"
 #include "sensorplan/search/Agents.h"
 #include "sensorplan/search/Knowledge.h"
@@ -186,6 +190,37 @@ GTEST_TEST(MarkerStoppingRule, ClearingTheWholeInvalidSubgraphFirstAlsoTerminate
     LiteralChapter6Osp fixed(w.grid, w.goal, true);
     const std::vector<VertexId> t = fixed.run(w.start, 1000);
     EXPECT_EQ(t, w.ospTrajectory());
+}
+
+GTEST_TEST(MarkerStoppingRule, LiteralRuleLivelocksOnTheChapter7GeneratorAndTheShippedMarkerNever) {
+    // Setup: 200 find-goal problems of the ch. 7 generator (reproduce's worlds: f ~ U[0, 0.4] cut
+    // edges, reachable goal; seed 1) on 10x10 and on 20x20; OSP with the literal rule (test-only
+    // copy, at most 20 attempts per vertex) and with the shipped marker. Expect: the shipped
+    // marker reaches every goal; the literal rule misses some, and every miss is a livelock (it
+    // was still moving at the attempt limit, never "goal unreachable"). The counts go to the test
+    // log (docs/RESULTS.md quotes them).
+    for (const int side : {10, 20}) {
+        int missed = 0;
+        for (std::uint64_t i = 0; i < 200; ++i) {
+            eval::Rng rng = eval::Rng::forTrial(1, "livelock", i);
+            eval::GridWorldSpec spec;
+            spec.width = spec.height = side;
+            const eval::GridFindProblem p = eval::randomFindProblem(spec, rng);
+            GoalSet goals;
+            goals.addGoal(p.goal);
+            GridSensor sensor(p.world.grid);
+            ASSERT_TRUE(runOsp(p.world.grid, sensor, Problem::findGoal(p.start, goals)).reached) << side << " #" << i;
+            const int limit = 20 * side * side;
+            const std::vector<VertexId> t = LiteralChapter6Osp(p.world.grid, p.goal, false).run(p.start, limit);
+            if (t.back() == p.goal) continue;
+            ++missed;
+            EXPECT_GT(t.size(), static_cast<std::size_t>(limit / 2))
+                << side << " #" << i << ": stopped, not livelocked";
+        }
+        EXPECT_GT(missed, 0) << side;
+        RecordProperty("literal_rule_livelocks_" + std::to_string(side) + "x" + std::to_string(side), missed);
+        std::cout << "[          ] literal rule livelocks on " << side << "x" << side << ": " << missed << " of 200\n";
+    }
 }
 
 }  // namespace

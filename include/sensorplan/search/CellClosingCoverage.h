@@ -84,10 +84,10 @@ struct CellClosingResult : RunRecord {
 /// in-grid neighbours of the start and follows rules 1 and 2 (rule 1 read as: count up the doors
 /// to cells of unknown status -- not to cells already known unreachable -- and down those to
 /// visited cells); it always equals the number of adjacent (visited, unknown) cell pairs. The
-/// r-f-l-b scheme starts heading north (the thesis names no initial heading). Terminates when it reaches zero (complete coverage), or
-/// with result.stop telling why not: no admissible neighbour (NoCandidate), or - a safeguard the
-/// thesis does not need under its assumption - no unknown cell reachable through the open visited
-/// cells (Trapped, checked after a stretch of moves that taught nothing new), or shouldStop.
+/// r-f-l-b scheme starts heading north (the thesis names no initial heading). Terminates when the
+/// counter reaches zero (complete coverage), or with result.stop telling why not: no admissible neighbour
+/// (NoCandidate), or - a safeguard the thesis does not need under its assumption - no unknown cell reachable through
+/// the open visited cells (Trapped, checked after a stretch of moves that taught nothing new), or shouldStop.
 /// @throws std::invalid_argument when @p start is not a cell of @p grid.
 CellClosingResult runCellClosing(const GridGraph& grid, Sensor& sensor, VertexId start,
                                  const CellClosingOptions& options = {});

@@ -53,8 +53,8 @@ class MarkStack {
 /// carrying its stale mark 2; the robot has a marked neighbour ((2,0), 3), so nothing is cleared;
 /// at (2,0) the stale 2 ties with (1,0)'s 2 and comes first in graph order, and the robot shuttles
 /// between (2,1) and (2,0) forever (tests/search/marker_stopping_rule_test.cpp, which runs the
-/// literal rule in a test-only copy; issue 12 reports the same on 76 of 200 ch. 7 problems on
-/// 10x10 and 118 of 200 on 20x20). An equivalent fix is to clear the whole invalid subgraph
+/// literal rule in a test-only copy and finds it livelocking in 77 of 200 ch. 7 problems on 10x10
+/// and 107 of 200 on 20x20). An equivalent fix is to clear the whole invalid subgraph
 /// (clear_next until clear_stack is empty) before any mark is read; the rule above keeps the
 /// clearing lazy instead and reads a mark only once it is provably exact.
 class IncrementalMarker : public Marker {
