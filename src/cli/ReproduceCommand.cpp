@@ -67,7 +67,9 @@ class ReproduceCommand : public Command {
         sub_->footer("Figures:\n" + figures +
                      "\nRow fields: figure, quantity, thesis (the thesis's value, null when it gives none), measured\n"
                      "(a number in unit), unit, trials, definition (how the number is computed and which problems\n"
-                     "count). A progress bar is drawn on stderr when stderr is a terminal.\n"
+                     "count), standard_error (in unit, null for counts and checks), role (headline: the thesis's\n"
+                     "statistic; alternative: another statistic on the same problems; sensitivity: one guessed\n"
+                     "setting changed; detail). A progress bar is drawn on stderr when stderr is a terminal.\n"
                      "Errors (unknown figure, bad --trials, --seed, unwritable --csv or --plots) exit with code 2.");
         return sub_;
     }
