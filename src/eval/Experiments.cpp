@@ -67,7 +67,10 @@ const std::vector<ExperimentEntry>& experiments() {
          [](C c) -> std::vector<FigureResult> {
              return {detail::findGoalFigure(c, "7-12", square(30), densityRanges(30))};
          }},
-        {{"7-15"}, [](C c) -> std::vector<FigureResult> { return {detail::findGoalFigure(c, "7-15", square(20))}; }},
+        {{"7-15"},
+         [](C c) -> std::vector<FigureResult> {
+             return {detail::findGoalFigure(c, "7-15", square(20), densityRanges(20))};
+         }},
         {{"7-16"},
          [](C c) -> std::vector<FigureResult> {
              return {detail::findGoalFigure(c, "7-16", square(20, ObstacleKind::BlockedClusters), bigObstacleModels())};

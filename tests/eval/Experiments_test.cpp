@@ -271,11 +271,18 @@ GTEST_TEST(Experiments, StandardErrorIsPositiveAndShrinksWithTrials) {
 
 GTEST_TEST(Experiments, EveryGuessedSettingHasItsSensitivityRow) {
     // Setup: the figures whose setting the thesis leaves open, 3 trials each. Expect: the closed
-    // fraction's range for 7-10 .. 7-12, walls for 7-16's big obstacles, random tie-breaks for
+    // fraction's range for 7-3, 7-4, 7-10 .. 7-12 and 7-15, walls for 7-16's big obstacles, random tie-breaks for
     // coverage 7-18 .. 7-21, each as a sensitivity row of its figure.
     const std::vector<FigureResult> r =
-        runFigures({"7-10", "7-11", "7-12", "7-16", "7-18", "7-19", "7-20", "7-21"}, small(3));
-    for (const char* figure : {"7-10", "7-11", "7-12"})
+        runFigures({"7-3", "7-4", "7-10", "7-11", "7-12", "7-15", "7-16", "7-18", "7-19", "7-20", "7-21"}, small(3));
+    for (const auto& [figure, other] : {std::pair<std::string, std::string>{"7-3", "P-DFS"}, {"7-4", "OSP"}})
+        for (const char* range : {"f ~ U[0, 0.1]", "f ~ U[0, 0.2]"})
+            EXPECT_EQ(
+                row(r, figure,
+                    std::string("sensitivity, ") + range + ": moves: DFS vs " + other + ", normalised by " + other)
+                    .role,
+                RowRole::Sensitivity);
+    for (const char* figure : {"7-10", "7-11", "7-12", "7-15"})
         for (const char* range : {"f ~ U[0, 0.1]", "f ~ U[0, 0.2]"})
             EXPECT_EQ(
                 row(r, figure, std::string("sensitivity, ") + range + ": moves: P-DFS vs OSP (average difference)")
