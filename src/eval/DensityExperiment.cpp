@@ -24,6 +24,7 @@ const char* const kDensityDefinition =
 struct DensityFit {
     std::vector<double> densities, rel;
     double meanDensity = 0, meanRel = 0, slope = 0;  ///< slope in % per unit of density
+    double slopeError = 0;                           ///< its ordinary-least-squares standard error
 };
 
 DensityFit fitDensity(const std::vector<PairOutcome>& outcomes) {
@@ -40,6 +41,13 @@ DensityFit fitDensity(const std::vector<PairOutcome>& outcomes) {
         sxx += (f.densities[i] - f.meanDensity) * (f.densities[i] - f.meanDensity);
     }
     f.slope = sxx > 0 ? sxy / sxx : 0.0;
+    double residuals = 0;
+    for (std::size_t i = 0; i < f.densities.size(); ++i) {
+        const double r = f.rel[i] - f.meanRel - f.slope * (f.densities[i] - f.meanDensity);
+        residuals += r * r;
+    }
+    const std::size_t n = f.densities.size();
+    f.slopeError = sxx > 0 && n > 2 ? std::sqrt(residuals / static_cast<double>(n - 2) / sxx) : 0.0;
     return f;
 }
 
@@ -123,7 +131,9 @@ std::vector<FigureResult> densityExperiment(const RunConfig& config) {
     r.rows.push_back({"7-17", "slope of per-problem difference on density", info.thesisValue("slope"), fit.slope / 10.0,
                       "% per 0.1 density", n,
                       "least-squares slope of (P-DFS moves - OSP moves) / OSP moves (in %) against the density, "
-                      "per 0.1 of density; positive = P-DFS gains as the density falls"});
+                      "per 0.1 of density; positive = P-DFS gains as the density falls; standard error: ordinary "
+                      "least squares",
+                      fit.slopeError / 10.0, RowRole::Headline});
     r.rows.push_back({"7-17", "mean density of feasible paths", "", fit.meanDensity, "", n, kDensityDefinition});
     r.pictures.push_back(plotPicture("fig7-17", bars));
     r.pictures.push_back(plotPicture("fig7-17-scatter", scatterPlot(fit, n, config.seed)));
