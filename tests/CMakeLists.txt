@@ -94,14 +94,15 @@ sensorplan_downstream_test(downstream_planners PROJECT examples/downstream_plann
   NOT_LINKED fcl assimp yaml-cpp urdfdom tinyxml)
 # examples/ompl_user: what an outside OMPL user writes (OMPL's KinematicChain and Point2D demos with
 # OSP/PDFS added, every kind of space with path and PlannerData checks), on sensorplan::planners only.
-# The chain runs with a 0.25 s limit at 7 and 10 links instead of run_all.sh's 1 s: this test checks
-# that every claim is valid and that a planner stops at its limit, not how far it gets in a second
-# (that is the benchmarks' job, docs/PERFORMANCE.md). 3 and 5 links still keep 10 s and are solved
-# by all three planners; at 7 and 10 links RRTConnect's solutions are checked and OSP and PDFS time
-# out, as most of them do at 1 s too; the 3 s they spent timing out there are saved.
+# The chain runs twice per size (OSP and PDFS are deterministic; RRTConnect's two runs differ) with a
+# 0.1 s limit at 7 and 10 links instead of run_all.sh's 1 s: this test checks that every claim is
+# valid and that a planner stops at its limit, not how far it gets in a second (that is the
+# benchmarks' job, docs/PERFORMANCE.md). 3 and 5 links still keep 10 s and are solved by all three
+# planners; at 7 and 10 links RRTConnect's solutions are checked and OSP and PDFS time out, as most
+# of them do at 1 s too; the 3 s they spent timing out there are saved.
 sensorplan_downstream_test(downstream_ompl_user PROJECT examples/ompl_user RUN run_all.sh
   NOT_LINKED fcl assimp yaml-cpp
-  ENVIRONMENT "OMPL_USER_CHAIN_ARGS=3 10 0.25")
+  ENVIRONMENT "OMPL_USER_CHAIN_ARGS=2 10 0.1")
 # All of them at once; its output (ctest --output-on-failure) names each project that failed and
 # shows its log.
 string(REPLACE ";" "," jobs "${SENSORPLAN_DOWNSTREAM_JOBS}")

@@ -4,7 +4,7 @@
 # kinematic_chain arguments (default "3 10 1": runs, time limit in s for 3/5 links, for 7/10 links;
 # at 1 s OSP solves 7 links and PDFS and both at 10 links time out (docs/PERFORMANCE.md has the
 # 5 s runs): what this run checks is that every claim stays valid, which 1 s shows as well as 5;
-# the test suite's downstream_ompl_user passes "3 10 0.25" (tests/CMakeLists.txt), where OSP and
+# the test suite's downstream_ompl_user passes "2 10 0.1" (tests/CMakeLists.txt), where OSP and
 # PDFS time out at 7 links too and the claims checked there are RRTConnect's);
 # OMPL_USER_WORKDIR, where point2d_maze writes its PPM (default: a temporary directory).
 #   examples/ompl_user/run_all.sh build-ompl-user

@@ -157,8 +157,8 @@ TaskGroups SheetGraph::taskGroups() const {
     return groups;
 }
 
-std::optional<TaskGroups> SheetGraph::taskGroups(const TaskMap&, std::size_t cellCount,
-                                                 const std::function<bool()>&) const {
+std::optional<TaskGroups> SheetGraph::taskGroups(const TaskMap&, std::size_t cellCount, const std::function<bool()>&,
+                                                 unsigned) const {
     if (cellCount != grid_.cellCount())
         throw std::invalid_argument("SheetGraph::taskGroups: " + std::to_string(cellCount) +
                                     " cells asked of a graph over " + std::to_string(grid_.cellCount()));

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include "SceneSpec.h"
 #include "sensorplan/collision/CollisionWorld.h"
@@ -443,8 +444,10 @@ void Scene::Impl::buildGraph(const SceneSpec& spec) {
         buildSheets(spec);
     else
         buildLattice(spec);
+    // The scene's task map is forward kinematics, safe to call on every hardware thread: on a
+    // lattice of 2 M vertices this is most of the load time.
     groups = *configGraph->taskGroups([this](const Eigen::VectorXd& c) { return taskCell(armJoints(c)); },
-                                      grid->cellCount());
+                                      grid->cellCount(), {}, std::max(1u, std::thread::hardware_concurrency()));
     if (graph().vertexCount().value_or(0) == 0)
         spec.graphWhere.fail(
             "the graph has no vertices: no task cell centre of task_grid is within the arm's reach "

@@ -225,3 +225,40 @@ TEST(JointLatticeDistance, LowerBoundIsTheEdgeDistance) {
 
 }  // namespace
 }  // namespace sensorplan
+
+namespace sensorplan {
+namespace {
+
+// Setup: a 3-joint lattice of 64^3 = 262,144 vertices and a task map by the first two joints'
+// signs (4 cells, some vertices in none); taskGroups on 1, 2 and 3 threads; then a stop asked at
+// once, and a map that throws on one vertex. Expect the same groups in the same order every time;
+// std::nullopt when stopped; the map's exception out of the call.
+GTEST_TEST(JointLatticeTaskGroups, TheSameGroupsOnEveryThreadCount) {
+    const JointLattice g(std::vector<JointLimits>(3, JointLimits::bounded(-1, 1)), 64);
+    const auto map = [](const Eigen::VectorXd& q) -> std::optional<std::size_t> {
+        if (std::abs(q[2]) < 0.1) return std::nullopt;
+        return (q[0] > 0 ? 1u : 0u) + (q[1] > 0 ? 2u : 0u);
+    };
+    const auto serial = g.taskGroups(map, 4);
+    ASSERT_TRUE(serial.has_value());
+    std::size_t grouped = 0;
+    for (const auto& group : serial->groups()) grouped += group.size();
+    EXPECT_GT(grouped, 0u);
+    EXPECT_LT(grouped, g.idBound());
+    for (unsigned threads : {2u, 3u}) {
+        const auto parallel = g.taskGroups(map, 4, {}, threads);
+        ASSERT_TRUE(parallel.has_value());
+        EXPECT_EQ(parallel->groups(), serial->groups()) << threads << " threads";
+    }
+    EXPECT_FALSE(g.taskGroups(
+                      map, 4, [] { return true; }, 2)
+                     .has_value());
+    const auto throwing = [&](const Eigen::VectorXd& q) -> std::optional<std::size_t> {
+        if (q[0] > 0.9 && q[1] > 0.9 && q[2] > 0.9) throw std::runtime_error("map failed");
+        return map(q);
+    };
+    EXPECT_THROW(g.taskGroups(throwing, 4, {}, 2), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace sensorplan

@@ -37,10 +37,15 @@ class ConfigurationGraph : public Graph {
     /// The goal groups of the task cells (ch. 4.5): every vertex v with map(configuration(v)) == c,
     /// c < cellCount, in group c. This one implementation enumerates the vertices; a graph built
     /// over a task grid (SheetGraph) knows its vertices' cells and overrides it.
-    /// @param shouldStop polled every 4096 vertices; when it returns true std::nullopt is returned
-    /// @throws std::logic_error when the graph has no vertexCount()
+    /// @param shouldStop polled every 4096 vertices (on the calling thread); when it returns true
+    ///        std::nullopt is returned
+    /// @param threads how many threads call @p map and configuration() at once (1: only the caller;
+    ///        more only when both are safe to call concurrently, as pure forward kinematics is). The
+    ///        groups are the same whatever the count: vertices join them in id order.
+    /// @throws std::logic_error when the graph has no vertexCount(); what @p map throws
     virtual std::optional<TaskGroups> taskGroups(const TaskMap& map, std::size_t cellCount,
-                                                 const std::function<bool()>& shouldStop = {}) const;
+                                                 const std::function<bool()>& shouldStop = {},
+                                                 unsigned threads = 1) const;
 };
 
 }  // namespace sensorplan

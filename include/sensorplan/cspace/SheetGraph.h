@@ -117,7 +117,8 @@ class SheetGraph : public ConfigurationGraph {
     /// The vertices' own cells, taskGroups(): each vertex is an IK solution at its cell's centre,
     /// so @p map is not called. @throws std::invalid_argument when @p cellCount is not the grid's
     std::optional<TaskGroups> taskGroups(const TaskMap& map, std::size_t cellCount,
-                                         const std::function<bool()>& shouldStop = {}) const override;
+                                         const std::function<bool()>& shouldStop = {},
+                                         unsigned threads = 1) const override;
 
     // --- edge statistics (each undirected edge counted once)
     std::uint64_t edgeCount() const { return adjacency_.size() / 2; }
