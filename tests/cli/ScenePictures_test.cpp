@@ -50,9 +50,10 @@ const std::vector<std::string> kPlanners = {"OSP", "PDFS",    "DFS",     "DStarL
 // where that takes well under a second (the 4- and 5-joint horns and the 6-DOF cell take seconds);
 // the URDF arm scenes (environments/arms) with RRTConnect (their OSP and PDFS pictures are drawn
 // by ArmScenes; the pillar's proof of unreachability takes 12 s, docs/BENCHMARKS.md); and every
-// planner on 2link-boxes (the sheet picture for the sensor-based planners, the task picture for
-// OMPL's) and on scara-buckets (the task picture of a 4-joint arm). Expect exit 0, the JSON result
-// on stdout and a picture written for each.
+// planner on 2link-boxes: the sheet picture for the sensor-based planners, the task picture for
+// OMPL's (the two ways a picture is drawn; every other arm draws the task picture, as OSP's and
+// RRTConnect's runs on every scene show). Expect exit 0, the JSON result on stdout and a picture
+// written for each.
 GTEST_TEST(ScenePictures, EveryBundledSceneDrawsWithSensorBasedAndOmplPlanners) {
     const std::vector<std::string> scenes = bundledSceneNames(SENSORPLAN_DATA_DIR);
     const std::vector<std::string> arms = bundledSceneNames(fs::path(SENSORPLAN_DATA_DIR) / "arms");
@@ -68,9 +69,8 @@ GTEST_TEST(ScenePictures, EveryBundledSceneDrawsWithSensorBasedAndOmplPlanners) 
         if (s != "horn-4" && s != "horn-5" && s != "workcell-6dof") runs.push_back({s, "cover", "OSP"});
     }
     for (const std::string& s : arms) runs.push_back({s, "plan", "RRTConnect"});
-    for (const char* s : {"2link-boxes", "scara-buckets"})
-        for (const std::string& p : kPlanners)
-            if (p != "OSP" && p != "RRTConnect") runs.push_back({s, "plan", p});
+    for (const std::string& p : kPlanners)
+        if (p != "OSP" && p != "RRTConnect") runs.push_back({"2link-boxes", "plan", p});
     std::atomic<int> drawn{0};
     sensorplan::testing::forEachCase(runs.size(), [&](std::size_t k) {
         const Run& r = runs[k];
