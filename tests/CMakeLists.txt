@@ -103,17 +103,19 @@ sensorplan_downstream_test(downstream_planners PROJECT examples/downstream_plann
 sensorplan_downstream_test(downstream_ompl_user PROJECT examples/ompl_user RUN run_all.sh
   NOT_LINKED fcl assimp yaml-cpp
   ENVIRONMENT "OMPL_USER_CHAIN_ARGS=2 10 0.1")
-# All of them at once; its output (ctest --output-on-failure) names each project that failed and
-# shows its log.
+# The config file's components (COMPONENTS planners / arm: MODE=components of downstream.cmake), a
+# job of its own beside the projects.
+set(components_job ${CMAKE_BINARY_DIR}/downstream/jobs/downstream_components.cmake)
+file(WRITE ${components_job}
+  "# Written by tests/CMakeLists.txt: the config file's components (read by tests/downstream.cmake).\nset(MODE components)\n")
+list(APPEND SENSORPLAN_DOWNSTREAM_JOBS ${components_job})
+# All of them at once; its output (ctest --output-on-failure) names each job that failed and shows
+# its log.
 string(REPLACE ";" "," jobs "${SENSORPLAN_DOWNSTREAM_JOBS}")
 add_test(NAME downstream_projects
   COMMAND ${CMAKE_COMMAND} ${SENSORPLAN_DOWNSTREAM_ARGS} -DSCRIPT=${SENSORPLAN_DOWNSTREAM_SCRIPT} "-DJOBS=${jobs}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream_all.cmake)
 set_tests_properties(downstream_projects PROPERTIES FIXTURES_REQUIRED sensorplan_installed TIMEOUT 900 PROCESSORS 2)
-# The config file's components (COMPONENTS planners / arm).
-add_test(NAME downstream_components
-  COMMAND ${CMAKE_COMMAND} ${SENSORPLAN_DOWNSTREAM_ARGS} -DMODE=components -P ${SENSORPLAN_DOWNSTREAM_SCRIPT})
-set_tests_properties(downstream_components PROPERTIES FIXTURES_REQUIRED sensorplan_installed TIMEOUT 300)
 
 # The folder dependency graph (from #include lines) is acyclic and as docs/ARCHITECTURE.md draws it.
 find_package(Python3 COMPONENTS Interpreter)
