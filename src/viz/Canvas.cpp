@@ -1,5 +1,7 @@
 #include "Canvas.h"
 
+#include <filesystem>
+
 #include <cairo-svg.h>
 
 #include <algorithm>
@@ -19,10 +21,24 @@ ImageFormat imageFormatOf(const std::string& path) {
                      "\"; the file name must end in .png or .svg");
 }
 
+namespace {
+
+/// Where a picture is written before it is renamed to @p path: PATH.tmp, so an interrupted run
+/// never leaves half a picture; a device or FIFO (an existing path that is no regular file) is
+/// written in place.
+std::string writingPath(const std::string& path) {
+    std::error_code ec;
+    const std::filesystem::file_status st = std::filesystem::status(path, ec);
+    if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) return path;
+    return path + ".tmp";
+}
+
+}  // namespace
+
 Canvas::Canvas(const std::string& path, int width, int height)
-    : path_(path), format_(imageFormatOf(path)), width_(width), height_(height) {
+    : path_(path), writing_(writingPath(path)), format_(imageFormatOf(path)), width_(width), height_(height) {
     surface_ = format_ == ImageFormat::Png ? cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height)
-                                           : cairo_svg_surface_create(path.c_str(), width, height);
+                                           : cairo_svg_surface_create(writing_.c_str(), width, height);
     cr_ = cairo_create(surface_);
     cairo_set_line_cap(cr_, CAIRO_LINE_CAP_ROUND);
     cairo_set_line_join(cr_, CAIRO_LINE_JOIN_ROUND);
@@ -33,6 +49,10 @@ Canvas::~Canvas() {
     if (surface_) {
         if (!finished_) cairo_surface_finish(surface_);
         cairo_surface_destroy(surface_);
+    }
+    if (!finished_ && writing_ != path_) {
+        std::error_code ignored;
+        std::filesystem::remove(writing_, ignored);
     }
 }
 
@@ -166,7 +186,7 @@ void Canvas::finish() {
     cairo_status_t status = cairo_status(cr_);
     if (status == CAIRO_STATUS_SUCCESS) {
         if (format_ == ImageFormat::Png) {
-            status = cairo_surface_write_to_png(surface_, path_.c_str());
+            status = cairo_surface_write_to_png(surface_, writing_.c_str());
             cairo_surface_finish(surface_);
         } else {
             cairo_surface_finish(surface_);
@@ -174,8 +194,19 @@ void Canvas::finish() {
         }
     }
     finished_ = true;
-    if (status != CAIRO_STATUS_SUCCESS)
+    std::error_code ec;
+    if (status != CAIRO_STATUS_SUCCESS) {
+        if (writing_ != path_) std::filesystem::remove(writing_, ec);
         throw InputError("picture \"" + path_ + "\": cannot write the file (" + cairo_status_to_string(status) + ")");
+    }
+    if (writing_ != path_) {
+        std::filesystem::rename(writing_, path_, ec);
+        if (ec) {
+            std::error_code ignored;
+            std::filesystem::remove(writing_, ignored);
+            throw InputError("picture \"" + path_ + "\": cannot rename " + writing_ + " to it: " + ec.message());
+        }
+    }
 }
 
 }  // namespace sensorplan::viz

@@ -57,6 +57,7 @@ class Canvas {
 
   private:
     std::string path_;
+    std::string writing_;  // path_ + ".tmp" (renamed by finish()), or path_ for a device
     ImageFormat format_;
     int width_, height_;
     cairo_surface_t* surface_ = nullptr;

@@ -83,6 +83,7 @@ GTEST_TEST(ScenePictures, EveryBundledSceneDrawsWithSensorBasedAndOmplPlanners) 
         ASSERT_EQ(run.exitCode, 0) << r.command << " " << r.scene << " " << r.planner << ": " << run.err;
         EXPECT_TRUE(nlohmann::json::accept(run.out)) << run.out;
         EXPECT_TRUE(isPicture(png)) << r.command << " " << r.scene << " " << r.planner;
+        EXPECT_FALSE(fs::exists(png.string() + ".tmp")) << "written through " << png << ".tmp and renamed";
         ++drawn;
     });
     EXPECT_EQ(drawn.load(), static_cast<int>(runs.size()));
