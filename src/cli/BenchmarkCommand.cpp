@@ -116,6 +116,7 @@ class BenchmarkCommand : public Command {
         const std::uint32_t seed = seedOmpl(seedOption_, seed_);  // before anything of OMPL's exists
         if (runs_ < 1) throw InputError("--runs " + std::to_string(runs_) + ": must be at least 1");
         checkedSeconds("--time", time_);
+        checkOutputPath("--log", log_);
         if (!(memory_ > 0)) throw InputError("--memory " + std::to_string(memory_) + ": must be positive MB");
         const std::vector<std::string> names = splitList(planners_);
         if (names.empty()) throw InputError("--planners \"" + planners_ + "\": no planner named");

@@ -66,10 +66,11 @@ class DemoCommand : public Command {
         std::error_code ec;
         fs::create_directories(out_, ec);
         if (ec || !fs::is_directory(out_)) throw InputError("--out " + out_ + ": cannot create the folder");
+        const std::string json = (fs::path(out_) / "demo.json").string();
+        checkOutputPath("demo.json", json);  // before the runs, not after them
         nlohmann::ordered_json record;
         record["arm"] = armPart();
         record["grid"] = gridPart();
-        const std::string json = (fs::path(out_) / "demo.json").string();
         writeOutputFile("demo.json", json, [&](std::ostream& out) { out << record.dump(2) << '\n'; });
         std::cout << "\nOutput: " << json << " and the pictures listed above, in " << fs::absolute(out_).string()
                   << "\n";

@@ -16,6 +16,15 @@
 
 namespace sensorplan::cli {
 
+void checkOutputPath(const std::string& option, const std::string& path) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (fs::is_directory(path, ec)) throw InputError(option + " \"" + path + "\": is a folder");
+    const fs::path parent = fs::path(path).parent_path();
+    if (!parent.empty() && !fs::is_directory(parent, ec))
+        throw InputError(option + " \"" + path + "\": the folder " + parent.string() + " does not exist");
+}
+
 void writeOutputFile(const std::string& option, const std::string& path,
                      const std::function<void(std::ostream&)>& write) {
     namespace fs = std::filesystem;

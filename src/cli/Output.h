@@ -15,6 +15,11 @@ namespace sensorplan::cli {
 void writeOutputFile(const std::string& option, const std::string& path,
                      const std::function<void(std::ostream&)>& write);
 
+/// Before a long run: refuses a @p path that is a folder, or in a folder that does not exist, so
+/// the run is not wasted on an output that cannot be written.
+/// @throws InputError "OPTION \"PATH\": REASON"
+void checkOutputPath(const std::string& option, const std::string& path);
+
 /// The longest time budget an option takes (s): OMPL converts budgets to chrono durations, and
 /// from about 9.2e9 s they overflow (RRTConnect then stopped after 4 ms with an approximate path).
 inline constexpr double kMaxSeconds = 1e6;

@@ -258,7 +258,10 @@ MovingAiMap MovingAiMap::load(const std::string& path) {
     const fs::file_status status = fs::status(path, ec);
     if (!fs::exists(status)) throw InputError(path + ": cannot open map file: no such file");
     if (fs::is_directory(status)) throw InputError(path + ": cannot open map file: it is a directory");
-    const std::uintmax_t size = fs::is_regular_file(status) ? fs::file_size(path, ec) : 0;
+    // A FIFO without a writer blocks at open, /dev/zero or a pipe never ends: only regular files.
+    if (!fs::is_regular_file(status))
+        throw InputError(path + ": cannot open map file: not a regular file (a FIFO, device or socket)");
+    const std::uintmax_t size = fs::file_size(path, ec);
     if (!ec && size > kMaxFileBytes)
         throw InputError(path + ": file of " + std::to_string(size) + " bytes is too large for a map of at most " +
                          std::to_string(GridGraph::kMaxCells) + " cells");

@@ -13,6 +13,7 @@
 #include <map>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <sstream>
 
 #include "sensorplan/core/Error.h"
@@ -367,6 +368,7 @@ std::vector<urdf::JointConstSharedPtr> chainJoints(const urdf::ModelInterface& m
                                                    const std::string& file) {
     std::vector<urdf::JointConstSharedPtr> joints;
     std::string ancestors;
+    std::set<std::string> seen{tip.name};
     for (const urdf::Link* l = &tip; l->name != base.name;) {
         const urdf::JointConstSharedPtr j = l->parent_joint;
         if (!j)
@@ -375,6 +377,12 @@ std::vector<urdf::JointConstSharedPtr> chainJoints(const urdf::ModelInterface& m
                           (ancestors.empty() ? std::string("none") : ancestors) + ")");
         joints.push_back(j);
         l = model.getLink(j->parent_link_name).get();
+        if (l == nullptr)
+            tipField.fail("joint " + inQuotes(j->name) + " of " + file + " names a parent link " +
+                          inQuotes(j->parent_link_name) + " that does not exist");
+        if (!seen.insert(l->name).second)
+            tipField.fail("the joints of " + file + " form a cycle through link " + inQuotes(l->name) + " (" +
+                          ancestors + "): a URDF is a tree");
         ancestors += (ancestors.empty() ? "" : ", ") + l->name;
     }
     std::reverse(joints.begin(), joints.end());

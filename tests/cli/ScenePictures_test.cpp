@@ -45,8 +45,8 @@ std::vector<std::string> bundledSceneNames(const fs::path& folder) {
 const std::vector<std::string> kPlanners = {"OSP", "PDFS",    "DFS",     "DStarLite", "RRT",    "RRTConnect",
                                             "PRM", "LazyPRM", "RRTstar", "EST",       "KPIECE1"};
 
-// Setup: every bundled scene, planned with OSP and with RRTConnect (0.2 s, as every OMPL planner
-// here), and covered with OSP
+// Setup: every bundled scene, planned with OSP and with RRTConnect (0.1 s, as every OMPL planner
+// here: a path or an approximate one is drawn either way), and covered with OSP
 // where that takes well under a second (the 4- and 5-joint horns and the 6-DOF cell take seconds);
 // the URDF arm scenes (environments/arms) with RRTConnect (their OSP and PDFS pictures are drawn
 // by ArmScenes; the pillar's proof of unreachability takes 12 s, docs/BENCHMARKS.md); and every
@@ -78,7 +78,7 @@ GTEST_TEST(ScenePictures, EveryBundledSceneDrawsWithSensorBasedAndOmplPlanners) 
         std::vector<std::string> args = {r.command, "--scene", r.scene,     "--planner",
                                          r.planner, "--json",  "--picture", png.string()};
         const bool ompl = std::find(kPlanners.begin(), kPlanners.end(), r.planner) - kPlanners.begin() >= 4;
-        if (ompl) args.insert(args.end(), {"--time", "0.2", "--seed", "1"});
+        if (ompl) args.insert(args.end(), {"--time", "0.1", "--seed", "1"});
         const auto run = runCli(args);
         ASSERT_EQ(run.exitCode, 0) << r.command << " " << r.scene << " " << r.planner << ": " << run.err;
         EXPECT_TRUE(nlohmann::json::accept(run.out)) << run.out;

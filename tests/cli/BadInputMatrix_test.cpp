@@ -1,0 +1,277 @@
+// The bad-input matrix: one row per hostile input a user can give the CLI, with the exit code and
+// the words the message must hold. Every row must end in exit 2 with its message on stderr and
+// nothing on stdout (a bug would be exit 1 "internal error"), within the runner's time. Files are
+// written to a scratch folder; the rows run on every hardware thread.
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "common/CliRunner.h"
+#include "common/ParallelCases.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using sensorplan::test::cliScratch;
+using sensorplan::test::runCli;
+
+const fs::path& dir() {
+    static const fs::path d = [] {
+        const fs::path p = cliScratch() / "bad-input";
+        fs::create_directories(p);
+        return p;
+    }();
+    return d;
+}
+
+std::string file(const std::string& name, const std::string& text) {
+    const fs::path p = dir() / name;
+    std::ofstream(p, std::ios::binary) << text;
+    return p.string();
+}
+
+const std::string kMap = "type octile\nheight 4\nwidth 5\nmap\n.....\n.@@@.\n.....\n.....\n";
+
+/// The 2-link scene of the scene tests, with @p from replaced by @p to.
+std::string scene(const std::string& name, const std::string& from = "", const std::string& to = "") {
+    std::string text =
+        "arm:\n"
+        "  type: planar\n"
+        "  links:\n"
+        "    - {length: 5, limits: [-2.0944, 2.0944], geometry: [{type: capsule, radius: 0.2}]}\n"
+        "    - {length: 5, limits: [-2.0944, 2.0944], geometry: [{type: capsule, radius: 0.2}]}\n"
+        "obstacles:\n"
+        "  - {type: box, name: block, size: [1, 1, 2], xyz: [7, 0, 0]}\n"
+        "task_grid: {center: [0, 0], cells: [20, 20], cell_size: 1}\n"
+        "graph: {type: sheets}\n"
+        "motion: {resolution: 0.02}\n"
+        "start: [1.0, 0.5]\n"
+        "goal: {point: [-3.5, 6.5]}\n";
+    if (!from.empty()) {
+        const std::size_t at = text.find(from);
+        EXPECT_NE(at, std::string::npos) << name << ": no \"" << from << "\"";
+        if (at != std::string::npos) text.replace(at, from.size(), to);
+    }
+    return file(name + ".yaml", text);
+}
+
+/// A URDF scene (tests/data/urdf/planar3.urdf copied beside it) with @p urdf as the arm's file text.
+std::string urdfScene(const std::string& name, const std::string& urdf) {
+    const std::string u = file(name + ".urdf", urdf);
+    return file(name + ".yaml", "arm: {type: urdf, urdf: " + u +
+                                    ", base_link: base_link, tip_link: tool}\n"
+                                    "task_grid: {center: [0, 0], cells: [8, 8], cell_size: 0.5}\n"
+                                    "graph: {type: lattice, steps: 9}\nstart: [0, 0]\n");
+}
+
+const std::string kTwoJointUrdf =
+    "<robot name=\"r\">\n"
+    " <link name=\"base_link\"/>\n"
+    " <joint name=\"j1\" type=\"revolute\"><parent link=\"base_link\"/><child link=\"l1\"/>"
+    "<axis xyz=\"0 0 1\"/><limit lower=\"-3\" upper=\"3\" effort=\"1\" velocity=\"1\"/></joint>\n"
+    " <link name=\"l1\"><collision><origin xyz=\"0.5 0 0\"/><geometry><box size=\"1 0.1 0.1\"/></geometry>"
+    "</collision></link>\n"
+    " <joint name=\"j2\" type=\"revolute\"><parent link=\"l1\"/><child link=\"tool\"/><origin xyz=\"1 0 0\"/>"
+    "<axis xyz=\"0 0 1\"/><limit lower=\"-3\" upper=\"3\" effort=\"1\" velocity=\"1\"/></joint>\n"
+    " <link name=\"tool\"/>\n"
+    "</robot>\n";
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+    const std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << "no \"" << from << "\"";
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+    return text;
+}
+
+struct Row {
+    std::string name;
+    std::vector<std::string> args;
+    std::vector<std::string> words;  ///< each must be in stderr
+};
+
+std::vector<Row> rows() {
+    const std::string map = file("ok.map", kMap);
+    const auto grid = [&](const std::string& m, std::vector<std::string> extra = {}) {
+        std::vector<std::string> a = {"grid", "--map", m, "--algorithm", "osp", "--start", "0,0", "--goal", "4,3"};
+        a.insert(a.end(), extra.begin(), extra.end());
+        return a;
+    };
+    const auto gridWith = [&](std::vector<std::string> a) {
+        std::vector<std::string> out = {"grid", "--map", map};
+        out.insert(out.end(), a.begin(), a.end());
+        return out;
+    };
+    const auto plan = [](const std::string& s) { return std::vector<std::string>{"plan", "--scene", s}; };
+    const std::string unreadable = file("unreadable.map", kMap);
+    ::chmod(unreadable.c_str(), 0);
+    const std::string fifo = (dir() / "fifo.map").string();
+    ::mkfifo(fifo.c_str(), 0600);
+    std::vector<Row> r = {
+        // ---- grid maps: files
+        {"map missing", grid((dir() / "nope.map").string()), {"nope.map", "no such file"}},
+        {"map empty", grid(file("empty.map", "")), {"empty.map"}},
+        {"map binary", grid(file("binary.map", std::string("\x89PNG\r\n\x1a\n\0\0\0", 11))), {"binary.map"}},
+        {"map truncated", grid(file("trunc.map", "type octile\nheight 4\nwidth 5\nmap\n.....\n")), {"trunc.map"}},
+        {"map a folder", grid(dir().string()), {"directory"}},
+        {"map a FIFO", grid(fifo), {"fifo.map", "not a regular file"}},
+        {"map a device", grid("/dev/zero"), {"/dev/zero", "not a regular file"}},
+        {"map huge dimensions",
+         grid(file("huge.map", "type octile\nheight 100000\nwidth 100000\nmap\n")),
+         {"huge.map"}},
+        {"map negative height", grid(file("neg.map", "type octile\nheight -4\nwidth 5\nmap\n")), {"neg.map", "height"}},
+        {"map width mismatch",
+         grid(file("wide.map", "type octile\nheight 2\nwidth 5\nmap\n......\n.....\n")),
+         {"wide.map"}},
+        // ---- grid options
+        {"start blocked", gridWith({"--algorithm", "osp", "--start", "1,1", "--goal", "4,3"}), {"--start", "1,1"}},
+        {"start outside", gridWith({"--algorithm", "osp", "--start", "9,9", "--goal", "4,3"}), {"--start", "9,9"}},
+        {"start negative", gridWith({"--algorithm", "osp", "--start", "-1,0", "--goal", "4,3"}), {"--start"}},
+        {"start not a number", gridWith({"--algorithm", "osp", "--start", "a,b", "--goal", "4,3"}), {"--start", "a"}},
+        {"start three numbers", gridWith({"--algorithm", "osp", "--start", "1,2,3", "--goal", "4,3"}), {"--start"}},
+        {"start huge number",
+         gridWith({"--algorithm", "osp", "--start", "99999999999999999999,0", "--goal", "4,3"}),
+         {"--start", "not an integer in range"}},
+        {"goal blocked", gridWith({"--algorithm", "osp", "--start", "0,0", "--goal", "2,1"}), {"--goal", "2,1"}},
+        {"goal missing for find-goal", gridWith({"--algorithm", "osp", "--start", "0,0"}), {"--goal"}},
+        {"goal given for coverage",
+         gridWith({"--algorithm", "cover-osp", "--start", "0,0", "--goal", "4,3"}),
+         {"goal"}},
+        {"unknown algorithm", gridWith({"--algorithm", "astar", "--start", "0,0", "--goal", "4,3"}), {"astar"}},
+        {"unknown marking", grid(map, {"--marking", "lazy"}), {"lazy"}},
+        {"picture bad extension", grid(map, {"--picture", (dir() / "p.bmp").string()}), {"p.bmp"}},
+        {"viewer bad extension", grid(map, {"--viewer", (dir() / "v.htm").string()}), {"--viewer", "v.htm"}},
+        {"unknown option", grid(map, {"--frobnicate"}), {"--frobnicate"}},
+        // ---- scene files
+        {"scene missing", plan((dir() / "none.yaml").string()), {"none.yaml"}},
+        {"scene empty", plan(file("empty.yaml", "")), {"empty.yaml", "empty"}},
+        {"scene binary", plan(file("binary.yaml", std::string("\0\1\2\3\xff\xfe", 6))), {"binary.yaml"}},
+        {"scene not YAML", plan(file("broken.yaml", "arm: [1, 2\n")), {"broken.yaml", "not valid YAML"}},
+        {"scene a folder", plan(dir().string()), {"is a folder"}},
+        {"scene a FIFO", plan(fifo), {"not a regular file"}},
+        {"scene a device", plan("/dev/zero"), {"not a regular file"}},
+        {"scene two documents", plan(file("two.yaml", "name: a\n---\nname: b\n")), {"two.yaml:3", "2 YAML documents"}},
+        {"scene unknown key", plan(scene("unknown", "motion:", "mtion:")), {"mtion", "unknown"}},
+        {"scene duplicate key",
+         plan(scene("dup", "graph: {type: sheets}", "graph: {type: sheets}\ngraph: {type: sheets}")),
+         {"graph", "twice"}},
+        {"link length negative", plan(scene("neglen", "{length: 5,", "{length: -5,")), {"length", "-5"}},
+        {"link length NaN", plan(scene("nanlen", "{length: 5,", "{length: .nan,")), {"length", "nan"}},
+        {"link length infinite", plan(scene("inflen", "{length: 5,", "{length: .inf,")), {"length", "inf"}},
+        {"link length huge", plan(scene("hugelen", "{length: 5,", "{length: 1e300,")), {"length", "at most 10000 m"}},
+        {"box huge", plan(scene("hugebox", "size: [1,", "size: [1e308,")), {"size[0]", "at most 10000 m"}},
+        {"capsule radius huge", plan(scene("hugecap", "radius: 0.2", "radius: 1e308")), {"radius", "at most 10000 m"}},
+        {"resolution tiny",
+         plan(scene("tinyres", "resolution: 0.02", "resolution: 5e-324")),
+         {"motion.resolution", "between 0.0001 and 1"}},
+        {"resolution huge",
+         plan(scene("hugeres", "resolution: 0.02", "resolution: 1e300")),
+         {"motion.resolution", "between 0.0001 and 1"}},
+        {"cells zero", plan(scene("zerocells", "cells: [20, 20]", "cells: [0, 20]")), {"cells"}},
+        {"limits reversed", plan(scene("revlim", "limits: [-2.0944, 2.0944]", "limits: [2, -2]")), {"limits"}},
+        {"start wrong length", plan(scene("startlen", "start: [1.0, 0.5]", "start: [1.0]")), {"start", "2 values"}},
+        {"start NaN", plan(scene("startnan", "start: [1.0, 0.5]", "start: [.nan, 0.5]")), {"start"}},
+        {"start outside limits",
+         plan(scene("startlim", "start: [1.0, 0.5]", "start: [1.0, 2.5]")),
+         {"start[1]", "outside its limits"}},
+        {"start in collision",
+         plan(scene("startcol", "xyz: [7, 0, 0]", "xyz: [1.35, 2.1, 0]")),
+         {"start", "collision"}},
+        {"goal out of reach",
+         plan(scene("goalreach", "point: [-3.5, 6.5]", "point: [9.5, 9.5]")),
+         {"goal.point", "out of reach"}},
+        {"goal outside the grid",
+         plan(scene("goalgrid", "point: [-3.5, 6.5]", "point: [30, 0]")),
+         {"goal.point", "outside the task grid"}},
+        {"goal wrong length",
+         plan(scene("goallen", "goal: {point: [-3.5, 6.5]}", "goal: {joints: [1]}")),
+         {"goal.joints"}},
+        {"lattice too large",
+         plan(scene("biglat", "graph: {type: sheets}", "graph: {type: lattice, steps: [3000, 3000]}")),
+         {"graph.steps", "lattice too large"}},
+        {"mesh missing",
+         plan(scene("nomesh", "obstacles:\n", "obstacles:\n  - {type: mesh, name: m, file: gone.stl}\n")),
+         {"gone.stl"}},
+        {"mesh corrupt",
+         plan(scene("badmesh", "obstacles:\n",
+                    "obstacles:\n  - {type: mesh, name: m, file: " + std::string(SENSORPLAN_SOURCE_DIR) +
+                        "/tests/data/meshes/corrupt.stl}\n")),
+         {"corrupt.stl"}},
+        {"mesh empty",
+         plan(scene("emptymesh", "obstacles:\n",
+                    "obstacles:\n  - {type: mesh, name: m, file: " + std::string(SENSORPLAN_SOURCE_DIR) +
+                        "/tests/data/meshes/empty.stl}\n")),
+         {"empty.stl"}},
+        // ---- URDF arms
+        {"urdf missing link",
+         plan(urdfScene("nolink", replaced(kTwoJointUrdf, " <link name=\"tool\"/>\n", ""))),
+         {"nolink.urdf"}},
+        {"urdf cycle",
+         plan(urdfScene("cycle", replaced(kTwoJointUrdf, "<parent link=\"base_link\"/>", "<parent link=\"tool\"/>"))),
+         {"cycle.urdf", "cycle"}},
+        {"urdf revolute without limits",
+         plan(urdfScene("nolimit", replaced(kTwoJointUrdf,
+                                            "<limit lower=\"-3\" upper=\"3\" effort=\"1\" velocity=\"1\"/></joint>\n "
+                                            "<link name=\"l1\">",
+                                            "</joint>\n <link name=\"l1\">"))),
+         {"nolimit.urdf", "j1"}},
+        {"urdf not XML", plan(urdfScene("notxml", "<robot name=\"r\"><link")), {"notxml.urdf"}},
+        {"urdf missing mesh",
+         plan(urdfScene("urdfmesh",
+                        replaced(kTwoJointUrdf, "<box size=\"1 0.1 0.1\"/>", "<mesh filename=\"gone.dae\"/>"))),
+         {"gone.dae"}},
+        {"urdf missing tip",
+         plan(file("notip.yaml", "arm: {type: urdf, urdf: " + file("notip.urdf", kTwoJointUrdf) +
+                                     ", base_link: base_link, tip_link: hand}\n"
+                                     "task_grid: {center: [0, 0], cells: [8, 8], cell_size: 0.5}\n"
+                                     "graph: {type: lattice, steps: 9}\nstart: [0, 0]\n")),
+         {"hand"}},
+        // ---- time budgets and other options
+        {"time zero", {"plan", "--scene", "2link-boxes", "--planner", "RRTConnect", "--time", "0"}, {"--time"}},
+        {"time negative", {"plan", "--scene", "2link-boxes", "--planner", "RRTConnect", "--time", "-1"}, {"--time"}},
+        {"time infinite", {"plan", "--scene", "2link-boxes", "--planner", "RRTConnect", "--time", "inf"}, {"--time"}},
+        {"time NaN", {"plan", "--scene", "2link-boxes", "--planner", "RRTConnect", "--time", "nan"}, {"--time"}},
+        {"time 1e10",
+         {"plan", "--scene", "2link-boxes", "--planner", "RRTConnect", "--time", "1e10"},
+         {"--time", "at most 1000000"}},
+        {"unknown planner", {"plan", "--scene", "2link-boxes", "--planner", "Dijkstra"}, {"Dijkstra"}},
+        {"unknown bundled scene", {"plan", "--scene", "no-such-scene"}, {"no-such-scene", "bundled"}},
+        {"benchmark zero runs",
+         {"benchmark", "--scene", "2link-boxes", "--planners", "OSP", "--runs", "0", "--log",
+          (dir() / "b.log").string()},
+         {"--runs"}},
+        {"benchmark log a folder",
+         {"benchmark", "--scene", "2link-boxes", "--planners", "OSP", "--runs", "1", "--time", "1", "--log",
+          dir().string()},
+         {"--log", "is a folder"}},
+        {"reproduce unknown figure", {"reproduce", "--figure", "9-9"}, {"9-9"}},
+        {"reproduce zero trials", {"reproduce", "--trials", "0"}, {"--trials"}},
+        {"no subcommand", {}, {"subcommand"}},
+        {"unknown subcommand", {"fly"}, {"fly"}},
+    };
+    if (::geteuid() != 0) r.push_back({"map unreadable", grid(unreadable), {"unreadable.map", "ermission"}});
+    return r;
+}
+
+// Setup: every row of the matrix run through the CLI. Expect exit 2, nothing on stdout, no
+// "internal error", and each of the row's words in the message.
+GTEST_TEST(BadInputMatrix, EveryRowIsRefusedWithExitTwoAndItsMessage) {
+    const std::vector<Row> matrix = rows();
+    ASSERT_GE(matrix.size(), 60u);
+    sensorplan::testing::forEachCase(matrix.size(), [&](std::size_t i) {
+        const Row& row = matrix[i];
+        const auto run = runCli(row.args);
+        EXPECT_EQ(run.exitCode, 2) << row.name << ": " << run.err;
+        EXPECT_TRUE(run.out.empty()) << row.name << ": stdout: " << run.out.substr(0, 300);
+        EXPECT_EQ(run.err.find("internal error"), std::string::npos) << row.name << ": " << run.err;
+        for (const std::string& w : row.words)
+            EXPECT_NE(run.err.find(w), std::string::npos) << row.name << ": no \"" << w << "\" in: " << run.err;
+    });
+}
+
+}  // namespace
