@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -258,20 +259,46 @@ std::vector<Row> rows() {
     return r;
 }
 
+/// The message of a row as docs/ERRORS.md shows it: the scratch folder as DIR, one line.
+std::string shown(std::string text) {
+    for (std::size_t at; (at = text.find(dir().string())) != std::string::npos;)
+        text.replace(at, dir().string().size(), "DIR");
+    const std::string source = SENSORPLAN_SOURCE_DIR;
+    for (std::size_t at; (at = text.find(source)) != std::string::npos;) text.replace(at, source.size(), "SRC");
+    while (!text.empty() && text.back() == '\n') text.pop_back();
+    for (char& c : text)
+        if (c == '\n') c = ' ';
+    for (std::size_t at; (at = text.find('|')) != std::string::npos;) text.replace(at, 1, "\\|");
+    return text;
+}
+
 // Setup: every row of the matrix run through the CLI. Expect exit 2, nothing on stdout, no
-// "internal error", and each of the row's words in the message.
+// "internal error", and each of the row's words in the message. With SENSORPLAN_ERRORS_MD=FILE the
+// rows and the messages they gave are written to FILE as a Markdown table (docs/ERRORS.md).
 GTEST_TEST(BadInputMatrix, EveryRowIsRefusedWithExitTwoAndItsMessage) {
     const std::vector<Row> matrix = rows();
     ASSERT_GE(matrix.size(), 60u);
+    std::vector<std::string> messages(matrix.size());
     sensorplan::testing::forEachCase(matrix.size(), [&](std::size_t i) {
         const Row& row = matrix[i];
         const auto run = runCli(row.args);
+        messages[i] = run.err;
         EXPECT_EQ(run.exitCode, 2) << row.name << ": " << run.err;
         EXPECT_TRUE(run.out.empty()) << row.name << ": stdout: " << run.out.substr(0, 300);
         EXPECT_EQ(run.err.find("internal error"), std::string::npos) << row.name << ": " << run.err;
         for (const std::string& w : row.words)
             EXPECT_NE(run.err.find(w), std::string::npos) << row.name << ": no \"" << w << "\" in: " << run.err;
     });
+    if (const char* md = std::getenv("SENSORPLAN_ERRORS_MD"); md != nullptr && *md != '\0') {
+        std::ofstream out(md);
+        out << "| input | command | message (exit 2) |\n|---|---|---|\n";
+        for (std::size_t i = 0; i < matrix.size(); ++i) {
+            std::string command = "sensorplan";
+            for (const std::string& a : matrix[i].args) command += " " + a;
+            out << "| " << matrix[i].name << " | `" << shown(command).substr(0, 160) << "` | " << shown(messages[i])
+                << " |\n";
+        }
+    }
 }
 
 }  // namespace
