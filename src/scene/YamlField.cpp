@@ -218,8 +218,17 @@ std::string Field::valueText() const {
     if (!node_.IsDefined() || node_.IsNull()) return "nothing";
     if (node_.IsScalar()) {
         // At most a bounded prefix of the user's value (a 100 kB scalar is not echoed whole).
-        std::string v = node_.Scalar();
-        if (v.size() > 80) v = v.substr(0, 77) + "... (" + std::to_string(node_.Scalar().size()) + " characters)";
+        std::string v;
+        for (unsigned char c : node_.Scalar().substr(0, 77)) {
+            // Bytes that are no printable ASCII (a binary file read as YAML) as \xNN.
+            if (c >= 0x20 && c < 0x7f) {
+                v += static_cast<char>(c);
+            } else {
+                static const char* hex = "0123456789abcdef";
+                v += std::string("\\x") + hex[c >> 4] + hex[c & 15];
+            }
+        }
+        if (node_.Scalar().size() > 77) v += "... (" + std::to_string(node_.Scalar().size()) + " characters)";
         return quoted(node_) ? "\"" + v + "\"" : v;
     }
     YAML::Emitter out;

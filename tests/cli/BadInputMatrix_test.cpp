@@ -151,7 +151,7 @@ std::vector<Row> rows() {
         // ---- scene files
         {"scene missing", plan((dir() / "none.yaml").string()), {"none.yaml"}},
         {"scene empty", plan(file("empty.yaml", "")), {"empty.yaml", "empty"}},
-        {"scene binary", plan(file("binary.yaml", std::string("\0\1\2\3\xff\xfe", 6))), {"binary.yaml"}},
+        {"scene binary", plan(file("binary.yaml", std::string("\0\1\2\3\xff\xfe", 6))), {"binary.yaml", "\\x01"}},
         {"scene not YAML", plan(file("broken.yaml", "arm: [1, 2\n")), {"broken.yaml", "not valid YAML"}},
         {"scene a folder", plan(dir().string()), {"is a folder"}},
         {"scene a FIFO", plan(fifo), {"not a regular file"}},
