@@ -95,8 +95,9 @@ std::shared_ptr<og::SimpleSetup> makeSetup(SpaceKind kind) {
             // A band of the first two joints blocked, except through a window.
             valid = [c](const ob::State* s) {
                 const auto* cs = s->as<ob::CompoundState>();
-                const double a = cs->components[0]->as<ob::RealVectorStateSpace::StateType>() != nullptr &&
-                                         c->getSubspace(0)->getType() == ob::STATE_SPACE_REAL_VECTOR
+                // By the subspace's type only: as<>() is a static downcast, never null, and a
+                // downcast to the wrong type is undefined behaviour (UBSan: "downcast of address").
+                const double a = c->getSubspace(0)->getType() == ob::STATE_SPACE_REAL_VECTOR
                                      ? cs->as<ob::RealVectorStateSpace::StateType>(0)->values[0]
                                      : cs->as<ob::SO2StateSpace::StateType>(0)->value;
                 const double b = cs->as<ob::SO2StateSpace::StateType>(1)->value;
