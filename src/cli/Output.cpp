@@ -41,9 +41,7 @@ void writeOutputFile(const std::string& option, const std::string& path,
         if (!out) throw InputError(prefix + "writing failed: " + std::strerror(errno));
         return;
     }
-    const fs::path parent = fs::path(path).parent_path();
-    if (!parent.empty() && !fs::is_directory(parent, ec))
-        throw InputError(prefix + "the folder " + parent.string() + " does not exist");
+    checkOutputPath(option, path);  // a missing folder (a folder as the path was refused above)
     const std::string tmp = path + ".tmp";
     auto fail = [&](const std::string& reason) {
         std::error_code ignored;

@@ -26,9 +26,8 @@ namespace {
 using nlohmann::ordered_json;
 
 constexpr double kInterpolationStep = 0.05;  // rad or m between the drawn states of an OMPL path, as --picture
-constexpr std::uint64_t kMarkCellFrames =
-    std::uint64_t{1}
-    << 22;  // cells x frames of a grid run whose marks the page gets (~4 M: a 64 x 64 map over 1000 frames)
+// Cells x frames of a grid run whose marks the page gets (~4 M: a 64 x 64 map over 1000 frames).
+constexpr std::uint64_t kMarkCellFrames = std::uint64_t{1} << 22;
 
 /// Metres to 0.01 mm: the page needs no more, and the file stays small.
 double rounded(double v) {
