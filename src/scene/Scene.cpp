@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "LatticeCells.h"
 #include "SceneSpec.h"
 #include "sensorplan/collision/CollisionWorld.h"
 #include "sensorplan/core/Error.h"
@@ -22,6 +23,7 @@
 
 namespace sensorplan {
 
+using scene_detail::kNoLatticeCell;
 using scene_detail::LinkSpec;
 using scene_detail::listText;
 using scene_detail::SceneSpec;
@@ -445,9 +447,25 @@ void Scene::Impl::buildGraph(const SceneSpec& spec) {
     else
         buildLattice(spec);
     // The scene's task map is forward kinematics, safe to call on every hardware thread: on a
-    // lattice of 2 M vertices this is most of the load time.
-    groups = *configGraph->taskGroups([this](const Eigen::VectorXd& c) { return taskCell(armJoints(c)); },
-                                      grid->cellCount(), {}, std::max(1u, std::thread::hardware_concurrency()));
+    // lattice of 2 M vertices this is most of the load time. A serial chain's lattice is walked
+    // link frame by link frame (LatticeCells.h), giving the same cells at a fraction of the cost.
+    const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+    if (armType == ArmType::Serial && spec.graph == SceneGraphType::Lattice && grid->cellCount() < kNoLatticeCell) {
+        const auto& lattice = static_cast<const JointLattice&>(*configGraph);
+        const std::vector<std::uint32_t> cells = scene_detail::latticeToolCells(
+            *chain, lattice, active, start,
+            [this](const Eigen::Vector3d& p) -> std::optional<std::size_t> {
+                if (std::abs(p.z() - planeZ) > heightTolerance) return std::nullopt;
+                return grid->cellOf(p.head<2>());
+            },
+            threads);
+        groups = TaskGroups(grid->cellCount(), lattice.idBound());
+        for (std::size_t v = 0; v < cells.size(); ++v)
+            if (cells[v] != kNoLatticeCell) groups.add(v, cells[v]);
+    } else {
+        groups = *configGraph->taskGroups([this](const Eigen::VectorXd& c) { return taskCell(armJoints(c)); },
+                                          grid->cellCount(), {}, threads);
+    }
     if (graph().vertexCount().value_or(0) == 0)
         spec.graphWhere.fail(
             "the graph has no vertices: no task cell centre of task_grid is within the arm's reach "

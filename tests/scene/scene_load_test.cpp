@@ -4,7 +4,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
+#include <random>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -238,6 +241,54 @@ GTEST_TEST(ArmSensor, AMotionThroughAnObstacleFailsBothWaysAndIsCounted) {
     EXPECT_TRUE(someFree);
     EXPECT_EQ(sensor.motionChecks(), 2u + 2u * nbrs.size());
     EXPECT_EQ(scene.world().counters().motionChecks, sensor.motionChecks());
+}
+
+}  // namespace
+
+namespace {
+
+// Scene loading walks a serial chain's lattice link frame by link frame (src/scene/LatticeCells.h)
+// instead of running forward kinematics per vertex. Setup: random 5-joint chains (tilted axes of
+// any length, origins with rotations, a prismatic joint, a continuous joint, a held joint, the base
+// turned), their lattices small enough to visit whole. Expect every vertex's cell to be exactly
+// the one the scene's own forward kinematics gives its configuration, and most vertices mapped.
+GTEST_TEST(SceneProblems, SerialLatticeCellsAreThoseOfForwardKinematicsVertexByVertex) {
+    const sensorplan::testing::ScratchDir dir("scene-load");
+    std::mt19937 rng(20261223);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    auto num = [&](double scale) { return std::to_string(scale * u(rng)); };
+    auto vec = [&](double scale) { return "[" + num(scale) + ", " + num(scale) + ", " + num(scale) + "]"; };
+    for (int trial = 0; trial < 6; ++trial) {
+        SCOPED_TRACE("trial " + std::to_string(trial));
+        std::ostringstream yaml;
+        yaml << "arm:\n  type: serial\n  base: {xyz: " << vec(0.2) << ", rpy: " << vec(3.0) << "}\n  joints:\n";
+        const char* kinds[] = {"limits: [-2.0, 2.5]", "continuous: true", "type: prismatic, limits: [0, 0.3]",
+                               "limits: [-1.5, 1.0]", "limits: [-3.0, 3.0]"};
+        for (int j = 0; j < 5; ++j) {
+            const int kind = (j + trial) % 5;
+            yaml << "    - {axis: " << vec(2.0) << ", origin: {xyz: " << vec(0.3) << ", rpy: " << vec(3.0) << "}, "
+                 << kinds[kind] << (j == 4 ? ", geometry: [{type: sphere, radius: 0.01}]" : "") << "}\n";
+        }
+        yaml << "  tool: {xyz: " << vec(0.2) << "}\n"
+             << "task_grid: {center: [0, 0], cells: [12, 12], cell_size: 0.2, z: 0, height_tolerance: 3}\n"
+             << "graph: {type: lattice, steps: [" << 3 + trial % 3 << ", 4, " << (trial % 2 ? 1 : 5) << ", 3, "
+             << 6 - trial % 2 << "]}\n"
+             << "start: [0.1, 0.2, 0.1, 0, 0.3]\n";
+        const fs::path file = dir / ("chain" + std::to_string(trial) + ".yaml");
+        std::ofstream(file) << yaml.str();
+        const Scene scene = Scene::load(file.string());
+        ASSERT_EQ(scene.graphType(), SceneGraphType::Lattice);
+        std::vector<VertexId> all;
+        scene.graph().vertices(all);
+        ASSERT_EQ(all.size(), scene.vertexCount());
+        std::size_t mapped = 0;
+        for (VertexId v : all) {
+            const std::optional<std::size_t> c = scene.cell(v);
+            ASSERT_EQ(c, scene.taskCell(scene.configuration(v))) << "vertex " << v;
+            mapped += c.has_value();
+        }
+        EXPECT_GT(mapped, all.size() / 2) << yaml.str();
+    }
 }
 
 }  // namespace

@@ -1,0 +1,37 @@
+#pragma once
+/// @file The task cell of every vertex of a serial chain's joint lattice, link frame by link frame.
+/// Scene loading maps each lattice vertex to the task cell under its tool (Scene::taskGroups); done
+/// vertex by vertex that is forward kinematics of the whole chain per vertex, most of the load time
+/// of the bundled arm scenes. Walking the lattice from the base joint outwards instead computes each
+/// link frame once per setting of the joints before it, and each joint's rotation once per lattice
+/// value. Not installed: Scene's own helper.
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "sensorplan/cspace/JointLattice.h"
+#include "sensorplan/kinematics/SerialChain.h"
+
+namespace sensorplan::scene_detail {
+
+/// latticeToolCells' value for a vertex whose tool is in no cell.
+constexpr std::uint32_t kNoLatticeCell = 0xffffffffu;
+
+/// The cell of each vertex id of @p lattice (kNoLatticeCell for none), as
+/// `cellOfTool(chain.endEffector(q).translation())` gives it for the vertex's arm configuration q:
+/// graph joint k is the chain's joint active[k], every other joint j is held at held[j]. The frames
+/// are formed with the same operations, in the same order, as SerialChain::linkFrames, so the cells
+/// are bit-for-bit those of the vertex-by-vertex map. Work is split over @p threads (1 = the calling
+/// thread only); the result does not depend on their number. @p cellOfTool must be safe to call from
+/// several threads and return cells below kNoLatticeCell; an exception it throws is rethrown.
+/// @throws std::invalid_argument when active, held and the chain do not match
+std::vector<std::uint32_t> latticeToolCells(
+    const SerialChain& chain, const JointLattice& lattice, const std::vector<int>& active, const Eigen::VectorXd& held,
+    const std::function<std::optional<std::size_t>(const Eigen::Vector3d&)>& cellOfTool, unsigned threads);
+
+}  // namespace sensorplan::scene_detail
