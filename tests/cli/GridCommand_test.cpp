@@ -53,6 +53,26 @@ void expectUsageError(const std::vector<std::string>& args, const std::vector<st
         EXPECT_NE(r.err.find(f), std::string::npos) << describe(args) << "\nstderr lacks \"" << f << "\": " << r.err;
 }
 
+/// A test's usage errors, each checked as expectUsageError does, run together when the list goes
+/// out of scope on every hardware thread (each case is its own process; most of its time is the
+/// dynamic loader's, which two cores halve).
+class UsageErrors {
+  public:
+    UsageErrors() = default;
+    UsageErrors(const UsageErrors&) = delete;
+    UsageErrors& operator=(const UsageErrors&) = delete;
+    ~UsageErrors() {
+        sensorplan::testing::forEachCase(
+            cases_.size(), [this](std::size_t i) { expectUsageError(cases_[i].first, cases_[i].second); });
+    }
+    void add(std::vector<std::string> args, std::vector<std::string> fragments) {
+        cases_.emplace_back(std::move(args), std::move(fragments));
+    }
+
+  private:
+    std::vector<std::pair<std::vector<std::string>, std::vector<std::string>>> cases_;
+};
+
 std::vector<std::string> grid(const std::string& map, const std::string& algorithm, const std::string& start,
                               std::vector<std::string> more = {}) {
     std::vector<std::string> args = {"grid", "--map", map, "--algorithm", algorithm, "--start", start};
@@ -77,37 +97,41 @@ GTEST_TEST(CliTopLevel, HelpListsEverySubcommandAndExitsZero) {
 }
 
 GTEST_TEST(CliTopLevel, ParseErrorsExitTwo) {
-    expectUsageError({}, {"subcommand"});
-    expectUsageError({"frobnicate"}, {"frobnicate"});
-    expectUsageError({"--bogus"}, {"--bogus"});
-    expectUsageError(grid(kRoom, "osp", "1,1", {"--goal", "30,30", "--frobnicate"}), {"--frobnicate"});
-    expectUsageError({"grid", "--algorithm", "osp", "--start", "1,1", "--goal", "2,2"}, {"--map"});
-    expectUsageError({"grid", "--map", kRoom, "--start", "1,1"}, {"--algorithm"});
-    expectUsageError({"grid", "--map", kRoom, "--algorithm", "osp", "--goal", "2,2"}, {"--start"});
-    expectUsageError({"grid", "--map"}, {"--map"});
+    UsageErrors errors;
+    errors.add({}, {"subcommand"});
+    errors.add({"frobnicate"}, {"frobnicate"});
+    errors.add({"--bogus"}, {"--bogus"});
+    errors.add(grid(kRoom, "osp", "1,1", {"--goal", "30,30", "--frobnicate"}), {"--frobnicate"});
+    errors.add({"grid", "--algorithm", "osp", "--start", "1,1", "--goal", "2,2"}, {"--map"});
+    errors.add({"grid", "--map", kRoom, "--start", "1,1"}, {"--algorithm"});
+    errors.add({"grid", "--map", kRoom, "--algorithm", "osp", "--goal", "2,2"}, {"--start"});
+    errors.add({"grid", "--map"}, {"--map"});
 }
 
 // --- option values
 
 GTEST_TEST(CliGridErrors, UnknownAlgorithm) {
-    expectUsageError(grid(kRoom, "astar", "1,1", {"--goal", "30,30"}), {"--algorithm", "astar", "osp"});
+    UsageErrors errors;
+    errors.add(grid(kRoom, "astar", "1,1", {"--goal", "30,30"}), {"--algorithm", "astar", "osp"});
 }
 
 GTEST_TEST(CliGridErrors, MalformedCoordinates) {
+    UsageErrors errors;
     for (const char* bad : {"3,x", "3", "1,2,3", "99999999999,1", "1,99999999999", ",", "a,b", "", " 1,2"})
-        expectUsageError(grid(kRoom, "osp", bad, {"--goal", "30,30"}), {"--start", "\"" + std::string(bad) + "\""});
-    expectUsageError(grid(kRoom, "osp", "1,1", {"--goal", "30;30"}), {"--goal", "30;30"});
+        errors.add(grid(kRoom, "osp", bad, {"--goal", "30,30"}), {"--start", "\"" + std::string(bad) + "\""});
+    errors.add(grid(kRoom, "osp", "1,1", {"--goal", "30;30"}), {"--goal", "30;30"});
 }
 
 GTEST_TEST(CliGridErrors, StartOrGoalOffTheMapOrBlocked) {
-    expectUsageError(grid(kRoom, "osp", "32,1", {"--goal", "30,30"}), {"--start 32,1", "outside", "32 x 32"});
-    expectUsageError({"grid", "--map", kRoom, "--algorithm", "osp", "--start=-1,5", "--goal", "30,30"},
-                     {"--start -1,5", "outside"});
-    expectUsageError(grid(kRoom, "osp", "-1,5", {"--goal", "30,30"}), {"--start -1,5", "outside"});
-    expectUsageError(grid(kRoom, "osp", "0,0", {"--goal", "30,30"}), {"--start 0,0", "blocked", "'@'"});
-    expectUsageError(grid(kRoom, "osp", "1,1", {"--goal", "5,40"}), {"--goal 5,40", "outside"});
-    expectUsageError(grid(kRoom, "osp", "1,1", {"--goal", "30,30", "--goal", "0,4"}), {"--goal 0,4", "'@'"});
-    expectUsageError(grid(kRoom, "cover-osp", "0,0"), {"--start 0,0", "'@'"});
+    UsageErrors errors;
+    errors.add(grid(kRoom, "osp", "32,1", {"--goal", "30,30"}), {"--start 32,1", "outside", "32 x 32"});
+    errors.add({"grid", "--map", kRoom, "--algorithm", "osp", "--start=-1,5", "--goal", "30,30"},
+               {"--start -1,5", "outside"});
+    errors.add(grid(kRoom, "osp", "-1,5", {"--goal", "30,30"}), {"--start -1,5", "outside"});
+    errors.add(grid(kRoom, "osp", "0,0", {"--goal", "30,30"}), {"--start 0,0", "blocked", "'@'"});
+    errors.add(grid(kRoom, "osp", "1,1", {"--goal", "5,40"}), {"--goal 5,40", "outside"});
+    errors.add(grid(kRoom, "osp", "1,1", {"--goal", "30,30", "--goal", "0,4"}), {"--goal 0,4", "'@'"});
+    errors.add(grid(kRoom, "cover-osp", "0,0"), {"--start 0,0", "'@'"});
     // another blocked character: the game map marks tree clusters with 'T'
     const MovingAiMap game = MovingAiMap::load(mapPath("game-128-128.map"));
     std::string tree;
@@ -115,31 +139,33 @@ GTEST_TEST(CliGridErrors, StartOrGoalOffTheMapOrBlocked) {
         for (int x = 0; x < game.width() && tree.empty(); ++x)
             if (game.cell(x, y) == 'T') tree = std::to_string(x) + "," + std::to_string(y);
     ASSERT_FALSE(tree.empty());
-    expectUsageError(grid(mapPath("game-128-128.map"), "cover-pdfs", tree), {"--start " + tree, "'T'"});
+    errors.add(grid(mapPath("game-128-128.map"), "cover-pdfs", tree), {"--start " + tree, "'T'"});
 }
 
 GTEST_TEST(CliGridErrors, GoalsMustMatchTheProblem) {
-    for (const char* a : {"osp", "pdfs", "dfs"}) expectUsageError(grid(kRoom, a, "1,1"), {a, "--goal"});
+    UsageErrors errors;
+    for (const char* a : {"osp", "pdfs", "dfs"}) errors.add(grid(kRoom, a, "1,1"), {a, "--goal"});
     for (const char* a : {"cover-osp", "cover-pdfs", "cover-pdfs-forget", "cell-closing"})
-        expectUsageError(grid(kRoom, a, "1,1", {"--goal", "30,30"}), {"--goal 30,30", a});
-    expectUsageError(grid(kRoom, "osp", "1,1", {"--goal", "30,30", "--goal", "30,30"}), {"30,30", "more than once"});
+        errors.add(grid(kRoom, a, "1,1", {"--goal", "30,30"}), {"--goal 30,30", a});
+    errors.add(grid(kRoom, "osp", "1,1", {"--goal", "30,30", "--goal", "30,30"}), {"30,30", "more than once"});
 }
 
 GTEST_TEST(CliGridErrors, MarkingPreferenceAndSeedValues) {
-    expectUsageError(grid(kRoom, "osp", "1,1", {"--goal", "30,30", "--marking", "lazy"}), {"--marking", "lazy"});
-    expectUsageError(grid(kRoom, "cell-closing", "1,1", {"--preference", "sideways"}), {"--preference", "sideways"});
-    expectUsageError(grid(kRoom, "osp", "1,1", {"--goal", "30,30", "--preference", "random"}),
-                     {"--preference", "random", "cell-closing"});
-    expectUsageError(grid(kRoom, "cell-closing", "1,1", {"--marking", "scratch"}), {"--marking", "scratch"});
+    UsageErrors errors;
+    errors.add(grid(kRoom, "osp", "1,1", {"--goal", "30,30", "--marking", "lazy"}), {"--marking", "lazy"});
+    errors.add(grid(kRoom, "cell-closing", "1,1", {"--preference", "sideways"}), {"--preference", "sideways"});
+    errors.add(grid(kRoom, "osp", "1,1", {"--goal", "30,30", "--preference", "random"}),
+               {"--preference", "random", "cell-closing"});
+    errors.add(grid(kRoom, "cell-closing", "1,1", {"--marking", "scratch"}), {"--marking", "scratch"});
     for (const char* seed : {"abc", "-3", "18446744073709551616", "1.5"})
-        expectUsageError(grid(kRoom, "cell-closing", "1,1", {"--preference", "random", "--seed", seed}),
-                         {"--seed", seed});
-    expectUsageError(grid(kRoom, "cell-closing", "1,1", {"--seed", "4"}), {"--seed 4", "random"});
+        errors.add(grid(kRoom, "cell-closing", "1,1", {"--preference", "random", "--seed", seed}), {"--seed", seed});
+    errors.add(grid(kRoom, "cell-closing", "1,1", {"--seed", "4"}), {"--seed 4", "random"});
 }
 
 GTEST_TEST(CliGridErrors, MapFileErrorsNameFileLineAndValue) {
+    UsageErrors errors;
     const std::string missing = (cliScratch() / "missing.map").string();
-    expectUsageError(grid(missing, "osp", "1,1", {"--goal", "2,2"}), {missing, "no such file"});
+    errors.add(grid(missing, "osp", "1,1", {"--goal", "2,2"}), {missing, "no such file"});
     const std::string header = "type octile\nheight 3\nwidth 4\nmap\n";
     const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
         {"", {":1:", "empty"}},
@@ -161,7 +187,7 @@ GTEST_TEST(CliGridErrors, MapFileErrorsNameFileLineAndValue) {
         const std::string path = writeText("bad" + std::to_string(i++) + ".map", text);
         std::vector<std::string> expected = fragments;
         expected[0] = path + fragments[0];
-        expectUsageError(grid(path, "osp", "1,1", {"--goal", "2,2"}), expected);
+        errors.add(grid(path, "osp", "1,1", {"--goal", "2,2"}), expected);
     }
 }
 
