@@ -1,5 +1,6 @@
 #include "sensorplan/collision/TriangleMesh.h"
 
+#include "MeshHeader.h"
 #include "Values.h"
 
 #include "sensorplan/core/Error.h"
@@ -131,6 +132,10 @@ TriangleMesh loadMesh(const std::string& path, const Eigen::Vector3d& scale, con
     const auto bytes = fs::file_size(path, ec);
     if (ec) throw InputError(prefix(path) + "cannot read the file size: " + ec.message());
     if (bytes == 0) throw InputError(prefix(path) + "file is empty (0 bytes)");
+    if (bytes > kMaxMeshBytes)
+        throw InputError(prefix(path) + "file is " + std::to_string(bytes) + " bytes, more than the " +
+                         std::to_string(kMaxMeshBytes >> 20) + " MiB a mesh file may have");
+    collision_detail::checkMeshHeader(path, bytes);
 
     Assimp::Importer importer;
     // sensorplan is z-up: take Collada coordinates as written (ros) instead of letting assimp turn

@@ -3,9 +3,13 @@
 #include "sensorplan/collision/TriangleMesh.h"
 #include "sensorplan/core/Error.h"
 
+#include "common/ScratchDir.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -139,7 +143,7 @@ GTEST_TEST(MeshLoading, BadFilesThrowNamingTheFile) {
         {testMeshPath("no_such_mesh.stl"), "does not exist"},
         {testMeshPath(""), "not a regular file"},  // the directory itself
         {testMeshPath("empty.stl"), "empty"},
-        {testMeshPath("corrupt.stl"), "cannot be read: "},
+        {testMeshPath("corrupt.stl"), "declares 100 triangles"},  // truncated binary STL: refused before assimp
         {testMeshPath("corrupt.dae"), "cannot be read: "},
         {testMeshPath("points.ply"), "no triangles"},
         {testMeshPath("lines.obj"), "no triangles"},
@@ -153,6 +157,61 @@ GTEST_TEST(MeshLoading, BadFilesThrowNamingTheFile) {
     // assimp's own reason is passed on, not only our prefix
     const std::string corrupt = inputError([&] { loadMesh(testMeshPath("corrupt.dae")); });
     EXPECT_GT(corrupt.size(), corrupt.find("cannot be read: ") + std::string("cannot be read: ").size() + 5) << corrupt;
+}
+
+// Setup: mesh files whose header declares more than the file holds: ascii and binary PLYs with
+// 10^9 vertices or faces in a few hundred bytes, a binary STL declaring 4e9 triangles, a "solid"
+// STL whose count wraps assimp's 32-bit size check round to the file's size, and a file one byte
+// over kMaxMeshBytes (sparse). Expect each refused before assimp allocates, naming the file, the
+// declared count and the size; a PLY whose counts fit still loads.
+GTEST_TEST(MeshLoading, HeaderCountsBeyondTheFileAreRefusedBeforeReading) {
+    const sensorplan::testing::ScratchDir dir("mesh-header");
+    auto write = [&](const std::string& name, const std::string& text) {
+        const std::string p = (dir / name).string();
+        std::ofstream(p, std::ios::binary) << text;
+        return p;
+    };
+    const std::string header =
+        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+        "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+    const std::string body = "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+    EXPECT_EQ(loadMesh(write("ok.ply", header + body)).triangles.size(), 1u);
+    auto replaced = [](std::string text, const std::string& from, const std::string& to) {
+        return text.replace(text.find(from), from.size(), to);
+    };
+    struct Case {
+        std::string path;
+        std::vector<std::string> words;
+    };
+    std::string stl(84, '\0');
+    const std::uint32_t many = 4000000000u;
+    std::memcpy(&stl[80], &many, 4);
+    // 84 + 50 n = 2^32 + 188 wraps to 188 in 32 bits: n = 85899348.
+    std::string wrapped = "solid x" + std::string(181, ' ');
+    const std::uint32_t wraps = 85899348u;
+    std::memcpy(&wrapped[80], &wraps, 4);
+    const std::vector<Case> cases = {
+        {write("huge-vertices.ply", replaced(header, "vertex 3", "vertex 1000000000") + body),
+         {"PLY header declares 1000000000 \"vertex\" elements of at least 6 bytes each", "bytes after the header"}},
+        {write("huge-faces.ply", replaced(header, "face 1", "face 1000000000") + body),
+         {"1000000000 \"face\" elements of at least 2 bytes"}},
+        {write("huge-binary.ply",
+               replaced(replaced(header, "ascii", "binary_little_endian"), "face 1", "face 4000000000") +
+                   std::string(3 * 12 + 13, '\0')),
+         {"4000000000 \"face\" elements of at least 1 bytes", "49 bytes after the header"}},
+        {write("huge.stl", stl), {"binary STL header declares 4000000000 triangles", "200000000084 bytes", "84 bytes"}},
+        {write("wrapped.stl", wrapped), {"declares 85899348 triangles", "4294967484 bytes", "has 188 bytes"}},
+    };
+    for (const Case& c : cases) {
+        const std::string message = inputError([&] { loadMesh(c.path); });
+        EXPECT_NE(message.find(c.path), std::string::npos) << message;
+        for (const std::string& w : c.words) EXPECT_NE(message.find(w), std::string::npos) << w << " in " << message;
+    }
+    const std::string big = write("big.stl", "solid big\n");
+    std::filesystem::resize_file(big, kMaxMeshBytes + 1);
+    const std::string message = inputError([&] { loadMesh(big); });
+    EXPECT_NE(message.find(std::to_string(kMaxMeshBytes + 1) + " bytes, more than the 128 MiB"), std::string::npos)
+        << message;
 }
 
 // Setup: a good file with scale (1, 0, 1), (1, -2, 1), (nan, 1, 1) and a non-finite pose. Expect InputErrors

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -40,6 +41,10 @@ const char* toString(MeshConvention convention);
 /// The convention named @p text ("ros", "ompl_app"), or nothing.
 std::optional<MeshConvention> parseMeshConvention(std::string_view text);
 
+/// The largest mesh file loadMesh() reads (bytes): assimp and the FCL BVH built on the result take
+/// about ten times a file's size in memory, so a larger file is refused unread, by its size.
+inline constexpr std::uintmax_t kMaxMeshBytes = std::uintmax_t{128} << 20;
+
 /// Reads every triangle of a mesh file with assimp (triangulating polygons, joining identical
 /// vertices), walks the node tree applying each node's transform, and returns one vertex/triangle
 /// list. A vertex v of the file (in its node's frame, node transform N) ends up at
@@ -49,8 +54,9 @@ std::optional<MeshConvention> parseMeshConvention(std::string_view text);
 /// <unit meter="..."> is honoured either way, so results are in metres. Formats without
 /// units (STL, OBJ, PLY) are taken to be in metres. Points and lines in a file are skipped.
 /// @throw InputError naming the file and the problem: the file does not exist or is not a regular
-///        file, is empty, cannot be parsed (assimp's message included), contains no triangles, has
-///        a non-finite vertex; or scale is not positive and finite, or pose is not finite.
+///        file, is empty or larger than kMaxMeshBytes, declares in its header more vertices, faces
+///        or triangles than its size can hold (PLY, binary STL), cannot be parsed (assimp's message included), contains
+///        no triangles, has a non-finite vertex; or scale is not positive and finite, or pose is not finite.
 TriangleMesh loadMesh(const std::string& path, const Eigen::Vector3d& scale = Eigen::Vector3d::Ones(),
                       const Eigen::Isometry3d& pose = Eigen::Isometry3d::Identity(),
                       MeshConvention convention = MeshConvention::Ros);
