@@ -8,13 +8,16 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <optional>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include "sensorplan/core/Error.h"
 #include "sensorplan/core/Text.h"
@@ -72,6 +75,118 @@ std::string attribute(const tinyxml2::XMLElement* e, const char* name) {
     return v ? v : "";
 }
 
+// ---- the numbers of a URDF, checked as written (urdfdom reads "1e400" as inf and "nan" as NaN)
+
+/// The largest magnitude of a coordinate, angle or joint limit in a URDF: the scene files' bound.
+constexpr double kMaxUrdfCoordinate = Field::kMaxCoordinate;
+
+/// The @p count numbers of attribute @p key of @p e, or none when the attribute is absent (urdfdom's
+/// default applies). @p what names the element for messages ("joint \"j1\" <origin>").
+std::vector<double> urdfNumbers(const XmlFile& urdf, const tinyxml2::XMLElement* e, const std::string& what,
+                                const char* key, std::size_t count) {
+    const char* text = e->Attribute(key);
+    if (text == nullptr) return {};
+    const Where w = inFile(urdf.path, e->GetLineNum(), what + " " + key);
+    std::vector<double> out;
+    std::istringstream words(text);
+    for (std::string word; words >> word;) {
+        char* end = nullptr;
+        const double v = std::strtod(word.c_str(), &end);
+        if (end != word.c_str() + word.size())
+            w.fail("expected " + std::to_string(count) + (count == 1 ? " number" : " numbers") + ", got " +
+                   inQuotes(quotedPrefix(text, 80)));
+        out.push_back(v);
+    }
+    if (out.size() != count)
+        w.fail("expected " + std::to_string(count) + (count == 1 ? " number" : " numbers") + ", got " +
+               inQuotes(quotedPrefix(text, 80)));
+    return out;
+}
+
+/// The i-th of @p n values, for messages: "" for one value, "[i]" for several.
+std::string component(std::size_t i, std::size_t n) {
+    return n == 1 ? "" : "[" + std::to_string(i) + "]";
+}
+
+/// Attribute @p key of @p e: @p count finite numbers of magnitude at most @p most.
+std::vector<double> boundedNumbers(const XmlFile& urdf, const tinyxml2::XMLElement* e, const std::string& what,
+                                   const char* key, std::size_t count, double most, const std::string& unit) {
+    const std::vector<double> v = urdfNumbers(urdf, e, what, key, count);
+    for (std::size_t i = 0; i < v.size(); ++i)
+        if (!(std::abs(v[i]) <= most))
+            inFile(urdf.path, e->GetLineNum(), what + " " + key + component(i, count))
+                .fail("must be a finite number of magnitude at most " + formatNumber(most) + unit + ", got " +
+                      formatNumber(v[i]));
+    return v;
+}
+
+/// Attribute @p key of @p e: @p count positive numbers of at most @p most.
+void positiveNumbers(const XmlFile& urdf, const tinyxml2::XMLElement* e, const std::string& what, const char* key,
+                     std::size_t count, double most, const std::string& unit) {
+    const std::vector<double> v = urdfNumbers(urdf, e, what, key, count);
+    for (std::size_t i = 0; i < v.size(); ++i)
+        if (!(v[i] > 0.0 && v[i] <= most))
+            inFile(urdf.path, e->GetLineNum(), what + " " + key + component(i, count))
+                .fail("must be a positive number of at most " + formatNumber(most) + unit + ", got " +
+                      formatNumber(v[i]));
+}
+
+/// An <origin xyz rpy> child of @p parent, if any.
+void checkOrigin(const XmlFile& urdf, const tinyxml2::XMLElement* parent, const std::string& owner) {
+    const tinyxml2::XMLElement* origin = parent->FirstChildElement("origin");
+    if (origin == nullptr) return;
+    boundedNumbers(urdf, origin, owner + " <origin>", "xyz", 3, kMaxUrdfCoordinate, " m");
+    boundedNumbers(urdf, origin, owner + " <origin>", "rpy", 3, kMaxUrdfCoordinate, " rad");
+}
+
+/// The numbers of a <joint> that sensorplan uses (origin, axis, limits), each finite and in range.
+void checkJointNumbers(const XmlFile& urdf, const tinyxml2::XMLElement* joint, const std::string& name) {
+    const std::string owner = "joint " + inQuotes(name);
+    checkOrigin(urdf, joint, owner);
+    if (const tinyxml2::XMLElement* axis = joint->FirstChildElement("axis")) {
+        const std::vector<double> v = boundedNumbers(urdf, axis, owner + " <axis>", "xyz", 3, kMaxUrdfCoordinate, "");
+        if (!v.empty() && !(Eigen::Vector3d(v[0], v[1], v[2]).norm() > 1e-9))
+            inFile(urdf.path, axis->GetLineNum(), owner + " <axis> xyz")
+                .fail("the axis has zero length, got " + inQuotes(quotedPrefix(axis->Attribute("xyz"), 80)));
+    }
+    if (const tinyxml2::XMLElement* limit = joint->FirstChildElement("limit")) {
+        for (const char* key : {"lower", "upper"})
+            boundedNumbers(urdf, limit, owner + " <limit>", key, 1, kMaxUrdfCoordinate, " (rad or m)");
+        for (const char* key : {"velocity", "effort"}) {
+            const std::vector<double> v = urdfNumbers(urdf, limit, owner + " <limit>", key, 1);
+            if (!v.empty() && !(v[0] >= 0.0 && v[0] <= std::numeric_limits<double>::max()))
+                inFile(urdf.path, limit->GetLineNum(), owner + " <limit> " + key)
+                    .fail("must be a finite number >= 0, got " + formatNumber(v[0]));
+        }
+    }
+}
+
+/// The numbers of a link's <collision> elements (origin, shape sizes, mesh scale), each finite and
+/// in the scene files' ranges (<visual> and <inertial> are not read).
+void checkCollisionNumbers(const XmlFile& urdf, const tinyxml2::XMLElement* link, const std::string& name) {
+    int n = 0, k = 0;
+    for (const tinyxml2::XMLElement* c = link->FirstChildElement("collision"); c;
+         c = c->NextSiblingElement("collision"))
+        ++n;
+    for (const tinyxml2::XMLElement* c = link->FirstChildElement("collision"); c;
+         c = c->NextSiblingElement("collision")) {
+        ++k;
+        const std::string owner = "link " + inQuotes(name) + " <collision>" + (n > 1 ? " " + std::to_string(k) : "");
+        checkOrigin(urdf, c, owner);
+        const tinyxml2::XMLElement* geometry = c->FirstChildElement("geometry");
+        if (geometry == nullptr) continue;
+        if (const tinyxml2::XMLElement* box = geometry->FirstChildElement("box"))
+            positiveNumbers(urdf, box, owner + " <box>", "size", 3, Scene::kMaxSize, " m");
+        if (const tinyxml2::XMLElement* sphere = geometry->FirstChildElement("sphere"))
+            positiveNumbers(urdf, sphere, owner + " <sphere>", "radius", 1, Scene::kMaxSize, " m");
+        if (const tinyxml2::XMLElement* cylinder = geometry->FirstChildElement("cylinder"))
+            for (const char* key : {"radius", "length"})
+                positiveNumbers(urdf, cylinder, owner + " <cylinder>", key, 1, Scene::kMaxSize, " m");
+        if (const tinyxml2::XMLElement* mesh = geometry->FirstChildElement("mesh"))
+            positiveNumbers(urdf, mesh, owner + " <mesh>", "scale", 3, Scene::kMaxScale, "");
+    }
+}
+
 /// Where each <link> and <joint> of a URDF sits, and the joints' <limit> elements.
 struct UrdfLines {
     std::map<std::string, int> link, joint;
@@ -84,6 +199,7 @@ UrdfLines scanUrdf(const XmlFile& urdf) {
     for (const tinyxml2::XMLElement* e = urdf.root->FirstChildElement("link"); e; e = e->NextSiblingElement("link")) {
         const std::string name = attribute(e, "name");
         lines.link[name] = e->GetLineNum();
+        checkCollisionNumbers(urdf, e, name);
         for (const tinyxml2::XMLElement* c = e->FirstChildElement("collision"); c;
              c = c->NextSiblingElement("collision"))
             lines.collision[name].push_back(c->GetLineNum());
@@ -91,6 +207,7 @@ UrdfLines scanUrdf(const XmlFile& urdf) {
     for (const tinyxml2::XMLElement* e = urdf.root->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
         const std::string name = attribute(e, "name"), type = attribute(e, "type");
         lines.joint[name] = e->GetLineNum();
+        checkJointNumbers(urdf, e, name);
         const tinyxml2::XMLElement* limit = e->FirstChildElement("limit");
         lines.limit[name] = limit;
         // urdfdom refuses these without saying which file; say it here, with the line.
