@@ -10,6 +10,10 @@
 #include <thread>
 #include <unordered_set>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/goals/GoalLazySamples.h>
@@ -85,6 +89,16 @@ long long parseInteger(const std::string& text, long long lo, long long hi) {
         throw std::invalid_argument("'" + text + "' is not a whole number in " + std::to_string(lo) + ".." +
                                     std::to_string(hi));
     return v;
+}
+
+/// Bytes of the heap in use, or nothing where it cannot be measured.
+std::optional<std::uint64_t> heapInUse() {
+#if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 33))
+    const struct mallinfo2 m = ::mallinfo2();
+    return static_cast<std::uint64_t>(m.uordblks) + static_cast<std::uint64_t>(m.hblkhd);
+#else
+    return std::nullopt;
+#endif
 }
 
 bool parseBool(const std::string& text) {
@@ -163,6 +177,13 @@ void SensorBasedPlanner::declareParams() {
         },
         [this] { return std::to_string(steps_); }, std::to_string(kStepsFromSpace) + ":1:" + std::to_string(kMaxSteps));
     declare(
+        "memory_budget",
+        [this](const std::string& v) {
+            setMemoryBudget(static_cast<int>(parseInteger(v, kMinMemoryBudgetMiB, kMaxMemoryBudgetMiB)));
+        },
+        [this] { return std::to_string(memoryBudgetMiB_); },
+        std::to_string(kMinMemoryBudgetMiB) + ":1:" + std::to_string(kMaxMemoryBudgetMiB));
+    declare(
         "anchor_lattice", [this](const std::string& v) { setAnchorLattice(parseBool(v)); },
         [this] { return std::string(anchor_ ? "1" : "0"); }, "0,1");
     declare(
@@ -201,6 +222,13 @@ void SensorBasedPlanner::setStepsPerJoint(int steps) {
                               std::to_string(kMaxSteps) + ", got " + std::to_string(steps));
     if (steps != steps_) setup_ = false;
     steps_ = steps;
+}
+
+void SensorBasedPlanner::setMemoryBudget(int mebibytes) {
+    if (mebibytes < kMinMemoryBudgetMiB || mebibytes > kMaxMemoryBudgetMiB)
+        throw ompl::Exception(getName() + ": memory_budget must be in " + std::to_string(kMinMemoryBudgetMiB) + ".." +
+                              std::to_string(kMaxMemoryBudgetMiB) + " MiB, got " + std::to_string(mebibytes));
+    memoryBudgetMiB_ = mebibytes;
 }
 
 void SensorBasedPlanner::setAnchorLattice(bool anchor) {
@@ -354,6 +382,7 @@ std::shared_ptr<const JointLattice> SensorBasedPlanner::buildLattice() const {
 
 void SensorBasedPlanner::setup() {
     ob::Planner::setup();
+    latticeError_.clear();
     forgetQuery();
     knowledge_.reset();
     freeStates();
@@ -374,6 +403,23 @@ void SensorBasedPlanner::setup() {
                                       std::to_string(mapping_->dof()) + " joints");
         }
     } else {
+        // Ids must fit the lattice's numbering: steps_per_joint on every joint multiplies up. Not
+        // thrown here (SimpleSetup::solve() calls setup()): solve() returns ABORT with the reason.
+        const std::vector<int> steps = latticeSteps();
+        long double ids = 1;
+        for (int st : steps) ids *= st;
+        if (ids >= static_cast<long double>(JointLattice::kIdLimit)) {
+            latticeError_ = "steps_per_joint = " + std::to_string(steps_) + " on " + std::to_string(steps.size()) +
+                            " joints gives " + formatNumber(static_cast<double>(ids), 3) +
+                            " lattice vertices, more than the 2^62 a lattice can number (their knowledge alone, " +
+                            std::to_string(sizeof(std::uint32_t) * 3) + " bytes a vertex, would take " +
+                            formatNumber(static_cast<double>(ids) * 12 / (1u << 30), 3) +
+                            " GiB); use fewer steps_per_joint";
+            OMPL_ERROR("%s: %s", getName().c_str(), latticeError_.c_str());
+            graph_.reset();
+            access_ = GraphAccess{};
+            return;
+        }
         std::shared_ptr<const JointLattice> lattice;
         try {
             lattice = buildLattice();
@@ -408,6 +454,7 @@ void SensorBasedPlanner::forgetQuery() {
     progress_.marks = 0;
     motionChecks_ = 0;
     coveredCells_ = 0;
+    overBudget_ = false;
     cover_ = false;
     startVertex_ = kNoVertex;
     goalVertex_ = kNoVertex;
@@ -488,6 +535,10 @@ struct SensorBasedPlanner::GoalPose {
 ob::PlannerStatus SensorBasedPlanner::solve(const ob::PlannerTerminationCondition& ptc) {
     checkValidity();
     forgetQuery();
+    if (!latticeError_.empty()) {
+        OMPL_ERROR("%s: %s", getName().c_str(), latticeError_.c_str());
+        return ob::PlannerStatus::ABORT;
+    }
     if (pdef_->getSpaceInformation() != si_) {
         OMPL_ERROR("%s: the problem definition was made for another SpaceInformation than the planner's",
                    getName().c_str());
@@ -587,7 +638,12 @@ std::optional<ob::PlannerStatus> SensorBasedPlanner::poseGoals(const ob::Planner
         while (lazy && lazy->getStateCount() == 0 && lazy->isSampling() && !ptc())
             std::this_thread::sleep_for(std::chrono::milliseconds(1));
         complete = lazy == nullptr;
-        for (std::size_t i = 0; i < states->getStateCount(); ++i) add(states->getState(i));
+        // Each goal state costs up to connect_candidates motion checks: the termination condition
+        // is polled between them.
+        for (std::size_t i = 0; i < states->getStateCount(); ++i) {
+            if (ptc()) return ob::PlannerStatus::TIMEOUT;
+            add(states->getState(i));
+        }
     } else if (auto* one = dynamic_cast<const ob::GoalState*>(goal)) {
         complete = true;
         add(one->getState());
@@ -636,9 +692,27 @@ void SensorBasedPlanner::runAgent(const ob::PlannerTerminationCondition& ptc, Pr
     options.marking = marking_;
     options.logAttempts = true;  // pictures and the failed-attempt tags of getPlannerData()
     options.progress = &progress_;
-    options.shouldStop = [&ptc] { return ptc(); };
+    // The memory budget: the heap's growth since the search began, looked at every 64th poll
+    // (mallinfo2 walks the allocator's bins: microseconds).
+    const std::optional<std::uint64_t> heapAtStart = heapInUse();
+    const std::uint64_t budget = static_cast<std::uint64_t>(memoryBudgetMiB_) << 20;
+    std::uint64_t polls = 0, grown = 0;
+    options.shouldStop = [&] {
+        if (ptc()) return true;
+        if (!heapAtStart || overBudget_ || (++polls & 63u) != 0) return overBudget_;
+        const std::uint64_t now = heapInUse().value_or(*heapAtStart);
+        grown = now > *heapAtStart ? now - *heapAtStart : 0;
+        overBudget_ = grown > budget;
+        return overBudget_;
+    };
     options.knowledge = knowledge_.get();
     result_ = runSearch(algorithm_, *graph_, sensor, std::move(problem), options);
+    if (overBudget_)
+        OMPL_ERROR(
+            "%s: the search outgrew memory_budget = %d MiB (the heap grew by %llu MiB over %llu moves on a graph of "
+            "%llu ids); use fewer steps_per_joint or a larger memory_budget",
+            getName().c_str(), memoryBudgetMiB_, static_cast<unsigned long long>(grown >> 20),
+            static_cast<unsigned long long>(result_.moves), static_cast<unsigned long long>(graph_->idBound()));
     for (const Attempt& a : result_.attempts)
         if (!a.ok) ++failedFrom_[a.from];
     OMPL_INFORM("%s: %llu moves, %llu failed moves, %llu marks, %llu motion checks", getName().c_str(),
@@ -677,6 +751,7 @@ ob::PlannerStatus SensorBasedPlanner::finishQuery(const GoalPose& pose) {
         pdef_->addSolutionPath(path, false, 0.0, getName());
         return ob::PlannerStatus::EXACT_SOLUTION;
     }
+    if (overBudget_) return ob::PlannerStatus::ABORT;
     if (provedUnreachable()) {
         OMPL_INFORM(
             "%s: no path on this graph: every path to the goal through its %s is blocked (proved by the search; "

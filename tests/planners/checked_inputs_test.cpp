@@ -177,3 +177,67 @@ TEST_F(CheckedInputs, ACoverGoalOfMoreCellsThanTheLimitIsRefusedUpFront) {
 
 }  // namespace
 }  // namespace sensorplan
+
+namespace sensorplan {
+namespace {
+
+/// An empty cube [0, 1]^@p dof, start at the origin, goal at the far corner.
+std::shared_ptr<og::SimpleSetup> cube(unsigned dof) {
+    auto space = std::make_shared<ob::RealVectorStateSpace>(dof);
+    space->setBounds(0.0, 1.0);
+    auto ss = std::make_shared<og::SimpleSetup>(space);
+    ss->setStateValidityChecker([](const ob::State*) { return true; });
+    ob::ScopedState<> start(space), goal(space);
+    for (unsigned i = 0; i < dof; ++i) {
+        start[i] = 0.0;
+        goal[i] = 1.0;
+    }
+    ss->setStartAndGoalStates(start, goal);
+    return ss;
+}
+
+// Setup: steps_per_joint 4096 on 6 joints (4.7e21 ids, more than a lattice can number). Expect
+// solve() to return ABORT (nothing thrown out of SimpleSetup::solve, which calls setup()), the
+// planner's state cleared, and a solve with fewer steps afterwards to work.
+GTEST_TEST(CallerSizes, StepsWhoseIdsOverflowAreAbortNotAThrow) {
+    auto ss = cube(6);
+    auto p = std::make_shared<OSP>(ss->getSpaceInformation());
+    p->setStepsPerJoint(SensorBasedPlanner::kMaxSteps);
+    ss->setPlanner(p);
+    ob::PlannerStatus status = ob::PlannerStatus::UNKNOWN;
+    EXPECT_NO_THROW(status = ss->solve(1.0));
+    EXPECT_EQ(status, ob::PlannerStatus::ABORT);
+    EXPECT_EQ(p->graph(), nullptr);
+    p->setStepsPerJoint(3);
+    ss->clear();
+    EXPECT_EQ(ss->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+}
+
+// Setup: steps_per_joint 4096 on 3 joints (6.9e10 ids: they fit, but the incremental marking's
+// wavefront around the goal marks vertices by the million) with memory_budget 2 MiB and a 30 s time
+// budget. Expect ABORT (the budget stops the search, not the clock: TIMEOUT otherwise),
+// exceededMemoryBudget() true; the
+// parameter's range is checked; a budget large enough for a small lattice does not stop it.
+GTEST_TEST(CallerSizes, TheMemoryBudgetStopsASearchThatOutgrowsIt) {
+    auto ss = cube(3);
+    auto p = std::make_shared<OSP>(ss->getSpaceInformation());
+    EXPECT_EQ(p->getMemoryBudget(), SensorBasedPlanner::kDefaultMemoryBudgetMiB);
+    EXPECT_FALSE(p->params().setParam("memory_budget", "0"));
+    EXPECT_FALSE(p->params().setParam("memory_budget", "9999999"));
+    EXPECT_TRUE(p->params().setParam("memory_budget", "2"));
+    EXPECT_EQ(p->getMemoryBudget(), 2);
+    EXPECT_THROW(p->setMemoryBudget(0), ompl::Exception);
+    p->setStepsPerJoint(SensorBasedPlanner::kMaxSteps);
+    p->setMarking("incremental");  // the thesis's wavefront: marks the ball around the goal
+    ss->setPlanner(p);
+    const ob::PlannerStatus status = ss->solve(30.0);
+    EXPECT_EQ(status, ob::PlannerStatus::ABORT);
+    EXPECT_TRUE(p->exceededMemoryBudget());
+    p->setStepsPerJoint(9);
+    ss->clear();
+    EXPECT_EQ(ss->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_FALSE(p->exceededMemoryBudget());
+}
+
+}  // namespace
+}  // namespace sensorplan

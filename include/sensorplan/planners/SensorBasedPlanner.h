@@ -50,7 +50,9 @@ class SheetGraph;
 /// dead ends included; the thesis's quantity). Both are available after a solve: solutionKind
 /// aside, executedPath() always holds the executed one. Cover-goal solutions are the covering
 /// (executed) trajectory. TIMEOUT when the termination condition fired; INVALID_START /
-/// INVALID_GOAL when the start / every goal state is invalid or connects to no vertex.
+/// INVALID_GOAL when the start / every goal state is invalid or connects to no vertex. ABORT with an
+/// OMPL_ERROR naming the parameter when steps_per_joint gives a lattice too large to number (2^62
+/// ids), or when the search outgrew `memory_budget`.
 ///
 /// **Unreachable.** When the search proves that no goal can be reached *on this graph at its
 /// resolution* (no path on this lattice: a finer lattice or a sampling planner may still find
@@ -79,6 +81,12 @@ class SensorBasedPlanner : public ompl::base::Planner {
     static constexpr double kEdgeSegments = 2.0;
     /// With steps from the space, no joint gets fewer values than this.
     static constexpr int kMinStepsFromSpace = 8;
+    /// `memory_budget` (MiB) by default, and its limits: how far the process's heap may grow during
+    /// one solve() (the marks, knowledge and states of the vertices the search touches) before the
+    /// search is stopped with ABORT. A lattice is implicit, so its size alone does not decide what a
+    /// query touches; the budget does.
+    static constexpr int kDefaultMemoryBudgetMiB = 2048;
+    static constexpr int kMinMemoryBudgetMiB = 1, kMaxMemoryBudgetMiB = 1 << 20;
 
     /// Which path solve() reports.
     enum class SolutionKind {
@@ -118,6 +126,18 @@ class SensorBasedPlanner : public ompl::base::Planner {
     /// kMaxSteps values, and fewer on every joint if the lattice's ids would not fit.
     /// @throws ompl::Exception before setup()
     std::vector<int> latticeSteps() const;
+    /// The memory budget of one solve(), kMinMemoryBudgetMiB..kMaxMemoryBudgetMiB MiB (see
+    /// kDefaultMemoryBudgetMiB). Measured as the growth of the heap in use (glibc's mallinfo2) since
+    /// the solve started; where that cannot be measured there is no budget.
+    /// @throws ompl::Exception naming the value when out of range (setParam returns false instead)
+    void setMemoryBudget(int mebibytes);
+    int getMemoryBudget() const {
+        return memoryBudgetMiB_;
+    }
+    /// True when the last solve() was stopped (ABORT) because the search outgrew the memory budget.
+    bool exceededMemoryBudget() const {
+        return overBudget_;
+    }
     /// Shift the lattice so the first start state is a vertex (default true).
     void setAnchorLattice(bool anchor);
     bool getAnchorLattice() const {
@@ -228,6 +248,9 @@ class SensorBasedPlanner : public ompl::base::Planner {
     unsigned seed_ = 1;
     int goalSamples_ = 16;
     int connectCandidates_ = 64;
+    int memoryBudgetMiB_ = kDefaultMemoryBudgetMiB;
+    bool overBudget_ = false;
+    std::string latticeError_;  // why setup() could not build the lattice (solve() returns ABORT)
     SolutionKind solution_ = SolutionKind::KnownShortest;
 
     std::optional<GraphAccess> userGraph_;
