@@ -7,12 +7,15 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <mutex>
 
 #include "sensorplan/core/Error.h"
 #include "sensorplan/eval/Experiments.h"
 #include "sensorplan/eval/Report.h"
+
+#include "Output.h"
 
 namespace sensorplan::cli {
 
@@ -88,6 +91,15 @@ class ReproduceCommand : public Command {
         if (isatty(STDERR_FILENO))
             config.progress = [&bar](const std::string& f, std::size_t d, std::size_t t) { bar.update(f, d, t); };
 
+        // Outputs that cannot be written are refused before the run, not after it.
+        if (csvOption_->count() > 0) checkOutputPath("--csv", csv_);
+        if (!plots_.empty()) {
+            std::error_code ec;
+            std::filesystem::create_directories(plots_, ec);
+            if (ec || !std::filesystem::is_directory(plots_, ec))
+                throw InputError("--plots \"" + plots_ + "\": cannot create the directory" +
+                                 (ec ? " (" + ec.message() + ")" : std::string(" (a file of that name exists)")));
+        }
         // runFigures names an unknown --figure (InputError) before running anything.
         const std::vector<eval::FigureResult> results = eval::runFigures(figures_, config);
         const std::vector<eval::ResultRow> rows = eval::allRows(results);
@@ -100,7 +112,7 @@ class ReproduceCommand : public Command {
         } else if (markdown_) {
             eval::printMarkdown(std::cout, results);
         } else if (csvOption_->count() > 0) {
-            eval::saveCsv(csv_, rows);
+            writeOutputFile("--csv", csv_, [&rows](std::ostream& out) { eval::writeCsv(out, rows); });
         } else {
             eval::printTable(std::cout, results);
         }

@@ -5,6 +5,7 @@
 // as a scene, a scene of two YAML documents, a 100 kB option value echoed whole.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -68,6 +69,54 @@ GTEST_TEST(WriteErrors, ADemoJsonThatCannotBeWrittenIsAnError) {
     EXPECT_EQ(r.exitCode, 2) << r.err;
     EXPECT_NE(r.err.find("demo.json"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("is a folder"), std::string::npos) << r.err;
+}
+
+// Setup: reproduce --plots into a new folder; into a path that is a file; into a folder where the
+// plot's name is taken by a folder; and --csv naming a folder. Expect the plots written whole (the
+// PNG and SVG, no PATH.tmp left beside them), and exit 2 for each bad path naming the option, the
+// path and the reason: the file and the folder refused before the experiment runs (no output),
+// the taken name when the plot is written, with nothing half-written left.
+GTEST_TEST(WriteErrors, PlotsAndCsvAreWrittenWholeOrRefusedNamingThePath) {
+    const fs::path root = cliScratch() / "plots";
+    fs::remove_all(root);
+    fs::create_directories(root);
+    const std::vector<std::string> figure = {"reproduce", "--figure", "7-10", "--trials", "2"};
+    auto with = [&](std::vector<std::string> extra) {
+        std::vector<std::string> a = figure;
+        a.insert(a.end(), extra.begin(), extra.end());
+        return runCli(a);
+    };
+    const fs::path good = root / "good";
+    const auto ok = with({"--plots", good.string()});
+    ASSERT_EQ(ok.exitCode, 0) << ok.err;
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(good)) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    EXPECT_EQ(names, (std::vector<std::string>{"fig7-10.png", "fig7-10.svg"}));
+
+    const fs::path file = root / "a-file";
+    std::ofstream(file) << "x";
+    const auto onFile = with({"--plots", file.string()});
+    EXPECT_EQ(onFile.exitCode, 2) << onFile.err;
+    EXPECT_NE(onFile.err.find("--plots \"" + file.string() + "\": cannot create the directory"), std::string::npos)
+        << onFile.err;
+    EXPECT_TRUE(onFile.out.empty()) << onFile.out;
+
+    const fs::path taken = root / "taken";
+    fs::create_directories(taken / "fig7-10.png");
+    const auto onTaken = with({"--plots", taken.string()});
+    EXPECT_EQ(onTaken.exitCode, 2) << onTaken.err;
+    EXPECT_NE(onTaken.err.find("--plots \"" + taken.string() + "\": picture \"" + (taken / "fig7-10.png").string() +
+                               "\": cannot write the file"),
+              std::string::npos)
+        << onTaken.err;
+    for (const auto& e : fs::directory_iterator(taken))
+        EXPECT_NE(e.path().extension(), ".tmp") << "half-written: " << e.path();
+
+    const auto csv = with({"--csv", root.string()});
+    EXPECT_EQ(csv.exitCode, 2) << csv.err;
+    EXPECT_NE(csv.err.find("--csv \"" + root.string() + "\": is a folder"), std::string::npos) << csv.err;
+    EXPECT_TRUE(csv.out.empty()) << csv.out;
 }
 
 // Setup: plan with stdout on /dev/full, and with stdout closed. Expect exit 2 and a message on
