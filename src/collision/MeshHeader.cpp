@@ -89,8 +89,8 @@ void checkPly(const std::string& path, const std::string& head, std::uintmax_t b
         if (needed > static_cast<long double>(body))
             throw InputError(prefix(path) + "the PLY header declares " + std::to_string(e.count) + " \"" +
                              quotedPrefix(e.name, 40) + "\" elements of at least " + std::to_string(least) +
-                             " bytes each, more than the file holds (" + std::to_string(body) +
-                             " bytes after the header, " + std::to_string(bytes) + " in all)");
+                             (least == 1 ? " byte" : " bytes") + " each, more than the file holds (" +
+                             std::to_string(body) + " bytes after the header, " + std::to_string(bytes) + " in all)");
     }
 }
 

@@ -198,7 +198,7 @@ GTEST_TEST(MeshLoading, HeaderCountsBeyondTheFileAreRefusedBeforeReading) {
         {write("huge-binary.ply",
                replaced(replaced(header, "ascii", "binary_little_endian"), "face 1", "face 4000000000") +
                    std::string(3 * 12 + 13, '\0')),
-         {"4000000000 \"face\" elements of at least 1 bytes", "49 bytes after the header"}},
+         {"4000000000 \"face\" elements of at least 1 byte", "49 bytes after the header"}},
         {write("huge.stl", stl), {"binary STL header declares 4000000000 triangles", "200000000084 bytes", "84 bytes"}},
         {write("wrapped.stl", wrapped), {"declares 85899348 triangles", "4294967484 bytes", "has 188 bytes"}},
     };
@@ -210,7 +210,7 @@ GTEST_TEST(MeshLoading, HeaderCountsBeyondTheFileAreRefusedBeforeReading) {
     const std::string big = write("big.stl", "solid big\n");
     std::filesystem::resize_file(big, kMaxMeshBytes + 1);
     const std::string message = inputError([&] { loadMesh(big); });
-    EXPECT_NE(message.find(std::to_string(kMaxMeshBytes + 1) + " bytes, more than the 128 MiB"), std::string::npos)
+    EXPECT_NE(message.find(std::to_string(kMaxMeshBytes + 1) + " bytes, more than the 64 MiB"), std::string::npos)
         << message;
 }
 

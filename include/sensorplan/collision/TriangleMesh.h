@@ -41,9 +41,10 @@ const char* toString(MeshConvention convention);
 /// The convention named @p text ("ros", "ompl_app"), or nothing.
 std::optional<MeshConvention> parseMeshConvention(std::string_view text);
 
-/// The largest mesh file loadMesh() reads (bytes): assimp and the FCL BVH built on the result take
-/// about ten times a file's size in memory, so a larger file is refused unread, by its size.
-inline constexpr std::uintmax_t kMaxMeshBytes = std::uintmax_t{128} << 20;
+/// The largest mesh file loadMesh() reads (bytes), refused unread by its size: assimp, the triangle
+/// list and the FCL BVH built on it take about 40 times the size of a binary STL in memory (a 20 MB
+/// file of 400,000 triangles: 830 MB at its peak), so 64 MiB stays under 3 GB.
+inline constexpr std::uintmax_t kMaxMeshBytes = std::uintmax_t{64} << 20;
 
 /// Reads every triangle of a mesh file with assimp (triangulating polygons, joining identical
 /// vertices), walks the node tree applying each node's transform, and returns one vertex/triangle
