@@ -83,6 +83,18 @@ const std::string kTwoJointUrdf =
     " <link name=\"tool\"/>\n"
     "</robot>\n";
 
+/// The 2-link scene with one more obstacle, the mesh file @p mesh.
+std::string meshScene(const std::string& name, const std::string& mesh) {
+    return scene(name, "obstacles:\n", "obstacles:\n  - {type: mesh, name: m, file: " + mesh + ", xyz: [0, 9, 0]}\n");
+}
+
+/// A file of @p bytes zero bytes that takes no room on disk (a sparse file).
+std::string sparseFile(const std::string& name, std::uintmax_t bytes) {
+    const std::string p = file(name, "");
+    fs::resize_file(p, bytes);
+    return p;
+}
+
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
     const std::size_t at = text.find(from);
     EXPECT_NE(at, std::string::npos) << "no \"" << from << "\"";
@@ -232,6 +244,76 @@ std::vector<Row> rows() {
                                      "task_grid: {center: [0, 0], cells: [8, 8], cell_size: 0.5}\n"
                                      "graph: {type: lattice, steps: 9}\nstart: [0, 0]\n")),
          {"hand"}},
+        // ---- harden: URDF numbers (issue 14 item 1), mesh headers and sizes (issue 13 item 3)
+        {"urdf origin huge",
+         plan(urdfScene("u-orig", replaced(kTwoJointUrdf, "<origin xyz=\"1 0 0\"/>", "<origin xyz=\"1e300 0 0\"/>"))),
+         {"u-orig.urdf:5: joint \"j2\" <origin> xyz[0]: must be a finite number of magnitude at most 1000000 m, got "
+          "1e+300"}},
+        {"urdf origin rpy NaN",
+         plan(urdfScene("u-rpy",
+                        replaced(kTwoJointUrdf, "<origin xyz=\"1 0 0\"/>", "<origin xyz=\"1 0 0\" rpy=\"0 nan 0\"/>"))),
+         {"u-rpy.urdf:5: joint \"j2\" <origin> rpy[1]: must be a finite number of magnitude at most 1000000 rad, got "
+          "nan"}},
+        {"urdf origin not a number",
+         plan(urdfScene("u-nan", replaced(kTwoJointUrdf, "<origin xyz=\"1 0 0\"/>", "<origin xyz=\"1 0 zero\"/>"))),
+         {"u-nan.urdf:5: joint \"j2\" <origin> xyz: expected 3 numbers, got \"1 0 zero\""}},
+        {"urdf axis zero",
+         plan(urdfScene("u-axis0", replaced(kTwoJointUrdf, "<axis xyz=\"0 0 1\"/>", "<axis xyz=\"0 0 0\"/>"))),
+         {"u-axis0.urdf:3: joint \"j1\" <axis> xyz: the axis has zero length, got \"0 0 0\""}},
+        {"urdf axis overflowing",
+         plan(urdfScene("u-axisbig", replaced(kTwoJointUrdf, "<axis xyz=\"0 0 1\"/>", "<axis xyz=\"1e200 0 0\"/>"))),
+         {"u-axisbig.urdf:3: joint \"j1\" <axis> xyz[0]: must be a finite number of magnitude at most 1000000, got "
+          "1e+200"}},
+        {"urdf limit infinite",
+         plan(urdfScene("u-liminf", replaced(kTwoJointUrdf, "lower=\"-3\"", "lower=\"-1e400\""))),
+         {"u-liminf.urdf:3: joint \"j1\" <limit> lower: must be a finite number of magnitude at most 1000000 (rad or "
+          "m), got -inf"}},
+        {"urdf velocity NaN",
+         plan(urdfScene("u-vel", replaced(kTwoJointUrdf, "velocity=\"1\"", "velocity=\"nan\""))),
+         {"u-vel.urdf:3: joint \"j1\" <limit> velocity: must be a finite number >= 0, got nan"}},
+        {"urdf box huge",
+         plan(
+             urdfScene("u-box", replaced(kTwoJointUrdf, "<box size=\"1 0.1 0.1\"/>", "<box size=\"1e308 0.1 0.1\"/>"))),
+         {"u-box.urdf:4: link \"l1\" <collision> <box> size[0]: must be a positive number of at most 10000 m, got "
+          "1e+308"}},
+        {"urdf box zero",
+         plan(urdfScene("u-box0", replaced(kTwoJointUrdf, "<box size=\"1 0.1 0.1\"/>", "<box size=\"1 0 0.1\"/>"))),
+         {"u-box0.urdf:4: link \"l1\" <collision> <box> size[1]: must be a positive number of at most 10000 m, got 0"}},
+        {"urdf cylinder radius NaN",
+         plan(urdfScene(
+             "u-cyl", replaced(kTwoJointUrdf, "<box size=\"1 0.1 0.1\"/>", "<cylinder radius=\"nan\" length=\"1\"/>"))),
+         {"u-cyl.urdf:4: link \"l1\" <collision> <cylinder> radius: must be a positive number of at most 10000 m, "
+          "got nan"}},
+        {"urdf mesh scale huge",
+         plan(urdfScene("u-scale", replaced(kTwoJointUrdf, "<box size=\"1 0.1 0.1\"/>",
+                                            "<mesh filename=\"m.stl\" scale=\"1 1e308 1\"/>"))),
+         {"u-scale.urdf:4: link \"l1\" <collision> <mesh> scale[1]: must be a positive number of at most 1000000, got "
+          "1e+308"}},
+        {"mesh PLY vertex count huge",
+         plan(meshScene("m-ply", file("m-ply.ply",
+                                      "ply\nformat ascii 1.0\nelement vertex 1000000000\n"
+                                      "property float x\nproperty float y\nproperty float z\n"
+                                      "element face 1\nproperty list uchar int vertex_indices\n"
+                                      "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"))),
+         {"m-ply.ply\": the PLY header declares 1000000000 \"vertex\" elements of at least 6 bytes each, more than "
+          "the file holds (26 bytes after the header, 189 in all)"}},
+        {"mesh binary PLY face count huge",
+         plan(meshScene("m-bply", file("m-bply.ply",
+                                       "ply\nformat binary_little_endian 1.0\nelement vertex 3\n"
+                                       "property float x\nproperty float y\nproperty float z\n"
+                                       "element face 4000000000\n"
+                                       "property list uchar int vertex_indices\nend_header\n" +
+                                           std::string(49, '\0')))),
+         {"m-bply.ply\": the PLY header declares 4000000000 \"face\" elements of at least 1 byte each, more than "
+          "the file holds (49 bytes after the header"}},
+        {"mesh STL triangle count huge",
+         plan(meshScene("m-stl", file("m-stl.stl", std::string(80, 'x') + std::string("\xff\xff\xff\x7f", 4)))),
+         {"m-stl.stl\": the binary STL header declares 2147483647 triangles (84 + 50 bytes each = 107374182434 "
+          "bytes), but the file has 84 bytes"}},
+        {"mesh file too large",
+         plan(meshScene("m-big", sparseFile("m-big.stl", (std::uintmax_t{64} << 20) + 1))),
+         {"m-big.stl\": file is 67108865 bytes, more than the 64 MiB a mesh file may have"}},
+        // ---- end of harden block
         // ---- time budgets and other options
         {"time zero", {"plan", "--scene", "2link-boxes", "--planner", "RRTConnect", "--time", "0"}, {"--time"}},
         {"time negative", {"plan", "--scene", "2link-boxes", "--planner", "RRTConnect", "--time", "-1"}, {"--time"}},
