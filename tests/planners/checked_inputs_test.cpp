@@ -4,12 +4,14 @@
 // a specific PlannerStatus or an ompl::Exception naming the sizes; nothing throws out of solve().
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <memory>
 #include <string>
 
 #include <ompl/base/ScopedState.h>
+#include <ompl/base/goals/GoalStates.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/util/Console.h>
@@ -237,6 +239,37 @@ GTEST_TEST(CallerSizes, TheMemoryBudgetStopsASearchThatOutgrowsIt) {
     ss->clear();
     EXPECT_EQ(ss->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_FALSE(p->exceededMemoryBudget());
+}
+
+// Setup: 2000 goal states (each costs up to connect_candidates motion checks to connect) and a
+// termination condition that has already fired; then the same goals with time to spare. Expect
+// TIMEOUT before the goals are connected (the condition is polled between goal states: far fewer
+// validity checks than goal states), and a solution afterwards.
+GTEST_TEST(CallerSizes, GoalStatesAreConnectedUnderTheTerminationCondition) {
+    auto ss = cube(2);
+    auto checks = std::make_shared<std::atomic<long>>(0);
+    ss->setStateValidityChecker([checks](const ob::State*) {
+        ++*checks;
+        return true;
+    });
+    auto si = ss->getSpaceInformation();
+    auto goals = std::make_shared<ob::GoalStates>(si);
+    ob::ScopedState<> g(si->getStateSpace());
+    for (int i = 0; i < 2000; ++i) {
+        g[0] = 0.5 + 0.5 * (i % 50) / 50.0;
+        g[1] = 0.5 + 0.5 * (i / 50) / 40.0;
+        goals->addState(g);
+    }
+    ss->setGoal(goals);
+    auto p = std::make_shared<OSP>(si);
+    p->setStepsPerJoint(33);
+    ss->setPlanner(p);
+    ss->setup();
+    *checks = 0;
+    EXPECT_EQ(p->solve(ob::PlannerTerminationCondition([] { return true; })), ob::PlannerStatus::TIMEOUT);
+    // The start's connection checks a few states; each goal state would have cost at least one more.
+    EXPECT_LT(checks->load(), 500);
+    EXPECT_EQ(ss->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
 }
 
 }  // namespace
