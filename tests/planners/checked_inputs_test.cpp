@@ -4,12 +4,14 @@
 // a specific PlannerStatus or an ompl::Exception naming the sizes; nothing throws out of solve().
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <memory>
 #include <string>
 
 #include <ompl/base/ScopedState.h>
+#include <ompl/base/goals/GoalStates.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/util/Console.h>
@@ -173,6 +175,101 @@ TEST_F(CheckedInputs, ACoverGoalOfMoreCellsThanTheLimitIsRefusedUpFront) {
     });
     EXPECT_NE(what.find(std::to_string(cells)), std::string::npos) << what;
     EXPECT_NE(what.find(std::to_string(CoverageGoal::kMaxCells)), std::string::npos) << what;
+}
+
+}  // namespace
+}  // namespace sensorplan
+
+namespace sensorplan {
+namespace {
+
+/// An empty cube [0, 1]^@p dof, start at the origin, goal at the far corner.
+std::shared_ptr<og::SimpleSetup> cube(unsigned dof) {
+    auto space = std::make_shared<ob::RealVectorStateSpace>(dof);
+    space->setBounds(0.0, 1.0);
+    auto ss = std::make_shared<og::SimpleSetup>(space);
+    ss->setStateValidityChecker([](const ob::State*) { return true; });
+    ob::ScopedState<> start(space), goal(space);
+    for (unsigned i = 0; i < dof; ++i) {
+        start[i] = 0.0;
+        goal[i] = 1.0;
+    }
+    ss->setStartAndGoalStates(start, goal);
+    return ss;
+}
+
+// Setup: steps_per_joint 4096 on 6 joints (4.7e21 ids, more than a lattice can number). Expect
+// solve() to return ABORT (nothing thrown out of SimpleSetup::solve, which calls setup()), the
+// planner's state cleared, and a solve with fewer steps afterwards to work.
+GTEST_TEST(CallerSizes, StepsWhoseIdsOverflowAreAbortNotAThrow) {
+    auto ss = cube(6);
+    auto p = std::make_shared<OSP>(ss->getSpaceInformation());
+    p->setStepsPerJoint(SensorBasedPlanner::kMaxSteps);
+    ss->setPlanner(p);
+    ob::PlannerStatus status = ob::PlannerStatus::UNKNOWN;
+    EXPECT_NO_THROW(status = ss->solve(1.0));
+    EXPECT_EQ(status, ob::PlannerStatus::ABORT);
+    EXPECT_EQ(p->graph(), nullptr);
+    p->setStepsPerJoint(3);
+    ss->clear();
+    EXPECT_EQ(ss->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+}
+
+// Setup: steps_per_joint 4096 on 3 joints (6.9e10 ids: they fit, but the incremental marking's
+// wavefront around the goal marks vertices by the million) with memory_budget 2 MiB and a 30 s time
+// budget. Expect ABORT (the budget stops the search, not the clock: TIMEOUT otherwise),
+// exceededMemoryBudget() true; the
+// parameter's range is checked; a budget large enough for a small lattice does not stop it.
+GTEST_TEST(CallerSizes, TheMemoryBudgetStopsASearchThatOutgrowsIt) {
+    auto ss = cube(3);
+    auto p = std::make_shared<OSP>(ss->getSpaceInformation());
+    EXPECT_EQ(p->getMemoryBudget(), SensorBasedPlanner::kDefaultMemoryBudgetMiB);
+    EXPECT_FALSE(p->params().setParam("memory_budget", "0"));
+    EXPECT_FALSE(p->params().setParam("memory_budget", "9999999"));
+    EXPECT_TRUE(p->params().setParam("memory_budget", "2"));
+    EXPECT_EQ(p->getMemoryBudget(), 2);
+    EXPECT_THROW(p->setMemoryBudget(0), ompl::Exception);
+    p->setStepsPerJoint(SensorBasedPlanner::kMaxSteps);
+    p->setMarking("incremental");  // the thesis's wavefront: marks the ball around the goal
+    ss->setPlanner(p);
+    const ob::PlannerStatus status = ss->solve(30.0);
+    EXPECT_EQ(status, ob::PlannerStatus::ABORT);
+    EXPECT_TRUE(p->exceededMemoryBudget());
+    p->setStepsPerJoint(9);
+    ss->clear();
+    EXPECT_EQ(ss->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_FALSE(p->exceededMemoryBudget());
+}
+
+// Setup: 2000 goal states (each costs up to connect_candidates motion checks to connect) and a
+// termination condition that has already fired; then the same goals with time to spare. Expect
+// TIMEOUT before the goals are connected (the condition is polled between goal states: far fewer
+// validity checks than goal states), and a solution afterwards.
+GTEST_TEST(CallerSizes, GoalStatesAreConnectedUnderTheTerminationCondition) {
+    auto ss = cube(2);
+    auto checks = std::make_shared<std::atomic<long>>(0);
+    ss->setStateValidityChecker([checks](const ob::State*) {
+        ++*checks;
+        return true;
+    });
+    auto si = ss->getSpaceInformation();
+    auto goals = std::make_shared<ob::GoalStates>(si);
+    ob::ScopedState<> g(si->getStateSpace());
+    for (int i = 0; i < 2000; ++i) {
+        g[0] = 0.5 + 0.5 * (i % 50) / 50.0;
+        g[1] = 0.5 + 0.5 * (i / 50) / 40.0;
+        goals->addState(g);
+    }
+    ss->setGoal(goals);
+    auto p = std::make_shared<OSP>(si);
+    p->setStepsPerJoint(33);
+    ss->setPlanner(p);
+    ss->setup();
+    *checks = 0;
+    EXPECT_EQ(p->solve(ob::PlannerTerminationCondition([] { return true; })), ob::PlannerStatus::TIMEOUT);
+    // The start's connection checks a few states; each goal state would have cost at least one more.
+    EXPECT_LT(checks->load(), 500);
+    EXPECT_EQ(ss->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
 }
 
 }  // namespace
