@@ -548,7 +548,15 @@ ob::PlannerStatus SensorBasedPlanner::solve(const ob::PlannerTerminationConditio
         pis_.restart();  // a repeated solve() on the same problem definition sees its start again
         if (const auto refused = connectStart(pis_.nextStart())) return *refused;
         GoalPose pose(si_);
-        if (const auto ended = poseGoals(ptc, pose)) return *ended;
+        if (const auto ended = poseGoals(ptc, pose)) {
+            // Stopped while the goals were being built: the arm stands on its start vertex and the
+            // search never ran, so the result says stopped (it proved nothing).
+            if (*ended == ob::PlannerStatus::TIMEOUT) {
+                result_.stopped = true;
+                result_.trajectory = {startVertex_};
+            }
+            return *ended;
+        }
         runAgent(ptc, std::move(pose.problem));
         return finishQuery(pose);
     } catch (const ompl::Exception& e) {

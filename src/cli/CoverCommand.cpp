@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "Command.h"
+#include "Output.h"
 #include "SceneRun.h"
 
 namespace sensorplan::cli {
@@ -18,6 +19,9 @@ class CoverCommand : public Command {
         sub_ = app.add_subcommand("cover", "Cover (clean) the reachable task cells of a scene file (ch. 4.5, 7.4.5)");
         options_.declare(*sub_, "OSP (default), PDFS, PDFS-FORGET or DStarLite; case does not matter");
         sub_->add_flag("--no-oracle", noOracle_, "Skip the reachability oracle (reachable_cells: null)");
+        timeOption_ = sub_->add_option("--time", time_,
+                                       "Time limit of the run, seconds (> 0, at most 1e6; default: none, the run "
+                                       "ends when no further cell is reachable; stopped: true when it ends the run)");
         sub_->footer(
             "Exit code 0 when the run ends; 2 for bad input (scene file, option or value).\n"
             "JSON fields: as `plan --json` (reached is null), plus covered_cells (distinct task cells the tool\n"
@@ -36,13 +40,19 @@ class CoverCommand : public Command {
         spec.planner = parseScenePlanner(options_.planner, spec.kind);
         spec.marking = parseMarkingOption(options_.marking);
         spec.oracle = !noOracle_;
+        if (timeOption_->count() > 0) {
+            checkedSeconds("--time", time_);
+            spec.timeLimit = time_;
+        }
         return options_.runAndPrint(options_.loadScene(spec), spec);
     }
 
   private:
     CLI::App* sub_ = nullptr;
+    CLI::Option* timeOption_ = nullptr;
     SceneRunOptions options_;
     bool noOracle_ = false;
+    double time_ = 0.0;
 };
 
 }  // namespace

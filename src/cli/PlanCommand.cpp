@@ -26,7 +26,11 @@ class PlanCommand : public Command {
                          "OSP (default), PDFS, DFS or DStarLite (D* Lite, OSP's baseline), or one of OMPL's RRT, "
                          "RRTConnect, PRM, LazyPRM, RRTstar, EST, "
                          "KPIECE1; case does not matter");
-        sub_->add_option("--time", time_, "Time limit of OMPL's planners, seconds (> 0)")->default_val(10.0);
+        timeOption_ = sub_->add_option("--time", time_,
+                                       "Time limit, seconds (> 0, at most 1e6): OMPL's planners 10 unless given; "
+                                       "OSP, PDFS, DFS and DStarLite run until they reach the goal or prove it "
+                                       "unreachable unless given (stopped: true when it ends the run)")
+                          ->default_val(10.0);
         seedOption_ = declareSeedOption(*sub_, seed_);
         sub_->footer(
             "The goal is the scene's goal: every arm solution of its task cell is a goal vertex (one goal group).\n"
@@ -60,10 +64,12 @@ class PlanCommand : public Command {
         SceneRunSpec spec;
         spec.kind = ProblemKind::FindGoal;
         spec.planner = parseScenePlanner(options_.planner, spec.kind);
+        // The value is checked whenever it is given, whichever planner runs.
+        checkedSeconds("--time", time_);
         if (isSensorBasedPlanner(spec.planner)) {
             spec.marking = parseMarkingOption(options_.marking);
+            if (timeOption_->count() > 0) spec.timeLimit = time_;
         } else {
-            checkedSeconds("--time", time_);
             spec.timeLimit = time_;
         }
         return options_.runAndPrint(options_.loadScene(spec), spec);
@@ -71,6 +77,7 @@ class PlanCommand : public Command {
 
   private:
     CLI::App* sub_ = nullptr;
+    CLI::Option* timeOption_ = nullptr;
     SceneRunOptions options_;
     double time_ = 10.0;
     CLI::Option* seedOption_ = nullptr;

@@ -48,4 +48,23 @@ GTEST_TEST(ArmScenes, ThePillarScenesGoalIsFreeButOnTheOtherSide) {
     EXPECT_EQ(j.at("vertices").get<std::uint64_t>(), 1105920u);
 }
 
+// Setup: OSP on the pillar scene, whose proof of unreachability takes seconds (docs/BENCHMARKS.md),
+// with --time 0.1 on plan and on cover. Expect each run stopped by the limit (stopped: true, neither
+// reached nor unreachable claimed, cover's unreachable_cells null), its time at least the limit
+// (wall_seconds: cover spends it building the goal groups), and exit 0.
+GTEST_TEST(ArmScenes, TimeLimitsStopTheThesissAgentsToo) {
+    for (const char* command : {"plan", "cover"}) {
+        std::vector<std::string> args = {command, "--scene", "ur5-pillar-unreachable", "--time", "0.1", "--json"};
+        if (std::string(command) == "cover") args.push_back("--no-oracle");  // the oracle has no time limit
+        const auto run = runCli(args);
+        ASSERT_EQ(run.exitCode, 0) << command << ": " << run.err;
+        const nlohmann::json j = nlohmann::json::parse(run.out);
+        EXPECT_TRUE(j.at("stopped").get<bool>()) << command;
+        EXPECT_FALSE(j.at("unreachable").get<bool>()) << command;
+        if (std::string(command) == "plan") EXPECT_FALSE(j.at("reached").get<bool>());
+        if (std::string(command) == "cover") EXPECT_TRUE(j.at("unreachable_cells").is_null());
+        EXPECT_GE(j.at("wall_seconds").get<double>(), 0.1) << command;
+    }
+}
+
 }  // namespace
