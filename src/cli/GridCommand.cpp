@@ -5,6 +5,7 @@
 
 #include "Command.h"
 #include "GridReport.h"
+#include "Output.h"
 #include "Viewer.h"
 #include "sensorplan/core/Error.h"
 #include "sensorplan/viz/GridPicture.h"
@@ -42,6 +43,10 @@ class GridCommand : public Command {
                                              "cell-closing tie-break: r-f-l-b (default), n-s-w-e or random");
         seedOption_ =
             sub_->add_option("--seed", seed_, "Seed of --preference random: an integer 0..2^64-1 (default 1)");
+        timeOption_ = sub_->add_option("--time", time_,
+                                       "Time limit of the run, seconds (> 0, at most 1e6; default: none, the run ends "
+                                       "at the goal, with a proof, or when coverage is done; stopped: true when it "
+                                       "ends the run)");
         sub_->add_flag("--json", json_, "Print one JSON document instead of the summary");
         sub_->add_flag("--log-moves", logMoves_, "Also list every attempted move (JSON: \"attempts\")");
         sub_->add_option("--picture", picture_,
@@ -93,6 +98,7 @@ class GridCommand : public Command {
         if (seedOption_->count() > 0) spec.seed = parseSeed(seed_);
         // The picture draws the closed edges found, the viewer the failed moves.
         spec.logMoves = logMoves_ || !picture_.empty() || !viewer_.empty();
+        if (timeOption_->count() > 0) spec.timeLimit = checkedSeconds("--time", time_);
         if (!picture_.empty()) {
             const std::string ext = picture_.size() > 4 ? picture_.substr(picture_.size() - 4) : "";
             if (ext != ".png" && ext != ".svg")
@@ -143,6 +149,8 @@ class GridCommand : public Command {
     }
 
     CLI::App* sub_ = nullptr;
+    CLI::Option* timeOption_ = nullptr;
+    double time_ = 0.0;
     CLI::Option* goalOption_ = nullptr;
     CLI::Option* markingOption_ = nullptr;
     CLI::Option* preferenceOption_ = nullptr;

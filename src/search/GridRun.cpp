@@ -1,6 +1,8 @@
 #include "sensorplan/search/GridRun.h"
 
 #include <algorithm>
+#include <chrono>
+#include <functional>
 #include <stdexcept>
 
 #include "sensorplan/core/Error.h"
@@ -118,6 +120,12 @@ GridRunReport runGrid(const MovingAiMap& map, const GridRunSpec& spec) {
     SearchOptions options;
     options.marking = spec.marking;
     options.logAttempts = spec.logMoves;
+    std::function<bool()> stop;
+    if (spec.timeLimit > 0) {
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(spec.timeLimit);
+        stop = [deadline] { return std::chrono::steady_clock::now() >= deadline; };
+    }
+    options.shouldStop = stop;
 
     GridRunReport report;
     report.spec = spec;
@@ -154,6 +162,7 @@ GridRunReport runGrid(const MovingAiMap& map, const GridRunSpec& spec) {
             cc.preference = spec.preference;
             cc.seed = spec.seed;
             cc.logAttempts = spec.logMoves;
+            cc.shouldStop = stop;
             report.cellClosing = runCellClosing(grid, sensor, start, cc);
             static_cast<RunRecord&>(report.result) = std::move(report.cellClosing);
             break;

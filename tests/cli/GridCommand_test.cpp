@@ -428,6 +428,35 @@ GTEST_TEST(CliGridRun, Large1000x1000MapOspAndPdfs) {
     }
 }
 
+// Setup: the 1000 x 1000 map, corner to corner, with --time 0.001 for OSP with scratch marking
+// (a full sweep after every change), D* Lite and cell closing, each of which takes far longer on it.
+// Expect every run stopped by the limit (stopped: true, the goal neither reached nor proved
+// unreachable), its trajectory consistent with its moves, and exit 0; --time 0 and nan refused.
+GTEST_TEST(CliGridRun, TimeLimitStopsTheRun) {
+    const std::string path = largeMap();
+    const MovingAiMap map = MovingAiMap::load(path);
+    const std::vector<std::vector<std::string>> runs = {
+        grid(path, "osp", "2,3", {"--goal", "996,997", "--marking", "scratch"}),
+        grid(path, "dstar-lite", "2,3", {"--goal", "996,997"}),
+        grid(path, "cell-closing", "2,3"),
+    };
+    sensorplan::testing::forEachCase(runs.size(), [&](std::size_t i) {
+        std::vector<std::string> args = runs[i];
+        args.insert(args.end(), {"--time", "0.001", "--json", "--log-moves"});
+        const json j = runJson(args);
+        if (j.empty()) return;
+        const bool findGoal = i < 2;
+        ASSERT_NO_FATAL_FAILURE(checkConsistent(j, map, findGoal, true, describe(args)));
+        EXPECT_EQ(j["stopped"], true) << describe(args);
+        EXPECT_EQ(j["unreachable"], false) << describe(args);
+        if (findGoal) EXPECT_EQ(j["reached"], false) << describe(args);
+    });
+    UsageErrors errors;
+    for (const char* bad : {"0", "nan", "-2", "1e7"})
+        errors.add(grid(kRoom, "osp", "1,1", {"--goal", "30,30", "--time", bad}),
+                   {"--time", "must be a positive number of seconds, at most 1000000"});
+}
+
 GTEST_TEST(CliGridPicture, DrawsPngAndSvgAndRefusesOtherExtensions) {
     // A run with --picture writes an image the extension names; its JSON is unchanged (no attempts
     // list unless --log-moves). Another extension is bad input: exit 2 naming the file.

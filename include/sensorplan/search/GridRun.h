@@ -53,6 +53,9 @@ struct GridRunSpec {
     Preference preference = Preference::RightFrontLeftBack;  ///< cell-closing only
     std::uint64_t seed = 1;                                  ///< cell-closing with Preference::Random
     bool logMoves = false;
+    /// Seconds after which the run stops (result.stopped), 0 for none; the agents poll it between
+    /// moves and inside their marking loops.
+    double timeLimit = 0.0;
 };
 
 /// What a run did.
