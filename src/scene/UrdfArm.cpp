@@ -8,8 +8,10 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -46,6 +48,10 @@ fs::path resolved(const fs::path& folder, const std::string& written) {
     return (p.is_absolute() ? p : folder / p).lexically_normal();
 }
 
+/// The largest URDF or SRDF file read: far above any robot's description (a UR5's is 20 kB), far
+/// below what would exhaust memory.
+constexpr std::uintmax_t kMaxUrdfBytes = 16u << 20;
+
 /// An XML file read with tinyxml2, which knows the line of every element (for messages).
 struct XmlFile {
     std::string path;
@@ -57,10 +63,24 @@ struct XmlFile {
 /// Reads @p path (a @p kind file, named by the scene field @p from) and checks that its root is <robot>.
 void readXml(const std::string& path, const std::string& kind, const Field& from, XmlFile& out) {
     out.path = path;
+    // What the file is, before reading it: /dev/zero or a pipe would be read forever.
+    std::error_code ec;
+    const fs::file_status st = fs::status(path, ec);
+    if (ec || !fs::exists(st))
+        from.fail("cannot open the " + kind + " file " + path + ": " +
+                  (ec ? ec.message() : std::string("No such file or directory")));
+    if (fs::is_directory(st)) from.fail("the " + kind + " file " + path + " is a folder");
+    if (!fs::is_regular_file(st))
+        from.fail("the " + kind + " file " + path + " is not a regular file (a FIFO, device or socket)");
+    const std::uintmax_t bytes = fs::file_size(path, ec);
+    if (!ec && bytes > kMaxUrdfBytes)
+        from.fail("the " + kind + " file " + path + " has " + std::to_string(bytes) + " bytes, more than any " + kind +
+                  " file sensorplan reads (at most " + std::to_string(kMaxUrdfBytes) + ")");
     std::ifstream in(path, std::ios::binary);
-    if (!in || fs::is_directory(path)) from.fail("cannot open the " + kind + " file " + path);
+    if (!in) from.fail("cannot open the " + kind + " file " + path + ": " + std::strerror(errno));
     std::ostringstream text;
     text << in.rdbuf();
+    if (in.bad()) from.fail("cannot read the " + kind + " file " + path);
     out.text = text.str();
     if (out.doc.Parse(out.text.c_str(), out.text.size()) != tinyxml2::XML_SUCCESS)
         inFile(path, out.doc.ErrorLineNum(), "").fail("malformed XML: " + std::string(out.doc.ErrorStr()));

@@ -244,6 +244,18 @@ std::vector<Row> rows() {
                                      "task_grid: {center: [0, 0], cells: [8, 8], cell_size: 0.5}\n"
                                      "graph: {type: lattice, steps: 9}\nstart: [0, 0]\n")),
          {"hand"}},
+        {"urdf from a device",
+         plan(file("udev.yaml",
+                   "arm: {type: urdf, urdf: /dev/zero, base_link: base_link, tip_link: tool}\n"
+                   "task_grid: {center: [0, 0], cells: [8, 8], cell_size: 0.5}\n"
+                   "graph: {type: lattice, steps: 9}\nstart: [0, 0]\n")),
+         {"udev.yaml:1: arm.urdf: the URDF file /dev/zero is not a regular file (a FIFO, device or socket)"}},
+        {"urdf a folder",
+         plan(file("udir.yaml",
+                   "arm: {type: urdf, urdf: /tmp, base_link: base_link, tip_link: tool}\n"
+                   "task_grid: {center: [0, 0], cells: [8, 8], cell_size: 0.5}\n"
+                   "graph: {type: lattice, steps: 9}\nstart: [0, 0]\n")),
+         {"udir.yaml:1: arm.urdf: the URDF file /tmp is a folder"}},
         // ---- harden: URDF numbers (issue 14 item 1), mesh headers and sizes (issue 13 item 3)
         {"urdf origin huge",
          plan(urdfScene("u-orig", replaced(kTwoJointUrdf, "<origin xyz=\"1 0 0\"/>", "<origin xyz=\"1e300 0 0\"/>"))),
@@ -322,11 +334,14 @@ std::vector<Row> rows() {
         {"time 1e10",
          {"plan", "--scene", "2link-boxes", "--planner", "RRTConnect", "--time", "1e10"},
          {"--time", "at most 1000000"}},
-        {"time NaN for OSP", {"plan", "--scene", "2link-boxes", "--planner", "OSP", "--time", "nan"},
+        {"time NaN for OSP",
+         {"plan", "--scene", "2link-boxes", "--planner", "OSP", "--time", "nan"},
          {"--time nan: must be a positive number of seconds, at most 1000000"}},
-        {"cover time negative", {"cover", "--scene", "2link-boxes", "--time", "-1"},
+        {"cover time negative",
+         {"cover", "--scene", "2link-boxes", "--time", "-1"},
          {"--time -1: must be a positive number of seconds, at most 1000000"}},
-        {"cover time infinite", {"cover", "--scene", "2link-boxes", "--time", "inf"},
+        {"cover time infinite",
+         {"cover", "--scene", "2link-boxes", "--time", "inf"},
          {"--time inf: must be a positive number of seconds, at most 1000000"}},
         {"unknown planner", {"plan", "--scene", "2link-boxes", "--planner", "Dijkstra"}, {"Dijkstra"}},
         {"unknown bundled scene", {"plan", "--scene", "no-such-scene"}, {"no-such-scene", "bundled"}},
