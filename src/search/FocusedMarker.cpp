@@ -1,8 +1,10 @@
 #include "sensorplan/search/detail/FocusedMarker.h"
 
 #include <algorithm>
+#include <memory>
 #include <stdexcept>
 #include <string>
+#include <typeinfo>
 
 namespace sensorplan {
 namespace {
@@ -22,10 +24,16 @@ constexpr std::size_t kLocalGoalLimit = 8;
 constexpr std::uint64_t kLocalShare = 4;
 constexpr std::uint64_t kLocalMin = 64;
 constexpr std::uint64_t kLocalMax = std::uint64_t{1} << 22;
+/// A dense map stops listing the vertices it touched past 1/kTouchedShare of its ids (reset()
+/// then refills it whole, about as cheap as clearing that many by the list).
+constexpr std::uint64_t kTouchedShare = 8;
 }  // namespace
 
 FocusedMarker::FocusedMarker(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy)
     : Marker(knowledge, goals, policy), states_(knowledge.graph(), State{}) {
+    // Only the exact type (as Knowledge does): a derived class may define its bound otherwise.
+    if (typeid(knowledge.graph()) == typeid(GridGraph)) grid_ = static_cast<const GridGraph*>(&knowledge.graph());
+    if (states_.dense()) touchedLimit_ = static_cast<std::size_t>(knowledge.graph().idBound() / kTouchedShare);
     reset();
 }
 
@@ -37,14 +45,27 @@ Mark FocusedMarker::mark(VertexId v) const {
 void FocusedMarker::write(VertexId v, State s) {
     if (!(s.flags & kTouchedFlag)) {
         s.flags |= kTouchedFlag;
-        touched_.push_back(v);
+        if (!clearAll_) {
+            if (touched_.size() < touchedLimit_ || !states_.dense()) {
+                touched_.push_back(v);
+            } else {  // most of a dense map: reset() refills it whole instead of listing it
+                clearAll_ = true;
+                touched_.clear();
+                touched_.shrink_to_fit();
+            }
+        }
     }
     if (s.flags & kWatchFlag) dirty_ = true;
     states_.set(v, s);
 }
 
+std::int64_t FocusedMarker::distance(VertexId a, VertexId b) const {
+    if (grid_ != nullptr) return static_cast<std::int64_t>(grid_->manhattan(a, b));
+    return static_cast<std::int64_t>(knowledge_.graph().distanceLowerBound(a, b));
+}
+
 std::int64_t FocusedMarker::heuristic(VertexId v) const {
-    return target_ == kNoVertex ? 0 : static_cast<std::int64_t>(knowledge_.graph().distanceLowerBound(v, target_));
+    return target_ == kNoVertex ? 0 : distance(v, target_);
 }
 
 std::uint32_t FocusedMarker::slotOf(VertexId v, std::int64_t base, bool overconsistent) const {
@@ -78,12 +99,11 @@ void FocusedMarker::update(VertexId v, State s) {
 Mark FocusedMarker::computeRhs(VertexId v) {
     if (!markable(v)) return kInf;
     if (state(v).flags & kGoalFlag) return 0;
-    knowledge_.liveNeighbors(v, rhsNbrs_);
     Mark best = kInf;
-    for (VertexId x : rhsNbrs_) {
+    knowledge_.forEachLiveNeighbor(v, rhsNbrs_, [&](VertexId x) {
         const Mark g = state(x).g;
         if (g + 1 < best && markable(x)) best = g + 1;
-    }
+    });
     return best;
 }
 
@@ -102,30 +122,29 @@ void FocusedMarker::expandTop() {
     su.entry = BucketQueue::kNone;
     ++expansions_;
     ++queryExpansions_;
-    knowledge_.liveNeighbors(u, expand_);
     if (su.g > su.rhs) {
         // Overconsistent at the lowest (odd) slot: rhs(u) is u's true mark (L3).
         su.g = su.rhs;
         write(u, su);
         if (!(su.flags & kGoalFlag)) ++marks_;  // goals' zeros were counted by reset()
         const Mark m = su.g + 1;
-        for (VertexId s : expand_) {
+        knowledge_.forEachLiveNeighbor(u, expand_, [&](VertexId s) {
             State ss = state(s);
-            if (m >= ss.rhs || (ss.flags & kGoalFlag) || !markable(s)) continue;
+            if (m >= ss.rhs || (ss.flags & kGoalFlag) || !markable(s)) return;
             ss.rhs = m;
             update(s, ss);
-        }
+        });
     } else {
         // Underconsistent: u's mark is no longer supported; raise it and re-derive its dependants.
         const Mark old = su.g;
         su.g = kInf;
         update(u, su);
-        for (VertexId s : expand_) {
+        knowledge_.forEachLiveNeighbor(u, expand_, [&](VertexId s) {
             State ss = state(s);
-            if (ss.rhs != old + 1 || (ss.flags & kGoalFlag) || !markable(s)) continue;
+            if (ss.rhs != old + 1 || (ss.flags & kGoalFlag) || !markable(s)) return;
             ss.rhs = computeRhs(s);
             update(s, ss);
-        }
+        });
     }
 }
 
@@ -144,7 +163,7 @@ void FocusedMarker::rebase() {
 
 void FocusedMarker::retarget(VertexId t) {
     if (t == target_) return;
-    if (target_ != kNoVertex) km_ += static_cast<std::int64_t>(knowledge_.graph().distanceLowerBound(target_, t));
+    if (target_ != kNoVertex) km_ += distance(target_, t);
     target_ = t;
     if (km_ > kRebaseKm) rebase();
 }
@@ -153,12 +172,13 @@ void FocusedMarker::retarget(VertexId t) {
 // Events
 
 void FocusedMarker::reset() {
-    if (states_.dense()) {
+    if (states_.dense() && !clearAll_) {
         for (VertexId v : touched_) states_.set(v, State{});
     } else {
         states_.clear();
     }
     touched_.clear();
+    clearAll_ = false;
     queue_.clear();
     km_ = 0;  // the target is kept: keys relative to it are lower bounds for any later one
     goalCache_.clear();
@@ -238,8 +258,7 @@ std::int64_t FocusedMarker::goalDistance(VertexId v) {
         goalCacheStale_ = false;
     }
     std::int64_t best = kInf;
-    for (VertexId g : goalCache_)
-        best = std::min(best, static_cast<std::int64_t>(knowledge_.graph().distanceLowerBound(g, v)));
+    for (VertexId g : goalCache_) best = std::min(best, distance(g, v));
     return best;
 }
 
@@ -252,7 +271,7 @@ bool FocusedMarker::settled(const State& s, std::int64_t h) const {
 
 std::int64_t FocusedMarker::lowerBound(VertexId x) {
     const State s = state(x);
-    const std::int64_t h = static_cast<std::int64_t>(knowledge_.graph().distanceLowerBound(x, target_)) + km_;
+    const std::int64_t h = distance(x, target_) + km_;
     if (settled(s, h)) return s.g;
     std::int64_t lb = top_ - h;
     if (s.g < kInf) lb = std::max<std::int64_t>(lb, s.g);
@@ -273,18 +292,33 @@ std::int64_t FocusedMarker::localBound(Candidate& c, std::int64_t need) {
     // crosses the layer at distance exactly r at some x, and then is >= r + d(x) >= r + LB(x); so
     // each layer r gives the bound min(nearest goal met, min over the layer of r + LB(x)), and an
     // exhausted component the exact mark (its nearest goal, or none).
-    // The open-addressing table of vertices seen: kept between calls (only the slots the last call
-    // used are cleared, so a call costs what it visits, not the table's size).
+    // The vertices seen: with dense states, a per-vertex stamp of the call that saw it (nothing to
+    // clear between calls); otherwise an open-addressing table kept between calls (only the slots
+    // the last call used are cleared, so a call costs what it visits, not the table's size).
+    const bool stamped = states_.dense();
     std::size_t capacity = 16;
-    while (capacity < 4 * budget) capacity *= 2;
-    if (localSeen_.size() < capacity) {
-        localSeen_.assign(capacity, kNoVertex);
+    if (stamped) {
+        if (!localStamp_) localStamp_ = std::make_unique<VertexMap<std::uint32_t>>(knowledge_.graph().idBound(), 0u);
+        if (++localEpoch_ == 0) {  // wrapped: forget every stamp
+            localStamp_->clear();
+            localEpoch_ = 1;
+        }
     } else {
-        capacity = localSeen_.size();
-        for (std::size_t i : localUsed_) localSeen_[i] = kNoVertex;
+        while (capacity < 4 * budget) capacity *= 2;
+        if (localSeen_.size() < capacity) {
+            localSeen_.assign(capacity, kNoVertex);
+        } else {
+            capacity = localSeen_.size();
+            for (std::size_t i : localUsed_) localSeen_[i] = kNoVertex;
+        }
+        localUsed_.clear();
     }
-    localUsed_.clear();
-    auto insert = [this, capacity](VertexId x) {
+    auto insert = [this, capacity, stamped](VertexId x) {
+        if (stamped) {
+            if (localStamp_->get(x) == localEpoch_) return false;
+            localStamp_->set(x, localEpoch_);
+            return true;
+        }
         std::size_t i = static_cast<std::size_t>((x * 0x9E3779B97F4A7C15ULL) >> 20) & (capacity - 1);
         while (localSeen_[i] != kNoVertex) {
             if (localSeen_[i] == x) return false;

@@ -62,7 +62,7 @@ class GridGraph : public Graph {
     template <class Fn>
     void forEachNeighbor(VertexId v, Fn&& fn) const {
         const std::uint64_t w = static_cast<std::uint64_t>(width_);
-        const std::uint64_t row = (v * rowReciprocal_) >> rowShift_;
+        const std::uint64_t row = rowOf(v);
         const std::uint64_t x = v - row * w;
         if (x + 1 < w) fn(v + 1);
         if (v + w < idBound()) fn(v + w);
@@ -72,8 +72,18 @@ class GridGraph : public Graph {
     std::uint64_t idBound() const override { return static_cast<std::uint64_t>(width_) * height_; }
     std::optional<std::uint64_t> vertexCount() const override { return idBound(); }
     bool isVertex(VertexId v) const override { return v < idBound(); }
-    /// Manhattan distance.
+    /// Manhattan distance (manhattan() for vertices).
     std::uint64_t distanceLowerBound(VertexId a, VertexId b) const override;
+    /// y(v) without a division (forEachNeighbor's reciprocal). @pre v < kMaxCells
+    std::uint64_t rowOf(VertexId v) const { return (v * rowReciprocal_) >> rowShift_; }
+    /// The Manhattan distance of two vertices, inline and without a division (the focused
+    /// marker's heuristic, evaluated for every key it computes). @pre both below idBound()
+    std::uint64_t manhattan(VertexId a, VertexId b) const {
+        const std::uint64_t w = static_cast<std::uint64_t>(width_);
+        const std::uint64_t ra = rowOf(a), rb = rowOf(b);
+        const std::uint64_t xa = a - ra * w, xb = b - rb * w;
+        return (xa > xb ? xa - xb : xb - xa) + (ra > rb ? ra - rb : rb - ra);
+    }
     void vertices(std::vector<VertexId>& out) const override;
     std::string describe(VertexId v) const override;
 

@@ -2,6 +2,7 @@
 /// @file Focused incremental marking: LPA* / D* Lite over the marks, guided toward the vertex asked about.
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "sensorplan/search/Marker.h"
@@ -116,6 +117,8 @@ class FocusedMarker : public Marker {
     void update(VertexId v, State s);
     Mark computeRhs(VertexId v);
     std::int64_t heuristic(VertexId v) const;
+    /// graph.distanceLowerBound(a, b), inline on a plain GridGraph.
+    std::int64_t distance(VertexId a, VertexId b) const;
     /// The queue slot 2 (base + H(v)) + (overconsistent ? 1 : 0), base = min(g, rhs).
     /// @throws std::overflow_error when it does not fit 31 bits
     std::uint32_t slotOf(VertexId v, std::int64_t base, bool overconsistent) const;
@@ -139,7 +142,10 @@ class FocusedMarker : public Marker {
     std::int64_t localBound(Candidate& c, std::int64_t need);
 
     VertexMap<State> states_;
-    std::vector<VertexId> touched_;  // ever written, so reset() need not sweep a dense map
+    const GridGraph* grid_ = nullptr;  // the graph when it is exactly a GridGraph (distance()'s inline path)
+    std::vector<VertexId> touched_;    // ever written, so reset() need not sweep a dense map ...
+    std::size_t touchedLimit_ = 0;     // ... unless it would list more than this many (dense only)
+    bool clearAll_ = false;            // touched_ overflowed: reset() clears the whole map
     BucketQueue queue_;
     VertexId target_ = kNoVertex;
     std::int64_t km_ = 0;
@@ -159,7 +165,9 @@ class FocusedMarker : public Marker {
     bool underAtTop_ = false;            // underconsistent vertex has it
     std::uint64_t queryExpansions_ = 0;  // expansions in the current lowestNeighbor()
     std::vector<VertexId> localSeen_, localFrontier_, localNext_, localNbrs_;  // localBound()'s
-    std::vector<std::size_t> localUsed_;  // the slots of localSeen_ the last localBound() filled
+    std::vector<std::size_t> localUsed_;                    // the slots of localSeen_ the last localBound() filled
+    std::unique_ptr<VertexMap<std::uint32_t>> localStamp_;  // dense states: localBound()'s seen stamps ...
+    std::uint32_t localEpoch_ = 0;                          // ... this call's stamp
 };
 
 }  // namespace sensorplan
