@@ -233,7 +233,7 @@ void FocusedMarker::onGoalsRetired(const std::vector<VertexId>& vertices) {
     for (VertexId v : vertices) {
         State s = state(v);
         if (!(s.flags & kGoalFlag)) continue;
-        s.flags &= static_cast<std::uint8_t>(~kGoalFlag);
+        s.flags &= ~static_cast<std::uint32_t>(kGoalFlag);
         --activeGoalVertices_;
         goalCacheStale_ = true;
         write(v, s);
@@ -443,7 +443,7 @@ std::optional<MarkedNeighbor> FocusedMarker::lowestNeighbor(VertexId v) {
     }
     for (const Candidate& c : candidates_) {
         State s = state(c.vertex);
-        s.flags &= static_cast<std::uint8_t>(~kWatchFlag);
+        s.flags &= ~static_cast<std::uint32_t>(kWatchFlag);
         states_.set(c.vertex, s);
     }
     return out;

@@ -90,12 +90,14 @@ class FocusedMarker : public Marker {
 
   private:
     static constexpr Mark kInf = std::numeric_limits<Mark>::max() / 4;
-    enum : std::uint8_t { kGoalFlag = 1, kWatchFlag = 2, kTouchedFlag = 4 };
-    struct State {
+    enum : std::uint32_t { kGoalFlag = 1, kWatchFlag = 2, kTouchedFlag = 4 };
+    struct State {  // 16 bytes, no padding
         Mark g = kInf;
         Mark rhs = kInf;
         BucketQueue::Handle entry = BucketQueue::kNone;  // the vertex's queue entry, kNone when consistent
-        std::uint8_t flags = 0;
+        // 32 bits, not 8: a 13-byte State was copied as two overlapping 8-byte moves through the
+        // stack, a failed store-to-load forwarding on every write (most of write()'s time).
+        std::uint32_t flags = 0;
     };
     struct Candidate {
         VertexId vertex = kNoVertex;
