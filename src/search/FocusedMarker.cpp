@@ -8,6 +8,10 @@
 
 namespace sensorplan {
 namespace {
+/// slotOf()'s throw, out of line so that slotOf() inlines into the expansion loop.
+[[noreturn]] [[gnu::noinline, gnu::cold]] void keyOutOfRange(VertexId v) {
+    throw std::overflow_error("FocusedMarker: key of vertex " + std::to_string(v) + " out of range");
+}
 constexpr std::int64_t kNoTop = std::numeric_limits<std::int64_t>::max();
 /// km above this is folded back to 0 (rebase()), so slots 2 (mark + h + km) + 1 stay in 32 bits
 /// and the queue's per-slot table small (a rebase costs one pass over the queue).
@@ -59,23 +63,22 @@ void FocusedMarker::write(VertexId v, State s) {
     states_.set(v, s);
 }
 
-std::int64_t FocusedMarker::distance(VertexId a, VertexId b) const {
+inline std::int64_t FocusedMarker::distance(VertexId a, VertexId b) const {
     if (grid_ != nullptr) return static_cast<std::int64_t>(grid_->manhattan(a, b));
     return static_cast<std::int64_t>(knowledge_.graph().distanceLowerBound(a, b));
 }
 
-std::int64_t FocusedMarker::heuristic(VertexId v) const {
+inline std::int64_t FocusedMarker::heuristic(VertexId v) const {
     return target_ == kNoVertex ? 0 : distance(v, target_);
 }
 
-std::uint32_t FocusedMarker::slotOf(VertexId v, std::int64_t base, bool overconsistent) const {
+inline std::uint32_t FocusedMarker::slotOf(VertexId v, std::int64_t base, bool overconsistent) const {
     const std::int64_t slot = 2 * (base + heuristic(v) + km_) + (overconsistent ? 1 : 0);
-    if (slot >= std::numeric_limits<std::int32_t>::max())
-        throw std::overflow_error("FocusedMarker: key of vertex " + std::to_string(v) + " out of range");
+    if (slot >= std::numeric_limits<std::int32_t>::max()) keyOutOfRange(v);
     return static_cast<std::uint32_t>(slot);
 }
 
-std::uint32_t FocusedMarker::slotOf(VertexId v, const State& s) const {
+inline std::uint32_t FocusedMarker::slotOf(VertexId v, const State& s) const {
     return slotOf(v, std::min(s.g, s.rhs), s.g > s.rhs);
 }
 
