@@ -46,18 +46,21 @@ Mark FocusedMarker::mark(VertexId v) const {
     return g >= kInf ? kUnmarked : g;
 }
 
-void FocusedMarker::write(VertexId v, State s) {
+void FocusedMarker::recordTouch(VertexId v) {
+    if (clearAll_) return;
+    if (touched_.size() < touchedLimit_ || !states_.dense()) {
+        touched_.push_back(v);
+    } else {  // most of a dense map: reset() refills it whole instead of listing it
+        clearAll_ = true;
+        touched_.clear();
+        touched_.shrink_to_fit();
+    }
+}
+
+inline void FocusedMarker::write(VertexId v, State s) {
     if (!(s.flags & kTouchedFlag)) {
         s.flags |= kTouchedFlag;
-        if (!clearAll_) {
-            if (touched_.size() < touchedLimit_ || !states_.dense()) {
-                touched_.push_back(v);
-            } else {  // most of a dense map: reset() refills it whole instead of listing it
-                clearAll_ = true;
-                touched_.clear();
-                touched_.shrink_to_fit();
-            }
-        }
+        recordTouch(v);
     }
     if (s.flags & kWatchFlag) dirty_ = true;
     states_.set(v, s);
@@ -82,7 +85,7 @@ inline std::uint32_t FocusedMarker::slotOf(VertexId v, const State& s) const {
     return slotOf(v, std::min(s.g, s.rhs), s.g > s.rhs);
 }
 
-void FocusedMarker::update(VertexId v, State s) {
+inline void FocusedMarker::update(VertexId v, State s) {
     if (s.g == s.rhs) {
         if (s.entry != BucketQueue::kNone) queue_.erase(s.entry);
         s.entry = BucketQueue::kNone;

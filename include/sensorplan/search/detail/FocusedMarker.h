@@ -115,6 +115,8 @@ class FocusedMarker : public Marker {
     State state(VertexId v) const { return states_.get(v); }
     /// Stores @p s (records first touches; a write to a watched neighbour dirties the answer).
     void write(VertexId v, State s);
+    /// write()'s first touch of @p v: lists it for reset() (out of line, rare).
+    [[gnu::noinline]] void recordTouch(VertexId v);
     /// Re-queues @p v after its g or rhs changed (or drops it from the queue when consistent).
     void update(VertexId v, State s);
     Mark computeRhs(VertexId v);
