@@ -34,7 +34,10 @@ static_assert(static_cast<unsigned>(EdgeStatus::Closed) == 2 && static_cast<unsi
 
 Knowledge::Knowledge(const Graph& graph) : graph_(graph), records_(graph, Record{}) {
     // Only the exact type: a class derived from GridGraph may list its neighbours otherwise.
-    if (typeid(graph) == typeid(GridGraph)) grid_ = static_cast<const GridGraph*>(&graph);
+    if (typeid(graph) == typeid(GridGraph)) {
+        grid_ = static_cast<const GridGraph*>(&graph);
+        edgeBlocks_.assign(static_cast<std::size_t>(graph.idBound() / kEdgeBlock / 64 + 1), 0);
+    }
 }
 
 EdgeStatus Knowledge::edge(VertexId u, VertexId v) const {
@@ -63,7 +66,11 @@ bool Knowledge::setSide(VertexId u, VertexId v, EdgeStatus status) {
             r.edges = (r.edges & ~(3u << (2 * i))) | (static_cast<std::uint32_t>(status) << (2 * i));
             found = true;
         }
-    if (found) records_.set(u, r);
+    if (found) {
+        records_.set(u, r);
+        if (grid_ != nullptr)
+            edgeBlocks_[static_cast<std::size_t>(u / kEdgeBlock / 64)] |= std::uint64_t{1} << (u / kEdgeBlock % 64);
+    }
     return found;
 }
 

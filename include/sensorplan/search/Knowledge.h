@@ -57,7 +57,7 @@ class Knowledge {
         }
         // Direction d of the record is the d-th neighbour listed; closed when its 2-bit field
         // holds EdgeStatus::Closed.
-        const std::uint32_t edges = closedCount_ == 0 ? 0 : records_.get(v).edges;
+        const std::uint32_t edges = closedCount_ == 0 || !mayHaveEdges(v) ? 0 : records_.get(v).edges;
         unsigned field = 0;
         grid_->forEachNeighbor(v, [&](VertexId w) {
             if (((edges >> field) & 3u) != static_cast<std::uint32_t>(EdgeStatus::Closed)) fn(w);
@@ -128,9 +128,21 @@ class Knowledge {
     /// @p v. @return whether there was one.
     bool setSide(VertexId u, VertexId v, EdgeStatus status);
     void forgetTree();
+    /// Grids only: false when no vertex of @p v's block of kEdgeBlock ids has ever had an edge
+    /// status written, so its record need not be read (records read as zero there).
+    bool mayHaveEdges(VertexId v) const {
+        return (edgeBlocks_[static_cast<std::size_t>(v / kEdgeBlock / 64)] >> (v / kEdgeBlock % 64)) & 1u;
+    }
+    static constexpr std::uint64_t kEdgeBlock = 64;
 
     const Graph& graph_;
     const GridGraph* grid_ = nullptr;  // graph_ when it is exactly a GridGraph (forEachLiveNeighbor's inline path)
+    // Grids: bit b set once a vertex with id in [kEdgeBlock b, kEdgeBlock (b + 1)) has had an edge
+    // status written. Why: reading the record of every vertex a marker's wavefront reaches faulted
+    // in the whole record table (12 bytes per cell; on this project's virtual machines a first
+    // touch costs about 1 ms per MiB, 16% of OSP focused's plan time at 1024^2), where the known
+    // edges lie along the robot's path only.
+    std::vector<std::uint64_t> edgeBlocks_;
     VertexMap<Record> records_;
     std::unordered_map<std::pair<VertexId, VertexId>, EdgeStatus, PairHash> overflow_;  // (u < v)
     std::uint64_t closedCount_ = 0;
