@@ -229,6 +229,32 @@ TEST(FocusedMarker, ResetForgetsTheTreeAndStartsOver) {
     EXPECT_GT(focused.marksMade(), before);
 }
 
+TEST(FocusedMarker, ResetsAfterMarkingMostOfTheGridAndAfterMarkingLittle) {
+    // reset() clears a dense table by its list of touched vertices, or whole once that list would
+    // exceed an eighth of the ids: both ways, and one after the other, it must start over clean.
+    GridGraph grid(16, 16);
+    Knowledge k(grid);
+    GoalSet goals;
+    goals.addGoal(grid.id(15, 15));
+    FocusedMarker focused(k, goals, MarkPolicy::AllVertices);
+    ScratchMarker scratch(k, goals, MarkPolicy::AllVertices);
+    const auto everyone = shuffled(allVertices(grid), 5);
+    ASSERT_NO_FATAL_FAILURE(expectSameAnswers(focused, scratch, everyone, "marking the whole grid"));
+    for (int y = 0; y < 15; ++y) {  // a wall with one gap at the bottom, cut edge by edge
+        k.setEdge(grid.id(7, y), grid.id(8, y), EdgeStatus::Closed);
+        focused.onEdgeClosed(grid.id(7, y), grid.id(8, y));
+        scratch.onEdgeClosed(grid.id(7, y), grid.id(8, y));
+    }
+    focused.reset();  // after the whole grid: cleared whole
+    scratch.reset();
+    ASSERT_NO_FATAL_FAILURE(expectSameAnswers(focused, scratch, {grid.id(14, 15)}, "near the goal"));
+    focused.reset();  // after a few vertices: cleared by the list
+    scratch.reset();
+    ASSERT_NO_FATAL_FAILURE(expectSameAnswers(focused, scratch, everyone, "behind the wall"));
+    ASSERT_TRUE(focused.lowestNeighbor(grid.id(0, 0)));
+    EXPECT_EQ(focused.lowestNeighbor(grid.id(0, 0))->mark, 29);  // the gap lies on a shortest path: 30 from (0, 0)
+}
+
 TEST(FocusedMarker, AWalledInGoalIsProvedUnreachable) {
     GridGraph grid(30, 30);
     Knowledge k(grid);

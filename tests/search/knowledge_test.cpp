@@ -160,6 +160,13 @@ GTEST_TEST(Knowledge, AgreesWithAReferenceOnAGrid) {
     randomOperations(g, g.id(5, 4), 1, 3000);
 }
 
+GTEST_TEST(Knowledge, AgreesWithAReferenceOnAGridOfManyEdgeBlocks) {
+    // Rows of 130 ids: every vertical edge joins two of the 64-id blocks whose records a grid
+    // reads only once some edge status was written there (forEachLiveNeighbor's filter).
+    GridGraph g(130, 70);
+    randomOperations(g, g.id(64, 35), 3, 3000);
+}
+
 GTEST_TEST(Knowledge, AgreesWithAReferenceUnderAShuffledNeighbourOrder) {
     // ShuffledGraph permutes each vertex's neighbours differently: the two ends of an edge see
     // it in different directions.
