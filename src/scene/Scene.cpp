@@ -101,6 +101,7 @@ struct Scene::Impl {
     SceneGoal goal;
     std::vector<VertexId> goalVertices;
     std::vector<std::string> warnings;
+    std::uint64_t maxGraphVertices = kMaxGraphVertices;  ///< SceneLoadOptions::maxGraphVertices
 
     const Graph& graph() const { return *configGraph; }
 
@@ -476,10 +477,10 @@ void Scene::Impl::buildSheets(const SceneSpec& spec) {
     if (spec.sheets.phiSamples != PlanarArm::kDefaultPhiSamples && dof != 3)
         spec.graphWhere.fail("phi_samples is for 3-link arms only");
     const std::uint64_t sheetCount = dof == 3 ? 2 * static_cast<std::uint64_t>(spec.sheets.phiSamples) : 2;
-    if (static_cast<std::uint64_t>(grid->cellCount()) * sheetCount > kMaxGraphVertices)
+    if (static_cast<std::uint64_t>(grid->cellCount()) * sheetCount > maxGraphVertices)
         spec.gridWhere.fail("graph too large: " + std::to_string(grid->cellCount()) + " task cells x " +
                             std::to_string(sheetCount) + " sheets may give more than the " +
-                            std::to_string(kMaxGraphVertices) + " vertices a scene may hold; use fewer cells");
+                            std::to_string(maxGraphVertices) + " vertices a scene may hold; use fewer cells");
     try {
         if (spec.arm == ArmType::Planar) {
             configGraph = std::make_unique<SheetGraph>(*grid, *planar, spec.sheets);
@@ -520,10 +521,10 @@ void Scene::Impl::buildLattice(const SceneSpec& spec) {
         spec.stepsWhere.fail(
             "every joint has 1 step (held at its start value): the lattice would have one vertex "
             "and nothing could move; give the joints that should move 2 or more steps");
-    if (product > static_cast<long double>(kMaxGraphVertices)) {
+    if (product > static_cast<long double>(maxGraphVertices)) {
         spec.stepsWhere.fail("lattice too large: steps " + listText(stepsAsNumbers) + " give " +
                              formatNumber(static_cast<double>(product), 3) + " vertices, more than the " +
-                             std::to_string(kMaxGraphVertices) +
+                             std::to_string(maxGraphVertices) +
                              " a scene may hold (cover goals, task cells and the oracle touch every vertex); "
                              "use fewer steps, or 1 step for joints that may stay put");
     }
@@ -634,6 +635,9 @@ Scene::Scene(Scene&&) noexcept = default;
 Scene& Scene::operator=(Scene&&) noexcept = default;
 Scene::~Scene() = default;
 
+static_assert(SceneLoadOptions{}.maxGraphVertices == Scene::kMaxGraphVertices,
+              "SceneLoadOptions::maxGraphVertices defaults to the largest graph a scene may hold");
+
 Scene Scene::load(const std::string& path, const SceneLoadOptions& options) {
     // What the file is, before reading it: a folder, a FIFO or a device is no scene file (and
     // /dev/zero or a pipe would be read forever), nor is one larger than any scene.
@@ -667,6 +671,7 @@ Scene Scene::fromYaml(const std::string& text, const std::string& path, const Sc
     impl->buildWorld(spec);
     impl->buildGrid(spec);
     impl->start = spec.start;  // configuration() fills held joints from it while the graph is built
+    impl->maxGraphVertices = std::min(options.maxGraphVertices, kMaxGraphVertices);
     impl->buildGraph(spec);
     impl->buildStart(spec, options);
     impl->buildGoal(spec);

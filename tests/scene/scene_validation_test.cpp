@@ -326,6 +326,31 @@ TEST_F(SceneValidation, ALatticeTooLargeIsRefusedBeforeAnythingIsAllocated) {
     EXPECT_MENTIONS(one, "1 step");
 }
 
+TEST_F(SceneValidation, ALowerGraphLimitOfTheLoadOptionsIsHonouredAndNamed) {
+    // The base scene's double sheet over 20 x 20 cells may hold 800 vertices: refused under a limit
+    // of 799, loaded under 800; a lattice of 30 x 30 = 900 is refused under 899, named with it.
+    SceneLoadOptions tight;
+    tight.maxGraphVertices = 799;
+    try {
+        Scene::fromYaml(kBase, "tight.yaml", tight);
+        ADD_FAILURE() << "a sheet graph of up to 800 vertices loaded under a limit of 799";
+    } catch (const InputError& e) {
+        EXPECT_MENTIONS(std::string(e.what()), "graph too large");
+        EXPECT_MENTIONS(std::string(e.what()), "more than the 799 vertices");
+    }
+    tight.maxGraphVertices = 800;
+    EXPECT_NO_THROW(Scene::fromYaml(kBase, "tight.yaml", tight));
+    tight.maxGraphVertices = 899;
+    try {
+        Scene::fromYaml(edited("graph: {type: sheets}", "graph: {type: lattice, steps: [30, 30]}"), "tight.yaml",
+                        tight);
+        ADD_FAILURE() << "a lattice of 900 vertices loaded under a limit of 899";
+    } catch (const InputError& e) {
+        EXPECT_MENTIONS(std::string(e.what()), "lattice too large");
+        EXPECT_MENTIONS(std::string(e.what()), "more than the 899 a scene may hold");
+    }
+}
+
 TEST_F(SceneValidation, SheetsNeedAPlanarTwoOrThreeLinkArm) {
     const std::string link = "    - {length: 5, limits: [-2.0944, 2.0944], geometry: [{type: capsule, radius: 0.2}]}\n";
     const std::string m = errorOf(

@@ -59,6 +59,11 @@ struct SceneLoadOptions {
     /// false: the scene loads anyway and Scene::startProblem() holds that message; such a scene
     /// can be inspected (`sensorplan scene check`) but must not be searched from its start.
     bool requireFreeStart = true;
+    /// The largest graph to build, vertices: Scene::kMaxGraphVertices (the default) or less. Larger
+    /// sheet graphs and lattices are refused ("graph too large", "lattice too large") before they
+    /// are built. The fuzz targets lower it: under their instrumentation a lattice of a million
+    /// vertices takes minutes to load, not a fraction of a second.
+    std::uint64_t maxGraphVertices = std::uint64_t{1} << 22;
 };
 
 /// A loaded and validated scene (thesis ch. 4.5's problem set-up).
