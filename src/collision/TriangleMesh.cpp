@@ -9,7 +9,10 @@
 #include <assimp/scene.h>
 #include <assimp/Importer.hpp>
 
+#include <cctype>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <system_error>
 
 namespace sensorplan {
@@ -99,6 +102,32 @@ class Collector {
     std::size_t withoutTriangles_ = 0;
 };
 
+/// Assimp 5.2's PLY reader never returns on a .ply file whose header has no end_header line (it
+/// seeks at the end of the file forever: a 20-byte "ply\nformat ascii 1.0\n" hung the CLI; found by
+/// tests/fuzz/fuzz_mesh). Such a header is refused before assimp sees it.
+void requirePlyHeaderEnd(const std::string& path) {
+    std::string extension = std::filesystem::path(path).extension().string();
+    for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (extension != ".ply") return;
+    constexpr std::size_t kMaxHeader = 64 * 1024;
+    std::ifstream in(path, std::ios::binary);
+    std::string head(kMaxHeader, '\0');
+    in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(in.gcount()));
+    if (head.size() < 3 || std::tolower(static_cast<unsigned char>(head[0])) != 'p' ||
+        std::tolower(static_cast<unsigned char>(head[1])) != 'l' ||
+        std::tolower(static_cast<unsigned char>(head[2])) != 'y')
+        return;  // no PLY magic: assimp refuses it
+    std::istringstream lines(head);
+    for (std::string line; std::getline(lines, line);) {
+        std::istringstream words(line);
+        std::string first;
+        if (words >> first && first == "end_header") return;
+    }
+    throw InputError(prefix(path) + "the PLY header has no end_header line" +
+                     (head.size() == kMaxHeader ? " in its first " + std::to_string(kMaxHeader) + " bytes" : ""));
+}
+
 }  // namespace
 
 Eigen::AlignedBox3d TriangleMesh::bounds() const {
@@ -138,6 +167,7 @@ TriangleMesh loadMesh(const std::string& path, const Eigen::Vector3d& scale, con
     importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, convention == MeshConvention::Ros);
     // Read first, then post-process: a file of only points or lines should be reported as that, not as
     // the validation failure ("mesh contains no faces") the post-processing step would turn it into.
+    requirePlyHeaderEnd(path);
     const aiScene* scene = importer.ReadFile(path, 0);
     if (scene == nullptr) throw InputError(prefix(path) + "cannot be read: " + importer.GetErrorString());
     std::size_t polygons = 0;

@@ -3,6 +3,8 @@
 #include "sensorplan/collision/TriangleMesh.h"
 #include "sensorplan/core/Error.h"
 
+#include "common/ScratchDir.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -240,6 +242,25 @@ GTEST_TEST(MeshCache, FailuresNotCachedAndClearReloads) {
     EXPECT_NE(first.get(), second.get());
     EXPECT_EQ(first->num_tris, second->num_tris);
     EXPECT_EQ(cache.fileLoads(), 2u);
+}
+
+// Setup: a PLY file whose header never ends (no line starting with end_header; once only a comment
+// mentioning it), and the same triangle with its header ended. Expect an InputError naming the file and the
+// missing end_header for the first two (assimp 5.2 never returned on them: found by tests/fuzz/fuzz_mesh), a
+// triangle for the third, written out here so that the check is known not to refuse good files.
+GTEST_TEST(MeshLoading, APlyHeaderWithoutEndHeaderIsRefusedNotHung) {
+    for (const std::string name : {"no-end-header.ply", "commented-end-header.ply"}) {
+        const std::string path = testMeshPath(name);
+        const std::string message = inputError([&] { loadMesh(path); });
+        EXPECT_NE(message.find(path), std::string::npos) << message;
+        EXPECT_NE(message.find("the PLY header has no end_header line"), std::string::npos) << message;
+    }
+    const testing::ScratchDir scratch("ply-header");
+    const std::string good = (scratch.path() / "triangle.ply").string();
+    std::ofstream(good) << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                           "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                           "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+    EXPECT_EQ(loadMesh(good).triangles.size(), 1u);
 }
 
 }  // namespace
