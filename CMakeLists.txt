@@ -22,6 +22,19 @@ find_package(Threads REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wunused -Wshadow)
 
+# libFuzzer targets (tests/fuzz, docs/FUZZING.md; scripts/fuzz_suite.sh configures, builds and runs
+# them): clang only. Every library is then compiled with libFuzzer's coverage instrumentation and
+# ASan + UBSan; only the fuzz programs link libFuzzer itself (-fsanitize=fuzzer, tests/fuzz).
+option(SENSORPLAN_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
+if(SENSORPLAN_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SENSORPLAN_BUILD_FUZZERS needs clang (-DCMAKE_CXX_COMPILER=clang++), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # --- core: types and text (core/), graphs, knowledge, marking, agents, kinematics, configuration graphs
 # (cspace/), map files. Knows nothing of FCL or OMPL.
 file(GLOB_RECURSE SENSORPLAN_CORE_SOURCES CONFIGURE_DEPENDS
@@ -99,15 +112,16 @@ file(GLOB_RECURSE SENSORPLAN_EVAL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR
 add_library(sensorplan_eval ${SENSORPLAN_EVAL_SOURCES})
 target_link_libraries(sensorplan_eval PUBLIC sensorplan_core sensorplan_viz PRIVATE Threads::Threads nlohmann_json::nlohmann_json)
 
-# --- the command-line tool
+# --- the command-line tool: every source but main.cpp in sensorplan_cli_lib, so that the fuzz target
+# of the command line (tests/fuzz) links the same parser the tool runs.
 file(GLOB SENSORPLAN_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
+list(FILTER SENSORPLAN_CLI_SOURCES EXCLUDE REGEX "/main\\.cpp$")
 if(SENSORPLAN_CLI_SOURCES)
-  add_executable(sensorplan_cli ${SENSORPLAN_CLI_SOURCES})
-  set_target_properties(sensorplan_cli PROPERTIES OUTPUT_NAME sensorplan)
-  target_compile_definitions(sensorplan_cli PRIVATE SENSORPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  add_library(sensorplan_cli_lib STATIC ${SENSORPLAN_CLI_SOURCES})
+  target_compile_definitions(sensorplan_cli_lib PRIVATE SENSORPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SENSORPLAN_VERSION="${PROJECT_VERSION}")
-  target_link_libraries(sensorplan_cli PRIVATE sensorplan::sensorplan sensorplan_viz sensorplan_eval nlohmann_json::nlohmann_json CLI11::CLI11
-    Threads::Threads)
+  target_link_libraries(sensorplan_cli_lib PUBLIC sensorplan::sensorplan sensorplan_viz sensorplan_eval
+    nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)
   # --viewer's page is src/cli/viewer.html, compiled in as one raw string (ViewerPage.cpp.in); editing
   # the page re-runs this configure step.
   set(SENSORPLAN_VIEWER_PAGE ${PROJECT_SOURCE_DIR}/src/cli/viewer.html)
@@ -119,8 +133,12 @@ if(SENSORPLAN_CLI_SOURCES)
   endif()
   configure_file(${PROJECT_SOURCE_DIR}/src/cli/ViewerPage.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/ViewerPage.cpp
     @ONLY)
-  target_sources(sensorplan_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/ViewerPage.cpp)
-  target_include_directories(sensorplan_cli PRIVATE ${PROJECT_SOURCE_DIR}/src/cli)
+  target_sources(sensorplan_cli_lib PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/ViewerPage.cpp)
+  target_include_directories(sensorplan_cli_lib PUBLIC ${PROJECT_SOURCE_DIR}/src/cli)
+
+  add_executable(sensorplan_cli ${PROJECT_SOURCE_DIR}/src/cli/main.cpp)
+  set_target_properties(sensorplan_cli PROPERTIES OUTPUT_NAME sensorplan)
+  target_link_libraries(sensorplan_cli PRIVATE sensorplan_cli_lib)
 endif()
 
 # --- installation: headers, libraries, CLI and a CMake package (find_package(sensorplan)).
@@ -155,9 +173,14 @@ if(SENSORPLAN_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
 
-if(SENSORPLAN_BUILD_TESTS)
+if(SENSORPLAN_BUILD_TESTS OR SENSORPLAN_BUILD_FUZZERS)
   enable_testing()
+endif()
+if(SENSORPLAN_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(SENSORPLAN_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 if(SENSORPLAN_BUILD_BENCH)
   find_package(benchmark QUIET)

@@ -1,22 +1,14 @@
 /// @file The sensorplan command-line tool: parses the command line and runs one subcommand.
 /// Every error a user can cause ends with a message on stderr and exit code 2; a bug ends with
 /// "internal error: ..." and exit code 1.
-#include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
-#include <memory>
 #include <new>
-#include <vector>
 
-#include "Command.h"
+#include "CommandLine.h"
 #include "Output.h"
-#include "ReproduceCommand.h"
 #include "sensorplan/core/Error.h"
 #include "sensorplan/core/Text.h"
-
-#ifndef SENSORPLAN_VERSION
-#define SENSORPLAN_VERSION "unknown"
-#endif
 
 namespace {
 
@@ -25,42 +17,22 @@ constexpr int kInternalExit = 1;  ///< a bug of ours, or the machine (out of mem
 
 int runMain(int argc, char** argv) {
     using namespace sensorplan::cli;
-    CLI::App app{
-        "sensorplan: sensor-based motion planning (OSP, P-DFS, DFS, cell-closing coverage) after\n"
-        "\"Toward Autonomous Cleaning with Manipulator Arms\"."};
-    app.name("sensorplan");
-    app.set_version_flag("--version", std::string("sensorplan ") + SENSORPLAN_VERSION);
-    // No require_subcommand(): CLI11 would then report "A subcommand is required" even for an
-    // unknown one, instead of naming it.
-    app.failure_message([](const CLI::App*, const CLI::Error& e) {
-        return std::string("sensorplan: error: ") + e.what() + "\nRun with --help for more information.\n";
-    });
-    app.footer("Run 'sensorplan SUBCOMMAND --help' for the options of one subcommand.");
-
-    std::vector<std::pair<std::unique_ptr<Command>, CLI::App*>> commands;
-    for (auto make : {makeGridCommand, makeDemoCommand, makePlanCommand, makeCoverCommand, makeBenchmarkCommand,
-                      makeReproduceCommand, makeSceneCommand, makeReactiveCommand}) {
-        std::unique_ptr<Command> command = make();
-        CLI::App* sub = command->add(app);
-        commands.emplace_back(std::move(command), sub);
-    }
-
+    CommandLine commandLine;
+    Command* command = nullptr;
     try {
-        app.parse(argc, argv);
+        command = commandLine.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         // --help and --version exit 0 (printed to stdout); every parse error exits 2.
-        const int code = app.exit(e);
+        const int code = commandLine.exit(e);
         return code == 0 ? 0 : kUsageExit;
     }
-    for (auto& [command, sub] : commands)
-        if (sub->parsed()) {
-            const int code = command->run();
-            // A result that never reached stdout (a full device, a closed descriptor) is no success.
-            return flushStandardOutput() ? code : kUsageExit;
-        }
-    std::string names;
-    for (auto& [command, sub] : commands) names += (names.empty() ? "" : ", ") + sub->get_name();
-    std::cerr << "sensorplan: error: a subcommand is required (" << names << "); run 'sensorplan --help'\n";
+    if (command != nullptr) {
+        const int code = command->run();
+        // A result that never reached stdout (a full device, a closed descriptor) is no success.
+        return flushStandardOutput() ? code : kUsageExit;
+    }
+    std::cerr << "sensorplan: error: a subcommand is required (" << commandLine.commandNames()
+              << "); run 'sensorplan --help'\n";
     return kUsageExit;
 }
 
