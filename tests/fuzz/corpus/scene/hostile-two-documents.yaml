@@ -1,0 +1,4 @@
+﻿arm: {type: scara}
+---
+arm: {type: planar}
+...

@@ -1,0 +1,2 @@
+base_link tool0
+<?xml version="1.0"?><robot name="x"><link name="base_link">
