@@ -5,6 +5,9 @@
 #include <cmath>
 #include <limits>
 #include <set>
+#include <sstream>
+
+#include <yaml-cpp/eventhandler.h>
 
 #include "sensorplan/core/Error.h"
 #include "sensorplan/core/Text.h"
@@ -238,17 +241,83 @@ std::string Field::valueText() const {
     return (node_.IsMap() ? "a map " : "a list ") + s;
 }
 
+namespace {
+
+/// The first node of each document of a stream, from yaml-cpp's parser events.
+class DocumentStarts : public YAML::EventHandler {
+  public:
+    struct Start {
+        YAML::Mark mark;
+        bool loneNull = false;  ///< the document is one null node (an empty document)
+        int nodes = 0;
+    };
+    std::vector<Start> documents;
+
+    void OnDocumentStart(const YAML::Mark&) override { documents.emplace_back(); }
+    void OnDocumentEnd() override {}
+    void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark, true); }
+    void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark, false); }
+    void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string&) override {
+        node(mark, false);
+    }
+    void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                         YAML::EmitterStyle::value) override {
+        node(mark, false);
+    }
+    void OnSequenceEnd() override {}
+    void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+        node(mark, false);
+    }
+    void OnMapEnd() override {}
+
+  private:
+    void node(const YAML::Mark& mark, bool null) {
+        if (documents.empty()) documents.emplace_back();
+        Start& d = documents.back();
+        if (d.nodes++ == 0) {
+            d.mark = mark;
+            d.loneNull = null;
+        } else {
+            d.loneNull = false;
+        }
+    }
+};
+
+}  // namespace
+
 Field parseDocument(const std::string& text, const std::string& file) {
     YAML::Node root;
     try {
-        // Every document, so that a second one is refused rather than silently ignored.
-        const std::vector<YAML::Node> documents = YAML::LoadAll(text);
-        if (documents.size() > 1) {
-            Where w{file, static_cast<int>(documents[1].Mark().line) + 1, ""};
-            w.fail("the file holds " + std::to_string(documents.size()) +
+        // Every document, so that a second one is refused rather than silently ignored. Counted with
+        // the parser, not YAML::LoadAll: yaml-cpp 0.7 cannot get past a ',' where a document's node
+        // should start, and LoadAll then adds one empty document after another at the same place
+        // forever (a 2-byte scene ",\n" hung the CLI, its memory growing; yaml-cpp issue #1040,
+        // fixed upstream after 0.8.0; found by tests/fuzz/fuzz_scene).
+        std::istringstream in(text);
+        YAML::Parser parser(in);
+        DocumentStarts starts;
+        while (parser.HandleNextDocument(starts)) {
+            const auto& d = starts.documents;
+            if (d.size() >= 2 && d.back().loneNull && d[d.size() - 2].loneNull &&
+                d.back().mark.pos == d[d.size() - 2].mark.pos) {
+                const YAML::Mark& m = d.back().mark;
+                const unsigned char c = m.pos >= 0 && static_cast<std::size_t>(m.pos) < text.size()
+                                            ? static_cast<unsigned char>(text[static_cast<std::size_t>(m.pos)])
+                                            : 0;
+                static const char* hex = "0123456789abcdef";
+                const std::string shown = std::isprint(c) ? std::string(1, static_cast<char>(c))
+                                                          : std::string("\\x") + hex[c >> 4] + hex[c & 15];
+                Where w{file, m.line + 1, ""};
+                w.fail("not valid YAML: unexpected '" + shown + "' at column " + std::to_string(m.column + 1) +
+                       ", where a node should start");
+            }
+        }
+        if (starts.documents.size() > 1) {
+            Where w{file, starts.documents[1].mark.line + 1, ""};
+            w.fail("the file holds " + std::to_string(starts.documents.size()) +
                    " YAML documents (a second one starts here); a scene is one document");
         }
-        if (!documents.empty()) root = documents.front();
+        if (!starts.documents.empty()) root = YAML::Load(text);
     } catch (const YAML::Exception& e) {
         Where w{file, e.mark.is_null() ? 0 : e.mark.line + 1, ""};
         w.fail("not valid YAML: " + e.msg);
