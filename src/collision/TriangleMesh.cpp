@@ -3,6 +3,7 @@
 #include "Values.h"
 
 #include "sensorplan/core/Error.h"
+#include "sensorplan/core/Text.h"
 
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
@@ -12,6 +13,7 @@
 #include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <system_error>
 
@@ -102,10 +104,29 @@ class Collector {
     std::size_t withoutTriangles_ = 0;
 };
 
-/// Assimp 5.2's PLY reader never returns on a .ply file whose header has no end_header line (it
-/// seeks at the end of the file forever: a 20-byte "ply\nformat ascii 1.0\n" hung the CLI; found by
-/// tests/fuzz/fuzz_mesh). Such a header is refused before assimp sees it.
-void requirePlyHeaderEnd(const std::string& path) {
+/// Assimp 5.2's PLY reader is not safe on a malformed header: it never returns on a .ply file whose
+/// header has no end_header line (it seeks at the end of the file forever: a 20-byte
+/// "ply\nformat ascii 1.0\n" hung the CLI), and reads out of bounds on headers with a garbled
+/// property or a second "ply" or "format" line (the CLI died of SIGSEGV or "double free"). Both found
+/// by tests/fuzz/fuzz_mesh. So a .ply file's header is checked line by line against the format
+/// (paulbourke.net/dataformats/ply) before assimp sees it: "ply", one "format", "comment" and
+/// "obj_info" lines, "element NAME COUNT", "property TYPE NAME", "property list TYPE TYPE NAME",
+/// "end_header".
+/// @p text with bytes that are no printable ASCII shown as \xNN (a binary file's bytes in a message).
+std::string printable(const std::string& text) {
+    static const char* hex = "0123456789abcdef";
+    std::string out;
+    for (const char ch : text) {
+        const auto c = static_cast<unsigned char>(ch);
+        if (c >= 0x20 && c < 0x7f)
+            out += ch;
+        else
+            out += std::string("\\x") + hex[c >> 4] + hex[c & 15];
+    }
+    return out;
+}
+
+void requireWellFormedPlyHeader(const std::string& path) {
     std::string extension = std::filesystem::path(path).extension().string();
     for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     if (extension != ".ply") return;
@@ -114,16 +135,55 @@ void requirePlyHeaderEnd(const std::string& path) {
     std::string head(kMaxHeader, '\0');
     in.read(head.data(), static_cast<std::streamsize>(head.size()));
     head.resize(static_cast<std::size_t>(in.gcount()));
-    if (head.size() < 3 || std::tolower(static_cast<unsigned char>(head[0])) != 'p' ||
-        std::tolower(static_cast<unsigned char>(head[1])) != 'l' ||
-        std::tolower(static_cast<unsigned char>(head[2])) != 'y')
-        return;  // no PLY magic: assimp refuses it
+    static const std::set<std::string> kTypes = {"char",  "uchar",  "short",   "ushort", "int",   "uint",
+                                                 "float", "double", "int8",    "uint8",  "int16", "uint16",
+                                                 "int32", "uint32", "float32", "float64"};
+    static const std::set<std::string> kCountTypes = {"char", "uchar", "short", "ushort", "int",   "uint",
+                                                      "int8", "uint8", "int16", "uint16", "int32", "uint32"};
     std::istringstream lines(head);
+    int number = 0;
+    bool format = false, element = false;
     for (std::string line; std::getline(lines, line);) {
+        ++number;
+        const auto bad = [&](const std::string& what) {
+            throw InputError(prefix(path) + "line " + std::to_string(number) + " of the PLY header: " + what +
+                             ", in \"" + printable(quotedPrefix(line, 60)) + "\"");
+        };
         std::istringstream words(line);
-        std::string first;
-        if (words >> first && first == "end_header") return;
+        std::vector<std::string> w;
+        for (std::string word; words >> word;) w.push_back(word);
+        if (number == 1) {
+            if (w.size() != 1 || w[0] != "ply") bad("a PLY file starts with a line \"ply\"");
+            continue;
+        }
+        const std::string keyword = w.empty() ? "" : w[0];
+        if (keyword == "comment" || keyword == "obj_info") continue;
+        if (keyword == "end_header") {
+            if (!format) bad("end_header before a format line");
+            return;
+        }
+        if (keyword == "format") {
+            if (format) bad("a second format line");
+            if (w.size() != 3 || (w[1] != "ascii" && w[1] != "binary_little_endian" && w[1] != "binary_big_endian") ||
+                w[2] != "1.0")
+                bad("expected \"format ascii|binary_little_endian|binary_big_endian 1.0\"");
+            format = true;
+        } else if (keyword == "element") {
+            if (!format) bad("an element before the format line");
+            if (w.size() != 3 || w[2].find_first_not_of("0123456789") != std::string::npos || w[2].size() > 19)
+                bad("expected \"element NAME COUNT\" with a whole COUNT");
+            element = true;
+        } else if (keyword == "property") {
+            if (!element) bad("a property before any element");
+            const bool list = w.size() == 5 && w[1] == "list" && kCountTypes.count(w[2]) && kTypes.count(w[3]);
+            const bool scalar = w.size() == 3 && kTypes.count(w[1]);
+            if (!list && !scalar) bad("expected \"property TYPE NAME\" or \"property list TYPE TYPE NAME\"");
+        } else {
+            bad("unknown keyword \"" + printable(quotedPrefix(keyword, 20)) +
+                "\" (a header line, or the data before an end_header line)");
+        }
     }
+    if (number == 0) return;  // empty: refused before
     throw InputError(prefix(path) + "the PLY header has no end_header line" +
                      (head.size() == kMaxHeader ? " in its first " + std::to_string(kMaxHeader) + " bytes" : ""));
 }
@@ -167,7 +227,7 @@ TriangleMesh loadMesh(const std::string& path, const Eigen::Vector3d& scale, con
     importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, convention == MeshConvention::Ros);
     // Read first, then post-process: a file of only points or lines should be reported as that, not as
     // the validation failure ("mesh contains no faces") the post-processing step would turn it into.
-    requirePlyHeaderEnd(path);
+    requireWellFormedPlyHeader(path);
     const aiScene* scene = importer.ReadFile(path, 0);
     if (scene == nullptr) throw InputError(prefix(path) + "cannot be read: " + importer.GetErrorString());
     std::size_t polygons = 0;

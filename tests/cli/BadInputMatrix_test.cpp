@@ -156,6 +156,7 @@ std::vector<Row> rows() {
         {"scene a folder", plan(dir().string()), {"is a folder"}},
         {"scene a FIFO", plan(fifo), {"not a regular file"}},
         {"scene a device", plan("/dev/zero"), {"not a regular file"}},
+        {"scene a stray comma", plan(file("comma.yaml", "name: a\n---\n,\n")), {"comma.yaml:3", "unexpected ','"}},
         {"scene two documents", plan(file("two.yaml", "name: a\n---\nname: b\n")), {"two.yaml:3", "2 YAML documents"}},
         {"scene unknown key", plan(scene("unknown", "motion:", "mtion:")), {"mtion", "unknown"}},
         {"scene duplicate key",
@@ -208,6 +209,11 @@ std::vector<Row> rows() {
                     "obstacles:\n  - {type: mesh, name: m, file: " + std::string(SENSORPLAN_SOURCE_DIR) +
                         "/tests/data/meshes/empty.stl}\n")),
          {"empty.stl"}},
+        {"mesh PLY header without end_header",
+         plan(scene("plyheader", "obstacles:\n",
+                    "obstacles:\n  - {type: mesh, name: m, file: " + std::string(SENSORPLAN_SOURCE_DIR) +
+                        "/tests/data/meshes/no-end-header.ply}\n")),
+         {"no-end-header.ply", "line 9 of the PLY header: unknown keyword \"0\""}},
         // ---- URDF arms
         {"urdf missing link",
          plan(urdfScene("nolink", replaced(kTwoJointUrdf, " <link name=\"tool\"/>\n", ""))),

@@ -244,23 +244,55 @@ GTEST_TEST(MeshCache, FailuresNotCachedAndClearReloads) {
     EXPECT_EQ(cache.fileLoads(), 2u);
 }
 
-// Setup: a PLY file whose header never ends (no line starting with end_header; once only a comment
-// mentioning it), and the same triangle with its header ended. Expect an InputError naming the file and the
-// missing end_header for the first two (assimp 5.2 never returned on them: found by tests/fuzz/fuzz_mesh), a
-// triangle for the third, written out here so that the check is known not to refuse good files.
-GTEST_TEST(MeshLoading, APlyHeaderWithoutEndHeaderIsRefusedNotHung) {
+// Setup: PLY files with malformed headers: no end_header line (once only a comment mentioning it), a
+// garbled property, a second "ply" line, a list whose count type is a float; and the same triangle with a
+// good header. Expect an InputError naming the file, the header line and the problem for each bad one
+// (assimp 5.2 hung on the first two and died of SIGSEGV or "double free" on headers like the others:
+// found by tests/fuzz/fuzz_mesh), a triangle for the good one, so that the check refuses no good file.
+GTEST_TEST(MeshLoading, AMalformedPlyHeaderIsRefusedBeforeAssimpReadsIt) {
     for (const std::string name : {"no-end-header.ply", "commented-end-header.ply"}) {
         const std::string path = testMeshPath(name);
         const std::string message = inputError([&] { loadMesh(path); });
         EXPECT_NE(message.find(path), std::string::npos) << message;
-        EXPECT_NE(message.find("the PLY header has no end_header line"), std::string::npos) << message;
+        EXPECT_NE(message.find("of the PLY header: unknown keyword \"0\""), std::string::npos) << message;
     }
     const testing::ScratchDir scratch("ply-header");
-    const std::string good = (scratch.path() / "triangle.ply").string();
-    std::ofstream(good) << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                           "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
-                           "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
-    EXPECT_EQ(loadMesh(good).triangles.size(), 1u);
+    const std::string header =
+        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+        "property float z\nelement face 1\nproperty list uchar int vertex_indices\n";
+    const std::string body = "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+    const auto write = [&](const std::string& name, const std::string& text) {
+        const std::string path = (scratch.path() / name).string();
+        std::ofstream(path, std::ios::binary) << text;
+        return path;
+    };
+    struct Case {
+        std::string name, text, problem;
+    };
+    const std::vector<Case> cases = {
+        {"garbled.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperro(erty float y\n" + body,
+         "line 5 of the PLY header: unknown keyword \"properro(erty\""},
+        {"twice.ply", "ply\nformat ascii 1.0\nply\n" + body, "line 3 of the PLY header: unknown keyword \"ply\""},
+        {"listtype.ply", header.substr(0, header.size() - 39) + "property list float int vertex_indices\n" + body,
+         "line 8 of the PLY header: expected \"property TYPE NAME\""},
+        {"format.ply", "ply\nformat ascii 1.0\nformat ascii 1.0\n" + body, "line 3 of the PLY header: a second format"},
+        {"binary.ply", "ply\nformat ascii 1.0\ncomment \x01\xff\nelement v\xfe 1\n" + body,
+         "line 4 of the PLY header: expected \"element NAME COUNT\" with a whole COUNT, in \"element v\\xfe 1\""},
+    };
+    for (const Case& c : cases) {
+        const std::string path = write(c.name, c.text);
+        const std::string message = inputError([&] { loadMesh(path); });
+        EXPECT_NE(message.find(path), std::string::npos) << message;
+        EXPECT_NE(message.find(c.problem), std::string::npos) << c.name << ": " << message;
+    }
+    EXPECT_EQ(loadMesh(write("triangle.ply", header + body)).triangles.size(), 1u);
+    EXPECT_EQ(loadMesh(write("crlf.ply",
+                             "ply\r\nformat ascii 1.0\r\ncomment crlf\r\nelement vertex 3\r\n"
+                             "property float x\r\nproperty float y\r\nproperty float z\r\n"
+                             "element face 1\r\nproperty list uchar int vertex_indices\r\n"
+                             "end_header\r\n0 0 0\r\n1 0 0\r\n0 1 0\r\n3 0 1 2\r\n"))
+                  .triangles.size(),
+              1u);
 }
 
 }  // namespace
