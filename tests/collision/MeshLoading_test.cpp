@@ -276,8 +276,9 @@ GTEST_TEST(MeshLoading, AMalformedPlyHeaderIsRefusedBeforeAssimpReadsIt) {
         {"listtype.ply", header.substr(0, header.size() - 39) + "property list float int vertex_indices\n" + body,
          "line 8 of the PLY header: expected \"property TYPE NAME\""},
         {"format.ply", "ply\nformat ascii 1.0\nformat ascii 1.0\n" + body, "line 3 of the PLY header: a second format"},
-        {"binary.ply", "ply\nformat ascii 1.0\ncomment \x01\xff\nelement v\xfe 1\n" + body,
-         "line 4 of the PLY header: expected \"element NAME COUNT\" with a whole COUNT, in \"element v\\xfe 1\""},
+        {"binary.ply", "ply\nformat ascii 1.0\ncomment \x01\xff\nelement v\xfe \x01\n" + body,
+         "line 4 of the PLY header: expected \"element NAME COUNT\" with a whole COUNT, in \"element v\\xfe "
+         "\\x01\""},
     };
     for (const Case& c : cases) {
         const std::string path = write(c.name, c.text);
