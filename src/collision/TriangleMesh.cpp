@@ -8,9 +8,11 @@
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <tinyxml2.h>
 #include <assimp/Importer.hpp>
 
 #include <cctype>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -188,6 +190,51 @@ void requireWellFormedPlyHeader(const std::string& path) {
                      (head.size() == kMaxHeader ? " in its first " + std::to_string(kMaxHeader) + " bytes" : ""));
 }
 
+/// Assimp 5.2's Collada reader takes a token that is no number in an index list for a huge one: a
+/// 2 kB box.dae with "xgl0" among the indices of its <p> made the CLI take 184 s and 19 GB (found by
+/// tests/fuzz/fuzz_mesh). So the number lists of a Collada file (<float_array>, <int_array>, and the
+/// index lists <p>, <v>, <vcount>, <h>) are checked to hold only numbers before assimp reads it. A
+/// file tinyxml2 cannot parse is left to assimp, which says why.
+void requireNumericColladaLists(const std::string& path) {
+    std::string extension = std::filesystem::path(path).extension().string();
+    for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    const std::string xml = text.str();
+    if (extension != ".dae" && xml.substr(0, 4096).find("<COLLADA") == std::string::npos) return;
+    tinyxml2::XMLDocument doc;
+    if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS) return;
+    std::vector<const tinyxml2::XMLElement*> todo{doc.RootElement()};
+    while (!todo.empty()) {
+        const tinyxml2::XMLElement* e = todo.back();
+        todo.pop_back();
+        if (e == nullptr) continue;
+        for (const tinyxml2::XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) todo.push_back(c);
+        const std::string name = e->Name();
+        const bool floats = name == "float_array", ints = name == "int_array";
+        if (!floats && !ints && name != "p" && name != "v" && name != "vcount" && name != "h") continue;
+        std::istringstream tokens(e->GetText() ? e->GetText() : "");
+        for (std::string t; tokens >> t;) {
+            bool ok = false;
+            if (floats) {
+                char* end = nullptr;
+                std::strtod(t.c_str(), &end);
+                ok = end != t.c_str() && *end == '\0';
+            } else {
+                const std::size_t digits = ints && (t[0] == '-' || t[0] == '+') ? 1 : 0;
+                ok = t.size() > digits && t.find_first_not_of("0123456789", digits) == std::string::npos;
+            }
+            if (!ok)
+                throw InputError(prefix(path) + "line " + std::to_string(e->GetLineNum()) + ": <" + name +
+                                 "> holds \"" + printable(quotedPrefix(t, 40)) + "\", which is no " +
+                                 (floats ? "number"
+                                  : ints ? "whole number"
+                                         : "vertex index (a whole number from 0)"));
+        }
+    }
+}
+
 }  // namespace
 
 Eigen::AlignedBox3d TriangleMesh::bounds() const {
@@ -228,6 +275,7 @@ TriangleMesh loadMesh(const std::string& path, const Eigen::Vector3d& scale, con
     // Read first, then post-process: a file of only points or lines should be reported as that, not as
     // the validation failure ("mesh contains no faces") the post-processing step would turn it into.
     requireWellFormedPlyHeader(path);
+    requireNumericColladaLists(path);
     const aiScene* scene = importer.ReadFile(path, 0);
     if (scene == nullptr) throw InputError(prefix(path) + "cannot be read: " + importer.GetErrorString());
     std::size_t polygons = 0;

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -95,6 +96,16 @@ struct Row {
     std::vector<std::string> args;
     std::vector<std::string> words;  ///< each must be in stderr
 };
+
+/// environments/meshes/box.dae with the first @p from replaced by @p to, written as @p name.
+std::string boxDae(const std::string& name, const std::string& from, const std::string& to) {
+    std::ifstream in(std::string(SENSORPLAN_SOURCE_DIR) + "/environments/meshes/box.dae", std::ios::binary);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << name << ": no \"" << from << "\"";
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+    return file(name, text);
+}
 
 std::vector<Row> rows() {
     const std::string map = file("ok.map", kMap);
@@ -214,6 +225,10 @@ std::vector<Row> rows() {
                     "obstacles:\n  - {type: mesh, name: m, file: " + std::string(SENSORPLAN_SOURCE_DIR) +
                         "/tests/data/meshes/no-end-header.ply}\n")),
          {"no-end-header.ply", "line 9 of the PLY header: unknown keyword \"0\""}},
+        {"mesh Collada index no number",
+         plan(scene("daeindex", "obstacles:\n",
+                    "obstacles:\n  - {type: mesh, name: m, file: " + boxDae("xgl.dae", "<p>0 ", "<p>xgl0 ") + "}\n")),
+         {"xgl.dae", "<p> holds \"xgl0\""}},
         // ---- URDF arms
         {"urdf missing link",
          plan(urdfScene("nolink", replaced(kTwoJointUrdf, " <link name=\"tool\"/>\n", ""))),

@@ -296,5 +296,39 @@ GTEST_TEST(MeshLoading, AMalformedPlyHeaderIsRefusedBeforeAssimpReadsIt) {
               1u);
 }
 
+// Setup: environments/meshes/box.dae with one index of its <p> written "xgl0", and with one coordinate of
+// its <float_array> written "0.5x". Expect an InputError naming the file, the element and the token for
+// both (assimp 5.2 took 184 s and 19 GB on the first: found by tests/fuzz/fuzz_mesh); the file as it is loads.
+GTEST_TEST(MeshLoading, AColladaNumberListWithANonNumberIsRefusedBeforeAssimpReadsIt) {
+    std::ifstream in(meshPath("box.dae"));
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string box = text.str();
+    const testing::ScratchDir scratch("collada-lists");
+    const auto edited = [&](const std::string& name, const std::string& from, const std::string& to) {
+        std::string t = box;
+        const std::size_t at = t.find(from);
+        EXPECT_NE(at, std::string::npos) << from;
+        if (at != std::string::npos) t.replace(at, from.size(), to);
+        const std::string path = (scratch.path() / name).string();
+        std::ofstream(path, std::ios::binary) << t;
+        return path;
+    };
+    const std::string index = edited("index.dae", "<p>0 ", "<p>xgl0 ");
+    std::string m = inputError([&] { loadMesh(index); });
+    EXPECT_NE(m.find(index), std::string::npos) << m;
+    EXPECT_NE(m.find("<p> holds \"xgl0\", which is no vertex index"), std::string::npos) << m;
+    const std::size_t array = box.find("<float_array");
+    ASSERT_NE(array, std::string::npos);
+    const std::size_t first = box.find('>', array) + 1;
+    const std::string number = box.substr(first, box.find(' ', first) - first);
+    const std::string coordinate = edited("coordinate.dae", box.substr(array, first - array) + number,
+                                          box.substr(array, first - array) + number + "x");
+    m = inputError([&] { loadMesh(coordinate); });
+    EXPECT_NE(m.find("<float_array> holds \"" + number + "x\", which is no number"), std::string::npos) << m;
+    EXPECT_EQ(loadMesh(edited("same.dae", "<p>", "<p>")).triangles.size(),
+              loadMesh(meshPath("box.dae")).triangles.size());
+}
+
 }  // namespace
 }  // namespace sensorplan
