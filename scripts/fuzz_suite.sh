@@ -15,7 +15,7 @@ SECONDS_PER_TARGET=${2:-60}
 TARGETS=(map scene urdf mesh cli_args)
 
 # -O1 with assertions on (no NDEBUG): libFuzzer's usual choice, fast to build and to run.
-CXX=${CXX:-clang++} cmake -S . -B "$BUILD" -DCMAKE_CXX_COMPILER="${CXX:-clang++}" -DCMAKE_BUILD_TYPE=None \
+cmake -S . -B "$BUILD" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=None \
   -DCMAKE_CXX_FLAGS=-O1 -DSENSORPLAN_BUILD_FUZZERS=ON -DSENSORPLAN_BUILD_TESTS=OFF \
   -DSENSORPLAN_BUILD_BENCH=OFF -DSENSORPLAN_BUILD_EXAMPLES=OFF
 cmake --build "$BUILD" -j2 --target fuzzers
