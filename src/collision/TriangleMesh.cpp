@@ -106,14 +106,6 @@ class Collector {
     std::size_t withoutTriangles_ = 0;
 };
 
-/// Assimp 5.2's PLY reader is not safe on a malformed header: it never returns on a .ply file whose
-/// header has no end_header line (it seeks at the end of the file forever: a 20-byte
-/// "ply\nformat ascii 1.0\n" hung the CLI), and reads out of bounds on headers with a garbled
-/// property or a second "ply" or "format" line (the CLI died of SIGSEGV or "double free"). Both found
-/// by tests/fuzz/fuzz_mesh. So a .ply file's header is checked line by line against the format
-/// (paulbourke.net/dataformats/ply) before assimp sees it: "ply", one "format", "comment" and
-/// "obj_info" lines, "element NAME COUNT", "property TYPE NAME", "property list TYPE TYPE NAME",
-/// "end_header".
 /// @p text with bytes that are no printable ASCII shown as \xNN (a binary file's bytes in a message).
 std::string printable(const std::string& text) {
     static const char* hex = "0123456789abcdef";
@@ -128,6 +120,58 @@ std::string printable(const std::string& text) {
     return out;
 }
 
+struct PlyElement {
+    std::string name;
+    unsigned long long count = 0;
+    std::vector<bool> lists;  ///< per property: a list (count, then values) or one value
+};
+
+/// Assimp 5.2 reserves an ascii PLY list's values as soon as it reads the list's count: one face saying
+/// it has 3182628429 vertices made it ask for 25 GB, 391578577 took minutes (found by tests/fuzz/fuzz_mesh).
+/// So the body is walked once, value by value as the header lays it out, and a list longer than the
+/// values left in the file is refused. A body that ends early is left to assimp, which refuses it.
+void requireAsciiPlyListsFit(const std::string& path, std::size_t headerBytes,
+                             const std::vector<PlyElement>& elements) {
+    std::ifstream in(path, std::ios::binary);
+    in.seekg(static_cast<std::streamoff>(headerBytes));
+    std::ostringstream text;
+    text << in.rdbuf();
+    const std::string body = text.str();
+    std::size_t left = 0;
+    {
+        std::istringstream count(body);
+        for (std::string t; count >> t;) ++left;
+    }
+    std::istringstream values(body);
+    std::string t;
+    for (const PlyElement& e : elements)
+        for (unsigned long long i = 0; i < e.count; ++i)
+            for (const bool list : e.lists) {
+                if (left == 0 || !(values >> t)) return;
+                --left;
+                if (!list) continue;
+                if (t.empty() || t.size() > 19 || t.find_first_not_of("0123456789") != std::string::npos)
+                    throw InputError(prefix(path) + "PLY element \"" + printable(quotedPrefix(e.name, 40)) + "\" " +
+                                     std::to_string(i) + ": a list's length \"" + printable(quotedPrefix(t, 40)) +
+                                     "\" is no whole number");
+                const unsigned long long n = std::stoull(t);
+                if (n > left)
+                    throw InputError(prefix(path) + "PLY element \"" + printable(quotedPrefix(e.name, 40)) + "\" " +
+                                     std::to_string(i) + ": a list of " + t + " values, more than the " +
+                                     std::to_string(left) + " values left in the file");
+                for (unsigned long long k = 0; k < n; ++k) values >> t;
+                left -= n;
+            }
+}
+
+/// Assimp 5.2's PLY reader is not safe on a malformed header: it never returns on a .ply file whose
+/// header has no end_header line (it seeks at the end of the file forever: a 20-byte
+/// "ply\nformat ascii 1.0\n" hung the CLI), and reads out of bounds on headers with a garbled
+/// property or a second "ply" or "format" line (the CLI died of SIGSEGV or "double free"). Both found
+/// by tests/fuzz/fuzz_mesh. So a .ply file's header is checked line by line against the format
+/// (paulbourke.net/dataformats/ply) before assimp sees it: "ply", one "format", "comment" and
+/// "obj_info" lines, "element NAME COUNT", "property TYPE NAME", "property list TYPE TYPE NAME",
+/// "end_header".
 void requireWellFormedPlyHeader(const std::string& path) {
     std::string extension = std::filesystem::path(path).extension().string();
     for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -144,9 +188,12 @@ void requireWellFormedPlyHeader(const std::string& path) {
                                                       "int8", "uint8", "int16", "uint16", "int32", "uint32"};
     std::istringstream lines(head);
     int number = 0;
-    bool format = false, element = false;
+    bool format = false, element = false, ascii = false;
+    std::vector<PlyElement> elements;
+    std::size_t headerBytes = 0;
     for (std::string line; std::getline(lines, line);) {
         ++number;
+        headerBytes += line.size() + 1;
         const auto bad = [&](const std::string& what) {
             throw InputError(prefix(path) + "line " + std::to_string(number) + " of the PLY header: " + what +
                              ", in \"" + printable(quotedPrefix(line, 60)) + "\"");
@@ -162,6 +209,7 @@ void requireWellFormedPlyHeader(const std::string& path) {
         if (keyword == "comment" || keyword == "obj_info") continue;
         if (keyword == "end_header") {
             if (!format) bad("end_header before a format line");
+            if (ascii) requireAsciiPlyListsFit(path, headerBytes, elements);
             return;
         }
         if (keyword == "format") {
@@ -170,16 +218,19 @@ void requireWellFormedPlyHeader(const std::string& path) {
                 w[2] != "1.0")
                 bad("expected \"format ascii|binary_little_endian|binary_big_endian 1.0\"");
             format = true;
+            ascii = w[1] == "ascii";
         } else if (keyword == "element") {
             if (!format) bad("an element before the format line");
             if (w.size() != 3 || w[2].find_first_not_of("0123456789") != std::string::npos || w[2].size() > 19)
                 bad("expected \"element NAME COUNT\" with a whole COUNT");
             element = true;
+            elements.push_back({w[1], std::stoull(w[2]), {}});
         } else if (keyword == "property") {
             if (!element) bad("a property before any element");
             const bool list = w.size() == 5 && w[1] == "list" && kCountTypes.count(w[2]) && kTypes.count(w[3]);
             const bool scalar = w.size() == 3 && kTypes.count(w[1]);
             if (!list && !scalar) bad("expected \"property TYPE NAME\" or \"property list TYPE TYPE NAME\"");
+            elements.back().lists.push_back(list);
         } else {
             bad("unknown keyword \"" + printable(quotedPrefix(keyword, 20)) +
                 "\" (a header line, or the data before an end_header line)");

@@ -286,6 +286,16 @@ GTEST_TEST(MeshLoading, AMalformedPlyHeaderIsRefusedBeforeAssimpReadsIt) {
         EXPECT_NE(message.find(path), std::string::npos) << message;
         EXPECT_NE(message.find(c.problem), std::string::npos) << c.name << ": " << message;
     }
+    // Lists longer than the file (assimp reserved them up front: 25 GB for one face; fuzz_mesh), and a
+    // list length that is no number.
+    const std::string longList = write("long.ply", header + "end_header\n0 0 0\n1 0 0\n0 1 0\n3182628429 0 1 2\n");
+    std::string m = inputError([&] { loadMesh(longList); });
+    EXPECT_NE(m.find(longList), std::string::npos) << m;
+    EXPECT_NE(m.find("PLY element \"face\" 0: a list of 3182628429 values, more than the 3 values left"),
+              std::string::npos)
+        << m;
+    m = inputError([&] { loadMesh(write("nolength.ply", header + "end_header\n0 0 0\n1 0 0\n0 1 0\n3x 0 1 2\n")); });
+    EXPECT_NE(m.find("PLY element \"face\" 0: a list's length \"3x\" is no whole number"), std::string::npos) << m;
     EXPECT_EQ(loadMesh(write("triangle.ply", header + body)).triangles.size(), 1u);
     EXPECT_EQ(loadMesh(write("crlf.ply",
                              "ply\r\nformat ascii 1.0\r\ncomment crlf\r\nelement vertex 3\r\n"
