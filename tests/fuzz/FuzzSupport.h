@@ -23,18 +23,20 @@ constexpr std::uint64_t kMaxGraphVertices = 20000;
 /// ${TMPDIR:-/tmp}/sensorplan-fuzz-TARGET-PID, made on first use and removed at exit: several fuzz
 /// jobs (libFuzzer's -jobs, -fork) may run at once, each writes its own files.
 inline const std::filesystem::path& scratchFolder(const char* target) {
-    static const std::filesystem::path folder = [target] {
+    // Never destroyed: the exit handler that removes it runs after static destructors would have.
+    static const std::filesystem::path* const folder = [target] {
         const char* tmp = std::getenv("TMPDIR");
-        std::filesystem::path f = std::filesystem::path(tmp && *tmp ? tmp : "/tmp") /
-                                  ("sensorplan-fuzz-" + std::string(target) + "-" + std::to_string(::getpid()));
-        std::filesystem::create_directories(f);
+        auto* f =
+            new std::filesystem::path(std::filesystem::path(tmp && *tmp ? tmp : "/tmp") /
+                                      ("sensorplan-fuzz-" + std::string(target) + "-" + std::to_string(::getpid())));
+        std::filesystem::create_directories(*f);
         std::atexit([] {
             std::error_code ec;
-            std::filesystem::remove_all(folder, ec);
+            std::filesystem::remove_all(*folder, ec);
         });
         return f;
     }();
-    return folder;
+    return *folder;
 }
 
 /// Writes @p size bytes at @p data to @p path (replacing it).
