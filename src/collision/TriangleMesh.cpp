@@ -128,8 +128,9 @@ struct PlyElement {
 
 /// Assimp 5.2 reserves an ascii PLY list's values as soon as it reads the list's count: one face saying
 /// it has 3182628429 vertices made it ask for 25 GB, 391578577 took minutes (found by tests/fuzz/fuzz_mesh).
-/// So the body is walked once, value by value as the header lays it out, and a list longer than the
-/// values left in the file is refused. A body that ends early is left to assimp, which refuses it.
+/// So the body is walked once, line by line as assimp reads it and value by value as the header lays it
+/// out, and a list longer than the values left on its line is refused. A body that ends early is left
+/// to assimp, which refuses it.
 void requireAsciiPlyListsFit(const std::string& path, std::size_t headerBytes,
                              const std::vector<PlyElement>& elements) {
     std::ifstream in(path, std::ios::binary);
@@ -137,31 +138,39 @@ void requireAsciiPlyListsFit(const std::string& path, std::size_t headerBytes,
     std::ostringstream text;
     text << in.rdbuf();
     const std::string body = text.str();
-    std::size_t left = 0;
-    {
-        std::istringstream count(body);
-        for (std::string t; count >> t;) ++left;
-    }
-    std::istringstream values(body);
-    std::string t;
+    // Assimp reads an ascii element per line; so does this walk.
+    std::istringstream lines(body);
+    std::string line;
+    const auto nextLine = [&](std::vector<std::string>& tokens) {
+        while (std::getline(lines, line)) {
+            std::istringstream words(line);
+            tokens.clear();
+            for (std::string t; words >> t;) tokens.push_back(t);
+            if (!tokens.empty()) return true;
+        }
+        return false;
+    };
+    std::vector<std::string> tokens;
     for (const PlyElement& e : elements)
-        for (unsigned long long i = 0; i < e.count; ++i)
+        for (unsigned long long i = 0; i < e.count; ++i) {
+            if (!nextLine(tokens)) return;
+            std::size_t at = 0;
             for (const bool list : e.lists) {
-                if (left == 0 || !(values >> t)) return;
-                --left;
+                if (at >= tokens.size()) break;
+                const std::string& t = tokens[at++];
                 if (!list) continue;
-                if (t.empty() || t.size() > 19 || t.find_first_not_of("0123456789") != std::string::npos)
+                if (t.size() > 19 || t.find_first_not_of("0123456789") != std::string::npos)
                     throw InputError(prefix(path) + "PLY element \"" + printable(quotedPrefix(e.name, 40)) + "\" " +
                                      std::to_string(i) + ": a list's length \"" + printable(quotedPrefix(t, 40)) +
                                      "\" is no whole number");
                 const unsigned long long n = std::stoull(t);
-                if (n > left)
+                if (n > tokens.size() - at)
                     throw InputError(prefix(path) + "PLY element \"" + printable(quotedPrefix(e.name, 40)) + "\" " +
                                      std::to_string(i) + ": a list of " + t + " values, more than the " +
-                                     std::to_string(left) + " values left in the file");
-                for (unsigned long long k = 0; k < n; ++k) values >> t;
-                left -= n;
+                                     std::to_string(tokens.size() - at) + " values left on its line");
+                at += static_cast<std::size_t>(n);
             }
+        }
 }
 
 /// Assimp 5.2's PLY reader is not safe on a malformed header: it never returns on a .ply file whose
@@ -263,6 +272,17 @@ void requireNumericColladaLists(const std::string& path) {
         if (e == nullptr) continue;
         for (const tinyxml2::XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) todo.push_back(c);
         const std::string name = e->Name();
+        // Counts, strides, offsets and sets are whole numbers (assimp read count="~4" as garbage and
+        // wrote through a null pointer: SIGSEGV; fuzz_mesh).
+        for (const char* attribute : {"count", "stride", "offset", "set"}) {
+            const char* value = e->Attribute(attribute);
+            if (value == nullptr) continue;
+            const std::string v = value;
+            if (v.empty() || v.size() > 9 || v.find_first_not_of("0123456789") != std::string::npos)
+                throw InputError(prefix(path) + "line " + std::to_string(e->GetLineNum()) + ": <" + name + " " +
+                                 attribute + "=\"" + printable(quotedPrefix(v, 40)) +
+                                 "\"> is no whole number (at most 999999999)");
+        }
         const bool floats = name == "float_array", ints = name == "int_array";
         if (!floats && !ints && name != "p" && name != "v" && name != "vcount" && name != "h") continue;
         std::istringstream tokens(e->GetText() ? e->GetText() : "");

@@ -291,7 +291,7 @@ GTEST_TEST(MeshLoading, AMalformedPlyHeaderIsRefusedBeforeAssimpReadsIt) {
     const std::string longList = write("long.ply", header + "end_header\n0 0 0\n1 0 0\n0 1 0\n3182628429 0 1 2\n");
     std::string m = inputError([&] { loadMesh(longList); });
     EXPECT_NE(m.find(longList), std::string::npos) << m;
-    EXPECT_NE(m.find("PLY element \"face\" 0: a list of 3182628429 values, more than the 3 values left"),
+    EXPECT_NE(m.find("PLY element \"face\" 0: a list of 3182628429 values, more than the 3 values left on its line"),
               std::string::npos)
         << m;
     m = inputError([&] { loadMesh(write("nolength.ply", header + "end_header\n0 0 0\n1 0 0\n0 1 0\n3x 0 1 2\n")); });
@@ -336,6 +336,11 @@ GTEST_TEST(MeshLoading, AColladaNumberListWithANonNumberIsRefusedBeforeAssimpRea
                                           box.substr(array, first - array) + number + "x");
     m = inputError([&] { loadMesh(coordinate); });
     EXPECT_NE(m.find("<float_array> holds \"" + number + "x\", which is no number"), std::string::npos) << m;
+    // A count that is no number (assimp wrote through a null pointer).
+    const std::string count = edited("count.dae", "count=\"", "count=\"~");
+    m = inputError([&] { loadMesh(count); });
+    EXPECT_NE(m.find("count=\"~"), std::string::npos) << m;
+    EXPECT_NE(m.find("is no whole number"), std::string::npos) << m;
     EXPECT_EQ(loadMesh(edited("same.dae", "<p>", "<p>")).triangles.size(),
               loadMesh(meshPath("box.dae")).triangles.size());
 }
