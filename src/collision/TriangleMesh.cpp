@@ -4,13 +4,20 @@
 #include "Values.h"
 
 #include "sensorplan/core/Error.h"
+#include "sensorplan/core/Text.h"
 
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <tinyxml2.h>
 #include <assimp/Importer.hpp>
 
+#include <cctype>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
 #include <system_error>
 
 namespace sensorplan {
@@ -100,6 +107,206 @@ class Collector {
     std::size_t withoutTriangles_ = 0;
 };
 
+/// @p text with bytes that are no printable ASCII shown as \xNN (a binary file's bytes in a message).
+std::string printable(const std::string& text) {
+    static const char* hex = "0123456789abcdef";
+    std::string out;
+    for (const char ch : text) {
+        const auto c = static_cast<unsigned char>(ch);
+        if (c >= 0x20 && c < 0x7f)
+            out += ch;
+        else
+            out += std::string("\\x") + hex[c >> 4] + hex[c & 15];
+    }
+    return out;
+}
+
+struct PlyElement {
+    std::string name;
+    unsigned long long count = 0;
+    std::vector<bool> lists;  ///< per property: a list (count, then values) or one value
+};
+
+/// Assimp 5.2 reserves an ascii PLY list's values as soon as it reads the list's count: one face saying
+/// it has 3182628429 vertices made it ask for 25 GB, 391578577 took minutes (found by tests/fuzz/fuzz_mesh).
+/// So the body is walked once, line by line as assimp reads it and value by value as the header lays it
+/// out, and a list longer than the values left on its line is refused. A body that ends early is left
+/// to assimp, which refuses it.
+void requireAsciiPlyListsFit(const std::string& path, std::size_t headerBytes,
+                             const std::vector<PlyElement>& elements) {
+    std::ifstream in(path, std::ios::binary);
+    in.seekg(static_cast<std::streamoff>(headerBytes));
+    std::ostringstream text;
+    text << in.rdbuf();
+    const std::string body = text.str();
+    // Assimp reads an ascii element per line; so does this walk.
+    std::istringstream lines(body);
+    std::string line;
+    const auto nextLine = [&](std::vector<std::string>& tokens) {
+        while (std::getline(lines, line)) {
+            std::istringstream words(line);
+            tokens.clear();
+            for (std::string t; words >> t;) tokens.push_back(t);
+            if (!tokens.empty()) return true;
+        }
+        return false;
+    };
+    std::vector<std::string> tokens;
+    for (const PlyElement& e : elements)
+        for (unsigned long long i = 0; i < e.count; ++i) {
+            if (!nextLine(tokens)) return;
+            std::size_t at = 0;
+            for (const bool list : e.lists) {
+                if (at >= tokens.size()) break;
+                const std::string& t = tokens[at++];
+                if (!list) continue;
+                if (t.size() > 19 || t.find_first_not_of("0123456789") != std::string::npos)
+                    throw InputError(prefix(path) + "PLY element \"" + printable(quotedPrefix(e.name, 40)) + "\" " +
+                                     std::to_string(i) + ": a list's length \"" + printable(quotedPrefix(t, 40)) +
+                                     "\" is no whole number");
+                const unsigned long long n = std::stoull(t);
+                if (n > tokens.size() - at)
+                    throw InputError(prefix(path) + "PLY element \"" + printable(quotedPrefix(e.name, 40)) + "\" " +
+                                     std::to_string(i) + ": a list of " + t + " values, more than the " +
+                                     std::to_string(tokens.size() - at) + " values left on its line");
+                at += static_cast<std::size_t>(n);
+            }
+        }
+}
+
+/// Assimp 5.2's PLY reader is not safe on a malformed header: it never returns on a .ply file whose
+/// header has no end_header line (it seeks at the end of the file forever: a 20-byte
+/// "ply\nformat ascii 1.0\n" hung the CLI), and reads out of bounds on headers with a garbled
+/// property or a second "ply" or "format" line (the CLI died of SIGSEGV or "double free"). Both found
+/// by tests/fuzz/fuzz_mesh. So a .ply file's header is checked line by line against the format
+/// (paulbourke.net/dataformats/ply) before assimp sees it: "ply", one "format", "comment" and
+/// "obj_info" lines, "element NAME COUNT", "property TYPE NAME", "property list TYPE TYPE NAME",
+/// "end_header".
+void requireWellFormedPlyHeader(const std::string& path) {
+    std::string extension = std::filesystem::path(path).extension().string();
+    for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (extension != ".ply") return;
+    constexpr std::size_t kMaxHeader = 64 * 1024;
+    std::ifstream in(path, std::ios::binary);
+    std::string head(kMaxHeader, '\0');
+    in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(in.gcount()));
+    static const std::set<std::string> kTypes = {"char",  "uchar",  "short",   "ushort", "int",   "uint",
+                                                 "float", "double", "int8",    "uint8",  "int16", "uint16",
+                                                 "int32", "uint32", "float32", "float64"};
+    static const std::set<std::string> kCountTypes = {"char", "uchar", "short", "ushort", "int",   "uint",
+                                                      "int8", "uint8", "int16", "uint16", "int32", "uint32"};
+    std::istringstream lines(head);
+    int number = 0;
+    bool format = false, element = false, ascii = false;
+    std::vector<PlyElement> elements;
+    std::size_t headerBytes = 0;
+    for (std::string line; std::getline(lines, line);) {
+        ++number;
+        headerBytes += line.size() + 1;
+        const auto bad = [&](const std::string& what) {
+            throw InputError(prefix(path) + "line " + std::to_string(number) + " of the PLY header: " + what +
+                             ", in \"" + printable(quotedPrefix(line, 60)) + "\"");
+        };
+        std::istringstream words(line);
+        std::vector<std::string> w;
+        for (std::string word; words >> word;) w.push_back(word);
+        if (number == 1) {
+            if (w.size() != 1 || w[0] != "ply") bad("a PLY file starts with a line \"ply\"");
+            continue;
+        }
+        const std::string keyword = w.empty() ? "" : w[0];
+        if (keyword == "comment" || keyword == "obj_info") continue;
+        if (keyword == "end_header") {
+            if (!format) bad("end_header before a format line");
+            if (ascii) requireAsciiPlyListsFit(path, headerBytes, elements);
+            return;
+        }
+        if (keyword == "format") {
+            if (format) bad("a second format line");
+            if (w.size() != 3 || (w[1] != "ascii" && w[1] != "binary_little_endian" && w[1] != "binary_big_endian") ||
+                w[2] != "1.0")
+                bad("expected \"format ascii|binary_little_endian|binary_big_endian 1.0\"");
+            format = true;
+            ascii = w[1] == "ascii";
+        } else if (keyword == "element") {
+            if (!format) bad("an element before the format line");
+            if (w.size() != 3 || w[2].find_first_not_of("0123456789") != std::string::npos || w[2].size() > 19)
+                bad("expected \"element NAME COUNT\" with a whole COUNT");
+            element = true;
+            elements.push_back({w[1], std::stoull(w[2]), {}});
+        } else if (keyword == "property") {
+            if (!element) bad("a property before any element");
+            const bool list = w.size() == 5 && w[1] == "list" && kCountTypes.count(w[2]) && kTypes.count(w[3]);
+            const bool scalar = w.size() == 3 && kTypes.count(w[1]);
+            if (!list && !scalar) bad("expected \"property TYPE NAME\" or \"property list TYPE TYPE NAME\"");
+            elements.back().lists.push_back(list);
+        } else {
+            bad("unknown keyword \"" + printable(quotedPrefix(keyword, 20)) +
+                "\" (a header line, or the data before an end_header line)");
+        }
+    }
+    if (number == 0) return;  // empty: refused before
+    throw InputError(prefix(path) + "the PLY header has no end_header line" +
+                     (head.size() == kMaxHeader ? " in its first " + std::to_string(kMaxHeader) + " bytes" : ""));
+}
+
+/// Assimp 5.2's Collada reader takes a token that is no number in an index list for a huge one: a
+/// 2 kB box.dae with "xgl0" among the indices of its <p> made the CLI take 184 s and 19 GB (found by
+/// tests/fuzz/fuzz_mesh). So the number lists of a Collada file (<float_array>, <int_array>, and the
+/// index lists <p>, <v>, <vcount>, <h>) are checked to hold only numbers before assimp reads it. A
+/// file tinyxml2 cannot parse is left to assimp, which says why.
+void requireNumericColladaLists(const std::string& path) {
+    std::string extension = std::filesystem::path(path).extension().string();
+    for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    const std::string xml = text.str();
+    if (extension != ".dae" && xml.substr(0, 4096).find("<COLLADA") == std::string::npos) return;
+    tinyxml2::XMLDocument doc;
+    if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS) return;
+    std::vector<const tinyxml2::XMLElement*> todo{doc.RootElement()};
+    while (!todo.empty()) {
+        const tinyxml2::XMLElement* e = todo.back();
+        todo.pop_back();
+        if (e == nullptr) continue;
+        for (const tinyxml2::XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) todo.push_back(c);
+        const std::string name = e->Name();
+        // Counts, strides, offsets and sets are whole numbers (assimp read count="~4" as garbage and
+        // wrote through a null pointer: SIGSEGV; fuzz_mesh).
+        for (const char* attribute : {"count", "stride", "offset", "set"}) {
+            const char* value = e->Attribute(attribute);
+            if (value == nullptr) continue;
+            const std::string v = value;
+            if (v.empty() || v.size() > 9 || v.find_first_not_of("0123456789") != std::string::npos)
+                throw InputError(prefix(path) + "line " + std::to_string(e->GetLineNum()) + ": <" + name + " " +
+                                 attribute + "=\"" + printable(quotedPrefix(v, 40)) +
+                                 "\"> is no whole number (at most 999999999)");
+        }
+        const bool floats = name == "float_array", ints = name == "int_array";
+        if (!floats && !ints && name != "p" && name != "v" && name != "vcount" && name != "h") continue;
+        std::istringstream tokens(e->GetText() ? e->GetText() : "");
+        for (std::string t; tokens >> t;) {
+            bool ok = false;
+            if (floats) {
+                char* end = nullptr;
+                std::strtod(t.c_str(), &end);
+                ok = end != t.c_str() && *end == '\0';
+            } else {
+                const std::size_t digits = ints && (t[0] == '-' || t[0] == '+') ? 1 : 0;
+                ok = t.size() > digits && t.find_first_not_of("0123456789", digits) == std::string::npos;
+            }
+            if (!ok)
+                throw InputError(prefix(path) + "line " + std::to_string(e->GetLineNum()) + ": <" + name +
+                                 "> holds \"" + printable(quotedPrefix(t, 40)) + "\", which is no " +
+                                 (floats ? "number"
+                                  : ints ? "whole number"
+                                         : "vertex index (a whole number from 0)"));
+        }
+    }
+}
+
 }  // namespace
 
 Eigen::AlignedBox3d TriangleMesh::bounds() const {
@@ -143,6 +350,8 @@ TriangleMesh loadMesh(const std::string& path, const Eigen::Vector3d& scale, con
     importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, convention == MeshConvention::Ros);
     // Read first, then post-process: a file of only points or lines should be reported as that, not as
     // the validation failure ("mesh contains no faces") the post-processing step would turn it into.
+    requireWellFormedPlyHeader(path);
+    requireNumericColladaLists(path);
     const aiScene* scene = importer.ReadFile(path, 0);
     if (scene == nullptr) throw InputError(prefix(path) + "cannot be read: " + importer.GetErrorString());
     std::size_t polygons = 0;

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -108,6 +109,16 @@ struct Row {
     std::vector<std::string> words;  ///< each must be in stderr
 };
 
+/// environments/meshes/box.dae with the first @p from replaced by @p to, written as @p name.
+std::string boxDae(const std::string& name, const std::string& from, const std::string& to) {
+    std::ifstream in(std::string(SENSORPLAN_SOURCE_DIR) + "/environments/meshes/box.dae", std::ios::binary);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << name << ": no \"" << from << "\"";
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+    return file(name, text);
+}
+
 std::vector<Row> rows() {
     const std::string map = file("ok.map", kMap);
     const auto grid = [&](const std::string& m, std::vector<std::string> extra = {}) {
@@ -168,6 +179,7 @@ std::vector<Row> rows() {
         {"scene a folder", plan(dir().string()), {"is a folder"}},
         {"scene a FIFO", plan(fifo), {"not a regular file"}},
         {"scene a device", plan("/dev/zero"), {"not a regular file"}},
+        {"scene a stray comma", plan(file("comma.yaml", "name: a\n---\n,\n")), {"comma.yaml:3", "unexpected ','"}},
         {"scene two documents", plan(file("two.yaml", "name: a\n---\nname: b\n")), {"two.yaml:3", "2 YAML documents"}},
         {"scene unknown key", plan(scene("unknown", "motion:", "mtion:")), {"mtion", "unknown"}},
         {"scene duplicate key",
@@ -220,6 +232,15 @@ std::vector<Row> rows() {
                     "obstacles:\n  - {type: mesh, name: m, file: " + std::string(SENSORPLAN_SOURCE_DIR) +
                         "/tests/data/meshes/empty.stl}\n")),
          {"empty.stl"}},
+        {"mesh PLY header without end_header",
+         plan(scene("plyheader", "obstacles:\n",
+                    "obstacles:\n  - {type: mesh, name: m, file: " + std::string(SENSORPLAN_SOURCE_DIR) +
+                        "/tests/data/meshes/no-end-header.ply}\n")),
+         {"no-end-header.ply", "line 9 of the PLY header: unknown keyword \"0\""}},
+        {"mesh Collada index no number",
+         plan(scene("daeindex", "obstacles:\n",
+                    "obstacles:\n  - {type: mesh, name: m, file: " + boxDae("xgl.dae", "<p>0 ", "<p>xgl0 ") + "}\n")),
+         {"xgl.dae", "<p> holds \"xgl0\""}},
         // ---- URDF arms
         {"urdf missing link",
          plan(urdfScene("nolink", replaced(kTwoJointUrdf, " <link name=\"tool\"/>\n", ""))),

@@ -301,5 +301,106 @@ GTEST_TEST(MeshCache, FailuresNotCachedAndClearReloads) {
     EXPECT_EQ(cache.fileLoads(), 2u);
 }
 
+// Setup: PLY files with malformed headers: no end_header line (once only a comment mentioning it), a
+// garbled property, a second "ply" line, a list whose count type is a float; and the same triangle with a
+// good header. Expect an InputError naming the file, the header line and the problem for each bad one
+// (assimp 5.2 hung on the first two and died of SIGSEGV or "double free" on headers like the others:
+// found by tests/fuzz/fuzz_mesh), a triangle for the good one, so that the check refuses no good file.
+GTEST_TEST(MeshLoading, AMalformedPlyHeaderIsRefusedBeforeAssimpReadsIt) {
+    for (const std::string name : {"no-end-header.ply", "commented-end-header.ply"}) {
+        const std::string path = testMeshPath(name);
+        const std::string message = inputError([&] { loadMesh(path); });
+        EXPECT_NE(message.find(path), std::string::npos) << message;
+        EXPECT_NE(message.find("of the PLY header: unknown keyword \"0\""), std::string::npos) << message;
+    }
+    const testing::ScratchDir scratch("ply-header");
+    const std::string header =
+        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+        "property float z\nelement face 1\nproperty list uchar int vertex_indices\n";
+    const std::string body = "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+    const auto write = [&](const std::string& name, const std::string& text) {
+        const std::string path = (scratch.path() / name).string();
+        std::ofstream(path, std::ios::binary) << text;
+        return path;
+    };
+    struct Case {
+        std::string name, text, problem;
+    };
+    const std::vector<Case> cases = {
+        {"garbled.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperro(erty float y\n" + body,
+         "line 5 of the PLY header: unknown keyword \"properro(erty\""},
+        {"twice.ply", "ply\nformat ascii 1.0\nply\n" + body, "line 3 of the PLY header: unknown keyword \"ply\""},
+        {"listtype.ply", header.substr(0, header.size() - 39) + "property list float int vertex_indices\n" + body,
+         "line 8 of the PLY header: expected \"property TYPE NAME\""},
+        {"format.ply", "ply\nformat ascii 1.0\nformat ascii 1.0\n" + body, "line 3 of the PLY header: a second format"},
+        {"binary.ply", "ply\nformat ascii 1.0\ncomment \x01\xff\nelement v\xfe \x01\n" + body,
+         "line 4 of the PLY header: expected \"element NAME COUNT\" with a whole COUNT, in \"element v\\xfe "
+         "\\x01\""},
+    };
+    for (const Case& c : cases) {
+        const std::string path = write(c.name, c.text);
+        const std::string message = inputError([&] { loadMesh(path); });
+        EXPECT_NE(message.find(path), std::string::npos) << message;
+        EXPECT_NE(message.find(c.problem), std::string::npos) << c.name << ": " << message;
+    }
+    // Lists longer than the file (assimp reserved them up front: 25 GB for one face; fuzz_mesh), and a
+    // list length that is no number.
+    const std::string longList = write("long.ply", header + "end_header\n0 0 0\n1 0 0\n0 1 0\n3182628429 0 1 2\n");
+    std::string m = inputError([&] { loadMesh(longList); });
+    EXPECT_NE(m.find(longList), std::string::npos) << m;
+    EXPECT_NE(m.find("PLY element \"face\" 0: a list of 3182628429 values, more than the 3 values left on its line"),
+              std::string::npos)
+        << m;
+    m = inputError([&] { loadMesh(write("nolength.ply", header + "end_header\n0 0 0\n1 0 0\n0 1 0\n3x 0 1 2\n")); });
+    EXPECT_NE(m.find("PLY element \"face\" 0: a list's length \"3x\" is no whole number"), std::string::npos) << m;
+    EXPECT_EQ(loadMesh(write("triangle.ply", header + body)).triangles.size(), 1u);
+    EXPECT_EQ(loadMesh(write("crlf.ply",
+                             "ply\r\nformat ascii 1.0\r\ncomment crlf\r\nelement vertex 3\r\n"
+                             "property float x\r\nproperty float y\r\nproperty float z\r\n"
+                             "element face 1\r\nproperty list uchar int vertex_indices\r\n"
+                             "end_header\r\n0 0 0\r\n1 0 0\r\n0 1 0\r\n3 0 1 2\r\n"))
+                  .triangles.size(),
+              1u);
+}
+
+// Setup: environments/meshes/box.dae with one index of its <p> written "xgl0", and with one coordinate of
+// its <float_array> written "0.5x". Expect an InputError naming the file, the element and the token for
+// both (assimp 5.2 took 184 s and 19 GB on the first: found by tests/fuzz/fuzz_mesh); the file as it is loads.
+GTEST_TEST(MeshLoading, AColladaNumberListWithANonNumberIsRefusedBeforeAssimpReadsIt) {
+    std::ifstream in(meshPath("box.dae"));
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string box = text.str();
+    const testing::ScratchDir scratch("collada-lists");
+    const auto edited = [&](const std::string& name, const std::string& from, const std::string& to) {
+        std::string t = box;
+        const std::size_t at = t.find(from);
+        EXPECT_NE(at, std::string::npos) << from;
+        if (at != std::string::npos) t.replace(at, from.size(), to);
+        const std::string path = (scratch.path() / name).string();
+        std::ofstream(path, std::ios::binary) << t;
+        return path;
+    };
+    const std::string index = edited("index.dae", "<p>0 ", "<p>xgl0 ");
+    std::string m = inputError([&] { loadMesh(index); });
+    EXPECT_NE(m.find(index), std::string::npos) << m;
+    EXPECT_NE(m.find("<p> holds \"xgl0\", which is no vertex index"), std::string::npos) << m;
+    const std::size_t array = box.find("<float_array");
+    ASSERT_NE(array, std::string::npos);
+    const std::size_t first = box.find('>', array) + 1;
+    const std::string number = box.substr(first, box.find(' ', first) - first);
+    const std::string coordinate = edited("coordinate.dae", box.substr(array, first - array) + number,
+                                          box.substr(array, first - array) + number + "x");
+    m = inputError([&] { loadMesh(coordinate); });
+    EXPECT_NE(m.find("<float_array> holds \"" + number + "x\", which is no number"), std::string::npos) << m;
+    // A count that is no number (assimp wrote through a null pointer).
+    const std::string count = edited("count.dae", "count=\"", "count=\"~");
+    m = inputError([&] { loadMesh(count); });
+    EXPECT_NE(m.find("count=\"~"), std::string::npos) << m;
+    EXPECT_NE(m.find("is no whole number"), std::string::npos) << m;
+    EXPECT_EQ(loadMesh(edited("same.dae", "<p>", "<p>")).triangles.size(),
+              loadMesh(meshPath("box.dae")).triangles.size());
+}
+
 }  // namespace
 }  // namespace sensorplan
