@@ -1,6 +1,10 @@
 #!/usr/bin/env bash
 # The libFuzzer targets of tests/fuzz (docs/FUZZING.md), as CI runs them after the sanitizer suite:
-#   scripts/fuzz_suite.sh [BUILD_DIR] [SECONDS_PER_TARGET]      (defaults build-fuzz, 60)
+#   scripts/fuzz_suite.sh [BUILD_DIR] [SECONDS_PER_TARGET | ci]   (defaults build-fuzz, 60)
+# "ci" (what .ci/run passes) replays a fixed stretch of fuzzing: seed 1 and a fixed number of inputs
+# per target (about a minute each on a 2-core machine), at most 120 s each, so that CI meets the
+# same inputs on every run and goes red only for a change, never for a new find of the random search
+# (a time limit alone would make each run a different search). Exploring is the seconds mode.
 # Configures BUILD_DIR with clang and SENSORPLAN_BUILD_FUZZERS=ON (every library instrumented for
 # libFuzzer, with ASan + UBSan), builds only the fuzz programs, and fuzzes each target for
 # SECONDS_PER_TARGET seconds on a copy of its committed corpus (tests/fuzz/corpus/TARGET, which
@@ -13,6 +17,8 @@ cd "$(dirname "$0")/.."
 BUILD=${1:-build-fuzz}
 SECONDS_PER_TARGET=${2:-60}
 TARGETS=(map scene urdf mesh cli_args)
+# Inputs per target in ci mode: about 60 s each at the rates measured here (docs/FUZZING.md).
+declare -A CI_RUNS=([map]=1000000 [scene]=40000 [urdf]=15000 [mesh]=4000 [cli_args]=40000)
 
 # -O1 with assertions on (no NDEBUG): libFuzzer's usual choice, fast to build and to run.
 cmake -S . -B "$BUILD" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=None \
@@ -28,8 +34,14 @@ for target in "${TARGETS[@]}"; do
   rm -rf "$run"
   mkdir -p "$run/corpus" "$run/artifacts" "$run/tmp"
   cp tests/fuzz/corpus/"$target"/* "$run/corpus/"
-  echo "fuzz_$target: ${SECONDS_PER_TARGET} s on $(ls "$run/corpus" | wc -l) seed inputs"
-  if TMPDIR="$run/tmp" "$BUILD/bin/fuzz_$target" -max_total_time="$SECONDS_PER_TARGET" -timeout=30 \
+  if [ "$SECONDS_PER_TARGET" = ci ]; then
+    budget=(-seed=1 -runs="${CI_RUNS[$target]}" -max_total_time=120)
+    echo "fuzz_$target: ${CI_RUNS[$target]} inputs from seed 1 on $(ls "$run/corpus" | wc -l) seed inputs"
+  else
+    budget=(-max_total_time="$SECONDS_PER_TARGET")
+    echo "fuzz_$target: ${SECONDS_PER_TARGET} s on $(ls "$run/corpus" | wc -l) seed inputs"
+  fi
+  if TMPDIR="$run/tmp" "$BUILD/bin/fuzz_$target" "${budget[@]}" -timeout=30 \
       -rss_limit_mb=4096 -malloc_limit_mb=4096 -artifact_prefix="$run/artifacts/" -print_final_stats=1 \
       "$run/corpus" >"$run/log" 2>&1; then
     grep -E '^(#[0-9]+.*DONE|stat::number_of_executed_units|stat::peak_rss_mb)' "$run/log" || true
@@ -49,4 +61,4 @@ if [ ${#failed[@]} -gt 0 ]; then
   echo "fuzz findings in: ${failed[*]}"
   exit 1
 fi
-echo "fuzz: no findings in ${TARGETS[*]} (${SECONDS_PER_TARGET} s each)"
+echo "fuzz: no findings in ${TARGETS[*]} (${SECONDS_PER_TARGET})"
