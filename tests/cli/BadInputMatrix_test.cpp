@@ -3,6 +3,7 @@
 // nothing on stdout (a bug would be exit 1 "internal error"), within the runner's time. Files are
 // written to a scratch folder; the rows run on every hardware thread.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -396,8 +397,9 @@ std::string shown(std::string text) {
     return text;
 }
 
-// Setup: every row of the matrix run through the CLI. Expect exit 2, nothing on stdout, no
-// "internal error", and each of the row's words in the message. With SENSORPLAN_ERRORS_MD=FILE the
+// Setup: every row of the matrix run through the CLI, each under a 30 s timeout. Expect exit 2,
+// nothing on stdout, no "internal error", each of the row's words in the message, no row still
+// running after 30 s, and no process above 4 GB resident. With SENSORPLAN_ERRORS_MD=FILE the
 // rows and the messages they gave are written to FILE as a Markdown table (docs/ERRORS.md).
 GTEST_TEST(BadInputMatrix, EveryRowIsRefusedWithExitTwoAndItsMessage) {
     const std::vector<Row> matrix = rows();
@@ -405,14 +407,23 @@ GTEST_TEST(BadInputMatrix, EveryRowIsRefusedWithExitTwoAndItsMessage) {
     std::vector<std::string> messages(matrix.size());
     sensorplan::testing::forEachCase(matrix.size(), [&](std::size_t i) {
         const Row& row = matrix[i];
-        const auto run = runCli(row.args);
+        // coreutils' timeout: a row that hangs ends after 30 s with exit 124 (and is killed 5 s later).
+        const auto run = runCli(row.args, "timeout -k 5 30");
         messages[i] = run.err;
+        EXPECT_NE(run.exitCode, 124) << row.name << ": still running after 30 s";
         EXPECT_EQ(run.exitCode, 2) << row.name << ": " << run.err;
         EXPECT_TRUE(run.out.empty()) << row.name << ": stdout: " << run.out.substr(0, 300);
         EXPECT_EQ(run.err.find("internal error"), std::string::npos) << row.name << ": " << run.err;
         for (const std::string& w : row.words)
             EXPECT_NE(run.err.find(w), std::string::npos) << row.name << ": no \"" << w << "\" in: " << run.err;
     });
+    // The largest resident set of any process this test started and waited for (every row's CLI
+    // and the shells and timeouts around them; Linux gives ru_maxrss in kB).
+    rusage children{};
+    ASSERT_EQ(getrusage(RUSAGE_CHILDREN, &children), 0);
+    EXPECT_LT(children.ru_maxrss, 4L << 20)
+        << "a row's process used more than 4 GB (peak " << children.ru_maxrss << " kB)";
+    EXPECT_GT(children.ru_maxrss, 0L);
     if (const char* md = std::getenv("SENSORPLAN_ERRORS_MD"); md != nullptr && *md != '\0') {
         std::ofstream out(md);
         out << "| input | command | message (exit 2) |\n|---|---|---|\n";
