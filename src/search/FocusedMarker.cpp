@@ -37,7 +37,12 @@ FocusedMarker::FocusedMarker(const Knowledge& knowledge, const GoalSet& goals, M
     : Marker(knowledge, goals, policy), states_(knowledge.graph(), State{}) {
     // Only the exact type (as Knowledge does): a derived class may define its bound otherwise.
     if (typeid(knowledge.graph()) == typeid(GridGraph)) grid_ = static_cast<const GridGraph*>(&knowledge.graph());
-    if (states_.dense()) touchedLimit_ = static_cast<std::size_t>(knowledge.graph().idBound() / kTouchedShare);
+    if (states_.dense()) {
+        touchedLimit_ = static_cast<std::size_t>(knowledge.graph().idBound() / kTouchedShare);
+        // Reserved once, kept across resets: growing it by doubling copied it and faulted fresh
+        // pages at every step (about a tenth of a corner-to-corner 1024^2 plan's time).
+        touched_.reserve(touchedLimit_);
+    }
     reset();
 }
 
@@ -52,8 +57,7 @@ void FocusedMarker::recordTouch(VertexId v) {
         touched_.push_back(v);
     } else {  // most of a dense map: reset() refills it whole instead of listing it
         clearAll_ = true;
-        touched_.clear();
-        touched_.shrink_to_fit();
+        touched_.clear();  // (its capacity kept for the next reset's list)
     }
 }
 
@@ -124,7 +128,7 @@ void FocusedMarker::expandTop() {
         return;
     }
     State su = state(u);
-    queue_.erase(top);
+    queue_.eraseTop();
     su.entry = BucketQueue::kNone;
     ++expansions_;
     ++queryExpansions_;
