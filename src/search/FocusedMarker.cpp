@@ -128,7 +128,7 @@ void FocusedMarker::expandTop() {
         return;
     }
     State su = state(u);
-    queue_.eraseTop();
+    queue_.erase(top);
     su.entry = BucketQueue::kNone;
     ++expansions_;
     ++queryExpansions_;

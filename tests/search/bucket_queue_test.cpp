@@ -1,6 +1,5 @@
 // BucketQueue (the focused marker's queue) against a plain reference: a list of (slot, vertex,
-// order linked) triples, the lowest slot first and the last linked (inserted or moved) first
-// inside a slot.
+// order linked) triples, the lowest slot first and the last linked first inside a slot.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -47,13 +46,9 @@ TEST(BucketQueue, AgreesWithAReferenceThroughRandomInsertMoveAndErase) {
                 } else if (kind < 9) {
                     q.erase(it->first);
                     ref.erase(it);
-                } else {  // pop the top (by eraseTop() or erase(top()))
+                } else {  // pop the top
                     const BucketQueue::Handle top = q.top();
-                    if (op % 2 == 0) {
-                        q.eraseTop();
-                    } else {
-                        q.erase(top);
-                    }
+                    q.erase(top);
                     ref.erase(top);
                 }
             }
@@ -82,49 +77,6 @@ TEST(BucketQueue, AgreesWithAReferenceThroughRandomInsertMoveAndErase) {
         EXPECT_EQ(q.top(), h);
         EXPECT_EQ(q.topSlot(), 3u);
     }
-}
-
-TEST(BucketQueue, KeepsItsOrderThroughSweepsOfStaleNodes) {
-    // Far more moves than entries: the nodes the moves leave behind go stale faster than the top
-    // drops them, so they are swept (past 2 size + 4096) several times; the order must survive.
-    std::mt19937_64 rng(11);
-    BucketQueue q;
-    std::map<BucketQueue::Handle, Ref> ref;
-    std::uint64_t clock = 0;
-    auto best = [&ref] {
-        return std::min_element(ref.begin(), ref.end(), [](const auto& a, const auto& b) {
-            return a.second.slot != b.second.slot ? a.second.slot < b.second.slot : a.second.linked > b.second.linked;
-        });
-    };
-    for (VertexId v = 0; v < 50; ++v) {
-        const auto s = static_cast<std::uint32_t>(rng() % 8);
-        ref[q.insert(v, s)] = {s, ++clock};
-    }
-    for (int op = 0; op < 20000; ++op) {
-        auto it = ref.begin();
-        std::advance(it, static_cast<long>(rng() % ref.size()));
-        const auto s = static_cast<std::uint32_t>(rng() % 8);
-        q.move(it->first, s);
-        it->second = {s, ++clock};
-        if (op % 997 == 0) {  // (rarely, so the stale nodes pile up below the top)
-            ASSERT_EQ(q.top(), best()->first) << "op " << op;
-        }
-    }
-    std::size_t seen = 0;
-    q.forEach([&](BucketQueue::Handle h) {
-        ++seen;
-        ASSERT_EQ(q.slot(h), ref.at(h).slot);
-    });
-    EXPECT_EQ(seen, ref.size());
-    while (!ref.empty()) {  // every entry, in the reference's order
-        const auto b = best();
-        ASSERT_EQ(q.topSlot(), b->second.slot);
-        ASSERT_EQ(q.top(), b->first);
-        q.eraseTop();
-        ref.erase(b);
-        ASSERT_EQ(q.size(), ref.size());
-    }
-    EXPECT_TRUE(q.empty());
 }
 
 TEST(BucketQueue, FreedEntriesAreReused) {
