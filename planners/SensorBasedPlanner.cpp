@@ -4,15 +4,14 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <set>
 #include <stdexcept>
 #include <thread>
 #include <unordered_set>
 
-#if defined(__GLIBC__)
-#include <malloc.h>
-#endif
+#include <unistd.h>
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ScopedState.h>
@@ -91,14 +90,19 @@ long long parseInteger(const std::string& text, long long lo, long long hi) {
     return v;
 }
 
-/// Bytes of the heap in use, or nothing where it cannot be measured.
-std::optional<std::uint64_t> heapInUse() {
-#if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 33))
-    const struct mallinfo2 m = ::mallinfo2();
-    return static_cast<std::uint64_t>(m.uordblks) + static_cast<std::uint64_t>(m.hblkhd);
-#else
-    return std::nullopt;
-#endif
+/// Bytes of the process resident in memory (Linux's /proc/self/statm), or nothing where it cannot
+/// be read. Resident memory, not the allocator's own count: it is what the machine runs out of, and
+/// it is read the same way under any allocator (glibc's mallinfo2 reads zero under AddressSanitizer,
+/// whose allocator replaces glibc's).
+std::optional<std::uint64_t> residentBytes() {
+    std::FILE* f = std::fopen("/proc/self/statm", "r");
+    if (f == nullptr) return std::nullopt;
+    unsigned long long size = 0, resident = 0;
+    const int read = std::fscanf(f, "%llu %llu", &size, &resident);
+    std::fclose(f);
+    const long page = ::sysconf(_SC_PAGESIZE);
+    if (read != 2 || page <= 0) return std::nullopt;
+    return static_cast<std::uint64_t>(resident) * static_cast<std::uint64_t>(page);
 }
 
 bool parseBool(const std::string& text) {
@@ -700,15 +704,15 @@ void SensorBasedPlanner::runAgent(const ob::PlannerTerminationCondition& ptc, Pr
     options.marking = marking_;
     options.logAttempts = true;  // pictures and the failed-attempt tags of getPlannerData()
     options.progress = &progress_;
-    // The memory budget: the heap's growth since the search began, looked at every 64th poll
-    // (mallinfo2 walks the allocator's bins: microseconds).
-    const std::optional<std::uint64_t> heapAtStart = heapInUse();
+    // The memory budget: the resident memory's growth since the search began, looked at every
+    // 64th poll (reading /proc/self/statm takes microseconds).
+    const std::optional<std::uint64_t> heapAtStart = residentBytes();
     const std::uint64_t budget = static_cast<std::uint64_t>(memoryBudgetMiB_) << 20;
     std::uint64_t polls = 0, grown = 0;
     options.shouldStop = [&] {
         if (ptc()) return true;
         if (!heapAtStart || overBudget_ || (++polls & 63u) != 0) return overBudget_;
-        const std::uint64_t now = heapInUse().value_or(*heapAtStart);
+        const std::uint64_t now = residentBytes().value_or(*heapAtStart);
         grown = now > *heapAtStart ? now - *heapAtStart : 0;
         overBudget_ = grown > budget;
         return overBudget_;

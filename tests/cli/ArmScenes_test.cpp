@@ -61,8 +61,11 @@ GTEST_TEST(ArmScenes, TimeLimitsStopTheThesissAgentsToo) {
         const nlohmann::json j = nlohmann::json::parse(run.out);
         EXPECT_TRUE(j.at("stopped").get<bool>()) << command;
         EXPECT_FALSE(j.at("unreachable").get<bool>()) << command;
-        if (std::string(command) == "plan") EXPECT_FALSE(j.at("reached").get<bool>());
-        if (std::string(command) == "cover") EXPECT_TRUE(j.at("unreachable_cells").is_null());
+        if (std::string(command) == "plan") {
+            EXPECT_FALSE(j.at("reached").get<bool>());
+        } else {
+            EXPECT_TRUE(j.at("unreachable_cells").is_null());
+        }
         EXPECT_GE(j.at("wall_seconds").get<double>(), 0.1) << command;
     }
 }

@@ -449,7 +449,9 @@ GTEST_TEST(CliGridRun, TimeLimitStopsTheRun) {
         ASSERT_NO_FATAL_FAILURE(checkConsistent(j, map, findGoal, true, describe(args)));
         EXPECT_EQ(j["stopped"], true) << describe(args);
         EXPECT_EQ(j["unreachable"], false) << describe(args);
-        if (findGoal) EXPECT_EQ(j["reached"], false) << describe(args);
+        if (findGoal) {
+            EXPECT_EQ(j["reached"], false) << describe(args);
+        }
     });
     UsageErrors errors;
     for (const char* bad : {"0", "nan", "-2", "1e7"})

@@ -5,15 +5,18 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <optional>
 #include <random>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
 
+#include "common/ParallelCases.h"
 #include "sensorplan/core/Error.h"
 #include "sensorplan/scene/SceneSetup.h"
 
@@ -69,8 +72,12 @@ std::string randomScene(std::mt19937& rng, double res) {
 GTEST_TEST(ExtremeScenes, EverySolutionPassesAFinerCheck) {
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     std::mt19937 rng(20261223);
-    int solved = 0, scenes = 0;
     const double resolutions[] = {Scene::kMinResolution, Scene::kMaxResolution, 0.0};
+    // The scenes are drawn and loaded in order (a refused one is drawn again from the same
+    // sequence); their plans and checks, independent of one another, run on every hardware thread.
+    std::vector<Scene> scenes;
+    std::vector<std::string> texts;
+    std::vector<double> scales;
     for (int i = 0; i < 24; ++i) {
         const double res = resolutions[i % 3] > 0 ? resolutions[i % 3] : logUniform(rng, 1e-4, 1.0);
         std::optional<Scene> scene;
@@ -83,28 +90,36 @@ GTEST_TEST(ExtremeScenes, EverySolutionPassesAFinerCheck) {
             }
         }
         ASSERT_TRUE(scene.has_value()) << "no accepted scene at resolution " << res << ", last:\n" << text;
-        ++scenes;
-        for (const char* planner : {"OSP", "RRTConnect"}) {
-            OmplScene problem = makeOmplScene(*scene);
-            problem.setup->setPlanner(makePlanner(planner, problem, *scene));
-            if (problem.setup->solve(0.5) != ob::PlannerStatus::EXACT_SOLUTION) continue;
-            ++solved;
-            const og::PathGeometric& path = problem.setup->getSolutionPath();
-            ASSERT_TRUE(path.check()) << planner << " at the scene's resolution:\n" << text;
-            const ob::SpaceInformationPtr& si = problem.setup->getSpaceInformation();
-            si->setStateValidityCheckingResolution(si->getStateValidityCheckingResolution() / 10);
-            si->getStateSpace()->setup();
-            const double segment = si->getStateSpace()->getLongestValidSegmentLength();
-            double needed = 0;
-            for (std::size_t k = 1; k < path.getStateCount(); ++k)
-                needed += std::floor(si->distance(path.getState(k - 1), path.getState(k)) / segment);
-            problem.checker->resetStateChecks();
-            EXPECT_TRUE(path.check()) << planner << " at a tenth of the resolution " << res << ":\n" << text;
-            EXPECT_GE(static_cast<double>(problem.checker->stateChecks()), needed) << planner << ":\n" << text;
-        }
+        scenes.push_back(std::move(*scene));
+        texts.push_back(text);
+        scales.push_back(res);
     }
-    EXPECT_EQ(scenes, 24);
-    EXPECT_GE(solved, 24) << "too few solutions for the property to say much";
+    std::atomic<int> solved{0};
+    const char* planners[] = {"OSP", "RRTConnect"};
+    testing::forEachCase(2 * scenes.size(), [&](std::size_t k) {
+        const Scene& scene = scenes[k / 2];
+        const std::string& text = texts[k / 2];
+        const double res = scales[k / 2];
+        const char* planner = planners[k % 2];
+        OmplScene problem = makeOmplScene(scene);
+        problem.setup->setPlanner(makePlanner(planner, problem, scene));
+        if (problem.setup->solve(0.5) != ob::PlannerStatus::EXACT_SOLUTION) return;
+        ++solved;
+        const og::PathGeometric& path = problem.setup->getSolutionPath();
+        ASSERT_TRUE(path.check()) << planner << " at the scene's resolution:\n" << text;
+        const ob::SpaceInformationPtr& si = problem.setup->getSpaceInformation();
+        si->setStateValidityCheckingResolution(si->getStateValidityCheckingResolution() / 10);
+        si->getStateSpace()->setup();
+        const double segment = si->getStateSpace()->getLongestValidSegmentLength();
+        double needed = 0;
+        for (std::size_t j = 1; j < path.getStateCount(); ++j)
+            needed += std::floor(si->distance(path.getState(j - 1), path.getState(j)) / segment);
+        problem.checker->resetStateChecks();
+        EXPECT_TRUE(path.check()) << planner << " at a tenth of the resolution " << res << ":\n" << text;
+        EXPECT_GE(static_cast<double>(problem.checker->stateChecks()), needed) << planner << ":\n" << text;
+    });
+    EXPECT_EQ(scenes.size(), 24u);
+    EXPECT_GE(solved.load(), 24) << "too few solutions for the property to say much";
 }
 
 }  // namespace

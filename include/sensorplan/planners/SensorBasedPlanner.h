@@ -127,10 +127,10 @@ class SensorBasedPlanner : public ompl::base::Planner {
     /// @throws ompl::Exception before setup()
     std::vector<int> latticeSteps() const;
     /// The memory budget of one solve(), kMinMemoryBudgetMiB..kMaxMemoryBudgetMiB MiB (see
-    /// kDefaultMemoryBudgetMiB). Measured as the growth of the heap in use (glibc's mallinfo2) since
-    /// the solve started, every 64th poll of the stop condition; the heap is the process's, so
-    /// planners solving side by side in one process count each other's growth. Where it cannot be
-    /// measured (no glibc 2.33) there is no budget.
+    /// kDefaultMemoryBudgetMiB). Measured as the growth of the process's resident memory
+    /// (/proc/self/statm) since the solve started, every 64th poll of the stop condition; it is the
+    /// process's, so planners solving side by side in one process count each other's growth. Where
+    /// it cannot be read (no /proc) there is no budget.
     /// @throws ompl::Exception naming the value when out of range (setParam returns false instead)
     void setMemoryBudget(int mebibytes);
     int getMemoryBudget() const {
