@@ -147,8 +147,9 @@ struct Scene::Impl {
         return Eigen::Vector3d::Zero();
     }
 
-    std::optional<std::size_t> taskCell(const Eigen::VectorXd& q) const {
-        const Eigen::Vector3d p = toolPoint(q);
+    std::optional<std::size_t> taskCell(const Eigen::VectorXd& q) const { return cellUnder(toolPoint(q)); }
+    /// The task cell under tool point @p p, none when it is off the task plane's height band.
+    std::optional<std::size_t> cellUnder(const Eigen::Vector3d& p) const {
         if (std::abs(p.z() - planeZ) > heightTolerance) return std::nullopt;
         return grid->cellOf(p.head<2>());
     }
@@ -454,12 +455,7 @@ void Scene::Impl::buildGraph(const SceneSpec& spec) {
     if (armType == ArmType::Serial && spec.graph == SceneGraphType::Lattice && grid->cellCount() < kNoLatticeCell) {
         const auto& lattice = static_cast<const JointLattice&>(*configGraph);
         const std::vector<std::uint32_t> cells = scene_detail::latticeToolCells(
-            *chain, lattice, active, start,
-            [this](const Eigen::Vector3d& p) -> std::optional<std::size_t> {
-                if (std::abs(p.z() - planeZ) > heightTolerance) return std::nullopt;
-                return grid->cellOf(p.head<2>());
-            },
-            threads);
+            *chain, lattice, active, start, [this](const Eigen::Vector3d& p) { return cellUnder(p); }, threads);
         groups = TaskGroups(grid->cellCount(), lattice.idBound());
         for (std::size_t v = 0; v < cells.size(); ++v)
             if (cells[v] != kNoLatticeCell) groups.add(v, cells[v]);
