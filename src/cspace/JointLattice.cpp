@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <typeinfo>
 
 #include "sensorplan/core/Text.h"
 
@@ -15,13 +16,29 @@ std::string stepsText(const std::vector<int>& steps) {
     return s;
 }
 
+/// The lattice's ids as digits (built before the constructor's checks; a bad radix is replaced by
+/// 1 there so that the checks, not MixedRadixIds, name the error).
+MixedRadixIds digitsOf(const std::vector<JointLimits>& limits, const std::vector<int>& steps) {
+    std::vector<std::uint32_t> radices;
+    std::vector<bool> wraps;
+    long double product = 1;
+    for (std::size_t j = 0; j < steps.size(); ++j) {
+        const int s = steps[j] >= 1 ? steps[j] : 1;
+        product *= s;
+        radices.push_back(product < 0x1p62L ? static_cast<std::uint32_t>(s) : 1u);
+        wraps.push_back(j < limits.size() && limits[j].continuous);
+    }
+    if (wraps.size() != radices.size()) wraps.clear();
+    return MixedRadixIds(radices, wraps);
+}
+
 }  // namespace
 
 JointLattice::JointLattice(std::vector<JointLimits> limits, int steps)
     : JointLattice(limits, std::vector<int>(limits.size(), steps)) {}
 
 JointLattice::JointLattice(std::vector<JointLimits> limits, std::vector<int> steps)
-    : limits_(std::move(limits)), steps_(std::move(steps)) {
+    : limits_(std::move(limits)), steps_(std::move(steps)), radix_(digitsOf(limits_, steps_)) {
     if (limits_.empty()) throw std::invalid_argument("JointLattice: no joints");
     if (limits_.size() != steps_.size())
         throw std::invalid_argument("JointLattice: " + std::to_string(steps_.size()) + " step counts for " +
@@ -132,16 +149,11 @@ void JointLattice::neighbors(VertexId v, std::vector<VertexId>& out) const {
 }
 
 std::uint64_t JointLattice::distanceLowerBound(VertexId a, VertexId b) const {
-    std::uint64_t d = 0;
-    for (std::size_t j = 0; j < steps_.size(); ++j) {
-        const std::uint64_t s = static_cast<std::uint64_t>(steps_[j]);
-        const std::uint64_t i = a % s, k = b % s;
-        a /= s;
-        b /= s;
-        const std::uint64_t diff = i > k ? i - k : k - i;
-        d += limits_[j].continuous ? std::min(diff, s - diff) : diff;
-    }
-    return d;
+    return radix_.distance(a, b);
+}
+
+const MixedRadixIds* JointLattice::mixedRadixIds() const {
+    return typeid(*this) == typeid(JointLattice) ? &radix_ : nullptr;
 }
 
 void JointLattice::vertices(std::vector<VertexId>& out) const {

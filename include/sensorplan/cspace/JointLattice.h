@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "sensorplan/cspace/ConfigurationGraph.h"
+#include "sensorplan/graph/MixedRadixIds.h"
 #include "sensorplan/kinematics/JointLimits.h"
 
 namespace sensorplan {
@@ -67,6 +68,8 @@ class JointLattice : public ConfigurationGraph {
     bool isVertex(VertexId v) const override { return v < idBound_; }
     /// L1 over joint indices; on a continuous joint the short way round.
     std::uint64_t distanceLowerBound(VertexId a, VertexId b) const override;
+    /// The ids' digits (joint indices), for a JointLattice itself; nullptr for a derived class.
+    const MixedRadixIds* mixedRadixIds() const override;
     /// @throws std::logic_error when vertexCount() is std::nullopt
     void vertices(std::vector<VertexId>& out) const override;
     /// "[i0, i1, ...]".
@@ -82,6 +85,7 @@ class JointLattice : public ConfigurationGraph {
     std::vector<double> spacing_;
     std::vector<std::uint64_t> stride_;
     std::uint64_t idBound_ = 1;
+    MixedRadixIds radix_;  // the same digits: steps_, continuous joints wrapping
 };
 
 }  // namespace sensorplan

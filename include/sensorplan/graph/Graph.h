@@ -8,6 +8,8 @@
 
 namespace sensorplan {
 
+class MixedRadixIds;
+
 /// Topology of an undirected, unweighted search graph under the freespace assumption: every
 /// edge that might exist. What the robot has learnt about the edges lives in Knowledge, what is
 /// really there lives behind a Sensor; the same agents therefore run on grids, joint lattices and
@@ -45,6 +47,12 @@ class Graph {
         (void)b;
         return 0;
     }
+
+    /// When the ids are a regular lattice's mixed-radix digits and distanceLowerBound() is exactly
+    /// their L1 distance (MixedRadixIds::distance), their description, for callers that compute the
+    /// bound in a loop; nullptr otherwise (the default, and for any derived class that may define
+    /// the bound otherwise).
+    virtual const MixedRadixIds* mixedRadixIds() const { return nullptr; }
 
     /// A short human-readable name of @p v, e.g. "(3, 4)" on a grid.
     virtual std::string describe(VertexId v) const { return std::to_string(v); }

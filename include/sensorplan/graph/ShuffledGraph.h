@@ -26,6 +26,8 @@ class ShuffledGraph : public Graph {
     void vertices(std::vector<VertexId>& out) const override { base_->vertices(out); }
     std::string describe(VertexId v) const override { return base_->describe(v); }
     std::uint64_t distanceLowerBound(VertexId a, VertexId b) const override { return base_->distanceLowerBound(a, b); }
+    /// The ids are the base's, and so is how scattered a search's are.
+    bool scatteredIds() const override { return base_->scatteredIds(); }
 
   private:
     std::shared_ptr<const Graph> base_;
