@@ -31,12 +31,19 @@ constexpr std::uint64_t kLocalMax = std::uint64_t{1} << 22;
 /// A dense map stops listing the vertices it touched past 1/kTouchedShare of its ids (reset()
 /// then refills it whole, about as cheap as clearing that many by the list).
 constexpr std::uint64_t kTouchedShare = 8;
+/// pushItem() compacts the stacked queue when its non-current items pass the floor
+/// (FocusedMarker::kCompactFloor by default) and kCompactShare times the current ones: the cost,
+/// a state read per item, is then paid about once per item left behind.
+constexpr std::size_t kCompactShare = 2;
 }  // namespace
 
 FocusedMarker::FocusedMarker(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy)
     : Marker(knowledge, goals, policy), states_(knowledge.graph(), State{}) {
     // Only the exact type (as Knowledge does): a derived class may define its bound otherwise.
     if (typeid(knowledge.graph()) == typeid(GridGraph)) grid_ = static_cast<const GridGraph*>(&knowledge.graph());
+    radix_ = knowledge.graph().mixedRadixIds();
+    stacked_ = knowledge.graph().scatteredIds();
+    if (radix_ != nullptr) targetDigits_.assign(radix_->size(), 0);
     if (states_.dense()) {
         touchedLimit_ = static_cast<std::size_t>(knowledge.graph().idBound() / kTouchedShare);
         // Reserved once, kept across resets: growing it by doubling copied it and faulted fresh
@@ -72,11 +79,14 @@ inline void FocusedMarker::write(VertexId v, State s) {
 
 inline std::int64_t FocusedMarker::distance(VertexId a, VertexId b) const {
     if (grid_ != nullptr) return static_cast<std::int64_t>(grid_->manhattan(a, b));
+    if (radix_ != nullptr) return static_cast<std::int64_t>(radix_->distance(a, b));
     return static_cast<std::int64_t>(knowledge_.graph().distanceLowerBound(a, b));
 }
 
 inline std::int64_t FocusedMarker::heuristic(VertexId v) const {
-    return target_ == kNoVertex ? 0 : distance(v, target_);
+    if (target_ == kNoVertex) return 0;
+    if (radix_ != nullptr) return static_cast<std::int64_t>(radix_->distance(v, targetDigits_.data()));
+    return distance(v, target_);
 }
 
 inline std::uint32_t FocusedMarker::slotOf(VertexId v, std::int64_t base, bool overconsistent) const {
@@ -89,15 +99,37 @@ inline std::uint32_t FocusedMarker::slotOf(VertexId v, const State& s) const {
     return slotOf(v, std::min(s.g, s.rhs), s.g > s.rhs);
 }
 
+void FocusedMarker::pushItem(VertexId v, State& s, std::uint32_t slot) {
+    if (nextStamp_ == std::numeric_limits<std::int32_t>::max()) {  // stamps ran out: renumber the current items
+        write(v, s);
+        rebuildStacks(false);
+        s.entry = state(v).entry;
+    }
+    if (s.entry == kNoEntry) ++queued_;
+    // Items no longer current (their vertex's key changed since) are dropped when they surface,
+    // but some never do: compact once they outnumber the current ones (and a floor), so the
+    // queue's memory stays near its live size.
+    const std::size_t stale = stacks_.size() - queued_;
+    if (stale > compactFloor_ && stale > kCompactShare * queued_) compactStacks();
+    s.entry = nextStamp_++;
+    stacks_.push(slot, StackBucketQueue::Item{v, static_cast<std::uint32_t>(std::min(s.g, s.rhs)), s.entry});
+}
+
 inline void FocusedMarker::update(VertexId v, State s) {
     if (s.g == s.rhs) {
-        if (s.entry != BucketQueue::kNone) queue_.erase(s.entry);
-        s.entry = BucketQueue::kNone;
+        if (s.entry != kNoEntry) {
+            if (!stacked_) queue_.erase(s.entry);  // (a stacked item is simply no longer current)
+            --queued_;
+        }
+        s.entry = kNoEntry;
     } else {
         const std::uint32_t slot = slotOf(v, s);
         const auto base = static_cast<std::uint32_t>(std::min(s.g, s.rhs));  // the entry's tag
-        if (s.entry == BucketQueue::kNone) {
+        if (stacked_) {
+            pushItem(v, s, slot);
+        } else if (s.entry == kNoEntry) {
             s.entry = queue_.insert(v, slot, base);
+            ++queued_;
         } else {
             if (queue_.slot(s.entry) != slot) queue_.move(s.entry, slot);
             queue_.setTag(s.entry, base);
@@ -118,18 +150,37 @@ Mark FocusedMarker::computeRhs(VertexId v) {
 }
 
 void FocusedMarker::expandTop() {
-    const BucketQueue::Handle top = queue_.top();
-    const std::uint32_t slot = queue_.slot(top);
-    const VertexId u = queue_.vertex(top);
-    // The current slot from the entry's tag (min(g, rhs)) and parity, without reading u's state.
-    const std::uint32_t current = slotOf(u, queue_.tag(top), (slot & 1) != 0);
-    if (current > slot) {  // D* Lite: the agent moved since u was queued; its key only grew
-        queue_.move(top, current);
-        return;
+    // The top's current slot from its tag (min(g, rhs)) and parity, without reading its state:
+    // D* Lite's key modifier makes a key only grow when the agent moves, so a top whose current
+    // slot is higher is re-queued there, and the next top looked at.
+    VertexId u;
+    State su;
+    if (stacked_) {
+        const std::uint32_t slot = stacks_.topSlot();
+        const StackBucketQueue::Item item = stacks_.top();
+        stacks_.pop();
+        const std::uint32_t current = slotOf(item.vertex, item.tag, (slot & 1) != 0);
+        if (current > slot) {
+            stacks_.push(current, item);  // (a no longer current item too: dropped when it surfaces)
+            return;
+        }
+        u = item.vertex;
+        su = state(u);
+        if (su.entry != item.stamp) return;  // u changed key since: a later item of it is current
+    } else {
+        const BucketQueue::Handle top = queue_.top();
+        const std::uint32_t slot = queue_.slot(top);
+        u = queue_.vertex(top);
+        const std::uint32_t current = slotOf(u, queue_.tag(top), (slot & 1) != 0);
+        if (current > slot) {
+            queue_.move(top, current);
+            return;
+        }
+        su = state(u);
+        queue_.erase(top);
     }
-    State su = state(u);
-    queue_.erase(top);
-    su.entry = BucketQueue::kNone;
+    su.entry = kNoEntry;
+    --queued_;
     ++expansions_;
     ++queryExpansions_;
     if (su.g > su.rhs) {
@@ -152,21 +203,50 @@ void FocusedMarker::expandTop() {
         knowledge_.forEachLiveNeighbor(u, expand_, [&](VertexId s) {
             State ss = state(s);
             if (ss.rhs != old + 1 || (ss.flags & kGoalFlag) || !markable(s)) return;
-            ss.rhs = computeRhs(s);
+            const Mark rhs = computeRhs(s);
+            if (rhs == ss.rhs) return;  // still supported: its key stands
+            ss.rhs = rhs;
             update(s, ss);
         });
     }
+}
+
+void FocusedMarker::compactStacks() {
+    stacks_.compact([this](const StackBucketQueue::Item& item) { return state(item.vertex).entry == item.stamp; });
+}
+
+void FocusedMarker::rebuildStacks(bool rekey) {
+    stackScratch_.clear();
+    stacks_.forEach([this](std::uint32_t slot, const StackBucketQueue::Item& item) {
+        if (state(item.vertex).entry == item.stamp) stackScratch_.emplace_back(slot, item.vertex);
+    });
+    stacks_.clear();
+    queued_ = 0;
+    nextStamp_ = 0;
+    // (forEach's order is not the queue's: LIFO order inside a slot is not kept, which changes
+    // only the order of expansions among equal keys, never an answer)
+    for (const auto& [slot, v] : stackScratch_) {
+        State s = state(v);
+        s.entry = kNoEntry;
+        pushItem(v, s, rekey ? slotOf(v, s) : slot);
+        states_.set(v, s);
+    }
+    stackScratch_.clear();
 }
 
 void FocusedMarker::rebase() {
     km_ = 0;
     const VertexId t = target_;
     target_ = kNoVertex;  // h = 0: a lower bound for every target, so stored keys stay lower bounds
-    rebaseScratch_.clear();
-    queue_.forEach([this](BucketQueue::Handle h) { rebaseScratch_.push_back(h); });
-    for (BucketQueue::Handle h : rebaseScratch_) {
-        const VertexId v = queue_.vertex(h);
-        queue_.move(h, slotOf(v, state(v)));
+    if (stacked_) {
+        rebuildStacks(true);
+    } else {
+        rebaseScratch_.clear();
+        queue_.forEach([this](BucketQueue::Handle h) { rebaseScratch_.push_back(h); });
+        for (BucketQueue::Handle h : rebaseScratch_) {
+            const VertexId v = queue_.vertex(h);
+            queue_.move(h, slotOf(v, state(v)));
+        }
     }
     target_ = t;
 }
@@ -175,6 +255,7 @@ void FocusedMarker::retarget(VertexId t) {
     if (t == target_) return;
     if (target_ != kNoVertex) km_ += distance(target_, t);
     target_ = t;
+    if (radix_ != nullptr) radix_->decode(t, targetDigits_.data());
     if (km_ > kRebaseKm) rebase();
 }
 
@@ -190,6 +271,9 @@ void FocusedMarker::reset() {
     touched_.clear();
     clearAll_ = false;
     queue_.clear();
+    stacks_.clear();
+    queued_ = 0;
+    nextStamp_ = 0;
     km_ = 0;  // the target is kept: keys relative to it are lower bounds for any later one
     goalCache_.clear();
     goalCacheBuilt_ = false;
@@ -210,15 +294,19 @@ void FocusedMarker::reset() {
 void FocusedMarker::onEdgeClosed(VertexId u, VertexId v) {
     const State su = state(u), sv = state(v);
     // Each end re-derives its rhs when the other end's mark supported it through this edge.
+    // (Only a changed rhs changes the key: an unchanged one keeps the vertex's item.)
     if (su.rhs < kInf && sv.g + 1 == su.rhs && !(su.flags & kGoalFlag)) {
         State s = su;
         s.rhs = computeRhs(u);
-        update(u, s);
+        if (s.rhs != su.rhs) update(u, s);
     }
     if (sv.rhs < kInf && su.g + 1 == sv.rhs && !(sv.flags & kGoalFlag)) {
         State s = state(v);
-        s.rhs = computeRhs(v);
-        update(v, s);
+        const Mark rhs = computeRhs(v);
+        if (rhs != s.rhs) {
+            s.rhs = rhs;
+            update(v, s);
+        }
     }
 }
 
@@ -234,7 +322,9 @@ void FocusedMarker::onTreeEntered(VertexId v) {
     for (VertexId w : nbrs_) {
         State sw = state(w);
         if (sw.rhs != old + 1 || (sw.flags & kGoalFlag) || !markable(w)) continue;
-        sw.rhs = computeRhs(w);
+        const Mark rhs = computeRhs(w);
+        if (rhs == sw.rhs) continue;
+        sw.rhs = rhs;
         update(w, sw);
     }
 }
@@ -273,7 +363,7 @@ std::int64_t FocusedMarker::goalDistance(VertexId v) {
 }
 
 bool FocusedMarker::settled(const State& s, std::int64_t h) const {
-    if (queue_.empty()) return true;
+    if (queued_ == 0) return true;
     if (s.g != s.rhs || s.g >= kInf) return false;
     const std::int64_t key = s.g + h;
     return key < top_ || (key == top_ && !underAtTop_);  // (L2)
@@ -281,7 +371,7 @@ bool FocusedMarker::settled(const State& s, std::int64_t h) const {
 
 std::int64_t FocusedMarker::lowerBound(VertexId x) {
     const State s = state(x);
-    const std::int64_t h = distance(x, target_) + km_;
+    const std::int64_t h = heuristic(x) + km_;
     if (settled(s, h)) return s.g;
     std::int64_t lb = top_ - h;
     if (s.g < kInf) lb = std::max<std::int64_t>(lb, s.g);
@@ -375,8 +465,8 @@ std::int64_t FocusedMarker::localBound(Candidate& c, std::int64_t need) {
 }
 
 bool FocusedMarker::decide(std::optional<MarkedNeighbor>& out) {
-    const bool empty = queue_.empty();
-    const std::int64_t lowest = empty ? 0 : queue_.topSlot();
+    const bool empty = queued_ == 0;
+    const std::int64_t lowest = empty ? 0 : topSlot();
     top_ = empty ? kNoTop : lowest / 2;
     underAtTop_ = !empty && lowest % 2 == 0;
     // Settled neighbours and the best of them (the first in graph order on ties); the others get
@@ -440,13 +530,13 @@ std::optional<MarkedNeighbor> FocusedMarker::lowestNeighbor(VertexId v) {
         queryExpansions_ = 0;
         std::int64_t lastTop = -1;
         for (;;) {
-            const std::int64_t top = queue_.empty() ? kNoTop : queue_.topSlot();
+            const std::int64_t top = queued_ == 0 ? kNoTop : topSlot();
             if (dirty_ || top != lastTop) {
                 dirty_ = false;
                 lastTop = top;
                 if (decide(out)) break;
             }
-            if (queue_.empty()) throw std::logic_error("FocusedMarker: undecided with every vertex consistent");
+            if (queued_ == 0) throw std::logic_error("FocusedMarker: undecided with every vertex consistent");
             poll();
             expandTop();
         }

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "common/GridFixtures.h"
+#include "common/ScatteredView.h"
 #include "sensorplan/cspace/JointLattice.h"
 #include "sensorplan/graph/ShuffledGraph.h"
 #include "sensorplan/search/Agents.h"
@@ -66,6 +67,12 @@ TEST(FocusedAgents, SameTrajectoriesAsScratchOnRandomGrids) {
                 for (Algorithm alg : kFindGoal)
                     ASSERT_NO_FATAL_FAILURE(
                         expectSameRun(alg, g, sensor, Problem::findGoal(s, goals), sampleFor(g), what));
+                // The same grid as scattered ids: the marker's stacked queue, where lowered keys
+                // leave items behind (the grids' common case) that must be skipped.
+                const testing::ScatteredView scattered(g);
+                for (Algorithm alg : kFindGoal)
+                    ASSERT_NO_FATAL_FAILURE(expectSameRun(alg, scattered, sensor, Problem::findGoal(s, goals),
+                                                          sampleFor(g), what + " scattered"));
                 if (n <= 12) {
                     for (Algorithm alg : kCoverGoal)
                         ASSERT_NO_FATAL_FAILURE(
@@ -124,12 +131,18 @@ TEST(FocusedAgents, SameTrajectoriesAsScratchOnJointLatticesWithClosedEdges) {
                      {5, 6, 4, 2}),
         JointLattice(std::vector<JointLimits>(5, JointLimits::bounded(-1.0, 1.0)), 4),
     };
+    std::vector<std::unique_ptr<Graph>> views;  // each lattice also as scattered ids (the marker's stacked queue)
+    for (const JointLattice& lattice : lattices) views.push_back(std::make_unique<testing::ScatteredView>(lattice));
+    std::vector<const Graph*> graphs;
+    for (const JointLattice& lattice : lattices) graphs.push_back(&lattice);
+    for (const auto& view : views) graphs.push_back(view.get());
     std::mt19937_64 rng(3);
-    for (const JointLattice& lattice : lattices)
+    for (const Graph* graph : graphs)
         for (unsigned percent : {0u, 15u, 30u, 45u})
-            for (int i = 0; i < 3; ++i) {
+            for (int i = 0; i < (graph->scatteredIds() ? 1 : 3); ++i) {
                 const std::uint64_t seed = rng();
                 auto sensor = [seed, percent] { return std::make_unique<RandomEdgeSensor>(seed, percent); };
+                const Graph& lattice = *graph;
                 std::uniform_int_distribution<VertexId> pick(0, lattice.idBound() - 1);
                 const VertexId s = pick(rng);
                 GoalSet goals;  // one task-space goal: a group of several joint-space vertices
@@ -140,8 +153,9 @@ TEST(FocusedAgents, SameTrajectoriesAsScratchOnJointLatticesWithClosedEdges) {
                 }
                 if (group.empty()) continue;
                 goals.addGroup(group);
-                const std::string what =
-                    std::to_string(lattice.dof()) + " joints, " + std::to_string(percent) + "% closed";
+                const std::string what = std::to_string(lattice.idBound()) + " ids" +
+                                         (lattice.scatteredIds() ? " (scattered)" : "") + ", " +
+                                         std::to_string(percent) + "% closed";
                 for (Algorithm alg : kFindGoal)
                     ASSERT_NO_FATAL_FAILURE(
                         expectSameRun(alg, lattice, sensor, Problem::findGoal(s, goals), sampleFor(lattice), what));

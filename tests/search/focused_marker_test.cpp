@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "common/ScatteredView.h"
 #include "sensorplan/cspace/JointLattice.h"
 #include "sensorplan/graph/GridGraph.h"
 #include "sensorplan/search/Knowledge.h"
@@ -300,6 +301,37 @@ TEST(FocusedMarker, MarksOnlyTowardTheAgent) {
     }
     EXPECT_EQ(moves, 398);
     EXPECT_LT(focused.marksMade(), 2000u) << "of " << grid.idBound() << " vertices";
+}
+
+TEST(FocusedMarker, TheStackedQueueDropsItemsNoLongerCurrentAndStaysExact) {
+    // On scattered ids the marker queues plain items, and a lowered key leaves the old item
+    // behind. On a 400x400 grid with a fifth of its edges known closed, the search from one
+    // corner toward the other lowers keys about once per vertex it marks, and stops long before
+    // reaching most of the items it left: those must be skipped (the answers stay the BFS's) and
+    // compacted away (the queue stays near its live size). With the floor at 256 items: without
+    // compaction the queue holds 1.4 times the bound checked here.
+    GridGraph grid(400, 400);
+    const testing::ScatteredView view(grid);
+    Knowledge k(view);
+    std::mt19937_64 rng(5);
+    std::vector<VertexId> nbrs;
+    for (VertexId v = 0; v < grid.idBound(); ++v) {
+        grid.neighbors(v, nbrs);
+        for (VertexId w : nbrs)
+            if (w > v && rng() % 100 < 20) k.setEdge(v, w, EdgeStatus::Closed);
+    }
+    GoalSet goals;
+    goals.addGoal(grid.id(399, 399));
+    for (MarkPolicy policy : {MarkPolicy::AllVertices, MarkPolicy::UnvisitedOnly}) {
+        FocusedMarker focused(k, goals, policy);
+        focused.setCompactFloor(256);
+        ScratchMarker scratch(k, goals, policy);
+        for (VertexId v : {grid.id(0, 0), grid.id(0, 399), grid.id(100, 300), grid.id(398, 2), grid.id(0, 1)}) {
+            ASSERT_EQ(show(focused.lowestNeighbor(v)), show(scratch.lowestNeighbor(v))) << grid.describe(v);
+            EXPECT_LE(focused.queueItems(), 3 * focused.queued() + 256 + 1) << grid.describe(v);
+        }
+        EXPECT_GT(focused.marksMade(), 30000u);  // the search went far
+    }
 }
 
 TEST(FocusedMarker, AnInterruptLeavesAUsableMarker) {

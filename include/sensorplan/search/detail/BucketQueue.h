@@ -7,12 +7,12 @@
 #include <vector>
 
 #include "sensorplan/core/Types.h"
+#include "sensorplan/search/detail/SlotBitmap.h"
 
 namespace sensorplan {
 
 /// A min-priority queue of vertices whose priorities ("slots") are small non-negative integers:
-/// one doubly linked list per slot, LIFO inside a slot, and a two-level bitmap of the non-empty
-/// slots so the lowest one is found in a few word scans however far apart the slots are.
+/// one doubly linked list per slot, LIFO inside a slot, and a SlotBitmap of the non-empty slots.
 /// Addressable: insert() returns a handle the caller keeps (in its per-vertex state) to move() or
 /// erase() the entry later, so the queue holds at most one entry per vertex and never a stale one.
 /// Each entry carries a 32-bit tag for the caller (the focused marker keeps the vertex's
@@ -61,7 +61,7 @@ class BucketQueue {
 
     /// @pre !empty()
     std::uint32_t topSlot() const {
-        if (heads_[lowest_] == kNone) lowest_ = findFrom(lowest_);
+        if (heads_[lowest_] == kNone) lowest_ = nonEmpty_.findFrom(lowest_);
         return static_cast<std::uint32_t>(lowest_);
     }
     /// The entry last linked into the lowest slot. @pre !empty()
@@ -74,18 +74,14 @@ class BucketQueue {
     /// Calls f(handle) for every entry (any order; f must not change the queue).
     template <class F>
     void forEach(F&& f) const {
-        for (std::size_t w = 0; w < words_.size(); ++w)
-            for (std::uint64_t bits = words_[w]; bits != 0; bits &= bits - 1) {
-                const std::size_t s = 64 * w + lowestBit(bits);
-                for (Handle h = heads_[s]; h != kNone; h = pool_[index(h)].next) f(h);
-            }
+        nonEmpty_.forEach([&](std::size_t s) {
+            for (Handle h = heads_[s]; h != kNone; h = pool_[index(h)].next) f(h);
+        });
     }
 
     void clear() {
-        for (std::size_t w = 0; w < words_.size(); ++w)
-            for (std::uint64_t bits = words_[w]; bits != 0; bits &= bits - 1) heads_[64 * w + lowestBit(bits)] = kNone;
-        std::fill(words_.begin(), words_.end(), 0);
-        std::fill(summary_.begin(), summary_.end(), 0);
+        nonEmpty_.forEach([this](std::size_t s) { heads_[s] = kNone; });
+        nonEmpty_.clearAll();
         pool_.clear();
         free_ = kNone;
         size_ = 0;
@@ -101,9 +97,6 @@ class BucketQueue {
         Handle next = kNone;  // in the slot's list, or in the free list
     };
     static std::size_t index(Handle h) { return static_cast<std::size_t>(h); }
-    /// @pre bits != 0
-    static std::size_t lowestBit(std::uint64_t bits) { return static_cast<std::size_t>(__builtin_ctzll(bits)); }
-
     void link(Handle h, std::uint32_t slot) {
         const std::size_t s = slot;
         if (s >= heads_.size()) grow(s);
@@ -114,8 +107,7 @@ class BucketQueue {
         if (e.next != kNone) {
             pool_[index(e.next)].prev = h;
         } else {
-            words_[s / 64] |= std::uint64_t{1} << (s % 64);
-            summary_[s / 4096] |= std::uint64_t{1} << (s / 64 % 64);
+            nonEmpty_.set(s);
         }
         heads_[s] = h;
         if (size_ == 0 || s < lowest_) lowest_ = s;
@@ -130,41 +122,19 @@ class BucketQueue {
             heads_[s] = e.next;
         }
         if (e.next != kNone) pool_[index(e.next)].prev = e.prev;
-        if (heads_[s] == kNone) {
-            words_[s / 64] &= ~(std::uint64_t{1} << (s % 64));
-            if (words_[s / 64] == 0) summary_[s / 4096] &= ~(std::uint64_t{1} << (s / 64 % 64));
-        }
+        if (heads_[s] == kNone) nonEmpty_.reset(s);
     }
 
     void grow(std::size_t s) {
         std::size_t n = std::max<std::size_t>(4096, heads_.size());
         while (n <= s) n *= 2;
         heads_.resize(n, kNone);
-        words_.resize(n / 64, 0);
-        summary_.resize(n / 4096, 0);
-    }
-
-    /// The lowest non-empty slot at or above @p from. @pre some slot at or above it is non-empty
-    std::size_t findFrom(std::size_t from) const {
-        std::size_t w = from / 64;
-        std::uint64_t bits = words_[w] & (~std::uint64_t{0} << (from % 64));
-        if (bits != 0) return 64 * w + lowestBit(bits);
-        ++w;  // the next non-empty word, through the summary
-        std::size_t g = w / 64;
-        if (g >= summary_.size()) throw std::logic_error("BucketQueue: no entry above the lowest slot");
-        std::uint64_t sum = summary_[g] & (~std::uint64_t{0} << (w % 64));
-        while (sum == 0) {
-            if (++g >= summary_.size()) throw std::logic_error("BucketQueue: no entry above the lowest slot");
-            sum = summary_[g];
-        }
-        w = 64 * g + lowestBit(sum);
-        return 64 * w + lowestBit(words_[w]);
+        nonEmpty_.resize(n);
     }
 
     std::vector<Entry> pool_;
-    std::vector<Handle> heads_;           // per slot: the entry linked last, kNone when empty
-    std::vector<std::uint64_t> words_;    // bit s: slot s is non-empty
-    std::vector<std::uint64_t> summary_;  // bit w: words_[w] != 0
+    std::vector<Handle> heads_;  // per slot: the entry linked last, kNone when empty
+    SlotBitmap nonEmpty_;        // bit s: slot s is non-empty
     Handle free_ = kNone;
     std::size_t size_ = 0;
     mutable std::size_t lowest_ = 0;  // no slot below holds an entry

@@ -5,8 +5,10 @@
 #include <memory>
 #include <vector>
 
+#include "sensorplan/graph/MixedRadixIds.h"
 #include "sensorplan/search/Marker.h"
 #include "sensorplan/search/detail/BucketQueue.h"
+#include "sensorplan/search/detail/StackBucketQueue.h"
 
 namespace sensorplan {
 
@@ -21,7 +23,11 @@ namespace sensorplan {
 /// inconsistent vertex is in the queue with key k(s) = min(g, rhs)(s) + H(s), H(s) = h(s, t) + km.
 /// Keys are kept in slots 2 k + (g > rhs): at equal key the underconsistent vertices (g < rhs,
 /// whose marks must be raised) come before the overconsistent ones (g > rhs, whose marks can be
-/// lowered). An addressable bucket queue by slot (one entry per vertex), LIFO inside a slot: on
+/// lowered). A bucket queue by slot, LIFO inside a slot: an addressable one (one entry per
+/// vertex), or on scattered-id graphs one of plain items (vertex, min(g, rhs), stamp) where a
+/// vertex's current item is the one whose stamp its state holds and an item whose vertex changed
+/// key since is dropped when it comes to the top (T below is then the lowest slot of any item,
+/// never above the lowest current key, which is all the proof needs). LIFO: on
 /// the plateau of equal keys that an L1 heuristic gives in free space, the last vertex pushed is
 /// the deepest one (largest g), so the search runs straight to the agent instead of sweeping the
 /// box between goal and agent (which smaller-g-first order, D* Lite's k2, would do).
@@ -86,15 +92,25 @@ class FocusedMarker : public Marker {
     /// Queue pops that expanded a vertex (for measurements).
     std::uint64_t expansions() const { return expansions_; }
     /// Vertices in the queue (the inconsistent ones).
-    std::size_t queued() const { return queue_.size(); }
+    std::size_t queued() const { return queued_; }
+    /// Queue items held, the ones no longer current included: equal to queued() but on
+    /// scattered-id graphs, where compaction keeps them at most 3 queued() + the floor + 1.
+    std::size_t queueItems() const { return stacked_ ? stacks_.size() : queue_.size(); }
+    /// Items no longer current that the stacked queue may hold before it is compacted.
+    static constexpr std::size_t kCompactFloor = std::size_t{1} << 16;
+    /// Sets that floor (tests: to see compaction on small graphs).
+    void setCompactFloor(std::size_t items) { compactFloor_ = items; }
 
   private:
     static constexpr Mark kInf = std::numeric_limits<Mark>::max() / 4;
+    static constexpr std::int32_t kNoEntry = BucketQueue::kNone;
     enum : std::uint32_t { kGoalFlag = 1, kWatchFlag = 2, kTouchedFlag = 4 };
     struct State {  // 16 bytes, no padding
         Mark g = kInf;
         Mark rhs = kInf;
-        BucketQueue::Handle entry = BucketQueue::kNone;  // the vertex's queue entry, kNone when consistent
+        // The vertex's queue entry (BucketQueue) or its current item's stamp (StackBucketQueue);
+        // kNoEntry when it is consistent (not queued).
+        std::int32_t entry = kNoEntry;
         // 32 bits, not 8: a 13-byte State was copied as two overlapping 8-byte moves through the
         // stack, a failed store-to-load forwarding on every write (most of write()'s time).
         std::uint32_t flags = 0;
@@ -133,6 +149,15 @@ class FocusedMarker : public Marker {
     void retarget(VertexId t);
     /// Restarts the key arithmetic at km = 0 (keys lower bounds with h = 0) so keys never overflow.
     void rebase();
+    /// The queue's lowest slot (of any item in stacks_). @pre queued_ > 0
+    std::uint32_t topSlot() const { return stacked_ ? stacks_.topSlot() : queue_.topSlot(); }
+    /// stacks_: re-queues the current items only (at slotOf() when @p rekey, else where they
+    /// were) under fresh stamps from 0: rebase(), and when the stamps run out.
+    void rebuildStacks(bool rekey);
+    /// stacks_: drops the items that are not current.
+    void compactStacks();
+    /// stacks_: queues a new current item for @p v (its state @p s gets the item's stamp).
+    void pushItem(VertexId v, State& s, std::uint32_t slot);
     /// Whether the answer for the current candidates is known; fills @p out when it is.
     bool decide(std::optional<MarkedNeighbor>& out);
     /// (L2) with the queue's current top (decide() sets top_, underAtTop_).
@@ -146,10 +171,12 @@ class FocusedMarker : public Marker {
     std::int64_t localBound(Candidate& c, std::int64_t need);
 
     VertexMap<State> states_;
-    const GridGraph* grid_ = nullptr;  // the graph when it is exactly a GridGraph (distance()'s inline path)
-    std::vector<VertexId> touched_;    // ever written, so reset() need not sweep a dense map ...
-    std::size_t touchedLimit_ = 0;     // ... unless it would list more than this many (dense only)
-    bool clearAll_ = false;            // touched_ overflowed: reset() clears the whole map
+    const GridGraph* grid_ = nullptr;       // the graph when it is exactly a GridGraph (distance()'s inline path)
+    const MixedRadixIds* radix_ = nullptr;  // or a lattice's digits, and the target's decoded (heuristic())
+    std::vector<std::uint32_t> targetDigits_;
+    std::vector<VertexId> touched_;  // ever written, so reset() need not sweep a dense map ...
+    std::size_t touchedLimit_ = 0;   // ... unless it would list more than this many (dense only)
+    bool clearAll_ = false;          // touched_ overflowed: reset() clears the whole map
     BucketQueue queue_;
     VertexId target_ = kNoVertex;
     std::int64_t km_ = 0;
@@ -165,6 +192,15 @@ class FocusedMarker : public Marker {
     std::vector<VertexId> expand_;   // expandTop's
     std::vector<VertexId> rhsNbrs_;  // computeRhs's
     std::vector<BucketQueue::Handle> rebaseScratch_;
+    // Scattered-id graphs (lattices of 3+ joints) queue into stacks_, the others into queue_:
+    // StackBucketQueue is twice as fast where most keys go stale (an arm: re-queueing is most of
+    // the work), BucketQueue twice as fast where keys are mostly lowered (a grid); see their files.
+    bool stacked_ = false;
+    StackBucketQueue stacks_;
+    std::vector<std::pair<std::uint32_t, VertexId>> stackScratch_;
+    std::size_t queued_ = 0;      // vertices with an entry or a current item (the inconsistent ones)
+    std::int32_t nextStamp_ = 0;  // the next item's stamp
+    std::size_t compactFloor_ = kCompactFloor;
     std::int64_t top_ = 0;               // decide(): the lowest key in the queue (T), and whether an
     bool underAtTop_ = false;            // underconsistent vertex has it
     std::uint64_t queryExpansions_ = 0;  // expansions in the current lowestNeighbor()

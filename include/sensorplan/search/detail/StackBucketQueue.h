@@ -1,0 +1,203 @@
+#pragma once
+/// @file A bucket queue of plain items over small integer priorities (the focused marker's queue on lattices).
+#include <algorithm>
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sensorplan/core/Types.h"
+#include "sensorplan/search/detail/SlotBitmap.h"
+
+namespace sensorplan {
+
+/// A min-priority queue whose priorities ("slots") are small non-negative integers: one stack of
+/// items per slot (LIFO inside a slot), and a SlotBitmap of the non-empty slots.
+///
+/// Not addressable, unlike BucketQueue: an item is a value (a vertex and two 32-bit words for the
+/// caller), never moved or erased in place. The caller keeps in its per-vertex state which item
+/// is current (the focused marker: a stamp), skips the others when they come to the top and
+/// compact()s them away when they pile up. This is what makes the queue fast where keys go
+/// stale: re-queueing the top under a higher slot reads and writes items at the tops of two
+/// stacks, where BucketQueue's lists chase one entry per pop through a pool of millions (a cache
+/// miss each; on an 8-10-joint arm, where D* Lite's key modifier makes most of the queue stale at
+/// every move, that miss was half the marker's time). Where keys are mostly lowered instead
+/// (grids: each lowering leaves an item behind) BucketQueue is twice as fast.
+///
+/// A slot's stack is a chain of fixed blocks of kBlockItems items from a shared pool with a free
+/// list: no allocation in steady state and no copying as a stack grows (per-slot vectors grew
+/// by reallocation and faulted fresh pages in, three times slower on 1024^2 grids).
+class StackBucketQueue {
+  public:
+    struct Item {
+        VertexId vertex = kNoVertex;
+        std::uint32_t tag = 0;
+        std::int32_t stamp = 0;
+    };
+
+    /// No items at all.
+    bool empty() const { return size_ == 0; }
+    /// Items held (the caller's current ones and the ones it no longer counts).
+    std::size_t size() const { return size_; }
+
+    /// @throws std::length_error for a slot of 2^31 or more, or past 2^32 blocks
+    void push(std::uint32_t slot, const Item& item) {
+        if (slot >= kSlotLimit)
+            throw std::length_error("StackBucketQueue: slot " + std::to_string(slot) + " out of range");
+        const std::size_t s = slot;
+        if (s >= heads_.size()) grow(s);
+        std::uint32_t b = heads_[s];
+        if (b == kNone || count_[b] == kBlockItems) {
+            const std::uint32_t fresh = takeBlock();
+            below_[fresh] = b;
+            count_[fresh] = 0;
+            if (b == kNone) nonEmpty_.set(s);
+            heads_[s] = b = fresh;
+        }
+        items(b)[count_[b]++] = item;
+        if (size_ == 0 || s < lowest_) lowest_ = s;
+        ++size_;
+    }
+
+    /// The lowest non-empty slot. @pre !empty()
+    std::uint32_t topSlot() const {
+        if (heads_[lowest_] == kNone) lowest_ = nonEmpty_.findFrom(lowest_);
+        return static_cast<std::uint32_t>(lowest_);
+    }
+    /// The item pushed last into the lowest slot. @pre !empty()
+    const Item& top() const {
+        const std::uint32_t b = heads_[topSlot()];
+        return items(b)[count_[b] - 1];
+    }
+    /// Removes top(). @pre !empty()
+    void pop() {
+        const std::size_t s = topSlot();
+        const std::uint32_t b = heads_[s];
+        --size_;
+        if (--count_[b] > 0) return;
+        heads_[s] = below_[b];
+        giveBlock(b);
+        if (heads_[s] == kNone) nonEmpty_.reset(s);
+    }
+
+    /// Calls f(slot, item) for every item (any order; f must not change the queue).
+    template <class F>
+    void forEach(F&& f) const {
+        nonEmpty_.forEach([&](std::size_t s) {
+            for (std::uint32_t b = heads_[s]; b != kNone; b = below_[b])
+                for (std::uint32_t i = 0; i < count_[b]; ++i) f(static_cast<std::uint32_t>(s), items(b)[i]);
+        });
+    }
+
+    /// Drops every item for which @p keep(item) is false, keeping the others' order in their
+    /// slots (the caller's non-current items, so they stop taking memory).
+    template <class Keep>
+    void compact(Keep&& keep) {
+        nonEmpty_.forEach([&](std::size_t s) { compactSlot(s, keep); });
+    }
+
+    void clear() {
+        nonEmpty_.forEach([this](std::size_t s) {
+            for (std::uint32_t b = heads_[s]; b != kNone;) {
+                const std::uint32_t next = below_[b];
+                giveBlock(b);
+                b = next;
+            }
+            heads_[s] = kNone;
+        });
+        nonEmpty_.clearAll();
+        size_ = 0;
+        lowest_ = 0;
+    }
+
+  private:
+    static constexpr std::uint32_t kSlotLimit = std::uint32_t{1} << 31;
+    static constexpr std::uint32_t kNone = ~std::uint32_t{0};
+    static constexpr std::uint32_t kBlockItems = 128;  // 2 KiB of items a block
+    static constexpr std::size_t kArenaBits = 8;       // blocks are allocated 256 at a time
+    static constexpr std::size_t kArenaBlocks = std::size_t{1} << kArenaBits;
+    Item* items(std::uint32_t b) const {
+        return arenas_[b >> kArenaBits].get() + std::size_t{b & (kArenaBlocks - 1)} * kBlockItems;
+    }
+    std::uint32_t takeBlock() {
+        if (free_ != kNone) {
+            const std::uint32_t b = free_;
+            free_ = below_[b];
+            return b;
+        }
+        const std::size_t b = below_.size();
+        if (b >= kNone) throw std::length_error("StackBucketQueue: more than 2^32 blocks");
+        if (b % kArenaBlocks == 0) arenas_.push_back(std::make_unique<Item[]>(kArenaBlocks * kBlockItems));
+        below_.push_back(kNone);
+        count_.push_back(0);
+        return static_cast<std::uint32_t>(b);
+    }
+    void giveBlock(std::uint32_t b) {
+        below_[b] = free_;
+        free_ = b;
+    }
+
+    /// compact() on slot @p s: a stable filter from its bottom block up (every block but the top
+    /// one is full), the blocks left empty freed. (SlotBitmap::forEach reads a copy of each word,
+    /// so resetting the slot's bit here does not disturb compact()'s loop.)
+    template <class Keep>
+    void compactSlot(std::size_t s, Keep& keep) {
+        chain_.clear();
+        for (std::uint32_t b = heads_[s]; b != kNone; b = below_[b]) chain_.push_back(b);
+        std::reverse(chain_.begin(), chain_.end());  // bottom first
+        std::size_t wb = 0;
+        std::uint32_t wi = 0;
+        for (const std::uint32_t b : chain_) {
+            const Item* in = items(b);
+            for (std::uint32_t i = 0; i < count_[b]; ++i) {
+                if (!keep(in[i])) continue;
+                if (wi == kBlockItems) {
+                    ++wb;
+                    wi = 0;
+                }
+                items(chain_[wb])[wi++] = in[i];
+            }
+        }
+        for (const std::uint32_t b : chain_) size_ -= count_[b];
+        if (wi == 0) {  // nothing kept
+            for (const std::uint32_t b : chain_) giveBlock(b);
+            heads_[s] = kNone;
+            nonEmpty_.reset(s);
+            return;
+        }
+        for (std::size_t i = 0; i < chain_.size(); ++i) {
+            const std::uint32_t b = chain_[i];
+            if (i < wb) {
+                count_[b] = kBlockItems;
+            } else if (i == wb) {
+                count_[b] = wi;
+            } else {
+                giveBlock(b);
+                continue;
+            }
+            below_[b] = i == 0 ? kNone : chain_[i - 1];
+            size_ += count_[b];
+        }
+        heads_[s] = chain_[wb];
+    }
+
+    void grow(std::size_t s) {
+        std::size_t n = std::max<std::size_t>(4096, heads_.size());
+        while (n <= s) n *= 2;
+        heads_.resize(n, kNone);
+        nonEmpty_.resize(n);
+    }
+
+    std::vector<std::uint32_t> heads_;  // per slot: the block on top of its stack, kNone when empty
+    SlotBitmap nonEmpty_;               // bit s: slot s is non-empty
+    std::vector<std::unique_ptr<Item[]>> arenas_;
+    std::vector<std::uint32_t> below_;  // per block: the block under it in its stack, or the next free one
+    std::vector<std::uint32_t> count_;  // per block: items in it
+    std::uint32_t free_ = kNone;
+    std::vector<std::uint32_t> chain_;  // compactSlot()'s blocks of one slot
+    std::size_t size_ = 0;
+    mutable std::size_t lowest_ = 0;  // no slot below holds an item
+};
+
+}  // namespace sensorplan

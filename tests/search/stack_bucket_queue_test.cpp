@@ -1,0 +1,124 @@
+// StackBucketQueue (the focused marker's queue on lattices) against a plain reference: a list of
+// (slot, order pushed, item) triples, the lowest slot first and the last pushed first inside a slot.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <random>
+#include <stdexcept>
+#include <vector>
+
+#include "sensorplan/search/detail/StackBucketQueue.h"
+
+namespace sensorplan {
+namespace {
+
+struct Ref {
+    std::uint32_t slot = 0;
+    std::uint64_t pushed = 0;  // when it was pushed: larger is nearer the slot's top
+    StackBucketQueue::Item item;
+};
+
+bool before(const Ref& a, const Ref& b) {
+    return a.slot != b.slot ? a.slot < b.slot : a.pushed > b.pushed;
+}
+
+TEST(StackBucketQueue, AgreesWithAReferenceThroughPushesPopsAndCompactions) {
+    std::mt19937_64 rng(7);
+    for (int round = 0; round < 20; ++round) {
+        StackBucketQueue q;
+        std::vector<Ref> ref;
+        std::uint64_t clock = 0;
+        // Slots near each other (ties, stacks of several blocks) in some rounds, spread over 2^20
+        // (far apart bitmap words) in others.
+        const std::uint32_t spread = round % 2 == 0 ? 6 : (1u << 20);
+        std::uniform_int_distribution<std::uint32_t> slotOf(0, spread);
+        for (int op = 0; op < 4000; ++op) {
+            const unsigned kind = rng() % 20;
+            if (ref.empty() || kind < 10) {
+                const std::uint32_t s = slotOf(rng);
+                const StackBucketQueue::Item item{static_cast<VertexId>(op), static_cast<std::uint32_t>(rng()), op};
+                q.push(s, item);
+                ref.push_back({s, ++clock, item});
+            } else if (kind < 19) {  // pop the top, or re-push it higher (the marker's re-key)
+                const auto best = std::min_element(ref.begin(), ref.end(), before);
+                ASSERT_EQ(q.top().vertex, best->item.vertex);
+                const StackBucketQueue::Item item = q.top();
+                q.pop();
+                if (kind < 15) {
+                    ref.erase(best);
+                } else {
+                    best->slot += 1 + static_cast<std::uint32_t>(rng() % 5000);
+                    best->pushed = ++clock;
+                    q.push(best->slot, item);
+                }
+            } else {  // drop a random third, the others keep their order
+                const std::uint64_t salt = rng();
+                auto keep = [salt](const StackBucketQueue::Item& item) { return (item.vertex * 31 + salt) % 3 != 0; };
+                q.compact(keep);
+                ref.erase(std::remove_if(ref.begin(), ref.end(), [&](const Ref& r) { return !keep(r.item); }),
+                          ref.end());
+            }
+            ASSERT_EQ(q.size(), ref.size());
+            ASSERT_EQ(q.empty(), ref.empty());
+            if (ref.empty()) continue;
+            const auto best = std::min_element(ref.begin(), ref.end(), before);
+            ASSERT_EQ(q.topSlot(), best->slot) << "round " << round << " op " << op;
+            ASSERT_EQ(q.top().vertex, best->item.vertex) << "round " << round << " op " << op;
+            ASSERT_EQ(q.top().tag, best->item.tag);
+            ASSERT_EQ(q.top().stamp, best->item.stamp);
+        }
+        std::size_t seen = 0;
+        q.forEach([&](std::uint32_t slot, const StackBucketQueue::Item& item) {
+            ++seen;
+            const auto it = std::find_if(ref.begin(), ref.end(), [&](const Ref& r) {
+                return r.item.vertex == item.vertex && r.item.stamp == item.stamp;
+            });
+            ASSERT_NE(it, ref.end());
+            EXPECT_EQ(it->slot, slot);
+        });
+        EXPECT_EQ(seen, ref.size());
+        q.clear();
+        EXPECT_TRUE(q.empty());
+        EXPECT_EQ(q.size(), 0u);
+        q.push(3, {1, 0, 0});  // usable after clear
+        EXPECT_EQ(q.top().vertex, 1u);
+        EXPECT_EQ(q.topSlot(), 3u);
+    }
+}
+
+TEST(StackBucketQueue, StacksSpanBlocksAndFarSlots) {
+    StackBucketQueue q;
+    q.push(5, {10, 0, 1});
+    q.push(5, {11, 0, 2});
+    EXPECT_EQ(q.top().vertex, 11u);  // LIFO inside a slot
+    q.pop();
+    EXPECT_EQ(q.top().vertex, 10u);
+    q.push(100000, {12, 7, 3});  // far above: another bitmap word and summary word
+    q.pop();
+    EXPECT_EQ(q.topSlot(), 100000u);
+    EXPECT_EQ(q.top().tag, 7u);
+    q.pop();
+    EXPECT_TRUE(q.empty());
+    // One slot holding many blocks' worth, popped back in reverse order, twice (blocks reused).
+    for (int pass = 0; pass < 2; ++pass) {
+        for (std::uint32_t i = 0; i < 1000; ++i) q.push(9, {i, 0, static_cast<std::int32_t>(i)});
+        q.push(8, {5000, 0, 0});
+        EXPECT_EQ(q.size(), 1001u);
+        EXPECT_EQ(q.top().vertex, 5000u);
+        q.pop();
+        q.compact([](const StackBucketQueue::Item& item) { return item.vertex % 2 == 0; });
+        EXPECT_EQ(q.size(), 500u);
+        for (std::uint32_t i = 1000; i-- > 0;) {
+            if (i % 2 != 0) continue;
+            ASSERT_EQ(q.topSlot(), 9u);
+            ASSERT_EQ(q.top().vertex, i);
+            q.pop();
+        }
+        EXPECT_TRUE(q.empty());
+    }
+    EXPECT_THROW(q.push(std::uint32_t{1} << 31, {14, 0, 5}), std::length_error);
+}
+
+}  // namespace
+}  // namespace sensorplan
