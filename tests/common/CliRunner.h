@@ -2,11 +2,16 @@
 /// @file Runs the real sensorplan binary and captures its exit code, stdout and stderr: the one CLI
 /// runner of the tests. The binary is SENSORPLAN_CLI (the build's), or the environment variable of
 /// that name when set (to test an installed binary).
+#include <fcntl.h>
+#include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -14,6 +19,8 @@
 #include <vector>
 
 #include "common/ScratchDir.h"
+
+extern char** environ;
 
 namespace sensorplan::test {
 
@@ -52,24 +59,86 @@ inline std::string cliBinary() {
 #endif
 }
 
-/// Runs `sensorplan args...` through the shell (every argument quoted) with stdin from /dev/null.
-/// @p envPrefix is put before the command verbatim (e.g. "SENSORPLAN_DATA=/x"). Safe to call from
-/// several threads at once (each run has its own output files).
+/// @p envPrefix split into words, when it is only plain words (no quote, `$`, backslash, glob or
+/// shell operator): then the shell would do nothing with it but split it, and runCli can spawn the
+/// command itself. Leading `NAME=value` words are the environment, the rest is the command's start.
+inline bool plainWords(const std::string& envPrefix, std::vector<std::string>& env, std::vector<std::string>& argv) {
+    std::istringstream in(envPrefix);
+    for (std::string w; in >> w;) {
+        if (w.find_first_of("'\"\\$`*?[]{}~#&|;<>()!") != std::string::npos) return false;
+        const std::size_t eq = w.find('=');
+        const bool assignment =
+            argv.empty() && eq != std::string::npos && eq > 0 &&
+            w.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_") == eq;
+        (assignment ? env : argv).push_back(w);
+    }
+    return true;
+}
+
+/// Runs `sensorplan args...` with stdin from /dev/null, stdout and stderr to files, as the shell
+/// line `envPrefix 'sensorplan' 'arg'... </dev/null >out 2>err` would, and waits for it.
+/// @p envPrefix is put before the command verbatim (e.g. "SENSORPLAN_DATA=/x", "timeout -k 5 30").
+/// The process is spawned directly (posix_spawn), without a shell in between: the shell's start was
+/// a tenth of a short run's cost, over some 500 runs in the suite; a prefix that needs a shell (any
+/// quoting or expansion) still goes through `sh -c`. Safe to call from several threads at once
+/// (each run has its own output files).
 inline CliRun runCli(const std::vector<std::string>& args, const std::string& envPrefix = "") {
     static std::atomic<int> counter{0};
     const auto base = cliScratch() / ("run" + std::to_string(++counter));
-    std::string cmd = envPrefix.empty() ? "" : envPrefix + " ";
-    cmd += shellQuote(cliBinary());
-    for (const std::string& a : args) cmd += " " + shellQuote(a);
-    cmd += " </dev/null >" + shellQuote(base.string() + ".out") + " 2>" + shellQuote(base.string() + ".err");
+    const std::string outPath = base.string() + ".out", errPath = base.string() + ".err";
+    std::vector<std::string> env, argv;
+    const bool direct = plainWords(envPrefix, env, argv);
+    if (!direct) {
+        argv = {"/bin/sh", "-c", envPrefix + " " + shellQuote(cliBinary())};
+        for (const std::string& a : args) argv.back() += " " + shellQuote(a);
+    } else {
+        argv.push_back(cliBinary());
+        argv.insert(argv.end(), args.begin(), args.end());
+    }
+    std::vector<char*> argvp;
+    for (std::string& a : argv) argvp.push_back(a.data());
+    argvp.push_back(nullptr);
+    // The environment: this process's, with the prefix's assignments replacing same-named entries.
+    std::vector<std::string> environment;
+    for (char** e = environ; *e != nullptr; ++e) {
+        const std::string entry = *e;
+        const std::string name = entry.substr(0, entry.find('='));
+        bool replaced = false;
+        for (const std::string& a : env) replaced = replaced || a.compare(0, name.size() + 1, name + "=") == 0;
+        if (!replaced) environment.push_back(entry);
+    }
+    environment.insert(environment.end(), env.begin(), env.end());
+    std::vector<char*> envp;
+    for (std::string& e : environment) envp.push_back(e.data());
+    envp.push_back(nullptr);
+
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 1, outPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&actions, 2, errPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     const auto t0 = std::chrono::steady_clock::now();
-    const int status = std::system(cmd.c_str());
+    pid_t pid = -1;
+    // posix_spawnp: a bare program name (the prefix's "timeout", an installed "sensorplan") is
+    // looked up in PATH, as the shell did.
+    const int spawned = posix_spawnp(&pid, argvp[0], &actions, nullptr, argvp.data(), envp.data());
+    posix_spawn_file_actions_destroy(&actions);
+    int status = -1;
+    if (spawned == 0) {
+        while (waitpid(pid, &status, 0) == -1 && errno == EINTR) {
+        }
+    }
     CliRun r;
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (status != -1 && WIFEXITED(status)) r.exitCode = WEXITSTATUS(status);
-    if (status != -1 && WIFSIGNALED(status)) r.exitCode = 128 + WTERMSIG(status);
-    r.out = readWhole(base.string() + ".out");
-    r.err = readWhole(base.string() + ".err");
+    if (spawned != 0) {
+        r.exitCode = 127;  // what the shell gave for a command it could not run
+        r.err = "runCli: cannot run " + argv[0] + ": " + std::strerror(spawned) + "\n";
+        return r;
+    }
+    if (WIFEXITED(status)) r.exitCode = WEXITSTATUS(status);
+    if (WIFSIGNALED(status)) r.exitCode = 128 + WTERMSIG(status);
+    r.out = readWhole(outPath);
+    r.err = readWhole(errPath);
     return r;
 }
 
