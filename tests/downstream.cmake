@@ -21,6 +21,7 @@
 # MODE=components  the config file's components: COMPONENTS planners never looks for FCL, assimp
 #                  or yaml-cpp; COMPONENTS arm with fcl hidden fails saying so.
 # PREFIX           the install prefix (default BUILD_DIR/downstream-prefix).
+# BUILD_JOBS       parallel jobs of the project's build (default 4).
 # JOB           a file of set() lines for PROJECT, RUN, CONFIGURE_ARGS, NOT_LINKED (and ENV{...}),
 #                as tests/CMakeLists.txt writes them for downstream_all.cmake; read before the rest.
 if(JOB)
@@ -132,7 +133,13 @@ file(REMOVE_RECURSE ${build})
 
 step(COMMAND ${CMAKE_COMMAND} -S ${project_dir} -B ${build} -DCMAKE_PREFIX_PATH=${PREFIX}
   -DCMAKE_BUILD_TYPE=${BUILD_TYPE} ${CONFIGURE_ARGS})
-step(COMMAND ${CMAKE_COMMAND} --build ${build} -j2)
+# Every program of the project compiled at once (-j4: ompl_user has three). With -j2 its third
+# program waited for one of the first two and then compiled alone at the end of
+# downstream_projects, while the other projects were done and a core stood idle.
+if(NOT BUILD_JOBS)
+  set(BUILD_JOBS 4)
+endif()
+step(COMMAND ${CMAKE_COMMAND} --build ${build} -j${BUILD_JOBS})
 
 # Run: a program of the build folder, or a runner script of the project's folder.
 foreach(r IN LISTS RUN)
