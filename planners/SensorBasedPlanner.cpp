@@ -338,7 +338,7 @@ std::vector<int> SensorBasedPlanner::latticeSteps() const {
         mapping_->fromVector(moved, b.get());
         const double perUnit = space->distance(a.get(), b.get()) / delta;
         if (!(perUnit > 0) || !std::isfinite(perUnit) || !(segment > 0)) continue;
-        const double spacing = kEdgeSegments * segment / perUnit;
+        const double spacing = edgeSegments(limits.size()) * segment / perUnit;
         const double values = l.continuous ? std::ceil(range / spacing) : std::ceil(range / spacing) + 1;
         steps[j] = static_cast<int>(std::clamp(values, double(kMinStepsFromSpace), double(kMaxSteps)));
     }

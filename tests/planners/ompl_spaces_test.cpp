@@ -434,7 +434,7 @@ TEST_F(OmplConventionsTest, TenLinkChainStartOffTheUnanchoredLatticeIsAVertex) {
     for (int j = 1; j < 10; ++j) EXPECT_NEAR(std::remainder(q0[j] - M_PI / 10, 2 * M_PI), 0.0, 1e-9);
 }
 
-// Default steps come from the space: an edge spans about kEdgeSegments validity segments of the
+// Default steps come from the space: an edge spans about edgeSegments(joints) validity segments of the
 // space's own distance, so a joint whose motion the distance weighs twice gets twice the values,
 // and a finer checking resolution gives a finer lattice. An explicit steps_per_joint wins.
 TEST(StepsFromSpace, FollowTheResolutionAndEachJointsDistanceWeight) {
@@ -458,7 +458,7 @@ TEST(StepsFromSpace, FollowTheResolutionAndEachJointsDistanceWeight) {
     p->setup();
     const double segment = space->getLongestValidSegmentLength();  // 0.01 x extent 3
     const auto expected = [&](double weight) {
-        return static_cast<int>(std::ceil(1.0 / (SensorBasedPlanner::kEdgeSegments * segment / weight))) + 1;
+        return static_cast<int>(std::ceil(1.0 / (SensorBasedPlanner::edgeSegments(2) * segment / weight))) + 1;
     };
     const std::vector<int> steps = p->latticeSteps();
     ASSERT_EQ(steps.size(), 2u);
@@ -474,6 +474,38 @@ TEST(StepsFromSpace, FollowTheResolutionAndEachJointsDistanceWeight) {
     EXPECT_EQ(p->latticeSteps(), (std::vector<int>{21, 21}));
     ss.setPlanner(p);
     EXPECT_EQ(ss.solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+}
+
+// With more joints an edge spans more segments (edgeSegments()): on ten equal joints three
+// times as many as on two (each segment is also longer there: the space's extent grows).
+TEST(StepsFromSpace, AreCoarserOnManyJoints) {
+    const auto stepsOn = [](unsigned joints) {
+        auto space = std::make_shared<ob::RealVectorStateSpace>(joints);
+        space->setBounds(0.0, 1.0);
+        og::SimpleSetup ss(space);
+        ss.setStateValidityChecker([](const ob::State*) { return true; });
+        ss.getSpaceInformation()->setStateValidityCheckingResolution(0.001);
+        ob::ScopedState<> start(space), goal(space);
+        for (unsigned j = 0; j < joints; ++j) {
+            start[j] = 0.0;  // on the lattice's first value: no anchoring shift
+            goal[j] = 1.0;
+        }
+        ss.setStartAndGoalStates(start, goal);
+        auto p = std::make_shared<OSP>(ss.getSpaceInformation());
+        p->setProblemDefinition(ss.getProblemDefinition());
+        p->setup();
+        const double perUnit = 1.0, segment = space->getLongestValidSegmentLength();
+        const int expected =
+            static_cast<int>(std::ceil(1.0 / (SensorBasedPlanner::edgeSegments(joints) * segment / perUnit))) + 1;
+        const std::vector<int> steps = p->latticeSteps();
+        EXPECT_EQ(steps, std::vector<int>(joints, expected)) << joints << " joints";
+        return steps.front();
+    };
+    EXPECT_EQ(SensorBasedPlanner::edgeSegments(2), SensorBasedPlanner::kEdgeSegments);
+    EXPECT_EQ(SensorBasedPlanner::edgeSegments(6), SensorBasedPlanner::kEdgeSegments);
+    EXPECT_EQ(SensorBasedPlanner::edgeSegments(10), SensorBasedPlanner::kMaxEdgeSegments);
+    EXPECT_GT(SensorBasedPlanner::edgeSegments(8), SensorBasedPlanner::edgeSegments(7));
+    EXPECT_LT(stepsOn(10), stepsOn(2));
 }
 
 TEST_F(OmplConventionsTest, BadParameterValuesReturnFalseAndKeepTheOldValue) {

@@ -1,5 +1,6 @@
 #pragma once
 /// @file The OMPL planner around sensorplan's agents; OSP, PDFS and DFS are thin subclasses.
+#include <algorithm>
 #include <atomic>
 #include <functional>
 #include <memory>
@@ -76,9 +77,21 @@ class SensorBasedPlanner : public ompl::base::Planner {
     static constexpr int kMaxSteps = 4096;
     /// `steps_per_joint` = this (the default): chosen per joint from the space (stepsFromSpace()).
     static constexpr int kStepsFromSpace = 0;
-    /// With steps from the space, one lattice edge spans about this many of the motion validator's
-    /// segments (StateSpace::getLongestValidSegmentLength()), so an edge's check tests a few states.
+    /// With steps from the space, one lattice edge spans about edgeSegments(joints) of the motion
+    /// validator's segments (StateSpace::getLongestValidSegmentLength()), so an edge's check tests
+    /// a few states: kEdgeSegments up to kFineJoints joints, one more segment per joint beyond,
+    /// at most kMaxEdgeSegments. Coarser with more joints because the vertices within a given
+    /// number of steps grow as steps^joints, and so does what a search toward the goal must mark:
+    /// on OMPL's KinematicChainBenchmark horn (docs/PERFORMANCE.md) two segments an edge solved 3-9
+    /// links but timed out at 10 (OSP after 57 s, PDFS after 10 min); six solve 10 links in 0.1 s
+    /// (OSP) and 0.5 s (PDFS) but miss the 3-link horn's passage (no lattice path), as eight do.
     static constexpr double kEdgeSegments = 2.0;
+    static constexpr int kFineJoints = 6;
+    static constexpr double kMaxEdgeSegments = 6.0;
+    static double edgeSegments(std::size_t joints) {
+        const double extra = joints > kFineJoints ? static_cast<double>(joints - kFineJoints) : 0.0;
+        return std::min(kEdgeSegments + extra, kMaxEdgeSegments);
+    }
     /// With steps from the space, no joint gets fewer values than this.
     static constexpr int kMinStepsFromSpace = 8;
     /// `memory_budget` (MiB) by default, and its limits: how far the process's heap may grow during
@@ -121,7 +134,7 @@ class SensorBasedPlanner : public ompl::base::Planner {
     }
     /// The values per joint a lattice built now would have: steps_per_joint on every joint, or with
     /// kStepsFromSpace, per joint the spacing at which moving that joint alone covers about
-    /// kEdgeSegments validity-checking segments of the space's distance (measured at the first
+    /// edgeSegments(joints) validity-checking segments of the space's distance (measured at the first
     /// start state, else the centre of the bounds), at least kMinStepsFromSpace and at most
     /// kMaxSteps values, and fewer on every joint if the lattice's ids would not fit.
     /// @throws ompl::Exception before setup()
