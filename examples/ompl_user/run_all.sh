@@ -2,10 +2,9 @@
 # Runs the ompl_user programs built in BINDIR (default: the current directory) and exits non-zero
 # if any of them fails (every program still runs). Environment: OMPL_USER_CHAIN_ARGS, the
 # kinematic_chain arguments (default "3 10 1": runs, time limit in s for 3/5 links, for 7/10 links;
-# at 1 s OSP solves 7 links and PDFS and both at 10 links time out (docs/PERFORMANCE.md has the
-# 5 s runs): what this run checks is that every claim stays valid, which 1 s shows as well as 5;
-# the test suite's downstream_ompl_user passes "2 10 0.1" (tests/CMakeLists.txt), where OSP and
-# PDFS time out at 7 links too and the claims checked there are RRTConnect's);
+# at 1 s OSP and PDFS solve 7 and 10 links, in 0.05-0.4 s (docs/PERFORMANCE.md has the 60 s runs):
+# what this run checks is that every claim stays valid; the test suite's downstream_ompl_user passes
+# "2 10 0.1" (tests/CMakeLists.txt), where some of OSP's and PDFS's runs time out);
 # OMPL_USER_WORKDIR, where point2d_maze writes its PPM (default: a temporary directory).
 #   examples/ompl_user/run_all.sh build-ompl-user
 set -u
