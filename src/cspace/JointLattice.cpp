@@ -69,10 +69,7 @@ std::optional<std::uint64_t> JointLattice::vertexCount() const {
 
 std::vector<int> JointLattice::indices(VertexId v) const {
     std::vector<int> out(steps_.size());
-    for (std::size_t j = 0; j < steps_.size(); ++j) {
-        out[j] = static_cast<int>(v % static_cast<std::uint64_t>(steps_[j]));
-        v /= static_cast<std::uint64_t>(steps_[j]);
-    }
+    for (std::size_t j = 0; j < steps_.size(); ++j) out[j] = static_cast<int>(radix_.digit(v, j));
     return out;
 }
 
@@ -98,11 +95,8 @@ double JointLattice::value(int j, int i) const {
 
 Eigen::VectorXd JointLattice::configuration(VertexId v) const {
     Eigen::VectorXd q(dof());
-    for (std::size_t j = 0; j < steps_.size(); ++j) {
-        const std::uint64_t s = static_cast<std::uint64_t>(steps_[j]);
-        q[static_cast<Eigen::Index>(j)] = value(static_cast<int>(j), static_cast<int>(v % s));
-        v /= s;
-    }
+    for (std::size_t j = 0; j < steps_.size(); ++j)
+        q[static_cast<Eigen::Index>(j)] = value(static_cast<int>(j), static_cast<int>(radix_.digit(v, j)));
     return q;
 }
 
@@ -130,11 +124,9 @@ VertexId JointLattice::nearest(const Eigen::VectorXd& q) const {
 
 void JointLattice::neighbors(VertexId v, std::vector<VertexId>& out) const {
     out.clear();
-    VertexId rest = v;
     for (std::size_t j = 0; j < steps_.size(); ++j) {
         const std::uint64_t s = static_cast<std::uint64_t>(steps_[j]);
-        const std::uint64_t i = rest % s;
-        rest /= s;
+        const std::uint64_t i = radix_.digit(v, j);
         const std::uint64_t stride = stride_[j];
         if (limits_[j].continuous) {
             const VertexId plus = i + 1 < s ? v + stride : v - i * stride;
