@@ -7,14 +7,36 @@ namespace sensorplan {
 
 std::size_t GoalSet::addGroup(const std::vector<VertexId>& vertices) {
     if (vertices.empty()) throw std::invalid_argument("GoalSet::addGroup: empty goal group");
-    const std::size_t g = groups_.size();
-    for (VertexId v : vertices)
-        if (!groupOf_.emplace(v, g).second)
-            throw std::invalid_argument("GoalSet::addGroup: vertex " + std::to_string(v) + " is already a goal");
-    groups_.push_back(vertices);
+    const std::size_t g = groupCount();
+    for (std::size_t i = 0; i < vertices.size(); ++i)
+        if (!groupOf_.emplace(vertices[i], g).second) {
+            for (std::size_t j = 0; j < i; ++j) groupOf_.erase(vertices[j]);  // (the set stays as it was)
+            throw std::invalid_argument("GoalSet::addGroup: vertex " + std::to_string(vertices[i]) +
+                                        " is already a goal");
+        }
+    members_.insert(members_.end(), vertices.begin(), vertices.end());
+    begin_.push_back(members_.size());
     active_.push_back(1);
     ++activeGroups_;
     return g;
+}
+
+std::size_t GoalSet::addGoal(VertexId v) {
+    const std::size_t g = groupCount();
+    if (!groupOf_.emplace(v, g).second)
+        throw std::invalid_argument("GoalSet::addGroup: vertex " + std::to_string(v) + " is already a goal");
+    members_.push_back(v);
+    begin_.push_back(members_.size());
+    active_.push_back(1);
+    ++activeGroups_;
+    return g;
+}
+
+void GoalSet::reserveGoals(std::size_t goals) {
+    members_.reserve(members_.size() + goals);
+    begin_.reserve(begin_.size() + goals);
+    active_.reserve(active_.size() + goals);
+    groupOf_.reserve(groupOf_.size() + goals);
 }
 
 GoalSet GoalSet::fromGroups(const std::vector<std::vector<VertexId>>& groups) {
@@ -39,13 +61,13 @@ std::vector<VertexId> GoalSet::retire(VertexId v) {
     if (g == npos || !active_[g]) return {};
     active_[g] = 0;
     --activeGroups_;
-    return groups_[g];
+    return {members_.begin() + static_cast<std::ptrdiff_t>(begin_[g]),
+            members_.begin() + static_cast<std::ptrdiff_t>(begin_[g + 1])};
 }
 
 std::vector<VertexId> GoalSet::activeGoals() const {
     std::vector<VertexId> out;
-    for (std::size_t g = 0; g < groups_.size(); ++g)
-        if (active_[g]) out.insert(out.end(), groups_[g].begin(), groups_[g].end());
+    forEachActiveGoal([&out](VertexId v) { out.push_back(v); });
     return out;
 }
 

@@ -18,6 +18,7 @@ Problem Problem::coverGoal(const Graph& graph, VertexId start) {
     std::vector<VertexId> all;
     graph.vertices(all);
     GoalSet goals;
+    goals.reserveGoals(all.size());
     for (VertexId v : all)
         if (v != start) goals.addGoal(v);
     return coverGoal(start, std::move(goals));

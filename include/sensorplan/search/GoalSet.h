@@ -17,7 +17,9 @@ class GoalSet {
     /// @throws std::invalid_argument for an empty group or a vertex in two groups.
     /// @return the group's index.
     std::size_t addGroup(const std::vector<VertexId>& vertices);
-    std::size_t addGoal(VertexId v) { return addGroup({v}); }
+    std::size_t addGoal(VertexId v);
+    /// Room for @p goals more goal vertices (each its own group), so adding them reallocates nothing.
+    void reserveGoals(std::size_t goals);
 
     /// One group per non-empty vertex list of @p groups, in order; empty lists (task cells no
     /// vertex maps onto) are skipped. The cover-goal goals of TaskGroups::groups(), and with one
@@ -38,19 +40,23 @@ class GoalSet {
     /// (the markers' sweeps start from every goal of a cover-goal problem on every recompute).
     template <class Fn>
     void forEachActiveGoal(Fn&& fn) const {
-        for (std::size_t g = 0; g < groups_.size(); ++g)
+        for (std::size_t g = 0; g + 1 < begin_.size(); ++g)
             if (active_[g])
-                for (VertexId v : groups_[g]) fn(v);
+                for (std::size_t i = begin_[g]; i < begin_[g + 1]; ++i) fn(members_[i]);
     }
     std::size_t activeGroupCount() const { return activeGroups_; }
-    std::size_t groupCount() const { return groups_.size(); }
+    std::size_t groupCount() const { return begin_.size() - 1; }
     bool anyActive() const { return activeGroups_ > 0; }
     /// The group of @p v, or npos when @p v is not in any group.
     std::size_t groupOf(VertexId v) const;
     static constexpr std::size_t npos = static_cast<std::size_t>(-1);
 
   private:
-    std::vector<std::vector<VertexId>> groups_;
+    // Group g is members_[begin_[g], begin_[g + 1]): flat, so a cover-goal problem of a goal per
+    // cell costs no allocation per goal (a vector per group was 16 M mallocs and 2 GB on a 4096^2
+    // grid, 7 s before --time was first looked at).
+    std::vector<VertexId> members_;
+    std::vector<std::size_t> begin_ = {0};
     std::vector<char> active_;
     std::unordered_map<VertexId, std::size_t> groupOf_;
     std::size_t activeGroups_ = 0;
