@@ -1,6 +1,7 @@
 #include "sensorplan/search/detail/FocusedMarker.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -83,16 +84,35 @@ inline std::int64_t FocusedMarker::distance(VertexId a, VertexId b) const {
     return static_cast<std::int64_t>(knowledge_.graph().distanceLowerBound(a, b));
 }
 
+inline std::int64_t FocusedMarker::pocketValue(const Pocket& p, VertexId v) const {
+    // Inside the window its table; outside, radius + the Manhattan distance to the window's
+    // nearest cell c + c's distance to the layer (every layer cell is in the window, so the
+    // distance to the layer splits at c).
+    const auto w = static_cast<std::int64_t>(grid_->width());
+    const auto row = static_cast<std::int64_t>(grid_->rowOf(v));
+    const std::int64_t col = static_cast<std::int64_t>(v) - row * w;
+    const std::int64_t cx = std::clamp(col, p.x0, p.x0 + p.width - 1);
+    const std::int64_t cy = std::clamp(row, p.y0, p.y0 + p.height - 1);
+    const auto i = static_cast<std::size_t>((cy - p.y0) * p.width + (cx - p.x0));
+    if (cx == col && cy == row) return p.table[i];
+    return p.radius + (col > cx ? col - cx : cx - col) + (row > cy ? row - cy : cy - row) + p.edge[i];
+}
+
 inline std::int64_t FocusedMarker::heuristic(VertexId v) const {
     if (target_ == kNoVertex) return 0;
+    if (pocketOn_) return pocketValue(pocket_, v);
     if (radix_ != nullptr) return static_cast<std::int64_t>(radix_->distance(v, targetDigits_.data()));
     return distance(v, target_);
 }
 
-inline std::uint32_t FocusedMarker::slotOf(VertexId v, std::int64_t base, bool overconsistent) const {
-    const std::int64_t slot = 2 * (base + heuristic(v) + km_) + (overconsistent ? 1 : 0);
+inline std::uint32_t FocusedMarker::slotOf(VertexId v, std::int64_t base, std::int64_t h, bool overconsistent) const {
+    const std::int64_t slot = 2 * (base + h + km_) + (overconsistent ? 1 : 0);
     if (slot >= std::numeric_limits<std::int32_t>::max()) keyOutOfRange(v);
     return static_cast<std::uint32_t>(slot);
+}
+
+inline std::uint32_t FocusedMarker::slotOf(VertexId v, std::int64_t base, bool overconsistent) const {
+    return slotOf(v, base, heuristic(v), overconsistent);
 }
 
 inline std::uint32_t FocusedMarker::slotOf(VertexId v, const State& s) const {
@@ -123,15 +143,16 @@ inline void FocusedMarker::update(VertexId v, State s) {
         }
         s.entry = kNoEntry;
     } else {
-        const std::uint32_t slot = slotOf(v, s);
+        const std::int64_t h = heuristic(v);
+        const std::uint32_t slot = slotOf(v, std::min(s.g, s.rhs), h, s.g > s.rhs);
         const auto base = static_cast<std::uint32_t>(std::min(s.g, s.rhs));  // the entry's tag
         if (stacked_) {
             pushItem(v, s, slot);
-        } else if (s.entry == kNoEntry) {
-            s.entry = queue_.insert(v, slot, base);
+        } else if (s.entry == kNoEntry) {  // (sub h: nearer the target first among equal keys)
+            s.entry = queue_.insert(v, slot, base, static_cast<std::uint32_t>(h));
             ++queued_;
         } else {
-            if (queue_.slot(s.entry) != slot) queue_.move(s.entry, slot);
+            if (queue_.slot(s.entry) != slot) queue_.move(s.entry, slot, static_cast<std::uint32_t>(h));
             queue_.setTag(s.entry, base);
         }
     }
@@ -171,9 +192,10 @@ void FocusedMarker::expandTop() {
         const BucketQueue::Handle top = queue_.top();
         const std::uint32_t slot = queue_.slot(top);
         u = queue_.vertex(top);
-        const std::uint32_t current = slotOf(u, queue_.tag(top), (slot & 1) != 0);
+        const std::int64_t h = heuristic(u);
+        const std::uint32_t current = slotOf(u, queue_.tag(top), h, (slot & 1) != 0);
         if (current > slot) {
-            queue_.move(top, current);
+            queue_.move(top, current, static_cast<std::uint32_t>(h));
             return;
         }
         su = state(u);
@@ -252,11 +274,134 @@ void FocusedMarker::rebase() {
 }
 
 void FocusedMarker::retarget(VertexId t) {
+    if (pocketOn_) {
+        leavePocket(t);
+        if (km_ > kRebaseKm) rebase();
+        return;
+    }
     if (t == target_) return;
     if (target_ != kNoVertex) km_ += distance(target_, t);
     target_ = t;
     if (radix_ != nullptr) radix_->decode(t, targetDigits_.data());
     if (km_ > kRebaseKm) rebase();
+}
+
+// ---------------------------------------------------------------------------------------------
+// The pocket heuristic (grids)
+//
+// A query stalls when the target sits in a pocket of known closed edges: the candidates' marks
+// then exceed every Manhattan key around them, and the plain heuristic leaves a plateau of up to
+// the whole grid below their keys (a million expansions on 1024^2 random grids, where every other
+// query of the run took a few thousand; D* Lite sweeps the same plateau in its first search).
+// The pocket heuristic sees the pocket: with D the breadth-first distance from the candidates
+// over live edges and L the layer D = r,
+//     h(x) = D(x)                  when D(x) <= r,
+//     h(x) = r + |x - L|_1         otherwise.
+// Admissible (a path from x to a candidate crosses L: >= |x - b|_1 + r for some b in L) and
+// consistent on live edges (D changes by at most 1 along an edge, an edge leaving the ball leaves
+// from L, and the Manhattan part is 1-Lipschitz). Switching keeps stored keys lower bounds:
+// plain (towards t) to pocket, km + 1 (|x - t|_1 <= |x - C|_1 + 1 <= h(x) + 1); a pocket to a
+// larger one in the same query (same graph, same candidates), km + 0 (for b' in L', r' = D(b')
+// >= r + |b' - L|_1, so r' + |x - b'|_1 >= r + |x - L|_1); a pocket back to plain towards t,
+// km + the largest h(x) - |x - t|_1, which the window bounds (leavePocket()).
+
+bool FocusedMarker::buildPocket(Pocket& p, VertexId center, const VertexId* sources, std::size_t count,
+                                std::int64_t radius) {
+    const auto width = static_cast<std::int64_t>(grid_->width());
+    const auto height = static_cast<std::int64_t>(grid_->height());
+    const auto trow = static_cast<std::int64_t>(grid_->rowOf(center));
+    const std::int64_t tcol = static_cast<std::int64_t>(center) - trow * width;
+    p.radius = radius;
+    // Every vertex within radius of a source is within radius + 1 of the center (sources are
+    // the center or its neighbours).
+    p.x0 = std::max<std::int64_t>(0, tcol - radius - 1);
+    p.y0 = std::max<std::int64_t>(0, trow - radius - 1);
+    p.width = std::min<std::int64_t>(width - 1, tcol + radius + 1) - p.x0 + 1;
+    p.height = std::min<std::int64_t>(height - 1, trow + radius + 1) - p.y0 + 1;
+    const auto cells = static_cast<std::size_t>(p.width * p.height);
+    auto index = [&](VertexId u) {
+        const auto row = static_cast<std::int64_t>(grid_->rowOf(u));
+        const std::int64_t col = static_cast<std::int64_t>(u) - row * width;
+        return static_cast<std::size_t>((row - p.y0) * p.width + (col - p.x0));
+    };
+    pocketDist_.assign(cells, -1);
+    pocketFrontier_.clear();
+    for (std::size_t k = 0; k < count; ++k) {
+        pocketDist_[index(sources[k])] = 0;
+        pocketFrontier_.push_back(sources[k]);
+    }
+    for (std::int64_t r = 1; r <= radius; ++r) {
+        pocketNext2_.clear();
+        for (VertexId x : pocketFrontier_)
+            knowledge_.forEachLiveNeighbor(x, pocketNbrs_, [&](VertexId u) {
+                std::int32_t& d = pocketDist_[index(u)];
+                if (d >= 0 || !markable(u)) return;  // (marks pass markable vertices only)
+                d = static_cast<std::int32_t>(r);
+                pocketNext2_.push_back(u);
+            });
+        if (pocketNext2_.empty()) return false;  // the component ends inside: localBound()'s case
+        pocketFrontier_.swap(pocketNext2_);
+    }
+    // Manhattan distance to the layer at `radius`, by the two raster passes of an L1 distance
+    // transform (exact for L1 on a box, which contains the shortest L1 paths between its cells).
+    constexpr std::int32_t kFar = std::numeric_limits<std::int32_t>::max() / 4;
+    p.edge.assign(cells, kFar);
+    for (VertexId b : pocketFrontier_) p.edge[index(b)] = 0;
+    const auto w = static_cast<std::size_t>(p.width);
+    for (std::size_t i = 0; i < cells; ++i) {
+        if (i % w != 0) p.edge[i] = std::min(p.edge[i], p.edge[i - 1] + 1);
+        if (i >= w) p.edge[i] = std::min(p.edge[i], p.edge[i - w] + 1);
+    }
+    for (std::size_t i = cells; i-- > 0;) {
+        if (i % w != w - 1) p.edge[i] = std::min(p.edge[i], p.edge[i + 1] + 1);
+        if (i + w < cells) p.edge[i] = std::min(p.edge[i], p.edge[i + w] + 1);
+    }
+    p.table.resize(cells);
+    for (std::size_t i = 0; i < cells; ++i)
+        p.table[i] = pocketDist_[i] >= 0 ? pocketDist_[i] : static_cast<std::int32_t>(radius) + p.edge[i];
+    return true;
+}
+
+void FocusedMarker::growPocket() {
+    const std::int64_t radius = pocketOn_ ? 2 * pocket_.radius : kPocketMinRadius;
+    if (radius > kPocketMaxRadius) return;
+    pocketSources_.clear();
+    for (const Candidate& c : candidates_) pocketSources_.push_back(c.vertex);
+    if (!buildPocket(pocketNext_, target_, pocketSources_.data(), pocketSources_.size(), radius)) return;
+    if (!pocketOn_) km_ += 1;
+    std::swap(pocket_, pocketNext_);
+    pocketOn_ = true;
+    for (Candidate& c : candidates_) c.h = heuristic(c.vertex) + km_;
+    dirty_ = true;
+}
+
+void FocusedMarker::leavePocket(VertexId t) {
+    // h_pocket(x) - |x - t|_1 over all x: inside the window cell by cell; outside, x's nearest
+    // window cell c is on the window's border and h_pocket(x) = r + |x - c|_1 + edge(c), while
+    // |x - t|_1 = |x - c|_1 + |c - t|_1 when t is in the window (c lies between them in each
+    // coordinate) and >= |x - c|_1 - |c - t|_1 otherwise.
+    const Pocket& p = pocket_;
+    const auto width = static_cast<std::int64_t>(grid_->width());
+    const auto trow = static_cast<std::int64_t>(grid_->rowOf(t));
+    const std::int64_t tcol = static_cast<std::int64_t>(t) - trow * width;
+    const bool inside = tcol >= p.x0 && tcol < p.x0 + p.width && trow >= p.y0 && trow < p.y0 + p.height;
+    std::int64_t delta = 0;
+    for (std::int64_t y = 0; y < p.height; ++y)
+        for (std::int64_t x = 0; x < p.width; ++x) {
+            const auto i = static_cast<std::size_t>(y * p.width + x);
+            const std::int64_t d = std::abs(p.x0 + x - tcol) + std::abs(p.y0 + y - trow);
+            delta = std::max<std::int64_t>(delta, p.table[i] - d);
+            if (x == 0 || y == 0 || x == p.width - 1 || y == p.height - 1)
+                delta = std::max<std::int64_t>(delta, p.radius + p.edge[i] + (inside ? -d : d));
+        }
+    pocketOn_ = false;
+    km_ += delta;
+    target_ = t;
+}
+
+void FocusedMarker::onStall() {
+    stallAt_ *= 2;
+    growPocket();
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -275,6 +420,7 @@ void FocusedMarker::reset() {
     queued_ = 0;
     nextStamp_ = 0;
     km_ = 0;  // the target is kept: keys relative to it are lower bounds for any later one
+    pocketOn_ = false;  // (its distances may pass vertices markable no longer, or miss new ones)
     goalCache_.clear();
     goalCacheBuilt_ = false;
     goalCacheStale_ = false;
@@ -528,6 +674,7 @@ std::optional<MarkedNeighbor> FocusedMarker::lowestNeighbor(VertexId v) {
     if (!candidates_.empty()) {
         dirty_ = true;
         queryExpansions_ = 0;
+        stallAt_ = stallExpansions_;
         std::int64_t lastTop = -1;
         for (;;) {
             const std::int64_t top = queued_ == 0 ? kNoTop : topSlot();
@@ -539,6 +686,7 @@ std::optional<MarkedNeighbor> FocusedMarker::lowestNeighbor(VertexId v) {
             if (queued_ == 0) throw std::logic_error("FocusedMarker: undecided with every vertex consistent");
             poll();
             expandTop();
+            if (grid_ != nullptr && queryExpansions_ >= stallAt_) onStall();
         }
     }
     for (const Candidate& c : candidates_) {

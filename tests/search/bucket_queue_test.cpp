@@ -79,6 +79,69 @@ TEST(BucketQueue, AgreesWithAReferenceThroughRandomInsertMoveAndErase) {
     }
 }
 
+TEST(BucketQueue, OrdersTheLowestSlotBySubThenLastLinked) {
+    // Random slots and subs (the focused marker's key and heuristic): the top is the entry of the
+    // lowest slot with the lowest sub, the last linked among equals; moves into and out of the
+    // slot refined last, and a lower slot arriving while it is refined, included.
+    std::mt19937_64 rng(11);
+    struct SubRef {
+        std::uint32_t slot = 0, sub = 0;
+        std::uint64_t linked = 0;
+    };
+    for (int round = 0; round < 20; ++round) {
+        BucketQueue q;
+        std::map<BucketQueue::Handle, SubRef> ref;
+        std::uint64_t clock = 0;
+        std::uniform_int_distribution<std::uint32_t> slotOf(0, round % 2 == 0 ? 6 : 300);
+        std::uniform_int_distribution<std::uint32_t> subOf(0, round % 3 == 0 ? 3 : 100000);  // (clamped to kMaxSub)
+        auto clamp = [](std::uint32_t sub) { return std::min(sub, BucketQueue::kMaxSub); };
+        for (int op = 0; op < 3000; ++op) {
+            const unsigned kind = rng() % 10;
+            if (ref.empty() || kind < 4) {
+                const std::uint32_t slot = slotOf(rng), sub = subOf(rng);
+                const BucketQueue::Handle h = q.insert(static_cast<VertexId>(op), slot, 0, sub);
+                ref[h] = {slot, clamp(sub), ++clock};
+            } else {
+                auto it = ref.begin();
+                std::advance(it, static_cast<long>(rng() % ref.size()));
+                if (kind < 6) {
+                    const std::uint32_t slot = slotOf(rng), sub = subOf(rng);
+                    q.move(it->first, slot, sub);
+                    it->second = {slot, clamp(sub), ++clock};
+                } else if (kind < 7) {  // keeps its sub
+                    const std::uint32_t slot = slotOf(rng);
+                    q.move(it->first, slot);
+                    it->second.slot = slot;
+                    it->second.linked = ++clock;
+                } else if (kind < 8) {
+                    q.erase(it->first);
+                    ref.erase(it);
+                } else {
+                    const BucketQueue::Handle top = q.top();
+                    q.erase(top);
+                    ref.erase(top);
+                }
+            }
+            ASSERT_EQ(q.size(), ref.size());
+            if (ref.empty()) continue;
+            const auto best = std::min_element(ref.begin(), ref.end(), [](const auto& a, const auto& b) {
+                if (a.second.slot != b.second.slot) return a.second.slot < b.second.slot;
+                if (a.second.sub != b.second.sub) return a.second.sub < b.second.sub;
+                return a.second.linked > b.second.linked;
+            });
+            ASSERT_EQ(q.topSlot(), best->second.slot) << "round " << round << " op " << op;
+            ASSERT_EQ(q.top(), best->first) << "round " << round << " op " << op;
+            ASSERT_EQ(q.sub(best->first), best->second.sub);
+        }
+        std::size_t seen = 0;
+        q.forEach([&](BucketQueue::Handle h) {
+            ++seen;
+            ASSERT_EQ(q.slot(h), ref.at(h).slot);
+        });
+        EXPECT_EQ(seen, ref.size());
+    }
+}
+
 TEST(BucketQueue, FreedEntriesAreReused) {
     BucketQueue q;
     const BucketQueue::Handle a = q.insert(10, 5);

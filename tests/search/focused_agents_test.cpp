@@ -22,9 +22,10 @@ namespace {
 
 using testing::RandomGridSpec;
 
-SearchOptions options(MarkingKind marking, std::uint64_t checkOneIn) {
+SearchOptions options(MarkingKind marking, std::uint64_t checkOneIn, std::uint64_t stall = 0) {
     SearchOptions o;
     o.marking = marking;
+    o.focusedStallExpansions = stall;
     o.checkMarks = marking == MarkingKind::Focused;  // and every sampled read against a fresh BFS
     o.checkMarksOneIn = checkOneIn;
     o.logAttempts = true;
@@ -33,10 +34,10 @@ SearchOptions options(MarkingKind marking, std::uint64_t checkOneIn) {
 
 /// Runs @p alg with scratch and with focused marking and expects the same run.
 void expectSameRun(Algorithm alg, const Graph& graph, const std::function<std::unique_ptr<Sensor>()>& sensor,
-                   const Problem& problem, std::uint64_t checkOneIn, const std::string& what) {
+                   const Problem& problem, std::uint64_t checkOneIn, const std::string& what, std::uint64_t stall = 0) {
     auto s1 = sensor(), s2 = sensor();
     const SearchResult scr = runSearch(alg, graph, *s1, problem, options(MarkingKind::Scratch, 1));
-    const SearchResult foc = runSearch(alg, graph, *s2, problem, options(MarkingKind::Focused, checkOneIn));
+    const SearchResult foc = runSearch(alg, graph, *s2, problem, options(MarkingKind::Focused, checkOneIn, stall));
     ASSERT_EQ(foc.trajectory, scr.trajectory) << toString(alg) << " " << what;
     ASSERT_EQ(foc.failedMoves, scr.failedMoves) << toString(alg) << " " << what;
     ASSERT_EQ(foc.reached, scr.reached) << toString(alg) << " " << what;
@@ -81,6 +82,38 @@ TEST(FocusedAgents, SameTrajectoriesAsScratchOnRandomGrids) {
                 runs += 1;
             }
     EXPECT_GT(runs, 40);
+}
+
+TEST(FocusedAgents, SameTrajectoriesAsScratchWhenEveryQueryCountsAsStalled) {
+    // On a plain grid a query that stalls turns to the pocket heuristic (exact distances from the
+    // candidates near the agent) and bounds the candidates by scans of the queue; at 1024^2 that
+    // takes 4096 expansions, so here the threshold is 1, 3 and 40: every query, or most, leaves the
+    // plain heuristic, grows pockets and comes back, and every read is checked against a BFS.
+    std::mt19937_64 rng(4049);
+    int runs = 0;
+    for (int n : {7, 13, 24})
+        for (double blocked : {0.15, 0.3})
+            for (int i = 0; i < 5; ++i) {
+                const GridGraph g = testing::randomGrid({n, n + 2, blocked, 0.1}, rng);
+                if (!testing::hasFreeCell(g)) continue;
+                const VertexId s = testing::randomFreeCell(g, rng), t = testing::randomFreeCell(g, rng);
+                auto sensor = [&g] { return std::make_unique<GridSensor>(g); };
+                GoalSet goals;
+                goals.addGoal(t);
+                for (std::uint64_t stall : {1, 3, 40}) {
+                    const std::string what = std::to_string(n) + "x" + std::to_string(n + 2) + " #" +
+                                             std::to_string(i) + " stall " + std::to_string(stall);
+                    for (Algorithm alg : kFindGoal)
+                        ASSERT_NO_FATAL_FAILURE(
+                            expectSameRun(alg, g, sensor, Problem::findGoal(s, goals), 1, what, stall));
+                    if (n <= 13)
+                        for (Algorithm alg : kCoverGoal)
+                            ASSERT_NO_FATAL_FAILURE(expectSameRun(alg, g, sensor, Problem::coverGoal(g, s), 1,
+                                                                  what + " cover", stall));
+                }
+                runs += 1;
+            }
+    EXPECT_GT(runs, 25);
 }
 
 TEST(FocusedAgents, SameTrajectoriesAsScratchOnShuffledNeighbourOrder) {

@@ -37,6 +37,10 @@ struct SearchOptions {
     /// With checkMarks: 1 checks every read, k > 1 a fixed pseudo-random subset of about one read
     /// in k (CheckedMarker), for graphs too large to pay one BFS per read.
     std::uint64_t checkMarksOneIn = 1;
+    /// With MarkingKind::Focused on a plain grid: the expansions after which a query counts as
+    /// stalled and turns to its pocket heuristic (0: the marker's default). For tests, which set it
+    /// low so that small grids take that path too, and measurements.
+    std::uint64_t focusedStallExpansions = 0;
     /// Keep the list of attempts (grid --log-moves).
     bool logAttempts = false;
     /// Polled between moves; returning true stops the search (result.stopped).

@@ -16,6 +16,7 @@
 #include "sensorplan/search/Problem.h"
 #include "sensorplan/search/SearchResult.h"
 #include "sensorplan/search/Sensor.h"
+#include "sensorplan/search/detail/FocusedMarker.h"
 #include "sensorplan/search/detail/IncrementalMarker.h"
 
 namespace sensorplan::detail {
@@ -44,6 +45,9 @@ class AgentRun {
         if (policy) {
             std::unique_ptr<Marker> m =
                 makeMarker(options.marking, knowledge_, problem_.goals, *policy, options.scratchRemarkOnEveryChange);
+            if (options.focusedStallExpansions > 0)
+                if (auto* focused = dynamic_cast<FocusedMarker*>(m.get()))
+                    focused->setStallExpansions(options.focusedStallExpansions);
             marker_ = options.checkMarks ? std::make_unique<CheckedMarker>(std::move(m), options.checkMarksOneIn)
                                          : std::move(m);
             if (options.shouldStop) marker_->setInterrupt(options.shouldStop);

@@ -11,8 +11,20 @@
 
 namespace sensorplan {
 
-/// A min-priority queue of vertices whose priorities ("slots") are small non-negative integers:
-/// one doubly linked list per slot, LIFO inside a slot, and a SlotBitmap of the non-empty slots.
+/// A min-priority queue of vertices whose priorities ("slots") are small non-negative integers,
+/// with a second, smaller-first order ("sub") among the entries of the lowest slot: one doubly
+/// linked list per slot and a SlotBitmap of the non-empty slots, and for the one slot refined last
+/// (the lowest when top() was asked) one list per sub instead. Inside a list, LIFO: the top is the
+/// entry of the lowest slot with the lowest sub that was linked last.
+///
+/// Why the sub: the focused marker's lowest slot is often a plateau of equal keys over much of the
+/// graph, and the vertex its query waits for sits next to the target with the smallest heuristic;
+/// LIFO alone reached it only after sweeping the plateau depth first (on 1024^2 random grids with
+/// the pocket heuristic, about a million expansions per run without the sub, 0.2 million with
+/// it). Refining only the lowest slot keeps insertion O(1): a slot's list is redistributed by sub
+/// once, when it becomes the lowest, and put back (O(its size)) only when a lower slot is served
+/// before it is empty.
+///
 /// Addressable: insert() returns a handle the caller keeps (in its per-vertex state) to move() or
 /// erase() the entry later, so the queue holds at most one entry per vertex and never a stale one.
 /// Each entry carries a 32-bit tag for the caller (the focused marker keeps the vertex's
@@ -22,12 +34,14 @@ class BucketQueue {
   public:
     using Handle = std::int32_t;
     static constexpr Handle kNone = -1;
+    /// Subs are clamped to this (the per-sub table stays small; larger ones tie).
+    static constexpr std::uint32_t kMaxSub = (1u << 16) - 1;
 
     bool empty() const { return size_ == 0; }
     std::size_t size() const { return size_; }
 
     /// @throws std::length_error when the pool would outgrow 2^31 entries.
-    Handle insert(VertexId vertex, std::uint32_t slot, std::uint32_t tag = 0) {
+    Handle insert(VertexId vertex, std::uint32_t slot, std::uint32_t tag = 0, std::uint32_t sub = 0) {
         Handle h;
         if (free_ != kNone) {
             h = free_;
@@ -38,16 +52,24 @@ class BucketQueue {
             h = static_cast<Handle>(pool_.size());
             pool_.push_back({});
         }
-        pool_[index(h)].vertex = vertex;
-        pool_[index(h)].tag = tag;
+        Entry& e = pool_[index(h)];
+        e.vertex = vertex;
+        e.tag = tag;
+        e.sub = std::min(sub, kMaxSub);
         link(h, slot);
         ++size_;
         return h;
     }
 
-    /// Moves entry @p h to @p slot (to the front of that slot's list, even when it is the same).
+    /// Moves entry @p h to @p slot (to the front of its list, even when it is the same), keeping its sub.
     void move(Handle h, std::uint32_t slot) {
         unlink(h);
+        link(h, slot);
+    }
+    /// ... with a new sub.
+    void move(Handle h, std::uint32_t slot, std::uint32_t sub) {
+        unlink(h);
+        pool_[index(h)].sub = std::min(sub, kMaxSub);
         link(h, slot);
     }
     void setTag(Handle h, std::uint32_t tag) { pool_[index(h)].tag = tag; }
@@ -61,27 +83,44 @@ class BucketQueue {
 
     /// @pre !empty()
     std::uint32_t topSlot() const {
-        if (heads_[lowest_] == kNone) lowest_ = nonEmpty_.findFrom(lowest_);
+        if (slotEmpty(lowest_)) lowest_ = nonEmpty_.findFrom(lowest_);
         return static_cast<std::uint32_t>(lowest_);
     }
-    /// The entry last linked into the lowest slot. @pre !empty()
-    Handle top() const { return heads_[topSlot()]; }
+    /// The entry with the lowest sub in the lowest slot, of those the last linked. @pre !empty()
+    Handle top() {
+        const std::uint32_t s = topSlot();
+        if (s != refined_) refine(s);
+        if (subHeads_[subLowest_] == kNone) subLowest_ = subNonEmpty_.findFrom(subLowest_);
+        return subHeads_[subLowest_];
+    }
 
     VertexId vertex(Handle h) const { return pool_[index(h)].vertex; }
     std::uint32_t slot(Handle h) const { return pool_[index(h)].slot; }
     std::uint32_t tag(Handle h) const { return pool_[index(h)].tag; }
+    std::uint32_t sub(Handle h) const { return pool_[index(h)].sub; }
 
     /// Calls f(handle) for every entry (any order; f must not change the queue).
     template <class F>
     void forEach(F&& f) const {
         nonEmpty_.forEach([&](std::size_t s) {
-            for (Handle h = heads_[s]; h != kNone; h = pool_[index(h)].next) f(h);
+            if (s == refined_) {
+                subNonEmpty_.forEach([&](std::size_t q) {
+                    for (Handle h = subHeads_[q]; h != kNone; h = pool_[index(h)].next) f(h);
+                });
+            } else {
+                for (Handle h = heads_[s]; h != kNone; h = pool_[index(h)].next) f(h);
+            }
         });
     }
 
     void clear() {
         nonEmpty_.forEach([this](std::size_t s) { heads_[s] = kNone; });
         nonEmpty_.clearAll();
+        subNonEmpty_.forEach([this](std::size_t q) { subHeads_[q] = kNone; });
+        subNonEmpty_.clearAll();
+        refined_ = kNoSlot;
+        subSize_ = 0;
+        subLowest_ = 0;
         pool_.clear();
         free_ = kNone;
         size_ = 0;
@@ -89,19 +128,107 @@ class BucketQueue {
     }
 
   private:
+    static constexpr std::size_t kNoSlot = std::numeric_limits<std::size_t>::max();
     struct Entry {
         VertexId vertex = kNoVertex;
         std::uint32_t slot = 0;
         std::uint32_t tag = 0;
-        Handle prev = kNone;  // kNone: the slot's head
-        Handle next = kNone;  // in the slot's list, or in the free list
+        std::uint32_t sub = 0;
+        Handle prev = kNone;  // kNone: the list's head
+        Handle next = kNone;  // in the list, or in the free list
     };
     static std::size_t index(Handle h) { return static_cast<std::size_t>(h); }
+    bool slotEmpty(std::size_t s) const { return s == refined_ ? subSize_ == 0 : heads_[s] == kNone; }
+
     void link(Handle h, std::uint32_t slot) {
         const std::size_t s = slot;
         if (s >= heads_.size()) grow(s);
         Entry& e = pool_[index(h)];
         e.slot = slot;
+        if (s == refined_) {
+            linkSub(h);
+        } else {
+            e.prev = kNone;
+            e.next = heads_[s];
+            if (e.next != kNone) {
+                pool_[index(e.next)].prev = h;
+            } else {
+                nonEmpty_.set(s);
+            }
+            heads_[s] = h;
+        }
+        if (size_ == 0 || s < lowest_) lowest_ = s;
+    }
+
+    void linkSub(Handle h) {
+        Entry& e = pool_[index(h)];
+        const std::size_t q = e.sub;
+        if (q >= subHeads_.size()) {
+            std::size_t n = std::max<std::size_t>(4096, subHeads_.size());
+            while (n <= q) n *= 2;
+            subHeads_.resize(n, kNone);
+            subNonEmpty_.resize(n);
+        }
+        e.prev = kNone;
+        e.next = subHeads_[q];
+        if (e.next != kNone) {
+            pool_[index(e.next)].prev = h;
+        } else {
+            subNonEmpty_.set(q);
+        }
+        subHeads_[q] = h;
+        if (subSize_ == 0 || q < subLowest_) subLowest_ = q;
+        if (subSize_++ == 0) nonEmpty_.set(refined_);
+    }
+
+    void unlink(Handle h) {
+        const Entry& e = pool_[index(h)];
+        const std::size_t s = e.slot;
+        if (s == refined_) {
+            const std::size_t q = e.sub;
+            if (e.prev != kNone) {
+                pool_[index(e.prev)].next = e.next;
+            } else {
+                subHeads_[q] = e.next;
+            }
+            if (e.next != kNone) pool_[index(e.next)].prev = e.prev;
+            if (subHeads_[q] == kNone) subNonEmpty_.reset(q);
+            if (--subSize_ == 0) nonEmpty_.reset(s);
+            return;
+        }
+        if (e.prev != kNone) {
+            pool_[index(e.prev)].next = e.next;
+        } else {
+            heads_[s] = e.next;
+        }
+        if (e.next != kNone) pool_[index(e.next)].prev = e.prev;
+        if (heads_[s] == kNone) nonEmpty_.reset(s);
+    }
+
+    /// Makes @p s the refined slot: the last one's entries back into its list, then s's by sub
+    /// (linked oldest first, so LIFO among equal subs is kept).
+    void refine(std::size_t s) {
+        if (refined_ != kNoSlot) {
+            const std::size_t old = refined_;
+            scratch_.clear();
+            subNonEmpty_.forEach([this](std::size_t q) {
+                for (Handle h = subHeads_[q]; h != kNone; h = pool_[index(h)].next) scratch_.push_back(h);
+                subHeads_[q] = kNone;
+            });
+            subNonEmpty_.clearAll();
+            subSize_ = 0;
+            refined_ = kNoSlot;
+            for (auto it = scratch_.rbegin(); it != scratch_.rend(); ++it) relinkPlain(*it, old);
+        }
+        scratch_.clear();
+        for (Handle h = heads_[s]; h != kNone; h = pool_[index(h)].next) scratch_.push_back(h);
+        heads_[s] = kNone;
+        refined_ = s;  // (s's bit in nonEmpty_ stays set: it is not empty)
+        for (auto it = scratch_.rbegin(); it != scratch_.rend(); ++it) linkSub(*it);
+        scratch_.clear();
+    }
+    void relinkPlain(Handle h, std::size_t s) {
+        Entry& e = pool_[index(h)];
         e.prev = kNone;
         e.next = heads_[s];
         if (e.next != kNone) {
@@ -110,19 +237,6 @@ class BucketQueue {
             nonEmpty_.set(s);
         }
         heads_[s] = h;
-        if (size_ == 0 || s < lowest_) lowest_ = s;
-    }
-
-    void unlink(Handle h) {
-        const Entry& e = pool_[index(h)];
-        const std::size_t s = e.slot;
-        if (e.prev != kNone) {
-            pool_[index(e.prev)].next = e.next;
-        } else {
-            heads_[s] = e.next;
-        }
-        if (e.next != kNone) pool_[index(e.next)].prev = e.prev;
-        if (heads_[s] == kNone) nonEmpty_.reset(s);
     }
 
     void grow(std::size_t s) {
@@ -133,8 +247,14 @@ class BucketQueue {
     }
 
     std::vector<Entry> pool_;
-    std::vector<Handle> heads_;  // per slot: the entry linked last, kNone when empty
+    std::vector<Handle> heads_;  // per slot (but the refined one): the entry linked last, kNone when empty
     SlotBitmap nonEmpty_;        // bit s: slot s is non-empty
+    std::size_t refined_ = kNoSlot;
+    std::vector<Handle> subHeads_;  // per sub, for the refined slot
+    SlotBitmap subNonEmpty_;
+    std::size_t subSize_ = 0;        // entries in the refined slot
+    std::size_t subLowest_ = 0;      // no sub below holds an entry (while subSize_ > 0)
+    std::vector<Handle> scratch_;    // refine()'s
     Handle free_ = kNone;
     std::size_t size_ = 0;
     mutable std::size_t lowest_ = 0;  // no slot below holds an entry

@@ -30,7 +30,19 @@ namespace sensorplan {
 /// never above the lowest current key, which is all the proof needs). LIFO: on
 /// the plateau of equal keys that an L1 heuristic gives in free space, the last vertex pushed is
 /// the deepest one (largest g), so the search runs straight to the agent instead of sweeping the
-/// box between goal and agent (which smaller-g-first order, D* Lite's k2, would do).
+/// box between goal and agent (which smaller-g-first order, D* Lite's k2, would do). The
+/// addressable queue (grids and small lattices) orders its lowest slot by H first, smaller first,
+/// then LIFO: the same idea made explicit, and needed once a repair reopens a plateau whose
+/// vertices were pushed in no useful order.
+///
+/// On a plain grid a query that runs past kStallExpansions expansions (the target is in a pocket:
+/// its candidates' marks are above every Manhattan key nearby, so the plain heuristic leaves a
+/// plateau of up to the whole grid below their keys) switches to the pocket heuristic: h(x) =
+/// D(x), the breadth-first distance from the candidates over live markable edges, up to a radius
+/// r, and r + |x - L|_1 beyond, L the layer D = r (doubled at each further stall, up to
+/// kPocketMaxRadius). It is admissible and consistent (see FocusedMarker.cpp), and the switches
+/// keep stored keys lower bounds by raising km: + 1 into the pocket, + 0 to a larger one, and
+/// on leaving it (the next query) + the largest h_pocket(x) - h(x, t), bounded over its window.
 ///
 /// Why the answers are exact. Let d(s) be the true mark (BFS distance from the active goals over
 /// live edges through markable vertices, infinity if none). The stored key of a queued vertex is
@@ -63,7 +75,8 @@ namespace sensorplan {
 /// d(s) >= min(nearest goal met, min over the layer of r + bound(x)) for every r; a component
 /// exhausted without a goal proves s unmarkable (pockets walled off by the P-DFS tree).
 ///
-/// The stopping rule of lowestNeighbor(v) (t = v, so H(w) <= km + 1 for a neighbour w): the
+/// The stopping rule of lowestNeighbor(v) (t = v, so H(w) <= km + 1 for a neighbour w; km with
+/// the pocket heuristic): the
 /// markable live neighbours are split into settled ones (exact marks) and the others (lower
 /// bounds). Let best be the lowest settled mark, the first in graph order on ties. The answer
 /// is known when every unsettled neighbour before best's in graph order has a bound > best and
@@ -100,6 +113,10 @@ class FocusedMarker : public Marker {
     static constexpr std::size_t kCompactFloor = std::size_t{1} << 16;
     /// Sets that floor (tests: to see compaction on small graphs).
     void setCompactFloor(std::size_t items) { compactFloor_ = items; }
+    /// Expansions after which a query on a grid counts as stalled (kStallExpansions by default;
+    /// tests set it low so that the pocket heuristic runs on small grids).
+    static constexpr std::uint64_t kStallExpansions = 1024;
+    void setStallExpansions(std::uint64_t expansions) { stallExpansions_ = std::max<std::uint64_t>(1, expansions); }
 
   private:
     static constexpr Mark kInf = std::numeric_limits<Mark>::max() / 4;
@@ -142,6 +159,7 @@ class FocusedMarker : public Marker {
     /// The queue slot 2 (base + H(v)) + (overconsistent ? 1 : 0), base = min(g, rhs).
     /// @throws std::overflow_error when it does not fit 31 bits
     std::uint32_t slotOf(VertexId v, std::int64_t base, bool overconsistent) const;
+    std::uint32_t slotOf(VertexId v, std::int64_t base, std::int64_t h, bool overconsistent) const;
     std::uint32_t slotOf(VertexId v, const State& s) const;
 
     /// Pops the top (the queue is not empty) and expands it, or re-queues it when its key is out of date.
@@ -208,6 +226,36 @@ class FocusedMarker : public Marker {
     std::vector<std::size_t> localUsed_;                    // the slots of localSeen_ the last localBound() filled
     std::unique_ptr<VertexMap<std::uint32_t>> localStamp_;  // dense states: localBound()'s seen stamps ...
     std::uint32_t localEpoch_ = 0;                          // ... this call's stamp
+
+    // The pocket heuristic (grids; see heuristic()): exact distances from the candidates over
+    // live edges through markable vertices up to `radius`, Manhattan beyond, tabulated over the
+    // window of cells within radius + 1 of the target.
+    struct Pocket {
+        std::int64_t radius = 0;
+        std::int64_t x0 = 0, y0 = 0, width = 0, height = 0;  // the window
+        std::vector<std::int32_t> table;  // per window cell: its heuristic value
+        std::vector<std::int32_t> edge;   // per window cell: Manhattan distance to the layer at `radius`
+    };
+    /// Builds into @p p the pocket heuristic of @p radius from @p sources (@p center or its
+    /// neighbours). @return false when their component ends within the radius (nothing to gain).
+    bool buildPocket(Pocket& p, VertexId center, const VertexId* sources, std::size_t count, std::int64_t radius);
+    std::int64_t pocketValue(const Pocket& p, VertexId v) const;
+    /// A query past stallAt_ expansions: grows the pocket, and the next stall at twice as many.
+    void onStall();
+    /// Switches to the pocket heuristic, or to one of twice its radius (none past kPocketMaxRadius).
+    void growPocket();
+    /// Leaves the pocket heuristic for the plain one towards @p t, raising km so stored keys stay
+    /// lower bounds.
+    void leavePocket(VertexId t);
+    static constexpr std::int64_t kPocketMinRadius = 4;
+    static constexpr std::int64_t kPocketMaxRadius = 64;
+    std::vector<VertexId> pocketSources_;
+    std::uint64_t stallExpansions_ = kStallExpansions;
+    bool pocketOn_ = false;
+    Pocket pocket_, pocketNext_;
+    std::uint64_t stallAt_ = kStallExpansions;  // queryExpansions_ at which the query is taken as stalled
+    std::vector<std::int32_t> pocketDist_;
+    std::vector<VertexId> pocketFrontier_, pocketNext2_, pocketNbrs_;
 };
 
 }  // namespace sensorplan
