@@ -84,7 +84,7 @@ inline std::int64_t FocusedMarker::distance(VertexId a, VertexId b) const {
     return static_cast<std::int64_t>(knowledge_.graph().distanceLowerBound(a, b));
 }
 
-inline std::int64_t FocusedMarker::pocketValue(const Pocket& p, VertexId v) const {
+std::int64_t FocusedMarker::pocketValue(const Pocket& p, VertexId v) const {
     // Inside the window its table; outside, radius + the Manhattan distance to the window's
     // nearest cell c + c's distance to the layer (every layer cell is in the window, so the
     // distance to the layer splits at c).

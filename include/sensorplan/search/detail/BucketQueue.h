@@ -160,11 +160,11 @@ class BucketQueue {
         if (size_ == 0 || s < lowest_) lowest_ = s;
     }
 
-    void linkSub(Handle h) {
+    [[gnu::noinline]] void linkSub(Handle h) {
         Entry& e = pool_[index(h)];
         const std::size_t q = e.sub;
         if (q >= subHeads_.size()) {
-            std::size_t n = std::max<std::size_t>(4096, subHeads_.size());
+            std::size_t n = std::max<std::size_t>(256, subHeads_.size());  // (subs: heuristic values, mostly small)
             while (n <= q) n *= 2;
             subHeads_.resize(n, kNone);
             subNonEmpty_.resize(n);
@@ -185,15 +185,7 @@ class BucketQueue {
         const Entry& e = pool_[index(h)];
         const std::size_t s = e.slot;
         if (s == refined_) {
-            const std::size_t q = e.sub;
-            if (e.prev != kNone) {
-                pool_[index(e.prev)].next = e.next;
-            } else {
-                subHeads_[q] = e.next;
-            }
-            if (e.next != kNone) pool_[index(e.next)].prev = e.prev;
-            if (subHeads_[q] == kNone) subNonEmpty_.reset(q);
-            if (--subSize_ == 0) nonEmpty_.reset(s);
+            unlinkSub(h);
             return;
         }
         if (e.prev != kNone) {
@@ -205,19 +197,33 @@ class BucketQueue {
         if (heads_[s] == kNone) nonEmpty_.reset(s);
     }
 
+    [[gnu::noinline]] void unlinkSub(Handle h) {
+        const Entry& e = pool_[index(h)];
+        const std::size_t q = e.sub;
+        if (e.prev != kNone) {
+            pool_[index(e.prev)].next = e.next;
+        } else {
+            subHeads_[q] = e.next;
+        }
+        if (e.next != kNone) pool_[index(e.next)].prev = e.prev;
+        if (subHeads_[q] == kNone) subNonEmpty_.reset(q);
+        if (--subSize_ == 0) nonEmpty_.reset(refined_);
+    }
+
     /// Makes @p s the refined slot: the last one's entries back into its list, then s's by sub
     /// (linked oldest first, so LIFO among equal subs is kept).
-    void refine(std::size_t s) {
-        if (refined_ != kNoSlot) {
-            const std::size_t old = refined_;
+    [[gnu::noinline]] void refine(std::size_t s) {
+        const std::size_t old = refined_;
+        refined_ = kNoSlot;
+        if (subSize_ > 0) {  // (an empty one costs nothing: most refines follow a drained slot)
             scratch_.clear();
-            subNonEmpty_.forEach([this](std::size_t q) {
+            for (std::size_t q = subLowest_; scratch_.size() < subSize_; ++q) {
+                q = subNonEmpty_.findFrom(q);
                 for (Handle h = subHeads_[q]; h != kNone; h = pool_[index(h)].next) scratch_.push_back(h);
                 subHeads_[q] = kNone;
-            });
-            subNonEmpty_.clearAll();
+                subNonEmpty_.reset(q);
+            }
             subSize_ = 0;
-            refined_ = kNoSlot;
             for (auto it = scratch_.rbegin(); it != scratch_.rend(); ++it) relinkPlain(*it, old);
         }
         scratch_.clear();

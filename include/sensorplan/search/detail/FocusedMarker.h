@@ -239,7 +239,7 @@ class FocusedMarker : public Marker {
     /// Builds into @p p the pocket heuristic of @p radius from @p sources (@p center or its
     /// neighbours). @return false when their component ends within the radius (nothing to gain).
     bool buildPocket(Pocket& p, VertexId center, const VertexId* sources, std::size_t count, std::int64_t radius);
-    std::int64_t pocketValue(const Pocket& p, VertexId v) const;
+    [[gnu::noinline]] std::int64_t pocketValue(const Pocket& p, VertexId v) const;
     /// A query past stallAt_ expansions: grows the pocket, and the next stall at twice as many.
     void onStall();
     /// Switches to the pocket heuristic, or to one of twice its radius (none past kPocketMaxRadius).
