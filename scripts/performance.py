@@ -63,7 +63,9 @@ def run_grid(cli, path, side, alg, marking):
     return j
 
 
-def grid_tables(cli, sides, seeds, out):
+def grid_tables(cli, sides, seeds, out, reps=1):
+    """Every algorithm on every map REPS times, interleaved; a row keeps the median plan time (this
+    machine's timings vary by tens of percent from run to run) and the first rep's counts."""
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for walled in (False, True):
@@ -71,14 +73,18 @@ def grid_tables(cli, sides, seeds, out):
                 for seed in seeds:
                     path = os.path.join(tmp, f"r{side}-{seed}-{int(walled)}.map")
                     make_map(path, side, seed, walled)
-                    for label, alg, marking, largest in GRID_RUNS:
-                        if side > largest:
-                            continue
-                        j = run_grid(cli, path, side, alg, marking)
-                        rows.append(dict(walled=walled, side=side, seed=seed, label=label, seconds=j["plan_seconds"],
+                    runs = [(label, alg, marking) for label, alg, marking, largest in GRID_RUNS if side <= largest]
+                    got = {label: [] for label, _, _ in runs}
+                    for _ in range(reps):
+                        for label, alg, marking in runs:
+                            got[label].append(run_grid(cli, path, side, alg, marking))
+                    for label, _, _ in runs:
+                        j = got[label][0]
+                        seconds = statistics.median(r["plan_seconds"] for r in got[label])
+                        rows.append(dict(walled=walled, side=side, seed=seed, label=label, seconds=seconds,
                                          marks=j["marks"], expansions=j.get("expansions"), moves=j["moves"],
                                          reached=j["reached"], unreachable=j["unreachable"], rss=j["rss_mb"]))
-                        print(f"grid {side} seed {seed} walled {walled} {label}: {j['plan_seconds']:.4f} s "
+                        print(f"grid {side} seed {seed} walled {walled} {label}: {seconds:.4f} s "
                               f"{j['marks']} marks {j['moves']} moves", file=sys.stderr)
     json.dump(rows, open(os.path.join(out, "grid.json"), "w"), indent=1)
     return rows
@@ -180,6 +186,8 @@ def main():
     ap.add_argument("--chain", help="kinematic_chain built from examples/ompl_user")
     ap.add_argument("--out", required=True)
     ap.add_argument("--quick", action="store_true", help="one seed, grids up to 316x316, chain 2..7")
+    ap.add_argument("--grid-reps", type=int, default=1,
+                    help="runs per grid problem, the median time kept (default 1)")
     ap.add_argument("--chain-runs", type=int, default=3, help="runs per planner and chain length (default 3)")
     ap.add_argument("--chain-time", type=float, default=60,
                     help="time limit per chain run in s (default 60, KinematicChainBenchmark's own)")
@@ -189,7 +197,7 @@ def main():
     os.makedirs(a.out, exist_ok=True)
     sides = [32, 100, 316] if a.quick else [32, 100, 256, 316, 1024]
     seeds = [1] if a.quick else [1, 2, 3]
-    grid = grid_tables(a.cli, sides, seeds, a.out)
+    grid = grid_tables(a.cli, sides, seeds, a.out, a.grid_reps)
     md = ["## Grids", grid_markdown(grid)]
     chain = []
     if a.chain:
