@@ -80,9 +80,10 @@ TEST(BucketQueue, AgreesWithAReferenceThroughRandomInsertMoveAndErase) {
 }
 
 TEST(BucketQueue, OrdersTheLowestSlotBySubThenLastLinked) {
-    // Random slots and subs (the focused marker's key and heuristic): the top is the entry of the
-    // lowest slot with the lowest sub, the last linked among equals; moves into and out of the
-    // slot refined last, and a lower slot arriving while it is refined, included.
+    // Random slots and subs (the focused marker's key and heuristic) against a model of the rule:
+    // the top is an entry of the lowest slot; when that slot is the refined one, the lowest sub,
+    // the last linked among equals; the lowest slot becomes the refined one when the refined one
+    // is empty; a lower slot arriving while the refined one still holds entries is served LIFO.
     std::mt19937_64 rng(11);
     struct SubRef {
         std::uint32_t slot = 0, sub = 0;
@@ -95,6 +96,8 @@ TEST(BucketQueue, OrdersTheLowestSlotBySubThenLastLinked) {
         std::uniform_int_distribution<std::uint32_t> slotOf(0, round % 2 == 0 ? 6 : 300);
         std::uniform_int_distribution<std::uint32_t> subOf(0, round % 3 == 0 ? 3 : 100000);  // (clamped to kMaxSub)
         auto clamp = [](std::uint32_t sub) { return std::min(sub, BucketQueue::kMaxSub); };
+        std::int64_t refined = -1;  // the model's refined slot
+        int servedLifo = 0, servedBySub = 0;
         for (int op = 0; op < 3000; ++op) {
             const unsigned kind = rng() % 10;
             if (ref.empty() || kind < 4) {
@@ -124,9 +127,18 @@ TEST(BucketQueue, OrdersTheLowestSlotBySubThenLastLinked) {
             }
             ASSERT_EQ(q.size(), ref.size());
             if (ref.empty()) continue;
-            const auto best = std::min_element(ref.begin(), ref.end(), [](const auto& a, const auto& b) {
+            std::uint32_t lowest = UINT32_MAX;
+            bool refinedHolds = false;
+            for (const auto& [h, r] : ref) {
+                lowest = std::min(lowest, r.slot);
+                refinedHolds = refinedHolds || static_cast<std::int64_t>(r.slot) == refined;
+            }
+            if (static_cast<std::int64_t>(lowest) != refined && !refinedHolds) refined = lowest;
+            const bool bySub = static_cast<std::int64_t>(lowest) == refined;
+            (bySub ? servedBySub : servedLifo) += 1;
+            const auto best = std::min_element(ref.begin(), ref.end(), [bySub](const auto& a, const auto& b) {
                 if (a.second.slot != b.second.slot) return a.second.slot < b.second.slot;
-                if (a.second.sub != b.second.sub) return a.second.sub < b.second.sub;
+                if (bySub && a.second.sub != b.second.sub) return a.second.sub < b.second.sub;
                 return a.second.linked > b.second.linked;
             });
             ASSERT_EQ(q.topSlot(), best->second.slot) << "round " << round << " op " << op;
@@ -139,7 +151,27 @@ TEST(BucketQueue, OrdersTheLowestSlotBySubThenLastLinked) {
             ASSERT_EQ(q.slot(h), ref.at(h).slot);
         });
         EXPECT_EQ(seen, ref.size());
+        EXPECT_GT(servedBySub, 10) << "round " << round;
+        EXPECT_GT(servedLifo, 0) << "round " << round;  // both paths taken
     }
+}
+
+TEST(BucketQueue, ALowestSlotTooLargeToRefineIsServedLastLinkedFirst) {
+    // kRefineLimit + 1 entries in one slot with falling subs: refining would put the last sub
+    // (the lowest) first; a slot that large is served LIFO instead, and a small one by sub again.
+    BucketQueue q;
+    const std::size_t n = BucketQueue::kRefineLimit + 1;
+    for (std::size_t i = 0; i < n; ++i) q.insert(static_cast<VertexId>(i), 5, 0, static_cast<std::uint32_t>(n - i));
+    const BucketQueue::Handle last = q.insert(999999, 5, 0, 60000);  // linked last, a high sub
+    EXPECT_EQ(q.top(), last);
+    q.erase(last);
+    EXPECT_EQ(q.vertex(q.top()), n - 1);  // still LIFO: the last of the others
+    const BucketQueue::Handle a = q.insert(7, 3, 0, 9), b = q.insert(8, 3, 0, 2);
+    q.insert(9, 3, 0, 4);
+    EXPECT_EQ(q.top(), b);  // slot 3, small: by sub
+    q.erase(b);
+    EXPECT_EQ(q.vertex(q.top()), 9u);
+    (void)a;
 }
 
 TEST(BucketQueue, FreedEntriesAreReused) {

@@ -14,16 +14,19 @@ namespace sensorplan {
 /// A min-priority queue of vertices whose priorities ("slots") are small non-negative integers,
 /// with a second, smaller-first order ("sub") among the entries of the lowest slot: one doubly
 /// linked list per slot and a SlotBitmap of the non-empty slots, and for the one slot refined last
-/// (the lowest when top() was asked) one list per sub instead. Inside a list, LIFO: the top is the
-/// entry of the lowest slot with the lowest sub that was linked last.
+/// one list per sub instead. Inside a list, LIFO. top() is an entry of the lowest slot: when that
+/// slot is the refined one, the entry with the lowest sub that was linked last; otherwise the
+/// lowest slot becomes the refined one if the refined one is empty and it holds at most
+/// kRefineLimit entries, and else (a lower slot arrived while the refined one still holds
+/// entries, or it is too large) its entry linked last.
 ///
 /// Why the sub: the focused marker's lowest slot is often a plateau of equal keys over much of the
 /// graph, and the vertex its query waits for sits next to the target with the smallest heuristic;
 /// LIFO alone reached it only after sweeping the plateau depth first (on 1024^2 random grids with
 /// the pocket heuristic, about a million expansions per run without the sub, 0.2 million with
 /// it). Refining only the lowest slot keeps insertion O(1): a slot's list is redistributed by sub
-/// once, when it becomes the lowest, and put back (O(its size)) only when a lower slot is served
-/// before it is empty.
+/// once, when it becomes the lowest, for at most kRefineLimit entries (a top() never does more
+/// work than that), and is never put back.
 ///
 /// Addressable: insert() returns a handle the caller keeps (in its per-vertex state) to move() or
 /// erase() the entry later, so the queue holds at most one entry per vertex and never a stale one.
@@ -36,6 +39,8 @@ class BucketQueue {
     static constexpr Handle kNone = -1;
     /// Subs are clamped to this (the per-sub table stays small; larger ones tie).
     static constexpr std::uint32_t kMaxSub = (1u << 16) - 1;
+    /// A lowest slot with more entries than this is served LIFO instead of ordered by sub.
+    static constexpr std::size_t kRefineLimit = std::size_t{1} << 16;
 
     bool empty() const { return size_ == 0; }
     std::size_t size() const { return size_; }
@@ -89,7 +94,7 @@ class BucketQueue {
     /// The entry with the lowest sub in the lowest slot, of those the last linked. @pre !empty()
     Handle top() {
         const std::uint32_t s = topSlot();
-        if (s != refined_) refine(s);
+        if (s != refined_ && !(subSize_ == 0 && s != plainSlot_ && refine(s))) return heads_[s];
         if (subHeads_[subLowest_] == kNone) subLowest_ = subNonEmpty_.findFrom(subLowest_);
         return subHeads_[subLowest_];
     }
@@ -119,6 +124,7 @@ class BucketQueue {
         subNonEmpty_.forEach([this](std::size_t q) { subHeads_[q] = kNone; });
         subNonEmpty_.clearAll();
         refined_ = kNoSlot;
+        plainSlot_ = kNoSlot;
         subSize_ = 0;
         subLowest_ = 0;
         pool_.clear();
@@ -210,39 +216,23 @@ class BucketQueue {
         if (--subSize_ == 0) nonEmpty_.reset(refined_);
     }
 
-    /// Makes @p s the refined slot: the last one's entries back into its list, then s's by sub
-    /// (linked oldest first, so LIFO among equal subs is kept).
-    [[gnu::noinline]] void refine(std::size_t s) {
-        const std::size_t old = refined_;
-        refined_ = kNoSlot;
-        if (subSize_ > 0) {  // (an empty one costs nothing: most refines follow a drained slot)
-            scratch_.clear();
-            for (std::size_t q = subLowest_; scratch_.size() < subSize_; ++q) {
-                q = subNonEmpty_.findFrom(q);
-                for (Handle h = subHeads_[q]; h != kNone; h = pool_[index(h)].next) scratch_.push_back(h);
-                subHeads_[q] = kNone;
-                subNonEmpty_.reset(q);
-            }
-            subSize_ = 0;
-            for (auto it = scratch_.rbegin(); it != scratch_.rend(); ++it) relinkPlain(*it, old);
-        }
+    /// Makes @p s, the lowest slot, the refined one: its entries relinked by sub (oldest first, so
+    /// LIFO among equal subs is kept). @pre the refined slot, if any, is empty.
+    /// @return false, refining nothing, when s holds more than kRefineLimit entries (it is then
+    /// served LIFO until another slot is lowest: a refine's cost stays bounded).
+    [[gnu::noinline]] bool refine(std::size_t s) {
         scratch_.clear();
-        for (Handle h = heads_[s]; h != kNone; h = pool_[index(h)].next) scratch_.push_back(h);
+        for (Handle h = heads_[s]; h != kNone; h = pool_[index(h)].next) {
+            if (scratch_.size() == kRefineLimit) {
+                plainSlot_ = s;
+                return false;
+            }
+            scratch_.push_back(h);
+        }
         heads_[s] = kNone;
         refined_ = s;  // (s's bit in nonEmpty_ stays set: it is not empty)
         for (auto it = scratch_.rbegin(); it != scratch_.rend(); ++it) linkSub(*it);
-        scratch_.clear();
-    }
-    void relinkPlain(Handle h, std::size_t s) {
-        Entry& e = pool_[index(h)];
-        e.prev = kNone;
-        e.next = heads_[s];
-        if (e.next != kNone) {
-            pool_[index(e.next)].prev = h;
-        } else {
-            nonEmpty_.set(s);
-        }
-        heads_[s] = h;
+        return true;
     }
 
     void grow(std::size_t s) {
@@ -256,6 +246,7 @@ class BucketQueue {
     std::vector<Handle> heads_;  // per slot (but the refined one): the entry linked last, kNone when empty
     SlotBitmap nonEmpty_;        // bit s: slot s is non-empty
     std::size_t refined_ = kNoSlot;
+    std::size_t plainSlot_ = kNoSlot;  // the last slot refine() found too large
     std::vector<Handle> subHeads_;  // per sub, for the refined slot
     SlotBitmap subNonEmpty_;
     std::size_t subSize_ = 0;        // entries in the refined slot
