@@ -84,13 +84,16 @@ inline std::int64_t FocusedMarker::distance(VertexId a, VertexId b) const {
     return static_cast<std::int64_t>(knowledge_.graph().distanceLowerBound(a, b));
 }
 
+inline std::pair<std::int64_t, std::int64_t> FocusedMarker::gridCell(VertexId v) const {
+    const auto row = static_cast<std::int64_t>(grid_->rowOf(v));
+    return {static_cast<std::int64_t>(v) - row * static_cast<std::int64_t>(grid_->width()), row};
+}
+
 std::int64_t FocusedMarker::pocketValue(const Pocket& p, VertexId v) const {
     // Inside the window its table; outside, radius + the Manhattan distance to the window's
     // nearest cell c + c's distance to the layer (every layer cell is in the window, so the
     // distance to the layer splits at c).
-    const auto w = static_cast<std::int64_t>(grid_->width());
-    const auto row = static_cast<std::int64_t>(grid_->rowOf(v));
-    const std::int64_t col = static_cast<std::int64_t>(v) - row * w;
+    const auto [col, row] = gridCell(v);
     const std::int64_t cx = std::clamp(col, p.x0, p.x0 + p.width - 1);
     const std::int64_t cy = std::clamp(row, p.y0, p.y0 + p.height - 1);
     const auto i = static_cast<std::size_t>((cy - p.y0) * p.width + (cx - p.x0));
@@ -305,30 +308,26 @@ void FocusedMarker::retarget(VertexId t) {
 // >= r + |b' - L|_1, so r' + |x - b'|_1 >= r + |x - L|_1); a pocket back to plain towards t,
 // km + the largest h(x) - |x - t|_1, which the window bounds (leavePocket()).
 
-bool FocusedMarker::buildPocket(Pocket& p, VertexId center, const VertexId* sources, std::size_t count,
-                                std::int64_t radius) {
+bool FocusedMarker::buildPocket(Pocket& p, std::int64_t radius) {
     const auto width = static_cast<std::int64_t>(grid_->width());
     const auto height = static_cast<std::int64_t>(grid_->height());
-    const auto trow = static_cast<std::int64_t>(grid_->rowOf(center));
-    const std::int64_t tcol = static_cast<std::int64_t>(center) - trow * width;
+    const auto [tcol, trow] = gridCell(target_);
     p.radius = radius;
-    // Every vertex within radius of a source is within radius + 1 of the center (sources are
-    // the center or its neighbours).
+    // Every vertex within radius of a candidate is within radius + 1 of the target.
     p.x0 = std::max<std::int64_t>(0, tcol - radius - 1);
     p.y0 = std::max<std::int64_t>(0, trow - radius - 1);
     p.width = std::min<std::int64_t>(width - 1, tcol + radius + 1) - p.x0 + 1;
     p.height = std::min<std::int64_t>(height - 1, trow + radius + 1) - p.y0 + 1;
     const auto cells = static_cast<std::size_t>(p.width * p.height);
     auto index = [&](VertexId u) {
-        const auto row = static_cast<std::int64_t>(grid_->rowOf(u));
-        const std::int64_t col = static_cast<std::int64_t>(u) - row * width;
+        const auto [col, row] = gridCell(u);
         return static_cast<std::size_t>((row - p.y0) * p.width + (col - p.x0));
     };
     pocketDist_.assign(cells, -1);
     pocketFrontier_.clear();
-    for (std::size_t k = 0; k < count; ++k) {
-        pocketDist_[index(sources[k])] = 0;
-        pocketFrontier_.push_back(sources[k]);
+    for (const Candidate& c : candidates_) {
+        pocketDist_[index(c.vertex)] = 0;
+        pocketFrontier_.push_back(c.vertex);
     }
     for (std::int64_t r = 1; r <= radius; ++r) {
         pocketNext2_.clear();
@@ -365,9 +364,7 @@ bool FocusedMarker::buildPocket(Pocket& p, VertexId center, const VertexId* sour
 void FocusedMarker::growPocket() {
     const std::int64_t radius = pocketOn_ ? 2 * pocket_.radius : kPocketMinRadius;
     if (radius > kPocketMaxRadius) return;
-    pocketSources_.clear();
-    for (const Candidate& c : candidates_) pocketSources_.push_back(c.vertex);
-    if (!buildPocket(pocketNext_, target_, pocketSources_.data(), pocketSources_.size(), radius)) return;
+    if (!buildPocket(pocketNext_, radius)) return;
     if (!pocketOn_) km_ += 1;
     std::swap(pocket_, pocketNext_);
     pocketOn_ = true;
@@ -381,9 +378,7 @@ void FocusedMarker::leavePocket(VertexId t) {
     // |x - t|_1 = |x - c|_1 + |c - t|_1 when t is in the window (c lies between them in each
     // coordinate) and >= |x - c|_1 - |c - t|_1 otherwise.
     const Pocket& p = pocket_;
-    const auto width = static_cast<std::int64_t>(grid_->width());
-    const auto trow = static_cast<std::int64_t>(grid_->rowOf(t));
-    const std::int64_t tcol = static_cast<std::int64_t>(t) - trow * width;
+    const auto [tcol, trow] = gridCell(t);
     const bool inside = tcol >= p.x0 && tcol < p.x0 + p.width && trow >= p.y0 && trow < p.y0 + p.height;
     std::int64_t delta = 0;
     for (std::int64_t y = 0; y < p.height; ++y)
@@ -419,7 +414,7 @@ void FocusedMarker::reset() {
     stacks_.clear();
     queued_ = 0;
     nextStamp_ = 0;
-    km_ = 0;  // the target is kept: keys relative to it are lower bounds for any later one
+    km_ = 0;            // the target is kept: keys relative to it are lower bounds for any later one
     pocketOn_ = false;  // (its distances may pass vertices markable no longer, or miss new ones)
     goalCache_.clear();
     goalCacheBuilt_ = false;

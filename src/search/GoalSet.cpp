@@ -7,25 +7,22 @@ namespace sensorplan {
 
 std::size_t GoalSet::addGroup(const std::vector<VertexId>& vertices) {
     if (vertices.empty()) throw std::invalid_argument("GoalSet::addGroup: empty goal group");
+    return addMembers(vertices.data(), vertices.size());
+}
+
+std::size_t GoalSet::addGoal(VertexId v) {
+    return addMembers(&v, 1);
+}
+
+std::size_t GoalSet::addMembers(const VertexId* vertices, std::size_t count) {
     const std::size_t g = groupCount();
-    for (std::size_t i = 0; i < vertices.size(); ++i)
+    for (std::size_t i = 0; i < count; ++i)
         if (!groupOf_.emplace(vertices[i], g).second) {
             for (std::size_t j = 0; j < i; ++j) groupOf_.erase(vertices[j]);  // (the set stays as it was)
             throw std::invalid_argument("GoalSet::addGroup: vertex " + std::to_string(vertices[i]) +
                                         " is already a goal");
         }
-    members_.insert(members_.end(), vertices.begin(), vertices.end());
-    begin_.push_back(members_.size());
-    active_.push_back(1);
-    ++activeGroups_;
-    return g;
-}
-
-std::size_t GoalSet::addGoal(VertexId v) {
-    const std::size_t g = groupCount();
-    if (!groupOf_.emplace(v, g).second)
-        throw std::invalid_argument("GoalSet::addGroup: vertex " + std::to_string(v) + " is already a goal");
-    members_.push_back(v);
+    members_.insert(members_.end(), vertices, vertices + count);
     begin_.push_back(members_.size());
     active_.push_back(1);
     ++activeGroups_;

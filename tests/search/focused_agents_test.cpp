@@ -106,10 +106,11 @@ TEST(FocusedAgents, SameTrajectoriesAsScratchWhenEveryQueryCountsAsStalled) {
                     for (Algorithm alg : kFindGoal)
                         ASSERT_NO_FATAL_FAILURE(
                             expectSameRun(alg, g, sensor, Problem::findGoal(s, goals), 1, what, stall));
-                    if (n <= 13)
+                    if (n <= 13) {
                         for (Algorithm alg : kCoverGoal)
-                            ASSERT_NO_FATAL_FAILURE(expectSameRun(alg, g, sensor, Problem::coverGoal(g, s), 1,
-                                                                  what + " cover", stall));
+                            ASSERT_NO_FATAL_FAILURE(
+                                expectSameRun(alg, g, sensor, Problem::coverGoal(g, s), 1, what + " cover", stall));
+                    }
                 }
                 runs += 1;
             }

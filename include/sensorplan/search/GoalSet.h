@@ -52,6 +52,8 @@ class GoalSet {
     static constexpr std::size_t npos = static_cast<std::size_t>(-1);
 
   private:
+    /// Appends a group of @p count vertices (addGroup's and addGoal's work; the latter builds no list).
+    std::size_t addMembers(const VertexId* vertices, std::size_t count);
     // Group g is members_[begin_[g], begin_[g + 1]): flat, so a cover-goal problem of a goal per
     // cell costs no allocation per goal (a vector per group was 16 M mallocs and 2 GB on a 4096^2
     // grid, 7 s before --time was first looked at).

@@ -154,16 +154,33 @@ class BucketQueue {
         if (s == refined_) {
             linkSub(h);
         } else {
-            e.prev = kNone;
-            e.next = heads_[s];
-            if (e.next != kNone) {
-                pool_[index(e.next)].prev = h;
-            } else {
-                nonEmpty_.set(s);
-            }
-            heads_[s] = h;
+            pushFront(h, heads_, nonEmpty_, s);
         }
         if (size_ == 0 || s < lowest_) lowest_ = s;
+    }
+
+    /// Links @p h at the front of list @p i of @p heads, setting bit i of @p bits when it was empty.
+    void pushFront(Handle h, std::vector<Handle>& heads, SlotBitmap& bits, std::size_t i) {
+        Entry& e = pool_[index(h)];
+        e.prev = kNone;
+        e.next = heads[i];
+        if (e.next != kNone) {
+            pool_[index(e.next)].prev = h;
+        } else {
+            bits.set(i);
+        }
+        heads[i] = h;
+    }
+    /// Unlinks @p h from list @p i of @p heads, resetting bit i of @p bits when it is left empty.
+    void remove(Handle h, std::vector<Handle>& heads, SlotBitmap& bits, std::size_t i) {
+        const Entry& e = pool_[index(h)];
+        if (e.prev != kNone) {
+            pool_[index(e.prev)].next = e.next;
+        } else {
+            heads[i] = e.next;
+        }
+        if (e.next != kNone) pool_[index(e.next)].prev = e.prev;
+        if (heads[i] == kNone) bits.reset(i);
     }
 
     [[gnu::noinline]] void linkSub(Handle h) {
@@ -175,44 +192,22 @@ class BucketQueue {
             subHeads_.resize(n, kNone);
             subNonEmpty_.resize(n);
         }
-        e.prev = kNone;
-        e.next = subHeads_[q];
-        if (e.next != kNone) {
-            pool_[index(e.next)].prev = h;
-        } else {
-            subNonEmpty_.set(q);
-        }
-        subHeads_[q] = h;
+        pushFront(h, subHeads_, subNonEmpty_, q);
         if (subSize_ == 0 || q < subLowest_) subLowest_ = q;
         if (subSize_++ == 0) nonEmpty_.set(refined_);
     }
 
     void unlink(Handle h) {
-        const Entry& e = pool_[index(h)];
-        const std::size_t s = e.slot;
+        const std::size_t s = pool_[index(h)].slot;
         if (s == refined_) {
             unlinkSub(h);
-            return;
-        }
-        if (e.prev != kNone) {
-            pool_[index(e.prev)].next = e.next;
         } else {
-            heads_[s] = e.next;
+            remove(h, heads_, nonEmpty_, s);
         }
-        if (e.next != kNone) pool_[index(e.next)].prev = e.prev;
-        if (heads_[s] == kNone) nonEmpty_.reset(s);
     }
 
     [[gnu::noinline]] void unlinkSub(Handle h) {
-        const Entry& e = pool_[index(h)];
-        const std::size_t q = e.sub;
-        if (e.prev != kNone) {
-            pool_[index(e.prev)].next = e.next;
-        } else {
-            subHeads_[q] = e.next;
-        }
-        if (e.next != kNone) pool_[index(e.next)].prev = e.prev;
-        if (subHeads_[q] == kNone) subNonEmpty_.reset(q);
+        remove(h, subHeads_, subNonEmpty_, pool_[index(h)].sub);
         if (--subSize_ == 0) nonEmpty_.reset(refined_);
     }
 
@@ -247,11 +242,11 @@ class BucketQueue {
     SlotBitmap nonEmpty_;        // bit s: slot s is non-empty
     std::size_t refined_ = kNoSlot;
     std::size_t plainSlot_ = kNoSlot;  // the last slot refine() found too large
-    std::vector<Handle> subHeads_;  // per sub, for the refined slot
+    std::vector<Handle> subHeads_;     // per sub, for the refined slot
     SlotBitmap subNonEmpty_;
-    std::size_t subSize_ = 0;        // entries in the refined slot
-    std::size_t subLowest_ = 0;      // no sub below holds an entry (while subSize_ > 0)
-    std::vector<Handle> scratch_;    // refine()'s
+    std::size_t subSize_ = 0;      // entries in the refined slot
+    std::size_t subLowest_ = 0;    // no sub below holds an entry (while subSize_ > 0)
+    std::vector<Handle> scratch_;  // refine()'s
     Handle free_ = kNone;
     std::size_t size_ = 0;
     mutable std::size_t lowest_ = 0;  // no slot below holds an entry

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "sensorplan/graph/MixedRadixIds.h"
@@ -233,13 +234,15 @@ class FocusedMarker : public Marker {
     struct Pocket {
         std::int64_t radius = 0;
         std::int64_t x0 = 0, y0 = 0, width = 0, height = 0;  // the window
-        std::vector<std::int32_t> table;  // per window cell: its heuristic value
-        std::vector<std::int32_t> edge;   // per window cell: Manhattan distance to the layer at `radius`
+        std::vector<std::int32_t> table;                     // per window cell: its heuristic value
+        std::vector<std::int32_t> edge;  // per window cell: Manhattan distance to the layer at `radius`
     };
-    /// Builds into @p p the pocket heuristic of @p radius from @p sources (@p center or its
-    /// neighbours). @return false when their component ends within the radius (nothing to gain).
-    bool buildPocket(Pocket& p, VertexId center, const VertexId* sources, std::size_t count, std::int64_t radius);
+    /// Builds into @p p the pocket heuristic of @p radius from the candidates of the target.
+    /// @return false when their component ends within the radius (nothing to gain).
+    bool buildPocket(Pocket& p, std::int64_t radius);
     [[gnu::noinline]] std::int64_t pocketValue(const Pocket& p, VertexId v) const;
+    /// (column, row) of a grid vertex, without a division.
+    std::pair<std::int64_t, std::int64_t> gridCell(VertexId v) const;
     /// A query past stallAt_ expansions: grows the pocket, and the next stall at twice as many.
     void onStall();
     /// Switches to the pocket heuristic, or to one of twice its radius (none past kPocketMaxRadius).
@@ -249,7 +252,6 @@ class FocusedMarker : public Marker {
     void leavePocket(VertexId t);
     static constexpr std::int64_t kPocketMinRadius = 4;
     static constexpr std::int64_t kPocketMaxRadius = 64;
-    std::vector<VertexId> pocketSources_;
     std::uint64_t stallExpansions_ = kStallExpansions;
     bool pocketOn_ = false;
     Pocket pocket_, pocketNext_;
