@@ -458,7 +458,7 @@ TEST(StepsFromSpace, FollowTheResolutionAndEachJointsDistanceWeight) {
     p->setup();
     const double segment = space->getLongestValidSegmentLength();  // 0.01 x extent 3
     const auto expected = [&](double weight) {
-        return static_cast<int>(std::ceil(1.0 / (SensorBasedPlanner::edgeSegments(2) * segment / weight))) + 1;
+        return static_cast<int>(std::ceil(1.0 / (edgeSegments(2) * segment / weight))) + 1;
     };
     const std::vector<int> steps = p->latticeSteps();
     ASSERT_EQ(steps.size(), 2u);
@@ -496,15 +496,15 @@ TEST(StepsFromSpace, AreCoarserOnManyJoints) {
         p->setup();
         const double perUnit = 1.0, segment = space->getLongestValidSegmentLength();
         const int expected =
-            static_cast<int>(std::ceil(1.0 / (SensorBasedPlanner::edgeSegments(joints) * segment / perUnit))) + 1;
+            static_cast<int>(std::ceil(1.0 / (edgeSegments(joints) * segment / perUnit))) + 1;
         const std::vector<int> steps = p->latticeSteps();
         EXPECT_EQ(steps, std::vector<int>(joints, expected)) << joints << " joints";
         return steps.front();
     };
-    EXPECT_EQ(SensorBasedPlanner::edgeSegments(2), SensorBasedPlanner::kEdgeSegments);
-    EXPECT_EQ(SensorBasedPlanner::edgeSegments(6), SensorBasedPlanner::kEdgeSegments);
-    EXPECT_EQ(SensorBasedPlanner::edgeSegments(10), SensorBasedPlanner::kMaxEdgeSegments);
-    EXPECT_GT(SensorBasedPlanner::edgeSegments(8), SensorBasedPlanner::edgeSegments(7));
+    EXPECT_EQ(edgeSegments(2), kEdgeSegments);
+    EXPECT_EQ(edgeSegments(6), kEdgeSegments);
+    EXPECT_EQ(edgeSegments(10), kMaxEdgeSegments);
+    EXPECT_GT(edgeSegments(8), edgeSegments(7));
     EXPECT_LT(stepsOn(10), stepsOn(2));
 }
 

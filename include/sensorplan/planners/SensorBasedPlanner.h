@@ -16,13 +16,17 @@
 
 #include "sensorplan/graph/Graph.h"
 #include "sensorplan/planners/JointSpaceMapping.h"
+#include "sensorplan/planners/LatticeSizing.h"
 #include "sensorplan/search/Agents.h"
 
 namespace sensorplan {
 
+class ConfigurationGraph;
 class JointLattice;
 class Knowledge;
 class SheetGraph;
+class VertexStates;
+struct GoalPose;
 
 /// A sensor-based planner (thesis ch. 5) as an ompl::base::Planner.
 ///
@@ -51,7 +55,8 @@ class SheetGraph;
 /// dead ends included; the thesis's quantity). Both are available after a solve: solutionKind
 /// aside, executedPath() always holds the executed one. Cover-goal solutions are the covering
 /// (executed) trajectory. TIMEOUT when the termination condition fired; INVALID_START /
-/// INVALID_GOAL when the start / every goal state is invalid or connects to no vertex. ABORT with an
+/// INVALID_GOAL when the start / every goal state is invalid or connects to no vertex (a start in
+/// collision logged as OMPL's planners log it, "There are no valid initial states", saying why). ABORT with an
 /// OMPL_ERROR naming the parameter when steps_per_joint gives a lattice too large to number (2^62
 /// ids), or when the search outgrew `memory_budget`.
 ///
@@ -65,6 +70,13 @@ class SheetGraph;
 /// solve() calls, LazyPRM-style: clearQuery() forgets the start and goals only (and
 /// setProblemDefinition() keeps the knowledge), clear() forgets everything. If the validity
 /// checker or the environment changes, call clear().
+///
+/// **Misuse.** setup() throws ompl::Exception for a space that is not a joint space (SE3, SO3) or a
+/// graph of other joints, and then leaves the planner not set up (isSetup() false: the next
+/// solve() sets up again and throws again). A user graph (setGraph) is checked as it is read: a
+/// neighbour id outside its id bound, or a configuration of the wrong length or not finite, ends
+/// solve() with ABORT naming the vertex. A solve() while another runs on the same planner (another
+/// thread) returns ABORT at once and leaves the running one alone.
 class SensorBasedPlanner : public ompl::base::Planner {
   public:
 #if OMPL_VERSION_VALUE >= 1006000
@@ -72,28 +84,11 @@ class SensorBasedPlanner : public ompl::base::Planner {
 #else
     static constexpr ompl::base::PlannerStatus::StatusType kUnreachableStatus = ompl::base::PlannerStatus::ABORT;
 #endif
-    /// Limits of `steps_per_joint`.
-    static constexpr int kMinSteps = 2;
-    static constexpr int kMaxSteps = 4096;
-    /// `steps_per_joint` = this (the default): chosen per joint from the space (stepsFromSpace()).
+    /// Limits of `steps_per_joint` (LatticeSizing.h).
+    static constexpr int kMinSteps = kMinLatticeSteps;
+    static constexpr int kMaxSteps = kMaxLatticeSteps;
+    /// `steps_per_joint` = this (the default): chosen per joint from the space (latticeSteps()).
     static constexpr int kStepsFromSpace = 0;
-    /// With steps from the space, one lattice edge spans about edgeSegments(joints) of the motion
-    /// validator's segments (StateSpace::getLongestValidSegmentLength()), so an edge's check tests
-    /// a few states: kEdgeSegments up to kFineJoints joints, one more segment per joint beyond,
-    /// at most kMaxEdgeSegments. Coarser with more joints because the vertices within a given
-    /// number of steps grow as steps^joints, and so does what a search toward the goal must mark:
-    /// on OMPL's KinematicChainBenchmark horn (docs/PERFORMANCE.md) two segments an edge solved 3-9
-    /// links but timed out at 10 (OSP after 57 s, PDFS after 10 min); six solve 10 links in 0.1 s
-    /// (OSP) and 0.5 s (PDFS) but miss the 3-link horn's passage (no lattice path), as eight do.
-    static constexpr double kEdgeSegments = 2.0;
-    static constexpr int kFineJoints = 6;
-    static constexpr double kMaxEdgeSegments = 6.0;
-    static double edgeSegments(std::size_t joints) {
-        const double extra = joints > kFineJoints ? static_cast<double>(joints - kFineJoints) : 0.0;
-        return std::min(kEdgeSegments + extra, kMaxEdgeSegments);
-    }
-    /// With steps from the space, no joint gets fewer values than this.
-    static constexpr int kMinStepsFromSpace = 8;
     /// `memory_budget` (MiB) by default, and its limits: how far the process's heap may grow during
     /// one solve() (the marks, knowledge and states of the vertices the search touches) before the
     /// search is stopped with ABORT. A lattice is implicit, so its size alone does not decide what a
@@ -132,11 +127,8 @@ class SensorBasedPlanner : public ompl::base::Planner {
     int getStepsPerJoint() const {
         return steps_;
     }
-    /// The values per joint a lattice built now would have: steps_per_joint on every joint, or with
-    /// kStepsFromSpace, per joint the spacing at which moving that joint alone covers about
-    /// edgeSegments(joints) validity-checking segments of the space's distance (measured at the first
-    /// start state, else the centre of the bounds), at least kMinStepsFromSpace and at most
-    /// kMaxSteps values, and fewer on every joint if the lattice's ids would not fit.
+    /// The values per joint a lattice built now would have: sensorplan::latticeSteps() measured at
+    /// the first start state, else the centre of the bounds (LatticeSizing.h).
     /// @throws ompl::Exception before setup()
     std::vector<int> latticeSteps() const;
     /// The memory budget of one solve(), kMinMemoryBudgetMiB..kMaxMemoryBudgetMiB MiB (see
@@ -170,7 +162,10 @@ class SensorBasedPlanner : public ompl::base::Planner {
     std::string getPreference() const {
         return randomOrder_ ? "random" : "graph";
     }
-    void setSeed(unsigned seed);
+    void setSeed(unsigned seed) {
+        seed_ = seed;
+        setup_ = false;
+    }
     unsigned getSeed() const {
         return seed_;
     }
@@ -186,7 +181,9 @@ class SensorBasedPlanner : public ompl::base::Planner {
     }
     /// "known_shortest" (default) or "executed".
     void setSolution(const std::string& solution);
-    std::string getSolution() const;
+    std::string getSolution() const {
+        return solution_ == SolutionKind::KnownShortest ? "known_shortest" : "executed";
+    }
     SolutionKind solutionKind() const {
         return solution_;
     }
@@ -236,26 +233,20 @@ class SensorBasedPlanner : public ompl::base::Planner {
         std::function<VertexId(const Eigen::VectorXd&)> nearest;
         int dof = 0;
     };
-    enum class Connect { FromState, ToState };
-    struct GoalPose;
+    GraphAccess accessOf(std::shared_ptr<const ConfigurationGraph> graph, int dof) const;
+    /// @throws ompl::Exception naming @p key and @p value when it is outside lo..hi
+    void requireIn(const char* key, int value, int lo, int hi, const char* unit = "") const;
     // The steps of solve(): each returns a status when the query ends there.
-    std::optional<ompl::base::PlannerStatus> connectStart(const ompl::base::State* start);
-    std::string unusable(const ompl::base::State* state) const;
-    std::optional<ompl::base::PlannerStatus> poseGoals(const ompl::base::PlannerTerminationCondition& ptc,
-                                                       GoalPose& pose);
+    ompl::base::PlannerStatus solveQuery(const ompl::base::PlannerTerminationCondition& ptc);
     void runAgent(const ompl::base::PlannerTerminationCondition& ptc, Problem problem);
     ompl::base::PlannerStatus finishQuery(const GoalPose& pose);
-    ompl::base::State* stateOf(VertexId v);
-    void freeStates();
+    /// The first start state's joint vector, if there is one.
+    std::optional<Eigen::VectorXd> firstStart() const;
     void forgetQuery();
-    /// The first of the connect candidates near @p state that is valid and joined to @p state by a
-    /// valid motion (state -> vertex for FromState, vertex -> state for ToState); kNoVertex if none.
-    VertexId connect(const ompl::base::State* state, Connect direction);
-    std::shared_ptr<const JointLattice> buildLattice() const;
-    void exportProperties(ompl::base::PlannerData& data) const;
-    void declareParams();
+    void forgetLearnt();
 
     Algorithm algorithm_;
+    // Parameters
     int steps_ = kStepsFromSpace;
     bool anchor_ = true;
     MarkingKind marking_ = MarkingKind::Focused;
@@ -264,19 +255,19 @@ class SensorBasedPlanner : public ompl::base::Planner {
     int goalSamples_ = 16;
     int connectCandidates_ = 64;
     int memoryBudgetMiB_ = kDefaultMemoryBudgetMiB;
-    bool overBudget_ = false;
-    std::string latticeError_;  // why setup() could not build the lattice (solve() returns ABORT)
     SolutionKind solution_ = SolutionKind::KnownShortest;
 
+    // The graph (setup())
     std::optional<GraphAccess> userGraph_;
     GraphAccess access_;
     std::shared_ptr<const Graph> graph_;  // access_.graph, possibly shuffled
     std::unique_ptr<JointSpaceMapping> mapping_;
-    bool symmetric_ = true;  // the space's interpolation is symmetric
+    bool symmetric_ = true;     // the space's interpolation is symmetric
+    std::string latticeError_;  // why setup() could not build the lattice (solve() returns ABORT)
 
     // What was learnt (kept between queries)
     std::unique_ptr<Knowledge> knowledge_;
-    std::unordered_map<VertexId, ompl::base::State*> states_;
+    std::unique_ptr<VertexStates> states_;
     std::unordered_map<VertexId, std::uint64_t> failedFrom_;  // failed attempts per vertex
 
     // The last query
@@ -285,11 +276,13 @@ class SensorBasedPlanner : public ompl::base::Planner {
     std::atomic<std::uint64_t> motionChecks_{0};
     std::uint64_t coveredCells_ = 0;
     bool cover_ = false;
+    bool overBudget_ = false;
     VertexId startVertex_ = kNoVertex;
     VertexId goalVertex_ = kNoVertex;
     ompl::base::State* startState_ = nullptr;  // copies of the last query's start and goal states
     ompl::base::State* goalState_ = nullptr;
     ompl::geometric::PathGeometricPtr executed_;
+    std::atomic<bool> solving_{false};  // a solve() is running
 };
 
 }  // namespace sensorplan

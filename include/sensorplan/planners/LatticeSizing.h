@@ -1,0 +1,63 @@
+#pragma once
+/// @file How fine a joint lattice the sensor-based planners build over an OMPL space: the values per
+/// joint, chosen from the space as ompl::tools::SelfConfig chooses a range, and the lattice itself,
+/// anchored at a start.
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <ompl/base/StateSpace.h>
+#include <Eigen/Core>
+
+#include "sensorplan/kinematics/JointLimits.h"
+
+namespace sensorplan {
+
+class JointLattice;
+class JointSpaceMapping;
+
+/// The limits of `steps_per_joint`: values per joint of a lattice.
+constexpr int kMinLatticeSteps = 2;
+constexpr int kMaxLatticeSteps = 4096;
+/// With steps from the space, one lattice edge spans about edgeSegments(joints) of the motion
+/// validator's segments (StateSpace::getLongestValidSegmentLength()), so an edge's check tests a
+/// few states: kEdgeSegments up to kFineJoints joints, one more segment per joint beyond, at most
+/// kMaxEdgeSegments. Coarser with more joints because the vertices within a given number of steps
+/// grow as steps^joints, and so does what a search toward the goal must mark: on OMPL's
+/// KinematicChainBenchmark horn (docs/PERFORMANCE.md) two segments an edge solved 3-9 links but
+/// timed out at 10 (OSP after 57 s, PDFS after 10 min); six solve 10 links in 0.1 s (OSP) and
+/// 0.5 s (PDFS) but miss the 3-link horn's passage (no lattice path), as eight do.
+constexpr double kEdgeSegments = 2.0;
+constexpr std::size_t kFineJoints = 6;
+constexpr double kMaxEdgeSegments = 6.0;
+/// With steps from the space, no joint gets fewer values than this.
+constexpr int kMinStepsFromSpace = 8;
+
+/// Validity-checking segments one lattice edge spans on a space of @p joints joints.
+double edgeSegments(std::size_t joints);
+
+/// The values per joint of a lattice over @p space: @p stepsPerJoint on every joint, or with 0, per
+/// joint the spacing at which moving that joint alone from @p at covers about edgeSegments(joints)
+/// validity-checking segments of the space's distance, at least kMinStepsFromSpace and at most
+/// kMaxLatticeSteps values, and fewer on every joint if the lattice's ids would not fit
+/// (JointLattice::kIdLimit).
+std::vector<int> latticeSteps(const ompl::base::StateSpacePtr& space, const JointSpaceMapping& mapping,
+                              int stepsPerJoint, const Eigen::VectorXd& at);
+
+/// The centre of @p limits (0 on continuous joints): where steps are measured without a start.
+Eigen::VectorXd limitsCentre(const std::vector<JointLimits>& limits);
+
+/// Why a lattice of @p steps cannot be numbered (ids at or above JointLattice::kIdLimit), naming
+/// @p stepsPerJoint; empty when it can.
+std::string latticeTooLarge(int stepsPerJoint, const std::vector<int>& steps);
+
+/// The lattice of @p steps over @p mapping's joints. With @p anchor (finite values), shifted so
+/// that it is a vertex: continuous joints start their circle of values there; a bounded joint's
+/// values keep their spacing but are shifted so one falls on the anchor (the ones outside the
+/// bounds dropped), as long as two or more values remain.
+/// @throws ompl::Exception, prefixed with @p owner, where JointLattice refuses the lattice
+std::shared_ptr<const JointLattice> anchoredLattice(const JointSpaceMapping& mapping, std::vector<int> steps,
+                                                    const Eigen::VectorXd* anchor, const std::string& owner);
+
+}  // namespace sensorplan

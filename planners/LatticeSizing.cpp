@@ -1,0 +1,113 @@
+#include "sensorplan/planners/LatticeSizing.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <stdexcept>
+
+#include <ompl/base/ScopedState.h>
+#include <ompl/util/Exception.h>
+
+#include "sensorplan/core/Angles.h"
+#include "sensorplan/core/Text.h"
+#include "sensorplan/cspace/JointLattice.h"
+#include "sensorplan/planners/JointSpaceMapping.h"
+
+namespace sensorplan {
+
+namespace ob = ompl::base;
+
+namespace {
+
+long double idCount(const std::vector<int>& steps) {
+    long double ids = 1;
+    for (int s : steps) ids *= s;
+    return ids;
+}
+
+}  // namespace
+
+double edgeSegments(std::size_t joints) {
+    const double extra = joints > kFineJoints ? static_cast<double>(joints - kFineJoints) : 0.0;
+    return std::min(kEdgeSegments + extra, kMaxEdgeSegments);
+}
+
+Eigen::VectorXd limitsCentre(const std::vector<JointLimits>& limits) {
+    Eigen::VectorXd q(static_cast<Eigen::Index>(limits.size()));
+    for (std::size_t j = 0; j < limits.size(); ++j)
+        q[static_cast<Eigen::Index>(j)] = limits[j].continuous ? 0.0 : 0.5 * (limits[j].lo + limits[j].hi);
+    return q;
+}
+
+std::vector<int> latticeSteps(const ob::StateSpacePtr& space, const JointSpaceMapping& mapping, int stepsPerJoint,
+                              const Eigen::VectorXd& at) {
+    const std::vector<JointLimits>& limits = mapping.limits();
+    if (stepsPerJoint != 0) return std::vector<int>(limits.size(), stepsPerJoint);
+    const double segment = space->getLongestValidSegmentLength();
+    const Eigen::VectorXd& q = at;
+    ob::ScopedState<> a(space), b(space);  // freed on every way out
+    mapping.fromVector(q, a.get());
+    std::vector<int> steps(limits.size(), kMinStepsFromSpace);
+    for (std::size_t j = 0; j < limits.size(); ++j) {
+        const JointLimits& l = limits[j];
+        const double range = l.continuous ? kTwoPi : l.hi - l.lo;
+        if (!(range > 0) || !std::isfinite(range)) continue;
+        // Distance per unit of this joint, measured with a small move from q.
+        const Eigen::Index k = static_cast<Eigen::Index>(j);
+        Eigen::VectorXd moved = q;
+        const double delta = 1e-3 * range;
+        moved[k] = (l.continuous || q[k] + delta <= l.hi) ? q[k] + delta : q[k] - delta;
+        mapping.fromVector(moved, b.get());
+        const double perUnit = space->distance(a.get(), b.get()) / delta;
+        if (!(perUnit > 0) || !std::isfinite(perUnit) || !(segment > 0)) continue;
+        const double spacing = edgeSegments(limits.size()) * segment / perUnit;
+        const double values = l.continuous ? std::ceil(range / spacing) : std::ceil(range / spacing) + 1;
+        steps[j] = static_cast<int>(std::clamp(values, double(kMinStepsFromSpace), double(kMaxLatticeSteps)));
+    }
+    // Ids must fit the lattice: thin every joint alike until they do (JointLattice refuses the
+    // thinnest lattice that still does not).
+    while (idCount(steps) >= static_cast<long double>(JointLattice::kIdLimit) &&
+           !std::all_of(steps.begin(), steps.end(), [](int s) { return s <= kMinLatticeSteps; }))
+        for (int& s : steps) s = std::max(kMinLatticeSteps, s * 3 / 4);
+    return steps;
+}
+
+std::string latticeTooLarge(int stepsPerJoint, const std::vector<int>& steps) {
+    const long double ids = idCount(steps);
+    if (ids < static_cast<long double>(JointLattice::kIdLimit)) return "";
+    return "steps_per_joint = " + std::to_string(stepsPerJoint) + " on " + std::to_string(steps.size()) +
+           " joints gives " + formatNumber(static_cast<double>(ids), 3) +
+           " lattice vertices, more than the 2^62 a lattice can number (their knowledge alone, " +
+           std::to_string(sizeof(std::uint32_t) * 3) + " bytes a vertex, would take " +
+           formatNumber(static_cast<double>(ids) * 12 / (1u << 30), 3) + " GiB); use fewer steps_per_joint";
+}
+
+std::shared_ptr<const JointLattice> anchoredLattice(const JointSpaceMapping& mapping, std::vector<int> steps,
+                                                    const Eigen::VectorXd* anchor, const std::string& owner) {
+    std::vector<JointLimits> limits = mapping.limits();
+    for (std::size_t j = 0; anchor && j < limits.size(); ++j) {
+        JointLimits& l = limits[j];
+        const double s = (*anchor)[static_cast<Eigen::Index>(j)];
+        if (!std::isfinite(s)) continue;
+        if (l.continuous) {
+            l = JointLimits::unlimited(s);
+            continue;
+        }
+        if (s < l.lo || s > l.hi || !(l.hi > l.lo)) continue;
+        const double h = (l.hi - l.lo) / (steps[j] - 1);
+        const double below = std::floor((s - l.lo) / h + 1e-9);
+        const double above = std::floor((l.hi - s) / h + 1e-9);
+        const int count = static_cast<int>(below + above) + 1;
+        if (count < 2) continue;
+        const double lo = std::max(l.lo, s - below * h), hi = std::min(l.hi, s + above * h);
+        l = JointLimits::bounded(lo, hi);
+        steps[j] = count;
+    }
+    try {
+        return std::make_shared<JointLattice>(limits, steps);
+    } catch (const std::invalid_argument& e) {
+        throw ompl::Exception(owner + ": cannot build the joint lattice: " + e.what());
+    }
+}
+
+}  // namespace sensorplan

@@ -1,0 +1,88 @@
+#include "QueryOutput.h"
+
+#include <set>
+
+#include "sensorplan/planners/Goals.h"
+#include "sensorplan/search/Knowledge.h"
+#include "sensorplan/search/SearchResult.h"
+
+namespace sensorplan {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+og::PathGeometricPtr statePath(const ob::SpaceInformationPtr& si, const ob::State* start,
+                               const std::vector<VertexId>& vertices, VertexStates& states, const ob::State* goal) {
+    auto path = std::make_shared<og::PathGeometric>(si);
+    auto append = [&](const ob::State* s) {
+        if (path->getStateCount() == 0 || !si->equalStates(path->getStates().back(), s)) path->append(s);
+    };
+    path->append(start);
+    for (VertexId v : vertices) append(states(v));
+    if (goal) append(goal);
+    return path;
+}
+
+void addKnownGraph(ob::PlannerData& data, const Knowledge& knowledge, const VertexStates& states,
+                   const std::unordered_map<VertexId, std::uint64_t>& failedFrom, QueryEnd start, QueryEnd goal,
+                   bool symmetric) {
+    std::unordered_map<VertexId, unsigned> index;
+    auto vertex = [&](VertexId v) {
+        auto it = index.find(v);
+        if (it != index.end()) return it->second;
+        auto f = failedFrom.find(v);
+        const int tag = 1 + static_cast<int>(f == failedFrom.end() ? 0 : f->second);
+        const unsigned i = data.addVertex(ob::PlannerDataVertex(states.at(v), tag));
+        index.emplace(v, i);
+        return i;
+    };
+    const ob::PlannerDataEdge edge;
+    const ob::Cost one(1.0);
+    knowledge.forEachKnownEdge([&](VertexId u, VertexId v, EdgeStatus status) {
+        if (status != EdgeStatus::Open) return;
+        const unsigned i = vertex(u), j = vertex(v);
+        data.addEdge(i, j, edge, one);
+        data.addEdge(j, i, edge, one);
+    });
+    // The connections to the exact start and goal states were checked in the direction travelled.
+    if (start.state && start.vertex != kNoVertex) {
+        const unsigned s = data.addStartVertex(ob::PlannerDataVertex(start.state, 0));
+        const unsigned v = vertex(start.vertex);
+        data.addEdge(s, v, edge, one);
+        if (symmetric) data.addEdge(v, s, edge, one);
+    }
+    if (goal.state && goal.vertex != kNoVertex) {
+        const unsigned g = data.addGoalVertex(ob::PlannerDataVertex(goal.state, 0));
+        const unsigned v = vertex(goal.vertex);
+        data.addEdge(v, g, edge, one);
+        if (symmetric) data.addEdge(g, v, edge, one);
+    }
+}
+
+std::uint64_t coveredCells(const CoverageGoal& goal, const std::vector<VertexId>& trajectory, VertexStates& states) {
+    std::set<std::size_t> cells;
+    for (VertexId v : trajectory)
+        if (auto c = goal.taskMap()(states.configuration(v))) cells.insert(*c);
+    return cells.size();
+}
+
+void addQueryProperties(ob::PlannerData& data, const SearchResult& result, bool unreachable, std::uint64_t motionChecks,
+                        const og::PathGeometric* executed,
+                        const std::unordered_map<VertexId, std::uint64_t>& failedFrom, std::uint64_t knownEdges,
+                        std::optional<std::uint64_t> cells) {
+    auto& p = data.properties;
+    p["moves INTEGER"] = std::to_string(result.moves);
+    p["failed_moves INTEGER"] = std::to_string(result.failedMoves);
+    p["marks INTEGER"] = std::to_string(result.marks);
+    p["motion_checks INTEGER"] = std::to_string(motionChecks);
+    p["goal_unreachable BOOLEAN"] = unreachable ? "1" : "0";
+    p["covered_vertices INTEGER"] = std::to_string(result.covered);
+    p["executed_length REAL"] = std::to_string(executed ? executed->length() : 0.0);
+    std::uint64_t failed = 0;
+    for (const auto& kv : failedFrom) failed += kv.second;
+    p["failed_attempts INTEGER"] = std::to_string(failed);
+    p["known_edges INTEGER"] = std::to_string(knownEdges);
+    if (cells) p["covered_cells INTEGER"] = std::to_string(*cells);
+}
+
+}  // namespace sensorplan

@@ -1,0 +1,50 @@
+#pragma once
+/// @file What a sensor-based query hands back to OMPL: its paths and its PlannerData.
+#include <cstdint>
+#include <optional>
+#include <unordered_map>
+#include <vector>
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include "VertexStates.h"
+#include "sensorplan/core/Types.h"
+
+namespace sensorplan {
+
+class CoverageGoal;
+class Knowledge;
+struct SearchResult;
+
+/// @p start, the states of @p vertices, then @p goal (if any), each appended only when it differs
+/// from the last one.
+ompl::geometric::PathGeometricPtr statePath(const ompl::base::SpaceInformationPtr& si, const ompl::base::State* start,
+                                            const std::vector<VertexId>& vertices, VertexStates& states,
+                                            const ompl::base::State* goal);
+
+/// One end of the last query: the exact state and the graph vertex it connected to.
+struct QueryEnd {
+    const ompl::base::State* state = nullptr;
+    VertexId vertex = kNoVertex;
+};
+
+/// Adds to @p data every edge @p knowledge knows open, both ways (cost 1), its vertices tagged
+/// 1 + the failed attempts made from them (@p failedFrom), and the connections to the query's
+/// exact @p start and @p goal (tagged 0; back edges only where @p symmetric).
+void addKnownGraph(ompl::base::PlannerData& data, const Knowledge& knowledge, const VertexStates& states,
+                   const std::unordered_map<VertexId, std::uint64_t>& failedFrom, QueryEnd start, QueryEnd goal,
+                   bool symmetric);
+
+/// Distinct task cells of @p goal the configurations of @p trajectory fall in.
+std::uint64_t coveredCells(const CoverageGoal& goal, const std::vector<VertexId>& trajectory, VertexStates& states);
+
+/// The benchmark columns of the last query (PlannerData::properties): moves, failed_moves, marks,
+/// motion_checks, goal_unreachable, covered_vertices, executed_length (0 without @p executed),
+/// failed_attempts (summed over @p failedFrom), known_edges, and covered_cells for a cover-goal query.
+void addQueryProperties(ompl::base::PlannerData& data, const SearchResult& result, bool unreachable,
+                        std::uint64_t motionChecks, const ompl::geometric::PathGeometric* executed,
+                        const std::unordered_map<VertexId, std::uint64_t>& failedFrom, std::uint64_t knownEdges,
+                        std::optional<std::uint64_t> cells);
+
+}  // namespace sensorplan
