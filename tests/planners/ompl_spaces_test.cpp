@@ -495,8 +495,7 @@ TEST(StepsFromSpace, AreCoarserOnManyJoints) {
         p->setProblemDefinition(ss.getProblemDefinition());
         p->setup();
         const double perUnit = 1.0, segment = space->getLongestValidSegmentLength();
-        const int expected =
-            static_cast<int>(std::ceil(1.0 / (edgeSegments(joints) * segment / perUnit))) + 1;
+        const int expected = static_cast<int>(std::ceil(1.0 / (edgeSegments(joints) * segment / perUnit))) + 1;
         const std::vector<int> steps = p->latticeSteps();
         EXPECT_EQ(steps, std::vector<int>(joints, expected)) << joints << " joints";
         return steps.front();
