@@ -67,8 +67,8 @@ set_target_properties(sensorplan_planners PROPERTIES EXPORT_NAME planners)
 add_library(sensorplan::planners ALIAS sensorplan_planners)
 
 # --- arm (sensorplan::arm): mesh loading (assimp), collision world (FCL), scene files (YAML), URDF
-# arms (urdfdom, SRDF through tinyxml2), and the OMPL side of them: ArmValidityChecker, SceneSetup and
-# the scene runner with its JSON record (nlohmann_json, src/scene), on top of planners.
+# arms (urdfdom, SRDF through tinyxml2), and the OMPL adapters that need FCL (src/planners:
+# ArmValidityChecker, ArmMotionValidator, SceneSetup), on top of planners.
 find_package(yaml-cpp REQUIRED)
 find_package(fcl REQUIRED)
 find_package(assimp REQUIRED)
@@ -78,7 +78,8 @@ if(NOT sensorplan_urdfdom_FOUND)
   message(FATAL_ERROR "urdfdom not found by pkg-config (Debian: apt-get install liburdfdom-dev)")
 endif()
 file(GLOB_RECURSE SENSORPLAN_ARM_SOURCES CONFIGURE_DEPENDS
-  ${PROJECT_SOURCE_DIR}/src/collision/*.cpp ${PROJECT_SOURCE_DIR}/src/scene/*.cpp)
+  ${PROJECT_SOURCE_DIR}/src/collision/*.cpp ${PROJECT_SOURCE_DIR}/src/scene/*.cpp
+  ${PROJECT_SOURCE_DIR}/src/planners/*.cpp)
 add_library(sensorplan_arm ${SENSORPLAN_ARM_SOURCES})
 target_link_libraries(sensorplan_arm PUBLIC sensorplan_planners fcl nlohmann_json::nlohmann_json
   PRIVATE assimp::assimp yaml-cpp tinyxml2::tinyxml2 sensorplan::urdfdom)
@@ -92,6 +93,12 @@ add_library(sensorplan_reactive ${SENSORPLAN_REACTIVE_SOURCES})
 target_link_libraries(sensorplan_reactive PUBLIC sensorplan_arm)
 set_target_properties(sensorplan_reactive PROPERTIES EXPORT_NAME reactive)
 add_library(sensorplan::reactive ALIAS sensorplan_reactive)
+
+# --- runs (not installed): one run as the CLI makes it, a grid run on a map file (io) or an arm run
+# in a scene; the only layer below cli/ that sees io/.
+file(GLOB SENSORPLAN_RUNS_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/runs/*.cpp)
+add_library(sensorplan_runs STATIC ${SENSORPLAN_RUNS_SOURCES})
+target_link_libraries(sensorplan_runs PUBLIC sensorplan_arm)
 
 # sensorplan::sensorplan: everything (planners, arm and reactive).
 add_library(sensorplan INTERFACE)
@@ -120,7 +127,7 @@ if(SENSORPLAN_CLI_SOURCES)
   add_library(sensorplan_cli_lib STATIC ${SENSORPLAN_CLI_SOURCES})
   target_compile_definitions(sensorplan_cli_lib PRIVATE SENSORPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SENSORPLAN_VERSION="${PROJECT_VERSION}")
-  target_link_libraries(sensorplan_cli_lib PUBLIC sensorplan::sensorplan sensorplan_viz sensorplan_eval
+  target_link_libraries(sensorplan_cli_lib PUBLIC sensorplan::sensorplan sensorplan_runs sensorplan_viz sensorplan_eval
     nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)
   # --viewer's page is src/cli/viewer.html, compiled in as one raw string (ViewerPage.cpp.in); editing
   # the page re-runs this configure step.
@@ -157,7 +164,7 @@ if(TARGET sensorplan_cli)
   install(TARGETS sensorplan_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 install(DIRECTORY include/sensorplan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-  PATTERN "viz" EXCLUDE PATTERN "eval" EXCLUDE PATTERN "detail" EXCLUDE)
+  PATTERN "viz" EXCLUDE PATTERN "eval" EXCLUDE PATTERN "runs" EXCLUDE PATTERN "detail" EXCLUDE)
 install(DIRECTORY environments/ DESTINATION ${CMAKE_INSTALL_DATADIR}/sensorplan/environments)
 set(SENSORPLAN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/sensorplan)
 install(EXPORT sensorplanPlannersTargets NAMESPACE sensorplan:: DESTINATION ${SENSORPLAN_CMAKE_DIR})

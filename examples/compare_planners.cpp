@@ -7,8 +7,8 @@
 
 #include <ompl/util/Console.h>
 
+#include "sensorplan/planners/SceneSetup.h"
 #include "sensorplan/planners/SensorBasedPlanner.h"
-#include "sensorplan/scene/SceneSetup.h"
 
 int main(int argc, char** argv) {
     using namespace sensorplan;

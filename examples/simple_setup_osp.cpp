@@ -13,9 +13,9 @@
 
 #include <sensorplan/collision/CollisionWorld.h>
 #include <sensorplan/cspace/SheetGraph.h>
+#include <sensorplan/planners/ArmValidityChecker.h>
 #include <sensorplan/planners/Goals.h>
 #include <sensorplan/planners/OSP.h>
-#include <sensorplan/scene/ArmValidityChecker.h>
 
 int main() {
     namespace ob = ompl::base;

@@ -15,7 +15,7 @@ foreach(dir ${SENSORPLAN_TEST_DIRS})
   endif()
   add_executable(test_${name} ${sources} ${SENSORPLAN_TEST_COMMON})
   target_include_directories(test_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(test_${name} PRIVATE sensorplan::sensorplan sensorplan_viz sensorplan_eval GTest::gtest GTest::gtest_main
+  target_link_libraries(test_${name} PRIVATE sensorplan::sensorplan sensorplan_runs sensorplan_viz sensorplan_eval GTest::gtest GTest::gtest_main
     nlohmann_json::nlohmann_json)
   if(name STREQUAL "viz" OR name STREQUAL "cli")
     target_link_libraries(test_${name} PRIVATE PkgConfig::CAIRO)  # reads the pictures' (cli: the viewer's screenshots') pixels back

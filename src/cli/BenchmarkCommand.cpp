@@ -12,9 +12,10 @@
 #include "Command.h"
 #include "Output.h"
 #include "SceneRun.h"
+#include "sensorplan/collision/CollisionWorld.h"
 #include "sensorplan/core/Error.h"
+#include "sensorplan/planners/SceneSetup.h"
 #include "sensorplan/planners/SensorBasedPlanner.h"
-#include "sensorplan/scene/SceneSetup.h"
 
 namespace sensorplan::cli {
 
@@ -42,10 +43,10 @@ std::vector<std::string> splitList(const std::string& text) {
 /// planner data property "state_checks INTEGER"; everything else is forwarded to the planner.
 class CheckCountingPlanner : public ompl::base::Planner {
   public:
-    CheckCountingPlanner(ompl::base::PlannerPtr inner, std::shared_ptr<ArmValidityChecker> checker)
+    CheckCountingPlanner(ompl::base::PlannerPtr inner, std::shared_ptr<const CollisionWorld> world)
         : ompl::base::Planner(inner->getSpaceInformation(), inner->getName()),
           inner_(std::move(inner)),
-          checker_(std::move(checker)) {
+          world_(std::move(world)) {
         specs_ = inner_->getSpecs();
         params_ = inner_->params();
         for (const auto& [name, fn] : inner_->getPlannerProgressProperties()) addPlannerProgressProperty(name, fn);
@@ -60,9 +61,9 @@ class CheckCountingPlanner : public ompl::base::Planner {
     }
     void checkValidity() override { inner_->checkValidity(); }
     ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override {
-        checker_->resetStateChecks();
+        const std::uint64_t before = world_->counters().stateChecks;
         const auto status = inner_->solve(ptc);
-        checks_ = checker_->stateChecks();
+        checks_ = world_->counters().stateChecks - before;
         return status;
     }
     void clear() override {
@@ -77,12 +78,13 @@ class CheckCountingPlanner : public ompl::base::Planner {
 
   private:
     ompl::base::PlannerPtr inner_;
-    std::shared_ptr<ArmValidityChecker> checker_;
+    std::shared_ptr<const CollisionWorld> world_;
     std::uint64_t checks_ = 0;
 };
 
 /// `sensorplan benchmark --scene FILE --planners A,B,... --runs N --time T --log FILE`.
-/// Every planner gets the same SimpleSetup: the scene's joint space, one ArmValidityChecker over
+/// Every planner gets the same SimpleSetup (makeOmplScene): the scene's joint space, one
+/// ArmValidityChecker and one ArmMotionValidator (CollisionWorld::motionFree) over
 /// its FCL world, the scene's motion resolution; path simplification is off, so the path length
 /// is what the planner produced (for OSP, PDFS, DFS: the trajectory the arm executed).
 class BenchmarkCommand : public Command {
@@ -103,7 +105,8 @@ class BenchmarkCommand : public Command {
             ->required()
             ->check(nonEmptyPath());
         sub_->footer(
-            "Columns beyond OMPL's: state_checks (ArmValidityChecker calls in solve(), not in OMPL's path checks), and "
+            "Columns beyond OMPL's: state_checks (configurations the FCL world checked in solve(), not in OMPL's path "
+            "checks), and "
             "for OSP/PDFS/DFS moves,\n"
             "failed_moves, marks, motion_checks, goal_unreachable. The summary: success % (exact solutions), median\n"
             "time, median state checks and median path length per planner.\n"
@@ -132,7 +135,7 @@ class BenchmarkCommand : public Command {
         ompl::tools::Benchmark bench(*problem.setup, scene.name());
         bench.addExperimentParameter("scene", "STRING", scene.path());
         bench.addExperimentParameter("sensorplan_version", "STRING", SENSORPLAN_VERSION);
-        for (const auto& p : planners) bench.addPlanner(std::make_shared<CheckCountingPlanner>(p, problem.checker));
+        for (const auto& p : planners) bench.addPlanner(std::make_shared<CheckCountingPlanner>(p, scene.sharedWorld()));
         // displayProgress on, console output not captured, path simplification off.
         ompl::tools::Benchmark::Request request(time_, memory_, static_cast<unsigned>(runs_), 0.05, true, false, false);
         std::cerr << "benchmark: " << scene.name() << ", " << names.size() << " planners x " << runs_ << " runs, "

@@ -11,7 +11,7 @@ namespace sensorplan::cli {
 namespace {
 
 /// `sensorplan cover --scene FILE [--planner OSP|PDFS|PDFS-FORGET|DStarLite] [--json]`: every task cell is a goal
-/// group (a CoverageGoal through OMPL, sensed as `plan` senses); the arm visits cells until it has
+/// group (sensed as `plan` senses); the arm visits cells until it has
 /// proved no further cell reachable.
 class CoverCommand : public Command {
   public:
@@ -35,7 +35,7 @@ class CoverCommand : public Command {
     }
 
     int run() override {
-        SceneRunSpec spec;
+        ArmRunSpec spec;
         spec.kind = ProblemKind::CoverGoal;
         spec.planner = parseScenePlanner(options_.planner, spec.kind);
         spec.marking = parseMarkingOption(options_.marking);
@@ -44,7 +44,9 @@ class CoverCommand : public Command {
             checkedSeconds("--time", time_);
             spec.timeLimit = time_;
         }
-        return options_.runAndPrint(options_.loadScene(spec), spec);
+        const Scene scene = options_.loadScene(spec);
+        options_.checkOutputPaths();
+        return options_.print(scene, runArm(scene, spec));  // the run: frame 3 from main (docs/ARCHITECTURE.md)
     }
 
   private:

@@ -22,7 +22,6 @@
 #include "sensorplan/core/Error.h"
 #include "sensorplan/core/Text.h"
 #include "sensorplan/scene/SceneOracle.h"
-#include "sensorplan/scene/SceneSetup.h"
 #include "sensorplan/viz/GridPicture.h"
 
 namespace sensorplan::cli {
@@ -39,7 +38,7 @@ struct ArmRow {
     std::uint64_t moves = 0, failed = 0, motionChecks = 0, stateChecks = 0;
     double seconds = 0;
     double coverage = -1;  ///< % of the reachable cells, cover-goal only
-    std::string checker;   ///< how the row sensed (SceneRunReport::checker)
+    std::string checker;   ///< how the row sensed (ArmRunRecord::checker)
     std::string picture;
 };
 
@@ -106,8 +105,8 @@ class DemoCommand : public Command {
     }
 
     /// Cover-goal with OSP and PDFS, then (when the scene has a goal) find-goal with OSP, PDFS,
-    /// RRTConnect and PRM. Every row senses alike (runScene): OMPL's motion validator at the scene's
-    /// resolution over an ArmValidityChecker; the rows of one problem share the one problem and its checker.
+    /// RRTConnect and PRM. Every row senses alike (runArm): CollisionWorld::motionFree at the scene's
+    /// resolution, through ArmSensor for the agents and ArmMotionValidator for OMPL's planners.
     std::vector<ArmRow> runArmRows(const Scene& scene, std::uint64_t reachable) const {
         struct Run {
             ProblemKind kind;
@@ -116,22 +115,19 @@ class DemoCommand : public Command {
         std::vector<Run> runs = {{ProblemKind::CoverGoal, "OSP"}, {ProblemKind::CoverGoal, "PDFS"}};
         if (scene.hasGoal())
             for (const char* p : {"OSP", "PDFS", "RRTConnect", "PRM"}) runs.push_back({ProblemKind::FindGoal, p});
-        const OmplScene cover = makeOmplScene(scene, ProblemKind::CoverGoal);
-        std::optional<OmplScene> find;
-        if (scene.hasGoal()) find = makeOmplScene(scene, ProblemKind::FindGoal);
         std::vector<ArmRow> rows;
         for (const Run& run : runs) {
-            SceneRunSpec spec;
+            ArmRunSpec spec;
             spec.kind = run.kind;
-            spec.planner = run.planner;
-            if (!isSensorBasedPlanner(run.planner)) spec.timeLimit = time_;
-            const SceneRunReport r = runScene(run.kind == ProblemKind::CoverGoal ? cover : *find, scene, spec);
+            spec.planner = parseScenePlanner(run.planner, run.kind);
+            if (!spec.planner.sensorBased()) spec.timeLimit = time_;
+            const ArmRunRecord r = runArm(scene, spec);
             ArmRow row = armRow(r, reachable);
-            // Cannot happen: every problem is makeOmplScene()'s.
+            // Cannot happen: every run senses through CollisionWorld::motionFree.
             if (!rows.empty() && row.checker != rows.front().checker)
                 throw std::logic_error("demo: the rows sense differently: " + rows.front().checker + " vs " +
                                        row.checker);
-            if (const SheetGraph* sheets = scene.sheetGraph(); r.sensorBased && sheets && sheets->arm().dof() == 2) {
+            if (const SheetGraph* sheets = scene.sheetGraph(); r.sensorBased() && sheets && sheets->arm().dof() == 2) {
                 row.picture = (fs::path(out_) / ("arm-" + row.problem + "-" + toLower(row.planner) + ".png")).string();
                 drawScenePicture(scene, r, row.picture);
             }
@@ -141,12 +137,12 @@ class DemoCommand : public Command {
     }
 
     /// The table row of run @p r; @p reachable cells (the oracle's) make cover-goal's coverage.
-    static ArmRow armRow(const SceneRunReport& r, std::uint64_t reachable) {
+    static ArmRow armRow(const ArmRunRecord& r, std::uint64_t reachable) {
         const bool cover = r.spec.kind == ProblemKind::CoverGoal;
         ArmRow row;
-        row.planner = r.spec.planner;
+        row.planner = r.spec.planner.name();
         row.problem = cover ? "cover-goal" : "find-goal";
-        if (r.sensorBased)
+        if (r.sensorBased())
             row.result = cover ? (r.coveredCells == reachable ? "covered all" : "partial")
                                : (r.result.reached                        ? "reached"
                                   : r.result.unreachable || r.goalRefused ? "unreachable"
@@ -154,7 +150,7 @@ class DemoCommand : public Command {
         else
             row.result = r.exact ? "reached" : r.approximate ? "approximate" : "timed out";
         row.moves = r.result.moves;
-        row.failed = r.sensorBased ? r.result.failedMoves : r.invalidMotions;
+        row.failed = r.sensorBased() ? r.result.failedMoves : r.invalidMotions;
         row.motionChecks = r.motionChecks;
         row.stateChecks = r.stateChecks;
         row.seconds = r.wallSeconds;

@@ -1,5 +1,7 @@
 #include "GridReport.h"
 
+#include "RunJson.h"
+
 #include <cstdio>
 #include <limits>
 #include <ostream>
@@ -69,15 +71,10 @@ nlohmann::ordered_json toJson(const GridRunReport& report, const MovingAiMap& ma
         j["preference"] = sensorplan::toString(spec.preference);
         j["seed"] = spec.seed;
     }
-    j["reached"] = findGoal ? nlohmann::ordered_json(r.reached) : nlohmann::ordered_json(nullptr);
-    j["unreachable"] = r.unreachable;
-    j["stopped"] = r.stopped;
-    j["goals_reached"] = r.goalsReached;
+    addOutcomeFields(j, r, findGoal);
     j["covered"] = r.covered;
     j["reachable"] = report.reachable;
-    j["moves"] = r.moves;
-    j["failed_moves"] = r.failedMoves;
-    j["marks"] = r.marks;
+    addMoveFields(j, r);
     if (dstarLite) j["expansions"] = r.expansions;  // only here, so the other algorithms' documents stay as they were
     j["plan_seconds"] = r.planSeconds;
     if (cellClosing) {

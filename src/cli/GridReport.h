@@ -1,5 +1,5 @@
 #pragma once
-/// @file What `sensorplan grid` reads and prints around a grid run (sensorplan/search/GridRun.h):
+/// @file What `sensorplan grid` reads and prints around a grid run (sensorplan/runs/GridRun.h):
 /// cells given as X,Y, the JSON document and the summary.
 #include <iosfwd>
 #include <string>
@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sensorplan/io/MovingAiMap.h"
-#include "sensorplan/search/GridRun.h"
+#include "sensorplan/runs/GridRun.h"
 
 namespace sensorplan::cli {
 

@@ -7,7 +7,6 @@
 #include "Output.h"
 #include "SceneRun.h"
 #include "sensorplan/core/Error.h"
-#include "sensorplan/scene/SceneSetup.h"
 
 namespace sensorplan::cli {
 
@@ -15,9 +14,9 @@ namespace {
 
 /// `sensorplan plan --scene FILE [--planner OSP|PDFS|DFS] [--marking incremental|scratch|focused] [--json]`.
 /// The arm knows its own kinematics and the task grid, not the obstacles: every motion it tries is
-/// checked against the scene's meshes through OMPL's motion validator at the scene's resolution (the
-/// same checks `benchmark` counts), and it stops at the goal or when it has proved the goal
-/// unreachable. OMPL's planners run on the same problem (runScene).
+/// checked against the scene's meshes by CollisionWorld::motionFree at the scene's resolution (the
+/// check OMPL's planners and `benchmark` make through ArmMotionValidator), and it stops at the goal
+/// or when it has proved the goal unreachable. OMPL's planners run on the same scene (runArm).
 class PlanCommand : public Command {
   public:
     CLI::App* add(CLI::App& app) override {
@@ -39,13 +38,14 @@ class PlanCommand : public Command {
             "on stderr.\n"
             "JSON fields: scene, name, planner, problem, marking, arm, graph, vertices, start_vertex, reached,\n"
             "unreachable, stopped, goals_reached, moves (successful traversals), failed_moves (contacts),\n"
-            "marks, state_checks (configurations collision-checked during solve(), as `benchmark` counts\n"
-            "them), motion_checks (edges tried, each one OMPL motion check at the scene's resolution),\n"
+            "marks, state_checks (configurations the scene's FCL world checked during the run: each goal\n"
+            "vertex once, then the states of every motion tried), motion_checks (edges tried, each one\n"
+            "CollisionWorld::motionFree at the scene's resolution, the check OMPL's planners make too),\n"
             "plan_seconds (computation only), wall_seconds (with sensing), visited_vertices, joint_names (one\n"
             "per trajectory column), start_configuration (the scene's start as written: the arm moves from it\n"
             "to the start vertex by a checked straight motion), trajectory (joint vectors of every vertex\n"
             "occupied, start vertex first, moves + 1 of them).\n"
-            "OMPL's planners (same scene, same FCL world through an ArmValidityChecker) print: scene, name,\n"
+            "OMPL's planners (same scene, same FCL world and motion check) print: scene, name,\n"
             "planner, problem, reached (exact solution), approximate, unreachable (always false: a sampling\n"
             "planner cannot prove it), stopped (time limit), seed (of OMPL's random numbers: --seed, or the one\n"
             "drawn afresh when none is given; passing it as --seed repeats the run), state_checks, motion_checks,\n"
@@ -61,18 +61,20 @@ class PlanCommand : public Command {
 
     int run() override {
         seedOmpl(seedOption_, seed_);  // before anything of OMPL's exists
-        SceneRunSpec spec;
+        ArmRunSpec spec;
         spec.kind = ProblemKind::FindGoal;
         spec.planner = parseScenePlanner(options_.planner, spec.kind);
         // The value is checked whenever it is given, whichever planner runs.
         checkedSeconds("--time", time_);
-        if (isSensorBasedPlanner(spec.planner)) {
+        if (spec.planner.sensorBased()) {
             spec.marking = parseMarkingOption(options_.marking);
             if (timeOption_->count() > 0) spec.timeLimit = time_;
         } else {
             spec.timeLimit = time_;
         }
-        return options_.runAndPrint(options_.loadScene(spec), spec);
+        const Scene scene = options_.loadScene(spec);
+        options_.checkOutputPaths();
+        return options_.print(scene, runArm(scene, spec));  // the run: frame 3 from main (docs/ARCHITECTURE.md)
     }
 
   private:

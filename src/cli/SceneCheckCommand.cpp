@@ -20,7 +20,7 @@
 #include "sensorplan/core/Angles.h"
 #include "sensorplan/core/Text.h"
 #include "sensorplan/planners/JointSpaceMapping.h"
-#include "sensorplan/scene/SceneSetup.h"
+#include "sensorplan/planners/SceneSetup.h"
 
 namespace sensorplan::cli {
 

@@ -31,7 +31,7 @@ viz::TaskPicture::Pose pose(const Scene& scene, const Eigen::VectorXd& q, viz::T
     return p;
 }
 
-viz::TaskPicture taskPicture(const Scene& scene, const SceneRunReport& report) {
+viz::TaskPicture taskPicture(const Scene& scene, const ArmRunRecord& report) {
     const TaskGrid& grid = scene.taskGrid();
     viz::TaskPicture p;
     p.title = runTitle(scene, report);
@@ -48,7 +48,7 @@ viz::TaskPicture taskPicture(const Scene& scene, const SceneRunReport& report) {
     p.goalPoint = goal.point;
 
     std::vector<Eigen::VectorXd> states;  // what the arm (or the planner's path) went through
-    if (report.sensorBased) {
+    if (report.sensorBased()) {
         p.visits.assign(grid.cellCount(), 0);
         for (VertexId v : report.result.trajectory) {
             states.push_back(scene.configuration(v));
@@ -68,8 +68,8 @@ viz::TaskPicture taskPicture(const Scene& scene, const SceneRunReport& report) {
                 interpolateMotion(scene, from, full, kInterpolationStep, states);
             }
         }
-        p.pathLabel = report.spec.planner + "'s path";
-        p.caption = report.spec.planner + ": " +
+        p.pathLabel = report.spec.planner.name() + "'s path";
+        p.caption = report.spec.planner.name() + ": " +
                     (report.exact         ? "exact solution"
                      : report.approximate ? "approximate solution"
                                           : "no solution") +
@@ -101,10 +101,11 @@ void checkPicturePath(const std::string& path) {
     }
 }
 
-void drawScenePicture(const Scene& scene, const SceneRunReport& report, const std::string& path) {
+void drawScenePicture(const Scene& scene, const ArmRunRecord& report, const std::string& path) {
     try {
         const SheetGraph* sheets = scene.sheetGraph();
-        if (sheets != nullptr && scene.armType() == ArmType::Planar && sheets->arm().dof() == 2 && report.sensorBased) {
+        if (sheets != nullptr && scene.armType() == ArmType::Planar && sheets->arm().dof() == 2 &&
+            report.sensorBased()) {
             viz::SheetPictureOptions o;
             o.title = runTitle(scene, report);
             if (report.spec.kind == ProblemKind::FindGoal && scene.hasGoal()) o.goalCell = scene.goal().cell;

@@ -2,8 +2,8 @@
 // The --picture of plan, cover and demo: every scene, every planner.
 #include <string>
 
+#include "sensorplan/runs/ArmRun.h"
 #include "sensorplan/scene/Scene.h"
-#include "sensorplan/scene/SceneRunner.h"
 
 namespace sensorplan::cli {
 
@@ -17,6 +17,6 @@ void checkPicturePath(const std::string& path);
 /// task height, the tool's path (the agent's moves, or the OMPL planner's path interpolated in joint
 /// space), failed moves and a few arm poses. @throws InputError naming --picture when the file
 /// cannot be written.
-void drawScenePicture(const Scene& scene, const SceneRunReport& report, const std::string& path);
+void drawScenePicture(const Scene& scene, const ArmRunRecord& report, const std::string& path);
 
 }  // namespace sensorplan::cli

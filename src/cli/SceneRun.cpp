@@ -10,17 +10,17 @@
 
 #include <ompl/util/RandomNumbers.h>
 
+#include "ArmReport.h"
 #include "DataPath.h"
 #include "ScenePicture.h"
 #include "Viewer.h"
-#include "sensorplan/collision/CollisionWorld.h"
 #include "sensorplan/core/Error.h"
 #include "sensorplan/planners/PlannerRegistry.h"
 
 namespace sensorplan::cli {
 
-std::string parseScenePlanner(const std::string& name, ProblemKind kind) {
-    if (const PlannerEntry* e = findPlanner(name); e && e->accepts(kind)) return e->name;
+ArmPlanner parseScenePlanner(const std::string& name, ProblemKind kind) {
+    if (const std::optional<ArmPlanner> planner = findArmPlanner(name, kind)) return *planner;
     throw InputError("--planner \"" + name + "\": unknown planner for " +
                      (kind == ProblemKind::FindGoal ? "plan" : "cover") + "; accepted: " + plannerNameList(kind) +
                      " (case does not matter)");
@@ -37,9 +37,9 @@ Scene loadSceneArgument(const std::string& scene, const SceneLoadOptions& option
     return loaded;
 }
 
-void printSummary(std::ostream& out, const SceneRunReport& report, const Scene& scene) {
-    if (!report.sensorBased) {
-        out << "scene " << scene.name() << " (" << scene.path() << "): " << report.spec.planner
+void printSummary(std::ostream& out, const ArmRunRecord& report, const Scene& scene) {
+    if (!report.sensorBased()) {
+        out << "scene " << scene.name() << " (" << scene.path() << "): " << report.spec.planner.name()
             << (report.exact         ? " reached the goal"
                 : report.approximate ? " found only an approximate path"
                                      : " found no path")
@@ -54,7 +54,7 @@ void printSummary(std::ostream& out, const SceneRunReport& report, const Scene& 
     out << "scene " << scene.name() << " (" << scene.path() << "): " << toString(scene.armType()) << " arm, "
         << scene.dof() << " joints, " << toString(scene.graphType()) << " graph of " << scene.vertexCount()
         << " vertices\n";
-    out << report.spec.planner << ' ' << (find ? "find-goal" : "cover-goal") << ": ";
+    out << report.spec.planner.name() << ' ' << (find ? "find-goal" : "cover-goal") << ": ";
     if (find)
         out << (r.reached ? "goal reached"
                 : r.unreachable && report.goalRefused
@@ -89,9 +89,9 @@ MarkingKind parseMarkingOption(const std::string& marking) {
     }
 }
 
-void printSceneRun(std::ostream& out, const SceneRunReport& report, const Scene& scene, ReportFormat format) {
+void printSceneRun(std::ostream& out, const ArmRunRecord& report, const Scene& scene, ReportFormat format) {
     if (format == ReportFormat::Json)
-        out << (report.sensorBased ? toJson(report, scene) : toOmplJson(report, scene)).dump() << '\n';
+        out << armRunJson(report, scene).dump() << '\n';
     else
         printSummary(out, report, scene);
 }
@@ -132,17 +132,19 @@ void SceneRunOptions::declare(CLI::App& sub, const std::string& plannerHelp) {
         ->check(nonEmptyPath());
 }
 
-Scene SceneRunOptions::loadScene(const SceneRunSpec& spec) const {
+Scene SceneRunOptions::loadScene(const ArmRunSpec& spec) const {
     Scene loaded = loadSceneArgument(scene);
     if (spec.kind == ProblemKind::FindGoal && !loaded.hasGoal())
         throw InputError(loaded.path() + ": the scene has no goal; plan needs one (cover does not)");
     return loaded;
 }
 
-int SceneRunOptions::runAndPrint(const Scene& loaded, const SceneRunSpec& spec) const {
+void SceneRunOptions::checkOutputPaths() const {
     if (!picture.empty()) checkPicturePath(picture);
     if (!viewer.empty()) checkViewerPath(viewer);
-    const SceneRunReport report = runScene(loaded, spec);
+}
+
+int SceneRunOptions::print(const Scene& loaded, const ArmRunRecord& report) const {
     // The result first: a picture that cannot be written must not lose it.
     printSceneRun(std::cout, report, loaded, json ? ReportFormat::Json : ReportFormat::Summary);
     std::cout.flush();

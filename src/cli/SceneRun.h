@@ -1,13 +1,13 @@
 #pragma once
 /// @file The CLI's side of an arm run in a scene file (`sensorplan plan`, `cover`, `demo`): naming the
-/// planner and the scene, the summary and the picture. The run itself and its JSON record are the
-/// library's (sensorplan/scene/SceneRunner.h).
+/// planner and the scene, the summary, the JSON (ArmReport.h) and the picture. The run itself is
+/// sensorplan/runs/ArmRun.h's.
 #include <cstdint>
 #include <iosfwd>
 #include <string>
 
+#include "sensorplan/runs/ArmRun.h"
 #include "sensorplan/scene/Scene.h"
-#include "sensorplan/scene/SceneRunner.h"
 #include "sensorplan/search/Marker.h"
 #include "sensorplan/search/Problem.h"
 
@@ -20,9 +20,9 @@ namespace sensorplan::cli {
 
 /// The planner named by --planner of `plan` (@p kind find-goal: ours and OMPL's) or `cover`
 /// (cover-goal: the registry's cover-goal planners OSP, PDFS, PDFS-FORGET, DStarLite), case-insensitive.
-/// @return the registry's spelling ("PDFS-FORGET", "RRTConnect").
-/// @throws InputError "--planner \"NAME\": unknown planner for plan; accepted: ..." listing them.
-std::string parseScenePlanner(const std::string& name, ProblemKind kind);
+/// The run's one lookup of the name. @throws InputError "--planner \"NAME\": unknown planner for plan;
+/// accepted: ..." listing them.
+ArmPlanner parseScenePlanner(const std::string& name, ProblemKind kind);
 
 /// Loads the scene a --scene value names (resolveScenePath(): a file or a bundled name), as every
 /// subcommand does; @p option names the value in messages. @throws InputError naming the value or the file.
@@ -30,7 +30,7 @@ Scene loadSceneArgument(const std::string& scene, const SceneLoadOptions& option
                         const std::string& option = "--scene");
 
 /// The short human-readable summary (sensor-based runs and OMPL's alike).
-void printSummary(std::ostream& out, const SceneRunReport& report, const Scene& scene);
+void printSummary(std::ostream& out, const ArmRunRecord& report, const Scene& scene);
 
 /// --marking of `plan` and `cover`. @throws InputError naming the option and the value.
 MarkingKind parseMarkingOption(const std::string& marking);
@@ -49,9 +49,8 @@ std::uint32_t seedOmpl(const CLI::Option* option, std::uint32_t seed);
 
 enum class ReportFormat { Summary, Json };
 
-/// What `plan` and `cover` print: the run's JSON document on one line (toJson, or toOmplJson for one
-/// of OMPL's planners), or printSummary().
-void printSceneRun(std::ostream& out, const SceneRunReport& report, const Scene& scene, ReportFormat format);
+/// What `plan` and `cover` print: the run's JSON document on one line (armRunJson), or printSummary().
+void printSceneRun(std::ostream& out, const ArmRunRecord& report, const Scene& scene, ReportFormat format);
 
 /// The options `plan` and `cover` share, and what both do with them once the run is specified.
 struct SceneRunOptions {
@@ -67,10 +66,11 @@ struct SceneRunOptions {
     void declare(CLI::App& sub, const std::string& plannerHelp);
     /// Loads the scene (resolveScenePath), refusing a goal-less one when @p spec is find-goal.
     /// @throws InputError naming the scene file
-    Scene loadScene(const SceneRunSpec& spec) const;
-    /// Runs @p spec on @p scene, prints the run, then draws --picture and writes --viewer if given
-    /// (both paths checked before the run). @return the exit code.
-    int runAndPrint(const Scene& scene, const SceneRunSpec& spec) const;
+    Scene loadScene(const ArmRunSpec& spec) const;
+    /// Checks the --picture and --viewer paths (before the run, not after it).
+    void checkOutputPaths() const;
+    /// Prints @p record, then draws --picture and writes --viewer if given. @return the exit code.
+    int print(const Scene& scene, const ArmRunRecord& record) const;
 };
 
 }  // namespace sensorplan::cli

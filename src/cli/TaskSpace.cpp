@@ -37,12 +37,12 @@ void interpolateMotion(const Scene& scene, const Eigen::VectorXd& a, const Eigen
     for (int k = 1; k <= steps; ++k) out.push_back(a + d * (double(k) / steps));
 }
 
-std::string runTitle(const Scene& scene, const SceneRunReport& report) {
-    return scene.name() + ": " + report.spec.planner +
+std::string runTitle(const Scene& scene, const ArmRunRecord& report) {
+    return scene.name() + ": " + report.spec.planner.name() +
            (report.spec.kind == ProblemKind::CoverGoal ? " cover-goal" : " find-goal");
 }
 
-TaskGoal taskGoal(const Scene& scene, const SceneRunReport& report) {
+TaskGoal taskGoal(const Scene& scene, const ArmRunRecord& report) {
     TaskGoal g;
     if (report.spec.kind != ProblemKind::FindGoal || !scene.hasGoal()) return g;
     if (scene.goal().kind == SceneGoal::Kind::TaskPoint)
@@ -52,7 +52,7 @@ TaskGoal taskGoal(const Scene& scene, const SceneRunReport& report) {
     return g;
 }
 
-std::string agentRunCaption(const SceneRunReport& report) {
+std::string agentRunCaption(const ArmRunRecord& report) {
     const SearchResult& r = report.result;
     const bool find = report.spec.kind == ProblemKind::FindGoal;
     return std::to_string(r.moves) + " moves, " + std::to_string(r.failedMoves) + " failed, " +

@@ -7,8 +7,8 @@
 
 #include <Eigen/Core>
 
+#include "sensorplan/runs/ArmRun.h"
 #include "sensorplan/scene/Scene.h"
-#include "sensorplan/scene/SceneRunner.h"
 
 namespace sensorplan::cli {
 
@@ -25,7 +25,7 @@ void interpolateMotion(const Scene& scene, const Eigen::VectorXd& a, const Eigen
                        std::vector<Eigen::VectorXd>& out);
 
 /// "SCENE: PLANNER find-goal" (or cover-goal): the top line of both.
-std::string runTitle(const Scene& scene, const SceneRunReport& report);
+std::string runTitle(const Scene& scene, const ArmRunRecord& report);
 
 /// A find-goal run's goal on the task plane: its cell (a task-point goal) or the tool point at the
 /// goal joints; neither for a cover-goal run or a scene without a goal.
@@ -33,10 +33,10 @@ struct TaskGoal {
     std::optional<std::size_t> cell;
     std::optional<Eigen::Vector2d> point;
 };
-TaskGoal taskGoal(const Scene& scene, const SceneRunReport& report);
+TaskGoal taskGoal(const Scene& scene, const ArmRunRecord& report);
 
 /// A sensor-based run in one line: moves, failed moves, cells cleaned (of the reachable ones when
 /// the oracle ran), and how it ended.
-std::string agentRunCaption(const SceneRunReport& report);
+std::string agentRunCaption(const ArmRunRecord& report);
 
 }  // namespace sensorplan::cli

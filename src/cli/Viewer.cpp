@@ -95,14 +95,14 @@ void addSceneFrame(ordered_json& data, const Scene& scene, const std::function<b
     data["obstacles"] = std::move(obstacles);
 }
 
-ordered_json sceneViewerData(const Scene& scene, const SceneRunReport& report) {
+ordered_json sceneViewerData(const Scene& scene, const ArmRunRecord& report) {
     const bool find = report.spec.kind == ProblemKind::FindGoal;
     ordered_json j;
     j["kind"] = "scene";
     j["title"] = runTitle(scene, report);
-    j["planner"] = report.spec.planner;
+    j["planner"] = report.spec.planner.name();
     j["problem"] = find ? "find-goal" : "cover-goal";
-    j["cleans"] = report.sensorBased;  // OMPL's planners only play their path
+    j["cleans"] = report.sensorBased();  // OMPL's planners only play their path
     addSceneFrame(j, scene, [&](std::size_t c) { return scene.cellMapped(c); });
     j["goal_cell"] = nullptr;
     j["goal_point"] = nullptr;
@@ -115,7 +115,7 @@ ordered_json sceneViewerData(const Scene& scene, const SceneRunReport& report) {
     ordered_json arms = ordered_json::array(), traces = ordered_json::array(), cells = ordered_json::array();
     ordered_json failed = ordered_json::array();
     std::string caption;
-    if (report.sensorBased) {
+    if (report.sensorBased()) {
         const SearchResult& r = report.result;
         for (VertexId v : r.trajectory) {
             const Eigen::VectorXd q = scene.configuration(v);
@@ -145,7 +145,7 @@ ordered_json sceneViewerData(const Scene& scene, const SceneRunReport& report) {
             cells.push_back(-1);
             previous = q;
         }
-        caption = report.spec.planner + ": " +
+        caption = report.spec.planner.name() + ": " +
                   (report.exact         ? "exact solution"
                    : report.approximate ? "approximate solution"
                                         : "no solution") +
@@ -186,7 +186,7 @@ ordered_json gridViewerData(const GridRunReport& report, const MovingAiMap& map,
     j["goals"] = ordered_json::array();
     for (const GridCell& g : report.spec.goals) j["goals"].push_back(grid.id(g.x, g.y));
     // The marks per cell on hover, frame by frame: each frame's changes as [cell, mark, ...] (mark
-    // -1: unmarked), replayed from the attempts (search/GridRun.h); for runs of more than
+    // -1: unmarked), replayed from the attempts (runs/GridRun.h); for runs of more than
     // kMarkCellFrames cells x frames only the total, with the reason.
     j["marks"] = r.marks;
     const GridMarkFrames marks = marksByFrame(map, report, kMarkCellFrames);

@@ -11,9 +11,9 @@
 #include <nlohmann/json.hpp>
 
 #include "sensorplan/io/MovingAiMap.h"
+#include "sensorplan/runs/ArmRun.h"
+#include "sensorplan/runs/GridRun.h"
 #include "sensorplan/scene/Scene.h"
-#include "sensorplan/scene/SceneRunner.h"
-#include "sensorplan/search/GridRun.h"
 
 namespace sensorplan::cli {
 
@@ -34,7 +34,7 @@ nlohmann::ordered_json viewerPoints(const std::vector<Eigen::Vector2d>& points);
 /// "obstacles" (the cross-section at the task height, as segment end points).
 void addSceneFrame(nlohmann::ordered_json& data, const Scene& scene, const std::function<bool(std::size_t)>& mapped);
 
-nlohmann::ordered_json sceneViewerData(const Scene& scene, const SceneRunReport& report);
+nlohmann::ordered_json sceneViewerData(const Scene& scene, const ArmRunRecord& report);
 
 /// The page's data for a grid run: the map's blocked cells, start, goals, the trajectory of cells
 /// and the failed moves with the frame they were tried on (needs report.result.attempts: run with

@@ -15,35 +15,33 @@ namespace {
 constexpr int kUsageExit = 2;     ///< the user's input is wrong (InputError, a bad command line)
 constexpr int kInternalExit = 1;  ///< a bug of ours, or the machine (out of memory)
 
-int runMain(int argc, char** argv) {
-    using namespace sensorplan::cli;
-    CommandLine commandLine;
-    Command* command = nullptr;
-    try {
-        command = commandLine.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-        // --help and --version exit 0 (printed to stdout); every parse error exits 2.
-        const int code = commandLine.exit(e);
-        return code == 0 ? 0 : kUsageExit;
-    }
-    if (command != nullptr) {
-        const int code = command->run();
-        // A result that never reached stdout (a full device, a closed descriptor) is no success.
-        return flushStandardOutput() ? code : kUsageExit;
-    }
-    std::cerr << "sensorplan: error: a subcommand is required (" << commandLine.commandNames()
-              << "); run 'sensorplan --help'\n";
-    return kUsageExit;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
     // A user's bad file, option or value is an InputError, thrown where the input is read: exit 2
     // with its message. Anything else is a bug of ours (a broken precondition, a logic_error, a
     // std::invalid_argument from inside the library): exit 1, never blamed on the input.
+    // The subcommand runs in this frame's try (no helper between main and Command::run: the arm
+    // path's frame count in docs/ARCHITECTURE.md starts here).
     try {
-        return runMain(argc, argv);
+        using namespace sensorplan::cli;
+        CommandLine commandLine;
+        Command* command = nullptr;
+        try {
+            command = commandLine.parse(argc, argv);
+        } catch (const CLI::ParseError& e) {
+            // --help and --version exit 0 (printed to stdout); every parse error exits 2.
+            const int code = commandLine.exit(e);
+            return code == 0 ? 0 : kUsageExit;
+        }
+        if (command != nullptr) {
+            const int code = command->run();
+            // A result that never reached stdout (a full device, a closed descriptor) is no success.
+            return flushStandardOutput() ? code : kUsageExit;
+        }
+        std::cerr << "sensorplan: error: a subcommand is required (" << commandLine.commandNames()
+                  << "); run 'sensorplan --help'\n";
+        return kUsageExit;
     } catch (const sensorplan::InputError& e) {
         // Messages quote bounded prefixes of the user's values; this bounds the rest.
         std::cerr << "sensorplan: error: " << sensorplan::quotedPrefix(e.what(), 4000) << '\n';

@@ -54,7 +54,8 @@ CollisionWorld::CollisionWorld(CollisionWorld&& other) noexcept
       selfCollision_(other.selfCollision_),
       request_(other.request_),
       stateChecks_(other.stateChecks_.load()),
-      motionChecks_(other.motionChecks_.load()) {}
+      motionChecks_(other.motionChecks_.load()),
+      observer_(std::move(other.observer_)) {}
 
 CollisionWorld& CollisionWorld::operator=(CollisionWorld&& other) noexcept {
     cache_ = std::move(other.cache_);
@@ -65,6 +66,7 @@ CollisionWorld& CollisionWorld::operator=(CollisionWorld&& other) noexcept {
     request_ = other.request_;
     stateChecks_ = other.stateChecks_.load();
     motionChecks_ = other.motionChecks_.load();
+    observer_ = std::move(other.observer_);
     return *this;
 }
 
@@ -227,34 +229,138 @@ std::size_t CollisionWorld::motionSteps(const Eigen::VectorXd& q0, const Eigen::
     return states;
 }
 
-bool CollisionWorld::motionValid(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1, double resolution) const {
+namespace {
+
+/// q1 < q0 in lexicographic order (the first differing joint decides).
+bool lexicographicallyLess(const Eigen::VectorXd& q1, const Eigen::VectorXd& q0) {
+    for (Eigen::Index i = 0; i < q0.size(); ++i)
+        if (q1[i] != q0[i]) return q1[i] < q0[i];
+    return false;
+}
+
+}  // namespace
+
+bool CollisionWorld::motionFree(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1, double resolution,
+                                MotionStop* stop) const {
     const std::size_t states = motionSteps(q0, q1, resolution);
     motionChecks_.fetch_add(1, std::memory_order_relaxed);
-    auto valid = [this](const Eigen::VectorXd& q) {
-        const LinkFrames frames = arm_->linkFrames(q);
-        stateChecks_.fetch_add(1, std::memory_order_relaxed);
-        return !contactUncounted(frames);
-    };
-    if (!valid(q1)) return false;
-    if (states == 1) return true;
-    if (!valid(q0)) return false;
+    // The canonical direction a -> b: the same configurations whichever way the caller asks.
+    const bool reversed = lexicographicallyLess(q1, q0);
+    const Eigen::VectorXd& a = reversed ? q1 : q0;
+    const Eigen::VectorXd& b = reversed ? q0 : q1;
     const std::size_t n = states - 1;
-    if (n == 1) return true;
-    const Eigen::VectorXd d = difference(q0, q1);
+    const Eigen::VectorXd d = n > 1 ? difference(a, b) : Eigen::VectorXd();
     const auto& wrap = arm_->wrap();
-    Eigen::VectorXd q(q0.size());
-    // Bisection order without a queue: every 0 < k < n is s * odd for exactly one power of two s.
+    Eigen::VectorXd q(a.size());
+    // State j of the canonical segment (j = 0..n).
+    auto state = [&](std::size_t j) -> const Eigen::VectorXd& {
+        if (j == 0) return a;
+        if (j == n) return b;
+        q = a + (static_cast<double>(j) / static_cast<double>(n)) * d;
+        for (Eigen::Index i = 0; i < q.size(); ++i)
+            if (wrap[static_cast<std::size_t>(i)]) q[i] = wrapAngle(q[i]);
+        return q;
+    };
+    MotionRecord* record = nullptr;
+    MotionRecord observed;
+    if (observer_) {
+        observed.from = a;
+        observed.to = b;
+        record = &observed;
+    }
+    // The order of the checks: with a stop report from the caller's q0 on; else b, a, then bisection
+    // (every 0 < k < n is s * odd for exactly one power of two s).
     std::size_t top = 1;
     while (top * 2 < n) top *= 2;
-    for (std::size_t s = top; s >= 1; s /= 2) {
-        for (std::size_t k = s; k < n; k += 2 * s) {
-            q = q0 + (static_cast<double>(k) / static_cast<double>(n)) * d;
-            for (Eigen::Index i = 0; i < q.size(); ++i)
-                if (wrap[static_cast<std::size_t>(i)]) q[i] = wrapAngle(q[i]);
-            if (!valid(q)) return false;
+    std::size_t s = top, k = top;  // the bisection's position
+    auto nextIndex = [&](std::size_t i) {
+        if (stop != nullptr) return reversed ? n - i : i;
+        if (i == 0) return n;
+        if (i == 1) return std::size_t{0};
+        const std::size_t j = k;
+        k += 2 * s;
+        if (k >= n) {
+            s /= 2;
+            k = s;
+        }
+        return j;
+    };
+    bool free = true;
+    for (std::size_t i = 0; i < states && free; ++i) {
+        const std::size_t j = nextIndex(i);
+        const Eigen::VectorXd& x = state(j);
+        if (record) record->states.push_back(x);
+        const LinkFrames frames = arm_->linkFrames(x);
+        stateChecks_.fetch_add(1, std::memory_order_relaxed);
+        const std::optional<Contact> c = contactUncounted(frames);  // FCL
+        if (!c) continue;
+        free = false;
+        if (stop != nullptr) {
+            stop->states = states;
+            stop->firstContactStep = i;
+            const std::size_t last = i == 0 ? 0 : i - 1;
+            stop->lastFreeFraction = n == 0 ? 0.0 : static_cast<double>(last) / static_cast<double>(n);
+            stop->lastFree = state(reversed ? n - last : last);
+            stop->contact = *c;
         }
     }
-    return true;
+    if (record) {
+        record->free = free;
+        observer_(*record);
+    }
+    return free;
+}
+
+std::vector<ToolContact> CollisionWorld::toolContacts(const Eigen::VectorXd& q, std::size_t contactsPerObstacle) const {
+    checkJoints(q, "joint vector");
+    const LinkFrames frames = arm_->linkFrames(q);
+    const std::size_t tool = arm_->linkCount() - 1;
+    const fcl::CollisionRequestd request(contactsPerObstacle, true);
+    std::vector<ToolContact> out;
+    for (const LinkShape& shape : arm_->shapes()) {
+        if (shape.link != tool) continue;
+        const Eigen::Isometry3d tf = frames[shape.link] * shape.offset;
+        const fcl::AABBd box = worldBox(*shape.geometry, tf);
+        for (std::size_t i = 0; i < obstacles_.size(); ++i) {
+            const Obstacle& obstacle = obstacles_[i];
+            if (!overlap(box, obstacle.box)) continue;
+            fcl::CollisionResultd result;
+            fcl::collide(shape.geometry.get(), tf, obstacle.object->collisionGeometry().get(),
+                         obstacle.object->getTransform(), request, result);
+            if (!result.isCollision()) continue;
+            // FCL's own convention is a positive depth and a normal from the tool to the obstacle, but
+            // for a shape against a mesh FCL 0.7 reports both negated (a negative depth, the normal
+            // from the mesh to the shape): brought to the one convention here, the deepest kept.
+            ToolContact touch;
+            touch.obstacle = i;
+            for (std::size_t k = 0; k < result.numContacts(); ++k) {
+                const fcl::Contactd& c = result.getContact(k);
+                const double depth = std::abs(c.penetration_depth);
+                if (depth > touch.depth && c.normal.norm() > 0.0) {
+                    touch.depth = depth;
+                    touch.normal = (c.penetration_depth < 0.0 ? -c.normal : c.normal).normalized();
+                }
+            }
+            out.push_back(touch);
+        }
+    }
+    return out;
+}
+
+bool CollisionWorld::sphereTouches(const Eigen::Vector3d& centre, double radius) const {
+    const auto sphere = std::make_shared<fcl::Sphered>(radius);
+    const fcl::AABBd box(centre.array() - radius, centre.array() + radius);
+    Eigen::Isometry3d tf = Eigen::Isometry3d::Identity();
+    tf.translation() = centre;
+    for (const Obstacle& obstacle : obstacles_) {
+        if (!overlap(box, obstacle.box)) continue;
+        const fcl::CollisionRequestd request;
+        fcl::CollisionResultd result;
+        if (fcl::collide(sphere.get(), tf, obstacle.object->collisionGeometry().get(), obstacle.object->getTransform(),
+                         request, result) > 0)
+            return true;
+    }
+    return false;
 }
 
 CheckCounters CollisionWorld::counters() const {

@@ -4,10 +4,6 @@
 #include <memory>
 #include <vector>
 
-#include <fcl/geometry/shape/sphere.h>
-#include <fcl/narrowphase/collision.h>
-#include <fcl/narrowphase/collision_object.h>
-
 #include "SceneCheck.h"
 #include "sensorplan/collision/CollisionWorld.h"
 #include "sensorplan/reactive/ToolMotion.h"
@@ -40,22 +36,9 @@ ReactiveReachability reactiveReachability(const Scene& scene) {
     }
     // The tool's centre must not cross an obstacle's surface on the way: mesh obstacles are surfaces
     // (a bucket's inside is free to FCL, but the tool cannot get there through the wall).
-    fcl::CollisionObjectd probe(std::make_shared<fcl::Sphered>(kProbeRadius));
     const CollisionWorld& world = scene.world();
-    std::vector<Eigen::AlignedBox3d> boxes;
-    for (std::size_t i = 0; i < world.obstacleCount(); ++i) boxes.push_back(world.obstacleBounds(i));
     const auto crosses = [&](const Eigen::Vector2d& p) {
-        const Eigen::Vector3d at(p.x(), p.y(), motion.height());
-        probe.setTranslation(at);
-        probe.computeAABB();
-        const Eigen::AlignedBox3d box(at.array() - kProbeRadius, at.array() + kProbeRadius);
-        for (std::size_t i = 0; i < world.obstacleCount(); ++i) {
-            if (!box.intersects(boxes[i])) continue;
-            fcl::CollisionRequestd request;
-            fcl::CollisionResultd result;
-            if (fcl::collide(&probe, &world.obstacle(i), request, result) > 0) return true;
-        }
-        return false;
+        return world.sphereTouches(Eigen::Vector3d(p.x(), p.y(), motion.height()), kProbeRadius);
     };
     const auto joined = [&](std::size_t a, std::size_t b) {
         const Eigen::Vector2d pa = g.center(a), pb = g.center(b);

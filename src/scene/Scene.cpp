@@ -170,7 +170,6 @@ struct Scene::Impl {
     void buildStart(const SceneSpec& spec, const SceneLoadOptions& options);
     void buildGoal(const SceneSpec& spec);
     /// Where @p q's straight motion to @p target first touches something, for messages.
-    std::optional<Contact> firstContact(const Eigen::VectorXd& from, const Eigen::VectorXd& to) const;
 };
 
 void Scene::Impl::buildKinematics(const SceneSpec& spec) {
@@ -549,16 +548,6 @@ void Scene::Impl::buildLattice(const SceneSpec& spec) {
     }
 }
 
-std::optional<Contact> Scene::Impl::firstContact(const Eigen::VectorXd& from, const Eigen::VectorXd& to) const {
-    const std::size_t n = world->motionSteps(from, to, resolution);
-    const Eigen::VectorXd d = jointDifference(limits, from, to);
-    for (std::size_t k = 0; k < n; ++k) {
-        const double t = n == 1 ? 1.0 : static_cast<double>(k) / static_cast<double>(n - 1);
-        if (auto c = world->contact(Eigen::VectorXd(from + t * d))) return c;
-    }
-    return std::nullopt;
-}
-
 void Scene::Impl::buildStart(const SceneSpec& spec, const SceneLoadOptions& options) {
     // A start that collides is an InputError, or (options.requireFreeStart false) the first such
     // message kept in startProblem; the limits are checked either way.
@@ -581,8 +570,14 @@ void Scene::Impl::buildStart(const SceneSpec& spec, const SceneLoadOptions& opti
                    " is outside its limits " + limitsText(l));
         }
     }
-    if (auto c = world->contact(start))
-        unusable("the start " + jointsText(start) + " is in collision: " + contactText(*c));
+    // One check of the start and of its motion to the nearest vertex, walked from the start: the
+    // start itself is its first state (the only one when the start is a vertex).
+    startVertex = nearestVertex(start);
+    const Eigen::VectorXd snapped = configuration(startVertex);
+    MotionStop stop;
+    const bool free = world->motionFree(start, snapped, resolution, &stop);
+    if (!free && stop.firstContactStep == 0)
+        unusable("the start " + jointsText(start) + " is in collision: " + contactText(stop.contact));
     if (armType == ArmType::Scara && graphType == SceneGraphType::Sheets) {
         const Eigen::Vector3d p = toolPoint(start);
         if (std::abs(p.z() - planeZ) > heightTolerance)
@@ -590,14 +585,10 @@ void Scene::Impl::buildStart(const SceneSpec& spec, const SceneLoadOptions& opti
                      ", outside the task plane band z = " + formatNumber(planeZ) + " +- " +
                      formatNumber(heightTolerance) + " (on sheets the quill stays at its start height)");
     }
-    startVertex = nearestVertex(start);
-    const Eigen::VectorXd snapped = configuration(startVertex);
-    if (!world->motionValid(start, snapped, resolution)) {
-        const std::optional<Contact> c = firstContact(start, snapped);
+    if (!free && stop.firstContactStep > 0)
         unusable("the straight motion from the start " + jointsText(start) + " to the nearest graph vertex " +
-                 graph().describe(startVertex) + " " + jointsText(snapped) + " collides" +
-                 (c ? ": " + contactText(*c) : std::string()) + "; move the start onto a free graph vertex");
-    }
+                 graph().describe(startVertex) + " " + jointsText(snapped) + " collides: " + contactText(stop.contact) +
+                 "; move the start onto a free graph vertex");
 }
 
 void Scene::Impl::buildGoal(const SceneSpec& spec) {

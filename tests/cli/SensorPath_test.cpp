@@ -1,6 +1,7 @@
-/// One sensor path: `plan`, `cover`, `demo` and `benchmark` pose a scene the same way (makeOmplScene)
-/// and sense through the same OMPL motion validator, so the same planner on the same scene makes
-/// the same state and motion checks in each.
+/// One definition of a free motion: `plan`, `cover` and `demo` run the agents directly with the
+/// scene's ArmSensor, `benchmark` runs them inside OMPL's SensorBasedPlanner through the
+/// ArmMotionValidator, and both ask CollisionWorld::motionFree, so the same agent on the same scene
+/// makes the same moves and motion checks in each.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -108,7 +109,11 @@ GTEST_TEST(SensorPath, BenchmarkLogsWhatPlanJsonReportsForOspOnEveryBundledScene
         const auto& run = runs.front();
         ASSERT_TRUE(run.count("state_checks INTEGER")) << readWhole(log);
         ASSERT_TRUE(run.count("motion_checks INTEGER")) << readWhole(log);
-        EXPECT_EQ(std::to_string(plan["state_checks"].get<std::uint64_t>()), run.at("state_checks INTEGER"));
+        // The state checks cannot agree: inside OMPL the planner also checks its start state, connects it
+        // to a vertex (a motion check) and checks every goal state twice (as a state and as the vertex it
+        // connects to), where the direct run checks each goal vertex once and starts from the vertex the
+        // loader connected. Those checks only add to the benchmark's count.
+        EXPECT_GE(std::stoull(run.at("state_checks INTEGER")), plan["state_checks"].get<std::uint64_t>());
         EXPECT_EQ(std::to_string(plan["motion_checks"].get<std::uint64_t>()), run.at("motion_checks INTEGER"));
         if (run.count("moves INTEGER")) {
             EXPECT_EQ(std::to_string(plan["moves"].get<std::uint64_t>()), run.at("moves INTEGER"));
@@ -132,8 +137,7 @@ GTEST_TEST(SensorPath, TheDemosRowsSenseThroughOneCheckerAndCountAsPlanAndCoverD
     const nlohmann::json& rows = record.at("arm");
     ASSERT_GE(rows.size(), 6u) << record.dump(2);
     const std::string checker = rows[0].at("checker");
-    EXPECT_NE(checker.find("ArmValidityChecker"), std::string::npos) << checker;
-    EXPECT_NE(checker.find("DiscreteMotionValidator"), std::string::npos) << checker;
+    EXPECT_NE(checker.find("CollisionWorld::motionFree"), std::string::npos) << checker;
     std::vector<std::string> planners;
     for (const auto& row : rows) {
         EXPECT_EQ(row.at("checker"), checker) << row.dump();

@@ -121,15 +121,50 @@ GTEST_TEST(CollisionWorld, MotionThroughThinWallIsInvalid) {
     ASSERT_TRUE(world.stateValid(q0));
     ASSERT_TRUE(world.stateValid(q1));
     EXPECT_FALSE(world.stateValid(joints({kPi / 2})));
-    EXPECT_FALSE(world.motionValid(q0, q1, 0.05));
-    EXPECT_FALSE(world.motionValid(q1, q0, 0.05));
+    EXPECT_FALSE(world.motionFree(q0, q1, 0.05));
+    EXPECT_FALSE(world.motionFree(q1, q0, 0.05));
     EXPECT_EQ(world.motionSteps(q0, q1, 10.0), 2u);
-    EXPECT_TRUE(world.motionValid(q0, q1, 10.0));
+    EXPECT_TRUE(world.motionFree(q0, q1, 10.0));
+}
+
+// Setup: the 1 m link sweeping 0 -> pi past the thin wall at (0, 0.6), watched by an observer. Expect the
+// motion asked either way to check the same configurations in the same order with the same verdict, and
+// with a stop report, walked from the caller's start: the last free state before the wall, free itself,
+// its fraction (k - 1) / n, and the wall named, from either end.
+GTEST_TEST(CollisionWorld, MotionFreeIsTheSameBothWaysAndSaysWhereItStopped) {
+    CollisionWorld world;
+    world.addBox(Eigen::Vector3d(0.01, 0.3, 0.3), at(0, 0.6, 0), "wall");
+    world.setArm(planarArm({1.0}, 0.02));
+    std::vector<MotionRecord> seen;
+    world.observeMotions([&seen](const MotionRecord& m) { seen.push_back(m); });
+    const Eigen::VectorXd q0 = joints({0.0}), q1 = joints({kPi});
+    EXPECT_FALSE(world.motionFree(q0, q1, 0.05));
+    EXPECT_FALSE(world.motionFree(q1, q0, 0.05));
+    ASSERT_EQ(seen.size(), 2u);
+    EXPECT_EQ(seen[0].from, seen[1].from);
+    EXPECT_EQ(seen[0].to, seen[1].to);
+    EXPECT_EQ(seen[0].states, seen[1].states);
+    EXPECT_FALSE(seen[0].free);
+    world.observeMotions({});
+    const std::size_t n = world.motionSteps(q0, q1, 0.05) - 1;
+    for (const Eigen::VectorXd* from : {&q0, &q1}) {
+        const Eigen::VectorXd& to = from == &q0 ? q1 : q0;
+        MotionStop stop;
+        EXPECT_FALSE(world.motionFree(*from, to, 0.05, &stop));
+        EXPECT_EQ(stop.states, n + 1);
+        ASSERT_GT(stop.firstContactStep, 0u);
+        EXPECT_DOUBLE_EQ(stop.lastFreeFraction, static_cast<double>(stop.firstContactStep - 1) / n);
+        EXPECT_LT(stop.lastFreeFraction, 0.5);  // the wall is at pi / 2, past half way from either end
+        EXPECT_TRUE(world.stateValid(stop.lastFree));
+        EXPECT_NEAR(std::abs(stop.lastFree[0] - (*from)[0]), stop.lastFreeFraction * kPi, 1e-12);
+        EXPECT_EQ(stop.contact.second, "wall");
+    }
 }
 
 // Setup: a free 1-joint motion 0 -> 1 rad at resolution 0.125, then a state check, then a motion ending in
-// a box. Expect 9 states (n = 8), counters 9/1, +1 for the state, +1 state for the blocked motion (its end
-// is checked first), zeros after reset; motionSteps counts nothing.
+// a box. Expect 9 states (n = 8), counters 9/1, +1 for the state, +2 states for the blocked motion (the
+// canonical segment runs from the smaller configuration, -pi/2 in the box, to 0: its end 0 is checked
+// first, then its start), zeros after reset; motionSteps counts nothing.
 GTEST_TEST(CollisionWorld, CountersCount) {
     CollisionWorld world;
     world.addBox(Eigen::Vector3d(0.2, 0.2, 0.2), at(0, -0.5, 0));
@@ -137,18 +172,18 @@ GTEST_TEST(CollisionWorld, CountersCount) {
     EXPECT_EQ(world.counters().stateChecks, 0u);
     EXPECT_EQ(world.motionSteps(joints({0.0}), joints({1.0}), 0.125), 9u);
     EXPECT_EQ(world.counters().stateChecks, 0u);
-    EXPECT_TRUE(world.motionValid(joints({0.0}), joints({1.0}), 0.125));
+    EXPECT_TRUE(world.motionFree(joints({0.0}), joints({1.0}), 0.125));
     EXPECT_EQ(world.counters().stateChecks, 9u);
     EXPECT_EQ(world.counters().motionChecks, 1u);
     EXPECT_TRUE(world.stateValid(joints({0.5})));
     EXPECT_EQ(world.counters().stateChecks, 10u);
-    EXPECT_FALSE(world.motionValid(joints({0.0}), joints({-kPi / 2}), 0.01));
-    EXPECT_EQ(world.counters().stateChecks, 11u);
+    EXPECT_FALSE(world.motionFree(joints({0.0}), joints({-kPi / 2}), 0.01));
+    EXPECT_EQ(world.counters().stateChecks, 12u);
     EXPECT_EQ(world.counters().motionChecks, 2u);
     EXPECT_TRUE(world.framesValid(planarFk({1.0})(joints({0.0}))));
-    EXPECT_EQ(world.counters().stateChecks, 12u);
-    EXPECT_TRUE(world.motionValid(joints({0.3}), joints({0.3}), 0.01));  // q0 == q1: one state
     EXPECT_EQ(world.counters().stateChecks, 13u);
+    EXPECT_TRUE(world.motionFree(joints({0.3}), joints({0.3}), 0.01));  // q0 == q1: one state
+    EXPECT_EQ(world.counters().stateChecks, 14u);
     world.resetCounters();
     EXPECT_EQ(world.counters().stateChecks, 0u);
     EXPECT_EQ(world.counters().motionChecks, 0u);
@@ -166,7 +201,7 @@ GTEST_TEST(CollisionWorld, MotionChecksEvenlySpacedConfigurationsOnce) {
     arm.addCapsuleBetween(0, 0.05, Eigen::Vector3d::Zero(), Eigen::Vector3d(1, 0, 0));
     CollisionWorld world;
     world.setArm(arm);
-    EXPECT_TRUE(world.motionValid(joints({0.0}), joints({0.875}), 0.125));
+    EXPECT_TRUE(world.motionFree(joints({0.0}), joints({0.875}), 0.125));
     ASSERT_EQ(asked->size(), 8u);
     EXPECT_EQ((*asked)[0], 0.875);
     EXPECT_EQ((*asked)[1], 0.0);
@@ -186,17 +221,17 @@ GTEST_TEST(CollisionWorld, WrappingJointTakesTheShorterArc) {
     const Eigen::VectorXd q0 = joints({3.0}), q1 = joints({-3.0});
     ASSERT_TRUE(world.stateValid(q0));
     ASSERT_TRUE(world.stateValid(q1));
-    EXPECT_FALSE(world.motionValid(q0, q1, 0.125));
+    EXPECT_FALSE(world.motionFree(q0, q1, 0.125));
     EXPECT_EQ(world.motionSteps(q0, q1, 0.125), 49u);
     arm.setWrap({true});
     world.setArm(arm);
     EXPECT_EQ(world.motionSteps(q0, q1, 0.125), 4u);
-    EXPECT_TRUE(world.motionValid(q0, q1, 0.125));
+    EXPECT_TRUE(world.motionFree(q0, q1, 0.125));
     world.resetCounters();
-    EXPECT_TRUE(world.motionValid(q0, q1, 0.125));
+    EXPECT_TRUE(world.motionFree(q0, q1, 0.125));
     EXPECT_EQ(world.counters().stateChecks, 4u);
     // the same arc seen from the wall's side still fails when it crosses 0
-    EXPECT_FALSE(world.motionValid(joints({-0.5}), joints({0.5}), 0.1));
+    EXPECT_FALSE(world.motionFree(joints({-0.5}), joints({0.5}), 0.1));
 }
 
 // Setup: 3-link planar arm (1 m links, r = 0.1), folded so link 2 crosses link 0; no obstacles.
@@ -440,9 +475,9 @@ GTEST_TEST(CollisionWorld, CallerMistakesThrow) {
     world.setArm(planarArm({1.0, 1.0}, 0.05));
     EXPECT_THROW(world.stateValid(joints({0.0})), std::invalid_argument);
     EXPECT_THROW(world.stateValid(joints({0.0, std::numeric_limits<double>::quiet_NaN()})), std::invalid_argument);
-    EXPECT_THROW(world.motionValid(joints({0.0, 0.0}), joints({1.0, 0.0}), 0.0), std::invalid_argument);
-    EXPECT_THROW(world.motionValid(joints({0.0, 0.0}), joints({1.0, 0.0}), -0.1), std::invalid_argument);
-    EXPECT_THROW(world.motionValid(joints({0.0, 0.0}), joints({1.0}), 0.1), std::invalid_argument);
+    EXPECT_THROW(world.motionFree(joints({0.0, 0.0}), joints({1.0, 0.0}), 0.0), std::invalid_argument);
+    EXPECT_THROW(world.motionFree(joints({0.0, 0.0}), joints({1.0, 0.0}), -0.1), std::invalid_argument);
+    EXPECT_THROW(world.motionFree(joints({0.0, 0.0}), joints({1.0}), 0.1), std::invalid_argument);
     EXPECT_THROW(world.framesValid(LinkFrames(3)), std::invalid_argument);
     EXPECT_EQ(world.counters().motionChecks, 0u);
     EXPECT_EQ(world.counters().stateChecks, 0u);

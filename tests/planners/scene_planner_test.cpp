@@ -6,10 +6,13 @@
 
 #include <ompl/util/Console.h>
 
+#include "sensorplan/collision/CollisionWorld.h"
 #include "sensorplan/core/Error.h"
+#include "sensorplan/planners/ArmMotionValidator.h"
+#include "sensorplan/planners/JointSpaceMapping.h"
+#include "sensorplan/planners/SceneSetup.h"
 #include "sensorplan/planners/SensorBasedPlanner.h"
 #include "sensorplan/scene/SceneOracle.h"
-#include "sensorplan/scene/SceneSetup.h"
 
 namespace sensorplan {
 namespace {
@@ -22,6 +25,49 @@ class ScenePlanner : public ::testing::Test {
   protected:
     void SetUp() override { ompl::msg::setLogLevel(ompl::msg::LOG_WARN); }
 };
+
+TEST_F(ScenePlanner, OmplsMotionsAreTheWorldsMotionFree) {
+    // Setup: 2link-boxes posed for OMPL; every edge out of the first 40 vertices checked both through
+    // the SpaceInformation and by CollisionWorld::motionFree. Expect the ArmMotionValidator installed,
+    // the same verdicts, OMPL's counts of valid and invalid motions, and for a blocked edge a lastValid
+    // state that is free, at the fraction the world reports.
+    const Scene scene = Scene::load(scenePath("2link-boxes.yaml"));
+    const OmplScene problem = makeOmplScene(scene);
+    const auto si = problem.setup->getSpaceInformation();
+    ASSERT_EQ(si->getMotionValidator().get(), problem.motions.get());
+    const JointSpaceMapping mapping(si->getStateSpace());
+    ompl::base::ScopedState<> a(si), b(si), last(si);
+    std::vector<VertexId> vertices, nbrs;
+    scene.graph().vertices(vertices);
+    std::uint64_t valid = 0, invalid = 0;
+    bool blockedSeen = false;
+    for (std::size_t i = 0; i < std::min<std::size_t>(40, vertices.size()); ++i) {
+        scene.graph().neighbors(vertices[i], nbrs);
+        for (VertexId w : nbrs) {
+            const Eigen::VectorXd qa = scene.configuration(vertices[i]), qb = scene.configuration(w);
+            mapping.fromVector(qa, a.get());
+            mapping.fromVector(qb, b.get());
+            const bool free = scene.world().motionFree(qa, qb, scene.resolution());
+            EXPECT_EQ(si->checkMotion(a.get(), b.get()), free);
+            ++(free ? valid : invalid);
+            if (free || blockedSeen) continue;
+            blockedSeen = true;
+            MotionStop stop;
+            EXPECT_FALSE(scene.world().motionFree(qa, qb, scene.resolution(), &stop));
+            std::pair<ompl::base::State*, double> lastValid(last.get(), -1.0);
+            EXPECT_FALSE(problem.motions->checkMotion(a.get(), b.get(), lastValid));
+            ++invalid;
+            EXPECT_DOUBLE_EQ(lastValid.second, stop.lastFreeFraction);
+            EXPECT_TRUE((mapping.toVector(last.get()) - stop.lastFree).cwiseAbs().maxCoeff() < 1e-12);
+            if (stop.firstContactStep > 0) {
+                EXPECT_TRUE(scene.world().stateValid(mapping.toVector(last.get())));
+            }
+        }
+    }
+    EXPECT_TRUE(blockedSeen);
+    EXPECT_EQ(problem.motions->getValidMotionCount(), valid);
+    EXPECT_EQ(problem.motions->getInvalidMotionCount(), invalid);
+}
 
 TEST_F(ScenePlanner, CoverageGoalCoversEveryReachableCell) {
     // Setup: the thesis's 2-link arm among boxes, cover-goal through OMPL. Expect: an exact

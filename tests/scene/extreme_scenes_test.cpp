@@ -18,7 +18,7 @@
 
 #include "common/ParallelCases.h"
 #include "sensorplan/core/Error.h"
-#include "sensorplan/scene/SceneSetup.h"
+#include "sensorplan/planners/SceneSetup.h"
 
 namespace sensorplan {
 namespace {

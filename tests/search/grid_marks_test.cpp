@@ -11,7 +11,7 @@
 
 #include "common/ParallelCases.h"
 #include "sensorplan/io/MovingAiMap.h"
-#include "sensorplan/search/GridRun.h"
+#include "sensorplan/runs/GridRun.h"
 
 namespace {
 

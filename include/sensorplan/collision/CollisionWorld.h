@@ -12,6 +12,7 @@
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -29,7 +30,34 @@ struct Contact {
 /// How many checks were made since construction or the last resetCounters().
 struct CheckCounters {
     std::uint64_t stateChecks = 0;   ///< arm configurations evaluated, by any function (also inside motions)
-    std::uint64_t motionChecks = 0;  ///< motionValid() calls
+    std::uint64_t motionChecks = 0;  ///< motionFree() calls
+};
+
+/// Where a motion that is not free stopped: motionFree()'s optional report. The motion's states
+/// are numbered k = 0..n from the q0 the caller gave.
+struct MotionStop {
+    std::size_t states = 0;            ///< n + 1, the states of the whole motion
+    std::size_t firstContactStep = 0;  ///< k of the first state in contact, walking from q0
+    double lastFreeFraction = 0.0;     ///< (k - 1) / n; 0 when q0 itself is in contact
+    Eigen::VectorXd lastFree;          ///< state k - 1 of the motion (q0 when q0 is in contact)
+    Contact contact;                   ///< what touches at state k
+};
+
+/// One motionFree() call as a MotionObserver sees it: the motion in its canonical direction (from
+/// the lexicographically smaller configuration), every state checked, in the order checked, and
+/// the verdict.
+struct MotionRecord {
+    Eigen::VectorXd from, to;
+    std::vector<Eigen::VectorXd> states;
+    bool free = true;
+};
+using MotionObserver = std::function<void(const MotionRecord&)>;
+
+/// The deepest contact of one of the tool's shapes with one obstacle (CollisionWorld::toolContacts).
+struct ToolContact {
+    std::size_t obstacle = 0;                          ///< obstacle index
+    double depth = 0.0;                                ///< penetration depth, m (>= 0)
+    Eigen::Vector3d normal = Eigen::Vector3d::Zero();  ///< unit, from the tool into the obstacle; zero if unknown
 };
 
 /// The "sensor" of the simulation (thesis ch. 2.3, 4.2): a trial motion fails when any part of the
@@ -97,19 +125,24 @@ class CollisionWorld {
     /// @return true when no link touches an obstacle (nor, with self-collision on, another link).
     bool stateValid(const Eigen::VectorXd& q) const { return !contact(q); }
 
-    /// The straight joint-space segment q0 -> q1 (on wrapping joints the shorter arc, the difference
-    /// taken in (-pi, pi]) is checked at n + 1 configurations q0 + (k/n)(q1 - q0), k = 0..n, where
-    /// n = ceil(max_i |q1_i - q0_i| / resolution): both endpoints and enough between them that no joint
-    /// moves more than resolution (radians or metres) from one checked configuration to the next.
-    /// q0 == q1 checks one configuration. The endpoints are used as given; interpolated angles of
-    /// wrapping joints are brought into (-pi, pi]. The order (q1, q0, then bisection) only makes
-    /// failures cheap to find; the answer does not depend on it. Allocates per call: the joint
-    /// difference (twice: once to count the steps, once to interpolate), one interpolated
-    /// configuration reused for every step between the endpoints, and the link frames of each FK call.
+    /// THE definition of a free motion: every sensor, validator and oracle of an arm asks this.
+    /// The straight joint-space segment between q0 and q1 (on wrapping joints the shorter arc, the
+    /// difference taken in (-pi, pi], as OMPL's SO2StateSpace interpolates) is checked at n + 1
+    /// configurations a + (k/n)(b - a), k = 0..n, where n = ceil(max_i |q1_i - q0_i| / resolution)
+    /// (motionSteps()): both endpoints and enough between them that no joint moves more than
+    /// resolution (radians or metres) from one checked configuration to the next. q0 == q1 checks
+    /// one configuration. The segment runs from a, the lexicographically smaller of q0 and q1, to b,
+    /// so (q0, q1) and (q1, q0) check bit for bit the same configurations. The endpoints are used as
+    /// given; interpolated angles of wrapping joints are brought into (-pi, pi].
+    ///
+    /// Without @p stop the order (b, a, then bisection) only makes failures cheap to find; the answer
+    /// does not depend on it. With @p stop the states are checked in order from the caller's q0 and a
+    /// motion that is not free says where it stopped (for OMPL's lastValid and for messages).
     /// @return false when any checked configuration has a contact.
     /// @throw std::invalid_argument for a wrong size, non-finite q, or resolution not > 0.
-    bool motionValid(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1, double resolution) const;
-    /// @return n + 1 (or 1 when q0 == q1): the configurations motionValid(q0, q1, resolution) checks
+    bool motionFree(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1, double resolution,
+                    MotionStop* stop = nullptr) const;
+    /// @return n + 1 (or 1 when q0 == q1): the configurations motionFree(q0, q1, resolution) checks
     ///         when the motion is free. Does not count as a check.
     /// @throws std::invalid_argument for a resolution that is not positive, or a motion needing
     ///         more than kMaxMotionStates states
@@ -120,6 +153,20 @@ class CollisionWorld {
 
     CheckCounters counters() const;
     void resetCounters();
+
+    /// A diagnostic hook (tests): @p observer sees every motionFree() call from now on, or none
+    /// when empty. Not to be changed while checks run; the observer must be thread-safe if checks
+    /// run concurrently. Costs nothing when empty.
+    void observeMotions(MotionObserver observer) const { observer_ = std::move(observer); }
+
+    // ---- contact queries of the reactive layer (not validity checks: not counted)
+    /// The contacts of the tool (the last link's shapes) at @p q: one per (tool shape, obstacle)
+    /// pair in contact, with the deepest of up to @p contactsPerObstacle contacts FCL reports (depth
+    /// and normal brought to one convention: positive depth, normal from the tool into the obstacle).
+    /// @throw std::invalid_argument for a wrong size or non-finite q.
+    std::vector<ToolContact> toolContacts(const Eigen::VectorXd& q, std::size_t contactsPerObstacle) const;
+    /// True when a sphere of @p radius at @p centre touches an obstacle.
+    bool sphereTouches(const Eigen::Vector3d& centre, double radius) const;
 
   private:
     struct Obstacle {
@@ -145,6 +192,7 @@ class CollisionWorld {
     fcl::CollisionRequestd request_;
     mutable std::atomic<std::uint64_t> stateChecks_{0};
     mutable std::atomic<std::uint64_t> motionChecks_{0};
+    mutable MotionObserver observer_;
 };
 
 }  // namespace sensorplan

@@ -10,11 +10,11 @@ namespace sensorplan {
 class Scene;
 
 /// Senses a Scene's world: tryMove(u, v) succeeds iff the straight joint motion between the vertices'
-/// configurations is collision-free at the scene's resolution (CollisionWorld::motionValid). A failed
-/// motion is the force sensor's contact (ch. 3.1, 4.2): the arm stops and the edge is closed.
-/// The motion is always checked from the lower vertex id to the higher, so the answer for u -> v and
-/// v -> u is the same configuration set (the world the agents explore is an undirected graph, as the
-/// oracle assumes). Counts its motion checks and failures; state checks are the world's counters.
+/// configurations is free at the scene's resolution (CollisionWorld::motionFree, the one definition
+/// of a free motion, which OMPL's planners reach through ArmMotionValidator). A failed motion is the
+/// force sensor's contact (ch. 3.1, 4.2): the arm stops and the edge is closed. motionFree checks the
+/// same configurations for u -> v and v -> u, so the world the agents explore is an undirected graph,
+/// as the oracle assumes. Counts its motion checks and failures; state checks are the world's counters.
 /// Thread-compatible: one sensor per search; several sensors may share a Scene.
 class ArmSensor : public Sensor {
   public:

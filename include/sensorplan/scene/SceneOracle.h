@@ -9,9 +9,9 @@ namespace sensorplan {
 class Scene;
 
 /// What a breadth-first search on the TRUE graph finds: every edge of the scene's graph met from a
-/// reachable vertex is checked with CollisionWorld::motionValid (as ArmSensor checks it). This is an
-/// oracle for tests and reports -- the robot knows none of it; a sensor-based agent must learn it by
-/// trying motions. Its checks add to the world's counters.
+/// reachable vertex is checked with CollisionWorld::motionFree through an ArmSensor (as the agents sense it). This is
+/// an oracle for tests and reports -- the robot knows none of it; a sensor-based agent must learn it by trying motions.
+/// Its checks add to the world's counters.
 struct Reachability {
     std::uint64_t vertices = 0;      ///< vertices reachable from the start vertex, start included
     std::uint64_t cells = 0;         ///< distinct task cells those vertices map onto

@@ -1,4 +1,4 @@
-#include "sensorplan/search/GridRun.h"
+#include "sensorplan/runs/GridRun.h"
 
 #include <algorithm>
 #include <chrono>

@@ -1,4 +1,4 @@
-#include "sensorplan/scene/SceneSetup.h"
+#include "sensorplan/planners/SceneSetup.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -69,6 +69,9 @@ OmplScene makeOmplScene(const Scene& scene, ProblemKind kind) {
     out.checker = std::make_shared<ArmValidityChecker>(si, scene.sharedWorld());
     out.setup->setStateValidityChecker(out.checker);
     si->setStateValidityCheckingResolution(std::min(1.0, scene.resolution() / space->getMaximumExtent()));
+    // Motions are CollisionWorld::motionFree at the scene's resolution, as ArmSensor senses them.
+    out.motions = std::make_shared<ArmMotionValidator>(si, scene.sharedWorld(), scene.resolution());
+    si->setMotionValidator(out.motions);
 
     const JointSpaceMapping mapping(space);
     ob::ScopedState<> s(space);

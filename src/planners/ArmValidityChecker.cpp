@@ -1,4 +1,4 @@
-#include "sensorplan/scene/ArmValidityChecker.h"
+#include "sensorplan/planners/ArmValidityChecker.h"
 
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/util/Exception.h>

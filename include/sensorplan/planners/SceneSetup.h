@@ -8,7 +8,8 @@
 #include <ompl/base/Planner.h>
 #include <ompl/geometric/SimpleSetup.h>
 
-#include "sensorplan/scene/ArmValidityChecker.h"
+#include "sensorplan/planners/ArmMotionValidator.h"
+#include "sensorplan/planners/ArmValidityChecker.h"
 #include "sensorplan/scene/Scene.h"
 #include "sensorplan/search/Problem.h"
 
@@ -17,15 +18,16 @@ namespace sensorplan {
 /// What SceneSetup builds for one scene.
 struct OmplScene {
     std::shared_ptr<ompl::geometric::SimpleSetup> setup;
-    std::shared_ptr<ArmValidityChecker> checker;  ///< shared by every planner: its count is the "state checks"
+    std::shared_ptr<ArmValidityChecker> checker;  ///< the states OMPL's planners sample or connect
+    std::shared_ptr<ArmMotionValidator> motions;  ///< every motion: CollisionWorld::motionFree
 };
 
 /// The scene's joint space as an OMPL space (one RealVector or SO2 subspace per joint, in joint
 /// order; joints the scene's graph holds fixed get a degenerate range at their start value), the
-/// ArmValidityChecker over its world, a motion resolution equal to the scene's (rad or m between
-/// checked states), its start state and its goal: a TaskSpaceGoal with every IK solution of the
-/// goal cell (the scene's goal vertices) for ProblemKind::FindGoal, or a CoverageGoal over the task
-/// cells for ProblemKind::CoverGoal.
+/// ArmValidityChecker over its world, an ArmMotionValidator at the scene's resolution (rad or m between
+/// checked states, CollisionWorld::motionFree), its start state and its goal: a TaskSpaceGoal with every IK solution of
+/// the goal cell (the scene's goal vertices) for ProblemKind::FindGoal, or a CoverageGoal over the task cells for
+/// ProblemKind::CoverGoal.
 /// @throws std::logic_error for a find-goal setup of a scene without goal (check Scene::hasGoal()).
 OmplScene makeOmplScene(const Scene& scene, ProblemKind kind = ProblemKind::FindGoal);
 
