@@ -22,16 +22,43 @@ ALLOWED = {
     "kinematics": {"core"},
     "collision": {"core"},
     "io": {"core", "graph"},
-    "search": {"core", "graph", "io"},
+    "search": {"core", "graph"},
     "cspace": {"core", "graph", "kinematics"},
-    "planners": {"core", "graph", "search", "cspace", "kinematics"},
-    "scene": {"core", "graph", "search", "cspace", "kinematics", "collision", "planners"},
+    "scene": {"core", "graph", "search", "cspace", "kinematics", "collision"},
+    # planners/*.cpp and most planners headers are sensorplan::planners (OMPL only); the OMPL adapters
+    # of a scene (ARM_ADAPTERS) are sensorplan::arm and alone may include collision and scene.
+    "planners": {"core", "graph", "search", "cspace", "kinematics", "collision", "scene"},
     "viz": {"core", "graph", "search", "cspace"},
     "eval": {"core", "graph", "search", "cspace", "kinematics", "viz"},
     "reactive": {"core", "graph", "search", "cspace", "kinematics", "collision", "scene"},
+    "runs": {"core", "graph", "search", "cspace", "kinematics", "io", "collision", "scene", "planners"},
     "cli": {"core", "graph", "search", "cspace", "kinematics", "io", "collision", "scene", "planners", "viz",
-            "eval", "reactive"},
+            "eval", "reactive", "runs"},
 }
+# The planners files that are sensorplan::arm's (FCL): the only ones of planners/ that may include
+# collision/ or scene/.
+ARM_ADAPTERS = {
+    "include/sensorplan/planners/ArmMotionValidator.h",
+    "include/sensorplan/planners/ArmValidityChecker.h",
+    "include/sensorplan/planners/SceneSetup.h",
+    "src/planners/ArmMotionValidator.cpp",
+    "src/planners/ArmValidityChecker.cpp",
+    "src/planners/SceneSetup.cpp",
+}
+# The cli files that may include collision/ (the FCL world's counters, obstacles and cross-sections);
+# the others reach it through scene/ and runs/.
+CLI_COLLISION = {
+    "src/cli/BenchmarkCommand.cpp",
+    "src/cli/ReactiveCommand.cpp",
+    "src/cli/SceneCheckCommand.cpp",
+    "src/cli/ScenePicture.cpp",
+    "src/cli/Viewer.cpp",
+}
+# Folders whose files include no third-party header of these prefixes (scene/ means file -> Scene:
+# no OMPL, no JSON).
+FORBIDDEN_SYSTEM = {"scene": ("ompl/", "nlohmann/")}
+SYSTEM_INCLUDE = re.compile(r'^\s*#\s*include\s+<([^>]+)>')
+
 INCLUDE = re.compile(r'^\s*#\s*include\s+"sensorplan/([a-z_]+)/')
 
 
@@ -59,6 +86,26 @@ def edges():
             m = INCLUDE.match(line)
             if m and m.group(1) != a:
                 out[(a, m.group(1))].add(str(f.relative_to(ROOT)))
+    return out
+
+
+def rule_breaks(e):
+    """Edges and includes that the folder table allows but a finer rule forbids, as messages."""
+    out = []
+    for (a, b), fs in sorted(e.items()):
+        if a == "planners" and b in ("collision", "scene"):
+            out += [f"not allowed: {f} (planners, not an arm adapter) includes {b}/" for f in sorted(fs - ARM_ADAPTERS)]
+        if a == "cli" and b == "collision":
+            out += [f"not allowed: {f} includes collision/ (not in CLI_COLLISION)" for f in sorted(fs - CLI_COLLISION)]
+    files = [p for d in ("include", "src") for p in (ROOT / d).rglob("*") if p.suffix in (".h", ".cpp")]
+    for f in files:
+        prefixes = FORBIDDEN_SYSTEM.get(folder_of(f))
+        if not prefixes:
+            continue
+        for line in f.read_text(errors="replace").splitlines():
+            m = SYSTEM_INCLUDE.match(line)
+            if m and m.group(1).startswith(prefixes):
+                out.append(f"not allowed: {f.relative_to(ROOT)} ({folder_of(f)}) includes <{m.group(1)}>")
     return out
 
 
@@ -101,18 +148,23 @@ def main():
         return 0
     bad = [(a, b) for a, b in sorted(e) if b not in ALLOWED.get(a, set())]
     c = cycle(graph)
+    breaks = rule_breaks(e)
     if "--check" in sys.argv:
         for a, b in bad:
             print(f"not allowed: {a} -> {b} ({', '.join(sorted(e[(a, b)])[:4])})")
+        for message in breaks:
+            print(message)
         if c:
             print("cycle: " + " -> ".join(c))
-        if bad or c:
+        if bad or breaks or c:
             return 1
         print(f"folder graph: {len(e)} edges between {len(graph)} folders, acyclic, all allowed")
         return 0
     for (a, b), fs in sorted(e.items()):
         mark = "" if b in ALLOWED.get(a, set()) else "   <-- not allowed"
         print(f"{a} -> {b}{mark}: {', '.join(sorted(fs)[:3])}{' ...' if len(fs) > 3 else ''}")
+    for message in breaks:
+        print(message)
     print("cycle: " + " -> ".join(c) if c else "acyclic")
     return 0
 
