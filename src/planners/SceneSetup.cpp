@@ -111,11 +111,16 @@ bool isSensorBasedPlanner(const std::string& name) {
 
 ob::PlannerPtr makePlanner(const std::string& name, const OmplScene& problem, const Scene& scene) {
     ob::PlannerPtr planner = allocatePlanner(name, problem.setup->getSpaceInformation());  // throws on unknown names
-    if (auto p = std::dynamic_pointer_cast<SensorBasedPlanner>(planner))
+    if (auto p = std::dynamic_pointer_cast<SensorBasedPlanner>(planner)) {
+        // The start and goal states connect to their nearest vertex only, as the scene loader connects
+        // the start (Scene::startVertex()) and as the CLI's direct runs take the goal vertices, so that
+        // `benchmark` and `plan` run the same search from the same vertex.
+        p->setConnectCandidates(1);
         p->setGraph(
             std::shared_ptr<const Graph>(&scene.graph(), [](const Graph*) {}),
             [&scene](VertexId v) { return scene.configuration(v); },
             [&scene](const Eigen::VectorXd& q) { return scene.nearestVertex(q); }, scene.dof());
+    }
     return planner;
 }
 

@@ -17,7 +17,10 @@
 #include <ompl/util/Console.h>
 
 #include "common/ParallelCases.h"
+#include "sensorplan/collision/CollisionWorld.h"
 #include "sensorplan/core/Error.h"
+#include "sensorplan/planners/ArmMotionValidator.h"
+#include "sensorplan/planners/JointSpaceMapping.h"
 #include "sensorplan/planners/SceneSetup.h"
 
 namespace sensorplan {
@@ -107,16 +110,22 @@ GTEST_TEST(ExtremeScenes, EverySolutionPassesAFinerCheck) {
         ++solved;
         const og::PathGeometric& path = problem.setup->getSolutionPath();
         ASSERT_TRUE(path.check()) << planner << " at the scene's resolution:\n" << text;
+        // The same path checked by a motion validator at a tenth of the scene's resolution (OMPL's
+        // check, then segment by segment through the world, whose motionSteps says how many states
+        // that is: at least each segment's largest joint change over the step).
         const ob::SpaceInformationPtr& si = problem.setup->getSpaceInformation();
-        si->setStateValidityCheckingResolution(si->getStateValidityCheckingResolution() / 10);
-        si->getStateSpace()->setup();
-        const double segment = si->getStateSpace()->getLongestValidSegmentLength();
-        double needed = 0;
-        for (std::size_t j = 1; j < path.getStateCount(); ++j)
-            needed += std::floor(si->distance(path.getState(j - 1), path.getState(j)) / segment);
-        problem.checker->resetStateChecks();
+        const double step = scene.resolution() / 10;
+        si->setMotionValidator(std::make_shared<ArmMotionValidator>(si, scene.sharedWorld(), step));
         EXPECT_TRUE(path.check()) << planner << " at a tenth of the resolution " << res << ":\n" << text;
-        EXPECT_GE(static_cast<double>(problem.checker->stateChecks()), needed) << planner << ":\n" << text;
+        const JointSpaceMapping mapping(si->getStateSpace());
+        double needed = 0, checked = 0;
+        for (std::size_t j = 1; j < path.getStateCount(); ++j) {
+            const Eigen::VectorXd q0 = mapping.toVector(path.getState(j - 1)), q1 = mapping.toVector(path.getState(j));
+            needed += std::floor((q1 - q0).cwiseAbs().maxCoeff() / step);
+            checked += static_cast<double>(scene.world().motionSteps(q0, q1, step));
+            EXPECT_TRUE(scene.world().motionFree(q0, q1, step)) << planner << " segment " << j << ":\n" << text;
+        }
+        EXPECT_GE(checked, needed) << planner << ":\n" << text;
     });
     EXPECT_EQ(scenes.size(), 24u);
     EXPECT_GE(solved.load(), 24) << "too few solutions for the property to say much";

@@ -37,7 +37,9 @@ OmplScene makeOmplScene(const Scene& scene, ProblemKind kind = ProblemKind::Find
 const std::vector<std::string>& plannerNames();
 
 /// A planner by name (case-insensitive): allocatePlanner() on the problem's space; a sensor-based
-/// one (OSP, PDFS, DFS, PDFS-FORGET) then searches the scene's own graph (its sheets or lattice).
+/// one (OSP, PDFS, DFS, PDFS-FORGET) then searches the scene's own graph (its sheets or lattice),
+/// connecting start and goal states to their nearest vertex only (connect_candidates 1), as the scene
+/// connects its start.
 /// @p scene must outlive the planner. @throws InputError naming the value and the known names.
 ompl::base::PlannerPtr makePlanner(const std::string& name, const OmplScene& problem, const Scene& scene);
 
