@@ -97,8 +97,8 @@ class DemoCommand : public Command {
         std::cout
             << "\nmoves: successful traversals of the graph (OMPL's planners do not move the arm while planning);\n"
                "failed: motions that met an obstacle; motions / states: motion and state checks made during the\n"
-               "solve, on the one checker above, as `sensorplan benchmark` counts them; seconds: the whole solve,\n"
-               "sensing included; coverage: task cells cleaned / cells reachable.\n";
+               "run (OMPL's: during solve(), as `sensorplan benchmark` counts them), by the one check above;\n"
+               "seconds: the whole run, sensing included; coverage: task cells cleaned / cells reachable.\n";
         for (const ArmRow& r : rows)
             if (!r.picture.empty()) std::cout << "picture: " << r.picture << '\n';
         return out;

@@ -14,9 +14,9 @@ namespace sensorplan {
 class CollisionWorld;  // sensorplan/collision/CollisionWorld.h (FCL), for those who check against it
 
 /// A state is valid when no link of the arm touches an obstacle (CollisionWorld::stateValid) and
-/// the joints are inside the space's bounds. Motions are left to OMPL's motion validator, which
-/// interpolates at the space's resolution and asks this checker, so every planner in a comparison
-/// pays for the same checks; stateChecks() counts them.
+/// the joints are inside the space's bounds: the states OMPL's planners sample or connect. Motions
+/// are the ArmMotionValidator's (CollisionWorld::motionFree), which does not ask this checker;
+/// stateChecks() counts this checker's calls only (the world's counters count every check).
 class ArmValidityChecker : public ompl::base::StateValidityChecker {
   public:
     /// @throws ompl::Exception when the world has no arm or its joint count differs from the space's.
