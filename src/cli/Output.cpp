@@ -5,12 +5,12 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
 #include <fcntl.h>
 #include <unistd.h>
 
+#include "sensorplan/core/AtomicFile.h"
 #include "sensorplan/core/Error.h"
 #include "sensorplan/core/Text.h"
 
@@ -27,36 +27,7 @@ void checkOutputPath(const std::string& option, const std::string& path) {
 
 void writeOutputFile(const std::string& option, const std::string& path,
                      const std::function<void(std::ostream&)>& write) {
-    namespace fs = std::filesystem;
-    const std::string prefix = option + " \"" + path + "\": ";
-    std::error_code ec;
-    const fs::file_status st = fs::status(path, ec);
-    if (fs::is_directory(st)) throw InputError(prefix + "is a folder");
-    if (fs::exists(st) && !fs::is_regular_file(st)) {
-        // A device or FIFO: written in place (a rename would replace the device node).
-        std::ofstream out(path, std::ios::binary);
-        if (!out) throw InputError(prefix + "cannot open it: " + std::strerror(errno));
-        write(out);
-        out.flush();
-        if (!out) throw InputError(prefix + "writing failed: " + std::strerror(errno));
-        return;
-    }
-    checkOutputPath(option, path);  // a missing folder (a folder as the path was refused above)
-    const std::string tmp = path + ".tmp";
-    auto fail = [&](const std::string& reason) {
-        std::error_code ignored;
-        fs::remove(tmp, ignored);
-        throw InputError(prefix + reason);
-    };
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) fail("cannot write " + tmp + ": " + std::strerror(errno));
-        write(out);
-        out.close();
-        if (!out) fail("writing " + tmp + " failed: " + std::strerror(errno));
-    }
-    fs::rename(tmp, path, ec);
-    if (ec) fail("cannot rename " + tmp + " to it: " + ec.message());
+    writeFileAtomically(option + " \"" + path + "\"", path, write);
 }
 
 double checkedSeconds(const std::string& option, double seconds) {

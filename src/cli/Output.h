@@ -7,11 +7,12 @@
 
 namespace sensorplan::cli {
 
-/// Writes @p path through @p write. A regular file (or a new one) is written to PATH.tmp and
-/// renamed, so an interrupted run never leaves half a file; a device or FIFO (/dev/stdout,
-/// /dev/full) is written in place, and its write errors are caught at the flush.
+/// Writes @p path through @p write, by writeFileAtomically (sensorplan/core/AtomicFile.h): a
+/// regular file (or a new one) through a fresh temporary beside it, created exclusively and renamed
+/// over it, so an interrupted run or a concurrent writer never leaves half a file and a link planted
+/// beside it is never followed; a device or FIFO (/dev/stdout, /dev/full) is written in place.
 /// @throws InputError "OPTION \"PATH\": REASON" for a folder, a missing folder, a full device, or a
-///         failed write or rename; nothing is left at PATH.tmp.
+///         failed write or rename; no temporary is left behind.
 void writeOutputFile(const std::string& option, const std::string& path,
                      const std::function<void(std::ostream&)>& write);
 

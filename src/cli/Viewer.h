@@ -44,7 +44,7 @@ nlohmann::ordered_json gridViewerData(const GridRunReport& report, const MovingA
 /// The page: viewer.html with @p data embedded in its <script type="application/json"> block.
 std::string viewerPage(const nlohmann::ordered_json& data);
 
-/// Writes viewerPage(@p data) to @p path atomically: to PATH.tmp, then renamed over PATH.
+/// Writes viewerPage(@p data) to @p path atomically (writeOutputFile: a fresh temporary renamed over PATH).
 /// @throws InputError naming --viewer and the path when it cannot be written.
 void writeViewer(const std::string& path, const nlohmann::ordered_json& data);
 

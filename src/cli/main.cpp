@@ -7,6 +7,7 @@
 
 #include "CommandLine.h"
 #include "Output.h"
+#include "sensorplan/core/AtomicFile.h"
 #include "sensorplan/core/Error.h"
 #include "sensorplan/core/Text.h"
 
@@ -42,6 +43,9 @@ int main(int argc, char** argv) {
     // A user's bad file, option or value is an InputError, thrown where the input is read: exit 2
     // with its message. Anything else is a bug of ours (a broken precondition, a logic_error, a
     // std::invalid_argument from inside the library): exit 1, never blamed on the input.
+    // SIGINT/SIGTERM/SIGHUP during a write: the temporaries in flight are removed, then the
+    // signal ends the process as it would have.
+    sensorplan::installTemporaryFileCleanup();
     try {
         return runMain(argc, argv);
     } catch (const sensorplan::InputError& e) {

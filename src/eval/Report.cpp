@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sensorplan/core/AtomicFile.h"
 #include "sensorplan/core/Error.h"
 
 namespace sensorplan::eval {
@@ -166,11 +167,7 @@ void writeCsv(std::ostream& out, const std::vector<ResultRow>& rows) {
 }
 
 void saveCsv(const std::string& path, const std::vector<ResultRow>& rows) {
-    std::ofstream file(path, std::ios::binary);
-    if (!file) throw InputError("--csv \"" + path + "\": cannot open the file for writing");
-    writeCsv(file, rows);
-    file.flush();
-    if (!file) throw InputError("--csv \"" + path + "\": writing failed");
+    writeFileAtomically("--csv \"" + path + "\"", path, [&rows](std::ostream& out) { writeCsv(out, rows); });
 }
 
 std::vector<std::string> writePictures(const std::vector<FigureResult>& results, const std::string& dir) {

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "sensorplan/core/AtomicFile.h"
 #include "sensorplan/core/Error.h"
 
 namespace sensorplan {
@@ -300,11 +301,7 @@ void MovingAiMap::write(std::ostream& out) const {
 }
 
 void MovingAiMap::save(const std::string& path) const {
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path + ": cannot write map file: " + std::strerror(errno));
-    write(out);
-    out.flush();
-    if (!out) throw InputError(path + ": write error: " + std::strerror(errno));
+    writeFileAtomically(path + ": cannot write map file", path, text());
 }
 
 GridGraph readMovingAiMap(const std::string& path) {

@@ -1,12 +1,11 @@
 #include "Canvas.h"
 
-#include <filesystem>
-
 #include <cairo-svg.h>
 
 #include <algorithm>
 #include <cmath>
 
+#include "sensorplan/core/AtomicFile.h"
 #include "sensorplan/core/Error.h"
 #include "sensorplan/core/Text.h"
 
@@ -23,22 +22,18 @@ ImageFormat imageFormatOf(const std::string& path) {
 
 namespace {
 
-/// Where a picture is written before it is renamed to @p path: PATH.tmp, so an interrupted run
-/// never leaves half a picture; a device or FIFO (an existing path that is no regular file) is
-/// written in place.
-std::string writingPath(const std::string& path) {
-    std::error_code ec;
-    const std::filesystem::file_status st = std::filesystem::status(path, ec);
-    if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) return path;
-    return path + ".tmp";
+/// cairo's write callback: appends to the std::string @p closure.
+cairo_status_t appendBytes(void* closure, const unsigned char* data, unsigned int length) {
+    static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+    return CAIRO_STATUS_SUCCESS;
 }
 
 }  // namespace
 
 Canvas::Canvas(const std::string& path, int width, int height)
-    : path_(path), writing_(writingPath(path)), format_(imageFormatOf(path)), width_(width), height_(height) {
+    : path_(path), format_(imageFormatOf(path)), width_(width), height_(height) {
     surface_ = format_ == ImageFormat::Png ? cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height)
-                                           : cairo_svg_surface_create(writing_.c_str(), width, height);
+                                           : cairo_svg_surface_create_for_stream(appendBytes, &bytes_, width, height);
     cr_ = cairo_create(surface_);
     cairo_set_line_cap(cr_, CAIRO_LINE_CAP_ROUND);
     cairo_set_line_join(cr_, CAIRO_LINE_JOIN_ROUND);
@@ -49,10 +44,6 @@ Canvas::~Canvas() {
     if (surface_) {
         if (!finished_) cairo_surface_finish(surface_);
         cairo_surface_destroy(surface_);
-    }
-    if (!finished_ && writing_ != path_) {
-        std::error_code ignored;
-        std::filesystem::remove(writing_, ignored);
     }
 }
 
@@ -186,7 +177,7 @@ void Canvas::finish() {
     cairo_status_t status = cairo_status(cr_);
     if (status == CAIRO_STATUS_SUCCESS) {
         if (format_ == ImageFormat::Png) {
-            status = cairo_surface_write_to_png(surface_, writing_.c_str());
+            status = cairo_surface_write_to_png_stream(surface_, appendBytes, &bytes_);
             cairo_surface_finish(surface_);
         } else {
             cairo_surface_finish(surface_);
@@ -194,19 +185,10 @@ void Canvas::finish() {
         }
     }
     finished_ = true;
-    std::error_code ec;
-    if (status != CAIRO_STATUS_SUCCESS) {
-        if (writing_ != path_) std::filesystem::remove(writing_, ec);
-        throw InputError("picture \"" + path_ + "\": cannot write the file (" + cairo_status_to_string(status) + ")");
-    }
-    if (writing_ != path_) {
-        std::filesystem::rename(writing_, path_, ec);
-        if (ec) {
-            std::error_code ignored;
-            std::filesystem::remove(writing_, ignored);
-            throw InputError("picture \"" + path_ + "\": cannot rename " + writing_ + " to it: " + ec.message());
-        }
-    }
+    const std::string label = "picture \"" + path_ + "\": cannot write the file";
+    if (status != CAIRO_STATUS_SUCCESS) throw InputError(label + " (" + cairo_status_to_string(status) + ")");
+    writeFileAtomically(label, path_, bytes_);
+    std::string().swap(bytes_);
 }
 
 }  // namespace sensorplan::viz

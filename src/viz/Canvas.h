@@ -51,13 +51,14 @@ class Canvas {
     /// Width of @p text without a canvas (to size a picture before drawing it).
     static double measureText(const std::string& text, double size, Weight weight = Weight::Normal);
 
-    /// Writes the file (PNG) or completes it (SVG).
+    /// Writes the file, PNG or SVG, by writeFileAtomically (sensorplan/core/AtomicFile.h): whole or
+    /// not at all, through a fresh temporary beside it; nothing is on disk before.
     /// @throws InputError naming the path when it cannot be written.
     void finish();
 
   private:
     std::string path_;
-    std::string writing_;  // path_ + ".tmp" (renamed by finish()), or path_ for a device
+    std::string bytes_;  // the SVG as cairo writes it, or the PNG at finish(): written whole by finish()
     ImageFormat format_;
     int width_, height_;
     cairo_surface_t* surface_ = nullptr;
