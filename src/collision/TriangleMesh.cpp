@@ -354,6 +354,16 @@ TriangleMesh loadMesh(const std::string& path, const Eigen::Vector3d& scale, con
     requireNumericColladaLists(path);
     const aiScene* scene = importer.ReadFile(path, 0);
     if (scene == nullptr) throw InputError(prefix(path) + "cannot be read: " + importer.GetErrorString());
+    // Before the post-processing: joining identical vertices loses a NaN vertex of a later STL
+    // facet without a word (a NaN equals nothing), where the OBJ of the same mesh is refused.
+    for (unsigned m = 0; m < scene->mNumMeshes; ++m)
+        for (unsigned v = 0; v < scene->mMeshes[m]->mNumVertices; ++v) {
+            const aiVector3D& p = scene->mMeshes[m]->mVertices[v];
+            const Eigen::Vector3d raw(p.x, p.y, p.z);
+            if (!raw.allFinite())
+                throw InputError(prefix(path) + "vertex " + std::to_string(v) + " of mesh " + std::to_string(m) +
+                                 " is not finite: " + vectorText(raw));
+        }
     std::size_t polygons = 0;
     for (unsigned m = 0; m < scene->mNumMeshes; ++m)
         for (unsigned f = 0; f < scene->mMeshes[m]->mNumFaces; ++f)

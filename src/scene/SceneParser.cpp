@@ -6,6 +6,7 @@
 #include "UrdfArm.h"
 #include "sensorplan/core/Error.h"
 #include "sensorplan/core/Text.h"
+#include "sensorplan/planners/Goals.h"
 
 namespace sensorplan::scene_detail {
 
@@ -139,6 +140,11 @@ JointLimits parseLimits(const Field& link, bool prismatic) {
                          : "missing required field (give limits: [lo, hi] in rad, or continuous: true)");
     }
     const std::vector<double> v = limits.numbers(2);
+    // OMPL measures the joint space by its extent: from about 1e154 on, hi - lo squared overflows.
+    for (std::size_t i = 0; i < 2; ++i)
+        if (std::abs(v[i]) > kMaxSize)
+            limits.at(i).fail("must be a number of magnitude at most " + formatNumber(kMaxSize) + " (rad or m), got " +
+                              formatNumber(v[i]));
     if (v[0] >= v[1]) limits.fail("the lower limit must be below the upper limit, got " + listText(v));
     return JointLimits::bounded(v[0], v[1]);
 }
@@ -252,6 +258,11 @@ void parseTaskGrid(const Field& g, SceneSpec& spec) {
     cells.expectSequence(2);
     spec.gridWidth = static_cast<int>(cells.at(0).integer(1, 1 << 20));
     spec.gridHeight = static_cast<int>(cells.at(1).integer(1, 1 << 20));
+    const std::uint64_t n = static_cast<std::uint64_t>(spec.gridWidth) * static_cast<std::uint64_t>(spec.gridHeight);
+    if (n > CoverageGoal::kMaxCells)  // refused here, not after the graph is built
+        cells.fail(std::to_string(spec.gridWidth) + " x " + std::to_string(spec.gridHeight) + " = " +
+                   std::to_string(n) + " task cells, more than the " + std::to_string(CoverageGoal::kMaxCells) +
+                   " a scene's task grid may have (a cover problem's limit)");
     spec.cellSize = g.require("cell_size").positiveAtMost(kMaxSize, " m");
     if (g.has("z")) spec.planeZ = g.child("z").number();
     if (g.has("height_tolerance")) spec.heightTolerance = g.child("height_tolerance").nonNegative();

@@ -2,6 +2,8 @@
 /// "URDF arms" section of environments/README.md.
 #include "UrdfArm.h"
 
+#include "MeshUri.h"
+
 #include <console_bridge/console.h>
 #include <tinyxml2.h>
 #include <urdf_model/model.h>
@@ -224,9 +226,17 @@ UrdfLines scanUrdf(const XmlFile& urdf) {
              c = c->NextSiblingElement("collision"))
             lines.collision[name].push_back(c->GetLineNum());
     }
+    std::map<std::string, std::string> parentJoint;  // child link -> the first joint naming it
     for (const tinyxml2::XMLElement* e = urdf.root->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
         const std::string name = attribute(e, "name"), type = attribute(e, "type");
         lines.joint[name] = e->GetLineNum();
+        // urdfdom keeps whichever of two parent joints sorts last: refuse it, whatever the names.
+        const tinyxml2::XMLElement* child = e->FirstChildElement("child");
+        const std::string link = child ? attribute(child, "link") : "";
+        if (child && !parentJoint.emplace(link, name).second)
+            inFile(urdf.path, e->GetLineNum(), "joint " + inQuotes(name))
+                .fail("link " + inQuotes(link) + " already has the parent joint " + inQuotes(parentJoint[link]) +
+                      ": a link has one parent (a URDF is a tree)");
         checkJointNumbers(urdf, e, name);
         const tinyxml2::XMLElement* limit = e->FirstChildElement("limit");
         lines.limit[name] = limit;
@@ -278,70 +288,6 @@ Eigen::Isometry3d toIsometry(const urdf::Pose& p) {
 
 Eigen::Vector3d toVector(const urdf::Vector3& v) {
     return Eigen::Vector3d(v.x, v.y, v.z);
-}
-
-std::vector<std::string> packagePath() {
-    std::vector<std::string> out;
-    const char* env = std::getenv("SENSORPLAN_PACKAGE_PATH");
-    std::string rest = env ? env : "";
-    while (!rest.empty()) {
-        const std::size_t colon = rest.find(':');
-        const std::string entry = rest.substr(0, colon);
-        if (!entry.empty()) out.push_back(entry);
-        rest = colon == std::string::npos ? "" : rest.substr(colon + 1);
-    }
-    return out;
-}
-
-/// Everything a mesh file name needs to become a path.
-struct MeshFolders {
-    fs::path urdf;   ///< the URDF file's folder
-    fs::path scene;  ///< the scene file's folder
-};
-
-/// The folder of package @p name: NAME/ inside a SENSORPLAN_PACKAGE_PATH entry, the scene's folder or
-/// the URDF's folder (in that order), or such an entry or an ancestor of the URDF's folder that is
-/// itself named NAME.
-fs::path findPackage(const std::string& name, const std::string& uri, const MeshFolders& folders, const Where& w) {
-    std::vector<fs::path> search;
-    for (const std::string& entry : packagePath()) search.emplace_back(entry);
-    search.push_back(folders.scene);
-    search.push_back(folders.urdf);
-    for (const fs::path& f : search) {
-        if (fs::is_directory(f / name)) return f / name;
-        if (f.lexically_normal().filename() == name && fs::is_directory(f)) return f;
-    }
-    for (fs::path f = fs::absolute(folders.urdf).lexically_normal(); f.has_relative_path(); f = f.parent_path())
-        if (f.filename() == name) return f;
-    std::string searched;
-    for (const fs::path& f : search) searched += (searched.empty() ? "" : ", ") + f.string();
-    w.fail("unknown package " + inQuotes(name) + " in " + inQuotes(uri) + ": no folder " + name +
-           "/ in SENSORPLAN_PACKAGE_PATH, the scene's or the URDF's folder (searched " + searched +
-           "), and no folder above the URDF is named " + name);
-}
-
-/// The path of the mesh @p uri: a file name (relative to the URDF's folder), file://PATH or
-/// package://NAME/REST. @throws InputError at @p w when the package or the file is not found.
-std::string meshPath(const std::string& uri, const MeshFolders& folders, const Where& w) {
-    static const std::string kPackage = "package://", kFile = "file://";
-    fs::path path;
-    if (uri.rfind(kPackage, 0) == 0) {
-        const std::string rest = uri.substr(kPackage.size());
-        const std::size_t slash = rest.find('/');
-        if (slash == 0 || slash == std::string::npos || slash + 1 == rest.size())
-            w.fail("malformed mesh URI " + inQuotes(uri) + " (expected package://NAME/PATH)");
-        path = findPackage(rest.substr(0, slash), uri, folders, w) / rest.substr(slash + 1);
-    } else if (uri.rfind(kFile, 0) == 0) {
-        path = resolved(folders.urdf, uri.substr(kFile.size()));
-    } else if (uri.find("://") != std::string::npos) {
-        w.fail("unsupported mesh URI " + inQuotes(uri) + " (use a file name, file:// or package://)");
-    } else {
-        path = resolved(folders.urdf, uri);
-    }
-    path = path.lexically_normal();
-    if (!fs::is_regular_file(path))
-        w.fail("mesh file " + inQuotes(uri) + " not found (looked for " + path.string() + ")");
-    return path.string();
 }
 
 /// The chain walk of parseUrdfArm: the links, tool and geometry of spec, and the collision-model

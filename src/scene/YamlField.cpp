@@ -46,8 +46,32 @@ std::string joined(const std::vector<std::string>& names) {
     return out;
 }
 
+constexpr const char* kCoreTag = "tag:yaml.org,2002:";
+
+/// The YAML tag of @p node as written: "" for none ("?", the plain scalar), "str" for a quoted
+/// scalar ("!") or !!str, the core tag's name (int, float, bool, null, map, seq, ...) for !!NAME, and
+/// the whole tag for any other (a local tag such as !foo).
+std::string tagOf(const YAML::Node& node) {
+    if (!node.IsDefined()) return "";
+    const std::string& tag = node.Tag();
+    if (tag.empty() || tag == "?") return "";
+    if (tag == "!") return "str";
+    if (tag.rfind(kCoreTag, 0) == 0) return tag.substr(std::string(kCoreTag).size());
+    return tag;
+}
+
+/// A string, by quotes or by !!str: never read as a number or a boolean.
 bool quoted(const YAML::Node& node) {
-    return node.IsScalar() && node.Tag() == "!";
+    return node.IsScalar() && tagOf(node) == "str";
+}
+
+/// Whether @p node's tag lets it be read as one of @p kinds (a plain scalar always may).
+bool taggedAs(const YAML::Node& node, std::initializer_list<const char*> kinds) {
+    const std::string tag = tagOf(node);
+    if (tag.empty()) return true;
+    for (const char* k : kinds)
+        if (tag == k) return true;
+    return false;
 }
 
 }  // namespace
@@ -67,6 +91,12 @@ void Where::fail(const std::string& problem) const {
 Field::Field(YAML::Node node, Where where) : node_(std::move(node)), where_(std::move(where)) {
     const int line = lineOf(node_);
     if (line > 0) where_.line = line;
+    // Tags are honoured (!!str is a string, !!int and !!float numbers, !!bool a boolean), a tag no
+    // reader knows is refused rather than ignored.
+    const std::string tag = tagOf(node_);
+    if (!tag.empty() && node_.Tag().rfind(kCoreTag, 0) != 0 && node_.Tag() != "!")
+        fail("unsupported YAML tag \"" + quotedPrefix(tag, 60) +
+             "\" (scene files take plain values, or the core tags !!str, !!int, !!float, !!bool)");
 }
 
 void Field::expectMap(const std::vector<std::string>& allowed) const {
@@ -132,6 +162,7 @@ double Field::rawNumber() const {
     if (!defined()) fail("missing required field");
     if (!node_.IsScalar()) fail("expected a number, got " + valueText());
     if (quoted(node_)) fail("expected a number, got the string " + valueText());
+    if (!taggedAs(node_, {"int", "float"})) fail("expected a number, got !!" + tagOf(node_) + " " + valueText());
     const std::string s = toLower(node_.Scalar());
     if (s == "nan" || s == ".nan") return std::numeric_limits<double>::quiet_NaN();
     if (s == "inf" || s == ".inf" || s == "+inf" || s == "+.inf") return std::numeric_limits<double>::infinity();
@@ -175,7 +206,7 @@ double Field::nonNegative() const {
 
 long long Field::integer(long long lo, long long hi) const {
     if (!defined()) fail("missing required field");
-    if (!node_.IsScalar() || quoted(node_)) fail("expected a whole number, got " + valueText());
+    if (!node_.IsScalar() || !taggedAs(node_, {"int"})) fail("expected a whole number, got " + valueText());
     long long value = 0;
     if (!YAML::convert<long long>::decode(node_, value)) fail("expected a whole number, got " + valueText());
     if (value < lo || value > hi)
@@ -186,7 +217,7 @@ long long Field::integer(long long lo, long long hi) const {
 bool Field::boolean() const {
     if (!defined()) fail("missing required field");
     bool value = false;
-    if (!node_.IsScalar() || quoted(node_) || !YAML::convert<bool>::decode(node_, value))
+    if (!node_.IsScalar() || !taggedAs(node_, {"bool"}) || !YAML::convert<bool>::decode(node_, value))
         fail("expected true or false, got " + valueText());
     return value;
 }

@@ -137,6 +137,23 @@ std::vector<Row> rows() {
     ::chmod(unreadable.c_str(), 0);
     const std::string fifo = (dir() / "fifo.map").string();
     ::mkfifo(fifo.c_str(), 0600);
+    // Symbolic link loops: a mesh that is one (loop-a -> loop-b -> loop-a), and one inside a package.
+    std::error_code ignored;
+    const fs::path loopA = dir() / "loop-a.stl", loopB = dir() / "loop-b.stl", pkgLoop = dir() / "pkgloop" / "m.stl";
+    fs::create_directories(pkgLoop.parent_path(), ignored);
+    fs::create_symlink(loopB, loopA, ignored);
+    fs::create_symlink(loopA, loopB, ignored);
+    fs::create_symlink(pkgLoop, pkgLoop, ignored);
+    const auto urdfMesh = [&](const std::string& name, const std::string& uri) {
+        return plan(
+            urdfScene(name, replaced(kTwoJointUrdf, "<box size=\"1 0.1 0.1\"/>", "<mesh filename=\"" + uri + "\"/>")));
+    };
+    // A second parent joint of link l1, named to sort before or after j1 (urdfdom kept the last).
+    const auto secondParent = [&](const std::string& joint) {
+        return replaced(kTwoJointUrdf, " <link name=\"tool\"/>\n",
+                        " <link name=\"tool\"/>\n <joint name=\"" + joint +
+                            "\" type=\"fixed\"><parent link=\"base_link\"/><child link=\"l1\"/></joint>\n");
+    };
     std::vector<Row> r = {
         // ---- grid maps: files
         {"map missing", grid((dir() / "nope.map").string()), {"nope.map", "no such file"}},
@@ -347,6 +364,34 @@ std::vector<Row> rows() {
         {"mesh file too large",
          plan(meshScene("m-big", sparseFile("m-big.stl", (std::uintmax_t{64} << 20) + 1))),
          {"m-big.stl\": file is 67108865 bytes, more than the 64 MiB a mesh file may have"}},
+        // ---- step 17 (issue 30): every refusal an exit 2, items 4 and 7
+        {"urdf mesh a symlink loop",
+         urdfMesh("u-loop", loopA.string()),
+         {"u-loop.urdf:4: link \"l1\": mesh file", "loop-a.stl", "Too many levels of symbolic links"}},
+        {"urdf mesh a symlink loop via package://",
+         urdfMesh("u-pkgloop", "package://pkgloop/m.stl"),
+         {"package://pkgloop/m.stl", "Too many levels of symbolic links"}},
+        {"urdf package ..", urdfMesh("u-dotdot", "package://../x.stl"), {"package://../x.stl", "no package name"}},
+        {"urdf package .. alone", urdfMesh("u-dotdot2", "package://.."), {"package://..", "malformed mesh URI"}},
+        {"urdf link with two parents (second sorts first)",
+         plan(urdfScene("u-parents-a", secondParent("a_extra"))),
+         {"u-parents-a.urdf:7: joint \"a_extra\": link \"l1\" already has the parent joint \"j1\""}},
+        {"urdf link with two parents (second sorts last)",
+         plan(urdfScene("u-parents-z", secondParent("z_extra"))),
+         {"u-parents-z.urdf:7: joint \"z_extra\": link \"l1\" already has the parent joint \"j1\""}},
+        {"mesh STL NaN vertex in a later facet",
+         plan(meshScene("m-nan", std::string(SENSORPLAN_SOURCE_DIR) + "/tests/data/meshes/nan-later-facet.stl")),
+         {"nan-later-facet.stl", "vertex 8 of mesh 0 is not finite"}},
+        {"task grid beyond a problem's cells",
+         plan(scene("hugegrid", "cells: [20, 20]", "cells: [8192, 8192]")),
+         {"task_grid.cells", "67108864 task cells, more than the 16777216"}},
+        {"joint limits whose extent overflows",
+         plan(scene("limhuge", "limits: [-2.0944, 2.0944]", "limits: [-1e308, 1e308]")),
+         {"limits[0]: must be a number of magnitude at most 10000 (rad or m), got -1e+308"}},
+        {"scene !!str number",
+         plan(scene("strtag", "{length: 5,", "{length: !!str 5,")),
+         {"length: expected a number, got the string \"5\""}},
+        {"scene unknown YAML tag", plan(scene("footag", "{length: 5,", "{length: !foo 5,")), {"unsupported YAML tag"}},
         // ---- end of harden block
         // ---- time budgets and other options
         {"time zero", {"plan", "--scene", "2link-boxes", "--planner", "RRTConnect", "--time", "0"}, {"--time"}},

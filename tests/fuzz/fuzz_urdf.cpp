@@ -5,7 +5,8 @@
 /// then the URDF text. The harness writes the URDF to its scratch folder and loads a scene naming it
 /// with those links and start (a lattice of 2 steps per joint). Without a usable first line the whole
 /// input is the URDF, with base_link, tool0 and no start. The scratch folder links meshes/ and
-/// packages/ to tests/data/urdf's, so relative and package:// mesh paths of the seeds resolve.
+/// packages/ to tests/data/urdf's, so relative and package:// mesh paths of the seeds resolve, and
+/// holds two symbolic link loops a mesh path may name (loop.stl, package://loop_pkg/m.stl).
 #include <cctype>
 #include <cstdint>
 #include <filesystem>
@@ -35,6 +36,10 @@ const std::filesystem::path& folder() {
         std::error_code ec;
         for (const char* sub : {"meshes", "packages"})
             std::filesystem::create_directory_symlink(data / sub, scratch / sub, ec);
+        // Symbolic link loops, for mesh file names: loop.stl -> loop.stl, and a package of one.
+        std::filesystem::create_symlink(scratch / "loop.stl", scratch / "loop.stl", ec);
+        std::filesystem::create_directories(scratch / "loop_pkg", ec);
+        std::filesystem::create_symlink(scratch / "loop_pkg" / "m.stl", scratch / "loop_pkg" / "m.stl", ec);
         return scratch;
     }();
     return f;
