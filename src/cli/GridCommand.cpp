@@ -5,6 +5,7 @@
 
 #include "Command.h"
 #include "GridReport.h"
+#include "MemoryBudget.h"
 #include "Output.h"
 #include "Viewer.h"
 #include "sensorplan/core/Error.h"
@@ -58,6 +59,7 @@ class GridCommand : public Command {
                          "run back, one frame per trajectory entry (blocked cells, the agent, cells visited, failed "
                          "moves; hover a cell for its coordinates and visits)")
             ->check(nonEmptyPath());
+        addMemoryOption(*sub_, memory_);
         sub_->footer(
             "Algorithms:\n" + algorithms +
             "\nJSON fields: algorithm, map, width, height, start [x,y], goals [[x,y]...], problem, marking, reached\n"
@@ -107,6 +109,9 @@ class GridCommand : public Command {
         if (!viewer_.empty()) checkViewerPath(viewer_);
 
         const MovingAiMap map = MovingAiMap::load(map_);
+        const std::uint64_t cells = map.grid().idBound();
+        requireWithinMemory(algorithm_ + " on " + map_ + " (" + std::to_string(cells) + " cells)",
+                            estimateGridRunBytes(spec.algorithm, cells, json_, spec.logMoves, logMoves_), memory_);
         GridRunReport report = runGrid(map, spec);
         if (!picture_.empty()) {
             viz::GridPictureOptions o;
@@ -166,6 +171,7 @@ class GridCommand : public Command {
     std::string seed_ = "1";
     bool json_ = false;
     bool logMoves_ = false;
+    std::uint64_t memory_ = 0;
 };
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "DataPath.h"
+#include "MemoryBudget.h"
 #include "ScenePicture.h"
 #include "Viewer.h"
 #include "sensorplan/collision/CollisionWorld.h"
@@ -130,6 +131,7 @@ void SceneRunOptions::declare(CLI::App& sub, const std::string& plannerHelp) {
                    "back frame by frame, one frame per trajectory entry (the task plane from above: cells cleaned, "
                    "obstacles, the arm, failed moves)")
         ->check(nonEmptyPath());
+    addMemoryOption(sub, memory);
 }
 
 Scene SceneRunOptions::loadScene(const SceneRunSpec& spec) const {
@@ -142,6 +144,10 @@ Scene SceneRunOptions::loadScene(const SceneRunSpec& spec) const {
 int SceneRunOptions::runAndPrint(const Scene& loaded, const SceneRunSpec& spec) const {
     if (!picture.empty()) checkPicturePath(picture);
     if (!viewer.empty()) checkViewerPath(viewer);
+    const std::uint64_t vertices = loaded.vertexCount(), cells = loaded.taskGrid().cellCount();
+    requireWithinMemory(
+        loaded.path() + " (" + std::to_string(vertices) + " vertices, " + std::to_string(cells) + " task cells)",
+        estimateSceneRunBytes(vertices, cells, spec.kind == ProblemKind::CoverGoal, json), memory);
     const SceneRunReport report = runScene(loaded, spec);
     // The result first: a picture that cannot be written must not lose it.
     printSceneRun(std::cout, report, loaded, json ? ReportFormat::Json : ReportFormat::Summary);

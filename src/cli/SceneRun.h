@@ -61,15 +61,16 @@ struct SceneRunOptions {
     std::string picture;
     std::string viewer;
     bool json = false;
+    std::uint64_t memory = 0;  ///< --memory, MiB (MemoryBudget.h)
 
     /// Declares --scene (required), --planner (described by @p plannerHelp), --marking, --json,
-    /// --picture and --viewer on @p sub.
+    /// --picture, --viewer and --memory on @p sub.
     void declare(CLI::App& sub, const std::string& plannerHelp);
     /// Loads the scene (resolveScenePath), refusing a goal-less one when @p spec is find-goal.
     /// @throws InputError naming the scene file
     Scene loadScene(const SceneRunSpec& spec) const;
-    /// Runs @p spec on @p scene, prints the run, then draws --picture and writes --viewer if given
-    /// (both paths checked before the run). @return the exit code.
+    /// Refuses a run whose estimated memory exceeds --memory; runs @p spec on @p scene, prints the run, then draws
+    /// --picture and writes --viewer if given (both paths checked before the run). @return the exit code.
     int runAndPrint(const Scene& scene, const SceneRunSpec& spec) const;
 };
 

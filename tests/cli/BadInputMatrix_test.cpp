@@ -392,6 +392,23 @@ std::vector<Row> rows() {
          plan(scene("strtag", "{length: 5,", "{length: !!str 5,")),
          {"length: expected a number, got the string \"5\""}},
         {"scene unknown YAML tag", plan(scene("footag", "{length: 5,", "{length: !foo 5,")), {"unsupported YAML tag"}},
+        // ---- step 17 (issue 30) item 5: refused up front when the estimate exceeds --memory
+        {"grid run beyond --memory",
+         grid(file(
+                  "big.map", "type octile\nheight 1024\nwidth 1024\nmap\n" +
+                                 [] {
+                                     std::string rows;
+                                     for (int y = 0; y < 1024; ++y) rows += std::string(1024, '.') + "\n";
+                                     return rows;
+                                 }()),
+              {"--memory", "64"}),
+         {"--memory 64: osp on ", "big.map (1048576 cells) would need about", "more than the budget of 64 MiB"}},
+        {"scene run beyond --memory",
+         {"plan", "--scene", scene("memlat", "graph: {type: sheets}", "graph: {type: lattice, steps: [300, 300]}"),
+          "--memory", "64"},
+         {"--memory 64: ", "memlat.yaml (90000 vertices, 400 task cells) would need about",
+          "more than the budget of 64 MiB"}},
+        {"--memory too small", grid(map, {"--memory", "10"}), {"--memory", "not in range 64"}},
         // ---- end of harden block
         // ---- time budgets and other options
         {"time zero", {"plan", "--scene", "2link-boxes", "--planner", "RRTConnect", "--time", "0"}, {"--time"}},
