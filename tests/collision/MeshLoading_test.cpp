@@ -148,6 +148,8 @@ GTEST_TEST(MeshLoading, BadFilesThrowNamingTheFile) {
         {testMeshPath("points.ply"), "no triangles"},
         {testMeshPath("lines.obj"), "no triangles"},
         {testMeshPath("nan.stl"), "not finite"},
+        // A NaN in the last facet only: assimp's vertex joining dropped it without a word.
+        {testMeshPath("nan-later-facet.stl"), "vertex 8 of mesh 0 is not finite: (nan, 1, 1)"},
     };
     for (const auto& c : cases) {
         const std::string message = inputError([&] { loadMesh(c.path); });
