@@ -29,7 +29,7 @@ GridCost gridCost(GridAlgorithm algorithm) {
     // Measured peaks (bytes per cell, 2048^2 / 1024^2): cover-osp 250, +0 --json, +900 --json
     // --log-moves; cover-pdfs 138, +77, +1290, +100 --log-moves; cell-closing 74, +555, +2500..3000,
     // +210 --log-moves. The find-goal agents may explore the whole map: they count as the cover ones.
-    if (algorithm == GridAlgorithm::CellClosing) return {100, 300, 750, 4000};
+    if (algorithm == GridAlgorithm::CellClosing) return {100, 300, 750, 3000};
     return {330, 150, 150, 1700};
 }
 
