@@ -75,9 +75,10 @@ std::vector<Output> everyOutputFlag(const fs::path& folder) {
 }
 
 // Setup: for each output flag, a symbolic link planted at TARGET.tmp pointing to a victim file,
-// and (for the pictures) a folder planted at TARGET.tmp beside a second target. Expect the run to
-// succeed, the victim's bytes unchanged, TARGET a regular file (not a link), the planted link and
-// folder still there, and no other temporary left.
+// and (for the pictures) a folder planted at TARGET.tmp beside a second target, and beside a target
+// that is a folder. Expect each run to succeed, the victim's bytes unchanged, TARGET a regular file
+// (not a link), the planted link and folders still there (after the failed write too, exit 2 "is
+// a folder"), and no other temporary left.
 GTEST_TEST(SafeWrites, APlantedTmpLinkIsNeverFollowedForAnyOutputFlag) {
     const fs::path root = cliScratch() / "planted";
     fs::remove_all(root);
@@ -111,6 +112,16 @@ GTEST_TEST(SafeWrites, APlantedTmpLinkIsNeverFollowedForAnyOutputFlag) {
     EXPECT_EQ(r.exitCode, 0) << r.err;
     EXPECT_TRUE(fs::is_directory(picture.string() + ".tmp"));
     EXPECT_TRUE(fs::is_regular_file(picture));
+    // A failed write (the target is a folder) leaves it too.
+    const fs::path taken = root / "taken.png";
+    fs::create_directories(taken);
+    fs::create_directories(taken.string() + ".tmp");
+    args = gridArgs("1,1");
+    args.insert(args.end(), {"--picture", taken.string()});
+    const auto failed = runCli(args);
+    EXPECT_EQ(failed.exitCode, 2) << failed.err;
+    EXPECT_NE(failed.err.find("is a folder"), std::string::npos) << failed.err;
+    EXPECT_TRUE(fs::is_directory(taken.string() + ".tmp"));
 }
 
 /// Starts `sensorplan args` with @p env added, stdout and stderr to /dev/null. @return its pid.
