@@ -12,6 +12,7 @@
 
 #include "ArmReport.h"
 #include "DataPath.h"
+#include "MemoryBudget.h"
 #include "ScenePicture.h"
 #include "Viewer.h"
 #include "sensorplan/core/Error.h"
@@ -130,6 +131,7 @@ void SceneRunOptions::declare(CLI::App& sub, const std::string& plannerHelp) {
                    "back frame by frame, one frame per trajectory entry (the task plane from above: cells cleaned, "
                    "obstacles, the arm, failed moves)")
         ->check(nonEmptyPath());
+    addMemoryOption(sub, memory);
 }
 
 Scene SceneRunOptions::loadScene(const ArmRunSpec& spec) const {
@@ -139,9 +141,13 @@ Scene SceneRunOptions::loadScene(const ArmRunSpec& spec) const {
     return loaded;
 }
 
-void SceneRunOptions::checkOutputPaths() const {
+void SceneRunOptions::checkBeforeRun(const Scene& loaded, const ArmRunSpec& spec) const {
     if (!picture.empty()) checkPicturePath(picture);
     if (!viewer.empty()) checkViewerPath(viewer);
+    const std::uint64_t vertices = loaded.vertexCount(), cells = loaded.taskGrid().cellCount();
+    requireWithinMemory(
+        loaded.path() + " (" + std::to_string(vertices) + " vertices, " + std::to_string(cells) + " task cells)",
+        estimateSceneRunBytes(vertices, cells, spec.kind == ProblemKind::CoverGoal, json), memory);
 }
 
 int SceneRunOptions::print(const Scene& loaded, const ArmRunRecord& report) const {

@@ -60,15 +60,17 @@ struct SceneRunOptions {
     std::string picture;
     std::string viewer;
     bool json = false;
+    std::uint64_t memory = 0;  ///< --memory, MiB (MemoryBudget.h)
 
     /// Declares --scene (required), --planner (described by @p plannerHelp), --marking, --json,
-    /// --picture and --viewer on @p sub.
+    /// --picture, --viewer and --memory on @p sub.
     void declare(CLI::App& sub, const std::string& plannerHelp);
     /// Loads the scene (resolveScenePath), refusing a goal-less one when @p spec is find-goal.
     /// @throws InputError naming the scene file
     Scene loadScene(const ArmRunSpec& spec) const;
-    /// Checks the --picture and --viewer paths (before the run, not after it).
-    void checkOutputPaths() const;
+    /// Before the run: checks the --picture and --viewer paths, and refuses a run of @p spec on @p scene
+    /// whose estimated memory exceeds --memory (InputError naming the estimate and the budget).
+    void checkBeforeRun(const Scene& scene, const ArmRunSpec& spec) const;
     /// Prints @p record, then draws --picture and writes --viewer if given. @return the exit code.
     int print(const Scene& scene, const ArmRunRecord& record) const;
 };

@@ -7,6 +7,7 @@
 
 #include "CommandLine.h"
 #include "Output.h"
+#include "sensorplan/core/AtomicFile.h"
 #include "sensorplan/core/Error.h"
 #include "sensorplan/core/Text.h"
 
@@ -23,6 +24,9 @@ int main(int argc, char** argv) {
     // std::invalid_argument from inside the library): exit 1, never blamed on the input.
     // The subcommand runs in this frame's try (no helper between main and Command::run: the arm
     // path's frame count in docs/ARCHITECTURE.md starts here).
+    // SIGINT/SIGTERM/SIGHUP during a write: the temporaries in flight are removed, then the
+    // signal ends the process as it would have.
+    sensorplan::installTemporaryFileCleanup();
     try {
         using namespace sensorplan::cli;
         CommandLine commandLine;
