@@ -82,6 +82,7 @@ class DemoCommand : public Command {
     nlohmann::ordered_json armPart() {
         (void)dataDirectory();  // a bad SENSORPLAN_DATA is reported as such, before anything runs
         const Scene scene = loadSceneArgument(scene_);
+        scene.requireEnumeratedCells("demo (its cover-goal rows and oracle)");
         const std::string& path = scene.path();
         const std::uint64_t reachable = reachableCells(scene);  // the oracle, for coverage %
         const std::vector<ArmRow> rows = runArmRows(scene, reachable);

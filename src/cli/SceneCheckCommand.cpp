@@ -8,6 +8,7 @@
 #include <optional>
 #include <random>
 #include <string>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -119,11 +120,28 @@ class Checker {
     ompl::base::ScopedState<> state_;
 };
 
+/// Candidate starts: every graph vertex when the scene enumerates them, else (a lattice too large to
+/// list) the kMaxSuggestionChecks vertices first met breadth-first from the one nearest the start.
+std::vector<VertexId> startCandidates(const Scene& scene) {
+    std::vector<VertexId> vertices;
+    if (scene.cellsEnumerated() && scene.graph().vertexCount()) {
+        scene.graph().vertices(vertices);
+        return vertices;
+    }
+    std::unordered_set<VertexId> seen{scene.startVertex()};
+    vertices.push_back(scene.startVertex());
+    std::vector<VertexId> nbrs;
+    for (std::size_t i = 0; i < vertices.size() && vertices.size() < kMaxSuggestionChecks; ++i) {
+        scene.graph().neighbors(vertices[i], nbrs);
+        for (VertexId w : nbrs)
+            if (vertices.size() < kMaxSuggestionChecks && seen.insert(w).second) vertices.push_back(w);
+    }
+    return vertices;
+}
+
 /// The free graph vertices nearest the written start, nearest first.
 std::vector<Suggestion> freeStartsNear(const Scene& scene, Checker& checker) {
-    std::vector<VertexId> vertices;
-    if (!scene.graph().vertexCount()) return {};
-    scene.graph().vertices(vertices);
+    const std::vector<VertexId> vertices = startCandidates(scene);
     std::vector<std::pair<double, VertexId>> byDistance;
     byDistance.reserve(vertices.size());
     for (VertexId v : vertices)
@@ -207,7 +225,8 @@ nlohmann::ordered_json toJson(const Scene& scene, const SceneCheck& c) {
                       {"cell_size", grid.cellSize()},
                       {"min", values(grid.origin())},
                       {"max", values(gridMax)}};
-    j["mapped_cells"] = scene.mappedCellCount();
+    // Not known on a lattice whose cells are computed on first ask (environments/README.md).
+    j["mapped_cells"] = scene.cellsEnumerated() ? nlohmann::ordered_json(scene.mappedCellCount()) : nullptr;
     j["base"] = values(c.base);
     j["reach"] = c.reach;
     j["reach_samples"] = kReachSamples;
@@ -251,7 +270,10 @@ void printText(std::ostream& out, const Scene& scene, const SceneCheck& c) {
     const Eigen::Vector2d hi = lo + grid.cellSize() * Eigen::Vector2d(grid.width(), grid.height());
     out << "task grid     " << grid.width() << " x " << grid.height() << " cells of " << formatNumber(grid.cellSize())
         << " m, x " << rangeText(lo.x(), hi.x()) << " y " << rangeText(lo.y(), hi.y()) << "; "
-        << scene.mappedCellCount() << " cells under some graph vertex\n";
+        << (scene.cellsEnumerated() ? std::to_string(scene.mappedCellCount()) + " cells under some graph vertex"
+                                    : std::string("cells under the lattice's vertices not counted (its task cells are "
+                                                  "computed as the search touches them)"))
+        << '\n';
     out << "reach         " << formatNumber(c.reach, 4) << " m from the base " << listOf(values(c.base))
         << " (largest tool distance over " << kReachSamples << " configurations sampled within the joint limits)\n";
     out << "start         " << listOf(values(scene.start())) << ": "
@@ -299,7 +321,8 @@ class SceneCommand : public Command {
             "be read (no such file or bundled scene, a bad field), with the message on stderr.\n"
             "JSON fields: scene, name, arm, dof, joint_names, graph, vertices, obstacles (count), obstacle_bounds\n"
             "{min, max} (x, y, z, m; null without obstacles), task_grid {width, height, cell_size, min, max},\n"
-            "mapped_cells, base, reach (m, the largest tool distance from the base over reach_samples\n"
+            "mapped_cells (null on a lattice above 2^22 vertices: its cells are not enumerated), base, reach (m,\n"
+            "the largest tool distance from the base over reach_samples\n"
             "configurations sampled within the joint limits), reach_samples, start {configuration, free, problem\n"
             "(null or the message plan would give), vertex, vertex_configuration}, goal {kind (none, point,\n"
             "joints), point or joints, configurations, free_configurations, free (null without goal)},\n"

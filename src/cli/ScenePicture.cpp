@@ -39,8 +39,10 @@ viz::TaskPicture taskPicture(const Scene& scene, const SceneRunReport& report) {
     p.cellSize = grid.cellSize();
     p.cols = grid.width();
     p.rows = grid.height();
-    p.mapped.resize(grid.cellCount());
-    for (std::size_t c = 0; c < grid.cellCount(); ++c) p.mapped[c] = scene.cellMapped(c) ? 1 : 0;
+    if (scene.cellsEnumerated()) {  // else (cells computed on first ask) every cell is drawn as mapped
+        p.mapped.resize(grid.cellCount());
+        for (std::size_t c = 0; c < grid.cellCount(); ++c) p.mapped[c] = scene.cellMapped(c) ? 1 : 0;
+    }
     p.sectionZ = scene.taskHeight();
     p.obstacleEdges = outlineAt(scene, p.sectionZ);
     const TaskGoal goal = taskGoal(scene, report);

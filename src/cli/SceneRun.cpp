@@ -136,6 +136,7 @@ Scene SceneRunOptions::loadScene(const SceneRunSpec& spec) const {
     Scene loaded = loadSceneArgument(scene);
     if (spec.kind == ProblemKind::FindGoal && !loaded.hasGoal())
         throw InputError(loaded.path() + ": the scene has no goal; plan needs one (cover does not)");
+    if (spec.kind == ProblemKind::CoverGoal) loaded.requireEnumeratedCells("cover");
     return loaded;
 }
 

@@ -103,7 +103,8 @@ ordered_json sceneViewerData(const Scene& scene, const SceneRunReport& report) {
     j["planner"] = report.spec.planner;
     j["problem"] = find ? "find-goal" : "cover-goal";
     j["cleans"] = report.sensorBased;  // OMPL's planners only play their path
-    addSceneFrame(j, scene, [&](std::size_t c) { return scene.cellMapped(c); });
+    // A lattice whose cells are computed on first ask does not know them all: every cell shown as mapped.
+    addSceneFrame(j, scene, [&](std::size_t c) { return !scene.cellsEnumerated() || scene.cellMapped(c); });
     j["goal_cell"] = nullptr;
     j["goal_point"] = nullptr;
     const TaskGoal goal = taskGoal(scene, report);

@@ -136,4 +136,28 @@ std::vector<std::uint32_t> latticeToolCells(
     return cells;
 }
 
+LazyCells::LazyCells(Compute compute) : compute_(std::move(compute)), shards_(new Shard[kShards]) {}
+
+std::optional<std::size_t> LazyCells::cell(VertexId v) const {
+    Shard& shard = shards_[static_cast<std::size_t>((v * 0x9E3779B97F4A7C15ull) >> 58)];  // 64 shards
+    {
+        const std::lock_guard<std::mutex> lock(shard.mutex);
+        if (const auto it = shard.cells.find(v); it != shard.cells.end())
+            return it->second == kNone ? std::nullopt : std::optional<std::size_t>(it->second);
+    }
+    const std::optional<std::size_t> c = compute_(v);  // outside the lock: other threads go on meanwhile
+    const std::lock_guard<std::mutex> lock(shard.mutex);
+    shard.cells.emplace(v, c ? *c : kNone);
+    return c;
+}
+
+std::size_t LazyCells::memoised() const {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < kShards; ++i) {
+        const std::lock_guard<std::mutex> lock(shards_[i].mutex);
+        n += shards_[i].cells.size();
+    }
+    return n;
+}
+
 }  // namespace sensorplan::scene_detail

@@ -1,5 +1,6 @@
 #pragma once
-/// @file The task cell of every vertex of a serial chain's joint lattice, link frame by link frame.
+/// @file Task cells of lattice vertices: all at once for a serial chain's lattice, link frame by link
+/// frame (latticeToolCells), or one vertex at a time on first ask, memoised (LazyCells).
 /// Scene loading maps each lattice vertex to the task cell under its tool (Scene::taskGroups); done
 /// vertex by vertex that is forward kinematics of the whole chain per vertex, most of the load time
 /// of the bundled arm scenes. Walking the lattice from the base joint outwards instead computes each
@@ -8,12 +9,16 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <memory>
+#include <mutex>
 #include <optional>
+#include <unordered_map>
 #include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "sensorplan/core/Types.h"
 #include "sensorplan/cspace/JointLattice.h"
 #include "sensorplan/kinematics/SerialChain.h"
 
@@ -33,5 +38,30 @@ constexpr std::uint32_t kNoLatticeCell = 0xffffffffu;
 std::vector<std::uint32_t> latticeToolCells(
     const SerialChain& chain, const JointLattice& lattice, const std::vector<int>& active, const Eigen::VectorXd& held,
     const std::function<std::optional<std::size_t>(const Eigen::Vector3d&)>& cellOfTool, unsigned threads);
+
+/// The task cells of a graph too large to map vertex by vertex at load: a vertex's cell is computed
+/// on first ask (@p compute, e.g. forward kinematics of the vertex's configuration) and memoised, so
+/// memory grows with the vertices asked about, not with the graph (about 40 bytes per vertex asked).
+/// Safe to call from several threads at once (the memo is split into independently locked shards;
+/// @p compute runs outside the lock, so it must be safe to call concurrently, as pure FK is).
+class LazyCells {
+  public:
+    using Compute = std::function<std::optional<std::size_t>(VertexId)>;
+    explicit LazyCells(Compute compute);
+    /// The cell of @p v: compute(v) the first time, the memo afterwards.
+    std::optional<std::size_t> cell(VertexId v) const;
+    /// Vertices whose cell has been computed so far.
+    std::size_t memoised() const;
+
+  private:
+    static constexpr std::size_t kShards = 64;
+    static constexpr std::size_t kNone = ~std::size_t{0};
+    struct Shard {
+        std::mutex mutex;
+        std::unordered_map<VertexId, std::size_t> cells;  // kNone: in no cell
+    };
+    Compute compute_;
+    std::unique_ptr<Shard[]> shards_;
+};
 
 }  // namespace sensorplan::scene_detail

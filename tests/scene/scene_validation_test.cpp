@@ -314,12 +314,17 @@ TEST_F(SceneValidation, NumbersBeyondWhatTheSensorCanServeAreRefusedWithTheirRan
     EXPECT_MENTIONS(scale, "at most 1000000, got 1e+308");
 }
 
-TEST_F(SceneValidation, ALatticeTooLargeIsRefusedBeforeAnythingIsAllocated) {
+TEST_F(SceneValidation, APointGoalOnALatticeAboveTheMappedLimitIsRefusedNamingItsSize) {
+    // 3000 x 3000 = 9e6 vertices, above the 2^22 whose cells a scene maps at load: the lattice loads
+    // with its cells computed on first ask (tests/scene/lazy_cells_test.cpp), but the point goal,
+    // whose group is every vertex of its cell, is refused.
     const std::string m = errorOf(edited("graph: {type: sheets}", "graph: {type: lattice, steps: [3000, 3000]}"));
     EXPECT_MENTIONS(m, "graph.steps");
-    EXPECT_MENTIONS(m, "lattice too large");
     EXPECT_MENTIONS(m, "[3000, 3000]");
     EXPECT_MENTIONS(m, "9e+06");
+    EXPECT_MENTIONS(m, "larger than the 4194304");
+    EXPECT_MENTIONS(m, "a point goal");
+    EXPECT_MENTIONS(m, "goal: {joints: [...]}");
     // 1 step everywhere would not move at all.
     const std::string one = errorOf(edited("graph: {type: sheets}", "graph: {type: lattice, steps: [1, 1]}"));
     EXPECT_MENTIONS(one, "graph.steps");
@@ -328,7 +333,8 @@ TEST_F(SceneValidation, ALatticeTooLargeIsRefusedBeforeAnythingIsAllocated) {
 
 TEST_F(SceneValidation, ALowerGraphLimitOfTheLoadOptionsIsHonouredAndNamed) {
     // The base scene's double sheet over 20 x 20 cells may hold 800 vertices: refused under a limit
-    // of 799, loaded under 800; a lattice of 30 x 30 = 900 is refused under 899, named with it.
+    // of 799, loaded under 800; a lattice of 30 x 30 = 900 loads under 899 with its cells computed on
+    // first ask, so its point goal is refused, the limit named.
     SceneLoadOptions tight;
     tight.maxGraphVertices = 799;
     try {
@@ -344,10 +350,10 @@ TEST_F(SceneValidation, ALowerGraphLimitOfTheLoadOptionsIsHonouredAndNamed) {
     try {
         Scene::fromYaml(edited("graph: {type: sheets}", "graph: {type: lattice, steps: [30, 30]}"), "tight.yaml",
                         tight);
-        ADD_FAILURE() << "a lattice of 900 vertices loaded under a limit of 899";
+        ADD_FAILURE() << "a point goal on a lattice of 900 vertices loaded under a limit of 899";
     } catch (const InputError& e) {
-        EXPECT_MENTIONS(std::string(e.what()), "lattice too large");
-        EXPECT_MENTIONS(std::string(e.what()), "more than the 899 a scene may hold");
+        EXPECT_MENTIONS(std::string(e.what()), "a point goal");
+        EXPECT_MENTIONS(std::string(e.what()), "larger than the 899 whose task cells");
     }
 }
 

@@ -59,10 +59,11 @@ struct SceneLoadOptions {
     /// false: the scene loads anyway and Scene::startProblem() holds that message; such a scene
     /// can be inspected (`sensorplan scene check`) but must not be searched from its start.
     bool requireFreeStart = true;
-    /// The largest graph to build, vertices: Scene::kMaxGraphVertices (the default) or less. Larger
-    /// sheet graphs and lattices are refused ("graph too large", "lattice too large") before they
-    /// are built. The fuzz targets lower it: under their instrumentation a lattice of a million
-    /// vertices takes minutes to load, not a fraction of a second.
+    /// The largest graph whose every vertex a scene maps to its task cell at load, vertices:
+    /// Scene::kMaxGraphVertices (the default) or less. A larger sheet graph is refused ("graph too
+    /// large") before it is built; a larger lattice loads with its task cells computed on first ask
+    /// (Scene::cellsEnumerated() false), and what needs every vertex's cell is refused on it. The fuzz
+    /// targets lower it: under their instrumentation mapping a million vertices takes minutes.
     std::uint64_t maxGraphVertices = std::uint64_t{1} << 22;
 };
 
@@ -84,8 +85,12 @@ struct SceneLoadOptions {
 /// several searches may run on one Scene, also concurrently (each with its own sensor).
 class Scene {
   public:
-    /// Largest graph a scene may hold: cover goals, task cells and the reachability oracle touch
-    /// every vertex, so bigger lattices are refused at load time ("lattice too large").
+    /// Largest graph whose task cells are computed at load, every vertex's (sheet graphs: the largest
+    /// a scene may hold, "graph too large"). A lattice may be larger, up to JointLattice::kIdLimit
+    /// (2^62) vertices; its cells are then computed on first ask and memoised, so its memory grows with
+    /// the vertices the search touches. On such a lattice what needs every cell is refused with an
+    /// InputError naming this limit and the lattice's size: cover (coverGoalProblem()) and a point goal
+    /// (at load: give a joint goal). mappedCellCount() and cellMapped() are not known there.
     static constexpr std::uint64_t kMaxGraphVertices = std::uint64_t{1} << 22;
     /// motion.resolution when the file gives none (rad or m per checked step).
     static constexpr double kDefaultResolution = 0.02;
@@ -141,7 +146,8 @@ class Scene {
     std::optional<std::size_t> taskCell(const Eigen::VectorXd& q) const;
     /// The task plane's height (task_grid.z, default 0), m: where the tool cleans.
     double taskHeight() const;
-    /// True when some graph vertex maps onto task cell @p cell. @throws std::out_of_range for a bad cell
+    /// True when some graph vertex maps onto task cell @p cell. @throws std::out_of_range for a bad
+    ///        cell; std::logic_error when !cellsEnumerated()
     bool cellMapped(std::size_t cell) const;
 
     // ---- the world (the "sensor"'s truth)
@@ -161,6 +167,7 @@ class Scene {
     const JointLattice* lattice() const;
     /// Joints the graph moves, in joint order; the others stay at their start values.
     const std::vector<int>& activeJoints() const;
+    /// The graph's vertices (also for a lattice too large for Graph::vertexCount(): its idBound()).
     std::uint64_t vertexCount() const;
     /// Full joint configuration of vertex @p v (dof() values). @pre graph().isVertex(v)
     Eigen::VectorXd configuration(VertexId v) const;
@@ -169,8 +176,20 @@ class Scene {
     /// @throws std::invalid_argument for a wrong size or a non-finite value.
     VertexId nearestVertex(const Eigen::VectorXd& q) const;
     /// Task cell of vertex @p v, or std::nullopt. @pre graph().isVertex(v)
+    /// On a lattice above kMaxGraphVertices computed on first ask (the same forward kinematics the
+    /// load-time map does, so the same cell) and memoised; safe to call from several threads.
     std::optional<std::size_t> cell(VertexId v) const;
+    /// True when every vertex's task cell was computed at load (vertexCount() <= kMaxGraphVertices,
+    /// or SceneLoadOptions::maxGraphVertices); false on a larger lattice (cells on first ask).
+    bool cellsEnumerated() const;
+    /// @throws InputError when !cellsEnumerated(), naming the file, graph.steps, the lattice's size,
+    ///         the limit and that @p what (e.g. "cover") needs the task cell of every vertex.
+    void requireEnumeratedCells(const std::string& what) const;
+    /// Vertices whose task cell has been computed: vertexCount() when cellsEnumerated(), else the
+    /// vertices cell() was asked about so far (what the lazy map holds).
+    std::size_t cellsComputed() const;
     /// Number of task cells at least one vertex maps onto (what coverage can hope for at most).
+    /// @throws std::logic_error when !cellsEnumerated() (check it first)
     std::size_t mappedCellCount() const;
 
     // ---- start and goal
@@ -191,6 +210,7 @@ class Scene {
     /// The find-goal problem from startVertex() to the goal group (ch. 4.5). @throws as goalVertices()
     Problem findGoalProblem() const;
     /// The cover-goal problem: one group per task cell, the start's cell covered from the outset.
+    /// @throws InputError when !cellsEnumerated() (as requireEnumeratedCells("cover"))
     Problem coverGoalProblem() const;
 
   private:
