@@ -164,4 +164,29 @@ std::string JointLattice::describe(VertexId v) const {
     return s + "]";
 }
 
+JointLattice anchoredLattice(std::vector<JointLimits> limits, std::vector<int> steps, const Eigen::VectorXd& q) {
+    if (static_cast<std::size_t>(q.size()) != limits.size() || steps.size() != limits.size())
+        throw std::invalid_argument("anchoredLattice: " + std::to_string(q.size()) + " anchor values and " +
+                                    std::to_string(steps.size()) + " step counts for " + std::to_string(limits.size()) +
+                                    " joints");
+    for (std::size_t j = 0; j < limits.size(); ++j) {
+        JointLimits& l = limits[j];
+        const double s = q[static_cast<Eigen::Index>(j)];
+        if (!std::isfinite(s) || steps[j] < 2) continue;
+        if (l.continuous) {
+            l = JointLimits::unlimited(s);
+            continue;
+        }
+        if (s < l.lo || s > l.hi || !(l.hi > l.lo)) continue;
+        const double h = (l.hi - l.lo) / (steps[j] - 1);
+        const double below = std::floor((s - l.lo) / h + 1e-9);
+        const double above = std::floor((l.hi - s) / h + 1e-9);
+        const int count = static_cast<int>(below + above) + 1;
+        if (count < 2) continue;
+        l = JointLimits::bounded(std::max(l.lo, s - below * h), std::min(l.hi, s + above * h));
+        steps[j] = count;
+    }
+    return JointLattice(std::move(limits), std::move(steps));
+}
+
 }  // namespace sensorplan

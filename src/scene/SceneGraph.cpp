@@ -138,7 +138,13 @@ void Scene::Impl::buildLattice(const SceneSpec& spec) {
             "every joint has 1 step (held at its start value): the lattice would have one vertex "
             "and nothing could move; give the joints that should move 2 or more steps");
     try {
-        configGraph = std::make_unique<JointLattice>(lim, steps);
+        if (spec.anchorAtStart) {  // shifted so that the start is a vertex (start is set: fromYaml)
+            Eigen::VectorXd q(static_cast<Eigen::Index>(active.size()));
+            for (std::size_t k = 0; k < active.size(); ++k) q[static_cast<Eigen::Index>(k)] = start[active[k]];
+            configGraph = std::make_unique<JointLattice>(anchoredLattice(lim, steps, q));
+        } else {
+            configGraph = std::make_unique<JointLattice>(lim, steps);
+        }
     } catch (const std::invalid_argument& e) {
         spec.stepsWhere.fail(e.what());
     }

@@ -294,7 +294,13 @@ void parseGraph(const Field& g, SceneSpec& spec) {
         if (g.has("max_joint_step")) spec.sheets.maxJointStep = g.child("max_joint_step").positive();
     } else if (type == "lattice") {
         spec.graph = SceneGraphType::Lattice;
-        g.expectMap({"type", "steps"});
+        g.expectMap({"type", "steps", "anchor"});
+        if (g.has("anchor")) {
+            const Field f = g.child("anchor");
+            const std::string v = f.text();
+            if (v != "start" && v != "limits") f.fail("expected start or limits, got \"" + v + "\"");
+            spec.anchorAtStart = v == "start";
+        }
         const Field steps = g.require("steps");
         spec.stepsWhere = steps.where();
         const std::size_t dof = spec.links.size();

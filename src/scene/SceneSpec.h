@@ -89,6 +89,7 @@ struct SceneSpec {
     SheetGraphOptions sheets;
     std::vector<int> steps;  ///< lattice, one per joint
     Where stepsWhere;
+    bool anchorAtStart = false;  ///< lattice: anchor: start (the lattice shifted so the start is a vertex)
 
     double resolution = Scene::kDefaultResolution;
 

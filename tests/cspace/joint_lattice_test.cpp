@@ -262,3 +262,33 @@ GTEST_TEST(JointLatticeTaskGroups, TheSameGroupsOnEveryThreadCount) {
 
 }  // namespace
 }  // namespace sensorplan
+
+namespace sensorplan {
+namespace {
+
+// Setup: symmetric limits [-1, 1] on 4 steps (spacing 2/3, no value at 0), a continuous joint, a
+// joint whose anchor lies outside its limits. Expect anchoring at 0 to give 3 values -2/3, 0, 2/3
+// (the spacing kept, the value past the limits dropped), the continuous circle to start at the
+// anchor, the out-of-limits joint left as it was, and the anchor to be a vertex.
+GTEST_TEST(AnchoredLattice, PutsTheAnchorOnAVertexKeepingTheSpacing) {
+    const std::vector<JointLimits> limits = {JointLimits::bounded(-1, 1), JointLimits::unlimited(),
+                                             JointLimits::bounded(0, 3)};
+    const Eigen::Vector3d q(0.0, 0.4, 5.0);
+    const JointLattice plain(limits, {4, 8, 4});
+    const JointLattice l = anchoredLattice(limits, {4, 8, 4}, q);
+    EXPECT_EQ(l.steps(), (std::vector<int>{3, 8, 4}));
+    EXPECT_NEAR(l.value(0, 0), -2.0 / 3.0, 1e-12);
+    EXPECT_NEAR(l.value(0, 1), 0.0, 1e-12);
+    EXPECT_NEAR(l.value(0, 2), 2.0 / 3.0, 1e-12);
+    EXPECT_NEAR(l.spacing(0), plain.spacing(0), 1e-12);
+    EXPECT_DOUBLE_EQ(l.value(1, 0), 0.4);
+    EXPECT_DOUBLE_EQ(l.value(2, 0), 0.0);  // the anchor 5 is outside [0, 3]: unchanged
+    EXPECT_DOUBLE_EQ(l.value(2, 3), 3.0);
+    const Eigen::VectorXd v = l.configuration(l.nearest(Eigen::Vector3d(0.0, 0.4, 3.0)));
+    EXPECT_NEAR(v[0], 0.0, 1e-12);
+    EXPECT_NEAR(v[1], 0.4, 1e-12);
+    EXPECT_THROW(anchoredLattice(limits, {4, 8, 4}, Eigen::Vector2d::Zero()), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace sensorplan

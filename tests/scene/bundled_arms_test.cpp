@@ -54,7 +54,8 @@ GTEST_TEST(BundledArms, PandaFlangeMatchesFrankasDhParameters) {
     EXPECT_NEAR(zero.z(), 0.333 + 0.316 + 0.384 - 0.107, 1e-9) << zero.transpose();
 }
 
-// Setup: the three real-arm scenes of environments/arms. Expect each to load with every joint on
+// Setup: the four real-arm scenes of environments/arms (panda-fine-shelf's 16^7 lattice with its task
+// cells computed on first ask, tests/scene/lazy_cells_test.cpp). Expect each to load with every joint on
 // the lattice, at least a million vertices, a free start and goal, and no mesh warning; their runs
 // (seconds to a minute) are measured in docs/BENCHMARKS.md, not here.
 GTEST_TEST(BundledArms, TheRealArmScenesMoveEveryJointOnAMillionVerticesOrMore) {
@@ -62,6 +63,7 @@ GTEST_TEST(BundledArms, TheRealArmScenesMoveEveryJointOnAMillionVerticesOrMore) 
     const std::vector<std::tuple<const char*, int, std::uint64_t>> scenes = {
         {"ur5-table-bins.yaml", 6, 1105920},
         {"panda-shelf.yaml", 7, 2097152},
+        {"panda-fine-shelf.yaml", 7, 268435456},
         {"ur5-pillar-unreachable.yaml", 6, 1105920}};
     sensorplan::testing::forEachCase(scenes.size(), [&](std::size_t k) {
         const auto& [file, dof, vertices] = scenes[k];

@@ -40,8 +40,8 @@ std::string withoutPointGoal(const std::string& text) {
     return std::regex_replace(text, std::regex("goal:\\n  point: \\[[^\\]]*\\][^\\n]*\\n?"), "");
 }
 
-/// Loads @p text (standing for the file @p path, which finds its meshes) twice, with cells at load and with cells on first ask (a limit of 1 vertex), and
-/// expects every vertex's cell to be the same in both.
+/// Loads @p text (standing for the file @p path, which finds its meshes) twice, with cells at load and with cells on
+/// first ask (a limit of 1 vertex), and expects every vertex's cell to be the same in both.
 void expectSameCells(const std::string& text, const std::string& path) {
     SCOPED_TRACE(path);
     const Scene eager = Scene::fromYaml(text, path);
@@ -170,6 +170,27 @@ GTEST_TEST(LazyCells, APandaLatticeOf16PerJointLoadsAndPlans) {
     for (VertexId v : r.trajectory) (void)scene.cell(v);  // what `plan` asks: the cells it went through
     EXPECT_LE(scene.cellsComputed(), r.trajectory.size());
     EXPECT_GT(scene.cellsComputed(), 0u);
+}
+
+// Setup: the Panda scene with `anchor: start`. Expect the written (ready-pose) start to be a vertex:
+// the lattice's values shifted onto it, their spacing kept (15 or 16 values a joint).
+GTEST_TEST(LazyCells, AnAnchoredLatticeHasTheStartAsAVertex) {
+    const std::string path = bundled("arms/panda-fine-shelf.yaml");
+    std::string text = textOf(path);
+    const std::string plain = "graph: {type: lattice, steps: 16}";
+    ASSERT_NE(text.find(plain), std::string::npos);
+    const Scene unanchored = Scene::fromYaml(text, path);
+    text.replace(text.find(plain), plain.size(), "graph: {type: lattice, steps: 16, anchor: start}");
+    const Scene scene = Scene::fromYaml(text, path);
+    EXPECT_GT((unanchored.configuration(unanchored.startVertex()) - unanchored.start()).norm(), 0.1);
+    EXPECT_LT((scene.configuration(scene.startVertex()) - scene.start()).norm(), 1e-9);
+    for (int j = 0; j < scene.dof(); ++j) {
+        EXPECT_NEAR(scene.lattice()->spacing(j), unanchored.lattice()->spacing(j), 1e-12) << j;
+        EXPECT_GE(scene.lattice()->steps()[static_cast<std::size_t>(j)], 15) << j;
+    }
+    text.replace(text.find("anchor: start"), 13, "anchor: goal");
+    const std::string bad = errorOf([&] { Scene::fromYaml(text, path); });
+    EXPECT_NE(bad.find("graph.anchor: expected start or limits, got \"goal\""), std::string::npos) << bad;
 }
 
 }  // namespace

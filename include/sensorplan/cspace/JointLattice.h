@@ -88,4 +88,13 @@ class JointLattice : public ConfigurationGraph {
     MixedRadixIds radix_;  // the same digits: steps_, continuous joints wrapping
 };
 
+/// A lattice of about @p steps values per joint over @p limits, shifted so that @p q is a vertex:
+/// a continuous joint's circle of values starts at q; a bounded joint keeps the spacing
+/// (hi - lo) / (steps - 1) but its values are shifted so one falls on q, those outside the limits
+/// dropped (so it may have one value fewer), as long as two or more remain (else it is left as it
+/// was, as is a joint whose q is outside its limits or not finite). The rule of the OMPL planner's
+/// `anchor_lattice`. @throws std::invalid_argument as the JointLattice constructor, or for a q of
+/// the wrong size
+JointLattice anchoredLattice(std::vector<JointLimits> limits, std::vector<int> steps, const Eigen::VectorXd& q);
+
 }  // namespace sensorplan
