@@ -33,6 +33,9 @@ std::optional<TaskGroups> ConfigurationGraph::taskGroups(const TaskMap& map, std
         }
         return groups;
     }
+    // Polled before any work, as the serial loop polls at vertex 0: otherwise, when the other threads
+    // take every chunk before the caller takes one, a stop asked from the outset went unseen.
+    if (shouldStop && shouldStop()) return std::nullopt;
     // Each vertex's cell, chunk by chunk on every thread; then the groups in id order.
     std::vector<std::uint32_t> cellOf(static_cast<std::size_t>(n), kNoCell);
     std::atomic<std::uint64_t> next{0};
