@@ -45,7 +45,7 @@ class CoverCommand : public Command {
             spec.timeLimit = time_;
         }
         const Scene scene = options_.loadScene(spec);
-        options_.checkBeforeRun(scene, spec);
+        options_.prepareRun(scene, spec);
         return options_.print(scene, runArm(scene, spec));  // the run: frame 3 from main (docs/ARCHITECTURE.md)
     }
 

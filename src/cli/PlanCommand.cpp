@@ -73,7 +73,7 @@ class PlanCommand : public Command {
             spec.timeLimit = time_;
         }
         const Scene scene = options_.loadScene(spec);
-        options_.checkBeforeRun(scene, spec);
+        options_.prepareRun(scene, spec);
         return options_.print(scene, runArm(scene, spec));  // the run: frame 3 from main (docs/ARCHITECTURE.md)
     }
 

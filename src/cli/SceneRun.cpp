@@ -142,16 +142,26 @@ Scene SceneRunOptions::loadScene(const ArmRunSpec& spec) const {
     return loaded;
 }
 
-void SceneRunOptions::checkBeforeRun(const Scene& loaded, const ArmRunSpec& spec) const {
+void SceneRunOptions::prepareRun(const Scene& loaded, ArmRunSpec& spec) const {
     if (!picture.empty()) checkPicturePath(picture);
     if (!viewer.empty()) checkViewerPath(viewer);
+    // A lattice whose task cells are computed on first ask costs what the search touches, which no
+    // estimate knows before the run: its vertices are not counted here (the run itself is bounded by
+    // --memory as it goes, ArmRunSpec::memoryBudgetBytes).
     const std::uint64_t vertices = loaded.vertexCount(), cells = loaded.taskGrid().cellCount();
     requireWithinMemory(
         loaded.path() + " (" + std::to_string(vertices) + " vertices, " + std::to_string(cells) + " task cells)",
-        estimateSceneRunBytes(vertices, cells, spec.kind == ProblemKind::CoverGoal, json), memory);
+        estimateSceneRunBytes(loaded.cellsEnumerated() ? vertices : 0, cells, spec.kind == ProblemKind::CoverGoal,
+                              json),
+        memory);
+    spec.memoryLimitBytes = memory << 20;
 }
 
 int SceneRunOptions::print(const Scene& loaded, const ArmRunRecord& report) const {
+    if (report.overMemory)
+        std::cerr << "warning: the run stopped (stopped: true): its memory grew by "
+                  << (report.memoryGrownBytes >> 20) << " MiB, more than --memory " << memory
+                  << " MiB; raise --memory, or use fewer graph steps or the focused marking\n";
     // The result first: a picture that cannot be written must not lose it.
     printSceneRun(std::cout, report, loaded, json ? ReportFormat::Json : ReportFormat::Summary);
     std::cout.flush();

@@ -68,9 +68,10 @@ struct SceneRunOptions {
     /// Loads the scene (resolveScenePath), refusing a goal-less one when @p spec is find-goal.
     /// @throws InputError naming the scene file
     Scene loadScene(const ArmRunSpec& spec) const;
-    /// Before the run: checks the --picture and --viewer paths, and refuses a run of @p spec on @p scene
-    /// whose estimated memory exceeds --memory (InputError naming the estimate and the budget).
-    void checkBeforeRun(const Scene& scene, const ArmRunSpec& spec) const;
+    /// Before the run: checks the --picture and --viewer paths, refuses a run of @p spec on @p scene
+    /// whose estimated memory exceeds --memory (InputError naming the estimate and the budget), and
+    /// gives the run --memory as its limit on growth (spec.memoryLimitBytes).
+    void prepareRun(const Scene& scene, ArmRunSpec& spec) const;
     /// Prints @p record, then draws --picture and writes --viewer if given. @return the exit code.
     int print(const Scene& scene, const ArmRunRecord& record) const;
 };

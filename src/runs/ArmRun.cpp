@@ -10,6 +10,7 @@
 
 #include "sensorplan/collision/CollisionWorld.h"
 #include "sensorplan/core/Error.h"
+#include "sensorplan/core/ResidentMemory.h"
 #include "sensorplan/core/Text.h"
 #include "sensorplan/planners/ArmMotionValidator.h"
 #include "sensorplan/planners/JointSpaceMapping.h"
@@ -81,16 +82,20 @@ std::optional<Problem> agentProblem(const Scene& scene, ArmRunRecord& record) {
     return Problem::findGoal(scene.startVertex(), std::move(goals));
 }
 
-/// The search's options: the marking, the attempt log (pictures, the viewer's failed moves) and the time limit.
-SearchOptions agentOptions(const ArmRunSpec& spec) {
+/// The search's options: the marking, the attempt log (pictures, the viewer's failed moves), the time
+/// limit and the memory limit (@p memory, polled while the time limit is not reached).
+SearchOptions agentOptions(const ArmRunSpec& spec, ResidentGrowthLimit* memory) {
     SearchOptions options;
     options.marking = spec.marking;
     options.logAttempts = true;
-    if (spec.timeLimit > 0) {
-        const Clock::time_point deadline =
+    std::optional<Clock::time_point> deadline;
+    if (spec.timeLimit > 0)
+        deadline =
             Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(spec.timeLimit));
-        options.shouldStop = [deadline] { return Clock::now() >= deadline; };
-    }
+    if (deadline || memory)
+        options.shouldStop = [deadline, memory] {
+            return (deadline && Clock::now() >= *deadline) || (memory && memory->poll());
+        };
     return options;
 }
 
@@ -156,8 +161,14 @@ ArmRunRecord runArm(const Scene& scene, const ArmRunSpec& spec) {
         const Clock::time_point t0 = Clock::now();
         if (std::optional<Problem> problem = agentProblem(scene, record)) {
             ArmSensor sensor(scene);
-            record.result =
-                runSearch(*spec.planner.agent, scene.graph(), sensor, std::move(*problem), agentOptions(spec));
+            std::optional<ResidentGrowthLimit> memory;
+            if (spec.memoryLimitBytes > 0) memory.emplace(spec.memoryLimitBytes);
+            record.result = runSearch(*spec.planner.agent, scene.graph(), sensor, std::move(*problem),
+                                      agentOptions(spec, memory ? &*memory : nullptr));
+            if (memory && memory->exceeded()) {
+                record.overMemory = true;
+                record.memoryGrownBytes = memory->grownBytes();
+            }
             record.motionChecks = sensor.motionChecks();
             record.invalidMotions = sensor.failedMotions();
         }

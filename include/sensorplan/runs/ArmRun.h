@@ -41,6 +41,11 @@ struct ArmRunSpec {
     double timeLimit = 0.0;
     /// Also run the reachability oracle (after the run, so its checks are not counted).
     bool oracle = false;
+    /// Sensor-based: how far the process's resident memory may grow during the run, bytes (0: no
+    /// limit). A run that outgrows it stops (result.stopped, ArmRunRecord::overMemory): the memory of
+    /// a lattice whose task cells are computed on first ask follows what the search touches, which
+    /// no estimate before the run knows.
+    std::uint64_t memoryLimitBytes = 0;
 };
 
 /// What one run did.
@@ -68,6 +73,9 @@ struct ArmRunRecord {
     /// How the run sensed, e.g. "CollisionWorld::motionFree, no joint moving more than 0.02 between
     /// checked states".
     std::string checker;
+    /// Sensor-based: the run stopped because resident memory grew by more than spec.memoryLimitBytes.
+    bool overMemory = false;
+    std::uint64_t memoryGrownBytes = 0;  ///< with overMemory: the growth measured when it stopped
 
     bool sensorBased() const { return spec.planner.sensorBased(); }
 };
