@@ -7,7 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "sensorplan/search/GridRun.h"
+#include "sensorplan/runs/GridRun.h"
 
 namespace sensorplan::cli {
 
