@@ -159,8 +159,8 @@ void SceneRunOptions::prepareRun(const Scene& loaded, ArmRunSpec& spec) const {
 
 int SceneRunOptions::print(const Scene& loaded, const ArmRunRecord& report) const {
     if (report.overMemory)
-        std::cerr << "warning: the run stopped (stopped: true): its memory grew by "
-                  << (report.memoryGrownBytes >> 20) << " MiB, more than --memory " << memory
+        std::cerr << "warning: the run stopped (stopped: true): its memory grew by " << (report.memoryGrownBytes >> 20)
+                  << " MiB, more than --memory " << memory
                   << " MiB; raise --memory, or use fewer graph steps or the focused marking\n";
     // The result first: a picture that cannot be written must not lose it.
     printSceneRun(std::cout, report, loaded, json ? ReportFormat::Json : ReportFormat::Summary);

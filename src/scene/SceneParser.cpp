@@ -6,7 +6,7 @@
 #include "UrdfArm.h"
 #include "sensorplan/core/Error.h"
 #include "sensorplan/core/Text.h"
-#include "sensorplan/planners/Goals.h"
+#include "sensorplan/cspace/TaskGroups.h"
 
 namespace sensorplan::scene_detail {
 
@@ -259,9 +259,9 @@ void parseTaskGrid(const Field& g, SceneSpec& spec) {
     spec.gridWidth = static_cast<int>(cells.at(0).integer(1, 1 << 20));
     spec.gridHeight = static_cast<int>(cells.at(1).integer(1, 1 << 20));
     const std::uint64_t n = static_cast<std::uint64_t>(spec.gridWidth) * static_cast<std::uint64_t>(spec.gridHeight);
-    if (n > CoverageGoal::kMaxCells)  // refused here, not after the graph is built
+    if (n > kMaxCoverCells)  // refused here, not after the graph is built
         cells.fail(std::to_string(spec.gridWidth) + " x " + std::to_string(spec.gridHeight) + " = " +
-                   std::to_string(n) + " task cells, more than the " + std::to_string(CoverageGoal::kMaxCells) +
+                   std::to_string(n) + " task cells, more than the " + std::to_string(kMaxCoverCells) +
                    " a scene's task grid may have (a cover problem's limit)");
     spec.cellSize = g.require("cell_size").positiveAtMost(kMaxSize, " m");
     if (g.has("z")) spec.planeZ = g.child("z").number();

@@ -9,6 +9,10 @@
 
 namespace sensorplan {
 
+/// The most task cells a cover-goal problem may hold (one goal group a cell): CoverageGoal's limit, and
+/// the scene loader's, which refuses a larger task grid before building anything.
+constexpr std::size_t kMaxCoverCells = std::size_t{1} << 24;
+
 /// The vertices of a configuration graph grouped by the task cell they put the tool in (thesis
 /// ch. 4.5: a goal group is every joint-space vertex mapping onto one task-space goal). Built by
 /// ConfigurationGraph::taskGroups; the cover-goal goals are GoalSet::fromGroups(groups()), the

@@ -9,6 +9,8 @@
 #include <ompl/base/goals/GoalStates.h>
 #include <Eigen/Core>
 
+#include "sensorplan/cspace/TaskGroups.h"
+
 namespace sensorplan {
 
 /// A task-space goal: every arm solution (IK) of one task point, handed to sensorplan's planners
@@ -37,7 +39,7 @@ class CoverageGoal : public ompl::base::Goal {
 
     /// The most task cells a cover-goal problem may have (16 M: its goal groups take 24 B a cell
     /// before any vertex is grouped).
-    static constexpr std::size_t kMaxCells = std::size_t{1} << 24;
+    static constexpr std::size_t kMaxCells = kMaxCoverCells;
 
     /// @throws ompl::Exception without a task map, with no cells or more than kMaxCells
     CoverageGoal(const ompl::base::SpaceInformationPtr& si, TaskMap taskMap, std::size_t cellCount);
