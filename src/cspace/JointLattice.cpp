@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <typeinfo>
 
 #include "sensorplan/core/Text.h"
 
@@ -145,7 +144,7 @@ std::uint64_t JointLattice::distanceLowerBound(VertexId a, VertexId b) const {
 }
 
 const MixedRadixIds* JointLattice::mixedRadixIds() const {
-    return typeid(*this) == typeid(JointLattice) ? &radix_ : nullptr;
+    return &radix_;
 }
 
 void JointLattice::vertices(std::vector<VertexId>& out) const {

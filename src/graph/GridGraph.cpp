@@ -7,14 +7,25 @@
 
 namespace sensorplan {
 
-GridGraph::GridGraph(int width, int height) : width_(width), height_(height) {
-    checkGridSize("GridGraph", width, height, kMaxCells);
-    blocked_.assign(static_cast<std::size_t>(width) * height, 0);
-    static_assert(kMaxCells <= std::uint64_t{1} << 26, "forEachNeighbor's row is exact for ids below 2^26");
+namespace {
+/// The size check before the geometry is built from it.
+int checkedWidth(int width, int height) {
+    checkGridSize("GridGraph", width, height, GridGraph::kMaxCells);
+    return width;
+}
+}  // namespace
+
+GridGeometry::GridGeometry(int width, int height) : width_(width), height_(height) {
+    static_assert(kMaxCells <= std::uint64_t{1} << 26, "rowOf() is exact for ids below 2^26");
     unsigned log2Width = 0;  // ceil(log2 width)
     while ((std::uint64_t{1} << log2Width) < static_cast<std::uint64_t>(width)) ++log2Width;
     rowShift_ = 26 + log2Width;
     rowReciprocal_ = ((std::uint64_t{1} << rowShift_) + width - 1) / static_cast<std::uint64_t>(width);
+}
+
+GridGraph::GridGraph(int width, int height)
+    : width_(checkedWidth(width, height)), height_(height), geometry_(width, height) {
+    blocked_.assign(static_cast<std::size_t>(width) * height, 0);
 }
 
 void GridGraph::setBlocked(VertexId v, bool blocked) {

@@ -5,7 +5,6 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
-#include <typeinfo>
 
 namespace sensorplan {
 namespace {
@@ -40,8 +39,9 @@ constexpr std::size_t kCompactShare = 2;
 
 FocusedMarker::FocusedMarker(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy)
     : Marker(knowledge, goals, policy), states_(knowledge.graph(), State{}) {
-    // Only the exact type (as Knowledge does): a derived class may define its bound otherwise.
-    if (typeid(knowledge.graph()) == typeid(GridGraph)) grid_ = static_cast<const GridGraph*>(&knowledge.graph());
+    // The graph declares its traits (as SMPL's planners are handed their Heuristic*): a grid's
+    // geometry or a lattice's digits give the bound inline; any other graph is asked each time.
+    grid_ = knowledge.graph().gridGeometry();
     radix_ = knowledge.graph().mixedRadixIds();
     stacked_ = knowledge.graph().scatteredIds();
     if (radix_ != nullptr) targetDigits_.assign(radix_->size(), 0);
@@ -60,6 +60,7 @@ Mark FocusedMarker::mark(VertexId v) const {
 }
 
 void FocusedMarker::recordTouch(VertexId v) {
+    ++touchedCount_;
     if (clearAll_) return;
     if (touched_.size() < touchedLimit_ || !states_.dense()) {
         touched_.push_back(v);
@@ -82,23 +83,6 @@ inline std::int64_t FocusedMarker::distance(VertexId a, VertexId b) const {
     if (grid_ != nullptr) return static_cast<std::int64_t>(grid_->manhattan(a, b));
     if (radix_ != nullptr) return static_cast<std::int64_t>(radix_->distance(a, b));
     return static_cast<std::int64_t>(knowledge_.graph().distanceLowerBound(a, b));
-}
-
-inline std::pair<std::int64_t, std::int64_t> FocusedMarker::gridCell(VertexId v) const {
-    const auto row = static_cast<std::int64_t>(grid_->rowOf(v));
-    return {static_cast<std::int64_t>(v) - row * static_cast<std::int64_t>(grid_->width()), row};
-}
-
-std::int64_t FocusedMarker::pocketValue(const Pocket& p, VertexId v) const {
-    // Inside the window its table; outside, radius + the Manhattan distance to the window's
-    // nearest cell c + c's distance to the layer (every layer cell is in the window, so the
-    // distance to the layer splits at c).
-    const auto [col, row] = gridCell(v);
-    const std::int64_t cx = std::clamp(col, p.x0, p.x0 + p.width - 1);
-    const std::int64_t cy = std::clamp(row, p.y0, p.y0 + p.height - 1);
-    const auto i = static_cast<std::size_t>((cy - p.y0) * p.width + (cx - p.x0));
-    if (cx == col && cy == row) return p.table[i];
-    return p.radius + (col > cx ? col - cx : cx - col) + (row > cy ? row - cy : cy - row) + p.edge[i];
 }
 
 inline std::int64_t FocusedMarker::heuristic(VertexId v) const {
@@ -177,6 +161,7 @@ void FocusedMarker::expandTop() {
     // The top's current slot from its tag (min(g, rhs)) and parity, without reading its state:
     // D* Lite's key modifier makes a key only grow when the agent moves, so a top whose current
     // slot is higher is re-queued there, and the next top looked at.
+    ++pops_;
     VertexId u;
     State su;
     if (stacked_) {
@@ -290,116 +275,6 @@ void FocusedMarker::retarget(VertexId t) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// The pocket heuristic (grids)
-//
-// A query stalls when the target sits in a pocket of known closed edges: the candidates' marks
-// then exceed every Manhattan key around them, and the plain heuristic leaves a plateau of up to
-// the whole grid below their keys (a million expansions on 1024^2 random grids, where every other
-// query of the run took a few thousand; D* Lite sweeps the same plateau in its first search).
-// The pocket heuristic sees the pocket: with D the breadth-first distance from the candidates
-// over live edges and L the layer D = r,
-//     h(x) = D(x)                  when D(x) <= r,
-//     h(x) = r + |x - L|_1         otherwise.
-// Admissible (a path from x to a candidate crosses L: >= |x - b|_1 + r for some b in L) and
-// consistent on live edges (D changes by at most 1 along an edge, an edge leaving the ball leaves
-// from L, and the Manhattan part is 1-Lipschitz). Switching keeps stored keys lower bounds:
-// plain (towards t) to pocket, km + 1 (|x - t|_1 <= |x - C|_1 + 1 <= h(x) + 1); a pocket to a
-// larger one in the same query (same graph, same candidates), km + 0 (for b' in L', r' = D(b')
-// >= r + |b' - L|_1, so r' + |x - b'|_1 >= r + |x - L|_1); a pocket back to plain towards t,
-// km + the largest h(x) - |x - t|_1, which the window bounds (leavePocket()).
-
-bool FocusedMarker::buildPocket(Pocket& p, std::int64_t radius) {
-    const auto width = static_cast<std::int64_t>(grid_->width());
-    const auto height = static_cast<std::int64_t>(grid_->height());
-    const auto [tcol, trow] = gridCell(target_);
-    p.radius = radius;
-    // Every vertex within radius of a candidate is within radius + 1 of the target.
-    p.x0 = std::max<std::int64_t>(0, tcol - radius - 1);
-    p.y0 = std::max<std::int64_t>(0, trow - radius - 1);
-    p.width = std::min<std::int64_t>(width - 1, tcol + radius + 1) - p.x0 + 1;
-    p.height = std::min<std::int64_t>(height - 1, trow + radius + 1) - p.y0 + 1;
-    const auto cells = static_cast<std::size_t>(p.width * p.height);
-    auto index = [&](VertexId u) {
-        const auto [col, row] = gridCell(u);
-        return static_cast<std::size_t>((row - p.y0) * p.width + (col - p.x0));
-    };
-    pocketDist_.assign(cells, -1);
-    pocketFrontier_.clear();
-    for (const Candidate& c : candidates_) {
-        pocketDist_[index(c.vertex)] = 0;
-        pocketFrontier_.push_back(c.vertex);
-    }
-    for (std::int64_t r = 1; r <= radius; ++r) {
-        pocketNext2_.clear();
-        for (VertexId x : pocketFrontier_)
-            knowledge_.forEachLiveNeighbor(x, pocketNbrs_, [&](VertexId u) {
-                std::int32_t& d = pocketDist_[index(u)];
-                if (d >= 0 || !markable(u)) return;  // (marks pass markable vertices only)
-                d = static_cast<std::int32_t>(r);
-                pocketNext2_.push_back(u);
-            });
-        if (pocketNext2_.empty()) return false;  // the component ends inside: localBound()'s case
-        pocketFrontier_.swap(pocketNext2_);
-    }
-    // Manhattan distance to the layer at `radius`, by the two raster passes of an L1 distance
-    // transform (exact for L1 on a box, which contains the shortest L1 paths between its cells).
-    constexpr std::int32_t kFar = std::numeric_limits<std::int32_t>::max() / 4;
-    p.edge.assign(cells, kFar);
-    for (VertexId b : pocketFrontier_) p.edge[index(b)] = 0;
-    const auto w = static_cast<std::size_t>(p.width);
-    for (std::size_t i = 0; i < cells; ++i) {
-        if (i % w != 0) p.edge[i] = std::min(p.edge[i], p.edge[i - 1] + 1);
-        if (i >= w) p.edge[i] = std::min(p.edge[i], p.edge[i - w] + 1);
-    }
-    for (std::size_t i = cells; i-- > 0;) {
-        if (i % w != w - 1) p.edge[i] = std::min(p.edge[i], p.edge[i + 1] + 1);
-        if (i + w < cells) p.edge[i] = std::min(p.edge[i], p.edge[i + w] + 1);
-    }
-    p.table.resize(cells);
-    for (std::size_t i = 0; i < cells; ++i)
-        p.table[i] = pocketDist_[i] >= 0 ? pocketDist_[i] : static_cast<std::int32_t>(radius) + p.edge[i];
-    return true;
-}
-
-void FocusedMarker::growPocket() {
-    const std::int64_t radius = pocketOn_ ? 2 * pocket_.radius : kPocketMinRadius;
-    if (radius > kPocketMaxRadius) return;
-    if (!buildPocket(pocketNext_, radius)) return;
-    if (!pocketOn_) km_ += 1;
-    std::swap(pocket_, pocketNext_);
-    pocketOn_ = true;
-    for (Candidate& c : candidates_) c.h = heuristic(c.vertex) + km_;
-    dirty_ = true;
-}
-
-void FocusedMarker::leavePocket(VertexId t) {
-    // h_pocket(x) - |x - t|_1 over all x: inside the window cell by cell; outside, x's nearest
-    // window cell c is on the window's border and h_pocket(x) = r + |x - c|_1 + edge(c), while
-    // |x - t|_1 = |x - c|_1 + |c - t|_1 when t is in the window (c lies between them in each
-    // coordinate) and >= |x - c|_1 - |c - t|_1 otherwise.
-    const Pocket& p = pocket_;
-    const auto [tcol, trow] = gridCell(t);
-    const bool inside = tcol >= p.x0 && tcol < p.x0 + p.width && trow >= p.y0 && trow < p.y0 + p.height;
-    std::int64_t delta = 0;
-    for (std::int64_t y = 0; y < p.height; ++y)
-        for (std::int64_t x = 0; x < p.width; ++x) {
-            const auto i = static_cast<std::size_t>(y * p.width + x);
-            const std::int64_t d = std::abs(p.x0 + x - tcol) + std::abs(p.y0 + y - trow);
-            delta = std::max<std::int64_t>(delta, p.table[i] - d);
-            if (x == 0 || y == 0 || x == p.width - 1 || y == p.height - 1)
-                delta = std::max<std::int64_t>(delta, p.radius + p.edge[i] + (inside ? -d : d));
-        }
-    pocketOn_ = false;
-    km_ += delta;
-    target_ = t;
-}
-
-void FocusedMarker::onStall() {
-    stallAt_ *= 2;
-    growPocket();
-}
-
-// ---------------------------------------------------------------------------------------------
 // Events
 
 void FocusedMarker::reset() {
@@ -409,6 +284,7 @@ void FocusedMarker::reset() {
         states_.clear();
     }
     touched_.clear();
+    touchedCount_ = 0;
     clearAll_ = false;
     queue_.clear();
     stacks_.clear();
@@ -580,6 +456,7 @@ std::int64_t FocusedMarker::localBound(Candidate& c, std::int64_t need) {
             knowledge_.liveNeighbors(x, localNbrs_);
             for (VertexId y : localNbrs_) {
                 if (!markable(y) || !insert(y)) continue;
+                ++localVisits_;
                 if (++seen >= 2 * budget) {  // the layer outgrows the table: keep the complete layers' bound
                     c.localValue = bound;
                     return bound;

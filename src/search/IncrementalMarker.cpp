@@ -18,6 +18,13 @@ Mark MarkStack::popLowest(std::vector<VertexId>& out) {
     return m;
 }
 
+void MarkStack::popTop() {
+    buckets_[static_cast<std::size_t>(lowest_)].pop_back();
+    --size_;
+    if (size_ > 0)
+        while (buckets_[static_cast<std::size_t>(lowest_)].empty()) ++lowest_;
+}
+
 void MarkStack::clear() {
     for (auto& b : buckets_) b.clear();
     size_ = 0;
@@ -92,22 +99,15 @@ void IncrementalMarker::onGoalsRetired(const std::vector<VertexId>& vertices) {
 }
 
 namespace {
-/// Drops stale entries (vertex no longer carrying the entry's mark) from the top of a stack, so
-/// that lowest() is the lowest live entry.
+/// Drops stale entries (vertex no longer carrying the entry's mark) from the top of a stack until
+/// its lowest bucket ends in a live entry, so that lowest() is the lowest live mark. Only the top
+/// is looked at: a live entry is never re-scanned (each stale one is dropped once), where a filter
+/// of the whole lowest bucket at every call cost 93% of cover-osp's time on a 1024^2 open map
+/// (issue 25). The stale entries it leaves inside a bucket are skipped by clear_next() and
+/// mark_next(), which re-check every entry they pop, so the marks and their order are the same.
 template <class MarkOf>
-void settle(MarkStack& stack, std::vector<VertexId>& scratch, MarkOf markOf) {
-    while (!stack.empty()) {
-        const Mark m = stack.lowest();
-        stack.popLowest(scratch);
-        std::size_t k = 0;
-        for (VertexId v : scratch)
-            if (markOf(v) == m) scratch[k++] = v;
-        scratch.resize(k);
-        if (!scratch.empty()) {
-            for (VertexId v : scratch) stack.push(v, m);
-            return;
-        }
-    }
+void settle(MarkStack& stack, MarkOf markOf) {
+    while (!stack.empty() && markOf(stack.top()) != stack.lowest()) stack.popTop();
 }
 }  // namespace
 
@@ -154,18 +154,18 @@ void IncrementalMarker::mark_next() {
 bool IncrementalMarker::propagate_marks() {
     auto markOf = [this](VertexId v) { return marks_map_.get(v); };
     for (;;) {
-        settle(clear_stack_, frontier_, markOf);
-        settle(mark_stack_, frontier_, markOf);
+        settle(clear_stack_, markOf);
+        settle(mark_stack_, markOf);
         while (mark_stack_.empty() && !clear_stack_.empty()) {
             clear_next();
-            settle(clear_stack_, frontier_, markOf);
-            settle(mark_stack_, frontier_, markOf);
+            settle(clear_stack_, markOf);
+            settle(mark_stack_, markOf);
         }
         if (mark_stack_.empty()) return true;  // marking complete
         while (!clear_stack_.empty() && clear_stack_.lowest() <= mark_stack_.lowest() + 2) {
             clear_next();
-            settle(clear_stack_, frontier_, markOf);
-            settle(mark_stack_, frontier_, markOf);
+            settle(clear_stack_, markOf);
+            settle(mark_stack_, markOf);
             if (mark_stack_.empty()) break;
         }
         if (mark_stack_.empty()) continue;  // the clearing invalidated the whole boundary: start over
@@ -181,8 +181,8 @@ std::optional<MarkedNeighbor> IncrementalMarker::lowestNeighbor(VertexId v) {
     // and at most one above the re-marking frontier.
     auto markOf = [this](VertexId x) { return marks_map_.get(x); };
     for (;;) {
-        settle(clear_stack_, frontier_, markOf);
-        settle(mark_stack_, frontier_, markOf);
+        settle(clear_stack_, markOf);
+        settle(mark_stack_, markOf);
         const std::optional<MarkedNeighbor> best = lowestMarked(v, marks_map_, nbrs_);
         if (clear_stack_.empty() && mark_stack_.empty()) return best;
         if (best && (clear_stack_.empty() || best->mark < clear_stack_.lowest()) &&

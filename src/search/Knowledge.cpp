@@ -4,7 +4,6 @@
 #include <deque>
 #include <stdexcept>
 #include <string>
-#include <typeinfo>
 
 namespace sensorplan {
 namespace {
@@ -33,9 +32,9 @@ static_assert(static_cast<unsigned>(EdgeStatus::Closed) == 2 && static_cast<unsi
 }  // namespace
 
 Knowledge::Knowledge(const Graph& graph) : graph_(graph), records_(graph, Record{}) {
-    // Only the exact type: a class derived from GridGraph may list its neighbours otherwise.
-    if (typeid(graph) == typeid(GridGraph)) {
-        grid_ = static_cast<const GridGraph*>(&graph);
+    // A grid's ids, order and bound, declared by the graph itself (Graph::gridGeometry()).
+    grid_ = graph.gridGeometry();
+    if (grid_ != nullptr) {
         edgeBlocks_.assign(static_cast<std::size_t>(graph.idBound() / kEdgeBlock / 64 + 1), 0);
     }
 }

@@ -5,6 +5,7 @@
 #include <deque>
 #include <stdexcept>
 
+#include "sensorplan/search/detail/AdaptiveMarker.h"
 #include "sensorplan/search/detail/FocusedMarker.h"
 #include "sensorplan/search/detail/IncrementalMarker.h"
 
@@ -105,10 +106,23 @@ void referenceMarks(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy
 }
 
 std::unique_ptr<Marker> makeMarker(MarkingKind kind, const Knowledge& knowledge, const GoalSet& goals,
-                                   MarkPolicy policy, bool scratchRemarkOnEveryChange) {
-    if (kind == MarkingKind::Scratch)
-        return std::make_unique<ScratchMarker>(knowledge, goals, policy, scratchRemarkOnEveryChange);
-    if (kind == MarkingKind::Focused) return std::make_unique<FocusedMarker>(knowledge, goals, policy);
+                                   MarkPolicy policy, const MarkerTuning& tuning) {
+    switch (kind) {
+        case MarkingKind::Scratch:
+            return std::make_unique<ScratchMarker>(knowledge, goals, policy, tuning.scratchRemarkOnEveryChange);
+        case MarkingKind::Focused: {
+            auto focused = std::make_unique<FocusedMarker>(knowledge, goals, policy);
+            if (tuning.focusedStallExpansions > 0) focused->setStallExpansions(tuning.focusedStallExpansions);
+            return focused;
+        }
+        case MarkingKind::Adaptive: {
+            auto adaptive = std::make_unique<AdaptiveMarker>(knowledge, goals, policy, tuning.focusedStallExpansions);
+            adaptive->setFallback(tuning.adaptiveFallbackFloor, tuning.adaptiveFallbackPerVertex);
+            return adaptive;
+        }
+        case MarkingKind::Incremental:
+            break;
+    }
     return std::make_unique<IncrementalMarker>(knowledge, goals, policy);
 }
 

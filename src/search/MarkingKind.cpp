@@ -4,13 +4,6 @@
 
 namespace sensorplan {
 
-MarkingKind parseMarkingKind(const std::string& name) {
-    if (name == "incremental") return MarkingKind::Incremental;
-    if (name == "scratch") return MarkingKind::Scratch;
-    if (name == "focused") return MarkingKind::Focused;
-    throw std::invalid_argument("unknown marking '" + name + "' (expected incremental, scratch or focused)");
-}
-
 const char* toString(MarkingKind kind) {
     switch (kind) {
         case MarkingKind::Scratch:
@@ -19,8 +12,30 @@ const char* toString(MarkingKind kind) {
             return "incremental";
         case MarkingKind::Focused:
             return "focused";
+        case MarkingKind::Adaptive:
+            return "adaptive";
     }
     return "?";
+}
+
+std::optional<MarkingKind> markingKindNamed(const std::string& name) {
+    for (MarkingKind kind : kMarkingKinds)
+        if (name == toString(kind)) return kind;
+    return std::nullopt;
+}
+
+std::string markingKindNames() {
+    std::string out;
+    for (std::size_t i = 0; i < kMarkingKinds.size(); ++i) {
+        if (i > 0) out += i + 1 == kMarkingKinds.size() ? " or " : ", ";
+        out += toString(kMarkingKinds[i]);
+    }
+    return out;
+}
+
+MarkingKind parseMarkingKind(const std::string& name) {
+    if (const auto kind = markingKindNamed(name)) return *kind;
+    throw std::invalid_argument("unknown marking '" + name + "' (expected " + markingKindNames() + ")");
 }
 
 }  // namespace sensorplan

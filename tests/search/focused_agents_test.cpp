@@ -26,13 +26,15 @@ SearchOptions options(MarkingKind marking, std::uint64_t checkOneIn, std::uint64
     SearchOptions o;
     o.marking = marking;
     o.focusedStallExpansions = stall;
-    o.checkMarks = marking == MarkingKind::Focused;  // and every sampled read against a fresh BFS
+    o.checkMarks = marking != MarkingKind::Scratch;  // and every sampled read against a fresh BFS
+    o.adaptiveFallbackFloor = 8;                     // adaptive runs switch on these small graphs too
+    o.adaptiveFallbackPerVertex = 2;
     o.checkMarksOneIn = checkOneIn;
     o.logAttempts = true;
     return o;
 }
 
-/// Runs @p alg with scratch and with focused marking and expects the same run.
+/// Runs @p alg with scratch, focused and adaptive marking and expects the same run.
 void expectSameRun(Algorithm alg, const Graph& graph, const std::function<std::unique_ptr<Sensor>()>& sensor,
                    const Problem& problem, std::uint64_t checkOneIn, const std::string& what, std::uint64_t stall = 0) {
     auto s1 = sensor(), s2 = sensor();
@@ -43,6 +45,12 @@ void expectSameRun(Algorithm alg, const Graph& graph, const std::function<std::u
     ASSERT_EQ(foc.reached, scr.reached) << toString(alg) << " " << what;
     ASSERT_EQ(foc.unreachable, scr.unreachable) << toString(alg) << " " << what;
     ASSERT_EQ(foc.goalsReached, scr.goalsReached) << toString(alg) << " " << what;
+    // Adaptive marking (focused, then the wavefront from the query that stops pruning) too.
+    auto s3 = sensor();
+    const SearchResult ada = runSearch(alg, graph, *s3, problem, options(MarkingKind::Adaptive, checkOneIn, stall));
+    ASSERT_EQ(ada.trajectory, scr.trajectory) << toString(alg) << " adaptive " << what;
+    ASSERT_EQ(ada.failedMoves, scr.failedMoves) << toString(alg) << " adaptive " << what;
+    ASSERT_EQ(ada.unreachable, scr.unreachable) << toString(alg) << " adaptive " << what;
 }
 
 std::uint64_t sampleFor(const Graph& g) {

@@ -84,8 +84,18 @@ constexpr std::uint64_t kFocusedSparser = 8;
 constexpr std::size_t kFocusedCoverEvery = 4;
 
 std::uint64_t checkOneIn(const GridGraph& g, MarkingKind marking) {
-    return marking == MarkingKind::Focused ? checkOneIn(g) * kFocusedSparser : checkOneIn(g);
+    return marking == MarkingKind::Focused || marking == MarkingKind::Adaptive ? checkOneIn(g) * kFocusedSparser
+                                                                               : checkOneIn(g);
 }
+
+/// Adaptive marking in the oracles hands over to the wavefront once its focused work passes this
+/// floor and this much per touched vertex, so that small grids see the switch (at varying points).
+constexpr std::uint64_t kAdaptiveFloor = 16;
+constexpr std::uint64_t kAdaptivePerVertex = 2;
+
+/// Every marking the oracles run; scratch is the reference the others are compared with.
+constexpr MarkingKind kMarkings[] = {MarkingKind::Incremental, MarkingKind::Scratch, MarkingKind::Focused,
+                                     MarkingKind::Adaptive};
 
 /// Equal runs: a lazy marker's moves must be scratch's.
 void expectSameMoves(const SearchResult& a, const SearchResult& scratch) {
@@ -100,6 +110,8 @@ SearchOptions options(MarkingKind marking, std::uint64_t limit, std::uint64_t& s
     o.marking = marking;
     o.checkMarks = marking != MarkingKind::Scratch;  // lazy marks' reads are compared to a fresh BFS
     o.checkMarksOneIn = checkEvery;
+    o.adaptiveFallbackFloor = kAdaptiveFloor;
+    o.adaptiveFallbackPerVertex = kAdaptivePerVertex;
     o.logAttempts = true;
     o.shouldStop = [&steps, limit] { return ++steps > limit; };
     return o;
@@ -114,7 +126,7 @@ TEST_P(FindGoalOracle, ReachedExactlyWhenBfsReachesAndBoundsHold) {
     testing::forEachCase(cases.size(), [&](std::size_t i) {
         const Case& c = cases[i];
         SearchResult scratch;
-        for (MarkingKind marking : {MarkingKind::Incremental, MarkingKind::Scratch, MarkingKind::Focused}) {
+        for (MarkingKind marking : kMarkings) {
             GridSensor sensor(c.grid);
             GoalSet goals;
             goals.addGoal(c.goal);
@@ -123,7 +135,7 @@ TEST_P(FindGoalOracle, ReachedExactlyWhenBfsReachesAndBoundsHold) {
                 runSearch(alg, c.grid, sensor, Problem::findGoal(c.start, goals),
                           options(marking, 100 * c.grid.idBound() + 100, steps, checkOneIn(c.grid, marking)));
             if (marking == MarkingKind::Scratch) scratch = r;
-            if (marking == MarkingKind::Focused) {
+            if (marking == MarkingKind::Focused || marking == MarkingKind::Adaptive) {
                 ASSERT_NO_FATAL_FAILURE(expectSameMoves(r, scratch));
             }
             ASSERT_NO_FATAL_FAILURE(checkAttempts(c, r));
@@ -157,17 +169,19 @@ TEST_P(CoverGoalOracle, VisitsExactlyTheReachableSet) {
     testing::forEachCase(cases.size(), [&](std::size_t i) {
         const Case& c = cases[i];
         SearchResult scratch;
-        for (MarkingKind marking : {MarkingKind::Incremental, MarkingKind::Scratch, MarkingKind::Focused}) {
+        for (MarkingKind marking : kMarkings) {
             // Focused runs cost what incremental ones do (cover-goal resets and marks every goal
-            // often); one case in kFocusedCoverEvery keeps the third marking to a few seconds.
+            // often); one case in kFocusedCoverEvery keeps the third marking to a few seconds, and
+            // another one in kFocusedCoverEvery the fourth (adaptive).
             if (marking == MarkingKind::Focused && i % kFocusedCoverEvery != 0) continue;
+            if (marking == MarkingKind::Adaptive && i % kFocusedCoverEvery != 1) continue;
             GridSensor sensor(c.grid);
             std::uint64_t steps = 0;
             const auto r =
                 runSearch(alg, c.grid, sensor, Problem::coverGoal(c.grid, c.start),
                           options(marking, 100 * c.grid.idBound() + 100, steps, checkOneIn(c.grid, marking)));
             if (marking == MarkingKind::Scratch) scratch = r;
-            if (marking == MarkingKind::Focused) {
+            if (marking == MarkingKind::Focused || marking == MarkingKind::Adaptive) {
                 ASSERT_NO_FATAL_FAILURE(expectSameMoves(r, scratch));
             }
             ASSERT_NO_FATAL_FAILURE(checkAttempts(c, r));
@@ -192,14 +206,14 @@ INSTANTIATE_TEST_SUITE_P(Agents, CoverGoalOracle,
 
 // OSP's moves depend only on the marks it reads and its tie-break, so exact incremental and focused
 // marks must give the scratch trajectory move for move.
-TEST(OspMarking, ScratchIncrementalAndFocusedGiveTheSameTrajectory) {
+TEST(OspMarking, ScratchIncrementalFocusedAndAdaptiveGiveTheSameTrajectory) {
     const auto cases = makeCases(77, 20);
     testing::forEachCase(cases.size(), [&](std::size_t i) {
         const Case& c = cases[i];
         GoalSet goals;
         goals.addGoal(c.goal);
-        std::uint64_t s1 = 0, s2 = 0, s3 = 0;
-        GridSensor a(c.grid), b(c.grid), d(c.grid);
+        std::uint64_t s1 = 0, s2 = 0, s3 = 0, s4 = 0;
+        GridSensor a(c.grid), b(c.grid), d(c.grid), e(c.grid);
         const auto inc = runOsp(c.grid, a, Problem::findGoal(c.start, goals),
                                 options(MarkingKind::Incremental, 1u << 30, s1, checkOneIn(c.grid)));
         const auto scr =
@@ -208,8 +222,13 @@ TEST(OspMarking, ScratchIncrementalAndFocusedGiveTheSameTrajectory) {
                                 options(MarkingKind::Focused, 1u << 30, s3, checkOneIn(c.grid, MarkingKind::Focused)));
         ASSERT_EQ(inc.trajectory, scr.trajectory);
         ASSERT_EQ(inc.failedMoves, scr.failedMoves);
+        const auto ada =
+            runOsp(c.grid, e, Problem::findGoal(c.start, goals),
+                   options(MarkingKind::Adaptive, 1u << 30, s4, checkOneIn(c.grid, MarkingKind::Adaptive)));
         ASSERT_EQ(foc.trajectory, scr.trajectory);
         ASSERT_EQ(foc.failedMoves, scr.failedMoves);
+        ASSERT_EQ(ada.trajectory, scr.trajectory);
+        ASSERT_EQ(ada.failedMoves, scr.failedMoves);
     });
 }
 

@@ -25,7 +25,8 @@ namespace sensorplan {
 /// Neighbours, in this order: joint 0 +1, joint 0 -1, joint 1 +1, joint 1 -1, ... (up to 2N;
 /// missing at a bound; on a continuous joint of 2 steps the +1 and -1 neighbour coincide and is
 /// listed once). Every edge is the straight motion jointDifference(limits(), q(u), q(v)).
-class JointLattice : public ConfigurationGraph {
+/// Final: mixedRadixIds() promises the bound is the digits' distance, which a derived class could break.
+class JointLattice final : public ConfigurationGraph {
   public:
     /// vertexCount() is reported (and vertices() allowed) up to this many vertices.
     static constexpr std::uint64_t kEnumerableLimit = std::uint64_t{1} << 26;
@@ -68,7 +69,7 @@ class JointLattice : public ConfigurationGraph {
     bool isVertex(VertexId v) const override { return v < idBound_; }
     /// L1 over joint indices; on a continuous joint the short way round.
     std::uint64_t distanceLowerBound(VertexId a, VertexId b) const override;
-    /// The ids' digits (joint indices), for a JointLattice itself; nullptr for a derived class.
+    /// The ids' digits (joint indices): distanceLowerBound() is exactly their L1 distance.
     const MixedRadixIds* mixedRadixIds() const override;
     /// @throws std::logic_error when vertexCount() is std::nullopt
     void vertices(std::vector<VertexId>& out) const override;

@@ -8,6 +8,7 @@
 
 namespace sensorplan {
 
+class GridGeometry;
 class MixedRadixIds;
 
 /// Topology of an undirected, unweighted search graph under the freespace assumption: every
@@ -50,9 +51,16 @@ class Graph {
 
     /// When the ids are a regular lattice's mixed-radix digits and distanceLowerBound() is exactly
     /// their L1 distance (MixedRadixIds::distance), their description, for callers that compute the
-    /// bound in a loop; nullptr otherwise (the default, and for any derived class that may define
-    /// the bound otherwise).
+    /// bound in a loop; nullptr otherwise (the default). A graph that returns them promises it
+    /// (JointLattice is final for that reason).
     virtual const MixedRadixIds* mixedRadixIds() const { return nullptr; }
+
+    /// When the ids are a 4-connected grid's (GridGeometry) and neighbors() and
+    /// distanceLowerBound() are exactly the geometry's (its neighbour order, its Manhattan
+    /// distance), that geometry: Knowledge walks live neighbours and the focused marker computes
+    /// its heuristic (and its pocket heuristic) inline through it. nullptr otherwise (the default).
+    /// The graph's own declaration of its traits, as mixedRadixIds() is: no caller looks at types.
+    virtual const GridGeometry* gridGeometry() const { return nullptr; }
 
     /// A short human-readable name of @p v, e.g. "(3, 4)" on a grid.
     virtual std::string describe(VertexId v) const { return std::to_string(v); }

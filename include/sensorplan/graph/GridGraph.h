@@ -3,9 +3,11 @@
 #include <cstdint>
 #include <string>
 #include <unordered_set>
+#include <utility>
 #include <vector>
 
 #include "sensorplan/graph/Graph.h"
+#include "sensorplan/graph/GridGeometry.h"
 
 namespace sensorplan {
 
@@ -17,10 +19,13 @@ namespace sensorplan {
 /// Compass names, the one convention of the library (cell-closing's preference schemes and
 /// headings use them): as a map file is printed, row 0 first, north is y - 1, south y + 1, east
 /// x + 1, west x - 1. Task-space grids (TaskGrid, SheetGraph) name axes, not compass points.
-class GridGraph : public Graph {
+///
+/// Final: its gridGeometry() promises that neighbors() and distanceLowerBound() are the
+/// geometry's, which a derived class could break.
+class GridGraph final : public Graph {
   public:
     /// Largest grid accepted (cells); larger ones are refused so a bad map cannot exhaust memory.
-    static constexpr std::uint64_t kMaxCells = std::uint64_t{1} << 26;
+    static constexpr std::uint64_t kMaxCells = GridGeometry::kMaxCells;
 
     /// @throws std::invalid_argument when a dimension is zero or the grid exceeds kMaxCells.
     GridGraph(int width, int height);
@@ -55,35 +60,22 @@ class GridGraph : public Graph {
     void neighbors(VertexId v, std::vector<VertexId>& out) const override;
     /// Calls @p fn(w) for each neighbour in neighbors()'s order, inline and without a list (the
     /// markers' breadth-first sweeps visit every vertex per recomputation; the virtual call, the
-    /// list and the division by the width were most of their time). The column comes without a
-    /// division: for ids n < 2^26 = kMaxCells and 2^F >= width 2^26, c = ceil(2^F / width) gives
-    /// floor(n c / 2^F) = floor(n / width) (Lemire, Kaser, Kurz, "Faster remainder by direct
-    /// computation", 2019), and n c < 2^54 fits 64 bits.
+    /// list and the division by the width were most of their time). GridGeometry::forEachNeighbor.
     template <class Fn>
     void forEachNeighbor(VertexId v, Fn&& fn) const {
-        const std::uint64_t w = static_cast<std::uint64_t>(width_);
-        const std::uint64_t row = rowOf(v);
-        const std::uint64_t x = v - row * w;
-        if (x + 1 < w) fn(v + 1);
-        if (v + w < idBound()) fn(v + w);
-        if (x > 0) fn(v - 1);
-        if (v >= w) fn(v - w);
+        geometry_.forEachNeighbor(v, std::forward<Fn>(fn));
     }
     std::uint64_t idBound() const override { return static_cast<std::uint64_t>(width_) * height_; }
     std::optional<std::uint64_t> vertexCount() const override { return idBound(); }
     bool isVertex(VertexId v) const override { return v < idBound(); }
     /// Manhattan distance (manhattan() for vertices).
     std::uint64_t distanceLowerBound(VertexId a, VertexId b) const override;
-    /// y(v) without a division (forEachNeighbor's reciprocal). @pre v < kMaxCells
-    std::uint64_t rowOf(VertexId v) const { return (v * rowReciprocal_) >> rowShift_; }
-    /// The Manhattan distance of two vertices, inline and without a division (the focused
-    /// marker's heuristic, evaluated for every key it computes). @pre both below idBound()
-    std::uint64_t manhattan(VertexId a, VertexId b) const {
-        const std::uint64_t w = static_cast<std::uint64_t>(width_);
-        const std::uint64_t ra = rowOf(a), rb = rowOf(b);
-        const std::uint64_t xa = a - ra * w, xb = b - rb * w;
-        return (xa > xb ? xa - xb : xb - xa) + (ra > rb ? ra - rb : rb - ra);
-    }
+    /// y(v) without a division (GridGeometry::rowOf). @pre v < kMaxCells
+    std::uint64_t rowOf(VertexId v) const { return geometry_.rowOf(v); }
+    /// The Manhattan distance of two vertices, inline and without a division. @pre both below idBound()
+    std::uint64_t manhattan(VertexId a, VertexId b) const { return geometry_.manhattan(a, b); }
+    /// Ids, neighbour order and bound are exactly the geometry's (for Knowledge and the markers).
+    const GridGeometry* gridGeometry() const override { return &geometry_; }
     void vertices(std::vector<VertexId>& out) const override;
     std::string describe(VertexId v) const override;
 
@@ -91,8 +83,7 @@ class GridGraph : public Graph {
     static std::uint64_t edgeKey(VertexId u, VertexId v);
     int width_;
     int height_;
-    unsigned rowShift_ = 0;            // F: 26 + ceil(log2 width)
-    std::uint64_t rowReciprocal_ = 0;  // ceil(2^F / width): row = id * it >> F
+    GridGeometry geometry_;
     std::vector<std::uint8_t> blocked_;
     std::unordered_set<std::uint64_t> cut_;
 };

@@ -6,7 +6,8 @@
 #include <vector>
 
 #include "sensorplan/graph/Graph.h"
-#include "sensorplan/graph/GridGraph.h"
+#include "sensorplan/graph/GridGeometry.h"
+#include "sensorplan/graph/GridGraph.h"  // (not needed here; kept for the files that rely on it)
 #include "sensorplan/search/VertexMap.h"
 
 namespace sensorplan {
@@ -43,8 +44,8 @@ class Knowledge {
     /// Neighbours of @p v over edges that are not closed (thesis: "neighbour"), in graph order.
     void liveNeighbors(VertexId v, std::vector<VertexId>& out) const;
     /// Calls @p fn(w) for every neighbour liveNeighbors(v, ...) lists, in the same order. On a
-    /// plain GridGraph (its exact type: the suite's and the CLI's grids) through
-    /// GridGraph::forEachNeighbor and the record's edge bits, inline, with no virtual call and no
+    /// graph with a gridGeometry() (GridGraph: the suite's and the CLI's grids) through
+    /// GridGeometry::forEachNeighbor and the record's edge bits, inline, with no virtual call and no
     /// list; on any other graph through liveNeighbors() into @p buffer (scratch space, not to be
     /// touched by @p fn). Why: the breadth-first sweeps of ScratchMarker and of CheckedMarker's
     /// reference visit every vertex per recomputation, and listing neighbours was most of their time.
@@ -136,7 +137,7 @@ class Knowledge {
     static constexpr std::uint64_t kEdgeBlock = 64;
 
     const Graph& graph_;
-    const GridGraph* grid_ = nullptr;  // graph_ when it is exactly a GridGraph (forEachLiveNeighbor's inline path)
+    const GridGeometry* grid_ = nullptr;  // graph_.gridGeometry() (forEachLiveNeighbor's inline path)
     // Grids: bit b set once a vertex with id in [kEdgeBlock b, kEdgeBlock (b + 1)) has had an edge
     // status written. Why: reading the record of every vertex a marker's wavefront reaches faulted
     // in the whole record table (12 bytes per cell; on this project's virtual machines a first

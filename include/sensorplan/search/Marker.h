@@ -61,7 +61,8 @@ class Marker {
     const GoalSet& goals() const { return goals_; }
 
     /// Polled during long markings; when it returns true the marker throws SearchInterrupted.
-    void setInterrupt(std::function<bool()> interrupt) { interrupt_ = std::move(interrupt); }
+    /// (Virtual: a marker made of others passes it on.)
+    virtual void setInterrupt(std::function<bool()> interrupt) { interrupt_ = std::move(interrupt); }
 
     /// True when @p v may carry a mark under the policy.
     bool markable(VertexId v) const { return policy_ == MarkPolicy::AllVertices || !knowledge_.inTree(v); }
@@ -150,8 +151,20 @@ VertexMap<Mark> referenceMarks(const Knowledge& knowledge, const GoalSet& goals,
 void referenceMarks(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy, VertexMap<Mark>& marks,
                     SweepBuffers& buffers, std::vector<VertexId>& marked);
 
-/// The marker of @p kind; @p scratchRemarkOnEveryChange is ScratchMarker's knob (ignored otherwise).
+/// The markers' knobs (SearchOptions passes them on); each is ignored by the kinds it does not name.
+struct MarkerTuning {
+    /// ScratchMarker: re-mark after every change of knowledge (fig. 7-1's sensitivity row).
+    bool scratchRemarkOnEveryChange = false;
+    /// Focused and Adaptive on a grid: expansions after which a query counts as stalled (0: default).
+    std::uint64_t focusedStallExpansions = 0;
+    /// Adaptive: the focused work below which it never hands over to the wavefront, and the work
+    /// per touched vertex past which it does (0: AdaptiveMarker's defaults).
+    std::uint64_t adaptiveFallbackFloor = 0;
+    std::uint64_t adaptiveFallbackPerVertex = 0;
+};
+
+/// The marker of @p kind.
 std::unique_ptr<Marker> makeMarker(MarkingKind kind, const Knowledge& knowledge, const GoalSet& goals,
-                                   MarkPolicy policy, bool scratchRemarkOnEveryChange = false);
+                                   MarkPolicy policy, const MarkerTuning& tuning = {});
 
 }  // namespace sensorplan

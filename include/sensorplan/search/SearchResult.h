@@ -27,7 +27,8 @@ struct SearchProgress {
 };
 
 struct SearchOptions {
-    MarkingKind marking = MarkingKind::Incremental;
+    /// How the marker agents keep their marks (every kind makes the same moves).
+    MarkingKind marking = kDefaultMarking;
     /// With MarkingKind::Scratch: re-mark after every change of knowledge, also those the marks
     /// cannot depend on (P-DFS's failed moves, ch. 5.5 (b)). Off: the baseline marks only when the
     /// algorithm needs it (fig. 7-1); on: the old baseline, for fig. 7-1's sensitivity row.
@@ -37,10 +38,16 @@ struct SearchOptions {
     /// With checkMarks: 1 checks every read, k > 1 a fixed pseudo-random subset of about one read
     /// in k (CheckedMarker), for graphs too large to pay one BFS per read.
     std::uint64_t checkMarksOneIn = 1;
-    /// With MarkingKind::Focused on a plain grid: the expansions after which a query counts as
+    /// With MarkingKind::Focused or Adaptive on a grid: the expansions after which a query counts as
     /// stalled and turns to its pocket heuristic (0: the marker's default). For tests, which set it
     /// low so that small grids take that path too, and measurements.
     std::uint64_t focusedStallExpansions = 0;
+    /// With MarkingKind::Adaptive: the focused marker's work (queue pops and local-search visits)
+    /// below which the run never hands over to the wavefront, and the work per touched vertex past
+    /// which it does (0: AdaptiveMarker::kFallbackFloor, kFallbackPerVertex). For tests, which set
+    /// them low so that small graphs switch too.
+    std::uint64_t adaptiveFallbackFloor = 0;
+    std::uint64_t adaptiveFallbackPerVertex = 0;
     /// Keep the list of attempts (grid --log-moves).
     bool logAttempts = false;
     /// Polled between moves; returning true stops the search (result.stopped).

@@ -16,7 +16,6 @@
 #include "sensorplan/search/Problem.h"
 #include "sensorplan/search/SearchResult.h"
 #include "sensorplan/search/Sensor.h"
-#include "sensorplan/search/detail/FocusedMarker.h"
 #include "sensorplan/search/detail/IncrementalMarker.h"
 
 namespace sensorplan::detail {
@@ -43,11 +42,12 @@ class AgentRun {
             throw std::invalid_argument("search: the knowledge handed over belongs to another graph");
         if (options.knowledge) knowledge_.forgetVisits();
         if (policy) {
-            std::unique_ptr<Marker> m =
-                makeMarker(options.marking, knowledge_, problem_.goals, *policy, options.scratchRemarkOnEveryChange);
-            if (options.focusedStallExpansions > 0)
-                if (auto* focused = dynamic_cast<FocusedMarker*>(m.get()))
-                    focused->setStallExpansions(options.focusedStallExpansions);
+            MarkerTuning tuning;
+            tuning.scratchRemarkOnEveryChange = options.scratchRemarkOnEveryChange;
+            tuning.focusedStallExpansions = options.focusedStallExpansions;
+            tuning.adaptiveFallbackFloor = options.adaptiveFallbackFloor;
+            tuning.adaptiveFallbackPerVertex = options.adaptiveFallbackPerVertex;
+            std::unique_ptr<Marker> m = makeMarker(options.marking, knowledge_, problem_.goals, *policy, tuning);
             marker_ = options.checkMarks ? std::make_unique<CheckedMarker>(std::move(m), options.checkMarksOneIn)
                                          : std::move(m);
             if (options.shouldStop) marker_->setInterrupt(options.shouldStop);

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "sensorplan/graph/GridGeometry.h"
 #include "sensorplan/graph/MixedRadixIds.h"
 #include "sensorplan/search/Marker.h"
 #include "sensorplan/search/detail/BucketQueue.h"
@@ -105,6 +106,14 @@ class FocusedMarker : public Marker {
     Mark mark(VertexId v) const;
     /// Queue pops that expanded a vertex (for measurements).
     std::uint64_t expansions() const { return expansions_; }
+    /// Vertices the local searches behind the lower bounds have visited (for measurements).
+    std::uint64_t localVisits() const { return localVisits_; }
+    /// Queue pops, the ones that only re-queued a top whose key had grown included (for measurements).
+    std::uint64_t pops() const { return pops_; }
+    /// Expansions of the last lowestNeighbor() call.
+    std::uint64_t queryExpansions() const { return queryExpansions_; }
+    /// Distinct vertices written since the last reset() (the region the marks have reached).
+    std::uint64_t touchedSinceReset() const { return touchedCount_; }
     /// Vertices in the queue (the inconsistent ones).
     std::size_t queued() const { return queued_; }
     /// Queue items held, the ones no longer current included: equal to queued() but on
@@ -155,7 +164,7 @@ class FocusedMarker : public Marker {
     void update(VertexId v, State s);
     Mark computeRhs(VertexId v);
     std::int64_t heuristic(VertexId v) const;
-    /// graph.distanceLowerBound(a, b), inline on a plain GridGraph.
+    /// graph.distanceLowerBound(a, b), inline on a grid (Graph::gridGeometry()) or lattice.
     std::int64_t distance(VertexId a, VertexId b) const;
     /// The queue slot 2 (base + H(v)) + (overconsistent ? 1 : 0), base = min(g, rhs).
     /// @throws std::overflow_error when it does not fit 31 bits
@@ -190,17 +199,20 @@ class FocusedMarker : public Marker {
     std::int64_t localBound(Candidate& c, std::int64_t need);
 
     VertexMap<State> states_;
-    const GridGraph* grid_ = nullptr;       // the graph when it is exactly a GridGraph (distance()'s inline path)
+    const GridGeometry* grid_ = nullptr;    // the graph's grid geometry (distance()'s inline path, the pocket)
     const MixedRadixIds* radix_ = nullptr;  // or a lattice's digits, and the target's decoded (heuristic())
     std::vector<std::uint32_t> targetDigits_;
-    std::vector<VertexId> touched_;  // ever written, so reset() need not sweep a dense map ...
-    std::size_t touchedLimit_ = 0;   // ... unless it would list more than this many (dense only)
-    bool clearAll_ = false;          // touched_ overflowed: reset() clears the whole map
+    std::uint64_t touchedCount_ = 0;  // first writes since reset()
+    std::vector<VertexId> touched_;   // ever written, so reset() need not sweep a dense map ...
+    std::size_t touchedLimit_ = 0;    // ... unless it would list more than this many (dense only)
+    bool clearAll_ = false;           // touched_ overflowed: reset() clears the whole map
     BucketQueue queue_;
     VertexId target_ = kNoVertex;
     std::int64_t km_ = 0;
     bool dirty_ = false;
     std::uint64_t expansions_ = 0;
+    std::uint64_t localVisits_ = 0;
+    std::uint64_t pops_ = 0;
     // Goal vertices for the goal-distance bound (used only while there are few of them).
     std::vector<VertexId> goalCache_;
     bool goalCacheBuilt_ = false;
@@ -242,7 +254,10 @@ class FocusedMarker : public Marker {
     bool buildPocket(Pocket& p, std::int64_t radius);
     [[gnu::noinline]] std::int64_t pocketValue(const Pocket& p, VertexId v) const;
     /// (column, row) of a grid vertex, without a division.
-    std::pair<std::int64_t, std::int64_t> gridCell(VertexId v) const;
+    std::pair<std::int64_t, std::int64_t> gridCell(VertexId v) const {
+        const auto row = static_cast<std::int64_t>(grid_->rowOf(v));
+        return {static_cast<std::int64_t>(v) - row * static_cast<std::int64_t>(grid_->width()), row};
+    }
     /// A query past stallAt_ expansions: grows the pocket, and the next stall at twice as many.
     void onStall();
     /// Switches to the pocket heuristic, or to one of twice its radius (none past kPocketMaxRadius).

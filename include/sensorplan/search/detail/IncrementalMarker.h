@@ -25,6 +25,10 @@ class MarkStack {
     Mark lowest() const { return lowest_; }
     /// Pops every entry with the lowest mark into @p out. @pre !empty()
     Mark popLowest(std::vector<VertexId>& out);
+    /// The last entry pushed at the lowest mark. @pre !empty()
+    VertexId top() const { return buckets_[static_cast<std::size_t>(lowest_)].back(); }
+    /// Drops top(). @pre !empty()
+    void popTop();
     void clear();
 
   private:
@@ -108,6 +112,7 @@ class CheckedMarker : public Marker {
     std::uint64_t checks() const { return checks_; }  ///< reads compared with the BFS
     std::uint64_t reads() const { return reads_; }    ///< reads answered, checked or not
     std::uint64_t marksMade() const override { return inner_->marksMade(); }
+    void setInterrupt(std::function<bool()> interrupt) override { inner_->setInterrupt(std::move(interrupt)); }
 
   private:
     std::unique_ptr<Marker> inner_;

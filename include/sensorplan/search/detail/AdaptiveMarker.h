@@ -1,0 +1,78 @@
+#pragma once
+/// @file Focused marking while its heuristic prunes, the wavefront once it stops: the default.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "sensorplan/search/Marker.h"
+#include "sensorplan/search/detail/FocusedMarker.h"
+#include "sensorplan/search/detail/IncrementalMarker.h"
+
+namespace sensorplan {
+
+/// MarkingKind::Adaptive. Starts as a FocusedMarker and watches its work; once the work shows
+/// that the heuristic no longer prunes (below), it hands over to an IncrementalMarker started over
+/// the knowledge as it then is, for the rest of the run. Both give exact answers (the same as
+/// ScratchMarker's, read for read), so the switch changes marks and time, never a move.
+///
+/// Why and when. The focused marker keeps in its queue only what lies below the answer's key;
+/// while the heuristic is informative that is a thin corridor toward the agent (1,400-2,700x fewer
+/// marks than the wavefront on real arms). When the agent's marks are far above the heuristic --
+/// a goal walled in, whose proof of unreachability must settle the goals' whole side -- the queue
+/// holds a frontier around that side, and D* Lite's key modifier makes every one of its keys stale
+/// at each move of the agent: each query then re-queues thousands of tops to expand a handful
+/// (ur5-pillar-unreachable: 279 M queue pops for 248 k expansions, 1,100 per expansion; its time
+/// 5x the wavefront's). The wavefront marks that side once and repairs locally. The work counted
+/// is the focused marker's queue pops and the vertices its local searches visit; the signature
+/// is that work passing kFallbackPerVertex per vertex the marker has touched since its last reset,
+/// once it has passed kFallbackFloor in all (below that the run is short whichever marker runs).
+/// Measured (docs/PERFORMANCE.md, "One marking default"): the pruning runs on the bundled arms
+/// end at 18-170 units per touched vertex and below the floor; ur5-pillar-unreachable passes 128
+/// per vertex after 5,000 of its queries and keeps growing (400 at 24,000).
+/// The rule is tested after every query and at the focused marker's polls inside one (so a query
+/// that would run on and on is cut short and answered by the wavefront). It reads counts only, so
+/// a run's marks are as reproducible as its moves.
+class AdaptiveMarker : public Marker {
+  public:
+    AdaptiveMarker(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy,
+                   std::uint64_t focusedStallExpansions = 0);
+
+    void reset() override;
+    void onEdgeClosed(VertexId u, VertexId v) override;
+    void onTreeEntered(VertexId v) override;
+    void onGoalsRetired(const std::vector<VertexId>& vertices) override;
+    std::optional<MarkedNeighbor> lowestNeighbor(VertexId v) override;
+    /// The focused marker's marks up to the switch, then the wavefront's added.
+    std::uint64_t marksMade() const override;
+    void setInterrupt(std::function<bool()> interrupt) override;
+
+    /// True once the marker has handed over to the wavefront.
+    bool fellBack() const { return incremental_ != nullptr; }
+
+    /// The focused marker's work (queue pops and local-search visits) below which it never hands over ...
+    static constexpr std::uint64_t kFallbackFloor = std::uint64_t{1} << 24;
+    /// ... and the work per touched vertex past which it does.
+    static constexpr std::uint64_t kFallbackPerVertex = 128;
+    /// Sets both (tests: to see the switch on small graphs). 0 keeps the default.
+    void setFallback(std::uint64_t floor, std::uint64_t perVertex);
+
+  private:
+    /// Hands over to a fresh IncrementalMarker (marks from the active goals over today's knowledge).
+    void fallBack();
+    /// The rule: the focused work past the floor and past perVertex_ per touched vertex.
+    bool pastRule() const;
+    /// Routes the focused marker's poll through interrupt_ and the rule.
+    void installPoll();
+    Marker& active() { return incremental_ ? static_cast<Marker&>(*incremental_) : *focused_; }
+
+    std::unique_ptr<FocusedMarker> focused_;
+    std::unique_ptr<IncrementalMarker> incremental_;
+    std::uint64_t focusedMarks_ = 0;  // marks the focused marker made before the switch
+    std::uint64_t floor_ = kFallbackFloor;
+    std::uint64_t perVertex_ = kFallbackPerVertex;
+    std::function<bool()> interrupt_;
+};
+
+}  // namespace sensorplan
