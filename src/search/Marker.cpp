@@ -116,6 +116,8 @@ std::unique_ptr<Marker> makeMarker(MarkingKind kind, const Knowledge& knowledge,
             return focused;
         }
         case MarkingKind::Adaptive: {
+            const bool ruleSet = tuning.adaptiveFallbackFloor > 0 || tuning.adaptiveFallbackPerVertex > 0;
+            if (!ruleSet && AdaptiveMarker::wavefrontFromTheStart(knowledge.graph())) break;  // incremental
             auto adaptive = std::make_unique<AdaptiveMarker>(knowledge, goals, policy, tuning.focusedStallExpansions);
             adaptive->setFallback(tuning.adaptiveFallbackFloor, tuning.adaptiveFallbackPerVertex);
             return adaptive;

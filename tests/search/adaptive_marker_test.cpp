@@ -42,11 +42,23 @@ TEST(AdaptiveMarker, IsTheDefaultAndInTheNameTable) {
         EXPECT_NE(std::string(e.what()).find("'adaptve'"), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("adaptive"), std::string::npos) << e.what();
     }
-    GridGraph grid(3, 3);
-    Knowledge k(grid);
+    // A graph of more than kWavefrontUpTo vertices gets the adaptive marker; a small one the
+    // wavefront from the start, unless the fallback rule is set (as the tests below do).
+    GridGraph large(100, 100), small(3, 3);
+    ASSERT_GT(large.idBound(), AdaptiveMarker::kWavefrontUpTo);
+    Knowledge kl(large), ks(small);
     GoalSet goals;
     goals.addGoal(0);
-    EXPECT_NE(dynamic_cast<AdaptiveMarker*>(makeMarker(MarkingKind::Adaptive, k, goals, MarkPolicy::AllVertices).get()),
+    EXPECT_NE(
+        dynamic_cast<AdaptiveMarker*>(makeMarker(MarkingKind::Adaptive, kl, goals, MarkPolicy::AllVertices).get()),
+        nullptr);
+    EXPECT_NE(
+        dynamic_cast<IncrementalMarker*>(makeMarker(MarkingKind::Adaptive, ks, goals, MarkPolicy::AllVertices).get()),
+        nullptr);
+    MarkerTuning rule;
+    rule.adaptiveFallbackFloor = 8;
+    EXPECT_NE(dynamic_cast<AdaptiveMarker*>(
+                  makeMarker(MarkingKind::Adaptive, ks, goals, MarkPolicy::AllVertices, rule).get()),
               nullptr);
 }
 

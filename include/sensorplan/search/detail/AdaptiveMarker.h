@@ -58,6 +58,18 @@ class AdaptiveMarker : public Marker {
     /// Sets both (tests: to see the switch on small graphs). 0 keeps the default.
     void setFallback(std::uint64_t floor, std::uint64_t perVertex);
 
+    /// Graphs of at most this many vertices get the wavefront from the start (makeMarker returns
+    /// an IncrementalMarker for MarkingKind::Adaptive there, unless a test sets the fallback rule):
+    /// a repair of the wavefront costs at most that many marks, the focused marker's saving is
+    /// bounded by it, and its constant factor is not (2-3x the wavefront's plan time on the bundled
+    /// arm scenes of 316-5,600 vertices, at 0.1-70 ms).
+    static constexpr std::uint64_t kWavefrontUpTo = std::uint64_t{1} << 13;
+    /// True when @p graph is that small (a finite vertexCount() of at most kWavefrontUpTo).
+    static bool wavefrontFromTheStart(const Graph& graph) {
+        const auto n = graph.vertexCount();
+        return n.has_value() && *n <= kWavefrontUpTo;
+    }
+
   private:
     /// Hands over to a fresh IncrementalMarker (marks from the active goals over today's knowledge).
     void fallBack();
