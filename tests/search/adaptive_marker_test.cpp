@@ -55,6 +55,12 @@ TEST(AdaptiveMarker, IsTheDefaultAndInTheNameTable) {
     EXPECT_NE(
         dynamic_cast<IncrementalMarker*>(makeMarker(MarkingKind::Adaptive, ks, goals, MarkPolicy::AllVertices).get()),
         nullptr);
+    // A coverage problem (a goal group per cell) gets the wavefront too.
+    GoalSet cells;
+    for (VertexId v = 0; v <= AdaptiveMarker::kWavefrontGroupsOver; ++v) cells.addGoal(v);
+    EXPECT_NE(
+        dynamic_cast<IncrementalMarker*>(makeMarker(MarkingKind::Adaptive, kl, cells, MarkPolicy::AllVertices).get()),
+        nullptr);
     MarkerTuning rule;
     rule.adaptiveFallbackFloor = 8;
     EXPECT_NE(dynamic_cast<AdaptiveMarker*>(

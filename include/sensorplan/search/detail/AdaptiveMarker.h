@@ -59,15 +59,22 @@ class AdaptiveMarker : public Marker {
     void setFallback(std::uint64_t floor, std::uint64_t perVertex);
 
     /// Graphs of at most this many vertices get the wavefront from the start (makeMarker returns
-    /// an IncrementalMarker for MarkingKind::Adaptive there, unless a test sets the fallback rule):
+    /// an IncrementalMarker for MarkingKind::Adaptive there, unless a test sets the fallback rule,
+    /// and likewise for coverage problems, below):
     /// a repair of the wavefront costs at most that many marks, the focused marker's saving is
     /// bounded by it, and its constant factor is not (2-3x the wavefront's plan time on the bundled
     /// arm scenes of 316-5,600 vertices, at 0.1-70 ms).
     static constexpr std::uint64_t kWavefrontUpTo = std::uint64_t{1} << 13;
-    /// True when @p graph is that small (a finite vertexCount() of at most kWavefrontUpTo).
-    static bool wavefrontFromTheStart(const Graph& graph) {
+    /// Coverage problems -- more than this many goal groups, one per cell to clean -- get the
+    /// wavefront from the start too: goals everywhere leave the heuristic (the distance to the
+    /// agent) nothing to prune, and the focused marker pays for each retired goal's repair with
+    /// its overhead (horn-4 cover OSP: focused 0.376 s, incremental 0.249 s; grids: issue 25).
+    static constexpr std::size_t kWavefrontGroupsOver = 64;
+    /// True when @p graph is that small (a finite vertexCount() of at most kWavefrontUpTo) or
+    /// @p goals that many.
+    static bool wavefrontFromTheStart(const Graph& graph, const GoalSet& goals) {
         const auto n = graph.vertexCount();
-        return n.has_value() && *n <= kWavefrontUpTo;
+        return (n.has_value() && *n <= kWavefrontUpTo) || goals.activeGroupCount() > kWavefrontGroupsOver;
     }
 
   private:
