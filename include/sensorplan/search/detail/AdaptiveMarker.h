@@ -65,16 +65,20 @@ class AdaptiveMarker : public Marker {
     /// bounded by it, and its constant factor is not (2-3x the wavefront's plan time on the bundled
     /// arm scenes of 316-5,600 vertices, at 0.1-70 ms).
     static constexpr std::uint64_t kWavefrontUpTo = std::uint64_t{1} << 13;
-    /// Coverage problems -- more than this many goal groups, one per cell to clean -- get the
-    /// wavefront from the start too: goals everywhere leave the heuristic (the distance to the
-    /// agent) nothing to prune, and the focused marker pays for each retired goal's repair with
-    /// its overhead (horn-4 cover OSP: focused 0.376 s, incremental 0.249 s; grids: issue 25).
+    /// OSP's coverage problems -- more than this many goal groups, one per cell to clean, marks
+    /// through every vertex -- get the wavefront from the start too: goals everywhere leave the
+    /// heuristic (the distance to the agent) little to prune, and the focused marker pays for each
+    /// retired goal's repair with its overhead (cover OSP, focused against incremental: horn-3
+    /// 0.070 s against 0.062 s, horn-4 0.376 s against 0.249 s; grids: issue 25). P-DFS's marks
+    /// pass unvisited vertices only, and there focused wins (horn-3 0.019 s against 0.027 s,
+    /// horn-4 0.193 s against 0.293 s): it keeps the adaptive marker.
     static constexpr std::size_t kWavefrontGroupsOver = 64;
-    /// True when @p graph is that small (a finite vertexCount() of at most kWavefrontUpTo) or
-    /// @p goals that many.
-    static bool wavefrontFromTheStart(const Graph& graph, const GoalSet& goals) {
+    /// True when @p graph is that small (a finite vertexCount() of at most kWavefrontUpTo), or
+    /// @p goals has that many groups under MarkPolicy::AllVertices.
+    static bool wavefrontFromTheStart(const Graph& graph, const GoalSet& goals, MarkPolicy policy) {
         const auto n = graph.vertexCount();
-        return (n.has_value() && *n <= kWavefrontUpTo) || goals.activeGroupCount() > kWavefrontGroupsOver;
+        return (n.has_value() && *n <= kWavefrontUpTo) ||
+               (policy == MarkPolicy::AllVertices && goals.activeGroupCount() > kWavefrontGroupsOver);
     }
 
   private:
