@@ -222,6 +222,7 @@ void FocusedMarker::expandTop() {
 }
 
 void FocusedMarker::compactStacks() {
+    pops_ += stacks_.size();  // (work: every item is read)
     stacks_.compact([this](const StackBucketQueue::Item& item) { return state(item.vertex).entry == item.stamp; });
 }
 

@@ -55,15 +55,14 @@ TEST(AdaptiveMarker, IsTheDefaultAndInTheNameTable) {
     EXPECT_NE(
         dynamic_cast<IncrementalMarker*>(makeMarker(MarkingKind::Adaptive, ks, goals, MarkPolicy::AllVertices).get()),
         nullptr);
-    // A coverage problem (a goal group per cell) gets the wavefront too under OSP's policy, not
-    // under P-DFS's.
+    // A coverage problem (a goal group per cell) gets the wavefront too, under either policy.
     GoalSet cells;
     for (VertexId v = 0; v <= AdaptiveMarker::kWavefrontGroupsOver; ++v) cells.addGoal(v);
     EXPECT_NE(
         dynamic_cast<IncrementalMarker*>(makeMarker(MarkingKind::Adaptive, kl, cells, MarkPolicy::AllVertices).get()),
         nullptr);
     EXPECT_NE(
-        dynamic_cast<AdaptiveMarker*>(makeMarker(MarkingKind::Adaptive, kl, cells, MarkPolicy::UnvisitedOnly).get()),
+        dynamic_cast<IncrementalMarker*>(makeMarker(MarkingKind::Adaptive, kl, cells, MarkPolicy::UnvisitedOnly).get()),
         nullptr);
     MarkerTuning rule;
     rule.adaptiveFallbackFloor = 8;

@@ -65,20 +65,19 @@ class AdaptiveMarker : public Marker {
     /// bounded by it, and its constant factor is not (2-3x the wavefront's plan time on the bundled
     /// arm scenes of 316-5,600 vertices, at 0.1-70 ms).
     static constexpr std::uint64_t kWavefrontUpTo = std::uint64_t{1} << 13;
-    /// OSP's coverage problems -- more than this many goal groups, one per cell to clean, marks
-    /// through every vertex -- get the wavefront from the start too: goals everywhere leave the
-    /// heuristic (the distance to the agent) little to prune, and the focused marker pays for each
-    /// retired goal's repair with its overhead (cover OSP, focused against incremental: horn-3
-    /// 0.070 s against 0.062 s, horn-4 0.376 s against 0.249 s; grids: issue 25). P-DFS's marks
-    /// pass unvisited vertices only, and there focused wins (horn-3 0.019 s against 0.027 s,
-    /// horn-4 0.193 s against 0.293 s): it keeps the adaptive marker.
+    /// Coverage problems -- more than this many goal groups, one per cell to clean -- get the
+    /// wavefront from the start too: goals everywhere leave the heuristic (the distance to the
+    /// agent) little to prune, and the focused marker pays for each retired goal's repair with its
+    /// overhead (cover OSP, focused against incremental: horn-4 0.376 s against 0.249 s, horn-5
+    /// 3.97 s against 1.07 s; grids: issue 25). Under P-DFS focused wins on horn-3 and horn-4
+    /// (0.193 s against 0.293 s) but spends over 60 s on horn-5 (99% in compactStacks, where the
+    /// rule's polls do not reach), against 1.47 s: the wavefront is the safe choice for both.
     static constexpr std::size_t kWavefrontGroupsOver = 64;
     /// True when @p graph is that small (a finite vertexCount() of at most kWavefrontUpTo), or
-    /// @p goals has that many groups under MarkPolicy::AllVertices.
-    static bool wavefrontFromTheStart(const Graph& graph, const GoalSet& goals, MarkPolicy policy) {
+    /// @p goals has that many groups.
+    static bool wavefrontFromTheStart(const Graph& graph, const GoalSet& goals) {
         const auto n = graph.vertexCount();
-        return (n.has_value() && *n <= kWavefrontUpTo) ||
-               (policy == MarkPolicy::AllVertices && goals.activeGroupCount() > kWavefrontGroupsOver);
+        return (n.has_value() && *n <= kWavefrontUpTo) || goals.activeGroupCount() > kWavefrontGroupsOver;
     }
 
   private:

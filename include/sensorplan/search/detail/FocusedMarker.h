@@ -108,7 +108,8 @@ class FocusedMarker : public Marker {
     std::uint64_t expansions() const { return expansions_; }
     /// Vertices the local searches behind the lower bounds have visited (for measurements).
     std::uint64_t localVisits() const { return localVisits_; }
-    /// Queue pops, the ones that only re-queued a top whose key had grown included (for measurements).
+    /// Queue items handled: pops (the ones that only re-queued a top whose key had grown included)
+    /// and the items each compaction of the stacked queue reads (AdaptiveMarker's work measure).
     std::uint64_t pops() const { return pops_; }
     /// Expansions of the last lowestNeighbor() call.
     std::uint64_t queryExpansions() const { return queryExpansions_; }
