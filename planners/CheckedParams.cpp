@@ -8,6 +8,7 @@
 #include <ompl/util/Console.h>
 
 #include "sensorplan/core/Text.h"
+#include "sensorplan/search/MarkingKind.h"
 
 namespace sensorplan {
 
@@ -106,6 +107,12 @@ void checkParams(ob::Planner& planner) {
     for (const auto& [name, param] : declared)
         if (const std::optional<Kind> kind = kindOf(param))
             planner.params().add(std::make_shared<CheckedParam>(param, *kind, planner));
+}
+
+std::string markingRangeSuggestion() {
+    std::string names;
+    for (MarkingKind kind : kMarkingKinds) names += (names.empty() ? "" : ",") + std::string(toString(kind));
+    return names;
 }
 
 }  // namespace sensorplan

@@ -16,4 +16,8 @@ namespace sensorplan {
 /// and range suggestions are the declared ones. @pre @p planner outlives its parameters
 void checkParams(ompl::base::Planner& planner);
 
+/// The `marking` parameter's range suggestion: every name of the one marking name table
+/// (kMarkingKinds), comma-separated as OMPL's suggestions are.
+std::string markingRangeSuggestion();
+
 }  // namespace sensorplan

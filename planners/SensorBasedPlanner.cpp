@@ -39,7 +39,7 @@ SensorBasedPlanner::SensorBasedPlanner(const ob::SpaceInformationPtr& si, Algori
     declareParam<int>("memory_budget", this, &P::setMemoryBudget, &P::getMemoryBudget,
                       std::to_string(kMinMemoryBudgetMiB) + ":1:" + std::to_string(kMaxMemoryBudgetMiB));
     declareParam<bool>("anchor_lattice", this, &P::setAnchorLattice, &P::getAnchorLattice, "0,1");
-    declareParam<std::string>("marking", this, &P::setMarking, &P::getMarking, "incremental,scratch,focused");
+    declareParam<std::string>("marking", this, &P::setMarking, &P::getMarking, markingRangeSuggestion());
     declareParam<std::string>("preference", this, &P::setPreference, &P::getPreference, "graph,random");
     declareParam<unsigned>("seed", this, &P::setSeed, &P::getSeed);
     declareParam<int>("goal_samples", this, &P::setGoalSamples, &P::getGoalSamples, "1:1:100000");

@@ -9,6 +9,7 @@
 #include "Output.h"
 #include "Viewer.h"
 #include "sensorplan/core/Error.h"
+#include "sensorplan/search/MarkingKind.h"
 #include "sensorplan/viz/GridPicture.h"
 
 namespace sensorplan::cli {
@@ -37,9 +38,12 @@ class GridCommand : public Command {
                                        "Goal cell X,Y; repeat for a goal set (reaching any one ends the run). "
                                        "Required by osp, pdfs, dfs; refused by the coverage algorithms");
         markingOption_ = sub_->add_option("--marking", marking_,
-                                          "How marks are kept: incremental (ch. 6, default), scratch (full BFS "
-                                          "after every change) or focused (LPA*/D* Lite toward the agent: marks only "
-                                          "what the next move needs, same moves); not for cell-closing or dstar-lite");
+                                          std::string("How marks are kept: ") + markingKindNames() + " (default " +
+                                              toString(kDefaultMarking) +
+                                              ": focused LPA*/D* Lite toward the agent until its heuristic stops "
+                                              "pruning, then the ch. 6 incremental wavefront; scratch: a full BFS "
+                                              "after every change; every marking makes the same moves); not for "
+                                              "cell-closing or dstar-lite");
         preferenceOption_ = sub_->add_option("--preference", preference_,
                                              "cell-closing tie-break: r-f-l-b (default), n-s-w-e or random");
         seedOption_ =
@@ -166,7 +170,7 @@ class GridCommand : public Command {
     std::string algorithm_;
     std::string start_;
     std::vector<std::string> goals_;
-    std::string marking_ = "incremental";
+    std::string marking_ = toString(kDefaultMarking);
     std::string preference_ = "r-f-l-b";
     std::string seed_ = "1";
     bool json_ = false;

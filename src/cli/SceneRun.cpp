@@ -17,6 +17,7 @@
 #include "Viewer.h"
 #include "sensorplan/core/Error.h"
 #include "sensorplan/planners/PlannerRegistry.h"
+#include "sensorplan/search/MarkingKind.h"
 
 namespace sensorplan::cli {
 
@@ -119,7 +120,9 @@ void SceneRunOptions::declare(CLI::App& sub, const std::string& plannerHelp) {
         ->required();
     sub.add_option("--planner", planner, plannerHelp);
     sub.add_option("--marking", marking,
-                   "incremental (ch. 6, default), scratch or focused (LPA*/D* Lite toward the agent)");
+                   std::string("How marks are kept: ") + markingKindNames() + " (default " + toString(kDefaultMarking) +
+                       ": focused LPA*/D* Lite toward the agent until its heuristic stops pruning, then the ch. 6 "
+                       "incremental wavefront; every marking makes the same moves)");
     sub.add_flag("--json", json, "Print one JSON document instead of the summary");
     sub.add_option("--picture", picture,
                    "Also draw the run to FILE.png or FILE.svg (after the result is printed): the task space "

@@ -56,7 +56,7 @@ void printSceneRun(std::ostream& out, const ArmRunRecord& report, const Scene& s
 struct SceneRunOptions {
     std::string scene;
     std::string planner = "OSP";
-    std::string marking = "incremental";
+    std::string marking = toString(kDefaultMarking);
     std::string picture;
     std::string viewer;
     bool json = false;

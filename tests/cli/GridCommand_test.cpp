@@ -291,7 +291,7 @@ GTEST_TEST(CliGridRun, JsonHasEveryFieldWithTheRightValues) {
     EXPECT_EQ(j["map"], kRoom);
     EXPECT_EQ(j["start"], json::array({1, 1}));
     EXPECT_EQ(j["goals"], json::parse("[[30,30],[30,29]]"));
-    EXPECT_EQ(j["marking"], "incremental");
+    EXPECT_EQ(j["marking"], "adaptive");  // kDefaultMarking, the one default
     EXPECT_EQ(j["reached"], true);
     EXPECT_GT(j["moves"].get<int>(), 0);
     EXPECT_GT(j["marks"].get<int>(), 0);

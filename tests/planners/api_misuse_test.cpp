@@ -267,12 +267,14 @@ TEST(Parameters, ReadBackAsDeclared) {
     p->params().getParams(values);
     const std::map<std::string, std::string> expected = {
         {"anchor_lattice", "1"}, {"connect_candidates", "64"},   {"goal_samples", "16"},
-        {"marking", "focused"},  {"memory_budget", "2048"},      {"preference", "graph"},
+        {"marking", "adaptive"}, {"memory_budget", "2048"},      {"preference", "graph"},
         {"seed", "1"},           {"solution", "known_shortest"}, {"steps_per_joint", "0"}};
     EXPECT_EQ(values, expected);
     EXPECT_EQ(p->params().getParam("anchor_lattice")->getRangeSuggestion(), "0,1");
     EXPECT_EQ(p->params().getParam("memory_budget")->getRangeSuggestion(), "1:1:1048576");
     EXPECT_EQ(p->params().getParam("seed")->getRangeSuggestion(), "");
+    // The marking's names come from the one name table (kMarkingKinds).
+    EXPECT_EQ(p->params().getParam("marking")->getRangeSuggestion(), "incremental,scratch,focused,adaptive");
     EXPECT_TRUE(p->params().setParam("anchor_lattice", " Yes "));
     EXPECT_TRUE(p->getAnchorLattice());
     EXPECT_TRUE(p->params().setParam("seed", "4294967295"));

@@ -150,9 +150,10 @@ class SensorBasedPlanner : public ompl::base::Planner {
     bool getAnchorLattice() const {
         return anchor_;
     }
-    /// "focused" (default: LPA* / D* Lite toward the agent, marks only what the next move needs),
-    /// "incremental" (ch. 6) or "scratch" (ch. 5, a full BFS after every change). All three give the
-    /// same moves; the CLI passes the thesis's incremental unless told otherwise.
+    /// Any name of markingKindNames(): "adaptive" (default, kDefaultMarking: focused until its
+    /// heuristic stops pruning, then incremental), "focused" (LPA* / D* Lite toward the agent, marks
+    /// only what the next move needs), "incremental" (ch. 6) or "scratch" (ch. 5, a full BFS after
+    /// every change). All give the same moves; the CLI has the same default.
     void setMarking(const std::string& marking);
     std::string getMarking() const {
         return toString(marking_);
@@ -249,7 +250,7 @@ class SensorBasedPlanner : public ompl::base::Planner {
     // Parameters
     int steps_ = kStepsFromSpace;
     bool anchor_ = true;
-    MarkingKind marking_ = MarkingKind::Focused;
+    MarkingKind marking_ = kDefaultMarking;
     bool randomOrder_ = false;
     unsigned seed_ = 1;
     int goalSamples_ = 16;

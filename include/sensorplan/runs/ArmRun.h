@@ -35,8 +35,8 @@ std::optional<ArmPlanner> findArmPlanner(const std::string& name, ProblemKind ki
 
 struct ArmRunSpec {
     ProblemKind kind = ProblemKind::FindGoal;
-    ArmPlanner planner;                              ///< accepting kind (findArmPlanner)
-    MarkingKind marking = MarkingKind::Incremental;  ///< sensor-based planners only
+    ArmPlanner planner;                     ///< accepting kind (findArmPlanner)
+    MarkingKind marking = kDefaultMarking;  ///< sensor-based planners only
     /// Time limit, seconds; <= 0: none (the agents end by themselves; OMPL's planners need one).
     double timeLimit = 0.0;
     /// Also run the reachability oracle (after the run, so its checks are not counted).

@@ -48,8 +48,8 @@ std::string toString(const GridCell& cell);
 struct GridRunSpec {
     GridAlgorithm algorithm = GridAlgorithm::Osp;
     GridCell start;
-    std::vector<GridCell> goals;                     ///< find-goal only: a goal set, reaching any one ends the run
-    MarkingKind marking = MarkingKind::Incremental;  ///< osp, pdfs, dfs and the cover-goal agents
+    std::vector<GridCell> goals;            ///< find-goal only: a goal set, reaching any one ends the run
+    MarkingKind marking = kDefaultMarking;  ///< osp, pdfs, dfs and the cover-goal agents
     Preference preference = Preference::RightFrontLeftBack;  ///< cell-closing only
     std::uint64_t seed = 1;                                  ///< cell-closing with Preference::Random
     bool logMoves = false;
