@@ -58,33 +58,33 @@ ob::PlannerAllocator plain() {
 }
 
 std::vector<PlannerEntry> makeRegistry() {
-    // name, sensor-based, find-goal, cover-goal, description, allocator
+    // name, agent (ours) or none (OMPL's), find-goal, cover-goal, description, allocator
     std::vector<PlannerEntry> r;
-    r.push_back({"OSP", true, true, true,
+    r.push_back({"OSP", Algorithm::Osp, true, true,
                  "optimistic shortest path: assumes unknown edges open, replans when a move fails (ch. 5.4)",
                  plain<OSP>()});
     r.push_back(
-        {"PDFS", true, true, true,
+        {"PDFS", Algorithm::Pdfs, true, true,
          "pruned depth-first search: marks through unvisited vertices only, back-steps along its trunk (ch. 5.5)",
          plain<PDFS>()});
-    r.push_back({"DFS", true, true, false, "depth-first search without pruning, the baseline of P-DFS (ch. 7.3)",
-                 plain<DFS>()});
-    r.push_back({"PDFS-FORGET", true, false, true,
+    r.push_back({"DFS", Algorithm::Dfs, true, false,
+                 "depth-first search without pruning, the baseline of P-DFS (ch. 7.3)", plain<DFS>()});
+    r.push_back({"PDFS-FORGET", Algorithm::PdfsForget, false, true,
                  "P-DFS forgetting its tree whenever a goal is found, cover-goal only (ch. 7.4.5, fig. 7-21)",
                  [](const ob::SpaceInformationPtr& si) -> ob::PlannerPtr {
                      return std::make_shared<SensorBasedPlanner>(si, Algorithm::PdfsForget, "PDFS-FORGET");
                  }});
-    r.push_back({"DStarLite", true, true, true,
+    r.push_back({"DStarLite", Algorithm::DStarLite, true, true,
                  "D* Lite (Koenig & Likhachev 2002): incremental heuristic search, OSP's baseline; ignores marking",
                  plain<DStarLite>()});
-    r.push_back({"RRT", false, true, false, "OMPL's rapidly-exploring random tree", plain<og::RRT>()});
-    r.push_back({"RRTConnect", false, true, false, "OMPL's bidirectional RRT", plain<og::RRTConnect>()});
-    r.push_back({"PRM", false, true, false, "OMPL's probabilistic roadmap", plain<og::PRM>()});
-    r.push_back({"LazyPRM", false, true, false, "OMPL's roadmap checking edges only on the candidate path",
+    r.push_back({"RRT", std::nullopt, true, false, "OMPL's rapidly-exploring random tree", plain<og::RRT>()});
+    r.push_back({"RRTConnect", std::nullopt, true, false, "OMPL's bidirectional RRT", plain<og::RRTConnect>()});
+    r.push_back({"PRM", std::nullopt, true, false, "OMPL's probabilistic roadmap", plain<og::PRM>()});
+    r.push_back({"LazyPRM", std::nullopt, true, false, "OMPL's roadmap checking edges only on the candidate path",
                  plain<og::LazyPRM>()});
-    r.push_back({"RRTstar", false, true, false, "OMPL's asymptotically optimal RRT*", plain<og::RRTstar>()});
-    r.push_back({"EST", false, true, false, "OMPL's expansive space trees", plain<og::EST>()});
-    r.push_back({"KPIECE1", false, true, false,
+    r.push_back({"RRTstar", std::nullopt, true, false, "OMPL's asymptotically optimal RRT*", plain<og::RRTstar>()});
+    r.push_back({"EST", std::nullopt, true, false, "OMPL's expansive space trees", plain<og::EST>()});
+    r.push_back({"KPIECE1", std::nullopt, true, false,
                  "OMPL's KPIECE1, projecting onto the first two joints (cells of 1/20 of their range)",
                  [](const ob::SpaceInformationPtr& si) -> ob::PlannerPtr {
                      auto k = std::make_shared<og::KPIECE1>(si);

@@ -81,7 +81,11 @@ class GridCommand : public Command {
 
     int run() override {
         GridRunSpec spec;
-        spec.algorithm = parseGridAlgorithm(algorithm_);
+        const std::optional<GridAlgorithm> algorithm = gridAlgorithmNamed(algorithm_);
+        if (!algorithm)
+            throw InputError("--algorithm \"" + algorithm_ + "\": unknown algorithm; expected one of " +
+                             gridAlgorithmNames());
+        spec.algorithm = *algorithm;
         spec.start = parseCell(start_, "--start");
         for (const std::string& g : goals_) spec.goals.push_back(parseCell(g, "--goal"));
         const bool cellClosing = spec.algorithm == GridAlgorithm::CellClosing;

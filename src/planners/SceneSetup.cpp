@@ -106,7 +106,7 @@ const std::vector<std::string>& plannerNames() {
 
 bool isSensorBasedPlanner(const std::string& name) {
     const PlannerEntry* e = findPlanner(name);
-    return e && e->sensorBased;
+    return e && e->sensorBased();
 }
 
 ob::PlannerPtr makePlanner(const std::string& name, const OmplScene& problem, const Scene& scene) {

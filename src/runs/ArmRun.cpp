@@ -29,20 +29,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-/// The agent behind each sensor-based registry entry, by the registry's spelling. (PlannerEntry
-/// has no Algorithm field: the registry is sensorplan::planners', which this layer only reads.)
-std::optional<Algorithm> agentOf(const PlannerEntry& entry) {
-    if (!entry.sensorBased) return std::nullopt;
-    static const std::pair<const char*, Algorithm> agents[] = {{"OSP", Algorithm::Osp},
-                                                               {"PDFS", Algorithm::Pdfs},
-                                                               {"DFS", Algorithm::Dfs},
-                                                               {"PDFS-FORGET", Algorithm::PdfsForget},
-                                                               {"DStarLite", Algorithm::DStarLite}};
-    for (const auto& [name, algorithm] : agents)
-        if (entry.name == name) return algorithm;
-    throw std::logic_error("findArmPlanner: no agent for the sensor-based planner " + entry.name);
-}
-
 /// How every arm run senses: the one definition of a free motion at the scene's resolution.
 std::string sensingText(const Scene& scene) {
     char b[256];
@@ -142,7 +128,7 @@ const std::string& ArmPlanner::name() const {
 std::optional<ArmPlanner> findArmPlanner(const std::string& name, ProblemKind kind) {
     const PlannerEntry* e = findPlanner(name);
     if (e == nullptr || !e->accepts(kind)) return std::nullopt;
-    return ArmPlanner{e, agentOf(*e)};
+    return ArmPlanner{e, e->agent};
 }
 
 ArmRunRecord runArm(const Scene& scene, const ArmRunSpec& spec) {

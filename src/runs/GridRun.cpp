@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <functional>
+#include <optional>
 #include <stdexcept>
+#include <string>
 
 #include "sensorplan/core/Error.h"
 #include "sensorplan/search/Agents.h"
@@ -14,72 +16,87 @@
 
 namespace sensorplan {
 
-const std::vector<GridAlgorithm>& gridAlgorithms() {
-    static const std::vector<GridAlgorithm> all = {
-        GridAlgorithm::Osp,         GridAlgorithm::Pdfs,      GridAlgorithm::Dfs,
-        GridAlgorithm::CoverOsp,    GridAlgorithm::CoverPdfs, GridAlgorithm::CoverPdfsForget,
-        GridAlgorithm::CellClosing, GridAlgorithm::DStarLite,
+namespace {
+
+/// The grid algorithms: each but cell-closing is an agent (the one agent name table, toString(Algorithm))
+/// on a find-goal or cover-goal problem, and is named after it ("osp", "cover-pdfs-forget").
+struct GridAlgorithmInfo {
+    GridAlgorithm algorithm;
+    std::optional<Algorithm> agent;  ///< empty: cell-closing (ch. 3.3), which is no marking agent
+    ProblemKind kind;
+    const char* description;
+};
+
+const std::vector<GridAlgorithmInfo>& gridTable() {
+    static const std::vector<GridAlgorithmInfo> table = {
+        {GridAlgorithm::Osp, Algorithm::Osp, ProblemKind::FindGoal,
+         "find-goal, optimistic shortest path (thesis ch. 5.4)"},
+        {GridAlgorithm::Pdfs, Algorithm::Pdfs, ProblemKind::FindGoal, "find-goal, pruned depth-first search (ch. 5.5)"},
+        {GridAlgorithm::Dfs, Algorithm::Dfs, ProblemKind::FindGoal,
+         "find-goal, depth-first search without pruning (ch. 7.3 baseline)"},
+        {GridAlgorithm::CoverOsp, Algorithm::Osp, ProblemKind::CoverGoal,
+         "cover-goal: every cell a goal, OSP (ch. 7.4.5)"},
+        {GridAlgorithm::CoverPdfs, Algorithm::Pdfs, ProblemKind::CoverGoal, "cover-goal, P-DFS"},
+        {GridAlgorithm::CoverPdfsForget, Algorithm::PdfsForget, ProblemKind::CoverGoal,
+         "cover-goal, P-DFS forgetting its tree at each goal (fig. 7-21)"},
+        {GridAlgorithm::CellClosing, std::nullopt, ProblemKind::CoverGoal,
+         "cell-closing coverage with unexplored-door counter (ch. 3.3)"},
+        {GridAlgorithm::DStarLite, Algorithm::DStarLite, ProblemKind::FindGoal,
+         "find-goal, D* Lite (Koenig & Likhachev 2002), the baseline of OSP"},
     };
+    return table;
+}
+
+const GridAlgorithmInfo& info(GridAlgorithm algorithm) {
+    for (const GridAlgorithmInfo& i : gridTable())
+        if (i.algorithm == algorithm) return i;
+    throw std::logic_error("GridRun: an algorithm missing from its table");
+}
+
+}  // namespace
+
+const std::vector<GridAlgorithm>& gridAlgorithms() {
+    static const std::vector<GridAlgorithm> all = [] {
+        std::vector<GridAlgorithm> v;
+        for (const GridAlgorithmInfo& i : gridTable()) v.push_back(i.algorithm);
+        return v;
+    }();
     return all;
 }
 
 const char* toString(GridAlgorithm algorithm) {
-    switch (algorithm) {
-        case GridAlgorithm::Osp:
-            return "osp";
-        case GridAlgorithm::Pdfs:
-            return "pdfs";
-        case GridAlgorithm::Dfs:
-            return "dfs";
-        case GridAlgorithm::CoverOsp:
-            return "cover-osp";
-        case GridAlgorithm::CoverPdfs:
-            return "cover-pdfs";
-        case GridAlgorithm::CoverPdfsForget:
-            return "cover-pdfs-forget";
-        case GridAlgorithm::CellClosing:
-            return "cell-closing";
-        case GridAlgorithm::DStarLite:
-            return "dstar-lite";
-    }
+    static const std::vector<std::string> names = [] {
+        std::vector<std::string> v;
+        for (const GridAlgorithmInfo& i : gridTable())
+            v.push_back(!i.agent
+                            ? std::string("cell-closing")
+                            : (i.kind == ProblemKind::CoverGoal ? "cover-" : "") + std::string(toString(*i.agent)));
+        return v;
+    }();
+    const auto& table = gridTable();
+    for (std::size_t k = 0; k < table.size(); ++k)
+        if (table[k].algorithm == algorithm) return names[k].c_str();
     return "?";
 }
 
 const char* describe(GridAlgorithm algorithm) {
-    switch (algorithm) {
-        case GridAlgorithm::Osp:
-            return "find-goal, optimistic shortest path (thesis ch. 5.4)";
-        case GridAlgorithm::Pdfs:
-            return "find-goal, pruned depth-first search (ch. 5.5)";
-        case GridAlgorithm::Dfs:
-            return "find-goal, depth-first search without pruning (ch. 7.3 baseline)";
-        case GridAlgorithm::CoverOsp:
-            return "cover-goal: every cell a goal, OSP (ch. 7.4.5)";
-        case GridAlgorithm::CoverPdfs:
-            return "cover-goal, P-DFS";
-        case GridAlgorithm::CoverPdfsForget:
-            return "cover-goal, P-DFS forgetting its tree at each goal (fig. 7-21)";
-        case GridAlgorithm::CellClosing:
-            return "cell-closing coverage with unexplored-door counter (ch. 3.3)";
-        case GridAlgorithm::DStarLite:
-            return "find-goal, D* Lite (Koenig & Likhachev 2002), the baseline of OSP";
-    }
-    return "?";
+    return info(algorithm).description;
 }
 
 bool isFindGoal(GridAlgorithm algorithm) {
-    return algorithm == GridAlgorithm::Osp || algorithm == GridAlgorithm::Pdfs || algorithm == GridAlgorithm::Dfs ||
-           algorithm == GridAlgorithm::DStarLite;
+    return info(algorithm).kind == ProblemKind::FindGoal;
 }
 
-GridAlgorithm parseGridAlgorithm(const std::string& name) {
-    std::string names;
-    for (GridAlgorithm a : gridAlgorithms()) {
+std::optional<GridAlgorithm> gridAlgorithmNamed(const std::string& name) {
+    for (GridAlgorithm a : gridAlgorithms())
         if (name == toString(a)) return a;
-        names += names.empty() ? "" : ", ";
-        names += toString(a);
-    }
-    throw InputError("--algorithm \"" + name + "\": unknown algorithm; expected one of " + names);
+    return std::nullopt;
+}
+
+std::string gridAlgorithmNames() {
+    std::string names;
+    for (GridAlgorithm a : gridAlgorithms()) names += (names.empty() ? "" : ", ") + std::string(toString(a));
+    return names;
 }
 
 std::string toString(const GridCell& cell) {
@@ -135,38 +152,19 @@ GridRunReport runGrid(const MovingAiMap& map, const GridRunSpec& spec) {
         for (const GridCell& c : spec.goals) goals.addGoal(grid.id(c.x, c.y));
         return Problem::findGoal(start, std::move(goals));
     };
-    switch (spec.algorithm) {
-        case GridAlgorithm::Osp:
-            base = runOsp(grid, sensor, findGoal(), options);
-            break;
-        case GridAlgorithm::Pdfs:
-            base = runPdfs(grid, sensor, findGoal(), options);
-            break;
-        case GridAlgorithm::Dfs:
-            base = runDfs(grid, sensor, findGoal(), options);
-            break;
-        case GridAlgorithm::DStarLite:
-            base = runDStarLite(grid, sensor, findGoal(), options);
-            break;
-        case GridAlgorithm::CoverOsp:
-            base = runOsp(grid, sensor, Problem::coverGoal(grid, start), options);
-            break;
-        case GridAlgorithm::CoverPdfs:
-            base = runPdfs(grid, sensor, Problem::coverGoal(grid, start), options);
-            break;
-        case GridAlgorithm::CoverPdfsForget:
-            base = runSearch(Algorithm::PdfsForget, grid, sensor, Problem::coverGoal(grid, start), options);
-            break;
-        case GridAlgorithm::CellClosing: {
-            CellClosingOptions cc;
-            cc.preference = spec.preference;
-            cc.seed = spec.seed;
-            cc.logAttempts = spec.logMoves;
-            cc.shouldStop = stop;
-            report.cellClosing = runCellClosing(grid, sensor, start, cc);
-            static_cast<RunRecord&>(report.result) = std::move(report.cellClosing);
-            break;
-        }
+    const GridAlgorithmInfo& algorithm = info(spec.algorithm);
+    if (algorithm.agent) {
+        base =
+            runSearch(*algorithm.agent, grid, sensor,
+                      algorithm.kind == ProblemKind::FindGoal ? findGoal() : Problem::coverGoal(grid, start), options);
+    } else {
+        CellClosingOptions cc;
+        cc.preference = spec.preference;
+        cc.seed = spec.seed;
+        cc.logAttempts = spec.logMoves;
+        cc.shouldStop = stop;
+        report.cellClosing = runCellClosing(grid, sensor, start, cc);
+        static_cast<RunRecord&>(report.result) = std::move(report.cellClosing);
     }
     const std::vector<char> reachable = grid.reachableFrom(start);
     report.reachable = static_cast<std::uint64_t>(std::count(reachable.begin(), reachable.end(), 1));

@@ -40,7 +40,7 @@ SearchResult pdfs(const Graph& graph, Sensor& sensor, Problem problem, const Sea
     run.knowledge().resetTree(run.current());
     run.marker().reset();
     if (run.arrived()) return run.finish();
-    run.guard([&] {
+    try {  // in this frame, not a guard function: an arm move reaches FCL 8 frames from main
         while (!run.shouldStop()) {
             const auto next = run.marker().lowestNeighbor(run.current());
             if (next) {
@@ -59,7 +59,9 @@ SearchResult pdfs(const Graph& graph, Sensor& sensor, Problem problem, const Sea
                 break;
             }
         }
-    });
+    } catch (const SearchInterrupted&) {
+        run.interrupted();
+    }
     return run.finish();
 }
 
@@ -68,7 +70,7 @@ SearchResult pdfs(const Graph& graph, Sensor& sensor, Problem problem, const Sea
 SearchResult runOsp(const Graph& graph, Sensor& sensor, Problem problem, const SearchOptions& options) {
     Run run(graph, sensor, std::move(problem), options, MarkPolicy::AllVertices);
     if (run.arrived()) return run.finish();
-    run.guard([&] {
+    try {  // in this frame, not a guard function: an arm move reaches FCL 8 frames from main
         while (!run.shouldStop()) {
             const auto next = run.marker().lowestNeighbor(run.current());
             if (!next) {
@@ -77,7 +79,9 @@ SearchResult runOsp(const Graph& graph, Sensor& sensor, Problem problem, const S
             }
             if (run.tryMove(next->vertex) && run.arrived()) break;
         }
-    });
+    } catch (const SearchInterrupted&) {
+        run.interrupted();
+    }
     return run.finish();
 }
 
@@ -91,7 +95,7 @@ SearchResult runDfs(const Graph& graph, Sensor& sensor, Problem problem, const S
     run.marker().reset();
     if (run.arrived()) return run.finish();
     std::vector<VertexId> nbrs;
-    run.guard([&] {
+    try {  // in this frame, not a guard function: an arm move reaches FCL 8 frames from main
         while (!run.shouldStop()) {
             VertexId target = kNoVertex;
             if (const auto next = run.marker().lowestNeighbor(run.current())) {
@@ -120,7 +124,9 @@ SearchResult runDfs(const Graph& graph, Sensor& sensor, Problem problem, const S
                 break;
             }
         }
-    });
+    } catch (const SearchInterrupted&) {
+        run.interrupted();
+    }
     return run.finish();
 }
 

@@ -302,7 +302,7 @@ SearchResult runDStarLite(const Graph& graph, Sensor& sensor, Problem problem, c
     run.countMarksWith(&search.marks());
     std::vector<VertexId> retired;
     if (!run.arrived(&retired)) {
-        run.guard([&] {
+        try {
             if (!retired.empty()) search.goalsRetired(retired);  // a cover-goal start inside a goal group
             if (run.goals().anyActive()) search.computeShortestPath();
             while (!run.shouldStop()) {
@@ -326,7 +326,9 @@ SearchResult runDStarLite(const Graph& graph, Sensor& sensor, Problem problem, c
                 }
                 search.computeShortestPath();
             }
-        });
+        } catch (const SearchInterrupted&) {
+            run.interrupted();
+        }
     }
     SearchResult result = run.finish();
     result.expansions = search.expansions();

@@ -1,25 +1,30 @@
 #pragma once
 /// @file Every planner sensorplan offers by name (ours and OMPL's), in one table. Part of
 /// sensorplan::planners (OMPL only: no FCL, assimp or yaml-cpp).
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <ompl/base/Planner.h>
 #include <ompl/base/ProjectionEvaluator.h>
 
+#include "sensorplan/search/Agents.h"
 #include "sensorplan/search/Problem.h"
 
 namespace sensorplan {
 
 /// One planner: how it is named and listed, what it is, and how to allocate it.
 struct PlannerEntry {
-    std::string name;                       ///< as displayed and listed: "OSP", "PDFS-FORGET", "RRTConnect"
-    bool sensorBased = false;               ///< ours (a SensorBasedPlanner), searching a graph
+    std::string name;  ///< as displayed and listed: "OSP", "PDFS-FORGET", "RRTConnect"
+    /// Ours (a SensorBasedPlanner, searching a graph): the agent it runs; empty for OMPL's planners.
+    /// The one table from planner names to agents: the CLI's direct arm runs read it too.
+    std::optional<Algorithm> agent;
     bool findGoal = true;                   ///< accepts find-goal problems (a goal state, region, TaskSpaceGoal)
     bool coverGoal = true;                  ///< accepts cover-goal problems (CoverageGoal)
     std::string description;                ///< one line
     ompl::base::PlannerAllocator allocate;  ///< a fresh planner for a space
 
+    bool sensorBased() const { return agent.has_value(); }
     bool accepts(ProblemKind kind) const { return kind == ProblemKind::FindGoal ? findGoal : coverGoal; }
 };
 

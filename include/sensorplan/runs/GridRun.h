@@ -2,6 +2,7 @@
 /// @file One sensor-based run on a Moving AI grid map (`sensorplan grid`, `sensorplan demo`): the
 /// algorithms by name, the run's specification, its checks against the map, and the run itself.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -32,8 +33,10 @@ const char* toString(GridAlgorithm algorithm);
 const char* describe(GridAlgorithm algorithm);
 /// True for osp, pdfs, dfs, dstar-lite: they need at least one goal.
 bool isFindGoal(GridAlgorithm algorithm);
-/// @throws InputError "--algorithm NAME: ..." listing the valid names.
-GridAlgorithm parseGridAlgorithm(const std::string& name);
+/// The algorithm named @p name ("osp", "cover-pdfs-forget", "cell-closing", ...), or nothing.
+std::optional<GridAlgorithm> gridAlgorithmNamed(const std::string& name);
+/// Every name, comma-separated, for messages and help.
+std::string gridAlgorithmNames();
 
 /// A cell, x the column and y the row, both from 0.
 struct GridCell {

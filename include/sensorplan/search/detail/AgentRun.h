@@ -121,15 +121,8 @@ class AgentRun {
         return false;
     }
 
-    /// Runs the agent's loop, turning an interrupted marking into result.stopped.
-    template <class Loop>
-    void guard(Loop loop) {
-        try {
-            loop();
-        } catch (const SearchInterrupted&) {
-            result_.stopped = true;
-        }
-    }
+    /// The agent's loop was interrupted inside a marking (SearchInterrupted): the run stopped.
+    void interrupted() { result_.stopped = true; }
 
     /// The search has run out of marked neighbours: whatever goal is left is unreachable.
     void exhausted() { result_.unreachable = problem_.goals.anyActive(); }
