@@ -15,9 +15,13 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "common/CliRunner.h"
 
@@ -47,31 +51,45 @@ std::vector<std::string> temporaries(const fs::path& folder) {
 }
 
 struct Output {
-    std::string name;               ///< the case, for messages
-    std::vector<std::string> args;  ///< the command line, without the output flag
-    std::string flag;               ///< the output flag
-    fs::path target;                ///< the file it writes
-    bool folder = false;            ///< the flag names the target's folder (--plots, --out)
+    std::string name;                ///< the case, for messages
+    std::vector<std::string> args;   ///< the command line, without the output flag
+    std::string flag;                ///< the output flag
+    fs::path target;                 ///< the file it writes
+    bool folder = false;             ///< the flag names the target's folder (--plots, --out)
+    std::vector<std::string> other;  ///< a second run's command line, writing other bytes (concurrency)
+    int pairs = 20;                  ///< concurrent pairs: fewer for the slow commands
 };
 
 /// One run per output flag, each writing into @p folder.
 std::vector<Output> everyOutputFlag(const fs::path& folder) {
-    const std::vector<std::string> plan = {"plan", "--scene", "2link-boxes", "--planner", "OSP"};
-    const std::vector<std::string> reproduce = {"reproduce", "--figure", "7-10", "--trials", "2"};
-    return {
-        {"grid --picture png", gridArgs("1,1"), "--picture", folder / "grid.png"},
-        {"grid --picture svg", gridArgs("1,1"), "--picture", folder / "grid.svg"},
-        {"grid --viewer", gridArgs("1,1"), "--viewer", folder / "grid.html"},
-        {"plan --picture", plan, "--picture", folder / "plan.png"},
-        {"plan --viewer", plan, "--viewer", folder / "plan.html"},
-        {"benchmark --log",
-         {"benchmark", "--scene", "2link-boxes", "--planners", "OSP", "--runs", "1", "--time", "1"},
-         "--log",
-         folder / "b.log"},
-        {"reproduce --csv", reproduce, "--csv", folder / "rows.csv"},
-        {"reproduce --plots", reproduce, "--plots", folder / "plots" / "fig7-10.png", true},
-        {"demo --out", {"demo", "--time", "0.2"}, "--out", folder / "demo" / "demo.json", true},
+    const std::vector<std::string> plan = {"plan", "--scene", "2link-boxes", "--planner"};
+    const std::vector<std::string> reproduce = {"reproduce", "--figure", "7-10", "--trials", "2", "--seed"};
+    const std::vector<std::string> benchmark = {"benchmark", "--scene", "2link-boxes", "--runs",
+                                                "1",         "--time",  "1",           "--planners"};
+    const auto with = [](std::vector<std::string> args, const std::string& last) {
+        args.push_back(last);
+        return args;
     };
+    const std::vector<std::string> demo = {"demo", "--time", "0.2"};
+    return {
+        {"grid --picture png", gridArgs("1,1"), "--picture", folder / "grid.png", false, gridArgs("30,30")},
+        {"grid --picture svg", gridArgs("1,1"), "--picture", folder / "grid.svg", false, gridArgs("30,30")},
+        {"grid --viewer", gridArgs("1,1"), "--viewer", folder / "grid.html", false, gridArgs("30,30")},
+        {"plan --picture", with(plan, "OSP"), "--picture", folder / "plan.png", false, with(plan, "PDFS"), 10},
+        {"plan --viewer", with(plan, "OSP"), "--viewer", folder / "plan.html", false, with(plan, "PDFS"), 10},
+        {"benchmark --log", with(benchmark, "OSP"), "--log", folder / "b.log", false, with(benchmark, "RRTConnect"), 5},
+        {"reproduce --csv", with(reproduce, "1"), "--csv", folder / "rows.csv", false, with(reproduce, "2"), 5},
+        {"reproduce --plots", with(reproduce, "1"), "--plots", folder / "plots" / "fig7-10.png", true,
+         with(reproduce, "2"), 5},
+        {"demo --out", demo, "--out", folder / "demo" / "demo.json", true, demo, 5},
+    };
+}
+
+/// @p o's command line (its second run's when @p second) writing to @p target.
+std::vector<std::string> commandLine(const Output& o, const fs::path& target, bool second = false) {
+    std::vector<std::string> args = second ? o.other : o.args;
+    args.insert(args.end(), {o.flag, (o.folder ? target.parent_path() : target).string()});
+    return args;
 }
 
 // Setup: for each output flag, a symbolic link planted at TARGET.tmp pointing to a victim file,
@@ -90,9 +108,7 @@ GTEST_TEST(SafeWrites, APlantedTmpLinkIsNeverFollowedForAnyOutputFlag) {
         const fs::path planted = o.target.string() + ".tmp";
         fs::remove(planted);
         fs::create_symlink(victim, planted);
-        std::vector<std::string> args = o.args;
-        args.insert(args.end(), {o.flag, (o.folder ? o.target.parent_path() : o.target).string()});
-        const auto r = runCli(args);
+        const auto r = runCli(commandLine(o, o.target));
         ASSERT_EQ(r.exitCode, 0) << o.name << ": " << r.err;
         EXPECT_EQ(readWhole(victim), "the victim's bytes\n") << o.name << " wrote through " << planted;
         EXPECT_TRUE(fs::is_symlink(planted)) << o.name << " removed the planted link";
@@ -164,82 +180,118 @@ int waitFor(pid_t pid) {
     return status;
 }
 
-// Setup: for a PNG, an SVG and a viewer page, 20 pairs of processes writing the same path at once,
-// the two of a pair drawing different runs (start 1,1 and 30,30), each pausing 30 ms between
-// writing its temporary and renaming it (SENSORPLAN_TEST_WRITE_PAUSE_MS) so their writes overlap.
-// Oracle: each of the two runs alone, written to its own file. Expect both processes to exit 0 and
-// the file, after each pair, to be byte for byte one of the two runs' files (a whole file, never a
-// mix), and no temporary left.
+/// What makes a file of @p o whole, up to what differs from run to run. Most outputs repeat byte for
+/// byte (the bytes themselves). Benchmark's log carries timings, estimates and addresses: its lines
+/// with every number masked.
+/// demo.json carries timings and OMPL's planners' outcomes within 0.2 s: whether it parses, its
+/// top-level keys and its arrays' sizes.
+std::string shape(const Output& o, const std::string& bytes) {
+    if (o.flag == "--log") {  // addresses first: 0x55d3e41f91f0 would be masked to a varying #x#d#e#f#f#
+        const std::string addressesMasked = std::regex_replace(bytes, std::regex("0x[0-9a-fA-F]+"), "#");
+        return std::regex_replace(addressesMasked, std::regex("[-+]?[0-9][0-9.eE+-]*"), "#");
+    }
+    if (o.flag != "--out") return bytes;
+    const nlohmann::json j = nlohmann::json::parse(bytes, nullptr, /*allow_exceptions=*/false);
+    if (!j.is_object() || bytes.empty() || bytes.back() != '\n') return "not a whole JSON object";
+    std::string out;
+    for (const auto& [key, value] : j.items())
+        out += key + ":" + (value.is_array() ? std::to_string(value.size()) : value.type_name()) + " ";
+    return out;
+}
+
+/// The first line where @p a and @p b differ, both sides, for messages.
+std::string firstDifference(const std::string& a, const std::string& b) {
+    std::istringstream x(a), y(b);
+    for (int line = 1; x || y; ++line) {
+        std::string p, q;
+        std::getline(x, p);
+        std::getline(y, q);
+        if (p != q) return "line " + std::to_string(line) + ": \"" + p + "\" vs \"" + q + "\"";
+    }
+    return "none";
+}
+
+// Setup: for every output flag of the planted-link test, pairs of processes writing the same path
+// at once (20 for grid, 10 for plan, 5 for benchmark, reproduce and demo: the slow ones), the
+// two of a pair drawing different runs (grid start 1,1 and 30,30, plan OSP and PDFS, benchmark OSP
+// and RRTConnect, reproduce seed 1 and 2; demo's two alike, its timings differ by themselves), each
+// pausing 30 ms between writing its temporary and renaming it (SENSORPLAN_TEST_WRITE_PAUSE_MS) so
+// their writes overlap. Oracle: each of the two runs alone, written to a folder of its own, and the
+// two different (shape: the log's numbers masked, demo.json parsed). Expect both processes to exit
+// 0 and the file, after each pair, to be one of the two runs' files (a whole file, never a mix),
+// and no temporary left.
 GTEST_TEST(SafeWrites, TwoConcurrentWritersLeaveOneWholeFile) {
     const fs::path root = cliScratch() / "concurrent";
     fs::remove_all(root);
-    fs::create_directories(root);
-    for (const std::string flag : {"png", "svg", "html"}) {
-        const std::string option = flag == "html" ? "--viewer" : "--picture";
+    const std::vector<Output> shared = everyOutputFlag(root / "shared");
+    const std::vector<Output> alone[2] = {everyOutputFlag(root / "alone0"), everyOutputFlag(root / "alone1")};
+    for (std::size_t i = 0; i < shared.size(); ++i) {
+        const Output& o = shared[i];
         std::string reference[2];
-        const std::string starts[2] = {"1,1", "30,30"};
         for (int k = 0; k < 2; ++k) {
-            const fs::path alone = root / ("alone" + std::to_string(k) + "." + flag);
-            std::vector<std::string> args = gridArgs(starts[k]);
-            args.insert(args.end(), {option, alone.string()});
-            const auto r = runCli(args);
-            ASSERT_EQ(r.exitCode, 0) << r.err;
-            reference[k] = readWhole(alone);
+            fs::create_directories(alone[k][i].target.parent_path());
+            const auto r = runCli(commandLine(o, alone[k][i].target, k == 1));
+            ASSERT_EQ(r.exitCode, 0) << o.name << ": " << r.err;
+            reference[k] = shape(o, readWhole(alone[k][i].target));
+            ASSERT_FALSE(reference[k].empty()) << o.name;
         }
-        ASSERT_NE(reference[0], reference[1]) << flag << ": the two runs must differ for the oracle to tell";
-        const fs::path shared = root / ("shared." + flag);
+        ASSERT_NE(reference[0], "not a whole JSON object") << o.name;
+        if (o.other != o.args)
+            ASSERT_NE(reference[0], reference[1]) << o.name << ": the two runs must differ for the oracle to tell";
+        fs::create_directories(o.target.parent_path());
         int seen[2] = {0, 0};
-        for (int pair = 0; pair < 20; ++pair) {
+        for (int pair = 0; pair < o.pairs; ++pair) {
             pid_t pids[2];
             for (int k = 0; k < 2; ++k) {
-                std::vector<std::string> args = gridArgs(starts[k]);
-                args.insert(args.end(), {option, shared.string()});
-                pids[k] = spawnCli(args, {"SENSORPLAN_TEST_WRITE_PAUSE_MS=30"});
+                pids[k] = spawnCli(commandLine(o, o.target, k == 1), {"SENSORPLAN_TEST_WRITE_PAUSE_MS=30"});
                 ASSERT_GT(pids[k], 0);
             }
             for (pid_t pid : pids) {
                 const int status = waitFor(pid);
-                EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << flag << " pair " << pair;
+                EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << o.name << " pair " << pair;
             }
-            const std::string written = readWhole(shared);
-            const bool whole = written == reference[0] || written == reference[1];
-            EXPECT_TRUE(whole) << flag << " pair " << pair << ": " << written.size() << " bytes, neither run's file ("
-                               << reference[0].size() << " or " << reference[1].size() << " bytes)";
-            if (whole) ++seen[written == reference[0] ? 0 : 1];
+            const std::string written = readWhole(o.target);
+            const std::string got = shape(o, written);
+            const bool whole = got == reference[0] || got == reference[1];
+            EXPECT_TRUE(whole) << o.name << " pair " << pair << ": " << written.size() << " bytes, neither run's file ("
+                               << reference[0].size() << " or " << reference[1].size()
+                               << " bytes of shape), first difference " << firstDifference(got, reference[0]) << ", "
+                               << firstDifference(got, reference[1]);
+            if (whole) ++seen[got == reference[0] ? 0 : 1];
         }
-        EXPECT_EQ(seen[0] + seen[1], 20) << flag;
-        EXPECT_TRUE(temporaries(root).empty()) << flag << ": " << temporaries(root).front();
+        EXPECT_EQ(seen[0] + seen[1], o.pairs) << o.name;
+        const std::vector<std::string> left = temporaries(o.target.parent_path());
+        EXPECT_TRUE(left.empty()) << o.name << " left " << left.front();
     }
 }
 
-// Setup: grid --viewer and --picture (png) made to pause 20 s between writing the temporary and
-// renaming it; once the temporary is on disk, the process gets SIGTERM (then, in a second run,
-// SIGINT). Expect the process killed by that signal (the handler re-raises it), no temporary
-// left in the folder, and no target file.
+// Setup: every output flag of the planted-link test, made to pause 20 s between writing the
+// temporary and renaming it; once a temporary is in the target's folder (demo and --plots write
+// pictures before it: the first of them), the process gets SIGTERM (then, in a second run, SIGINT).
+// Expect the process killed by that signal (the handler re-raises it), no temporary left in the
+// folder, and no target file.
 GTEST_TEST(SafeWrites, AKilledRunLeavesNoTemporary) {
     const fs::path root = cliScratch() / "killed";
     for (const int sig : {SIGTERM, SIGINT}) {
-        for (const std::string option : {"--viewer", "--picture"}) {
+        for (const Output& o : everyOutputFlag(root)) {
             fs::remove_all(root);
-            fs::create_directories(root);
-            const fs::path target = root / (option == "--viewer" ? "page.html" : "picture.png");
-            std::vector<std::string> args = gridArgs("1,1");
-            args.insert(args.end(), {option, target.string()});
-            const pid_t pid = spawnCli(args, {"SENSORPLAN_TEST_WRITE_PAUSE_MS=20000"});
+            fs::create_directories(o.target.parent_path());
+            const fs::path folder = o.target.parent_path();
+            const pid_t pid = spawnCli(commandLine(o, o.target), {"SENSORPLAN_TEST_WRITE_PAUSE_MS=20000"});
             ASSERT_GT(pid, 0);
             bool appeared = false;
-            for (int i = 0; i < 1500 && !appeared; ++i) {  // up to 15 s for the run and its write to start
-                appeared = !temporaries(root).empty();
+            for (int i = 0; i < 6000 && !appeared; ++i) {  // up to 60 s for the run and its write to start
+                appeared = !temporaries(folder).empty();
                 if (!appeared) std::this_thread::sleep_for(std::chrono::milliseconds(10));
             }
-            EXPECT_TRUE(appeared) << option << ": no temporary was ever written";
+            EXPECT_TRUE(appeared) << o.name << ": no temporary was ever written";
             ::kill(pid, sig);
             const int status = waitFor(pid);
             EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig)
-                << option << " signal " << sig << ": status " << status;
-            EXPECT_TRUE(temporaries(root).empty())
-                << option << " signal " << sig << " left " << temporaries(root).front();
-            EXPECT_FALSE(fs::exists(target)) << option;
+                << o.name << " signal " << sig << ": status " << status;
+            const std::vector<std::string> left = temporaries(folder);
+            EXPECT_TRUE(left.empty()) << o.name << " signal " << sig << " left " << left.front();
+            EXPECT_FALSE(fs::exists(o.target)) << o.name;
         }
     }
 }
