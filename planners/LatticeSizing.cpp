@@ -84,27 +84,11 @@ std::string latticeTooLarge(int stepsPerJoint, const std::vector<int>& steps) {
 
 std::shared_ptr<const JointLattice> anchoredLattice(const JointSpaceMapping& mapping, std::vector<int> steps,
                                                     const Eigen::VectorXd* anchor, const std::string& owner) {
-    std::vector<JointLimits> limits = mapping.limits();
-    for (std::size_t j = 0; anchor && j < limits.size(); ++j) {
-        JointLimits& l = limits[j];
-        const double s = (*anchor)[static_cast<Eigen::Index>(j)];
-        if (!std::isfinite(s)) continue;
-        if (l.continuous) {
-            l = JointLimits::unlimited(s);
-            continue;
-        }
-        if (s < l.lo || s > l.hi || !(l.hi > l.lo)) continue;
-        const double h = (l.hi - l.lo) / (steps[j] - 1);
-        const double below = std::floor((s - l.lo) / h + 1e-9);
-        const double above = std::floor((l.hi - s) / h + 1e-9);
-        const int count = static_cast<int>(below + above) + 1;
-        if (count < 2) continue;
-        const double lo = std::max(l.lo, s - below * h), hi = std::min(l.hi, s + above * h);
-        l = JointLimits::bounded(lo, hi);
-        steps[j] = count;
-    }
     try {
-        return std::make_shared<JointLattice>(limits, steps);
+        // The one anchoring rule, cspace's (scenes with graph.anchor: start use it too).
+        if (anchor)
+            return std::make_shared<JointLattice>(sensorplan::anchoredLattice(mapping.limits(), steps, *anchor));
+        return std::make_shared<JointLattice>(mapping.limits(), steps);
     } catch (const std::invalid_argument& e) {
         throw ompl::Exception(owner + ": cannot build the joint lattice: " + e.what());
     }

@@ -164,7 +164,7 @@ GTEST_TEST(LazyCells, APandaLatticeOf16PerJointLoadsAndPlans) {
         scene.graph().neighbors(a, nbrs);
         ASSERT_NE(std::find(nbrs.begin(), nbrs.end(), b), nbrs.end()) << "step " << i << " is no lattice edge";
         EXPECT_TRUE(scene.world().motionFree(scene.configuration(std::min(a, b)), scene.configuration(std::max(a, b)),
-                                              scene.resolution()))
+                                             scene.resolution()))
             << "step " << i;
     }
     for (VertexId v : r.trajectory) (void)scene.cell(v);  // what `plan` asks: the cells it went through
