@@ -79,3 +79,22 @@ GTEST_TEST(LargeLattice, SceneCheckSuggestsFreeStartsAndCoverIsRefused) {
 }
 
 }  // namespace
+
+namespace {
+
+// Setup: plan on panda-fine-shelf with the incremental marking, which marks the ball around the goal
+// (millions of vertices, gigabytes) before its first move, under --memory 128. The estimate before
+// the run cannot count a lazily mapped lattice's vertices, so the run itself is bounded. Expect exit 0
+// with stopped: true, not reached, the warning on stderr naming --memory, and marks made (it did run).
+GTEST_TEST(LargeLattice, MemoryBoundsTheRunItself) {
+    const auto run = sensorplan::test::runCli({"plan", "--scene", "panda-fine-shelf", "--planner", "OSP", "--marking",
+                                               "incremental", "--memory", "128", "--json"});
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    const nlohmann::json j = nlohmann::json::parse(run.out);
+    EXPECT_TRUE(j.at("stopped").get<bool>());
+    EXPECT_FALSE(j.at("reached").get<bool>());
+    EXPECT_GT(j.at("marks").get<std::uint64_t>(), 0u);
+    EXPECT_NE(run.err.find("more than --memory 128 MiB"), std::string::npos) << run.err;
+}
+
+}  // namespace
