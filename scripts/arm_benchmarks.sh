@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The real-arm scenes (environments/arms) run by OSP and PDFS (focused marking) and by OMPL's
-# RRTConnect, LazyPRM and PRM (10 s, seed 1), then covered by OSP and PDFS (incremental marking,
+# The real-arm scenes (environments/arms) run by OSP and PDFS (the default marking, adaptive) and by
+# OMPL's RRTConnect, LazyPRM and PRM (10 s, seed 1), every one sensing through the same
+# ArmMotionValidator (CollisionWorld::motionFree), then covered by OSP and PDFS (default marking,
 # with the reachability oracle); prints the Markdown tables of docs/BENCHMARKS.md.
 #   scripts/arm_benchmarks.sh build/bin/sensorplan OUTDIR      (about 10 minutes on 2 cores)
 #   scripts/arm_benchmarks.sh --table OUTDIR                   (tables only, from an earlier run)
@@ -9,9 +10,9 @@ if [ "${1:-}" != "--table" ]; then
   CLI=${1:?usage: arm_benchmarks.sh CLI OUTDIR}
   OUT=${2:?usage: arm_benchmarks.sh CLI OUTDIR}
   mkdir -p "$OUT"
-  for s in ur5-table-bins panda-shelf ur5-pillar-unreachable; do
+  for s in ur5-table-bins panda-shelf ur5-pillar-unreachable panda-fine-shelf; do
     for p in OSP PDFS; do
-      /usr/bin/time -f "%e %M" -o "$OUT/plan-$s-$p.time" "$CLI" plan --scene $s --planner $p --marking focused --json > "$OUT/plan-$s-$p.json"
+      /usr/bin/time -f "%e %M" -o "$OUT/plan-$s-$p.time" "$CLI" plan --scene $s --planner $p --json > "$OUT/plan-$s-$p.json"
     done
     for p in RRTConnect LazyPRM PRM; do
       /usr/bin/time -f "%e %M" -o "$OUT/plan-$s-$p.time" "$CLI" plan --scene $s --planner $p --time 10 --seed 1 --json > "$OUT/plan-$s-$p.json"
@@ -36,7 +37,7 @@ def load(name):
     return json.load(open(j)), (float(times[-2]), int(times[-1]) // 1024) if len(times) >= 2 else None
 print("| scene | planner | result | moves (failed) | motion checks | state checks | plan s | wall s (process) | peak MB |")
 print("|---|---|---|---|---|---|---|---|---|")
-for s in ["ur5-table-bins", "panda-shelf", "ur5-pillar-unreachable"]:
+for s in ["ur5-table-bins", "panda-shelf", "ur5-pillar-unreachable", "panda-fine-shelf"]:
     for p in ["OSP", "PDFS", "RRTConnect", "LazyPRM", "PRM"]:
         j, t = load(f"plan-{s}-{p}")
         if j is None:

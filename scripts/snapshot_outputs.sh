@@ -21,8 +21,21 @@ print(json.dumps(walk(json.load(sys.stdin)), indent=1))'
 }
 for map in "$ROOT"/environments/maps/*.map; do
   name=$(basename "$map" .map)
+  # 1,1 where it is free (every map but the game map), else the first free cell from the top left.
+  start=$(python3 - "$map" <<'PY'
+import sys
+rows = open(sys.argv[1]).read().split("map\n", 1)[1].split()
+free = lambda x, y: rows[y][x] in ".GS"
+if len(rows) > 1 and len(rows[1]) > 1 and free(1, 1):
+    print("1,1"); sys.exit()
+for y in range(len(rows)):
+    for x in range(len(rows[y])):
+        if free(x, y):
+            print(f"{x},{y}"); sys.exit()
+PY
+)
   for alg in osp pdfs dfs cover-osp cover-pdfs cover-pdfs-forget cell-closing; do
-    args=(grid --map "$map" --algorithm "$alg" --start 1,1 --json --log-moves)
+    args=(grid --map "$map" --algorithm "$alg" --start "$start" --json --log-moves)
     case $alg in osp|pdfs|dfs) args+=(--goal "$(python3 - "$map" <<'PY'
 import sys
 rows = open(sys.argv[1]).read().split("map\n", 1)[1].split()

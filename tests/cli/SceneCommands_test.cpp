@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/BundledScenes.h"
 #include "common/CliJson.h"
 #include "common/CliRunner.h"
 #include "common/ParallelCases.h"
@@ -56,9 +57,7 @@ GTEST_TEST(CliCover, TwoLinkSceneCoversEveryReachableCellWithOspAndPdfs) {
 GTEST_TEST(CliPlan, OspReachesTheGoalInEveryBundledSceneButTheUnreachableOne) {
     // Every *.yaml in environments/: those with "unreachable" in the name must be proved unreachable.
     std::vector<std::string> scenes;
-    for (const auto& entry : std::filesystem::directory_iterator(SENSORPLAN_DATA_DIR))
-        if (entry.path().extension() == ".yaml") scenes.push_back(entry.path().filename().string());
-    std::sort(scenes.begin(), scenes.end());
+    for (const fs::path& p : sensorplan::test::bundledScenes()) scenes.push_back(p.filename().string());
     ASSERT_GE(scenes.size(), 11u);
     sensorplan::testing::forEachCase(scenes.size(), [&](std::size_t k) {
         const std::string& name = scenes[k];

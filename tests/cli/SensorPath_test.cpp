@@ -17,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/BundledScenes.h"
 #include "common/CliJson.h"
 #include "common/CliRunner.h"
 #include "common/ParallelCases.h"
@@ -82,13 +83,7 @@ nlohmann::json jsonOf(const CliRun& r) {
     return sensorplan::test::jsonOfSuccess(r);
 }
 
-std::vector<fs::path> bundledScenes() {
-    std::vector<fs::path> scenes;
-    for (const auto& entry : fs::directory_iterator(SENSORPLAN_DATA_DIR))
-        if (entry.path().extension() == ".yaml") scenes.push_back(entry.path());
-    std::sort(scenes.begin(), scenes.end());
-    return scenes;
-}
+using sensorplan::test::bundledScenes;
 
 GTEST_TEST(SensorPath, BenchmarkLogsWhatPlanJsonReportsForOspOnEveryBundledSceneWithAGoal) {
     const std::vector<fs::path> scenes = bundledScenes();

@@ -14,6 +14,7 @@
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/util/Console.h>
 
+#include "common/BundledScenes.h"
 #include "common/ParallelCases.h"
 #include "sensorplan/collision/CollisionWorld.h"
 #include "sensorplan/planners/SceneSetup.h"
@@ -80,13 +81,7 @@ Shared compare(const MotionLog& a, const MotionLog& b) {
     return out;
 }
 
-std::vector<fs::path> bundledScenes() {
-    std::vector<fs::path> scenes;
-    for (const auto& entry : fs::directory_iterator(SENSORPLAN_DATA_DIR))
-        if (entry.path().extension() == ".yaml") scenes.push_back(entry.path());
-    std::sort(scenes.begin(), scenes.end());
-    return scenes;
-}
+using sensorplan::test::bundledScenes;
 
 GTEST_TEST(OneFreeMotion, CoverRunsAndTheirOracleCheckTheSameStatesOnEveryBundledScene) {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);

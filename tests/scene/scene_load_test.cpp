@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "common/BundledScenes.h"
 #include "common/ScratchDir.h"
 #include "sensorplan/collision/CollisionWorld.h"
 #include "sensorplan/scene/ArmSensor.h"
@@ -25,9 +26,7 @@ const std::string kData = SENSORPLAN_DATA_DIR;
 
 std::vector<std::string> bundledScenes() {
     std::vector<std::string> out;
-    for (const fs::directory_entry& e : fs::directory_iterator(kData))
-        if (e.path().extension() == ".yaml") out.push_back(e.path().string());
-    std::sort(out.begin(), out.end());
+    for (const fs::path& p : sensorplan::test::bundledScenes()) out.push_back(p.string());
     return out;
 }
 
