@@ -118,6 +118,8 @@ target_link_libraries(sensorplan_viz PUBLIC sensorplan_core PRIVATE PkgConfig::C
 file(GLOB_RECURSE SENSORPLAN_EVAL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/eval/*.cpp)
 add_library(sensorplan_eval ${SENSORPLAN_EVAL_SOURCES})
 target_link_libraries(sensorplan_eval PUBLIC sensorplan_core sensorplan_viz PRIVATE Threads::Threads nlohmann_json::nlohmann_json)
+# Shard documents carry the version: outcomes are merged only between runs of one version.
+target_compile_definitions(sensorplan_eval PRIVATE SENSORPLAN_VERSION="${PROJECT_VERSION}")
 
 # --- the command-line tool: every source but main.cpp in sensorplan_cli_lib, so that the fuzz target
 # of the command line (tests/fuzz) links the same parser the tool runs.

@@ -122,3 +122,12 @@ find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME folder_dependencies COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/folder_deps.py --check)
 endif()
+
+# Sweeps past one machine (docs/CLUSTERS.md): a real single-node Slurm runs examples/slurm's array
+# and merge jobs, and the merged results must equal one unsharded run. Skipped (exit 77, with the
+# reason) where Slurm cannot start: not root, slurm-wlm or munge not installed.
+if(TARGET sensorplan_cli)
+  add_test(NAME slurm_sweeps
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:sensorplan_cli> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(slurm_sweeps PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 RUN_SERIAL TRUE)
+endif()

@@ -2,18 +2,22 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
+#include <functional>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include "Command.h"
 #include "Output.h"
 #include "SceneRun.h"
 #include "sensorplan/collision/CollisionWorld.h"
 #include "sensorplan/core/Error.h"
+#include "sensorplan/core/Shard.h"
 #include "sensorplan/planners/SceneSetup.h"
 #include "sensorplan/planners/SensorBasedPlanner.h"
 
@@ -37,19 +41,43 @@ std::vector<std::string> splitList(const std::string& text) {
     return out;
 }
 
+/// The seed of run @p run of planner @p planner in a benchmark seeded with @p seed: splitmix64 over
+/// the three, folded to OMPL's 1..2^32-1. A run's seed depends on nothing else, so a run draws the
+/// same numbers in whichever shard runs it.
+std::uint32_t runSeed(std::uint32_t seed, const std::string& planner, std::size_t run) {
+    std::uint64_t x = seed;
+    for (char c : planner) x = (x ^ static_cast<unsigned char>(c)) * 0x100000001b3ull;
+    x ^= 0x9e3779b97f4a7c15ull * (run + 1);
+    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+    x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+    x ^= x >> 31;
+    const auto folded = static_cast<std::uint32_t>(x ^ (x >> 32));
+    return folded == 0 ? 1u : folded;
+}
+
 /// Runs a planner and counts the state checks of its solve() alone: OMPL's Benchmark validates the
 /// solution path after each run (correct solution, clearance, ...), with the same checker, so a
 /// count taken in its post-run event would include that bookkeeping. The count is reported as the
 /// planner data property "state_checks INTEGER"; everything else is forwarded to the planner.
+/// Before each run (freshRun, from the benchmark's pre-run event) OMPL's random numbers are seeded
+/// for that run and the planner is made anew, so that no run inherits a generator's state or a
+/// cache from the runs before it: run r of a planner is the same run in a sharded sweep as in one
+/// unsharded benchmark.
 class CheckCountingPlanner : public ompl::base::Planner {
   public:
-    CheckCountingPlanner(ompl::base::PlannerPtr inner, std::shared_ptr<const CollisionWorld> world)
-        : ompl::base::Planner(inner->getSpaceInformation(), inner->getName()),
-          inner_(std::move(inner)),
-          world_(std::move(world)) {
-        specs_ = inner_->getSpecs();
-        params_ = inner_->params();
-        for (const auto& [name, fn] : inner_->getPlannerProgressProperties()) addPlannerProgressProperty(name, fn);
+    using Factory = std::function<ompl::base::PlannerPtr()>;
+    CheckCountingPlanner(Factory factory, std::shared_ptr<const CollisionWorld> world)
+        : CheckCountingPlanner(factory(), factory, std::move(world)) {}  // factory is read twice: no move
+    /// Seeds OMPL's generator with @p seed and replaces the planner by a fresh one, set up for the
+    /// benchmark's problem.
+    void freshRun(std::uint32_t seed) {
+        const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
+        ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // "Random number generation already started"
+        ompl::RNG::setSeed(seed);
+        ompl::msg::setLogLevel(level);
+        inner_ = factory_();
+        inner_->setProblemDefinition(getProblemDefinition());
+        inner_->setup();
     }
     void setProblemDefinition(const ompl::base::ProblemDefinitionPtr& pdef) override {
         ompl::base::Planner::setProblemDefinition(pdef);
@@ -77,6 +105,28 @@ class CheckCountingPlanner : public ompl::base::Planner {
     }
 
   private:
+    CheckCountingPlanner(ompl::base::PlannerPtr first, const Factory& factory,
+                         std::shared_ptr<const CollisionWorld> world)
+        : ompl::base::Planner(first->getSpaceInformation(), first->getName()),
+          factory_(factory),
+          first_(first),
+          inner_(std::move(first)),
+          world_(std::move(world)) {
+        specs_ = inner_->getSpecs();
+        params_ = inner_->params();  // bound to first_, which is kept alive for them
+        // Read at call time from whichever planner runs now.
+        for (const auto& property : inner_->getPlannerProgressProperties()) {
+            const std::string name = property.first;
+            addPlannerProgressProperty(name, [this, name] {
+                const auto& now = inner_->getPlannerProgressProperties();
+                const auto it = now.find(name);
+                return it == now.end() ? std::string() : it->second();
+            });
+        }
+    }
+
+    Factory factory_;
+    ompl::base::PlannerPtr first_;
     ompl::base::PlannerPtr inner_;
     std::shared_ptr<const CollisionWorld> world_;
     std::uint64_t checks_ = 0;
@@ -101,6 +151,10 @@ class BenchmarkCommand : public Command {
         sub_->add_option("--time", time_, "Time limit per run, seconds (> 0)")->default_val(10.0);
         sub_->add_option("--memory", memory_, "Memory limit per run, MB (> 0)")->default_val(4096.0);
         seedOption_ = declareSeedOption(*sub_, seed_);
+        shardOption_ =
+            sub_->add_option("--shard", shard_,
+                             "Run only shard K of N (K/N, 0 <= K < N <= --runs): runs K*R/N .. (K+1)*R/N-1 "
+                             "of every planner; needs --seed. Merge the logs with ompl_benchmark_statistics");
         sub_->add_option("--log", log_, "Where to write OMPL's benchmark log (ompl_benchmark_statistics reads it)")
             ->required()
             ->check(nonEmptyPath());
@@ -111,13 +165,31 @@ class BenchmarkCommand : public Command {
             "failed_moves, marks, motion_checks, goal_unreachable. The summary: success % (exact solutions), median\n"
             "time, median state checks and median path length per planner.\n"
             "--seed: the log's \"is the random seed\" line (and stderr) gives the seed, drawn afresh when none is\n"
-            "given; the same seed repeats the runs of planners that stop at their first solution.");
+            "given. Run r of planner P is seeded from (seed, P, r) and runs on a fresh planner, so the same seed\n"
+            "repeats each run of a planner that stops at its first solution, in whichever --shard it runs; the\n"
+            "run's index is the column run_index (docs/CLUSTERS.md).");
         return sub_;
     }
 
     int run() override {
         const std::uint32_t seed = seedOmpl(seedOption_, seed_);  // before anything of OMPL's exists
         if (runs_ < 1) throw InputError("--runs " + std::to_string(runs_) + ": must be at least 1");
+        Shard shard;
+        if (shardOption_->count() > 0) {
+            std::string reason;
+            const std::optional<Shard> named = shardNamed(shard_, reason);
+            if (!named) throw InputError("--shard \"" + shard_ + "\": " + reason);
+            shard = *named;
+            if (seedOption_->count() == 0)
+                throw InputError("--shard " + shard_ +
+                                 ": give --seed too, the same for every shard (each shard would "
+                                 "draw a seed of its own)");
+            if (shard.count > static_cast<std::size_t>(runs_))
+                throw InputError("--shard " + shard_ + " with --runs " + std::to_string(runs_) +
+                                 ": more shards than runs (some shards would have none)");
+        }
+        const auto runs = static_cast<std::size_t>(runs_);
+        const std::size_t firstRun = shard.blockBegin(runs), shardRuns = shard.blockEnd(runs) - firstRun;
         checkedSeconds("--time", time_);
         checkOutputPath("--log", log_);
         if (!(memory_ > 0)) throw InputError("--memory " + std::to_string(memory_) + ": must be positive MB");
@@ -128,18 +200,33 @@ class BenchmarkCommand : public Command {
         if (!scene.hasGoal())
             throw InputError(scene.path() + ": the scene has no goal (field 'goal'), so it cannot be planned to");
         const OmplScene problem = makeOmplScene(scene, ProblemKind::FindGoal);
-        std::vector<ompl::base::PlannerPtr> planners;
-        for (const auto& n : names) planners.push_back(makePlanner(n, problem, scene));  // throws on unknown names
+        std::vector<std::shared_ptr<CheckCountingPlanner>> planners;
+        for (const auto& n : names)  // makePlanner throws on unknown names
+            planners.push_back(std::make_shared<CheckCountingPlanner>(
+                [n, &problem, &scene] { return makePlanner(n, problem, scene); }, scene.sharedWorld()));
 
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
         ompl::tools::Benchmark bench(*problem.setup, scene.name());
         bench.addExperimentParameter("scene", "STRING", scene.path());
         bench.addExperimentParameter("sensorplan_version", "STRING", SENSORPLAN_VERSION);
-        for (const auto& p : planners) bench.addPlanner(std::make_shared<CheckCountingPlanner>(p, scene.sharedWorld()));
+        if (shard.count > 1) bench.addExperimentParameter("shard", "STRING", shard_);
+        for (const auto& p : planners) bench.addPlanner(p);
+        // Run r of a planner, r = firstRun + the benchmark's own count: seeded from its index.
+        const auto runIndex = [&bench, firstRun] { return firstRun + bench.getStatus().activeRun; };
+        bench.setPreRunEvent([&](const ompl::base::PlannerPtr& planner) {
+            static_cast<CheckCountingPlanner&>(*planner).freshRun(runSeed(seed, planner->getName(), runIndex()));
+        });
+        bench.setPostRunEvent([&](const ompl::base::PlannerPtr&, ompl::tools::Benchmark::RunProperties& run) {
+            run["run_index INTEGER"] = std::to_string(runIndex());
+        });
         // displayProgress on, console output not captured, path simplification off.
-        ompl::tools::Benchmark::Request request(time_, memory_, static_cast<unsigned>(runs_), 0.05, true, false, false);
-        std::cerr << "benchmark: " << scene.name() << ", " << names.size() << " planners x " << runs_ << " runs, "
-                  << time_ << " s each, seed " << seed << "\n";
+        ompl::tools::Benchmark::Request request(time_, memory_, static_cast<unsigned>(shardRuns), 0.05, true, false,
+                                                false);
+        std::cerr << "benchmark: " << scene.name() << ", " << names.size() << " planners x " << shardRuns << " runs";
+        if (shard.count > 1)
+            std::cerr << " (runs " << firstRun << ".." << firstRun + shardRuns - 1 << " of " << runs_ << ", shard "
+                      << shard_ << ")";
+        std::cerr << ", " << time_ << " s each, seed " << seed << "\n";
         bench.benchmark(request);
         // Through our own stream: OMPL's saveResultsToFile falls back to ./ompl_HOST_DATE.log when it
         // cannot open the path, and the user would be told of a log that is not there.
@@ -188,6 +275,8 @@ class BenchmarkCommand : public Command {
     std::string log_;
     CLI::Option* seedOption_ = nullptr;
     std::uint32_t seed_ = 0;
+    CLI::Option* shardOption_ = nullptr;
+    std::string shard_;
 };
 
 }  // namespace

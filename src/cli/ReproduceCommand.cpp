@@ -10,10 +10,14 @@
 #include <filesystem>
 #include <iostream>
 #include <mutex>
+#include <optional>
+#include <stdexcept>
 
 #include "sensorplan/core/Error.h"
+#include "sensorplan/core/Shard.h"
 #include "sensorplan/eval/Experiments.h"
 #include "sensorplan/eval/Report.h"
+#include "sensorplan/eval/Shards.h"
 
 #include "Output.h"
 
@@ -67,13 +71,25 @@ class ReproduceCommand : public Command {
                          ->check(nonEmptyPath());
         sub_->add_option("--plots", plots_, "Write each figure's plots as PNG and SVG into this directory")
             ->check(nonEmptyPath());
-        sub_->footer("Figures:\n" + figures +
-                     "\nRow fields: figure, quantity, thesis (the thesis's value, null when it gives none), measured\n"
-                     "(a number in unit), unit, trials, definition (how the number is computed and which problems\n"
-                     "count), standard_error (in unit, null for counts and checks), role (headline: the thesis's\n"
-                     "statistic; alternative: another statistic on the same problems; sensitivity: one guessed\n"
-                     "setting changed; detail). A progress bar is drawn on stderr when stderr is a terminal.\n"
-                     "Errors (unknown figure, bad --trials, --seed, unwritable --csv or --plots) exit with code 2.");
+        shardOption_ = sub_->add_option("--shard", shard_,
+                                        "Run only shard K of N (K/N, 0 <= K < N): trials K, K+N, K+2N, ... of every "
+                                        "problem set; with --json prints a shard document for --merge");
+        mergeOption_ = sub_->add_option("--merge", merge_,
+                                        "Merge these shard documents (all N shards of one sweep) into the output one "
+                                        "unsharded run gives: the same table, JSON, CSV and plots")
+                           ->expected(1, -1);
+        sub_->footer(
+            "Figures:\n" + figures +
+            "\nRow fields: figure, quantity, thesis (the thesis's value, null when it gives none), measured\n"
+            "(a number in unit), unit, trials, definition (how the number is computed and which problems\n"
+            "count), standard_error (in unit, null for counts and checks), role (headline: the thesis's\n"
+            "statistic; alternative: another statistic on the same problems; sensitivity: one guessed\n"
+            "setting changed; detail). A progress bar is drawn on stderr when stderr is a terminal.\n"
+            "Sweeps past one machine (docs/CLUSTERS.md): `reproduce ... --shard K/N --json > shard-K.json` on\n"
+            "each machine or Slurm array task, then `reproduce --merge shard-*.json` (with --json, --csv,\n"
+            "--markdown, --plots as wanted); a merge with a shard missing names it and writes nothing.\n"
+            "Errors (unknown figure, bad --trials, --seed, --shard, unwritable --csv or --plots, a bad or\n"
+            "missing shard) exit with code 2.");
         return sub_;
     }
 
@@ -82,6 +98,30 @@ class ReproduceCommand : public Command {
         if (trialsOption_->count() > 0) config.trials = eval::parseTrials(trials_);
         config.seed = eval::parseSeed(seed_);
         config.threads = eval::parseThreads(threads_);
+        const bool sharded = shardOption_->count() > 0, merging = mergeOption_->count() > 0;
+        if (sharded) {
+            std::string reason;
+            const std::optional<Shard> shard = shardNamed(shard_, reason);
+            if (!shard) throw InputError("--shard \"" + shard_ + "\": " + reason);
+            if (!json_)
+                throw InputError("--shard " + shard_ + ": add --json (a shard prints a shard document for --merge)");
+            if (markdown_ || csvOption_->count() > 0 || !plots_.empty())
+                throw InputError("--shard " + shard_ + ": --markdown, --csv and --plots belong to the --merge");
+            if (merging) throw InputError("--shard and --merge: run the shards first, then merge them");
+            config.shard = *shard;
+        }
+        std::optional<eval::MergedShards> merged;
+        if (merging) {
+            for (const char* option : {"--figure", "--trials", "--seed"})
+                if (sub_->count(option) > 0)
+                    throw InputError(std::string("--merge and ") + option +
+                                     ": a merge takes the figures, trials and seed of its shards");
+            merged = eval::mergeShards(merge_);  // InputError naming a bad or missing shard; nothing written
+            figures_ = merged->sweep.figures;
+            config.trials = merged->sweep.trials;
+            config.seed = merged->sweep.seed;
+            config.ledger = &merged->ledger;
+        }
         if (json_ && csvOption_->count() > 0)
             throw InputError("--json and --csv \"" + csv_ + "\": choose one output (the JSON goes to stdout)");
         if (markdown_ && (json_ || csvOption_->count() > 0))
@@ -101,7 +141,16 @@ class ReproduceCommand : public Command {
                                  (ec ? " (" + ec.message() + ")" : std::string(" (a file of that name exists)")));
         }
         // runFigures names an unknown --figure (InputError) before running anything.
+        eval::TrialLedger recorded;
+        if (sharded) config.ledger = &recorded;
         const std::vector<eval::FigureResult> results = eval::runFigures(figures_, config);
+        if (sharded) {
+            eval::writeShard(std::cout, {figures_, config.trials, config.seed}, config.shard, recorded);
+            std::cout.flush();
+            return std::cout ? 0 : 1;
+        }
+        if (merged && !merged->ledger.replayedAll())
+            throw std::logic_error("reproduce --merge: the experiments drew fewer problem sets than the shards hold");
         const std::vector<eval::ResultRow> rows = eval::allRows(results);
         if (!plots_.empty()) {
             const std::vector<std::string> written = eval::writePictures(results, plots_);
@@ -124,6 +173,10 @@ class ReproduceCommand : public Command {
     CLI::App* sub_ = nullptr;
     CLI::Option* trialsOption_ = nullptr;
     CLI::Option* csvOption_ = nullptr;
+    CLI::Option* shardOption_ = nullptr;
+    CLI::Option* mergeOption_ = nullptr;
+    std::string shard_;
+    std::vector<std::string> merge_;
     std::vector<std::string> figures_;
     std::string trials_;
     std::string seed_ = "1";

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstddef>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "sensorplan/eval/Experiments.h"
@@ -14,15 +15,29 @@
 
 namespace sensorplan::eval::detail {
 
-/// Runs @p n trials fn(i) -> T on the configured threads, reporting progress under @p label.
+/// Runs @p n trials fn(i) -> T on the configured threads, reporting progress under @p label: the
+/// configured shard's trials only (the others stay T{}), recorded in the configured ledger; or, when
+/// the ledger replays a merge, none, the outcomes read back from it. Every experiment draws its
+/// trials here, so this is where a sweep is split and joined.
 template <class T, class Fn>
 std::vector<T> runTrials(const std::string& label, std::size_t n, const RunConfig& config, Fn fn) {
+    static_assert(std::is_trivially_copyable_v<T>, "a shard records a trial's outcome as its bytes");
     std::vector<T> out(n);
+    if (config.ledger != nullptr && config.ledger->replaying()) {
+        config.ledger->replay(label, n, sizeof(T), out.data());
+        return out;
+    }
+    const Shard& shard = config.shard;
     parallelFor(
-        n, config.threads, [&](std::size_t i) { out[i] = fn(i); },
+        shard.share(n), config.threads,
+        [&](std::size_t k) {
+            const std::size_t i = shard.index + k * shard.count;
+            out[i] = fn(i);
+        },
         [&](std::size_t done, std::size_t total) {
             if (config.progress) config.progress(label, done, total);
         });
+    if (config.ledger != nullptr) config.ledger->record(label, n, sizeof(T), shard, out.data());
     return out;
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "sensorplan/eval/ResultRow.h"
+#include "sensorplan/eval/Shards.h"
 
 namespace sensorplan::eval {
 
@@ -21,6 +22,12 @@ struct RunConfig {
     std::uint64_t seed = 1;  ///< same seed, same numbers (whatever the thread count)
     unsigned threads = 0;    ///< worker threads; 0 = std::thread::hardware_concurrency()
     ProgressFn progress;     ///< optional
+    /// Run only this slice of every problem set's trials (`reproduce --shard K/N`); the rows of a
+    /// sharded run are not the sweep's: its ledger is (writeShard).
+    Shard shard;
+    /// Optional, not owned. Recording: every problem set's outcomes of the shard go into it.
+    /// Replaying (mergeShards): the outcomes come from it and no trial runs.
+    TrialLedger* ledger = nullptr;
 };
 
 /// A value the thesis states for a figure, as it states it.
