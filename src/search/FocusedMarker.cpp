@@ -112,12 +112,15 @@ void FocusedMarker::pushItem(VertexId v, State& s, std::uint32_t slot) {
         rebuildStacks(false);
         s.entry = state(v).entry;
     }
-    if (s.entry == kNoEntry) ++queued_;
     // Items no longer current (their vertex's key changed since) are dropped when they surface,
     // but some never do: compact once they outnumber the current ones (and a floor), so the
-    // queue's memory stays near its live size.
+    // queue's memory stays near its live size. Counted before v joins queued_: the queue then
+    // holds exactly queued_ current items. (Counted after, a vertex new to the queue made the
+    // difference -1 when nothing was stale, which wrapped to SIZE_MAX, and every such push
+    // compacted the whole queue: a reset queuing coverage's goals everywhere was quadratic.)
     const std::size_t stale = stacks_.size() - queued_;
     if (stale > compactFloor_ && stale > kCompactShare * queued_) compactStacks();
+    if (s.entry == kNoEntry) ++queued_;
     s.entry = nextStamp_++;
     stacks_.push(slot, StackBucketQueue::Item{v, static_cast<std::uint32_t>(std::min(s.g, s.rhs)), s.entry});
 }

@@ -334,6 +334,39 @@ TEST(FocusedMarker, TheStackedQueueDropsItemsNoLongerCurrentAndStaysExact) {
     }
 }
 
+TEST(FocusedMarker, TheStackedQueueCompactsOnlyWhenItemsAreLeftBehind) {
+    // Coverage queues a goal everywhere: a reset pushes one item per goal, each for a vertex not
+    // queued before, so no item is left behind and nothing may be compacted. (The count of items
+    // left behind once underflowed there -- the new vertex counted as queued before its item was
+    // pushed -- and every such push compacted the whole queue: quadratic in the goals, 60 s of
+    // P-DFS coverage on horn-5.) pops() counts every item a compaction reads.
+    GridGraph grid(120, 120);
+    const testing::ScatteredView view(grid);
+    Knowledge k(view);
+    for (MarkPolicy policy : {MarkPolicy::AllVertices, MarkPolicy::UnvisitedOnly}) {
+        GoalSet goals;  // a group per even column
+        for (std::uint64_t x = 0; x < 120; x += 2) {
+            std::vector<VertexId> column;
+            for (std::uint64_t y = 0; y < 120; ++y) column.push_back(grid.id(x, y));
+            goals.addGroup(column);
+        }
+        FocusedMarker focused(k, goals, policy);
+        focused.setCompactFloor(16);
+        focused.reset();
+        EXPECT_EQ(focused.queueItems(), 7200u);
+        EXPECT_EQ(focused.pops(), 0u) << "a queue of current items only was compacted";
+        // The answers stay the BFS's as a group retires (its vertices re-queued: items left behind).
+        ScratchMarker scratch(k, goals, policy);
+        const std::vector<VertexId> retired = goals.retire(grid.id(60, 0));
+        ASSERT_EQ(retired.size(), 120u);
+        focused.onGoalsRetired(retired);
+        scratch.onGoalsRetired(retired);
+        for (VertexId v : {grid.id(61, 5), grid.id(60, 60), grid.id(59, 119)})
+            ASSERT_EQ(show(focused.lowestNeighbor(v)), show(scratch.lowestNeighbor(v))) << grid.describe(v);
+        EXPECT_LE(focused.queueItems(), 3 * focused.queued() + 16 + 1);
+    }
+}
+
 TEST(FocusedMarker, AnInterruptLeavesAUsableMarker) {
     GridGraph grid(300, 300);
     Knowledge k(grid);
