@@ -117,7 +117,8 @@ std::unique_ptr<Marker> makeMarker(MarkingKind kind, const Knowledge& knowledge,
         }
         case MarkingKind::Adaptive: {
             const bool ruleSet = tuning.adaptiveFallbackFloor > 0 || tuning.adaptiveFallbackPerVertex > 0;
-            if (!ruleSet && AdaptiveMarker::wavefrontFromTheStart(knowledge.graph(), goals)) break;  // incremental
+            if (!ruleSet && AdaptiveMarker::wavefrontFromTheStart(knowledge.graph(), goals, policy))
+                break;  // incremental
             auto adaptive = std::make_unique<AdaptiveMarker>(knowledge, goals, policy, tuning.focusedStallExpansions);
             adaptive->setFallback(tuning.adaptiveFallbackFloor, tuning.adaptiveFallbackPerVertex);
             return adaptive;

@@ -55,14 +55,25 @@ TEST(AdaptiveMarker, IsTheDefaultAndInTheNameTable) {
     EXPECT_NE(
         dynamic_cast<IncrementalMarker*>(makeMarker(MarkingKind::Adaptive, ks, goals, MarkPolicy::AllVertices).get()),
         nullptr);
-    // A coverage problem (a goal group per cell) gets the wavefront too, under either policy.
+    // A coverage problem (a goal group per cell) gets the wavefront too, under either policy on a
+    // grid and under OSP's elsewhere; P-DFS coverage off a grid (a graph with no grid geometry,
+    // as a lattice) starts focused.
     GoalSet cells;
     for (VertexId v = 0; v <= AdaptiveMarker::kWavefrontGroupsOver; ++v) cells.addGoal(v);
+    const testing::ScatteredView offGrid(large);
+    ASSERT_EQ(offGrid.gridGeometry(), nullptr);
+    Knowledge ko(offGrid);
     EXPECT_NE(
         dynamic_cast<IncrementalMarker*>(makeMarker(MarkingKind::Adaptive, kl, cells, MarkPolicy::AllVertices).get()),
         nullptr);
     EXPECT_NE(
         dynamic_cast<IncrementalMarker*>(makeMarker(MarkingKind::Adaptive, kl, cells, MarkPolicy::UnvisitedOnly).get()),
+        nullptr);
+    EXPECT_NE(
+        dynamic_cast<IncrementalMarker*>(makeMarker(MarkingKind::Adaptive, ko, cells, MarkPolicy::AllVertices).get()),
+        nullptr);
+    EXPECT_NE(
+        dynamic_cast<AdaptiveMarker*>(makeMarker(MarkingKind::Adaptive, ko, cells, MarkPolicy::UnvisitedOnly).get()),
         nullptr);
     MarkerTuning rule;
     rule.adaptiveFallbackFloor = 8;

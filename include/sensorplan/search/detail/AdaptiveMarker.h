@@ -66,18 +66,22 @@ class AdaptiveMarker : public Marker {
     /// arm scenes of 316-5,600 vertices, at 0.1-70 ms).
     static constexpr std::uint64_t kWavefrontUpTo = std::uint64_t{1} << 13;
     /// Coverage problems -- more than this many goal groups, one per cell to clean -- get the
-    /// wavefront from the start too: goals everywhere leave the heuristic (the distance to the
-    /// agent) little to prune, and the focused marker pays for each retired goal's repair with its
-    /// overhead (cover OSP, focused against incremental: horn-4 0.376 s against 0.249 s, horn-5
-    /// 3.97 s against 1.07 s; grids: issue 25). Under P-DFS focused wins on horn-3 and horn-4
-    /// (0.193 s against 0.293 s) but spends over 60 s on horn-5 (99% in compactStacks, where the
-    /// rule's polls do not reach), against 1.47 s: the wavefront is the safe choice for both.
+    /// wavefront from the start too, but for P-DFS on a lattice: goals everywhere leave OSP's
+    /// heuristic (the distance to the agent) little to prune, and the focused marker pays for each
+    /// retired goal's repair with its overhead (cover OSP, focused against incremental: horn-4
+    /// 0.376 s against 0.249 s, horn-5 3.97 s against 1.07 s); on grids it loses under either
+    /// policy (cover-pdfs on random-64-64-20: 0.13 s against 0.0015 s; issue 25). P-DFS's marks
+    /// leave the visited tree out, and on lattices focused marking wins there (horn-3, horn-4; the
+    /// measurements in docs/PERFORMANCE.md, "One marking default"), the switch rule covering the
+    /// rest. (It once spent over 60 s on horn-5 compacting a queue with nothing to drop.)
     static constexpr std::size_t kWavefrontGroupsOver = 64;
     /// True when @p graph is that small (a finite vertexCount() of at most kWavefrontUpTo), or
-    /// @p goals has that many groups.
-    static bool wavefrontFromTheStart(const Graph& graph, const GoalSet& goals) {
+    /// @p goals has that many groups and the policy is OSP's or the graph a grid.
+    static bool wavefrontFromTheStart(const Graph& graph, const GoalSet& goals, MarkPolicy policy) {
         const auto n = graph.vertexCount();
-        return (n.has_value() && *n <= kWavefrontUpTo) || goals.activeGroupCount() > kWavefrontGroupsOver;
+        if (n.has_value() && *n <= kWavefrontUpTo) return true;
+        if (goals.activeGroupCount() <= kWavefrontGroupsOver) return false;
+        return policy == MarkPolicy::AllVertices || graph.gridGeometry() != nullptr;
     }
 
   private:
