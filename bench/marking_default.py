@@ -125,7 +125,10 @@ def fmt(row, markings, default):
     if default in row and "seconds" in row[default] and others:
         best = min(others)
         parts.append(f"ratio {row[default]['seconds'] / best:.2f}" if best > 0 else "ratio -")
-    parts.append("same moves" if len(hashes) == 1 else f"MOVES DIFFER {sorted(hashes)}")
+    if not hashes:
+        parts.append("no run finished")
+    else:
+        parts.append("same moves" if len(hashes) == 1 else f"MOVES DIFFER {sorted(hashes)}")
     return " | ".join(parts)
 
 
