@@ -66,8 +66,27 @@ std::uint64_t coveredCells(const CoverageGoal& goal, const std::vector<VertexId>
     return cells.size();
 }
 
-void addQueryProperties(ob::PlannerData& data, const SearchResult& result, bool unreachable, std::uint64_t motionChecks,
-                        const og::PathGeometric* executed,
+StopReason stopReasonOf(const ob::PlannerStatus& status, bool overBudget, bool unreachable) {
+    switch (static_cast<ob::PlannerStatus::StatusType>(status)) {
+        case ob::PlannerStatus::EXACT_SOLUTION:
+            return StopReason::Solved;
+        case ob::PlannerStatus::TIMEOUT:
+            return StopReason::Timeout;
+        case ob::PlannerStatus::INVALID_START:
+            return StopReason::InvalidStart;
+        case ob::PlannerStatus::INVALID_GOAL:
+        case ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE:
+            return StopReason::InvalidGoal;
+        default:
+            break;
+    }
+    if (overBudget) return StopReason::MemoryBudget;
+    if (unreachable) return StopReason::ProvedUnreachable;
+    return StopReason::LatticeTooLarge;
+}
+
+void addQueryProperties(ob::PlannerData& data, const SearchResult& result, bool unreachable, StopReason reason,
+                        std::uint64_t motionChecks, const og::PathGeometric* executed,
                         const std::unordered_map<VertexId, std::uint64_t>& failedFrom, std::uint64_t knownEdges,
                         std::optional<std::uint64_t> cells) {
     auto& p = data.properties;
@@ -76,8 +95,10 @@ void addQueryProperties(ob::PlannerData& data, const SearchResult& result, bool 
     p["marks INTEGER"] = std::to_string(result.marks);
     p["motion_checks INTEGER"] = std::to_string(motionChecks);
     p["goal_unreachable BOOLEAN"] = unreachable ? "1" : "0";
+    p["stop_reason ENUM"] = std::to_string(static_cast<int>(reason));
     p["covered_vertices INTEGER"] = std::to_string(result.covered);
     p["executed_length REAL"] = std::to_string(executed ? executed->length() : 0.0);
+    p["executed_states INTEGER"] = std::to_string(executed ? executed->getStateCount() : 0);
     std::uint64_t failed = 0;
     for (const auto& kv : failedFrom) failed += kv.second;
     p["failed_attempts INTEGER"] = std::to_string(failed);

@@ -6,10 +6,12 @@
 #include <vector>
 
 #include <ompl/base/PlannerData.h>
+#include <ompl/base/PlannerStatus.h>
 #include <ompl/geometric/PathGeometric.h>
 
 #include "VertexStates.h"
 #include "sensorplan/core/Types.h"
+#include "sensorplan/planners/StopReason.h"
 
 namespace sensorplan {
 
@@ -39,10 +41,16 @@ void addKnownGraph(ompl::base::PlannerData& data, const Knowledge& knowledge, co
 /// Distinct task cells of @p goal the configurations of @p trajectory fall in.
 std::uint64_t coveredCells(const CoverageGoal& goal, const std::vector<VertexId>& trajectory, VertexStates& states);
 
+/// Why a solve() that got past its checks of the planner's own state ended with @p status.
+/// ABORT is the memory budget (@p overBudget), the proof of @p unreachable (OMPL 1.5's
+/// kUnreachableStatus) or else a graph too large to enumerate for a cover goal (poseGoals).
+StopReason stopReasonOf(const ompl::base::PlannerStatus& status, bool overBudget, bool unreachable);
+
 /// The benchmark columns of the last query (PlannerData::properties): moves, failed_moves, marks,
-/// motion_checks, goal_unreachable, covered_vertices, executed_length (0 without @p executed),
-/// failed_attempts (summed over @p failedFrom), known_edges, and covered_cells for a cover-goal query.
-void addQueryProperties(ompl::base::PlannerData& data, const SearchResult& result, bool unreachable,
+/// motion_checks, goal_unreachable, stop_reason (StopReason's value), covered_vertices, executed_length
+/// (0 without @p executed), executed_states, failed_attempts (summed over @p failedFrom), known_edges,
+/// and covered_cells for a cover-goal query.
+void addQueryProperties(ompl::base::PlannerData& data, const SearchResult& result, bool unreachable, StopReason reason,
                         std::uint64_t motionChecks, const ompl::geometric::PathGeometric* executed,
                         const std::unordered_map<VertexId, std::uint64_t>& failedFrom, std::uint64_t knownEdges,
                         std::optional<std::uint64_t> cells);

@@ -5,7 +5,6 @@
 #include <ompl/base/PlannerData.h>
 #include <ompl/util/Exception.h>
 
-#include "CheckedGraph.h"
 #include "CheckedParams.h"
 #include "Connection.h"
 #include "MemoryBudget.h"
@@ -16,6 +15,7 @@
 #include "sensorplan/cspace/SheetGraph.h"
 #include "sensorplan/graph/ShuffledGraph.h"
 #include "sensorplan/planners/Goals.h"
+#include "sensorplan/planners/PathMerging.h"
 #include "sensorplan/search/Knowledge.h"
 
 namespace sensorplan {
@@ -114,35 +114,6 @@ void SensorBasedPlanner::setSolution(const std::string& solution) {
     solution_ = solution == "executed" ? SolutionKind::Executed : SolutionKind::KnownShortest;
 }
 
-SensorBasedPlanner::GraphAccess SensorBasedPlanner::accessOf(std::shared_ptr<const ConfigurationGraph> g,
-                                                             int dof) const {
-    if (!g) throw ompl::Exception(getName() + ": setGraph(nullptr)");
-    return GraphAccess{g, [g](VertexId v) { return g->configuration(v); },
-                       [g](const Eigen::VectorXd& q) { return g->nearest(q); }, dof};
-}
-
-void SensorBasedPlanner::setGraph(std::shared_ptr<const JointLattice> lattice) {
-    userGraph_ = accessOf(lattice, lattice ? lattice->dof() : 0);
-    setup_ = false;
-}
-
-void SensorBasedPlanner::setGraph(std::shared_ptr<const SheetGraph> sheets) {
-    userGraph_ = accessOf(sheets, sheets ? sheets->arm().dof() : 0);
-    setup_ = false;
-}
-
-void SensorBasedPlanner::setGraph(std::shared_ptr<const Graph> graph,
-                                  std::function<Eigen::VectorXd(VertexId)> configuration,
-                                  std::function<VertexId(const Eigen::VectorXd&)> nearest, int dof) {
-    if (!graph || !configuration || !nearest)
-        throw ompl::Exception(getName() + ": setGraph needs a graph and both maps");
-    // Any graph's ids are checked as the search reads them (CheckedGraph); its configurations are
-    // checked by VertexStates.
-    userGraph_ = GraphAccess{std::make_shared<CheckedGraph>(std::move(graph), getName()), std::move(configuration),
-                             std::move(nearest), dof};
-    setup_ = false;
-}
-
 std::optional<Eigen::VectorXd> SensorBasedPlanner::firstStart() const {
     if (!pdef_ || pdef_->getStartStateCount() == 0) return std::nullopt;
     return mapping_->toVector(pdef_->getStartState(0));
@@ -208,6 +179,7 @@ void SensorBasedPlanner::forgetQuery() {
     if (goalState_) si_->freeState(goalState_);
     startState_ = goalState_ = nullptr;
     executed_.reset();
+    stopReason_ = StopReason::None;
 }
 
 void SensorBasedPlanner::clear() {
@@ -240,10 +212,13 @@ ob::PlannerStatus SensorBasedPlanner::solve(const ob::PlannerTerminationConditio
                                                                       : "";
     if (!refused.empty()) {
         OMPL_ERROR("%s: %s", getName().c_str(), refused.c_str());
+        stopReason_ = latticeError_.empty() ? StopReason::BadInput : StopReason::LatticeTooLarge;
         return ob::PlannerStatus::ABORT;
     }
     try {
-        return solveQuery(ptc);
+        const ob::PlannerStatus status = solveQuery(ptc);
+        stopReason_ = stopReasonOf(status, overBudget_, provedUnreachable());
+        return status;
     } catch (const ompl::Exception& e) {
         // A user's graph with a neighbour outside its id bound, or a configuration of the wrong
         // length or not finite (CheckedGraph, VertexStates): bad input, not a crash. What was
@@ -251,6 +226,7 @@ ob::PlannerStatus SensorBasedPlanner::solve(const ob::PlannerTerminationConditio
         OMPL_ERROR("%s: %s", getName().c_str(), e.what());
         forgetQuery();
         forgetLearnt();
+        stopReason_ = StopReason::BadInput;
         return ob::PlannerStatus::ABORT;
     }
 }
@@ -296,8 +272,9 @@ void SensorBasedPlanner::runAgent(const ob::PlannerTerminationCondition& ptc, Pr
     overBudget_ = budget.exceeded();
     if (overBudget_)
         OMPL_ERROR(
-            "%s: the search outgrew memory_budget = %d MiB (the heap grew by %llu MiB over %llu moves on a graph of "
-            "%llu ids); use fewer steps_per_joint or a larger memory_budget",
+            "%s: stopped at memory_budget = %d MiB: the process's resident memory grew by %llu MiB while the search "
+            "ran (%llu moves on a graph of %llu ids; other threads' growth counts too); use fewer steps_per_joint or "
+            "a larger memory_budget",
             getName().c_str(), memoryBudgetMiB_, static_cast<unsigned long long>(budget.grownBytes() >> 20),
             static_cast<unsigned long long>(result_.moves), static_cast<unsigned long long>(graph_->idBound()));
     for (const Attempt& a : result_.attempts)
@@ -321,7 +298,7 @@ ob::PlannerStatus SensorBasedPlanner::finishQuery(const GoalPose& pose) {
         if (result_.reached && solution_ == SolutionKind::KnownShortest)
             path = statePath(si_, startState_, knowledge_->shortestOpenPath(startVertex_, goalVertex_), *states_,
                              goalState_);
-        pdef_->addSolutionPath(path, false, 0.0, getName());
+        pdef_->addSolutionPath(mergeStraightRuns(si_, *mapping_, *path), false, 0.0, getName());
         return ob::PlannerStatus::EXACT_SOLUTION;
     }
     if (overBudget_) return ob::PlannerStatus::ABORT;
@@ -337,8 +314,8 @@ ob::PlannerStatus SensorBasedPlanner::finishQuery(const GoalPose& pose) {
 
 void SensorBasedPlanner::getPlannerData(ob::PlannerData& data) const {
     ob::Planner::getPlannerData(data);
-    addQueryProperties(data, result_, provedUnreachable(), motionChecks_.load(), executed_.get(), failedFrom_,
-                       knownEdges(), cover_ ? std::optional<std::uint64_t>(coveredCells_) : std::nullopt);
+    addQueryProperties(data, result_, provedUnreachable(), stopReason_, motionChecks_.load(), executed_.get(),
+                       failedFrom_, knownEdges(), cover_ ? std::optional<std::uint64_t>(coveredCells_) : std::nullopt);
     if (knowledge_)
         addKnownGraph(data, *knowledge_, *states_, failedFrom_, QueryEnd{startState_, startVertex_},
                       QueryEnd{goalState_, goalVertex_}, symmetric_);

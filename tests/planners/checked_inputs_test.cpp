@@ -127,6 +127,7 @@ TEST_F(CheckedInputs, AProblemDefinitionOfAnotherSpaceInformationIsRefused) {
     p->setProblemDefinition(b->getProblemDefinition());
     p->setup();
     EXPECT_EQ(p->solve(1.0), ob::PlannerStatus::ABORT);
+    EXPECT_EQ(p->stopReason(), StopReason::BadInput);
 }
 
 // Setup: a user graph (a 2-joint lattice) whose configuration map returns 1 value per vertex, set
@@ -209,6 +210,7 @@ GTEST_TEST(CallerSizes, StepsWhoseIdsOverflowAreAbortNotAThrow) {
     ob::PlannerStatus status = ob::PlannerStatus::UNKNOWN;
     EXPECT_NO_THROW(status = ss->solve(1.0));
     EXPECT_EQ(status, ob::PlannerStatus::ABORT);
+    EXPECT_EQ(p->stopReason(), StopReason::LatticeTooLarge);
     EXPECT_EQ(p->graph(), nullptr);
     p->setStepsPerJoint(3);
     ss->clear();
@@ -235,6 +237,7 @@ GTEST_TEST(CallerSizes, TheMemoryBudgetStopsASearchThatOutgrowsIt) {
     const ob::PlannerStatus status = ss->solve(30.0);
     EXPECT_EQ(status, ob::PlannerStatus::ABORT);
     EXPECT_TRUE(p->exceededMemoryBudget());
+    EXPECT_EQ(p->stopReason(), StopReason::MemoryBudget);
     p->setStepsPerJoint(9);
     ss->clear();
     EXPECT_EQ(ss->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);

@@ -78,6 +78,7 @@ TEST_F(PlannerTest, OspSolvesAroundTheWallWithAValidPath) {
     EXPECT_TRUE(path.check());
     EXPECT_TRUE(ss->getProblemDefinition()->getGoal()->isSatisfied(path.getStates().back()));
     EXPECT_GT(osp->lastResult().failedMoves, 0u);  // it must have felt the wall
+    EXPECT_EQ(osp->stopReason(), StopReason::Solved);
     // Each motion is checked once, when first tried; known-open edges are traversed unchecked.
     EXPECT_GE(osp->motionChecks(), osp->lastResult().failedMoves + osp->lastResult().covered - 1);
     EXPECT_LE(osp->motionChecks(), osp->lastResult().moves + osp->lastResult().failedMoves);
@@ -227,13 +228,15 @@ TEST_F(PlannerTest, AlwaysTrueTerminationReturnsPromptly) {
     EXPECT_EQ(p->lastResult().failedMoves, 0u);
     EXPECT_EQ(p->motionChecks(), 0u);
     EXPECT_FALSE(p->provedUnreachable());
+    EXPECT_EQ(p->stopReason(), StopReason::Timeout);
 }
 
 TEST_F(PlannerTest, NeverValidCheckerGivesInvalidStart) {
     auto ss = planarSetup();
     ss->setStateValidityChecker([](const ob::State*) { return false; });
-    planner<PDFS>(ss);
+    auto p = planner<PDFS>(ss);
     EXPECT_EQ(ss->solve(1.0), ob::PlannerStatus::INVALID_START);
+    EXPECT_EQ(p->stopReason(), StopReason::InvalidStart);
 }
 
 TEST_F(PlannerTest, EnclosedGoalIsProvedUnreachableNotTimedOut) {
@@ -252,6 +255,8 @@ TEST_F(PlannerTest, EnclosedGoalIsProvedUnreachableNotTimedOut) {
         ob::PlannerData data(ss->getSpaceInformation());
         p->getPlannerData(data);
         EXPECT_EQ(data.properties["goal_unreachable BOOLEAN"], "1");
+        EXPECT_EQ(p->stopReason(), StopReason::ProvedUnreachable);
+        EXPECT_EQ(data.properties["stop_reason ENUM"], "2");
         EXPECT_GT(data.numEdges(), 0u);
     }
 }

@@ -17,6 +17,7 @@
 #include "sensorplan/graph/Graph.h"
 #include "sensorplan/planners/JointSpaceMapping.h"
 #include "sensorplan/planners/LatticeSizing.h"
+#include "sensorplan/planners/StopReason.h"
 #include "sensorplan/search/Agents.h"
 
 namespace sensorplan {
@@ -52,13 +53,22 @@ struct GoalPose;
 /// **Solution.** EXACT_SOLUTION with, by default (`solution` = known_shortest), the shortest path
 /// from the start to the reached goal through edges known open (every one was traversed);
 /// `solution` = executed gives the trajectory the arm executed while learning (back-steps and
-/// dead ends included; the thesis's quantity). Both are available after a solve: solutionKind
-/// aside, executedPath() always holds the executed one. Cover-goal solutions are the covering
-/// (executed) trajectory. TIMEOUT when the termination condition fired; INVALID_START /
-/// INVALID_GOAL when the start / every goal state is invalid or connects to no vertex (a start in
-/// collision logged as OMPL's planners log it, "There are no valid initial states", saying why). ABORT with an
-/// OMPL_ERROR naming the parameter when steps_per_joint gives a lattice too large to number (2^62
-/// ids), or when the search outgrew `memory_budget`.
+/// dead ends included; the thesis's quantity). Cover-goal solutions are the covering (executed)
+/// trajectory. The path handed to the problem definition has states at turns only: each run of
+/// edges along one direction in joint coordinates becomes one segment where that is exact (spaces
+/// of RealVector, SO2 and SE2 components, whose interpolation is linear per joint, the short way
+/// round on SO2; each merged segment passes si->checkMotion(), else it is split; Dubins, Reeds-Shepp
+/// and other spaces keep every vertex), so og::PathSimplifier works on the turns, not on every
+/// lattice step. executedPath() always holds the executed trajectory with every vertex state
+/// (PlannerData: "executed_states INTEGER", "executed_length REAL"; its edges are in the known graph). TIMEOUT when the
+/// termination condition fired; INVALID_START / INVALID_GOAL when the start / every goal state is invalid or connects
+/// to no vertex (a start in collision logged as OMPL's planners log it, "There are no valid initial states", saying
+/// why). ABORT with an OMPL_ERROR naming the parameter when steps_per_joint gives a lattice too large to number (2^62
+/// ids), or when the process's memory outgrew `memory_budget` during the search.
+///
+/// **Why it stopped.** stopReason() and the planner-data property "stop_reason ENUM" (StopReason's
+/// value; docs/BENCHMARKS.md) tell apart what one OMPL status covers: solved, proved_unreachable,
+/// memory_budget, lattice_too_large, timeout, invalid_start, invalid_goal, bad_input.
 ///
 /// **Unreachable.** When the search proves that no goal can be reached *on this graph at its
 /// resolution* (no path on this lattice: a finer lattice or a sampling planner may still find
@@ -141,7 +151,9 @@ class SensorBasedPlanner : public ompl::base::Planner {
     int getMemoryBudget() const {
         return memoryBudgetMiB_;
     }
-    /// True when the last solve() was stopped (ABORT) because the search outgrew the memory budget.
+    /// True when the last solve() was stopped (ABORT) because the process's resident memory grew by
+    /// more than the memory budget while the search ran (the search's own growth, or another
+    /// thread's: the reading cannot tell them apart).
     bool exceededMemoryBudget() const {
         return overBudget_;
     }
@@ -213,6 +225,10 @@ class SensorBasedPlanner : public ompl::base::Planner {
     const ompl::geometric::PathGeometricPtr& executedPath() const {
         return executed_;
     }
+    /// Why the last solve() stopped (StopReason::None before one).
+    StopReason stopReason() const {
+        return stopReason_;
+    }
     bool provedUnreachable() const {
         return result_.unreachable && !result_.stopped;
     }
@@ -278,6 +294,7 @@ class SensorBasedPlanner : public ompl::base::Planner {
     std::uint64_t coveredCells_ = 0;
     bool cover_ = false;
     bool overBudget_ = false;
+    StopReason stopReason_ = StopReason::None;
     VertexId startVertex_ = kNoVertex;
     VertexId goalVertex_ = kNoVertex;
     ompl::base::State* startState_ = nullptr;  // copies of the last query's start and goal states
