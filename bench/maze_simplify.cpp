@@ -9,9 +9,6 @@
 // after CAP seconds (it runs in a child process) is reported as "> CAP".
 //
 //   build/bin/maze_simplify [cap=60] [mazes=big,normal,thick,thin] [planners=OSP,PDFS] [steps=0 (from the space)]
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -27,6 +24,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/PPM.h>
 
+#include "SimplifyTiming.h"
 #include "sensorplan/cspace/JointLattice.h"
 #include "sensorplan/planners/OSP.h"
 #include "sensorplan/planners/PDFS.h"
@@ -39,17 +37,18 @@ namespace {
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
-using Clock = std::chrono::steady_clock;
+using bench::cell;
+using bench::Clock;
+using bench::dense;
+using bench::seconds;
+using bench::timed;
+using bench::Timing;
 
 std::vector<std::string> split(const std::string& s) {
     std::vector<std::string> out;
     std::stringstream in(s);
     for (std::string w; std::getline(in, w, ',');) out.push_back(w);
     return out;
-}
-
-double seconds(Clock::time_point t0) {
-    return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
 /// The maze as the demo has it, on a torus (its left edge meets its right, its top its bottom; on
@@ -94,80 +93,6 @@ struct Maze {
     ompl::PPM ppm;
     og::SimpleSetupPtr ss;
 };
-
-/// @p path with each segment cut into pieces of the lattice spacing: a state at every lattice vertex.
-og::PathGeometric dense(const og::PathGeometric& path, const sensorplan::JointLattice& lattice) {
-    const auto si = path.getSpaceInformation();
-    og::PathGeometric out(si);
-    out.append(path.getState(0));
-    ob::State* s = si->allocState();
-    for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i) {
-        double pieces = 1.0;
-        for (unsigned j = 0; j < 2; ++j) {
-            double d = std::abs(Maze::angle(path.getState(i + 1), j) - Maze::angle(path.getState(i), j));
-            d = std::min(d, 2.0 * M_PI - d);  // the short way round, as SO2 interpolates
-            pieces = std::max(pieces, std::round(d / lattice.spacing(static_cast<int>(j))));
-        }
-        for (int k = 1; k < static_cast<int>(pieces); ++k) {
-            si->getStateSpace()->interpolate(path.getState(i), path.getState(i + 1), k / pieces, s);
-            out.append(s);
-        }
-        out.append(path.getState(i + 1));
-    }
-    si->freeState(s);
-    return out;
-}
-
-struct Timing {
-    std::string seconds;  // or "> cap"
-    std::size_t states = 0;
-    bool valid = false;
-};
-
-/// Runs @p simplify on a copy of @p path in a child process, waiting at most @p cap seconds.
-Timing timed(const og::PathGeometric& path, const std::function<void(og::PathGeometric&)>& simplify, double cap) {
-    int pipefd[2];
-    if (pipe(pipefd) != 0) return {"pipe failed"};
-    const pid_t child = fork();
-    if (child == 0) {
-        close(pipefd[0]);
-        og::PathGeometric copy(path);
-        const auto t0 = Clock::now();
-        simplify(copy);
-        char line[128];
-        const int n =
-            std::snprintf(line, sizeof line, "%.3f %zu %d", seconds(t0), copy.getStateCount(), copy.check() ? 1 : 0);
-        if (write(pipefd[1], line, static_cast<std::size_t>(n)) < 0) _exit(2);
-        _exit(0);
-    }
-    close(pipefd[1]);
-    const auto t0 = Clock::now();
-    int status = 0;
-    while (waitpid(child, &status, WNOHANG) == 0) {
-        if (seconds(t0) > cap) {
-            kill(child, SIGKILL);
-            waitpid(child, &status, 0);
-            close(pipefd[0]);
-            char capText[32];
-            std::snprintf(capText, sizeof capText, "> %.0f", cap);
-            return {capText};
-        }
-        usleep(10000);
-    }
-    char buf[128] = {0};
-    const ssize_t n = read(pipefd[0], buf, sizeof buf - 1);
-    close(pipefd[0]);
-    if (n <= 0) return {"child failed"};
-    double secs = 0;
-    int valid = 0;
-    Timing t;
-    std::sscanf(buf, "%lf %zu %d", &secs, &t.states, &valid);
-    char text[32];
-    std::snprintf(text, sizeof text, "%.3f", secs);
-    t.seconds = text;
-    t.valid = valid == 1;
-    return t;
-}
 
 }  // namespace
 
@@ -217,9 +142,6 @@ int main(int argc, char** argv) {
             for (const og::PathGeometric* path : {&returned, &all}) {
                 const Timing a = timed(*path, simplify10, cap);
                 const Timing b = timed(*path, simplifyMax, cap);
-                auto cell = [](const Timing& t) {
-                    return t.states ? t.seconds + (t.valid ? " ok" : " BAD") : t.seconds;
-                };
                 std::printf("%-7s %-5s %-8s %7.2f %9s %8zu %7zu | %-8s %13s %13s\n", name.c_str(), plannerName.c_str(),
                             "exact", solveSecs, stepsText.c_str(), returned.getStateCount(), all.getStateCount(),
                             path == &returned ? "returned" : "dense", cell(a).c_str(), cell(b).c_str());
