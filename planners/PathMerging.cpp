@@ -50,7 +50,8 @@ class RunMerger {
     /// when it passes through the states between and its motion is valid, else as two halves,
     /// recursively.
     void appendRun(std::size_t first, std::size_t last) {
-        if (last - first > 1 && !(visitsEveryState(first, last) && si_->checkMotion(states_[first], states_[last]))) {
+        if (last - first > 1 &&
+            !(visitsEveryState(first, last) && (++checks_, si_->checkMotion(states_[first], states_[last])))) {
             const std::size_t middle = first + (last - first) / 2;
             appendRun(first, middle);
             appendRun(middle, last);
@@ -79,6 +80,9 @@ class RunMerger {
     const std::vector<const ob::State*>& states_;
     og::PathGeometric& out_;
     ob::State* between_;
+
+  public:
+    std::uint64_t checks_ = 0;  // checkMotion() calls
 };
 
 }  // namespace
@@ -94,7 +98,7 @@ bool straightInterpolation(const ob::StateSpace* space) {
 }
 
 og::PathGeometricPtr mergeStraightRuns(const ob::SpaceInformationPtr& si, const JointSpaceMapping& mapping,
-                                       const og::PathGeometric& path) {
+                                       const og::PathGeometric& path, std::uint64_t* motionChecks) {
     std::vector<const ob::State*> states;
     for (std::size_t i = 0; i < path.getStateCount(); ++i) states.push_back(path.getState(static_cast<unsigned>(i)));
     if (states.size() < 3 || !straightInterpolation(si->getStateSpace().get()))
@@ -131,6 +135,7 @@ og::PathGeometricPtr mergeStraightRuns(const ob::SpaceInformationPtr& si, const 
         }
     }
     merger.appendRun(first, states.size() - 1);
+    if (motionChecks) *motionChecks += merger.checks_;
     return merged;
 }
 

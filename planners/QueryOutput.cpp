@@ -86,14 +86,15 @@ StopReason stopReasonOf(const ob::PlannerStatus& status, bool overBudget, bool u
 }
 
 void addQueryProperties(ob::PlannerData& data, const SearchResult& result, bool unreachable, StopReason reason,
-                        std::uint64_t motionChecks, const og::PathGeometric* executed,
+                        QueryChecks checks, const og::PathGeometric* executed,
                         const std::unordered_map<VertexId, std::uint64_t>& failedFrom, std::uint64_t knownEdges,
                         std::optional<std::uint64_t> cells) {
     auto& p = data.properties;
     p["moves INTEGER"] = std::to_string(result.moves);
     p["failed_moves INTEGER"] = std::to_string(result.failedMoves);
     p["marks INTEGER"] = std::to_string(result.marks);
-    p["motion_checks INTEGER"] = std::to_string(motionChecks);
+    p["motion_checks INTEGER"] = std::to_string(checks.edges);
+    p["merge_checks INTEGER"] = std::to_string(checks.merged);
     p["goal_unreachable BOOLEAN"] = unreachable ? "1" : "0";
     p["stop_reason ENUM"] = std::to_string(static_cast<int>(reason));
     p["covered_vertices INTEGER"] = std::to_string(result.covered);

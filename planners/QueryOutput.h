@@ -47,11 +47,17 @@ std::uint64_t coveredCells(const CoverageGoal& goal, const std::vector<VertexId>
 StopReason stopReasonOf(const ompl::base::PlannerStatus& status, bool overBudget, bool unreachable);
 
 /// The benchmark columns of the last query (PlannerData::properties): moves, failed_moves, marks,
-/// motion_checks, goal_unreachable, stop_reason (StopReason's value), covered_vertices, executed_length
+/// motion_checks, merge_checks, goal_unreachable, stop_reason (StopReason's value), covered_vertices, executed_length
 /// (0 without @p executed), executed_states, failed_attempts (summed over @p failedFrom), known_edges,
 /// and covered_cells for a cover-goal query.
+/// Motion checks of a query: trying edges, and checking the returned path's merged segments.
+struct QueryChecks {
+    std::uint64_t edges = 0;
+    std::uint64_t merged = 0;
+};
+
 void addQueryProperties(ompl::base::PlannerData& data, const SearchResult& result, bool unreachable, StopReason reason,
-                        std::uint64_t motionChecks, const ompl::geometric::PathGeometric* executed,
+                        QueryChecks checks, const ompl::geometric::PathGeometric* executed,
                         const std::unordered_map<VertexId, std::uint64_t>& failedFrom, std::uint64_t knownEdges,
                         std::optional<std::uint64_t> cells);
 

@@ -172,7 +172,7 @@ void SensorBasedPlanner::forgetLearnt() {
 void SensorBasedPlanner::forgetQuery() {
     result_ = SearchResult{};
     progress_.moves = progress_.failedMoves = progress_.marks = motionChecks_ = 0;
-    coveredCells_ = 0;
+    coveredCells_ = mergeChecks_ = 0;
     overBudget_ = cover_ = false;
     startVertex_ = goalVertex_ = kNoVertex;
     if (startState_) si_->freeState(startState_);
@@ -298,7 +298,7 @@ ob::PlannerStatus SensorBasedPlanner::finishQuery(const GoalPose& pose) {
         if (result_.reached && solution_ == SolutionKind::KnownShortest)
             path = statePath(si_, startState_, knowledge_->shortestOpenPath(startVertex_, goalVertex_), *states_,
                              goalState_);
-        pdef_->addSolutionPath(mergeStraightRuns(si_, *mapping_, *path), false, 0.0, getName());
+        pdef_->addSolutionPath(mergeStraightRuns(si_, *mapping_, *path, &mergeChecks_), false, 0.0, getName());
         return ob::PlannerStatus::EXACT_SOLUTION;
     }
     if (overBudget_) return ob::PlannerStatus::ABORT;
@@ -314,8 +314,9 @@ ob::PlannerStatus SensorBasedPlanner::finishQuery(const GoalPose& pose) {
 
 void SensorBasedPlanner::getPlannerData(ob::PlannerData& data) const {
     ob::Planner::getPlannerData(data);
-    addQueryProperties(data, result_, provedUnreachable(), stopReason_, motionChecks_.load(), executed_.get(),
-                       failedFrom_, knownEdges(), cover_ ? std::optional<std::uint64_t>(coveredCells_) : std::nullopt);
+    addQueryProperties(data, result_, provedUnreachable(), stopReason_, {motionChecks_.load(), mergeChecks_},
+                       executed_.get(), failedFrom_, knownEdges(),
+                       cover_ ? std::optional<std::uint64_t>(coveredCells_) : std::nullopt);
     if (knowledge_)
         addKnownGraph(data, *knowledge_, *states_, failedFrom_, QueryEnd{startState_, startVertex_},
                       QueryEnd{goalState_, goalVertex_}, symmetric_);

@@ -128,6 +128,8 @@ TEST_F(ReturnedPathTest, StraightRunsAreMergedAndExpandToTheExecutedStates) {
         ob::PlannerData data(si);
         p->getPlannerData(data);
         EXPECT_EQ(data.properties["executed_states INTEGER"], std::to_string(executed.getStateCount()));
+        // The merged segments were checked again (there are some: far fewer states than executed).
+        EXPECT_GT(std::stoull(data.properties["merge_checks INTEGER"]), 0u) << solution;
     }
 }
 

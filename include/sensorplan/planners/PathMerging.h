@@ -1,6 +1,8 @@
 #pragma once
 /// @file Straight runs of a path merged into one segment each, where that is exact: the path a
 /// user hands on (to og::PathSimplifier, a controller) has states only at turns.
+#include <cstdint>
+
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/geometric/PathGeometric.h>
 
@@ -22,9 +24,11 @@ bool straightInterpolation(const ompl::base::StateSpace* space);
 /// interpolate() must meet every state it replaces (within 1e-9 of the run's length) and
 /// si->checkMotion() must pass (its samples differ from those of the run's motions); one that fails
 /// is split in halves until its parts pass (at worst the run's own segments). A copy of @p path
-/// when straightInterpolation() is false for the space.
+/// when straightInterpolation() is false for the space. @p motionChecks, if given, is increased by
+/// the si->checkMotion() calls made.
 ompl::geometric::PathGeometricPtr mergeStraightRuns(const ompl::base::SpaceInformationPtr& si,
                                                     const JointSpaceMapping& mapping,
-                                                    const ompl::geometric::PathGeometric& path);
+                                                    const ompl::geometric::PathGeometric& path,
+                                                    std::uint64_t* motionChecks = nullptr);
 
 }  // namespace sensorplan

@@ -232,7 +232,9 @@ class SensorBasedPlanner : public ompl::base::Planner {
     bool provedUnreachable() const {
         return result_.unreachable && !result_.stopped;
     }
-    /// Motion checks (si->checkMotion calls) the last solve() made to try edges.
+    /// Motion checks (si->checkMotion calls) the last solve() made to try edges. The returned path's
+    /// merged segments are checked once more (planner data "merge_checks INTEGER"; a validity
+    /// checker counting its calls sees both).
     std::uint64_t motionChecks() const {
         return motionChecks_.load();
     }
@@ -292,6 +294,7 @@ class SensorBasedPlanner : public ompl::base::Planner {
     SearchProgress progress_;
     std::atomic<std::uint64_t> motionChecks_{0};
     std::uint64_t coveredCells_ = 0;
+    std::uint64_t mergeChecks_ = 0;  // checkMotion() calls of mergeStraightRuns on the returned path
     bool cover_ = false;
     bool overBudget_ = false;
     StopReason stopReason_ = StopReason::None;
