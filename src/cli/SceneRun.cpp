@@ -134,6 +134,10 @@ void SceneRunOptions::declare(CLI::App& sub, const std::string& plannerHelp) {
                    "back frame by frame, one frame per trajectory entry (the task plane from above: cells cleaned, "
                    "obstacles, the arm, failed moves)")
         ->check(nonEmptyPath());
+    sub.add_option("--viewer-mb", viewerMb,
+                   "The --viewer page's size budget in MB (default 5): a longer run's page shows every failed move "
+                   "and turn first, then frames evenly spaced, and says how many it left out")
+        ->check(CLI::Range(0.1, 10000.0));
     addMemoryOption(sub, memory);
 }
 
@@ -169,7 +173,7 @@ int SceneRunOptions::print(const Scene& loaded, const ArmRunRecord& report) cons
     printSceneRun(std::cout, report, loaded, json ? ReportFormat::Json : ReportFormat::Summary);
     std::cout.flush();
     if (!picture.empty()) drawScenePicture(loaded, report, picture);
-    if (!viewer.empty()) writeViewer(viewer, sceneViewerData(loaded, report));
+    if (!viewer.empty()) writeViewer(viewer, sceneViewerData(loaded, report), static_cast<std::size_t>(viewerMb * 1e6));
     return std::cout ? 0 : 1;
 }
 

@@ -59,11 +59,12 @@ struct SceneRunOptions {
     std::string marking = toString(kDefaultMarking);
     std::string picture;
     std::string viewer;
+    double viewerMb = 5.0;  ///< --viewer-mb: the page's size budget, MB (ViewerBudget.h)
     bool json = false;
     std::uint64_t memory = 0;  ///< --memory, MiB (MemoryBudget.h)
 
     /// Declares --scene (required), --planner (described by @p plannerHelp), --marking, --json,
-    /// --picture, --viewer and --memory on @p sub.
+    /// --picture, --viewer, --viewer-mb and --memory on @p sub.
     void declare(CLI::App& sub, const std::string& plannerHelp);
     /// Loads the scene (resolveScenePath), refusing a goal-less one when @p spec is find-goal.
     /// @throws InputError naming the scene file

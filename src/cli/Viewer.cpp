@@ -234,7 +234,8 @@ std::string viewerPage(const ordered_json& data) {
     return page;
 }
 
-void writeViewer(const std::string& path, const ordered_json& data) {
+void writeViewer(const std::string& path, ordered_json data, std::size_t budgetBytes) {
+    fitViewerBudget(data, budgetBytes, std::strlen(viewerPageTemplate()) - std::strlen(kViewerDataPlaceholder));
     const std::string page = viewerPage(data);
     writeOutputFile("--viewer", path,
                     [&](std::ostream& out) { out.write(page.data(), static_cast<std::streamsize>(page.size())); });

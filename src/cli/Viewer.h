@@ -15,6 +15,8 @@
 #include "sensorplan/runs/GridRun.h"
 #include "sensorplan/scene/Scene.h"
 
+#include "ViewerBudget.h"
+
 namespace sensorplan::cli {
 
 /// Checks, before anything runs, that @p path names an HTML file (ends in .html, any case).
@@ -44,8 +46,9 @@ nlohmann::ordered_json gridViewerData(const GridRunReport& report, const MovingA
 /// The page: viewer.html with @p data embedded in its <script type="application/json"> block.
 std::string viewerPage(const nlohmann::ordered_json& data);
 
-/// Writes viewerPage(@p data) to @p path atomically (writeOutputFile: a fresh temporary renamed over PATH).
+/// Writes viewerPage(@p data) to @p path atomically (writeOutputFile: a fresh temporary renamed over PATH),
+/// a scene run's frames thinned first when the page would exceed @p budgetBytes (fitViewerBudget).
 /// @throws InputError naming --viewer and the path when it cannot be written.
-void writeViewer(const std::string& path, const nlohmann::ordered_json& data);
+void writeViewer(const std::string& path, nlohmann::ordered_json data, std::size_t budgetBytes = kViewerPageBudget);
 
 }  // namespace sensorplan::cli

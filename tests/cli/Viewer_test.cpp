@@ -8,7 +8,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -300,3 +302,79 @@ GTEST_TEST(Viewer, ABadViewerPathIsRefusedBeforeTheRunAndAnUnwritableOneAfterThe
 }
 
 }  // namespace
+
+// Setup: `cover --scene horn-3` (2,840 frames, 2,170 failed moves; a 0.32 MB page) with --viewer-mb
+// 0.15, and the same run's whole page. Expect the thinned page within 150,000 bytes, saying what it
+// left out (sampling, caption), its kept frames increasing from the first to the last, every kept
+// frame's failed moves, the cleaned cells' visits those of every frame (the whole page's count),
+// and the page playing in the browser: its counter K / shown at its last frame, the status line
+// naming the run's frame.
+GTEST_TEST(Viewer, ALongRunsPageIsThinnedToItsBudgetAndStillPlays) {
+    ASSERT_TRUE(haveChromium()) << kNoChromium;
+    const fs::path thin = cliScratch() / "viewer-thin.html", whole = cliScratch() / "viewer-whole.html";
+    const auto small = runCli(
+        {"cover", "--scene", "horn-3", "--no-oracle", "--json", "--viewer", thin.string(), "--viewer-mb", "0.15"});
+    ASSERT_EQ(small.exitCode, 0) << small.err;
+    const auto big = runCli({"cover", "--scene", "horn-3", "--no-oracle", "--viewer", whole.string()});
+    ASSERT_EQ(big.exitCode, 0) << big.err;
+    const nlohmann::json result = nlohmann::json::parse(small.out);
+    const std::size_t frames = result.at("trajectory").size();
+    ASSERT_GT(fs::file_size(whole), 150000u) << "the whole page fits: nothing to thin";
+    EXPECT_LE(fs::file_size(thin), 150000u);
+    const std::string html = readWhole(thin);
+    EXPECT_TRUE(isSelfContained(html));
+    const nlohmann::json d = pageData(html), w = pageData(readWhole(whole));
+    ASSERT_TRUE(d.is_object() && w.is_object());
+    EXPECT_FALSE(w.contains("sampling"));
+    ASSERT_TRUE(d.contains("sampling"));
+    const auto& s = d.at("sampling");
+    const std::size_t shown = d.at("arms").size();
+    EXPECT_EQ(s.at("frames").get<std::size_t>(), frames);
+    EXPECT_EQ(s.at("shown").get<std::size_t>(), shown);
+    EXPECT_LT(shown, frames);
+    EXPECT_EQ(s.at("failed_moves").get<long>(), result.at("failed_moves").get<long>());
+    EXPECT_NE(d.at("caption").get<std::string>().find("This page shows " + std::to_string(shown) + " of the run's " +
+                                                      std::to_string(frames) + " frames"),
+              std::string::npos);
+    const auto& kept = d.at("frame_moves");
+    ASSERT_EQ(kept.size(), shown);
+    EXPECT_EQ(kept.front().get<std::size_t>(), 1u);
+    EXPECT_EQ(kept.back().get<std::size_t>(), frames);
+    for (std::size_t k = 1; k < kept.size(); ++k) EXPECT_LT(kept[k - 1].get<long>(), kept[k].get<long>());
+    // Each kept frame's failed moves, as the whole page has them (frames renumbered).
+    std::multiset<long> keptFailures, wholeFailures;
+    for (std::size_t k = 0; k + 2 < d.at("failed").size(); k += 3)
+        keptFailures.insert(kept.at(d.at("failed")[k].get<std::size_t>() - 1).get<long>());
+    std::set<long> keptFrames;
+    for (const auto& f : kept) keptFrames.insert(f.get<long>());
+    for (std::size_t k = 0; k + 2 < w.at("failed").size(); k += 3)
+        if (keptFrames.count(w.at("failed")[k].get<long>())) wholeFailures.insert(w.at("failed")[k].get<long>());
+    EXPECT_FALSE(keptFailures.empty());
+    EXPECT_EQ(keptFailures, wholeFailures);
+    EXPECT_EQ(s.at("failed_shown").get<std::size_t>(), keptFailures.size());
+    // Visits per cell: the kept frames' cells and the dropped frames' (visits_between) are every frame's.
+    std::map<long, long> thinVisits, wholeVisits;
+    for (const auto& c : w.at("cells"))
+        if (c.get<long>() >= 0) ++wholeVisits[c.get<long>()];
+    for (std::size_t k = 0; k < shown; ++k) {
+        if (d.at("cells")[k].get<long>() >= 0) ++thinVisits[d.at("cells")[k].get<long>()];
+        const auto& between = d.at("visits_between")[k];
+        for (std::size_t b = 0; b + 1 < between.size(); b += 2)
+            thinVisits[between[b].get<long>()] += between[b + 1].get<long>();
+    }
+    EXPECT_EQ(thinVisits, wholeVisits);
+
+    const fs::path png = cliScratch() / "viewer-thin.png";
+    const Browsed b = browse({thin.filename().string() + "#frame=" + std::to_string(shown)}, png);
+    ASSERT_EQ(b.status, 0) << "chromium failed:\n" << b.log;
+    const BrowsedPage& p = b.pages.at(0);
+    EXPECT_EQ(p.frames, static_cast<long>(shown));
+    EXPECT_EQ(p.frame, static_cast<long>(shown));
+    EXPECT_NE(p.text.find(std::to_string(shown) + " / " + std::to_string(shown)), std::string::npos) << p.text;
+    EXPECT_NE(p.text.find("(frame " + std::to_string(frames) + " of the run's " + std::to_string(frames) + ")"),
+              std::string::npos)
+        << p.text;
+    const double inked = inkedShare(png, 0);
+    EXPECT_GT(inked, kMinInkedShare);
+    EXPECT_LT(inked, kMaxInkedShare);
+}
