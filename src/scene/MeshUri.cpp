@@ -1,6 +1,10 @@
 #include "MeshUri.h"
 
+#include <tinyxml2.h>
+
+#include <algorithm>
 #include <cstdlib>
+#include <optional>
 #include <system_error>
 #include <vector>
 
@@ -14,9 +18,10 @@ std::string inQuotes(const std::string& s) {
     return "\"" + s + "\"";
 }
 
-std::vector<std::string> packagePath() {
+/// The entries of the colon-separated list in environment variable @p variable.
+std::vector<std::string> pathList(const char* variable) {
     std::vector<std::string> out;
-    const char* env = std::getenv("SENSORPLAN_PACKAGE_PATH");
+    const char* env = std::getenv(variable);
     std::string rest = env ? env : "";
     while (!rest.empty()) {
         const std::size_t colon = rest.find(':');
@@ -33,31 +38,92 @@ bool isFolder(const fs::path& p) {
     return fs::is_directory(p, ec);
 }
 
-/// The folder of package @p name: NAME/ inside a SENSORPLAN_PACKAGE_PATH entry, the scene's folder or
-/// the URDF's folder (in that order), or such an entry or an ancestor of the URDF's folder that is
-/// itself named NAME.
+bool isFile(const fs::path& p) {
+    std::error_code ec;
+    return fs::is_regular_file(p, ec);
+}
+
+/// The <name> of the package.xml @p file ("" when it has none or is no XML).
+std::string packageName(const fs::path& file) {
+    tinyxml2::XMLDocument doc;
+    if (doc.LoadFile(file.string().c_str()) != tinyxml2::XML_SUCCESS) return "";
+    const tinyxml2::XMLElement* root = doc.RootElement();
+    const tinyxml2::XMLElement* name = root ? root->FirstChildElement("name") : nullptr;
+    const char* text = name ? name->GetText() : nullptr;
+    std::string out = text ? text : "";
+    out.erase(0, out.find_first_not_of(" \t\r\n"));
+    out.erase(out.find_last_not_of(" \t\r\n") + 1);
+    return out;
+}
+
+/// How deep below a ROS_PACKAGE_PATH entry packages are looked for, and how many folders at most:
+/// a workspace's src/ holds packages a few levels down; a path entry of / must not walk the disk.
+constexpr int kMaxRosDepth = 8;
+constexpr std::size_t kMaxRosFolders = 20000;
+
+/// Package @p name under the ROS_PACKAGE_PATH entry @p folder as ROS 1's rospack finds it: the
+/// folder itself or a folder below it holding a package.xml whose <name> is @p name. A package's
+/// folder is not searched further, nor are hidden folders and those holding CATKIN_IGNORE or
+/// rospack_nosubdirs; sub-folders are taken in name order. @p budget counts the folders visited.
+std::optional<fs::path> rosPackage(const fs::path& folder, const std::string& name, int depth, std::size_t& budget) {
+    if (budget == 0 || !isFolder(folder)) return std::nullopt;
+    --budget;
+    if (isFile(folder / "package.xml")) {
+        if (packageName(folder / "package.xml") == name) return folder;
+        return std::nullopt;
+    }
+    if (depth >= kMaxRosDepth || isFile(folder / "CATKIN_IGNORE") || isFile(folder / "rospack_nosubdirs"))
+        return std::nullopt;
+    std::vector<fs::path> children;
+    std::error_code ec;
+    for (fs::directory_iterator it(folder, fs::directory_options::skip_permission_denied, ec), end; !ec && it != end;
+         it.increment(ec))
+        if (it->path().filename().string().rfind('.', 0) != 0 && isFolder(it->path())) children.push_back(it->path());
+    std::sort(children.begin(), children.end());
+    for (const fs::path& child : children)
+        if (std::optional<fs::path> found = rosPackage(child, name, depth + 1, budget)) return found;
+    return std::nullopt;
+}
+
+/// The folder of package @p name: NAME/ inside a SENSORPLAN_PACKAGE_PATH entry (or such an entry
+/// itself named NAME), then a package of that name on ROS_PACKAGE_PATH (rosPackage), then NAME/ in
+/// the scene's folder or the URDF's folder (or these folders named NAME), then an ancestor of the
+/// URDF's folder named NAME.
 fs::path findPackage(const std::string& name, const std::string& uri, const MeshFolders& folders, const Where& w) {
     if (name == "." || name == "..")
         w.fail("malformed mesh URI " + inQuotes(uri) + ": " + inQuotes(name) +
                " is no package name (expected package://NAME/PATH)");
     std::vector<fs::path> search;
-    for (const std::string& entry : packagePath()) search.emplace_back(entry);
-    search.push_back(folders.scene);
-    search.push_back(folders.urdf);
-    for (const fs::path& f : search) {
+    for (const std::string& entry : pathList("SENSORPLAN_PACKAGE_PATH")) search.emplace_back(entry);
+    auto inFolder = [&name](const fs::path& f) -> std::optional<fs::path> {
         if (isFolder(f / name)) return f / name;
         if (f.lexically_normal().filename() == name && isFolder(f)) return f;
+        return std::nullopt;
+    };
+    for (const fs::path& f : search)
+        if (const std::optional<fs::path> found = inFolder(f)) return *found;
+    const std::vector<std::string> ros = pathList("ROS_PACKAGE_PATH");
+    for (const std::string& entry : ros) {
+        std::size_t budget = kMaxRosFolders;
+        if (const std::optional<fs::path> found = rosPackage(entry, name, 0, budget)) return *found;
+    }
+    for (const fs::path& f : {folders.scene, folders.urdf}) {
+        search.push_back(f);
+        if (const std::optional<fs::path> found = inFolder(f)) return *found;
     }
     std::error_code ec;
     const fs::path urdfFolder = fs::absolute(folders.urdf, ec).lexically_normal();
     if (!ec)
         for (fs::path f = urdfFolder; f.has_relative_path(); f = f.parent_path())
             if (f.filename() == name) return f;
-    std::string searched;
+    std::string searched, rosSearched;
     for (const fs::path& f : search) searched += (searched.empty() ? "" : ", ") + f.string();
+    for (const std::string& f : ros) rosSearched += (rosSearched.empty() ? "" : ", ") + f;
     w.fail("unknown package " + inQuotes(name) + " in " + inQuotes(uri) + ": no folder " + name +
-           "/ in SENSORPLAN_PACKAGE_PATH, the scene's or the URDF's folder (searched " + searched +
-           "), and no folder above the URDF is named " + name);
+           "/ in SENSORPLAN_PACKAGE_PATH, the scene's or the URDF's folder (searched " + searched + "), " +
+           (ros.empty() ? std::string("ROS_PACKAGE_PATH is not set")
+                        : "no package.xml naming " + name + " on ROS_PACKAGE_PATH (" + rosSearched + ")") +
+           ", and no folder above the URDF is named " + name);
 }
 
 fs::path resolved(const fs::path& folder, const std::string& written) {

@@ -1,6 +1,6 @@
 #pragma once
 /// @file A URDF's mesh file names (a path, file://PATH, package://NAME/PATH) as paths, with the
-/// SENSORPLAN_PACKAGE_PATH search. Internal to src/scene (UrdfArm.cpp).
+/// SENSORPLAN_PACKAGE_PATH and ROS_PACKAGE_PATH search. Internal to src/scene (UrdfArm.cpp).
 #include <filesystem>
 #include <string>
 

@@ -10,6 +10,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -34,6 +35,11 @@ namespace fs = std::filesystem;
 
 std::string inQuotes(const std::string& s) {
     return "\"" + s + "\"";
+}
+
+std::string lower(std::string s) {
+    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return s;
 }
 
 /// A place in a URDF or SRDF file: "FILE:LINE: WHAT: ".
@@ -62,6 +68,46 @@ struct XmlFile {
     const tinyxml2::XMLElement* root = nullptr;
 };
 
+/// The first element under @p root, in document order, of the xacro namespace (<xacro:include>, ...).
+/// A walk without recursion: the file's nesting depth is the user's.
+const tinyxml2::XMLElement* firstXacroElement(const tinyxml2::XMLElement* root) {
+    for (const tinyxml2::XMLElement* e = root; e;) {
+        if (std::strncmp(e->Name(), "xacro:", 6) == 0) return e;
+        if (const tinyxml2::XMLElement* child = e->FirstChildElement()) {
+            e = child;
+            continue;
+        }
+        while (e != root && !e->NextSiblingElement()) e = e->Parent()->ToElement();
+        e = e == root ? nullptr : e->NextSiblingElement();
+    }
+    return nullptr;
+}
+
+/// Refuses a xacro file (a macro file ROS expands into a URDF or SRDF; urdfdom reads only the
+/// expansion): by its name ending in .xacro (@p doc null), or by an <xacro:...> element. A root
+/// declaring xmlns:xacro alone is no sign: expanded files often keep it (Kinova's kinova.urdf).
+void refuseXacro(const std::string& path, const std::string& kind, const tinyxml2::XMLDocument* doc) {
+    std::string why;
+    int line = 0;
+    if (doc == nullptr) {
+        if (fs::path(path).extension() == ".xacro") why = "its name ends in .xacro";
+    } else if (const tinyxml2::XMLElement* root = doc->RootElement()) {
+        if (const tinyxml2::XMLElement* x = firstXacroElement(root)) {
+            why = "it has a <" + std::string(x->Name()) + "> element";
+            line = x->GetLineNum();
+        }
+    }
+    if (why.empty()) return;
+    // arm.urdf.xacro -> arm.urdf, arm.xacro -> arm.urdf; never the file itself (arm.urdf -> arm-expanded.urdf).
+    const fs::path name = fs::path(path).filename(), stem = name.stem();
+    const std::string ext = "." + lower(kind);
+    std::string expanded = stem.extension() == ext ? stem.string() : stem.string() + ext;
+    if (expanded == name.string()) expanded = stem.string() + "-expanded" + ext;
+    inFile(path, line, "")
+        .fail("this is a xacro file (" + why + "), not a " + kind + ": expand it first with ROS's xacro tool, `xacro " +
+              fs::path(path).filename().string() + " > " + expanded + "`, and name the expanded file in the scene");
+}
+
 /// Reads @p path (a @p kind file, named by the scene field @p from) and checks that its root is <robot>.
 void readXml(const std::string& path, const std::string& kind, const Field& from, XmlFile& out) {
     out.path = path;
@@ -78,6 +124,7 @@ void readXml(const std::string& path, const std::string& kind, const Field& from
     if (!ec && bytes > kMaxUrdfBytes)
         from.fail("the " + kind + " file " + path + " has " + std::to_string(bytes) + " bytes, more than any " + kind +
                   " file sensorplan reads (at most " + std::to_string(kMaxUrdfBytes) + ")");
+    refuseXacro(path, kind, nullptr);
     std::ifstream in(path, std::ios::binary);
     if (!in) from.fail("cannot open the " + kind + " file " + path + ": " + std::strerror(errno));
     std::ostringstream text;
@@ -86,6 +133,7 @@ void readXml(const std::string& path, const std::string& kind, const Field& from
     out.text = text.str();
     if (out.doc.Parse(out.text.c_str(), out.text.size()) != tinyxml2::XML_SUCCESS)
         inFile(path, out.doc.ErrorLineNum(), "").fail("malformed XML: " + std::string(out.doc.ErrorStr()));
+    refuseXacro(path, kind, &out.doc);
     out.root = out.doc.RootElement();
     if (out.root == nullptr || std::string(out.root->Name()) != "robot")
         inFile(path, out.root ? out.root->GetLineNum() : 0, "")
@@ -162,10 +210,14 @@ void checkOrigin(const XmlFile& urdf, const tinyxml2::XMLElement* parent, const 
 }
 
 /// The numbers of a <joint> that sensorplan uses (origin, axis, limits), each finite and in range.
+/// The axis only where urdfdom reads it: a fixed or floating joint's <axis> (Kinova's descriptions
+/// write "0 0 0" there) is ignored, as ROS ignores it.
 void checkJointNumbers(const XmlFile& urdf, const tinyxml2::XMLElement* joint, const std::string& name) {
     const std::string owner = "joint " + inQuotes(name);
     checkOrigin(urdf, joint, owner);
-    if (const tinyxml2::XMLElement* axis = joint->FirstChildElement("axis")) {
+    const std::string type = attribute(joint, "type");
+    const bool moves = type != "fixed" && type != "floating";
+    if (const tinyxml2::XMLElement* axis = moves ? joint->FirstChildElement("axis") : nullptr) {
         const std::vector<double> v = boundedNumbers(urdf, axis, owner + " <axis>", "xyz", 3, kMaxUrdfCoordinate, "");
         if (!v.empty() && !(Eigen::Vector3d(v[0], v[1], v[2]).norm() > 1e-9))
             inFile(urdf.path, axis->GetLineNum(), owner + " <axis> xyz")
@@ -275,7 +327,11 @@ urdf::ModelInterfaceSharedPtr parseWithUrdfdom(const XmlFile& urdf) {
     if (!model)
         inFile(urdf.path, 0, "")
             .fail("urdfdom cannot read the model: " +
-                  (capture.messages.empty() ? std::string("no reason given") : capture.messages));
+                  (capture.messages.empty() ? std::string("no reason given") : capture.messages) +
+                  (urdf.root->Attribute("xmlns:xacro")
+                       ? " (the file declares xmlns:xacro: if it is a xacro file, expand it first with `xacro " +
+                             fs::path(urdf.path).filename().string() + " > robot.urdf`)"
+                       : std::string()));
     return model;
 }
 
