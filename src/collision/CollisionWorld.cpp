@@ -10,6 +10,11 @@
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/collision_result.h>
+#include <fcl/narrowphase/distance.h>
+#include <fcl/narrowphase/distance_request.h>
+#include <fcl/narrowphase/distance_result.h>
+
+#include <algorithm>
 
 #include <cmath>
 #include <stdexcept>
@@ -51,6 +56,8 @@ CollisionWorld::CollisionWorld(CollisionWorld&& other) noexcept
       obstacles_(std::move(other.obstacles_)),
       arm_(std::move(other.arm_)),
       selfPairs_(std::move(other.selfPairs_)),
+      allowedContacts_(std::move(other.allowedContacts_)),
+      shapeCount_(other.shapeCount_),
       selfCollision_(other.selfCollision_),
       request_(other.request_),
       stateChecks_(other.stateChecks_.load()),
@@ -62,6 +69,8 @@ CollisionWorld& CollisionWorld::operator=(CollisionWorld&& other) noexcept {
     obstacles_ = std::move(other.obstacles_);
     arm_ = std::move(other.arm_);
     selfPairs_ = std::move(other.selfPairs_);
+    allowedContacts_ = std::move(other.allowedContacts_);
+    shapeCount_ = other.shapeCount_;
     selfCollision_ = other.selfCollision_;
     request_ = other.request_;
     stateChecks_ = other.stateChecks_.load();
@@ -135,7 +144,22 @@ void CollisionWorld::setArm(ArmCollisionModel arm) {
     for (std::size_t a = 0; a < shapes.size(); ++a)
         for (std::size_t b = a + 1; b < shapes.size(); ++b)
             if (!arm.collisionAllowed(shapes[a].link, shapes[b].link)) selfPairs_.push_back({a, b});
+    allowedContacts_.clear();
+    shapeCount_ = shapes.size();
     arm_ = std::move(arm);
+}
+
+void CollisionWorld::allowContact(std::size_t shape, std::size_t obstacle) {
+    if (!arm_) throw std::logic_error("CollisionWorld::allowContact: no arm set");
+    if (shape >= shapeCount_)
+        throw std::out_of_range("CollisionWorld::allowContact: shape " + std::to_string(shape) + " of " +
+                                std::to_string(shapeCount_));
+    if (obstacle >= obstacles_.size())
+        throw std::out_of_range("CollisionWorld::allowContact: obstacle " + std::to_string(obstacle) + " of " +
+                                std::to_string(obstacles_.size()));
+    const std::size_t i = obstacle * shapeCount_ + shape;
+    if (allowedContacts_.size() <= i) allowedContacts_.resize((obstacle + 1) * shapeCount_, 0);
+    allowedContacts_[i] = 1;
 }
 
 const ArmCollisionModel& CollisionWorld::arm() const {
@@ -146,7 +170,9 @@ const ArmCollisionModel& CollisionWorld::arm() const {
 // ---- checks
 
 // @pre an arm is set and frames holds one frame per link.
-std::optional<Contact> CollisionWorld::contactUncounted(const LinkFrames& frames) const {
+std::optional<CollisionWorld::Found> CollisionWorld::firstContact(const LinkFrames& frames,
+                                                                  const fcl::CollisionRequestd& request,
+                                                                  fcl::CollisionResultd* out) const {
     const auto& shapes = arm_->shapes();
     // Reused per thread, so that the shape poses are not allocated anew on every check.
     thread_local std::vector<ShapePose> poses;
@@ -155,25 +181,68 @@ std::optional<Contact> CollisionWorld::contactUncounted(const LinkFrames& frames
         poses[s].tf = frames[shapes[s].link] * shapes[s].offset;
         poses[s].box = worldBox(*shapes[s].geometry, poses[s].tf);
     }
+    fcl::CollisionResultd scratch;
+    fcl::CollisionResultd& result = out ? *out : scratch;
     for (std::size_t s = 0; s < shapes.size(); ++s) {
-        for (const Obstacle& obstacle : obstacles_) {
-            if (!overlap(poses[s].box, obstacle.box)) continue;
-            fcl::CollisionResultd result;
+        for (std::size_t o = 0; o < obstacles_.size(); ++o) {
+            const Obstacle& obstacle = obstacles_[o];
+            if (!overlap(poses[s].box, obstacle.box) || contactAllowed(s, o)) continue;
+            result.clear();
             fcl::collide(shapes[s].geometry.get(), poses[s].tf, obstacle.object->collisionGeometry().get(),
-                         obstacle.object->getTransform(), request_, result);
-            if (result.isCollision()) return Contact{shapes[s].name, obstacle.name, false};
+                         obstacle.object->getTransform(), request, result);
+            if (result.isCollision()) return Found{s, o, false};
         }
     }
     if (selfCollision_) {
         for (const SelfPair& pair : selfPairs_) {
             if (!overlap(poses[pair.a].box, poses[pair.b].box)) continue;
-            fcl::CollisionResultd result;
+            result.clear();
             fcl::collide(shapes[pair.a].geometry.get(), poses[pair.a].tf, shapes[pair.b].geometry.get(),
-                         poses[pair.b].tf, request_, result);
-            if (result.isCollision()) return Contact{shapes[pair.a].name, shapes[pair.b].name, true};
+                         poses[pair.b].tf, request, result);
+            if (result.isCollision()) return Found{pair.a, pair.b, true};
         }
     }
     return std::nullopt;
+}
+
+std::optional<Contact> CollisionWorld::contactUncounted(const LinkFrames& frames) const {
+    const std::optional<Found> f = firstContact(frames, request_, nullptr);
+    if (!f) return std::nullopt;
+    const auto& shapes = arm_->shapes();
+    return Contact{shapes[f->a].name, f->self ? shapes[f->b].name : obstacles_[f->b].name, f->self};
+}
+
+std::optional<Proximity> CollisionWorld::proximity(const Eigen::VectorXd& q) const {
+    checkJoints(q, "joint vector");
+    const LinkFrames frames = arm_->linkFrames(q);
+    const auto& shapes = arm_->shapes();
+    const fcl::CollisionRequestd request(16, true);
+    fcl::CollisionResultd result;
+    if (const std::optional<Found> f = firstContact(frames, request, &result)) {
+        Proximity p;
+        p.pair = Contact{shapes[f->a].name, f->self ? shapes[f->b].name : obstacles_[f->b].name, f->self};
+        p.shape = f->a;
+        p.touching = true;
+        double depth = 0.0;
+        for (std::size_t k = 0; k < result.numContacts(); ++k)
+            depth = std::max(depth, std::abs(result.getContact(k).penetration_depth));
+        p.distance = -depth;
+        return p;
+    }
+    std::optional<Proximity> nearest;
+    const fcl::DistanceRequestd request2;
+    for (std::size_t s = 0; s < shapes.size(); ++s) {
+        const Eigen::Isometry3d tf = frames[shapes[s].link] * shapes[s].offset;
+        for (std::size_t o = 0; o < obstacles_.size(); ++o) {
+            if (contactAllowed(s, o)) continue;
+            fcl::DistanceResultd d;
+            fcl::distance(shapes[s].geometry.get(), tf, obstacles_[o].object->collisionGeometry().get(),
+                          obstacles_[o].object->getTransform(), request2, d);
+            if (nearest && !(d.min_distance < nearest->distance)) continue;
+            nearest = Proximity{Contact{shapes[s].name, obstacles_[o].name, false}, s, false, d.min_distance};
+        }
+    }
+    return nearest;
 }
 
 std::optional<Contact> CollisionWorld::contact(const LinkFrames& frames) const {
@@ -317,13 +386,15 @@ std::vector<ToolContact> CollisionWorld::toolContacts(const Eigen::VectorXd& q, 
     const std::size_t tool = arm_->linkCount() - 1;
     const fcl::CollisionRequestd request(contactsPerObstacle, true);
     std::vector<ToolContact> out;
-    for (const LinkShape& shape : arm_->shapes()) {
+    const std::vector<LinkShape>& shapes = arm_->shapes();
+    for (std::size_t s = 0; s < shapes.size(); ++s) {
+        const LinkShape& shape = shapes[s];
         if (shape.link != tool) continue;
         const Eigen::Isometry3d tf = frames[shape.link] * shape.offset;
         const fcl::AABBd box = worldBox(*shape.geometry, tf);
         for (std::size_t i = 0; i < obstacles_.size(); ++i) {
             const Obstacle& obstacle = obstacles_[i];
-            if (!overlap(box, obstacle.box)) continue;
+            if (!overlap(box, obstacle.box) || contactAllowed(s, i)) continue;
             fcl::CollisionResultd result;
             fcl::collide(shape.geometry.get(), tf, obstacle.object->collisionGeometry().get(),
                          obstacle.object->getTransform(), request, result);

@@ -144,6 +144,8 @@ struct Scene::Impl {
     /// The file's link geometry on @p model (meshes through the world's cache).
     void addLinkShapes(const SceneSpec& spec, ArmCollisionModel& model) const;
     void addObstacles(const SceneSpec& spec);
+    /// The spec's allowed contacts on the world (after addObstacles).
+    void allowContacts(const SceneSpec& spec);
     void warnAboutMeshOutOfReach(const ShapeSpec& s, std::size_t obstacle);
     void buildGrid(const SceneSpec& spec);
     void buildGraph(const SceneSpec& spec);

@@ -1,4 +1,5 @@
 /// @file Scene file -> SceneSpec: every key, type, count and range check of environments/README.md.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -327,6 +328,48 @@ void parseGraph(const Field& g, SceneSpec& spec) {
     }
 }
 
+std::string namesText(const std::vector<std::string>& names) {
+    std::string out;
+    for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+    return out;
+}
+
+/// The obstacles named @p c.object into @p c.obstacles. @throws InputError at @p w, after
+/// @p what ("no obstacle", or for an SRDF pair "no link ... in FILE, nor an obstacle"), when there is none.
+void resolveObstacles(ContactSpec& c, const SceneSpec& spec, const Where& w, const std::string& what) {
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < spec.obstacles.size(); ++i) {
+        if (spec.obstacles[i].name == c.object) c.obstacles.push_back(i);
+        names.push_back(spec.obstacles[i].name);
+    }
+    if (c.obstacles.empty())
+        w.fail(what + " named \"" + c.object + "\" in the scene (" +
+               (names.empty() ? std::string("it has no obstacles") : "its obstacles: " + namesText(names)) + ")");
+}
+
+/// allowed_contacts: [[LINK, OBJECT], ...], and the SRDF's pairs of a link and a scene object.
+void parseAllowedContacts(const Field& contacts, SceneSpec& spec) {
+    for (ContactSpec& c : spec.allowedContacts)  // from the SRDF: the object's name was no link of the URDF
+        resolveObstacles(c, spec, c.where, "no link \"" + c.object + "\" in " + spec.urdfPath + ", nor an obstacle");
+    if (!contacts.defined()) return;
+    const std::size_t n = contacts.expectSequence();
+    for (std::size_t i = 0; i < n; ++i) {
+        const Field pair = contacts.at(i);
+        pair.expectSequence(2);
+        ContactSpec c;
+        c.where = pair.where();
+        c.link = pair.at(0).text();
+        c.object = pair.at(1).text();
+        if (std::find(spec.linkNames.begin(), spec.linkNames.end(), c.link) == spec.linkNames.end())
+            pair.at(0).fail(
+                "no link \"" + c.link + "\" on the arm (" +
+                (spec.urdfPath.empty() ? std::string("its links: ") : "the links of " + spec.urdfPath + ": ") +
+                namesText(spec.linkNames) + ")");
+        resolveObstacles(c, spec, pair.at(1).where(), "no obstacle");
+        spec.allowedContacts.push_back(std::move(c));
+    }
+}
+
 /// One value per joint of @p links.
 Eigen::VectorXd parseJoints(const Field& f, const std::vector<LinkSpec>& links) {
     const std::size_t dof = links.size();
@@ -349,7 +392,8 @@ Eigen::Matrix3d rpyRotation(const Eigen::Vector3d& rpy) {
 
 SceneSpec parseScene(const std::string& text, const std::string& path) {
     const Field root = parseDocument(text, path);
-    root.expectMap({"name", "description", "arm", "obstacles", "task_grid", "graph", "motion", "start", "goal"});
+    root.expectMap({"name", "description", "arm", "obstacles", "allowed_contacts", "task_grid", "graph", "motion",
+                    "start", "goal"});
     SceneSpec spec;
     spec.path = path;
     std::filesystem::path folder = std::filesystem::path(path).parent_path();
@@ -369,6 +413,9 @@ SceneSpec parseScene(const std::string& text, const std::string& path) {
             spec.obstacles.push_back(std::move(s));
         }
     }
+    if (spec.linkNames.empty())
+        for (const LinkSpec& l : spec.links) spec.linkNames.push_back(l.name);
+    parseAllowedContacts(root.child("allowed_contacts"), spec);
 
     parseTaskGrid(root.require("task_grid"), spec);
     parseGraph(root.require("graph"), spec);

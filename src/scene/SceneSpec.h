@@ -36,6 +36,16 @@ struct ShapeSpec {
     Eigen::Vector3d scale = Eigen::Vector3d::Ones();         ///< mesh
     MeshConvention convention = MeshConvention::Ros;         ///< mesh: how its axes are read
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< in the link frame or the world
+    std::string link;  ///< link geometry: the link it belongs to (a URDF link behind fixed joints); "" for its LinkSpec
+};
+
+/// A link allowed to touch scene objects (allowed_contacts, or an SRDF <disable_collisions> naming
+/// an obstacle): every shape of the link, against every obstacle of that name.
+struct ContactSpec {
+    Where where;
+    std::string link;
+    std::string object;
+    std::vector<std::size_t> obstacles;  ///< indices into SceneSpec::obstacles, resolved by parseScene
 };
 
 /// One link with the joint that moves it (planar and SCARA: arm.links[i]; serial: arm.joints[i]).
@@ -74,6 +84,10 @@ struct SceneSpec {
     std::vector<std::pair<std::size_t, std::size_t>> allowedPairs;
 
     std::vector<ShapeSpec> obstacles;
+    std::vector<ContactSpec> allowedContacts;
+    /// The names an allowed contact may give as its link: every link of a URDF (those off the chain
+    /// have no shapes here), else the links' names. Filled by the arm's parser.
+    std::vector<std::string> linkNames;
 
     Where gridWhere;
     Eigen::Vector2d gridOrigin = Eigen::Vector2d::Zero();  ///< lower-left corner, or the centre

@@ -180,6 +180,7 @@ class ChainBuilder {
             s.where = inFile(urdf_.path, line,
                              "link " + inQuotes(link.name) + (n > 1 ? " <collision> " + std::to_string(k + 1) : ""));
             s.name = !c.name.empty() ? c.name : (n > 1 ? link.name + "#" + std::to_string(k + 1) : link.name);
+            s.link = link.name;
             s.pose = pending_ * toIsometry(c.origin);
             switch (c.geometry->type) {
                 case urdf::Geometry::SPHERE:
@@ -218,14 +219,18 @@ class ChainBuilder {
     std::map<std::string, std::size_t> modelLink_;
 };
 
-std::string linkNames(const urdf::ModelInterface& model) {
+std::vector<std::string> sortedLinkNames(const urdf::ModelInterface& model) {
     std::vector<urdf::LinkSharedPtr> links;
     model.getLinks(links);
     std::vector<std::string> names;
     for (const urdf::LinkSharedPtr& l : links) names.push_back(l->name);
     std::sort(names.begin(), names.end());
+    return names;
+}
+
+std::string linkNames(const urdf::ModelInterface& model) {
     std::string out;
-    for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+    for (const std::string& n : sortedLinkNames(model)) out += (out.empty() ? "" : ", ") + n;
     return out;
 }
 
@@ -263,9 +268,20 @@ std::vector<urdf::JointConstSharedPtr> chainJoints(const urdf::ModelInterface& m
     return joints;
 }
 
-/// Exempts URDF links @p a and @p b from self-collision. @p w places the pair for messages.
+/// Exempts URDF links @p a and @p b from self-collision. @p w places the pair for messages. With
+/// @p objects (an SRDF's pairs), one name may be a scene object's instead: the link may touch it
+/// (parseScene checks that the scene has such an object).
 void disablePair(const std::string& a, const std::string& b, const urdf::ModelInterface& model,
-                 const ChainBuilder& chain, const std::string& urdfFile, const Where& w, SceneSpec& spec) {
+                 const ChainBuilder& chain, const std::string& urdfFile, const Where& w, SceneSpec& spec,
+                 bool objects = false) {
+    if (objects && (!model.getLink(a) || !model.getLink(b))) {
+        const bool aLink = model.getLink(a) != nullptr;
+        if (!aLink && !model.getLink(b))
+            w.fail("no link " + inQuotes(a) + " nor " + inQuotes(b) + " in " + urdfFile +
+                   " (a pair names two links, or a link and a scene object)");
+        spec.allowedContacts.push_back({w, aLink ? a : b, aLink ? b : a, {}});
+        return;
+    }
     for (const std::string& name : {a, b})
         if (!model.getLink(name)) w.fail("no link " + inQuotes(name) + " in " + urdfFile);
     const std::optional<std::size_t> i = chain.modelLink(a), j = chain.modelLink(b);
@@ -281,7 +297,7 @@ void readSrdf(const Field& f, const fs::path& folder, const urdf::ModelInterface
          e = e->NextSiblingElement("disable_collisions")) {
         const Where w = inFile(srdf.path, e->GetLineNum(), "<disable_collisions>");
         if (!e->Attribute("link1") || !e->Attribute("link2")) w.fail("needs both link1 and link2");
-        disablePair(attribute(e, "link1"), attribute(e, "link2"), model, chain, urdfFile, w, spec);
+        disablePair(attribute(e, "link1"), attribute(e, "link2"), model, chain, urdfFile, w, spec, true);
     }
 }
 
@@ -310,6 +326,7 @@ void parseUrdfArm(const Field& arm, const fs::path& folder, SceneSpec& spec) {
                       " has no revolute, continuous or prismatic joint: nothing moves");
     spec.fixedBaseLink = true;
     spec.baseLinkName = base.name;
+    spec.linkNames = sortedLinkNames(*model);
 
     if (arm.has("srdf")) readSrdf(arm.child("srdf"), folder, *model, chain, urdf.path, spec);
     const Field disabled = arm.child("disabled_collisions");

@@ -7,6 +7,7 @@
 #include <fcl/math/bv/AABB.h>
 #include <fcl/narrowphase/collision_object.h>
 #include <fcl/narrowphase/collision_request.h>
+#include <fcl/narrowphase/collision_result.h>
 #include <Eigen/Geometry>
 
 #include <atomic>
@@ -52,6 +53,16 @@ struct MotionRecord {
     bool free = true;
 };
 using MotionObserver = std::function<void(const MotionRecord&)>;
+
+/// How near the arm is to touching at one configuration: CollisionWorld::proximity()'s answer.
+struct Proximity {
+    Contact pair;           ///< the contact contact(q) reports, or when free the nearest (shape, obstacle)
+    std::size_t shape = 0;  ///< index into arm().shapes() of pair.first
+    bool touching = false;  ///< pair is a contact
+    /// m: the gap of the nearest pair when free; when touching, minus the deepest penetration FCL
+    /// reports for the pair (0 where FCL gives no depth, as for a mesh against a mesh).
+    double distance = 0.0;
+};
 
 /// The deepest contact of one of the tool's shapes with one obstacle (CollisionWorld::toolContacts).
 struct ToolContact {
@@ -111,6 +122,17 @@ class CollisionWorld {
     bool hasArm() const { return arm_.has_value(); }
     /// @throw std::logic_error when no arm is set.
     const ArmCollisionModel& arm() const;
+    /// Lets link shape @p shape (an index into arm().shapes()) touch obstacle @p obstacle: MoveIt's
+    /// allowed collision matrix between the arm and the world (a base standing on its table, a tool
+    /// wiping a surface). No check reports that pair: contact(), stateValid(), motionFree() and
+    /// everything calling them, toolContacts() and proximity(). setArm() forgets every allowed pair.
+    /// @throw std::logic_error without an arm; std::out_of_range for a shape or obstacle not there.
+    void allowContact(std::size_t shape, std::size_t obstacle);
+    /// @return true when allowContact(shape, obstacle) was called (since the last setArm()).
+    bool contactAllowed(std::size_t shape, std::size_t obstacle) const {
+        const std::size_t i = obstacle * shapeCount_ + shape;
+        return i < allowedContacts_.size() && allowedContacts_[i] != 0;
+    }
     /// Also test link shapes against each other (non-adjacent, non-allowed pairs). Default off.
     void setSelfCollision(bool on) { selfCollision_ = on; }
     bool selfCollision() const { return selfCollision_; }
@@ -165,6 +187,12 @@ class CollisionWorld {
     /// and normal brought to one convention: positive depth, normal from the tool into the obstacle).
     /// @throw std::invalid_argument for a wrong size or non-finite q.
     std::vector<ToolContact> toolContacts(const Eigen::VectorXd& q, std::size_t contactsPerObstacle) const;
+    /// The first contact at @p q, the one contact(q) reports, with its depth; when @p q is free, the
+    /// link shape and obstacle nearest each other and their distance (allowed pairs left out). For
+    /// diagnosis (scene check --goals): not counted as a check, and slower than one (FCL distances).
+    /// @return none when @p q is free and there is no obstacle to be near.
+    /// @throw std::invalid_argument for a wrong size or non-finite q.
+    std::optional<Proximity> proximity(const Eigen::VectorXd& q) const;
     /// True when a sphere of @p radius at @p centre touches an obstacle.
     bool sphereTouches(const Eigen::Vector3d& centre, double radius) const;
 
@@ -180,6 +208,14 @@ class CollisionWorld {
 
     std::size_t addObstacleChecked(std::shared_ptr<fcl::CollisionGeometryd> geometry, const Eigen::Isometry3d& pose,
                                    std::string name);
+    /// The first pair in contact at @p frames: shape a with obstacle b, or with shape b when self.
+    struct Found {
+        std::size_t a = 0, b = 0;
+        bool self = false;
+    };
+    /// The first pair in contact, tested with @p request; @p result (when given) holds FCL's result for it.
+    std::optional<Found> firstContact(const LinkFrames& frames, const fcl::CollisionRequestd& request,
+                                      fcl::CollisionResultd* result) const;
     std::optional<Contact> contactUncounted(const LinkFrames& frames) const;
     Eigen::VectorXd difference(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1) const;
     void checkJoints(const Eigen::VectorXd& q, const char* what) const;
@@ -188,6 +224,9 @@ class CollisionWorld {
     std::vector<Obstacle> obstacles_;
     std::optional<ArmCollisionModel> arm_;
     std::vector<SelfPair> selfPairs_;
+    /// allowContact()'s pairs: entry obstacle * shapeCount_ + shape, as far as the last allowed obstacle.
+    std::vector<char> allowedContacts_;
+    std::size_t shapeCount_ = 0;
     bool selfCollision_ = false;
     fcl::CollisionRequestd request_;
     mutable std::atomic<std::uint64_t> stateChecks_{0};
