@@ -40,6 +40,13 @@ struct Box {
     Eigen::Vector3d lo, hi;
 };
 
+/// One configuration as --goals reports it: free, or its first contact; and how near it comes.
+struct ConfigurationReport {
+    Eigen::VectorXd q;
+    bool free = false;                   ///< as the validity checker says
+    std::optional<Proximity> proximity;  ///< none: nothing to be near (no obstacles)
+};
+
 struct Suggestion {
     VertexId vertex = kNoVertex;
     Eigen::VectorXd q;
@@ -56,6 +63,9 @@ struct SceneCheck {
     std::size_t goalConfigurations = 0;
     std::size_t freeGoalConfigurations = 0;
     std::vector<Suggestion> suggestions;  ///< only when the start is unusable
+    /// --goals: the start, then every goal configuration.
+    std::optional<ConfigurationReport> start;
+    std::vector<ConfigurationReport> goals;
 
     bool goalFree() const { return goalConfigurations == 0 || freeGoalConfigurations > 0; }
     bool ok() const { return !startProblem && goalFree(); }
@@ -156,7 +166,11 @@ std::vector<Suggestion> freeStartsNear(const Scene& scene, Checker& checker) {
     return out;
 }
 
-SceneCheck checkScene(const Scene& scene) {
+ConfigurationReport reportOn(const Scene& scene, Checker& checker, const Eigen::VectorXd& q) {
+    return ConfigurationReport{q, checker.free(q), scene.world().proximity(q)};
+}
+
+SceneCheck checkScene(const Scene& scene, bool eachGoal) {
     SceneCheck c;
     c.obstacles = obstacleBounds(scene.world());
     c.base = scene.chain().base().translation();
@@ -172,7 +186,10 @@ SceneCheck checkScene(const Scene& scene) {
                                                        : scene.goalConfigurations();
         c.goalConfigurations = goals.size();
         for (const Eigen::VectorXd& q : goals) c.freeGoalConfigurations += checker.free(q);
+        if (eachGoal)
+            for (const Eigen::VectorXd& q : goals) c.goals.push_back(reportOn(scene, checker, q));
     }
+    if (eachGoal) c.start = reportOn(scene, checker, scene.start());
     if (c.startProblem) c.suggestions = freeStartsNear(scene, checker);
     return c;
 }
@@ -202,6 +219,34 @@ const char* goalKind(const Scene& scene) {
             break;
     }
     return "none";
+}
+
+/// {configuration, free, link, shape, obstacle, self, distance}: the first contact, or the nearest
+/// pair when free (link, shape, obstacle and distance null when there is nothing to be near).
+nlohmann::ordered_json reportJson(const Scene& scene, const ConfigurationReport& r) {
+    nlohmann::ordered_json j;
+    j["configuration"] = values(r.q);
+    j["free"] = r.free;
+    const Proximity* p = r.proximity ? &*r.proximity : nullptr;
+    j["touching"] = p != nullptr && p->touching;
+    j["link"] = p ? nlohmann::ordered_json(scene.shapeLinks().at(p->shape)) : nullptr;
+    j["shape"] = p ? nlohmann::ordered_json(p->pair.first) : nullptr;
+    j["obstacle"] = p ? nlohmann::ordered_json(p->pair.second) : nullptr;
+    j["self"] = p != nullptr && p->pair.self;
+    j["distance"] = p ? nlohmann::ordered_json(p->distance) : nullptr;
+    return j;
+}
+
+/// "free, nearest LINK to "OBSTACLE" at D m" or "LINK touches "OBSTACLE" (depth D m)".
+std::string reportText(const Scene& scene, const ConfigurationReport& r) {
+    std::string out = r.free ? "free" : "NOT FREE";
+    if (!r.proximity) return out + (r.free ? " (no obstacles)" : " (outside the validity checker's bounds)");
+    const Proximity& p = *r.proximity;
+    const std::string& link = scene.shapeLinks().at(p.shape);
+    const std::string who = link + (p.pair.first == link ? "" : " (shape " + p.pair.first + ")");
+    const std::string what = p.pair.self ? "link shape " + p.pair.second : "\"" + p.pair.second + "\"";
+    if (p.touching) return out + ": " + who + " touches " + what + " (depth " + formatNumber(-p.distance, 4) + " m)";
+    return out + ", nearest: " + who + " to " + what + " at " + formatNumber(p.distance, 4) + " m";
 }
 
 nlohmann::ordered_json toJson(const Scene& scene, const SceneCheck& c) {
@@ -236,6 +281,7 @@ nlohmann::ordered_json toJson(const Scene& scene, const SceneCheck& c) {
     start["problem"] = c.startProblem ? nlohmann::ordered_json(*c.startProblem) : nlohmann::ordered_json(nullptr);
     start["vertex"] = scene.startVertex();
     start["vertex_configuration"] = values(scene.configuration(scene.startVertex()));
+    if (c.start) start["contact"] = reportJson(scene, *c.start);
     j["start"] = std::move(start);
     nlohmann::ordered_json goal;
     goal["kind"] = goalKind(scene);
@@ -244,6 +290,11 @@ nlohmann::ordered_json toJson(const Scene& scene, const SceneCheck& c) {
     goal["configurations"] = c.goalConfigurations;
     goal["free_configurations"] = c.freeGoalConfigurations;
     goal["free"] = scene.hasGoal() ? nlohmann::ordered_json(c.goalFree()) : nlohmann::ordered_json(nullptr);
+    if (c.start) {  // --goals
+        nlohmann::ordered_json each = nlohmann::ordered_json::array();
+        for (const ConfigurationReport& r : c.goals) each.push_back(reportJson(scene, r));
+        goal["each"] = std::move(each);
+    }
     j["goal"] = std::move(goal);
     nlohmann::ordered_json suggestions = nlohmann::ordered_json::array();
     for (const Suggestion& s : c.suggestions)
@@ -287,6 +338,13 @@ void printText(std::ostream& out, const Scene& scene, const SceneCheck& c) {
     else
         out << "point " << listOf(values(scene.goal().point)) << ": " << c.freeGoalConfigurations << " of "
             << c.goalConfigurations << " goal configurations free" << (c.goalFree() ? "" : " (IN COLLISION)") << '\n';
+    if (c.start) {
+        out << "start contact " << reportText(scene, *c.start) << '\n';
+        if (!c.goals.empty()) out << "goal configurations (the first contact, or the nearest obstacle when free):\n";
+        for (std::size_t i = 0; i < c.goals.size(); ++i)
+            out << "  " << i + 1 << " " << listOf(values(c.goals[i].q)) << ": " << reportText(scene, c.goals[i])
+                << '\n';
+    }
     if (c.startProblem) {
         if (c.suggestions.empty()) {
             out << "no free graph vertex found near the start\n";
@@ -311,6 +369,9 @@ class SceneCommand : public Command {
         check_->add_option("scene", scene_, "Scene file (YAML, see environments/README.md) or a bundled scene name")
             ->required();
         check_->add_flag("--json", json_, "Print one JSON document instead of the report");
+        check_->add_flag("--goals", goals_,
+                         "For the start and every goal configuration: free, or which link touches which obstacle "
+                         "(the first contact, with its depth); when free, the nearest link and obstacle");
         check_->footer(
             "Loads the scene even when its start is in collision, and checks the start and the goal configurations\n"
             "with the scene's ArmValidityChecker (what every planner senses through). When the start is not usable\n"
@@ -326,7 +387,12 @@ class SceneCommand : public Command {
             "configurations sampled within the joint limits), reach_samples, start {configuration, free, problem\n"
             "(null or the message plan would give), vertex, vertex_configuration}, goal {kind (none, point,\n"
             "joints), point or joints, configurations, free_configurations, free (null without goal)},\n"
-            "suggested_starts [{configuration, vertex, distance}] (empty unless the start is unusable), ok.");
+            "suggested_starts [{configuration, vertex, distance}] (empty unless the start is unusable), ok.\n"
+            "With --goals also start.contact and goal.each [...], one per goal configuration, each {configuration,\n"
+            "free, touching, link (its URDF link), shape, obstacle (or the other link shape when self), self,\n"
+            "distance (m; when touching minus the penetration depth, 0 where FCL gives none: mesh against mesh)}:\n"
+            "the first contact the collision world finds, or when free the nearest link shape and obstacle\n"
+            "(allowed contacts left out; all null without obstacles).");
         return sub_;
     }
 
@@ -334,7 +400,7 @@ class SceneCommand : public Command {
         SceneLoadOptions options;
         options.requireFreeStart = false;
         const Scene scene = loadSceneArgument(scene_, options, "scene check");
-        const SceneCheck c = checkScene(scene);
+        const SceneCheck c = checkScene(scene, goals_);
         if (json_)
             std::cout << toJson(scene, c).dump() << '\n';
         else
@@ -349,6 +415,7 @@ class SceneCommand : public Command {
     CLI::App* check_ = nullptr;
     std::string scene_;
     bool json_ = false;
+    bool goals_ = false;
 };
 
 }  // namespace

@@ -238,8 +238,10 @@ std::optional<Proximity> CollisionWorld::proximity(const Eigen::VectorXd& q) con
             fcl::DistanceResultd d;
             fcl::distance(shapes[s].geometry.get(), tf, obstacles_[o].object->collisionGeometry().get(),
                           obstacles_[o].object->getTransform(), request2, d);
-            if (nearest && !(d.min_distance < nearest->distance)) continue;
-            nearest = Proximity{Contact{shapes[s].name, obstacles_[o].name, false}, s, false, d.min_distance};
+            // FCL says -1 for shapes that overlap within its tolerance (touching, no contact here): 0.
+            const double gap = std::max(0.0, d.min_distance);
+            if (nearest && !(gap < nearest->distance)) continue;
+            nearest = Proximity{Contact{shapes[s].name, obstacles_[o].name, false}, s, false, gap};
         }
     }
     return nearest;

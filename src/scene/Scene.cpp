@@ -236,6 +236,9 @@ std::optional<std::size_t> Scene::taskCell(const Eigen::VectorXd& q) const {
 const CollisionWorld& Scene::world() const {
     return *impl_->world;
 }
+const std::vector<std::string>& Scene::shapeLinks() const {
+    return impl_->shapeLinks;
+}
 std::shared_ptr<const CollisionWorld> Scene::sharedWorld() const {
     return impl_->world;
 }

@@ -58,6 +58,7 @@ struct Scene::Impl {
     double heightTolerance = 0.0;
 
     std::shared_ptr<CollisionWorld> world;
+    std::vector<std::string> shapeLinks;  ///< Scene::shapeLinks()
     double resolution = kDefaultResolution;
 
     SceneGraphType graphType = SceneGraphType::Sheets;
@@ -144,7 +145,7 @@ struct Scene::Impl {
     /// The file's link geometry on @p model (meshes through the world's cache).
     void addLinkShapes(const SceneSpec& spec, ArmCollisionModel& model) const;
     void addObstacles(const SceneSpec& spec);
-    /// The spec's allowed contacts on the world (after addObstacles).
+    /// shapeLinks, and the spec's allowed contacts on the world (after addObstacles).
     void allowContacts(const SceneSpec& spec);
     void warnAboutMeshOutOfReach(const ShapeSpec& s, std::size_t obstacle);
     void buildGrid(const SceneSpec& spec);

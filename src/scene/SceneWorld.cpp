@@ -25,19 +25,18 @@ void Scene::Impl::buildWorld(const SceneSpec& spec) {
 }
 
 void Scene::Impl::allowContacts(const SceneSpec& spec) {
-    if (spec.allowedContacts.empty()) return;
     // The link each shape of the model belongs to, in the order addLinkShapes added them.
-    std::vector<std::string> owners;
+    shapeLinks.clear();
     if (spec.fixedBaseLink)
-        for (const ShapeSpec& s : spec.baseGeometry) owners.push_back(s.link.empty() ? spec.baseLinkName : s.link);
+        for (const ShapeSpec& s : spec.baseGeometry) shapeLinks.push_back(s.link.empty() ? spec.baseLinkName : s.link);
     for (const LinkSpec& l : spec.links)
-        for (const ShapeSpec& s : l.geometry) owners.push_back(s.link.empty() ? l.name : s.link);
-    if (owners.size() != world->arm().shapes().size())
-        throw std::logic_error("Scene: " + std::to_string(owners.size()) + " link shapes written, " +
+        for (const ShapeSpec& s : l.geometry) shapeLinks.push_back(s.link.empty() ? l.name : s.link);
+    if (shapeLinks.size() != world->arm().shapes().size())
+        throw std::logic_error("Scene: " + std::to_string(shapeLinks.size()) + " link shapes written, " +
                                std::to_string(world->arm().shapes().size()) + " in the model");
     for (const scene_detail::ContactSpec& c : spec.allowedContacts)
-        for (std::size_t shape = 0; shape < owners.size(); ++shape)
-            if (owners[shape] == c.link)
+        for (std::size_t shape = 0; shape < shapeLinks.size(); ++shape)
+            if (shapeLinks[shape] == c.link)
                 for (std::size_t obstacle : c.obstacles) world->allowContact(shape, obstacle);
 }
 

@@ -59,7 +59,8 @@ struct Proximity {
     Contact pair;           ///< the contact contact(q) reports, or when free the nearest (shape, obstacle)
     std::size_t shape = 0;  ///< index into arm().shapes() of pair.first
     bool touching = false;  ///< pair is a contact
-    /// m: the gap of the nearest pair when free; when touching, minus the deepest penetration FCL
+    /// m: the gap of the nearest pair when free (0 for shapes just touching, within FCL's tolerance,
+    /// without a contact); when touching, minus the deepest penetration FCL
     /// reports for the pair (0 where FCL gives no depth, as for a mesh against a mesh).
     double distance = 0.0;
 };

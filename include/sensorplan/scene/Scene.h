@@ -152,6 +152,9 @@ class Scene {
 
     // ---- the world (the "sensor"'s truth)
     const CollisionWorld& world() const;
+    /// The link each of world().arm().shapes() belongs to, in shape order: the scene file's link
+    /// name, or for a URDF arm the URDF link (one behind fixed joints keeps its own name).
+    const std::vector<std::string>& shapeLinks() const;
     /// For OMPL adapters (ArmValidityChecker takes a shared world).
     std::shared_ptr<const CollisionWorld> sharedWorld() const;
     /// Largest joint step between checked configurations of a motion, rad or m.
