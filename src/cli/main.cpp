@@ -6,6 +6,7 @@
 #include <new>
 
 #include "CommandLine.h"
+#include "OmplLog.h"
 #include "Output.h"
 #include "sensorplan/core/AtomicFile.h"
 #include "sensorplan/core/Error.h"
@@ -29,6 +30,9 @@ int main(int argc, char** argv) {
     sensorplan::installTemporaryFileCleanup();
     try {
         using namespace sensorplan::cli;
+        // OMPL's log: warnings and errors, a message repeated back to back (one per invalid goal
+        // state) printed once with its count, when the next comes or as this scope ends.
+        FoldedOmplLog omplLog(std::cerr);
         CommandLine commandLine;
         Command* command = nullptr;
         try {
