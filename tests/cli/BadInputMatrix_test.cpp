@@ -328,6 +328,26 @@ std::vector<Row> rows() {
         {"urdf velocity NaN",
          plan(urdfScene("u-vel", replaced(kTwoJointUrdf, "velocity=\"1\"", "velocity=\"nan\""))),
          {"u-vel.urdf:3: joint \"j1\" <limit> velocity: must be a finite number >= 0, got nan"}},
+        // ---- issue 27: xacro files, allowed contacts
+        {"urdf a xacro file by its name",
+         plan(file("u-xname.yaml", "arm: {type: urdf, urdf: " + file("u-xname.urdf.xacro", kTwoJointUrdf) +
+                                       ", base_link: base_link, tip_link: tool}\n"
+                                       "task_grid: {center: [0, 0], cells: [8, 8], cell_size: 0.5}\n"
+                                       "graph: {type: lattice, steps: 9}\nstart: [0, 0]\n")),
+         {"u-xname.urdf.xacro: this is a xacro file (its name ends in .xacro), not a URDF: expand it first with "
+          "ROS's xacro tool, `xacro u-xname.urdf.xacro > u-xname.urdf`"}},
+        {"urdf a xacro file by its elements",
+         plan(
+             urdfScene("u-xacro", replaced(kTwoJointUrdf, " <link name=\"base_link\"/>\n",
+                                           " <xacro:include filename=\"arm.xacro\"/>\n <link name=\"base_link\"/>\n"))),
+         {"u-xacro.urdf:2: this is a xacro file (it has a <xacro:include> element), not a URDF",
+          "`xacro u-xacro.urdf > u-xacro-expanded.urdf`"}},
+        {"allowed contact of an unknown link",
+         plan(scene("ac-link", "goal:", "allowed_contacts: [[link9, block]]\ngoal:")),
+         {"allowed_contacts[0][0]: no link \"link9\" on the arm (its links: link1, link2)"}},
+        {"allowed contact with an unknown object",
+         plan(scene("ac-object", "goal:", "allowed_contacts: [[link1, blok]]\ngoal:")),
+         {"allowed_contacts[0][1]: no obstacle named \"blok\" in the scene (its obstacles: block)"}},
         {"urdf box huge",
          plan(
              urdfScene("u-box", replaced(kTwoJointUrdf, "<box size=\"1 0.1 0.1\"/>", "<box size=\"1e308 0.1 0.1\"/>"))),
