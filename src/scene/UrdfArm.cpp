@@ -3,24 +3,18 @@
 #include "UrdfArm.h"
 
 #include "MeshUri.h"
+#include "UrdfXml.h"
 
 #include <console_bridge/console.h>
-#include <tinyxml2.h>
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
-#include <cstring>
-#include <fstream>
-#include <limits>
 #include <map>
 #include <mutex>
 #include <optional>
 #include <set>
-#include <sstream>
 #include <vector>
 
 #include "sensorplan/core/Error.h"
@@ -36,216 +30,9 @@ std::string inQuotes(const std::string& s) {
     return "\"" + s + "\"";
 }
 
-/// A place in a URDF or SRDF file: "FILE:LINE: WHAT: ".
-Where inFile(const std::string& file, int line, const std::string& what) {
-    Where w;
-    w.file = file;
-    w.line = line;
-    w.field = what;
-    return w;
-}
-
 fs::path resolved(const fs::path& folder, const std::string& written) {
     const fs::path p(written);
     return (p.is_absolute() ? p : folder / p).lexically_normal();
-}
-
-/// The largest URDF or SRDF file read: far above any robot's description (a UR5's is 20 kB), far
-/// below what would exhaust memory.
-constexpr std::uintmax_t kMaxUrdfBytes = 16u << 20;
-
-/// An XML file read with tinyxml2, which knows the line of every element (for messages).
-struct XmlFile {
-    std::string path;
-    std::string text;
-    tinyxml2::XMLDocument doc;
-    const tinyxml2::XMLElement* root = nullptr;
-};
-
-/// Reads @p path (a @p kind file, named by the scene field @p from) and checks that its root is <robot>.
-void readXml(const std::string& path, const std::string& kind, const Field& from, XmlFile& out) {
-    out.path = path;
-    // What the file is, before reading it: /dev/zero or a pipe would be read forever.
-    std::error_code ec;
-    const fs::file_status st = fs::status(path, ec);
-    if (ec || !fs::exists(st))
-        from.fail("cannot open the " + kind + " file " + path + ": " +
-                  (ec ? ec.message() : std::string("No such file or directory")));
-    if (fs::is_directory(st)) from.fail("the " + kind + " file " + path + " is a folder");
-    if (!fs::is_regular_file(st))
-        from.fail("the " + kind + " file " + path + " is not a regular file (a FIFO, device or socket)");
-    const std::uintmax_t bytes = fs::file_size(path, ec);
-    if (!ec && bytes > kMaxUrdfBytes)
-        from.fail("the " + kind + " file " + path + " has " + std::to_string(bytes) + " bytes, more than any " + kind +
-                  " file sensorplan reads (at most " + std::to_string(kMaxUrdfBytes) + ")");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) from.fail("cannot open the " + kind + " file " + path + ": " + std::strerror(errno));
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) from.fail("cannot read the " + kind + " file " + path);
-    out.text = text.str();
-    if (out.doc.Parse(out.text.c_str(), out.text.size()) != tinyxml2::XML_SUCCESS)
-        inFile(path, out.doc.ErrorLineNum(), "").fail("malformed XML: " + std::string(out.doc.ErrorStr()));
-    out.root = out.doc.RootElement();
-    if (out.root == nullptr || std::string(out.root->Name()) != "robot")
-        inFile(path, out.root ? out.root->GetLineNum() : 0, "")
-            .fail("the root element is <" + std::string(out.root ? out.root->Name() : "") + ">, expected <robot>");
-}
-
-std::string attribute(const tinyxml2::XMLElement* e, const char* name) {
-    const char* v = e->Attribute(name);
-    return v ? v : "";
-}
-
-// ---- the numbers of a URDF, checked as written (urdfdom reads "1e400" as inf and "nan" as NaN)
-
-/// The largest magnitude of a coordinate, angle or joint limit in a URDF: the scene files' bound.
-constexpr double kMaxUrdfCoordinate = Field::kMaxCoordinate;
-
-/// The @p count numbers of attribute @p key of @p e, or none when the attribute is absent (urdfdom's
-/// default applies). @p what names the element for messages ("joint \"j1\" <origin>").
-std::vector<double> urdfNumbers(const XmlFile& urdf, const tinyxml2::XMLElement* e, const std::string& what,
-                                const char* key, std::size_t count) {
-    const char* text = e->Attribute(key);
-    if (text == nullptr) return {};
-    const Where w = inFile(urdf.path, e->GetLineNum(), what + " " + key);
-    std::vector<double> out;
-    std::istringstream words(text);
-    for (std::string word; words >> word;) {
-        char* end = nullptr;
-        const double v = std::strtod(word.c_str(), &end);
-        if (end != word.c_str() + word.size())
-            w.fail("expected " + std::to_string(count) + (count == 1 ? " number" : " numbers") + ", got " +
-                   inQuotes(quotedPrefix(text, 80)));
-        out.push_back(v);
-    }
-    if (out.size() != count)
-        w.fail("expected " + std::to_string(count) + (count == 1 ? " number" : " numbers") + ", got " +
-               inQuotes(quotedPrefix(text, 80)));
-    return out;
-}
-
-/// The i-th of @p n values, for messages: "" for one value, "[i]" for several.
-std::string component(std::size_t i, std::size_t n) {
-    return n == 1 ? "" : "[" + std::to_string(i) + "]";
-}
-
-/// Attribute @p key of @p e: @p count finite numbers of magnitude at most @p most.
-std::vector<double> boundedNumbers(const XmlFile& urdf, const tinyxml2::XMLElement* e, const std::string& what,
-                                   const char* key, std::size_t count, double most, const std::string& unit) {
-    const std::vector<double> v = urdfNumbers(urdf, e, what, key, count);
-    for (std::size_t i = 0; i < v.size(); ++i)
-        if (!(std::abs(v[i]) <= most))
-            inFile(urdf.path, e->GetLineNum(), what + " " + key + component(i, count))
-                .fail("must be a finite number of magnitude at most " + formatNumber(most) + unit + ", got " +
-                      formatNumber(v[i]));
-    return v;
-}
-
-/// Attribute @p key of @p e: @p count positive numbers of at most @p most.
-void positiveNumbers(const XmlFile& urdf, const tinyxml2::XMLElement* e, const std::string& what, const char* key,
-                     std::size_t count, double most, const std::string& unit) {
-    const std::vector<double> v = urdfNumbers(urdf, e, what, key, count);
-    for (std::size_t i = 0; i < v.size(); ++i)
-        if (!(v[i] > 0.0 && v[i] <= most))
-            inFile(urdf.path, e->GetLineNum(), what + " " + key + component(i, count))
-                .fail("must be a positive number of at most " + formatNumber(most) + unit + ", got " +
-                      formatNumber(v[i]));
-}
-
-/// An <origin xyz rpy> child of @p parent, if any.
-void checkOrigin(const XmlFile& urdf, const tinyxml2::XMLElement* parent, const std::string& owner) {
-    const tinyxml2::XMLElement* origin = parent->FirstChildElement("origin");
-    if (origin == nullptr) return;
-    boundedNumbers(urdf, origin, owner + " <origin>", "xyz", 3, kMaxUrdfCoordinate, " m");
-    boundedNumbers(urdf, origin, owner + " <origin>", "rpy", 3, kMaxUrdfCoordinate, " rad");
-}
-
-/// The numbers of a <joint> that sensorplan uses (origin, axis, limits), each finite and in range.
-void checkJointNumbers(const XmlFile& urdf, const tinyxml2::XMLElement* joint, const std::string& name) {
-    const std::string owner = "joint " + inQuotes(name);
-    checkOrigin(urdf, joint, owner);
-    if (const tinyxml2::XMLElement* axis = joint->FirstChildElement("axis")) {
-        const std::vector<double> v = boundedNumbers(urdf, axis, owner + " <axis>", "xyz", 3, kMaxUrdfCoordinate, "");
-        if (!v.empty() && !(Eigen::Vector3d(v[0], v[1], v[2]).norm() > 1e-9))
-            inFile(urdf.path, axis->GetLineNum(), owner + " <axis> xyz")
-                .fail("the axis has zero length, got " + inQuotes(quotedPrefix(axis->Attribute("xyz"), 80)));
-    }
-    if (const tinyxml2::XMLElement* limit = joint->FirstChildElement("limit")) {
-        for (const char* key : {"lower", "upper"})
-            boundedNumbers(urdf, limit, owner + " <limit>", key, 1, kMaxUrdfCoordinate, " (rad or m)");
-        for (const char* key : {"velocity", "effort"}) {
-            const std::vector<double> v = urdfNumbers(urdf, limit, owner + " <limit>", key, 1);
-            if (!v.empty() && !(v[0] >= 0.0 && v[0] <= std::numeric_limits<double>::max()))
-                inFile(urdf.path, limit->GetLineNum(), owner + " <limit> " + key)
-                    .fail("must be a finite number >= 0, got " + formatNumber(v[0]));
-        }
-    }
-}
-
-/// The numbers of a link's <collision> elements (origin, shape sizes, mesh scale), each finite and
-/// in the scene files' ranges (<visual> and <inertial> are not read).
-void checkCollisionNumbers(const XmlFile& urdf, const tinyxml2::XMLElement* link, const std::string& name) {
-    int n = 0, k = 0;
-    for (const tinyxml2::XMLElement* c = link->FirstChildElement("collision"); c;
-         c = c->NextSiblingElement("collision"))
-        ++n;
-    for (const tinyxml2::XMLElement* c = link->FirstChildElement("collision"); c;
-         c = c->NextSiblingElement("collision")) {
-        ++k;
-        const std::string owner = "link " + inQuotes(name) + " <collision>" + (n > 1 ? " " + std::to_string(k) : "");
-        checkOrigin(urdf, c, owner);
-        const tinyxml2::XMLElement* geometry = c->FirstChildElement("geometry");
-        if (geometry == nullptr) continue;
-        if (const tinyxml2::XMLElement* box = geometry->FirstChildElement("box"))
-            positiveNumbers(urdf, box, owner + " <box>", "size", 3, Scene::kMaxSize, " m");
-        if (const tinyxml2::XMLElement* sphere = geometry->FirstChildElement("sphere"))
-            positiveNumbers(urdf, sphere, owner + " <sphere>", "radius", 1, Scene::kMaxSize, " m");
-        if (const tinyxml2::XMLElement* cylinder = geometry->FirstChildElement("cylinder"))
-            for (const char* key : {"radius", "length"})
-                positiveNumbers(urdf, cylinder, owner + " <cylinder>", key, 1, Scene::kMaxSize, " m");
-        if (const tinyxml2::XMLElement* mesh = geometry->FirstChildElement("mesh"))
-            positiveNumbers(urdf, mesh, owner + " <mesh>", "scale", 3, Scene::kMaxScale, "");
-    }
-}
-
-/// Where each <link> and <joint> of a URDF sits, and the joints' <limit> elements.
-struct UrdfLines {
-    std::map<std::string, int> link, joint;
-    std::map<std::string, std::vector<int>> collision;  ///< per link, one per <collision>
-    std::map<std::string, const tinyxml2::XMLElement*> limit;
-};
-
-UrdfLines scanUrdf(const XmlFile& urdf) {
-    UrdfLines lines;
-    for (const tinyxml2::XMLElement* e = urdf.root->FirstChildElement("link"); e; e = e->NextSiblingElement("link")) {
-        const std::string name = attribute(e, "name");
-        lines.link[name] = e->GetLineNum();
-        checkCollisionNumbers(urdf, e, name);
-        for (const tinyxml2::XMLElement* c = e->FirstChildElement("collision"); c;
-             c = c->NextSiblingElement("collision"))
-            lines.collision[name].push_back(c->GetLineNum());
-    }
-    std::map<std::string, std::string> parentJoint;  // child link -> the first joint naming it
-    for (const tinyxml2::XMLElement* e = urdf.root->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
-        const std::string name = attribute(e, "name"), type = attribute(e, "type");
-        lines.joint[name] = e->GetLineNum();
-        // urdfdom keeps whichever of two parent joints sorts last: refuse it, whatever the names.
-        const tinyxml2::XMLElement* child = e->FirstChildElement("child");
-        const std::string link = child ? attribute(child, "link") : "";
-        if (child && !parentJoint.emplace(link, name).second)
-            inFile(urdf.path, e->GetLineNum(), "joint " + inQuotes(name))
-                .fail("link " + inQuotes(link) + " already has the parent joint " + inQuotes(parentJoint[link]) +
-                      ": a link has one parent (a URDF is a tree)");
-        checkJointNumbers(urdf, e, name);
-        const tinyxml2::XMLElement* limit = e->FirstChildElement("limit");
-        lines.limit[name] = limit;
-        // urdfdom refuses these without saying which file; say it here, with the line.
-        if ((type == "revolute" || type == "prismatic") && limit == nullptr)
-            inFile(urdf.path, e->GetLineNum(), "joint " + inQuotes(name))
-                .fail("a " + type + " joint needs <limit lower=\"...\" upper=\"...\"/> (no <limit> given)");
-    }
-    return lines;
 }
 
 /// Collects urdfdom's complaints (console_bridge) instead of printing them.
@@ -275,7 +62,11 @@ urdf::ModelInterfaceSharedPtr parseWithUrdfdom(const XmlFile& urdf) {
     if (!model)
         inFile(urdf.path, 0, "")
             .fail("urdfdom cannot read the model: " +
-                  (capture.messages.empty() ? std::string("no reason given") : capture.messages));
+                  (capture.messages.empty() ? std::string("no reason given") : capture.messages) +
+                  (urdf.root->Attribute("xmlns:xacro")
+                       ? " (the file declares xmlns:xacro: if it is a xacro file, expand it first with `xacro " +
+                             fs::path(urdf.path).filename().string() + " > robot.urdf`)"
+                       : std::string()));
     return model;
 }
 
@@ -389,6 +180,7 @@ class ChainBuilder {
             s.where = inFile(urdf_.path, line,
                              "link " + inQuotes(link.name) + (n > 1 ? " <collision> " + std::to_string(k + 1) : ""));
             s.name = !c.name.empty() ? c.name : (n > 1 ? link.name + "#" + std::to_string(k + 1) : link.name);
+            s.link = link.name;
             s.pose = pending_ * toIsometry(c.origin);
             switch (c.geometry->type) {
                 case urdf::Geometry::SPHERE:
@@ -427,14 +219,18 @@ class ChainBuilder {
     std::map<std::string, std::size_t> modelLink_;
 };
 
-std::string linkNames(const urdf::ModelInterface& model) {
+std::vector<std::string> sortedLinkNames(const urdf::ModelInterface& model) {
     std::vector<urdf::LinkSharedPtr> links;
     model.getLinks(links);
     std::vector<std::string> names;
     for (const urdf::LinkSharedPtr& l : links) names.push_back(l->name);
     std::sort(names.begin(), names.end());
+    return names;
+}
+
+std::string linkNames(const urdf::ModelInterface& model) {
     std::string out;
-    for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+    for (const std::string& n : sortedLinkNames(model)) out += (out.empty() ? "" : ", ") + n;
     return out;
 }
 
@@ -472,9 +268,20 @@ std::vector<urdf::JointConstSharedPtr> chainJoints(const urdf::ModelInterface& m
     return joints;
 }
 
-/// Exempts URDF links @p a and @p b from self-collision. @p w places the pair for messages.
+/// Exempts URDF links @p a and @p b from self-collision. @p w places the pair for messages. With
+/// @p objects (an SRDF's pairs), one name may be a scene object's instead: the link may touch it
+/// (parseScene checks that the scene has such an object).
 void disablePair(const std::string& a, const std::string& b, const urdf::ModelInterface& model,
-                 const ChainBuilder& chain, const std::string& urdfFile, const Where& w, SceneSpec& spec) {
+                 const ChainBuilder& chain, const std::string& urdfFile, const Where& w, SceneSpec& spec,
+                 bool objects = false) {
+    if (objects && (!model.getLink(a) || !model.getLink(b))) {
+        const bool aLink = model.getLink(a) != nullptr;
+        if (!aLink && !model.getLink(b))
+            w.fail("no link " + inQuotes(a) + " nor " + inQuotes(b) + " in " + urdfFile +
+                   " (a pair names two links, or a link and a scene object)");
+        spec.allowedContacts.push_back({w, aLink ? a : b, aLink ? b : a, {}});
+        return;
+    }
     for (const std::string& name : {a, b})
         if (!model.getLink(name)) w.fail("no link " + inQuotes(name) + " in " + urdfFile);
     const std::optional<std::size_t> i = chain.modelLink(a), j = chain.modelLink(b);
@@ -490,7 +297,7 @@ void readSrdf(const Field& f, const fs::path& folder, const urdf::ModelInterface
          e = e->NextSiblingElement("disable_collisions")) {
         const Where w = inFile(srdf.path, e->GetLineNum(), "<disable_collisions>");
         if (!e->Attribute("link1") || !e->Attribute("link2")) w.fail("needs both link1 and link2");
-        disablePair(attribute(e, "link1"), attribute(e, "link2"), model, chain, urdfFile, w, spec);
+        disablePair(attribute(e, "link1"), attribute(e, "link2"), model, chain, urdfFile, w, spec, true);
     }
 }
 
@@ -519,6 +326,7 @@ void parseUrdfArm(const Field& arm, const fs::path& folder, SceneSpec& spec) {
                       " has no revolute, continuous or prismatic joint: nothing moves");
     spec.fixedBaseLink = true;
     spec.baseLinkName = base.name;
+    spec.linkNames = sortedLinkNames(*model);
 
     if (arm.has("srdf")) readSrdf(arm.child("srdf"), folder, *model, chain, urdf.path, spec);
     const Field disabled = arm.child("disabled_collisions");
