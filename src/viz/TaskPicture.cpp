@@ -51,6 +51,42 @@ struct Layout {
     double y(double wy) const { return top + (view.max().y() - wy) * scale; }
 };
 
+/// A run longer than this many tool points, or with more failed moves, is drawn as densities: a
+/// path of more segments is a solid tangle (a UR5 proving a goal unreachable makes 150,000 moves).
+constexpr std::size_t kMaxDrawnPath = 4000, kMaxDrawnFailures = 1500;
+
+bool asDensity(const TaskPicture& p) {
+    return p.toolPath.size() > kMaxDrawnPath || p.failed.size() > kMaxDrawnFailures;
+}
+
+/// @p points binned into squares of kDensityBin px, each shaded in @p col by the logarithm of its
+/// count over the largest count (1 point: faint; the busiest square: solid).
+constexpr double kDensityBin = 4.0;
+void drawDensity(Canvas& c, const Layout& l, const std::vector<Eigen::Vector2d>& points, Color col) {
+    if (points.empty()) return;
+    const int cols = static_cast<int>(std::ceil(l.panelW / kDensityBin)) + 1;
+    const int rows = static_cast<int>(std::ceil(l.panelH / kDensityBin)) + 1;
+    std::vector<std::uint32_t> count(static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows), 0);
+    std::uint32_t most = 0;
+    for (const Eigen::Vector2d& q : points) {
+        const int bx = static_cast<int>((l.x(q.x()) - l.left) / kDensityBin);
+        const int by = static_cast<int>((l.y(q.y()) - l.top) / kDensityBin);
+        if (bx < 0 || by < 0 || bx >= cols || by >= rows) continue;
+        const std::size_t k =
+            static_cast<std::size_t>(by) * static_cast<std::size_t>(cols) + static_cast<std::size_t>(bx);
+        most = std::max(most, ++count[k]);
+    }
+    const double top = std::log1p(static_cast<double>(most));
+    for (int by = 0; by < rows; ++by)
+        for (int bx = 0; bx < cols; ++bx) {
+            const std::uint32_t k =
+                count[static_cast<std::size_t>(by) * static_cast<std::size_t>(cols) + static_cast<std::size_t>(bx)];
+            if (k == 0) continue;
+            col.a = 0.15 + 0.85 * std::log1p(static_cast<double>(k)) / top;
+            c.rect(l.left + bx * kDensityBin, l.top + by * kDensityBin, kDensityBin, kDensityBin, col);
+        }
+}
+
 Layout makeLayout(const TaskPicture& p, int legendLines) {
     Layout l;
     const Eigen::Vector2d gridMax = p.origin + p.cellSize * Eigen::Vector2d(p.cols, p.rows);
@@ -138,13 +174,18 @@ void drawRun(Canvas& c, const Layout& l, const TaskPicture& p) {
                 c.circle(l.x(pose.points[i].x()), l.y(pose.points[i].y()), i == 0 ? 4.5 : 2.5, col);
         }
     const std::size_t n = p.toolPath.size();
-    for (std::size_t i = 1; i < n; ++i)
-        c.line(l.x(p.toolPath[i - 1].x()), l.y(p.toolPath[i - 1].y()), l.x(p.toolPath[i].x()), l.y(p.toolPath[i].y()),
-               2.0, palette::pathColor(double(i) / double(n)));
-    for (const Eigen::Vector2d& f : p.failed) {
-        const double x = l.x(f.x()), y = l.y(f.y());
-        c.line(x - 4, y - 4, x + 4, y + 4, 2.0, palette::kClosed);
-        c.line(x - 4, y + 4, x + 4, y - 4, 2.0, palette::kClosed);
+    if (asDensity(p)) {  // a long run: where the tool went and where it failed, not every segment
+        drawDensity(c, l, p.toolPath, palette::pathColor(0.5));
+        drawDensity(c, l, p.failed, palette::kClosed);
+    } else {
+        for (std::size_t i = 1; i < n; ++i)
+            c.line(l.x(p.toolPath[i - 1].x()), l.y(p.toolPath[i - 1].y()), l.x(p.toolPath[i].x()),
+                   l.y(p.toolPath[i].y()), 2.0, palette::pathColor(double(i) / double(n)));
+        for (const Eigen::Vector2d& f : p.failed) {
+            const double x = l.x(f.x()), y = l.y(f.y());
+            c.line(x - 4, y - 4, x + 4, y + 4, 2.0, palette::kClosed);
+            c.line(x - 4, y + 4, x + 4, y - 4, 2.0, palette::kClosed);
+        }
     }
     if (p.goalCell) {
         const int col = static_cast<int>(*p.goalCell % static_cast<std::size_t>(p.cols));
@@ -206,12 +247,18 @@ std::vector<LegendEntry> legendEntries(const TaskPicture& p) {
                            c.rect(x, y, 16, 14, palette::kObstacle);
                            c.rectOutline(x, y, 16, 14, 1.2, palette::kObstacleEdge);
                        }});
-    if (!p.toolPath.empty())
+    if (!p.toolPath.empty() && asDensity(p))
+        out.push_back({p.pathLabel + ", " + std::to_string(p.toolPath.size()) + " points, as density (log scale)",
+                       [](Canvas& c, double x, double y) { c.rect(x, y, 16, 14, palette::pathColor(0.5)); }});
+    else if (!p.toolPath.empty())
         out.push_back({p.pathLabel + " (early -> late)", [](Canvas& c, double x, double y) {
                            c.line(x, y + 7, x + 8, y + 7, 3, palette::pathColor(0));
                            c.line(x + 8, y + 7, x + 16, y + 7, 3, palette::pathColor(1));
                        }});
-    if (!p.failed.empty())
+    if (!p.failed.empty() && asDensity(p))
+        out.push_back({"failed moves (their targets), " + std::to_string(p.failed.size()) + ", as density (log scale)",
+                       [](Canvas& c, double x, double y) { c.rect(x, y, 16, 14, palette::kClosed); }});
+    else if (!p.failed.empty())
         out.push_back({p.failedLabel, [](Canvas& c, double x, double y) {
                            c.line(x + 4, y + 3, x + 12, y + 11, 2, palette::kClosed);
                            c.line(x + 4, y + 11, x + 12, y + 3, 2, palette::kClosed);

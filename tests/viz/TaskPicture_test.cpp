@@ -87,6 +87,40 @@ GTEST_TEST(TaskPicture, DrawsEveryMarkItIsGiven) {
     EXPECT_GT(fs::file_size(svg), 1000u);
 }
 
+// Setup: the sample's grid, no cells tinted, a tool path through 6,000 random points and 3,000
+// failed moves at one point (a long run), against the first 4,000 of the same points (drawn as a
+// path). Expect the long run drawn as densities: none of the path's late colour, which only its
+// segments have (the tangle of 4,000 has it all over), and the failures' one busy square solid red.
+GTEST_TEST(TaskPicture, ALongRunIsDrawnAsDensitiesNotATangle) {
+    TaskPicture tangle = sample();
+    tangle.visits.clear();
+    tangle.mapped.clear();
+    tangle.failed.clear();
+    tangle.toolPath.clear();
+    std::uint32_t x = 12345;  // a fixed linear congruential sequence: the same picture every run
+    const auto next = [&x] {
+        x = x * 1664525u + 1013904223u;
+        return 10.0 * static_cast<double>(x >> 8) / static_cast<double>(1u << 24);
+    };
+    for (int i = 0; i < 6000; ++i) {
+        const double px = next(), py = next();
+        tangle.toolPath.emplace_back(px, py);
+    }
+    TaskPicture dense = tangle;
+    tangle.toolPath.resize(4000);
+    dense.failed.assign(3000, Eigen::Vector2d(7.3, 5.3));
+    const fs::path lines = tempDir() / "tangle.png", density = tempDir() / "density.png";
+    drawTaskPicture(tangle, lines.string());
+    drawTaskPicture(dense, density.string());
+    // The path's late colour, pathColor(1) = (0.2, 0.1, 0.5) at alpha 0.9 over white: only segments have it.
+    const int lr = static_cast<int>(std::lround(255 * (0.1 + 0.9 * 0.2)));
+    const int lg = static_cast<int>(std::lround(255 * (0.1 + 0.9 * 0.1)));
+    const int lb = static_cast<int>(std::lround(255 * (0.1 + 0.9 * 0.5)));
+    EXPECT_GT(pixelsNear(lines, lr, lg, lb), 1000u);
+    EXPECT_EQ(pixelsNear(density, lr, lg, lb), 0u) << "the long run is still drawn as a tangle of segments";
+    EXPECT_GE(pixelsNear(density, 217, 26, 26, 2), 16u);  // the failures' square, kClosed at full strength
+}
+
 GTEST_TEST(TaskPicture, BadInputsAreRefused) {
     const std::string png = (tempDir() / "bad.png").string();
     TaskPicture p = sample();
