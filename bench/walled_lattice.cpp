@@ -18,6 +18,7 @@
 #include "sensorplan/cspace/JointLattice.h"
 #include "sensorplan/search/Agents.h"
 #include "sensorplan/search/Knowledge.h"
+#include "sensorplan/search/MarkingKind.h"
 #include "sensorplan/search/Sensor.h"
 
 namespace {
@@ -60,6 +61,13 @@ Algorithm algorithmNamed(const std::string& name) {
     std::exit(2);
 }
 
+MarkingKind markingNamed(const std::string& name) {
+    const Parsed<MarkingKind> kind = parseMarkingKind(name);
+    if (kind) return *kind.value;
+    std::fprintf(stderr, "walled_lattice: %s\n", kind.reason.c_str());
+    std::exit(2);
+}
+
 long peakRssKb() {
     rusage u{};
     getrusage(RUSAGE_SELF, &u);
@@ -95,7 +103,7 @@ int main(int argc, char** argv) {
             goals.addGoal(goal);
             Knowledge knowledge(lattice);
             SearchOptions o;
-            if (marks) o.marking = parseMarkingKind(marking);
+            if (marks) o.marking = markingNamed(marking);
             o.knowledge = &knowledge;
             const SearchResult r = runSearch(alg, lattice, sensor, Problem::findGoal(start, goals), o);
             const char* verdict = r.reached ? "REACHED (wrong)" : r.unreachable ? "proved unreachable" : "undecided";

@@ -12,8 +12,8 @@
 #include <ompl/geometric/planners/rrt/RRT.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/util/Exception.h>
 
-#include "sensorplan/core/Error.h"
 #include "sensorplan/core/Text.h"
 #include "sensorplan/planners/DFS.h"
 #include "sensorplan/planners/DStarLite.h"
@@ -127,7 +127,7 @@ std::string plannerNameList(ProblemKind kind) {
 
 ob::PlannerPtr allocatePlanner(const std::string& name, const ob::SpaceInformationPtr& si) {
     const PlannerEntry* e = findPlanner(name);
-    if (!e) throw InputError("unknown planner '" + name + "' (known: " + plannerNameList() + ")");
+    if (!e) throw ompl::Exception("unknown planner '" + name + "' (known: " + plannerNameList() + ")");
     return e->allocate(si);
 }
 

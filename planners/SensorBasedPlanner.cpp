@@ -83,11 +83,9 @@ void SensorBasedPlanner::setAnchorLattice(bool anchor) {
 }
 
 void SensorBasedPlanner::setMarking(const std::string& marking) {
-    try {
-        marking_ = parseMarkingKind(marking);  // the one name table of markings
-    } catch (const std::invalid_argument& e) {
-        throw ompl::Exception(getName() + ": " + e.what());
-    }
+    const Parsed<MarkingKind> kind = parseMarkingKind(marking);  // the one name table of markings
+    if (!kind) throw ompl::Exception(getName() + ": " + kind.reason);
+    marking_ = *kind.value;
 }
 
 void SensorBasedPlanner::setPreference(const std::string& preference) {

@@ -14,6 +14,7 @@
 #include "SceneRun.h"
 #include "sensorplan/collision/CollisionWorld.h"
 #include "sensorplan/core/Error.h"
+#include "sensorplan/planners/PlannerRegistry.h"
 #include "sensorplan/planners/SceneSetup.h"
 #include "sensorplan/planners/SensorBasedPlanner.h"
 
@@ -123,13 +124,17 @@ class BenchmarkCommand : public Command {
         if (!(memory_ > 0)) throw InputError("--memory " + std::to_string(memory_) + ": must be positive MB");
         const std::vector<std::string> names = splitList(planners_);
         if (names.empty()) throw InputError("--planners \"" + planners_ + "\": no planner named");
+        for (const std::string& n : names)
+            if (findPlanner(n) == nullptr)
+                throw InputError("--planners \"" + planners_ + "\": unknown planner '" + n +
+                                 "' (known: " + plannerNameList() + ")");
 
         const Scene scene = loadSceneArgument(scene_);
         if (!scene.hasGoal())
             throw InputError(scene.path() + ": the scene has no goal (field 'goal'), so it cannot be planned to");
         const OmplScene problem = makeOmplScene(scene, ProblemKind::FindGoal);
         std::vector<ompl::base::PlannerPtr> planners;
-        for (const auto& n : names) planners.push_back(makePlanner(n, problem, scene));  // throws on unknown names
+        for (const auto& n : names) planners.push_back(makePlanner(n, problem, scene));
 
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
         ompl::tools::Benchmark bench(*problem.setup, scene.name());

@@ -6,9 +6,11 @@
 #include "Command.h"
 #include "GridReport.h"
 #include "MemoryBudget.h"
+#include "OptionValue.h"
 #include "Output.h"
 #include "Viewer.h"
 #include "sensorplan/core/Error.h"
+#include "sensorplan/eval/Report.h"
 #include "sensorplan/search/MarkingKind.h"
 #include "sensorplan/viz/GridPicture.h"
 
@@ -95,17 +97,17 @@ class GridCommand : public Command {
             if (spec.algorithm == GridAlgorithm::DStarLite)
                 throw InputError("--marking " + marking_ +
                                  ": dstar-lite keeps its own g and rhs values, not marks; drop --marking");
-            spec.marking = parseOption<MarkingKind>("--marking", marking_, parseMarkingKind);
+            spec.marking = optionValue("--marking", marking_, parseMarkingKind(marking_));
         }
         if (preferenceOption_->count() > 0) {
             if (!cellClosing)
                 throw InputError("--preference " + preference_ + ": only cell-closing takes a preference, not " +
                                  algorithm_);
-            spec.preference = parseOption<Preference>("--preference", preference_, parsePreference);
+            spec.preference = optionValue("--preference", preference_, parsePreference(preference_));
         }
         if (seedOption_->count() > 0 && !(cellClosing && spec.preference == Preference::Random))
             throw InputError("--seed " + seed_ + ": only --algorithm cell-closing --preference random takes a seed");
-        if (seedOption_->count() > 0) spec.seed = parseSeed(seed_);
+        if (seedOption_->count() > 0) spec.seed = optionValue("--seed", seed_, eval::parseSeed(seed_));
         // The picture draws the closed edges found, the viewer the failed moves.
         spec.logMoves = logMoves_ || !picture_.empty() || !viewer_.empty();
         if (timeOption_->count() > 0) spec.timeLimit = checkedSeconds("--time", time_);
@@ -139,28 +141,6 @@ class GridCommand : public Command {
     }
 
   private:
-    template <class T, class Parse>
-    static T parseOption(const char* option, const std::string& value, Parse parse) {
-        try {
-            return parse(value);
-        } catch (const std::invalid_argument& e) {
-            throw InputError(std::string(option) + " \"" + value + "\": " + e.what());
-        }
-    }
-
-    static std::uint64_t parseSeed(const std::string& text) {
-        std::uint64_t value = 0;
-        bool ok = !text.empty() && text.size() <= 20;
-        for (char c : text) {
-            if (!ok) break;
-            const auto digit = static_cast<std::uint64_t>(c - '0');
-            ok = c >= '0' && c <= '9' && value <= (UINT64_MAX - digit) / 10;
-            value = value * 10 + digit;
-        }
-        if (!ok) throw InputError("--seed \"" + text + "\": expected an integer from 0 to 18446744073709551615");
-        return value;
-    }
-
     CLI::App* sub_ = nullptr;
     CLI::Option* timeOption_ = nullptr;
     double time_ = 0.0;

@@ -15,6 +15,7 @@
 #include "sensorplan/eval/Experiments.h"
 #include "sensorplan/eval/Report.h"
 
+#include "OptionValue.h"
 #include "Output.h"
 
 namespace sensorplan::cli {
@@ -79,9 +80,9 @@ class ReproduceCommand : public Command {
 
     int run() override {
         eval::RunConfig config;
-        if (trialsOption_->count() > 0) config.trials = eval::parseTrials(trials_);
-        config.seed = eval::parseSeed(seed_);
-        config.threads = eval::parseThreads(threads_);
+        if (trialsOption_->count() > 0) config.trials = optionValue("--trials", trials_, eval::parseTrials(trials_));
+        config.seed = optionValue("--seed", seed_, eval::parseSeed(seed_));
+        config.threads = optionValue("--threads", threads_, eval::parseThreads(threads_));
         if (json_ && csvOption_->count() > 0)
             throw InputError("--json and --csv \"" + csv_ + "\": choose one output (the JSON goes to stdout)");
         if (markdown_ && (json_ || csvOption_->count() > 0))
@@ -100,7 +101,12 @@ class ReproduceCommand : public Command {
                 throw InputError("--plots \"" + plots_ + "\": cannot create the directory" +
                                  (ec ? " (" + ec.message() + ")" : std::string(" (a file of that name exists)")));
         }
-        // runFigures names an unknown --figure (InputError) before running anything.
+        for (const std::string& id : figures_)
+            if (eval::findFigure(id) == nullptr) {
+                std::string known;
+                for (const eval::FigureInfo& f : eval::figureCatalogue()) known += (known.empty() ? "" : ", ") + f.id;
+                throw InputError("--figure \"" + id + "\": unknown figure; known figures: " + known);
+            }
         const std::vector<eval::FigureResult> results = eval::runFigures(figures_, config);
         const std::vector<eval::ResultRow> rows = eval::allRows(results);
         if (!plots_.empty()) {

@@ -13,6 +13,7 @@
 #include "ArmReport.h"
 #include "DataPath.h"
 #include "MemoryBudget.h"
+#include "OptionValue.h"
 #include "ScenePicture.h"
 #include "Viewer.h"
 #include "sensorplan/core/Error.h"
@@ -56,7 +57,7 @@ void printSummary(std::ostream& out, const ArmRunRecord& report, const Scene& sc
     out << "scene " << scene.name() << " (" << scene.path() << "): " << toString(scene.armType()) << " arm, "
         << scene.dof() << " joints, " << toString(scene.graphType()) << " graph of " << scene.vertexCount()
         << " vertices\n";
-    out << report.spec.planner.name() << ' ' << (find ? "find-goal" : "cover-goal") << ": ";
+    out << report.spec.planner.name() << ' ' << toString(report.spec.kind) << ": ";
     if (find)
         out << (r.reached ? "goal reached"
                 : r.unreachable && report.goalRefused
@@ -84,11 +85,7 @@ void printSummary(std::ostream& out, const ArmRunRecord& report, const Scene& sc
 }
 
 MarkingKind parseMarkingOption(const std::string& marking) {
-    try {
-        return parseMarkingKind(marking);
-    } catch (const std::invalid_argument& e) {
-        throw InputError("--marking \"" + marking + "\": " + e.what());
-    }
+    return optionValue("--marking", marking, parseMarkingKind(marking));
 }
 
 void printSceneRun(std::ostream& out, const ArmRunRecord& report, const Scene& scene, ReportFormat format) {

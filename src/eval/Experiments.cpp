@@ -9,7 +9,6 @@
 
 #include "ExperimentList.h"
 #include "Trials.h"
-#include "sensorplan/core/Error.h"
 
 namespace sensorplan::eval {
 
@@ -95,10 +94,9 @@ const std::vector<ExperimentEntry>& experiments() {
 }  // namespace
 
 std::vector<FigureResult> runFigures(const std::vector<std::string>& ids, const RunConfig& config) {
-    std::string known;
-    for (const FigureInfo& f : figureCatalogue()) known += (known.empty() ? "" : ", ") + f.id;
     for (const std::string& id : ids)
-        if (!findFigure(id)) throw InputError("--figure \"" + id + "\": unknown figure; known figures: " + known);
+        if (!findFigure(id))
+            throw std::invalid_argument("runFigures: unknown figure \"" + id + "\" (check findFigure)");
     if (config.trials && *config.trials == 0) throw std::invalid_argument("runFigures: trials must be >= 1");
     const auto wanted = [&](const std::string& id) {
         return ids.empty() || std::find(ids.begin(), ids.end(), id) != ids.end();

@@ -191,39 +191,20 @@ std::vector<std::string> writePictures(const std::vector<FigureResult>& results,
     return written;
 }
 
-namespace {
-bool parseUnsigned(const std::string& text, std::uint64_t& value) {
-    value = 0;
-    if (text.empty() || text.size() > 20) return false;
-    for (char c : text) {
-        if (c < '0' || c > '9') return false;
-        const auto digit = static_cast<std::uint64_t>(c - '0');
-        if (value > (UINT64_MAX - digit) / 10) return false;
-        value = value * 10 + digit;
-    }
-    return true;
-}
-}  // namespace
-
-std::size_t parseTrials(const std::string& text) {
-    std::uint64_t v = 0;
-    if (!parseUnsigned(text, v) || v < 1 || v > 1000000)
-        throw InputError("--trials \"" + text + "\": expected a whole number of trials from 1 to 1000000");
-    return static_cast<std::size_t>(v);
+Parsed<std::size_t> parseTrials(const std::string& text) {
+    if (const auto v = decimalUnsigned(text, 1000000); v && *v >= 1)
+        return Parsed<std::size_t>::read(static_cast<std::size_t>(*v));
+    return Parsed<std::size_t>::refused("expected a whole number of trials from 1 to 1000000");
 }
 
-std::uint64_t parseSeed(const std::string& text) {
-    std::uint64_t v = 0;
-    if (!parseUnsigned(text, v))
-        throw InputError("--seed \"" + text + "\": expected an integer from 0 to 18446744073709551615");
-    return v;
+Parsed<std::uint64_t> parseSeed(const std::string& text) {
+    if (const auto v = decimalUnsigned(text)) return Parsed<std::uint64_t>::read(*v);
+    return Parsed<std::uint64_t>::refused("expected an integer from 0 to 18446744073709551615");
 }
 
-unsigned parseThreads(const std::string& text) {
-    std::uint64_t v = 0;
-    if (!parseUnsigned(text, v) || v > 256)
-        throw InputError("--threads \"" + text + "\": expected an integer from 0 (one per core) to 256");
-    return static_cast<unsigned>(v);
+Parsed<unsigned> parseThreads(const std::string& text) {
+    if (const auto v = decimalUnsigned(text, 256)) return Parsed<unsigned>::read(static_cast<unsigned>(*v));
+    return Parsed<unsigned>::refused("expected an integer from 0 (one per core) to 256");
 }
 
 }  // namespace sensorplan::eval

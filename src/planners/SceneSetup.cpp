@@ -110,7 +110,7 @@ bool isSensorBasedPlanner(const std::string& name) {
 }
 
 ob::PlannerPtr makePlanner(const std::string& name, const OmplScene& problem, const Scene& scene) {
-    ob::PlannerPtr planner = allocatePlanner(name, problem.setup->getSpaceInformation());  // throws on unknown names
+    ob::PlannerPtr planner = allocatePlanner(name, problem.setup->getSpaceInformation());  // ompl::Exception if unknown
     if (auto p = std::dynamic_pointer_cast<SensorBasedPlanner>(planner)) {
         // The start and goal states connect to their nearest vertex only, as the scene loader connects
         // the start (Scene::startVertex()) and as the CLI's direct runs take the goal vertices, so that

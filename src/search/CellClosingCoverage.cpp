@@ -268,12 +268,18 @@ CellClosingResult runCellClosing(const GridGraph& grid, Sensor& sensor, VertexId
     return CellClosingRun(grid, sensor, start, options).run();
 }
 
-Preference parsePreference(const std::string& name) {
-    if (name == "r-f-l-b" || name == "rflb") return Preference::RightFrontLeftBack;
-    if (name == "n-s-w-e" || name == "nswe") return Preference::NorthSouthWestEast;
-    if (name == "random") return Preference::Random;
-    throw std::invalid_argument("unknown cell-closing preference scheme '" + name +
-                                "' (expected r-f-l-b, n-s-w-e or random)");
+Parsed<Preference> parsePreference(const std::string& name) {
+    constexpr Preference kAll[] = {Preference::RightFrontLeftBack, Preference::NorthSouthWestEast, Preference::Random};
+    std::string expected;
+    for (std::size_t i = 0; i < std::size(kAll); ++i) {
+        const std::string full = toString(kAll[i]);
+        std::string compact = full;
+        compact.erase(std::remove(compact.begin(), compact.end(), '-'), compact.end());
+        if (name == full || name == compact) return Parsed<Preference>::read(kAll[i]);
+        expected += (i == 0 ? "" : i + 1 == std::size(kAll) ? " or " : ", ") + full;
+    }
+    return Parsed<Preference>::refused("unknown cell-closing preference scheme '" + name + "' (expected " + expected +
+                                       ")");
 }
 
 const char* toString(Preference preference) {

@@ -1,7 +1,5 @@
 #include "sensorplan/search/MarkingKind.h"
 
-#include <stdexcept>
-
 namespace sensorplan {
 
 const char* toString(MarkingKind kind) {
@@ -33,9 +31,9 @@ std::string markingKindNames() {
     return out;
 }
 
-MarkingKind parseMarkingKind(const std::string& name) {
-    if (const auto kind = markingKindNamed(name)) return *kind;
-    throw std::invalid_argument("unknown marking '" + name + "' (expected " + markingKindNames() + ")");
+Parsed<MarkingKind> parseMarkingKind(const std::string& name) {
+    if (const auto kind = markingKindNamed(name)) return Parsed<MarkingKind>::read(*kind);
+    return Parsed<MarkingKind>::refused("unknown marking '" + name + "' (expected " + markingKindNames() + ")");
 }
 
 }  // namespace sensorplan

@@ -11,7 +11,6 @@
 
 #include "common/ScratchDir.h"
 #include "common/ThesisTable.h"
-#include "sensorplan/core/Error.h"
 #include "sensorplan/eval/Experiments.h"
 #include "sensorplan/eval/GridWorlds.h"
 #include "sensorplan/eval/Parallel.h"
@@ -40,13 +39,14 @@ TEST(Experiments, CatalogueHoldsEveryFigureOfTheBrief) {
     EXPECT_EQ(findFigure("7-5"), nullptr);
 }
 
+// An unknown id is the caller's mistake (the CLI looks --figure up with findFigure first): a
+// std::invalid_argument naming it, before any experiment runs.
 TEST(Experiments, UnknownFigureThrowsNamingIt) {
     try {
         runFigures({"7-11", "7-99"}, small(2));
         FAIL() << "no throw";
-    } catch (const InputError& e) {
+    } catch (const std::invalid_argument& e) {
         EXPECT_NE(std::string(e.what()).find("7-99"), std::string::npos) << e.what();
-        EXPECT_NE(std::string(e.what()).find("7-11"), std::string::npos) << "lists the known ids: " << e.what();
     }
     EXPECT_THROW(runFigures({"7-11"}, small(0)), std::invalid_argument);
 }

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <initializer_list>
 #include <fstream>
 #include <sstream>
 
@@ -24,25 +25,43 @@ std::string inputError(F f) {
     return "";
 }
 
-TEST(Report, ParseTrials) {
-    EXPECT_EQ(parseTrials("1"), 1u);
-    EXPECT_EQ(parseTrials("750"), 750u);
-    EXPECT_EQ(parseTrials("1000000"), 1000000u);
-    for (const char* bad : {"0", "-1", "abc", "1e3", "", "12x", "1000001", " 5", "99999999999999999999999"}) {
-        const std::string msg = inputError([&] { parseTrials(bad); });
-        EXPECT_NE(msg.find("--trials"), std::string::npos) << bad;
-        EXPECT_NE(msg.find(std::string("\"") + bad + "\""), std::string::npos) << msg;
+/// Expects @p parse to refuse every text of @p bad, without a throw, giving @p reason.
+template <class Parse>
+void expectRefused(Parse parse, std::initializer_list<const char*> bad, const std::string& reason) {
+    for (const char* text : bad) {
+        const auto p = parse(text);
+        EXPECT_FALSE(p.value.has_value()) << "'" << text << "'";
+        EXPECT_EQ(p.reason, reason) << "'" << text << "'";
     }
 }
 
-TEST(Report, ParseSeedAndThreads) {
-    EXPECT_EQ(parseSeed("0"), 0u);
-    EXPECT_EQ(parseSeed("18446744073709551615"), UINT64_MAX);
-    EXPECT_NE(inputError([] { parseSeed("18446744073709551616"); }).find("--seed"), std::string::npos);
-    EXPECT_NE(inputError([] { parseSeed("-3"); }).find("\"-3\""), std::string::npos);
-    EXPECT_EQ(parseThreads("0"), 0u);
-    EXPECT_EQ(parseThreads("8"), 8u);
-    EXPECT_NE(inputError([] { parseThreads("1000"); }).find("--threads"), std::string::npos);
+// The reproduce command's numbers: values read whole, every other shape (signs, blanks, fractions,
+// hex, words, out of range, overflow) refused with the reason the CLI puts after `OPTION "TEXT": `.
+TEST(Report, ParseTrials) {
+    EXPECT_EQ(parseTrials("1").value, 1u);
+    EXPECT_EQ(parseTrials("750").value, 750u);
+    EXPECT_EQ(parseTrials("1000000").value, 1000000u);
+    EXPECT_TRUE(parseTrials("750").reason.empty());
+    expectRefused(parseTrials,
+                  {"0", "-1", "abc", "1e3", "", "12x", "1000001", " 5", "5 ", "+5", "0x10", "18446744073709551616",
+                   "99999999999999999999999"},
+                  "expected a whole number of trials from 1 to 1000000");
+}
+
+TEST(Report, ParseSeed) {
+    EXPECT_EQ(parseSeed("0").value, 0u);
+    EXPECT_EQ(parseSeed("1").value, 1u);
+    EXPECT_EQ(parseSeed("18446744073709551615").value, UINT64_MAX);
+    expectRefused(parseSeed, {"18446744073709551616", "99999999999999999999", "-3", "", "1.5", "seed", " 1"},
+                  "expected an integer from 0 to 18446744073709551615");
+}
+
+TEST(Report, ParseThreads) {
+    EXPECT_EQ(parseThreads("0").value, 0u);
+    EXPECT_EQ(parseThreads("8").value, 8u);
+    EXPECT_EQ(parseThreads("256").value, 256u);
+    expectRefused(parseThreads, {"257", "1000", "4294967296", "-1", "", "two", "8 "},
+                  "expected an integer from 0 (one per core) to 256");
 }
 
 std::vector<FigureResult> sample() {

@@ -5,9 +5,9 @@
 #include <chrono>
 
 #include <ompl/util/Console.h>
+#include <ompl/util/Exception.h>
 
 #include "sensorplan/collision/CollisionWorld.h"
-#include "sensorplan/core/Error.h"
 #include "sensorplan/planners/ArmMotionValidator.h"
 #include "sensorplan/planners/JointSpaceMapping.h"
 #include "sensorplan/planners/SceneSetup.h"
@@ -124,7 +124,7 @@ TEST_F(ScenePlanner, UnknownPlannerNameIsRefusedNamingIt) {
     try {
         makePlanner("RRTsideways", problem, scene);
         FAIL();
-    } catch (const InputError& e) {
+    } catch (const ompl::Exception& e) {  // allocatePlanner's: the CLI looks a user's name up first
         EXPECT_NE(std::string(e.what()).find("RRTsideways"), std::string::npos);
         EXPECT_NE(std::string(e.what()).find("RRTConnect"), std::string::npos);
     }

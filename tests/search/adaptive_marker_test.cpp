@@ -29,19 +29,15 @@ TEST(AdaptiveMarker, IsTheDefaultAndInTheNameTable) {
     EXPECT_EQ(kDefaultMarking, MarkingKind::Adaptive);
     EXPECT_EQ(SearchOptions{}.marking, kDefaultMarking);
     for (MarkingKind kind : kMarkingKinds) {
-        EXPECT_EQ(parseMarkingKind(toString(kind)), kind);
+        EXPECT_EQ(parseMarkingKind(toString(kind)).value, kind);
         EXPECT_EQ(markingKindNamed(toString(kind)), kind);
     }
-    EXPECT_EQ(parseMarkingKind("adaptive"), MarkingKind::Adaptive);
+    EXPECT_EQ(parseMarkingKind("adaptive").value, MarkingKind::Adaptive);
     EXPECT_EQ(markingKindNames(), "incremental, scratch, focused or adaptive");
     EXPECT_FALSE(markingKindNamed("Adaptive").has_value());
-    try {
-        parseMarkingKind("adaptve");
-        FAIL() << "no exception";
-    } catch (const std::invalid_argument& e) {
-        EXPECT_NE(std::string(e.what()).find("'adaptve'"), std::string::npos) << e.what();
-        EXPECT_NE(std::string(e.what()).find("adaptive"), std::string::npos) << e.what();
-    }
+    const Parsed<MarkingKind> typo = parseMarkingKind("adaptve");
+    EXPECT_FALSE(typo.value.has_value());
+    EXPECT_EQ(typo.reason, "unknown marking 'adaptve' (expected incremental, scratch, focused or adaptive)");
     // A graph of more than kWavefrontUpTo vertices gets the adaptive marker; a small one the
     // wavefront from the start, unless the fallback rule is set (as the tests below do).
     GridGraph large(100, 100), small(3, 3);

@@ -605,22 +605,26 @@ GTEST_TEST(CellClosingInput, StartOutsideTheGridThrows) {
 }
 
 GTEST_TEST(CellClosingInput, ParsePreference) {
-    EXPECT_EQ(parsePreference("r-f-l-b"), Preference::RightFrontLeftBack);
-    EXPECT_EQ(parsePreference("rflb"), Preference::RightFrontLeftBack);
-    EXPECT_EQ(parsePreference("n-s-w-e"), Preference::NorthSouthWestEast);
-    EXPECT_EQ(parsePreference("nswe"), Preference::NorthSouthWestEast);
-    EXPECT_EQ(parsePreference("random"), Preference::Random);
-    for (Preference p : kPreferences) EXPECT_EQ(parsePreference(toString(p)), p);
+    EXPECT_EQ(parsePreference("r-f-l-b").value, Preference::RightFrontLeftBack);
+    EXPECT_EQ(parsePreference("rflb").value, Preference::RightFrontLeftBack);
+    EXPECT_EQ(parsePreference("n-s-w-e").value, Preference::NorthSouthWestEast);
+    EXPECT_EQ(parsePreference("nswe").value, Preference::NorthSouthWestEast);
+    EXPECT_EQ(parsePreference("random").value, Preference::Random);
+    for (Preference p : kPreferences) {
+        EXPECT_EQ(parsePreference(toString(p)).value, p);
+        EXPECT_TRUE(parsePreference(toString(p)).reason.empty());
+    }
 }
 
+// Setup: names that are not a scheme (another order, empty, upper case, a trailing blank, dashes in
+// the wrong places). Expect no value and, without a throw, a reason quoting the name and listing
+// the schemes (the CLI puts `--preference "NAME": ` before it).
 GTEST_TEST(CellClosingInput, ParsePreferenceRejectsUnknownNames) {
-    for (const std::string bad : {"f-r-l-b", "", "RANDOM", "n-s-e-w "}) {
-        try {
-            parsePreference(bad);
-            FAIL() << "accepted '" << bad << "'";
-        } catch (const std::invalid_argument& e) {
-            EXPECT_NE(std::string(e.what()).find("'" + bad + "'"), std::string::npos) << e.what();
-        }
+    for (const std::string bad : {"f-r-l-b", "", "RANDOM", "n-s-e-w ", "rf-lb", "-", "r-f-l-b-"}) {
+        const Parsed<Preference> p = parsePreference(bad);
+        EXPECT_FALSE(p.value.has_value()) << "accepted '" << bad << "'";
+        EXPECT_EQ(p.reason,
+                  "unknown cell-closing preference scheme '" + bad + "' (expected r-f-l-b, n-s-w-e or random)");
     }
 }
 

@@ -46,15 +46,12 @@ std::vector<VertexId> shuffled(std::vector<VertexId> v, std::uint64_t seed) {
 }
 
 TEST(FocusedMarker, ParsesAndNamesItsKind) {
-    EXPECT_EQ(parseMarkingKind("focused"), MarkingKind::Focused);
+    EXPECT_EQ(parseMarkingKind("focused").value, MarkingKind::Focused);
     EXPECT_STREQ(toString(MarkingKind::Focused), "focused");
-    try {
-        parseMarkingKind("focussed");
-        FAIL() << "no exception";
-    } catch (const std::invalid_argument& e) {
-        EXPECT_NE(std::string(e.what()).find("'focussed'"), std::string::npos) << e.what();
-        EXPECT_NE(std::string(e.what()).find("focused"), std::string::npos) << e.what();
-    }
+    const Parsed<MarkingKind> typo = parseMarkingKind("focussed");
+    EXPECT_FALSE(typo.value.has_value());
+    EXPECT_NE(typo.reason.find("'focussed'"), std::string::npos) << typo.reason;
+    EXPECT_NE(typo.reason.find("focused"), std::string::npos) << typo.reason;
     GridGraph grid(3, 3);
     Knowledge k(grid);
     GoalSet goals;

@@ -68,7 +68,8 @@ struct FigureResult {
 /// problem set, 7-1/7-2 and 7-3/7-4, share one run). Trials run in parallel; each trial draws
 /// from its own seeded stream (Rng::forTrial), so the numbers depend only on the seed and the
 /// trial count. An empty @p ids means every figure.
-/// @throws sensorplan::InputError naming an unknown id; std::invalid_argument for trials == 0.
+/// @pre every id is findFigure()'s (the CLI names an unknown --figure itself)
+/// @throws std::invalid_argument for an unknown id or trials == 0.
 std::vector<FigureResult> runFigures(const std::vector<std::string>& ids, const RunConfig& config);
 
 }  // namespace sensorplan::eval

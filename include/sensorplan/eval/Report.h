@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "sensorplan/core/Parsed.h"
 #include "sensorplan/eval/Experiments.h"
 
 namespace sensorplan::eval {
@@ -38,12 +39,13 @@ void saveCsv(const std::string& path, const std::vector<ResultRow>& rows);
 /// be created or written.
 std::vector<std::string> writePictures(const std::vector<FigureResult>& results, const std::string& dir);
 
-/// Parses --trials: a decimal integer in [1, 1000000].
-/// @throws sensorplan::InputError "--trials \"TEXT\": ..." otherwise.
-std::size_t parseTrials(const std::string& text);
-/// Parses --seed: a decimal integer in [0, 2^64 - 1]. @throws sensorplan::InputError naming the value.
-std::uint64_t parseSeed(const std::string& text);
-/// Parses --threads: a decimal integer in [0, 256] (0 = one per core). @throws sensorplan::InputError.
-unsigned parseThreads(const std::string& text);
+// The reproduce command's numbers, read from its options' text; never throw. The reasons follow
+// `OPTION "TEXT": ` (the CLI's InputError).
+/// --trials: a decimal integer in [1, 1000000].
+Parsed<std::size_t> parseTrials(const std::string& text);
+/// --seed: a decimal integer in [0, 2^64 - 1].
+Parsed<std::uint64_t> parseSeed(const std::string& text);
+/// --threads: a decimal integer in [0, 256] (0 = one per core).
+Parsed<unsigned> parseThreads(const std::string& text);
 
 }  // namespace sensorplan::eval

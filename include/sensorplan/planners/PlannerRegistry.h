@@ -35,7 +35,8 @@ struct PlannerEntry {
 /// with this OMPL/Eigen pair); the others are OMPL's defaults.
 const std::vector<PlannerEntry>& plannerRegistry();
 
-/// The entry named @p name (case-insensitive), or nullptr.
+/// The entry named @p name (case-insensitive), or nullptr: the lookup of a user's name (the CLI
+/// says the error, naming its option).
 const PlannerEntry* findPlanner(const std::string& name);
 
 /// The registry's names, comma-separated ("OSP, PDFS, DFS, ..."), for messages and help texts.
@@ -47,8 +48,8 @@ std::string plannerNameList(ProblemKind kind);
 /// SO2 or compounds of them, see JointSpaceMapping), or its only one; cells of 1/20 of their range.
 ompl::base::ProjectionEvaluatorPtr makeJointProjection(const ompl::base::StateSpacePtr& space);
 
-/// A fresh planner by name (case-insensitive).
-/// @throws InputError "unknown planner 'X' (known: OSP, PDFS, ...)".
+/// A fresh planner by name (case-insensitive), as OMPL's own allocators fail: an unknown name is a
+/// setup mistake. @throws ompl::Exception "unknown planner 'X' (known: OSP, PDFS, ...)".
 ompl::base::PlannerPtr allocatePlanner(const std::string& name, const ompl::base::SpaceInformationPtr& si);
 
 }  // namespace sensorplan

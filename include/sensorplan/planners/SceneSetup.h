@@ -40,7 +40,8 @@ const std::vector<std::string>& plannerNames();
 /// one (OSP, PDFS, DFS, PDFS-FORGET) then searches the scene's own graph (its sheets or lattice),
 /// connecting start and goal states to their nearest vertex only (connect_candidates 1), as the scene
 /// connects its start.
-/// @p scene must outlive the planner. @throws InputError naming the value and the known names.
+/// @p scene must outlive the planner. @throws ompl::Exception (allocatePlanner's) naming the value and
+/// the known names: look a user's name up with findPlanner() first.
 ompl::base::PlannerPtr makePlanner(const std::string& name, const OmplScene& problem, const Scene& scene);
 
 /// True for the registry's sensor-based planners: OSP, PDFS, DFS, PDFS-FORGET (case-insensitive).

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "sensorplan/core/Parsed.h"
 #include "sensorplan/graph/GridGraph.h"
 #include "sensorplan/search/SearchResult.h"
 #include "sensorplan/search/Sensor.h"
@@ -92,8 +93,10 @@ struct CellClosingResult : RunRecord {
 CellClosingResult runCellClosing(const GridGraph& grid, Sensor& sensor, VertexId start,
                                  const CellClosingOptions& options = {});
 
-/// Parses "r-f-l-b" / "rflb", "n-s-w-e" / "nswe", "random". @throws std::invalid_argument naming the value.
-Preference parsePreference(const std::string& name);
+/// Reads a preference's name (toString's) or that name without its dashes: "r-f-l-b" / "rflb",
+/// "n-s-w-e" / "nswe", "random". The scheme, or the reason "unknown cell-closing preference scheme
+/// 'NAME' (expected r-f-l-b, n-s-w-e or random)". Never throws.
+Parsed<Preference> parsePreference(const std::string& name);
 const char* toString(Preference preference);
 const char* toString(CellClosingStop stop);
 

@@ -6,6 +6,8 @@
 #include <optional>
 #include <string>
 
+#include "sensorplan/core/Parsed.h"
+
 namespace sensorplan {
 
 /// How marks are kept. Every kind gives the same answers read for read (exact marks), so the
@@ -30,8 +32,9 @@ constexpr std::array<MarkingKind, 4> kMarkingKinds = {MarkingKind::Incremental, 
 std::optional<MarkingKind> markingKindNamed(const std::string& name);
 /// The accepted names as a phrase for messages: "incremental, scratch, focused or adaptive".
 std::string markingKindNames();
-/// Parses a marking name. @throws std::invalid_argument naming the value and the accepted names.
-MarkingKind parseMarkingKind(const std::string& name);
+/// Reads a marking name: the kind, or the reason "unknown marking 'NAME' (expected incremental,
+/// scratch, focused or adaptive)". Never throws.
+Parsed<MarkingKind> parseMarkingKind(const std::string& name);
 const char* toString(MarkingKind kind);
 
 }  // namespace sensorplan
