@@ -8,10 +8,6 @@ namespace sensorplan::cli {
 
 namespace {
 
-const char* problemName(ProblemKind kind) {
-    return kind == ProblemKind::FindGoal ? "find-goal" : "cover-goal";
-}
-
 std::vector<double> values(const Eigen::VectorXd& q) {
     return std::vector<double>(q.data(), q.data() + q.size());
 }
@@ -38,7 +34,7 @@ nlohmann::ordered_json agentRunJson(const ArmRunRecord& report, const Scene& sce
     j["scene"] = scene.path();
     j["name"] = scene.name();
     j["planner"] = report.spec.planner.name();
-    j["problem"] = problemName(report.spec.kind);
+    j["problem"] = toString(report.spec.kind);
     j["marking"] = toString(report.spec.marking);
     j["arm"] = toString(scene.armType());
     j["graph"] = toString(scene.graphType());
@@ -79,7 +75,7 @@ nlohmann::ordered_json omplRunJson(const ArmRunRecord& report, const Scene& scen
     j["scene"] = scene.path();
     j["name"] = scene.name();
     j["planner"] = report.spec.planner.name();
-    j["problem"] = problemName(report.spec.kind);
+    j["problem"] = toString(report.spec.kind);
     j["reached"] = report.exact;
     j["approximate"] = report.approximate;
     j["unreachable"] = false;

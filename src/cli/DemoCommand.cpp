@@ -142,7 +142,7 @@ class DemoCommand : public Command {
         const bool cover = r.spec.kind == ProblemKind::CoverGoal;
         ArmRow row;
         row.planner = r.spec.planner.name();
-        row.problem = cover ? "cover-goal" : "find-goal";
+        row.problem = toString(r.spec.kind);
         if (r.sensorBased())
             row.result = cover ? (r.coveredCells == reachable ? "covered all" : "partial")
                                : (r.result.reached                        ? "reached"
@@ -217,7 +217,7 @@ class DemoCommand : public Command {
                                            : (res.covered == r.reachable ? "covered all" : "partial");
             const std::string covered = std::to_string(res.covered) + "/" + std::to_string(r.reachable);
             std::snprintf(line, sizeof line, "%-18s %-10s %-12s %8llu %8llu %9s %10.6f %10s\n", toString(a),
-                          findGoal ? "find-goal" : "cover-goal", outcome, static_cast<unsigned long long>(res.moves),
+                          sensorplan::toString(problemKind(a)), outcome, static_cast<unsigned long long>(res.moves),
                           static_cast<unsigned long long>(res.failedMoves),
                           a == GridAlgorithm::CellClosing ? "-" : std::to_string(res.marks).c_str(), res.planSeconds,
                           covered.c_str());

@@ -65,7 +65,7 @@ nlohmann::ordered_json toJson(const GridRunReport& report, const MovingAiMap& ma
     j["start"] = nlohmann::ordered_json::array({spec.start.x, spec.start.y});
     j["goals"] = nlohmann::ordered_json::array();
     for (const GridCell& c : spec.goals) j["goals"].push_back(nlohmann::ordered_json::array({c.x, c.y}));
-    j["problem"] = findGoal ? "find-goal" : "cover-goal";
+    j["problem"] = sensorplan::toString(problemKind(spec.algorithm));
     j["marking"] = cellClosing || dstarLite ? "none" : sensorplan::toString(spec.marking);
     if (cellClosing) {
         j["preference"] = sensorplan::toString(spec.preference);

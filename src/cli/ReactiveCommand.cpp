@@ -129,7 +129,7 @@ ordered_json viewerData(const Scene& scene, const ReactiveReport& r) {
     j["kind"] = "scene";
     j["title"] = title(scene);
     j["planner"] = "reactive";
-    j["problem"] = "cover-goal";
+    j["problem"] = toString(ProblemKind::CoverGoal);
     j["cleans"] = true;
     addSceneFrame(j, scene, [&](std::size_t c) { return r.oracle.withinReach[c] != 0; });
     j["goal_cell"] = nullptr;

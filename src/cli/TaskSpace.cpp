@@ -38,8 +38,7 @@ void interpolateMotion(const Scene& scene, const Eigen::VectorXd& a, const Eigen
 }
 
 std::string runTitle(const Scene& scene, const ArmRunRecord& report) {
-    return scene.name() + ": " + report.spec.planner.name() +
-           (report.spec.kind == ProblemKind::CoverGoal ? " cover-goal" : " find-goal");
+    return scene.name() + ": " + report.spec.planner.name() + " " + toString(report.spec.kind);
 }
 
 TaskGoal taskGoal(const Scene& scene, const ArmRunRecord& report) {

@@ -96,12 +96,11 @@ void addSceneFrame(ordered_json& data, const Scene& scene, const std::function<b
 }
 
 ordered_json sceneViewerData(const Scene& scene, const ArmRunRecord& report) {
-    const bool find = report.spec.kind == ProblemKind::FindGoal;
     ordered_json j;
     j["kind"] = "scene";
     j["title"] = runTitle(scene, report);
     j["planner"] = report.spec.planner.name();
-    j["problem"] = find ? "find-goal" : "cover-goal";
+    j["problem"] = toString(report.spec.kind);
     j["cleans"] = report.sensorBased();  // OMPL's planners only play their path
     // A lattice whose cells are computed on first ask does not know them all: every cell shown as mapped.
     addSceneFrame(j, scene, [&](std::size_t c) { return !scene.cellsEnumerated() || scene.cellMapped(c); });
@@ -169,7 +168,7 @@ ordered_json gridViewerData(const GridRunReport& report, const MovingAiMap& map,
     j["kind"] = "grid";
     j["title"] = title;
     j["algorithm"] = toString(report.spec.algorithm);
-    j["problem"] = find ? "find-goal" : "cover-goal";
+    j["problem"] = toString(problemKind(report.spec.algorithm));
     j["caption"] = std::to_string(r.moves) + " moves, " + std::to_string(r.failedMoves) + " failed, covered " +
                    std::to_string(r.covered) + " cells of " + std::to_string(report.reachable) + " reachable" +
                    (r.stopped               ? "; stopped"

@@ -87,6 +87,10 @@ bool isFindGoal(GridAlgorithm algorithm) {
     return info(algorithm).kind == ProblemKind::FindGoal;
 }
 
+ProblemKind problemKind(GridAlgorithm algorithm) {
+    return info(algorithm).kind;
+}
+
 std::optional<GridAlgorithm> gridAlgorithmNamed(const std::string& name) {
     for (GridAlgorithm a : gridAlgorithms())
         if (name == toString(a)) return a;

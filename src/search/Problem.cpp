@@ -5,6 +5,16 @@
 
 namespace sensorplan {
 
+const char* toString(ProblemKind kind) {
+    switch (kind) {
+        case ProblemKind::FindGoal:
+            return "find-goal";
+        case ProblemKind::CoverGoal:
+            return "cover-goal";
+    }
+    return "?";
+}
+
 Problem Problem::findGoal(VertexId start, GoalSet goals) {
     Problem p;
     p.kind = ProblemKind::FindGoal;

@@ -10,6 +10,7 @@
 #include "sensorplan/io/MovingAiMap.h"
 #include "sensorplan/search/CellClosingCoverage.h"
 #include "sensorplan/search/Marker.h"
+#include "sensorplan/search/Problem.h"
 #include "sensorplan/search/SearchResult.h"
 
 namespace sensorplan {
@@ -33,6 +34,8 @@ const char* toString(GridAlgorithm algorithm);
 const char* describe(GridAlgorithm algorithm);
 /// True for osp, pdfs, dfs, dstar-lite: they need at least one goal.
 bool isFindGoal(GridAlgorithm algorithm);
+/// The problem @p algorithm solves: find-goal (osp, pdfs, dfs, dstar-lite) or cover-goal.
+ProblemKind problemKind(GridAlgorithm algorithm);
 /// The algorithm named @p name ("osp", "cover-pdfs-forget", "cell-closing", ...), or nothing.
 std::optional<GridAlgorithm> gridAlgorithmNamed(const std::string& name);
 /// Every name, comma-separated, for messages and help.

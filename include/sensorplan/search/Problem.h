@@ -7,6 +7,10 @@ namespace sensorplan {
 
 enum class ProblemKind { FindGoal, CoverGoal };
 
+/// The one name table of problem kinds: "find-goal", "cover-goal" (the JSON's "problem" fields, the
+/// summaries, the viewer's titles).
+const char* toString(ProblemKind kind);
+
 /// A sensor-based search problem: where the robot starts and which vertices it wants.
 /// Find-goal ends at the first goal reached; cover-goal goes on until no goal can be reached.
 struct Problem {
