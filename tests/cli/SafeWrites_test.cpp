@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <signal.h>
-#include <spawn.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -25,16 +24,15 @@
 
 #include "common/CliRunner.h"
 
-extern char** environ;
-
 namespace {
 
 namespace fs = std::filesystem;
-using sensorplan::test::cliBinary;
 using sensorplan::test::cliScratch;
 using sensorplan::test::readWhole;
 using sensorplan::test::runCli;
 using sensorplan::test::shellQuote;
+using sensorplan::test::spawnCli;
+using sensorplan::test::waitFor;
 
 const std::string kRoom = std::string(SENSORPLAN_DATA_DIR) + "/maps/room-32-32-4.map";
 
@@ -140,46 +138,6 @@ GTEST_TEST(SafeWrites, APlantedTmpLinkIsNeverFollowedForAnyOutputFlag) {
     EXPECT_TRUE(fs::is_directory(taken.string() + ".tmp"));
 }
 
-/// Starts `sensorplan args` with @p env added, stdout and stderr to /dev/null. @return its pid.
-pid_t spawnCli(const std::vector<std::string>& args, const std::vector<std::string>& env) {
-    std::vector<std::string> argv = {cliBinary()};
-    argv.insert(argv.end(), args.begin(), args.end());
-    std::vector<char*> argvp;
-    for (std::string& a : argv) argvp.push_back(a.data());
-    argvp.push_back(nullptr);
-    std::vector<std::string> environment(env);
-    for (char** e = environ; *e != nullptr; ++e) environment.emplace_back(*e);
-    std::vector<char*> envp;
-    for (std::string& e : environment) envp.push_back(e.data());
-    envp.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-    // The signals at their defaults in the child, whatever the test runner set.
-    posix_spawnattr_t attr;
-    posix_spawnattr_init(&attr);
-    sigset_t all, none;
-    sigfillset(&all);
-    sigemptyset(&none);
-    posix_spawnattr_setsigdefault(&attr, &all);
-    posix_spawnattr_setsigmask(&attr, &none);
-    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSIGMASK);
-    pid_t pid = -1;
-    const int spawned = posix_spawn(&pid, argvp[0], &actions, &attr, argvp.data(), envp.data());
-    posix_spawn_file_actions_destroy(&actions);
-    posix_spawnattr_destroy(&attr);
-    return spawned == 0 ? pid : -1;
-}
-
-int waitFor(pid_t pid) {
-    int status = -1;
-    while (waitpid(pid, &status, 0) == -1 && errno == EINTR) {
-    }
-    return status;
-}
-
 /// What makes a file of @p o whole, up to what differs from run to run. Most outputs repeat byte for
 /// byte (the bytes themselves). Benchmark's log carries timings, estimates and addresses: its lines
 /// with every number masked.
@@ -236,8 +194,9 @@ GTEST_TEST(SafeWrites, TwoConcurrentWritersLeaveOneWholeFile) {
             ASSERT_FALSE(reference[k].empty()) << o.name;
         }
         ASSERT_NE(reference[0], "not a whole JSON object") << o.name;
-        if (o.other != o.args)
+        if (o.other != o.args) {
             ASSERT_NE(reference[0], reference[1]) << o.name << ": the two runs must differ for the oracle to tell";
+        }
         fs::create_directories(o.target.parent_path());
         int seen[2] = {0, 0};
         for (int pair = 0; pair < o.pairs; ++pair) {
