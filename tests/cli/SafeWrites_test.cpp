@@ -140,13 +140,18 @@ GTEST_TEST(SafeWrites, APlantedTmpLinkIsNeverFollowedForAnyOutputFlag) {
 
 /// What makes a file of @p o whole, up to what differs from run to run. Most outputs repeat byte for
 /// byte (the bytes themselves). Benchmark's log carries timings, estimates and addresses: its lines
-/// with every number masked.
+/// with every number masked, and a run of equal masked lines as one (OMPL samples the progress
+/// properties every 0.05 s of a solve, so a run slowed by a loaded machine has more such rows).
 /// demo.json carries timings and OMPL's planners' outcomes within 0.2 s: whether it parses, its
 /// top-level keys and its arrays' sizes.
 std::string shape(const Output& o, const std::string& bytes) {
     if (o.flag == "--log") {  // addresses first: 0x55d3e41f91f0 would be masked to a varying #x#d#e#f#f#
         const std::string addressesMasked = std::regex_replace(bytes, std::regex("0x[0-9a-fA-F]+"), "#");
-        return std::regex_replace(addressesMasked, std::regex("[-+]?[0-9][0-9.eE+-]*"), "#");
+        std::istringstream masked(std::regex_replace(addressesMasked, std::regex("[-+]?[0-9][0-9.eE+-]*"), "#"));
+        std::string out, previous;
+        for (std::string line; std::getline(masked, line); previous = line)
+            if (out.empty() || line != previous) out += line + "\n";
+        return out;
     }
     if (o.flag != "--out") return bytes;
     const nlohmann::json j = nlohmann::json::parse(bytes, nullptr, /*allow_exceptions=*/false);
