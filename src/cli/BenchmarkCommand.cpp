@@ -13,11 +13,13 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "Command.h"
+#include "OptionValue.h"
 #include "Output.h"
 #include "SceneRun.h"
 #include "sensorplan/collision/CollisionWorld.h"
 #include "sensorplan/core/Error.h"
 #include "sensorplan/core/Shard.h"
+#include "sensorplan/planners/PlannerRegistry.h"
 #include "sensorplan/planners/SceneSetup.h"
 #include "sensorplan/planners/SensorBasedPlanner.h"
 
@@ -176,10 +178,7 @@ class BenchmarkCommand : public Command {
         if (runs_ < 1) throw InputError("--runs " + std::to_string(runs_) + ": must be at least 1");
         Shard shard;
         if (shardOption_->count() > 0) {
-            std::string reason;
-            const std::optional<Shard> named = shardNamed(shard_, reason);
-            if (!named) throw InputError("--shard \"" + shard_ + "\": " + reason);
-            shard = *named;
+            shard = optionValue("--shard", shard_, shardNamed(shard_));
             if (seedOption_->count() == 0)
                 throw InputError("--shard " + shard_ +
                                  ": give --seed too, the same for every shard (each shard would "
@@ -195,13 +194,17 @@ class BenchmarkCommand : public Command {
         if (!(memory_ > 0)) throw InputError("--memory " + std::to_string(memory_) + ": must be positive MB");
         const std::vector<std::string> names = splitList(planners_);
         if (names.empty()) throw InputError("--planners \"" + planners_ + "\": no planner named");
+        for (const std::string& n : names)
+            if (findPlanner(n) == nullptr)
+                throw InputError("--planners \"" + planners_ + "\": unknown planner '" + n +
+                                 "' (known: " + plannerNameList() + ")");
 
         const Scene scene = loadSceneArgument(scene_);
         if (!scene.hasGoal())
             throw InputError(scene.path() + ": the scene has no goal (field 'goal'), so it cannot be planned to");
         const OmplScene problem = makeOmplScene(scene, ProblemKind::FindGoal);
         std::vector<std::shared_ptr<CheckCountingPlanner>> planners;
-        for (const auto& n : names)  // makePlanner throws on unknown names
+        for (const auto& n : names)  // every name was looked up above
             planners.push_back(std::make_shared<CheckCountingPlanner>(
                 [n, &problem, &scene] { return makePlanner(n, problem, scene); }, scene.sharedWorld()));
 

@@ -19,6 +19,7 @@
 #include "sensorplan/eval/Report.h"
 #include "sensorplan/eval/Shards.h"
 
+#include "OptionValue.h"
 #include "Output.h"
 
 namespace sensorplan::cli {
@@ -95,20 +96,18 @@ class ReproduceCommand : public Command {
 
     int run() override {
         eval::RunConfig config;
-        if (trialsOption_->count() > 0) config.trials = eval::parseTrials(trials_);
-        config.seed = eval::parseSeed(seed_);
-        config.threads = eval::parseThreads(threads_);
+        if (trialsOption_->count() > 0) config.trials = optionValue("--trials", trials_, eval::parseTrials(trials_));
+        config.seed = optionValue("--seed", seed_, eval::parseSeed(seed_));
+        config.threads = optionValue("--threads", threads_, eval::parseThreads(threads_));
         const bool sharded = shardOption_->count() > 0, merging = mergeOption_->count() > 0;
         if (sharded) {
-            std::string reason;
-            const std::optional<Shard> shard = shardNamed(shard_, reason);
-            if (!shard) throw InputError("--shard \"" + shard_ + "\": " + reason);
+            const Shard shard = optionValue("--shard", shard_, shardNamed(shard_));
             if (!json_)
                 throw InputError("--shard " + shard_ + ": add --json (a shard prints a shard document for --merge)");
             if (markdown_ || csvOption_->count() > 0 || !plots_.empty())
                 throw InputError("--shard " + shard_ + ": --markdown, --csv and --plots belong to the --merge");
             if (merging) throw InputError("--shard and --merge: run the shards first, then merge them");
-            config.shard = *shard;
+            config.shard = shard;
         }
         std::optional<eval::MergedShards> merged;
         if (merging) {
@@ -140,7 +139,12 @@ class ReproduceCommand : public Command {
                 throw InputError("--plots \"" + plots_ + "\": cannot create the directory" +
                                  (ec ? " (" + ec.message() + ")" : std::string(" (a file of that name exists)")));
         }
-        // runFigures names an unknown --figure (InputError) before running anything.
+        for (const std::string& id : figures_)
+            if (eval::findFigure(id) == nullptr) {
+                std::string known;
+                for (const eval::FigureInfo& f : eval::figureCatalogue()) known += (known.empty() ? "" : ", ") + f.id;
+                throw InputError("--figure \"" + id + "\": unknown figure; known figures: " + known);
+            }
         eval::TrialLedger recorded;
         if (sharded) config.ledger = &recorded;
         const std::vector<eval::FigureResult> results = eval::runFigures(figures_, config);

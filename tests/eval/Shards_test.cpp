@@ -17,19 +17,19 @@ using sensorplan::shardNamed;
 using sensorplan::eval::TrialLedger;
 
 GTEST_TEST(ShardNames, KOfNIsReadAndEverythingElseIsAReason) {
-    std::string reason;
-    const auto s = shardNamed("3/8", reason);
-    ASSERT_TRUE(s.has_value());
-    EXPECT_EQ(s->index, 3u);
-    EXPECT_EQ(s->count, 8u);
-    ASSERT_TRUE(shardNamed("0/1", reason).has_value());
-    ASSERT_TRUE(shardNamed("99999/100000", reason).has_value());
+    const auto s = shardNamed("3/8");
+    ASSERT_TRUE(s.value.has_value());
+    EXPECT_EQ(s.value->index, 3u);
+    EXPECT_EQ(s.value->count, 8u);
+    EXPECT_TRUE(s.reason.empty());
+    ASSERT_TRUE(shardNamed("0/1").value.has_value());
+    ASSERT_TRUE(shardNamed("99999/100000").value.has_value());
     for (const char* bad : {"", "3", "/", "3/", "/8", "8/8", "9/8", "1/0", "-1/4", "1/-4", "a/b", "1.0/4", " 1/4",
                             "1/4 ", "1//4", "0/100001", "0/99999999999999999999"}) {
         SCOPED_TRACE(bad);
-        reason.clear();
-        EXPECT_FALSE(shardNamed(bad, reason).has_value());
-        EXPECT_NE(reason.find("expected K/N"), std::string::npos);
+        const auto refused = shardNamed(bad);
+        EXPECT_FALSE(refused.value.has_value());
+        EXPECT_NE(refused.reason.find("expected K/N"), std::string::npos);
     }
 }
 

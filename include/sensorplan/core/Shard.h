@@ -2,8 +2,9 @@
 /// @file One of N disjoint slices of a sweep (`reproduce --shard K/N`, `benchmark --shard K/N`):
 /// the unit of work a cluster's array task, or one of GNU parallel's jobs, runs (docs/CLUSTERS.md).
 #include <cstddef>
-#include <optional>
 #include <string>
+
+#include "sensorplan/core/Parsed.h"
 
 namespace sensorplan {
 
@@ -27,8 +28,7 @@ struct Shard {
 /// The largest N of --shard K/N.
 inline constexpr std::size_t kMaxShards = 100000;
 
-/// "K/N" (decimal, 0 <= K < N <= kMaxShards) as a Shard; nothing, with the reason in @p reason, otherwise.
-/// Never throws.
-std::optional<Shard> shardNamed(const std::string& text, std::string& reason);
+/// "K/N" (decimal, 0 <= K < N <= kMaxShards) as a Shard, or the reason it is not one. Never throws.
+Parsed<Shard> shardNamed(const std::string& text);
 
 }  // namespace sensorplan
