@@ -43,6 +43,7 @@ SearchResult pdfs(const Graph& graph, Sensor& sensor, Problem problem, const Sea
     try {  // in this frame, not a guard function: an arm move reaches FCL 8 frames from main
         while (!run.shouldStop()) {
             const auto next = run.marker().lowestNeighbor(run.current());
+            if (next && run.gaveUpOverDetour(*next)) continue;
             if (next) {
                 const VertexId from = run.current();
                 if (!run.tryMove(next->vertex)) continue;  // ch. 5.5 (b): a closed edge needs no remarking
@@ -77,6 +78,7 @@ SearchResult runOsp(const Graph& graph, Sensor& sensor, Problem problem, const S
                 run.exhausted();
                 break;
             }
+            if (run.gaveUpOverDetour(*next)) continue;
             if (run.tryMove(next->vertex) && run.arrived()) break;
         }
     } catch (const SearchInterrupted&) {

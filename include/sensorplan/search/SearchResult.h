@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "sensorplan/core/Types.h"
@@ -24,6 +25,8 @@ struct SearchProgress {
     std::atomic<std::uint64_t> moves{0};
     std::atomic<std::uint64_t> failedMoves{0};
     std::atomic<std::uint64_t> marks{0};
+    /// Goals reached (cover-goal: goal groups covered, the start's included).
+    std::atomic<std::uint64_t> goalsReached{0};
 };
 
 struct SearchOptions {
@@ -54,6 +57,14 @@ struct SearchOptions {
     std::function<bool()> shouldStop;
     /// Optional live counters.
     SearchProgress* progress = nullptr;
+    /// Cover-goal, marker agents (OSP, P-DFS, P-DFS forgetting): nothing (the default) is the
+    /// complete algorithm of ch. 4.5, which ends only when every goal group left is proved
+    /// unreachable. A number B bounds the proving: the agent gives up the goal its marks lead to
+    /// once, since it last reached or gave up a goal, the moves it made plus the distance its marks
+    /// give exceed the distance they gave at the outset by more than B (a detour of more than B moves
+    /// around closed edges). A group given up is retired as a reached one is (result.givenUp), so
+    /// `unreachable` is claimed only for the groups left active when the marks run out.
+    std::optional<std::uint64_t> detourBudget;
     /// Knowledge carried over from earlier searches of the same graph (same object as the graph
     /// passed to the agent): known open and closed edges are kept, visits and the visited tree are
     /// forgotten when the search starts, and what the search learns is written back. Null: the
@@ -81,6 +92,14 @@ struct SearchResult : RunRecord {
     /// Marks made by the marker; for D* Lite the g and rhs values it wrote (search/DStarLite.h).
     std::uint64_t marks = 0;
     std::uint64_t goalsReached = 0;
+    /// Cover-goal: the moves made when the last goal group was first entered (reached, or passed
+    /// through after it was given up; 0 when none was): the run's cleaning. The moves after it
+    /// (moves - cleaningMoves) went to proving the groups left unreachable, to giving them up
+    /// (SearchOptions::detourBudget), or were cut short by a stop. 0 for find-goal.
+    std::uint64_t cleaningMoves = 0;
+    /// Cover-goal with SearchOptions::detourBudget: one vertex of each goal group given up, in the
+    /// order given up (the run may still pass through one later; it is then covered, not a goal).
+    std::vector<VertexId> givenUp;
     /// D* Lite only: vertices expanded (taken off its priority queue and made consistent or
     /// reset to infinity; key updates excluded). 0 for the marker agents.
     std::uint64_t expansions = 0;

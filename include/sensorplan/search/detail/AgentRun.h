@@ -7,6 +7,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -93,6 +94,7 @@ class AgentRun {
             current_ = to;
             knowledge_.visit(to);
             result_.trajectory.push_back(to);
+            if (!givenUpGroups_.empty()) passedGivenUp();
         } else {
             ++result_.failedMoves;
             if (marker_) marker_->onEdgeClosed(from, to);
@@ -115,10 +117,41 @@ class AgentRun {
             result_.reached = true;
             return true;
         }
+        result_.cleaningMoves = result_.moves;
+        if (options_.progress) options_.progress->goalsReached = result_.goalsReached;
+        legStarted_ = false;
         std::vector<VertexId> gone = problem_.goals.retire(current_);
         if (marker_) marker_->onGoalsRetired(gone);
         if (retired) *retired = std::move(gone);
         return false;
+    }
+
+    /// Cover-goal with SearchOptions::detourBudget, for a marker agent about to move to @p next, the
+    /// lowest marked neighbour of the current vertex: a leg starts at the first call after a goal
+    /// group is reached or given up, with the free-space distance d0 = next.mark + 1; once the moves
+    /// made since plus the distance left exceed d0 + budget, the goal the marks lead to is given up
+    /// (its group retired, the marks started afresh, result.givenUp), and the next leg starts.
+    /// @return true when a goal was given up: the marks changed, so the agent reads them again.
+    bool gaveUpOverDetour(const MarkedNeighbor& next) {
+        if (!options_.detourBudget || findGoal()) return false;
+        const std::uint64_t left = static_cast<std::uint64_t>(next.mark) + 1;
+        if (!legStarted_) {
+            legStarted_ = true;
+            legMoves_ = result_.moves;
+            legDistance_ = left;
+            return false;
+        }
+        if (result_.moves - legMoves_ + left <= legDistance_ + *options_.detourBudget) return false;
+        const VertexId v = nearestGoal(next.vertex);
+        result_.givenUp.push_back(v);
+        givenUpGroups_.insert(problem_.goals.groupOf(v));
+        problem_.goals.retire(v);
+        // Marks start afresh from the goals left (as when P-DFS forgets its tree): a group given up
+        // lies anywhere, often with a basin of most of the graph, which the incremental repair of a
+        // retirement (made for the group under the agent) clears and re-marks at a higher cost.
+        marker_->reset();
+        legStarted_ = false;
+        return true;
     }
 
     /// The agent's loop was interrupted inside a marking (SearchInterrupted): the run stopped.
@@ -137,6 +170,28 @@ class AgentRun {
     }
 
   private:
+    /// The first active goal of a breadth-first search from @p from over the edges not known closed,
+    /// through the vertices the marks run through: a goal the marks lead to. It asks the marker
+    /// nothing, so a lazy marker is read only where the agent stands, as without a bound.
+    VertexId nearestGoal(VertexId from) {
+        std::vector<VertexId> queue{from}, around;
+        std::unordered_set<VertexId> seen{from};
+        for (std::size_t i = 0; i < queue.size(); ++i) {
+            const VertexId v = queue[i];
+            if (problem_.goals.isGoal(v)) return v;
+            knowledge_.liveNeighbors(v, around);
+            for (VertexId w : around)
+                if (marker_->markable(w) && seen.insert(w).second) queue.push_back(w);
+        }
+        throw std::logic_error("search: a marked vertex with no goal behind it");
+    }
+
+    /// A move onto a cell given up (no goal any more) covers it all the same: it counts as cleaning.
+    void passedGivenUp() {
+        const std::size_t g = problem_.goals.groupOf(current_);
+        if (g != GoalSet::npos && givenUpGroups_.erase(g) > 0) result_.cleaningMoves = result_.moves;
+    }
+
     std::uint64_t marksMade() const {
         if (marker_) return marker_->marksMade();
         return externalMarks_ ? *externalMarks_ : 0;
@@ -153,6 +208,11 @@ class AgentRun {
     SearchResult result_;
     Clock::time_point started_;
     std::chrono::duration<double> sensorTime_{0};
+    // The leg of gaveUpOverDetour(): whether one is under way, the moves when it began, its distance.
+    bool legStarted_ = false;
+    std::uint64_t legMoves_ = 0;
+    std::uint64_t legDistance_ = 0;
+    std::unordered_set<std::size_t> givenUpGroups_;  // groups given up and not yet passed through
 };
 
 }  // namespace sensorplan::detail
