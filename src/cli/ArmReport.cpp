@@ -2,6 +2,7 @@
 
 #include <vector>
 
+#include "ProofBound.h"
 #include "RunJson.h"
 
 namespace sensorplan::cli {
@@ -60,11 +61,14 @@ nlohmann::ordered_json agentRunJson(const ArmRunRecord& report, const Scene& sce
             j["reachable_cells"] = nullptr;
         j["mapped_cells"] = scene.mappedCellCount();
         // `unreachable` (as in grid's cover-* documents): the run ended having proved that the goal
-        // groups left, i.e. the mapped cells it did not cover, cannot be reached. This is how many.
+        // groups left, i.e. the mapped cells it did not cover or give up, cannot be reached. This is how many.
         if (r.stopped)
             j["unreachable_cells"] = nullptr;
         else
-            j["unreachable_cells"] = scene.mappedCellCount() - report.coveredCells;
+            j["unreachable_cells"] = scene.mappedCellCount() - report.coveredCells - report.unprovedCells;
+        addCleaningFields(j, r);
+        j["prove_unreachable"] = proveUnreachableText(report.spec.detourBudget);
+        j["unproved_cells"] = report.unprovedCells;
     }
     addJointFields(j, scene);
     std::vector<Eigen::VectorXd> states;

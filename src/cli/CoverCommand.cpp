@@ -4,6 +4,8 @@
 
 #include "Command.h"
 #include "Output.h"
+#include "Progress.h"
+#include "ProofBound.h"
 #include "SceneRun.h"
 
 namespace sensorplan::cli {
@@ -22,15 +24,21 @@ class CoverCommand : public Command {
         timeOption_ = sub_->add_option("--time", time_,
                                        "Time limit of the run, seconds (> 0, at most 1e6; default: none, the run "
                                        "ends when no further cell is reachable; stopped: true when it ends the run)");
+        sub_->add_option("--prove-unreachable", prove_, kProveUnreachableHelp);
         sub_->footer(
             "Exit code 0 when the run ends; 2 for bad input (scene file, option or value).\n"
             "JSON fields: as `plan --json` (reached is null), plus covered_cells (distinct task cells the tool\n"
             "visited, start included), reachable_cells (ORACLE: cells reachable from the start by BFS on the\n"
             "true graph, every edge collision-checked -- the arm never knows this) and mapped_cells (cells\n"
             "that some graph vertex maps onto), unreachable_cells (mapped cells the finished run proved it cannot\n"
-            "reach: mapped_cells - covered_cells; null when stopped). unreachable is true when that count is\n"
-            "above 0, as in grid's cover-* documents: the run covered every cell it could reach and proved the\n"
-            "rest unreachable (the oracle's reachable_cells equals covered_cells then); it is not a failure.");
+            "reach: mapped_cells - covered_cells - unproved_cells; null when stopped). unreachable is true when\n"
+            "that count is above 0, as in grid's cover-* documents: the run covered every cell it could reach and\n"
+            "proved the rest unreachable (the oracle's reachable_cells equals covered_cells then); it is not a\n"
+            "failure. cleaning_moves: the moves made when the last new cell was covered; proving_moves: the moves\n"
+            "after it (proving the cells left unreachable, or giving them up); prove_unreachable: \"all\" or the\n"
+            "bound N (none: 0); unproved_cells: cells given up under that bound and not covered (0 with all).\n"
+            "A one-line progress indicator (moves, failed moves, marks, cells, seconds) is drawn on stderr when\n"
+            "stderr is a terminal (SENSORPLAN_PROGRESS=1 forces it, =0 turns it off).");
         return sub_;
     }
 
@@ -40,13 +48,18 @@ class CoverCommand : public Command {
         spec.planner = parseScenePlanner(options_.planner, spec.kind);
         spec.marking = parseMarkingOption(options_.marking);
         spec.oracle = !noOracle_;
+        spec.detourBudget = parseProveUnreachable(prove_);
         if (timeOption_->count() > 0) {
             checkedSeconds("--time", time_);
             spec.timeLimit = time_;
         }
         const Scene scene = options_.loadScene(spec);
         options_.prepareRun(scene, spec);
-        return options_.print(scene, runArm(scene, spec));  // the run: frame 3 from main (docs/ARCHITECTURE.md)
+        ProgressLine progress("cover " + spec.planner.name(), scene.mappedCellCount());
+        spec.progress = progress.counters();
+        const ArmRunRecord record = runArm(scene, spec);  // the run: frame 3 from main (docs/ARCHITECTURE.md)
+        progress.finish();
+        return options_.print(scene, record);
     }
 
   private:
@@ -55,6 +68,7 @@ class CoverCommand : public Command {
     SceneRunOptions options_;
     bool noOracle_ = false;
     double time_ = 0.0;
+    std::string prove_ = "all";
 };
 
 }  // namespace

@@ -7,6 +7,8 @@
 #include "GridReport.h"
 #include "MemoryBudget.h"
 #include "Output.h"
+#include "Progress.h"
+#include "ProofBound.h"
 #include "Viewer.h"
 #include "sensorplan/core/Error.h"
 #include "sensorplan/search/MarkingKind.h"
@@ -52,6 +54,9 @@ class GridCommand : public Command {
                                        "Time limit of the run, seconds (> 0, at most 1e6; default: none, the run ends "
                                        "at the goal, with a proof, or when coverage is done; stopped: true when it "
                                        "ends the run)");
+        proveOption_ =
+            sub_->add_option("--prove-unreachable", prove_,
+                             std::string(kProveUnreachableHelp) + "; cover-osp, cover-pdfs and cover-pdfs-forget only");
         sub_->add_flag("--json", json_, "Print one JSON document instead of the summary");
         sub_->add_flag("--log-moves", logMoves_, "Also list every attempted move (JSON: \"attempts\")");
         sub_->add_option("--picture", picture_,
@@ -74,7 +79,11 @@ class GridCommand : public Command {
             "occupied, start first), attempts [{from,to,ok}...] (with --log-moves); cell-closing adds preference,\n"
             "seed, closed_cells, unreachable_cells, unexplored_doors, stop (doors-exhausted, no-candidate, trapped);\n"
             "dstar-lite adds expansions (vertices expanded), its marks are the g and rhs values it wrote and its\n"
-            "marking is none.\n"
+            "marking is none; the coverage algorithms add cleaning_moves (the moves made when the last new cell was\n"
+            "visited) and proving_moves (the moves after it), and the cover-* agents prove_unreachable (\"all\" or\n"
+            "the bound N, none: 0) and unproved_cells (cells given up under the bound and never visited).\n"
+            "A one-line progress indicator (moves, failed moves, marks, cells, seconds) is drawn on stderr when\n"
+            "stderr is a terminal (SENSORPLAN_PROGRESS=1 forces it, =0 turns it off).\n"
             "Errors (bad map, option or value) go to stderr with exit code 2.");
         return sub_;
     }
@@ -109,6 +118,7 @@ class GridCommand : public Command {
         // The picture draws the closed edges found, the viewer the failed moves.
         spec.logMoves = logMoves_ || !picture_.empty() || !viewer_.empty();
         if (timeOption_->count() > 0) spec.timeLimit = checkedSeconds("--time", time_);
+        if (proveOption_->count() > 0) spec.detourBudget = parseProveUnreachable(prove_);
         if (!picture_.empty()) {
             const std::string ext = picture_.size() > 4 ? picture_.substr(picture_.size() - 4) : "";
             if (ext != ".png" && ext != ".svg")
@@ -120,7 +130,13 @@ class GridCommand : public Command {
         const std::uint64_t cells = map.grid().idBound();
         requireWithinMemory(algorithm_ + " on " + map_ + " (" + std::to_string(cells) + " cells)",
                             estimateGridRunBytes(spec.algorithm, cells, json_, spec.logMoves, logMoves_), memory_);
+        // Cell closing counts no goals: its line shows no cells.
+        ProgressLine progress("grid " + algorithm_,
+                              isFindGoal(spec.algorithm) || cellClosing ? 0 : passableCells(map.grid()));
+        spec.progress = progress.counters();
         GridRunReport report = runGrid(map, spec);
+        progress.finish();
+        report.spec.progress = nullptr;  // the counters end with the line
         if (!picture_.empty()) {
             viz::GridPictureOptions o;
             for (const GridCell& g : spec.goals) o.goals.push_back(map.grid().id(g.x, g.y));
@@ -139,6 +155,13 @@ class GridCommand : public Command {
     }
 
   private:
+    /// The cells a coverage covers at most: the map's passable ones.
+    static std::uint64_t passableCells(const GridGraph& grid) {
+        std::uint64_t count = 0;
+        for (VertexId v = 0; v < grid.idBound(); ++v) count += grid.blocked(v) ? 0 : 1;
+        return count;
+    }
+
     template <class T, class Parse>
     static T parseOption(const char* option, const std::string& value, Parse parse) {
         try {
@@ -168,6 +191,8 @@ class GridCommand : public Command {
     CLI::Option* markingOption_ = nullptr;
     CLI::Option* preferenceOption_ = nullptr;
     CLI::Option* seedOption_ = nullptr;
+    CLI::Option* proveOption_ = nullptr;
+    std::string prove_ = "all";
     std::string map_;
     std::string picture_;
     std::string viewer_;

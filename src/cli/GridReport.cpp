@@ -1,5 +1,6 @@
 #include "GridReport.h"
 
+#include "ProofBound.h"
 #include "RunJson.h"
 
 #include <cstdio>
@@ -77,6 +78,11 @@ nlohmann::ordered_json toJson(const GridRunReport& report, const MovingAiMap& ma
     addMoveFields(j, r);
     if (dstarLite) j["expansions"] = r.expansions;  // only here, so the other algorithms' documents stay as they were
     j["plan_seconds"] = r.planSeconds;
+    if (!findGoal) addCleaningFields(j, r);
+    if (!findGoal && !cellClosing) {
+        j["prove_unreachable"] = proveUnreachableText(spec.detourBudget);
+        j["unproved_cells"] = report.unproved;
+    }
     if (cellClosing) {
         j["closed_cells"] = closing.closedCells;
         j["unreachable_cells"] = closing.unreachableCells;
@@ -113,6 +119,8 @@ void printSummary(std::ostream& out, const GridRunReport& report, const MovingAi
         outcome = "stopped";
     else if (findGoal)
         outcome = r.reached ? "goal reached" : (r.unreachable ? "goal proved unreachable" : "goal not reached");
+    else if (report.unproved > 0)
+        outcome = "coverage finished, " + std::to_string(report.unproved) + " cells given up unproved";
     else
         outcome = "coverage finished";
     out << "  result        " << outcome << '\n';

@@ -5,6 +5,7 @@
 
 #include "Command.h"
 #include "Output.h"
+#include "Progress.h"
 #include "SceneRun.h"
 #include "sensorplan/core/Error.h"
 
@@ -55,7 +56,9 @@ class PlanCommand : public Command {
             "run to run. With\n"
             "it, planners that stop at their first solution (RRT, RRTConnect, EST, KPIECE1, LazyPRM) repeat\n"
             "exactly; RRTstar (runs until --time) and PRM (grows its roadmap in a second thread) still depend\n"
-            "on timing. OSP, PDFS, DFS and DStarLite draw no random numbers: every run is the same.");
+            "on timing. OSP, PDFS, DFS and DStarLite draw no random numbers: every run is the same.\n"
+            "OSP, PDFS, DFS and DStarLite draw a one-line progress indicator (moves, failed moves, marks, seconds)\n"
+            "on stderr when stderr is a terminal (SENSORPLAN_PROGRESS=1 forces it, =0 turns it off).");
         return sub_;
     }
 
@@ -74,7 +77,11 @@ class PlanCommand : public Command {
         }
         const Scene scene = options_.loadScene(spec);
         options_.prepareRun(scene, spec);
-        return options_.print(scene, runArm(scene, spec));  // the run: frame 3 from main (docs/ARCHITECTURE.md)
+        ProgressLine progress("plan " + spec.planner.name(), 0, spec.planner.sensorBased());
+        spec.progress = progress.counters();
+        const ArmRunRecord record = runArm(scene, spec);  // the run: frame 3 from main (docs/ARCHITECTURE.md)
+        progress.finish();
+        return options_.print(scene, record);
     }
 
   private:

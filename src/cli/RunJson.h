@@ -22,4 +22,11 @@ inline void addMoveFields(nlohmann::ordered_json& j, const SearchResult& r) {
     j["marks"] = r.marks;
 }
 
+/// Cover-goal: cleaning_moves (the moves made when the last new cell was covered) and proving_moves
+/// (the moves after it: proving the cells left unreachable, or giving them up).
+inline void addCleaningFields(nlohmann::ordered_json& j, const SearchResult& r) {
+    j["cleaning_moves"] = r.cleaningMoves;
+    j["proving_moves"] = r.moves - r.cleaningMoves;
+}
+
 }  // namespace sensorplan::cli

@@ -67,9 +67,11 @@ void printSummary(std::ostream& out, const ArmRunRecord& report, const Scene& sc
     else
         out << "covered " << report.coveredCells << " task cells"
             << (report.reachableCells ? " of " + std::to_string(*report.reachableCells) + " reachable (oracle)" : "")
-            << (r.stopped ? ", stopped"
-                          : "; " + std::to_string(scene.mappedCellCount() - report.coveredCells) + " of the " +
-                                std::to_string(scene.mappedCellCount()) + " mapped cells proved unreachable");
+            << (r.stopped
+                    ? ", stopped"
+                    : "; " + std::to_string(scene.mappedCellCount() - report.coveredCells - report.unprovedCells) +
+                          " of the " + std::to_string(scene.mappedCellCount()) + " mapped cells proved unreachable")
+            << (report.unprovedCells > 0 ? ", " + std::to_string(report.unprovedCells) + " given up unproved" : "");
     out << '\n';
     char line[512];
     std::snprintf(line, sizeof line,

@@ -37,11 +37,10 @@ std::string sensingText(const Scene& scene) {
     return b;
 }
 
-/// Distinct task cells of the vertices in @p trajectory.
-std::uint64_t distinctCells(const Scene& scene, const std::vector<VertexId>& trajectory) {
+/// Adds the distinct task cells of @p vertices not yet in @p seen to it. @return how many.
+std::uint64_t addCells(const Scene& scene, const std::vector<VertexId>& vertices, std::vector<bool>& seen) {
     std::uint64_t count = 0;
-    std::vector<bool> seen(scene.taskGrid().cellCount(), false);
-    for (VertexId v : trajectory)
+    for (VertexId v : vertices)
         if (const std::optional<std::size_t> c = scene.cell(v); c && !seen[*c]) {
             seen[*c] = true;
             ++count;
@@ -74,6 +73,8 @@ SearchOptions agentOptions(const ArmRunSpec& spec, ResidentGrowthLimit* memory) 
     SearchOptions options;
     options.marking = spec.marking;
     options.logAttempts = true;
+    options.detourBudget = spec.detourBudget;
+    options.progress = spec.progress;
     std::optional<Clock::time_point> deadline;
     if (spec.timeLimit > 0)
         deadline =
@@ -136,6 +137,12 @@ ArmRunRecord runArm(const Scene& scene, const ArmRunSpec& spec) {
     if (spec.kind == ProblemKind::FindGoal && !scene.hasGoal())
         throw std::logic_error("runArm: a find-goal run of " + scene.path() +
                                ", which has no goal (check Scene::hasGoal() first)");
+    if (spec.detourBudget && (spec.kind != ProblemKind::CoverGoal || spec.planner.agent == Algorithm::DStarLite ||
+                              !spec.planner.sensorBased()))
+        throw InputError(
+            "--prove-unreachable: a bound on proving is for cover with OSP, PDFS or PDFS-FORGET (they "
+            "give a cell up by their marks), not " +
+            spec.planner.name());
     if (const std::optional<std::string>& problem = scene.startProblem())
         throw InputError(scene.path() + ": " + spec.planner.name() + " cannot start: " + *problem);
     ArmRunRecord record;
@@ -161,7 +168,9 @@ ArmRunRecord runArm(const Scene& scene, const ArmRunSpec& spec) {
         record.wallSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
         record.stateChecks = scene.world().counters().stateChecks - checksBefore;
         record.planSeconds = record.result.planSeconds;
-        record.coveredCells = distinctCells(scene, record.result.trajectory);
+        std::vector<bool> seen(scene.taskGrid().cellCount(), false);
+        record.coveredCells = addCells(scene, record.result.trajectory, seen);
+        record.unprovedCells = addCells(scene, record.result.givenUp, seen);  // those not covered
     } else {
         runOmpl(scene, record);
     }

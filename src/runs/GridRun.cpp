@@ -53,6 +53,19 @@ const GridAlgorithmInfo& info(GridAlgorithm algorithm) {
     throw std::logic_error("GridRun: an algorithm missing from its table");
 }
 
+/// The index in @p trajectory of its last cell visited for the first time: the moves of the
+/// coverage's cleaning (every cell is a goal), as the agents count SearchResult::cleaningMoves.
+std::uint64_t lastFirstVisit(const GridGraph& grid, const std::vector<VertexId>& trajectory) {
+    std::vector<char> visited(static_cast<std::size_t>(grid.idBound()), 0);
+    std::uint64_t last = 0;
+    for (std::size_t k = 0; k < trajectory.size(); ++k)
+        if (!visited[trajectory[k]]) {
+            visited[trajectory[k]] = 1;
+            last = k;
+        }
+    return last;
+}
+
 }  // namespace
 
 const std::vector<GridAlgorithm>& gridAlgorithms() {
@@ -118,6 +131,10 @@ void validate(const GridRunSpec& spec, const MovingAiMap& map) {
     if (isFindGoal(spec.algorithm) && spec.goals.empty())
         throw InputError(std::string("--algorithm ") + toString(spec.algorithm) +
                          " is a find-goal algorithm and needs at least one --goal X,Y");
+    if (spec.detourBudget && (isFindGoal(spec.algorithm) || !info(spec.algorithm).agent))
+        throw InputError(std::string("--prove-unreachable: only cover-osp, cover-pdfs and cover-pdfs-forget take a "
+                                     "bound on proving, not ") +
+                         toString(spec.algorithm));
     if (!isFindGoal(spec.algorithm) && !spec.goals.empty())
         throw InputError("--goal " + toString(spec.goals.front()) + ": --algorithm " + toString(spec.algorithm) +
                          " covers the map and takes no --goal");
@@ -137,6 +154,8 @@ GridRunReport runGrid(const MovingAiMap& map, const GridRunSpec& spec) {
     SearchOptions options;
     options.marking = spec.marking;
     options.logAttempts = spec.logMoves;
+    options.detourBudget = spec.detourBudget;
+    options.progress = spec.progress;
     std::function<bool()> stop;
     if (spec.timeLimit > 0) {
         const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(spec.timeLimit);
@@ -163,11 +182,18 @@ GridRunReport runGrid(const MovingAiMap& map, const GridRunSpec& spec) {
         cc.seed = spec.seed;
         cc.logAttempts = spec.logMoves;
         cc.shouldStop = stop;
+        cc.progress = spec.progress;
         report.cellClosing = runCellClosing(grid, sensor, start, cc);
         static_cast<RunRecord&>(report.result) = std::move(report.cellClosing);
+        base.cleaningMoves = lastFirstVisit(grid, base.trajectory);
     }
     const std::vector<char> reachable = grid.reachableFrom(start);
     report.reachable = static_cast<std::uint64_t>(std::count(reachable.begin(), reachable.end(), 1));
+    if (!base.givenUp.empty()) {
+        std::vector<char> visited(static_cast<std::size_t>(grid.idBound()), 0);
+        for (VertexId v : base.trajectory) visited[v] = 1;
+        for (VertexId v : base.givenUp) report.unproved += visited[v] ? 0 : 1;
+    }
     return report;
 }
 

@@ -46,6 +46,11 @@ struct ArmRunSpec {
     /// a lattice whose task cells are computed on first ask follows what the search touches, which
     /// no estimate before the run knows.
     std::uint64_t memoryLimitBytes = 0;
+    /// Cover-goal, sensor-based but D* Lite: SearchOptions::detourBudget (nothing: the complete
+    /// algorithm, every cell left proved unreachable).
+    std::optional<std::uint64_t> detourBudget;
+    /// Sensor-based: live counters for a progress line (SearchOptions::progress), or null.
+    SearchProgress* progress = nullptr;
 };
 
 /// What one run did.
@@ -65,8 +70,11 @@ struct ArmRunRecord {
     std::uint64_t stateChecks = 0;
     /// Sensor-based: edges tried (ArmSensor::motionChecks()); OMPL's planners: the motion validator's checks.
     std::uint64_t motionChecks = 0;
-    std::uint64_t invalidMotions = 0;             ///< motion checks that failed
-    std::uint64_t coveredCells = 0;               ///< sensor-based: distinct task cells occupied, start included
+    std::uint64_t invalidMotions = 0;  ///< motion checks that failed
+    std::uint64_t coveredCells = 0;    ///< sensor-based: distinct task cells occupied, start included
+    /// Cover-goal with spec.detourBudget: cells given up (result.givenUp) that the run did not cover;
+    /// neither covered nor proved unreachable.
+    std::uint64_t unprovedCells = 0;
     std::optional<std::uint64_t> reachableCells;  ///< oracle (spec.oracle): cells reachable from the start
     double planSeconds = 0.0;  ///< sensor-based: computation only (result.planSeconds); OMPL's: the solve
     double wallSeconds = 0.0;  ///< the whole run, sensing included

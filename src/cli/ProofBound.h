@@ -1,0 +1,20 @@
+#pragma once
+/// @file --prove-unreachable of `cover` and `grid`'s cover-* algorithms: how far a coverage run goes
+/// to prove the cells it has not cleaned unreachable (SearchOptions::detourBudget).
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace sensorplan::cli {
+
+/// The option's help, one paragraph shared by `cover` and `grid`.
+extern const char* const kProveUnreachableHelp;
+
+/// "all" (the default: the complete algorithm, nothing given up) is nothing; "none" is 0; "N" is a
+/// decimal 0..1e12 (0 is none). @throws InputError "--prove-unreachable \"TEXT\": ..." for anything else.
+std::optional<std::uint64_t> parseProveUnreachable(const std::string& text);
+
+/// "all", or the bound's decimal ("0" for none), as the JSON's prove_unreachable reports it.
+std::string proveUnreachableText(const std::optional<std::uint64_t>& bound);
+
+}  // namespace sensorplan::cli
