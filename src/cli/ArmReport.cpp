@@ -67,7 +67,7 @@ nlohmann::ordered_json agentRunJson(const ArmRunRecord& report, const Scene& sce
         else
             j["unreachable_cells"] = scene.mappedCellCount() - report.coveredCells - report.unprovedCells;
         addCleaningFields(j, r);
-        j["prove_unreachable"] = proveUnreachableText(report.spec.detourBudget);
+        j["prove_unreachable"] = proveUnreachableText(report.spec.provingBudget);
         j["unproved_cells"] = report.unprovedCells;
     }
     addJointFields(j, scene);

@@ -48,7 +48,7 @@ class CoverCommand : public Command {
         spec.planner = parseScenePlanner(options_.planner, spec.kind);
         spec.marking = parseMarkingOption(options_.marking);
         spec.oracle = !noOracle_;
-        spec.detourBudget = parseProveUnreachable(prove_);
+        spec.provingBudget = parseProveUnreachable(prove_);
         if (timeOption_->count() > 0) {
             checkedSeconds("--time", time_);
             spec.timeLimit = time_;

@@ -118,7 +118,7 @@ class GridCommand : public Command {
         // The picture draws the closed edges found, the viewer the failed moves.
         spec.logMoves = logMoves_ || !picture_.empty() || !viewer_.empty();
         if (timeOption_->count() > 0) spec.timeLimit = checkedSeconds("--time", time_);
-        if (proveOption_->count() > 0) spec.detourBudget = parseProveUnreachable(prove_);
+        if (proveOption_->count() > 0) spec.provingBudget = parseProveUnreachable(prove_);
         if (!picture_.empty()) {
             const std::string ext = picture_.size() > 4 ? picture_.substr(picture_.size() - 4) : "";
             if (ext != ".png" && ext != ".svg")

@@ -80,7 +80,7 @@ nlohmann::ordered_json toJson(const GridRunReport& report, const MovingAiMap& ma
     j["plan_seconds"] = r.planSeconds;
     if (!findGoal) addCleaningFields(j, r);
     if (!findGoal && !cellClosing) {
-        j["prove_unreachable"] = proveUnreachableText(spec.detourBudget);
+        j["prove_unreachable"] = proveUnreachableText(spec.provingBudget);
         j["unproved_cells"] = report.unproved;
     }
     if (cellClosing) {

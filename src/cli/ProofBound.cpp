@@ -8,9 +8,8 @@ namespace sensorplan::cli {
 const char* const kProveUnreachableHelp =
     "all (default), none or N moves: how far the run goes to prove the cells it has not cleaned "
     "unreachable. all: the complete algorithm (it ends only when every cell left is proved unreachable). "
-    "N: a cell is given up once the agent, heading for it, has made N moves more than the free-space "
-    "distance it set out with (a detour of N moves around closed edges); given-up cells it does not "
-    "happen to pass through are unproved_cells, never counted as unreachable. none: N = 0, no detour at all";
+    "N: once the run has made more than N moves since it last covered a new cell, it gives up every cell "
+    "left (unproved_cells, never counted as unreachable) and ends: the complete run cut short. none: N = 0";
 
 std::optional<std::uint64_t> parseProveUnreachable(const std::string& text) {
     if (text == "all") return std::nullopt;

@@ -1,6 +1,6 @@
 #pragma once
 /// @file --prove-unreachable of `cover` and `grid`'s cover-* algorithms: how far a coverage run goes
-/// to prove the cells it has not cleaned unreachable (SearchOptions::detourBudget).
+/// to prove the cells it has not cleaned unreachable (SearchOptions::provingBudget).
 #include <cstdint>
 #include <optional>
 #include <string>

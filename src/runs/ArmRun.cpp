@@ -73,7 +73,7 @@ SearchOptions agentOptions(const ArmRunSpec& spec, ResidentGrowthLimit* memory) 
     SearchOptions options;
     options.marking = spec.marking;
     options.logAttempts = true;
-    options.detourBudget = spec.detourBudget;
+    options.provingBudget = spec.provingBudget;
     options.progress = spec.progress;
     std::optional<Clock::time_point> deadline;
     if (spec.timeLimit > 0)
@@ -137,11 +137,10 @@ ArmRunRecord runArm(const Scene& scene, const ArmRunSpec& spec) {
     if (spec.kind == ProblemKind::FindGoal && !scene.hasGoal())
         throw std::logic_error("runArm: a find-goal run of " + scene.path() +
                                ", which has no goal (check Scene::hasGoal() first)");
-    if (spec.detourBudget && (spec.kind != ProblemKind::CoverGoal || spec.planner.agent == Algorithm::DStarLite ||
-                              !spec.planner.sensorBased()))
+    if (spec.provingBudget && (spec.kind != ProblemKind::CoverGoal || !spec.planner.sensorBased()))
         throw InputError(
-            "--prove-unreachable: a bound on proving is for cover with OSP, PDFS or PDFS-FORGET (they "
-            "give a cell up by their marks), not " +
+            "--prove-unreachable: a bound on proving is for cover with OSP, PDFS, PDFS-FORGET or "
+            "DStarLite, not " +
             spec.planner.name());
     if (const std::optional<std::string>& problem = scene.startProblem())
         throw InputError(scene.path() + ": " + spec.planner.name() + " cannot start: " + *problem);

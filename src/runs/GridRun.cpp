@@ -131,7 +131,7 @@ void validate(const GridRunSpec& spec, const MovingAiMap& map) {
     if (isFindGoal(spec.algorithm) && spec.goals.empty())
         throw InputError(std::string("--algorithm ") + toString(spec.algorithm) +
                          " is a find-goal algorithm and needs at least one --goal X,Y");
-    if (spec.detourBudget && (isFindGoal(spec.algorithm) || !info(spec.algorithm).agent))
+    if (spec.provingBudget && (isFindGoal(spec.algorithm) || !info(spec.algorithm).agent))
         throw InputError(std::string("--prove-unreachable: only cover-osp, cover-pdfs and cover-pdfs-forget take a "
                                      "bound on proving, not ") +
                          toString(spec.algorithm));
@@ -154,7 +154,7 @@ GridRunReport runGrid(const MovingAiMap& map, const GridRunSpec& spec) {
     SearchOptions options;
     options.marking = spec.marking;
     options.logAttempts = spec.logMoves;
-    options.detourBudget = spec.detourBudget;
+    options.provingBudget = spec.provingBudget;
     options.progress = spec.progress;
     std::function<bool()> stop;
     if (spec.timeLimit > 0) {

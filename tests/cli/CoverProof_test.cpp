@@ -46,7 +46,8 @@ GTEST_TEST(CliCoverProof, EveryMappedCellIsCoveredGivenUpOrProvedUnreachable) {
     // "all" is the default.
     EXPECT_EQ(withoutTimings(jsonOf(runCli({"cover", "--scene", kBoxes, "--json", "--prove-unreachable", "all"}))),
               withoutTimings(complete));
-    for (const char* planner : {"OSP", "PDFS", "PDFS-FORGET"})
+    for (const char* planner : {"OSP", "PDFS", "PDFS-FORGET", "DStarLite"}) {
+        const nlohmann::json full = jsonOf(runCli({"cover", "--scene", kBoxes, "--planner", planner, "--json"}));
         for (const char* bound : {"none", "3", "40"}) {
             SCOPED_TRACE(std::string(planner) + " " + bound);
             const nlohmann::json j = jsonOf(
@@ -60,9 +61,18 @@ GTEST_TEST(CliCoverProof, EveryMappedCellIsCoveredGivenUpOrProvedUnreachable) {
             EXPECT_LE(j["unreachable_cells"].get<int>(),
                       j["mapped_cells"].get<int>() - j["reachable_cells"].get<int>());
             EXPECT_EQ(j["unreachable"], j["unreachable_cells"].get<int>() > 0);
+            EXPECT_EQ(j["unproved_cells"].get<int>() > 0, j["unreachable_cells"] == 0);
             EXPECT_EQ(j["cleaning_moves"].get<int>() + j["proving_moves"].get<int>(), j["moves"]);
-            EXPECT_LT(j["moves"].get<int>(), complete["moves"].get<int>()) << "the bound saves no move";
+            // The complete run cut short: its trajectory is a prefix of the complete one's, cut at most
+            // N + 1 moves after the last new cell (a P-DFS back-search may run a little past).
+            const auto& t = j["trajectory"];
+            ASSERT_LE(t.size(), full["trajectory"].size());
+            for (std::size_t k = 0; k < t.size(); ++k) ASSERT_EQ(t[k], full["trajectory"][k]) << k;
+            if (j["unproved_cells"].get<int>() > 0 && std::string(planner) != "PDFS" &&
+                std::string(planner) != "PDFS-FORGET")
+                EXPECT_EQ(j["proving_moves"].get<int>(), (std::string(bound) == "none" ? 0 : std::stoi(bound)) + 1);
         }
+    }
 }
 
 GTEST_TEST(CliCoverProof, BadBoundsAndAlgorithmsWithoutMarksAreRefused) {
@@ -71,9 +81,7 @@ GTEST_TEST(CliCoverProof, BadBoundsAndAlgorithmsWithoutMarksAreRefused) {
         EXPECT_EQ(r.exitCode, 2) << bad;
         EXPECT_NE(r.err.find("--prove-unreachable"), std::string::npos) << r.err;
     }
-    CliRun r = runCli({"cover", "--scene", kBoxes, "--planner", "DStarLite", "--prove-unreachable", "5"});
-    EXPECT_EQ(r.exitCode, 2);
-    EXPECT_NE(r.err.find("DStarLite"), std::string::npos) << r.err;
+    CliRun r;
     for (const char* alg : {"osp", "cell-closing"}) {
         std::vector<std::string> args = {
             "grid", "--map", kRoom, "--algorithm", alg, "--start", "1,1", "--prove-unreachable", "5"};

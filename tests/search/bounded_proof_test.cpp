@@ -3,6 +3,7 @@
 // cells the oracle cannot reach are ever claimed unreachable; with no bound the run is the complete one.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <optional>
 #include <random>
 #include <set>
@@ -125,6 +126,43 @@ TEST_P(BoundedProofOracle, NoBoundAndAnUnreachedBoundAreTheCompleteRun) {
         for (char r : c.reach) reachable += r ? 1 : 0;
         ASSERT_EQ(complete.covered, reachable);
     });
+}
+
+// SearchOptions::provingBudget: the complete run cut short more than B moves after its last new cell,
+// every group left given up, nothing claimed unreachable.
+TEST_P(BoundedProofOracle, AProvingBudgetCutsTheCompleteRunShort) {
+    const Algorithm alg = GetParam();
+    const std::vector<Case> cases = makeCases(0xFACE + static_cast<int>(alg));
+    std::atomic<std::uint64_t> cut{0};
+    testing::forEachCase(cases.size(), [&](std::size_t i) {
+        const Case& c = cases[i];
+        const SearchResult complete = cover(alg, c, options(std::nullopt, MarkingKind::Incremental));
+        for (std::uint64_t budget : {0, 1, 3, 10, 40}) {
+            SearchOptions o = options(std::nullopt, MarkingKind::Incremental);
+            o.provingBudget = budget;
+            const SearchResult r = cover(alg, c, o);
+            ASSERT_FALSE(r.stopped);
+            ASSERT_LE(r.trajectory.size(), complete.trajectory.size());
+            ASSERT_TRUE(std::equal(r.trajectory.begin(), r.trajectory.end(), complete.trajectory.begin()));
+            ASSERT_EQ(r.cleaningMoves, lastFirstVisit(r.trajectory));
+            if (r.givenUp.empty()) {  // not cut: the complete run
+                ASSERT_EQ(r.trajectory, complete.trajectory);
+                ASSERT_EQ(r.unreachable, complete.unreachable);
+                ASSERT_LE(complete.moves - complete.cleaningMoves, budget + (alg == Algorithm::Osp ? 0 : r.moves));
+                continue;
+            }
+            cut.fetch_add(1);
+            ASSERT_FALSE(r.unreachable);
+            ASSERT_GT(r.moves - r.cleaningMoves, budget);
+            if (alg == Algorithm::Osp) ASSERT_EQ(r.moves - r.cleaningMoves, budget + 1);
+            // Every cell is visited or given up, each exactly once.
+            const std::set<VertexId> visited(r.trajectory.begin(), r.trajectory.end());
+            const std::set<VertexId> given(r.givenUp.begin(), r.givenUp.end());
+            ASSERT_EQ(given.size(), r.givenUp.size());
+            for (VertexId v = 0; v < c.grid.idBound(); ++v) ASSERT_NE(visited.count(v), given.count(v)) << v;
+        }
+    });
+    EXPECT_GT(cut.load(), 0u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Agents, BoundedProofOracle,

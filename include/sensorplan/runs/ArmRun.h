@@ -46,9 +46,9 @@ struct ArmRunSpec {
     /// a lattice whose task cells are computed on first ask follows what the search touches, which
     /// no estimate before the run knows.
     std::uint64_t memoryLimitBytes = 0;
-    /// Cover-goal, sensor-based but D* Lite: SearchOptions::detourBudget (nothing: the complete
-    /// algorithm, every cell left proved unreachable).
-    std::optional<std::uint64_t> detourBudget;
+    /// Cover-goal, sensor-based: SearchOptions::provingBudget (nothing: the complete algorithm, every
+    /// cell left proved unreachable).
+    std::optional<std::uint64_t> provingBudget;
     /// Sensor-based: live counters for a progress line (SearchOptions::progress), or null.
     SearchProgress* progress = nullptr;
 };
@@ -72,7 +72,7 @@ struct ArmRunRecord {
     std::uint64_t motionChecks = 0;
     std::uint64_t invalidMotions = 0;  ///< motion checks that failed
     std::uint64_t coveredCells = 0;    ///< sensor-based: distinct task cells occupied, start included
-    /// Cover-goal with spec.detourBudget: cells given up (result.givenUp) that the run did not cover;
+    /// Cover-goal with spec.provingBudget: cells given up (result.givenUp) that the run did not cover;
     /// neither covered nor proved unreachable.
     std::uint64_t unprovedCells = 0;
     std::optional<std::uint64_t> reachableCells;  ///< oracle (spec.oracle): cells reachable from the start

@@ -59,9 +59,9 @@ struct GridRunSpec {
     /// Seconds after which the run stops (result.stopped), 0 for none; the agents poll it between
     /// moves and inside their marking loops.
     double timeLimit = 0.0;
-    /// cover-osp, cover-pdfs, cover-pdfs-forget: SearchOptions::detourBudget (nothing: the complete
+    /// cover-osp, cover-pdfs, cover-pdfs-forget: SearchOptions::provingBudget (nothing: the complete
     /// algorithm, every cell left proved unreachable).
-    std::optional<std::uint64_t> detourBudget;
+    std::optional<std::uint64_t> provingBudget;
     /// Live counters for a progress line (SearchOptions::progress, CellClosingOptions::progress), or null.
     SearchProgress* progress = nullptr;
 };
@@ -76,7 +76,7 @@ struct GridRunReport {
     CellClosingResult cellClosing;
     /// Oracle figure: cells reachable from the start by BFS on the true map (not known to the agent).
     std::uint64_t reachable = 0;
-    /// With spec.detourBudget: cells given up (result.givenUp) that the run did not visit; neither
+    /// With spec.provingBudget: cells given up (result.givenUp) that the run did not visit; neither
     /// covered nor proved unreachable.
     std::uint64_t unproved = 0;
 };

@@ -65,6 +65,12 @@ struct SearchOptions {
     /// around closed edges). A group given up is retired as a reached one is (result.givenUp), so
     /// `unreachable` is claimed only for the groups left active when the marks run out.
     std::optional<std::uint64_t> detourBudget;
+    /// Cover-goal, every agent: nothing (the default) is the complete algorithm. A number B gives up
+    /// every goal group left (result.givenUp) once the run has made more than B moves since it last
+    /// entered a new group (result.cleaningMoves), checked between the agent's steps (a P-DFS
+    /// back-search ends first): the run is then the complete run cut short, and claims nothing
+    /// unreachable.
+    std::optional<std::uint64_t> provingBudget;
     /// Knowledge carried over from earlier searches of the same graph (same object as the graph
     /// passed to the agent): known open and closed edges are kept, visits and the visited tree are
     /// forgotten when the search starts, and what the search learns is written back. Null: the

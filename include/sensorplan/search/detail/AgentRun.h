@@ -71,6 +71,10 @@ class AgentRun {
     void countMarksWith(const std::uint64_t* marks) { externalMarks_ = marks; }
 
     bool shouldStop() {
+        if (options_.provingBudget && !findGoal() && result_.moves - result_.cleaningMoves > *options_.provingBudget) {
+            giveUpTheRest();
+            return true;
+        }
         if (options_.shouldStop && options_.shouldStop()) {
             result_.stopped = true;
             return true;
@@ -170,6 +174,16 @@ class AgentRun {
     }
 
   private:
+    /// SearchOptions::provingBudget ran out: every group left is given up (one vertex of each in
+    /// result.givenUp), so none is left to be claimed unreachable.
+    void giveUpTheRest() {
+        for (VertexId v : problem_.goals.activeGoals())
+            if (problem_.goals.isGoal(v)) {
+                result_.givenUp.push_back(v);
+                problem_.goals.retire(v);
+            }
+    }
+
     /// The first active goal of a breadth-first search from @p from over the edges not known closed,
     /// through the vertices the marks run through: a goal the marks lead to. It asks the marker
     /// nothing, so a lazy marker is read only where the agent stands, as without a bound.
