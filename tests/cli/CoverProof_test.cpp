@@ -75,7 +75,7 @@ GTEST_TEST(CliCoverProof, EveryMappedCellIsCoveredGivenUpOrProvedUnreachable) {
     }
 }
 
-GTEST_TEST(CliCoverProof, BadBoundsAndAlgorithmsWithoutMarksAreRefused) {
+GTEST_TEST(CliCoverProof, BadBoundsAndRunsThatTakeNoBoundAreRefused) {
     for (const char* bad : {"-3", "abc", "0x10", "1e3", "", "10000000000000"}) {
         const CliRun r = runCli({"cover", "--scene", kBoxes, "--prove-unreachable", bad});
         EXPECT_EQ(r.exitCode, 2) << bad;
