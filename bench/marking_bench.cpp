@@ -77,7 +77,7 @@ void BM_Marking(benchmark::State& state) {
             t.marks += static_cast<double>(r.marks);
             t.moves += static_cast<double>(r.moves);
             t.seconds += r.planSeconds;
-            benchmark::DoNotOptimize(r.trajectory.data());
+            benchmark::DoNotOptimize(r.trajectory.back());
         }
         ++iterations;
     }

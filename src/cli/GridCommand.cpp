@@ -128,10 +128,12 @@ class GridCommand : public Command {
             viz::drawGridExploration(map.grid(), report.result, o, picture_);
         }
         report.spec.logMoves = logMoves_;  // the attempts are printed only when asked for
-        if (json_)
-            std::cout << toJson(report, map).dump() << '\n';
-        else
+        if (json_) {
+            writeJson(std::cout, report, map);
+            std::cout << '\n';
+        } else {
             printSummary(std::cout, report, map);
+        }
         std::cout.flush();
         // The result first: a viewer that cannot be written must not lose it.
         if (!viewer_.empty()) writeViewer(viewer_, gridViewerData(report, map, algorithm_ + " on " + map_));

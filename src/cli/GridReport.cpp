@@ -48,7 +48,7 @@ GridCell parseCell(const std::string& text, const std::string& option) {
     return c;
 }
 
-nlohmann::ordered_json toJson(const GridRunReport& report, const MovingAiMap& map) {
+nlohmann::ordered_json toJson(const GridRunReport& report, const MovingAiMap& map, bool withArrays) {
     const GridGraph& grid = map.grid();
     const GridRunSpec& spec = report.spec;
     const SearchResult& r = report.result;
@@ -83,16 +83,61 @@ nlohmann::ordered_json toJson(const GridRunReport& report, const MovingAiMap& ma
         j["unexplored_doors"] = closing.unexploredDoors;
         j["stop"] = sensorplan::toString(closing.stop);
     }
-    nlohmann::ordered_json trajectory = nlohmann::ordered_json::array();
-    for (VertexId v : r.trajectory) trajectory.push_back(cellJson(grid, v));
+    nlohmann::ordered_json trajectory = withArrays ? nlohmann::ordered_json::array() : nlohmann::ordered_json();
+    if (withArrays)
+        for (VertexId v : r.trajectory) trajectory.push_back(cellJson(grid, v));
     j["trajectory"] = std::move(trajectory);
     if (spec.logMoves) {
-        nlohmann::ordered_json attempts = nlohmann::ordered_json::array();
-        for (const Attempt& a : r.attempts)
-            attempts.push_back({{"from", cellJson(grid, a.from)}, {"to", cellJson(grid, a.to)}, {"ok", a.ok}});
+        nlohmann::ordered_json attempts = withArrays ? nlohmann::ordered_json::array() : nlohmann::ordered_json();
+        if (withArrays)
+            for (const Attempt& a : r.attempts)
+                attempts.push_back({{"from", cellJson(grid, a.from)}, {"to", cellJson(grid, a.to)}, {"ok", a.ok}});
         j["attempts"] = std::move(attempts);
     }
     return j;
+}
+
+namespace {
+
+/// [x,y] as dump() writes cellJson(grid, v).
+void writeCell(std::ostream& out, const GridGraph& grid, VertexId v) {
+    out << '[' << grid.x(v) << ',' << grid.y(v) << ']';
+}
+
+}  // namespace
+
+void writeJson(std::ostream& out, const GridRunReport& report, const MovingAiMap& map) {
+    const GridGraph& grid = map.grid();
+    const SearchResult& r = report.result;
+    const nlohmann::ordered_json head = toJson(report, map, false);
+    out << '{';
+    bool first = true;
+    for (auto it = head.begin(); it != head.end(); ++it) {
+        out << (first ? "" : ",") << nlohmann::ordered_json(it.key()).dump() << ':';
+        first = false;
+        if (it.key() == "trajectory") {
+            out << '[';
+            for (std::size_t i = 0; i < r.trajectory.size(); ++i) {
+                if (i) out << ',';
+                writeCell(out, grid, r.trajectory[i]);
+            }
+            out << ']';
+        } else if (it.key() == "attempts") {
+            out << '[';
+            for (std::size_t i = 0; i < r.attempts.size(); ++i) {
+                const Attempt& a = r.attempts[i];
+                out << (i ? "," : "") << "{\"from\":";
+                writeCell(out, grid, a.from);
+                out << ",\"to\":";
+                writeCell(out, grid, a.to);
+                out << ",\"ok\":" << (a.ok ? "true" : "false") << '}';
+            }
+            out << ']';
+        } else {
+            out << it.value().dump();
+        }
+    }
+    out << '}';
 }
 
 void printSummary(std::ostream& out, const GridRunReport& report, const MovingAiMap& map) {

@@ -16,7 +16,13 @@ namespace sensorplan::cli {
 GridCell parseCell(const std::string& text, const std::string& option);
 
 /// The JSON document of `sensorplan grid --json` (field names are a contract, see DESIGN.md).
-nlohmann::ordered_json toJson(const GridRunReport& report, const MovingAiMap& map);
+/// Without @p withArrays the trajectory and the attempts are null, in their places (writeJson's head).
+nlohmann::ordered_json toJson(const GridRunReport& report, const MovingAiMap& map, bool withArrays = true);
+
+/// Writes toJson(report, map).dump(), byte for byte, with the trajectory and the attempts written
+/// as they are read instead of built first: as a document they cost about 80 bytes per entry
+/// (and the text as much again), more than the whole run.
+void writeJson(std::ostream& out, const GridRunReport& report, const MovingAiMap& map);
 
 /// The short human-readable summary of `sensorplan grid` without --json.
 void printSummary(std::ostream& out, const GridRunReport& report, const MovingAiMap& map);

@@ -72,16 +72,22 @@ void GridGraph::trueNeighbors(VertexId v, std::vector<VertexId>& out) const {
 }
 
 std::vector<char> GridGraph::reachableFrom(VertexId start) const {
+    // Level by level, holding one level and the next: a queue of every cell reached cost 8 bytes
+    // per cell at the end of a run, when the run's own tables are largest.
     std::vector<char> seen(static_cast<std::size_t>(idBound()), 0);
-    std::vector<VertexId> queue{start}, nbrs;
+    std::vector<VertexId> level{start}, next, nbrs;
     seen[static_cast<std::size_t>(start)] = 1;
-    for (std::size_t head = 0; head < queue.size(); ++head) {
-        trueNeighbors(queue[head], nbrs);
-        for (VertexId w : nbrs)
-            if (!seen[static_cast<std::size_t>(w)]) {
-                seen[static_cast<std::size_t>(w)] = 1;
-                queue.push_back(w);
-            }
+    while (!level.empty()) {
+        next.clear();
+        for (VertexId v : level) {
+            trueNeighbors(v, nbrs);
+            for (VertexId w : nbrs)
+                if (!seen[static_cast<std::size_t>(w)]) {
+                    seen[static_cast<std::size_t>(w)] = 1;
+                    next.push_back(w);
+                }
+        }
+        level.swap(next);
     }
     return seen;
 }

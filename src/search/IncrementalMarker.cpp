@@ -11,7 +11,12 @@ namespace sensorplan {
 Mark MarkStack::popLowest(std::vector<VertexId>& out) {
     const Mark m = lowest_;
     out.clear();
-    out.swap(buckets_[static_cast<std::size_t>(m)]);
+    std::vector<VertexId>& bucket = buckets_[static_cast<std::size_t>(m)];
+    out.swap(bucket);
+    // The buffer handed back is @p out's last one. A large one (the reset of a cover-goal marker
+    // pushes every goal at mark 0: 8 bytes per cell) is freed rather than kept in a bucket that
+    // may not see as many entries again.
+    if (bucket.capacity() > 65536 && bucket.capacity() > 4 * out.size()) std::vector<VertexId>().swap(bucket);
     size_ -= out.size();
     if (size_ > 0)
         while (buckets_[static_cast<std::size_t>(lowest_)].empty()) ++lowest_;
@@ -40,7 +45,14 @@ IncrementalMarker::IncrementalMarker(const Knowledge& knowledge, const GoalSet& 
 }
 
 void IncrementalMarker::setMark(VertexId v, Mark m) {
-    if (marks_map_.dense() && m != kUnmarked && marks_map_.get(v) == kUnmarked) touched_.push_back(v);
+    if (marks_map_.dense() && !touchedAll_ && m != kUnmarked && marks_map_.get(v) == kUnmarked) {
+        if (touched_.size() >= 4096 && touched_.size() > marks_map_.bytes() / sizeof(Mark) / 16) {
+            touchedAll_ = true;
+            touched_.clear();
+        } else {
+            touched_.push_back(v);
+        }
+    }
     marks_map_.set(v, m);
 }
 
@@ -48,10 +60,11 @@ void IncrementalMarker::reset() {
     // "mark all goals with zero; mark_stack = goals; clear_stack = ()"
     // A dense map is reset vertex by vertex (clearing it whole costs its size); a hashed one gives
     // its table back, so marks cost no list of marked vertices on a huge lattice.
-    if (marks_map_.dense()) {
+    if (marks_map_.dense() && !touchedAll_) {
         for (VertexId v : touched_) marks_map_.set(v, kUnmarked);
         touched_.clear();
     } else {
+        touchedAll_ = false;
         marks_map_.clear();
     }
     clear_stack_.clear();

@@ -31,16 +31,41 @@ static_assert(static_cast<unsigned>(EdgeStatus::Closed) == 2 && static_cast<unsi
 
 }  // namespace
 
-Knowledge::Knowledge(const Graph& graph) : graph_(graph), records_(graph, Record{}) {
-    // A grid's ids, order and bound, declared by the graph itself (Graph::gridGeometry()).
-    grid_ = graph.gridGeometry();
+// A grid's ids, order and bound, declared by the graph itself (Graph::gridGeometry()).
+Knowledge::Knowledge(const Graph& graph)
+    : graph_(graph),
+      grid_(graph.gridGeometry()),
+      records_(grid_ != nullptr ? VertexMap<Record>(0, Record{}) : VertexMap<Record>(graph, Record{})),
+      gridRecords_(grid_ != nullptr ? VertexMap<std::uint32_t>(graph, 0) : VertexMap<std::uint32_t>(0, 0)) {
     if (grid_ != nullptr) {
         edgeBlocks_.assign(static_cast<std::size_t>(graph.idBound() / kEdgeBlock / 64 + 1), 0);
     }
 }
 
+void Knowledge::store(VertexId v, const Record& r) {
+    if (grid_ == nullptr) {
+        records_.set(v, r);
+        return;
+    }
+    std::uint32_t visits = r.visits;
+    if (visits >= GridRecord::kMaxVisits) {
+        visitOverflow_[v] = visits;
+        visits = GridRecord::kMaxVisits;
+    } else if (!visitOverflow_.empty()) {
+        visitOverflow_.erase(v);
+    }
+    gridRecords_.set(v, r.edges | (r.tree << GridRecord::kTreeShift) | (visits << GridRecord::kVisitShift));
+}
+
+void Knowledge::forEachRecord(const std::function<void(VertexId, const Record&)>& fn) const {
+    if (grid_ == nullptr)
+        records_.forEach(fn);
+    else
+        gridRecords_.forEach([&](VertexId v, std::uint32_t) { fn(v, load(v)); });
+}
+
 EdgeStatus Knowledge::edge(VertexId u, VertexId v) const {
-    const Record ru = records_.get(u);
+    const Record ru = load(u);
     if (ru.edges == 0 && !oneSided_ && overflow_.empty()) return EdgeStatus::Unknown;
     std::vector<VertexId>& nbrs = scratch(0);
     graph_.neighbors(u, nbrs);
@@ -49,7 +74,7 @@ EdgeStatus Knowledge::edge(VertexId u, VertexId v) const {
     if (oneSided_) {
         graph_.neighbors(v, nbrs);
         const std::size_t j = firstIndex(nbrs, u);
-        if (j < nbrs.size() && j < kMaxDirections) return statusAt(records_.get(v).edges, j);
+        if (j < nbrs.size() && j < kMaxDirections) return statusAt(load(v).edges, j);
     }
     const auto it = overflow_.find({std::min(u, v), std::max(u, v)});
     return it == overflow_.end() ? EdgeStatus::Unknown : it->second;
@@ -58,7 +83,7 @@ EdgeStatus Knowledge::edge(VertexId u, VertexId v) const {
 bool Knowledge::setSide(VertexId u, VertexId v, EdgeStatus status) {
     std::vector<VertexId>& nbrs = scratch(1);
     graph_.neighbors(u, nbrs);
-    Record r = records_.get(u);
+    Record r = load(u);
     bool found = false;
     for (std::size_t i = 0; i < nbrs.size() && i < kMaxDirections; ++i)
         if (nbrs[i] == v) {
@@ -66,7 +91,7 @@ bool Knowledge::setSide(VertexId u, VertexId v, EdgeStatus status) {
             found = true;
         }
     if (found) {
-        records_.set(u, r);
+        store(u, r);
         if (grid_ != nullptr)
             edgeBlocks_[static_cast<std::size_t>(u / kEdgeBlock / 64)] |= std::uint64_t{1} << (u / kEdgeBlock % 64);
     }
@@ -101,7 +126,7 @@ void Knowledge::liveNeighbors(VertexId v, std::vector<VertexId>& out) const {
     }
     graph_.neighbors(v, out);
     if (closedCount_ == 0) return;
-    const std::uint32_t edges = records_.get(v).edges;
+    const std::uint32_t edges = load(v).edges;
     // Directions past the record's are looked up edge by edge (high-degree graphs only).
     const bool beyond = out.size() > kMaxDirections && (oneSided_ || !overflow_.empty());
     if ((edges & kClosedBits) == 0 && !beyond) return;
@@ -116,7 +141,7 @@ void Knowledge::liveNeighbors(VertexId v, std::vector<VertexId>& out) const {
 
 void Knowledge::forEachKnownEdgeImpl(const std::function<void(VertexId, VertexId, EdgeStatus)>& fn) const {
     std::vector<VertexId> nbrs, other;
-    records_.forEach([&](VertexId u, const Record& r) {
+    forEachRecord([&](VertexId u, const Record& r) {
         if (r.edges == 0) return;
         graph_.neighbors(u, nbrs);
         for (std::size_t i = 0; i < nbrs.size() && i < kMaxDirections; ++i) {
@@ -137,19 +162,27 @@ void Knowledge::forEachKnownEdgeImpl(const std::function<void(VertexId, VertexId
 }
 
 void Knowledge::visit(VertexId v) {
-    Record r = records_.get(v);
+    Record r = load(v);
     if (r.visits == 0) ++visitedCount_;
     ++r.visits;
-    records_.set(v, r);
+    store(v, r);
 }
 
 void Knowledge::forgetTree() {
-    for (VertexId v : treeMembers_) {
-        Record r = records_.get(v);
-        r.tree = kNotInTree;
-        records_.set(v, r);
+    if (treeSwept_) {
+        if (grid_ == nullptr)
+            records_.updateEach([](Record& r) { r.tree = kNotInTree; });
+        else
+            gridRecords_.updateEach([](std::uint32_t& g) { g &= ~(std::uint32_t{7} << GridRecord::kTreeShift); });
+    } else {
+        for (VertexId v : treeMembers_) {
+            Record r = load(v);
+            r.tree = kNotInTree;
+            store(v, r);
+        }
     }
     treeMembers_.clear();
+    treeSwept_ = false;
     trunk_.clear();
 }
 
@@ -158,8 +191,11 @@ void Knowledge::forgetVisits() {
         r.visits = 0;
         r.tree = kNotInTree;
     });
+    gridRecords_.updateEach([](std::uint32_t& g) { g &= GridRecord::kEdges; });
+    visitOverflow_.clear();
     visitedCount_ = 0;
     treeMembers_.clear();
+    treeSwept_ = false;
     trunk_.clear();
 }
 
@@ -191,7 +227,7 @@ void Knowledge::resetTree(VertexId root) {
 }
 
 void Knowledge::treeEnter(VertexId v, VertexId from) {
-    Record r = records_.get(v);
+    Record r = load(v);
     if (r.tree != kNotInTree) throw std::logic_error("Knowledge::treeEnter: vertex already in the tree");
     if (from == v) {
         r.tree = kTreeRoot;
@@ -204,8 +240,18 @@ void Knowledge::treeEnter(VertexId v, VertexId from) {
                                         graph_.describe(v));
         r.tree = kTreeRoot + 1 + static_cast<std::uint32_t>(i);
     }
-    records_.set(v, r);
-    treeMembers_.push_back(v);
+    store(v, r);
+    if (!treeSwept_) {
+        // A sweep of the table costs a pass over its records; past 1/16 of them the list would cost more.
+        const std::size_t tableRecords = grid_ != nullptr ? gridRecords_.bytes() / sizeof(std::uint32_t)
+                                                          : records_.bytes() / sizeof(Record);
+        if (treeMembers_.size() >= 4096 && treeMembers_.size() > tableRecords / 16) {
+            treeSwept_ = true;
+            treeMembers_.clear();
+        } else {
+            treeMembers_.push_back(v);
+        }
+    }
     trunk_.push_back(v);
 }
 
@@ -216,7 +262,7 @@ VertexId Knowledge::treeBackstep() {
 }
 
 VertexId Knowledge::source(VertexId v) const {
-    const std::uint32_t tree = records_.get(v).tree;
+    const std::uint32_t tree = load(v).tree;
     if (tree == kNotInTree) return kNoVertex;
     if (tree == kTreeRoot) return v;
     std::vector<VertexId>& nbrs = scratch(0);
@@ -227,8 +273,9 @@ VertexId Knowledge::source(VertexId v) const {
 std::size_t Knowledge::bytes() const {
     // An unordered_map node: next pointer, key, value and cached hash, rounded up by malloc.
     constexpr std::size_t kNodeBytes = 48;
-    return records_.bytes() + overflow_.size() * kNodeBytes + overflow_.bucket_count() * sizeof(void*) +
-           (trunk_.capacity() + treeMembers_.capacity()) * sizeof(VertexId);
+    return records_.bytes() + gridRecords_.bytes() + (overflow_.size() + visitOverflow_.size()) * kNodeBytes +
+           (overflow_.bucket_count() + visitOverflow_.bucket_count()) * sizeof(void*) + trunk_.bytes() +
+           treeMembers_.bytes();
 }
 
 }  // namespace sensorplan

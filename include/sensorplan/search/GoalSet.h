@@ -40,12 +40,18 @@ class GoalSet {
     /// (the markers' sweeps start from every goal of a cover-goal problem on every recompute).
     template <class Fn>
     void forEachActiveGoal(Fn&& fn) const {
+        if (compact_) {
+            for (std::size_t w = 0; w < activeBits_.size(); ++w)
+                for (std::uint64_t bits = activeBits_[w]; bits != 0; bits &= bits - 1)
+                    fn(static_cast<VertexId>(64 * w + static_cast<unsigned>(__builtin_ctzll(bits))));
+            return;
+        }
         for (std::size_t g = 0; g + 1 < begin_.size(); ++g)
             if (active_[g])
                 for (std::size_t i = begin_[g]; i < begin_[g + 1]; ++i) fn(members_[i]);
     }
     std::size_t activeGroupCount() const { return activeGroups_; }
-    std::size_t groupCount() const { return begin_.size() - 1; }
+    std::size_t groupCount() const { return compact_ ? compactCount_ : begin_.size() - 1; }
     bool anyActive() const { return activeGroups_ > 0; }
     /// The group of @p v, or npos when @p v is not in any group.
     std::size_t groupOf(VertexId v) const;
@@ -54,9 +60,29 @@ class GoalSet {
   private:
     /// Appends a group of @p count vertices (addGroup's and addGoal's work; the latter builds no list).
     std::size_t addMembers(const VertexId* vertices, std::size_t count);
-    // Group g is members_[begin_[g], begin_[g + 1]): flat, so a cover-goal problem of a goal per
-    // cell costs no allocation per goal (a vector per group was 16 M mallocs and 2 GB on a 4096^2
-    // grid, 7 s before --time was first looked at).
+    /// True when the goal @p v can join the compact form as a group of its own.
+    bool fitsCompact(VertexId v) const {
+        return compact_ && (compactCount_ == 0 || v > lastCompact_) && v / 64 < compactCount_ + 1024 &&
+               compactCount_ < UINT32_MAX;
+    }
+    /// Moves the compact form's groups into the general one (before a group that does not fit it).
+    void toGeneral();
+
+    // The compact form, while every group is a single vertex with an id above the last one's and
+    // the ids are not too sparse (cover-goal on a grid: every cell but the start, in id order):
+    // bit v of memberBits_ says v is a goal, of activeBits_ that its group is active; group g is
+    // the g-th member in id order, rankBefore_[w] the members in the words before word w. About
+    // 0.3 bytes per cell, where the general form took 57 (a hash node, members, offsets).
+    bool compact_ = true;
+    std::vector<std::uint64_t> memberBits_;
+    std::vector<std::uint64_t> activeBits_;
+    std::vector<std::uint32_t> rankBefore_;
+    std::size_t compactCount_ = 0;
+    VertexId lastCompact_ = 0;
+    std::size_t reserved_ = 0;  // reserveGoals()' hint, used when the general form starts
+    // The general form. Group g is members_[begin_[g], begin_[g + 1]): flat, so a cover-goal problem
+    // of a goal per cell costs no allocation per goal (a vector per group was 16 M mallocs and 2 GB
+    // on a 4096^2 grid, 7 s before --time was first looked at).
     std::vector<VertexId> members_;
     std::vector<std::size_t> begin_ = {0};
     std::vector<char> active_;

@@ -8,6 +8,7 @@
 #include "sensorplan/graph/Graph.h"
 #include "sensorplan/graph/GridGeometry.h"
 #include "sensorplan/graph/GridGraph.h"  // (not needed here; kept for the files that rely on it)
+#include "sensorplan/search/IdVector.h"
 #include "sensorplan/search/VertexMap.h"
 
 namespace sensorplan {
@@ -21,8 +22,8 @@ enum class EdgeStatus : std::uint8_t { Unknown, Open, Closed };
 /// (fig. 7-21) while visit counts and closed edges are kept.
 ///
 /// Storage: one 12-byte record per touched vertex in a VertexMap (dense on small graphs, hashed on
-/// implicit lattices): its visit count, its tree source as a direction, and the status of its
-/// edges as 2 bits per direction, a direction being the index of the neighbour in
+/// implicit lattices), 4 bytes on a grid (GridRecord): its visit count, its tree source as a
+/// direction, and the status of its edges as 2 bits per direction, a direction being the index of the neighbour in
 /// graph().neighbors(u) order (fixed per vertex, ShuffledGraph's permutation included). An edge's
 /// status is kept on both endpoints, so liveNeighbors(v) reads one record. Directions from
 /// kMaxDirections on (graphs of higher degree: a JointLattice of more than 8 joints) and pairs
@@ -58,7 +59,7 @@ class Knowledge {
         }
         // Direction d of the record is the d-th neighbour listed; closed when its 2-bit field
         // holds EdgeStatus::Closed.
-        const std::uint32_t edges = closedCount_ == 0 || !mayHaveEdges(v) ? 0 : records_.get(v).edges;
+        const std::uint32_t edges = closedCount_ == 0 || !mayHaveEdges(v) ? 0 : gridRecords_.get(v) & GridRecord::kEdges;
         unsigned field = 0;
         grid_->forEachNeighbor(v, [&](VertexId w) {
             if (((edges >> field) & 3u) != static_cast<std::uint32_t>(EdgeStatus::Closed)) fn(w);
@@ -68,8 +69,8 @@ class Knowledge {
 
     /// Records that the robot occupies @p v (again).
     void visit(VertexId v);
-    bool visited(VertexId v) const { return records_.get(v).visits > 0; }
-    std::uint32_t visitCount(VertexId v) const { return records_.get(v).visits; }
+    bool visited(VertexId v) const { return load(v).visits > 0; }
+    std::uint32_t visitCount(VertexId v) const { return load(v).visits; }
     /// Distinct vertices visited so far.
     std::uint64_t visitedCount() const { return visitedCount_; }
     /// Forgets visits and the visited tree but keeps every edge's status: what a new query on the
@@ -93,7 +94,7 @@ class Knowledge {
     /// Starts a new tree rooted at @p root, forgetting the old one.
     void resetTree(VertexId root);
     /// True when @p v belongs to the current tree (is "visited" for P-DFS marking).
-    bool inTree(VertexId v) const { return records_.get(v).tree != kNotInTree; }
+    bool inTree(VertexId v) const { return load(v).tree != kNotInTree; }
     /// @p v enters the tree from @p from (its source neighbour, or @p v itself for a root) and
     /// becomes the top of the trunk.
     /// @throws std::invalid_argument when @p from is neither @p v nor a neighbour of @p v
@@ -102,7 +103,7 @@ class Knowledge {
     VertexId treeBackstep();
     /// The source of @p v in the tree (@p v itself for the root), kNoVertex outside the tree.
     VertexId source(VertexId v) const;
-    const std::vector<VertexId>& trunk() const { return trunk_; }
+    const IdVector& trunk() const { return trunk_; }
 
     /// Bytes held by the knowledge: the record table, the overflow map (estimated per node), the
     /// trunk and the list of tree members.
@@ -117,6 +118,29 @@ class Knowledge {
     };
     static constexpr std::uint32_t kNotInTree = 0;
     static constexpr std::uint32_t kTreeRoot = 1;
+
+    /// A grid's Record in 32 bits (degree 4: 8 bits of edges, a tree field of 0..5): edges in bits
+    /// 0-7, tree in 8-10, visits in 11-31; a count past kMaxVisits is kept in visitOverflow_.
+    /// Why: 12 bytes per cell were the largest table of a coverage run at 4096^2.
+    struct GridRecord {
+        static constexpr std::uint32_t kEdges = 0xFFu;
+        static constexpr unsigned kTreeShift = 8;
+        static constexpr unsigned kVisitShift = 11;
+        static constexpr std::uint32_t kMaxVisits = (std::uint32_t{1} << (32 - kVisitShift)) - 1;
+    };
+    Record load(VertexId v) const {
+        if (grid_ == nullptr) return records_.get(v);
+        const std::uint32_t g = gridRecords_.get(v);
+        Record r;
+        r.edges = g & GridRecord::kEdges;
+        r.tree = (g >> GridRecord::kTreeShift) & 7u;
+        r.visits = g >> GridRecord::kVisitShift;
+        if (r.visits == GridRecord::kMaxVisits) r.visits = visitOverflow_.at(v);
+        return r;
+    }
+    void store(VertexId v, const Record& r);
+    /// Calls @p fn(v, record) for every stored record (VertexMap::forEach order).
+    void forEachRecord(const std::function<void(VertexId, const Record&)>& fn) const;
 
     struct PairHash {
         std::size_t operator()(const std::pair<VertexId, VertexId>& p) const {
@@ -144,14 +168,19 @@ class Knowledge {
     // touch costs about 1 ms per MiB, 16% of OSP focused's plan time at 1024^2), where the known
     // edges lie along the robot's path only.
     std::vector<std::uint64_t> edgeBlocks_;
-    VertexMap<Record> records_;
+    VertexMap<Record> records_;           // not a grid (empty on one)
+    VertexMap<std::uint32_t> gridRecords_;  // a grid (empty elsewhere): GridRecord
+    std::unordered_map<VertexId, std::uint32_t> visitOverflow_;  // a grid: counts past kMaxVisits
     std::unordered_map<std::pair<VertexId, VertexId>, EdgeStatus, PairHash> overflow_;  // (u < v)
     std::uint64_t closedCount_ = 0;
     std::uint64_t knownCount_ = 0;
     std::uint64_t visitedCount_ = 0;
     bool oneSided_ = false;  // some edge is kept in one endpoint's record only (degree > kMaxDirections)
-    std::vector<VertexId> trunk_;
-    std::vector<VertexId> treeMembers_;  // to forget a tree without sweeping every record
+    IdVector trunk_;
+    // To forget a tree without sweeping every record, while it is short against the record table
+    // (a list of a whole coverage tree cost 8 bytes per cell): past that, treeSwept_ and a sweep.
+    IdVector treeMembers_;
+    bool treeSwept_ = false;
 };
 
 }  // namespace sensorplan

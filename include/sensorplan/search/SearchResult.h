@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "sensorplan/core/Types.h"
+#include "sensorplan/search/IdVector.h"
 #include "sensorplan/search/MarkingKind.h"
 
 namespace sensorplan {
@@ -69,7 +70,7 @@ struct RunRecord {
     std::uint64_t failedMoves = 0;     ///< attempts that failed (each closed an edge)
     std::uint64_t covered = 0;         ///< distinct vertices visited, start included
     double planSeconds = 0.0;          ///< computation only: time spent in the sensor is excluded
-    std::vector<VertexId> trajectory;  ///< every vertex occupied, in order, start first
+    IdVector trajectory;               ///< every vertex occupied, in order, start first (4 bytes a move)
     std::vector<Attempt> attempts;     ///< with SearchOptions::logAttempts
     std::uint64_t attemptCount() const { return moves + failedMoves; }
 };

@@ -32,6 +32,7 @@ namespace sensorplan {
 enum class VertexStorage {
     DenseWhenSmall,  ///< dense up to kDenseLimit ids, hashed above
     Hashed,          ///< hashed whatever the id bound
+    Dense,           ///< dense whatever the id bound (ids known to be dense: a grid's)
 };
 
 template <class T>
@@ -46,11 +47,17 @@ class VertexMap {
     static constexpr std::size_t kMigrateSlots = 8;
 
     /// A table for every id of @p graph, hashed when its ids are scattered (Graph::scatteredIds()).
+    /// A grid (Graph::gridGeometry(), at most 2^26 ids, every one a cell a coverage run visits) is
+    /// dense whatever its size: hashed, an 8192^2 grid cost 40 bytes per cell for the knowledge's
+    /// records and 24 for the marks (keys, load factor, doubling), dense 12 and 4.
     VertexMap(const Graph& graph, T defaultValue)
         : VertexMap(graph.idBound(), defaultValue,
-                    graph.scatteredIds() ? VertexStorage::Hashed : VertexStorage::DenseWhenSmall) {}
+                    graph.gridGeometry() != nullptr ? VertexStorage::Dense
+                    : graph.scatteredIds()          ? VertexStorage::Hashed
+                                                    : VertexStorage::DenseWhenSmall) {}
     VertexMap(std::uint64_t idBound, T defaultValue, VertexStorage storage = VertexStorage::DenseWhenSmall)
-        : dense_(storage == VertexStorage::DenseWhenSmall && idBound <= kDenseLimit), default_(defaultValue) {
+        : dense_(storage == VertexStorage::Dense || (storage == VertexStorage::DenseWhenSmall && idBound <= kDenseLimit)),
+          default_(defaultValue) {
         if (!dense_) return;
         dense_values_ = Array<T>(static_cast<std::size_t>(idBound));
         if (!zeroMeansDefault()) std::fill(dense_values_.data, dense_values_.data + dense_values_.size, default_);

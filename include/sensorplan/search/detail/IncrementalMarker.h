@@ -2,6 +2,7 @@
 /// @file Incremental mark repair, the thesis's simplified D* for unit-weight graphs (ch. 6).
 #include <vector>
 
+#include "sensorplan/search/IdVector.h"
 #include "sensorplan/search/Marker.h"
 
 namespace sensorplan {
@@ -88,7 +89,11 @@ class IncrementalMarker : public Marker {
     MarkStack clear_stack_;  // ch. 6 clear_stack: marked vertices that have lost their support (low marks on top)
     MarkStack mark_stack_;   // ch. 6 mark_stack: marked vertices that may have unmarked neighbours (low marks on top)
     VertexMap<Mark> marks_map_;
-    std::vector<VertexId> touched_;  // dense map only: ever marked, so reset() need not sweep the map
+    // Dense map only: the vertices ever marked, so that reset() need not sweep the map, while they
+    // are few against it; past 1/16 of the map (a coverage problem marks every cell: 8 bytes per
+    // cell) touchedAll_, and reset() clears the map whole.
+    IdVector touched_;
+    bool touchedAll_ = false;
     std::vector<VertexId> frontier_;
     std::vector<VertexId> nbrs_;
     std::vector<VertexId> nbrs2_;
