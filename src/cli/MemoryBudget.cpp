@@ -14,10 +14,11 @@ constexpr std::uint64_t kMiB = std::uint64_t{1} << 20;
 constexpr std::uint64_t kDefaultCapMiB = 4096;
 
 /// What a grid run takes per map cell (bytes): the peak resident memory measured on maps with 20%
-/// of the cells blocked at random, 1024^2 and 2048^2 (docs/PERFORMANCE.md, "Memory per cell"), with
-/// a third or more added and rounded up. The JSON of a long trajectory and of every attempt is most
-/// of it, and its share per cell grows with the map (cell-closing with --json --log-moves: 2500 B
-/// per cell on 1024^2, above 3000 on 2048^2), so these bound what was measured, not an average.
+/// of the cells blocked at random, 1024^2 to 8192^2 (docs/PERFORMANCE.md, "Memory per cell"), less
+/// the program's own 20 MB, with a third or more added and rounded up. Since issue 25 (step 12) the
+/// trajectory is 4 bytes a move, the knowledge 4 bytes a cell, the goals of a coverage run bits, and
+/// the JSON is written as it is read, so --json costs next to nothing; the attempts (--log-moves,
+/// --picture, --viewer) are still 24 bytes each in a doubling vector.
 struct GridCost {
     std::uint64_t perCell;       ///< the map, the graph, the knowledge, the marks, the agent's state
     std::uint64_t attempts;      ///< more when the attempts are kept (--log-moves, --picture, --viewer)
@@ -26,11 +27,13 @@ struct GridCost {
 };
 
 GridCost gridCost(GridAlgorithm algorithm) {
-    // Measured peaks (bytes per cell, 2048^2 / 1024^2): cover-osp 250, +0 --json, +900 --json
-    // --log-moves; cover-pdfs 138, +77, +1290, +100 --log-moves; cell-closing 74, +555, +2500..3000,
-    // +210 --log-moves. The find-goal agents may explore the whole map: they count as the cover ones.
-    if (algorithm == GridAlgorithm::CellClosing) return {100, 300, 750, 3000};
-    return {330, 150, 150, 1700};
+    // Measured peaks less the program (bytes per cell): cover-pdfs 18 (2048^2), 19 (4096^2), 16
+    // (8192^2); cover-osp 16, 18; +0 with --json. cell-closing 22 at 1024^2, +0 --json, +190
+    // --json --log-moves. The find-goal agents (the focused marker, not reworked here) took 27 per
+    // cell at 1024^2 on a run over part of the map: they keep a bound of their own.
+    if (algorithm == GridAlgorithm::CellClosing) return {32, 300, 4, 0};
+    if (isFindGoal(algorithm)) return {100, 150, 4, 0};
+    return {28, 150, 4, 0};
 }
 
 /// The program itself (code, libraries, OMPL's and FCL's statics) before any input.

@@ -2,21 +2,17 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace sensorplan {
 
 // ---------------------------------------------------------------------------------------------
 // MarkStack
 
-Mark MarkStack::popLowest(std::vector<VertexId>& out) {
+Mark MarkStack::popLowest(IdVector& out) {
     const Mark m = lowest_;
-    out.clear();
-    std::vector<VertexId>& bucket = buckets_[static_cast<std::size_t>(m)];
-    out.swap(bucket);
-    // The buffer handed back is @p out's last one. A large one (the reset of a cover-goal marker
-    // pushes every goal at mark 0: 8 bytes per cell) is freed rather than kept in a bucket that
-    // may not see as many entries again.
-    if (bucket.capacity() > 65536 && bucket.capacity() > 4 * out.size()) std::vector<VertexId>().swap(bucket);
+    out = std::move(buckets_[static_cast<std::size_t>(m)]);
+    buckets_[static_cast<std::size_t>(m)] = IdVector();
     size_ -= out.size();
     if (size_ > 0)
         while (buckets_[static_cast<std::size_t>(lowest_)].empty()) ++lowest_;
@@ -128,12 +124,14 @@ void IncrementalMarker::clear_next() {
     // clear_frontier = pop lowest vertices from clear_stack
     const Mark m = clear_stack_.popLowest(frontier_);
     std::size_t k = 0;
-    for (VertexId v : frontier_)
+    for (std::size_t i = 0; i < frontier_.size(); ++i) {
+        const VertexId v = frontier_[i];
         if (marks_map_.get(v) == m) {
             marks_map_.set(v, kUnmarked);  // clear marks from clear_frontier
-            frontier_[k++] = v;
+            frontier_.set(k++, v);
         }
-    frontier_.resize(k);
+    }
+    frontier_.truncate(k);
     for (VertexId v : frontier_) {
         poll();
         knowledge_.liveNeighbors(v, nbrs_);

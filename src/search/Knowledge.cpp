@@ -243,8 +243,8 @@ void Knowledge::treeEnter(VertexId v, VertexId from) {
     store(v, r);
     if (!treeSwept_) {
         // A sweep of the table costs a pass over its records; past 1/16 of them the list would cost more.
-        const std::size_t tableRecords = grid_ != nullptr ? gridRecords_.bytes() / sizeof(std::uint32_t)
-                                                          : records_.bytes() / sizeof(Record);
+        const std::size_t tableRecords =
+            grid_ != nullptr ? gridRecords_.bytes() / sizeof(std::uint32_t) : records_.bytes() / sizeof(Record);
         if (treeMembers_.size() >= 4096 && treeMembers_.size() > tableRecords / 16) {
             treeSwept_ = true;
             treeMembers_.clear();

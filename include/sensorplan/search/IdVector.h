@@ -86,11 +86,13 @@ class IdVector {
     std::size_t size() const { return size_; }
     bool empty() const { return size_ == 0; }
     VertexId operator[](std::size_t i) const {
-        return wide_ ? wideBlocks_[i >> kBlockShift][i & (kBlock - 1)] : narrowBlocks_[i >> kBlockShift][i & (kBlock - 1)];
+        return wide_ ? wideBlocks_[i >> kBlockShift][i & (kBlock - 1)]
+                     : narrowBlocks_[i >> kBlockShift][i & (kBlock - 1)];
     }
     /// @throws std::out_of_range when @p i >= size()
     VertexId at(std::size_t i) const {
-        if (i >= size_) throw std::out_of_range("IdVector::at: index " + std::to_string(i) + " of " + std::to_string(size_));
+        if (i >= size_)
+            throw std::out_of_range("IdVector::at: index " + std::to_string(i) + " of " + std::to_string(size_));
         return (*this)[i];
     }
     VertexId front() const { return (*this)[0]; }
@@ -105,6 +107,18 @@ class IdVector {
         else
             pushInto(narrowBlocks_, static_cast<std::uint32_t>(v));
         ++size_;
+    }
+    /// Overwrites entry @p i. @pre i < size()
+    void set(std::size_t i, VertexId v) {
+        if (!wide_ && v > UINT32_MAX) widen();
+        if (wide_)
+            wideBlocks_[i >> kBlockShift][i & (kBlock - 1)] = v;
+        else
+            narrowBlocks_[i >> kBlockShift][i & (kBlock - 1)] = static_cast<std::uint32_t>(v);
+    }
+    /// Drops the entries from @p n on. @pre n <= size()
+    void truncate(std::size_t n) {
+        while (size_ > n) pop_back();
     }
     /// @pre !empty()
     void pop_back() {
@@ -148,7 +162,7 @@ class IdVector {
         const std::size_t b = size_ >> kBlockShift;
         if (b == blocks.size()) {
             blocks.emplace_back();
-            blocks.back().reserve(kBlock);
+            if (b > 0) blocks.back().reserve(kBlock);  // the first grows as it fills: short lists stay small
         }
         blocks[b].push_back(v);
     }

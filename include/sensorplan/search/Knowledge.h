@@ -59,7 +59,8 @@ class Knowledge {
         }
         // Direction d of the record is the d-th neighbour listed; closed when its 2-bit field
         // holds EdgeStatus::Closed.
-        const std::uint32_t edges = closedCount_ == 0 || !mayHaveEdges(v) ? 0 : gridRecords_.get(v) & GridRecord::kEdges;
+        const std::uint32_t edges =
+            closedCount_ == 0 || !mayHaveEdges(v) ? 0 : gridRecords_.get(v) & GridRecord::kEdges;
         unsigned field = 0;
         grid_->forEachNeighbor(v, [&](VertexId w) {
             if (((edges >> field) & 3u) != static_cast<std::uint32_t>(EdgeStatus::Closed)) fn(w);
@@ -168,8 +169,8 @@ class Knowledge {
     // touch costs about 1 ms per MiB, 16% of OSP focused's plan time at 1024^2), where the known
     // edges lie along the robot's path only.
     std::vector<std::uint64_t> edgeBlocks_;
-    VertexMap<Record> records_;           // not a grid (empty on one)
-    VertexMap<std::uint32_t> gridRecords_;  // a grid (empty elsewhere): GridRecord
+    VertexMap<Record> records_;                                  // not a grid (empty on one)
+    VertexMap<std::uint32_t> gridRecords_;                       // a grid (empty elsewhere): GridRecord
     std::unordered_map<VertexId, std::uint32_t> visitOverflow_;  // a grid: counts past kMaxVisits
     std::unordered_map<std::pair<VertexId, VertexId>, EdgeStatus, PairHash> overflow_;  // (u < v)
     std::uint64_t closedCount_ = 0;

@@ -65,13 +65,13 @@ struct SearchOptions {
 /// What every sensor-based run reports, a search agent's (SearchResult) or cell-closing
 /// coverage's (CellClosingResult): its moves and where they went.
 struct RunRecord {
-    bool stopped = false;              ///< interrupted (SearchOptions::shouldStop, CellClosingOptions::shouldStop)
-    std::uint64_t moves = 0;           ///< successful traversals (back-steps included)
-    std::uint64_t failedMoves = 0;     ///< attempts that failed (each closed an edge)
-    std::uint64_t covered = 0;         ///< distinct vertices visited, start included
-    double planSeconds = 0.0;          ///< computation only: time spent in the sensor is excluded
-    IdVector trajectory;               ///< every vertex occupied, in order, start first (4 bytes a move)
-    std::vector<Attempt> attempts;     ///< with SearchOptions::logAttempts
+    bool stopped = false;           ///< interrupted (SearchOptions::shouldStop, CellClosingOptions::shouldStop)
+    std::uint64_t moves = 0;        ///< successful traversals (back-steps included)
+    std::uint64_t failedMoves = 0;  ///< attempts that failed (each closed an edge)
+    std::uint64_t covered = 0;      ///< distinct vertices visited, start included
+    double planSeconds = 0.0;       ///< computation only: time spent in the sensor is excluded
+    IdVector trajectory;            ///< every vertex occupied, in order, start first (4 bytes a move)
+    std::vector<Attempt> attempts;  ///< with SearchOptions::logAttempts
     std::uint64_t attemptCount() const { return moves + failedMoves; }
 };
 

@@ -56,7 +56,8 @@ class VertexMap {
                     : graph.scatteredIds()          ? VertexStorage::Hashed
                                                     : VertexStorage::DenseWhenSmall) {}
     VertexMap(std::uint64_t idBound, T defaultValue, VertexStorage storage = VertexStorage::DenseWhenSmall)
-        : dense_(storage == VertexStorage::Dense || (storage == VertexStorage::DenseWhenSmall && idBound <= kDenseLimit)),
+        : dense_(storage == VertexStorage::Dense ||
+                 (storage == VertexStorage::DenseWhenSmall && idBound <= kDenseLimit)),
           default_(defaultValue) {
         if (!dense_) return;
         dense_values_ = Array<T>(static_cast<std::size_t>(idBound));

@@ -25,7 +25,7 @@ class MarkStack {
     /// Lowest mark among the entries (stale ones included). @pre !empty()
     Mark lowest() const { return lowest_; }
     /// Pops every entry with the lowest mark into @p out. @pre !empty()
-    Mark popLowest(std::vector<VertexId>& out);
+    Mark popLowest(IdVector& out);
     /// The last entry pushed at the lowest mark. @pre !empty()
     VertexId top() const { return buckets_[static_cast<std::size_t>(lowest_)].back(); }
     /// Drops top(). @pre !empty()
@@ -33,7 +33,10 @@ class MarkStack {
     void clear();
 
   private:
-    std::vector<std::vector<VertexId>> buckets_;
+    // IdVectors: the reset of a cover-goal marker pushes every goal at mark 0, and a clearing may
+    // push most of the marked vertices as its boundary (vectors of 8-byte ids that doubled: 24
+    // bytes per cell at 1024^2, the largest item of cover-pdfs).
+    std::vector<IdVector> buckets_;
     Mark lowest_ = 0;
     std::size_t size_ = 0;
 };
@@ -94,7 +97,7 @@ class IncrementalMarker : public Marker {
     // cell) touchedAll_, and reset() clears the map whole.
     IdVector touched_;
     bool touchedAll_ = false;
-    std::vector<VertexId> frontier_;
+    IdVector frontier_;
     std::vector<VertexId> nbrs_;
     std::vector<VertexId> nbrs2_;
 };
