@@ -27,10 +27,11 @@ struct GridCost {
 };
 
 GridCost gridCost(GridAlgorithm algorithm) {
-    // Measured peaks less the program (bytes per cell): cover-pdfs 18 (2048^2), 19 (4096^2), 16
-    // (8192^2); cover-osp 16, 18; +0 with --json. cell-closing 22 at 1024^2, +0 --json, +190
-    // --json --log-moves. The find-goal agents (the focused marker, not reworked here) took 27 per
-    // cell at 1024^2 on a run over part of the map: they keep a bound of their own.
+    // Measured peaks less the program (bytes per cell): cover-pdfs 18.4 (2048^2), 18.6 (4096^2),
+    // 18.7 (8192^2); cover-osp 15.8, 15.9; +0 with --json; cover-pdfs --log-moves +100 (1024^2).
+    // cell-closing 22 at 1024^2, +0 --json, +191 --json --log-moves. The find-goal agents (the
+    // focused marker, not reworked here) took 27 per cell at 1024^2 on a run over part of the
+    // map: they keep a bound of their own.
     if (algorithm == GridAlgorithm::CellClosing) return {32, 300, 4, 0};
     if (isFindGoal(algorithm)) return {100, 150, 4, 0};
     return {28, 150, 4, 0};
