@@ -2,16 +2,17 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace sensorplan {
 
 // ---------------------------------------------------------------------------------------------
 // MarkStack
 
-Mark MarkStack::popLowest(std::vector<VertexId>& out) {
+Mark MarkStack::popLowest(IdVector& out) {
     const Mark m = lowest_;
-    out.clear();
-    out.swap(buckets_[static_cast<std::size_t>(m)]);
+    out = std::move(buckets_[static_cast<std::size_t>(m)]);
+    buckets_[static_cast<std::size_t>(m)] = IdVector();
     size_ -= out.size();
     if (size_ > 0)
         while (buckets_[static_cast<std::size_t>(lowest_)].empty()) ++lowest_;
@@ -40,7 +41,14 @@ IncrementalMarker::IncrementalMarker(const Knowledge& knowledge, const GoalSet& 
 }
 
 void IncrementalMarker::setMark(VertexId v, Mark m) {
-    if (marks_map_.dense() && m != kUnmarked && marks_map_.get(v) == kUnmarked) touched_.push_back(v);
+    if (marks_map_.dense() && !touchedAll_ && m != kUnmarked && marks_map_.get(v) == kUnmarked) {
+        if (touched_.size() >= 4096 && touched_.size() > marks_map_.bytes() / sizeof(Mark) / 16) {
+            touchedAll_ = true;
+            touched_.clear();
+        } else {
+            touched_.push_back(v);
+        }
+    }
     marks_map_.set(v, m);
 }
 
@@ -48,10 +56,11 @@ void IncrementalMarker::reset() {
     // "mark all goals with zero; mark_stack = goals; clear_stack = ()"
     // A dense map is reset vertex by vertex (clearing it whole costs its size); a hashed one gives
     // its table back, so marks cost no list of marked vertices on a huge lattice.
-    if (marks_map_.dense()) {
+    if (marks_map_.dense() && !touchedAll_) {
         for (VertexId v : touched_) marks_map_.set(v, kUnmarked);
         touched_.clear();
     } else {
+        touchedAll_ = false;
         marks_map_.clear();
     }
     clear_stack_.clear();
@@ -115,12 +124,14 @@ void IncrementalMarker::clear_next() {
     // clear_frontier = pop lowest vertices from clear_stack
     const Mark m = clear_stack_.popLowest(frontier_);
     std::size_t k = 0;
-    for (VertexId v : frontier_)
+    for (std::size_t i = 0; i < frontier_.size(); ++i) {
+        const VertexId v = frontier_[i];
         if (marks_map_.get(v) == m) {
             marks_map_.set(v, kUnmarked);  // clear marks from clear_frontier
-            frontier_[k++] = v;
+            frontier_.set(k++, v);
         }
-    frontier_.resize(k);
+    }
+    frontier_.truncate(k);
     for (VertexId v : frontier_) {
         poll();
         knowledge_.liveNeighbors(v, nbrs_);

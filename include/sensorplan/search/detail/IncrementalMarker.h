@@ -2,6 +2,7 @@
 /// @file Incremental mark repair, the thesis's simplified D* for unit-weight graphs (ch. 6).
 #include <vector>
 
+#include "sensorplan/search/IdVector.h"
 #include "sensorplan/search/Marker.h"
 
 namespace sensorplan {
@@ -24,7 +25,7 @@ class MarkStack {
     /// Lowest mark among the entries (stale ones included). @pre !empty()
     Mark lowest() const { return lowest_; }
     /// Pops every entry with the lowest mark into @p out. @pre !empty()
-    Mark popLowest(std::vector<VertexId>& out);
+    Mark popLowest(IdVector& out);
     /// The last entry pushed at the lowest mark. @pre !empty()
     VertexId top() const { return buckets_[static_cast<std::size_t>(lowest_)].back(); }
     /// Drops top(). @pre !empty()
@@ -32,7 +33,10 @@ class MarkStack {
     void clear();
 
   private:
-    std::vector<std::vector<VertexId>> buckets_;
+    // IdVectors: the reset of a cover-goal marker pushes every goal at mark 0, and a clearing may
+    // push most of the marked vertices as its boundary (vectors of 8-byte ids that doubled: 24
+    // bytes per cell at 1024^2, the largest item of cover-pdfs).
+    std::vector<IdVector> buckets_;
     Mark lowest_ = 0;
     std::size_t size_ = 0;
 };
@@ -88,8 +92,12 @@ class IncrementalMarker : public Marker {
     MarkStack clear_stack_;  // ch. 6 clear_stack: marked vertices that have lost their support (low marks on top)
     MarkStack mark_stack_;   // ch. 6 mark_stack: marked vertices that may have unmarked neighbours (low marks on top)
     VertexMap<Mark> marks_map_;
-    std::vector<VertexId> touched_;  // dense map only: ever marked, so reset() need not sweep the map
-    std::vector<VertexId> frontier_;
+    // Dense map only: the vertices ever marked, so that reset() need not sweep the map, while they
+    // are few against it; past 1/16 of the map (a coverage problem marks every cell: 8 bytes per
+    // cell) touchedAll_, and reset() clears the map whole.
+    IdVector touched_;
+    bool touchedAll_ = false;
+    IdVector frontier_;
     std::vector<VertexId> nbrs_;
     std::vector<VertexId> nbrs2_;
 };
