@@ -32,12 +32,7 @@ namespace fs = std::filesystem;
 
 const fs::path kUrdfData = fs::path(SENSORPLAN_SOURCE_DIR) / "tests" / "data" / "urdf";
 
-std::string readText(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using sensorplan::test::readWhole;
 
 void writeText(const fs::path& p, const std::string& text) {
     std::ofstream(p, std::ios::binary) << text;
@@ -211,7 +206,7 @@ class UrdfScenes : public ::testing::Test {
     /// planar3.urdf with @p from replaced by @p to, written to the scratch folder.
     fs::path planar3With(const std::string& from, const std::string& to) {
         const fs::path p = scratch_->path() / ("planar3-" + std::to_string(count_++) + ".urdf");
-        writeText(p, replaced(readText(kUrdfData / "planar3.urdf"), from, to));
+        writeText(p, replaced(readWhole(kUrdfData / "planar3.urdf"), from, to));
         return p;
     }
 
@@ -326,7 +321,7 @@ TEST_F(UrdfScenes, PackageNextToTheSceneAndFileUrisAreFound) {
     fs::copy(kUrdfData / "packages" / "sp_test_pkg", scratch_->path() / "sp_test_pkg", fs::copy_options::recursive);
     EXPECT_NO_THROW(Scene::load(sceneFor(kUrdfData / "pkg_arm.urdf", "", "link1", "[0]")));
     // file://ABSOLUTE
-    const std::string text = readText(kUrdfData / "pkg_arm.urdf");
+    const std::string text = readWhole(kUrdfData / "pkg_arm.urdf");
     const fs::path urdf = file("file-uri.urdf", replaced(text, "package://sp_test_pkg/meshes/cube.stl",
                                                          "file://" + (kUrdfData / "meshes" / "cube.stl").string()));
     EXPECT_NO_THROW(Scene::load(sceneFor(urdf, "", "link1", "[0]")));
@@ -370,7 +365,7 @@ TEST_F(UrdfScenes, UrdfdomRefusal) {
 
 TEST_F(UrdfScenes, BaseLinkMissing) {
     const std::string scene = sceneFor(kUrdfData / "planar3.urdf");
-    writeText(scene, replaced(readText(scene), "base_link: base_link", "base_link: pedestal"));
+    writeText(scene, replaced(readWhole(scene), "base_link: base_link", "base_link: pedestal"));
     expectError(scene, {"arm.base_link", "no link \"pedestal\"", "planar3.urdf", "base_link, flange, link1"});
 }
 
@@ -381,14 +376,14 @@ TEST_F(UrdfScenes, TipLinkMissing) {
 
 TEST_F(UrdfScenes, NoChainBetweenBaseAndTip) {
     const std::string scene = sceneFor(kUrdfData / "planar3.urdf", "", "link1");
-    writeText(scene, replaced(readText(scene), "base_link: base_link", "base_link: link2"));
+    writeText(scene, replaced(readWhole(scene), "base_link: base_link", "base_link: link2"));
     expectError(scene, {"arm.tip_link", "no chain from base_link \"link2\" down to tip_link \"link1\"", "planar3.urdf",
                         "(base_link)"});
 }
 
 TEST_F(UrdfScenes, ChainWithoutMovingJoint) {
     const std::string scene = sceneFor(kUrdfData / "planar3.urdf", "", "tool");
-    writeText(scene, replaced(readText(scene), "base_link: base_link", "base_link: link3"));
+    writeText(scene, replaced(readWhole(scene), "base_link: base_link", "base_link: link3"));
     expectError(scene, {"arm.tip_link", "from link3 to tool", "nothing moves"});
 }
 
@@ -406,7 +401,7 @@ TEST_F(UrdfScenes, PrismaticJointWithoutUpper) {
     const fs::path urdf =
         planar3With("<joint name=\"j3\" type=\"revolute\">", "<joint name=\"j3\" type=\"prismatic\">");
     writeText(urdf,
-              replaced(readText(urdf),
+              replaced(readWhole(urdf),
                        "<limit lower=\"-2.8\" upper=\"2.8\" effort=\"1\" velocity=\"1\"/>\n"
                        "  </joint>\n  <link name=\"link3\">",
                        "<limit lower=\"-0.5\" effort=\"1\" velocity=\"1\"/>\n  </joint>\n  <link name=\"link3\">"));
@@ -429,7 +424,7 @@ TEST_F(UrdfScenes, PlanarJointOnTheChain) {
 }
 
 TEST_F(UrdfScenes, MissingMesh) {
-    const std::string text = readText(kUrdfData / "pkg_arm.urdf");
+    const std::string text = readWhole(kUrdfData / "pkg_arm.urdf");
     const fs::path urdf =
         file("missing-mesh.urdf", replaced(text, "package://sp_test_pkg/meshes/cube.stl", "meshes/nothere.stl"));
     expectError(sceneFor(urdf, "", "link1", "[0]"),
@@ -438,7 +433,7 @@ TEST_F(UrdfScenes, MissingMesh) {
 
 TEST_F(UrdfScenes, UnknownPackage) {
     const PackagePath env((kUrdfData / "packages").string());
-    const std::string text = readText(kUrdfData / "pkg_arm.urdf");
+    const std::string text = readWhole(kUrdfData / "pkg_arm.urdf");
     const fs::path urdf =
         file("unknown-package.urdf", replaced(text, "package://sp_test_pkg/", "package://no_such_pkg/"));
     expectError(sceneFor(urdf, "", "link1", "[0]"), {urdf.string(), "link \"link1\"", "unknown package \"no_such_pkg\"",

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "common/CliRunner.h"
 #include "common/ScratchDir.h"
 #include "sensorplan/collision/CollisionWorld.h"
 #include "sensorplan/core/Error.h"
@@ -24,12 +25,7 @@ namespace fs = std::filesystem;
 
 const fs::path kUrdfData = fs::path(SENSORPLAN_SOURCE_DIR) / "tests" / "data" / "urdf";
 
-std::string readText(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using sensorplan::test::readWhole;
 
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
     const std::size_t at = text.find(from);
@@ -113,19 +109,19 @@ class UrdfAsRos : public ::testing::Test {
 TEST_F(UrdfAsRos, AFixedJointsZeroAxisIsIgnoredAsUrdfdomIgnoresIt) {
     // Kinova's descriptions write <axis xyz="0 0 0"/> on fixed joints.
     const fs::path urdf =
-        file("zero-axis.urdf", replaced(readText(kUrdfData / "planar3.urdf"), "<child link=\"flange\"/>",
+        file("zero-axis.urdf", replaced(readWhole(kUrdfData / "planar3.urdf"), "<child link=\"flange\"/>",
                                         "<child link=\"flange\"/>\n    <axis xyz=\"0 0 0\"/>"));
     const Scene s = Scene::load(scene(urdf));
     EXPECT_EQ(s.dof(), 3);
     // On a joint that moves it is still refused.
-    const fs::path moving = file("zero-axis-moving.urdf", replaced(readText(kUrdfData / "planar3.urdf"),
+    const fs::path moving = file("zero-axis-moving.urdf", replaced(readWhole(kUrdfData / "planar3.urdf"),
                                                                    "<axis xyz=\"0 0 1\"/>", "<axis xyz=\"0 0 0\"/>"));
     const std::string e = errorOf(scene(moving));
     EXPECT_HAS(e, "joint \"j1\" <axis> xyz: the axis has zero length");
 }
 
 TEST_F(UrdfAsRos, AXacroFileIsRefusedSayingHowToExpandIt) {
-    const std::string text = readText(kUrdfData / "planar3.urdf");
+    const std::string text = readWhole(kUrdfData / "planar3.urdf");
     const std::string byName = errorOf(scene(file("arm.urdf.xacro", text)));
     EXPECT_HAS(byName, "arm.urdf.xacro: this is a xacro file (its name ends in .xacro)");
     EXPECT_HAS(byName, "`xacro arm.urdf.xacro > arm.urdf`");
