@@ -92,7 +92,10 @@ std::vector<std::size_t> keptFrames(const std::vector<std::size_t>& priority, st
 
 /// @p original's frames thinned to @p kept.
 ordered_json thinned(const ordered_json& original, const std::vector<std::size_t>& kept, std::size_t budgetBytes) {
-    ordered_json data = original;
+    // Everything but the frames, in the original's key order (the frames are rebuilt below).
+    ordered_json data = ordered_json::object();
+    for (const auto& [key, value] : original.items())
+        data[key] = key == "arms" || key == "traces" || key == "cells" || key == "failed" ? ordered_json() : value;
     const ordered_json& arms = original["arms"];
     const ordered_json& traces = original["traces"];
     const ordered_json& cells = original["cells"];
