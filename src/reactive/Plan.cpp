@@ -1,8 +1,10 @@
 #include "sensorplan/reactive/Plan.h"
 
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "sensorplan/core/Text.h"
 #include "sensorplan/graph/GridGraph.h"
@@ -38,18 +40,57 @@ Plan::Plan(const TaskGrid& grid, PlanOptions options) : grid_(grid), options_(st
                                     " m, must be > 0");
 }
 
+std::size_t Plan::plannerVertex(std::size_t cell) const {
+    // An involution: the same mirror takes a planner vertex back to its cell.
+    const auto w = static_cast<std::size_t>(grid_.width());
+    return cell - cell % w + (w - 1 - cell % w);
+}
+
 CellClosingResult Plan::run(std::size_t start, const std::function<bool(std::size_t, std::size_t)>& move,
                             const std::function<bool()>& shouldStop) {
-    // The task grid's cell index y * width + x is the GridGraph vertex of the same cell.
+    // The planner's grid is the task grid mirrored in x. GridGraph's compass turns clockwise N, E,
+    // S, W with north = y - 1 and east = x + 1 as a map file prints them (y down), but the task grid's
+    // y grows with physical y (seen from above, x to the right, y up), where that order turns
+    // counterclockwise: unmirrored, the planner's "right" (heading + 1) was a physical left turn.
+    // Mirrored in x, north stays physical -y and east becomes physical -x, so r-f-l-b is
+    // right-front-left-back on the plane; the run still starts heading physical -y.
     const GridGraph graph(grid_.width(), grid_.height());
-    MoveSensor sensor(move);
+    const std::size_t cells = grid_.cellCount();
+    if (start >= cells)
+        throw std::invalid_argument("Plan::run: start cell " + std::to_string(start) + " is outside the " +
+                                    std::to_string(cells) + "-cell task grid");
+    const std::function<bool(std::size_t, std::size_t)> flipped = [&](std::size_t from, std::size_t to) {
+        return move(plannerVertex(from), plannerVertex(to));
+    };
+    MoveSensor sensor(flipped);
     CellClosingOptions o;
     o.preference = options_.preference;
     o.seed = options_.seed;
     o.closeCells = options_.closeCells;
-    o.observer = options_.observer;
     o.shouldStop = shouldStop;
-    return runCellClosing(graph, sensor, static_cast<VertexId>(start), o);
+    if (options_.observer) {
+        // The observer sees task-grid cells, as every caller of Plan does.
+        std::vector<std::uint32_t> visits(cells);
+        std::vector<std::uint8_t> flags(cells);
+        o.observer = [&, visits, flags](const CellClosingView& v) mutable {
+            for (std::size_t c = 0; c < cells; ++c) {
+                const auto p = static_cast<VertexId>(plannerVertex(c));
+                visits[c] = v.visits(p);
+                flags[c] = static_cast<std::uint8_t>((v.unreachable(p) ? CellClosingView::kUnreachableFlag : 0) |
+                                                     (v.closed(p) ? CellClosingView::kClosedFlag : 0));
+            }
+            options_.observer(
+                CellClosingView(visits, flags, static_cast<VertexId>(plannerVertex(v.current())), v.unexploredDoors()));
+        };
+    }
+    CellClosingResult r = runCellClosing(graph, sensor, static_cast<VertexId>(plannerVertex(start)), o);
+    for (std::size_t i = 0; i < r.trajectory.size(); ++i)
+        r.trajectory.set(i, static_cast<VertexId>(plannerVertex(static_cast<std::size_t>(r.trajectory[i]))));
+    for (Attempt& a : r.attempts) {
+        a.from = static_cast<VertexId>(plannerVertex(static_cast<std::size_t>(a.from)));
+        a.to = static_cast<VertexId>(plannerVertex(static_cast<std::size_t>(a.to)));
+    }
+    return r;
 }
 
 void Plan::goTo(std::size_t cell, const Eigen::Vector2d& tool) {

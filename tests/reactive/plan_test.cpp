@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cstdint>
 #include <set>
+#include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "sensorplan/reactive/Plan.h"
@@ -93,16 +95,17 @@ bool centreCriterionTwo(const Snapshot& s) {
     return false;
 }
 
-// Setup (criterion 2):   ? X ?     * = (1,1) (the start), X = (1,0), (0,1) blocked, V = (2,2): the
-//                        X * ?     pattern of ch. 3.3.2 (and its rotations, which a run meets as the
-//                        ? ? V     neighbours of * get closed).
-// The n-s-w-e scheme tries both X first and reaches V while * has no third barrier (r-f-l-b
-// closes *'s other neighbours first, and then criterion 1 closes it).
+// Setup (criterion 2):   ? X ?     * = (1,1) (the start), X = (1,0), (2,1) blocked, V = (0,2): the
+//                        ? * X     pattern of ch. 3.3.2 mirrored (and its rotations, which a run meets
+//                        V ? ?     as the neighbours of * get closed); rows printed y = 0 first.
+// The n-s-w-e scheme tries both X first (Plan's compass is the plane's turned half a turn: its
+// north is -y, its west +x) and reaches V while * has no third barrier (r-f-l-b closes *'s other
+// neighbours first, and then criterion 1 closes it).
 // Expect: * is closed on a step where the known state satisfies criterion 2 and not criterion 1
 // (fewer than three barriers), never while the robot stands on it.
 GTEST_TEST(PlanClosing, CriterionTwoClosesWhenTheOppositeCornerIsVisited) {
     const std::vector<Snapshot> seen =
-        runOn(cell(1, 1), {cell(1, 0), cell(0, 1)}, nullptr, Preference::NorthSouthWestEast);
+        runOn(cell(1, 1), {cell(1, 0), cell(2, 1)}, nullptr, Preference::NorthSouthWestEast);
     bool byTwo = false;
     for (std::size_t k = 1; k < seen.size(); ++k) {
         const Snapshot &before = seen[k - 1], &s = seen[k];
@@ -225,6 +228,51 @@ GTEST_TEST(PlanMotion, GivesUpAfterItsBudgetAndRetracesTheWayBack) {
     EXPECT_EQ(plan.state(), PlanState::Returned);
     EXPECT_NEAR((tool - start).norm(), 0.0, 1e-9);
     EXPECT_GT(plan.attemptLength(), 2.0 * 2.0 - 1e-9);
+}
+
+// Setup: the empty 3 x 3 grid (y grows with physical y, seen from above with x to the right), the
+// r-f-l-b scheme, start at the centre (1,1); the first two moves as physical directions.
+// Expect: the run starts heading -y, so its first tie goes right, to -x (cell (0,1)); from there,
+// heading -x, front is off the grid and right is +y (cell (0,2)): the turn from the first move to the
+// second is clockwise seen from above (a physical right turn), as r-f-l-b says (thesis fig. 3-4).
+GTEST_TEST(PlanTurns, RightFrontLeftBackTurnsRightOnThePlane) {
+    std::vector<std::pair<std::size_t, std::size_t>> moves;
+    Plan plan(kGrid3);
+    plan.run(cell(1, 1), [&moves](std::size_t from, std::size_t to) {
+        moves.emplace_back(from, to);
+        return true;
+    });
+    ASSERT_GE(moves.size(), 2u);
+    EXPECT_EQ(moves[0], std::make_pair(cell(1, 1), cell(0, 1)));
+    EXPECT_EQ(moves[1], std::make_pair(cell(0, 1), cell(0, 2)));
+    const Eigen::Vector2d first = kGrid3.center(moves[0].second) - kGrid3.center(moves[0].first);
+    const Eigen::Vector2d second = kGrid3.center(moves[1].second) - kGrid3.center(moves[1].first);
+    EXPECT_LT(first.x(), 0.0);
+    EXPECT_LT(first.x() * second.y() - first.y() * second.x(), 0.0) << "the second move must turn right (clockwise)";
+}
+
+// Setup: a run from (0,0) with the centre cell blocked; the result's trajectory and the observer's cells.
+// Expect: both are task-grid cells (the planner's mirrored grid never shows): the trajectory starts at
+// the start cell, never enters the blocked cell, and the observer's current cell is its last entry.
+GTEST_TEST(PlanTurns, TrajectoryAndObserverAreTaskGridCells) {
+    std::vector<std::size_t> current;
+    PlanOptions o;
+    o.observer = [&current](const CellClosingView& v) { current.push_back(v.current()); };
+    Plan plan(kGrid3, o);
+    const CellClosingResult r = plan.run(cell(0, 0), [](std::size_t, std::size_t to) { return to != cell(1, 1); });
+    ASSERT_FALSE(r.trajectory.empty());
+    EXPECT_EQ(r.trajectory.front(), cell(0, 0));
+    for (VertexId v : r.trajectory) EXPECT_NE(v, cell(1, 1));
+    ASSERT_FALSE(current.empty());
+    EXPECT_EQ(current.front(), cell(0, 0));
+    EXPECT_EQ(current.back(), r.trajectory.back());
+    EXPECT_EQ(r.covered, 8u);
+}
+
+// Setup: a start outside the grid. Expect: a clear std::invalid_argument, no crash.
+GTEST_TEST(PlanTurns, AStartOutsideTheGridIsRefused) {
+    Plan plan(kGrid3);
+    EXPECT_THROW(plan.run(9, [](std::size_t, std::size_t) { return true; }), std::invalid_argument);
 }
 
 }  // namespace

@@ -60,7 +60,10 @@ class Plan {
     const PlanOptions& options() const { return options_; }
 
     /// The cell-closing run from @p start; @p move(from, to) returns whether the arm reached @p to.
-    /// @p shouldStop is polled before every move. @throws std::invalid_argument for a bad start cell.
+    /// @p shouldStop is polled before every move. Cells, the observer's view and the result's
+    /// trajectory are task-grid cells; the planner runs on the grid mirrored in x, so that r-f-l-b
+    /// turns right on the plane seen from above (x right, y up). The run starts heading physical -y.
+    /// @throws std::invalid_argument for a bad start cell.
     CellClosingResult run(std::size_t start, const std::function<bool(std::size_t, std::size_t)>& move,
                           const std::function<bool()>& shouldStop = {});
 
@@ -74,6 +77,9 @@ class Plan {
     PlanState state() const { return state_; }
     /// m travelled since goTo().
     double attemptLength() const { return attemptLength_; }
+
+    /// The planner's vertex of task-grid @p cell (x mirrored); the same map takes it back.
+    std::size_t plannerVertex(std::size_t cell) const;
 
   private:
     void giveUp();
