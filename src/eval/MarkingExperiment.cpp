@@ -1,5 +1,7 @@
 // Figs. 7-1, 7-2: how many marks scratch and incremental marking make, OSP and P-DFS, five sizes.
 #include <algorithm>
+#include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,8 +22,45 @@ struct MarkingOutcome {
     double marks[2][2] = {{0, 0}, {0, 0}};  // [algorithm: OSP, P-DFS][marking: scratch, incremental]
     /// P-DFS's scratch baseline re-marking after its failed moves too (the sensitivity row).
     double pdfsScratchEveryChange = 0;
+    /// OSP's scratch baseline re-marking before every attempt, not only after a failed one (the
+    /// sensitivity row of issue 31), and the headline baseline replayed the same way (a check).
+    double ospScratchEveryAttempt = 0, ospScratchReplayed = 0;
     bool sameMoves = true;
 };
+
+/// OSP's from-scratch marks replayed from its attempts: OSP marks the BFS distance from the goal over
+/// every edge not known closed (the free-space assumption), so a full sweep marks the goal's
+/// component of the grid without the edges its failed attempts closed. The component changes only
+/// when an attempt fails, so one BFS per failure gives both baselines: re-marking after failures
+/// only (the headline's; equal to the scratch run's marks) and before every attempt.
+void replayOspScratch(int side, VertexId goal, const std::vector<Attempt>& attempts, MarkingOutcome& o) {
+    GridGraph known(side, side);
+    std::vector<VertexId> queue, next;
+    std::vector<char> seen(known.idBound());
+    const auto sweep = [&] {
+        std::fill(seen.begin(), seen.end(), 0);
+        queue.assign(1, goal);
+        seen[goal] = 1;
+        for (std::size_t i = 0; i < queue.size(); ++i) {
+            known.neighbors(queue[i], next);
+            for (VertexId w : next)
+                if (!seen[w] && !known.cut(queue[i], w)) {
+                    seen[w] = 1;
+                    queue.push_back(w);
+                }
+        }
+        return static_cast<double>(queue.size());
+    };
+    double marks = sweep();
+    o.ospScratchReplayed = marks;
+    for (std::size_t i = 0; i < attempts.size(); ++i) {
+        o.ospScratchEveryAttempt += marks;
+        if (attempts[i].ok) continue;
+        known.cutEdge(attempts[i].from, attempts[i].to);
+        marks = sweep();
+        if (i + 1 < attempts.size()) o.ospScratchReplayed += marks;
+    }
+}
 
 /// n problems per size in kSides, size after size.
 std::vector<MarkingOutcome> runMarkingTrials(std::size_t n, const RunConfig& config) {
@@ -42,6 +81,11 @@ std::vector<MarkingOutcome> runMarkingTrials(std::size_t n, const RunConfig& con
             o.marks[a][1] = static_cast<double>(r.marks);
             o.sameMoves = o.sameMoves && s.trajectory == r.trajectory && s.failedMoves == r.failedMoves;
         }
+        SearchOptions logged;
+        logged.marking = MarkingKind::Scratch;
+        logged.logAttempts = true;
+        const SearchResult osp = searchGrid(Algorithm::Osp, p.world.grid, findGoalProblem(p.start, p.goal), logged);
+        replayOspScratch(side, p.goal, osp.attempts, o);
         SearchOptions everyChange;
         everyChange.marking = MarkingKind::Scratch;
         everyChange.scratchRemarkOnEveryChange = true;
@@ -49,6 +93,15 @@ std::vector<MarkingOutcome> runMarkingTrials(std::size_t n, const RunConfig& con
         o.pdfsScratchEveryChange = static_cast<double>(e.marks);
         return o;
     });
+}
+
+double median(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    const std::size_t h = v.size() / 2;
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(h), v.end());
+    const double upper = v[h];
+    if (v.size() % 2 == 1) return upper;
+    return 0.5 * (upper + *std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(h)));
 }
 
 /// Per size and algorithm: the reduction factor (the mean of per-search factors scratch /
@@ -67,6 +120,13 @@ const char* const kFactorDefinition =
 const char* const kTotalsDefinition =
     "total marks with from-scratch marking / total marks with ch. 6 incremental repair over the same searches "
     "(the ratio of totals: large searches weigh more); same baseline as the headline. ";
+const char* const kEveryAttemptDefinition =
+    "mean of per-search factors as the headline, but OSP's scratch baseline re-marks before every attempt (a full "
+    "BFS whatever changed), not only after a failed move, the one change its marks depend on; counted by replaying "
+    "the run's attempts (one BFS of the goal's component per failure, times the attempts it serves). ";
+const char* const kMedianDefinition =
+    "median over the searches of each search's factor (scratch / incremental marks, the headline's baseline): the "
+    "factor is heavy-tailed, so the median is the typical search's and the mean is pulled up by a few long ones. ";
 const char* const kEveryChangeDefinition =
     "mean of per-search factors as the headline, but P-DFS's scratch baseline also re-marks after each failed "
     "move, which its marks cannot depend on (ch. 5.5 (b)): the baseline used before issue 12. ";
@@ -77,9 +137,9 @@ MarkingSeries markingRows(const std::vector<MarkingOutcome>& outcomes, std::size
     GridWorldSpec base;
     const std::string problems = "Find-goal problems: " + findText(base, "square grid of the size named,");
     MarkingSeries series;
-    double differing = 0;
+    double differing = 0, replayDiffers = 0;
     for (std::size_t s = 0; s < kSides.size(); ++s) {
-        std::vector<double> scratch[2], incremental[2], factors[2], everyChange;
+        std::vector<double> scratch[2], incremental[2], factors[2], everyChange, everyAttempt;
         for (std::size_t k = 0; k < n; ++k) {
             const MarkingOutcome& o = outcomes[s * n + k];
             for (int a = 0; a < 2; ++a) {
@@ -88,6 +148,8 @@ MarkingSeries markingRows(const std::vector<MarkingOutcome>& outcomes, std::size
                 factors[a].push_back(o.marks[a][0] / std::max(1.0, o.marks[a][1]));
             }
             everyChange.push_back(o.pdfsScratchEveryChange / std::max(1.0, o.marks[1][1]));
+            everyAttempt.push_back(o.ospScratchEveryAttempt / std::max(1.0, o.marks[0][1]));
+            replayDiffers += o.ospScratchReplayed == o.marks[0][0] ? 0 : 1;
             differing += o.sameMoves ? 0 : 1;
         }
         const int vertices = kSides[s] * kSides[s];
@@ -110,6 +172,18 @@ MarkingSeries markingRows(const std::vector<MarkingOutcome>& outcomes, std::size
                                size,
                            r1.info.thesisValue(size), mean(everyChange), "x", n, kEveryChangeDefinition + problems,
                            standardErrorOfMean(everyChange), RowRole::Sensitivity});
+        r1.rows.push_back({"7-1",
+                           "sensitivity, OSP scratch baseline re-marking before every attempt: marking reduction "
+                           "factor, OSP, " +
+                               size,
+                           r1.info.thesisValue(size), mean(everyAttempt), "x", n, kEveryAttemptDefinition + problems,
+                           standardErrorOfMean(everyAttempt), RowRole::Sensitivity});
+        for (int a = 0; a < 2; ++a)
+            r1.rows.push_back(
+                {"7-1",
+                 "marking reduction factor, median of per-search factors, " + std::string(kNames[a]) + ", " + size,
+                 r1.info.thesisValue(size), median(factors[a]), "x", n, kMedianDefinition + problems, std::nullopt,
+                 RowRole::Alternative});
         r2.rows.push_back({"7-2", "marks P-DFS / OSP, " + size + " (incremental marking)", r2.info.thesisValue(),
                            series.meanMarks[1].back() / std::max(1e-9, series.meanMarks[0].back()), "x", n,
                            "mean marks of P-DFS / mean marks of OSP, both with ch. 6 incremental marking, same "
@@ -124,6 +198,10 @@ MarkingSeries markingRows(const std::vector<MarkingOutcome>& outcomes, std::size
                        n * kSides.size(),
                        "trajectories (and failed attempts) compared between the two markings of each algorithm; the "
                        "marks are the same, so expected 0"});
+    r1.rows.push_back({"7-1", "runs where OSP's replayed scratch baseline differs from its scratch run", "",
+                       replayDiffers, "runs", n * kSides.size(),
+                       "the replay that counts the every-attempt baseline, counting after failures only, against the "
+                       "marks the scratch run made: expected 0"});
     return series;
 }
 
