@@ -300,6 +300,61 @@ GTEST_TEST(Experiments, EveryGuessedSettingHasItsSensitivityRow) {
         RowRole::Sensitivity);
 }
 
+GTEST_TEST(Experiments, IssueThirtyOneRowsAreThereWithTheirRoles) {
+    // Setup: the figures issue 31 added rows to, 4 trials each. Expect: fig. 7-1's OSP
+    // re-mark-before-every-attempt baseline (a sensitivity row per size, never below the headline:
+    // it re-marks at least as often) and the medians (alternative rows), with the replay of the
+    // scratch baseline agreeing with the scratch run in every search; 7-3/7-4's DFS baselines without
+    // marks (sensitivity); the coverage figures' density, obstacle-model and gap rows, each naming
+    // the command that makes it.
+    const std::vector<FigureResult> r = runFigures({"7-1", "7-3", "7-4", "7-18", "7-19", "7-20"}, small(4));
+    for (const char* size : {"100 vertices", "3600 vertices"}) {
+        const ResultRow& every =
+            row(r, "7-1",
+                std::string("sensitivity, OSP scratch baseline re-marking before every attempt: marking reduction "
+                            "factor, OSP, ") +
+                    size);
+        EXPECT_EQ(every.role, RowRole::Sensitivity);
+        EXPECT_GE(every.measured, row(r, "7-1", std::string("marking reduction factor, OSP, ") + size).measured);
+        for (const char* name : {"OSP", "P-DFS"})
+            EXPECT_EQ(row(r, "7-1",
+                          std::string("marking reduction factor, median of per-search factors, ") + name + ", " + size)
+                          .role,
+                      RowRole::Alternative);
+    }
+    EXPECT_EQ(row(r, "7-1", "runs where OSP's replayed scratch baseline differs from its scratch run").measured, 0.0);
+    for (const auto& [figure, other] : {std::pair<std::string, std::string>{"7-3", "P-DFS"}, {"7-4", "OSP"}})
+        for (const char* order :
+             {"DFS without the mark heuristic, graph order", "DFS without the mark heuristic, random order",
+              "DFS trying the neighbour nearest the goal first (Manhattan distance, no marks)"}) {
+            const ResultRow& x =
+                row(r, figure,
+                    std::string("sensitivity, ") + order + ": moves: DFS vs " + other + ", normalised by " + other);
+            EXPECT_EQ(x.role, RowRole::Sensitivity);
+            EXPECT_NE(x.definition.find("sensorplan reproduce --figure 7-3"), std::string::npos) << x.quantity;
+        }
+    const std::string head = ": moves: P-DFS vs OSP (average difference)";
+    for (const char* figure : {"7-18", "7-19", "7-20"}) {
+        for (const char* setting :
+             {"f ~ U[0, 0.1]", "f ~ U[0, 0.2]", "f ~ U[0, 0.6]",
+              "big obstacles (blocked rectangles of 2..4 x 2..4 cells, as fig. 7-16)", "walls of 2..4 cut edges",
+              "start in a corner", "random tie-break order, cleaning moves only"}) {
+            const ResultRow& x = row(r, figure, std::string("sensitivity, ") + setting + head);
+            EXPECT_EQ(x.role, RowRole::Sensitivity) << figure << " " << setting;
+            EXPECT_EQ(x.trials, 4u);
+            EXPECT_NE(x.definition.find(std::string("sensorplan reproduce --figure ") + figure), std::string::npos);
+        }
+        EXPECT_EQ(row(r, figure, "coverage-gap candidate, cleaning moves only" + head).role, RowRole::Alternative);
+        EXPECT_EQ(row(r, figure, "coverage-gap candidate, normalised by P-DFS: moves saved by OSP vs P-DFS").role,
+                  RowRole::Alternative);
+        EXPECT_EQ(row(r, figure,
+                      "sensitivity, random tie-break order, cleaning moves only, normalised by P-DFS: moves saved by "
+                      "OSP vs P-DFS")
+                      .role,
+                  RowRole::Sensitivity);
+    }
+}
+
 TEST(Experiments, PicturesDraw) {
     const std::vector<FigureResult> r = runFigures({"7-11", "7-17", "7-6"}, small(5));
     const testing::ScratchDir dir("eval-pictures");
