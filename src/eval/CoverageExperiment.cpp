@@ -53,6 +53,7 @@ CoverOutcome coverTrial(const GridCoverProblem& p, Algorithm bAlgorithm, Rng& rn
     CoverOutcome o;
     o.forget = pairOutcome(osp, b);
     o.forget.incomplete = osp.covered != reachable || b.covered != reachable;
+    o.forget.extra = static_cast<double>(reachable);  // the cells to cover, start included
     if (bAlgorithm == Algorithm::PdfsForget) {
         const SearchResult plain = searchGrid(Algorithm::Pdfs, p.world.grid, problem);
         o.plain = pairOutcome(osp, plain);
@@ -125,6 +126,31 @@ void gapRows(const Comparison& c, std::vector<ResultRow>& rows, const GapOutcome
         "the figure's problems and moves; (P-DFS - OSP) / P-DFS, the share of P-DFS's moves OSP saves, instead of "
         "(P-DFS - OSP) / OSP.",
         RowRole::Alternative);
+    // The optimum: a coverage run needs at least (reachable cells - 1) moves, P-DFS at most 2 (N - 1)
+    // (every tree edge twice, ch. 5.5 (e)). How far each algorithm is from those bounds says which
+    // of them would have to differ for the thesis's gap.
+    std::vector<double> least, ospMoves, pdfsMoves, gap;
+    for (const PairOutcome& x : o.headline) {
+        least.push_back(std::max(0.0, x.extra - 1.0));
+        ospMoves.push_back(x.a);
+        pdfsMoves.push_back(x.b);
+        gap.push_back(x.b - x.a);
+    }
+    const std::string optimum =
+        "the figure's problems and moves; the optimum (a lower bound) is N - 1 moves for N reachable cells, start "
+        "included (a path entering each cell once); ";
+    for (const auto& [name, moves] :
+         {std::pair<std::string, const std::vector<double>*>{c.nameA, &ospMoves}, {c.nameB, &pdfsMoves}})
+        rows.push_back(
+            {c.figure, "coverage-gap evidence: mean " + name + " moves / mean (reachable cells - 1)", "",
+             mean(least) > 0 ? mean(*moves) / mean(least) : 0.0, "", o.headline.size(),
+             optimum + "ratio of the means (P-DFS is bounded by 2x, every tree edge walked twice)." + command,
+             ratioStandardError(*moves, least), RowRole::Detail});
+    rows.push_back({c.figure,
+                    "coverage-gap candidate, normalised by the optimum: (P-DFS - OSP) / (reachable cells - 1)",
+                    c.thesis, mean(least) > 0 ? 100.0 * mean(gap) / mean(least) : 0.0, "%", o.headline.size(),
+                    optimum + "(mean P-DFS moves - mean OSP moves) / mean (N - 1)." + command,
+                    100.0 * ratioStandardError(gap, least), RowRole::Alternative});
     add(c, o.corner, "start in a corner",
         "the figure's worlds, the start moved to cell (0, 0) (the thesis does not say where its coverage runs "
         "start; the headline draws the start uniformly).",

@@ -306,7 +306,7 @@ GTEST_TEST(Experiments, IssueThirtyOneRowsAreThereWithTheirRoles) {
     // it re-marks at least as often) and the medians (alternative rows), with the replay of the
     // scratch baseline agreeing with the scratch run in every search; 7-3/7-4's DFS baselines without
     // marks (sensitivity); the coverage figures' density, obstacle-model and gap rows, each naming
-    // the command that makes it.
+    // the command that makes it, and the gap's evidence rows within the optimum's bounds.
     const std::vector<FigureResult> r = runFigures({"7-1", "7-3", "7-4", "7-18", "7-19", "7-20"}, small(4));
     for (const char* size : {"100 vertices", "3600 vertices"}) {
         const ResultRow& every =
@@ -345,6 +345,17 @@ GTEST_TEST(Experiments, IssueThirtyOneRowsAreThereWithTheirRoles) {
             EXPECT_NE(x.definition.find(std::string("sensorplan reproduce --figure ") + figure), std::string::npos);
         }
         EXPECT_EQ(row(r, figure, "coverage-gap candidate, cleaning moves only" + head).role, RowRole::Alternative);
+        // The optimum's bounds: no run covers N cells in fewer than N - 1 moves, and P-DFS walks each
+        // tree edge at most twice (ch. 5.5 (e)).
+        EXPECT_GE(row(r, figure, "coverage-gap evidence: mean OSP moves / mean (reachable cells - 1)").measured, 1.0);
+        const double pdfs =
+            row(r, figure, "coverage-gap evidence: mean P-DFS moves / mean (reachable cells - 1)").measured;
+        EXPECT_GE(pdfs, 1.0);
+        EXPECT_LE(pdfs, 2.0);
+        EXPECT_EQ(
+            row(r, figure, "coverage-gap candidate, normalised by the optimum: (P-DFS - OSP) / (reachable cells - 1)")
+                .role,
+            RowRole::Alternative);
         EXPECT_EQ(row(r, figure, "coverage-gap candidate, normalised by P-DFS: moves saved by OSP vs P-DFS").role,
                   RowRole::Alternative);
         EXPECT_EQ(row(r, figure,
