@@ -198,7 +198,7 @@ MarkingSeries markingRows(const std::vector<MarkingOutcome>& outcomes, std::size
                        n * kSides.size(),
                        "trajectories (and failed attempts) compared between the two markings of each algorithm; the "
                        "marks are the same, so expected 0"});
-    r1.rows.push_back({"7-1", "runs where OSP's replayed scratch baseline differs from its scratch run", "",
+    r1.rows.push_back({"7-1", "runs where OSP's replayed scratch baseline marks differently from its scratch run", "",
                        replayDiffers, "runs", n * kSides.size(),
                        "the replay that counts the every-attempt baseline, counting after failures only, against the "
                        "marks the scratch run made: expected 0"});

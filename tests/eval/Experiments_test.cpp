@@ -322,7 +322,9 @@ GTEST_TEST(Experiments, IssueThirtyOneRowsAreThereWithTheirRoles) {
                           .role,
                       RowRole::Alternative);
     }
-    EXPECT_EQ(row(r, "7-1", "runs where OSP's replayed scratch baseline differs from its scratch run").measured, 0.0);
+    EXPECT_EQ(
+        row(r, "7-1", "runs where OSP's replayed scratch baseline marks differently from its scratch run").measured,
+        0.0);
     for (const auto& [figure, other] : {std::pair<std::string, std::string>{"7-3", "P-DFS"}, {"7-4", "OSP"}})
         for (const char* order :
              {"DFS without the mark heuristic, graph order", "DFS without the mark heuristic, random order",
