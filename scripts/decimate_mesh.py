@@ -265,7 +265,12 @@ def main():
         fail(args.input + ": reads .stl, .obj and .dae only")
     if ext_out not in (".stl", ".dae"):
         fail(args.output + ": writes .stl and .dae only")
-    tris = readers[ext_in](args.input)
+    try:
+        tris = readers[ext_in](args.input)
+    except OSError as e:
+        fail(args.input + ": " + e.strerror)
+    except (ET.ParseError, ValueError, KeyError, IndexError, StopIteration, AttributeError) as e:
+        fail(args.input + ": cannot be read as " + ext_in + " (" + (str(e) or type(e).__name__) + ")")
     if not tris:
         fail(args.input + ": contains no triangles")
     (vertices, faces), cell = decimate(tris, args.triangles)
