@@ -88,7 +88,12 @@ OmplScene makeOmplScene(const Scene& scene, ProblemKind kind) {
         mapping.fromVector(scene.goal().joints, g.get());
         out.setup->setGoalState(g);
     } else {
-        const Eigen::Vector3d point(scene.goal().point.x(), scene.goal().point.y(), 0.0);
+        // The goal vertices are those within the goal's tolerances (position and tool orientation):
+        // every OMPL planner gets the same set the sensor-based ones search for.
+        const SceneGoal& goal = scene.goal();
+        const Eigen::Vector3d point = goal.positionTolerance || goal.orientation
+                                          ? goal.position
+                                          : Eigen::Vector3d(goal.point.x(), goal.point.y(), 0.0);
         out.setup->setGoal(std::make_shared<TaskSpaceGoal>(si, point, scene.goalConfigurations()));
     }
     return out;

@@ -88,7 +88,10 @@ void Scene::Impl::buildKinematics(const SceneSpec& spec) {
                     j.limits = l.limits;
                     joints.push_back(j);
                 }
-                chain.emplace(std::move(joints), spec.base, spec.tool);
+                // The task point: the tool frame's origin, or its tip (arm.tool.tip).
+                Eigen::Isometry3d tool = spec.tool;
+                if (spec.toolSpec.hasTip) tool.translate(spec.toolSpec.tip);
+                chain.emplace(std::move(joints), spec.base, tool);
                 break;
             }
         }
@@ -226,6 +229,15 @@ const ScaraArm* Scene::scaraArm() const {
 }
 Eigen::Vector3d Scene::toolPoint(const Eigen::VectorXd& q) const {
     return impl_->toolPoint(q);
+}
+Eigen::Isometry3d Scene::toolFrame(const Eigen::VectorXd& q) const {
+    if (q.size() != dof())
+        throw std::invalid_argument("Scene::toolFrame: " + std::to_string(q.size()) + " values for an arm of " +
+                                    std::to_string(dof()) + " joints");
+    return impl_->toolFrame(q);
+}
+const std::optional<ToolOrientation>& Scene::coverOrientation() const {
+    return impl_->coverOrientation;
 }
 const TaskGrid& Scene::taskGrid() const {
     return *impl_->grid;

@@ -1,6 +1,7 @@
 /// @file Scene::Impl's task grid, graph (sheets or lattice), task cells and goal.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <thread>
 
 #include "SceneImpl.h"
@@ -24,6 +25,7 @@ void Scene::Impl::buildGrid(const SceneSpec& spec) {
     }
     planeZ = spec.planeZ;
     heightTolerance = spec.heightTolerance;
+    coverOrientation = spec.coverOrientation;
 }
 
 void Scene::Impl::buildGraph(const SceneSpec& spec) {
@@ -62,6 +64,7 @@ void Scene::Impl::buildCells(const SceneSpec& spec) {
         groups = TaskGroups(grid->cellCount(), lattice.idBound());
         for (std::size_t v = 0; v < cells.size(); ++v)
             if (cells[v] != kNoLatticeCell) groups.add(v, cells[v]);
+        if (coverOrientation) keepOrientedCells();  // the other maps go through taskCell, which checks it
     } else {
         groups = *configGraph->taskGroups([this](const Eigen::VectorXd& c) { return taskCell(armJoints(c)); },
                                           grid->cellCount(), {}, threads);
@@ -69,8 +72,31 @@ void Scene::Impl::buildCells(const SceneSpec& spec) {
     const auto& cells = groups.groups();
     if (std::all_of(cells.begin(), cells.end(), [](const auto& g) { return g.empty(); }))
         spec.gridWhere.fail("no configuration of the graph puts the tool in any of the " +
-                            std::to_string(grid->cellCount()) +
-                            " task cells (at the task plane's height): nothing to reach or cover");
+                            std::to_string(grid->cellCount()) + " task cells (at the task plane's height" +
+                            (coverOrientation ? std::string(", oriented as cover.orientation") : std::string()) +
+                            "): nothing to reach or cover");
+}
+
+void Scene::Impl::keepOrientedCells() {
+    TaskGroups kept(groups.cellCount(), configGraph->idBound());
+    for (VertexId v = 0; v < configGraph->idBound(); ++v) {
+        const std::optional<std::size_t> c = groups.cellOf(v);
+        if (c && coverOrientation->satisfiedBy(toolFrame(configuration(v)).linear())) kept.add(v, *c);
+    }
+    groups = std::move(kept);
+}
+
+std::vector<VertexId> Scene::Impl::poseGoalVertices() const {
+    std::vector<VertexId> out;
+    for (VertexId v = 0; v < configGraph->idBound(); ++v) {
+        if (!configGraph->isVertex(v)) continue;
+        const Eigen::VectorXd q = configuration(v);
+        const Eigen::Vector3d p = toolPoint(q);
+        const bool there = goal.positionTolerance ? (p - goal.position).norm() <= *goal.positionTolerance
+                                                  : cellUnder(p) == std::optional<std::size_t>(goal.cell);
+        if (there && (!goal.orientation || goal.orientation->satisfiedBy(toolFrame(q).linear()))) out.push_back(v);
+    }
+    return out;
 }
 
 void Scene::Impl::requireEnumeratedCells(const std::string& what, const std::string& instead) const {
@@ -150,6 +176,30 @@ void Scene::Impl::buildLattice(const SceneSpec& spec) {
     }
 }
 
+void Scene::Impl::failPoseGoal(const SceneSpec& spec) const {
+    std::size_t there = 0;
+    double best = std::numeric_limits<double>::infinity();
+    for (VertexId v = 0; v < configGraph->idBound(); ++v) {
+        if (!configGraph->isVertex(v)) continue;
+        const Eigen::VectorXd q = configuration(v);
+        const Eigen::Vector3d p = toolPoint(q);
+        if (goal.positionTolerance ? (p - goal.position).norm() > *goal.positionTolerance
+                                   : cellUnder(p) != std::optional<std::size_t>(goal.cell))
+            continue;
+        ++there;
+        if (goal.orientation) best = std::min(best, goal.orientation->error(toolFrame(q).linear()));
+    }
+    const std::string where = goal.positionTolerance
+                                  ? "within " + formatNumber(*goal.positionTolerance) + " m of " +
+                                        listText({goal.position.x(), goal.position.y(), goal.position.z()})
+                                  : "in task cell " + grid->describe(goal.cell) + " (within the height band)";
+    if (there == 0) spec.goalWhere.fail("no graph vertex puts the tool " + where + ", so the graph has no goal vertex");
+    spec.goalOrientationWhere.fail(std::to_string(there) + " graph vertices put the tool " + where +
+                                   ", but none within " + formatNumber(goal.orientation->angle) +
+                                   " rad of the orientation (the nearest is " + formatNumber(best, 4) +
+                                   " rad off): no goal vertex; widen tolerance.angle or refine graph.steps");
+}
+
 void Scene::Impl::buildGoal(const SceneSpec& spec) {
     goal.kind = spec.goal;
     const Where& at = spec.goalWhere;
@@ -166,6 +216,18 @@ void Scene::Impl::buildGoal(const SceneSpec& spec) {
         goal.cell = *c;
         requireEnumeratedCells("a point goal (every lattice vertex with the tool in its cell is a goal, ch. 4.5)",
                                "give a joint goal (goal: {joints: [...]}), which needs no enumeration");
+        goal.positionTolerance = spec.goalPositionTolerance;
+        goal.orientation = spec.goalOrientation;
+        goal.position = Eigen::Vector3d(goal.point.x(), goal.point.y(), spec.goalHasZ ? spec.goalZ : planeZ);
+        if (spec.goalHasZ && !goal.positionTolerance && std::abs(spec.goalZ - planeZ) > heightTolerance)
+            at.fail("z = " + formatNumber(spec.goalZ) + " is off the task plane band z = " + formatNumber(planeZ) +
+                    " +- " + formatNumber(heightTolerance) +
+                    " (without tolerance.position the goal is the task cell holding [x, y] on the task plane)");
+        if (goal.orientation || goal.positionTolerance || coverOrientation) {
+            goalVertices = poseGoalVertices();
+            if (goalVertices.empty()) failPoseGoal(spec);
+            return;
+        }
         goalVertices = groups.group(*c);
         if (goalVertices.empty())
             at.fail(pointText(goal.point) + " (task cell " + grid->describe(*c) + ", centre " +

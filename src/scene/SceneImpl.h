@@ -54,6 +54,7 @@ struct Scene::Impl {
     std::optional<SerialChain> chain;
 
     std::optional<TaskGrid> grid;
+    std::optional<ToolOrientation> coverOrientation;  ///< Scene::coverOrientation()
     double planeZ = 0.0;
     double heightTolerance = 0.0;
 
@@ -130,7 +131,13 @@ struct Scene::Impl {
         return Eigen::Vector3d::Zero();
     }
 
-    std::optional<std::size_t> taskCell(const Eigen::VectorXd& q) const { return cellUnder(toolPoint(q)); }
+    Eigen::Isometry3d toolFrame(const Eigen::VectorXd& q) const { return chain->endEffector(q); }
+
+    /// The task cell @p q cleans: the cell under its tool point, none when cover.orientation is not met.
+    std::optional<std::size_t> taskCell(const Eigen::VectorXd& q) const {
+        if (coverOrientation && !coverOrientation->satisfiedBy(toolFrame(q).linear())) return std::nullopt;
+        return cellUnder(toolPoint(q));
+    }
     /// The task cell under tool point @p p, none when it is off the task plane's height band.
     std::optional<std::size_t> cellUnder(const Eigen::Vector3d& p) const {
         if (std::abs(p.z() - planeZ) > heightTolerance) return std::nullopt;
@@ -156,6 +163,13 @@ struct Scene::Impl {
     void buildCells(const SceneSpec& spec);
     void buildStart(const SceneSpec& spec, const SceneLoadOptions& options);
     void buildGoal(const SceneSpec& spec);
+    /// A point goal with an orientation or a position tolerance (or in a scene with
+    /// cover.orientation): every vertex whose tool meets them, found vertex by vertex.
+    std::vector<VertexId> poseGoalVertices() const;
+    /// @throws InputError at the goal: no vertex meets it, with how near the vertices came.
+    [[noreturn]] void failPoseGoal(const SceneSpec& spec) const;
+    /// With cover.orientation: groups without the vertices whose tool is not so oriented.
+    void keepOrientedCells();
     /// Where @p q's straight motion to @p target first touches something, for messages.
 };
 

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "SceneSpec.h"
+#include "SceneTool.h"
 #include "UrdfArm.h"
 #include "sensorplan/core/Error.h"
 #include "sensorplan/core/Text.h"
@@ -11,19 +12,19 @@
 
 namespace sensorplan::scene_detail {
 
-namespace {
-
-constexpr double kMaxSize = Scene::kMaxSize, kMaxScale = Scene::kMaxScale;
-constexpr double kMinResolution = Scene::kMinResolution, kMaxResolution = Scene::kMaxResolution;
-
-using Strings = std::vector<std::string>;
-
 Eigen::Isometry3d parsePose(const Field& xyzField, const Field& rpyField) {
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     if (rpyField.defined()) pose.linear() = rpyRotation(rpyField.vector3());
     if (xyzField.defined()) pose.translation() = xyzField.vector3();
     return pose;
 }
+
+namespace {
+
+constexpr double kMaxSize = Scene::kMaxSize, kMaxScale = Scene::kMaxScale;
+constexpr double kMinResolution = Scene::kMinResolution, kMaxResolution = Scene::kMaxResolution;
+
+using Strings = std::vector<std::string>;
 
 /// A {xyz, rpy} map (both optional).
 Eigen::Isometry3d parsePoseMap(const Field& f) {
@@ -154,6 +155,23 @@ std::string fieldName(const std::string& prefix, std::size_t i) {
     return prefix + std::to_string(i + 1);
 }
 
+/// arm.tool on a serial arm: on the last joint's link (its pose is the tool frame, as before tools
+/// had geometry) or on the joint named by its link.
+void attachSerialTool(SceneSpec& spec) {
+    const ToolSpec& t = spec.toolSpec;
+    std::size_t link = spec.links.size() - 1;
+    if (!t.link.empty()) {
+        std::vector<std::string> names;
+        for (const LinkSpec& l : spec.links) names.push_back(l.name);
+        const auto it = std::find(names.begin(), names.end(), t.link);
+        if (it == names.end())
+            t.linkWhere.fail("no link \"" + t.link +
+                             "\" on the arm (its links, named by their joints: " + namesText(names) + ")");
+        link = static_cast<std::size_t>(it - names.begin());
+    }
+    attachTool(spec, spec.links[link].geometry, Eigen::Isometry3d::Identity(), link + 1 == spec.links.size());
+}
+
 void parseArm(const Field& arm, SceneSpec& spec, const std::filesystem::path& folder) {
     if (!arm.isMap()) arm.fail("expected a map, got " + arm.valueText());
     const Field typeField = arm.require("type");
@@ -171,7 +189,7 @@ void parseArm(const Field& arm, SceneSpec& spec, const std::filesystem::path& fo
     } else if (type == "urdf") {
         spec.arm = ArmType::Serial;  // a serial chain from then on, read from the file
         arm.expectMap(
-            {"type", "urdf", "base_link", "tip_link", "srdf", "disabled_collisions", "base", "self_collision"});
+            {"type", "urdf", "base_link", "tip_link", "srdf", "disabled_collisions", "base", "tool", "self_collision"});
     } else {
         typeField.fail("unknown arm type \"" + type + "\"; expected planar, scara, serial or urdf");
     }
@@ -185,7 +203,7 @@ void parseArm(const Field& arm, SceneSpec& spec, const std::filesystem::path& fo
     }
 
     if (spec.arm == ArmType::Serial) {
-        if (arm.has("tool")) spec.tool = parsePoseMap(arm.child("tool"));
+        if (arm.has("tool")) spec.toolSpec = parseTool(arm.child("tool"), folder);
         const Field joints = arm.require("joints");
         const std::size_t n = joints.expectSequence();
         for (std::size_t i = 0; i < n; ++i) {
@@ -213,6 +231,7 @@ void parseArm(const Field& arm, SceneSpec& spec, const std::filesystem::path& fo
             l.geometry = parseGeometry(j.child("geometry"), folder);
             spec.links.push_back(std::move(l));
         }
+        if (spec.toolSpec.defined) attachSerialTool(spec);
         return;
     }
 
@@ -328,12 +347,6 @@ void parseGraph(const Field& g, SceneSpec& spec) {
     }
 }
 
-std::string namesText(const std::vector<std::string>& names) {
-    std::string out;
-    for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
-    return out;
-}
-
 /// The obstacles named @p c.object into @p c.obstacles. @throws InputError at @p w, after
 /// @p what ("no obstacle", or for an SRDF pair "no link ... in FILE, nor an obstacle"), when there is none.
 void resolveObstacles(ContactSpec& c, const SceneSpec& spec, const Where& w, const std::string& what) {
@@ -370,19 +383,11 @@ void parseAllowedContacts(const Field& contacts, SceneSpec& spec) {
     }
 }
 
-/// One value per joint of @p links.
-Eigen::VectorXd parseJoints(const Field& f, const std::vector<LinkSpec>& links) {
-    const std::size_t dof = links.size();
-    if (f.isSequence() && f.expectSequence() != dof) {
-        std::string names;
-        for (const LinkSpec& l : links) names += (names.empty() ? "" : ", ") + l.jointName;
-        f.fail("expected " + std::to_string(dof) + " values, one per joint (" + names + "), got " + f.valueText());
-    }
-    const std::vector<double> v = f.numbers(dof);
-    return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
-}
-
 }  // namespace
+
+std::vector<ShapeSpec> parseLinkGeometry(const Field& f, const std::filesystem::path& folder) {
+    return parseGeometry(f, folder);
+}
 
 Eigen::Matrix3d rpyRotation(const Eigen::Vector3d& rpy) {
     return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
@@ -393,7 +398,7 @@ Eigen::Matrix3d rpyRotation(const Eigen::Vector3d& rpy) {
 SceneSpec parseScene(const std::string& text, const std::string& path) {
     const Field root = parseDocument(text, path);
     root.expectMap({"name", "description", "arm", "obstacles", "allowed_contacts", "task_grid", "graph", "motion",
-                    "start", "goal"});
+                    "start", "goal", "cover"});
     SceneSpec spec;
     spec.path = path;
     std::filesystem::path folder = std::filesystem::path(path).parent_path();
@@ -415,6 +420,7 @@ SceneSpec parseScene(const std::string& text, const std::string& path) {
     }
     if (spec.linkNames.empty())
         for (const LinkSpec& l : spec.links) spec.linkNames.push_back(l.name);
+    if (spec.urdfPath.empty() && !spec.toolSpec.geometry.empty()) spec.linkNames.push_back(spec.toolSpec.name);
     parseAllowedContacts(root.child("allowed_contacts"), spec);
 
     parseTaskGrid(root.require("task_grid"), spec);
@@ -429,27 +435,12 @@ SceneSpec parseScene(const std::string& text, const std::string& path) {
 
     const Field start = root.require("start");
     spec.startWhere = start.where();
-    spec.start = parseJoints(start, spec.links);
+    spec.start = parseJointsOrState(start, spec);
 
     const Field goal = root.child("goal");
-    if (goal.defined()) {
-        goal.expectMap({"point", "joints"});
-        spec.goalWhere = goal.where();
-        const Field point = goal.child("point"), joints = goal.child("joints");
-        if (point.defined() == joints.defined()) {
-            if (point.defined()) joints.fail("give point (a task point [x, y]) or joints, not both");
-            goal.fail("expected point: [x, y] (a task point) or joints: [...] (a configuration)");
-        }
-        if (point.defined()) {
-            spec.goal = SceneGoal::Kind::TaskPoint;
-            spec.goalPoint = point.vector2();
-            spec.goalWhere = point.where();
-        } else {
-            spec.goal = SceneGoal::Kind::Joints;
-            spec.goalJoints = parseJoints(joints, spec.links);
-            spec.goalWhere = joints.where();
-        }
-    }
+    if (goal.defined()) parseGoal(goal, spec);
+    const Field cover = root.child("cover");
+    if (cover.defined()) parseCover(cover, spec);
     return spec;
 }
 

@@ -3,6 +3,7 @@
 /// Internal to src/scene. Each item keeps its Where so that errors found while building (a mesh that
 /// does not load, a start in collision, a goal out of reach) still name the file, line and field.
 #include <limits>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -48,6 +49,14 @@ struct ContactSpec {
     std::vector<std::size_t> obstacles;  ///< indices into SceneSpec::obstacles, resolved by parseScene
 };
 
+/// An SRDF <group_state>: joint values by joint name (start: NAME, goal: {state: NAME}).
+struct NamedState {
+    Where where;  ///< the SRDF file and line
+    std::string name;
+    std::string group;
+    std::vector<std::pair<std::string, double>> joints;
+};
+
 /// One link with the joint that moves it (planar and SCARA: arm.links[i]; serial: arm.joints[i]).
 struct LinkSpec {
     Where where;
@@ -61,6 +70,20 @@ struct LinkSpec {
     std::vector<ShapeSpec> geometry;
 };
 
+/// arm.tool: rigid geometry fixed to a link, and (on the chain's last link) the task point, its tip.
+struct ToolSpec {
+    bool defined = false;
+    Where where;
+    std::string name = "tool";  ///< the tool's link name (shapeLinks, allowed_contacts)
+    std::string link;  ///< the link it is fixed to; "" for the chain's last (tip_link, a serial arm's last joint)
+    Where linkWhere;
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< the tool frame in the link's frame
+    bool hasTip = false;
+    Eigen::Vector3d tip = Eigen::Vector3d::Zero();  ///< the task point in the tool frame
+    Where tipWhere;
+    std::vector<ShapeSpec> geometry;  ///< in the tool frame
+};
+
 struct SceneSpec {
     std::string path;
     std::string name;
@@ -71,7 +94,8 @@ struct SceneSpec {
     std::vector<LinkSpec> links;
     Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
     Where baseWhere;
-    Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();
+    Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();  ///< the tool frame in the last link's frame
+    ToolSpec toolSpec;                                       ///< arm.tool's link, tip and geometry
     bool selfCollision = false;
 
     /// URDF arms (UrdfArm.h): the file, and a collision link that does not move, the base link with
@@ -82,6 +106,8 @@ struct SceneSpec {
     std::vector<ShapeSpec> baseGeometry;
     /// Collision-model link pairs never tested for self-collision (SRDF, disabled_collisions).
     std::vector<std::pair<std::size_t, std::size_t>> allowedPairs;
+    std::vector<NamedState> namedStates;  ///< the SRDF's group states, in file order
+    std::string srdfPath;
 
     std::vector<ShapeSpec> obstacles;
     std::vector<ContactSpec> allowedContacts;
@@ -114,6 +140,14 @@ struct SceneSpec {
     Eigen::Vector2d goalPoint = Eigen::Vector2d::Zero();
     Eigen::VectorXd goalJoints;
     Where goalWhere;
+    bool goalHasZ = false;  ///< point: [x, y, z]
+    double goalZ = 0.0;
+    std::optional<double> goalPositionTolerance;
+    std::optional<ToolOrientation> goalOrientation;
+    Where goalOrientationWhere;
+
+    std::optional<ToolOrientation> coverOrientation;  ///< cover.orientation
+    Where coverWhere;
 };
 
 /// Parses and checks a scene document (types, ranges, keys, counts); nothing is loaded or built.

@@ -3,6 +3,7 @@
 #include "UrdfArm.h"
 
 #include "MeshUri.h"
+#include "SceneTool.h"
 #include "UrdfXml.h"
 
 #include <console_bridge/console.h>
@@ -91,6 +92,7 @@ class ChainBuilder {
     void walk(const urdf::ModelInterface& model, const urdf::Link& base,
               const std::vector<urdf::JointConstSharedPtr>& joints) {
         modelLink_[base.name] = 0;
+        linkPose_[base.name] = pending_;
         addCollisions(base, spec_.baseGeometry);
         for (const urdf::JointConstSharedPtr& j : joints) {
             const urdf::Link& child = *model.getLink(j->child_link_name);
@@ -102,6 +104,7 @@ class ChainBuilder {
                 pending_ = Eigen::Isometry3d::Identity();
             }
             modelLink_[child.name] = spec_.links.size();
+            linkPose_[child.name] = pending_;
             addCollisions(child, spec_.links.empty() ? spec_.baseGeometry : spec_.links.back().geometry);
         }
         spec_.tool = pending_;
@@ -113,6 +116,9 @@ class ChainBuilder {
         if (it == modelLink_.end()) return std::nullopt;
         return it->second;
     }
+
+    /// URDF link @p name's frame in its collision-model link's frame (@pre modelLink(name)).
+    const Eigen::Isometry3d& linkPose(const std::string& name) const { return linkPose_.at(name); }
 
   private:
     Where jointWhere(const std::string& name) const {
@@ -217,6 +223,7 @@ class ChainBuilder {
     SceneSpec& spec_;
     Eigen::Isometry3d pending_ = Eigen::Isometry3d::Identity();  ///< current link in its moving link's frame
     std::map<std::string, std::size_t> modelLink_;
+    std::map<std::string, Eigen::Isometry3d> linkPose_;
 };
 
 std::vector<std::string> sortedLinkNames(const urdf::ModelInterface& model) {
@@ -299,6 +306,42 @@ void readSrdf(const Field& f, const fs::path& folder, const urdf::ModelInterface
         if (!e->Attribute("link1") || !e->Attribute("link2")) w.fail("needs both link1 and link2");
         disablePair(attribute(e, "link1"), attribute(e, "link2"), model, chain, urdfFile, w, spec, true);
     }
+    spec.srdfPath = srdf.path;
+    for (const tinyxml2::XMLElement* e = srdf.root->FirstChildElement("group_state"); e;
+         e = e->NextSiblingElement("group_state")) {
+        NamedState state;
+        state.where = inFile(srdf.path, e->GetLineNum(), "<group_state>");
+        if (!e->Attribute("name")) state.where.fail("needs a name");
+        state.name = attribute(e, "name");
+        state.group = attribute(e, "group");
+        for (const tinyxml2::XMLElement* j = e->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+            const Where w =
+                inFile(srdf.path, j->GetLineNum(), "<group_state name=" + inQuotes(state.name) + "> <joint>");
+            double value = 0.0;
+            if (!j->Attribute("name") || j->QueryDoubleAttribute("value", &value) != tinyxml2::XML_SUCCESS ||
+                !std::isfinite(value))
+                w.fail("needs a name and a finite number value, got value=" + inQuotes(attribute(j, "value")));
+            state.joints.emplace_back(attribute(j, "name"), value);
+        }
+        spec.namedStates.push_back(std::move(state));
+    }
+}
+
+/// arm.tool on a URDF arm: on its link (default tip_link), which must be on the chain.
+void attachUrdfTool(const Field& tipField, const ChainBuilder& chain, const urdf::ModelInterface& model,
+                    SceneSpec& spec) {
+    ToolSpec& t = spec.toolSpec;
+    if (t.link.empty()) t.link = tipField.text();
+    const std::optional<std::size_t> link = chain.modelLink(t.link);
+    if (!link) {
+        std::vector<std::string> onChain;
+        for (const std::string& n : sortedLinkNames(model))
+            if (chain.modelLink(n)) onChain.push_back(n);
+        t.linkWhere.fail("no link " + inQuotes(t.link) + " on the chain from " + spec.baseLinkName + " to " +
+                         tipField.text() + " (its links: " + namesText(onChain) + ")");
+    }
+    std::vector<ShapeSpec>& target = *link == 0 ? spec.baseGeometry : spec.links[*link - 1].geometry;
+    attachTool(spec, target, chain.linkPose(t.link), *link == spec.links.size());
 }
 
 }  // namespace
@@ -328,6 +371,15 @@ void parseUrdfArm(const Field& arm, const fs::path& folder, SceneSpec& spec) {
     spec.baseLinkName = base.name;
     spec.linkNames = sortedLinkNames(*model);
 
+    if (arm.has("tool")) {
+        spec.toolSpec = parseTool(arm.child("tool"), folder);
+        if (spec.toolSpec.link.empty()) spec.toolSpec.linkWhere = arm.child("tool").where();
+        attachUrdfTool(tipField, chain, *model, spec);
+        if (!spec.toolSpec.geometry.empty()) {
+            spec.linkNames.push_back(spec.toolSpec.name);
+            std::sort(spec.linkNames.begin(), spec.linkNames.end());
+        }
+    }
     if (arm.has("srdf")) readSrdf(arm.child("srdf"), folder, *model, chain, urdf.path, spec);
     const Field disabled = arm.child("disabled_collisions");
     if (disabled.defined()) {

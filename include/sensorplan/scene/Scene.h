@@ -1,6 +1,8 @@
 #pragma once
 /// @file A scene file (YAML) turned into what a sensor-based arm search needs: arm, world, graph,
 /// start and goals (thesis ch. 3.4, 4.3-4.5, 7.4.6). The file format is environments/README.md.
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -9,6 +11,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "sensorplan/cspace/JointLattice.h"
 #include "sensorplan/cspace/SheetGraph.h"
@@ -43,13 +46,37 @@ enum class SceneGraphType {
 const char* toString(ArmType type);
 const char* toString(SceneGraphType type);
 
+/// A tool orientation and its angle tolerance (goal.orientation, cover.orientation): a whole
+/// rotation (rpy) or only the direction of the tool frame's z axis (axis).
+struct ToolOrientation {
+    enum class Kind { Rotation, Axis };
+    Kind kind = Kind::Axis;
+    Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  ///< Rotation: the tool frame's, in the world
+    Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();         ///< Axis: where the tool's z axis points (unit)
+    double angle = 0.0;                                      ///< tolerance, rad, in [0, pi]
+
+    /// How far the tool frame's rotation @p r is from this orientation, rad: the angle of the
+    /// rotation between them (Rotation) or between the tool's z axis and axis (Axis).
+    double error(const Eigen::Matrix3d& r) const {
+        if (kind == Kind::Axis) return std::acos(std::clamp(r.col(2).dot(axis), -1.0, 1.0));
+        return Eigen::AngleAxisd(Eigen::Matrix3d(r.transpose() * rotation)).angle();
+    }
+    bool satisfiedBy(const Eigen::Matrix3d& r) const { return error(r) <= angle; }
+};
+
 /// The goal a scene names (goal: point or joints), if any.
 struct SceneGoal {
     enum class Kind { None, TaskPoint, Joints };
     Kind kind = Kind::None;
     Eigen::Vector2d point = Eigen::Vector2d::Zero();  ///< TaskPoint: in the task plane (world x, y), m
     std::size_t cell = 0;                             ///< TaskPoint: the task cell holding point
-    Eigen::VectorXd joints;                           ///< Joints: as written, rad / m
+    Eigen::VectorXd joints;                           ///< Joints: as written, rad / m (or an SRDF state's)
+    /// TaskPoint with tolerance.position: the goal is the ball of that radius (m) about position
+    /// (point with z, or task_grid.z) instead of the task cell.
+    std::optional<double> positionTolerance;
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();
+    /// TaskPoint: only configurations whose tool frame has this orientation are goals.
+    std::optional<ToolOrientation> orientation;
 };
 
 /// How Scene::load() treats the start.
@@ -139,6 +166,9 @@ class Scene {
     const ScaraArm* scaraArm() const;
     /// World position of the tool point at @p q, m. @throws std::invalid_argument for a wrong size.
     Eigen::Vector3d toolPoint(const Eigen::VectorXd& q) const;
+    /// World pose of the tool frame at @p q (the chain's end effector: translation toolPoint(), and
+    /// the rotation goal and cover orientations are measured on). @throws as toolPoint()
+    Eigen::Isometry3d toolFrame(const Eigen::VectorXd& q) const;
 
     // ---- the task space
     const TaskGrid& taskGrid() const;
@@ -146,6 +176,9 @@ class Scene {
     std::optional<std::size_t> taskCell(const Eigen::VectorXd& q) const;
     /// The task plane's height (task_grid.z, default 0), m: where the tool cleans.
     double taskHeight() const;
+    /// cover.orientation: a configuration cleans its task cell only with the tool so oriented (the
+    /// task cells of cell(), taskCell() and the cover problem count only such configurations).
+    const std::optional<ToolOrientation>& coverOrientation() const;
     /// True when some graph vertex maps onto task cell @p cell. @throws std::out_of_range for a bad
     ///        cell; std::logic_error when !cellsEnumerated()
     bool cellMapped(std::size_t cell) const;
