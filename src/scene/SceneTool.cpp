@@ -32,7 +32,7 @@ ToolOrientation parseOrientation(const Field& orientation, const Field& toleranc
     } else {
         o.kind = ToolOrientation::Kind::Axis;
         const Eigen::Vector3d a = axis.vector3();
-        if (!(a.norm() > 1e-9)) axis.fail("the axis has zero length, got " + axis.valueText());
+        if (!(a.norm() > 1e-9)) axis.fail("the axis has zero length, got " + listText({a.x(), a.y(), a.z()}));
         o.axis = a.normalized();
     }
     const Field angle = tolerance.defined() ? tolerance.child("angle") : tolerance;

@@ -85,6 +85,18 @@ const std::string kTwoJointUrdf =
     " <link name=\"tool\"/>\n"
     "</robot>\n";
 
+/// A scene of kTwoJointUrdf (written as NAME.urdf) with @p arm more arm keys, @p rest more lines.
+std::string toolScene(const std::string& name, const std::string& arm, const std::string& rest = "",
+                      const std::string& start = "[0, 0]") {
+    const std::string u = file(name + ".urdf", kTwoJointUrdf);
+    return file(name + ".yaml", "arm: {type: urdf, urdf: " + u + ", base_link: base_link, tip_link: tool" +
+                                    (arm.empty() ? "" : ", " + arm) +
+                                    "}\n"
+                                    "task_grid: {center: [0, 0], cells: [8, 8], cell_size: 0.5}\n"
+                                    "graph: {type: lattice, steps: 9}\nstart: " +
+                                    start + "\n" + rest);
+}
+
 /// The 2-link scene with one more obstacle, the mesh file @p mesh.
 std::string meshScene(const std::string& name, const std::string& mesh) {
     return scene(name, "obstacles:\n", "obstacles:\n  - {type: mesh, name: m, file: " + mesh + ", xyz: [0, 9, 0]}\n");
@@ -441,6 +453,51 @@ std::vector<Row> rows() {
          {"--memory 64: ", "memlat.yaml (90000 vertices, 400 task cells) would need about",
           "more than the budget of 64 MiB"}},
         {"--memory too small", grid(map, {"--memory", "10"}), {"--memory", "not in range 64"}},
+        // ---- issue 27 items 3 and 4: tools, pose goals, SRDF named states
+        {"tool on an unknown link",
+         plan(toolScene("t-link", "tool: {link: l9, geometry: [{type: sphere, radius: 0.1}]}")),
+         {"t-link.yaml:1: arm.tool.link: no link \"l9\" on the chain from base_link to tool (its links: base_link, "
+          "l1, tool)"}},
+        {"tool tip on a link that is not the last",
+         plan(toolScene("t-tip", "tool: {link: l1, tip: [0, 0, 0.1]}")),
+         {"arm.tool.tip: the tip is the task point, which moves with the chain's last joint; link \"l1\" does not"}},
+        {"goal position tolerance negative",
+         plan(toolScene("g-pos", "", "goal: {point: [1, 0], tolerance: {position: -0.1}}\n")),
+         {"g-pos.yaml:5: goal.tolerance.position: must be a positive number of at most 10000 m, got -0.1"}},
+        {"goal angle tolerance NaN",
+         plan(toolScene("g-nan", "",
+                        "goal: {point: [1, 0], orientation: {axis: [0, 0, 1]}, tolerance: {angle: .nan}}\n")),
+         {"g-nan.yaml:5: goal.tolerance.angle: must be between 0 and 3.141592654 rad, got nan"}},
+        {"goal angle tolerance negative",
+         plan(toolScene("g-neg", "",
+                        "goal: {point: [1, 0], orientation: {axis: [0, 0, 1]}, tolerance: {angle: -0.1}}\n")),
+         {"g-neg.yaml:5: goal.tolerance.angle: must be between 0 and 3.141592654 rad, got -0.1"}},
+        {"goal orientation without an angle",
+         plan(toolScene("g-noangle", "", "goal: {point: [1, 0], orientation: {axis: [0, 0, 1]}}\n")),
+         {"g-noangle.yaml:5: goal.tolerance.angle: missing required field (the angle, rad"}},
+        {"goal axis zero",
+         plan(toolScene("g-axis0", "",
+                        "goal: {point: [1, 0], orientation: {axis: [0, 0, 0]}, tolerance: {angle: 0.1}}\n")),
+         {"g-axis0.yaml:5: goal.orientation.axis: the axis has zero length, got [0, 0, 0]"}},
+        {"goal orientation out of reach",
+         plan(toolScene("g-reach", "",
+                        "goal: {point: [1, 0], orientation: {axis: [1, 0, 0]}, tolerance: {angle: 0.1}}\n")),
+         {"g-reach.yaml:5: goal.orientation: ",
+          "but none within 0.1 rad of the orientation (the nearest is 1.571 rad off)"}},
+        {"cover axis zero",
+         plan(toolScene("c-axis0", "", "cover: {orientation: {axis: [0, 0, 0]}, tolerance: {angle: 0.1}}\n")),
+         {"c-axis0.yaml:5: cover.orientation.axis: the axis has zero length, got [0, 0, 0]"}},
+        {"start an unknown SRDF state",
+         plan(toolScene("s-state",
+                        "srdf: " + file("s-state.srdf",
+                                        "<robot name=\"r\">\n <group_state name=\"ready\" "
+                                        "group=\"arm\"><joint name=\"j1\" value=\"0\"/><joint "
+                                        "name=\"j2\" value=\"1\"/></group_state>\n</robot>\n"),
+                        "", "rady")),
+         {"s-state.yaml:4: start: no SRDF state \"rady\" in ", "s-state.srdf (its group states: ready)"}},
+        {"start a state without an SRDF",
+         plan(toolScene("s-nosrdf", "", "", "ready")),
+         {"s-nosrdf.yaml:4: start: \"ready\" is no joint list; a named state (an SRDF <group_state>) needs arm.srdf"}},
         // ---- end of harden block
         // ---- time budgets and other options
         {"time zero", {"plan", "--scene", "2link-boxes", "--planner", "RRTConnect", "--time", "0"}, {"--time"}},
