@@ -160,9 +160,12 @@ std::string fieldName(const std::string& prefix, std::size_t i) {
 void attachSerialTool(SceneSpec& spec) {
     const ToolSpec& t = spec.toolSpec;
     std::size_t link = spec.links.size() - 1;
+    std::vector<std::string> names;
+    for (const LinkSpec& l : spec.links) names.push_back(l.name);
+    if (!t.geometry.empty() && std::find(names.begin(), names.end(), t.name) != names.end())
+        t.where.fail("the tool's name \"" + t.name +
+                     "\" is a joint's: give the tool a name of its own (tool.name), which contacts name it by");
     if (!t.link.empty()) {
-        std::vector<std::string> names;
-        for (const LinkSpec& l : spec.links) names.push_back(l.name);
         const auto it = std::find(names.begin(), names.end(), t.link);
         if (it == names.end())
             t.linkWhere.fail("no link \"" + t.link +

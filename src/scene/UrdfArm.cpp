@@ -375,6 +375,9 @@ void parseUrdfArm(const Field& arm, const fs::path& folder, SceneSpec& spec) {
         spec.toolSpec = parseTool(arm.child("tool"), folder);
         if (spec.toolSpec.link.empty()) spec.toolSpec.linkWhere = arm.child("tool").where();
         attachUrdfTool(tipField, chain, *model, spec);
+        if (!spec.toolSpec.geometry.empty() && model->getLink(spec.toolSpec.name))
+            arm.child("tool").fail("the tool's name " + inQuotes(spec.toolSpec.name) + " is a link of " + urdf.path +
+                                   ": give the tool a name of its own (tool.name), which contacts name it by");
         if (!spec.toolSpec.geometry.empty()) {
             spec.linkNames.push_back(spec.toolSpec.name);
             std::sort(spec.linkNames.begin(), spec.linkNames.end());

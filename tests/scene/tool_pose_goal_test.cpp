@@ -94,6 +94,9 @@ TEST_F(ToolPoseGoal, ToolGeometryCollidesWhereTheBareArmIsFree) {
     EXPECT_TRUE(bare.world().motionFree(bare.start(), stretched, bare.resolution()));
     // It moves with its link: folded away, the brush is far from the block.
     EXPECT_TRUE(brushed.world().stateValid(Eigen::Vector3d(0, 0, 1.5)));
+    // Its name is its own: planar3 has a link "tool", the default name.
+    EXPECT_HAS(errorOf(scene("tool: {geometry: [{type: sphere, radius: 0.1}]}")),
+               "arm.tool: the tool's name \"tool\" is a link of ");
 }
 
 TEST_F(ToolPoseGoal, AllowedContactsNameTheTool) {
