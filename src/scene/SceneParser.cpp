@@ -234,7 +234,7 @@ void parseArm(const Field& arm, SceneSpec& spec, const std::filesystem::path& fo
             l.geometry = parseGeometry(j.child("geometry"), folder);
             spec.links.push_back(std::move(l));
         }
-        if (spec.toolSpec.defined) attachSerialTool(spec);
+        if (spec.toolSpec.defined && !spec.links.empty()) attachSerialTool(spec);
         return;
     }
 
