@@ -189,15 +189,30 @@ std::optional<MarkedNeighbor> IncrementalMarker::lowestNeighbor(VertexId v) {
     // The replacement of ch. 6's stopping rule ("propagate while the current vertex has no marked
     // neighbour"), which reads stale marks and livelocks OSP (the 3x2 case in the header): a
     // neighbour's mark is returned only once it is exact -- below every mark still to be cleared
-    // and at most one above the re-marking frontier.
+    // and at most one above the re-marking frontier -- and, when it is exactly one above, only
+    // once no unmarked neighbour before it in graph order can still tie with it.
     auto markOf = [this](VertexId x) { return marks_map_.get(x); };
+    // A vertex not yet (re)marked gets at least lowest(mark_stack) + 1: when the lowest neighbour
+    // carries exactly that, an unmarked neighbour may still get the same mark, and the first in
+    // graph order wins the tie (lowestMarked(), the from-scratch BFS's answer). Seen when goals
+    // are retired away from the vertex asked about (tests/search/retired_group_marks_test.cpp):
+    // its neighbourhood was cleared and the frontier re-marking it has not passed yet. nbrs_ holds
+    // v's live neighbours in graph order (lowestMarked() filled it).
+    auto noTieBefore = [this](const MarkedNeighbor& best) {
+        for (VertexId w : nbrs_) {
+            if (w == best.vertex) return true;
+            if (marks_map_.get(w) == kUnmarked && markable(w)) return false;
+        }
+        return true;
+    };
     for (;;) {
         settle(clear_stack_, markOf);
         settle(mark_stack_, markOf);
         const std::optional<MarkedNeighbor> best = lowestMarked(v, marks_map_, nbrs_);
         if (clear_stack_.empty() && mark_stack_.empty()) return best;
         if (best && (clear_stack_.empty() || best->mark < clear_stack_.lowest()) &&
-            (mark_stack_.empty() || best->mark <= mark_stack_.lowest() + 1))
+            (mark_stack_.empty() || best->mark <= mark_stack_.lowest() ||
+             (best->mark == mark_stack_.lowest() + 1 && noTieBefore(*best))))
             return best;
         propagate_marks();
     }
