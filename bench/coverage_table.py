@@ -18,8 +18,8 @@ map, once per rep: loading and the first page faults, ~0.04 s, most of a 128^2 r
     bench/coverage_table.py --cli build/bin/sensorplan --scenes horn-3,ur5-table-bins --reps 1
 
 Open maps (every cell '.') are written to --map-dir. On a real map the start is the first
-passable cell in row-major order unless --start says otherwise. A run over --timeout seconds is
-killed and reported as such; its larger sides are then skipped. --scenes runs `sensorplan cover
+passable cell in row-major order unless --start says otherwise. A run over --timeout seconds of CPU
+is stopped (RLIMIT_CPU) and reported as such; its larger sides are then skipped. --scenes runs `sensorplan cover
 --scene S --planner OSP|PDFS --json` instead (bytes per graph vertex are not computed: the
 document has no vertex count; peak RSS is given in MB).
 """
@@ -29,10 +29,11 @@ import json
 import math
 import os
 import re
+import resource
+import signal
 import statistics
 import subprocess
 import sys
-import time
 
 RUNS = [  # (label, algorithm, marking)
     ("cover-osp adaptive", "cover-osp", "adaptive"),
@@ -91,10 +92,15 @@ def map_size(path):
 
 
 def run(cmd, timeout):
-    """Runs cmd, streaming its JSON: (head dict, hash, cpu s, peak RSS bytes) or a failure string."""
-    t0 = time.monotonic()
-    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=dict(os.environ, SENSORPLAN_PROGRESS="0"))
-    sha, head, first, killed, plan = hashlib.sha1(), b"", True, False, None
+    """Runs cmd, streaming its JSON: (head dict, hash, cpu s, peak RSS bytes) or a failure string.
+
+    The limit is on the child's CPU time (RLIMIT_CPU: SIGXCPU past it), not on the wall clock,
+    which a loaded machine stretches several times over."""
+    limit = max(1, int(math.ceil(timeout)))
+    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                         env=dict(os.environ, SENSORPLAN_PROGRESS="0"),
+                         preexec_fn=lambda: resource.setrlimit(resource.RLIMIT_CPU, (limit, limit + 5)))
+    sha, head, first, plan = hashlib.sha1(), b"", True, None
     while True:
         chunk = p.stdout.read(1 << 20)
         if not chunk:
@@ -106,13 +112,10 @@ def run(cmd, timeout):
         if len(head) < 4096:
             head += chunk[:4096 - len(head)]
         sha.update(chunk)
-        if time.monotonic() - t0 > timeout and not killed:
-            p.kill()
-            killed = True
     err = p.stderr.read()
     _, status, ru = os.wait4(p.pid, 0)
-    if killed:
-        return f"over {timeout:g} s"
+    if os.WIFSIGNALED(status) and os.WTERMSIG(status) in (signal.SIGXCPU, signal.SIGKILL):
+        return f"over {limit} s CPU"
     if status != 0:
         return "failed: " + err.decode(errors="replace").strip()[:160]
     cut = head.find(b',"trajectory"')
@@ -196,7 +199,7 @@ def main():
         for name, _, cells, _, side in maps:
             got = results[(label, name)]
             if not got:
-                print(f"| {label} | {name} | {cells:,} | not run (a smaller map was over {a.timeout:g} s) | | | | | | |")
+                print(f"| {label} | {name} | {cells:,} | not run (a smaller map was over {a.timeout:g} s CPU) | | | | | | |")
                 continue
             if isinstance(got[0], str):
                 print(f"| {label} | {name} | {cells:,} | {got[0]} | | | | | | |")
