@@ -6,6 +6,8 @@
 #include <stdexcept>
 
 #include <ompl/base/ScopedState.h>
+#include <ompl/base/spaces/DubinsStateSpace.h>
+#include <ompl/base/spaces/ReedsSheppStateSpace.h>
 #include <ompl/util/Exception.h>
 
 #include "sensorplan/core/Angles.h"
@@ -23,6 +25,45 @@ long double idCount(const std::vector<int>& steps) {
     long double ids = 1;
     for (int s : steps) ids *= s;
     return ids;
+}
+
+/// The distance of turning on the spot by pi at (0, 0, 0) in @p space (an SE2 or a car's space).
+double halfTurn(const ob::StateSpace& space) {
+    ob::State* a = space.allocState();
+    ob::State* b = space.allocState();
+    auto* sa = a->as<ob::SE2StateSpace::StateType>();
+    auto* sb = b->as<ob::SE2StateSpace::StateType>();
+    sa->setXY(0, 0);
+    sa->setYaw(0);
+    sb->setXY(0, 0);
+    sb->setYaw(-kPi);  // SO2's range is [-pi, pi)
+    const double d = space.distance(a, b);
+    space.freeState(a);
+    space.freeState(b);
+    return d;
+}
+
+/// A car's lattice (Dubins, Reeds-Shepp): steps of carSpacing(radius) in x and y, kCarHeadings
+/// headings; empty for any other space. The turning radius is measured with the space's own
+/// distance: a half turn on the spot against the same space's of radius 1 (both scale with it).
+std::vector<int> carSteps(const ob::StateSpacePtr& space, const JointSpaceMapping& mapping) {
+    const std::vector<JointLimits>& limits = mapping.limits();
+    if (limits.size() != 3 || limits[0].continuous || limits[1].continuous || !limits[2].continuous) return {};
+    std::shared_ptr<ob::StateSpace> unit;
+    if (dynamic_cast<const ob::DubinsStateSpace*>(space.get()))
+        unit = std::make_shared<ob::DubinsStateSpace>(1.0);
+    else if (dynamic_cast<const ob::ReedsSheppStateSpace*>(space.get()))
+        unit = std::make_shared<ob::ReedsSheppStateSpace>(1.0);
+    else
+        return {};
+    const double radius = halfTurn(*space) / halfTurn(*unit);
+    if (!(radius > 0) || !std::isfinite(radius)) return {};
+    std::vector<int> steps(3, kCarHeadings);
+    for (std::size_t j = 0; j < 2; ++j) {
+        const double values = std::round((limits[j].hi - limits[j].lo) / (kCarSpacing * radius)) + 1;
+        steps[j] = static_cast<int>(std::clamp(values, double(kMinCarSteps), double(kMaxLatticeSteps)));
+    }
+    return steps;
 }
 
 }  // namespace
@@ -43,6 +84,7 @@ std::vector<int> latticeSteps(const ob::StateSpacePtr& space, const JointSpaceMa
                               const Eigen::VectorXd& at) {
     const std::vector<JointLimits>& limits = mapping.limits();
     if (stepsPerJoint != 0) return std::vector<int>(limits.size(), stepsPerJoint);
+    if (std::vector<int> car = carSteps(space, mapping); !car.empty()) return car;
     const double segment = space->getLongestValidSegmentLength();
     const Eigen::VectorXd& q = at;
     ob::ScopedState<> a(space), b(space);  // freed on every way out

@@ -34,6 +34,20 @@ constexpr double kMaxEdgeSegments = 6.0;
 /// With steps from the space, no joint gets fewer values than this.
 constexpr int kMinStepsFromSpace = 8;
 
+/// With steps from the space on a car's space (ompl::base::DubinsStateSpace, ReedsSheppStateSpace:
+/// x, y, heading), the validity resolution says nothing about how far a car's lattice edge may
+/// reach: moving sideways or turning on the spot by any angle costs a Dubins car about 2 pi times
+/// its turning radius r (a Reeds-Shepp car 1.6 r and its angle times r), so a tiny move measured as
+/// the other spaces measure it asked for 4096 values of x, y and 33 headings. A car's lattice has
+/// kCarHeadings headings (quarter turns: a straight edge along x and along y) and a spacing of
+/// about kCarSpacing r in x and y (the bounds' extent divided into whole steps), at least
+/// kMinCarSteps values. Tried on OMPL's car demo and a room of three boxes (bench/se2_defaults):
+/// 2 r made Reeds-Shepp paths 1.26x RRTConnect's on the demo but missed the room's 2-wide gaps,
+/// 1.5 r missed the demo's passage; r solves both.
+constexpr int kCarHeadings = 4;
+constexpr double kCarSpacing = 1.0;
+constexpr int kMinCarSteps = 3;
+
 /// Validity-checking segments one lattice edge spans on a space of @p joints joints.
 double edgeSegments(std::size_t joints);
 
