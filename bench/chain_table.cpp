@@ -1,0 +1,203 @@
+// docs/PERFORMANCE.md's chain table (issue 26 items 1 and 5): OMPL's KinematicChainBenchmark horn
+// (examples/ompl_user/horn_chain.h, as an OMPL user rebuilds it) with OSP, PDFS at their default
+// settings beside OMPL's RRTConnect, LazyPRM and KPIECE1 (the planner registry's: KPIECE1 projects
+// onto the first two joints). Every run is a child process of its own (fork), so that its peak
+// resident memory (wait4's ru_maxrss) is its own; runs interleave the planners (round r runs every
+// planner once at every size before round r + 1); OSP and PDFS, deterministic at these settings,
+// are not run again where their first run failed. Per run: status, CPU seconds of the child from
+// setup() to the end of solve() (under a limit on that CPU time, read at every check), motion
+// checks and state checks (si->checkMotion() and the validity checker's calls), the raw path's
+// length (the demo's workspace distance) and states, and the length after
+// SimpleSetup::simplifySolution(simplify limit). The medians per size and planner are printed
+// as a Markdown table.
+//
+//   build/bin/chain_table [runs=3] [limit=10] [links=3,...,15] [planners=OSP,PDFS,RRTConnect,LazyPRM,KPIECE1]
+//                         [simplify=10]
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <ompl/base/ScopedState.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/util/Console.h>
+
+#include "../examples/ompl_user/horn_chain.h"
+#include "sensorplan/planners/PlannerRegistry.h"
+
+namespace og = ompl::geometric;
+
+namespace {
+
+struct Run {
+    int solved = 0;  // 1: exact solution
+    double cpu = 0, length = 0, simplified = 0;
+    double motionChecks = 0, stateChecks = 0, states = 0;
+    double peakMiB = 0;
+};
+
+double cpuSeconds() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+/// One run, in the child: writes the Run to @p fd.
+void child(unsigned n, const std::string& planner, double limit, double simplifyLimit, int fd) {
+    using namespace horn_chain;
+    const double eps = std::log(static_cast<double>(n)) / n;
+    auto space = std::make_shared<ChainSpace>(n, hornEnvironment(n, eps));
+    og::SimpleSetup ss(space);
+    auto si = ss.getSpaceInformation();
+    const ChainSpace* raw = space.get();
+    auto stateChecks = std::make_shared<std::uint64_t>(0);
+    ss.setStateValidityChecker([raw, stateChecks](const ob::State* s) {
+        ++*stateChecks;
+        return chainValid(*raw, s);
+    });
+    auto counter = std::make_shared<CountingMotionValidator>(si);
+    si->setMotionValidator(counter);
+    ob::ScopedState<> start(space), goal(space);
+    std::vector<double> sv(n, M_PI / n), gv(n, 0.0);
+    sv[0] = 0.0;
+    gv[0] = M_PI - 0.001;
+    space->setup();
+    space->copyFromReals(start.get(), sv);
+    space->copyFromReals(goal.get(), gv);
+    ss.setStartAndGoalStates(start, goal);
+    ss.setPlanner(sensorplan::allocatePlanner(planner, si));
+    Run run;
+    const double t0 = cpuSeconds();
+    ss.setup();
+    // A limit on this process's CPU time: on a shared machine a wall-clock limit gives each
+    // planner what the other processes leave it.
+    const ob::PlannerStatus status =
+        ss.solve(ob::PlannerTerminationCondition([t0, limit] { return cpuSeconds() - t0 > limit; }));
+    run.cpu = cpuSeconds() - t0;
+    run.motionChecks = static_cast<double>(counter->count);
+    run.stateChecks = static_cast<double>(*stateChecks);
+    if (status == ob::PlannerStatus::EXACT_SOLUTION) {
+        og::PathGeometric& path = ss.getSolutionPath();
+        run.solved = path.check() ? 1 : -1;  // -1: an invalid path claimed
+        run.length = path.length();
+        run.states = static_cast<double>(path.getStateCount());
+        ss.simplifySolution(simplifyLimit);
+        run.simplified = ss.getSolutionPath().length();
+    }
+    if (write(fd, &run, sizeof run) != static_cast<ssize_t>(sizeof run)) _exit(3);
+}
+
+Run runInChild(unsigned n, const std::string& planner, double limit, double simplifyLimit) {
+    int fds[2];
+    Run run;
+    if (pipe(fds) != 0) return run;
+    std::fflush(stdout);
+    const pid_t pid = fork();
+    if (pid == 0) {
+        close(fds[0]);
+        child(n, planner, limit, simplifyLimit, fds[1]);
+        _exit(0);
+    }
+    close(fds[1]);
+    const bool got = read(fds[0], &run, sizeof run) == static_cast<ssize_t>(sizeof run);
+    close(fds[0]);
+    int status = 0;
+    rusage usage{};
+    wait4(pid, &status, 0, &usage);
+    if (!got) run = Run{};
+    run.peakMiB = static_cast<double>(usage.ru_maxrss) / 1024.0;  // KiB on Linux
+    return run;
+}
+
+double median(std::vector<double> v) {
+    if (v.empty()) return -1;
+    std::sort(v.begin(), v.end());
+    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+std::vector<std::string> split(const std::string& s) {
+    std::vector<std::string> out;
+    std::stringstream in(s);
+    for (std::string w; std::getline(in, w, ',');) out.push_back(w);
+    return out;
+}
+
+std::string cell(double v, const char* format) {
+    if (v < 0) return "-";
+    char buf[64];
+    std::snprintf(buf, sizeof buf, format, v);
+    return buf;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    const int runs = argc > 1 ? std::atoi(argv[1]) : 3;
+    const double limit = argc > 2 ? std::atof(argv[2]) : 10.0;
+    std::vector<unsigned> links;
+    for (const std::string& w : split(argc > 3 ? argv[3] : "3,4,5,6,7,8,9,10,11,12,13,14,15"))
+        links.push_back(static_cast<unsigned>(std::stoul(w)));
+    const std::vector<std::string> planners = split(argc > 4 ? argv[4] : "OSP,PDFS,RRTConnect,LazyPRM,KPIECE1");
+    const double simplifyLimit = argc > 5 ? std::atof(argv[5]) : 10.0;
+    for (const std::string& p : planners)
+        if (!sensorplan::findPlanner(p)) {
+            std::fprintf(stderr, "unknown planner %s\n", p.c_str());
+            return 2;
+        }
+    std::map<std::pair<unsigned, std::string>, std::vector<Run>> all;
+    std::printf(
+        "per run: links planner run solved cpu_s motion_checks state_checks raw_length states simplified "
+        "peak_MiB\n");
+    for (int r = 0; r < runs; ++r)
+        for (unsigned n : links)
+            for (const std::string& p : planners) {
+                const bool deterministic = sensorplan::findPlanner(p)->agent.has_value();
+                if (r > 0 && deterministic && all[{n, p}].front().solved != 1) continue;
+                const Run run = runInChild(n, p, limit, simplifyLimit);
+                all[{n, p}].push_back(run);
+                std::printf("%u %s %d %d %.4f %.0f %.0f %.2f %.0f %.2f %.1f\n", n, p.c_str(), r + 1, run.solved,
+                            run.cpu, run.motionChecks, run.stateChecks, run.length, run.states, run.simplified,
+                            run.peakMiB);
+                std::fflush(stdout);
+            }
+    bool invalid = false;
+    std::printf(
+        "\n| links | planner | solved | median CPU s | vs RRTConnect | motion checks | state checks | raw length "
+        "| raw states | simplified length | peak MiB |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+    for (unsigned n : links) {
+        auto medianOf = [&](const std::string& p, double Run::*field, bool solvedOnly) {
+            std::vector<double> v;
+            for (const Run& run : all[{n, p}])
+                if (!solvedOnly || run.solved == 1) v.push_back(run.*field);
+            return median(v);
+        };
+        const double base = medianOf("RRTConnect", &Run::cpu, true);
+        for (const std::string& p : planners) {
+            int solved = 0;
+            for (const Run& run : all[{n, p}]) {
+                solved += run.solved == 1;
+                invalid = invalid || run.solved < 0;
+            }
+            const double cpu = medianOf(p, &Run::cpu, true);
+            std::printf("| %u | %s | %d/%zu | %s | %s | %s | %s | %s | %s | %s | %s |\n", n, p.c_str(), solved,
+                        all[{n, p}].size(), cell(cpu, "%.4f").c_str(),
+                        cpu >= 0 && base > 0 ? cell(cpu / base, "%.2f").c_str() : "-",
+                        cell(medianOf(p, &Run::motionChecks, false), "%.0f").c_str(),
+                        cell(medianOf(p, &Run::stateChecks, false), "%.0f").c_str(),
+                        cell(medianOf(p, &Run::length, true), "%.2f").c_str(),
+                        cell(medianOf(p, &Run::states, true), "%.0f").c_str(),
+                        cell(medianOf(p, &Run::simplified, true), "%.2f").c_str(),
+                        cell(medianOf(p, &Run::peakMiB, false), "%.1f").c_str());
+        }
+    }
+    if (invalid) std::printf("\nFAILED: a planner returned a path that PathGeometric::check() refuses\n");
+    return invalid ? 1 : 0;
+}
