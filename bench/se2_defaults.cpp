@@ -5,7 +5,7 @@
 // radius 1. Per problem, space and planner: solved runs, median CPU time, median raw path length
 // (the space's distance over the returned path, before any simplification), and whether every
 // returned path passed PathGeometric::check() and checkMotion(a, b) segment by segment in the
-// direction travelled. Runs interleave the planners; CPU time of this process.
+// direction travelled. Runs interleave the planners; CPU time of this process, also for the limit.
 //
 //   build/bin/se2_defaults [runs=3] [limit=10] [spaces=SE2,Dubins,ReedsShepp] [planners=RRTConnect,OSP,PDFS]
 #include <time.h>
@@ -111,7 +111,10 @@ Outcome runOnce(const ProblemSpec& p, const std::string& spaceKind, const std::s
     ss.setPlanner(pl);
     const double t0 = cpuSeconds();
     ss.setup();
-    const ob::PlannerStatus status = ss.solve(ob::timedPlannerTerminationCondition(limit));
+    // A limit on this process's CPU time (the machine is shared: a wall-clock limit gives a planner
+    // what the other processes leave it).
+    const ob::PlannerStatus status =
+        ss.solve(ob::PlannerTerminationCondition([t0, limit] { return cpuSeconds() - t0 > limit; }));
     Outcome out;
     out.cpu = cpuSeconds() - t0;
     out.solved = status == ob::PlannerStatus::EXACT_SOLUTION;
