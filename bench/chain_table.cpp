@@ -111,7 +111,14 @@ Run runInChild(unsigned n, const std::string& planner, double limit, double simp
     int status = 0;
     rusage usage{};
     wait4(pid, &status, 0, &usage);
-    if (!got) run = Run{};
+    if (!got) {
+        // The child died before it reported (a crash, an assertion in OMPL, a signal from outside):
+        // said here, and the run counts as failed.
+        std::fprintf(stderr, "%u links, %s: the run's process ended without a result (%s %d)\n", n, planner.c_str(),
+                     WIFSIGNALED(status) ? "signal" : "exit status",
+                     WIFSIGNALED(status) ? WTERMSIG(status) : WEXITSTATUS(status));
+        run = Run{};
+    }
     run.peakMiB = static_cast<double>(usage.ru_maxrss) / 1024.0;  // KiB on Linux
     return run;
 }
