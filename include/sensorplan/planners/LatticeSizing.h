@@ -55,7 +55,8 @@ double edgeSegments(std::size_t joints);
 /// joint the spacing at which moving that joint alone from @p at covers about edgeSegments(joints)
 /// validity-checking segments of the space's distance, at least kMinStepsFromSpace and at most
 /// kMaxLatticeSteps values, and fewer on every joint if the lattice's ids would not fit
-/// (JointLattice::kIdLimit).
+/// (JointLattice::kIdLimit). A car's space (Dubins, Reeds-Shepp) gets the car's lattice instead
+/// (kCarSpacing, kCarHeadings).
 std::vector<int> latticeSteps(const ompl::base::StateSpacePtr& space, const JointSpaceMapping& mapping,
                               int stepsPerJoint, const Eigen::VectorXd& at);
 
