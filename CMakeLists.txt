@@ -140,6 +140,31 @@ if(SENSORPLAN_CLI_SOURCES)
   if(NOT SENSORPLAN_VIEWER_DELIMITER_AT EQUAL -1)
     message(FATAL_ERROR "${SENSORPLAN_VIEWER_PAGE} contains \")sp_viewer_page\", the end of its raw string")
   endif()
+  # The 3-D view of arm runs draws with three.js, Debian's libjs-three (a build dependency: the page
+  # carries it inline, so that it opens from disk with nothing fetched).
+  set(SENSORPLAN_THREE_JS_DIR /usr/share/javascript/three CACHE PATH
+    "Folder of three.js (three.min.js, examples/js/controls/OrbitControls.js): Debian's libjs-three")
+  foreach(part three.min.js examples/js/controls/OrbitControls.js)
+    if(NOT EXISTS ${SENSORPLAN_THREE_JS_DIR}/${part})
+      message(FATAL_ERROR "${SENSORPLAN_THREE_JS_DIR}/${part} not found: the viewer's 3-D view needs three.js; "
+        "install it with `apt-get install -y libjs-three` (it is on the README's install line), or set "
+        "SENSORPLAN_THREE_JS_DIR to a folder that holds ${part}")
+    endif()
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SENSORPLAN_THREE_JS_DIR}/${part})
+  endforeach()
+  file(READ ${SENSORPLAN_THREE_JS_DIR}/three.min.js SENSORPLAN_THREE_JS)
+  file(READ ${SENSORPLAN_THREE_JS_DIR}/examples/js/controls/OrbitControls.js SENSORPLAN_ORBIT_CONTROLS_JS)
+  string(REGEX MATCH "REVISION=\"([0-9a-z]+)\"" SENSORPLAN_THREE_REVISION_MATCH "${SENSORPLAN_THREE_JS}")
+  set(SENSORPLAN_THREE_REVISION "${CMAKE_MATCH_1}")
+  foreach(js SENSORPLAN_THREE_JS SENSORPLAN_ORBIT_CONTROLS_JS)
+    string(TOLOWER "${${js}}" SENSORPLAN_JS_LOWER)
+    string(FIND "${SENSORPLAN_JS_LOWER}" "</script" SENSORPLAN_JS_SCRIPT_END_AT)
+    string(FIND "${${js}}" ")sp_viewer_page" SENSORPLAN_JS_DELIMITER_AT)
+    if(NOT SENSORPLAN_JS_SCRIPT_END_AT EQUAL -1 OR NOT SENSORPLAN_JS_DELIMITER_AT EQUAL -1)
+      message(FATAL_ERROR "${SENSORPLAN_THREE_JS_DIR}: ${js} contains \"</script\" or \")sp_viewer_page\": "
+        "it cannot be inlined into the viewer page")
+    endif()
+  endforeach()
   configure_file(${PROJECT_SOURCE_DIR}/src/cli/ViewerPage.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/ViewerPage.cpp
     @ONLY)
   target_sources(sensorplan_cli_lib PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/ViewerPage.cpp)

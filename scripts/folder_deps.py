@@ -53,6 +53,7 @@ CLI_COLLISION = {
     "src/cli/SceneCheckCommand.cpp",
     "src/cli/ScenePicture.cpp",
     "src/cli/Viewer.cpp",
+    "src/cli/Viewer3d.cpp",
 }
 # Folders whose files include no third-party header of these prefixes (scene/ means file -> Scene:
 # no OMPL, no JSON).

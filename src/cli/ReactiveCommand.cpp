@@ -11,6 +11,7 @@
 #include "SceneRun.h"
 #include "TaskSpace.h"
 #include "Viewer.h"
+#include "Viewer3d.h"
 #include "sensorplan/collision/CollisionWorld.h"
 #include "sensorplan/collision/CrossSection.h"
 #include "sensorplan/core/Error.h"
@@ -137,11 +138,13 @@ ordered_json viewerData(const Scene& scene, const ReactiveReport& r) {
     j["start_arm"] = viewerPoints(outline(scene, x.startConfiguration));
     ordered_json arms = ordered_json::array(), traces = ordered_json::array(), cells = ordered_json::array();
     ordered_json failed = ordered_json::array();
+    std::vector<Eigen::VectorXd> configurations;  // per frame, for the 3-D view
     // Frame 1: the walk from the start configuration to the start cell's centre.
     std::size_t from = 0;
     const auto frame = [&](const Eigen::Vector4d& q, std::size_t cell, std::size_t pathEnd) {
         const std::size_t begin = from == 0 ? 0 : from - 1;  // overlap one point so the trace is continuous
         arms.push_back(viewerPoints(outline(scene, q)));
+        configurations.emplace_back(q);
         traces.push_back(viewerPoints(std::vector<Eigen::Vector2d>(x.toolPath.begin() + static_cast<long>(begin),
                                                                    x.toolPath.begin() + static_cast<long>(pathEnd))));
         cells.push_back(cell);
@@ -161,6 +164,7 @@ ordered_json viewerData(const Scene& scene, const ReactiveReport& r) {
     j["traces"] = std::move(traces);
     j["cells"] = std::move(cells);
     j["failed"] = std::move(failed);
+    addView3d(j, scene, x.startConfiguration, configurations);
     return j;
 }
 

@@ -15,6 +15,7 @@
 
 #include "Output.h"
 #include "TaskSpace.h"
+#include "Viewer3d.h"
 #include "ViewerPage.h"
 #include "sensorplan/collision/CollisionWorld.h"
 #include "sensorplan/collision/CrossSection.h"
@@ -114,11 +115,13 @@ ordered_json sceneViewerData(const Scene& scene, const ArmRunRecord& report) {
     // One frame per trajectory entry, as the JSON's trajectory has them.
     ordered_json arms = ordered_json::array(), traces = ordered_json::array(), cells = ordered_json::array();
     ordered_json failed = ordered_json::array();
+    std::vector<Eigen::VectorXd> configurations;  // per frame, for the 3-D view
     std::string caption;
     if (report.sensorBased()) {
         const SearchResult& r = report.result;
         for (VertexId v : r.trajectory) {
             const Eigen::VectorXd q = scene.configuration(v);
+            configurations.push_back(q);
             arms.push_back(flatPoints(armOutline(scene, q)));
             traces.push_back(flatPoints({tool(scene, q)}));
             const std::optional<std::size_t> c = scene.cell(v);
@@ -133,6 +136,7 @@ ordered_json sceneViewerData(const Scene& scene, const ArmRunRecord& report) {
         std::optional<Eigen::VectorXd> previous;
         for (const Eigen::VectorXd& state : report.path) {
             const Eigen::VectorXd q = fullConfiguration(scene, state);
+            configurations.push_back(q);
             arms.push_back(flatPoints(armOutline(scene, q)));
             std::vector<Eigen::VectorXd> between;
             if (previous)
@@ -157,6 +161,7 @@ ordered_json sceneViewerData(const Scene& scene, const ArmRunRecord& report) {
     j["traces"] = std::move(traces);
     j["cells"] = std::move(cells);
     j["failed"] = std::move(failed);
+    addView3d(j, scene, scene.start(), configurations);
     return j;
 }
 
@@ -230,11 +235,27 @@ std::string viewerPage(const ordered_json& data) {
     const std::size_t at = page.find(kViewerDataPlaceholder);
     if (at == std::string::npos) throw std::logic_error("viewer.html has no " + std::string(kViewerDataPlaceholder));
     page.replace(at, std::strlen(kViewerDataPlaceholder), json);
+    // The library after the data: nothing in the data can be taken for its placeholder.
+    const std::size_t lib = page.find(kViewerLibraryPlaceholder, at + json.size());
+    if (lib == std::string::npos)
+        throw std::logic_error("viewer.html has no " + std::string(kViewerLibraryPlaceholder));
+    page.replace(lib, std::strlen(kViewerLibraryPlaceholder), data.contains("view3d") ? viewerLibrary() : "");
     return page;
 }
 
 void writeViewer(const std::string& path, ordered_json data, std::size_t budgetBytes) {
-    fitViewerBudget(data, budgetBytes, std::strlen(viewerPageTemplate()) - std::strlen(kViewerDataPlaceholder));
+    const std::size_t templateBytes = std::strlen(viewerPageTemplate()) - std::strlen(kViewerDataPlaceholder) -
+                                      std::strlen(kViewerLibraryPlaceholder);
+    std::size_t libraryBytes = 0;
+    if (data.contains("view3d")) {
+        // The geometry gets at most kView3dGeometryBudget and at most half of what three.js leaves of
+        // the budget, the frames the rest; below 0.2 MB left the page goes without its 3-D view.
+        const std::size_t fixed = templateBytes + std::strlen(viewerLibrary());
+        const std::size_t left = budgetBytes > fixed ? budgetBytes - fixed : 0;
+        fitView3dBudget(data, left < 200'000 ? 0 : std::min(kView3dGeometryBudget, left / 2));
+        if (data.contains("view3d")) libraryBytes = std::strlen(viewerLibrary());
+    }
+    fitViewerBudget(data, budgetBytes, templateBytes + libraryBytes);
     const std::string page = viewerPage(data);
     writeOutputFile("--viewer", path,
                     [&](std::ostream& out) { out.write(page.data(), static_cast<std::streamsize>(page.size())); });

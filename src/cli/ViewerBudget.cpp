@@ -95,10 +95,15 @@ ordered_json thinned(const ordered_json& original, const std::vector<std::size_t
     // Everything but the frames, in the original's key order (the frames are rebuilt below).
     ordered_json data = ordered_json::object();
     for (const auto& [key, value] : original.items())
-        data[key] = key == "arms" || key == "traces" || key == "cells" || key == "failed" ? ordered_json() : value;
+        data[key] = key == "arms" || key == "traces" || key == "cells" || key == "failed" || key == "poses"
+                        ? ordered_json()
+                        : value;
     const ordered_json& arms = original["arms"];
     const ordered_json& traces = original["traces"];
     const ordered_json& cells = original["cells"];
+    // The 3-D view's link poses (Viewer3d.h), one per frame like arms, when the page has them.
+    const bool posed = original.contains("poses");
+    ordered_json newPoses = ordered_json::array();
     const std::size_t n = arms.size();
     ordered_json newArms = ordered_json::array(), newTraces = ordered_json::array(), newCells = ordered_json::array();
     ordered_json between = ordered_json::array(), frameMoves = ordered_json::array();
@@ -109,6 +114,7 @@ ordered_json thinned(const ordered_json& original, const std::vector<std::size_t
         renumber[i + 1] = static_cast<long long>(j + 1);
         frameMoves.push_back(i + 1);
         newArms.push_back(arms[i]);
+        if (posed) newPoses.push_back(original["poses"][i]);
         newCells.push_back(cells[i]);
         // The dropped frames previous..i-1: their cells with visit counts, their tool path thinned.
         ordered_json visits = ordered_json::array();
@@ -155,6 +161,7 @@ ordered_json thinned(const ordered_json& original, const std::vector<std::size_t
     }
     const std::size_t failedShown = failed.size() / 3;
     data["arms"] = std::move(newArms);
+    if (posed) data["poses"] = std::move(newPoses);
     data["traces"] = std::move(newTraces);
     data["cells"] = std::move(newCells);
     data["failed"] = std::move(failed);
