@@ -49,7 +49,12 @@ const char* const kNoChromium =
 /// one screenshot of them all. One browser start for every page: the start is most of a run's time.
 struct BrowsedPage {
     long frames = -1, frame = -1;  ///< the page's body data-frames and data-frame, -1 if absent
+    long errors = -1;              ///< the page's body data-errors: errors and warnings its scripts reported
     std::string text;              ///< the page's body text (innerText), HTML-escaped as dumped
+    /// The 3-D view: data-view3d ("drawn" or why not), and as x0, y0, x1, y1 in page pixels its
+    /// canvas and where the arm and the obstacles project (empty when the page has none).
+    std::string view3d;
+    std::vector<long> canvas3d, arm3d, obstacles3d;
 };
 struct Browsed {
     int status = -1;
@@ -62,29 +67,56 @@ constexpr int kPageWidth = 900, kPageHeight = 700, kPagesPerRow = 2;
 // file 0.98.
 constexpr double kMinInkedShare = 0.08, kMaxInkedShare = 0.6;
 
+/// Four numbers "a,b,c,d" of a data attribute, or none.
+std::vector<long> numbers(const std::string& attributes, const std::string& name) {
+    std::smatch m;
+    if (!std::regex_search(attributes, m, std::regex(name + "=\"(-?[0-9]+),(-?[0-9]+),(-?[0-9]+),(-?[0-9]+)\"")))
+        return {};
+    return {std::stol(m[1]), std::stol(m[2]), std::stol(m[3]), std::stol(m[4])};
+}
+
+/// True when chromium can be started without any network (a network namespace of its own, as root
+/// may make one); else browse() points it at a proxy that is not there.
+bool canUnshareNetwork() {
+    return std::system("unshare -n true >/dev/null 2>&1") == 0;
+}
+
 /// Opens each of @p addresses ("file.html#frame=K...", relative to cliScratch()) in the harness;
-/// the screenshot goes to @p png.
-Browsed browse(const std::vector<std::string>& addresses, const fs::path& png) {
+/// the screenshot goes to @p png. @p offline: with no network at all (unshare -n, else every
+/// request sent to a closed port).
+Browsed browse(const std::vector<std::string>& addresses, const fs::path& png, bool offline = false) {
     std::string frames;
     for (std::size_t i = 0; i < addresses.size(); ++i)
         frames += "<iframe id=\"page" + std::to_string(i) + "\" src=\"" + addresses[i] + "\"></iframe>";
-    const std::string harness = "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><style>body{margin:0;width:" +
-                                std::to_string(kPageWidth * kPagesPerRow) +
-                                "px} iframe{width:" + std::to_string(kPageWidth) +
-                                "px;height:" + std::to_string(kPageHeight) +
-                                "px;border:0;float:left;display:block}</style></head><body>" + frames +
-                                "<script>window.addEventListener(\"load\", () => {\n"
-                                "  for (const f of document.querySelectorAll(\"iframe\")) {\n"
-                                "    const d = f.contentDocument, out = document.createElement(\"pre\");\n"
-                                "    out.id = \"result-\" + f.id;\n"
-                                "    if (d && d.body) {\n"
-                                "      out.dataset.frames = d.body.dataset.frames || \"-1\";\n"
-                                "      out.dataset.frame = d.body.dataset.frame || \"-1\";\n"
-                                "      out.textContent = d.body.innerText;\n"
-                                "    }\n"
-                                "    document.body.appendChild(out);\n"
-                                "  }\n"
-                                "});</script></body></html>\n";
+    const std::string harness =
+        "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><style>body{margin:0;width:" +
+        std::to_string(kPageWidth * kPagesPerRow) + "px} iframe{width:" + std::to_string(kPageWidth) +
+        "px;height:" + std::to_string(kPageHeight) + "px;border:0;float:left;display:block}</style></head><body>" +
+        frames +
+        "<script>window.addEventListener(\"load\", () => {\n"
+        "  for (const f of document.querySelectorAll(\"iframe\")) {\n"
+        "    const d = f.contentDocument, out = document.createElement(\"pre\");\n"
+        "    out.id = \"result-\" + f.id;\n"
+        "    if (d && d.body) {\n"
+        "      out.dataset.frames = d.body.dataset.frames || \"-1\";\n"
+        "      out.dataset.frame = d.body.dataset.frame || \"-1\";\n"
+        "      out.dataset.errors = d.body.dataset.errors || \"-1\";\n"
+        "      const r = f.getBoundingClientRect(), v = d.body.dataset;\n"
+        "      out.dataset.view3d = v.view3d || \"\";\n"
+        "      if (v.view3dRect) {\n"
+        "        const c = v.view3dRect.split(\",\").map(Number);\n"
+        "        const x = r.left + c[0], y = r.top + c[1];\n"
+        "        out.dataset.canvas = [x, y, x + c[2], y + c[3]].join(\",\");\n"
+        "        for (const k of [\"Arm\", \"Obstacles\"]) {\n"
+        "          const b = v[\"view3d\" + k].split(\",\").map(Number);\n"
+        "          out.dataset[k.toLowerCase()] = [x + b[0], y + b[1], x + b[2], y + b[3]].join(\",\");\n"
+        "        }\n"
+        "      }\n"
+        "      out.textContent = d.body.innerText;\n"
+        "    }\n"
+        "    document.body.appendChild(out);\n"
+        "  }\n"
+        "});</script></body></html>\n";
     const fs::path page = cliScratch() / "viewer-harness.html";
     {
         std::ofstream out(page);
@@ -94,13 +126,17 @@ Browsed browse(const std::vector<std::string>& addresses, const fs::path& png) {
     const int rows = static_cast<int>((addresses.size() + kPagesPerRow - 1) / kPagesPerRow);
     // With no D-Bus on the machine chromium waits for one at start; "disabled:" saves ~0.6 s a run.
     // --allow-file-access-from-files lets the harness read its file:// frames.
+    // WebGL (the 3-D view) through SwiftShader, chromium's software renderer.
+    const bool unshare = offline && canUnshareNetwork();
     const std::string cmd =
-        "DBUS_SESSION_BUS_ADDRESS=disabled: DBUS_SYSTEM_BUS_ADDRESS=disabled: timeout 60 " + shellQuote(chromium()) +
-        " --headless --no-sandbox --disable-gpu --hide-scrollbars --allow-file-access-from-files --user-data-dir=" +
-        shellQuote((base.string() + ".profile")) + " --window-size=" + std::to_string(kPageWidth * kPagesPerRow) + "," +
-        std::to_string(kPageHeight * rows) + " --screenshot=" + shellQuote(png.string()) + " --dump-dom " +
-        shellQuote("file://" + page.string()) + " </dev/null >" + shellQuote(base.string() + ".dom") + " 2>" +
-        shellQuote(base.string() + ".log");
+        std::string("DBUS_SESSION_BUS_ADDRESS=disabled: DBUS_SYSTEM_BUS_ADDRESS=disabled: ") +
+        (unshare ? "unshare -n " : "") + "timeout 60 " + shellQuote(chromium()) +
+        " --headless --no-sandbox --disable-gpu --enable-unsafe-swiftshader --hide-scrollbars" +
+        (offline && !unshare ? " --proxy-server=http://127.0.0.1:9 --proxy-bypass-list=\"<-loopback>\"" : "") +
+        " --allow-file-access-from-files --user-data-dir=" + shellQuote((base.string() + ".profile")) +
+        " --window-size=" + std::to_string(kPageWidth * kPagesPerRow) + "," + std::to_string(kPageHeight * rows) +
+        " --screenshot=" + shellQuote(png.string()) + " --dump-dom " + shellQuote("file://" + page.string()) +
+        " </dev/null >" + shellQuote(base.string() + ".dom") + " 2>" + shellQuote(base.string() + ".log");
     Browsed b;
     b.status = std::system(cmd.c_str());
     b.dom = readWhole(base.string() + ".dom");
@@ -115,6 +151,11 @@ Browsed browse(const std::vector<std::string>& addresses, const fs::path& png) {
             std::smatch a;
             if (std::regex_search(attributes, a, std::regex("data-frames=\"(-?[0-9]+)\""))) p.frames = std::stol(a[1]);
             if (std::regex_search(attributes, a, std::regex("data-frame=\"(-?[0-9]+)\""))) p.frame = std::stol(a[1]);
+            if (std::regex_search(attributes, a, std::regex("data-errors=\"(-?[0-9]+)\""))) p.errors = std::stol(a[1]);
+            if (std::regex_search(attributes, a, std::regex("data-view3d=\"([^\"]*)\""))) p.view3d = a[1];
+            p.canvas3d = numbers(attributes, "data-canvas");
+            p.arm3d = numbers(attributes, "data-arm");
+            p.obstacles3d = numbers(attributes, "data-obstacles");
         }
         b.pages.push_back(std::move(p));
     }
@@ -158,8 +199,14 @@ nlohmann::json pageData(const std::string& html) {
     return nlohmann::json::parse(html.substr(from, to - from), nullptr, false);
 }
 
-/// Nothing the page would fetch: no address, no src= attribute, no stylesheet link or CSS import.
-::testing::AssertionResult isSelfContained(const std::string& html) {
+/// Nothing the page would fetch: no address, no src= attribute, no stylesheet link or CSS import,
+/// outside the inlined three.js (whose strings name XML namespaces and loaders the page does not
+/// use: that it fetches nothing either is what opening the pages offline shows).
+::testing::AssertionResult isSelfContained(const std::string& page) {
+    std::string html = page;
+    const std::string library = "<script id=\"three-library\">";
+    if (const auto at = html.find(library); at != std::string::npos)
+        html.erase(at + library.size(), html.find("</script>", at) - at - library.size());
     std::string lower = html;
     for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     for (const char* needle : {"http://", "https://", "src=", "<link", "@import", "url("})
@@ -377,4 +424,177 @@ GTEST_TEST(Viewer, ALongRunsPageIsThinnedToItsBudgetAndStillPlays) {
     const double inked = inkedShare(png, 0);
     EXPECT_GT(inked, kMinInkedShare);
     EXPECT_LT(inked, kMaxInkedShare);
+}
+
+namespace {
+
+/// Counts the pixels of @p png inside @p box (x0, y0, x1, y1) for which @p keep(r, g, b) holds; the
+/// box's area goes to @p area.
+template <class Keep>
+long countPixels(const fs::path& png, const std::vector<long>& box, Keep keep, long& area) {
+    area = 0;
+    cairo_surface_t* s = cairo_image_surface_create_from_png(png.c_str());
+    if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS || box.size() != 4) {
+        cairo_surface_destroy(s);
+        return -1;
+    }
+    const long w = cairo_image_surface_get_width(s), h = cairo_image_surface_get_height(s);
+    const int stride = cairo_image_surface_get_stride(s);
+    const unsigned char* data = cairo_image_surface_get_data(s);
+    long n = 0;
+    for (long y = std::max(0L, box[1]); y < std::min(h, box[3]); ++y)
+        for (long x = std::max(0L, box[0]); x < std::min(w, box[2]); ++x) {
+            const std::uint32_t px = *reinterpret_cast<const std::uint32_t*>(data + y * stride + 4 * x);
+            ++area;
+            if (keep(static_cast<int>((px >> 16) & 0xff), static_cast<int>((px >> 8) & 0xff),
+                     static_cast<int>(px & 0xff)))
+                ++n;
+        }
+    cairo_surface_destroy(s);
+    return n;
+}
+
+/// The pixels that differ (by more than 48 in r + g + b) between the boxes @p a and @p b of @p png
+/// (the same size), and their area.
+long differingPixels(const fs::path& png, const std::vector<long>& a, const std::vector<long>& b, long& area) {
+    area = 0;
+    cairo_surface_t* s = cairo_image_surface_create_from_png(png.c_str());
+    if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS || a.size() != 4 || b.size() != 4) {
+        cairo_surface_destroy(s);
+        return -1;
+    }
+    const int stride = cairo_image_surface_get_stride(s);
+    const unsigned char* data = cairo_image_surface_get_data(s);
+    const long w = std::min(a[2] - a[0], b[2] - b[0]), h = std::min(a[3] - a[1], b[3] - b[1]);
+    long n = 0;
+    const auto at = [&](long x, long y) { return *reinterpret_cast<const std::uint32_t*>(data + y * stride + 4 * x); };
+    for (long y = 0; y < h; ++y)
+        for (long x = 0; x < w; ++x) {
+            const std::uint32_t p = at(a[0] + x, a[1] + y), q = at(b[0] + x, b[1] + y);
+            int d = 0;
+            for (int shift : {0, 8, 16})
+                d += std::abs(static_cast<int>((p >> shift) & 0xff) - static_cast<int>((q >> shift) & 0xff));
+            ++area;
+            if (d > 48) ++n;
+        }
+    cairo_surface_destroy(s);
+    return n;
+}
+
+// The 3-D view's colours (viewer.html), as Lambert shading and the obstacles' transparency over
+// white leave them: the arm blue, the obstacles orange-brown.
+bool armBlue(int r, int g, int b) {
+    return b > r + 40 && b > g + 25;
+}
+bool obstacleBrown(int r, int g, int b) {
+    return r > b + 35 && r > g + 15;
+}
+
+/// A sphere of @p radius as an OBJ of @p rings x 2 @p rings quads (4 @p rings^2 triangles, less the poles').
+void writeSphereObj(const fs::path& path, double radius, int rings) {
+    std::ofstream out(path);
+    const double pi = 3.14159265358979323846;
+    for (int i = 0; i <= rings; ++i)
+        for (int j = 0; j < 2 * rings; ++j) {
+            const double t = pi * i / rings, p = pi * j / rings;
+            out << "v " << radius * std::sin(t) * std::cos(p) << ' ' << radius * std::sin(t) * std::sin(p) << ' '
+                << radius * std::cos(t) << '\n';
+        }
+    const auto id = [rings](int i, int j) { return i * 2 * rings + (j % (2 * rings)) + 1; };
+    for (int i = 0; i < rings; ++i)
+        for (int j = 0; j < 2 * rings; ++j) {
+            if (i > 0) out << "f " << id(i, j) << ' ' << id(i + 1, j) << ' ' << id(i, j + 1) << '\n';
+            if (i + 1 < rings) out << "f " << id(i, j + 1) << ' ' << id(i + 1, j) << ' ' << id(i + 1, j + 1) << '\n';
+        }
+}
+
+}  // namespace
+
+// Setup: plan (OSP) on panda-shelf (1,488 moves) and on ur5-table-bins (6 moves), and plan on
+// 2link-boxes with its mesh pillar replaced by a sphere mesh of 39,600 triangles and --viewer-mb
+// 1.3; every page opened in one headless chromium with no network (its own network namespace, or
+// every request sent to a closed port), the two arm pages at frame 1 and at their last frame.
+// Expect every page self-contained outside the inlined three.js, its 3-D view drawn ("drawn") with
+// no error or warning from its scripts, arm-blue pixels on at least 3% of the box where the arm
+// projects and obstacle-brown on 5% of the obstacles' box; the 3-D canvas at frame 1 and at the last
+// frame differing on at least 1% of its pixels, the arm projecting elsewhere; the mesh page within
+// 1.3 MB, its mesh decimated (fewer triangles shown than it has, every index a vertex).
+GTEST_TEST(Viewer3d, ArmRunsAreDrawnIn3dPosedFrameByFrameWithNoNetwork) {
+    ASSERT_TRUE(haveChromium()) << kNoChromium;
+    const fs::path sphere = cliScratch() / "viewer3d-sphere.obj";
+    writeSphereObj(sphere, 0.9, 100);
+    std::string boxes = readWhole(fs::path(SENSORPLAN_DATA_DIR) / "2link-boxes.yaml");
+    const std::string pillar = "file: meshes/cylinder.stl, scale: [3, 3, 3], xyz: [-6.5, -3.5, 0]";
+    ASSERT_NE(boxes.find(pillar), std::string::npos) << "2link-boxes.yaml changed: its pillar is not there";
+    boxes.replace(boxes.find(pillar), pillar.size(), "file: " + sphere.string() + ", xyz: [-6.5, -3.5, 0]");
+    const fs::path meshScene = cliScratch() / "viewer3d-sphere.yaml";
+    {
+        std::ofstream out(meshScene);
+        out << boxes;
+    }
+    struct Case {
+        std::string name;
+        std::vector<std::string> args;
+        long frames = 0;
+    };
+    std::vector<Case> cases = {{"panda-shelf", {"plan", "--scene", "panda-shelf"}},
+                               {"ur5-table-bins", {"plan", "--scene", "ur5-table-bins"}},
+                               {"sphere-mesh", {"plan", "--scene", meshScene.string(), "--viewer-mb", "1.3"}}};
+    sensorplan::testing::forEachCase(cases.size(), [&](std::size_t k) {
+        Case& c = cases[k];
+        std::vector<std::string> args = c.args;
+        const fs::path page = cliScratch() / ("viewer3d-" + c.name + ".html");
+        args.insert(args.end(), {"--json", "--viewer", page.string()});
+        const auto run = runCli(args);
+        ASSERT_EQ(run.exitCode, 0) << c.name << ": " << run.err;
+        c.frames = static_cast<long>(nlohmann::json::parse(run.out).at("trajectory").size());
+        const std::string html = readWhole(page);
+        EXPECT_TRUE(isSelfContained(html)) << c.name;
+        const nlohmann::json d = pageData(html);
+        ASSERT_TRUE(d.is_object() && d.contains("view3d")) << c.name << ": no 3-D data";
+        EXPECT_EQ(static_cast<long>(d.at("poses").size()), static_cast<long>(d.at("arms").size())) << c.name;
+        if (c.name != "sphere-mesh") return;
+        EXPECT_LE(html.size(), 1'300'000u);
+        const auto& v = d.at("view3d");
+        ASSERT_TRUE(v.contains("decimation")) << "the sphere was not decimated";
+        EXPECT_EQ(v.at("decimation").at("triangles").get<long>(), 39600);
+        EXPECT_LT(v.at("decimation").at("shown").get<long>(), 39600);
+        for (const auto& g : v.at("geometries")) {
+            if (g.at("type") != "mesh") continue;
+            const std::size_t vertices = g.at("v").size() / 3;
+            EXPECT_GT(g.at("t").size(), 0u);
+            for (const auto& i : g.at("t")) ASSERT_LT(i.get<std::size_t>(), vertices);
+        }
+    });
+    ASSERT_GE(cases[0].frames, 2);
+    ASSERT_GE(cases[1].frames, 2);
+    const std::vector<std::string> addresses = {
+        "viewer3d-panda-shelf.html#frame=1",
+        "viewer3d-panda-shelf.html#frame=" + std::to_string(cases[0].frames),
+        "viewer3d-ur5-table-bins.html#frame=1",
+        "viewer3d-ur5-table-bins.html#frame=" + std::to_string(cases[1].frames),
+        "viewer3d-sphere-mesh.html#frame=" + std::to_string(cases[2].frames),
+    };
+    const fs::path png = cliScratch() / "viewer3d-pages.png";
+    const Browsed b = browse(addresses, png, true);
+    ASSERT_EQ(b.status, 0) << "chromium failed:\n" << b.log;
+    EXPECT_EQ(b.log.find("Uncaught"), std::string::npos) << b.log;
+    for (std::size_t k = 0; k < addresses.size(); ++k) {
+        const BrowsedPage& p = b.pages[k];
+        EXPECT_EQ(p.view3d, "drawn") << addresses[k] << ": the DOM:\n" << b.dom.substr(0, 2000);
+        EXPECT_EQ(p.errors, 0) << addresses[k];
+        ASSERT_EQ(p.canvas3d.size(), 4u) << addresses[k];
+        long area = 0;
+        const long arm = countPixels(png, p.arm3d, armBlue, area);
+        EXPECT_GT(arm, area * 3 / 100) << addresses[k] << ": " << arm << " arm pixels of " << area << " in " << png;
+        const long walls = countPixels(png, p.obstacles3d, obstacleBrown, area);
+        EXPECT_GT(walls, area * 5 / 100) << addresses[k] << ": " << walls << " obstacle pixels of " << area;
+    }
+    for (std::size_t k : {0u, 2u}) {
+        long area = 0;
+        const long moved = differingPixels(png, b.pages[k].canvas3d, b.pages[k + 1].canvas3d, area);
+        EXPECT_GT(moved, area / 100) << addresses[k] << " and " << addresses[k + 1] << ": " << moved << " of " << area
+                                     << " pixels differ in " << png;
+        EXPECT_NE(b.pages[k].arm3d, b.pages[k + 1].arm3d) << addresses[k];
+    }
 }
