@@ -14,8 +14,7 @@
 namespace sensorplan::cli {
 namespace {
 
-constexpr std::size_t kPosesAlong = 4;       // arm poses drawn between the start and the end
-constexpr double kInterpolationStep = 0.05;  // rad or m between drawn states of an OMPL path
+constexpr std::size_t kPosesAlong = 4;  // arm poses drawn between the start and the end
 
 std::vector<viz::OutlineEdge> outlineAt(const Scene& scene, double z) {
     std::vector<viz::OutlineEdge> out;
@@ -67,7 +66,7 @@ viz::TaskPicture taskPicture(const Scene& scene, const ArmRunRecord& report) {
                 states.push_back(full);
             } else {
                 const Eigen::VectorXd from = states.back();  // a copy: interpolate() grows states
-                interpolateMotion(scene, from, full, kInterpolationStep, states);
+                interpolateMotion(scene, from, full, kDrawnMotionStep, states);
             }
         }
         p.pathLabel = report.spec.planner.name() + "'s path";
@@ -81,6 +80,13 @@ viz::TaskPicture taskPicture(const Scene& scene, const ArmRunRecord& report) {
                     ", " + std::to_string(report.motionChecks) + " motion checks";
     }
     for (const Eigen::VectorXd& q : states) p.toolPath.push_back(scene.toolPoint(q).head<2>());
+    if (report.sensorBased()) {  // the run starts at the start's vertex: the written start and its motion there too
+        const StartConnection start = startConnection(scene);
+        if (start.moves) {
+            p.poses.push_back(pose(scene, start.written, viz::TaskPicture::Pose::Kind::Written));
+            p.startMotion = start.toolPath;
+        }
+    }
     if (!states.empty()) {
         p.poses.push_back(pose(scene, states.front(), viz::TaskPicture::Pose::Kind::Start));
         for (std::size_t k = 1; k <= kPosesAlong && states.size() > 2; ++k)

@@ -37,6 +37,17 @@ void interpolateMotion(const Scene& scene, const Eigen::VectorXd& a, const Eigen
     for (int k = 1; k <= steps; ++k) out.push_back(a + d * (double(k) / steps));
 }
 
+StartConnection startConnection(const Scene& scene) {
+    StartConnection c;
+    c.written = scene.start();
+    c.vertex = scene.configuration(scene.startVertex());
+    c.moves = (c.written - c.vertex).cwiseAbs().maxCoeff() > 1e-9;
+    std::vector<Eigen::VectorXd> states{c.written};
+    if (c.moves) interpolateMotion(scene, c.written, c.vertex, kDrawnMotionStep, states);
+    for (const Eigen::VectorXd& q : states) c.toolPath.push_back(scene.toolPoint(q).head<2>());
+    return c;
+}
+
 std::string runTitle(const Scene& scene, const ArmRunRecord& report) {
     return scene.name() + ": " + report.spec.planner.name() + " " + toString(report.spec.kind);
 }

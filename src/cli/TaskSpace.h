@@ -24,6 +24,22 @@ std::vector<Eigen::Vector2d> armOutline(const Scene& scene, const Eigen::VectorX
 void interpolateMotion(const Scene& scene, const Eigen::VectorXd& a, const Eigen::VectorXd& b, double step,
                        std::vector<Eigen::VectorXd>& out);
 
+/// Rad or m between the drawn states of a motion (an OMPL path, the start's connection): both draw it so.
+inline constexpr double kDrawnMotionStep = 0.05;
+
+/// Where a sensor-based run starts: the start as the scene writes it, the graph vertex the scene
+/// loader connects it to (Scene::startVertex(), the trajectory's first entry) and the straight
+/// joint-space motion between them that the loader checked, as the tool points along it (the
+/// written start's first, the vertex's last; interpolated at kDrawnMotionStep). The written start
+/// need not be a vertex: both the picture and the viewer draw all three.
+struct StartConnection {
+    Eigen::VectorXd written, vertex;
+    std::vector<Eigen::Vector2d> toolPath;
+    /// false when the written start is its vertex (nothing to draw beyond the start).
+    bool moves = false;
+};
+StartConnection startConnection(const Scene& scene);
+
 /// "SCENE: PLANNER find-goal" (or cover-goal): the top line of both.
 std::string runTitle(const Scene& scene, const ArmRunRecord& report);
 

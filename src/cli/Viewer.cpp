@@ -26,7 +26,6 @@ namespace {
 
 using nlohmann::ordered_json;
 
-constexpr double kInterpolationStep = 0.05;  // rad or m between the drawn states of an OMPL path, as --picture
 // Cells x frames of a grid run whose marks the page gets (~4 M: a 64 x 64 map over 1000 frames).
 constexpr std::uint64_t kMarkCellFrames = std::uint64_t{1} << 22;
 
@@ -111,6 +110,16 @@ ordered_json sceneViewerData(const Scene& scene, const ArmRunRecord& report) {
     if (goal.cell) j["goal_cell"] = *goal.cell;
     if (goal.point) j["goal_point"] = flatPoints({*goal.point});
     j["start_arm"] = flatPoints(armOutline(scene, scene.start()));
+    // A sensor-based run starts at the start's vertex: the page draws it and the motion there too.
+    j["start_vertex_arm"] = nullptr;
+    j["start_motion"] = nullptr;
+    if (report.sensorBased()) {
+        const StartConnection start = startConnection(scene);
+        if (start.moves) {
+            j["start_vertex_arm"] = flatPoints(armOutline(scene, start.vertex));
+            j["start_motion"] = flatPoints(start.toolPath);
+        }
+    }
 
     // One frame per trajectory entry, as the JSON's trajectory has them.
     ordered_json arms = ordered_json::array(), traces = ordered_json::array(), cells = ordered_json::array();
@@ -140,7 +149,7 @@ ordered_json sceneViewerData(const Scene& scene, const ArmRunRecord& report) {
             arms.push_back(flatPoints(armOutline(scene, q)));
             std::vector<Eigen::VectorXd> between;
             if (previous)
-                interpolateMotion(scene, *previous, q, kInterpolationStep, between);
+                interpolateMotion(scene, *previous, q, kDrawnMotionStep, between);
             else
                 between.push_back(q);
             std::vector<Eigen::Vector2d> points;

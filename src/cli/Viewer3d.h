@@ -20,7 +20,8 @@ inline constexpr std::size_t kView3dGeometryBudget = 2'000'000;
 /// - "view3d": {"unit" (m per integer of a mesh's vertices), "geometries" (box, sphere, cylinder,
 ///   capsule by their sizes; mesh as "v" integer vertices x, y, z, ... and "t" triangles), "obstacles"
 ///   [{g, pose, name}], "shapes" [{g, link (an index into "links"), offset, name}] (the arm's collision
-///   shapes), "links" (the arm's links the shapes hang on, in the order of each pose's link poses), "tool_z" (the task plane's z)};
+///   shapes), "links" (the arm's links the shapes hang on, in the order of each pose's link poses), "tool_z" (the task
+///   plane's z)};
 /// - "start_pose": the pose at @p start; "poses": one per @p frames entry, parallel to "arms".
 /// A pose is [tool x, y, z, then per link of "links" x, y, z, qx, qy, qz, qw] (m; the quaternion of
 /// the link frame's rotation), rounded to 0.01 mm and 1e-6.

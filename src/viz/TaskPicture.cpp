@@ -96,6 +96,8 @@ Layout makeLayout(const TaskPicture& p, int legendLines) {
             if (q.allFinite()) l.view.extend(q);
     for (const Eigen::Vector2d& q : p.toolPath)
         if (q.allFinite()) l.view.extend(q);
+    for (const Eigen::Vector2d& q : p.startMotion)
+        if (q.allFinite()) l.view.extend(q);
     if (p.goalPoint && p.goalPoint->allFinite()) l.view.extend(*p.goalPoint);
     const double pad = std::max(0.04 * l.view.sizes().maxCoeff(), 0.5 * p.cellSize);
     l.view = Eigen::AlignedBox2d(l.view.min() - Eigen::Vector2d::Constant(pad),
@@ -162,17 +164,19 @@ void drawPolyline(Canvas& c, const Layout& l, const std::vector<Eigen::Vector2d>
 
 void drawRun(Canvas& c, const Layout& l, const TaskPicture& p) {
     // Poses along the way first, so the start and end lie on top.
-    for (auto kind : {TaskPicture::Pose::Kind::Along, TaskPicture::Pose::Kind::End, TaskPicture::Pose::Kind::Start})
+    using Kind = TaskPicture::Pose::Kind;
+    for (auto kind : {Kind::Along, Kind::End, Kind::Written, Kind::Start})
         for (const auto& pose : p.poses) {
             if (pose.kind != kind) continue;
-            const Color col = kind == TaskPicture::Pose::Kind::Start ? palette::kStart
-                              : kind == TaskPicture::Pose::Kind::End ? palette::kArmEnd
-                                                                     : palette::kArmAlong;
-            drawPolyline(c, l, pose.points, kind == TaskPicture::Pose::Kind::Along ? 2.0 : 3.0, col,
-                         kind == TaskPicture::Pose::Kind::End ? Stroke::Dashed : Stroke::Solid);
+            const Color col = kind == Kind::Start || kind == Kind::Written ? palette::kStart
+                              : kind == Kind::End                          ? palette::kArmEnd
+                                                                           : palette::kArmAlong;
+            drawPolyline(c, l, pose.points, kind == Kind::Along || kind == Kind::Written ? 2.0 : 3.0, col,
+                         kind == Kind::End || kind == Kind::Written ? Stroke::Dashed : Stroke::Solid);
             for (std::size_t i = 0; i < pose.points.size(); ++i)
                 c.circle(l.x(pose.points[i].x()), l.y(pose.points[i].y()), i == 0 ? 4.5 : 2.5, col);
         }
+    drawPolyline(c, l, p.startMotion, 2.0, palette::kStart, Stroke::Dashed);
     const std::size_t n = p.toolPath.size();
     if (asDensity(p)) {  // a long run: where the tool went and where it failed, not every segment
         drawDensity(c, l, p.toolPath, palette::pathColor(0.5));
@@ -264,8 +268,13 @@ std::vector<LegendEntry> legendEntries(const TaskPicture& p) {
                            c.line(x + 4, y + 11, x + 12, y + 3, 2, palette::kClosed);
                        }});
     if (has(TaskPicture::Pose::Kind::Start))
-        out.push_back({"arm at the start",
+        out.push_back({has(TaskPicture::Pose::Kind::Written) ? "arm at the start vertex" : "arm at the start",
                        [](Canvas& c, double x, double y) { c.line(x, y + 7, x + 16, y + 7, 3, palette::kStart); }});
+    if (has(TaskPicture::Pose::Kind::Written))
+        out.push_back(
+            {"the start as written (dashed), its motion to the start vertex", [](Canvas& c, double x, double y) {
+                 c.line(x, y + 7, x + 16, y + 7, 2, palette::kStart, Stroke::Dashed);
+             }});
     if (has(TaskPicture::Pose::Kind::Along))
         out.push_back({"arm along the way",
                        [](Canvas& c, double x, double y) { c.line(x, y + 7, x + 16, y + 7, 2, palette::kArmAlong); }});

@@ -598,3 +598,61 @@ GTEST_TEST(Viewer3d, ArmRunsAreDrawnIn3dPosedFrameByFrameWithNoNetwork) {
         EXPECT_NE(b.pages[k].arm3d, b.pages[k + 1].arm3d) << addresses[k];
     }
 }
+
+// Setup: plan (OSP) on panda-shelf, whose written start (Franka's ready pose) is no lattice vertex,
+// with --json, --viewer and --picture; then the same scene with the start written as the vertex
+// the first run started from (its trajectory's first entry). Expect the first page to hold the
+// written start, the vertex's arm (frame 1's) and the motion between them from the written start's
+// tool point to the vertex's, and the first picture to draw more of the start's green (the written
+// start dashed, the motion) than the second; the second page to have no motion.
+GTEST_TEST(Viewer, PictureAndViewerDrawTheWrittenStartItsVertexAndTheMotionBetween) {
+    const fs::path dir = cliScratch();
+    const auto run = [&](const std::string& scene, const std::string& name) {
+        const auto r = runCli({"plan", "--scene", scene, "--json", "--viewer", (dir / (name + ".html")).string(),
+                               "--picture", (dir / (name + ".png")).string()});
+        EXPECT_EQ(r.exitCode, 0) << r.err;
+        return nlohmann::json::parse(r.out, nullptr, false);
+    };
+    const nlohmann::json first = run("panda-shelf", "start-written");
+    ASSERT_FALSE(first.is_discarded());
+    const nlohmann::json d = pageData(readWhole(dir / "start-written.html"));
+    ASSERT_TRUE(d.is_object());
+    ASSERT_TRUE(d.at("start_motion").is_array()) << "no motion from the written start to its vertex";
+    const auto& motion = d.at("start_motion");
+    const auto& written = d.at("start_arm");
+    const auto& vertex = d.at("start_vertex_arm");
+    ASSERT_GE(motion.size(), 4u);
+    const auto tool = [](const nlohmann::json& flat) {
+        return std::make_pair(flat[flat.size() - 2].get<double>(), flat[flat.size() - 1].get<double>());
+    };
+    EXPECT_EQ(std::make_pair(motion[0].get<double>(), motion[1].get<double>()), tool(written));
+    EXPECT_EQ(tool(motion), tool(vertex));
+    EXPECT_EQ(vertex, d.at("arms").at(0)) << "the vertex drawn is not where frame 1 has the arm";
+    EXPECT_NE(written, vertex);
+    // The same scene, its start written as that vertex: nothing between them to draw.
+    std::string yaml = readWhole(fs::path(SENSORPLAN_DATA_DIR) / "arms" / "panda-shelf.yaml");
+    const std::string line = "start: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]";
+    ASSERT_NE(yaml.find(line), std::string::npos) << "panda-shelf.yaml's start changed";
+    yaml.replace(yaml.find(line), line.size(), "start: " + first.at("trajectory").at(0).dump());
+    yaml.replace(yaml.find("urdf: urdf/"), 11,
+                 "urdf: " + (fs::path(SENSORPLAN_DATA_DIR) / "arms" / "urdf").string() + "/");
+    const fs::path onVertex = dir / "panda-shelf-on-vertex.yaml";
+    {
+        std::ofstream out(onVertex);
+        out << yaml;
+    }
+    run(onVertex.string(), "start-vertex");
+    const nlohmann::json v = pageData(readWhole(dir / "start-vertex.html"));
+    ASSERT_TRUE(v.is_object());
+    EXPECT_TRUE(v.at("start_motion").is_null());
+    // The start's green (kStart 0.10, 0.60, 0.20) on more pixels where the written start and its motion are drawn.
+    const auto green = [](int r, int g, int b) {
+        return std::abs(r - 26) <= 8 && std::abs(g - 153) <= 8 && std::abs(b - 51) <= 8;
+    };
+    long area = 0;
+    const std::vector<long> all = {0, 0, 100000, 100000};
+    const long withMotion = countPixels(dir / "start-written.png", all, green, area);
+    const long without = countPixels(dir / "start-vertex.png", all, green, area);
+    EXPECT_GT(withMotion, without + 50) << withMotion << " green pixels with the written start, " << without
+                                        << " without";
+}

@@ -87,6 +87,20 @@ GTEST_TEST(TaskPicture, DrawsEveryMarkItIsGiven) {
     EXPECT_GT(fs::file_size(svg), 1000u);
 }
 
+// Setup: the sample, and the sample with a written start (a pose in the grid's empty lower right)
+// and the motion from it to the Start pose. Expect more of the start's green (kStart) where they
+// are drawn.
+GTEST_TEST(TaskPicture, DrawsTheWrittenStartAndItsMotionToTheStartPose) {
+    const fs::path plain = tempDir() / "plain.png", written = tempDir() / "written.png";
+    drawTaskPicture(sample(), plain.string());
+    TaskPicture p = sample();
+    p.poses.push_back(
+        {{Eigen::Vector2d(0.5, 0.5), Eigen::Vector2d(6, 2), Eigen::Vector2d(9, 3)}, TaskPicture::Pose::Kind::Written});
+    p.startMotion = {Eigen::Vector2d(9, 3), Eigen::Vector2d(9.5, 6), Eigen::Vector2d(8, 8)};
+    drawTaskPicture(p, written.string());
+    EXPECT_GT(pixelsNear(written, 26, 153, 51), pixelsNear(plain, 26, 153, 51) + 100);
+}
+
 // Setup: the sample's grid, no cells tinted, a tool path through 6,000 random points and 3,000
 // failed moves at one point (a long run), against the first 4,000 of the same points (drawn as a
 // path). Expect the long run drawn as densities: none of the path's late colour, which only its

@@ -38,11 +38,15 @@ struct TaskPicture {
     double sectionZ = 0.0;  ///< the height the outline was cut at, for the legend
 
     /// Arm poses to draw: each the joint positions from the base to the tool point, projected.
+    /// Written: the start as the scene writes it, when the run starts from another configuration
+    /// (the graph vertex the loader connects it to: the Start pose).
     struct Pose {
         std::vector<Eigen::Vector2d> points;
-        enum class Kind { Start, Along, End } kind = Kind::Along;
+        enum class Kind { Start, Along, End, Written } kind = Kind::Along;
     };
     std::vector<Pose> poses;
+    /// The tool point along the motion from the Written start to the Start pose (empty: none).
+    std::vector<Eigen::Vector2d> startMotion;
     std::vector<Eigen::Vector2d> toolPath;                 ///< the tool point along the run (or the planner's path)
     std::string pathLabel = "tool path";                   ///< its legend entry
     std::vector<Eigen::Vector2d> failed;                   ///< tool points of the configurations a failed move aimed at
