@@ -131,3 +131,13 @@ if(TARGET sensorplan_cli)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:sensorplan_cli> ${PROJECT_SOURCE_DIR})
   set_tests_properties(slurm_sweeps PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 RUN_SERIAL TRUE)
 endif()
+
+# Planner Arena (Debian's ompl-plannerarena) on a `benchmark` database, checked in headless chromium
+# (tests/plannerarena/plannerarena_check.py, docs/BENCHMARKS.md). Skipped (exit 77, with the reason)
+# where ompl-plannerarena, R's packages for it or chromium are not installed.
+if(TARGET sensorplan_cli AND Python3_Interpreter_FOUND)
+  add_test(NAME plannerarena
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/plannerarena/plannerarena_check.py
+            $<TARGET_FILE:sensorplan_cli> ${CMAKE_CURRENT_BINARY_DIR}/plannerarena-scratch)
+  set_tests_properties(plannerarena PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+endif()
