@@ -12,7 +12,8 @@ inline constexpr const char* kViewerLibraryPlaceholder = "__SENSORPLAN_3D_LIBRAR
 /// The text of src/cli/viewer.html as it was when the tool was built.
 const char* viewerPageTemplate();
 
-/// three.min.js and examples/js/controls/OrbitControls.js of the libjs-three the tool was built with.
+/// three.min.js and examples/js/controls/OrbitControls.js of the libjs-three the tool was built with,
+/// then src/cli/viewer3d.js (the page's 3-D view).
 const char* viewerLibrary();
 
 /// The version of three.js in viewerLibrary() (its REVISION, e.g. "111").

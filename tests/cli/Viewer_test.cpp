@@ -83,8 +83,10 @@ bool canUnshareNetwork() {
 
 /// Opens each of @p addresses ("file.html#frame=K...", relative to cliScratch()) in the harness;
 /// the screenshot goes to @p png. @p offline: with no network at all (unshare -n, else every
-/// request sent to a closed port). @p seconds: how long chromium may take (it is killed after).
-Browsed browse(const std::vector<std::string>& addresses, const fs::path& png, bool offline = false, int seconds = 60) {
+/// request sent to a closed port). @p seconds: how long chromium may take before it is killed (WebGL
+/// pages drawn in software on a machine loaded by the suite's other tests took more than a minute).
+Browsed browse(const std::vector<std::string>& addresses, const fs::path& png, bool offline = false,
+               int seconds = 180) {
     std::string frames;
     for (std::size_t i = 0; i < addresses.size(); ++i)
         frames += "<iframe id=\"page" + std::to_string(i) + "\" src=\"" + addresses[i] + "\"></iframe>";
@@ -575,8 +577,7 @@ GTEST_TEST(Viewer3d, ArmRunsAreDrawnIn3dPosedFrameByFrameWithNoNetwork) {
         "viewer3d-ur5-table-bins.html#frame=" + std::to_string(cases[1].frames),
     };
     const fs::path png = cliScratch() / "viewer3d-pages.png";
-    // Four WebGL pages in software: on a loaded machine (the suite's other tests beside it) more than a minute.
-    const Browsed b = browse(addresses, png, true, 180);
+    const Browsed b = browse(addresses, png, true);
     ASSERT_EQ(b.status, 0) << "chromium failed:\n" << b.log;
     EXPECT_EQ(b.log.find("Uncaught"), std::string::npos) << b.log;
     for (std::size_t k = 0; k < addresses.size(); ++k) {
