@@ -16,7 +16,8 @@ inline constexpr std::size_t kViewerPageBudget = 5'000'000;
 /// (evenly among themselves when they alone are too many), then frames evenly spaced. The frames
 /// dropped before a kept frame hand it their cells ("visits_between": [cell, visits, ...]) and up to
 /// eight points of their tool path, so that the cleaned cells and the path stay those of every frame;
-/// the failed moves of dropped frames are not drawn. Adds "frame_moves" (each kept frame's number in
+/// the failed moves of dropped frames are not drawn; the 3-D view's per-frame link poses ("poses",
+/// Viewer3d.h) are thinned with the frames. Adds "frame_moves" (each kept frame's number in
 /// the run) and "sampling" (frames, shown, failed_moves, failed_shown, budget_bytes), and says so in
 /// the caption. A page that fits, and a grid page, are left as they are.
 /// @return whether the frames were thinned.
