@@ -81,6 +81,9 @@ VertexId GraphConnector::connect(const ob::State* state, Direction direction) co
     std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     for (const auto& [d, v] : order) {
         ob::State* vs = states_(v);
+        // A start is valid when it gets here (connectStart), and so is a vertex equal to it (the
+        // lattice anchored at the start): checked once. A goal state's vertex is checked here.
+        if (from && si_->equalStates(state, vs)) return v;
         if (!si_->isValid(vs)) continue;
         if (si_->equalStates(state, vs)) return v;
         if (from ? si_->checkMotion(state, vs) : si_->checkMotion(vs, state)) return v;
@@ -106,12 +109,10 @@ std::optional<ob::PlannerStatus> connectStart(const GraphConnector& c, ob::Plann
         OMPL_ERROR("%s: There are no valid initial states: %s", c.name(), why.c_str());
         return ob::PlannerStatus::INVALID_START;
     }
+    // nextStart() passed only a start within bounds that the validity checker accepted: its one
+    // collision check. What it does not test (a joint value that is not finite) costs none.
     if (const std::string why = c.unusable(start); !why.empty()) {
         OMPL_ERROR("%s: the start state is invalid (%s)", c.name(), why.c_str());
-        return ob::PlannerStatus::INVALID_START;
-    }
-    if (!c.si()->isValid(start)) {
-        OMPL_ERROR("%s: the start state is invalid (in collision)", c.name());
         return ob::PlannerStatus::INVALID_START;
     }
     vertex = c.connect(start, GraphConnector::Direction::FromState);

@@ -36,7 +36,8 @@ class GraphConnector {
           candidates_(candidates),
           name_(name) {}
 
-    /// The vertex @p state connects to, or kNoVertex if none.
+    /// The vertex @p state connects to, or kNoVertex if none. FromState: @p state is known valid (a
+    /// vertex equal to it is taken unchecked).
     VertexId connect(const ompl::base::State* state, Direction direction) const;
     /// Why @p state cannot be a start or a goal before any collision check: a value that is not
     /// finite, or outside the space's bounds; empty when it can.
@@ -61,9 +62,9 @@ class GraphConnector {
 };
 
 /// The query's start: the first start state OMPL's PlannerInputStates passes (valid and within
-/// bounds) and the vertex it connects to. When there is none, INVALID_START with the reason logged
-/// as OMPL's planners log it: the start states of @p pdef are read again to say why each was
-/// dropped (not finite, out of bounds, or in collision).
+/// bounds: nextStart()'s validity check is the start's only one) and the vertex it connects to. When there is none,
+/// INVALID_START with the reason logged as OMPL's planners log it: the start states of @p pdef are read again to say
+/// why each was dropped (not finite, out of bounds, or in collision).
 std::optional<ompl::base::PlannerStatus> connectStart(const GraphConnector& connector,
                                                       ompl::base::PlannerInputStates& pis,
                                                       const ompl::base::ProblemDefinition& pdef,

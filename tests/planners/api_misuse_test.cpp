@@ -123,6 +123,27 @@ TEST(InvalidStart, AStartInCollisionIsReportedAsInCollision) {
     }
 }
 
+// Setup: the empty square, a validity checker that counts its calls on the start (-0.8, 0), OSP and
+// PDFS. Expect the start checked once per solve (PlannerInputStates::nextStart()'s check; the
+// planner used to check it again) and the goal reached.
+TEST(ValidStart, TheStartIsCheckedOnce) {
+    for (int which = 0; which < 2; ++which) {
+        int startChecks = 0;
+        auto ss = square([&startChecks](const ob::State* s) {
+            const double* q = s->as<ob::RealVectorStateSpace::StateType>()->values;
+            if (q[0] == -0.8 && q[1] == 0.0) ++startChecks;
+            return true;
+        });
+        ob::PlannerPtr p = which == 0 ? ob::PlannerPtr(std::make_shared<OSP>(ss->getSpaceInformation()))
+                                      : ob::PlannerPtr(std::make_shared<PDFS>(ss->getSpaceInformation()));
+        ss->setPlanner(p);
+        ss->setup();
+        startChecks = 0;  // (setup() may look at the start; the count is the solve's)
+        EXPECT_EQ(ss->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION) << p->getName();
+        EXPECT_EQ(startChecks, 1) << p->getName();
+    }
+}
+
 /// The 9 x 9 lattice over [-1, 1]^2 as a user's graph, with one fault: vertex @p at lists @p badId as
 /// its last neighbour.
 class FaultyGraph final : public Graph {
