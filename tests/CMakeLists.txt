@@ -134,7 +134,8 @@ endif()
 
 # Planner Arena (Debian's ompl-plannerarena) on a `benchmark` database, checked in headless chromium
 # (tests/plannerarena/plannerarena_check.py, docs/BENCHMARKS.md). Skipped (exit 77, with the reason)
-# where ompl-plannerarena, R's packages for it or chromium are not installed.
+# where ompl-plannerarena (or SENSORPLAN_PLANNERARENA_DIR, a copy of its app), R's Debian packages for
+# it or chromium are not installed; R's `pool`, which Debian lacks, it installs from plannerarena/vendor.
 if(TARGET sensorplan_cli AND Python3_Interpreter_FOUND)
   add_test(NAME plannerarena
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/plannerarena/plannerarena_check.py
