@@ -207,13 +207,14 @@ COLOURED_PIXELS = """(() => {
 
 def wait_for_tab(browser, prefix, planners, seconds, problem=None, not_image=None):
     """The tab's state once its plot has loaded with the planners offered (and the problem selected,
-    and an image other than not_image) and Shiny is idle, or the last state seen after seconds."""
+    and an image other than not_image, or the same one after 10 s: two plots without curves can be
+    the same image) and Shiny is idle, or the last state seen after seconds."""
     state = {}
-    deadline = time.time() + seconds
-    while time.time() < deadline:
+    start = time.time()
+    while time.time() < start + seconds:
         state = json.loads(browser.evaluate(TAB_STATE % prefix) or "{}")
         if (state.get("plot") and not state.get("busy") and (problem is None or state.get("problem") == problem)
-                and (not_image is None or state.get("image") != not_image)
+                and (not_image is None or state.get("image") != not_image or time.time() > start + 10)
                 and all(any(p.endswith(name) for p in state["planners"]) for name in planners)):
             return state
         time.sleep(0.5)
