@@ -64,14 +64,7 @@ void child(unsigned n, const std::string& planner, double limit, double simplify
     });
     auto counter = std::make_shared<CountingMotionValidator>(si);
     si->setMotionValidator(counter);
-    ob::ScopedState<> start(space), goal(space);
-    std::vector<double> sv(n, M_PI / n), gv(n, 0.0);
-    sv[0] = 0.0;
-    gv[0] = M_PI - 0.001;
-    space->setup();
-    space->copyFromReals(start.get(), sv);
-    space->copyFromReals(goal.get(), gv);
-    ss.setStartAndGoalStates(start, goal);
+    horn_chain::setHornQuery(ss, n);
     ss.setPlanner(sensorplan::allocatePlanner(planner, si));
     Run run;
     const double t0 = cpuSeconds();

@@ -8,10 +8,13 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <ompl/base/DiscreteMotionValidator.h>
+#include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/SO2StateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
 
 namespace horn_chain {
 
@@ -127,5 +130,21 @@ class CountingMotionValidator : public ob::DiscreteMotionValidator {
     }
     mutable std::uint64_t count = 0;
 };
+
+/// The demo's query on @p ss's n-link chain: from the chain curled evenly (first joint 0, the others
+/// pi / n) to the chain stretched out and turned almost half a turn (first joint pi - 0.001, the
+/// others 0). Sets the space up first, as copyFromReals needs. Returns the start and the goal.
+inline std::pair<ob::ScopedState<>, ob::ScopedState<>> setHornQuery(ompl::geometric::SimpleSetup& ss, unsigned n) {
+    const ob::StateSpacePtr& space = ss.getStateSpace();
+    ob::ScopedState<> start(space), goal(space);
+    std::vector<double> sv(n, M_PI / n), gv(n, 0.0);
+    sv[0] = 0.0;
+    gv[0] = M_PI - 0.001;
+    space->setup();
+    space->copyFromReals(start.get(), sv);
+    space->copyFromReals(goal.get(), gv);
+    ss.setStartAndGoalStates(start, goal);
+    return {start, goal};
+}
 
 }  // namespace horn_chain

@@ -75,14 +75,7 @@ int main(int argc, char** argv) {
         ss.setStateValidityChecker([raw](const ob::State* s) { return chainValid(*raw, s); });
         auto counter = std::make_shared<CountingMotionValidator>(si);
         si->setMotionValidator(counter);
-        ob::ScopedState<> start(space), goal(space);
-        std::vector<double> sv(n, M_PI / n), gv(n, 0.0);
-        sv[0] = 0.0;
-        gv[0] = M_PI - 0.001;
-        space->setup();
-        space->copyFromReals(start.get(), sv);
-        space->copyFromReals(goal.get(), gv);
-        ss.setStartAndGoalStates(start, goal);
+        const auto [start, goal] = setHornQuery(ss, n);
         ss.setup();
         const double limit = n <= 5 ? timeSmall : timeLarge;
         std::cout << "n = " << n << ": eps = " << fmt(eps, 3) << ", inner wall segment scale "
