@@ -21,6 +21,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -136,17 +137,38 @@ std::string cell(double v, const char* format) {
     return buf;
 }
 
+const char* const kUsage =
+    "usage: chain_table [runs=3] [limit=10] [links=3,...,15] [planners=OSP,PDFS,RRTConnect,LazyPRM,KPIECE1] "
+    "[simplify=10]\n  (positional; runs and links are positive integers, limit and simplify CPU seconds)\n";
+
+/// @p text as a positive number, or nullopt (a flag such as --links, a word, 0, a trailing letter).
+std::optional<double> positive(const std::string& text) {
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !(v > 0)) return std::nullopt;
+    return v;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-    const int runs = argc > 1 ? std::atoi(argv[1]) : 3;
-    const double limit = argc > 2 ? std::atof(argv[2]) : 10.0;
+    if (argc > 6) return std::fputs(kUsage, stderr), 2;
+    std::vector<std::optional<double>> numbers;
+    for (int i : {1, 2, 5}) numbers.push_back(argc > i ? positive(argv[i]) : std::optional<double>(i == 1 ? 3 : 10));
     std::vector<unsigned> links;
-    for (const std::string& w : split(argc > 3 ? argv[3] : "3,4,5,6,7,8,9,10,11,12,13,14,15"))
-        links.push_back(static_cast<unsigned>(std::stoul(w)));
+    for (const std::string& w : split(argc > 3 ? argv[3] : "3,4,5,6,7,8,9,10,11,12,13,14,15")) {
+        const std::optional<double> n = positive(w);
+        if (!n || *n != static_cast<unsigned>(*n)) return std::fputs(kUsage, stderr), 2;
+        links.push_back(static_cast<unsigned>(*n));
+    }
+    for (const auto& n : numbers)
+        if (!n) return std::fputs(kUsage, stderr), 2;
+    if (*numbers[0] != static_cast<int>(*numbers[0])) return std::fputs(kUsage, stderr), 2;
+    const int runs = static_cast<int>(*numbers[0]);
+    const double limit = *numbers[1];
     const std::vector<std::string> planners = split(argc > 4 ? argv[4] : "OSP,PDFS,RRTConnect,LazyPRM,KPIECE1");
-    const double simplifyLimit = argc > 5 ? std::atof(argv[5]) : 10.0;
+    const double simplifyLimit = *numbers[2];
     for (const std::string& p : planners)
         if (!sensorplan::findPlanner(p)) {
             std::fprintf(stderr, "unknown planner %s\n", p.c_str());
