@@ -1,6 +1,7 @@
 #pragma once
 /// @file Task cells of lattice vertices: all at once for a serial chain's lattice, link frame by link
-/// frame (latticeToolCells), or one vertex at a time on first ask, memoised (LazyCells).
+/// frame (latticeToolCells), or one vertex at a time on first ask, memoised (LazyCells); and the
+/// vertices whose tool may lie in a box, by a walk that drops what cannot reach it (latticeVerticesNear).
 /// Scene loading maps each lattice vertex to the task cell under its tool (Scene::taskGroups); done
 /// vertex by vertex that is forward kinematics of the whole chain per vertex, most of the load time
 /// of the bundled arm scenes. Walking the lattice from the base joint outwards instead computes each
@@ -38,6 +39,27 @@ constexpr std::uint32_t kNoLatticeCell = 0xffffffffu;
 std::vector<std::uint32_t> latticeToolCells(
     const SerialChain& chain, const JointLattice& lattice, const std::vector<int>& active, const Eigen::VectorXd& held,
     const std::function<std::optional<std::size_t>(const Eigen::Vector3d&)>& cellOfTool, unsigned threads);
+
+/// What latticeVerticesNear visited: the settings of the first joints it dropped (a prefix whose
+/// rest of the chain cannot reach the box) and the whole settings (vertices) whose tool it formed.
+struct NearWalkCount {
+    std::uint64_t pruned = 0;
+    std::uint64_t leaves = 0;
+};
+
+/// The vertex ids of @p lattice (ascending) whose tool point lies in @p box (world frame) or within
+/// rounding (1e-9 of the scene's scale) of it, the frames formed as latticeToolCells forms them
+/// (active and held as there), without visiting every vertex: walking from the base joint out, the
+/// settings of joints ..j-1 are dropped when joint j's origin is farther from the box than the rest of
+/// the chain reaches (the later joints' origin offsets, the longest prismatic shifts and the tool's
+/// offset; rotations keep lengths). So the result holds every vertex whose tool point the box holds,
+/// for a caller to check exactly; its size and @p count, not the lattice's, give the cost. Work is
+/// split over @p threads; the result does not depend on their number.
+/// @throws std::invalid_argument when active, held and the chain do not match
+std::vector<VertexId> latticeVerticesNear(const SerialChain& chain, const JointLattice& lattice,
+                                          const std::vector<int>& active, const Eigen::VectorXd& held,
+                                          const Eigen::AlignedBox3d& box, unsigned threads,
+                                          NearWalkCount* count = nullptr);
 
 /// The task cells of a graph too large to map vertex by vertex at load: a vertex's cell is computed
 /// on first ask (@p compute, e.g. forward kinematics of the vertex's configuration) and memoised, so

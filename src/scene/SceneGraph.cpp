@@ -86,16 +86,38 @@ void Scene::Impl::keepOrientedCells() {
     groups = std::move(kept);
 }
 
+Eigen::AlignedBox3d Scene::Impl::goalBox() const {
+    if (goal.positionTolerance) {
+        const Eigen::Vector3d r = Eigen::Vector3d::Constant(*goal.positionTolerance);
+        return Eigen::AlignedBox3d(goal.position - r, goal.position + r);
+    }
+    const Eigen::Vector2d c = grid->center(goal.cell);
+    const double h = grid->cellSize() / 2;
+    return Eigen::AlignedBox3d(Eigen::Vector3d(c.x() - h, c.y() - h, planeZ - heightTolerance),
+                               Eigen::Vector3d(c.x() + h, c.y() + h, planeZ + heightTolerance));
+}
+
+void Scene::Impl::forEachVertexNear(const Eigen::AlignedBox3d& box, const std::function<void(VertexId)>& f) const {
+    const auto* lattice = dynamic_cast<const JointLattice*>(configGraph.get());
+    if (!lattice || chain->dof() != static_cast<int>(limits.size())) {
+        for (VertexId v = 0; v < configGraph->idBound(); ++v)
+            if (configGraph->isVertex(v)) f(v);
+        return;
+    }
+    const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+    for (VertexId v : scene_detail::latticeVerticesNear(*chain, *lattice, active, start, box, threads))
+        if (configGraph->isVertex(v)) f(v);
+}
+
 std::vector<VertexId> Scene::Impl::poseGoalVertices() const {
     std::vector<VertexId> out;
-    for (VertexId v = 0; v < configGraph->idBound(); ++v) {
-        if (!configGraph->isVertex(v)) continue;
+    forEachVertexNear(goalBox(), [&](VertexId v) {
         const Eigen::VectorXd q = configuration(v);
         const Eigen::Vector3d p = toolPoint(q);
         const bool there = goal.positionTolerance ? (p - goal.position).norm() <= *goal.positionTolerance
                                                   : cellUnder(p) == std::optional<std::size_t>(goal.cell);
         if (there && (!goal.orientation || goal.orientation->satisfiedBy(toolFrame(q).linear()))) out.push_back(v);
-    }
+    });
     return out;
 }
 
@@ -179,16 +201,15 @@ void Scene::Impl::buildLattice(const SceneSpec& spec) {
 void Scene::Impl::failPoseGoal(const SceneSpec& spec) const {
     std::size_t there = 0;
     double best = std::numeric_limits<double>::infinity();
-    for (VertexId v = 0; v < configGraph->idBound(); ++v) {
-        if (!configGraph->isVertex(v)) continue;
+    forEachVertexNear(goalBox(), [&](VertexId v) {
         const Eigen::VectorXd q = configuration(v);
         const Eigen::Vector3d p = toolPoint(q);
         if (goal.positionTolerance ? (p - goal.position).norm() > *goal.positionTolerance
                                    : cellUnder(p) != std::optional<std::size_t>(goal.cell))
-            continue;
+            return;
         ++there;
         if (goal.orientation) best = std::min(best, goal.orientation->error(toolFrame(q).linear()));
-    }
+    });
     const std::string where = goal.positionTolerance
                                   ? "within " + formatNumber(*goal.positionTolerance) + " m of " +
                                         listText({goal.position.x(), goal.position.y(), goal.position.z()})
@@ -214,8 +235,6 @@ void Scene::Impl::buildGoal(const SceneSpec& spec) {
                     formatNumber(hi.x()) + "), y in [" + formatNumber(lo.y()) + ", " + formatNumber(hi.y()) + "))");
         }
         goal.cell = *c;
-        requireEnumeratedCells("a point goal (every lattice vertex with the tool in its cell is a goal, ch. 4.5)",
-                               "give a joint goal (goal: {joints: [...]}), which needs no enumeration");
         goal.positionTolerance = spec.goalPositionTolerance;
         goal.orientation = spec.goalOrientation;
         goal.position = Eigen::Vector3d(goal.point.x(), goal.point.y(), spec.goalHasZ ? spec.goalZ : planeZ);
@@ -228,7 +247,12 @@ void Scene::Impl::buildGoal(const SceneSpec& spec) {
             if (goalVertices.empty()) failPoseGoal(spec);
             return;
         }
-        goalVertices = groups.group(*c);
+        if (lazyCells)  // the cell's vertices without every vertex's cell: those the walk finds, checked as taskCell
+            forEachVertexNear(goalBox(), [&](VertexId v) {
+                if (taskCell(configuration(v)) == c) goalVertices.push_back(v);
+            });
+        else
+            goalVertices = groups.group(*c);
         if (goalVertices.empty())
             at.fail(pointText(goal.point) + " (task cell " + grid->describe(*c) + ", centre " +
                     pointText(grid->center(*c)) + ") is out of reach: " +

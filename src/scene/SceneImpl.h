@@ -3,6 +3,7 @@
 /// accessors; SceneWorld.cpp: the collision world; SceneGraph.cpp: task grid, graph, cells, goal).
 /// Internal to src/scene.
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -163,8 +164,15 @@ struct Scene::Impl {
     void buildCells(const SceneSpec& spec);
     void buildStart(const SceneSpec& spec, const SceneLoadOptions& options);
     void buildGoal(const SceneSpec& spec);
+    /// The point goal's region as a box (world frame): its cell's square by the task plane's height
+    /// band, or the cube about tolerance.position's ball.
+    Eigen::AlignedBox3d goalBox() const;
+    /// Calls @p f on each vertex (ascending) whose tool may lie in @p box: on a lattice those the
+    /// pruned walk finds (latticeVerticesNear), on sheets every vertex. A
+    /// superset of those whose tool the box holds: @p f checks each exactly.
+    void forEachVertexNear(const Eigen::AlignedBox3d& box, const std::function<void(VertexId)>& f) const;
     /// A point goal with an orientation or a position tolerance (or in a scene with
-    /// cover.orientation): every vertex whose tool meets them, found vertex by vertex.
+    /// cover.orientation): every vertex whose tool meets them (forEachVertexNear's, checked).
     std::vector<VertexId> poseGoalVertices() const;
     /// @throws InputError at the goal: no vertex meets it, with how near the vertices came.
     [[noreturn]] void failPoseGoal(const SceneSpec& spec) const;

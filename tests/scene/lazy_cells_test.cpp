@@ -1,6 +1,6 @@
 // Lattices above the 2^22 vertices a scene maps to task cells at load: the cells computed on first
-// ask are the load-time map's (the oracle), what needs every cell is refused naming the limit and the
-// lattice's size, and a 16^7 Panda lattice loads and plans with memory for the vertices touched only.
+// ask are the load-time map's (the oracle), what needs every cell (cover) is refused naming the limit
+// and the lattice's size, and a 16^7 Panda lattice loads and plans with memory for the vertices touched only.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -111,8 +111,9 @@ std::string errorOf(const std::function<void()>& f) {
 }
 
 // Setup: the 2-link scene on a lattice of 3000 x 3000 = 9e6 vertices (above 2^22) with its point
-// goal, then without it. Expect the point goal refused at load naming the limit, the size and the
-// joint goal instead; without it the scene loads, and cover is refused the same way.
+// goal, then without it. Expect the point goal to load (its vertices found by the pruned walk, each
+// with the tool in the goal's cell) without the memo; without it the scene loads too, and cover is
+// refused naming the limit and the size.
 GTEST_TEST(LazyCells, WhatNeedsEveryCellIsRefusedNamingTheLimitAndTheSize) {
     const std::string path = bundled("2link-boxes.yaml");
     std::string text = textOf(path);
@@ -120,13 +121,11 @@ GTEST_TEST(LazyCells, WhatNeedsEveryCellIsRefusedNamingTheLimitAndTheSize) {
     const std::size_t end = text.find("\nmotion:", at);
     ASSERT_NE(end, std::string::npos);
     text.replace(at, end - at, "graph: {type: lattice, steps: [3000, 3000]}");
-    const std::string point = errorOf([&] { Scene::fromYaml(text, path); });
-    EXPECT_NE(point.find("2link-boxes.yaml:25: graph.steps"), std::string::npos) << point;
-    EXPECT_NE(point.find("graph.steps"), std::string::npos) << point;
-    EXPECT_NE(point.find("9e+06 vertices"), std::string::npos) << point;
-    EXPECT_NE(point.find("4194304"), std::string::npos) << point;
-    EXPECT_NE(point.find("a point goal"), std::string::npos) << point;
-    EXPECT_NE(point.find("goal: {joints: [...]}"), std::string::npos) << point;
+    const Scene pointGoal = Scene::fromYaml(text, path);
+    EXPECT_FALSE(pointGoal.cellsEnumerated());
+    EXPECT_EQ(pointGoal.cellsComputed(), 0u);
+    ASSERT_FALSE(pointGoal.goalVertices().empty());
+    for (VertexId v : pointGoal.goalVertices()) ASSERT_EQ(pointGoal.cell(v), pointGoal.goal().cell) << v;
 
     const Scene scene = Scene::fromYaml(withoutPointGoal(text), path);
     EXPECT_FALSE(scene.cellsEnumerated());
