@@ -164,19 +164,42 @@ struct NearWalk {
     const Eigen::AlignedBox3d& box;
     const std::vector<double>& reach;  // reach[j]: how far the tool can be from joint j's origin
     double slack;
+    const NearWalkLimits& limits;
+    std::atomic<std::uint64_t>& visitsSpent;  // all parts' visits (leaves and cuts) and vertices found, flushed
+    std::atomic<std::uint64_t>& nearSpent;
     std::vector<VertexId> near;
     NearWalkCount count;
+    std::uint64_t unflushed = 0;  // visits since the last flush
+    std::size_t nearFlushed = 0;
+
+    /// Adds this part's visits and finds to the shared totals; throws when they pass the limits.
+    void flush() {
+        const std::uint64_t visits = visitsSpent += unflushed;
+        const std::uint64_t found = nearSpent += near.size() - nearFlushed;
+        unflushed = 0;
+        nearFlushed = near.size();
+        if (visits > limits.maxVisits)
+            throw std::length_error("more than " + std::to_string(limits.maxVisits) +
+                                    " joint settings lie within the chain's reach of the goal");
+        if (found > limits.maxNear)
+            throw std::length_error("more than " + std::to_string(limits.maxNear) + " vertices put the tool there");
+    }
+    void visited() {
+        if (++unflushed == 4096) flush();
+    }
 
     /// The settings of joints j.. after @p before, the frame of joints ..j-1 (vertex id so far @p id).
     void visit(std::size_t j, const Eigen::Isometry3d& before, std::uint64_t id) {
         if (j == walk.size()) {
             ++count.leaves;
+            visited();
             if (box.exteriorDistance((before * tool).translation()) <= slack) near.push_back(id);
             return;
         }
         const Eigen::Isometry3d at = before * walk[j].joint->origin;
         if (box.exteriorDistance(at.translation()) > reach[j] + slack) {
             ++count.pruned;
+            visited();
             return;
         }
         for (std::size_t i = 0; i < walk[j].count(); ++i) visit(j + 1, moved(at, walk[j], i), id + i * walk[j].stride);
@@ -187,7 +210,8 @@ struct NearWalk {
 
 std::vector<VertexId> latticeVerticesNear(const SerialChain& chain, const JointLattice& lattice,
                                           const std::vector<int>& active, const Eigen::VectorXd& held,
-                                          const Eigen::AlignedBox3d& box, unsigned threads, NearWalkCount* count) {
+                                          const Eigen::AlignedBox3d& box, const NearWalkLimits& limits,
+                                          unsigned threads, NearWalkCount* count) {
     const std::size_t dof = static_cast<std::size_t>(chain.dof());
     const std::vector<WalkJoint> walk = walkJoints(chain, lattice, active, held, "latticeVerticesNear");
     const Eigen::Isometry3d& tool = chain.tool();
@@ -214,11 +238,15 @@ std::vector<VertexId> latticeVerticesNear(const SerialChain& chain, const JointL
     const Eigen::Isometry3d at = before * walk[split].joint->origin;
     std::vector<NearWalk> parts;
     parts.reserve(walk[split].count());
-    for (std::size_t i = 0; i < walk[split].count(); ++i) parts.push_back({walk, tool, box, reach, slack, {}, {}});
+    std::atomic<std::uint64_t> visitsSpent{0}, nearSpent{0};
+    for (std::size_t i = 0; i < walk[split].count(); ++i)
+        parts.push_back({walk, tool, box, reach, slack, limits, visitsSpent, nearSpent, {}, {}});
     NearWalkCount total;
     if (box.exteriorDistance(at.translation()) <= reach[split] + slack)
-        runTasks(parts.size(), threads,
-                 [&](std::size_t i) { parts[i].visit(split + 1, moved(at, walk[split], i), i * walk[split].stride); });
+        runTasks(parts.size(), threads, [&](std::size_t i) {
+            parts[i].visit(split + 1, moved(at, walk[split], i), i * walk[split].stride);
+            parts[i].flush();
+        });
     else
         total.pruned = 1;
     std::vector<VertexId> near;

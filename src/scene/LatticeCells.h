@@ -47,6 +47,12 @@ struct NearWalkCount {
     std::uint64_t leaves = 0;
 };
 
+/// How far latticeVerticesNear may go: settings visited (leaves and cut prefixes), vertices found.
+struct NearWalkLimits {
+    std::uint64_t maxVisits = ~std::uint64_t{0};
+    std::uint64_t maxNear = ~std::uint64_t{0};
+};
+
 /// The vertex ids of @p lattice (ascending) whose tool point lies in @p box (world frame) or within
 /// rounding (1e-9 of the scene's scale) of it, the frames formed as latticeToolCells forms them
 /// (active and held as there), without visiting every vertex: walking from the base joint out, the
@@ -56,10 +62,11 @@ struct NearWalkCount {
 /// for a caller to check exactly; its size and @p count, not the lattice's, give the cost. Work is
 /// split over @p threads; the result does not depend on their number.
 /// @throws std::invalid_argument when active, held and the chain do not match
+/// @throws std::length_error (saying which) when the walk passes @p limits, checked every few thousand visits
 std::vector<VertexId> latticeVerticesNear(const SerialChain& chain, const JointLattice& lattice,
                                           const std::vector<int>& active, const Eigen::VectorXd& held,
-                                          const Eigen::AlignedBox3d& box, unsigned threads,
-                                          NearWalkCount* count = nullptr);
+                                          const Eigen::AlignedBox3d& box, const NearWalkLimits& limits,
+                                          unsigned threads, NearWalkCount* count = nullptr);
 
 /// The task cells of a graph too large to map vertex by vertex at load: a vertex's cell is computed
 /// on first ask (@p compute, e.g. forward kinematics of the vertex's configuration) and memoised, so

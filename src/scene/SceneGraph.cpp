@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <thread>
 
 #include "SceneImpl.h"
@@ -104,8 +105,22 @@ void Scene::Impl::forEachVertexNear(const Eigen::AlignedBox3d& box, const std::f
             if (configGraph->isVertex(v)) f(v);
         return;
     }
+    // Bounded as the load-time map is: a goal near which more settings lie than a few times the
+    // vertices a scene maps at load (or more goal vertices than that) is refused, not walked for hours.
+    scene_detail::NearWalkLimits limits;
+    limits.maxVisits = kNearWalkVisitsPerVertex * maxGraphVertices;
+    limits.maxNear = maxGraphVertices;
     const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
-    for (VertexId v : scene_detail::latticeVerticesNear(*chain, *lattice, active, start, box, threads))
+    std::vector<VertexId> near;
+    try {
+        near = scene_detail::latticeVerticesNear(*chain, *lattice, active, start, box, limits, threads);
+    } catch (const std::length_error& e) {
+        throw InputError((notEnumerated.empty() ? std::string("the lattice") : notEnumerated) +
+                         "; the goal's vertices are found by a walk that skips the joint settings out of the "
+                         "goal's reach, but " +
+                         e.what() + ": give a joint goal (goal: {joints: [...]}), a smaller tolerance, or fewer steps");
+    }
+    for (VertexId v : near)
         if (configGraph->isVertex(v)) f(v);
 }
 

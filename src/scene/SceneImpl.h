@@ -84,6 +84,8 @@ struct Scene::Impl {
     std::vector<VertexId> goalVertices;
     std::vector<std::string> warnings;
     std::uint64_t maxGraphVertices = kMaxGraphVertices;  ///< SceneLoadOptions::maxGraphVertices
+    /// forEachVertexNear's walk visits at most this many joint settings per maxGraphVertices.
+    static constexpr std::uint64_t kNearWalkVisitsPerVertex = 16;
 
     const Graph& graph() const { return *configGraph; }
 
@@ -170,6 +172,7 @@ struct Scene::Impl {
     /// Calls @p f on each vertex (ascending) whose tool may lie in @p box: on a lattice those the
     /// pruned walk finds (latticeVerticesNear), on sheets every vertex. A
     /// superset of those whose tool the box holds: @p f checks each exactly.
+    /// @throws InputError when the walk passes its bounds (kNearWalkVisitsPerVertex)
     void forEachVertexNear(const Eigen::AlignedBox3d& box, const std::function<void(VertexId)>& f) const;
     /// A point goal with an orientation or a position tolerance (or in a scene with
     /// cover.orientation): every vertex whose tool meets them (forEachVertexNear's, checked).

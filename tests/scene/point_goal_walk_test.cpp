@@ -68,9 +68,11 @@ std::string errorOf(const std::function<void()>& f) {
     return "(no InputError)";
 }
 
-SceneLoadOptions cellsOnFirstAsk() {
+/// Options under which @p eager's lattice has its cells computed on first ask: a limit one vertex
+/// below its size (which also bounds the goal walk, at 16 settings visited per vertex of the limit).
+SceneLoadOptions cellsOnFirstAsk(const Scene& eager) {
     SceneLoadOptions o;
-    o.maxGraphVertices = 1;
+    o.maxGraphVertices = eager.vertexCount() - 1;
     return o;
 }
 
@@ -90,12 +92,12 @@ void expectEveryCellsGoalIsTheMapsGroup(const std::string& text, const std::stri
     for (std::size_t c = 0; c < grid.cellCount(); ++c) {
         const std::string withGoal = text + pointGoal(grid.center(c));
         if (groups[c].empty()) {
-            const std::string e = errorOf([&] { Scene::fromYaml(withGoal, path, cellsOnFirstAsk()); });
+            const std::string e = errorOf([&] { Scene::fromYaml(withGoal, path, cellsOnFirstAsk(eager)); });
             EXPECT_NE(e.find("is out of reach: no lattice vertex puts the tool in that cell"), std::string::npos)
                 << grid.describe(c) << ": " << e;
             continue;
         }
-        const Scene lazy = Scene::fromYaml(withGoal, path, cellsOnFirstAsk());
+        const Scene lazy = Scene::fromYaml(withGoal, path, cellsOnFirstAsk(eager));
         ASSERT_FALSE(lazy.cellsEnumerated());
         EXPECT_EQ(lazy.goalVertices(), groups[c]) << grid.describe(c);
         EXPECT_EQ(lazy.cellsComputed(), 0u);  // found without the memo
@@ -150,7 +152,7 @@ GTEST_TEST(PointGoalWalk, PoseGoalsAreEveryVertexMeetingThem) {
         }
         ASSERT_FALSE(expected.empty());
         EXPECT_EQ(eager.goalVertices(), expected);
-        EXPECT_EQ(Scene::fromYaml(k.text, k.path, cellsOnFirstAsk()).goalVertices(), expected);
+        EXPECT_EQ(Scene::fromYaml(k.text, k.path, cellsOnFirstAsk(eager)).goalVertices(), expected);
     }
 }
 

@@ -314,16 +314,29 @@ TEST_F(SceneValidation, NumbersBeyondWhatTheSensorCanServeAreRefusedWithTheirRan
     EXPECT_MENTIONS(scale, "at most 1000000, got 1e+308");
 }
 
-TEST_F(SceneValidation, APointGoalOnALatticeAboveTheMappedLimitIsRefusedNamingItsSize) {
+TEST_F(SceneValidation, APointGoalOnALatticeAboveTheMappedLimitLoadsAndAWalkTooLongIsRefused) {
     // 3000 x 3000 = 9e6 vertices, above the 2^22 whose cells a scene maps at load: the lattice loads
-    // with its cells computed on first ask (tests/scene/lazy_cells_test.cpp), but the point goal,
-    // whose group is every vertex of its cell, is refused.
-    const std::string m = errorOf(edited("graph: {type: sheets}", "graph: {type: lattice, steps: [3000, 3000]}"));
+    // with its cells computed on first ask (tests/scene/lazy_cells_test.cpp), and the point goal's
+    // vertices are found by the pruned walk (tests/scene/point_goal_walk_test.cpp). Under a limit of
+    // 1,000 vertices the walk may visit 16,000 settings, fewer than lie within reach of the goal cell:
+    // refused, naming the lattice, the limit and what to do instead.
+    const std::string big = edited("graph: {type: sheets}", "graph: {type: lattice, steps: [3000, 3000]}");
+    const Scene s = Scene::fromYaml(big, "big.yaml");
+    EXPECT_FALSE(s.cellsEnumerated());
+    EXPECT_FALSE(s.goalVertices().empty());
+    SceneLoadOptions small;
+    small.maxGraphVertices = 1000;
+    std::string m;
+    try {
+        Scene::fromYaml(big, "big.yaml", small);
+    } catch (const InputError& e) {
+        m = e.what();
+    }
     EXPECT_MENTIONS(m, "graph.steps");
     EXPECT_MENTIONS(m, "[3000, 3000]");
     EXPECT_MENTIONS(m, "9e+06");
-    EXPECT_MENTIONS(m, "larger than the 4194304");
-    EXPECT_MENTIONS(m, "a point goal");
+    EXPECT_MENTIONS(m, "larger than the 1000 ");
+    EXPECT_MENTIONS(m, "more than 16000 joint settings lie within the chain's reach of the goal");
     EXPECT_MENTIONS(m, "goal: {joints: [...]}");
     // 1 step everywhere would not move at all.
     const std::string one = errorOf(edited("graph: {type: sheets}", "graph: {type: lattice, steps: [1, 1]}"));
@@ -334,7 +347,7 @@ TEST_F(SceneValidation, APointGoalOnALatticeAboveTheMappedLimitIsRefusedNamingIt
 TEST_F(SceneValidation, ALowerGraphLimitOfTheLoadOptionsIsHonouredAndNamed) {
     // The base scene's double sheet over 20 x 20 cells may hold 800 vertices: refused under a limit
     // of 799, loaded under 800; a lattice of 30 x 30 = 900 loads under 899 with its cells computed on
-    // first ask, so its point goal is refused, the limit named.
+    // first ask, its point goal's vertices those of the load-time map.
     SceneLoadOptions tight;
     tight.maxGraphVertices = 799;
     try {
@@ -347,14 +360,13 @@ TEST_F(SceneValidation, ALowerGraphLimitOfTheLoadOptionsIsHonouredAndNamed) {
     tight.maxGraphVertices = 800;
     EXPECT_NO_THROW(Scene::fromYaml(kBase, "tight.yaml", tight));
     tight.maxGraphVertices = 899;
-    try {
-        Scene::fromYaml(edited("graph: {type: sheets}", "graph: {type: lattice, steps: [30, 30]}"), "tight.yaml",
-                        tight);
-        ADD_FAILURE() << "a point goal on a lattice of 900 vertices loaded under a limit of 899";
-    } catch (const InputError& e) {
-        EXPECT_MENTIONS(std::string(e.what()), "a point goal");
-        EXPECT_MENTIONS(std::string(e.what()), "larger than the 899 whose task cells");
-    }
+    const std::string lattice = edited("graph: {type: sheets}", "graph: {type: lattice, steps: [30, 30]}");
+    const Scene lazy = Scene::fromYaml(lattice, "tight.yaml", tight);
+    EXPECT_FALSE(lazy.cellsEnumerated());
+    const Scene eager = Scene::fromYaml(lattice, "tight.yaml");
+    EXPECT_TRUE(eager.cellsEnumerated());
+    EXPECT_FALSE(eager.goalVertices().empty());
+    EXPECT_EQ(lazy.goalVertices(), eager.goalVertices());
 }
 
 TEST_F(SceneValidation, SheetsNeedAPlanarTwoOrThreeLinkArm) {
