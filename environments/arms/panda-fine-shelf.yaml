@@ -2,14 +2,15 @@
 # joint, 16^7 = 268,435,456 vertices, 128 times panda-shelf's 8^7. Far more than a scene maps to task
 # cells at load (2^22): each vertex's task cell is computed when something first asks for it, so the
 # memory grows with the vertices the search touches. What needs every vertex's cell is refused on
-# such a lattice (cover, a point goal), so the goal is a joint configuration: the pose in the middle
-# compartment that OSP reaches in panda-shelf.
+# such a lattice (cover). The goal is a joint configuration, the pose in the middle compartment that
+# OSP reaches in panda-shelf; a point goal would load too (its vertices found by a pruned walk of the
+# lattice, environments/README.md "Large lattices").
 name: panda-fine-shelf
 description: >
   Panda-class arm (urdf/panda.urdf) in front of panda-shelf's three-board shelf, every joint on a
   lattice of 16^7 = 268,435,456 vertices whose task cells are computed as the search touches them;
-  the goal is a joint pose inside the middle compartment (cover and point goals need every vertex's
-  cell: refused on this lattice).
+  the goal is a joint pose inside the middle compartment (cover needs every vertex's cell: refused
+  on this lattice).
 arm:
   type: urdf
   urdf: urdf/panda.urdf

@@ -118,7 +118,7 @@ void Scene::Impl::forEachVertexNear(const Eigen::AlignedBox3d& box, const std::f
         throw InputError((notEnumerated.empty() ? std::string("the lattice") : notEnumerated) +
                          "; the goal's vertices are found by a walk that skips the joint settings out of the "
                          "goal's reach, but " +
-                         e.what() + ": give a joint goal (goal: {joints: [...]}), a smaller tolerance, or fewer steps");
+                         e.what() + ": give a joint goal (goal: {joints: [...]}), or use fewer steps");
     }
     for (VertexId v : near)
         if (configGraph->isVertex(v)) f(v);

@@ -89,8 +89,10 @@ struct SceneLoadOptions {
     /// The largest graph whose every vertex a scene maps to its task cell at load, vertices:
     /// Scene::kMaxGraphVertices (the default) or less. A larger sheet graph is refused ("graph too
     /// large") before it is built; a larger lattice loads with its task cells computed on first ask
-    /// (Scene::cellsEnumerated() false), and what needs every vertex's cell is refused on it. The fuzz
-    /// targets lower it: under their instrumentation mapping a million vertices takes minutes.
+    /// (Scene::cellsEnumerated() false), and what needs every vertex's cell is refused on it; a point
+    /// goal's walk there visits at most 16 settings per vertex of this limit and finds at most this
+    /// many goal vertices. The fuzz targets lower it: under their instrumentation mapping a million
+    /// vertices takes minutes.
     std::uint64_t maxGraphVertices = std::uint64_t{1} << 22;
 };
 
@@ -116,8 +118,9 @@ class Scene {
     /// a scene may hold, "graph too large"). A lattice may be larger, up to JointLattice::kIdLimit
     /// (2^62) vertices; its cells are then computed on first ask and memoised, so its memory grows with
     /// the vertices the search touches. On such a lattice what needs every cell is refused with an
-    /// InputError naming this limit and the lattice's size: cover (coverGoalProblem()) and a point goal
-    /// (at load: give a joint goal). mappedCellCount() and cellMapped() are not known there.
+    /// InputError naming this limit and the lattice's size: cover (coverGoalProblem()). A point goal's
+    /// vertices are found there by a pruned walk of the lattice (at most 16 settings per vertex of
+    /// this limit visited). mappedCellCount() and cellMapped() are not known there.
     static constexpr std::uint64_t kMaxGraphVertices = std::uint64_t{1} << 22;
     /// motion.resolution when the file gives none (rad or m per checked step).
     static constexpr double kDefaultResolution = 0.02;
