@@ -107,13 +107,13 @@ void Scene::Impl::forEachVertexNear(const Eigen::AlignedBox3d& box, const std::f
     }
     // Bounded as the load-time map is: a goal near which more settings lie than a few times the
     // vertices a scene maps at load (or more goal vertices than that) is refused, not walked for hours.
-    scene_detail::NearWalkLimits limits;
-    limits.maxVisits = kNearWalkVisitsPerVertex * maxGraphVertices;
-    limits.maxNear = maxGraphVertices;
+    scene_detail::NearWalkLimits bound;
+    bound.maxVisits = kNearWalkVisitsPerVertex * maxGraphVertices;
+    bound.maxNear = maxGraphVertices;
     const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
     std::vector<VertexId> near;
     try {
-        near = scene_detail::latticeVerticesNear(*chain, *lattice, active, start, box, limits, threads);
+        near = scene_detail::latticeVerticesNear(*chain, *lattice, active, start, box, bound, threads);
     } catch (const std::length_error& e) {
         throw InputError((notEnumerated.empty() ? std::string("the lattice") : notEnumerated) +
                          "; the goal's vertices are found by a walk that skips the joint settings out of the "
