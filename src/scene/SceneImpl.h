@@ -170,8 +170,8 @@ struct Scene::Impl {
     /// band, or the cube about tolerance.position's ball.
     Eigen::AlignedBox3d goalBox() const;
     /// Calls @p f on each vertex (ascending) whose tool may lie in @p box: on a lattice those the
-    /// pruned walk finds (latticeVerticesNear), on sheets every vertex. A
-    /// superset of those whose tool the box holds: @p f checks each exactly.
+    /// pruned walk finds (latticeVerticesNear), on sheets every vertex. A superset of those whose
+    /// tool the box holds: @p f checks each exactly.
     /// @throws InputError when the walk passes its bounds (kNearWalkVisitsPerVertex)
     void forEachVertexNear(const Eigen::AlignedBox3d& box, const std::function<void(VertexId)>& f) const;
     /// A point goal with an orientation or a position tolerance (or in a scene with

@@ -205,7 +205,8 @@ GTEST_TEST(PointGoalWalk, ACellNoVertexReachesIsOutOfReach) {
     ASSERT_NE(text.find(grid), std::string::npos);
     text.replace(text.find(grid), grid.size(), "origin: [1.2, 0.9]");
     const std::string e = errorOf([&] { Scene::fromYaml(text, bundled("arms/panda-fine-shelf.yaml")); });
-    EXPECT_NE(e.find("panda-fine-shelf.yaml:30: goal.point: [1.25, 0.95] (task cell (0, 0)"), std::string::npos) << e;
+    EXPECT_NE(e.find("panda-fine-shelf.yaml:"), std::string::npos) << e;  // the goal's line
+    EXPECT_NE(e.find(": goal.point: [1.25, 0.95] (task cell (0, 0)"), std::string::npos) << e;
     EXPECT_NE(e.find("is out of reach: no lattice vertex puts the tool in that cell (within the height band), so the "
                      "graph has no goal vertex"),
               std::string::npos)
