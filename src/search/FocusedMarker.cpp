@@ -106,7 +106,7 @@ inline std::uint32_t FocusedMarker::slotOf(VertexId v, const State& s) const {
     return slotOf(v, std::min(s.g, s.rhs), s.g > s.rhs);
 }
 
-void FocusedMarker::pushItem(VertexId v, State& s, std::uint32_t slot) {
+void FocusedMarker::pushItem(VertexId v, State& s, std::uint32_t slot, std::uint64_t epoch) {
     if (nextStamp_ == std::numeric_limits<std::int32_t>::max()) {  // stamps ran out: renumber the current items
         write(v, s);
         rebuildStacks(false);
@@ -122,7 +122,7 @@ void FocusedMarker::pushItem(VertexId v, State& s, std::uint32_t slot) {
     if (stale > compactFloor_ && stale > kCompactShare * queued_) compactStacks();
     if (s.entry == kNoEntry) ++queued_;
     s.entry = nextStamp_++;
-    stacks_.push(slot, StackBucketQueue::Item{v, static_cast<std::uint32_t>(std::min(s.g, s.rhs)), s.entry});
+    stacks_.push(slot, StackBucketQueue::Item{v, static_cast<std::uint32_t>(std::min(s.g, s.rhs)), s.entry, epoch});
 }
 
 inline void FocusedMarker::update(VertexId v, State s) {
@@ -137,7 +137,7 @@ inline void FocusedMarker::update(VertexId v, State s) {
         const std::uint32_t slot = slotOf(v, std::min(s.g, s.rhs), h, s.g > s.rhs);
         const auto base = static_cast<std::uint32_t>(std::min(s.g, s.rhs));  // the entry's tag
         if (stacked_) {
-            pushItem(v, s, slot);
+            pushItem(v, s, slot, epoch_);
         } else if (s.entry == kNoEntry) {  // (sub h: nearer the target first among equal keys)
             s.entry = queue_.insert(v, slot, base, static_cast<std::uint32_t>(h));
             ++queued_;
@@ -169,12 +169,15 @@ void FocusedMarker::expandTop() {
     State su;
     if (stacked_) {
         const std::uint32_t slot = stacks_.topSlot();
-        const StackBucketQueue::Item item = stacks_.top();
+        StackBucketQueue::Item item = stacks_.top();
         stacks_.pop();
-        const std::uint32_t current = slotOf(item.vertex, item.tag, (slot & 1) != 0);
-        if (current > slot) {
-            stacks_.push(current, item);  // (a no longer current item too: dropped when it surfaces)
-            return;
+        if (item.epoch != epoch_) {  // (of this epoch: its slot is current)
+            const std::uint32_t current = currentSlot(item, slot);
+            if (current > slot) {
+                item.epoch = epoch_;
+                stacks_.push(current, item);  // (a no longer current item too: dropped when it surfaces)
+                return;
+            }
         }
         u = item.vertex;
         su = state(u);
@@ -224,6 +227,21 @@ void FocusedMarker::expandTop() {
     }
 }
 
+std::uint32_t FocusedMarker::currentSlot(const StackBucketQueue::Item& item, std::uint32_t slot) const {
+    if (!moveKnown_ || item.epoch + 1 != epoch_) return slotOf(item.vertex, item.tag, (slot & 1) != 0);
+    // Keyed just before the last move: its key grew by km's growth + h's change on the digits
+    // the move changed (h is a sum over digits), the same slotOf() would give.
+    std::int64_t grown = moveKm_;
+    for (const std::size_t j : moveDigits_) {
+        const std::uint32_t x = radix_->digit(item.vertex, j);
+        grown += static_cast<std::int64_t>(radix_->digitDistance(j, x, targetDigits_[j])) -
+                 static_cast<std::int64_t>(radix_->digitDistance(j, x, moveFrom_[j]));
+    }
+    const std::int64_t current = std::int64_t{slot} + 2 * grown;
+    if (current >= std::numeric_limits<std::int32_t>::max()) keyOutOfRange(item.vertex);
+    return static_cast<std::uint32_t>(current);
+}
+
 void FocusedMarker::compactStacks() {
     pops_ += stacks_.size();  // (work: every item is read)
     stacks_.compact([this](const StackBucketQueue::Item& item) { return state(item.vertex).entry == item.stamp; });
@@ -232,18 +250,23 @@ void FocusedMarker::compactStacks() {
 void FocusedMarker::rebuildStacks(bool rekey) {
     stackScratch_.clear();
     stacks_.forEach([this](std::uint32_t slot, const StackBucketQueue::Item& item) {
-        if (state(item.vertex).entry == item.stamp) stackScratch_.emplace_back(slot, item.vertex);
+        if (state(item.vertex).entry == item.stamp) stackScratch_.push_back(Requeue{slot, item.vertex, item.epoch});
     });
     stacks_.clear();
     queued_ = 0;
     nextStamp_ = 0;
     // (forEach's order is not the queue's: LIFO order inside a slot is not kept, which changes
     // only the order of expansions among equal keys, never an answer)
-    for (const auto& [slot, v] : stackScratch_) {
-        State s = state(v);
+    // (re-keyed by rebase(), with h = 0: a lower bound under no epoch's H)
+    for (const Requeue& r : stackScratch_) {
+        State s = state(r.vertex);
         s.entry = kNoEntry;
-        pushItem(v, s, rekey ? slotOf(v, s) : slot);
-        states_.set(v, s);
+        if (rekey) {
+            pushItem(r.vertex, s, slotOf(r.vertex, s), kNoEpoch);
+        } else {
+            pushItem(r.vertex, s, r.slot, r.epoch);
+        }
+        states_.set(r.vertex, s);
     }
     stackScratch_.clear();
 }
@@ -263,6 +286,7 @@ void FocusedMarker::rebase() {
         }
     }
     target_ = t;
+    keysChanged();
 }
 
 void FocusedMarker::retarget(VertexId t) {
@@ -272,9 +296,22 @@ void FocusedMarker::retarget(VertexId t) {
         return;
     }
     if (t == target_) return;
-    if (target_ != kNoVertex) km_ += distance(target_, t);
+    const bool moved = target_ != kNoVertex;
+    const std::int64_t grown = moved ? distance(target_, t) : 0;
+    km_ += grown;
     target_ = t;
-    if (radix_ != nullptr) radix_->decode(t, targetDigits_.data());
+    keysChanged();
+    if (radix_ != nullptr) {
+        // The move, for currentSlot(): the digits it changed (a lattice edge changes one).
+        moveFrom_.swap(targetDigits_);
+        targetDigits_.resize(radix_->size());
+        radix_->decode(t, targetDigits_.data());
+        moveDigits_.clear();
+        for (std::size_t j = 0; j < targetDigits_.size(); ++j)
+            if (targetDigits_[j] != moveFrom_[j]) moveDigits_.push_back(j);
+        moveKm_ = grown;
+        moveKnown_ = moved && 2 * moveDigits_.size() <= targetDigits_.size();
+    }
     if (km_ > kRebaseKm) rebase();
 }
 
@@ -294,7 +331,8 @@ void FocusedMarker::reset() {
     stacks_.clear();
     queued_ = 0;
     nextStamp_ = 0;
-    km_ = 0;            // the target is kept: keys relative to it are lower bounds for any later one
+    km_ = 0;  // the target is kept: keys relative to it are lower bounds for any later one
+    keysChanged();
     pocketOn_ = false;  // (its distances may pass vertices markable no longer, or miss new ones)
     goalCache_.clear();
     goalCacheBuilt_ = false;

@@ -100,6 +100,7 @@ void FocusedMarker::growPocket() {
     if (!pocketOn_) km_ += 1;
     std::swap(pocket_, pocketNext_);
     pocketOn_ = true;
+    keysChanged();
     // (heuristic() with the pocket on, which is defined inline in FocusedMarker.cpp)
     for (Candidate& c : candidates_) c.h = (target_ == kNoVertex ? 0 : pocketValue(pocket_, c.vertex)) + km_;
     dirty_ = true;
@@ -125,6 +126,7 @@ void FocusedMarker::leavePocket(VertexId t) {
     pocketOn_ = false;
     km_ += delta;
     target_ = t;
+    keysChanged();
 }
 
 void FocusedMarker::onStall() {

@@ -37,7 +37,7 @@ TEST(StackBucketQueue, AgreesWithAReferenceThroughPushesPopsAndCompactions) {
             const unsigned kind = rng() % 20;
             if (ref.empty() || kind < 10) {
                 const std::uint32_t s = slotOf(rng);
-                const StackBucketQueue::Item item{static_cast<VertexId>(op), static_cast<std::uint32_t>(rng()), op};
+                const StackBucketQueue::Item item{static_cast<VertexId>(op), static_cast<std::uint32_t>(rng()), op, 0};
                 q.push(s, item);
                 ref.push_back({s, ++clock, item});
             } else if (kind < 19) {  // pop the top, or re-push it higher (the marker's re-key)

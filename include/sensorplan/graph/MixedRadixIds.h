@@ -39,16 +39,18 @@ class MixedRadixIds {
     /// wrapping digits.
     std::uint64_t distance(VertexId v, const std::uint32_t* t) const {
         std::uint64_t sum = 0;
-        for (std::size_t j = 0; j < digits_.size(); ++j) {
-            const std::uint32_t x = digit(v, j);
-            std::uint32_t diff = x > t[j] ? x - t[j] : t[j] - x;
-            if (digits_[j].wrap) {
-                const std::uint32_t around = static_cast<std::uint32_t>(digits_[j].radix.d) - diff;
-                diff = around < diff ? around : diff;
-            }
-            sum += diff;
-        }
+        for (std::size_t j = 0; j < digits_.size(); ++j) sum += digitDistance(j, digit(v, j), t[j]);
         return sum;
+    }
+
+    /// |x - y| on digit @p j, the short way round when it wraps. @pre j < size(), x, y < its radix
+    std::uint32_t digitDistance(std::size_t j, std::uint32_t x, std::uint32_t y) const {
+        std::uint32_t diff = x > y ? x - y : y - x;
+        if (digits_[j].wrap) {
+            const std::uint32_t around = static_cast<std::uint32_t>(digits_[j].radix.d) - diff;
+            diff = around < diff ? around : diff;
+        }
+        return diff;
     }
 
     /// L1 between two ids (as distance(a, decoded b)).

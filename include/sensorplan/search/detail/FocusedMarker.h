@@ -186,7 +186,7 @@ class FocusedMarker : public Marker {
     /// stacks_: drops the items that are not current.
     void compactStacks();
     /// stacks_: queues a new current item for @p v (its state @p s gets the item's stamp).
-    void pushItem(VertexId v, State& s, std::uint32_t slot);
+    void pushItem(VertexId v, State& s, std::uint32_t slot, std::uint64_t epoch);
     /// Whether the answer for the current candidates is known; fills @p out when it is.
     bool decide(std::optional<MarkedNeighbor>& out);
     /// (L2) with the queue's current top (decide() sets top_, underAtTop_).
@@ -229,7 +229,30 @@ class FocusedMarker : public Marker {
     // the work), BucketQueue twice as fast where keys are mostly lowered (a grid); see their files.
     bool stacked_ = false;
     StackBucketQueue stacks_;
-    std::vector<std::pair<std::uint32_t, VertexId>> stackScratch_;
+    struct Requeue {
+        std::uint32_t slot;
+        VertexId vertex;
+        std::uint64_t epoch;
+    };
+    std::vector<Requeue> stackScratch_;  // rebuildStacks()'s current items
+    // Key epochs (stacks_): epoch_ grows whenever H changes (the target moves, km is rebased, the
+    // pocket heuristic switches); an item's epoch says under which H its slot was computed, so an
+    // item of this epoch is current without computing H, and one of the epoch before, when that
+    // change was a plain move of a lattice target (moveKnown_), is re-keyed from the digits the
+    // move changed alone: slot + 2 (km's growth + the change of h on those digits).
+    static constexpr std::uint64_t kNoEpoch = std::numeric_limits<std::uint64_t>::max();
+    std::uint64_t epoch_ = 0;
+    bool moveKnown_ = false;
+    std::int64_t moveKm_ = 0;              // km's growth at that move
+    std::vector<std::uint32_t> moveFrom_;  // the target's digits before it
+    std::vector<std::size_t> moveDigits_;  // the digits it changed
+    /// H changed in a way the epochs do not follow: items of earlier epochs are re-keyed in full.
+    void keysChanged() {
+        ++epoch_;
+        moveKnown_ = false;
+    }
+    /// The current slot of a stacks_ item at @p slot (its key grows, never falls, as H changes).
+    std::uint32_t currentSlot(const StackBucketQueue::Item& item, std::uint32_t slot) const;
     std::size_t queued_ = 0;      // vertices with an entry or a current item (the inconsistent ones)
     std::int32_t nextStamp_ = 0;  // the next item's stamp
     std::size_t compactFloor_ = kCompactFloor;

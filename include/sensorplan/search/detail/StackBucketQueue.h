@@ -34,6 +34,7 @@ class StackBucketQueue {
         VertexId vertex = kNoVertex;
         std::uint32_t tag = 0;
         std::int32_t stamp = 0;
+        std::uint64_t epoch = 0;  // the caller's too (the focused marker: the key epoch its slot was computed in)
     };
 
     /// No items at all.
