@@ -228,14 +228,16 @@ void FocusedMarker::expandTop() {
 }
 
 std::uint32_t FocusedMarker::currentSlot(const StackBucketQueue::Item& item, std::uint32_t slot) const {
-    if (!moveKnown_ || item.epoch + 1 != epoch_) return slotOf(item.vertex, item.tag, (slot & 1) != 0);
-    // Keyed just before the last move: its key grew by km's growth + h's change on the digits
-    // the move changed (h is a sum over digits), the same slotOf() would give.
-    std::int64_t grown = moveKm_;
-    for (const std::size_t j : moveDigits_) {
+    const KeyEpoch& e = epochs_[item.epoch % kEpochsKept];
+    if (item.epoch == kNoEpoch || e.epoch != item.epoch || 2 * e.changed.size() > targetDigits_.size())
+        return slotOf(item.vertex, item.tag, (slot & 1) != 0);
+    // Its key grew by km's growth + h's change on the digits where the targets differ (h is a
+    // sum over digits): the slot slotOf() would give.
+    std::int64_t grown = km_ - e.km;
+    for (const std::size_t j : e.changed) {
         const std::uint32_t x = radix_->digit(item.vertex, j);
         grown += static_cast<std::int64_t>(radix_->digitDistance(j, x, targetDigits_[j])) -
-                 static_cast<std::int64_t>(radix_->digitDistance(j, x, moveFrom_[j]));
+                 static_cast<std::int64_t>(radix_->digitDistance(j, x, e.digits[j]));
     }
     const std::int64_t current = std::int64_t{slot} + 2 * grown;
     if (current >= std::numeric_limits<std::int32_t>::max()) keyOutOfRange(item.vertex);
@@ -257,15 +259,10 @@ void FocusedMarker::rebuildStacks(bool rekey) {
     nextStamp_ = 0;
     // (forEach's order is not the queue's: LIFO order inside a slot is not kept, which changes
     // only the order of expansions among equal keys, never an answer)
-    // (re-keyed by rebase(), with h = 0: a lower bound under no epoch's H)
     for (const Requeue& r : stackScratch_) {
         State s = state(r.vertex);
         s.entry = kNoEntry;
-        if (rekey) {
-            pushItem(r.vertex, s, slotOf(r.vertex, s), kNoEpoch);
-        } else {
-            pushItem(r.vertex, s, r.slot, r.epoch);
-        }
+        pushItem(r.vertex, s, rekey ? slotOf(r.vertex, s) : r.slot, rekey ? kNoEpoch : r.epoch);
         states_.set(r.vertex, s);
     }
     stackScratch_.clear();
@@ -297,21 +294,10 @@ void FocusedMarker::retarget(VertexId t) {
     }
     if (t == target_) return;
     const bool moved = target_ != kNoVertex;
-    const std::int64_t grown = moved ? distance(target_, t) : 0;
-    km_ += grown;
+    if (moved) km_ += distance(target_, t);
     target_ = t;
-    keysChanged();
-    if (radix_ != nullptr) {
-        // The move, for currentSlot(): the digits it changed (a lattice edge changes one).
-        moveFrom_.swap(targetDigits_);
-        targetDigits_.resize(radix_->size());
-        radix_->decode(t, targetDigits_.data());
-        moveDigits_.clear();
-        for (std::size_t j = 0; j < targetDigits_.size(); ++j)
-            if (targetDigits_[j] != moveFrom_[j]) moveDigits_.push_back(j);
-        moveKm_ = grown;
-        moveKnown_ = moved && 2 * moveDigits_.size() <= targetDigits_.size();
-    }
+    if (radix_ != nullptr) radix_->decode(t, targetDigits_.data());
+    keysChanged(moved);  // (a plain move: the earlier epochs stay remembered)
     if (km_ > kRebaseKm) rebase();
 }
 

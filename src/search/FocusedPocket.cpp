@@ -1,5 +1,6 @@
-// The pocket heuristic of FocusedMarker (grids): split from FocusedMarker.cpp, whose header
-// (detail/FocusedMarker.h) states the invariants it keeps.
+// The pocket heuristic of FocusedMarker (grids), and the record of a lattice target's move that
+// re-keys stacked items: split from FocusedMarker.cpp, whose header (detail/FocusedMarker.h)
+// states the invariants they keep.
 #include <algorithm>
 #include <cstdlib>
 #include <limits>
@@ -132,6 +133,30 @@ void FocusedMarker::leavePocket(VertexId t) {
 void FocusedMarker::onStall() {
     stallAt_ *= 2;
     growPocket();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Key epochs (stacks_)
+
+void FocusedMarker::keysChanged(bool plainMove) {
+    ++epoch_;
+    if (!plainMove)
+        for (KeyEpoch& e : epochs_) e.epoch = kNoEpoch;
+    if (stacked_ && radix_ != nullptr && target_ != kNoVertex && !pocketOn_) recordEpoch();
+}
+
+void FocusedMarker::recordEpoch() {
+    // (targetDigits_ are target_'s: retarget() decodes them before, and the other callers keep it)
+    KeyEpoch& now = epochs_[epoch_ % kEpochsKept];
+    now.epoch = epoch_;
+    now.km = km_;
+    now.digits = targetDigits_;
+    for (KeyEpoch& e : epochs_) {
+        e.changed.clear();
+        if (e.epoch == kNoEpoch) continue;
+        for (std::size_t j = 0; j < targetDigits_.size(); ++j)
+            if (e.digits[j] != targetDigits_[j]) e.changed.push_back(j);
+    }
 }
 
 }  // namespace sensorplan

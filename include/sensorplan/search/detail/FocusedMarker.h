@@ -181,7 +181,8 @@ class FocusedMarker : public Marker {
     /// The queue's lowest slot (of any item in stacks_). @pre queued_ > 0
     std::uint32_t topSlot() const { return stacked_ ? stacks_.topSlot() : queue_.topSlot(); }
     /// stacks_: re-queues the current items only (at slotOf() when @p rekey, else where they
-    /// were) under fresh stamps from 0: rebase(), and when the stamps run out.
+    /// were) under fresh stamps from 0: rebase(), and when the stamps run out. (Re-keyed by
+    /// rebase() with h = 0, their slots are lower bounds under no epoch's H: kNoEpoch.)
     void rebuildStacks(bool rekey);
     /// stacks_: drops the items that are not current.
     void compactStacks();
@@ -237,20 +238,24 @@ class FocusedMarker : public Marker {
     std::vector<Requeue> stackScratch_;  // rebuildStacks()'s current items
     // Key epochs (stacks_): epoch_ grows whenever H changes (the target moves, km is rebased, the
     // pocket heuristic switches); an item's epoch says under which H its slot was computed, so an
-    // item of this epoch is current without computing H, and one of the epoch before, when that
-    // change was a plain move of a lattice target (moveKnown_), is re-keyed from the digits the
-    // move changed alone: slot + 2 (km's growth + the change of h on those digits).
+    // item of this epoch is current without computing H, and one of a recent epoch whose target
+    // and km are remembered (plain moves of a lattice target since) is re-keyed from the digits
+    // where that target and the current one differ: slot + 2 (km's growth + h's change on them).
     static constexpr std::uint64_t kNoEpoch = std::numeric_limits<std::uint64_t>::max();
+    static constexpr std::size_t kEpochsKept = 64;
+    struct KeyEpoch {
+        std::uint64_t epoch = kNoEpoch;  // kNoEpoch: not remembered
+        std::int64_t km = 0;
+        std::vector<std::uint32_t> digits;  // the target's
+        std::vector<std::size_t> changed;   // the digits where the current target's differ
+    };
     std::uint64_t epoch_ = 0;
-    bool moveKnown_ = false;
-    std::int64_t moveKm_ = 0;              // km's growth at that move
-    std::vector<std::uint32_t> moveFrom_;  // the target's digits before it
-    std::vector<std::size_t> moveDigits_;  // the digits it changed
-    /// H changed in a way the epochs do not follow: items of earlier epochs are re-keyed in full.
-    void keysChanged() {
-        ++epoch_;
-        moveKnown_ = false;
-    }
+    std::vector<KeyEpoch> epochs_ = std::vector<KeyEpoch>(kEpochsKept);  // by epoch % kEpochsKept
+    /// H changed: a new epoch, remembered on a lattice; the earlier ones are forgotten unless
+    /// @p plainMove (the target moved, km grew by the distance: what currentSlot() follows).
+    void keysChanged(bool plainMove = false);
+    /// Remembers epoch_ (a lattice target's digits and km) and updates the others' changed digits.
+    void recordEpoch();
     /// The current slot of a stacks_ item at @p slot (its key grows, never falls, as H changes).
     std::uint32_t currentSlot(const StackBucketQueue::Item& item, std::uint32_t slot) const;
     std::size_t queued_ = 0;      // vertices with an entry or a current item (the inconsistent ones)
