@@ -161,23 +161,25 @@ Mark FocusedMarker::computeRhs(VertexId v) {
 }
 
 void FocusedMarker::expandTop() {
-    // The top's current slot from its tag (min(g, rhs)) and parity, without reading its state:
-    // D* Lite's key modifier makes a key only grow when the agent moves, so a top whose current
-    // slot is higher is re-queued there, and the next top looked at.
+    // The top's current slot from its tag (min(g, rhs)) and parity, without reading its state: D* Lite's key
+    // modifier makes a key only grow when the agent moves, so a top whose current slot is higher is re-queued there,
+    // and the next top looked at (stacked: here, polled as lowestNeighbor()'s loop would, while the top slot stays:
+    // a re-key writes no state, so that loop would not decide() in between).
     ++pops_;
     VertexId u;
     State su;
     if (stacked_) {
         const std::uint32_t slot = stacks_.topSlot();
-        StackBucketQueue::Item item = stacks_.top();
-        stacks_.pop();
-        if (item.epoch != epoch_) {  // (of this epoch: its slot is current)
+        StackBucketQueue::Item item;
+        for (;; poll(), ++pops_) {
+            item = stacks_.top();
+            stacks_.pop();
+            if (item.epoch == epoch_) break;  // (of this epoch: its slot is current)
             const std::uint32_t current = currentSlot(item, slot);
-            if (current > slot) {
-                item.epoch = epoch_;
-                stacks_.push(current, item);  // (a no longer current item too: dropped when it surfaces)
-                return;
-            }
+            if (current <= slot) break;
+            item.epoch = epoch_;
+            stacks_.push(current, item);  // (a no longer current item too: dropped when it surfaces)
+            if (stacks_.topSlot() != slot || (grid_ != nullptr && queryExpansions_ >= stallAt_)) return;
         }
         u = item.vertex;
         su = state(u);
@@ -346,12 +348,10 @@ void FocusedMarker::onEdgeClosed(VertexId u, VertexId v) {
         if (s.rhs != su.rhs) update(u, s);
     }
     if (sv.rhs < kInf && su.g + 1 == sv.rhs && !(sv.flags & kGoalFlag)) {
-        State s = state(v);
-        const Mark rhs = computeRhs(v);
-        if (rhs != s.rhs) {
-            s.rhs = rhs;
-            update(v, s);
-        }
+        State s = state(v);  // (re-read: u's update may have renumbered the stacked queue's stamps)
+        const Mark old = s.rhs;
+        s.rhs = computeRhs(v);
+        if (s.rhs != old) update(v, s);
     }
 }
 
