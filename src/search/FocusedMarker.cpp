@@ -106,7 +106,7 @@ inline std::uint32_t FocusedMarker::slotOf(VertexId v, const State& s) const {
     return slotOf(v, std::min(s.g, s.rhs), s.g > s.rhs);
 }
 
-void FocusedMarker::pushItem(VertexId v, State& s, std::uint32_t slot) {
+void FocusedMarker::pushItem(VertexId v, State& s, std::uint32_t slot, std::uint64_t epoch) {
     if (nextStamp_ == std::numeric_limits<std::int32_t>::max()) {  // stamps ran out: renumber the current items
         write(v, s);
         rebuildStacks(false);
@@ -122,7 +122,7 @@ void FocusedMarker::pushItem(VertexId v, State& s, std::uint32_t slot) {
     if (stale > compactFloor_ && stale > kCompactShare * queued_) compactStacks();
     if (s.entry == kNoEntry) ++queued_;
     s.entry = nextStamp_++;
-    stacks_.push(slot, StackBucketQueue::Item{v, static_cast<std::uint32_t>(std::min(s.g, s.rhs)), s.entry});
+    stacks_.push(slot, StackBucketQueue::Item{v, static_cast<std::uint32_t>(std::min(s.g, s.rhs)), s.entry, epoch});
 }
 
 inline void FocusedMarker::update(VertexId v, State s) {
@@ -137,7 +137,7 @@ inline void FocusedMarker::update(VertexId v, State s) {
         const std::uint32_t slot = slotOf(v, std::min(s.g, s.rhs), h, s.g > s.rhs);
         const auto base = static_cast<std::uint32_t>(std::min(s.g, s.rhs));  // the entry's tag
         if (stacked_) {
-            pushItem(v, s, slot);
+            pushItem(v, s, slot, epoch_);
         } else if (s.entry == kNoEntry) {  // (sub h: nearer the target first among equal keys)
             s.entry = queue_.insert(v, slot, base, static_cast<std::uint32_t>(h));
             ++queued_;
@@ -161,20 +161,25 @@ Mark FocusedMarker::computeRhs(VertexId v) {
 }
 
 void FocusedMarker::expandTop() {
-    // The top's current slot from its tag (min(g, rhs)) and parity, without reading its state:
-    // D* Lite's key modifier makes a key only grow when the agent moves, so a top whose current
-    // slot is higher is re-queued there, and the next top looked at.
+    // The top's current slot from its tag (min(g, rhs)) and parity, without reading its state: D* Lite's key
+    // modifier makes a key only grow when the agent moves, so a top whose current slot is higher is re-queued there,
+    // and the next top looked at (stacked: here, polled as lowestNeighbor()'s loop would, while the top slot stays:
+    // a re-key writes no state, so that loop would not decide() in between).
     ++pops_;
     VertexId u;
     State su;
     if (stacked_) {
         const std::uint32_t slot = stacks_.topSlot();
-        const StackBucketQueue::Item item = stacks_.top();
-        stacks_.pop();
-        const std::uint32_t current = slotOf(item.vertex, item.tag, (slot & 1) != 0);
-        if (current > slot) {
+        StackBucketQueue::Item item;
+        for (;; poll(), ++pops_) {
+            item = stacks_.top();
+            stacks_.pop();
+            if (item.epoch == epoch_) break;  // (of this epoch: its slot is current)
+            const std::uint32_t current = currentSlot(item, slot);
+            if (current <= slot) break;
+            item.epoch = epoch_;
             stacks_.push(current, item);  // (a no longer current item too: dropped when it surfaces)
-            return;
+            if (stacks_.topSlot() != slot || (grid_ != nullptr && queryExpansions_ >= stallAt_)) return;
         }
         u = item.vertex;
         su = state(u);
@@ -224,6 +229,23 @@ void FocusedMarker::expandTop() {
     }
 }
 
+std::uint32_t FocusedMarker::currentSlot(const StackBucketQueue::Item& item, std::uint32_t slot) const {
+    const KeyEpoch& e = epochs_[item.epoch % kEpochsKept];
+    if (item.epoch == kNoEpoch || e.epoch != item.epoch || 2 * e.changed.size() > targetDigits_.size())
+        return slotOf(item.vertex, item.tag, (slot & 1) != 0);
+    // Its key grew by km's growth + h's change on the digits where the targets differ (h is a
+    // sum over digits): the slot slotOf() would give.
+    std::int64_t grown = km_ - e.km;
+    for (const std::size_t j : e.changed) {
+        const std::uint32_t x = radix_->digit(item.vertex, j);
+        grown += static_cast<std::int64_t>(radix_->digitDistance(j, x, targetDigits_[j])) -
+                 static_cast<std::int64_t>(radix_->digitDistance(j, x, e.digits[j]));
+    }
+    const std::int64_t current = std::int64_t{slot} + 2 * grown;
+    if (current >= std::numeric_limits<std::int32_t>::max()) keyOutOfRange(item.vertex);
+    return static_cast<std::uint32_t>(current);
+}
+
 void FocusedMarker::compactStacks() {
     pops_ += stacks_.size();  // (work: every item is read)
     stacks_.compact([this](const StackBucketQueue::Item& item) { return state(item.vertex).entry == item.stamp; });
@@ -232,18 +254,18 @@ void FocusedMarker::compactStacks() {
 void FocusedMarker::rebuildStacks(bool rekey) {
     stackScratch_.clear();
     stacks_.forEach([this](std::uint32_t slot, const StackBucketQueue::Item& item) {
-        if (state(item.vertex).entry == item.stamp) stackScratch_.emplace_back(slot, item.vertex);
+        if (state(item.vertex).entry == item.stamp) stackScratch_.push_back(Requeue{slot, item.vertex, item.epoch});
     });
     stacks_.clear();
     queued_ = 0;
     nextStamp_ = 0;
     // (forEach's order is not the queue's: LIFO order inside a slot is not kept, which changes
     // only the order of expansions among equal keys, never an answer)
-    for (const auto& [slot, v] : stackScratch_) {
-        State s = state(v);
+    for (const Requeue& r : stackScratch_) {
+        State s = state(r.vertex);
         s.entry = kNoEntry;
-        pushItem(v, s, rekey ? slotOf(v, s) : slot);
-        states_.set(v, s);
+        pushItem(r.vertex, s, rekey ? slotOf(r.vertex, s) : r.slot, rekey ? kNoEpoch : r.epoch);
+        states_.set(r.vertex, s);
     }
     stackScratch_.clear();
 }
@@ -263,6 +285,7 @@ void FocusedMarker::rebase() {
         }
     }
     target_ = t;
+    keysChanged();
 }
 
 void FocusedMarker::retarget(VertexId t) {
@@ -272,9 +295,11 @@ void FocusedMarker::retarget(VertexId t) {
         return;
     }
     if (t == target_) return;
-    if (target_ != kNoVertex) km_ += distance(target_, t);
+    const bool moved = target_ != kNoVertex;
+    if (moved) km_ += distance(target_, t);
     target_ = t;
     if (radix_ != nullptr) radix_->decode(t, targetDigits_.data());
+    keysChanged(moved);  // (a plain move: the earlier epochs stay remembered)
     if (km_ > kRebaseKm) rebase();
 }
 
@@ -294,7 +319,8 @@ void FocusedMarker::reset() {
     stacks_.clear();
     queued_ = 0;
     nextStamp_ = 0;
-    km_ = 0;            // the target is kept: keys relative to it are lower bounds for any later one
+    km_ = 0;  // the target is kept: keys relative to it are lower bounds for any later one
+    keysChanged();
     pocketOn_ = false;  // (its distances may pass vertices markable no longer, or miss new ones)
     goalCache_.clear();
     goalCacheBuilt_ = false;
@@ -322,12 +348,10 @@ void FocusedMarker::onEdgeClosed(VertexId u, VertexId v) {
         if (s.rhs != su.rhs) update(u, s);
     }
     if (sv.rhs < kInf && su.g + 1 == sv.rhs && !(sv.flags & kGoalFlag)) {
-        State s = state(v);
-        const Mark rhs = computeRhs(v);
-        if (rhs != s.rhs) {
-            s.rhs = rhs;
-            update(v, s);
-        }
+        State s = state(v);  // (re-read: u's update may have renumbered the stacked queue's stamps)
+        const Mark old = s.rhs;
+        s.rhs = computeRhs(v);
+        if (s.rhs != old) update(v, s);
     }
 }
 
