@@ -11,23 +11,23 @@ namespace sensorplan {
 
 Mark MarkStack::popLowest(IdVector& out) {
     const Mark m = lowest_;
-    out = std::move(buckets_[static_cast<std::size_t>(m)]);
-    buckets_[static_cast<std::size_t>(m)] = IdVector();
+    out = std::move(buckets_[static_cast<std::size_t>(m)].ids);
+    buckets_[static_cast<std::size_t>(m)] = Bucket();
     size_ -= out.size();
     if (size_ > 0)
-        while (buckets_[static_cast<std::size_t>(lowest_)].empty()) ++lowest_;
+        while (buckets_[static_cast<std::size_t>(lowest_)].ids.empty()) ++lowest_;
     return m;
 }
 
 void MarkStack::popTop() {
-    buckets_[static_cast<std::size_t>(lowest_)].pop_back();
+    buckets_[static_cast<std::size_t>(lowest_)].ids.pop_back();
     --size_;
     if (size_ > 0)
-        while (buckets_[static_cast<std::size_t>(lowest_)].empty()) ++lowest_;
+        while (buckets_[static_cast<std::size_t>(lowest_)].ids.empty()) ++lowest_;
 }
 
 void MarkStack::clear() {
-    for (auto& b : buckets_) b.clear();
+    for (auto& b : buckets_) b = Bucket();
     size_ = 0;
     lowest_ = 0;
 }
@@ -141,7 +141,7 @@ void IncrementalMarker::clear_next() {
             if (mw == m + 1 && !goals_.isGoal(w) && !hasLowNeighbor(w, mw))
                 clear_stack_.push(w, mw);  // more_to_clear: dependent neighbours
             else
-                mark_stack_.push(w, mw);  // marked_boundary: other marked neighbours
+                mark_stack_.pushPruning(w, mw, markOf());  // marked_boundary: other marked neighbours
         }
     }
 }
@@ -157,13 +157,13 @@ void IncrementalMarker::mark_next() {
             if (marks_map_.get(w) != kUnmarked || !markable(w)) continue;
             setMark(w, m + 1);  // more_to_mark
             ++marks_;
-            mark_stack_.push(w, m + 1);
+            mark_stack_.pushPruning(w, m + 1, markOf());
         }
     }
 }
 
 bool IncrementalMarker::propagate_marks() {
-    auto markOf = [this](VertexId v) { return marks_map_.get(v); };
+    const auto markOf = this->markOf();
     for (;;) {
         settle(clear_stack_, markOf);
         settle(mark_stack_, markOf);
@@ -191,7 +191,7 @@ std::optional<MarkedNeighbor> IncrementalMarker::lowestNeighbor(VertexId v) {
     // neighbour's mark is returned only once it is exact -- below every mark still to be cleared
     // and at most one above the re-marking frontier -- and, when it is exactly one above, only
     // once no unmarked neighbour before it in graph order can still tie with it.
-    auto markOf = [this](VertexId x) { return marks_map_.get(x); };
+    const auto markOf = this->markOf();
     // A vertex not yet (re)marked gets at least lowest(mark_stack) + 1: when the lowest neighbour
     // carries exactly that, an unmarked neighbour may still get the same mark, and the first in
     // graph order wins the tie (lowestMarked(), the from-scratch BFS's answer). Seen when goals

@@ -1,5 +1,6 @@
 #pragma once
 /// @file Incremental mark repair, the thesis's simplified D* for unit-weight graphs (ch. 6).
+#include <algorithm>
 #include <vector>
 
 #include "sensorplan/search/IdVector.h"
@@ -17,9 +18,33 @@ class MarkStack {
     void push(VertexId v, Mark m) {
         const auto i = static_cast<std::size_t>(m);
         if (i >= buckets_.size()) buckets_.resize(i + 1);
-        buckets_[i].push_back(v);
+        buckets_[i].ids.push_back(v);
         if (size_ == 0 || m < lowest_) lowest_ = m;
         ++size_;
+    }
+    /// push(), then, once bucket @p m has grown to its limit, drops its stale entries (@p markOf
+    /// of the vertex is not @p m), keeping the live ones in order, and sets the limit to twice
+    /// what is left. Why: a bucket above the lowest is popped only when every lower one is empty,
+    /// and settle() drops stale entries from the top only. On an open map OSP coverage answers
+    /// from mark 0 near the agent for the whole run, while every retired goal's clearing pushes
+    /// its marked neighbours onto bucket 1: 3 entries per cell, all but a few thousand stale (12
+    /// bytes per cell at 1024^2, the open map's extra over a random one).
+    ///
+    /// Only for a stack whose every marking of a vertex pushes it (mark_stack): an entry stale now
+    /// that comes back to life (its vertex re-marked with the same mark) then has a live twin in
+    /// the same bucket, so the vertices a pop finds live are the same, only some in a later place
+    /// (which changes no mark and no count: mark_next() and clear_next() treat a frontier as a set).
+    template <class MarkOf>
+    void pushPruning(VertexId v, Mark m, MarkOf markOf) {
+        push(v, m);
+        Bucket& b = buckets_[static_cast<std::size_t>(m)];
+        if (b.ids.size() < b.limit) return;
+        IdVector live;
+        for (VertexId w : b.ids)
+            if (markOf(w) == m) live.push_back(w);
+        size_ -= b.ids.size() - live.size();
+        b.ids = std::move(live);  // gives the stale entries' blocks back (truncate() would keep them)
+        b.limit = std::max(kPruneAt, 2 * b.ids.size());
     }
     bool empty() const { return size_ == 0; }
     /// Lowest mark among the entries (stale ones included). @pre !empty()
@@ -27,7 +52,7 @@ class MarkStack {
     /// Pops every entry with the lowest mark into @p out. @pre !empty()
     Mark popLowest(IdVector& out);
     /// The last entry pushed at the lowest mark. @pre !empty()
-    VertexId top() const { return buckets_[static_cast<std::size_t>(lowest_)].back(); }
+    VertexId top() const { return buckets_[static_cast<std::size_t>(lowest_)].ids.back(); }
     /// Drops top(). @pre !empty()
     void popTop();
     void clear();
@@ -36,7 +61,13 @@ class MarkStack {
     // IdVectors: the reset of a cover-goal marker pushes every goal at mark 0, and a clearing may
     // push most of the marked vertices as its boundary (vectors of 8-byte ids that doubled: 24
     // bytes per cell at 1024^2, the largest item of cover-pdfs).
-    std::vector<IdVector> buckets_;
+    struct Bucket {
+        IdVector ids;
+        std::size_t limit = kPruneAt;  // pushPruning() prunes at this size
+    };
+    /// One IdVector block: a bucket below it is never scanned.
+    static constexpr std::size_t kPruneAt = IdVector::kBlock;
+    std::vector<Bucket> buckets_;
     Mark lowest_ = 0;
     std::size_t size_ = 0;
 };
@@ -85,6 +116,10 @@ class IncrementalMarker : public Marker {
     void clear_next();
     void mark_next();
     void setMark(VertexId v, Mark m);
+    /// mark() as a function object, for settle() and MarkStack::pushPruning().
+    auto markOf() const {
+        return [this](VertexId v) { return marks_map_.get(v); };
+    }
     /// True when a live neighbour of @p v carries mark @p m - 1 (supports @p v's mark @p m).
     bool hasLowNeighbor(VertexId v, Mark m);
     /// Pushes @p v onto clear_stack when it is marked, not a goal and has no low neighbour.
