@@ -15,16 +15,20 @@ using Run = detail::AgentRun;
 /// P-DFS's back-search (ch. 5.5): walk back along the trunk to the first visited vertex with a
 /// marked neighbour. @return false when no trunk vertex has one.
 bool backtrackToMarked(Run& run) {
-    const auto& trunk = run.knowledge().trunk();
-    std::size_t target = trunk.size();
-    for (std::size_t i = trunk.size() - 1; i-- > 0;)
-        if (run.marker().lowestNeighbor(trunk[i])) {
+    const Knowledge& knowledge = run.knowledge();
+    const std::size_t size = knowledge.trunkSize();
+    std::size_t target = size;
+    VertexId at = knowledge.trunkTop();
+    for (std::size_t i = size - 1; i-- > 0;) {
+        at = knowledge.trunkBelow(i + 1, at);
+        if (run.marker().lowestNeighbor(at)) {
             target = i;
             break;
         }
-    if (target == trunk.size()) return false;
-    while (run.knowledge().trunk().size() - 1 > target) {
-        const VertexId parent = run.knowledge().trunk()[run.knowledge().trunk().size() - 2];
+    }
+    if (target == size) return false;
+    while (knowledge.trunkSize() - 1 > target) {
+        const VertexId parent = knowledge.trunkBelow(knowledge.trunkSize() - 1, knowledge.trunkTop());
         if (!run.tryMove(parent)) throw std::logic_error("P-DFS: a back-step along an open tree edge failed");
         run.knowledge().treeBackstep();
     }
@@ -117,9 +121,10 @@ SearchResult runDfs(const Graph& graph, Sensor& sensor, Problem problem, const S
                 run.knowledge().treeEnter(run.current(), from);
                 run.marker().onTreeEntered(run.current());
                 if (run.arrived()) break;
-            } else if (run.knowledge().trunk().size() > 1) {
-                const auto& trunk = run.knowledge().trunk();
-                if (!run.tryMove(trunk[trunk.size() - 2])) throw std::logic_error("DFS: a back-step failed");
+            } else if (run.knowledge().trunkSize() > 1) {
+                const Knowledge& k = run.knowledge();
+                if (!run.tryMove(k.trunkBelow(k.trunkSize() - 1, k.trunkTop())))
+                    throw std::logic_error("DFS: a back-step failed");
                 run.knowledge().treeBackstep();
             } else {
                 run.exhausted();

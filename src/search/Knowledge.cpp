@@ -183,7 +183,7 @@ void Knowledge::forgetTree() {
     }
     treeMembers_.clear();
     treeSwept_ = false;
-    trunk_.clear();
+    clearTrunk();
 }
 
 void Knowledge::forgetVisits() {
@@ -196,7 +196,7 @@ void Knowledge::forgetVisits() {
     visitedCount_ = 0;
     treeMembers_.clear();
     treeSwept_ = false;
-    trunk_.clear();
+    clearTrunk();
 }
 
 std::vector<VertexId> Knowledge::shortestOpenPath(VertexId from, VertexId to) const {
@@ -252,13 +252,40 @@ void Knowledge::treeEnter(VertexId v, VertexId from) {
             treeMembers_.push_back(v);
         }
     }
-    trunk_.push_back(v);
+    if (trunkChained_ && trunkSize_ > 0 && from != trunkTop_) {
+        // Off the trunk: the chain of sources is no longer the trunk, so it is written out.
+        std::vector<VertexId> chain = trunkCopy();
+        for (VertexId w : chain) trunk_.push_back(w);
+        trunkChained_ = false;
+    }
+    if (!trunkChained_) trunk_.push_back(v);
+    trunkTop_ = v;
+    ++trunkSize_;
 }
 
 VertexId Knowledge::treeBackstep() {
-    if (trunk_.size() < 2) throw std::logic_error("Knowledge::treeBackstep: at the root");
-    trunk_.pop_back();
-    return trunk_.back();
+    if (trunkSize_ < 2) throw std::logic_error("Knowledge::treeBackstep: at the root");
+    trunkTop_ = trunkBelow(trunkSize_ - 1, trunkTop_);
+    if (!trunkChained_) trunk_.pop_back();
+    --trunkSize_;
+    return trunkTop_;
+}
+
+std::vector<VertexId> Knowledge::trunkCopy() const {
+    std::vector<VertexId> out(trunkSize_);
+    VertexId at = trunkTop_;
+    for (std::size_t i = trunkSize_; i-- > 0;) {
+        out[i] = at;
+        if (i > 0) at = trunkBelow(i, at);
+    }
+    return out;
+}
+
+void Knowledge::clearTrunk() {
+    trunk_.clear();
+    trunkChained_ = true;
+    trunkTop_ = kNoVertex;
+    trunkSize_ = 0;
 }
 
 VertexId Knowledge::source(VertexId v) const {

@@ -18,7 +18,8 @@ enum class EdgeStatus : std::uint8_t { Unknown, Open, Closed };
 
 /// The robot's knowledge of a graph, kept apart from its topology so the same agents run on any
 /// Graph. Besides edge status and visit counts it holds the P-DFS visited tree: each tree vertex's
-/// source neighbour and the chronological trunk (root ... current). The tree can be forgotten
+/// source neighbour and the chronological trunk (root ... current; the chain of sources down
+/// from the current vertex, stored only when some vertex entered from off the trunk). The tree can be forgotten
 /// (fig. 7-21) while visit counts and closed edges are kept.
 ///
 /// Storage: one 12-byte record per touched vertex in a VertexMap (dense on small graphs, hashed on
@@ -104,7 +105,15 @@ class Knowledge {
     VertexId treeBackstep();
     /// The source of @p v in the tree (@p v itself for the root), kNoVertex outside the tree.
     VertexId source(VertexId v) const;
-    const IdVector& trunk() const { return trunk_; }
+    /// Entries of the trunk (root ... top); 0 before the first resetTree().
+    std::size_t trunkSize() const { return trunkSize_; }
+    /// The top of the trunk (the last vertex entered and not stepped back from). @pre trunkSize() > 0
+    VertexId trunkTop() const { return trunkTop_; }
+    /// Trunk entry @p i - 1, given that entry @p i is @p at (a walk down the trunk from its top
+    /// costs a record read per entry). @pre 0 < i < trunkSize() and @p at is entry @p i
+    VertexId trunkBelow(std::size_t i, VertexId at) const { return trunkChained_ ? source(at) : trunk_[i - 1]; }
+    /// The whole trunk, root first (a copy: for tests and checks).
+    std::vector<VertexId> trunkCopy() const;
 
     /// Bytes held by the knowledge: the record table, the overflow map (estimated per node), the
     /// trunk and the list of tree members.
@@ -177,7 +186,17 @@ class Knowledge {
     std::uint64_t knownCount_ = 0;
     std::uint64_t visitedCount_ = 0;
     bool oneSided_ = false;  // some edge is kept in one endpoint's record only (degree > kMaxDirections)
+    // The trunk. While every vertex has entered the tree from the top of the trunk (as the agents
+    // do), entry k - 1 is the source of entry k, so the top and the size are the whole of it
+    // (trunkChained_, trunk_ empty); a vertex entering from elsewhere writes the chain out into
+    // trunk_, kept from then until the tree is forgotten. Why: P-DFS's trunk on an open map is
+    // the whole map, 4 bytes per cell (of 19.5 for cover-pdfs at 4096^2, issue 25).
+    bool trunkChained_ = true;
+    VertexId trunkTop_ = kNoVertex;
+    std::size_t trunkSize_ = 0;
     IdVector trunk_;
+    /// Back to an empty trunk (the tree is forgotten).
+    void clearTrunk();
     // To forget a tree without sweeping every record, while it is short against the record table
     // (a list of a whole coverage tree cost 8 bytes per cell): past that, treeSwept_ and a sweep.
     IdVector treeMembers_;
