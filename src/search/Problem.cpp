@@ -25,9 +25,17 @@ Problem Problem::findGoal(VertexId start, GoalSet goals) {
 
 Problem Problem::coverGoal(const Graph& graph, VertexId start) {
     if (!graph.vertexCount()) throw std::invalid_argument("Problem::coverGoal: the graph cannot be enumerated");
+    GoalSet goals;
+    if (graph.gridGeometry() != nullptr) {
+        // A grid's vertices are its ids from 0 up (GridGraph::vertices()): counted here, not listed
+        // (the list cost 8 bytes per cell at the start of a coverage run, 512 MiB at 2^26 cells).
+        goals.reserveGoals(static_cast<std::size_t>(graph.idBound()));
+        for (VertexId v = 0; v < graph.idBound(); ++v)
+            if (v != start) goals.addGoal(v);
+        return coverGoal(start, std::move(goals));
+    }
     std::vector<VertexId> all;
     graph.vertices(all);
-    GoalSet goals;
     goals.reserveGoals(all.size());
     for (VertexId v : all)
         if (v != start) goals.addGoal(v);
