@@ -9,7 +9,9 @@ struct FallBackNow {};
 
 AdaptiveMarker::AdaptiveMarker(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy,
                                std::uint64_t focusedStallExpansions)
-    : Marker(knowledge, goals, policy), focused_(std::make_unique<FocusedMarker>(knowledge, goals, policy)) {
+    : Marker(knowledge, goals, policy),
+      focused_(std::make_unique<FocusedMarker>(knowledge, goals, policy)),
+      floor_(isCoverage(knowledge.graph(), goals) ? kCoverFallbackFloor : kFallbackFloor) {
     if (focusedStallExpansions > 0) focused_->setStallExpansions(focusedStallExpansions);
     installPoll();
 }

@@ -78,6 +78,47 @@ TEST(AdaptiveMarker, IsTheDefaultAndInTheNameTable) {
               nullptr);
 }
 
+TEST(AdaptiveMarker, CoverageOffAGridIsTheWavefrontUnderOspAndHandsOverAtTheCoverFloorUnderPdfs) {
+    // Coverage of few cells (ur5-wipe-table: 23 groups, fewer than kWavefrontGroupsOver) off a
+    // grid: the wavefront from the start under OSP; under P-DFS the focused marker with the lower
+    // floor of coverage. One group (a scene's goal) keeps the find-goal rule, and so does a grid
+    // find-goal with a group per goal cell.
+    GridGraph large(100, 100);
+    const testing::ScatteredView offGrid(large);
+    Knowledge kl(large), ko(offGrid);
+    GoalSet cells, goal;
+    cells.addGoal(0);
+    cells.addGoal(1);
+    goal.addGroup({0, 1});
+    ASSERT_LE(cells.activeGroupCount(), AdaptiveMarker::kWavefrontGroupsOver);
+    EXPECT_TRUE(AdaptiveMarker::isCoverage(offGrid, cells));
+    EXPECT_FALSE(AdaptiveMarker::isCoverage(offGrid, goal));
+    EXPECT_FALSE(AdaptiveMarker::isCoverage(large, cells));
+    EXPECT_NE(
+        dynamic_cast<IncrementalMarker*>(makeMarker(MarkingKind::Adaptive, ko, cells, MarkPolicy::AllVertices).get()),
+        nullptr);
+    EXPECT_NE(dynamic_cast<AdaptiveMarker*>(makeMarker(MarkingKind::Adaptive, ko, goal, MarkPolicy::AllVertices).get()),
+              nullptr);
+    EXPECT_NE(
+        dynamic_cast<AdaptiveMarker*>(makeMarker(MarkingKind::Adaptive, kl, cells, MarkPolicy::AllVertices).get()),
+        nullptr);
+    static_assert(AdaptiveMarker::kCoverFallbackFloor < AdaptiveMarker::kFallbackFloor);
+    const auto floorOf = [](const Knowledge& k, const GoalSet& g) {
+        const std::unique_ptr<Marker> m = makeMarker(MarkingKind::Adaptive, k, g, MarkPolicy::UnvisitedOnly);
+        const auto* adaptive = dynamic_cast<const AdaptiveMarker*>(m.get());
+        return adaptive ? adaptive->fallbackFloor() : 0;
+    };
+    EXPECT_EQ(floorOf(ko, cells), AdaptiveMarker::kCoverFallbackFloor);
+    EXPECT_EQ(floorOf(ko, goal), AdaptiveMarker::kFallbackFloor);
+    EXPECT_EQ(floorOf(kl, cells), AdaptiveMarker::kFallbackFloor);
+    // setFallback's 0 keeps the floor the marker chose; a floor given replaces it.
+    AdaptiveMarker cover(ko, cells, MarkPolicy::UnvisitedOnly);
+    cover.setFallback(0, 5);
+    EXPECT_EQ(cover.fallbackFloor(), AdaptiveMarker::kCoverFallbackFloor);
+    cover.setFallback(7, 0);
+    EXPECT_EQ(cover.fallbackFloor(), 7u);
+}
+
 /// A 24 x 24 grid whose goal is walled in, edge by edge, by a ring of closed edges around a 4 x 4
 /// box: each closing raises the marks outside, and the last proves the goal unreachable from there.
 struct WalledGoal {

@@ -55,7 +55,8 @@ class AdaptiveMarker : public Marker {
     static constexpr std::uint64_t kFallbackFloor = std::uint64_t{1} << 24;
     /// ... and the work per touched vertex past which it does.
     static constexpr std::uint64_t kFallbackPerVertex = 128;
-    /// Sets both (tests: to see the switch on small graphs). 0 keeps the default.
+    /// Sets both (tests: to see the switch on small graphs). 0 keeps the default (for the floor:
+    /// kCoverFallbackFloor on coverage, below).
     void setFallback(std::uint64_t floor, std::uint64_t perVertex);
 
     /// Graphs of at most this many vertices get the wavefront from the start (makeMarker returns
@@ -76,13 +77,34 @@ class AdaptiveMarker : public Marker {
     /// rest. (It once spent over 60 s on horn-5 compacting a queue with nothing to drop.)
     static constexpr std::size_t kWavefrontGroupsOver = 64;
     /// True when @p graph is that small (a finite vertexCount() of at most kWavefrontUpTo), or
-    /// @p goals has that many groups and the policy is OSP's or the graph a grid.
+    /// @p goals has that many groups and the policy is OSP's or the graph a grid, or the problem is
+    /// coverage off a grid (isCoverage) under OSP's policy, however few its cells: ur5-wipe-table's
+    /// 23 pose-goal cells, 8 of them unreachable, start focused below kWavefrontGroupsOver and
+    /// handed over at the floor after 25,000 of 62,000 queries, paying focused's work on top of
+    /// the wavefront's (CPU 1.17x the wavefront's; focused alone 1.38x). Focused OSP cover loses or
+    /// ties on every cover row measured (docs/PERFORMANCE.md, "One marking default").
     static bool wavefrontFromTheStart(const Graph& graph, const GoalSet& goals, MarkPolicy policy) {
         const auto n = graph.vertexCount();
         if (n.has_value() && *n <= kWavefrontUpTo) return true;
+        if (policy == MarkPolicy::AllVertices && isCoverage(graph, goals)) return true;
         if (goals.activeGroupCount() <= kWavefrontGroupsOver) return false;
         return policy == MarkPolicy::AllVertices || graph.gridGeometry() != nullptr;
     }
+    /// Off a grid, more than one goal group is a coverage problem (a scene's goal is one group of
+    /// vertices; `cover` makes one per cell). On a grid a find-goal has a group per --goal cell, so
+    /// there only kWavefrontGroupsOver tells coverage (every free cell a goal) apart.
+    static bool isCoverage(const Graph& graph, const GoalSet& goals) {
+        return goals.activeGroupCount() > (graph.gridGeometry() != nullptr ? kWavefrontGroupsOver : 1);
+    }
+    /// The floor of a coverage run (isCoverage, at the marker's construction): a coverage run is
+    /// never short (it visits every reachable cell and proves the rest unreachable), so the floor's
+    /// reason does not hold there, and kFallbackFloor only delayed the switch. Measured (P-DFS
+    /// cover; the per-vertex rule decides): ur5-wipe-table passes 128 per touched vertex at query
+    /// ~15,500 (work 9 M) and was held to query 26,713 (16.8 M); horn-5 at ~13,000 (13 M) and was
+    /// held to 18,341; horn-3 and horn-4, where focused wins, end at 34 and 73 per vertex.
+    static constexpr std::uint64_t kCoverFallbackFloor = std::uint64_t{1} << 20;
+    /// The floor this marker hands over at (kCoverFallbackFloor or kFallbackFloor, or setFallback's).
+    std::uint64_t fallbackFloor() const { return floor_; }
 
   private:
     /// Hands over to a fresh IncrementalMarker (marks from the active goals over today's knowledge).
