@@ -66,42 +66,41 @@ class AdaptiveMarker : public Marker {
     /// bounded by it, and its constant factor is not (2-3x the wavefront's plan time on the bundled
     /// arm scenes of 316-5,600 vertices, at 0.1-70 ms).
     static constexpr std::uint64_t kWavefrontUpTo = std::uint64_t{1} << 13;
-    /// Coverage problems -- more than this many goal groups, one per cell to clean -- get the
-    /// wavefront from the start too, but for P-DFS on a lattice: goals everywhere leave OSP's
-    /// heuristic (the distance to the agent) little to prune, and the focused marker pays for each
-    /// retired goal's repair with its overhead (cover OSP, focused against incremental: horn-4
-    /// 0.376 s against 0.249 s, horn-5 3.97 s against 1.07 s); on grids it loses under either
-    /// policy (cover-pdfs on random-64-64-20: 0.13 s against 0.0015 s; issue 25). P-DFS's marks
-    /// leave the visited tree out, and on lattices focused marking wins there (horn-3, horn-4; the
-    /// measurements in docs/PERFORMANCE.md, "One marking default"), the switch rule covering the
-    /// rest. (It once spent over 60 s on horn-5 compacting a queue with nothing to drop.)
+    /// Coverage problems (isCoverage) get the wavefront from the start too, but for P-DFS off a
+    /// grid: goals everywhere leave OSP's heuristic (the distance to the agent) little to prune,
+    /// and the focused marker pays for each retired goal's repair with its overhead (cover OSP,
+    /// focused against incremental: horn-4 0.376 s against 0.249 s, horn-5 3.97 s against 1.07 s);
+    /// on grids it loses under either policy (cover-pdfs on random-64-64-20: 0.13 s against
+    /// 0.0015 s; issue 25). That holds for few cells too: ur5-wipe-table's 23 pose-goal cells (8 of
+    /// them unreachable) started focused when this was a threshold on OSP as well, and handed over
+    /// at the floor after 25,000 of 62,000 queries, paying focused's work on top of the wavefront's
+    /// (CPU 1.17x the wavefront's; focused alone 1.38x). P-DFS's marks leave the visited tree out,
+    /// and on lattices focused marking wins there (horn-3, horn-4; the measurements in
+    /// docs/PERFORMANCE.md, "One marking default"), the switch rule, at kCoverFallbackFloor,
+    /// covering the rest. (It once spent over 60 s on horn-5 compacting a queue with nothing to drop.)
     static constexpr std::size_t kWavefrontGroupsOver = 64;
-    /// True when @p graph is that small (a finite vertexCount() of at most kWavefrontUpTo), or
-    /// @p goals has that many groups and the policy is OSP's or the graph a grid, or the problem is
-    /// coverage off a grid (isCoverage) under OSP's policy, however few its cells: ur5-wipe-table's
-    /// 23 pose-goal cells, 8 of them unreachable, start focused below kWavefrontGroupsOver and
-    /// handed over at the floor after 25,000 of 62,000 queries, paying focused's work on top of
-    /// the wavefront's (CPU 1.17x the wavefront's; focused alone 1.38x). Focused OSP cover loses or
-    /// ties on every cover row measured (docs/PERFORMANCE.md, "One marking default").
-    static bool wavefrontFromTheStart(const Graph& graph, const GoalSet& goals, MarkPolicy policy) {
-        const auto n = graph.vertexCount();
-        if (n.has_value() && *n <= kWavefrontUpTo) return true;
-        if (policy == MarkPolicy::AllVertices && isCoverage(graph, goals)) return true;
-        if (goals.activeGroupCount() <= kWavefrontGroupsOver) return false;
-        return policy == MarkPolicy::AllVertices || graph.gridGeometry() != nullptr;
-    }
-    /// Off a grid, more than one goal group is a coverage problem (a scene's goal is one group of
+    /// More than one goal group off a grid is a coverage problem (a scene's goal is one group of
     /// vertices; `cover` makes one per cell). On a grid a find-goal has a group per --goal cell, so
-    /// there only kWavefrontGroupsOver tells coverage (every free cell a goal) apart.
+    /// there coverage (every free cell a goal) is more than kWavefrontGroupsOver groups.
     static bool isCoverage(const Graph& graph, const GoalSet& goals) {
         return goals.activeGroupCount() > (graph.gridGeometry() != nullptr ? kWavefrontGroupsOver : 1);
     }
-    /// The floor of a coverage run (isCoverage, at the marker's construction): a coverage run is
-    /// never short (it visits every reachable cell and proves the rest unreachable), so the floor's
-    /// reason does not hold there, and kFallbackFloor only delayed the switch. Measured (P-DFS
-    /// cover; the per-vertex rule decides): ur5-wipe-table passes 128 per touched vertex at query
-    /// ~15,500 (work 9 M) and was held to query 26,713 (16.8 M); horn-5 at ~13,000 (13 M) and was
-    /// held to 18,341; horn-3 and horn-4, where focused wins, end at 34 and 73 per vertex.
+    /// True when @p graph is that small (a finite vertexCount() of at most kWavefrontUpTo), or
+    /// @p goals is coverage and the policy is OSP's or the graph a grid.
+    static bool wavefrontFromTheStart(const Graph& graph, const GoalSet& goals, MarkPolicy policy) {
+        const auto n = graph.vertexCount();
+        if (n.has_value() && *n <= kWavefrontUpTo) return true;
+        if (!isCoverage(graph, goals)) return false;
+        return policy == MarkPolicy::AllVertices || graph.gridGeometry() != nullptr;
+    }
+    /// The floor of a coverage run (isCoverage at the marker's construction; P-DFS off a grid, the
+    /// one coverage the default starts focused): a coverage run is never short (it visits every
+    /// reachable cell and proves the rest unreachable), so kFallbackFloor's reason does not hold
+    /// there and it only held the switch back; the per-vertex rule decides. Counted on P-DFS
+    /// cover: ur5-wipe-table passes 128 per touched vertex at query 15,414 (work 8.8 M) and was held
+    /// to query 26,713 (16.8 M); horn-5 at 12,745 (12.9 M), held to 18,341; kuka-published-table-shelf
+    /// at ~6,000 (5.9 M), held to 12,302; kinova-published-table-bin at ~4,500 (8.1 M), held to
+    /// 8,559; horn-3 and horn-4, where focused wins, end at 34 and 73 per vertex.
     static constexpr std::uint64_t kCoverFallbackFloor = std::uint64_t{1} << 20;
     /// The floor this marker hands over at (kCoverFallbackFloor or kFallbackFloor, or setFallback's).
     std::uint64_t fallbackFloor() const { return floor_; }
