@@ -120,6 +120,7 @@ struct Row {
     std::string name;
     std::vector<std::string> args;
     std::vector<std::string> words;  ///< each must be in stderr
+    int timeoutSeconds = 30;         ///< the longest the refusal may take
 };
 
 /// environments/meshes/box.dae with the first @p from replaced by @p to, written as @p name.
@@ -254,7 +255,10 @@ std::vector<Row> rows() {
          {"goal.joints"}},
         {"point goal near too many settings of a lattice above 2^22",
          plan(scene("biglat", "graph: {type: sheets}", "graph: {type: lattice, steps: [40000, 40000]}")),
-         {"graph.steps", "1.6e+09 vertices", "4194304", "more than 67108864 joint settings", "goal: {joints: [...]}"}},
+         {"graph.steps", "1.6e+09 vertices", "4194304", "more than 67108864 joint settings", "goal: {joints: [...]}"},
+         // The refusal comes once the walk has visited its bound of 67 M joint settings: 3.5 s in
+         // Release, over 30 s under the sanitizers with another row beside it.
+         120},
         {"cover on a lattice above 2^22",
          {"cover", "--scene",
           scene("bigcover",
@@ -555,9 +559,9 @@ std::string shown(std::string text) {
     return text;
 }
 
-// Setup: every row of the matrix run through the CLI, each under a 30 s timeout. Expect exit 2,
-// nothing on stdout, no "internal error", each of the row's words in the message, no row still
-// running after 30 s, and no process above 4 GB resident. With SENSORPLAN_ERRORS_MD=FILE the
+// Setup: every row of the matrix run through the CLI, each under a 30 s timeout (or the row's own).
+// Expect exit 2, nothing on stdout, no "internal error", each of the row's words in the message, no
+// row still running at its timeout, and no process above 4 GB resident. With SENSORPLAN_ERRORS_MD=FILE the
 // rows and the messages they gave are written to FILE as a Markdown table (docs/ERRORS.md).
 GTEST_TEST(BadInputMatrix, EveryRowIsRefusedWithExitTwoAndItsMessage) {
     const std::vector<Row> matrix = rows();
@@ -565,10 +569,10 @@ GTEST_TEST(BadInputMatrix, EveryRowIsRefusedWithExitTwoAndItsMessage) {
     std::vector<std::string> messages(matrix.size());
     sensorplan::testing::forEachCase(matrix.size(), [&](std::size_t i) {
         const Row& row = matrix[i];
-        // coreutils' timeout: a row that hangs ends after 30 s with exit 124 (and is killed 5 s later).
-        const auto run = runCli(row.args, "timeout -k 5 30");
+        // coreutils' timeout: a row that hangs ends after its timeout with exit 124 (killed 5 s later).
+        const auto run = runCli(row.args, "timeout -k 5 " + std::to_string(row.timeoutSeconds));
         messages[i] = run.err;
-        EXPECT_NE(run.exitCode, 124) << row.name << ": still running after 30 s";
+        EXPECT_NE(run.exitCode, 124) << row.name << ": still running after " << row.timeoutSeconds << " s";
         EXPECT_EQ(run.exitCode, 2) << row.name << ": " << run.err;
         EXPECT_TRUE(run.out.empty()) << row.name << ": stdout: " << run.out.substr(0, 300);
         EXPECT_EQ(run.err.find("internal error"), std::string::npos) << row.name << ": " << run.err;

@@ -140,8 +140,10 @@ GTEST_TEST(SafeWrites, APlantedTmpLinkIsNeverFollowedForAnyOutputFlag) {
 
 /// What makes a file of @p o whole, up to what differs from run to run. Most outputs repeat byte for
 /// byte (the bytes themselves). Benchmark's log carries timings, estimates and addresses: its lines
-/// with every number masked, and a run of equal masked lines as one (OMPL samples the progress
-/// properties every 0.05 s of a solve, so a run slowed by a loaded machine has more such rows).
+/// with every number masked, each run's line of progress samples emptied (OMPL samples the progress
+/// properties every 0.05 s of a solve, so a run slowed by a loaded machine or a sanitizer has more
+/// samples, "#,#,#,#,#,;#,#,#,#,#,;", and a run under 0.05 s an empty line), and a run of equal
+/// masked lines as one.
 /// demo.json carries timings and OMPL's planners' outcomes within 0.2 s: whether it parses, its
 /// top-level keys and its arrays' sizes.
 std::string shape(const Output& o, const std::string& bytes) {
@@ -149,8 +151,12 @@ std::string shape(const Output& o, const std::string& bytes) {
         const std::string addressesMasked = std::regex_replace(bytes, std::regex("0x[0-9a-fA-F]+"), "#");
         std::istringstream masked(std::regex_replace(addressesMasked, std::regex("[-+]?[0-9][0-9.eE+-]*"), "#"));
         std::string out, previous;
-        for (std::string line; std::getline(masked, line); previous = line)
+        const std::regex progressRow("[#,;]*;");
+        for (std::string line; std::getline(masked, line);) {
+            if (std::regex_match(line, progressRow)) line.clear();  // as a run without samples writes it
             if (out.empty() || line != previous) out += line + "\n";
+            previous = line;
+        }
         return out;
     }
     if (o.flag != "--out") return bytes;
