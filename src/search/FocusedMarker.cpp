@@ -5,6 +5,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 
 namespace sensorplan {
 namespace {
@@ -20,14 +21,6 @@ constexpr std::int64_t kRebaseKm = std::int64_t{1} << 22;
 constexpr std::size_t kGoalBoundLimit = 64;
 /// ... and inside the local search (once per vertex) with more than this many.
 constexpr std::size_t kLocalGoalLimit = 8;
-/// The local search around an undecided neighbour visits at least kLocalMin vertices and at most
-/// 1/kLocalShare of what the query has expanded, up to kLocalMax; it is redone when that budget
-/// has doubled, so its cost stays a fraction of the main search's. (At share 1, equal work, it
-/// tripled OSP's plan time on 1024^2 random grids, where it rarely concludes; at 4 the grids pay
-/// ~10% and the lattices keep its pocket proofs. Measured in docs/PERFORMANCE.md.)
-constexpr std::uint64_t kLocalShare = 4;
-constexpr std::uint64_t kLocalMin = 64;
-constexpr std::uint64_t kLocalMax = std::uint64_t{1} << 22;
 /// A dense map stops listing the vertices it touched past 1/kTouchedShare of its ids (reset()
 /// then refills it whole, about as cheap as clearing that many by the list).
 constexpr std::uint64_t kTouchedShare = 8;
@@ -45,6 +38,7 @@ FocusedMarker::FocusedMarker(const Knowledge& knowledge, const GoalSet& goals, M
     radix_ = knowledge.graph().mixedRadixIds();
     stacked_ = knowledge.graph().scatteredIds();
     if (radix_ != nullptr) targetDigits_.assign(radix_->size(), 0);
+    if (grid_ != nullptr && !stacked_) pending_.init(grid_->width(), grid_->height());
     if (states_.dense()) {
         touchedLimit_ = static_cast<std::size_t>(knowledge.graph().idBound() / kTouchedShare);
         // Reserved once, kept across resets: growing it by doubling copied it and faulted fresh
@@ -77,12 +71,6 @@ inline void FocusedMarker::write(VertexId v, State s) {
     }
     if (s.flags & kWatchFlag) dirty_ = true;
     states_.set(v, s);
-}
-
-inline std::int64_t FocusedMarker::distance(VertexId a, VertexId b) const {
-    if (grid_ != nullptr) return static_cast<std::int64_t>(grid_->manhattan(a, b));
-    if (radix_ != nullptr) return static_cast<std::int64_t>(radix_->distance(a, b));
-    return static_cast<std::int64_t>(knowledge_.graph().distanceLowerBound(a, b));
 }
 
 inline std::int64_t FocusedMarker::heuristic(VertexId v) const {
@@ -126,6 +114,7 @@ void FocusedMarker::pushItem(VertexId v, State& s, std::uint32_t slot, std::uint
 }
 
 inline void FocusedMarker::update(VertexId v, State s) {
+    if (s.flags & kPendingFlag) dropPending(v, s);
     if (s.g == s.rhs) {
         if (s.entry != kNoEntry) {
             if (!stacked_) queue_.erase(s.entry);  // (a stacked item is simply no longer current)
@@ -147,6 +136,29 @@ inline void FocusedMarker::update(VertexId v, State s) {
         }
     }
     write(v, s);
+}
+
+void FocusedMarker::dropPending(VertexId v, State& s) {
+    pending_.erase(v);
+    s.flags &= ~static_cast<std::uint32_t>(kPendingFlag);
+    --queued_;
+    if (v == nearGoal_) nearGoal_ = kNoVertex;
+}
+
+void FocusedMarker::releasePending() {
+    while (!pending_.empty()) {
+        const VertexId t = target_ == kNoVertex ? 0 : target_;  // (no target: h = 0, any goal will do)
+        if (nearGoal_ == kNoVertex || nearTarget_ != t) {
+            const auto [col, row] = gridCell(t);
+            std::tie(nearGoal_, nearDist_) = pending_.nearest(col, row);
+            nearTarget_ = t;
+        }
+        const std::int64_t h = target_ == kNoVertex ? 0
+                               : pocketOn_          ? std::max<std::int64_t>(0, nearDist_ - 1)
+                                                    : nearDist_;
+        if (!queue_.empty() && queue_.topSlot() < slotOf(nearGoal_, 0, h, true)) return;
+        update(nearGoal_, state(nearGoal_));  // (queued at its current key, at or above that bound)
+    }
 }
 
 Mark FocusedMarker::computeRhs(VertexId v) {
@@ -185,6 +197,7 @@ void FocusedMarker::expandTop() {
         su = state(u);
         if (su.entry != item.stamp) return;  // u changed key since: a later item of it is current
     } else {
+        if (!pending_.empty()) releasePending();
         const BucketQueue::Handle top = queue_.top();
         const std::uint32_t slot = queue_.slot(top);
         u = queue_.vertex(top);
@@ -319,6 +332,8 @@ void FocusedMarker::reset() {
     stacks_.clear();
     queued_ = 0;
     nextStamp_ = 0;
+    pending_.clear();
+    nearGoal_ = kNoVertex;
     km_ = 0;  // the target is kept: keys relative to it are lower bounds for any later one
     keysChanged();
     pocketOn_ = false;  // (its distances may pass vertices markable no longer, or miss new ones)
@@ -333,6 +348,14 @@ void FocusedMarker::reset() {
         if (markable(g)) {
             s.rhs = 0;
             ++marks_;  // a goal's zero counts as a mark when it is set, as the other markers count it
+        }
+        if (s.flags & kPendingFlag) continue;               // (listed twice)
+        if (s.rhs == 0 && grid_ != nullptr && !stacked_) {  // left out of the queue: see pending_
+            s.flags |= kPendingFlag;
+            pending_.insert(g);
+            ++queued_;
+            write(g, s);
+            continue;
         }
         update(g, s);
     }
@@ -390,23 +413,6 @@ void FocusedMarker::onGoalsRetired(const std::vector<VertexId>& vertices) {
 // ---------------------------------------------------------------------------------------------
 // The query
 
-std::int64_t FocusedMarker::goalDistance(VertexId v) {
-    if (!goalCacheBuilt_) {
-        goalCache_ = goals_.activeGoals();
-        goalCacheBuilt_ = true;
-    }
-    if (goalCacheStale_) {
-        std::size_t k = 0;  // drop retired goals
-        for (VertexId g : goalCache_)
-            if (state(g).flags & kGoalFlag) goalCache_[k++] = g;
-        goalCache_.resize(k);
-        goalCacheStale_ = false;
-    }
-    std::int64_t best = kInf;
-    for (VertexId g : goalCache_) best = std::min(best, distance(g, v));
-    return best;
-}
-
 bool FocusedMarker::settled(const State& s, std::int64_t h) const {
     if (queued_ == 0) return true;
     if (s.g != s.rhs || s.g >= kInf) return false;
@@ -422,92 +428,6 @@ std::int64_t FocusedMarker::lowerBound(VertexId x) {
     if (s.g < kInf) lb = std::max<std::int64_t>(lb, s.g);
     if (activeGoalVertices_ <= kLocalGoalLimit) lb = std::max(lb, goalDistance(x));
     return lb;
-}
-
-std::int64_t FocusedMarker::localBound(Candidate& c, std::int64_t need) {
-    const std::uint64_t budget = std::clamp<std::uint64_t>(queryExpansions_ / kLocalShare, kLocalMin, kLocalMax);
-    const bool fresh = c.localBudget == 0 || budget >= 2 * c.localBudget ||
-                       (top_ != c.localTop && queryExpansions_ >= c.localAt + c.localBudget);
-    if (!fresh) return c.localValue;
-    c.localBudget = budget;
-    c.localTop = top_;
-    c.localAt = queryExpansions_;
-    // Breadth-first from w over live edges through markable vertices. A shortest path from a goal
-    // to w either lies within distance r - 1 of w (then its goal was met at distance <= r - 1) or
-    // crosses the layer at distance exactly r at some x, and then is >= r + d(x) >= r + LB(x); so
-    // each layer r gives the bound min(nearest goal met, min over the layer of r + LB(x)), and an
-    // exhausted component the exact mark (its nearest goal, or none).
-    // The vertices seen: with dense states, a per-vertex stamp of the call that saw it (nothing to
-    // clear between calls); otherwise an open-addressing table kept between calls (only the slots
-    // the last call used are cleared, so a call costs what it visits, not the table's size).
-    const bool stamped = states_.dense();
-    std::size_t capacity = 16;
-    if (stamped) {
-        if (!localStamp_) localStamp_ = std::make_unique<VertexMap<std::uint32_t>>(knowledge_.graph().idBound(), 0u);
-        if (++localEpoch_ == 0) {  // wrapped: forget every stamp
-            localStamp_->clear();
-            localEpoch_ = 1;
-        }
-    } else {
-        while (capacity < 4 * budget) capacity *= 2;
-        if (localSeen_.size() < capacity) {
-            localSeen_.assign(capacity, kNoVertex);
-        } else {
-            capacity = localSeen_.size();
-            for (std::size_t i : localUsed_) localSeen_[i] = kNoVertex;
-        }
-        localUsed_.clear();
-    }
-    auto insert = [this, capacity, stamped](VertexId x) {
-        if (stamped) {
-            if (localStamp_->get(x) == localEpoch_) return false;
-            localStamp_->set(x, localEpoch_);
-            return true;
-        }
-        std::size_t i = static_cast<std::size_t>((x * 0x9E3779B97F4A7C15ULL) >> 20) & (capacity - 1);
-        while (localSeen_[i] != kNoVertex) {
-            if (localSeen_[i] == x) return false;
-            i = (i + 1) & (capacity - 1);
-        }
-        localSeen_[i] = x;
-        localUsed_.push_back(i);
-        return true;
-    };
-    localFrontier_.assign(1, c.vertex);
-    insert(c.vertex);
-    std::uint64_t seen = 1;
-    std::int64_t bound = 0, nearestGoal = state(c.vertex).flags & kGoalFlag ? 0 : kInf;
-    for (std::int64_t r = 1;; ++r) {
-        localNext_.clear();
-        for (VertexId x : localFrontier_) {
-            poll();
-            knowledge_.liveNeighbors(x, localNbrs_);
-            for (VertexId y : localNbrs_) {
-                if (!markable(y) || !insert(y)) continue;
-                ++localVisits_;
-                if (++seen >= 2 * budget) {  // the layer outgrows the table: keep the complete layers' bound
-                    c.localValue = bound;
-                    return bound;
-                }
-                localNext_.push_back(y);
-                if (state(y).flags & kGoalFlag) nearestGoal = std::min(nearestGoal, r);
-            }
-        }
-        if (localNext_.empty()) {  // the whole component: its nearest goal is w's mark
-            c.localValue = nearestGoal;
-            return nearestGoal;
-        }
-        std::int64_t layer = nearestGoal;
-        for (VertexId x : localNext_) {
-            layer = std::min(layer, r + lowerBound(x));
-            if (layer <= bound) break;
-        }
-        bound = std::max(bound, layer);
-        if (bound >= need || seen >= budget) break;
-        localFrontier_.swap(localNext_);
-    }
-    c.localValue = bound;
-    return bound;
 }
 
 bool FocusedMarker::decide(std::optional<MarkedNeighbor>& out) {

@@ -10,6 +10,7 @@
 #include "sensorplan/graph/MixedRadixIds.h"
 #include "sensorplan/search/Marker.h"
 #include "sensorplan/search/detail/BucketQueue.h"
+#include "sensorplan/search/detail/GridGoalIndex.h"
 #include "sensorplan/search/detail/StackBucketQueue.h"
 
 namespace sensorplan {
@@ -115,10 +116,10 @@ class FocusedMarker : public Marker {
     std::uint64_t queryExpansions() const { return queryExpansions_; }
     /// Distinct vertices written since the last reset() (the region the marks have reached).
     std::uint64_t touchedSinceReset() const { return touchedCount_; }
-    /// Vertices in the queue (the inconsistent ones).
+    /// Vertices in the queue or pending (the inconsistent ones).
     std::size_t queued() const { return queued_; }
-    /// Queue items held, the ones no longer current included: equal to queued() but on
-    /// scattered-id graphs, where compaction keeps them at most 3 queued() + the floor + 1.
+    /// Queue items held, the ones no longer current included: on grids queued() less the pending
+    /// goals; on scattered-id graphs at most 3 queued() + the floor + 1 (compaction).
     std::size_t queueItems() const { return stacked_ ? stacks_.size() : queue_.size(); }
     /// Items no longer current that the stacked queue may hold before it is compacted.
     static constexpr std::size_t kCompactFloor = std::size_t{1} << 16;
@@ -132,7 +133,7 @@ class FocusedMarker : public Marker {
   private:
     static constexpr Mark kInf = std::numeric_limits<Mark>::max() / 4;
     static constexpr std::int32_t kNoEntry = BucketQueue::kNone;
-    enum : std::uint32_t { kGoalFlag = 1, kWatchFlag = 2, kTouchedFlag = 4 };
+    enum : std::uint32_t { kGoalFlag = 1, kWatchFlag = 2, kTouchedFlag = 4, kPendingFlag = 8 };
     struct State {  // 16 bytes, no padding
         Mark g = kInf;
         Mark rhs = kInf;
@@ -179,7 +180,12 @@ class FocusedMarker : public Marker {
     /// Restarts the key arithmetic at km = 0 (keys lower bounds with h = 0) so keys never overflow.
     void rebase();
     /// The queue's lowest slot (of any item in stacks_). @pre queued_ > 0
-    std::uint32_t topSlot() const { return stacked_ ? stacks_.topSlot() : queue_.topSlot(); }
+    std::uint32_t topSlot() {
+        if (!pending_.empty()) releasePending();
+        return stacked_ ? stacks_.topSlot() : queue_.topSlot();
+    }
+    /// Moves the pending goals (below) whose key may be at or below the queue's top into the queue.
+    void releasePending();
     /// stacks_: re-queues the current items only (at slotOf() when @p rekey, else where they
     /// were) under fresh stamps from 0: rebase(), and when the stamps run out. (Re-keyed by
     /// rebase() with h = 0, their slots are lower bounds under no epoch's H: kNoEpoch.)
@@ -301,7 +307,27 @@ class FocusedMarker : public Marker {
     Pocket pocket_, pocketNext_;
     std::uint64_t stallAt_ = kStallExpansions;  // queryExpansions_ at which the query is taken as stalled
     std::vector<std::int32_t> pocketDist_;
+
+    // Pending goals (grids): the goals reset() leaves out of queue_ (g = infinity, rhs = 0, flag
+    // kPendingFlag; counted in queued_). Queued, each would sit at slot 2 (h(goal, t) + km) + 1
+    // and, keyed when the target was elsewhere, come to the top every h moves only to be re-keyed
+    // (half of coverage's re-keys on open maps, N^1.5 of them). Their lowest key is
+    // 2 (d + km) + 1 with d the Manhattan distance from the target to the nearest (the pocket
+    // heuristic: d - 1, a lower bound), so topSlot() releases the nearest into queue_ at its
+    // current key while that bound is not above queue_'s top; any update() releases one too.
+    GridGoalIndex pending_;
+    VertexId nearGoal_ = kNoVertex;  // the nearest pending goal to nearTarget_ (kNoVertex: not known)
+    VertexId nearTarget_ = kNoVertex;
+    std::int64_t nearDist_ = 0;
+    /// update()'s: @p v, pending, leaves the pending set (update() then queues it).
+    void dropPending(VertexId v, State& s);
     std::vector<VertexId> pocketFrontier_, pocketNext2_, pocketNbrs_;
 };
+
+inline std::int64_t FocusedMarker::distance(VertexId a, VertexId b) const {
+    if (grid_ != nullptr) return static_cast<std::int64_t>(grid_->manhattan(a, b));
+    if (radix_ != nullptr) return static_cast<std::int64_t>(radix_->distance(a, b));
+    return static_cast<std::int64_t>(knowledge_.graph().distanceLowerBound(a, b));
+}
 
 }  // namespace sensorplan
