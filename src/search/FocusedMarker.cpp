@@ -139,24 +139,36 @@ inline void FocusedMarker::update(VertexId v, State s) {
 }
 
 void FocusedMarker::dropPending(VertexId v, State& s) {
-    pending_.erase(v);
+    pending_.erase(v, [this](VertexId x) { return parkWeight(state(x)); });
     s.flags &= ~static_cast<std::uint32_t>(kPendingFlag);
     --queued_;
     if (v == nearGoal_) nearGoal_ = kNoVertex;
 }
 
+void FocusedMarker::park(VertexId v, State s) {
+    s.entry = kNoEntry;
+    s.flags |= kPendingFlag;
+    pending_.insert(v, parkWeight(s));
+    write(v, s);
+    if (nearGoal_ == kNoVertex || nearTarget_ != target_ || target_ == kNoVertex) return;
+    const std::int64_t key = parkWeight(s) + 2 * distance(v, target_);  // (the known least may change)
+    if (key < nearKey_ || (key == nearKey_ && v < nearGoal_)) {
+        nearGoal_ = v;
+        nearKey_ = key;
+    }
+}
+
 void FocusedMarker::releasePending() {
     while (!pending_.empty()) {
-        const VertexId t = target_ == kNoVertex ? 0 : target_;  // (no target: h = 0, any goal will do)
+        const VertexId t = target_ == kNoVertex ? 0 : target_;  // (no target: h = 0, below any key)
         if (nearGoal_ == kNoVertex || nearTarget_ != t) {
             const auto [col, row] = gridCell(t);
-            std::tie(nearGoal_, nearDist_) = pending_.nearest(col, row);
+            std::tie(nearGoal_, nearKey_) =
+                pending_.nearest(col, row, [this](VertexId x) { return parkWeight(state(x)); });
             nearTarget_ = t;
         }
-        const std::int64_t h = target_ == kNoVertex ? 0
-                               : pocketOn_          ? std::max<std::int64_t>(0, nearDist_ - 1)
-                                                    : nearDist_;
-        if (!queue_.empty() && queue_.topSlot() < slotOf(nearGoal_, 0, h, true)) return;
+        const std::int64_t bound = target_ == kNoVertex ? 0 : nearKey_ + 2 * km_ - (pocketOn_ ? 2 : 0);
+        if (!queue_.empty() && std::int64_t{queue_.topSlot()} < bound) return;
         update(nearGoal_, state(nearGoal_));  // (queued at its current key, at or above that bound)
     }
 }
@@ -204,7 +216,12 @@ void FocusedMarker::expandTop() {
         const std::int64_t h = heuristic(u);
         const std::uint32_t current = slotOf(u, queue_.tag(top), h, (slot & 1) != 0);
         if (current > slot) {
-            queue_.move(top, current, static_cast<std::uint32_t>(h));
+            if (grid_ == nullptr || pocketOn_) {  // (pocket: parked, released at once, pending_ being Manhattan's)
+                queue_.move(top, current, static_cast<std::uint32_t>(h));
+            } else {
+                queue_.erase(top);
+                park(u, state(u));
+            }
             return;
         }
         su = state(u);
@@ -352,9 +369,8 @@ void FocusedMarker::reset() {
         if (s.flags & kPendingFlag) continue;               // (listed twice)
         if (s.rhs == 0 && grid_ != nullptr && !stacked_) {  // left out of the queue: see pending_
             s.flags |= kPendingFlag;
-            pending_.insert(g);
             ++queued_;
-            write(g, s);
+            park(g, s);
             continue;
         }
         update(g, s);

@@ -10,7 +10,7 @@
 #include "sensorplan/graph/MixedRadixIds.h"
 #include "sensorplan/search/Marker.h"
 #include "sensorplan/search/detail/BucketQueue.h"
-#include "sensorplan/search/detail/GridGoalIndex.h"
+#include "sensorplan/search/detail/GridKeyIndex.h"
 #include "sensorplan/search/detail/StackBucketQueue.h"
 
 namespace sensorplan {
@@ -308,18 +308,25 @@ class FocusedMarker : public Marker {
     std::uint64_t stallAt_ = kStallExpansions;  // queryExpansions_ at which the query is taken as stalled
     std::vector<std::int32_t> pocketDist_;
 
-    // Pending goals (grids): the goals reset() leaves out of queue_ (g = infinity, rhs = 0, flag
-    // kPendingFlag; counted in queued_). Queued, each would sit at slot 2 (h(goal, t) + km) + 1
-    // and, keyed when the target was elsewhere, come to the top every h moves only to be re-keyed
-    // (half of coverage's re-keys on open maps, N^1.5 of them). Their lowest key is
-    // 2 (d + km) + 1 with d the Manhattan distance from the target to the nearest (the pocket
-    // heuristic: d - 1, a lower bound), so topSlot() releases the nearest into queue_ at its
-    // current key while that bound is not above queue_'s top; any update() releases one too.
-    GridGoalIndex pending_;
-    VertexId nearGoal_ = kNoVertex;  // the nearest pending goal to nearTarget_ (kNoVertex: not known)
+    // Parked vertices (grids): inconsistent vertices held out of queue_ (flag kPendingFlag,
+    // counted in queued_): the goals reset() sets, and a top expandTop() finds keyed too low. Kept
+    // in queue_, each would come to the top again every h moves of the target only to be re-keyed
+    // (coverage's goals and the marks it leaves behind: N^1.5 re-keys on open maps). pending_
+    // gives the lowest current key among them, 2 (min(g, rhs) + d + km) + (g > rhs) with d the
+    // Manhattan distance to the target (the pocket heuristic: d - 1, a lower bound), and
+    // topSlot() releases the vertex of that key into queue_ while it is not above queue_'s top;
+    // any update() of a parked vertex releases it too.
+    GridKeyIndex pending_;
+    VertexId nearGoal_ = kNoVertex;  // the parked vertex of least key towards nearTarget_ (kNoVertex: not known)
     VertexId nearTarget_ = kNoVertex;
-    std::int64_t nearDist_ = 0;
-    /// update()'s: @p v, pending, leaves the pending set (update() then queues it).
+    std::int64_t nearKey_ = 0;  // its key less 2 km
+    /// A parked vertex's weight in pending_: 2 min(g, rhs) + (g > rhs).
+    static std::uint32_t parkWeight(const State& s) {
+        return static_cast<std::uint32_t>(2 * std::min(s.g, s.rhs) + (s.g > s.rhs ? 1 : 0));
+    }
+    /// Parks @p v (state @p s, out of queue_).
+    void park(VertexId v, State s);
+    /// update()'s: @p v, parked, leaves pending_ (update() then queues it).
     void dropPending(VertexId v, State& s);
     std::vector<VertexId> pocketFrontier_, pocketNext2_, pocketNbrs_;
 };
