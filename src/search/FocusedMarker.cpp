@@ -142,7 +142,6 @@ void FocusedMarker::dropPending(VertexId v, State& s) {
     pending_.erase(v, [this](VertexId x) { return parkWeight(state(x)); });
     s.flags &= ~static_cast<std::uint32_t>(kPendingFlag);
     --queued_;
-    if (v == nearGoal_) nearGoal_ = kNoVertex;
 }
 
 void FocusedMarker::park(VertexId v, State s) {
@@ -150,27 +149,35 @@ void FocusedMarker::park(VertexId v, State s) {
     s.flags |= kPendingFlag;
     pending_.insert(v, parkWeight(s));
     write(v, s);
-    if (nearGoal_ == kNoVertex || nearTarget_ != target_ || target_ == kNoVertex) return;
-    const std::int64_t key = parkWeight(s) + 2 * distance(v, target_);  // (the known least may change)
-    if (key < nearKey_ || (key == nearKey_ && v < nearGoal_)) {
-        nearGoal_ = v;
-        nearKey_ = key;
-    }
+    if (nearTarget_ == target_ && target_ != kNoVertex)
+        lowKey_ = std::min<std::int64_t>(lowKey_, parkWeight(s) + 2 * distance(v, target_));
 }
 
 void FocusedMarker::releasePending() {
-    while (!pending_.empty()) {
-        const VertexId t = target_ == kNoVertex ? 0 : target_;  // (no target: h = 0, below any key)
-        if (nearGoal_ == kNoVertex || nearTarget_ != t) {
-            const auto [col, row] = gridCell(t);
-            std::tie(nearGoal_, nearKey_) =
-                pending_.nearest(col, row, [this](VertexId x) { return parkWeight(state(x)); });
-            nearTarget_ = t;
-        }
-        const std::int64_t bound = target_ == kNoVertex ? 0 : nearKey_ + 2 * km_ - (pocketOn_ ? 2 : 0);
-        if (!queue_.empty() && std::int64_t{queue_.topSlot()} < bound) return;
-        update(nearGoal_, state(nearGoal_));  // (queued at its current key, at or above that bound)
+    auto weight = [this](VertexId x) { return parkWeight(state(x)); };
+    if (target_ == kNoVertex) {  // (h = 0: every parked key may be the least; never met in a query)
+        released_.clear();
+        pending_.below(0, 0, std::numeric_limits<std::int64_t>::max(), weight, released_);
+        for (const VertexId v : released_) update(v, state(v));
+        return;
     }
+    const auto [col, row] = gridCell(target_);
+    if (nearTarget_ != target_) {
+        nearTarget_ = target_;
+        lowKey_ = std::numeric_limits<std::int64_t>::min();
+    }
+    if (queue_.empty()) {  // the least parked vertex is the top
+        const auto [v, key] = pending_.nearest(col, row, weight);
+        update(v, state(v));
+        lowKey_ = key;
+        if (pending_.empty()) return;
+    }
+    // Every parked vertex whose bound 2 km + key (less 2 with the pocket heuristic) is not above the top goes.
+    const std::int64_t threshold = std::int64_t{queue_.topSlot()} - 2 * km_ + (pocketOn_ ? 2 : 0);
+    if (threshold < lowKey_) return;
+    released_.clear();
+    lowKey_ = pending_.below(col, row, threshold, weight, released_);
+    for (const VertexId v : released_) update(v, state(v));  // (each at its current key)
 }
 
 Mark FocusedMarker::computeRhs(VertexId v) {
@@ -350,7 +357,7 @@ void FocusedMarker::reset() {
     queued_ = 0;
     nextStamp_ = 0;
     pending_.clear();
-    nearGoal_ = kNoVertex;
+    nearTarget_ = kNoVertex;
     km_ = 0;  // the target is kept: keys relative to it are lower bounds for any later one
     keysChanged();
     pocketOn_ = false;  // (its distances may pass vertices markable no longer, or miss new ones)

@@ -12,15 +12,14 @@ namespace {
 
 constexpr std::uint32_t kOut = GridKeyIndex::kNone;
 
-/// The least key w + 2 |v - (col, row)|_1, lowest id on ties, by a scan of every cell.
-std::pair<VertexId, std::int64_t> scan(const std::vector<std::uint32_t>& weight, std::int64_t width, std::int64_t col,
-                                       std::int64_t row) {
-    std::pair<VertexId, std::int64_t> best{kNoVertex, -1};
+/// The least key w + 2 |v - (col, row)|_1 by a scan of every cell.
+std::int64_t scan(const std::vector<std::uint32_t>& weight, std::int64_t width, std::int64_t col, std::int64_t row) {
+    std::int64_t best = -1;
     for (std::size_t v = 0; v < weight.size(); ++v) {
         if (weight[v] == kOut) continue;
         const std::int64_t c = static_cast<std::int64_t>(v) % width, r = static_cast<std::int64_t>(v) / width;
         const std::int64_t key = weight[v] + 2 * (std::abs(c - col) + std::abs(r - row));
-        if (best.second < 0 || key < best.second) best = {static_cast<VertexId>(v), key};
+        if (best < 0 || key < best) best = key;
     }
     return best;
 }
@@ -48,8 +47,11 @@ TEST(GridKeyIndex, NearestMatchesAScanThroughInsertsAndErases) {
             ASSERT_EQ(index.size(), members);
             if (members == 0) continue;
             const std::int64_t col = rng() % width, row = rng() % height;
-            ASSERT_EQ(index.nearest(col, row, w), scan(weight, width, col, row))
-                << width << "x" << height << " step " << step << " from " << col << "," << row;
+            const auto [u, key] = index.nearest(col, row, w);
+            ASSERT_EQ(key, scan(weight, width, col, row)) << width << "x" << height << " step " << step;
+            ASSERT_NE(weight.at(u), kOut);  // a member, and of that key
+            ASSERT_EQ(key, weight[u] + 2 * (std::abs(static_cast<std::int64_t>(u) % width - col) +
+                                            std::abs(static_cast<std::int64_t>(u) / width - row)));
             ++checks;
         }
         EXPECT_GT(checks, 1000u);

@@ -317,9 +317,9 @@ class FocusedMarker : public Marker {
     // topSlot() releases the vertex of that key into queue_ while it is not above queue_'s top;
     // any update() of a parked vertex releases it too.
     GridKeyIndex pending_;
-    VertexId nearGoal_ = kNoVertex;  // the parked vertex of least key towards nearTarget_ (kNoVertex: not known)
-    VertexId nearTarget_ = kNoVertex;
-    std::int64_t nearKey_ = 0;  // its key less 2 km
+    VertexId nearTarget_ = kNoVertex;  // the target lowKey_ is for (kNoVertex: none)
+    std::int64_t lowKey_ = 0;          // a lower bound of the parked keys (less 2 km) towards it
+    std::vector<VertexId> released_;   // releasePending()'s
     /// A parked vertex's weight in pending_: 2 min(g, rhs) + (g > rhs).
     static std::uint32_t parkWeight(const State& s) {
         return static_cast<std::uint32_t>(2 * std::min(s.g, s.rhs) + (s.g > s.rhs ? 1 : 0));

@@ -13,7 +13,8 @@ namespace sensorplan {
 
 /// A set of cells of a W x H grid (ids y * W + x), each with a 32-bit weight w the caller keeps
 /// (passed back in as weight(v): the index stores only the minima), answering nearest(c): the
-/// member of least key w(v) + 2 |v - c|_1, the lowest id on ties. Cells are one 64-bit word per
+/// member of least key w(v) + 2 |v - c|_1 (the first found on ties: a plateau of equal keys is
+/// not swept to find its lowest id). Cells are one 64-bit word per
 /// 8 x 8 block; over the words a pyramid (each node 2 x 2 of the level below, up to one root)
 /// of the least weight under each node. nearest() searches it best first by a node's least
 /// weight + 2 x the distance from c to its box, reading only nodes that may hold the answer and
@@ -104,11 +105,12 @@ class GridKeyIndex {
         size_ = 0;
     }
 
-    /// The member of least key w + 2 |v - (@p col, @p row)|_1 (lowest id on ties) and that key. @pre !empty()
+    /// A member of least key w + 2 |v - (@p col, @p row)|_1 and that key. @pre !empty()
     template <class Weight>
     std::pair<VertexId, std::int64_t> nearest(std::int64_t col, std::int64_t row, Weight&& weight) const {
         constexpr std::int64_t kFar = std::numeric_limits<std::int64_t>::max();
-        std::int64_t bestKey = kFar, bestId = kFar;
+        std::int64_t bestKey = kFar;
+        VertexId best = kNoVertex;
         auto later = [](const Node& a, const Node& b) { return a.bound > b.bound; };  // (a min-heap by bound)
         heap_.clear();
         const int top = static_cast<int>(levelWidth_.size()) - 1;
@@ -118,7 +120,7 @@ class GridKeyIndex {
             std::pop_heap(heap_.begin(), heap_.end(), later);
             const Node n = heap_.back();
             heap_.pop_back();
-            if (n.bound > bestKey) break;  // (= may still hold a lower id)
+            if (n.bound >= bestKey) break;
             if (n.level == 0) {
                 for (std::uint64_t bits = words_[word(n.x, n.y)]; bits != 0; bits &= bits - 1) {
                     const VertexId v = cellOf(n.x, n.y, __builtin_ctzll(bits));
@@ -126,21 +128,62 @@ class GridKeyIndex {
                     const std::int64_t c = id % width_, r = id / width_;
                     const std::int64_t key =
                         std::int64_t{weight(v)} + 2 * ((c > col ? c - col : col - c) + (r > row ? r - row : row - r));
-                    if (key < bestKey || (key == bestKey && id < bestId)) {
+                    if (key < bestKey) {
                         bestKey = key;
-                        bestId = id;
+                        best = v;
                     }
                 }
                 continue;
             }
             forChildren(n, [&](std::int64_t cx, std::int64_t cy, std::uint32_t m) {
                 const std::int64_t bound = m + 2 * boxDistance(n.level - 1, cx, cy, col, row);
-                if (bound > bestKey) return;
+                if (bound >= bestKey) return;
                 heap_.push_back(Node{bound, n.level - 1, cx, cy});
                 std::push_heap(heap_.begin(), heap_.end(), later);
             });
         }
-        return {static_cast<VertexId>(bestId), bestKey};
+        return {best, bestKey};
+    }
+
+    /// Appends to @p out every member of key at most @p threshold (they stay in the set) and
+    /// returns a lower bound of the others' keys (the least bound of the nodes it did not open,
+    /// and of the keys it read above the threshold): one pass for all that must go at once.
+    template <class Weight>
+    std::int64_t below(std::int64_t col, std::int64_t row, std::int64_t threshold, Weight&& weight,
+                       std::vector<VertexId>& out) const {
+        std::int64_t rest = std::numeric_limits<std::int64_t>::max();
+        if (size_ == 0) return rest;
+        heap_.clear();
+        const int top = static_cast<int>(levelWidth_.size()) - 1;
+        heap_.push_back(
+            Node{mins_[static_cast<std::size_t>(top)][0] + 2 * boxDistance(top, 0, 0, col, row), top, 0, 0});
+        while (!heap_.empty()) {  // (a stack here)
+            const Node n = heap_.back();
+            heap_.pop_back();
+            if (n.bound > threshold) {
+                rest = std::min(rest, n.bound);
+                continue;
+            }
+            if (n.level == 0) {
+                for (std::uint64_t bits = words_[word(n.x, n.y)]; bits != 0; bits &= bits - 1) {
+                    const VertexId v = cellOf(n.x, n.y, __builtin_ctzll(bits));
+                    const auto id = static_cast<std::int64_t>(v);
+                    const std::int64_t c = id % width_, r = id / width_;
+                    const std::int64_t key =
+                        std::int64_t{weight(v)} + 2 * ((c > col ? c - col : col - c) + (r > row ? r - row : row - r));
+                    if (key <= threshold) {
+                        out.push_back(v);
+                    } else {
+                        rest = std::min(rest, key);
+                    }
+                }
+                continue;
+            }
+            forChildren(n, [&](std::int64_t cx, std::int64_t cy, std::uint32_t m) {
+                heap_.push_back(Node{m + 2 * boxDistance(n.level - 1, cx, cy, col, row), n.level - 1, cx, cy});
+            });
+        }
+        return rest;
     }
 
   private:
