@@ -26,7 +26,7 @@ std::int64_t scan(const std::vector<std::uint32_t>& weight, std::int64_t width, 
 
 TEST(GridKeyIndex, NearestMatchesAScanThroughInsertsAndErases) {
     // Odd sides (partial words and nodes at the borders), weights with many ties.
-    for (const auto [width, height] : {std::pair<std::int64_t, std::int64_t>{37, 21}, {8, 8}, {1, 50}, {130, 3}}) {
+    for (const auto& [width, height] : {std::pair<std::int64_t, std::int64_t>{37, 21}, {8, 8}, {1, 50}, {130, 3}}) {
         std::mt19937 rng(7);
         GridKeyIndex index;
         index.init(width, height);
