@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "common/BundledScenes.h"
 #include "sensorplan/collision/CollisionWorld.h"
 #include "sensorplan/core/Error.h"
 #include "sensorplan/scene/ArmSensor.h"
@@ -24,16 +25,8 @@ namespace {
 using namespace sensorplan;
 namespace fs = std::filesystem;
 
-std::string bundled(const std::string& name) {
-    return (fs::path(SENSORPLAN_DATA_DIR) / name).string();
-}
-
-std::string textOf(const std::string& path) {
-    std::ifstream in(path);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using sensorplan::test::bundled;
+using sensorplan::test::textOf;
 
 /// @p text without its goal (a `goal:` line and the indented lines under it).
 std::string withoutGoal(const std::string& text) {

@@ -113,9 +113,7 @@ class GridKeyIndex {
         VertexId best = kNoVertex;
         auto later = [](const Node& a, const Node& b) { return a.bound > b.bound; };  // (a min-heap by bound)
         heap_.clear();
-        const int top = static_cast<int>(levelWidth_.size()) - 1;
-        heap_.push_back(
-            Node{mins_[static_cast<std::size_t>(top)][0] + 2 * boxDistance(top, 0, 0, col, row), top, 0, 0});
+        heap_.push_back(root(col, row));
         while (!heap_.empty()) {
             std::pop_heap(heap_.begin(), heap_.end(), later);
             const Node n = heap_.back();
@@ -124,10 +122,7 @@ class GridKeyIndex {
             if (n.level == 0) {
                 for (std::uint64_t bits = words_[word(n.x, n.y)]; bits != 0; bits &= bits - 1) {
                     const VertexId v = cellOf(n.x, n.y, __builtin_ctzll(bits));
-                    const auto id = static_cast<std::int64_t>(v);
-                    const std::int64_t c = id % width_, r = id / width_;
-                    const std::int64_t key =
-                        std::int64_t{weight(v)} + 2 * ((c > col ? c - col : col - c) + (r > row ? r - row : row - r));
+                    const std::int64_t key = std::int64_t{weight(v)} + 2 * manhattan(v, col, row);
                     if (key < bestKey) {
                         bestKey = key;
                         best = v;
@@ -154,9 +149,7 @@ class GridKeyIndex {
         std::int64_t rest = std::numeric_limits<std::int64_t>::max();
         if (size_ == 0) return rest;
         heap_.clear();
-        const int top = static_cast<int>(levelWidth_.size()) - 1;
-        heap_.push_back(
-            Node{mins_[static_cast<std::size_t>(top)][0] + 2 * boxDistance(top, 0, 0, col, row), top, 0, 0});
+        heap_.push_back(root(col, row));
         while (!heap_.empty()) {  // (a stack here)
             const Node n = heap_.back();
             heap_.pop_back();
@@ -167,10 +160,7 @@ class GridKeyIndex {
             if (n.level == 0) {
                 for (std::uint64_t bits = words_[word(n.x, n.y)]; bits != 0; bits &= bits - 1) {
                     const VertexId v = cellOf(n.x, n.y, __builtin_ctzll(bits));
-                    const auto id = static_cast<std::int64_t>(v);
-                    const std::int64_t c = id % width_, r = id / width_;
-                    const std::int64_t key =
-                        std::int64_t{weight(v)} + 2 * ((c > col ? c - col : col - c) + (r > row ? r - row : row - r));
+                    const std::int64_t key = std::int64_t{weight(v)} + 2 * manhattan(v, col, row);
                     if (key <= threshold) {
                         out.push_back(v);
                     } else {
@@ -206,6 +196,17 @@ class GridKeyIndex {
                 const std::uint32_t m = mins_[k][static_cast<std::size_t>(cy * levelWidth_[k] + cx)];
                 if (m != kNone) f(cx, cy, m);
             }
+    }
+    /// The top level's one node, bounded by its least weight and its box's distance.
+    Node root(std::int64_t col, std::int64_t row) const {
+        const int top = static_cast<int>(levelWidth_.size()) - 1;
+        return Node{mins_[static_cast<std::size_t>(top)][0] + 2 * boxDistance(top, 0, 0, col, row), top, 0, 0};
+    }
+    /// |v's column - col| + |v's row - row|.
+    std::int64_t manhattan(VertexId v, std::int64_t col, std::int64_t row) const {
+        const auto id = static_cast<std::int64_t>(v);
+        const std::int64_t c = id % width_, r = id / width_;
+        return (c > col ? c - col : col - c) + (r > row ? r - row : row - r);
     }
     /// Manhattan distance from (col, row) to the box of node (x, y) at @p level.
     std::int64_t boxDistance(int level, std::int64_t x, std::int64_t y, std::int64_t col, std::int64_t row) const {
