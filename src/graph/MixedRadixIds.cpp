@@ -16,6 +16,11 @@ MixedRadixIds::MixedRadixIds(const std::vector<std::uint32_t>& radices, const st
         d.stride = divisor(stride);
         d.radix = divisor(radices[j]);
         d.wrap = !wraps.empty() && wraps[j];
+        unsigned bits = 0;  // of radix - 1
+        while (bits < 32 && (std::uint64_t{radices[j] - 1} >> bits) != 0) ++bits;
+        d.shift = packedBits_ < 64 ? packedBits_ : 0;  // (past 64 bits: not packable, never read)
+        d.mask = (std::uint64_t{1} << bits) - 1;
+        packedBits_ += bits;
         digits_.push_back(d);
         if (stride > (std::uint64_t{1} << 63) / radices[j])
             throw std::invalid_argument("MixedRadixIds: the radices' product reaches 2^63");

@@ -38,6 +38,17 @@ FocusedMarker::FocusedMarker(const Knowledge& knowledge, const GoalSet& goals, M
     radix_ = knowledge.graph().mixedRadixIds();
     stacked_ = knowledge.graph().scatteredIds();
     if (radix_ != nullptr) targetDigits_.assign(radix_->size(), 0);
+    packed_ = stacked_ && radix_ != nullptr && grid_ == nullptr && radix_->packable();
+    if (packed_) {
+        std::size_t entries = 0;
+        for (std::size_t j = 0; j < radix_->size(); ++j) {
+            hDigits_.push_back(PackedDigit{radix_->packedShift(j), radix_->packedMask(j), entries});
+            entries += radix_->radix(j);
+        }
+        packed_ = entries <= kPackedTableLimit;
+        hTable_.assign(packed_ ? entries : 0, 0);
+        if (!packed_) hDigits_.clear();
+    }
     if (grid_ != nullptr && !stacked_) pending_.init(grid_->width(), grid_->height());
     if (states_.dense()) {
         touchedLimit_ = static_cast<std::size_t>(knowledge.graph().idBound() / kTouchedShare);
@@ -94,7 +105,7 @@ inline std::uint32_t FocusedMarker::slotOf(VertexId v, const State& s) const {
     return slotOf(v, std::min(s.g, s.rhs), s.g > s.rhs);
 }
 
-void FocusedMarker::pushItem(VertexId v, State& s, std::uint32_t slot, std::uint64_t epoch) {
+void FocusedMarker::pushItem(VertexId v, State& s, std::uint32_t slot, std::uint64_t epoch, std::uint64_t word) {
     if (nextStamp_ == std::numeric_limits<std::int32_t>::max()) {  // stamps ran out: renumber the current items
         write(v, s);
         rebuildStacks(false);
@@ -110,7 +121,7 @@ void FocusedMarker::pushItem(VertexId v, State& s, std::uint32_t slot, std::uint
     if (stale > compactFloor_ && stale > kCompactShare * queued_) compactStacks();
     if (s.entry == kNoEntry) ++queued_;
     s.entry = nextStamp_++;
-    stacks_.push(slot, StackBucketQueue::Item{v, static_cast<std::uint32_t>(std::min(s.g, s.rhs)), s.entry, epoch});
+    stacks_.push(slot, StackBucketQueue::Item{word, static_cast<std::uint32_t>(std::min(s.g, s.rhs)), s.entry, epoch});
 }
 
 inline void FocusedMarker::update(VertexId v, State s) {
@@ -122,11 +133,18 @@ inline void FocusedMarker::update(VertexId v, State s) {
         }
         s.entry = kNoEntry;
     } else {
-        const std::int64_t h = heuristic(v);
+        std::uint64_t word = v;  // the stacked item's (packed: v's digits, h read from them)
+        std::int64_t h;
+        if (packed_) {
+            word = radix_->pack(v);
+            h = packedHeuristic(word);
+        } else {
+            h = heuristic(v);
+        }
         const std::uint32_t slot = slotOf(v, std::min(s.g, s.rhs), h, s.g > s.rhs);
         const auto base = static_cast<std::uint32_t>(std::min(s.g, s.rhs));  // the entry's tag
         if (stacked_) {
-            pushItem(v, s, slot, epoch_);
+            pushItem(v, s, slot, epoch_, word);
         } else if (s.entry == kNoEntry) {  // (sub h: nearer the target first among equal keys)
             s.entry = queue_.insert(v, slot, base, static_cast<std::uint32_t>(h));
             ++queued_;
@@ -212,7 +230,7 @@ void FocusedMarker::expandTop() {
             stacks_.push(current, item);  // (a no longer current item too: dropped when it surfaces)
             if (stacks_.topSlot() != slot || (grid_ != nullptr && queryExpansions_ >= stallAt_)) return;
         }
-        u = item.vertex;
+        u = itemVertex(item);
         su = state(u);
         if (su.entry != item.stamp) return;  // u changed key since: a later item of it is current
     } else {
@@ -267,6 +285,11 @@ void FocusedMarker::expandTop() {
 }
 
 std::uint32_t FocusedMarker::currentSlot(const StackBucketQueue::Item& item, std::uint32_t slot) const {
+    if (packed_) {  // H from the item's digits: a shift and a mask each
+        const std::int64_t current = 2 * (std::int64_t{item.tag} + packedHeuristic(item.vertex) + km_) + (slot & 1);
+        if (current >= std::numeric_limits<std::int32_t>::max()) keyOutOfRange(radix_->unpack(item.vertex));
+        return static_cast<std::uint32_t>(current);
+    }
     const KeyEpoch& e = epochs_[item.epoch % kEpochsKept];
     if (item.epoch == kNoEpoch || e.epoch != item.epoch || 2 * e.changed.size() > targetDigits_.size())
         return slotOf(item.vertex, item.tag, (slot & 1) != 0);
@@ -285,13 +308,14 @@ std::uint32_t FocusedMarker::currentSlot(const StackBucketQueue::Item& item, std
 
 void FocusedMarker::compactStacks() {
     pops_ += stacks_.size();  // (work: every item is read)
-    stacks_.compact([this](const StackBucketQueue::Item& item) { return state(item.vertex).entry == item.stamp; });
+    stacks_.compact([this](const StackBucketQueue::Item& item) { return state(itemVertex(item)).entry == item.stamp; });
 }
 
 void FocusedMarker::rebuildStacks(bool rekey) {
     stackScratch_.clear();
     stacks_.forEach([this](std::uint32_t slot, const StackBucketQueue::Item& item) {
-        if (state(item.vertex).entry == item.stamp) stackScratch_.push_back(Requeue{slot, item.vertex, item.epoch});
+        const VertexId v = itemVertex(item);
+        if (state(v).entry == item.stamp) stackScratch_.push_back(Requeue{slot, v, item.epoch});
     });
     stacks_.clear();
     queued_ = 0;
@@ -301,7 +325,8 @@ void FocusedMarker::rebuildStacks(bool rekey) {
     for (const Requeue& r : stackScratch_) {
         State s = state(r.vertex);
         s.entry = kNoEntry;
-        pushItem(r.vertex, s, rekey ? slotOf(r.vertex, s) : r.slot, rekey ? kNoEpoch : r.epoch);
+        pushItem(r.vertex, s, rekey ? slotOf(r.vertex, s) : r.slot, rekey ? kNoEpoch : r.epoch,
+                 packed_ ? radix_->pack(r.vertex) : r.vertex);
         states_.set(r.vertex, s);
     }
     stackScratch_.clear();
@@ -336,8 +361,15 @@ void FocusedMarker::retarget(VertexId t) {
     if (moved) km_ += distance(target_, t);
     target_ = t;
     if (radix_ != nullptr) radix_->decode(t, targetDigits_.data());
+    if (packed_) tabulateHeuristic();
     keysChanged(moved);  // (a plain move: the earlier epochs stay remembered)
     if (km_ > kRebaseKm) rebase();
+}
+
+void FocusedMarker::tabulateHeuristic() {
+    for (std::size_t j = 0; j < hDigits_.size(); ++j)
+        for (std::uint32_t x = 0; x < radix_->radix(j); ++x)
+            hTable_[hDigits_[j].offset + x] = target_ == kNoVertex ? 0 : radix_->digitDistance(j, x, targetDigits_[j]);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -142,7 +142,7 @@ void FocusedMarker::keysChanged(bool plainMove) {
     ++epoch_;
     if (!plainMove)
         for (KeyEpoch& e : epochs_) e.epoch = kNoEpoch;
-    if (stacked_ && radix_ != nullptr && target_ != kNoVertex && !pocketOn_) recordEpoch();
+    if (stacked_ && radix_ != nullptr && !packed_ && target_ != kNoVertex && !pocketOn_) recordEpoch();
 }
 
 void FocusedMarker::recordEpoch() {

@@ -61,5 +61,44 @@ TEST(MixedRadixIds, RefusesBadRadices) {
     EXPECT_THROW(MixedRadixIds({1u << 31, 1u << 31, 4}, {}), std::invalid_argument);
 }
 
+TEST(MixedRadixIds, PacksDigitsIntoOneWordWhenTheyFit) {
+    std::mt19937_64 rng(23);
+    int packed = 0;
+    for (int round = 0; round < 300; ++round) {
+        std::vector<std::uint32_t> radices;
+        long double product = 1;
+        unsigned bits = 0;
+        const int digits = 1 + static_cast<int>(rng() % 14);
+        for (int j = 0; j < digits; ++j) {
+            const std::uint32_t r = 1 + static_cast<std::uint32_t>(rng() % (rng() % 4 == 0 ? 70000 : 40));
+            if (product * r >= 0x1p62L) break;
+            product *= r;
+            radices.push_back(r);
+            unsigned b = 0;
+            while ((std::uint64_t{r - 1} >> b) != 0) ++b;
+            bits += b;
+        }
+        if (radices.empty()) continue;
+        const MixedRadixIds ids(radices, {});
+        ASSERT_EQ(ids.packable(), bits <= 64) << bits << " bits";
+        if (!ids.packable()) continue;
+        ++packed;
+        const auto bound = static_cast<std::uint64_t>(product);
+        for (int k = 0; k < 100; ++k) {
+            const std::uint64_t v = k == 0 ? bound - 1 : rng() % bound;
+            const std::uint64_t p = ids.pack(v);
+            for (std::size_t j = 0; j < radices.size(); ++j) {
+                ASSERT_EQ(ids.packedDigit(p, j), ids.digit(v, j)) << "id " << v << " digit " << j;
+                ASSERT_EQ((p >> ids.packedShift(j)) & ids.packedMask(j), ids.digit(v, j));
+                ASSERT_EQ(ids.radix(j), radices[j]);
+            }
+            ASSERT_EQ(ids.unpack(p), v);
+        }
+    }
+    EXPECT_GT(packed, 100);
+    EXPECT_TRUE(MixedRadixIds(std::vector<std::uint32_t>(10, 31), {}).packable());   // 10 x 5 bits
+    EXPECT_FALSE(MixedRadixIds(std::vector<std::uint32_t>(15, 17), {}).packable());  // 15 x 5 bits
+}
+
 }  // namespace
 }  // namespace sensorplan

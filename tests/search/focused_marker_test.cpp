@@ -419,5 +419,53 @@ TEST(FocusedMarker, JointLatticesWithWrapAndClosedEdges) {
     }
 }
 
+/// A random walk of @p steps over @p lattice's live edges from @p from (the agent's way of asking:
+/// one step at a time, so the marker's keys see plain moves), then @p jumps vertices at random.
+std::vector<VertexId> walkThenJump(const Knowledge& k, VertexId from, int steps, int jumps, std::mt19937_64& rng) {
+    std::vector<VertexId> order{from}, nbrs;
+    for (int i = 0; i < steps; ++i) {
+        k.liveNeighbors(order.back(), nbrs);
+        order.push_back(nbrs.empty() ? order.back() : nbrs[rng() % nbrs.size()]);
+    }
+    std::uniform_int_distribution<VertexId> pick(0, k.graph().idBound() - 1);
+    for (int i = 0; i < jumps; ++i) order.push_back(pick(rng));
+    return order;
+}
+
+TEST(FocusedMarker, ScatteredLatticesPackedOrNotAgreeWithAFullBfs) {
+    // Lattices of more than 2^16 ids (scattered ids: the stacked queue). The first one's digits
+    // fit a word (its queue items hold packed digits); the second's radices sum past the packed
+    // table's limit, so its stale items are re-keyed through the key epochs instead.
+    const std::vector<std::vector<int>> steps{{9, 8, 31, 33}, {3, 2, 11000}};
+    std::mt19937_64 rng(5);
+    for (std::size_t which = 0; which < steps.size(); ++which) {
+        std::vector<JointLimits> limits(steps[which].size(), JointLimits::unlimited());
+        limits[1] = JointLimits::bounded(-1.0, 1.0);
+        const JointLattice lattice(limits, steps[which]);
+        ASSERT_TRUE(lattice.scatteredIds());
+        for (int trial = 0; trial < 2; ++trial) {
+            Knowledge k(lattice);
+            std::vector<VertexId> nbrs;
+            for (VertexId v = 0; v < lattice.idBound(); ++v) {
+                lattice.neighbors(v, nbrs);
+                for (VertexId w : nbrs)
+                    if (w > v && rng() % 100 < 15u) k.setEdge(v, w, EdgeStatus::Closed);
+            }
+            std::uniform_int_distribution<VertexId> pick(0, lattice.idBound() - 1);
+            GoalSet goals;
+            goals.addGoal(pick(rng));
+            goals.addGroup({pick(rng), pick(rng)});
+            const MarkPolicy policy = trial % 2 ? MarkPolicy::UnvisitedOnly : MarkPolicy::AllVertices;
+            k.resetTree(pick(rng));
+            FocusedMarker focused(k, goals, policy);
+            ScratchMarker scratch(k, goals, policy);
+            const std::string when = "lattice " + std::to_string(which) + " trial " + std::to_string(trial);
+            ASSERT_NO_FATAL_FAILURE(
+                expectSameAnswers(focused, scratch, walkThenJump(k, pick(rng), 120, 20, rng), when));
+            EXPECT_GT(focused.expansions(), 0u);
+        }
+    }
+}
+
 }  // namespace
 }  // namespace sensorplan

@@ -81,7 +81,7 @@ TEST(StackBucketQueue, AgreesWithAReferenceThroughPushesPopsAndCompactions) {
         q.clear();
         EXPECT_TRUE(q.empty());
         EXPECT_EQ(q.size(), 0u);
-        q.push(3, {1, 0, 0});  // usable after clear
+        q.push(3, {1, 0, 0, 0});  // usable after clear
         EXPECT_EQ(q.top().vertex, 1u);
         EXPECT_EQ(q.topSlot(), 3u);
     }
@@ -89,12 +89,12 @@ TEST(StackBucketQueue, AgreesWithAReferenceThroughPushesPopsAndCompactions) {
 
 TEST(StackBucketQueue, StacksSpanBlocksAndFarSlots) {
     StackBucketQueue q;
-    q.push(5, {10, 0, 1});
-    q.push(5, {11, 0, 2});
+    q.push(5, {10, 0, 1, 0});
+    q.push(5, {11, 0, 2, 0});
     EXPECT_EQ(q.top().vertex, 11u);  // LIFO inside a slot
     q.pop();
     EXPECT_EQ(q.top().vertex, 10u);
-    q.push(100000, {12, 7, 3});  // far above: another bitmap word and summary word
+    q.push(100000, {12, 7, 3, 0});  // far above: another bitmap word and summary word
     q.pop();
     EXPECT_EQ(q.topSlot(), 100000u);
     EXPECT_EQ(q.top().tag, 7u);
@@ -102,8 +102,8 @@ TEST(StackBucketQueue, StacksSpanBlocksAndFarSlots) {
     EXPECT_TRUE(q.empty());
     // One slot holding many blocks' worth, popped back in reverse order, twice (blocks reused).
     for (int pass = 0; pass < 2; ++pass) {
-        for (std::uint32_t i = 0; i < 1000; ++i) q.push(9, {i, 0, static_cast<std::int32_t>(i)});
-        q.push(8, {5000, 0, 0});
+        for (std::uint32_t i = 0; i < 1000; ++i) q.push(9, {i, 0, static_cast<std::int32_t>(i), 0});
+        q.push(8, {5000, 0, 0, 0});
         EXPECT_EQ(q.size(), 1001u);
         EXPECT_EQ(q.top().vertex, 5000u);
         q.pop();
@@ -117,7 +117,7 @@ TEST(StackBucketQueue, StacksSpanBlocksAndFarSlots) {
         }
         EXPECT_TRUE(q.empty());
     }
-    EXPECT_THROW(q.push(std::uint32_t{1} << 31, {14, 0, 5}), std::length_error);
+    EXPECT_THROW(q.push(std::uint32_t{1} << 31, {14, 0, 5, 0}), std::length_error);
 }
 
 }  // namespace

@@ -56,6 +56,33 @@ class MixedRadixIds {
     /// L1 between two ids (as distance(a, decoded b)).
     std::uint64_t distance(VertexId a, VertexId b) const;
 
+    /// Whether every digit fits one 64-bit word of bit fields (pack()): the sum over digits of
+    /// the bits of r_j - 1 is at most 64.
+    bool packable() const { return packedBits_ <= 64; }
+    /// The digits of @p v as bit fields of one word, digit 0 lowest, each as wide as its radix
+    /// needs (a 10-joint lattice of 31 steps: 50 bits). A packed word gives its digits back with
+    /// a shift and a mask where an id costs two multiplications per digit: the focused marker
+    /// keeps its queue's items packed and re-keys them from the word. @pre packable()
+    std::uint64_t pack(VertexId v) const {
+        std::uint64_t p = 0;
+        for (std::size_t j = 0; j < digits_.size(); ++j) p |= std::uint64_t{digit(v, j)} << digits_[j].shift;
+        return p;
+    }
+    /// The id whose digits @p p holds (pack()'s inverse). @pre packable()
+    VertexId unpack(std::uint64_t p) const {
+        VertexId v = 0;
+        for (const Digit& d : digits_) v += ((p >> d.shift) & d.mask) * d.stride.d;
+        return v;
+    }
+    /// Digit @p j of a packed word: (p >> packedShift(j)) & packedMask(j). @pre packable()
+    std::uint32_t packedDigit(std::uint64_t p, std::size_t j) const {
+        return static_cast<std::uint32_t>((p >> digits_[j].shift) & digits_[j].mask);
+    }
+    unsigned packedShift(std::size_t j) const { return digits_[j].shift; }
+    std::uint64_t packedMask(std::size_t j) const { return digits_[j].mask; }
+    /// The radix of digit @p j.
+    std::uint32_t radix(std::size_t j) const { return static_cast<std::uint32_t>(digits_[j].radix.d); }
+
   private:
     /// Division by d as a multiplication by m = floor((2^64 - 1) / d): the product's high half is
     /// the quotient or at most two below it, fixed up from the remainder.
@@ -79,8 +106,11 @@ class MixedRadixIds {
         Divisor stride;  // the product of the radices below this digit
         Divisor radix;
         bool wrap = false;
+        unsigned shift = 0;      // pack(): the digit's lowest bit ...
+        std::uint64_t mask = 0;  // ... and its bits' mask, shifted down
     };
     std::vector<Digit> digits_;
+    unsigned packedBits_ = 0;  // pack()'s word: the digits' bits in all
 };
 
 }  // namespace sensorplan

@@ -192,8 +192,21 @@ class FocusedMarker : public Marker {
     void rebuildStacks(bool rekey);
     /// stacks_: drops the items that are not current.
     void compactStacks();
-    /// stacks_: queues a new current item for @p v (its state @p s gets the item's stamp).
-    void pushItem(VertexId v, State& s, std::uint32_t slot, std::uint64_t epoch);
+    /// stacks_: queues a new current item for @p v (its state @p s gets the item's stamp), whose
+    /// vertex field is @p word: v, or its packed digits (packed_).
+    void pushItem(VertexId v, State& s, std::uint32_t slot, std::uint64_t epoch, std::uint64_t word);
+    /// The vertex of a stacks_ item.
+    VertexId itemVertex(const StackBucketQueue::Item& item) const {
+        return packed_ ? radix_->unpack(item.vertex) : item.vertex;
+    }
+    /// heuristic() of the vertex whose packed digits are @p word, read from hTable_. @pre packed_
+    std::int64_t packedHeuristic(std::uint64_t word) const {
+        std::int64_t h = 0;
+        for (const PackedDigit& d : hDigits_) h += hTable_[d.offset + ((word >> d.shift) & d.mask)];
+        return h;
+    }
+    /// Fills hTable_ for the target's digits (retarget()), with zeros when there is no target.
+    void tabulateHeuristic();
     /// Whether the answer for the current candidates is known; fills @p out when it is.
     bool decide(std::optional<MarkedNeighbor>& out);
     /// (L2) with the queue's current top (decide() sets top_, underAtTop_).
@@ -235,6 +248,21 @@ class FocusedMarker : public Marker {
     // StackBucketQueue is twice as fast where most keys go stale (an arm: re-queueing is most of
     // the work), BucketQueue twice as fast where keys are mostly lowered (a grid); see their files.
     bool stacked_ = false;
+    // On a lattice whose digits fit a word (MixedRadixIds::packable(): 7 joints of 31 steps, 10,
+    // 12 of 32) stacks_'s items hold the vertex's packed digits, not its id: re-keying an item
+    // whose key went stale (most of the work on an arm) then reads its H from a table per digit
+    // with a shift and a mask each, where decoding the id's digits cost two multiplications each
+    // (a fifth of the 7-link horn's time). The key epochs below serve the other lattices.
+    bool packed_ = false;
+    // packed_: digit j's term of H, digitDistance(j, x, the target's digit j), at hTable_[offset_j + x].
+    struct PackedDigit {
+        unsigned shift;
+        std::uint64_t mask;
+        std::size_t offset;
+    };
+    std::vector<PackedDigit> hDigits_;
+    std::vector<std::uint32_t> hTable_;
+    static constexpr std::size_t kPackedTableLimit = 4096;  // packed_ only up to this many entries (16 KiB)
     StackBucketQueue stacks_;
     struct Requeue {
         std::uint32_t slot;

@@ -30,11 +30,13 @@ namespace sensorplan {
 /// by reallocation and faulted fresh pages in, three times slower on 1024^2 grids).
 class StackBucketQueue {
   public:
+    /// No default member values: the pool's blocks are then allocated without being written, so
+    /// their pages are faulted in as items fill them, not all at once (a tenth of push()'s time).
     struct Item {
-        VertexId vertex = kNoVertex;
-        std::uint32_t tag = 0;
-        std::int32_t stamp = 0;
-        std::uint64_t epoch = 0;  // the caller's too (the focused marker: the key epoch its slot was computed in)
+        VertexId vertex;      // or any 64-bit word naming it (the focused marker: its packed digits)
+        std::uint32_t tag;    // the caller's
+        std::int32_t stamp;   // the caller's
+        std::uint64_t epoch;  // the caller's too (the focused marker: the key epoch its slot was computed in)
     };
 
     /// No items at all.
@@ -129,7 +131,8 @@ class StackBucketQueue {
         }
         const std::size_t b = below_.size();
         if (b >= kNone) throw std::length_error("StackBucketQueue: more than 2^32 blocks");
-        if (b % kArenaBlocks == 0) arenas_.push_back(std::make_unique<Item[]>(kArenaBlocks * kBlockItems));
+        if (b % kArenaBlocks == 0)
+            arenas_.emplace_back(new Item[kArenaBlocks * kBlockItems]);  // (not value-initialised)
         below_.push_back(kNone);
         count_.push_back(0);
         return static_cast<std::uint32_t>(b);
