@@ -220,16 +220,21 @@ void FocusedMarker::expandTop() {
     if (stacked_) {
         const std::uint32_t slot = stacks_.topSlot();
         StackBucketQueue::Item item;
-        for (;; poll(), ++pops_) {
-            item = stacks_.top();
-            stacks_.pop();
-            if (item.epoch == epoch_) break;  // (of this epoch: its slot is current)
-            const std::uint32_t current = currentSlot(item, slot);
-            if (current <= slot) break;
-            item.epoch = epoch_;
-            stacks_.push(current, item);  // (a no longer current item too: dropped when it surfaces)
-            if (stacks_.topSlot() != slot || (grid_ != nullptr && queryExpansions_ >= stallAt_)) return;
-        }
+        bool first = true;
+        const auto rekey = [&](StackBucketQueue::Item& it) {
+            if (!first) {
+                poll();
+                ++pops_;
+            }
+            first = false;
+            if (it.epoch == epoch_) return slot;  // (of this epoch: its slot is current)
+            const std::uint32_t current = currentSlot(it, slot);
+            it.epoch = epoch_;  // (when re-queued; a no longer current item too: dropped when it surfaces)
+            return current;
+        };
+        // (a stalled grid query re-keys one top, then onStall() runs)
+        if (!stacks_.popRekeyed(rekey, item, grid_ != nullptr && queryExpansions_ >= stallAt_ ? 1 : ~std::size_t{0}))
+            return;
         u = itemVertex(item);
         su = state(u);
         if (su.entry != item.stamp) return;  // u changed key since: a later item of it is current

@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <functional>
 #include <random>
 #include <stdexcept>
+#include <tuple>
 #include <vector>
 
 #include "sensorplan/search/detail/StackBucketQueue.h"
@@ -84,6 +86,95 @@ TEST(StackBucketQueue, AgreesWithAReferenceThroughPushesPopsAndCompactions) {
         q.push(3, {1, 0, 0, 0});  // usable after clear
         EXPECT_EQ(q.top().vertex, 1u);
         EXPECT_EQ(q.topSlot(), 3u);
+    }
+}
+
+/// popRekeyed()'s contract, item by item with top(), pop() and push().
+bool rekeyByHand(StackBucketQueue& q, const std::function<std::uint32_t(StackBucketQueue::Item&)>& rekey,
+                 StackBucketQueue::Item& out, std::size_t most) {
+    const std::uint32_t s = q.topSlot();
+    for (std::size_t moved = 0;;) {
+        StackBucketQueue::Item item = q.top();
+        const std::uint32_t to = rekey(item);
+        q.pop();
+        if (to <= s) {
+            out = item;
+            return true;
+        }
+        q.push(to, item);
+        if (++moved >= most || q.topSlot() != s) return false;
+    }
+}
+
+std::vector<std::tuple<std::uint32_t, VertexId, std::int32_t, std::uint64_t>> contents(const StackBucketQueue& q) {
+    std::vector<std::tuple<std::uint32_t, VertexId, std::int32_t, std::uint64_t>> all;
+    q.forEach([&](std::uint32_t slot, const StackBucketQueue::Item& item) {
+        all.emplace_back(slot, item.vertex, item.stamp, item.epoch);
+    });
+    std::sort(all.begin(), all.end());
+    return all;
+}
+
+TEST(StackBucketQueue, PopRekeyedDoesWhatPopAndPushWouldItemByItem) {
+    std::mt19937_64 rng(3);
+    for (int round = 0; round < 30; ++round) {
+        StackBucketQueue fast, slow;
+        int calls = 0;
+        // Most items move up 1-600 slots, one in five stays (is popped); epochs mark the moved ones.
+        const auto rekey = [&](StackBucketQueue::Item& item) -> std::uint32_t {
+            if (++calls == 500) throw std::runtime_error("interrupted");  // (the marker's poll())
+            const std::uint32_t slot = static_cast<std::uint32_t>(item.epoch >> 32);
+            if (item.vertex % 5 == 0) return slot;
+            const std::uint32_t to = slot + 1 + static_cast<std::uint32_t>(item.vertex * 7919 % 600);
+            item.epoch = std::uint64_t{to} << 32 | ((item.epoch & 0xffffffffu) + 1);
+            item.vertex = item.vertex * 3 + 1;
+            return to;
+        };
+        for (int op = 0; op < 3000; ++op) {
+            if (fast.empty() || rng() % 3 == 0) {
+                const std::uint32_t s = static_cast<std::uint32_t>(rng() % (round % 2 ? 8 : 300));
+                const StackBucketQueue::Item item{static_cast<VertexId>(rng() % 100000), 0, op, std::uint64_t{s} << 32};
+                fast.push(s, item);
+                slow.push(s, item);
+                continue;
+            }
+            const std::size_t most = rng() % 4 == 0 ? 1 + rng() % 3 : ~std::size_t{0};
+            StackBucketQueue::Item a{}, b{};
+            bool gotA = false, gotB = false, threwA = false, threwB = false;
+            const int before = calls;
+            try {
+                gotA = fast.popRekeyed(rekey, a, most);
+            } catch (const std::runtime_error&) {
+                threwA = true;
+            }
+            const int callsA = calls - before;
+            calls = before;
+            try {
+                gotB = rekeyByHand(slow, rekey, b, most);
+            } catch (const std::runtime_error&) {
+                threwB = true;
+            }
+            ASSERT_EQ(calls - before, callsA) << "round " << round << " op " << op;
+            ASSERT_EQ(threwA, threwB);
+            ASSERT_EQ(gotA, gotB) << "round " << round << " op " << op;
+            if (gotA) {
+                ASSERT_EQ(a.vertex, b.vertex);
+                ASSERT_EQ(a.stamp, b.stamp);
+            }
+            ASSERT_EQ(fast.size(), slow.size());
+            if (!fast.empty()) {
+                ASSERT_EQ(fast.topSlot(), slow.topSlot());
+                ASSERT_EQ(fast.top().stamp, slow.top().stamp);
+            }
+        }
+        ASSERT_EQ(contents(fast), contents(slow)) << "round " << round;
+        while (!fast.empty()) {  // the same LIFO order inside every slot
+            ASSERT_EQ(fast.topSlot(), slow.topSlot());
+            ASSERT_EQ(fast.top().stamp, slow.top().stamp);
+            fast.pop();
+            slow.pop();
+        }
+        EXPECT_TRUE(slow.empty());
     }
 }
 

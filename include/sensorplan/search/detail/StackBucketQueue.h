@@ -79,9 +79,40 @@ class StackBucketQueue {
         const std::uint32_t b = heads_[s];
         --size_;
         if (--count_[b] > 0) return;
-        heads_[s] = below_[b];
-        giveBlock(b);
-        if (heads_[s] == kNone) nonEmpty_.reset(s);
+        dropEmptyTop(s, b);
+    }
+
+    /// Pops the lowest slot's items from its top down, re-queueing each one @p rekey moves:
+    /// rekey(item) (which may change the item) returns the slot it belongs at, and a slot above the
+    /// lowest one sends it there. Stops at the first item rekey leaves at the lowest slot, popped
+    /// into @p out (true), when that slot empties, or after @p most items were re-queued (false).
+    /// What pop() and push() would do item by item, without finding the top again for each (the
+    /// focused marker's stale tops on an arm: most of its queue work). If rekey throws, the item it
+    /// was given is still queued. @pre !empty()
+    template <class Rekey>
+    bool popRekeyed(Rekey&& rekey, Item& out, std::size_t most = ~std::size_t{0}) {
+        const std::size_t s = topSlot();
+        for (std::size_t moved = 0;;) {
+            const std::uint32_t b = heads_[s];
+            const Item* block = items(b);
+            for (std::uint32_t n = count_[b]; n > 0;) {
+                Item item = block[n - 1];
+                const std::uint32_t to = rekey(item);
+                count_[b] = --n;
+                --size_;
+                if (to <= s) {
+                    if (n == 0) dropEmptyTop(s, b);
+                    out = item;
+                    return true;
+                }
+                push(to, item);  // (another slot's stack: this block stays where it is)
+                if (++moved >= most) {
+                    if (n == 0) dropEmptyTop(s, b);
+                    return false;
+                }
+            }
+            if (!dropEmptyTop(s, b)) return false;
+        }
     }
 
     /// Calls f(slot, item) for every item (any order; f must not change the queue).
@@ -140,6 +171,14 @@ class StackBucketQueue {
     void giveBlock(std::uint32_t b) {
         below_[b] = free_;
         free_ = b;
+    }
+    /// Frees slot @p s's top block @p b, now empty. @return whether the slot still holds items
+    bool dropEmptyTop(std::size_t s, std::uint32_t b) {
+        heads_[s] = below_[b];
+        giveBlock(b);
+        if (heads_[s] != kNone) return true;
+        nonEmpty_.reset(s);
+        return false;
     }
 
     /// compact() on slot @p s: a stable filter from its bottom block up (every block but the top
