@@ -66,8 +66,10 @@ Mark FocusedMarker::mark(VertexId v) const {
 
 void FocusedMarker::recordTouch(VertexId v) {
     ++touchedCount_;
-    if (clearAll_) return;
-    if (touched_.size() < touchedLimit_ || !states_.dense()) {
+    // (a hashed map is cleared whole by reset(): no list; listed, it grew by doubling, a copy and
+    // fresh pages each time, a tenth of the 7-link horn's page faults)
+    if (clearAll_ || !states_.dense()) return;
+    if (touched_.size() < touchedLimit_) {
         touched_.push_back(v);
     } else {  // most of a dense map: reset() refills it whole instead of listing it
         clearAll_ = true;

@@ -6,6 +6,8 @@
 #include <random>
 #include <unordered_map>
 
+#include "sensorplan/search/HugePageAllocator.h"
+#include "sensorplan/search/PrefaultPages.h"
 #include "sensorplan/search/VertexMap.h"
 
 namespace sensorplan {
@@ -147,6 +149,23 @@ GTEST_TEST(VertexMap, LargeDenseFormReadsTheDefaultAfterClear) {
     map.clear();
     EXPECT_EQ(map.get(12345678), -5);
     EXPECT_EQ(map.get(0), -5);
+}
+
+TEST(PrefaultPages, KeepsWhatAnArrayHoldsAndLeavesItWritable) {
+    // Populating is a hint about timing only: written bytes stay, unwritten ones read zero, with
+    // ranges that start and end inside a page, and ones too small to be populated.
+    for (const std::size_t bytes : {std::size_t{100}, std::size_t{70000}, std::size_t{3} << 20}) {
+        auto* a = static_cast<unsigned char*>(allocateZeroedHugePageArray(bytes));
+        for (std::size_t i = 0; i < bytes / 2; i += 997) a[i] = static_cast<unsigned char>(1 + i % 251);
+        prefaultPages(a + 13, bytes - 13);
+        for (std::size_t i = 0; i < bytes; ++i) {
+            const unsigned char expected = i < bytes / 2 && i % 997 == 0 ? static_cast<unsigned char>(1 + i % 251) : 0;
+            ASSERT_EQ(a[i], expected) << bytes << " bytes, byte " << i;
+        }
+        a[bytes - 1] = 7;
+        EXPECT_EQ(a[bytes - 1], 7);
+        freeZeroedHugePageArray(a, bytes);
+    }
 }
 
 }  // namespace

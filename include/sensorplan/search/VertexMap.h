@@ -9,6 +9,7 @@
 #include "sensorplan/core/Types.h"
 #include "sensorplan/graph/Graph.h"
 #include "sensorplan/search/HugePageAllocator.h"
+#include "sensorplan/search/PrefaultPages.h"
 
 namespace sensorplan {
 
@@ -179,6 +180,9 @@ class VertexMap {
         Table() = default;
         explicit Table(std::size_t capacity) : keys(capacity), values(capacity), mask(capacity - 1) {
             for (std::size_t c = capacity; c > 1; c >>= 1) --shift;
+            // (every page is written soon: entries spread over the whole table)
+            prefaultPages(keys.data, capacity * sizeof(VertexId));
+            prefaultPages(values.data, capacity * sizeof(T));
         }
         std::size_t capacity() const { return keys.size; }
         /// The slot holding @p key or the free slot where it would go; npos for an empty table.

@@ -224,7 +224,7 @@ class FocusedMarker : public Marker {
     const MixedRadixIds* radix_ = nullptr;  // or a lattice's digits, and the target's decoded (heuristic())
     std::vector<std::uint32_t> targetDigits_;
     std::uint64_t touchedCount_ = 0;  // first writes since reset()
-    std::vector<VertexId> touched_;   // ever written, so reset() need not sweep a dense map ...
+    std::vector<VertexId> touched_;   // dense map: ever written, so reset() need not sweep it ...
     std::size_t touchedLimit_ = 0;    // ... unless it would list more than this many (dense only)
     bool clearAll_ = false;           // touched_ overflowed: reset() clears the whole map
     BucketQueue queue_;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "sensorplan/core/Types.h"
+#include "sensorplan/search/PrefaultPages.h"
 #include "sensorplan/search/detail/SlotBitmap.h"
 
 namespace sensorplan {
@@ -30,8 +31,9 @@ namespace sensorplan {
 /// by reallocation and faulted fresh pages in, three times slower on 1024^2 grids).
 class StackBucketQueue {
   public:
-    /// No default member values: the pool's blocks are then allocated without being written, so
-    /// their pages are faulted in as items fill them, not all at once (a tenth of push()'s time).
+    /// No default member values: the pool's blocks are allocated without being written (their
+    /// pages populated in one call, prefaultPages(); written item by item they faulted one at a
+    /// time, a tenth of push()'s time on the 7-link horn).
     struct Item {
         VertexId vertex;      // or any 64-bit word naming it (the focused marker: its packed digits)
         std::uint32_t tag;    // the caller's
@@ -162,8 +164,10 @@ class StackBucketQueue {
         }
         const std::size_t b = below_.size();
         if (b >= kNone) throw std::length_error("StackBucketQueue: more than 2^32 blocks");
-        if (b % kArenaBlocks == 0)
+        if (b % kArenaBlocks == 0) {
             arenas_.emplace_back(new Item[kArenaBlocks * kBlockItems]);  // (not value-initialised)
+            prefaultPages(arenas_.back().get(), kArenaBlocks * kBlockItems * sizeof(Item));
+        }
         below_.push_back(kNone);
         count_.push_back(0);
         return static_cast<std::uint32_t>(b);
