@@ -46,6 +46,8 @@ class VertexMap {
     /// Old-table slots a set() migrates while the hashed form grows (any value >= 2 keeps the new
     /// table from filling before the old one is empty).
     static constexpr std::size_t kMigrateSlots = 8;
+    /// Hash tables below this many bytes (keys and values) are populated when allocated (prefaultPages).
+    static constexpr std::size_t kPrefaultBelow = std::size_t{4} << 20;
 
     /// A table for every id of @p graph, hashed when its ids are scattered (Graph::scatteredIds()).
     /// A grid (Graph::gridGeometry(), at most 2^26 ids, every one a cell a coverage run visits) is
@@ -180,9 +182,14 @@ class VertexMap {
         Table() = default;
         explicit Table(std::size_t capacity) : keys(capacity), values(capacity), mask(capacity - 1) {
             for (std::size_t c = capacity; c > 1; c >>= 1) --shift;
-            // (every page is written soon: entries spread over the whole table)
-            prefaultPages(keys.data, capacity * sizeof(VertexId));
-            prefaultPages(values.data, capacity * sizeof(T));
+            // Every page is written soon (entries spread over the whole table): small-page arrays
+            // are populated at once. (From 2 MiB up the arrays get huge pages, a fault per 2 MiB,
+            // and populating them would be the pause proportional to the size that growing by
+            // steps avoids.)
+            if (capacity * (sizeof(VertexId) + sizeof(T)) < kPrefaultBelow) {
+                prefaultPages(keys.data, capacity * sizeof(VertexId));
+                prefaultPages(values.data, capacity * sizeof(T));
+            }
         }
         std::size_t capacity() const { return keys.size; }
         /// The slot holding @p key or the free slot where it would go; npos for an empty table.
