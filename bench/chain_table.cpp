@@ -13,6 +13,12 @@
 //
 //   build/bin/chain_table [runs=3] [limit=10] [links=3,...,15] [planners=OSP,PDFS,RRTConnect,LazyPRM,KPIECE1]
 //                         [simplify=10]
+//
+// CHAIN_PARAMS="key=value,key=value" (environment) sets parameters of the sensor-based planners
+// (OSP, PDFS) for an experiment away from their defaults, e.g. CHAIN_PARAMS=steps_per_joint=10,marking=focused;
+// a parameter the planner refuses ends the program. Per run it also prints the planner's moves and
+// failed moves (its progress properties; 0 for the sampling planners); CHAIN_STEPS=1 prints their
+// lattice's values per joint (stderr).
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <time.h>
@@ -32,8 +38,10 @@
 
 #include "../examples/ompl_user/horn_chain.h"
 #include "sensorplan/planners/PlannerRegistry.h"
+#include "sensorplan/planners/SensorBasedPlanner.h"
 
 namespace og = ompl::geometric;
+namespace ob = ompl::base;
 
 namespace {
 
@@ -42,7 +50,28 @@ struct Run {
     double cpu = 0, length = 0, simplified = 0;
     double motionChecks = 0, stateChecks = 0, states = 0;
     double peakMiB = 0;
+    double moves = 0, failedMoves = 0;
 };
+
+/// CHAIN_PARAMS's key=value pairs (empty without it).
+std::vector<std::pair<std::string, std::string>> chainParams() {
+    std::vector<std::pair<std::string, std::string>> out;
+    const char* text = std::getenv("CHAIN_PARAMS");
+    if (!text) return out;
+    std::stringstream in(text);
+    for (std::string w; std::getline(in, w, ',');) {
+        const std::size_t eq = w.find('=');
+        out.emplace_back(w.substr(0, eq), eq == std::string::npos ? "" : w.substr(eq + 1));
+    }
+    return out;
+}
+
+/// A progress property of @p planner as a number (0 when it has none).
+double progress(const ob::Planner& planner, const std::string& name) {
+    const auto& props = planner.getPlannerProgressProperties();
+    const auto it = props.find(name);
+    return it == props.end() ? 0.0 : std::strtod(it->second().c_str(), nullptr);
+}
 
 double cpuSeconds() {
     timespec t{};
@@ -66,10 +95,23 @@ void child(unsigned n, const std::string& planner, double limit, double simplify
     auto counter = std::make_shared<CountingMotionValidator>(si);
     si->setMotionValidator(counter);
     horn_chain::setHornQuery(ss, n);
-    ss.setPlanner(sensorplan::allocatePlanner(planner, si));
+    const ob::PlannerPtr allocated = sensorplan::allocatePlanner(planner, si);
+    if (sensorplan::findPlanner(planner)->agent.has_value())
+        for (const auto& [key, value] : chainParams())
+            if (!allocated->params().setParam(key, value)) {
+                std::fprintf(stderr, "%s refuses CHAIN_PARAMS's %s=%s\n", planner.c_str(), key.c_str(), value.c_str());
+                _exit(4);
+            }
+    ss.setPlanner(allocated);
     Run run;
     const double t0 = cpuSeconds();
     ss.setup();
+    if (std::getenv("CHAIN_STEPS"))
+        if (const auto* sb = dynamic_cast<const sensorplan::SensorBasedPlanner*>(allocated.get())) {
+            std::fprintf(stderr, "%u links, %s: lattice steps", n, planner.c_str());
+            for (int s : sb->latticeSteps()) std::fprintf(stderr, " %d", s);
+            std::fprintf(stderr, "\n");
+        }
     // A limit on this process's CPU time: on a shared machine a wall-clock limit gives each
     // planner what the other processes leave it.
     const ob::PlannerStatus status =
@@ -77,6 +119,8 @@ void child(unsigned n, const std::string& planner, double limit, double simplify
     run.cpu = cpuSeconds() - t0;
     run.motionChecks = static_cast<double>(counter->count);
     run.stateChecks = static_cast<double>(*stateChecks);
+    run.moves = progress(*allocated, "moves INTEGER");
+    run.failedMoves = progress(*allocated, "failed_moves INTEGER");
     if (status == ob::PlannerStatus::EXACT_SOLUTION) {
         og::PathGeometric& path = ss.getSolutionPath();
         run.solved = path.check() ? 1 : -1;  // -1: an invalid path claimed
@@ -177,7 +221,7 @@ int main(int argc, char** argv) {
     std::map<std::pair<unsigned, std::string>, std::vector<Run>> all;
     std::printf(
         "per run: links planner run solved cpu_s motion_checks state_checks raw_length states simplified "
-        "peak_MiB\n");
+        "peak_MiB moves failed_moves\n");
     for (int r = 0; r < runs; ++r)
         for (unsigned n : links)
             for (const std::string& p : planners) {
@@ -185,9 +229,9 @@ int main(int argc, char** argv) {
                 if (r > 0 && deterministic && all[{n, p}].front().solved != 1) continue;
                 const Run run = runInChild(n, p, limit, simplifyLimit);
                 all[{n, p}].push_back(run);
-                std::printf("%u %s %d %d %.4f %.0f %.0f %.2f %.0f %.2f %.1f\n", n, p.c_str(), r + 1, run.solved,
-                            run.cpu, run.motionChecks, run.stateChecks, run.length, run.states, run.simplified,
-                            run.peakMiB);
+                std::printf("%u %s %d %d %.4f %.0f %.0f %.2f %.0f %.2f %.1f %.0f %.0f\n", n, p.c_str(), r + 1,
+                            run.solved, run.cpu, run.motionChecks, run.stateChecks, run.length, run.states,
+                            run.simplified, run.peakMiB, run.moves, run.failedMoves);
                 std::fflush(stdout);
             }
     bool invalid = false;

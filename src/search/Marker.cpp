@@ -119,6 +119,8 @@ std::unique_ptr<Marker> makeMarker(MarkingKind kind, const Knowledge& knowledge,
             const bool ruleSet = tuning.adaptiveFallbackFloor > 0 || tuning.adaptiveFallbackPerVertex > 0;
             if (!ruleSet && AdaptiveMarker::wavefrontFromTheStart(knowledge.graph(), goals, policy))
                 break;  // incremental
+            if (!ruleSet && AdaptiveMarker::focusedOnly(knowledge.graph()))
+                return makeMarker(MarkingKind::Focused, knowledge, goals, policy, tuning);
             auto adaptive = std::make_unique<AdaptiveMarker>(knowledge, goals, policy, tuning.focusedStallExpansions);
             adaptive->setFallback(tuning.adaptiveFallbackFloor, tuning.adaptiveFallbackPerVertex);
             return adaptive;

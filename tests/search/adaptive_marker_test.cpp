@@ -228,6 +228,42 @@ TEST(AdaptiveMarker, MarksKeepCountingAcrossTheSwitch) {
     EXPECT_GT(adaptive.marks, 0u);
 }
 
+TEST(AdaptiveMarker, StaysFocusedOnALatticeTooLargeForTheWavefront) {
+    // Past kFocusedOnlyOver vertices (a 16-joint lattice of 8 values: 2^48 ids, no vertexCount())
+    // the default is the focused marker for the whole run; at 2^28 (14 joints of 4 values, the
+    // largest bundled arm scene's size) it is still the adaptive one, and a set fallback rule
+    // (tests) gets the adaptive marker on either.
+    const JointLattice huge(std::vector<JointLimits>(16, JointLimits{-1.0, 1.0, true}), 8);
+    const JointLattice arm(std::vector<JointLimits>(14, JointLimits{-1.0, 1.0, false}), 4);
+    ASSERT_FALSE(huge.vertexCount().has_value());
+    ASSERT_EQ(huge.idBound(), std::uint64_t{1} << 48);
+    ASSERT_EQ(arm.idBound(), std::uint64_t{1} << 28);
+    EXPECT_TRUE(AdaptiveMarker::focusedOnly(huge));
+    EXPECT_FALSE(AdaptiveMarker::focusedOnly(arm));
+    Knowledge kh(huge), ka(arm);
+    GoalSet goals;
+    goals.addGoal(0);
+    const std::unique_ptr<Marker> onHuge = makeMarker(MarkingKind::Adaptive, kh, goals, MarkPolicy::AllVertices);
+    EXPECT_NE(dynamic_cast<FocusedMarker*>(onHuge.get()), nullptr);
+    EXPECT_EQ(dynamic_cast<AdaptiveMarker*>(onHuge.get()), nullptr);
+    EXPECT_NE(
+        dynamic_cast<AdaptiveMarker*>(makeMarker(MarkingKind::Adaptive, ka, goals, MarkPolicy::AllVertices).get()),
+        nullptr);
+    MarkerTuning rule;
+    rule.adaptiveFallbackFloor = 1;
+    EXPECT_NE(dynamic_cast<AdaptiveMarker*>(
+                  makeMarker(MarkingKind::Adaptive, kh, goals, MarkPolicy::AllVertices, rule).get()),
+              nullptr);
+    // It answers: the vertex next to the goal is one step from it.
+    std::vector<VertexId> nbrs;
+    huge.neighbors(0, nbrs);
+    ASSERT_FALSE(nbrs.empty());
+    const std::optional<MarkedNeighbor> next = onHuge->lowestNeighbor(nbrs.front());
+    ASSERT_TRUE(next.has_value());
+    EXPECT_EQ(next->vertex, VertexId{0}) << show(next);
+    EXPECT_EQ(next->mark, 0) << show(next);
+}
+
 TEST(AdaptiveMarker, SameRunsAsScratchOnLatticesWithAndWithoutTheSwitch) {
     // A 3-joint lattice (scattered ids: the stacked queue) with random closed edges, P-DFS and
     // OSP, cover and find-goal; fallback at the first query (floor and work per vertex 1) and at

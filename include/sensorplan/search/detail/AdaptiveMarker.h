@@ -93,6 +93,25 @@ class AdaptiveMarker : public Marker {
         if (!isCoverage(graph, goals)) return false;
         return policy == MarkPolicy::AllVertices || graph.gridGeometry() != nullptr;
     }
+    /// Graphs of more than this many vertices (focusedOnly()) get the focused marker for
+    /// the whole run, never the wavefront (makeMarker returns a FocusedMarker for
+    /// MarkingKind::Adaptive there, unless a test sets the fallback rule, or the problem gets the
+    /// wavefront from the start, above). The wavefront marks every vertex whose mark is below the
+    /// agent's, and with the goals far that is most of the lattice: where the lattice has more
+    /// vertices than any memory could mark, the hand-over made the wavefront's first query run
+    /// until the planner's limit. OMPL's KinematicChain horn at 15 links (a lattice of 2.2e15 ids)
+    /// handed over after about 6,150 queries, and one query then ran for the rest of 60 CPU-s,
+    /// taking 1,454 MiB, where the focused marker alone solves it (docs/PERFORMANCE.md, "The
+    /// hand-over on huge lattices"). The wavefront already loses 600x at 10 links (5.1e9 ids;
+    /// 49.8 s against 0.080 s). The bundled arm scenes, where the switch was measured, have at most
+    /// 2^28 vertices (panda-fine-shelf; ur5-pillar-unreachable, the one that hands over, 1.1e6).
+    static constexpr std::uint64_t kFocusedOnlyOver = std::uint64_t{1} << 30;
+    /// True when @p graph has more than kFocusedOnlyOver vertices: its vertexCount(), or where it
+    /// has none (a graph too large to enumerate, as a lattice of more than
+    /// JointLattice::kEnumerableLimit vertices) its idBound().
+    static bool focusedOnly(const Graph& graph) {
+        return graph.vertexCount().value_or(graph.idBound()) > kFocusedOnlyOver;
+    }
     /// The floor of a coverage run (isCoverage at the marker's construction; P-DFS off a grid, the
     /// one coverage the default starts focused): a coverage run is never short (it visits every
     /// reachable cell and proves the rest unreachable), so kFallbackFloor's reason does not hold
