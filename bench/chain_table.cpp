@@ -121,15 +121,25 @@ void child(unsigned n, const std::string& planner, double limit, double simplify
     run.stateChecks = static_cast<double>(*stateChecks);
     run.moves = progress(*allocated, "moves INTEGER");
     run.failedMoves = progress(*allocated, "failed_moves INTEGER");
+    og::PathGeometric* path = nullptr;
     if (status == ob::PlannerStatus::EXACT_SOLUTION) {
-        og::PathGeometric& path = ss.getSolutionPath();
-        run.solved = path.check() ? 1 : -1;  // -1: an invalid path claimed
-        run.length = path.length();
-        run.states = static_cast<double>(path.getStateCount());
-        ss.simplifySolution(simplifyLimit);
-        run.simplified = ss.getSolutionPath().length();
+        path = &ss.getSolutionPath();
+        bool inBounds = true;
+        for (std::size_t i = 0; i < path->getStateCount() && inBounds; ++i)
+            inBounds = space->satisfiesBounds(path->getState(i));
+        run.solved = path->check() && inBounds ? 1 : -1;  // -1: an invalid path claimed
+        run.length = path->length();
+        run.states = static_cast<double>(path->getStateCount());
     }
+    // The run's result first, the simplified length after: OMPL's simplifier has ended a run's
+    // process (SO2StateSpace::distance's assertion on states outside the bounds, from states of its
+    // own: the planner's path is checked within them above), and the run has solved by then.
+    run.simplified = -1;
     if (write(fd, &run, sizeof run) != static_cast<ssize_t>(sizeof run)) _exit(3);
+    if (!path || run.solved != 1) return;
+    ss.simplifySolution(simplifyLimit);
+    const double simplified = ss.getSolutionPath().length();
+    if (write(fd, &simplified, sizeof simplified) != static_cast<ssize_t>(sizeof simplified)) _exit(3);
 }
 
 Run runInChild(unsigned n, const std::string& planner, double limit, double simplifyLimit) {
@@ -145,10 +155,18 @@ Run runInChild(unsigned n, const std::string& planner, double limit, double simp
     }
     close(fds[1]);
     const bool got = read(fds[0], &run, sizeof run) == static_cast<ssize_t>(sizeof run);
+    double simplified = -1;
+    const bool gotSimplified = got && run.solved == 1 &&
+                               read(fds[0], &simplified, sizeof simplified) == static_cast<ssize_t>(sizeof simplified);
     close(fds[0]);
     int status = 0;
     rusage usage{};
     wait4(pid, &status, 0, &usage);
+    if (got && run.solved == 1 && !gotSimplified)
+        std::fprintf(stderr, "%u links, %s: solved, but the process ended in simplifySolution (%s %d)\n", n,
+                     planner.c_str(), WIFSIGNALED(status) ? "signal" : "exit status",
+                     WIFSIGNALED(status) ? WTERMSIG(status) : WEXITSTATUS(status));
+    run.simplified = simplified;
     if (!got) {
         // The child died before it reported (a crash, an assertion in OMPL, a signal from outside):
         // said here, and the run counts as failed.
@@ -242,7 +260,7 @@ int main(int argc, char** argv) {
         auto medianOf = [&](const std::string& p, double Run::*field, bool solvedOnly) {
             std::vector<double> v;
             for (const Run& run : all[{n, p}])
-                if (!solvedOnly || run.solved == 1) v.push_back(run.*field);
+                if ((!solvedOnly || run.solved == 1) && run.*field >= 0) v.push_back(run.*field);  // -1: none
             return median(v);
         };
         const double base = medianOf("RRTConnect", &Run::cpu, true);
