@@ -73,6 +73,10 @@ double edgeSegments(std::size_t joints) {
     return std::min(kEdgeSegments + extra, kMaxEdgeSegments);
 }
 
+int minStepsFromSpace(std::size_t joints) {
+    return joints > kFineJoints ? kMinStepsManyJoints : kMinStepsFromSpace;
+}
+
 Eigen::VectorXd limitsCentre(const std::vector<JointLimits>& limits) {
     Eigen::VectorXd q(static_cast<Eigen::Index>(limits.size()));
     for (std::size_t j = 0; j < limits.size(); ++j)
@@ -89,7 +93,8 @@ std::vector<int> latticeSteps(const ob::StateSpacePtr& space, const JointSpaceMa
     const Eigen::VectorXd& q = at;
     ob::ScopedState<> a(space), b(space);  // freed on every way out
     mapping.fromVector(q, a.get());
-    std::vector<int> steps(limits.size(), kMinStepsFromSpace);
+    const int fewest = minStepsFromSpace(limits.size());
+    std::vector<int> steps(limits.size(), fewest);
     for (std::size_t j = 0; j < limits.size(); ++j) {
         const JointLimits& l = limits[j];
         const double range = l.continuous ? kTwoPi : l.hi - l.lo;
@@ -104,7 +109,7 @@ std::vector<int> latticeSteps(const ob::StateSpacePtr& space, const JointSpaceMa
         if (!(perUnit > 0) || !std::isfinite(perUnit) || !(segment > 0)) continue;
         const double spacing = edgeSegments(limits.size()) * segment / perUnit;
         const double values = l.continuous ? std::ceil(range / spacing) : std::ceil(range / spacing) + 1;
-        steps[j] = static_cast<int>(std::clamp(values, double(kMinStepsFromSpace), double(kMaxLatticeSteps)));
+        steps[j] = static_cast<int>(std::clamp(values, double(fewest), double(kMaxLatticeSteps)));
     }
     // Ids must fit the lattice: thin every joint alike until they do (JointLattice refuses the
     // thinnest lattice that still does not).

@@ -4,6 +4,7 @@
 // that fail the OMPL way.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -505,6 +506,38 @@ TEST(StepsFromSpace, AreCoarserOnManyJoints) {
     EXPECT_EQ(edgeSegments(10), kMaxEdgeSegments);
     EXPECT_GT(edgeSegments(8), edgeSegments(7));
     EXPECT_LT(stepsOn(10), stepsOn(2));
+}
+
+// The floor of values per joint: kMinStepsFromSpace up to kFineJoints joints, kMinStepsManyJoints
+// beyond, where a coarse resolution asks for fewer values than 8 (here 3 on 10 joints, 6 on 6).
+TEST(StepsFromSpace, FloorIsLowerOnManyJoints) {
+    const auto stepsOn = [](unsigned joints) {
+        auto space = std::make_shared<ob::RealVectorStateSpace>(joints);
+        space->setBounds(0.0, 1.0);
+        og::SimpleSetup ss(space);
+        ss.setStateValidityChecker([](const ob::State*) { return true; });
+        ss.getSpaceInformation()->setStateValidityCheckingResolution(0.05);
+        ob::ScopedState<> start(space), goal(space);
+        for (unsigned j = 0; j < joints; ++j) {
+            start[j] = 0.0;
+            goal[j] = 1.0;
+        }
+        ss.setStartAndGoalStates(start, goal);
+        auto p = std::make_shared<OSP>(ss.getSpaceInformation());
+        p->setProblemDefinition(ss.getProblemDefinition());
+        p->setup();
+        const double segment = space->getLongestValidSegmentLength();
+        const int asked = static_cast<int>(std::ceil(1.0 / (edgeSegments(joints) * segment))) + 1;
+        return std::make_pair(p->latticeSteps(), asked);
+    };
+    EXPECT_EQ(minStepsFromSpace(kFineJoints), kMinStepsFromSpace);
+    EXPECT_EQ(minStepsFromSpace(kFineJoints + 1), kMinStepsManyJoints);
+    const auto [six, askedSix] = stepsOn(6);
+    ASSERT_LT(askedSix, kMinStepsFromSpace);
+    EXPECT_EQ(six, std::vector<int>(6, kMinStepsFromSpace));
+    const auto [ten, askedTen] = stepsOn(10);
+    ASSERT_LT(askedTen, kMinStepsFromSpace);
+    EXPECT_EQ(ten, std::vector<int>(10, std::max(askedTen, kMinStepsManyJoints)));
 }
 
 TEST_F(OmplConventionsTest, BadParameterValuesReturnFalseAndKeepTheOldValue) {
