@@ -74,7 +74,7 @@ double edgeSegments(std::size_t joints) {
 }
 
 int minStepsFromSpace(std::size_t joints) {
-    return joints > kFineJoints ? kMinStepsManyJoints : kMinStepsFromSpace;
+    return joints > kManyJoints ? kMinStepsManyJoints : kMinStepsFromSpace;
 }
 
 Eigen::VectorXd limitsCentre(const std::vector<JointLimits>& limits) {

@@ -4,13 +4,13 @@
 // that fail the OMPL way.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <queue>
 #include <thread>
+#include <utility>
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ScopedState.h>
@@ -508,8 +508,8 @@ TEST(StepsFromSpace, AreCoarserOnManyJoints) {
     EXPECT_LT(stepsOn(10), stepsOn(2));
 }
 
-// The floor of values per joint: kMinStepsFromSpace up to kFineJoints joints, kMinStepsManyJoints
-// beyond, where a coarse resolution asks for fewer values than 8 (here 3 on 10 joints, 6 on 6).
+// The floor of values per joint: kMinStepsFromSpace up to kManyJoints joints, kMinStepsManyJoints
+// beyond, where a coarse resolution asks for fewer values than 8 (here 2 on 12 and 13 joints).
 TEST(StepsFromSpace, FloorIsLowerOnManyJoints) {
     const auto stepsOn = [](unsigned joints) {
         auto space = std::make_shared<ob::RealVectorStateSpace>(joints);
@@ -530,14 +530,14 @@ TEST(StepsFromSpace, FloorIsLowerOnManyJoints) {
         const int asked = static_cast<int>(std::ceil(1.0 / (edgeSegments(joints) * segment))) + 1;
         return std::make_pair(p->latticeSteps(), asked);
     };
-    EXPECT_EQ(minStepsFromSpace(kFineJoints), kMinStepsFromSpace);
-    EXPECT_EQ(minStepsFromSpace(kFineJoints + 1), kMinStepsManyJoints);
-    const auto [six, askedSix] = stepsOn(6);
-    ASSERT_LT(askedSix, kMinStepsFromSpace);
-    EXPECT_EQ(six, std::vector<int>(6, kMinStepsFromSpace));
-    const auto [ten, askedTen] = stepsOn(10);
-    ASSERT_LT(askedTen, kMinStepsFromSpace);
-    EXPECT_EQ(ten, std::vector<int>(10, std::max(askedTen, kMinStepsManyJoints)));
+    EXPECT_EQ(minStepsFromSpace(kManyJoints), kMinStepsFromSpace);
+    EXPECT_EQ(minStepsFromSpace(kManyJoints + 1), kMinStepsManyJoints);
+    const auto [twelve, askedTwelve] = stepsOn(12);
+    ASSERT_LT(askedTwelve, kMinStepsFromSpace);
+    EXPECT_EQ(twelve, std::vector<int>(12, kMinStepsFromSpace));
+    const auto [thirteen, askedThirteen] = stepsOn(13);
+    ASSERT_LT(askedThirteen, kMinStepsManyJoints);
+    EXPECT_EQ(thirteen, std::vector<int>(13, kMinStepsManyJoints));
 }
 
 TEST_F(OmplConventionsTest, BadParameterValuesReturnFalseAndKeepTheOldValue) {

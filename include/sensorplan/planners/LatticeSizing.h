@@ -31,15 +31,18 @@ constexpr int kMaxLatticeSteps = 4096;
 constexpr double kEdgeSegments = 2.0;
 constexpr std::size_t kFineJoints = 6;
 constexpr double kMaxEdgeSegments = 6.0;
-/// With steps from the space, no joint gets fewer values than this up to kFineJoints joints, and
-/// no joint fewer than kMinStepsManyJoints beyond (minStepsFromSpace()). Beyond kFineJoints the
-/// edge rule asks for fewer values on the joints whose motion moves little (on a chain, those
-/// near its tip), and a floor of 8 there multiplies the lattice by (8 / their values) per joint:
-/// on OMPL's KinematicChainBenchmark horn it gave the last 7 of 15 joints 8 values where the edge
-/// rule asks for 2-4, and OSP did not solve 13-15 links within 10 CPU-s (45 s at 15 links with
-/// focused marking). Floors of 2, 3 and 4 solved 13-15 links with OSP and PDFS in 0.2-2.6 s, 5
-/// to 12 missed 15 links with OSP (but 6) (docs/PERFORMANCE.md, "The horn at 13-15 links").
+/// With steps from the space, no joint gets fewer values than kMinStepsFromSpace up to
+/// kManyJoints joints, and no joint fewer than kMinStepsManyJoints beyond (minStepsFromSpace()).
+/// With many joints the edge rule asks for few values on the joints whose motion moves little
+/// (on a chain, those near its tip), and a floor of 8 there multiplies the lattice by 8 / their
+/// values per joint: on OMPL's KinematicChainBenchmark horn it gave the last 7 of 15 joints 8
+/// values where the edge rule asks for 2-4, and OSP did not solve 15 links within 10 CPU-s (45 s
+/// with focused marking). With floors of 2, 3 and 4 OSP and PDFS solved 13-15 links in 0.2-2.6 s;
+/// 5 to 12 missed 15 links with OSP (6 did not). At 7-12 links a floor of 3 solved too, but
+/// moved the times both ways (PDFS 4.8x slower at 7 links and 1.9x at 12, 7x faster at 10), so
+/// there the floor stays 8 (docs/PERFORMANCE.md, "The horn at 13-15 links").
 constexpr int kMinStepsFromSpace = 8;
+constexpr std::size_t kManyJoints = 12;
 constexpr int kMinStepsManyJoints = 3;
 
 /// With steps from the space on a car's space (ompl::base::DubinsStateSpace, ReedsSheppStateSpace:
@@ -59,7 +62,7 @@ constexpr int kMinCarSteps = 3;
 /// Validity-checking segments one lattice edge spans on a space of @p joints joints.
 double edgeSegments(std::size_t joints);
 /// The fewest values per joint with steps from the space on @p joints joints: kMinStepsFromSpace
-/// up to kFineJoints, kMinStepsManyJoints beyond.
+/// up to kManyJoints, kMinStepsManyJoints beyond.
 int minStepsFromSpace(std::size_t joints);
 
 /// The values per joint of a lattice over @p space: @p stepsPerJoint on every joint, or with 0, per
