@@ -55,8 +55,10 @@ Mark FocusedMarker::mark(VertexId v) const {
 
 void FocusedMarker::recordTouch(VertexId v) {
     ++touchedCount_;
-    if (clearAll_) return;
-    if (touched_.size() < touchedLimit_ || !states_.dense()) {
+    // A hashed map is cleared whole (reset()), so it needs no list: on the 15-link horn's lattice
+    // the list held every touched vertex (8 bytes each, and twice that while it grew).
+    if (clearAll_ || !states_.dense()) return;
+    if (touched_.size() < touchedLimit_) {
         touched_.push_back(v);
     } else {  // most of a dense map: reset() refills it whole instead of listing it
         clearAll_ = true;
