@@ -37,10 +37,10 @@ constexpr double kMaxEdgeSegments = 6.0;
 /// (on a chain, those near its tip), and a floor of 8 there multiplies the lattice by 8 / their
 /// values per joint: on OMPL's KinematicChainBenchmark horn it gave the last 7 of 15 joints 8
 /// values where the edge rule asks for 2-4, and OSP did not solve 15 links within 10 CPU-s (45 s
-/// with focused marking). With floors of 2, 3 and 4 OSP and PDFS solved 13-15 links in 0.2-2.6 s;
-/// 5 to 12 missed 15 links with OSP (6 did not). At 7-12 links a floor of 3 solved too, but
-/// moved the times both ways (PDFS 4.8x slower at 7 links and 1.9x at 12, 7x faster at 10), so
-/// there the floor stays 8 (docs/PERFORMANCE.md, "The horn at 13-15 links").
+/// with focused marking). With floors of 2, 3 and 4 OSP and PDFS solved 13-15 links in 0.1-2.6 s;
+/// floors of 5 and 7-12 missed 15 links with OSP (6 solved it, 3.8 s). At 7-12 links a floor of
+/// 3 solved too, but moved the times both ways (PDFS 4.8x slower at 7 links and 1.9x at 12, 7x
+/// faster at 10), so there the floor stays 8 (docs/PERFORMANCE.md, "The horn at 13-15 links").
 constexpr int kMinStepsFromSpace = 8;
 constexpr std::size_t kManyJoints = 12;
 constexpr int kMinStepsManyJoints = 3;

@@ -101,10 +101,11 @@ class AdaptiveMarker : public Marker {
     /// vertices than any memory could mark, the hand-over made the wavefront's first query run
     /// until the planner's limit. OMPL's KinematicChain horn at 15 links (a lattice of 2.2e15 ids)
     /// handed over after about 6,150 queries, and one query then ran for the rest of 60 CPU-s,
-    /// taking 1,454 MiB; the focused marker alone solved it in 45 s, 213 MiB (docs/PERFORMANCE.md, "The
-    /// horn at 13-15 links"). The wavefront already loses 600x at 10 links (5.1e9 ids;
-    /// 49.8 s against 0.080 s). The bundled arm scenes, where the switch was measured, have at most
-    /// 2^28 vertices (panda-fine-shelf; ur5-pillar-unreachable, the one that hands over, 1.1e6).
+    /// taking 1,454 MiB; the focused marker alone solved it in 45 s, 213 MiB
+    /// (docs/PERFORMANCE.md, "The horn at 13-15 links"). The wavefront already loses 600x at 10
+    /// links (5.1e9 ids; 49.8 s against 0.080 s). The bundled arm scenes, where the switch was
+    /// measured, have at most 2^28 vertices (panda-fine-shelf; ur5-pillar-unreachable, the one
+    /// that hands over, 1.1e6).
     static constexpr std::uint64_t kFocusedOnlyOver = std::uint64_t{1} << 30;
     /// True when @p graph has more than kFocusedOnlyOver vertices: its vertexCount(), or where it
     /// has none (a graph too large to enumerate, as a lattice of more than
