@@ -66,8 +66,9 @@ Mark FocusedMarker::mark(VertexId v) const {
 
 void FocusedMarker::recordTouch(VertexId v) {
     ++touchedCount_;
-    // (a hashed map is cleared whole by reset(): no list; listed, it grew by doubling, a copy and
-    // fresh pages each time, a tenth of the 7-link horn's page faults)
+    // A hashed map is cleared whole (reset()), so it needs no list: listed, it grew by doubling (a
+    // copy and fresh pages each time: a tenth of the 7-link horn's page faults, and on the 15-link
+    // horn's lattice 8 bytes per touched vertex, twice that while it grew).
     if (clearAll_ || !states_.dense()) return;
     if (touched_.size() < touchedLimit_) {
         touched_.push_back(v);

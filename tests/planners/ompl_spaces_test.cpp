@@ -10,6 +10,7 @@
 #include <limits>
 #include <queue>
 #include <thread>
+#include <utility>
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ScopedState.h>
@@ -505,6 +506,38 @@ TEST(StepsFromSpace, AreCoarserOnManyJoints) {
     EXPECT_EQ(edgeSegments(10), kMaxEdgeSegments);
     EXPECT_GT(edgeSegments(8), edgeSegments(7));
     EXPECT_LT(stepsOn(10), stepsOn(2));
+}
+
+// The floor of values per joint: kMinStepsFromSpace up to kManyJoints joints, kMinStepsManyJoints
+// beyond, where a coarse resolution asks for fewer values than 8 (here 2 on 12 and 13 joints).
+TEST(StepsFromSpace, FloorIsLowerOnManyJoints) {
+    const auto stepsOn = [](unsigned joints) {
+        auto space = std::make_shared<ob::RealVectorStateSpace>(joints);
+        space->setBounds(0.0, 1.0);
+        og::SimpleSetup ss(space);
+        ss.setStateValidityChecker([](const ob::State*) { return true; });
+        ss.getSpaceInformation()->setStateValidityCheckingResolution(0.05);
+        ob::ScopedState<> start(space), goal(space);
+        for (unsigned j = 0; j < joints; ++j) {
+            start[j] = 0.0;
+            goal[j] = 1.0;
+        }
+        ss.setStartAndGoalStates(start, goal);
+        auto p = std::make_shared<OSP>(ss.getSpaceInformation());
+        p->setProblemDefinition(ss.getProblemDefinition());
+        p->setup();
+        const double segment = space->getLongestValidSegmentLength();
+        const int asked = static_cast<int>(std::ceil(1.0 / (edgeSegments(joints) * segment))) + 1;
+        return std::make_pair(p->latticeSteps(), asked);
+    };
+    EXPECT_EQ(minStepsFromSpace(kManyJoints), kMinStepsFromSpace);
+    EXPECT_EQ(minStepsFromSpace(kManyJoints + 1), kMinStepsManyJoints);
+    const auto [twelve, askedTwelve] = stepsOn(12);
+    ASSERT_LT(askedTwelve, kMinStepsFromSpace);
+    EXPECT_EQ(twelve, std::vector<int>(12, kMinStepsFromSpace));
+    const auto [thirteen, askedThirteen] = stepsOn(13);
+    ASSERT_LT(askedThirteen, kMinStepsManyJoints);
+    EXPECT_EQ(thirteen, std::vector<int>(13, kMinStepsManyJoints));
 }
 
 TEST_F(OmplConventionsTest, BadParameterValuesReturnFalseAndKeepTheOldValue) {

@@ -31,8 +31,19 @@ constexpr int kMaxLatticeSteps = 4096;
 constexpr double kEdgeSegments = 2.0;
 constexpr std::size_t kFineJoints = 6;
 constexpr double kMaxEdgeSegments = 6.0;
-/// With steps from the space, no joint gets fewer values than this.
+/// With steps from the space, no joint gets fewer values than kMinStepsFromSpace up to
+/// kManyJoints joints, and no joint fewer than kMinStepsManyJoints beyond (minStepsFromSpace()).
+/// With many joints the edge rule asks for few values on the joints whose motion moves little
+/// (on a chain, those near its tip), and a floor of 8 there multiplies the lattice by 8 / their
+/// values per joint: on OMPL's KinematicChainBenchmark horn it gave the last 7 of 15 joints 8
+/// values where the edge rule asks for 2-4, and OSP did not solve 15 links within 10 CPU-s (45 s
+/// with focused marking). With floors of 2, 3 and 4 OSP and PDFS solved 13-15 links in 0.1-2.6 s;
+/// floors of 5 and 7-12 missed 15 links with OSP (6 solved it, 3.8 s). At 7-12 links a floor of
+/// 3 solved too, but moved the times both ways (PDFS 4.8x slower at 7 links and 1.9x at 12, 7x
+/// faster at 10), so there the floor stays 8 (docs/PERFORMANCE.md, "The horn at 13-15 links").
 constexpr int kMinStepsFromSpace = 8;
+constexpr std::size_t kManyJoints = 12;
+constexpr int kMinStepsManyJoints = 3;
 
 /// With steps from the space on a car's space (ompl::base::DubinsStateSpace, ReedsSheppStateSpace:
 /// x, y, heading), the validity resolution says nothing about how far a car's lattice edge may
@@ -50,10 +61,13 @@ constexpr int kMinCarSteps = 3;
 
 /// Validity-checking segments one lattice edge spans on a space of @p joints joints.
 double edgeSegments(std::size_t joints);
+/// The fewest values per joint with steps from the space on @p joints joints: kMinStepsFromSpace
+/// up to kManyJoints, kMinStepsManyJoints beyond.
+int minStepsFromSpace(std::size_t joints);
 
 /// The values per joint of a lattice over @p space: @p stepsPerJoint on every joint, or with 0, per
 /// joint the spacing at which moving that joint alone from @p at covers about edgeSegments(joints)
-/// validity-checking segments of the space's distance, at least kMinStepsFromSpace and at most
+/// validity-checking segments of the space's distance, at least minStepsFromSpace(joints) and at most
 /// kMaxLatticeSteps values, and fewer on every joint if the lattice's ids would not fit
 /// (JointLattice::kIdLimit). A car's space (Dubins, Reeds-Shepp) gets the car's lattice instead
 /// (kCarSpacing, kCarHeadings).
