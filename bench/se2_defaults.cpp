@@ -5,10 +5,16 @@
 // radius 1. Per problem, space and planner: solved runs, median CPU time, median raw path length
 // (the space's distance over the returned path, before any simplification), and whether every
 // returned path passed PathGeometric::check() and checkMotion(a, b) segment by segment in the
-// direction travelled. Runs interleave the planners; CPU time of this process, also for the limit.
+// direction travelled. Runs interleave the planners; CPU time of the run's process, also for the limit.
+// Every run is a child process of its own (fork): Debian's OMPL 1.5.2 asserts inside its Dubins
+// formulas (DubinsStateSpace.cpp dubinsLSL/LSR: "... DUBINS_EPS" failed) on some pairs RRTConnect
+// samples, which aborts the process; such a run counts as not solved and the crashes column says how
+// many runs ended so.
 //
 //   build/bin/se2_defaults [runs=3] [limit=10] [spaces=SE2,Dubins,ReedsShepp] [planners=RRTConnect,OSP,PDFS]
+#include <sys/wait.h>
 #include <time.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -76,6 +82,7 @@ ob::StateSpacePtr makeSpace(const std::string& kind) {
 struct Outcome {
     bool solved = false;
     bool valid = true;
+    bool crashed = false;  // the run's process ended without a result (a signal: OMPL's assertion)
     double cpu = 0, length = 0;
     std::size_t states = 0;
 };
@@ -128,6 +135,35 @@ Outcome runOnce(const ProblemSpec& p, const std::string& spaceKind, const std::s
     return out;
 }
 
+/// runOnce() in a child process: an assertion inside OMPL ends the child, not the bench.
+Outcome runInChild(const ProblemSpec& p, const std::string& spaceKind, const std::string& planner, double limit) {
+    int fds[2];
+    Outcome out;
+    if (pipe(fds) != 0) return out;
+    std::fflush(stdout);
+    std::fflush(stderr);
+    const pid_t pid = fork();
+    if (pid == 0) {
+        close(fds[0]);
+        const Outcome run = runOnce(p, spaceKind, planner, limit);
+        const bool sent = write(fds[1], &run, sizeof run) == static_cast<ssize_t>(sizeof run);
+        _exit(sent ? 0 : 3);
+    }
+    close(fds[1]);
+    const bool got = read(fds[0], &out, sizeof out) == static_cast<ssize_t>(sizeof out);
+    close(fds[0]);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    if (!got) {
+        std::fprintf(stderr, "%s, %s, %s: the run's process ended without a result (%s %d)\n", p.name.c_str(),
+                     spaceKind.c_str(), planner.c_str(), WIFSIGNALED(status) ? "signal" : "exit status",
+                     WIFSIGNALED(status) ? WTERMSIG(status) : WEXITSTATUS(status));
+        out = Outcome{};
+        out.crashed = true;
+    }
+    return out;
+}
+
 std::vector<std::string> split(const std::string& s) {
     std::vector<std::string> out;
     std::stringstream in(s);
@@ -146,13 +182,13 @@ int main(int argc, char** argv) {
     bool invalid = false;
     std::printf(
         "| problem | space | planner | solved | median CPU s | vs RRTConnect | median raw length | vs "
-        "RRTConnect | median states | valid |\n|---|---|---|---|---|---|---|---|---|---|\n");
+        "RRTConnect | median states | valid | crashes |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const ProblemSpec& p : problems())
         for (const std::string& space : spaces) {
             std::map<std::string, std::vector<Outcome>> outcomes;
             for (int r = 0; r < runs; ++r)  // interleaved: one run of every planner per round
                 for (const std::string& planner : planners)
-                    outcomes[planner].push_back(runOnce(p, space, planner, limit));
+                    outcomes[planner].push_back(runInChild(p, space, planner, limit));
             auto medians = [&](const std::string& planner) {
                 std::vector<double> cpu, length, states;
                 for (const Outcome& o : outcomes[planner])
@@ -165,22 +201,27 @@ int main(int argc, char** argv) {
             };
             const auto base = medians("RRTConnect");
             for (const std::string& planner : planners) {
-                int solved = 0;
+                int solved = 0, crashes = 0;
                 bool valid = true;
                 for (const Outcome& o : outcomes[planner]) {
                     solved += o.solved;
+                    crashes += o.crashed;
                     valid = valid && o.valid;
                 }
                 invalid = invalid || !valid;
                 const auto m = medians(planner);
                 const bool have = m[0] >= 0 && base[0] > 0;
-                std::printf("| %s | %s | %s | %d/%d | %.4f | %s | %.2f | %s | %.0f | %s |\n", p.name.c_str(),
+                std::printf("| %s | %s | %s | %d/%d | %.4f | %s | %.2f | %s | %.0f | %s | %d |\n", p.name.c_str(),
                             space.c_str(), planner.c_str(), solved, runs, m[0],
                             have ? std::to_string(m[0] / base[0]).substr(0, 5).c_str() : "-", m[1],
                             have ? std::to_string(m[1] / base[1]).substr(0, 5).c_str() : "-", m[2],
-                            valid ? "yes" : "NO");
+                            valid ? "yes" : "NO", crashes);
                 std::fflush(stdout);
             }
         }
+    std::printf(
+        "\ncrashes: runs whose process ended without a result (a signal), counted as not solved; with Debian's "
+        "OMPL 1.5.2 that is its assertion in DubinsStateSpace.cpp (dubinsLSL/dubinsLSR, DUBINS_EPS) on a pair "
+        "RRTConnect asked the distance of.\n");
     return invalid ? 1 : 0;
 }
