@@ -174,7 +174,7 @@ std::vector<std::string> split(const std::string& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    ompl::msg::setLogLevel(std::getenv("SE2_DEFAULTS_INFO") ? ompl::msg::LOG_INFO : ompl::msg::LOG_ERROR);
     const int runs = argc > 1 ? std::atoi(argv[1]) : 3;
     const double limit = argc > 2 ? std::atof(argv[2]) : 10.0;
     const std::vector<std::string> spaces = split(argc > 3 ? argv[3] : "SE2,Dubins,ReedsShepp");

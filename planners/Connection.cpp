@@ -52,15 +52,20 @@ std::string GraphConnector::unusable(const ob::State* state) const {
 }
 
 VertexId GraphConnector::connect(const ob::State* state, Direction direction) const {
+    const std::vector<VertexId> joined = connectAll(state, direction, 0.0);
+    return joined.empty() ? kNoVertex : joined.front();
+}
+
+std::vector<VertexId> GraphConnector::connectAll(const ob::State* state, Direction direction, double reach) const {
     VertexId nearest = kNoVertex;
     try {
         nearest = nearest_(mapping_.toVector(state));
     } catch (const std::exception& e) {
         OMPL_ERROR("%s: no graph vertex near a %s state: %s", name(),
                    direction == Direction::FromState ? "start" : "goal", e.what());
-        return kNoVertex;
+        return {};
     }
-    if (nearest == kNoVertex || !graph_.isVertex(nearest)) return kNoVertex;
+    if (nearest == kNoVertex || !graph_.isVertex(nearest)) return {};
     // Candidates: the nearest vertex and the graph around it, breadth-first, tried nearest first.
     const std::size_t limit = static_cast<std::size_t>(candidates_);
     std::vector<VertexId> candidates{nearest};
@@ -79,16 +84,20 @@ VertexId GraphConnector::connect(const ob::State* state, Direction direction) co
         order.emplace_back(from ? si_->distance(state, vs) : si_->distance(vs, state), v);
     }
     std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<VertexId> joined;
     for (const auto& [d, v] : order) {
+        if (!joined.empty() && !(d <= reach)) break;  // the first joined, then those within reach
         ob::State* vs = states_(v);
         // A start is valid when it gets here (connectStart), and so is a vertex equal to it (the
         // lattice anchored at the start): checked once. A goal state's vertex is checked here.
-        if (from && si_->equalStates(state, vs)) return v;
-        if (!si_->isValid(vs)) continue;
-        if (si_->equalStates(state, vs)) return v;
-        if (from ? si_->checkMotion(state, vs) : si_->checkMotion(vs, state)) return v;
+        const bool ok = (from && si_->equalStates(state, vs)) ||
+                        (si_->isValid(vs) && (si_->equalStates(state, vs) ||
+                                              (from ? si_->checkMotion(state, vs) : si_->checkMotion(vs, state))));
+        if (!ok) continue;
+        joined.push_back(v);
+        if (!(reach > 0)) break;
     }
-    return kNoVertex;
+    return joined;
 }
 
 std::optional<ob::PlannerStatus> connectStart(const GraphConnector& c, ob::PlannerInputStates& pis,
@@ -165,10 +174,11 @@ std::optional<ob::PlannerStatus> poseGoals(const GraphConnector& c, const ob::Pr
             ++invalid;
             return;
         }
-        const VertexId v = c.connect(g, GraphConnector::Direction::ToState);
-        if (v == kNoVertex || pose.states.count(v)) return;
-        pose.states.emplace(v, g);
-        group.push_back(v);
+        for (VertexId v : c.connectAll(g, GraphConnector::Direction::ToState, c.goalReach())) {
+            if (pose.states.count(v)) continue;
+            pose.states.emplace(v, g);
+            group.push_back(v);
+        }
     };
     if (auto* states = dynamic_cast<const ob::GoalStates*>(goal)) {
         auto* lazy = dynamic_cast<const ob::GoalLazySamples*>(goal);

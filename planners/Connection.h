@@ -39,6 +39,14 @@ class GraphConnector {
     /// The vertex @p state connects to, or kNoVertex if none. FromState: @p state is known valid (a
     /// vertex equal to it is taken unchecked).
     VertexId connect(const ompl::base::State* state, Direction direction) const;
+    /// connect()'s vertex, then every further candidate whose distance to @p state is at most
+    /// @p reach and that joins it as connect() asks (none further with @p reach 0).
+    std::vector<VertexId> connectAll(const ompl::base::State* state, Direction direction, double reach) const;
+    /// The reach of a goal state: poseGoals() makes every candidate within it that joins the state a
+    /// goal vertex (0, the default: connect()'s one). Set for directed searches (a car's lattice),
+    /// where the nearest vertex may be one the car cannot drive into.
+    void setGoalReach(double reach) { goalReach_ = reach; }
+    double goalReach() const { return goalReach_; }
     /// Why @p state cannot be a start or a goal before any collision check: a value that is not
     /// finite, or outside the space's bounds; empty when it can.
     std::string unusable(const ompl::base::State* state) const;
@@ -59,6 +67,7 @@ class GraphConnector {
     VertexStates& states_;
     int candidates_;
     const std::string& name_;
+    double goalReach_ = 0;
 };
 
 /// The query's start: the first start state OMPL's PlannerInputStates passes (valid and within

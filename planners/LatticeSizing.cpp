@@ -43,30 +43,40 @@ double halfTurn(const ob::StateSpace& space) {
     return d;
 }
 
-/// A car's lattice (Dubins, Reeds-Shepp): steps of carSpacing(radius) in x and y, kCarHeadings
-/// headings; empty for any other space. The turning radius is measured with the space's own
-/// distance: a half turn on the spot against the same space's of radius 1 (both scale with it).
-std::vector<int> carSteps(const ob::StateSpacePtr& space, const JointSpaceMapping& mapping) {
+/// A car's lattice (Dubins, Reeds-Shepp): steps of @p spacing times the turning radius in x and
+/// y, kCarHeadings headings; empty for any other space.
+std::vector<int> carSteps(const ob::StateSpacePtr& space, const JointSpaceMapping& mapping, double spacing) {
     const std::vector<JointLimits>& limits = mapping.limits();
     if (limits.size() != 3 || limits[0].continuous || limits[1].continuous || !limits[2].continuous) return {};
-    std::shared_ptr<ob::StateSpace> unit;
-    if (dynamic_cast<const ob::DubinsStateSpace*>(space.get()))
-        unit = std::make_shared<ob::DubinsStateSpace>(1.0);
-    else if (dynamic_cast<const ob::ReedsSheppStateSpace*>(space.get()))
-        unit = std::make_shared<ob::ReedsSheppStateSpace>(1.0);
-    else
-        return {};
-    const double radius = halfTurn(*space) / halfTurn(*unit);
-    if (!(radius > 0) || !std::isfinite(radius)) return {};
+    const double radius = carTurningRadius(space);
+    if (!(radius > 0)) return {};
     std::vector<int> steps(3, kCarHeadings);
     for (std::size_t j = 0; j < 2; ++j) {
-        const double values = std::round((limits[j].hi - limits[j].lo) / (kCarSpacing * radius)) + 1;
+        const double values = std::round((limits[j].hi - limits[j].lo) / (spacing * radius)) + 1;
         steps[j] = static_cast<int>(std::clamp(values, double(kMinCarSteps), double(kMaxLatticeSteps)));
     }
     return steps;
 }
 
 }  // namespace
+
+double carTurningRadius(const ob::StateSpacePtr& space) {
+    // Measured with the space's own distance: a half turn on the spot against the same space's of
+    // radius 1 (both scale with it).
+    std::shared_ptr<ob::StateSpace> unit;
+    if (dynamic_cast<const ob::DubinsStateSpace*>(space.get()))
+        unit = std::make_shared<ob::DubinsStateSpace>(1.0);
+    else if (dynamic_cast<const ob::ReedsSheppStateSpace*>(space.get()))
+        unit = std::make_shared<ob::ReedsSheppStateSpace>(1.0);
+    else
+        return 0;
+    const double radius = halfTurn(*space) / halfTurn(*unit);
+    return radius > 0 && std::isfinite(radius) ? radius : 0;
+}
+
+bool carLattice(const ob::StateSpacePtr& space, const JointSpaceMapping& mapping, int stepsPerJoint) {
+    return stepsPerJoint == 0 && !carSteps(space, mapping, kCarSpacing).empty();
+}
 
 double edgeSegments(std::size_t joints) {
     const double extra = joints > kFineJoints ? static_cast<double>(joints - kFineJoints) : 0.0;
@@ -81,10 +91,10 @@ Eigen::VectorXd limitsCentre(const std::vector<JointLimits>& limits) {
 }
 
 std::vector<int> latticeSteps(const ob::StateSpacePtr& space, const JointSpaceMapping& mapping, int stepsPerJoint,
-                              const Eigen::VectorXd& at) {
+                              const Eigen::VectorXd& at, double carSpacing) {
     const std::vector<JointLimits>& limits = mapping.limits();
     if (stepsPerJoint != 0) return std::vector<int>(limits.size(), stepsPerJoint);
-    if (std::vector<int> car = carSteps(space, mapping); !car.empty()) return car;
+    if (std::vector<int> car = carSteps(space, mapping, carSpacing); !car.empty()) return car;
     const double segment = space->getLongestValidSegmentLength();
     const Eigen::VectorXd& q = at;
     ob::ScopedState<> a(space), b(space);  // freed on every way out

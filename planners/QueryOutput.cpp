@@ -42,7 +42,7 @@ void addKnownGraph(ob::PlannerData& data, const Knowledge& knowledge, const Vert
         if (status != EdgeStatus::Open) return;
         const unsigned i = vertex(u), j = vertex(v);
         data.addEdge(i, j, edge, one);
-        data.addEdge(j, i, edge, one);
+        if (!knowledge.directed()) data.addEdge(j, i, edge, one);  // directed: each direction on its own
     });
     // The connections to the exact start and goal states were checked in the direction travelled.
     if (start.state && start.vertex != kNoVertex) {

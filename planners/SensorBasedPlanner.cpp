@@ -1,10 +1,14 @@
 #include "sensorplan/planners/SensorBasedPlanner.h"
 
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <ompl/base/PlannerData.h>
+#include <ompl/base/goals/GoalState.h>
 #include <ompl/util/Exception.h>
 
+#include "CarLattice.h"
 #include "CheckedParams.h"
 #include "Connection.h"
 #include "MemoryBudget.h"
@@ -22,6 +26,30 @@ namespace sensorplan {
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
+
+namespace {
+
+/// OSP on a space whose interpolation is not symmetric (a Dubins car drives forward only) keeps
+/// each direction of an edge apart: the motion is checked the way the agent moves, a failure
+/// closes that direction only, and its marks (always the wavefront's, makeMarker()) run over the
+/// directions not known closed. The other agents step back along their tree and keep the
+/// undirected rule: an edge is open when the motion is valid both ways.
+bool directedKnowledge(Algorithm algorithm, bool symmetric) {
+    return !symmetric && algorithm == Algorithm::Osp;
+}
+
+/// A forward-only car's lattice is anchored at the start's x and y but at the goal's heading
+/// (when the goal is one state): the car must arrive in that heading and may leave the start in
+/// many, and a goal 1 r from two walls, its heading off the lattice's, was joined to no vertex a
+/// forward-only car can reach (OMPL's car demo, bench/se2_defaults).
+void headingOfGoal(const ob::ProblemDefinitionPtr& pdef, const JointSpaceMapping& mapping, Eigen::VectorXd& anchor) {
+    const auto* goal = pdef ? dynamic_cast<const ob::GoalState*>(pdef->getGoal().get()) : nullptr;
+    if (goal == nullptr || goal->getState() == nullptr) return;
+    const Eigen::VectorXd q = mapping.toVector(goal->getState());
+    if (q.size() == anchor.size() && std::isfinite(q[q.size() - 1])) anchor[anchor.size() - 1] = q[q.size() - 1];
+}
+
+}  // namespace
 
 SensorBasedPlanner::SensorBasedPlanner(const ob::SpaceInformationPtr& si, Algorithm algorithm, const std::string& name)
     : ob::Planner(si, name), algorithm_(algorithm) {
@@ -120,8 +148,11 @@ std::optional<Eigen::VectorXd> SensorBasedPlanner::firstStart() const {
 std::vector<int> SensorBasedPlanner::latticeSteps() const {
     if (!mapping_) throw ompl::Exception(getName() + ": latticeSteps() needs setup() first");
     const std::optional<Eigen::VectorXd> start = firstStart();
+    // A forward-only car's lattice is anchored at the goal's heading (headingOfGoal): off the axes.
+    const bool offAxis = anchor_ && directedKnowledge(algorithm_, symmetric_);
     return sensorplan::latticeSteps(si_->getStateSpace(), *mapping_, steps_,
-                                    start && start->allFinite() ? *start : limitsCentre(mapping_->limits()));
+                                    start && start->allFinite() ? *start : limitsCentre(mapping_->limits()),
+                                    offAxis ? kCarSpacingOffAxis : kCarSpacing);
 }
 
 void SensorBasedPlanner::setup() {
@@ -149,9 +180,16 @@ void SensorBasedPlanner::setup() {
             setup_ = true;
             return;
         }
-        const std::optional<Eigen::VectorXd> start = anchor_ ? firstStart() : std::nullopt;
+        std::optional<Eigen::VectorXd> start = anchor_ ? firstStart() : std::nullopt;
+        const bool car = carLattice(si_->getStateSpace(), *mapping_, steps_);
+        if (start && car && directedKnowledge(algorithm_, symmetric_)) headingOfGoal(pdef_, *mapping_, *start);
         const auto lattice = anchoredLattice(*mapping_, latticeSteps(), start ? &*start : nullptr, getName());
-        access_ = accessOf(lattice, lattice->dof());
+        if (car) {
+            const auto car = std::make_shared<CarLattice>(lattice, carTurningRadius(si_->getStateSpace()));
+            access_ = accessOf(car, car->dof());
+        } else {
+            access_ = accessOf(lattice, lattice->dof());
+        }
     }
     states_ = std::make_unique<VertexStates>(si_, *mapping_, access_.configuration, getName());
     // One configuration read before any solve: a map giving vectors of another length than the
@@ -231,11 +269,14 @@ ob::PlannerStatus SensorBasedPlanner::solve(const ob::PlannerTerminationConditio
 
 ob::PlannerStatus SensorBasedPlanner::solveQuery(const ob::PlannerTerminationCondition& ptc) {
     pis_.restart();  // a repeated solve() on the same problem definition sees its start again
-    const GraphConnector connector(si_, *graph_, access_.nearest, *mapping_, *states_, connectCandidates_, getName());
+    GraphConnector connector(si_, *graph_, access_.nearest, *mapping_, *states_, connectCandidates_, getName());
+    // A directed search: every candidate that joins a goal state is a goal vertex, since the
+    // nearest may be one the agent cannot drive into (a car's vertex at a bound, facing out).
+    if (directedKnowledge(algorithm_, symmetric_)) connector.setGoalReach(std::numeric_limits<double>::infinity());
     const ob::State* start = nullptr;
     if (const auto refused = connectStart(connector, pis_, *pdef_, start, startVertex_)) return *refused;
     startState_ = si_->cloneState(start);
-    if (!knowledge_) knowledge_ = std::make_unique<Knowledge>(*graph_);
+    if (!knowledge_) knowledge_ = std::make_unique<Knowledge>(*graph_, directedKnowledge(algorithm_, symmetric_));
     GoalPose pose(si_);
     if (const auto ended = poseGoals(connector, *pdef_, ptc, goalSamples_, startVertex_, pose)) {
         if (pose.everyGoalInvalid) {
@@ -257,7 +298,9 @@ ob::PlannerStatus SensorBasedPlanner::solveQuery(const ob::PlannerTerminationCon
 
 void SensorBasedPlanner::runAgent(const ob::PlannerTerminationCondition& ptc, Problem problem) {
     // The search goes on from what earlier queries learnt.
-    MotionSensor sensor(*states_, si_, symmetric_, motionChecks_);
+    const auto* car = dynamic_cast<const CarLattice*>(access_.graph.get());
+    MotionSensor sensor(*states_, si_, !symmetric_ && !knowledge_->directed(), motionChecks_,
+                        car ? car->longestMotion() : std::numeric_limits<double>::infinity());
     MemoryBudget budget(static_cast<std::uint64_t>(memoryBudgetMiB_) << 20);
     const ob::PlannerTerminationCondition stop = budget.stopWith(ptc);
     SearchOptions options;
@@ -266,7 +309,24 @@ void SensorBasedPlanner::runAgent(const ob::PlannerTerminationCondition& ptc, Pr
     options.progress = &progress_;
     options.shouldStop = [&stop] { return stop(); };
     options.knowledge = knowledge_.get();
+    const bool restartable = knowledge_->directed() && problem.kind == ProblemKind::FindGoal;
+    const Problem fromStart = restartable ? problem : Problem{};
     result_ = runSearch(algorithm_, *graph_, sensor, std::move(problem), options);
+    // Directed knowledge: an agent that drove into a vertex with no way on (a forward-only car
+    // facing a wall, its reverse a loop) proved only that no path leaves that vertex. The planner
+    // starts it again at the start with what it learnt; it never enters an unmarked vertex, so each
+    // new run learns a closed direction, reaches the goal, or ends at the start: a proof on the
+    // directed lattice.
+    while (restartable && result_.unreachable && !result_.stopped &&
+           result_.trajectory[result_.trajectory.size() - 1] != startVertex_) {
+        SearchResult next = runSearch(algorithm_, *graph_, sensor, Problem(fromStart), options);
+        next.moves += result_.moves;
+        next.failedMoves += result_.failedMoves;
+        next.marks += result_.marks;
+        next.planSeconds += result_.planSeconds;
+        next.attempts.insert(next.attempts.begin(), result_.attempts.begin(), result_.attempts.end());
+        result_ = std::move(next);  // the trajectory is the last run's: from the start
+    }
     overBudget_ = budget.exceeded();
     if (overBudget_)
         OMPL_ERROR(

@@ -32,8 +32,11 @@ static_assert(static_cast<unsigned>(EdgeStatus::Closed) == 2 && static_cast<unsi
 }  // namespace
 
 // A grid's ids, order and bound, declared by the graph itself (Graph::gridGeometry()).
-Knowledge::Knowledge(const Graph& graph)
+Knowledge::Knowledge(const Graph& graph) : Knowledge(graph, false) {}
+
+Knowledge::Knowledge(const Graph& graph, bool directed)
     : graph_(graph),
+      directed_(directed),
       grid_(graph.gridGeometry()),
       records_(grid_ != nullptr ? VertexMap<Record>(0, Record{}) : VertexMap<Record>(graph, Record{})),
       gridRecords_(grid_ != nullptr ? VertexMap<std::uint32_t>(graph, 0) : VertexMap<std::uint32_t>(0, 0)) {
@@ -71,6 +74,10 @@ EdgeStatus Knowledge::edge(VertexId u, VertexId v) const {
     graph_.neighbors(u, nbrs);
     const std::size_t i = firstIndex(nbrs, v);
     if (i < nbrs.size() && i < kMaxDirections) return statusAt(ru.edges, i);  // u keeps every such edge
+    if (directed_) {                                                          // u -> v past u's record
+        const auto it = overflow_.find({u, v});
+        return it == overflow_.end() ? EdgeStatus::Unknown : it->second;
+    }
     if (oneSided_) {
         graph_.neighbors(v, nbrs);
         const std::size_t j = firstIndex(nbrs, u);
@@ -102,9 +109,10 @@ void Knowledge::setEdge(VertexId u, VertexId v, EdgeStatus status) {
     const EdgeStatus old = edge(u, v);
     if (old == status) return;
     const bool atU = setSide(u, v, status);
-    const bool atV = u == v ? atU : setSide(v, u, status);
+    const bool atV = u == v || directed_ ? atU : setSide(v, u, status);  // directed: u -> v, in u's record
     if (!atU && !atV) {
-        const std::pair<VertexId, VertexId> key{std::min(u, v), std::max(u, v)};
+        const std::pair<VertexId, VertexId> key =
+            directed_ ? std::pair{u, v} : std::pair{std::min(u, v), std::max(u, v)};
         if (status == EdgeStatus::Unknown)
             overflow_.erase(key);
         else
@@ -148,7 +156,7 @@ void Knowledge::forEachKnownEdgeImpl(const std::function<void(VertexId, VertexId
             const EdgeStatus status = statusAt(r.edges, i);
             const VertexId w = nbrs[i];
             if (status == EdgeStatus::Unknown || w == u || firstIndex(nbrs, w) != i) continue;
-            if (u < w) {
+            if (u < w || directed_) {
                 fn(u, w, status);  // from the lower end, at its first direction to the other
             } else if (oneSided_) {
                 // Reported here only when the lower end keeps no record of it.

@@ -33,7 +33,7 @@ void sweep(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy, 
         next.clear();
         for (VertexId v : frontier) {
             poll();
-            knowledge.forEachLiveNeighbor(v, nbrs, [&](VertexId w) {
+            knowledge.forEachLiveInNeighbor(v, nbrs, [&](VertexId w) {  // w -> v not closed
                 if (marks.get(w) != kUnmarked || !markable(w)) return;
                 marks.set(w, d);
                 onMark(w, d);
@@ -107,6 +107,10 @@ void referenceMarks(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy
 
 std::unique_ptr<Marker> makeMarker(MarkingKind kind, const Knowledge& knowledge, const GoalSet& goals,
                                    MarkPolicy policy, const MarkerTuning& tuning) {
+    // Only the wavefront's sweep follows directed knowledge (in-neighbours); the others assume an
+    // edge closed both ways.
+    if (knowledge.directed())
+        return std::make_unique<ScratchMarker>(knowledge, goals, policy, tuning.scratchRemarkOnEveryChange);
     switch (kind) {
         case MarkingKind::Scratch:
             return std::make_unique<ScratchMarker>(knowledge, goals, policy, tuning.scratchRemarkOnEveryChange);

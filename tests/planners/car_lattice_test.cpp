@@ -1,13 +1,20 @@
 // steps_per_joint = 0 on a car's space (Dubins, Reeds-Shepp): the lattice follows the turning
 // radius (LatticeSizing.h: kCarSpacing, kCarHeadings), not a tiny move measured with the car's
-// distance (which asked for 4096 x 4096 x 33 values). SE2 keeps the rule of every other space.
+// distance (which asked for 4096 x 4096 x 33 values), and its vertices are joined by car motions
+// (planners/CarLattice.h). SE2 keeps the rule of every other space. A forward-only car (Dubins) is
+// searched by OSP with directed knowledge: its path is valid in the direction travelled.
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
 
 #include <ompl/base/spaces/DubinsStateSpace.h>
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
 
+#include "sensorplan/graph/Graph.h"
 #include "sensorplan/planners/LatticeSizing.h"
 #include "sensorplan/planners/OSP.h"
 #include "sensorplan/planners/PDFS.h"
@@ -50,8 +57,9 @@ std::vector<int> defaultSteps(const std::shared_ptr<og::SimpleSetup>& ss) {
 }
 
 TEST(CarLattice, FollowsTheTurningRadius) {
-    // Radius 1 on 18 x 18: a step of 1 in x and y (19 values), quarter turns.
-    EXPECT_EQ(defaultSteps(carDemo(std::make_shared<ob::DubinsStateSpace>(1.0))), (std::vector<int>{19, 19, 4}));
+    // Radius 1 on 18 x 18: a step of 1 in x and y (19 values), quarter turns; OSP's lattice of a
+    // forward-only car, anchored at the goal's heading, a step of about 1.05 (18 values: 18 / 17).
+    EXPECT_EQ(defaultSteps(carDemo(std::make_shared<ob::DubinsStateSpace>(1.0))), (std::vector<int>{18, 18, 4}));
     EXPECT_EQ(defaultSteps(carDemo(std::make_shared<ob::ReedsSheppStateSpace>(1.0))), (std::vector<int>{19, 19, 4}));
     // Radius 2: steps of 2 (10 values); radius 10: the fewest values (kMinCarSteps).
     EXPECT_EQ(defaultSteps(carDemo(std::make_shared<ob::DubinsStateSpace>(2.0))), (std::vector<int>{10, 10, 4}));
@@ -80,6 +88,80 @@ TEST(CarLattice, ReedsSheppDemoSolvedAtDefaultSettings) {
             EXPECT_TRUE(si->checkMotion(path.getState(i), path.getState(i + 1))) << p->getName() << " segment " << i;
         // The passage is 1 wide: the path goes through it, not around the 18 x 18 box's border.
         EXPECT_LT(path.length(), 80.0) << p->getName();
+    }
+}
+
+/// Every segment of @p path passes checkMotion() from its first state to its second.
+void expectValidForward(const ob::SpaceInformationPtr& si, const og::PathGeometric& path, const std::string& who) {
+    EXPECT_TRUE(path.check()) << who;
+    for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+        EXPECT_TRUE(si->checkMotion(path.getState(i), path.getState(i + 1))) << who << " segment " << i;
+}
+
+TEST(CarLattice, DubinsDemoSolvedByOspAtDefaultSettings) {
+    auto ss = carDemo(std::make_shared<ob::DubinsStateSpace>(1.0));
+    auto si = ss->getSpaceInformation();
+    auto osp = std::make_shared<OSP>(si);
+    ss->setPlanner(osp);
+    ASSERT_EQ(ss->solve(30.0), ob::PlannerStatus::EXACT_SOLUTION);
+    expectValidForward(si, ss->getSolutionPath(), "OSP");
+    // Through the passage (RRTConnect's raw paths here: 52-80, bench/se2_defaults).
+    EXPECT_LT(ss->getSolutionPath().length(), 80.0);
+}
+
+TEST(CarLattice, DubinsProblemOfAFewBoxesSolvedByOspAtDefaultSettings) {
+    // A 10 x 10 room of three boxes (bench/se2_defaults' room-3-boxes); the start faces a box 1
+    // ahead, so the one way out is a three-quarter turn.
+    auto space = std::make_shared<ob::DubinsStateSpace>(1.0);
+    ob::RealVectorBounds bounds(2);
+    bounds.setLow(0);
+    bounds.setHigh(10);
+    space->setBounds(bounds);
+    auto ss = std::make_shared<og::SimpleSetup>(space);
+    const ob::SpaceInformation* raw = ss->getSpaceInformation().get();
+    ss->setStateValidityChecker([raw](const ob::State* s) {
+        const auto* q = s->as<ob::SE2StateSpace::StateType>();
+        const double x = q->getX(), y = q->getY();
+        const bool box =
+            (x >= 2 && x <= 3 && y <= 6) || (x >= 5 && x <= 6 && y >= 4) || (x >= 7.5 && x <= 9 && y >= 2 && y <= 3);
+        return raw->satisfiesBounds(s) && !box;
+    });
+    ob::ScopedState<ob::SE2StateSpace> start(space), goal(space);
+    start->setXY(1, 1);
+    start->setYaw(0);
+    goal->setXY(9, 9);
+    goal->setYaw(M_PI / 2);
+    ss->setStartAndGoalStates(start, goal);
+    auto si = ss->getSpaceInformation();
+    ss->setPlanner(std::make_shared<OSP>(si));
+    ASSERT_EQ(ss->solve(30.0), ob::PlannerStatus::EXACT_SOLUTION);
+    expectValidForward(si, ss->getSolutionPath(), "OSP");
+}
+
+TEST(CarLattice, NeighboursAreCarMotionsBothWays) {
+    // The car's graph: six neighbours inside the bounds (three ahead, three back), and every
+    // neighbour lists the vertex back (the topology the knowledge keeps directions on).
+    for (const bool dubins : {true, false}) {
+        auto ss = dubins ? carDemo(std::make_shared<ob::DubinsStateSpace>(1.0))
+                         : carDemo(std::make_shared<ob::ReedsSheppStateSpace>(1.0));
+        auto p = std::make_shared<OSP>(ss->getSpaceInformation());
+        p->setProblemDefinition(ss->getProblemDefinition());
+        p->setup();
+        const Graph& g = *p->graph();
+        ASSERT_TRUE(g.vertexCount().has_value());
+        std::vector<VertexId> all, nbrs, back;
+        g.vertices(all);
+        std::size_t six = 0;
+        for (VertexId v : all) {
+            g.neighbors(v, nbrs);
+            ASSERT_LE(nbrs.size(), 6u);
+            six += nbrs.size() == 6;
+            for (VertexId w : nbrs) {
+                g.neighbors(w, back);
+                EXPECT_NE(std::find(back.begin(), back.end(), v), back.end()) << g.describe(v) << " " << g.describe(w);
+            }
+        }
+        EXPECT_GT(six, all.size() / 2);
     }
 }
 

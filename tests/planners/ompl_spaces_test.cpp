@@ -264,15 +264,22 @@ class OmplConventionsTest : public ::testing::Test {
     void SetUp() override { ompl::msg::setLogLevel(ompl::msg::LOG_NONE); }
 };
 
-TEST_F(OmplConventionsTest, DubinsEdgesAreCheckedBothWays) {
-    // Dubins interpolation is not symmetric: a sensed edge costs two motion checks, and more
-    // motion checks than attempts are made.
+TEST_F(OmplConventionsTest, DubinsEdgesAreCheckedBothWaysByPdfsAndAsTravelledByOsp) {
+    // Dubins interpolation is not symmetric. P-DFS, whose knowledge is undirected (it steps back
+    // along its tree), checks a sensed edge both ways: more motion checks than attempts. OSP keeps
+    // each direction apart (directed knowledge) and checks the one it travels.
     auto ss = makeSetup(SpaceKind::Dubins);
-    auto p = std::make_shared<OSP>(ss->getSpaceInformation());
+    auto p = std::make_shared<PDFS>(ss->getSpaceInformation());
     p->setStepsPerJoint(16);
     ss->setPlanner(p);
     ASSERT_EQ(ss->solve(30.0), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_GT(p->motionChecks(), p->lastResult().attemptCount());
+    auto forward = makeSetup(SpaceKind::Dubins);
+    auto o = std::make_shared<OSP>(forward->getSpaceInformation());
+    o->setStepsPerJoint(16);
+    forward->setPlanner(o);
+    ASSERT_EQ(forward->solve(30.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_LE(o->motionChecks(), o->lastResult().attemptCount());
     auto rv = makeSetup(SpaceKind::Se2);  // SE2 is symmetric: one check per sensed edge
     auto q = std::make_shared<OSP>(rv->getSpaceInformation());
     q->setStepsPerJoint(16);

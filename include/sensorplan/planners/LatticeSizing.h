@@ -39,14 +39,30 @@ constexpr int kMinStepsFromSpace = 8;
 /// reach: moving sideways or turning on the spot by any angle costs a Dubins car about 2 pi times
 /// its turning radius r (a Reeds-Shepp car 1.6 r and its angle times r), so a tiny move measured as
 /// the other spaces measure it asked for 4096 values of x, y and 33 headings. A car's lattice has
-/// kCarHeadings headings (quarter turns: a straight edge along x and along y) and a spacing of
-/// about kCarSpacing r in x and y (the bounds' extent divided into whole steps), at least
-/// kMinCarSteps values. Tried on OMPL's car demo and a room of three boxes (bench/se2_defaults):
-/// 2 r made Reeds-Shepp paths 1.26x RRTConnect's on the demo but missed the room's 2-wide gaps,
-/// 1.5 r missed the demo's passage; r solves both.
+/// kCarHeadings headings (quarter turns) and a spacing of about kCarSpacing r in x and y (the
+/// bounds' extent divided into whole steps), at least kMinCarSteps values; the planners join its
+/// vertices by car motions (planners/CarLattice.h: a step ahead, a quarter turn left or right,
+/// and the same backwards), so a quarter turn is one arc of radius r. A forward-only car's
+/// lattice is anchored at the goal's heading, off the axes in general, and gets kCarSpacingOffAxis
+/// r: the slack lets a car drive such a turn as an arc and two short straights, where at exactly r
+/// it needed a loop. Tried on OMPL's car demo and a room of three boxes (bench/se2_defaults,
+/// docs/PERFORMANCE.md): 2 r made Reeds-Shepp paths 1.26x RRTConnect's on the demo but missed the
+/// room's 2-wide gaps, 1.5 r missed the demo's passage; r solves both. Off the axes: r left the
+/// demo's goal (-0.99 pi, 1 r from two walls) unreachable for a Dubins car, 1.1 r missed the room's
+/// gaps, 1.05 r solves both (and made P-DFS's Reeds-Shepp path on the demo 119 long against 50 at
+/// r, so it is kept to the goal-anchored lattice).
 constexpr int kCarHeadings = 4;
 constexpr double kCarSpacing = 1.0;
+constexpr double kCarSpacingOffAxis = 1.05;
 constexpr int kMinCarSteps = 3;
+
+/// The turning radius of a car's space (ompl::base::DubinsStateSpace, ReedsSheppStateSpace),
+/// measured with its distance; 0 for any other space.
+double carTurningRadius(const ompl::base::StateSpacePtr& space);
+
+/// True when latticeSteps(space, mapping, stepsPerJoint, ...) gives a car's lattice, whose
+/// vertices the planners join by car motions (planners/CarLattice.h) instead of joint steps.
+bool carLattice(const ompl::base::StateSpacePtr& space, const JointSpaceMapping& mapping, int stepsPerJoint);
 
 /// Validity-checking segments one lattice edge spans on a space of @p joints joints.
 double edgeSegments(std::size_t joints);
@@ -56,9 +72,9 @@ double edgeSegments(std::size_t joints);
 /// validity-checking segments of the space's distance, at least kMinStepsFromSpace and at most
 /// kMaxLatticeSteps values, and fewer on every joint if the lattice's ids would not fit
 /// (JointLattice::kIdLimit). A car's space (Dubins, Reeds-Shepp) gets the car's lattice instead
-/// (kCarSpacing, kCarHeadings).
+/// (@p carSpacing times the turning radius, kCarHeadings).
 std::vector<int> latticeSteps(const ompl::base::StateSpacePtr& space, const JointSpaceMapping& mapping,
-                              int stepsPerJoint, const Eigen::VectorXd& at);
+                              int stepsPerJoint, const Eigen::VectorXd& at, double carSpacing = kCarSpacing);
 
 /// The centre of @p limits (0 on continuous joints): where steps are measured without a start.
 Eigen::VectorXd limitsCentre(const std::vector<JointLimits>& limits);

@@ -35,8 +35,16 @@ class Knowledge {
     static constexpr std::size_t kMaxDirections = 16;
 
     explicit Knowledge(const Graph& graph);
+    /// With @p directed, every edge u-v has two statuses, one per direction of travel: setEdge(u,
+    /// v, ...) and edge(u, v) name the direction u -> v only, kept in u's record (a motion that
+    /// succeeds one way may fail the other: a car that drives forward only, DubinsStateSpace).
+    /// liveNeighbors(v) then lists the w with v -> w not closed, forEachLiveInNeighbor(w) the v
+    /// with v -> w not closed, and forEachKnownEdge() reports every known direction. Undirected
+    /// (the default) is the thesis's knowledge, and stays byte for byte what it was.
+    Knowledge(const Graph& graph, bool directed);
 
     const Graph& graph() const { return graph_; }
+    bool directed() const { return directed_; }
 
     EdgeStatus edge(VertexId u, VertexId v) const;
     void setEdge(VertexId u, VertexId v, EdgeStatus status);
@@ -69,6 +77,20 @@ class Knowledge {
         });
     }
 
+    /// Calls @p fn(u) for every neighbour u of @p w whose edge u -> w is not closed: the vertices
+    /// a mark of @p w propagates to (a marker's sweep from the goals). Undirected knowledge: the
+    /// same as forEachLiveNeighbor(); directed: each u's own record (a look-up per neighbour).
+    template <class Fn>
+    void forEachLiveInNeighbor(VertexId w, std::vector<VertexId>& buffer, Fn&& fn) const {
+        if (!directed_) {
+            forEachLiveNeighbor(w, buffer, std::forward<Fn>(fn));
+            return;
+        }
+        graph_.neighbors(w, buffer);
+        for (VertexId u : buffer)
+            if (closedCount_ == 0 || edge(u, w) != EdgeStatus::Closed) fn(u);
+    }
+
     /// Records that the robot occupies @p v (again).
     void visit(VertexId v);
     bool visited(VertexId v) const { return load(v).visits > 0; }
@@ -79,7 +101,8 @@ class Knowledge {
     /// same graph starts from (the world is static, so open and closed edges stay true).
     void forgetVisits();
 
-    /// Calls @p fn(u, v, status) once per edge whose status is known, with u < v. Order: by the
+    /// Calls @p fn(u, v, status) once per edge whose status is known, with u < v (directed
+    /// knowledge: once per known direction u -> v, u either end). Order: by the
     /// record of u in storage order (vertex id order on a dense graph, table order on a hashed
     /// one), then by direction in graph().neighbors(u) order; then the overflow edges. The order is
     /// deterministic for a given sequence of operations, not sorted.
@@ -171,6 +194,7 @@ class Knowledge {
     static constexpr std::uint64_t kEdgeBlock = 64;
 
     const Graph& graph_;
+    bool directed_ = false;               // per-direction status (see the constructor)
     const GridGeometry* grid_ = nullptr;  // graph_.gridGeometry() (forEachLiveNeighbor's inline path)
     // Grids: bit b set once a vertex with id in [kEdgeBlock b, kEdgeBlock (b + 1)) has had an edge
     // status written. Why: reading the record of every vertex a marker's wavefront reaches faulted
@@ -181,7 +205,7 @@ class Knowledge {
     VertexMap<Record> records_;                                  // not a grid (empty on one)
     VertexMap<std::uint32_t> gridRecords_;                       // a grid (empty elsewhere): GridRecord
     std::unordered_map<VertexId, std::uint32_t> visitOverflow_;  // a grid: counts past kMaxVisits
-    std::unordered_map<std::pair<VertexId, VertexId>, EdgeStatus, PairHash> overflow_;  // (u < v)
+    std::unordered_map<std::pair<VertexId, VertexId>, EdgeStatus, PairHash> overflow_;  // (u < v; directed: u -> v)
     std::uint64_t closedCount_ = 0;
     std::uint64_t knownCount_ = 0;
     std::uint64_t visitedCount_ = 0;

@@ -163,7 +163,8 @@ struct MarkerTuning {
     std::uint64_t adaptiveFallbackPerVertex = 0;
 };
 
-/// The marker of @p kind.
+/// The marker of @p kind; on directed knowledge (Knowledge::directed()) a ScratchMarker whatever
+/// the kind, the one marker whose sweep follows each edge in the direction it is travelled.
 std::unique_ptr<Marker> makeMarker(MarkingKind kind, const Knowledge& knowledge, const GoalSet& goals,
                                    MarkPolicy policy, const MarkerTuning& tuning = {});
 
