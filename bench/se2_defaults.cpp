@@ -12,6 +12,10 @@
 // many runs ended so.
 //
 //   build/bin/se2_defaults [runs=3] [limit=10] [spaces=SE2,Dubins,ReedsShepp] [planners=RRTConnect,OSP,PDFS]
+//
+// Environment: SE2_DEFAULTS_INFO=1 shows OMPL's information messages; SE2_DEFAULTS_SPLIT=1 writes
+// each run's setup and total CPU time and the lattice's steps to stderr; SE2_DEFAULTS_MARKING=kind
+// sets the sensor-based planners' `marking` (measuring the markers, no longer default settings).
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
@@ -114,16 +118,27 @@ Outcome runOnce(const ProblemSpec& p, const std::string& spaceKind, const std::s
     ob::PlannerPtr pl;
     if (planner == "OSP") pl = std::make_shared<sensorplan::OSP>(siPtr);
     if (planner == "PDFS") pl = std::make_shared<sensorplan::PDFS>(siPtr);
+    if (pl && std::getenv("SE2_DEFAULTS_MARKING"))
+        pl->params().setParam("marking", std::getenv("SE2_DEFAULTS_MARKING"));
     if (!pl) pl = std::make_shared<og::RRTConnect>(siPtr);
     ss.setPlanner(pl);
     const double t0 = cpuSeconds();
     ss.setup();
+    const double tSetup = cpuSeconds() - t0;
     // A limit on this process's CPU time (the machine is shared: a wall-clock limit gives a planner
     // what the other processes leave it).
     const ob::PlannerStatus status =
         ss.solve(ob::PlannerTerminationCondition([t0, limit] { return cpuSeconds() - t0 > limit; }));
     Outcome out;
     out.cpu = cpuSeconds() - t0;
+    if (std::getenv("SE2_DEFAULTS_SPLIT") && planner != "RRTConnect") {
+        const std::vector<int> steps = static_cast<sensorplan::SensorBasedPlanner&>(*pl).latticeSteps();
+        std::fprintf(stderr, "steps %s %s: %d %d %d\n", p.name.c_str(), spaceKind.c_str(), steps[0], steps[1],
+                     steps[2]);
+    }
+    if (std::getenv("SE2_DEFAULTS_SPLIT"))
+        std::fprintf(stderr, "split %s %s %s setup %.5f total %.5f\n", p.name.c_str(), spaceKind.c_str(),
+                     planner.c_str(), tSetup, out.cpu);
     out.solved = status == ob::PlannerStatus::EXACT_SOLUTION;
     if (!out.solved) return out;
     const og::PathGeometric& path = ss.getSolutionPath();
@@ -174,6 +189,12 @@ std::vector<std::string> split(const std::string& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    // Symbols bound when the program starts, not lazily in every run's child (the parent never
+    // calls the planners): lazy binding was 9% of an OSP run's CPU time here.
+    if (std::getenv("LD_BIND_NOW") == nullptr) {
+        setenv("LD_BIND_NOW", "1", 1);
+        execv("/proc/self/exe", argv);  // returns only on failure: go on with lazy binding
+    }
     ompl::msg::setLogLevel(std::getenv("SE2_DEFAULTS_INFO") ? ompl::msg::LOG_INFO : ompl::msg::LOG_ERROR);
     const int runs = argc > 1 ? std::atoi(argv[1]) : 3;
     const double limit = argc > 2 ? std::atof(argv[2]) : 10.0;

@@ -195,6 +195,10 @@ void Knowledge::forgetTree() {
 }
 
 void Knowledge::forgetVisits() {
+    // Nothing visited and no tree (a planner's first query hands over fresh knowledge): no sweep of
+    // the record table, which on a dense one faulted in every page (9% of OSP's solve on an SE2
+    // lattice of 55,000 ids, bench/se2_defaults).
+    if (visitedCount_ == 0 && trunkSize_ == 0 && treeMembers_.empty() && !treeSwept_) return;
     records_.updateEach([](Record& r) {
         r.visits = 0;
         r.tree = kNotInTree;
