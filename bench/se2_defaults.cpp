@@ -7,7 +7,7 @@
 // returned path passed PathGeometric::check() and checkMotion(a, b) segment by segment in the
 // direction travelled. Runs interleave the planners; CPU time of the run's process, also for the limit.
 // Every run is a child process of its own (fork): Debian's OMPL 1.5.2 asserts inside its Dubins
-// formulas (DubinsStateSpace.cpp dubinsLSL/LSR: "... DUBINS_EPS" failed) on some pairs RRTConnect
+// formulas (DubinsStateSpace.cpp dubinsLSL, dubinsRSR, dubinsRSL: "... DUBINS_EPS" failed) on some pairs RRTConnect
 // samples, which aborts the process; such a run counts as not solved and the crashes column says how
 // many runs ended so.
 //
@@ -242,7 +242,8 @@ int main(int argc, char** argv) {
         }
     std::printf(
         "\ncrashes: runs whose process ended without a result (a signal), counted as not solved; with Debian's "
-        "OMPL 1.5.2 that is its assertion in DubinsStateSpace.cpp (dubinsLSL/dubinsLSR, DUBINS_EPS) on a pair "
+        "OMPL 1.5.2 that is its assertion in DubinsStateSpace.cpp (dubinsLSL, dubinsRSR, dubinsRSL, ...: DUBINS_EPS) "
+        "on a pair "
         "RRTConnect asked the distance of.\n");
     return invalid ? 1 : 0;
 }
