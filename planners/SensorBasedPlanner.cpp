@@ -15,6 +15,7 @@
 #include "MotionSensor.h"
 #include "QueryOutput.h"
 #include "VertexStates.h"
+#include "sensorplan/core/Angles.h"
 #include "sensorplan/cspace/JointLattice.h"
 #include "sensorplan/cspace/SheetGraph.h"
 #include "sensorplan/graph/ShuffledGraph.h"
@@ -38,15 +39,24 @@ bool directedKnowledge(Algorithm algorithm, bool symmetric) {
     return !symmetric && algorithm == Algorithm::Osp;
 }
 
-/// A forward-only car's lattice is anchored at the start's x and y but at the goal's heading
-/// (when the goal is one state): the car must arrive in that heading and may leave the start in
-/// many, and a goal 1 r from two walls, its heading off the lattice's, was joined to no vertex a
-/// forward-only car can reach (OMPL's car demo, bench/se2_defaults).
+/// A forward-only car's lattice is anchored at the start's x and y, its headings on the axes, not at
+/// the start's: a turn of a lattice off the axes is no arc (bench/se2_defaults' room with a start of
+/// -2 rad was unsolved). When the goal's heading (a single goal state) is within kGoalHeadingSnap of
+/// an axis the headings are turned onto it: the car must arrive in that heading, and OMPL's car demo
+/// (-0.99 pi, 1 r from two walls) was joined to no vertex a forward-only car can reach on the axes.
+/// The lattice's spacing, 1.05 r (kCarSpacingOffAxis), gives such slightly turned turns the slack
+/// of two short straights.
+constexpr double kGoalHeadingSnap = 0.05;  // rad: the demo's goal is 0.031 off; 0.37 off was unsolved
+
 void headingOfGoal(const ob::ProblemDefinitionPtr& pdef, const JointSpaceMapping& mapping, Eigen::VectorXd& anchor) {
+    double heading = 0;
     const auto* goal = pdef ? dynamic_cast<const ob::GoalState*>(pdef->getGoal().get()) : nullptr;
-    if (goal == nullptr || goal->getState() == nullptr) return;
-    const Eigen::VectorXd q = mapping.toVector(goal->getState());
-    if (q.size() == anchor.size() && std::isfinite(q[q.size() - 1])) anchor[anchor.size() - 1] = q[q.size() - 1];
+    if (goal != nullptr && goal->getState() != nullptr) {
+        const Eigen::VectorXd q = mapping.toVector(goal->getState());
+        const double off = q.size() == anchor.size() ? std::remainder(q[q.size() - 1], kPi / 2) : 0;
+        if (std::isfinite(off) && std::abs(off) <= kGoalHeadingSnap) heading = off;
+    }
+    anchor[anchor.size() - 1] = heading;
 }
 
 }  // namespace
@@ -310,22 +320,35 @@ void SensorBasedPlanner::runAgent(const ob::PlannerTerminationCondition& ptc, Pr
     options.shouldStop = [&stop] { return stop(); };
     options.knowledge = knowledge_.get();
     const bool restartable = knowledge_->directed() && problem.kind == ProblemKind::FindGoal;
-    const Problem fromStart = restartable ? problem : Problem{};
+    Problem fromStart = restartable ? problem : Problem{};
     result_ = runSearch(algorithm_, *graph_, sensor, std::move(problem), options);
     // Directed knowledge: an agent that drove into a vertex with no way on (a forward-only car
     // facing a wall, its reverse a loop) proved only that no path leaves that vertex. The planner
-    // starts it again at the start with what it learnt; it never enters an unmarked vertex, so each
-    // new run learns a closed direction, reaches the goal, or ends at the start: a proof on the
-    // directed lattice.
-    while (restartable && result_.unreachable && !result_.stopped &&
-           result_.trajectory[result_.trajectory.size() - 1] != startVertex_) {
+    // starts it again at the start vertex with what it learnt; it never enters an unmarked vertex,
+    // so each new run learns a closed direction, reaches the goal, or ends at the start vertex: a
+    // proof that no path leaves it. Then the next vertex the start state joins (in distance order)
+    // is the start vertex, until none is left: a proof on the directed lattice.
+    std::vector<VertexId> starts;
+    std::size_t nextStart = 1;
+    while (restartable && result_.unreachable && !result_.stopped) {
+        if (result_.trajectory[result_.trajectory.size() - 1] == startVertex_) {
+            if (starts.empty()) {
+                const GraphConnector connector(si_, *graph_, access_.nearest, *mapping_, *states_, connectCandidates_,
+                                               getName());
+                starts = connector.connectAll(startState_, GraphConnector::Direction::FromState,
+                                              std::numeric_limits<double>::infinity());
+            }
+            while (nextStart < starts.size() && starts[nextStart] == startVertex_) ++nextStart;
+            if (nextStart >= starts.size()) break;
+            startVertex_ = fromStart.start = starts[nextStart++];
+        }
         SearchResult next = runSearch(algorithm_, *graph_, sensor, Problem(fromStart), options);
         next.moves += result_.moves;
         next.failedMoves += result_.failedMoves;
         next.marks += result_.marks;
         next.planSeconds += result_.planSeconds;
         next.attempts.insert(next.attempts.begin(), result_.attempts.begin(), result_.attempts.end());
-        result_ = std::move(next);  // the trajectory is the last run's: from the start
+        result_ = std::move(next);  // the trajectory is the last run's: from its start vertex
     }
     overBudget_ = budget.exceeded();
     if (overBudget_)
