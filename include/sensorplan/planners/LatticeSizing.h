@@ -42,15 +42,15 @@ constexpr int kMinStepsFromSpace = 8;
 /// kCarHeadings headings (quarter turns) and a spacing of about kCarSpacing r in x and y (the
 /// bounds' extent divided into whole steps), at least kMinCarSteps values; the planners join its
 /// vertices by car motions (planners/CarLattice.h: a step ahead, a quarter turn left or right,
-/// and the same backwards), so a quarter turn is one arc of radius r. A forward-only car's
-/// lattice is anchored at the goal's heading, off the axes in general, and gets kCarSpacingOffAxis
-/// r: the slack lets a car drive such a turn as an arc and two short straights, where at exactly r
-/// it needed a loop. Tried on OMPL's car demo and a room of three boxes (bench/se2_defaults,
-/// docs/PERFORMANCE.md): 2 r made Reeds-Shepp paths 1.26x RRTConnect's on the demo but missed the
-/// room's 2-wide gaps, 1.5 r missed the demo's passage; r solves both. Off the axes: r left the
-/// demo's goal (-0.99 pi, 1 r from two walls) unreachable for a Dubins car, 1.1 r missed the room's
-/// gaps, 1.05 r solves both (and made P-DFS's Reeds-Shepp path on the demo 119 long against 50 at
-/// r, so it is kept to the goal-anchored lattice).
+/// and the same backwards), so a quarter turn is one arc of radius r. A forward-only car searched
+/// by OSP gets kCarSpacingOffAxis r, headings on the axes turned onto the goal's heading when that is
+/// within 0.05 rad of one (SensorBasedPlanner.cpp): the slack lets it drive such a slightly turned
+/// turn as an arc and two short straights, where at exactly r it needed a loop. Tried on OMPL's car
+/// demo and a room of three boxes (bench/se2_defaults, docs/PERFORMANCE.md): 2 r made Reeds-Shepp
+/// paths 1.26x RRTConnect's on the demo but missed the room's 2-wide gaps, 1.5 r missed the demo's
+/// passage; r solves both. Dubins: r left the demo's goal (-0.99 pi, 1 r from two walls)
+/// unreachable, 1.1 r missed the room's gaps, 1.05 r solves both (and made P-DFS's Reeds-Shepp path
+/// on the demo 120 long against 50 at r, so it is kept to the forward-only car).
 constexpr int kCarHeadings = 4;
 constexpr double kCarSpacing = 1.0;
 constexpr double kCarSpacingOffAxis = 1.05;
