@@ -34,16 +34,18 @@ struct GoalPose;
 /// **Graph.** On setup() it builds a JointLattice over the joint space (RealVector, SO2, or
 /// compounds of them such as SE2, Dubins and Reeds-Shepp spaces; `steps_per_joint` values per
 /// joint, by default chosen from the space's extent and validity-checking resolution, see
-/// latticeSteps()) unless a graph was handed over with setGraph(). With `anchor_lattice` (default on) the
+/// latticeSteps(); a car's space, Dubins or Reeds-Shepp, gets a lattice of car motions, README)
+/// unless a graph was handed over with setGraph(). With `anchor_lattice` (default on) the
 /// lattice is shifted so that the problem's first start state is a vertex. The start and goal
 /// states connect to the nearest graph vertex that is valid and reachable by a valid motion,
 /// trying up to `connect_candidates` vertices near them in order of distance.
 ///
 /// **Sensing.** Validity is discovered lazily: an edge costs si->checkMotion() only when the agent
 /// first tries it, as the arm's force sensor would report a contact. When the space's
-/// interpolation is not symmetric (Dubins), an edge is open only when the motion is valid in
-/// both directions, so every traversal the planner reports — back-steps included — was checked
-/// in the direction travelled.
+/// interpolation is not symmetric (Dubins), OSP keeps each direction of an edge apart (directed
+/// knowledge, checked as travelled); the other agents count an edge open only when the motion is
+/// valid in both directions. Either way every traversal the planner reports — back-steps
+/// included — was checked in the direction travelled.
 ///
 /// **Goals.** GoalState, GoalStates (all one goal group, e.g. both elbow solutions),
 /// TaskSpaceGoal (all IK solutions of a task point as one group), any other GoalSampleableRegion
@@ -124,7 +126,8 @@ class SensorBasedPlanner : public ompl::base::Planner {
     void clearQuery() override;
     /// Vertices: the start and goal states of the last query (tagged 0) and every graph vertex
     /// the arm occupied in any query (tag = 1 + the number of failed motion attempts made from
-    /// it, across queries). Edges: every edge known open, both ways (cost 1; the connections
+    /// it, across queries). Edges: every edge known open, both ways (directed knowledge: each
+    /// direction known open; cost 1; the connections
     /// start → first vertex and last vertex → goal state included). Failed attempts are not
     /// edges: their number is the property "failed_attempts INTEGER" and lastResult().attempts
     /// lists those of the last query.
