@@ -5,10 +5,20 @@
 // radius 1. Per problem, space and planner: solved runs, median CPU time, median raw path length
 // (the space's distance over the returned path, before any simplification), and whether every
 // returned path passed PathGeometric::check() and checkMotion(a, b) segment by segment in the
-// direction travelled. Runs interleave the planners; CPU time of this process, also for the limit.
+// direction travelled. Runs interleave the planners; CPU time of the run's process, also for the limit.
+// Every run is a child process of its own (fork): Debian's OMPL 1.5.2 asserts inside its Dubins
+// formulas (DubinsStateSpace.cpp dubinsLSL, dubinsRSR, dubinsRSL: "... DUBINS_EPS" failed) on some pairs RRTConnect
+// samples, which aborts the process; such a run counts as not solved and the crashes column says how
+// many runs ended so.
 //
 //   build/bin/se2_defaults [runs=3] [limit=10] [spaces=SE2,Dubins,ReedsShepp] [planners=RRTConnect,OSP,PDFS]
+//
+// Environment: SE2_DEFAULTS_INFO=1 shows OMPL's information messages; SE2_DEFAULTS_SPLIT=1 writes
+// each run's setup and total CPU time and the lattice's steps to stderr; SE2_DEFAULTS_MARKING=kind
+// sets the sensor-based planners' `marking` (measuring the markers, no longer default settings).
+#include <sys/wait.h>
 #include <time.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -76,6 +86,7 @@ ob::StateSpacePtr makeSpace(const std::string& kind) {
 struct Outcome {
     bool solved = false;
     bool valid = true;
+    bool crashed = false;  // the run's process ended without a result (a signal: OMPL's assertion)
     double cpu = 0, length = 0;
     std::size_t states = 0;
 };
@@ -107,16 +118,27 @@ Outcome runOnce(const ProblemSpec& p, const std::string& spaceKind, const std::s
     ob::PlannerPtr pl;
     if (planner == "OSP") pl = std::make_shared<sensorplan::OSP>(siPtr);
     if (planner == "PDFS") pl = std::make_shared<sensorplan::PDFS>(siPtr);
+    if (pl && std::getenv("SE2_DEFAULTS_MARKING"))
+        pl->params().setParam("marking", std::getenv("SE2_DEFAULTS_MARKING"));
     if (!pl) pl = std::make_shared<og::RRTConnect>(siPtr);
     ss.setPlanner(pl);
     const double t0 = cpuSeconds();
     ss.setup();
+    const double tSetup = cpuSeconds() - t0;
     // A limit on this process's CPU time (the machine is shared: a wall-clock limit gives a planner
     // what the other processes leave it).
     const ob::PlannerStatus status =
         ss.solve(ob::PlannerTerminationCondition([t0, limit] { return cpuSeconds() - t0 > limit; }));
     Outcome out;
     out.cpu = cpuSeconds() - t0;
+    if (std::getenv("SE2_DEFAULTS_SPLIT") && planner != "RRTConnect") {
+        const std::vector<int> steps = static_cast<sensorplan::SensorBasedPlanner&>(*pl).latticeSteps();
+        std::fprintf(stderr, "steps %s %s: %d %d %d\n", p.name.c_str(), spaceKind.c_str(), steps[0], steps[1],
+                     steps[2]);
+    }
+    if (std::getenv("SE2_DEFAULTS_SPLIT"))
+        std::fprintf(stderr, "split %s %s %s setup %.5f total %.5f\n", p.name.c_str(), spaceKind.c_str(),
+                     planner.c_str(), tSetup, out.cpu);
     out.solved = status == ob::PlannerStatus::EXACT_SOLUTION;
     if (!out.solved) return out;
     const og::PathGeometric& path = ss.getSolutionPath();
@@ -125,6 +147,35 @@ Outcome runOnce(const ProblemSpec& p, const std::string& spaceKind, const std::s
     out.valid = path.check();
     for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
         if (!si->checkMotion(path.getState(i), path.getState(i + 1))) out.valid = false;
+    return out;
+}
+
+/// runOnce() in a child process: an assertion inside OMPL ends the child, not the bench.
+Outcome runInChild(const ProblemSpec& p, const std::string& spaceKind, const std::string& planner, double limit) {
+    int fds[2];
+    Outcome out;
+    if (pipe(fds) != 0) return out;
+    std::fflush(stdout);
+    std::fflush(stderr);
+    const pid_t pid = fork();
+    if (pid == 0) {
+        close(fds[0]);
+        const Outcome run = runOnce(p, spaceKind, planner, limit);
+        const bool sent = write(fds[1], &run, sizeof run) == static_cast<ssize_t>(sizeof run);
+        _exit(sent ? 0 : 3);
+    }
+    close(fds[1]);
+    const bool got = read(fds[0], &out, sizeof out) == static_cast<ssize_t>(sizeof out);
+    close(fds[0]);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    if (!got) {
+        std::fprintf(stderr, "%s, %s, %s: the run's process ended without a result (%s %d)\n", p.name.c_str(),
+                     spaceKind.c_str(), planner.c_str(), WIFSIGNALED(status) ? "signal" : "exit status",
+                     WIFSIGNALED(status) ? WTERMSIG(status) : WEXITSTATUS(status));
+        out = Outcome{};
+        out.crashed = true;
+    }
     return out;
 }
 
@@ -138,7 +189,13 @@ std::vector<std::string> split(const std::string& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    // Symbols bound when the program starts, not lazily in every run's child (the parent never
+    // calls the planners): lazy binding was 9% of an OSP run's CPU time here.
+    if (std::getenv("LD_BIND_NOW") == nullptr) {
+        setenv("LD_BIND_NOW", "1", 1);
+        execv("/proc/self/exe", argv);  // returns only on failure: go on with lazy binding
+    }
+    ompl::msg::setLogLevel(std::getenv("SE2_DEFAULTS_INFO") ? ompl::msg::LOG_INFO : ompl::msg::LOG_ERROR);
     const int runs = argc > 1 ? std::atoi(argv[1]) : 3;
     const double limit = argc > 2 ? std::atof(argv[2]) : 10.0;
     const std::vector<std::string> spaces = split(argc > 3 ? argv[3] : "SE2,Dubins,ReedsShepp");
@@ -146,13 +203,13 @@ int main(int argc, char** argv) {
     bool invalid = false;
     std::printf(
         "| problem | space | planner | solved | median CPU s | vs RRTConnect | median raw length | vs "
-        "RRTConnect | median states | valid |\n|---|---|---|---|---|---|---|---|---|---|\n");
+        "RRTConnect | median states | valid | crashes |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const ProblemSpec& p : problems())
         for (const std::string& space : spaces) {
             std::map<std::string, std::vector<Outcome>> outcomes;
             for (int r = 0; r < runs; ++r)  // interleaved: one run of every planner per round
                 for (const std::string& planner : planners)
-                    outcomes[planner].push_back(runOnce(p, space, planner, limit));
+                    outcomes[planner].push_back(runInChild(p, space, planner, limit));
             auto medians = [&](const std::string& planner) {
                 std::vector<double> cpu, length, states;
                 for (const Outcome& o : outcomes[planner])
@@ -165,22 +222,28 @@ int main(int argc, char** argv) {
             };
             const auto base = medians("RRTConnect");
             for (const std::string& planner : planners) {
-                int solved = 0;
+                int solved = 0, crashes = 0;
                 bool valid = true;
                 for (const Outcome& o : outcomes[planner]) {
                     solved += o.solved;
+                    crashes += o.crashed;
                     valid = valid && o.valid;
                 }
                 invalid = invalid || !valid;
                 const auto m = medians(planner);
                 const bool have = m[0] >= 0 && base[0] > 0;
-                std::printf("| %s | %s | %s | %d/%d | %.4f | %s | %.2f | %s | %.0f | %s |\n", p.name.c_str(),
+                std::printf("| %s | %s | %s | %d/%d | %.4f | %s | %.2f | %s | %.0f | %s | %d |\n", p.name.c_str(),
                             space.c_str(), planner.c_str(), solved, runs, m[0],
                             have ? std::to_string(m[0] / base[0]).substr(0, 5).c_str() : "-", m[1],
                             have ? std::to_string(m[1] / base[1]).substr(0, 5).c_str() : "-", m[2],
-                            valid ? "yes" : "NO");
+                            valid ? "yes" : "NO", crashes);
                 std::fflush(stdout);
             }
         }
+    std::printf(
+        "\ncrashes: runs whose process ended without a result (a signal), counted as not solved; with Debian's "
+        "OMPL 1.5.2 that is its assertion in DubinsStateSpace.cpp (dubinsLSL, dubinsRSR, dubinsRSL, ...: DUBINS_EPS) "
+        "on a pair "
+        "RRTConnect asked the distance of.\n");
     return invalid ? 1 : 0;
 }
