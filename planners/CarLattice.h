@@ -2,6 +2,7 @@
 /// @file The lattice of a car's space (Dubins, Reeds-Shepp): a JointLattice's vertices over (x, y,
 /// heading) joined by short car motions instead of one joint's step.
 #include <array>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -55,5 +56,11 @@ class CarLattice final : public ConfigurationGraph {
     std::vector<std::array<int, 2>> ahead_;  // per heading index: the step ahead in x and y indices
     double longestMotion_ = 0;
 };
+
+/// @p graph's longestMotion() when it is a CarLattice, else no bound (infinity).
+inline double longestCarMotion(const Graph* graph) {
+    const auto* car = dynamic_cast<const CarLattice*>(graph);
+    return car != nullptr ? car->longestMotion() : std::numeric_limits<double>::infinity();
+}
 
 }  // namespace sensorplan

@@ -1,21 +1,18 @@
 #include "sensorplan/planners/SensorBasedPlanner.h"
 
-#include <cmath>
-#include <limits>
 #include <stdexcept>
 
 #include <ompl/base/PlannerData.h>
-#include <ompl/base/goals/GoalState.h>
 #include <ompl/util/Exception.h>
 
 #include "CarLattice.h"
 #include "CheckedParams.h"
 #include "Connection.h"
+#include "DirectedSearch.h"
 #include "MemoryBudget.h"
 #include "MotionSensor.h"
 #include "QueryOutput.h"
 #include "VertexStates.h"
-#include "sensorplan/core/Angles.h"
 #include "sensorplan/cspace/JointLattice.h"
 #include "sensorplan/cspace/SheetGraph.h"
 #include "sensorplan/graph/ShuffledGraph.h"
@@ -27,39 +24,6 @@ namespace sensorplan {
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
-
-namespace {
-
-/// OSP on a space whose interpolation is not symmetric (a Dubins car drives forward only) keeps
-/// each direction of an edge apart: the motion is checked the way the agent moves, a failure
-/// closes that direction only, and its marks (always the wavefront's, makeMarker()) run over the
-/// directions not known closed. The other agents step back along their tree and keep the
-/// undirected rule: an edge is open when the motion is valid both ways.
-bool directedKnowledge(Algorithm algorithm, bool symmetric) {
-    return !symmetric && algorithm == Algorithm::Osp;
-}
-
-/// A forward-only car's lattice is anchored at the start's x and y, its headings on the axes, not at
-/// the start's: a turn of a lattice off the axes is no arc (bench/se2_defaults' room with a start of
-/// -2 rad was unsolved). When the goal's heading (a single goal state) is within kGoalHeadingSnap of
-/// an axis the headings are turned onto it: the car must arrive in that heading, and OMPL's car demo
-/// (-0.99 pi, 1 r from two walls) was joined to no vertex a forward-only car can reach on the axes.
-/// The lattice's spacing, 1.05 r (kCarSpacingOffAxis), gives such slightly turned turns the slack
-/// of two short straights.
-constexpr double kGoalHeadingSnap = 0.05;  // rad: the demo's goal is 0.031 off; 0.37 off was unsolved
-
-void headingOfGoal(const ob::ProblemDefinitionPtr& pdef, const JointSpaceMapping& mapping, Eigen::VectorXd& anchor) {
-    double heading = 0;
-    const auto* goal = pdef ? dynamic_cast<const ob::GoalState*>(pdef->getGoal().get()) : nullptr;
-    if (goal != nullptr && goal->getState() != nullptr) {
-        const Eigen::VectorXd q = mapping.toVector(goal->getState());
-        const double off = q.size() == anchor.size() ? std::remainder(q[q.size() - 1], kPi / 2) : 0;
-        if (std::isfinite(off) && std::abs(off) <= kGoalHeadingSnap) heading = off;
-    }
-    anchor[anchor.size() - 1] = heading;
-}
-
-}  // namespace
 
 SensorBasedPlanner::SensorBasedPlanner(const ob::SpaceInformationPtr& si, Algorithm algorithm, const std::string& name)
     : ob::Planner(si, name), algorithm_(algorithm) {
@@ -194,12 +158,9 @@ void SensorBasedPlanner::setup() {
         const bool car = carLattice(si_->getStateSpace(), *mapping_, steps_);
         if (start && car && directedKnowledge(algorithm_, symmetric_)) headingOfGoal(pdef_, *mapping_, *start);
         const auto lattice = anchoredLattice(*mapping_, latticeSteps(), start ? &*start : nullptr, getName());
-        if (car) {
-            const auto car = std::make_shared<CarLattice>(lattice, carTurningRadius(si_->getStateSpace()));
-            access_ = accessOf(car, car->dof());
-        } else {
-            access_ = accessOf(lattice, lattice->dof());
-        }
+        access_ = car ? accessOf(std::make_shared<CarLattice>(lattice, carTurningRadius(si_->getStateSpace())),
+                                 lattice->dof())
+                      : accessOf(lattice, lattice->dof());
     }
     states_ = std::make_unique<VertexStates>(si_, *mapping_, access_.configuration, getName());
     // One configuration read before any solve: a map giving vectors of another length than the
@@ -280,9 +241,8 @@ ob::PlannerStatus SensorBasedPlanner::solve(const ob::PlannerTerminationConditio
 ob::PlannerStatus SensorBasedPlanner::solveQuery(const ob::PlannerTerminationCondition& ptc) {
     pis_.restart();  // a repeated solve() on the same problem definition sees its start again
     GraphConnector connector(si_, *graph_, access_.nearest, *mapping_, *states_, connectCandidates_, getName());
-    // A directed search: every candidate that joins a goal state is a goal vertex, since the
-    // nearest may be one the agent cannot drive into (a car's vertex at a bound, facing out).
-    if (directedKnowledge(algorithm_, symmetric_)) connector.setGoalReach(std::numeric_limits<double>::infinity());
+    // A directed search: every candidate that joins a goal state is a goal vertex (kEveryCandidate).
+    if (directedKnowledge(algorithm_, symmetric_)) connector.setGoalReach(kEveryCandidate);
     const ob::State* start = nullptr;
     if (const auto refused = connectStart(connector, pis_, *pdef_, start, startVertex_)) return *refused;
     startState_ = si_->cloneState(start);
@@ -308,9 +268,8 @@ ob::PlannerStatus SensorBasedPlanner::solveQuery(const ob::PlannerTerminationCon
 
 void SensorBasedPlanner::runAgent(const ob::PlannerTerminationCondition& ptc, Problem problem) {
     // The search goes on from what earlier queries learnt.
-    const auto* car = dynamic_cast<const CarLattice*>(access_.graph.get());
     MotionSensor sensor(*states_, si_, !symmetric_ && !knowledge_->directed(), motionChecks_,
-                        car ? car->longestMotion() : std::numeric_limits<double>::infinity());
+                        longestCarMotion(access_.graph.get()));
     MemoryBudget budget(static_cast<std::uint64_t>(memoryBudgetMiB_) << 20);
     const ob::PlannerTerminationCondition stop = budget.stopWith(ptc);
     SearchOptions options;
@@ -319,37 +278,18 @@ void SensorBasedPlanner::runAgent(const ob::PlannerTerminationCondition& ptc, Pr
     options.progress = &progress_;
     options.shouldStop = [&stop] { return stop(); };
     options.knowledge = knowledge_.get();
+    // Directed knowledge: a dead end is no proof yet (restartAtDeadEnds()).
     const bool restartable = knowledge_->directed() && problem.kind == ProblemKind::FindGoal;
-    Problem fromStart = restartable ? problem : Problem{};
+    const Problem fromStart = restartable ? problem : Problem{};
     result_ = runSearch(algorithm_, *graph_, sensor, std::move(problem), options);
-    // Directed knowledge: an agent that drove into a vertex with no way on (a forward-only car
-    // facing a wall, its reverse a loop) proved only that no path leaves that vertex. The planner
-    // starts it again at the start vertex with what it learnt; it never enters an unmarked vertex,
-    // so each new run learns a closed direction, reaches the goal, or ends at the start vertex: a
-    // proof that no path leaves it. Then the next vertex the start state joins (in distance order)
-    // is the start vertex, until none is left: a proof on the directed lattice.
-    std::vector<VertexId> starts;
-    std::size_t nextStart = 1;
-    while (restartable && result_.unreachable && !result_.stopped) {
-        if (result_.trajectory[result_.trajectory.size() - 1] == startVertex_) {
-            if (starts.empty()) {
-                const GraphConnector connector(si_, *graph_, access_.nearest, *mapping_, *states_, connectCandidates_,
-                                               getName());
-                starts = connector.connectAll(startState_, GraphConnector::Direction::FromState,
-                                              std::numeric_limits<double>::infinity());
-            }
-            while (nextStart < starts.size() && starts[nextStart] == startVertex_) ++nextStart;
-            if (nextStart >= starts.size()) break;
-            startVertex_ = fromStart.start = starts[nextStart++];
-        }
-        SearchResult next = runSearch(algorithm_, *graph_, sensor, Problem(fromStart), options);
-        next.moves += result_.moves;
-        next.failedMoves += result_.failedMoves;
-        next.marks += result_.marks;
-        next.planSeconds += result_.planSeconds;
-        next.attempts.insert(next.attempts.begin(), result_.attempts.begin(), result_.attempts.end());
-        result_ = std::move(next);  // the trajectory is the last run's: from its start vertex
-    }
+    if (restartable)
+        result_ = restartAtDeadEnds(
+            std::move(result_), fromStart, startVertex_,
+            [&] {
+                return GraphConnector(si_, *graph_, access_.nearest, *mapping_, *states_, connectCandidates_, getName())
+                    .connectAll(startState_, GraphConnector::Direction::FromState, kEveryCandidate);
+            },
+            [&](Problem p) { return runSearch(algorithm_, *graph_, sensor, std::move(p), options); });
     overBudget_ = budget.exceeded();
     if (overBudget_)
         OMPL_ERROR(
