@@ -2,6 +2,7 @@
 /// @file What a sensor-based query hands back to OMPL: its paths and its PlannerData.
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
@@ -44,6 +45,11 @@ std::uint64_t coveredCells(const CoverageGoal& goal, const std::vector<VertexId>
 /// Why a solve() that got past its checks of the planner's own state ended with @p status.
 /// ABORT is the memory budget (@p overBudget), the proof of @p unreachable (OMPL 1.5's
 /// kUnreachableStatus) or else a graph too large to enumerate for a cover goal (poseGoals).
+/// Informs (OMPL_INFORM) that planner @p name proved no goal reachable on its graph (@p userGraph:
+/// the user's vertices, else its lattice). @p oneWay: the space's motions are one-way (Dubins) and
+/// the knowledge undirected, so the proof is about the edges valid both ways.
+void informUnreachable(const std::string& name, bool userGraph, bool oneWay);
+
 StopReason stopReasonOf(const ompl::base::PlannerStatus& status, bool overBudget, bool unreachable);
 
 /// The benchmark columns of the last query (PlannerData::properties): moves, failed_moves, marks,

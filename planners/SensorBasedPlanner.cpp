@@ -324,10 +324,7 @@ ob::PlannerStatus SensorBasedPlanner::finishQuery(const GoalPose& pose) {
     }
     if (overBudget_) return ob::PlannerStatus::ABORT;
     if (provedUnreachable()) {
-        OMPL_INFORM(
-            "%s: no path on this graph: every path to the goal through its %s is blocked (proved by the search; "
-            "a finer lattice or a sampling planner may still find one in the continuous space)",
-            getName().c_str(), userGraph_ ? "vertices" : "lattice");
+        informUnreachable(getName(), userGraph_.has_value(), !symmetric_ && !knowledge_->directed());
         return kUnreachableStatus;
     }
     return ob::PlannerStatus::TIMEOUT;
