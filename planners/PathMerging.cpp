@@ -9,6 +9,7 @@
 #include <ompl/base/spaces/SO2StateSpace.h>
 
 #include "sensorplan/core/Angles.h"
+#include "sensorplan/cspace/JointLattice.h"
 
 namespace sensorplan {
 
@@ -23,6 +24,12 @@ constexpr double kDirectionTolerance = 1e-9;
 constexpr double kVisitTolerance = 1e-9;
 /// A run's turn on an SO2 joint stays this far under pi, so that its one segment goes the same way round.
 constexpr double kHalfTurnMargin = 1e-6;
+
+/// @p a in OMPL's SO2 range [-pi, pi), as JointSpaceMapping::fromVector puts it.
+double omplAngle(double a) {
+    a = wrapAngle(a);
+    return a >= kPi ? a - kTwoPi : a;
+}
 
 /// From @p a to @p b in joint coordinates: b - a, the short way round on continuous (SO2) joints,
 /// as SO2StateSpace::interpolate goes.
@@ -137,6 +144,33 @@ og::PathGeometricPtr mergeStraightRuns(const ob::SpaceInformationPtr& si, const 
     merger.appendRun(first, states.size() - 1);
     if (motionChecks) *motionChecks += merger.checks_;
     return merged;
+}
+
+double offOmplWrap(double value, double anchor) {
+    const double t = value + kPi, ta = anchor + kPi;  // from the wrap, in [0, 2 pi)
+    if (ta >= kPi) return t < ta ? value + kWrapNudge * (ta - t) / ta : value;
+    return t > ta ? value - kWrapNudge * (t - ta) / (kTwoPi - ta) : value;
+}
+
+std::vector<double> so2Anchors(const JointLattice& lattice) {
+    std::vector<double> anchors;
+    for (const JointLimits& l : lattice.limits()) anchors.push_back(l.continuous ? l.lo : std::nan(""));
+    return anchors;
+}
+
+std::function<Eigen::VectorXd(VertexId)> offOmplWrap(std::function<Eigen::VectorXd(VertexId)> configuration,
+                                                     std::vector<double> anchors) {
+    for (double& a : anchors)
+        if (std::isfinite(a)) a = omplAngle(a);
+    return [configuration = std::move(configuration), anchors = std::move(anchors)](VertexId v) {
+        Eigen::VectorXd q = configuration(v);
+        for (Eigen::Index j = 0; j < q.size() && static_cast<std::size_t>(j) < anchors.size(); ++j) {
+            const double anchor = anchors[static_cast<std::size_t>(j)];
+            if (!std::isfinite(anchor) || !std::isfinite(q[j])) continue;  // VertexStates refuses non-finite values
+            q[j] = offOmplWrap(omplAngle(q[j]), anchor);
+        }
+        return q;
+    };
 }
 
 }  // namespace sensorplan

@@ -140,6 +140,7 @@ void SensorBasedPlanner::setup() {
     mapping_.reset();
     mapping_ = std::make_unique<JointSpaceMapping>(si_->getStateSpace());  // refuses SE3, SO3, ...
     symmetric_ = symmetricInterpolation(si_->getStateSpace().get());
+    std::vector<double> wrapAnchors;  // none on a user's graph and a car's lattice
     if (userGraph_) {
         if (userGraph_->dof != mapping_->dof())
             throw ompl::Exception(getName() + ": the graph has " + std::to_string(userGraph_->dof) +
@@ -161,8 +162,10 @@ void SensorBasedPlanner::setup() {
         access_ = car ? accessOf(std::make_shared<CarLattice>(lattice, carTurningRadius(si_->getStateSpace())),
                                  lattice->dof())
                       : accessOf(lattice, lattice->dof());
+        if (!car) wrapAnchors = so2Anchors(*lattice);  // SO2 vertex states kept off OMPL's wrap (PathMerging.h)
     }
-    states_ = std::make_unique<VertexStates>(si_, *mapping_, access_.configuration, getName());
+    states_ =
+        std::make_unique<VertexStates>(si_, *mapping_, offOmplWrap(access_.configuration, wrapAnchors), getName());
     // One configuration read before any solve: a map giving vectors of another length than the
     // space's joints is refused here, naming both (every later read is checked by VertexStates).
     if (userGraph_ && access_.graph->isVertex(0)) states_->configuration(0);
