@@ -147,6 +147,7 @@ og::PathGeometricPtr mergeStraightRuns(const ob::SpaceInformationPtr& si, const 
 }
 
 double offOmplWrap(double value, double anchor) {
+    if (value == -kPi) return value;  // symmetric to itself only; kept exactly, as checkers' folded-back cases
     const double t = value + kPi, ta = anchor + kPi;  // from the wrap, in [0, 2 pi)
     if (ta >= kPi) return t < ta ? value + kWrapNudge * (ta - t) / ta : value;
     return t > ta ? value - kWrapNudge * (t - ta) / (kTwoPi - ta) : value;
@@ -154,7 +155,16 @@ double offOmplWrap(double value, double anchor) {
 
 std::vector<double> so2Anchors(const JointLattice& lattice) {
     std::vector<double> anchors;
-    for (const JointLimits& l : lattice.limits()) anchors.push_back(l.continuous ? l.lo : std::nan(""));
+    for (std::size_t j = 0; j < lattice.limits().size(); ++j) {
+        const JointLimits& l = lattice.limits()[j];
+        // The wrap is x steps from the anchor. Averages of the joint's values with weights k / 2^20
+        // (smoothBSpline's are halves of halves) fall on it only when x is a multiple of 2^-20;
+        // an x of p / q, q odd, misses it at any depth (the horn's joints anchored at pi / 12 with 4
+        // values: x = 11 / 6).
+        const double units = (kPi - omplAngle(l.lo)) / (kTwoPi / lattice.steps()[j]) * 0x1p20;
+        const bool reachesWrap = std::abs(units - std::round(units)) < 1e-4;
+        anchors.push_back(l.continuous && reachesWrap ? l.lo : std::nan(""));
+    }
     return anchors;
 }
 

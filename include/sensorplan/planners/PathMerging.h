@@ -41,25 +41,27 @@ constexpr double kWrapNudge = 1e-10;
 
 /// @p value (an SO2 joint's value in OMPL's range [-pi, pi)) moved by at most kWrapNudge so that
 /// values either side of the wrap are never symmetric about it, @p anchor (also in [-pi, pi))
-/// kept exactly: the value's offset grows linearly from 0 at the anchor to kWrapNudge at the wrap,
-/// on the longer side of the anchor (up to it from -pi, or down to it from pi), monotonic and within
-/// [-pi, pi). Why: OMPL 1.5's SO2StateSpace::interpolate() returns exactly +pi, outside the bounds
-/// its satisfiesBounds() and distance() assert, for the midpoint of a turn up across the wrap from
-/// a to -a (a > pi / 2), and PathSimplifier::smoothBSpline() makes such midpoints (subdivide()) and
-/// checks motions to them (SO2StateSpace::distance's assertion ends the process). A uniform SO2
-/// lattice anchored at 0 or -pi has such pairs beside the wrap (±(pi - pi / n) for n values, n odd;
-/// ±(pi - 2 pi / n) around -pi, n even), and a lattice path that turns across it has them in
-/// consecutive states. With the jump at the wrap (every offset of one sign) two values either side
-/// of it, and the averages smoothBSpline makes of them, sum to a multiple of the lattice's spacing
-/// plus the offsets of the states past the wrap in them: a state on a segment across the wrap, past
-/// it, is at least half the far end, so that sum is off 0 by half the nudge or more, far above the
-/// rounding (1e-16). Within [-pi, pi) the nudge is linear on either side of the anchor, so straight
-/// runs of a lattice stay straight to 3e-11 of their direction (mergeStraightRuns' tolerance: 1e-9);
-/// a run across the wrap may be split there when a joint's spacing is under 0.1 rad.
+/// and -pi kept exactly: the value's offset grows linearly from 0 at the anchor to kWrapNudge at the
+/// wrap, on the longer side of the anchor (up to it from -pi, or down to it from pi), monotonic and
+/// within [-pi, pi). (-pi is symmetric only to itself, and a checker's degenerate case is often
+/// there: the horn's link folded back onto the one before touches it exactly.) Why: OMPL 1.5's
+/// SO2StateSpace::interpolate() returns exactly +pi, outside the bounds its satisfiesBounds() and distance() assert,
+/// for the midpoint of a turn up across the wrap from a to -a (a > pi / 2), and PathSimplifier::smoothBSpline() makes
+/// such midpoints (subdivide()) and checks motions to them (SO2StateSpace::distance's assertion ends the process). A
+/// uniform SO2 lattice anchored at 0 or -pi has such pairs beside the wrap (±(pi - pi / n) for n values, n odd; ±(pi -
+/// 2 pi / n) around -pi, n even), and a lattice path that turns across it has them in consecutive states. With the jump
+/// at the wrap (every offset of one sign) two values either side of it, and the averages smoothBSpline makes of them,
+/// sum to a multiple of the lattice's spacing plus the offsets of the states past the wrap in them: a state on a
+/// segment across the wrap, past it, is at least half the far end, so that sum is off 0 by half the nudge or more, far
+/// above the rounding (1e-16). Within [-pi, pi) the nudge is linear on either side of the anchor, so straight runs of a
+/// lattice stay straight to 3e-11 of their direction (mergeStraightRuns' tolerance: 1e-9); a run across the wrap may be
+/// split there when a joint's spacing is under 0.1 rad.
 double offOmplWrap(double value, double anchor);
 
-/// The anchors offOmplWrap() keeps for @p lattice's vertices: its lower limit on a continuous joint
-/// (the start's value when anchored, else -pi), NaN on the others.
+/// The anchors offOmplWrap() keeps for @p lattice's vertices: its lower limit (the start's value
+/// when anchored, else -pi) on a continuous joint whose values, averaged with dyadic weights, can
+/// fall on the wrap (the anchor a whole or dyadic number of steps from it), NaN on the others:
+/// their vertex states are not moved.
 std::vector<double> so2Anchors(const JointLattice& lattice);
 
 /// A vertex's configuration: @p configuration's, with the value of every joint j with
