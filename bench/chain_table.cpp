@@ -131,9 +131,10 @@ void child(unsigned n, const std::string& planner, double limit, double simplify
         run.length = path->length();
         run.states = static_cast<double>(path->getStateCount());
     }
-    // The run's result first, the simplified length after: OMPL's simplifier has ended a run's
-    // process (SO2StateSpace::distance's assertion on states outside the bounds, from states of its
-    // own: the planner's path is checked within them above), and the run has solved by then.
+    // The run's result first, the simplified length after: OMPL 1.5's simplifier can end the process
+    // on any path with SO2 values symmetric about the wrap (smoothBSpline's midpoint of a and -a is
+    // +pi, outside SO2's bounds, and SO2StateSpace::distance asserts; README, "The path"), and the
+    // run has solved by then. The sensor-based planners' vertex states are kept off that symmetry.
     run.simplified = -1;
     if (write(fd, &run, sizeof run) != static_cast<ssize_t>(sizeof run)) _exit(3);
     if (!path || run.solved != 1) return;
