@@ -9,6 +9,7 @@
 #include <ompl/base/spaces/SO2StateSpace.h>
 
 #include "sensorplan/core/Angles.h"
+#include "sensorplan/cspace/JointLattice.h"
 
 namespace sensorplan {
 
@@ -23,6 +24,12 @@ constexpr double kDirectionTolerance = 1e-9;
 constexpr double kVisitTolerance = 1e-9;
 /// A run's turn on an SO2 joint stays this far under pi, so that its one segment goes the same way round.
 constexpr double kHalfTurnMargin = 1e-6;
+
+/// @p a in OMPL's SO2 range [-pi, pi), as JointSpaceMapping::fromVector puts it.
+double omplAngle(double a) {
+    a = wrapAngle(a);
+    return a >= kPi ? a - kTwoPi : a;
+}
 
 /// From @p a to @p b in joint coordinates: b - a, the short way round on continuous (SO2) joints,
 /// as SO2StateSpace::interpolate goes.
@@ -137,6 +144,43 @@ og::PathGeometricPtr mergeStraightRuns(const ob::SpaceInformationPtr& si, const 
     merger.appendRun(first, states.size() - 1);
     if (motionChecks) *motionChecks += merger.checks_;
     return merged;
+}
+
+double offOmplWrap(double value, double anchor) {
+    if (value == -kPi) return value;  // symmetric to itself only; kept exactly, as checkers' folded-back cases
+    const double t = value + kPi, ta = anchor + kPi;  // from the wrap, in [0, 2 pi)
+    if (ta >= kPi) return t < ta ? value + kWrapNudge * (ta - t) / ta : value;
+    return t > ta ? value - kWrapNudge * (t - ta) / (kTwoPi - ta) : value;
+}
+
+std::vector<double> so2Anchors(const JointLattice& lattice) {
+    std::vector<double> anchors;
+    for (std::size_t j = 0; j < lattice.limits().size(); ++j) {
+        const JointLimits& l = lattice.limits()[j];
+        // The wrap is x steps from the anchor. Averages of the joint's values with weights k / 2^20
+        // (smoothBSpline's are halves of halves) fall on it only when x is a multiple of 2^-20;
+        // an x of p / q, q odd, misses it at any depth (the horn's joints anchored at pi / 12 with 4
+        // values: x = 11 / 6).
+        const double units = (kPi - omplAngle(l.lo)) / (kTwoPi / lattice.steps()[j]) * 0x1p20;
+        const bool reachesWrap = std::abs(units - std::round(units)) < 1e-4;
+        anchors.push_back(l.continuous && reachesWrap ? l.lo : std::nan(""));
+    }
+    return anchors;
+}
+
+std::function<Eigen::VectorXd(VertexId)> offOmplWrap(std::function<Eigen::VectorXd(VertexId)> configuration,
+                                                     std::vector<double> anchors) {
+    for (double& a : anchors)
+        if (std::isfinite(a)) a = omplAngle(a);
+    return [configuration = std::move(configuration), anchors = std::move(anchors)](VertexId v) {
+        Eigen::VectorXd q = configuration(v);
+        for (Eigen::Index j = 0; j < q.size() && static_cast<std::size_t>(j) < anchors.size(); ++j) {
+            const double anchor = anchors[static_cast<std::size_t>(j)];
+            if (!std::isfinite(anchor) || !std::isfinite(q[j])) continue;  // VertexStates refuses non-finite values
+            q[j] = offOmplWrap(omplAngle(q[j]), anchor);
+        }
+        return q;
+    };
 }
 
 }  // namespace sensorplan
