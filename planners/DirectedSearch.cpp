@@ -20,11 +20,10 @@ void headingOfGoal(const ompl::base::ProblemDefinitionPtr& pdef, const JointSpac
     anchor[anchor.size() - 1] = heading;
 }
 
-SearchResult restartAtDeadEnds(SearchResult first, const Problem& fromStart, VertexId& startVertex,
+SearchResult restartAtDeadEnds(SearchResult first, Problem problem, VertexId& startVertex,
                                const std::function<std::vector<VertexId>()>& startVertices,
                                const std::function<SearchResult(Problem)>& search) {
     SearchResult result = std::move(first);
-    Problem problem = fromStart;
     problem.start = startVertex;
     std::vector<VertexId> starts;
     std::size_t nextStart = 1;  // starts[0] is the first run's

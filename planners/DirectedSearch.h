@@ -54,7 +54,7 @@ void headingOfGoal(const ompl::base::ProblemDefinitionPtr& pdef, const JointSpac
 /// @param startVertex in: the first run's start vertex; out: the last run's
 /// @return the last run's result (its trajectory from @p startVertex), with every run's moves,
 ///         failed moves, marks, plan time and attempts
-SearchResult restartAtDeadEnds(SearchResult first, const Problem& fromStart, VertexId& startVertex,
+SearchResult restartAtDeadEnds(SearchResult first, Problem fromStart, VertexId& startVertex,
                                const std::function<std::vector<VertexId>()>& startVertices,
                                const std::function<SearchResult(Problem)>& search);
 

@@ -68,6 +68,11 @@ Eigen::VectorXd JointSpaceMapping::toVector(const ob::State* state) const {
     return q;
 }
 
+double omplAngle(double angle) {
+    const double a = wrapAngle(angle);
+    return a >= kPi ? a - kTwoPi : a;
+}
+
 void JointSpaceMapping::fromVector(const Eigen::VectorXd& q, ob::State* state) const {
     if (q.size() != dof())
         throw ompl::Exception("JointSpaceMapping: a joint vector of " + std::to_string(q.size()) +
@@ -75,10 +80,7 @@ void JointSpaceMapping::fromVector(const Eigen::VectorXd& q, ob::State* state) c
     for (const Part& p : parts_) {
         ob::State* s = descend(state, p.path);
         if (p.so2) {
-            // OMPL's SO2 range is [-pi, pi) (and libompl asserts it); wrapAngle gives (-pi, pi].
-            double a = wrapAngle(q[p.offset]);
-            if (a >= kPi) a -= kTwoPi;
-            s->as<ob::SO2StateSpace::StateType>()->value = a;
+            s->as<ob::SO2StateSpace::StateType>()->value = omplAngle(q[p.offset]);
         } else
             for (int i = 0; i < p.dims; ++i) s->as<ob::RealVectorStateSpace::StateType>()->values[i] = q[p.offset + i];
     }

@@ -25,12 +25,6 @@ constexpr double kVisitTolerance = 1e-9;
 /// A run's turn on an SO2 joint stays this far under pi, so that its one segment goes the same way round.
 constexpr double kHalfTurnMargin = 1e-6;
 
-/// @p a in OMPL's SO2 range [-pi, pi), as JointSpaceMapping::fromVector puts it.
-double omplAngle(double a) {
-    a = wrapAngle(a);
-    return a >= kPi ? a - kTwoPi : a;
-}
-
 /// From @p a to @p b in joint coordinates: b - a, the short way round on continuous (SO2) joints,
 /// as SO2StateSpace::interpolate goes.
 Eigen::VectorXd step(const JointSpaceMapping& mapping, const Eigen::VectorXd& a, const Eigen::VectorXd& b) {

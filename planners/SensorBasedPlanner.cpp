@@ -283,11 +283,11 @@ void SensorBasedPlanner::runAgent(const ob::PlannerTerminationCondition& ptc, Pr
     options.knowledge = knowledge_.get();
     // Directed knowledge: a dead end is no proof yet (restartAtDeadEnds()).
     const bool restartable = knowledge_->directed() && problem.kind == ProblemKind::FindGoal;
-    const Problem fromStart = restartable ? problem : Problem{};
+    Problem fromStart = restartable ? problem : Problem{};
     result_ = runSearch(algorithm_, *graph_, sensor, std::move(problem), options);
     if (restartable)
         result_ = restartAtDeadEnds(
-            std::move(result_), fromStart, startVertex_,
+            std::move(result_), std::move(fromStart), startVertex_,
             [&] {
                 return GraphConnector(si_, *graph_, access_.nearest, *mapping_, *states_, connectCandidates_, getName())
                     .connectAll(startState_, GraphConnector::Direction::FromState, kEveryCandidate);

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -25,28 +27,37 @@ namespace {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
-/// OMPL's GeometricCarPlanning "easy" problem on @p space: 18 x 18, a wall at 5 <= x <= 13 open
-/// for 8.5 < y < 9.5, start (1, 1, 0), goal (17, 17, -0.99 pi).
-std::shared_ptr<og::SimpleSetup> carDemo(const std::shared_ptr<ob::SE2StateSpace>& space) {
+/// @p space on [0, side]^2, valid where @p free(x, y), from @p start to @p goal (x, y, yaw); a
+/// validity-checking resolution of @p resolution when it is above 0.
+std::shared_ptr<og::SimpleSetup> carProblem(const std::shared_ptr<ob::SE2StateSpace>& space, double side,
+                                            std::function<bool(double, double)> free, std::array<double, 3> start,
+                                            std::array<double, 3> goal, double resolution = 0) {
     ob::RealVectorBounds bounds(2);
     bounds.setLow(0);
-    bounds.setHigh(18);
+    bounds.setHigh(side);
     space->setBounds(bounds);
     auto ss = std::make_shared<og::SimpleSetup>(space);
     const ob::SpaceInformation* si = ss->getSpaceInformation().get();
-    ss->setStateValidityChecker([si](const ob::State* s) {
+    ss->setStateValidityChecker([si, free = std::move(free)](const ob::State* s) {
         const auto* q = s->as<ob::SE2StateSpace::StateType>();
-        const double x = q->getX(), y = q->getY();
-        return si->satisfiesBounds(s) && (x < 5 || x > 13 || (y > 8.5 && y < 9.5));
+        return si->satisfiesBounds(s) && free(q->getX(), q->getY());
     });
-    ss->getSpaceInformation()->setStateValidityCheckingResolution(0.005);
-    ob::ScopedState<ob::SE2StateSpace> start(space), goal(space);
-    start->setXY(1, 1);
-    start->setYaw(0);
-    goal->setXY(17, 17);
-    goal->setYaw(-0.99 * M_PI);
-    ss->setStartAndGoalStates(start, goal);
+    if (resolution > 0) ss->getSpaceInformation()->setStateValidityCheckingResolution(resolution);
+    ob::ScopedState<ob::SE2StateSpace> from(space), to(space);
+    from->setXY(start[0], start[1]);
+    from->setYaw(start[2]);
+    to->setXY(goal[0], goal[1]);
+    to->setYaw(goal[2]);
+    ss->setStartAndGoalStates(from, to);
     return ss;
+}
+
+/// OMPL's GeometricCarPlanning "easy" problem on @p space: 18 x 18, a wall at 5 <= x <= 13 open
+/// for 8.5 < y < 9.5, start (1, 1, 0), goal (17, 17, -0.99 pi).
+std::shared_ptr<og::SimpleSetup> carDemo(const std::shared_ptr<ob::SE2StateSpace>& space) {
+    return carProblem(
+        space, 18, [](double x, double y) { return x < 5 || x > 13 || (y > 8.5 && y < 9.5); }, {1, 1, 0},
+        {17, 17, -0.99 * M_PI}, 0.005);
 }
 
 std::vector<int> defaultSteps(const std::shared_ptr<og::SimpleSetup>& ss) {
@@ -113,25 +124,11 @@ TEST(CarLattice, DubinsProblemOfAFewBoxesSolvedByOspAtDefaultSettings) {
     // A 10 x 10 room of three boxes (bench/se2_defaults' room-3-boxes); the start faces a box 1
     // ahead, so the one way out is a three-quarter turn.
     auto space = std::make_shared<ob::DubinsStateSpace>(1.0);
-    ob::RealVectorBounds bounds(2);
-    bounds.setLow(0);
-    bounds.setHigh(10);
-    space->setBounds(bounds);
-    auto ss = std::make_shared<og::SimpleSetup>(space);
-    const ob::SpaceInformation* raw = ss->getSpaceInformation().get();
-    ss->setStateValidityChecker([raw](const ob::State* s) {
-        const auto* q = s->as<ob::SE2StateSpace::StateType>();
-        const double x = q->getX(), y = q->getY();
-        const bool box =
-            (x >= 2 && x <= 3 && y <= 6) || (x >= 5 && x <= 6 && y >= 4) || (x >= 7.5 && x <= 9 && y >= 2 && y <= 3);
-        return raw->satisfiesBounds(s) && !box;
-    });
-    ob::ScopedState<ob::SE2StateSpace> start(space), goal(space);
-    start->setXY(1, 1);
-    start->setYaw(0);
-    goal->setXY(9, 9);
-    goal->setYaw(M_PI / 2);
-    ss->setStartAndGoalStates(start, goal);
+    const auto room = [](double x, double y) {
+        return !((x >= 2 && x <= 3 && y <= 6) || (x >= 5 && x <= 6 && y >= 4) ||
+                 (x >= 7.5 && x <= 9 && y >= 2 && y <= 3));
+    };
+    auto ss = carProblem(space, 10, room, {1, 1, 0}, {9, 9, M_PI / 2});
     auto si = ss->getSpaceInformation();
     ss->setPlanner(std::make_shared<OSP>(si));
     ASSERT_EQ(ss->solve(30.0), ob::PlannerStatus::EXACT_SOLUTION);

@@ -68,7 +68,9 @@ TEST(CarVariants, OspSolvesAndEveryPathIsValidAsTravelled) {
                         ob::PlannerPtr p = osp ? ob::PlannerPtr(std::make_shared<OSP>(si)) : std::make_shared<PDFS>(si);
                         ss->setPlanner(p);
                         const ob::PlannerStatus status = ss->solve(10.0);
-                        if (osp) EXPECT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION) << name(v);
+                        if (osp) {
+                            EXPECT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION) << name(v);
+                        }
                         if (status != ob::PlannerStatus::EXACT_SOLUTION) continue;
                         const og::PathGeometric& path = ss->getSolutionPath();
                         EXPECT_TRUE(path.check()) << name(v) << " " << p->getName();

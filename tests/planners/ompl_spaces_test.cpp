@@ -484,27 +484,34 @@ TEST(StepsFromSpace, FollowTheResolutionAndEachJointsDistanceWeight) {
     EXPECT_EQ(ss.solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
 }
 
+/// OSP's lattice from the space (steps_per_joint = 0) on [0, 1]^@p joints at validity-checking
+/// resolution @p resolution, from all 0 (the lattice's first values: no anchoring shift) to all 1;
+/// with the space's longest valid segment.
+std::pair<std::vector<int>, double> stepsOnUnitCube(unsigned joints, double resolution) {
+    auto space = std::make_shared<ob::RealVectorStateSpace>(joints);
+    space->setBounds(0.0, 1.0);
+    og::SimpleSetup ss(space);
+    ss.setStateValidityChecker([](const ob::State*) { return true; });
+    ss.getSpaceInformation()->setStateValidityCheckingResolution(resolution);
+    ob::ScopedState<> start(space), goal(space);
+    for (unsigned j = 0; j < joints; ++j) {
+        start[j] = 0.0;
+        goal[j] = 1.0;
+    }
+    ss.setStartAndGoalStates(start, goal);
+    auto p = std::make_shared<OSP>(ss.getSpaceInformation());
+    p->setProblemDefinition(ss.getProblemDefinition());
+    p->setup();
+    return {p->latticeSteps(), space->getLongestValidSegmentLength()};
+}
+
 // With more joints an edge spans more segments (edgeSegments()): on ten equal joints three
 // times as many as on two (each segment is also longer there: the space's extent grows).
 TEST(StepsFromSpace, AreCoarserOnManyJoints) {
     const auto stepsOn = [](unsigned joints) {
-        auto space = std::make_shared<ob::RealVectorStateSpace>(joints);
-        space->setBounds(0.0, 1.0);
-        og::SimpleSetup ss(space);
-        ss.setStateValidityChecker([](const ob::State*) { return true; });
-        ss.getSpaceInformation()->setStateValidityCheckingResolution(0.001);
-        ob::ScopedState<> start(space), goal(space);
-        for (unsigned j = 0; j < joints; ++j) {
-            start[j] = 0.0;  // on the lattice's first value: no anchoring shift
-            goal[j] = 1.0;
-        }
-        ss.setStartAndGoalStates(start, goal);
-        auto p = std::make_shared<OSP>(ss.getSpaceInformation());
-        p->setProblemDefinition(ss.getProblemDefinition());
-        p->setup();
-        const double perUnit = 1.0, segment = space->getLongestValidSegmentLength();
+        const auto [steps, segment] = stepsOnUnitCube(joints, 0.001);
+        const double perUnit = 1.0;
         const int expected = static_cast<int>(std::ceil(1.0 / (edgeSegments(joints) * segment / perUnit))) + 1;
-        const std::vector<int> steps = p->latticeSteps();
         EXPECT_EQ(steps, std::vector<int>(joints, expected)) << joints << " joints";
         return steps.front();
     };
@@ -519,23 +526,9 @@ TEST(StepsFromSpace, AreCoarserOnManyJoints) {
 // beyond, where a coarse resolution asks for fewer values than 8 (here 2 on 12 and 13 joints).
 TEST(StepsFromSpace, FloorIsLowerOnManyJoints) {
     const auto stepsOn = [](unsigned joints) {
-        auto space = std::make_shared<ob::RealVectorStateSpace>(joints);
-        space->setBounds(0.0, 1.0);
-        og::SimpleSetup ss(space);
-        ss.setStateValidityChecker([](const ob::State*) { return true; });
-        ss.getSpaceInformation()->setStateValidityCheckingResolution(0.05);
-        ob::ScopedState<> start(space), goal(space);
-        for (unsigned j = 0; j < joints; ++j) {
-            start[j] = 0.0;
-            goal[j] = 1.0;
-        }
-        ss.setStartAndGoalStates(start, goal);
-        auto p = std::make_shared<OSP>(ss.getSpaceInformation());
-        p->setProblemDefinition(ss.getProblemDefinition());
-        p->setup();
-        const double segment = space->getLongestValidSegmentLength();
+        const auto [steps, segment] = stepsOnUnitCube(joints, 0.05);
         const int asked = static_cast<int>(std::ceil(1.0 / (edgeSegments(joints) * segment))) + 1;
-        return std::make_pair(p->latticeSteps(), asked);
+        return std::make_pair(steps, asked);
     };
     EXPECT_EQ(minStepsFromSpace(kManyJoints), kMinStepsFromSpace);
     EXPECT_EQ(minStepsFromSpace(kManyJoints + 1), kMinStepsManyJoints);

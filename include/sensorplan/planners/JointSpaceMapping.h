@@ -9,6 +9,10 @@
 
 namespace sensorplan {
 
+/// @p angle in OMPL's SO2 range [-pi, pi) (libompl asserts it), where the library's own
+/// convention (wrapAngle()) is (-pi, pi].
+double omplAngle(double angle);
+
 /// Reads and writes the joint values of states of a RealVectorStateSpace, an SO2StateSpace, or a
 /// compound of them (nested compounds too), in component order. RealVector dimensions become
 /// bounded joints (their bounds must be set); SO2 becomes a continuous joint over [-pi, pi).

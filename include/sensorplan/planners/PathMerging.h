@@ -39,12 +39,11 @@ ompl::geometric::PathGeometricPtr mergeStraightRuns(const ompl::base::SpaceInfor
 /// How far offOmplWrap() moves an SO2 value at most (radians).
 constexpr double kWrapNudge = 1e-10;
 
-/// @p value (an SO2 joint's value in OMPL's range [-pi, pi)) moved by at most kWrapNudge so that
-/// values either side of the wrap are never symmetric about it, @p anchor (also in [-pi, pi))
-/// and -pi kept exactly: the value's offset grows linearly from 0 at the anchor to kWrapNudge at the
-/// wrap, on the longer side of the anchor (up to it from -pi, or down to it from pi), monotonic and
-/// within [-pi, pi). (-pi is symmetric only to itself, and a checker's degenerate case is often
-/// there: the horn's link folded back onto the one before touches it exactly.) Why: OMPL 1.5's
+/// @p value (an SO2 joint's value in OMPL's range [-pi, pi)) moved by at most kWrapNudge so that values either side of
+/// the wrap are never symmetric about it, @p anchor (also in [-pi, pi)) and -pi kept exactly: the value's offset grows
+/// linearly from 0 at the anchor to kWrapNudge at the wrap, on the longer side of the anchor (up to it from -pi, or
+/// down to it from pi), monotonic and within [-pi, pi). (-pi is symmetric only to itself, and a checker's degenerate
+/// case is often there: the horn's link folded back onto the one before touches it exactly.) Why: OMPL 1.5's
 /// SO2StateSpace::interpolate() returns exactly +pi, outside the bounds its satisfiesBounds() and distance() assert,
 /// for the midpoint of a turn up across the wrap from a to -a (a > pi / 2), and PathSimplifier::smoothBSpline() makes
 /// such midpoints (subdivide()) and checks motions to them (SO2StateSpace::distance's assertion ends the process). A
