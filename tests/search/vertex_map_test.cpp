@@ -151,6 +151,93 @@ GTEST_TEST(VertexMap, LargeDenseFormReadsTheDefaultAfterClear) {
     EXPECT_EQ(map.get(0), -5);
 }
 
+GTEST_TEST(VertexMap, InPlaceGrowthAgreesWithAReferenceMapThroughWrappedClusters) {
+    // Setup: HashGrowth::InPlace, filled one key at a time with updates mixed in; a third of the
+    // keys hash to the very top of the table at every size up to 2^8 slots (their clusters wrap
+    // round to slot 0, the case the in-place rehash must take out first), the rest anywhere.
+    // Expect: after every set, storedCount, a get of the key just set, of an old key and of an
+    // absent one agree with a reference map; forEach lists each key once; the table stays at most
+    // 3/4 full; a copy and updateEach keep their own values.
+    using Map = VertexMap<std::uint32_t, HashGrowth::InPlace>;
+    Map map(std::uint64_t{1} << 50, 77);
+    ASSERT_FALSE(map.dense());
+    std::map<VertexId, std::uint32_t> ref;
+    std::vector<VertexId> keys;
+    std::mt19937_64 rng(5);
+    const auto topHashed = [&rng] {  // v + 1 (the stored key) with the top 8 hash bits set
+        for (;;) {
+            const VertexId v = rng() >> 16;
+            if (((v + 1) * 0x9E3779B97F4A7C15ULL) >> 56 == 0xFF) return v;
+        }
+    };
+    for (std::uint32_t i = 0; i < 30000; ++i) {
+        const bool update = !keys.empty() && rng() % 4 == 0;
+        const VertexId v = update ? keys[rng() % keys.size()] : (i % 3 == 0 ? topHashed() : rng() >> 16);
+        if (!ref.count(v)) keys.push_back(v);
+        map.set(v, i);
+        ref[v] = i;
+        ASSERT_EQ(map.storedCount(), ref.size());
+        ASSERT_EQ(map.get(v), i);
+        const VertexId old = keys[rng() % keys.size()];
+        ASSERT_EQ(map.get(old), ref[old]);
+        ASSERT_EQ(map.get(v + (VertexId{1} << 51)), 77u);  // (ids below 2^48 were set)
+        if (i < 300 || i % 2999 == 0) {
+            std::map<VertexId, std::uint32_t> seen;
+            map.forEach([&](VertexId w, std::uint32_t x) { ASSERT_TRUE(seen.emplace(w, x).second) << w; });
+            ASSERT_EQ(seen, ref) << "after set " << i;
+        }
+        ASSERT_FALSE(map.growing());
+    }
+    for (const auto& [v, x] : ref) ASSERT_EQ(map.get(v), x);
+    const std::size_t slot = 2 * sizeof(std::uint32_t) + sizeof(std::uint32_t);
+    EXPECT_LE(map.bytes(), ref.size() * slot * 8 / 3);
+    EXPECT_GE(map.bytes(), ref.size() * slot * 4 / 3);
+    const Map copy = map;
+    map.updateEach([](std::uint32_t& x) { x += 1; });
+    for (const auto& [v, x] : ref) {
+        ASSERT_EQ(map.get(v), x + 1);
+        ASSERT_EQ(copy.get(v), x);
+    }
+    map.clear();
+    EXPECT_EQ(map.storedCount(), 0u);
+    EXPECT_EQ(map.get(keys.front()), 77u);
+    map.set(keys.front(), 1);
+    EXPECT_EQ(map.get(keys.front()), 1u);
+}
+
+GTEST_TEST(VertexMap, InPlaceSlotsOfATwelveByteValueTakeTwentyBytes) {
+    // The key is stored in two 32-bit halves so a 4-byte-aligned value follows it unpadded.
+    struct Three {
+        std::uint32_t a, b, c;
+    };
+    VertexMap<Three, HashGrowth::InPlace> map(std::uint64_t{1} << 40, Three{1, 2, 3});
+    map.set(9, Three{4, 5, 6});  // the first set: 16 slots
+    EXPECT_EQ(map.bytes(), 16u * 20u);
+    EXPECT_EQ(map.get(9).c, 6u);
+    EXPECT_EQ(map.get(8).c, 3u);
+}
+
+TEST(GrowZeroedHugePageArray, KeepsTheOldBytesAndZeroesTheRest) {
+    // Setup: arrays grown small to small, small to large (2 MiB and up: remapped from then on) and
+    // large to larger, with a pattern written over every old byte's page.
+    // Expect: the old bytes survive each growth, the new ones read zero, the array stays writable.
+    std::size_t bytes = 1000;
+    auto* a = static_cast<unsigned char*>(allocateZeroedHugePageArray(bytes));
+    const auto pattern = [](std::size_t i) { return static_cast<unsigned char>(1 + i % 253); };
+    for (std::size_t i = 0; i < bytes; ++i) a[i] = pattern(i);
+    for (const std::size_t next : {std::size_t{70000}, std::size_t{3} << 20, std::size_t{5} << 20,
+                                   (std::size_t{5} << 20) + 4096, std::size_t{13} << 20}) {
+        a = static_cast<unsigned char*>(growZeroedHugePageArray(a, bytes, next));
+        for (std::size_t i = 0; i < bytes; i += 511) ASSERT_EQ(a[i], pattern(i)) << bytes << " -> " << next;
+        ASSERT_EQ(a[bytes - 1], pattern(bytes - 1));
+        for (std::size_t i = bytes; i < next; i += 509) ASSERT_EQ(a[i], 0) << bytes << " -> " << next;
+        ASSERT_EQ(a[next - 1], 0);
+        for (std::size_t i = bytes; i < next; ++i) a[i] = pattern(i);
+        bytes = next;
+    }
+    freeZeroedHugePageArray(a, bytes);
+}
+
 TEST(PrefaultPages, KeepsWhatAnArrayHoldsAndLeavesItWritable) {
     // Populating is a hint about timing only: written bytes stay, unwritten ones read zero, with
     // ranges that start and end inside a page, and ones too small to be populated.

@@ -20,6 +20,12 @@ void freeHugePageArray(void* p) noexcept;
 void* allocateZeroedHugePageArray(std::size_t bytes);
 /// Frees what allocateZeroedHugePageArray(@p bytes) returned.
 void freeZeroedHugePageArray(void* p, std::size_t bytes) noexcept;
+/// Enlarges an array from allocateZeroedHugePageArray(@p oldBytes) (or null) to @p newBytes, its
+/// first @p oldBytes kept, the rest reading as zero; returns where it now is (the old pointer is
+/// then invalid). A large array is remapped (mremap): its pages move, none is copied, and no
+/// second copy is ever resident.
+/// @throws std::bad_alloc when no memory is left (the array is then unchanged)
+void* growZeroedHugePageArray(void* p, std::size_t oldBytes, std::size_t newBytes);
 /// Makes an array from allocateZeroedHugePageArray(@p bytes) read as zero again; a large one
 /// gives its pages back (they are zero-filled again when next touched) instead of being written.
 void zeroHugePageArray(void* p, std::size_t bytes) noexcept;

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 #include "sensorplan/core/Types.h"
 #include "sensorplan/graph/Graph.h"
@@ -29,6 +30,19 @@ namespace sensorplan {
 /// kMigrateSlots slots of the old table, so no operation does more than a bounded amount of work
 /// (the old table is gone long before the new one fills; get() looks in both meanwhile). A
 /// rehash-everything growth took 1.6 s on a planner with a time limit of 8 s.
+/// How the hashed form of a VertexMap grows.
+enum class HashGrowth {
+    /// Into a second table of twice the size, kMigrateSlots old slots a set(): no pause, but both
+    /// tables are held until the move ends (the default: its forEach order feeds PlannerData).
+    Migrating,
+    /// In place: one array of slots (key and value side by side) remapped to twice its size
+    /// (growZeroedHugePageArray: its pages move, none is copied) and rehashed there in one pass,
+    /// so no second table is ever held, at the price of a pause proportional to the table (a
+    /// streaming pass: about 3 ms per million slots here). Each get() reads one slot array, not
+    /// a key array and then a value array.
+    InPlace,
+};
+
 /// How a VertexMap may store its values.
 enum class VertexStorage {
     DenseWhenSmall,  ///< dense up to kDenseLimit ids, hashed above
@@ -36,7 +50,7 @@ enum class VertexStorage {
     Dense,           ///< dense whatever the id bound (ids known to be dense: a grid's)
 };
 
-template <class T>
+template <class T, HashGrowth Growth = HashGrowth::Migrating>
 class VertexMap {
     static_assert(std::is_trivially_copyable<T>::value, "VertexMap stores plain values");
 
@@ -70,6 +84,10 @@ class VertexMap {
     T get(VertexId v) const {
         if (dense_) return decode(dense_values_.data[static_cast<std::size_t>(v)]);
         const VertexId key = v + 1;
+        if constexpr (Growth == HashGrowth::InPlace) {
+            const std::size_t i = slots_.find(key);
+            return i != npos ? slots_.slot(i).value : default_;
+        }
         std::size_t i = cur_.find(key);
         if (i != npos) return cur_.values.data[i];
         if (old_.capacity() != 0 && (i = old_.find(key)) != npos) return old_.values.data[i];
@@ -92,6 +110,7 @@ class VertexMap {
             else
                 std::fill(dense_values_.data, dense_values_.data + dense_values_.size, default_);
         } else {
+            slots_ = SlotTable();
             cur_ = Table();
             old_ = Table();
             size_ = 0;
@@ -111,6 +130,8 @@ class VertexMap {
             }
             return;
         }
+        for (std::size_t i = 0; i < slots_.capacity(); ++i)
+            if (slots_.keyAt(i) != 0) fn(slots_.keyAt(i) - 1, slots_.slot(i).value);
         for (std::size_t i = 0; i < cur_.capacity(); ++i)
             if (cur_.keys.data[i] != 0) fn(cur_.keys.data[i] - 1, cur_.values.data[i]);
         for (std::size_t i = migrated_; i < old_.capacity(); ++i)
@@ -131,6 +152,8 @@ class VertexMap {
             }
             return;
         }
+        for (std::size_t i = 0; i < slots_.capacity(); ++i)
+            if (slots_.keyAt(i) != 0) fn(slots_.slot(i).value);
         for (std::size_t i = 0; i < cur_.capacity(); ++i)
             if (cur_.keys.data[i] != 0) fn(cur_.values.data[i]);
         for (std::size_t i = migrated_; i < old_.capacity(); ++i)
@@ -139,13 +162,13 @@ class VertexMap {
 
     bool dense() const { return dense_; }
     /// Vertices stored by the hashed form (0 for the dense form).
-    std::size_t storedCount() const { return size_; }
+    std::size_t storedCount() const { return Growth == HashGrowth::InPlace ? slots_.count : size_; }
     /// True while the hashed form is moving entries into a larger table.
     bool growing() const { return old_.capacity() != 0; }
     /// Bytes of the arrays the map holds (allocated; pages never written are not resident).
     std::size_t bytes() const {
         if (dense_) return dense_values_.size * sizeof(T);
-        return (cur_.capacity() + old_.capacity()) * (sizeof(VertexId) + sizeof(T));
+        return (cur_.capacity() + old_.capacity()) * (sizeof(VertexId) + sizeof(T)) + slots_.capacity() * sizeof(Slot);
     }
 
   private:
@@ -206,6 +229,102 @@ class VertexMap {
         }
     };
 
+    /// HashGrowth::InPlace's slot: key v + 1 (0 = free) in two halves, so that a value of 4-byte
+    /// alignment follows it unpadded (a 12-byte value: 20-byte slots, not 24).
+    struct Slot {
+        std::uint32_t keyLow, keyHigh;
+        T value;
+    };
+
+    /// HashGrowth::InPlace's table: one array of slots, linear probing from the high bits of a
+    /// Fibonacci hash. Doubling adds one bit to the home of every key, h -> 2h or 2h + 1, so the
+    /// order of homes is kept, and rehashing from the top slot down puts every entry into the part
+    /// already passed (above it) except the few whose home is at most their old slot: the first
+    /// cluster (which may hold entries wrapped from the end), entries displaced by as much as their
+    /// home, and entries whose probe would wrap. Those wait in spill, then go in as plain inserts.
+    struct SlotTable {
+        Slot* slots = nullptr;
+        std::size_t count = 0;
+        std::size_t mask = 0;
+        unsigned shift = 64;  // 64 - log2(capacity)
+        std::vector<Slot> spill;
+
+        SlotTable() = default;
+        SlotTable(const SlotTable& o) : count(o.count), mask(o.mask), shift(o.shift) {
+            if (o.slots == nullptr) return;
+            slots = static_cast<Slot*>(allocateZeroedHugePageArray(o.capacity() * sizeof(Slot)));
+            std::memcpy(static_cast<void*>(slots), o.slots, o.capacity() * sizeof(Slot));
+        }
+        SlotTable(SlotTable&& o) noexcept { swap(o); }
+        SlotTable& operator=(SlotTable o) noexcept {
+            swap(o);
+            return *this;
+        }
+        ~SlotTable() { freeZeroedHugePageArray(slots, capacity() * sizeof(Slot)); }
+        void swap(SlotTable& o) noexcept {
+            std::swap(slots, o.slots);
+            std::swap(count, o.count);
+            std::swap(mask, o.mask);
+            std::swap(shift, o.shift);
+        }
+
+        std::size_t capacity() const { return slots == nullptr ? 0 : mask + 1; }
+        Slot& slot(std::size_t i) const { return slots[i]; }
+        VertexId keyAt(std::size_t i) const { return VertexId{slots[i].keyHigh} << 32 | slots[i].keyLow; }
+        void setKey(std::size_t i, VertexId key) {
+            slots[i].keyLow = static_cast<std::uint32_t>(key);
+            slots[i].keyHigh = static_cast<std::uint32_t>(key >> 32);
+        }
+        std::size_t home(VertexId key) const {
+            return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ULL) >> shift);
+        }
+        /// The slot holding @p key or the free slot where it would go; npos for an empty table.
+        std::size_t probe(VertexId key) const {
+            if (slots == nullptr) return npos;
+            std::size_t i = home(key);
+            for (VertexId k; (k = keyAt(i)) != key && k != 0;) i = (i + 1) & mask;
+            return i;
+        }
+        std::size_t find(VertexId key) const {
+            const std::size_t i = probe(key);
+            return i != npos && keyAt(i) == key ? i : npos;
+        }
+
+        /// Doubles the table (16 slots when empty) and rehashes it in place.
+        void grow() {
+            const std::size_t old = capacity(), capacity = std::max<std::size_t>(16, 2 * old);
+            slots = static_cast<Slot*>(growZeroedHugePageArray(slots, old * sizeof(Slot), capacity * sizeof(Slot)));
+            if (capacity * sizeof(Slot) < kPrefaultBelow) prefaultPages(slots + old, (capacity - old) * sizeof(Slot));
+            mask = capacity - 1;
+            shift = 64;
+            for (std::size_t c = capacity; c > 1; c >>= 1) --shift;
+            if (old == 0) return;
+            spill.clear();
+            std::size_t first = 0;  // the first cluster: [0, first)
+            for (; keyAt(first) != 0; ++first) spill.push_back(take(first));
+            for (std::size_t p = old; p-- > first;) {
+                if (keyAt(p) == 0) continue;
+                const Slot e = take(p);
+                std::size_t i = home(keyAt(e));
+                if (i > p)
+                    while (i < capacity && keyAt(i) != 0) ++i;
+                if (i <= p || i == capacity) {
+                    spill.push_back(e);
+                } else {
+                    slots[i] = e;
+                }
+            }
+            for (const Slot& e : spill) slots[probe(keyAt(e))] = e;
+        }
+        static VertexId keyAt(const Slot& e) { return VertexId{e.keyHigh} << 32 | e.keyLow; }
+        /// Empties slot @p i, returning what it held.
+        Slot take(std::size_t i) {
+            const Slot e = slots[i];
+            setKey(i, 0);
+            return e;
+        }
+    };
+
     static bool sameBytes(const T& a, const T& b) { return std::memcmp(&a, &b, sizeof(T)) == 0; }
     bool zeroMeansDefault() const {
         if (std::is_integral<T>::value) return true;
@@ -224,6 +343,20 @@ class VertexMap {
     /// set() on the hashed form; kept out of line so that set() on the dense form, one store,
     /// inlines into the markers' loops (with this body inlined into it, set() was a call).
     [[gnu::noinline]] void setHashed(VertexId v, T value) {
+        if constexpr (Growth == HashGrowth::InPlace) {
+            const VertexId key = v + 1;
+            std::size_t i = slots_.probe(key);
+            if (i == npos || slots_.keyAt(i) == 0) {  // a vertex new to the table
+                if (4 * (slots_.count + 1) > 3 * slots_.capacity()) {
+                    slots_.grow();
+                    i = slots_.probe(key);
+                }
+                slots_.setKey(i, key);
+                ++slots_.count;
+            }
+            slots_.slot(i).value = value;
+            return;
+        }
         if (old_.capacity() != 0) migrateStep();
         const VertexId key = v + 1;
         std::size_t i = cur_.probe(key);
@@ -269,6 +402,7 @@ class VertexMap {
     bool dense_;
     T default_;
     Array<T> dense_values_;     // dense only: encode(value) by id
+    SlotTable slots_;           // hashed, HashGrowth::InPlace only
     Table cur_;                 // hashed only: where sets go
     Table old_;                 // hashed only, while growing: the table being emptied into cur_
     std::size_t migrated_ = 0;  // old_ slots below this have been moved

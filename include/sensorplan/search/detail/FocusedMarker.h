@@ -9,6 +9,7 @@
 #include "sensorplan/graph/GridGeometry.h"
 #include "sensorplan/graph/MixedRadixIds.h"
 #include "sensorplan/search/Marker.h"
+#include "sensorplan/search/VertexMap.h"
 #include "sensorplan/search/detail/BucketQueue.h"
 #include "sensorplan/search/detail/GridKeyIndex.h"
 #include "sensorplan/search/detail/StackBucketQueue.h"
@@ -133,8 +134,8 @@ class FocusedMarker : public Marker {
   private:
     static constexpr Mark kInf = std::numeric_limits<Mark>::max() / 4;
     static constexpr std::int32_t kNoEntry = BucketQueue::kNone;
-    enum : std::uint32_t { kGoalFlag = 1, kWatchFlag = 2, kTouchedFlag = 4, kPendingFlag = 8 };
-    struct State {  // 16 bytes, no padding
+    enum : std::uint32_t { kGoalFlag = 1, kWatchFlag = 2, kTouchedFlag = 4, kPendingFlag = 8 };  // (see StoredState)
+    struct State {                                                                               // 16 bytes, no padding
         Mark g = kInf;
         Mark rhs = kInf;
         // The vertex's queue entry (BucketQueue) or its current item's stamp (StackBucketQueue);
@@ -143,6 +144,38 @@ class FocusedMarker : public Marker {
         // 32 bits, not 8: a 13-byte State was copied as two overlapping 8-byte moves through the
         // stack, a failed store-to-load forwarding on every write (most of write()'s time).
         std::uint32_t flags = 0;
+    };
+    /// A State as states_ holds it, 12 bytes: g and rhs lie in [0, kInf] = [0, 2^29 - 1] (finite
+    /// marks stay below kInf: slotOf() refuses keys past 31 bits), so each takes 29 bits of a
+    /// word and the flags (4 bits) the 3 bits left in each. On the 15-link horn, 296 K vertices
+    /// in a table of 512 K slots: 20-byte slots (with the key) where 16-byte states made 24.
+    struct StoredState {
+        std::uint32_t gFlags;    // g, then flags bits 0-2 from bit kMarkBits up
+        std::uint32_t rhsFlags;  // rhs, then flags bit 3 and up
+        std::int32_t entry;
+    };
+    static constexpr unsigned kMarkBits = 29;
+    static constexpr std::uint32_t kMarkMask = (std::uint32_t{1} << kMarkBits) - 1;
+    static_assert(kInf == static_cast<Mark>(kMarkMask), "marks in [0, kInf] take kMarkBits bits");
+    static StoredState stored(const State& s) {
+        return StoredState{static_cast<std::uint32_t>(s.g) | s.flags << kMarkBits,
+                           static_cast<std::uint32_t>(s.rhs) | (s.flags >> (32 - kMarkBits)) << kMarkBits, s.entry};
+    }
+    static State loaded(const StoredState& p) {
+        return State{static_cast<Mark>(p.gFlags & kMarkMask), static_cast<Mark>(p.rhsFlags & kMarkMask), p.entry,
+                     (p.gFlags >> kMarkBits) | (p.rhsFlags >> kMarkBits) << (32 - kMarkBits)};
+    }
+    /// The states by vertex, stored 12 bytes each (a hashed map growing in place).
+    class StateMap {
+      public:
+        StateMap(const Graph& graph, const State& defaultValue) : map_(graph, stored(defaultValue)) {}
+        State get(VertexId v) const { return loaded(map_.get(v)); }
+        void set(VertexId v, const State& s) { map_.set(v, stored(s)); }
+        bool dense() const { return map_.dense(); }
+        void clear() { map_.clear(); }
+
+      private:
+        VertexMap<StoredState, HashGrowth::InPlace> map_;
     };
     struct Candidate {
         VertexId vertex = kNoVertex;
@@ -219,7 +252,7 @@ class FocusedMarker : public Marker {
     /// none, when its component is small); stops once the bound reaches @p need.
     std::int64_t localBound(Candidate& c, std::int64_t need);
 
-    VertexMap<State> states_;
+    StateMap states_;
     const GridGeometry* grid_ = nullptr;    // the graph's grid geometry (distance()'s inline path, the pocket)
     const MixedRadixIds* radix_ = nullptr;  // or a lattice's digits, and the target's decoded (heuristic())
     std::vector<std::uint32_t> targetDigits_;
