@@ -145,7 +145,7 @@ class FocusedMarker : public Marker {
         // stack, a failed store-to-load forwarding on every write (most of write()'s time).
         std::uint32_t flags = 0;
     };
-    /// A State as states_ holds it, 12 bytes: g and rhs lie in [0, kInf] = [0, 2^29 - 1] (finite
+    /// A State as a hashed states_ holds it, 12 bytes: g and rhs lie in [0, kInf] = [0, 2^29 - 1] (finite
     /// marks stay below kInf: slotOf() refuses keys past 31 bits), so each takes 29 bits of a
     /// word and the flags (4 bits) the 3 bits left in each. On the 15-link horn, 296 K vertices
     /// in a table of 512 K slots: 20-byte slots (with the key) where 16-byte states made 24.
@@ -165,17 +165,27 @@ class FocusedMarker : public Marker {
         return State{static_cast<Mark>(p.gFlags & kMarkMask), static_cast<Mark>(p.rhsFlags & kMarkMask), p.entry,
                      (p.gFlags >> kMarkBits) | (p.rhsFlags >> kMarkBits) << (32 - kMarkBits)};
     }
-    /// The states by vertex, stored 12 bytes each (a hashed map growing in place).
+    /// The states by vertex: a dense map of States (grids, small lattices), or on scattered ids a
+    /// hashed map of StoredStates growing in place (HashGrowth::InPlace). (Stored 12 bytes, the
+    /// dense states of a focused coverage of a 1024^2 grid took 4 MiB less and 4% more time.)
     class StateMap {
       public:
-        StateMap(const Graph& graph, const State& defaultValue) : map_(graph, stored(defaultValue)) {}
-        State get(VertexId v) const { return loaded(map_.get(v)); }
-        void set(VertexId v, const State& s) { map_.set(v, stored(s)); }
-        bool dense() const { return map_.dense(); }
-        void clear() { map_.clear(); }
+        StateMap(const Graph& graph, const State& defaultValue)
+            : dense_(graph, defaultValue),
+              hashed_(dense_.dense() ? 0 : graph.idBound(), stored(defaultValue), VertexStorage::Hashed) {}
+        State get(VertexId v) const { return dense_.dense() ? dense_.get(v) : loaded(hashed_.get(v)); }
+        void set(VertexId v, const State& s) {
+            if (dense_.dense())
+                dense_.set(v, s);
+            else
+                hashed_.set(v, stored(s));
+        }
+        bool dense() const { return dense_.dense(); }
+        void clear() { dense_.dense() ? dense_.clear() : hashed_.clear(); }
 
       private:
-        VertexMap<StoredState, HashGrowth::InPlace> map_;
+        VertexMap<State> dense_;                              // (empty, hashed, when the ids are scattered)
+        VertexMap<StoredState, HashGrowth::InPlace> hashed_;  // (empty when dense_ is dense)
     };
     struct Candidate {
         VertexId vertex = kNoVertex;
