@@ -14,6 +14,27 @@
 
 namespace sensorplan {
 
+/// How the hashed form of a VertexMap grows.
+enum class HashGrowth {
+    /// Into a second table of twice the size, kMigrateSlots old slots a set(): no pause, but both
+    /// tables are held until the move ends (the default: its forEach order feeds PlannerData).
+    Migrating,
+    /// In place: one array of slots (key and value side by side) remapped to twice its size
+    /// (growZeroedHugePageArray: its pages move, none is copied) and rehashed there in one pass,
+    /// so no second table is ever held, at the price of a pause proportional to the table (a
+    /// streaming pass: 4-5 ms per million slots of the new table here, 16 ms for 2^22; the
+    /// 15-link horn's last growth, to 2^19, is 1% of OSP's run). Each get() reads one slot array,
+    /// not a key array and then a value array (the 7- and 10-link horns: 6-8% less CPU time).
+    InPlace,
+};
+
+/// How a VertexMap may store its values.
+enum class VertexStorage {
+    DenseWhenSmall,  ///< dense up to kDenseLimit ids, hashed above
+    Hashed,          ///< hashed whatever the id bound
+    Dense,           ///< dense whatever the id bound (ids known to be dense: a grid's)
+};
+
 /// Maps vertices to values with a default for untouched vertices. Dense (an array by id) when
 /// the id bound is small, hashed otherwise, so a 6-DOF lattice with 32 steps per joint (2^30 ids)
 /// stores only what the search touched.
@@ -25,31 +46,12 @@ namespace sensorplan {
 /// once at construction), and the hashed form stores key v + 1, 0 marking a free slot.
 ///
 /// The hashed form is an open-addressing table (linear probing, Fibonacci hashing, load factor at
-/// most 3/4, no erasure: entries are only set or all cleared). It grows without a pause: when full
-/// it allocates a table twice the size and from then on every set() moves the entries of the next
-/// kMigrateSlots slots of the old table, so no operation does more than a bounded amount of work
-/// (the old table is gone long before the new one fills; get() looks in both meanwhile). A
-/// rehash-everything growth took 1.6 s on a planner with a time limit of 8 s.
-/// How the hashed form of a VertexMap grows.
-enum class HashGrowth {
-    /// Into a second table of twice the size, kMigrateSlots old slots a set(): no pause, but both
-    /// tables are held until the move ends (the default: its forEach order feeds PlannerData).
-    Migrating,
-    /// In place: one array of slots (key and value side by side) remapped to twice its size
-    /// (growZeroedHugePageArray: its pages move, none is copied) and rehashed there in one pass,
-    /// so no second table is ever held, at the price of a pause proportional to the table (a
-    /// streaming pass: about 3 ms per million slots here). Each get() reads one slot array, not
-    /// a key array and then a value array.
-    InPlace,
-};
-
-/// How a VertexMap may store its values.
-enum class VertexStorage {
-    DenseWhenSmall,  ///< dense up to kDenseLimit ids, hashed above
-    Hashed,          ///< hashed whatever the id bound
-    Dense,           ///< dense whatever the id bound (ids known to be dense: a grid's)
-};
-
+/// most 3/4, no erasure: entries are only set or all cleared). By default (HashGrowth::Migrating)
+/// it grows without a pause: when full it allocates a table twice the size and from then on every
+/// set() moves the entries of the next kMigrateSlots slots of the old table, so no operation does
+/// more than a bounded amount of work (the old table is gone long before the new one fills; get()
+/// looks in both meanwhile). A rehash-everything growth took 1.6 s on a planner with a time limit
+/// of 8 s. HashGrowth::InPlace trades that for holding one table only (see there).
 template <class T, HashGrowth Growth = HashGrowth::Migrating>
 class VertexMap {
     static_assert(std::is_trivially_copyable<T>::value, "VertexMap stores plain values");
