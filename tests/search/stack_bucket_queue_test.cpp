@@ -211,26 +211,5 @@ TEST(StackBucketQueue, StacksSpanBlocksAndFarSlots) {
     EXPECT_THROW(q.push(std::uint32_t{1} << 31, {14, 0, 5, 0}), std::length_error);
 }
 
-TEST(StackBucketQueue, AnItemsEpochReadsBackAsItselfOrAsNoRecentEpoch) {
-    // The epoch is kept in 32 bits (20-byte items). Below 2^32 - 1 it reads back exactly, all
-    // ones (the focused marker's kNoEpoch) as all ones, and past 2^32 as a value far below it, so
-    // an item of such an epoch never passes for the current epoch or one of the last 2^31.
-    using Epoch = StackBucketQueue::Epoch;
-    const std::uint64_t none = ~std::uint64_t{0};
-    for (const std::uint64_t e : {std::uint64_t{0}, std::uint64_t{1}, std::uint64_t{64}, (std::uint64_t{1} << 32) - 2})
-        EXPECT_EQ(std::uint64_t{Epoch(e)}, e);
-    EXPECT_EQ(std::uint64_t{Epoch(none)}, none);
-    EXPECT_EQ(std::uint64_t{Epoch((std::uint64_t{1} << 32) - 1)}, none);
-    for (const std::uint64_t e :
-         {std::uint64_t{1} << 32, (std::uint64_t{1} << 32) + 63, (std::uint64_t{5} << 32) + 7}) {
-        const std::uint64_t back = Epoch(e);
-        EXPECT_TRUE(back == none || back + (std::uint64_t{1} << 31) < e) << e;
-    }
-    StackBucketQueue q;
-    q.push(3, {9, 1, 2, (std::uint64_t{1} << 32) - 2});
-    EXPECT_EQ(q.top().vertex, 9u);
-    EXPECT_EQ(std::uint64_t{q.top().epoch}, (std::uint64_t{1} << 32) - 2);
-}
-
 }  // namespace
 }  // namespace sensorplan

@@ -31,28 +31,15 @@ namespace sensorplan {
 /// by reallocation and faulted fresh pages in, three times slower on 1024^2 grids).
 class StackBucketQueue {
   public:
-    /// A 64-bit counter kept in 32 bits: values below 2^32 - 1 read back as themselves, all ones
-    /// (2^32 - 1 or 2^64 - 1) as 2^64 - 1, larger values as their low 32 bits. Enough for the
-    /// focused marker's key epochs: an epoch past 2^32 never reads back as the current one or as a
-    /// remembered recent one, so its item is re-keyed from scratch (exact, only slower).
-    struct Epoch {
-        std::uint32_t bits;
-        Epoch() = default;                                               // (trivial: see Item)
-        Epoch(std::uint64_t e) : bits(static_cast<std::uint32_t>(e)) {}  // NOLINT: converts like the counter
-        operator std::uint64_t() const { return bits == ~std::uint32_t{0} ? ~std::uint64_t{0} : bits; }  // NOLINT
-    };
     /// No default member values: the pool's blocks are allocated without being written (their
     /// pages populated in one call, prefaultPages(); written item by item they faulted one at a
-    /// time, a tenth of push()'s time on the 7-link horn). 20 bytes, 4-byte aligned: on the
-    /// 15-link horn 269 K of them, 1 MiB less than 24-byte items with a 64-bit epoch.
+    /// time, a tenth of push()'s time on the 7-link horn).
     struct Item {
-        // The vertex (4-byte aligned), or any 64-bit word naming it (the focused marker: its packed digits).
-        [[gnu::packed]] VertexId vertex;
-        std::uint32_t tag;   // the caller's
-        std::int32_t stamp;  // the caller's
-        Epoch epoch;         // the caller's too (the focused marker: the key epoch its slot was computed in)
+        VertexId vertex;      // or any 64-bit word naming it (the focused marker: its packed digits)
+        std::uint32_t tag;    // the caller's
+        std::int32_t stamp;   // the caller's
+        std::uint64_t epoch;  // the caller's too (the focused marker: the key epoch its slot was computed in)
     };
-    static_assert(sizeof(Item) == 20, "an Item packs into 20 bytes");
 
     /// No items at all.
     bool empty() const { return size_ == 0; }
