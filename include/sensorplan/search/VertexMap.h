@@ -24,7 +24,7 @@ enum class HashGrowth {
     /// so no second table is ever held, at the price of a pause proportional to the table (a
     /// streaming pass: 4-5 ms per million slots of the new table here, 16 ms for 2^22; the
     /// 15-link horn's last growth, to 2^19, is 1% of OSP's run). Each get() reads one slot array,
-    /// not a key array and then a value array (the 7- and 10-link horns: 6-8% less CPU time).
+    /// not a key array and then a value array.
     InPlace,
 };
 
