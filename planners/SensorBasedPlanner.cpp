@@ -12,6 +12,7 @@
 #include "MemoryBudget.h"
 #include "MotionSensor.h"
 #include "QueryOutput.h"
+#include "ThrottledStop.h"
 #include "VertexStates.h"
 #include "sensorplan/cspace/JointLattice.h"
 #include "sensorplan/cspace/SheetGraph.h"
@@ -149,7 +150,8 @@ void SensorBasedPlanner::setup() {
     } else {
         // Ids must fit the lattice's numbering. Not thrown here (SimpleSetup::solve() calls setup()):
         // solve() returns ABORT with the reason.
-        latticeError_ = latticeTooLarge(steps_, latticeSteps());
+        const std::vector<int> steps = latticeSteps();  // sized once, for the check and the lattice
+        latticeError_ = latticeTooLarge(steps_, steps);
         if (!latticeError_.empty()) {
             OMPL_ERROR("%s: %s", getName().c_str(), latticeError_.c_str());
             setup_ = true;
@@ -158,7 +160,7 @@ void SensorBasedPlanner::setup() {
         std::optional<Eigen::VectorXd> start = anchor_ ? firstStart() : std::nullopt;
         const bool car = carLattice(si_->getStateSpace(), *mapping_, steps_);
         if (start && car && directedKnowledge(algorithm_, symmetric_)) headingOfGoal(pdef_, *mapping_, *start);
-        const auto lattice = anchoredLattice(*mapping_, latticeSteps(), start ? &*start : nullptr, getName());
+        const auto lattice = anchoredLattice(*mapping_, steps, start ? &*start : nullptr, getName());
         access_ = car ? accessOf(std::make_shared<CarLattice>(lattice, carTurningRadius(si_->getStateSpace())),
                                  lattice->dof())
                       : accessOf(lattice, lattice->dof());
@@ -279,7 +281,7 @@ void SensorBasedPlanner::runAgent(const ob::PlannerTerminationCondition& ptc, Pr
     options.marking = marking_;
     options.logAttempts = true;  // pictures and the failed-attempt tags of getPlannerData()
     options.progress = &progress_;
-    options.shouldStop = [&stop] { return stop(); };
+    options.shouldStop = ThrottledStop([&stop] { return stop(); });  // asked at most every 0.1 ms
     options.knowledge = knowledge_.get();
     // Directed knowledge: a dead end is no proof yet (restartAtDeadEnds()).
     const bool restartable = knowledge_->directed() && problem.kind == ProblemKind::FindGoal;
