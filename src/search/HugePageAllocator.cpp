@@ -12,7 +12,7 @@
 namespace sensorplan {
 namespace {
 
-constexpr std::size_t kHuge = std::size_t{1} << 21;
+constexpr std::size_t kHuge = kHugePageBytes;
 
 }  // namespace
 
@@ -50,9 +50,9 @@ std::size_t roundedUp(std::size_t bytes) {
 // anonymous mapping reads as zero and is filled one page at a time when first written, so the
 // cost of a large allocation is spread over the operations that use it (VertexMap stores a free
 // slot as zero for this reason).
-void* allocateZeroedHugePageArray(std::size_t bytes) {
+void* allocateZeroedHugePageArray(std::size_t bytes, [[maybe_unused]] std::size_t hugeFrom) {
 #if defined(__linux__)
-    if (bytes >= kHuge) {
+    if (bytes >= hugeFrom) {
         const std::size_t rounded = roundedUp(bytes);
         void* raw = mmap(nullptr, rounded + kHuge, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
         if (raw == MAP_FAILED) throw std::bad_alloc();
@@ -74,10 +74,10 @@ void* allocateZeroedHugePageArray(std::size_t bytes) {
     return p;
 }
 
-void freeZeroedHugePageArray(void* p, std::size_t bytes) noexcept {
+void freeZeroedHugePageArray(void* p, std::size_t bytes, [[maybe_unused]] std::size_t hugeFrom) noexcept {
     if (p == nullptr) return;
 #if defined(__linux__)
-    if (bytes >= kHuge) {
+    if (bytes >= hugeFrom) {
         munmap(p, roundedUp(bytes));
         return;
     }
@@ -85,10 +85,10 @@ void freeZeroedHugePageArray(void* p, std::size_t bytes) noexcept {
     std::free(p);
 }
 
-void zeroHugePageArray(void* p, std::size_t bytes) noexcept {
+void zeroHugePageArray(void* p, std::size_t bytes, [[maybe_unused]] std::size_t hugeFrom) noexcept {
     if (p == nullptr) return;
 #if defined(__linux__)
-    if (bytes >= kHuge && madvise(p, roundedUp(bytes), MADV_DONTNEED) == 0) return;
+    if (bytes >= hugeFrom && madvise(p, roundedUp(bytes), MADV_DONTNEED) == 0) return;
 #endif
     std::memset(p, 0, bytes);
 }

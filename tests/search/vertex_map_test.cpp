@@ -168,5 +168,39 @@ TEST(PrefaultPages, KeepsWhatAnArrayHoldsAndLeavesItWritable) {
     }
 }
 
+TEST(ZeroedHugePageArray, ReadsZeroAgainAfterZeroingWhateverTheHugePageThreshold) {
+    // hugeFrom below the array's size (VertexMap's filled tables): a mapping rounded up to 2 MiB,
+    // zeroed by giving its pages back; above it: calloc and memset. Both read as zero when fresh
+    // and after zero(), and keep what is written.
+    const std::size_t bytes = std::size_t{100} << 10;
+    for (const std::size_t hugeFrom : {std::size_t{64} << 10, kHugePageBytes}) {
+        auto* a = static_cast<unsigned char*>(allocateZeroedHugePageArray(bytes, hugeFrom));
+        for (std::size_t i = 0; i < bytes; i += 4093) ASSERT_EQ(a[i], 0) << hugeFrom;
+        for (std::size_t i = 0; i < bytes; i += 4093) a[i] = 3;
+        EXPECT_EQ(a[4093], 3);
+        zeroHugePageArray(a, bytes, hugeFrom);
+        for (std::size_t i = 0; i < bytes; ++i) ASSERT_EQ(a[i], 0) << hugeFrom << " byte " << i;
+        freeZeroedHugePageArray(a, bytes, hugeFrom);
+    }
+}
+
+TEST(VertexMap, DenseTableOnHugePagesKeepsValuesThroughCopyAndClear) {
+    // 20,000 16-byte values (320 KiB, above kFilledHugeFrom) with a default that is not zero:
+    // filled at construction, copied deeply, cleared back to the default.
+    struct Value {
+        std::int64_t a = -1;
+        std::int64_t b = 7;
+    };
+    VertexMap<Value> map(20000, Value{});
+    ASSERT_TRUE(map.dense());
+    map.set(19999, Value{1, 2});
+    VertexMap<Value> copy = map;
+    map.clear();
+    EXPECT_EQ(map.get(19999).a, -1);
+    EXPECT_EQ(map.get(0).b, 7);
+    EXPECT_EQ(copy.get(19999).b, 2);
+    EXPECT_EQ(copy.get(12345).a, -1);
+}
+
 }  // namespace
 }  // namespace sensorplan

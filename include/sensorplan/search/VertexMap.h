@@ -48,6 +48,13 @@ class VertexMap {
     static constexpr std::size_t kMigrateSlots = 8;
     /// Hash tables below this many bytes (keys and values) are populated when allocated (prefaultPages).
     static constexpr std::size_t kPrefaultBelow = std::size_t{4} << 20;
+    /// The dense form's array, when its default is not all zero bytes (filled whole at construction,
+    /// so every page is written anyway), gets huge pages from this many bytes on. Why: on this
+    /// project's virtual machines a 4 KiB page fault costs about 10 us, a 2 MiB one about 150: the
+    /// 888 KiB FocusedMarker table of an SE2 lattice of 55,488 ids took 2.2 ms of a 6 ms OSP solve.
+    /// (A table whose default is zero is written where the search goes only: rounded up to 2 MiB it
+    /// would cost resident memory for pages never touched.)
+    static constexpr std::size_t kFilledHugeFrom = std::size_t{64} << 10;
 
     /// A table for every id of @p graph, hashed when its ids are scattered (Graph::scatteredIds()).
     /// A grid (Graph::gridGeometry(), at most 2^26 ids, every one a cell a coverage run visits) is
@@ -63,8 +70,9 @@ class VertexMap {
                  (storage == VertexStorage::DenseWhenSmall && idBound <= kDenseLimit)),
           default_(defaultValue) {
         if (!dense_) return;
-        dense_values_ = Array<T>(static_cast<std::size_t>(idBound));
-        if (!zeroMeansDefault()) std::fill(dense_values_.data, dense_values_.data + dense_values_.size, default_);
+        const bool fill = !zeroMeansDefault();
+        dense_values_ = Array<T>(static_cast<std::size_t>(idBound), fill ? kFilledHugeFrom : kHugePageBytes);
+        if (fill) std::fill(dense_values_.data, dense_values_.data + dense_values_.size, default_);
     }
 
     T get(VertexId v) const {
@@ -151,25 +159,31 @@ class VertexMap {
   private:
     static constexpr std::size_t npos = static_cast<std::size_t>(-1);
 
-    /// A zero-initialised array (allocateZeroedHugePageArray); moves, copies deeply.
+    /// A zero-initialised array (allocateZeroedHugePageArray, huge pages from @p hugeFrom bytes);
+    /// moves, copies deeply.
     template <class U>
     struct Array {
         U* data = nullptr;
         std::size_t size = 0;
+        std::size_t hugeFrom = kHugePageBytes;
         Array() = default;
-        explicit Array(std::size_t n)
-            : data(n ? static_cast<U*>(allocateZeroedHugePageArray(n * sizeof(U))) : nullptr), size(n) {}
-        Array(const Array& o) : Array(o.size) {
+        explicit Array(std::size_t n, std::size_t huge = kHugePageBytes)
+            : data(n ? static_cast<U*>(allocateZeroedHugePageArray(n * sizeof(U), huge)) : nullptr),
+              size(n),
+              hugeFrom(huge) {}
+        Array(const Array& o) : Array(o.size, o.hugeFrom) {
             if (size) std::memcpy(static_cast<void*>(data), o.data, size * sizeof(U));
         }
-        Array(Array&& o) noexcept : data(std::exchange(o.data, nullptr)), size(std::exchange(o.size, 0)) {}
+        Array(Array&& o) noexcept
+            : data(std::exchange(o.data, nullptr)), size(std::exchange(o.size, 0)), hugeFrom(o.hugeFrom) {}
         Array& operator=(Array o) noexcept {
             std::swap(data, o.data);
             std::swap(size, o.size);
+            std::swap(hugeFrom, o.hugeFrom);
             return *this;
         }
-        ~Array() { freeZeroedHugePageArray(data, size * sizeof(U)); }
-        void zero() { zeroHugePageArray(data, size * sizeof(U)); }
+        ~Array() { freeZeroedHugePageArray(data, size * sizeof(U), hugeFrom); }
+        void zero() { zeroHugePageArray(data, size * sizeof(U), hugeFrom); }
     };
 
     struct Table {
