@@ -42,11 +42,17 @@ Knowledge::Knowledge(const Graph& graph, bool directed)
       gridRecords_(grid_ != nullptr ? VertexMap<std::uint32_t>(graph, 0) : VertexMap<std::uint32_t>(0, 0)) {
     if (grid_ != nullptr) {
         edgeBlocks_.assign(static_cast<std::size_t>(graph.idBound() / kEdgeBlock / 64 + 1), 0);
+    } else if (records_.dense()) {
+        recordBlocks_.assign(static_cast<std::size_t>(graph.idBound() / kRecordBlock / 64 + 1), 0);
     }
 }
 
 void Knowledge::store(VertexId v, const Record& r) {
     if (grid_ == nullptr) {
+        if (!recordBlocks_.empty()) {
+            const std::uint64_t b = v / kRecordBlock;
+            recordBlocks_[static_cast<std::size_t>(b / 64)] |= std::uint64_t{1} << (b % 64);
+        }
         records_.set(v, r);
         return;
     }

@@ -162,7 +162,7 @@ class Knowledge {
         static constexpr std::uint32_t kMaxVisits = (std::uint32_t{1} << (32 - kVisitShift)) - 1;
     };
     Record load(VertexId v) const {
-        if (grid_ == nullptr) return records_.get(v);
+        if (grid_ == nullptr) return recordWritten(v) ? records_.get(v) : Record{};
         const std::uint32_t g = gridRecords_.get(v);
         Record r;
         r.edges = g & GridRecord::kEdges;
@@ -192,6 +192,14 @@ class Knowledge {
         return (edgeBlocks_[static_cast<std::size_t>(v / kEdgeBlock / 64)] >> (v / kEdgeBlock % 64)) & 1u;
     }
     static constexpr std::uint64_t kEdgeBlock = 64;
+    /// A dense record table (not a grid): false when no record of @p v's block of kRecordBlock ids
+    /// has ever been stored, so the table need not be read (it reads as zero there).
+    bool recordWritten(VertexId v) const {
+        if (recordBlocks_.empty()) return true;
+        const std::uint64_t b = v / kRecordBlock;
+        return (recordBlocks_[static_cast<std::size_t>(b / 64)] >> (b % 64)) & 1u;
+    }
+    static constexpr std::uint64_t kRecordBlock = 256;  // 3 KiB of records: about a page
 
     const Graph& graph_;
     bool directed_ = false;               // per-direction status (see the constructor)
@@ -202,6 +210,11 @@ class Knowledge {
     // touch costs about 1 ms per MiB, 16% of OSP focused's plan time at 1024^2), where the known
     // edges lie along the robot's path only.
     std::vector<std::uint64_t> edgeBlocks_;
+    // A dense record table (not a grid): bit b set once a record with id in [kRecordBlock b,
+    // kRecordBlock (b + 1)) has been stored. Why: a marker reads the record of every neighbour it
+    // expands, and each first read of a page never written maps it (a fault, about 10 us here):
+    // on an SE2 lattice of 55,488 ids OSP's solve read records on 60 pages and wrote them on 19.
+    std::vector<std::uint64_t> recordBlocks_;
     VertexMap<Record> records_;                                  // not a grid (empty on one)
     VertexMap<std::uint32_t> gridRecords_;                       // a grid (empty elsewhere): GridRecord
     std::unordered_map<VertexId, std::uint32_t> visitOverflow_;  // a grid: counts past kMaxVisits
