@@ -12,7 +12,7 @@
 namespace sensorplan {
 namespace {
 
-constexpr std::size_t kHuge = std::size_t{1} << 21;
+constexpr std::size_t kHuge = kHugePageBytes;
 
 }  // namespace
 
@@ -78,9 +78,9 @@ void adviseHuge(void* p, std::size_t rounded) {
 }  // namespace
 #endif
 
-void* allocateZeroedHugePageArray(std::size_t bytes) {
+void* allocateZeroedHugePageArray(std::size_t bytes, [[maybe_unused]] std::size_t hugeFrom) {
 #if defined(__linux__)
-    if (bytes >= kHuge) {
+    if (bytes >= hugeFrom) {
         const std::size_t rounded = roundedUp(bytes);
         void* p = alignedMapping(rounded);
         adviseHuge(p, rounded);
@@ -92,10 +92,10 @@ void* allocateZeroedHugePageArray(std::size_t bytes) {
     return p;
 }
 
-void freeZeroedHugePageArray(void* p, std::size_t bytes) noexcept {
+void freeZeroedHugePageArray(void* p, std::size_t bytes, [[maybe_unused]] std::size_t hugeFrom) noexcept {
     if (p == nullptr) return;
 #if defined(__linux__)
-    if (bytes >= kHuge) {
+    if (bytes >= hugeFrom) {
         munmap(p, roundedUp(bytes));
         return;
     }
@@ -134,10 +134,10 @@ void* growZeroedHugePageArray(void* p, std::size_t oldBytes, std::size_t newByte
     return q;
 }
 
-void zeroHugePageArray(void* p, std::size_t bytes) noexcept {
+void zeroHugePageArray(void* p, std::size_t bytes, [[maybe_unused]] std::size_t hugeFrom) noexcept {
     if (p == nullptr) return;
 #if defined(__linux__)
-    if (bytes >= kHuge && madvise(p, roundedUp(bytes), MADV_DONTNEED) == 0) return;
+    if (bytes >= hugeFrom && madvise(p, roundedUp(bytes), MADV_DONTNEED) == 0) return;
 #endif
     std::memset(p, 0, bytes);
 }
