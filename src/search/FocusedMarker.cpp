@@ -37,6 +37,8 @@ FocusedMarker::FocusedMarker(const Knowledge& knowledge, const GoalSet& goals, M
     grid_ = knowledge.graph().gridGeometry();
     radix_ = knowledge.graph().mixedRadixIds();
     stacked_ = knowledge.graph().scatteredIds();
+    generational_ = stacked_ && grid_ == nullptr;
+    clearGenerations();
     if (radix_ != nullptr) targetDigits_.assign(radix_->size(), 0);
     packed_ = stacked_ && radix_ != nullptr && grid_ == nullptr && radix_->packable();
     if (packed_) {
@@ -109,6 +111,11 @@ inline std::uint32_t FocusedMarker::slotOf(VertexId v, const State& s) const {
 }
 
 void FocusedMarker::pushItem(VertexId v, State& s, std::uint32_t slot, std::uint64_t epoch, std::uint64_t word) {
+    pushItem(v, s, slot, epoch, word, gens_.back().lane);
+}
+
+void FocusedMarker::pushItem(VertexId v, State& s, std::uint32_t slot, std::uint64_t epoch, std::uint64_t word,
+                             std::size_t lane) {
     if (nextStamp_ == std::numeric_limits<std::int32_t>::max()) {  // stamps ran out: renumber the current items
         write(v, s);
         rebuildStacks(false);
@@ -124,7 +131,8 @@ void FocusedMarker::pushItem(VertexId v, State& s, std::uint32_t slot, std::uint
     if (stale > compactFloor_ && stale > kCompactShare * queued_) compactStacks();
     if (s.entry == kNoEntry) ++queued_;
     s.entry = nextStamp_++;
-    stacks_.push(slot, StackBucketQueue::Item{word, static_cast<std::uint32_t>(std::min(s.g, s.rhs)), s.entry, epoch});
+    stacks_.push(slot, StackBucketQueue::Item{word, static_cast<std::uint32_t>(std::min(s.g, s.rhs)), s.entry, epoch},
+                 lane);
 }
 
 inline void FocusedMarker::update(VertexId v, State s) {
@@ -221,7 +229,10 @@ void FocusedMarker::expandTop() {
     VertexId u;
     State su;
     if (stacked_) {
-        const std::uint32_t slot = stacks_.topSlot();
+        // The generation of the lowest bound: its top slot's items are popped, the ones whose key
+        // grew past that bound re-queued into the newest generation.
+        const auto [bound, lane] = lowestBound();
+        const std::uint32_t slot = stacks_.topSlot(lane);
         StackBucketQueue::Item item;
         bool first = true;
         const auto rekey = [&](StackBucketQueue::Item& it) {
@@ -236,7 +247,8 @@ void FocusedMarker::expandTop() {
             return current;
         };
         // (a stalled grid query re-keys one top, then onStall() runs)
-        if (!stacks_.popRekeyed(rekey, item, grid_ != nullptr && queryExpansions_ >= stallAt_ ? 1 : ~std::size_t{0}))
+        if (!stacks_.popRekeyed(rekey, item, grid_ != nullptr && queryExpansions_ >= stallAt_ ? 1 : ~std::size_t{0},
+                                lane, bound, gens_.back().lane))
             return;
         u = itemVertex(item);
         su = state(u);
@@ -321,9 +333,9 @@ void FocusedMarker::compactStacks() {
 
 void FocusedMarker::rebuildStacks(bool rekey) {
     stackScratch_.clear();
-    stacks_.forEach([this](std::uint32_t slot, const StackBucketQueue::Item& item) {
+    stacks_.forEachInLanes([this](std::size_t lane, std::uint32_t slot, const StackBucketQueue::Item& item) {
         const VertexId v = itemVertex(item);
-        if (state(v).entry == item.stamp) stackScratch_.push_back(Requeue{slot, v, item.epoch});
+        if (state(v).entry == item.stamp) stackScratch_.push_back(Requeue{slot, v, item.epoch, lane});
     });
     stacks_.clear();
     queued_ = 0;
@@ -334,7 +346,7 @@ void FocusedMarker::rebuildStacks(bool rekey) {
         State s = state(r.vertex);
         s.entry = kNoEntry;
         pushItem(r.vertex, s, rekey ? slotOf(r.vertex, s) : r.slot, rekey ? kNoEpoch : r.epoch,
-                 packed_ ? radix_->pack(r.vertex) : r.vertex);
+                 packed_ ? radix_->pack(r.vertex) : r.vertex, rekey ? gens_.back().lane : r.lane);
         states_.set(r.vertex, s);
     }
     stackScratch_.clear();
@@ -394,6 +406,7 @@ void FocusedMarker::reset() {
     clearAll_ = false;
     queue_.clear();
     stacks_.clear();
+    clearGenerations();
     queued_ = 0;
     nextStamp_ = 0;
     pending_.clear();

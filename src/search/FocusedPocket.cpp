@@ -143,6 +143,11 @@ void FocusedMarker::keysChanged(bool plainMove) {
     if (!plainMove)
         for (KeyEpoch& e : epochs_) e.epoch = kNoEpoch;
     if (stacked_ && radix_ != nullptr && !packed_ && target_ != kNoVertex && !pocketOn_) recordEpoch();
+    if (plainMove) {
+        openGeneration();
+    } else {
+        forgetGenerations();
+    }
 }
 
 void FocusedMarker::recordEpoch() {

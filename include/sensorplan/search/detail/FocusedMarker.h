@@ -179,10 +179,11 @@ class FocusedMarker : public Marker {
     void retarget(VertexId t);
     /// Restarts the key arithmetic at km = 0 (keys lower bounds with h = 0) so keys never overflow.
     void rebase();
-    /// The queue's lowest slot (of any item in stacks_). @pre queued_ > 0
+    /// The queue's lowest slot (queue_), or the lowest bound of any item in stacks_ (the lowest
+    /// over the generations of slot + 2 sigma, below). @pre queued_ > 0
     std::uint32_t topSlot() {
         if (!pending_.empty()) releasePending();
-        return stacked_ ? stacks_.topSlot() : queue_.topSlot();
+        return stacked_ ? lowestBound().first : queue_.topSlot();
     }
     /// Moves the pending goals (below) whose key may be at or below the queue's top into the queue.
     void releasePending();
@@ -195,6 +196,8 @@ class FocusedMarker : public Marker {
     /// stacks_: queues a new current item for @p v (its state @p s gets the item's stamp), whose
     /// vertex field is @p word: v, or its packed digits (packed_).
     void pushItem(VertexId v, State& s, std::uint32_t slot, std::uint64_t epoch, std::uint64_t word);
+    /// ... into stacks_'s lane @p lane (rebuildStacks(): the lane it came from).
+    void pushItem(VertexId v, State& s, std::uint32_t slot, std::uint64_t epoch, std::uint64_t word, std::size_t lane);
     /// The vertex of a stacks_ item.
     VertexId itemVertex(const StackBucketQueue::Item& item) const {
         return packed_ ? radix_->unpack(item.vertex) : item.vertex;
@@ -268,7 +271,38 @@ class FocusedMarker : public Marker {
         std::uint32_t slot;
         VertexId vertex;
         std::uint64_t epoch;
+        std::size_t lane;
     };
+    // Key generations (stacks_, off grids): the items are kept in one lane of stacks_ per
+    // generation, the run of queries between two moves of the target in which they were keyed (or
+    // merged, below). A generation remembers km and the target when its items were keyed; since
+    // then the target walked a path of length km_ - km from there to target_, so every item's
+    // key grew by at least sigma = km_ - km - h(that target, target_) (the triangle inequality:
+    // h(s, t) >= h(s, t0) - h(t0, t)), which is the agent's detour since. A lane's items are
+    // bounded below by their slot + 2 sigma, so the queue's top T is the lowest such bound, and an
+    // item whose key went stale by more than the agent's detour is not re-keyed until T reaches
+    // it (on the horn's lattice, where the agent's failed moves and detours made over a million
+    // re-keys, most items' keys had grown by more). Pushes go into the newest generation; past
+    // kGenerations the two adjacent ones that lose the least bound are merged (lanes spliced), and
+    // a change of H that is no plain move (rebase(), reset(), the pocket) forgets every sigma.
+    struct Generation {
+        std::size_t lane = 0;
+        std::int64_t km = 0;
+        VertexId target = kNoVertex;
+        bool valid = false;      // km and target bound its items (false: sigma stays 0)
+        std::int64_t sigma = 0;  // km_ - km - h(target, target_), at the last plain move
+    };
+    static constexpr std::size_t kGenerations = 32;
+    bool generational_ = false;     // stacked_ off grids
+    std::vector<Generation> gens_;  // oldest first; the last one is the newest (pushes go there)
+    /// The lowest bound over the generations' lanes and the lane that has it. @pre !stacks_.empty()
+    std::pair<std::uint32_t, std::size_t> lowestBound() const;
+    /// A plain move of the target (km_ and target_ already updated): new sigmas, a new generation.
+    void openGeneration();
+    /// H changed otherwise: every generation's sigma is 0 from now, and a fresh one receives pushes.
+    void forgetGenerations();
+    /// The generations back to one, over an empty queue (reset()).
+    void clearGenerations();
     std::vector<Requeue> stackScratch_;  // rebuildStacks()'s current items
     // Key epochs (stacks_): epoch_ grows whenever H changes (the target moves, km is rebased, the
     // pocket heuristic switches); an item's epoch says under which H its slot was computed, so an

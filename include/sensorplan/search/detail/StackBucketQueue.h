@@ -43,108 +43,162 @@ class StackBucketQueue {
 
     /// No items at all.
     bool empty() const { return size_ == 0; }
-    /// Items held (the caller's current ones and the ones it no longer counts).
+    /// Items held (the caller's current ones and the ones it no longer counts), in every lane.
     std::size_t size() const { return size_; }
 
+    /// Lanes: separate queues over one pool of blocks (1 at construction). The focused marker
+    /// keeps its items in one lane per key generation, each of which it bounds on its own.
+    std::size_t lanes() const { return lanes_.size(); }
+    /// Sets the number of lanes. @pre every lane past @p n is empty
+    void setLanes(std::size_t n) { lanes_.resize(std::max<std::size_t>(1, n)); }
+    /// Items in lane @p lane.
+    std::size_t laneSize(std::size_t lane) const { return lanes_[lane].size; }
+
     /// @throws std::length_error for a slot of 2^31 or more, or past 2^32 blocks
-    void push(std::uint32_t slot, const Item& item) {
+    void push(std::uint32_t slot, const Item& item, std::size_t lane = 0) {
         if (slot >= kSlotLimit)
             throw std::length_error("StackBucketQueue: slot " + std::to_string(slot) + " out of range");
+        Lane& l = lanes_[lane];
         const std::size_t s = slot;
-        if (s >= heads_.size()) grow(s);
-        std::uint32_t b = heads_[s];
+        if (s >= l.heads.size()) grow(l, s);
+        std::uint32_t b = l.heads[s];
         if (b == kNone || count_[b] == kBlockItems) {
             const std::uint32_t fresh = takeBlock();
             below_[fresh] = b;
             count_[fresh] = 0;
-            if (b == kNone) nonEmpty_.set(s);
-            heads_[s] = b = fresh;
+            if (b == kNone) l.nonEmpty.set(s);
+            l.heads[s] = b = fresh;
         }
         items(b)[count_[b]++] = item;
-        if (size_ == 0 || s < lowest_) lowest_ = s;
+        if (l.size == 0 || s < l.lowest) l.lowest = s;
+        ++l.size;
         ++size_;
     }
 
-    /// The lowest non-empty slot. @pre !empty()
-    std::uint32_t topSlot() const {
-        if (heads_[lowest_] == kNone) lowest_ = nonEmpty_.findFrom(lowest_);
-        return static_cast<std::uint32_t>(lowest_);
+    /// The lowest non-empty slot of @p lane. @pre laneSize(lane) > 0
+    std::uint32_t topSlot(std::size_t lane = 0) const {
+        const Lane& l = lanes_[lane];
+        if (l.heads[l.lowest] == kNone) l.lowest = l.nonEmpty.findFrom(l.lowest);
+        return static_cast<std::uint32_t>(l.lowest);
     }
-    /// The item pushed last into the lowest slot. @pre !empty()
-    const Item& top() const {
-        const std::uint32_t b = heads_[topSlot()];
+    /// The item pushed last into the lowest slot of @p lane. @pre laneSize(lane) > 0
+    const Item& top(std::size_t lane = 0) const {
+        const std::uint32_t b = lanes_[lane].heads[topSlot(lane)];
         return items(b)[count_[b] - 1];
     }
-    /// Removes top(). @pre !empty()
-    void pop() {
-        const std::size_t s = topSlot();
-        const std::uint32_t b = heads_[s];
+    /// Removes top(lane). @pre laneSize(lane) > 0
+    void pop(std::size_t lane = 0) {
+        const std::size_t s = topSlot(lane);
+        Lane& l = lanes_[lane];
+        const std::uint32_t b = l.heads[s];
+        --l.size;
         --size_;
         if (--count_[b] > 0) return;
-        dropEmptyTop(s, b);
+        dropEmptyTop(l, s, b);
     }
 
-    /// Pops the lowest slot's items from its top down, re-queueing each one @p rekey moves:
-    /// rekey(item) (which may change the item) returns the slot it belongs at, and a slot above the
-    /// lowest one sends it there. Stops at the first item rekey leaves at the lowest slot, popped
-    /// into @p out (true), when that slot empties, or after @p most items were re-queued (false).
-    /// What pop() and push() would do item by item, without finding the top again for each (the
-    /// focused marker's stale tops on an arm: most of its queue work). If rekey throws, the item it
-    /// was given is still queued. @pre !empty()
+    /// Pops @p lane's lowest slot's items from its top down, re-queueing each one @p rekey moves:
+    /// rekey(item) (which may change the item) returns the slot it belongs at, and a slot above
+    /// @p bound (at least the lowest slot; kNoBound: the lowest slot) sends it there, into lane
+    /// @p into. Stops at the first item rekey leaves at or below the bound, popped into @p out
+    /// (true), when that slot empties, or after @p most items were re-queued (false). What pop()
+    /// and push() would do item by item, without finding the top again for each (the focused
+    /// marker's stale tops on an arm: most of its queue work). If rekey throws, the item it was
+    /// given is still queued. @pre laneSize(lane) > 0
     template <class Rekey>
-    bool popRekeyed(Rekey&& rekey, Item& out, std::size_t most = ~std::size_t{0}) {
-        const std::size_t s = topSlot();
+    bool popRekeyed(Rekey&& rekey, Item& out, std::size_t most = ~std::size_t{0}, std::size_t lane = 0,
+                    std::uint32_t bound = kNoBound, std::size_t into = kSameLane) {
+        const std::size_t s = topSlot(lane);
+        const std::size_t upTo = bound == kNoBound ? s : std::max<std::size_t>(s, bound);
+        if (into == kSameLane) into = lane;
+        Lane& l = lanes_[lane];
         for (std::size_t moved = 0;;) {
-            const std::uint32_t b = heads_[s];
+            const std::uint32_t b = l.heads[s];
             const Item* block = items(b);
             for (std::uint32_t n = count_[b]; n > 0;) {
                 Item item = block[n - 1];
                 const std::uint32_t to = rekey(item);
                 count_[b] = --n;
+                --l.size;
                 --size_;
-                if (to <= s) {
-                    if (n == 0) dropEmptyTop(s, b);
+                if (to <= upTo) {
+                    if (n == 0) dropEmptyTop(l, s, b);
                     out = item;
                     return true;
                 }
-                push(to, item);  // (another slot's stack: this block stays where it is)
+                push(to, item, into);  // (another slot's stack: this block stays where it is)
                 if (++moved >= most) {
-                    if (n == 0) dropEmptyTop(s, b);
+                    if (n == 0) dropEmptyTop(l, s, b);
                     return false;
                 }
             }
-            if (!dropEmptyTop(s, b)) return false;
+            if (!dropEmptyTop(l, s, b)) return false;
         }
+    }
+    static constexpr std::uint32_t kNoBound = ~std::uint32_t{0};
+    static constexpr std::size_t kSameLane = ~std::size_t{0};
+
+    /// Moves every item of lane @p from into lane @p into, at its slot, on top of the items there
+    /// (each slot's chain of blocks is spliced, not copied: the cost is a step per block).
+    void mergeLane(std::size_t from, std::size_t into) {
+        if (from == into) return;
+        Lane& a = lanes_[from];
+        Lane& l = lanes_[into];
+        a.nonEmpty.forEach([&](std::size_t s) {
+            if (s >= l.heads.size()) grow(l, s);
+            std::uint32_t bottom = a.heads[s];
+            while (below_[bottom] != kNone) bottom = below_[bottom];
+            below_[bottom] = l.heads[s];
+            if (l.heads[s] == kNone) l.nonEmpty.set(s);
+            l.heads[s] = a.heads[s];
+            a.heads[s] = kNone;
+            if (l.size == 0 || s < l.lowest) l.lowest = s;
+        });
+        a.nonEmpty.clearAll();
+        l.size += a.size;
+        a.size = 0;
+        a.lowest = 0;
     }
 
     /// Calls f(slot, item) for every item (any order; f must not change the queue).
     template <class F>
     void forEach(F&& f) const {
-        nonEmpty_.forEach([&](std::size_t s) {
-            for (std::uint32_t b = heads_[s]; b != kNone; b = below_[b])
-                for (std::uint32_t i = 0; i < count_[b]; ++i) f(static_cast<std::uint32_t>(s), items(b)[i]);
-        });
+        forEachInLanes([&](std::size_t, std::uint32_t slot, const Item& item) { f(slot, item); });
+    }
+    /// Calls f(lane, slot, item) for every item (any order; f must not change the queue).
+    template <class F>
+    void forEachInLanes(F&& f) const {
+        for (std::size_t lane = 0; lane < lanes_.size(); ++lane) {
+            const Lane& l = lanes_[lane];
+            l.nonEmpty.forEach([&](std::size_t s) {
+                for (std::uint32_t b = l.heads[s]; b != kNone; b = below_[b])
+                    for (std::uint32_t i = 0; i < count_[b]; ++i) f(lane, static_cast<std::uint32_t>(s), items(b)[i]);
+            });
+        }
     }
 
     /// Drops every item for which @p keep(item) is false, keeping the others' order in their
     /// slots (the caller's non-current items, so they stop taking memory).
     template <class Keep>
     void compact(Keep&& keep) {
-        nonEmpty_.forEach([&](std::size_t s) { compactSlot(s, keep); });
+        for (Lane& l : lanes_) l.nonEmpty.forEach([&](std::size_t s) { compactSlot(l, s, keep); });
     }
 
     void clear() {
-        nonEmpty_.forEach([this](std::size_t s) {
-            for (std::uint32_t b = heads_[s]; b != kNone;) {
-                const std::uint32_t next = below_[b];
-                giveBlock(b);
-                b = next;
-            }
-            heads_[s] = kNone;
-        });
-        nonEmpty_.clearAll();
+        for (Lane& l : lanes_) {
+            l.nonEmpty.forEach([&](std::size_t s) {
+                for (std::uint32_t b = l.heads[s]; b != kNone;) {
+                    const std::uint32_t next = below_[b];
+                    giveBlock(b);
+                    b = next;
+                }
+                l.heads[s] = kNone;
+            });
+            l.nonEmpty.clearAll();
+            l.size = 0;
+            l.lowest = 0;
+        }
         size_ = 0;
-        lowest_ = 0;
     }
 
   private:
@@ -176,22 +230,28 @@ class StackBucketQueue {
         below_[b] = free_;
         free_ = b;
     }
+    struct Lane {
+        std::vector<std::uint32_t> heads;  // per slot: the block on top of its stack, kNone when empty
+        SlotBitmap nonEmpty;               // bit s: slot s is non-empty
+        std::size_t size = 0;
+        mutable std::size_t lowest = 0;  // no slot below holds an item
+    };
     /// Frees slot @p s's top block @p b, now empty. @return whether the slot still holds items
-    bool dropEmptyTop(std::size_t s, std::uint32_t b) {
-        heads_[s] = below_[b];
+    bool dropEmptyTop(Lane& l, std::size_t s, std::uint32_t b) {
+        l.heads[s] = below_[b];
         giveBlock(b);
-        if (heads_[s] != kNone) return true;
-        nonEmpty_.reset(s);
+        if (l.heads[s] != kNone) return true;
+        l.nonEmpty.reset(s);
         return false;
     }
 
-    /// compact() on slot @p s: a stable filter from its bottom block up (every block but the top
-    /// one is full), the blocks left empty freed. (SlotBitmap::forEach reads a copy of each word,
+    /// compact() on slot @p s: a stable filter from its bottom block up (blocks spliced by
+    /// mergeLane() may be part full), the blocks left empty freed. (SlotBitmap::forEach reads a copy of each word,
     /// so resetting the slot's bit here does not disturb compact()'s loop.)
     template <class Keep>
-    void compactSlot(std::size_t s, Keep& keep) {
+    void compactSlot(Lane& l, std::size_t s, Keep& keep) {
         chain_.clear();
-        for (std::uint32_t b = heads_[s]; b != kNone; b = below_[b]) chain_.push_back(b);
+        for (std::uint32_t b = l.heads[s]; b != kNone; b = below_[b]) chain_.push_back(b);
         std::reverse(chain_.begin(), chain_.end());  // bottom first
         std::size_t wb = 0;
         std::uint32_t wi = 0;
@@ -206,11 +266,14 @@ class StackBucketQueue {
                 items(chain_[wb])[wi++] = in[i];
             }
         }
-        for (const std::uint32_t b : chain_) size_ -= count_[b];
+        for (const std::uint32_t b : chain_) {
+            size_ -= count_[b];
+            l.size -= count_[b];
+        }
         if (wi == 0) {  // nothing kept
             for (const std::uint32_t b : chain_) giveBlock(b);
-            heads_[s] = kNone;
-            nonEmpty_.reset(s);
+            l.heads[s] = kNone;
+            l.nonEmpty.reset(s);
             return;
         }
         for (std::size_t i = 0; i < chain_.size(); ++i) {
@@ -225,26 +288,25 @@ class StackBucketQueue {
             }
             below_[b] = i == 0 ? kNone : chain_[i - 1];
             size_ += count_[b];
+            l.size += count_[b];
         }
-        heads_[s] = chain_[wb];
+        l.heads[s] = chain_[wb];
     }
 
-    void grow(std::size_t s) {
-        std::size_t n = std::max<std::size_t>(4096, heads_.size());
+    static void grow(Lane& l, std::size_t s) {
+        std::size_t n = std::max<std::size_t>(4096, l.heads.size());
         while (n <= s) n *= 2;
-        heads_.resize(n, kNone);
-        nonEmpty_.resize(n);
+        l.heads.resize(n, kNone);
+        l.nonEmpty.resize(n);
     }
 
-    std::vector<std::uint32_t> heads_;  // per slot: the block on top of its stack, kNone when empty
-    SlotBitmap nonEmpty_;               // bit s: slot s is non-empty
+    std::vector<Lane> lanes_ = std::vector<Lane>(1);
     std::vector<std::unique_ptr<Item[]>> arenas_;
     std::vector<std::uint32_t> below_;  // per block: the block under it in its stack, or the next free one
     std::vector<std::uint32_t> count_;  // per block: items in it
     std::uint32_t free_ = kNone;
     std::vector<std::uint32_t> chain_;  // compactSlot()'s blocks of one slot
-    std::size_t size_ = 0;
-    mutable std::size_t lowest_ = 0;  // no slot below holds an item
+    std::size_t size_ = 0;              // in all lanes
 };
 
 }  // namespace sensorplan

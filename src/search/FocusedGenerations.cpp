@@ -1,0 +1,97 @@
+// FocusedMarker's key generations: the lanes of its stacked queue and the bound on each
+// (split from FocusedMarker.cpp; detail/FocusedMarker.h, "Key generations", says why they are sound).
+#include <algorithm>
+#include <limits>
+
+#include "sensorplan/search/detail/FocusedMarker.h"
+
+namespace sensorplan {
+
+std::pair<std::uint32_t, std::size_t> FocusedMarker::lowestBound() const {
+    if (gens_.size() == 1) {
+        const std::size_t lane = gens_.front().lane;
+        return {stacks_.topSlot(lane), lane};
+    }
+    std::uint64_t best = std::numeric_limits<std::uint64_t>::max();
+    std::size_t at = gens_.back().lane;
+    for (const Generation& g : gens_) {
+        if (stacks_.laneSize(g.lane) == 0) continue;
+        const std::uint64_t bound = std::uint64_t{stacks_.topSlot(g.lane)} + 2 * static_cast<std::uint64_t>(g.sigma);
+        if (bound < best) {
+            best = bound;
+            at = g.lane;
+        }
+    }
+    // (a bound past the slots' range is no lower bound the queue could use: kept at its top)
+    const std::uint64_t limit = std::numeric_limits<std::int32_t>::max();
+    return {static_cast<std::uint32_t>(std::min(best, limit)), at};
+}
+
+void FocusedMarker::clearGenerations() {
+    gens_.assign(1, Generation{});
+    stacks_.setLanes(generational_ ? kGenerations : 1);
+}
+
+void FocusedMarker::forgetGenerations() {
+    if (!generational_) return;
+    for (Generation& g : gens_) {
+        g.valid = false;
+        g.sigma = 0;
+    }
+    openGeneration();
+}
+
+void FocusedMarker::openGeneration() {
+    if (!generational_) return;
+    for (Generation& g : gens_)
+        if (g.valid) g.sigma = std::max<std::int64_t>(0, km_ - g.km - distance(g.target, target_));
+    // Generations left empty go; an empty newest one is reused.
+    const std::size_t newest = gens_.back().lane;
+    gens_.erase(std::remove_if(gens_.begin(), gens_.end() - 1,
+                               [this](const Generation& g) { return stacks_.laneSize(g.lane) == 0; }),
+                gens_.end() - 1);
+    if (stacks_.laneSize(newest) != 0) {
+        if (gens_.size() == kGenerations) {
+            // Merge the adjacent pair that loses the least: the items of the one with the larger
+            // sigma take the other's (the newer one's record, or none when either has none).
+            std::size_t pick = 0;
+            std::uint64_t pickLoss = std::numeric_limits<std::uint64_t>::max(), pickSize = pickLoss;
+            for (std::size_t i = 0; i + 1 < gens_.size(); ++i) {
+                const Generation &a = gens_[i], &b = gens_[i + 1];
+                const std::uint64_t na = stacks_.laneSize(a.lane), nb = stacks_.laneSize(b.lane);
+                const std::uint64_t loss = a.sigma >= b.sigma ? static_cast<std::uint64_t>(a.sigma - b.sigma) * na
+                                                              : static_cast<std::uint64_t>(b.sigma - a.sigma) * nb;
+                if (loss < pickLoss || (loss == pickLoss && na + nb < pickSize)) {
+                    pick = i;
+                    pickLoss = loss;
+                    pickSize = na + nb;
+                }
+            }
+            Generation& a = gens_[pick];
+            Generation& b = gens_[pick + 1];
+            Generation merged = b;
+            merged.valid = a.valid && b.valid;
+            merged.sigma = std::min(a.sigma, b.sigma);
+            // (the smaller lane is spliced into the larger one)
+            if (stacks_.laneSize(a.lane) > stacks_.laneSize(b.lane)) {
+                stacks_.mergeLane(b.lane, a.lane);
+                merged.lane = a.lane;
+            } else {
+                stacks_.mergeLane(a.lane, b.lane);
+            }
+            b = merged;
+            gens_.erase(gens_.begin() + static_cast<std::ptrdiff_t>(pick));
+        }
+        std::size_t lane = 0;  // a lane no generation holds
+        while (std::any_of(gens_.begin(), gens_.end(), [lane](const Generation& g) { return g.lane == lane; })) ++lane;
+        gens_.push_back(Generation{});
+        gens_.back().lane = lane;
+    }
+    Generation& now = gens_.back();
+    now.km = km_;
+    now.target = target_;
+    now.valid = target_ != kNoVertex;
+    now.sigma = 0;
+}
+
+}  // namespace sensorplan
