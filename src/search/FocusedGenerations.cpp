@@ -8,19 +8,28 @@
 namespace sensorplan {
 
 std::pair<std::uint32_t, std::size_t> FocusedMarker::lowestBound() const {
-    if (gens_.size() == 1) {
-        const std::size_t lane = gens_.front().lane;
-        return {stacks_.topSlot(lane), lane};
-    }
-    std::uint64_t best = std::numeric_limits<std::uint64_t>::max();
-    std::size_t at = gens_.back().lane;
-    for (const Generation& g : gens_) {
-        if (stacks_.laneSize(g.lane) == 0) continue;
-        const std::uint64_t bound = std::uint64_t{stacks_.topSlot(g.lane)} + 2 * static_cast<std::uint64_t>(g.sigma);
-        if (bound < best) {
-            best = bound;
-            at = g.lane;
+    const std::size_t newest = gens_.back().lane;
+    if (gens_.size() == 1) return {stacks_.topSlot(newest), newest};
+    constexpr std::uint64_t kNone = std::numeric_limits<std::uint64_t>::max();
+    if (oldDirty_) {
+        oldDirty_ = false;
+        oldBound_ = kNone;
+        for (std::size_t i = 0; i + 1 < gens_.size(); ++i) {
+            const Generation& g = gens_[i];
+            if (stacks_.laneSize(g.lane) == 0) continue;
+            const std::uint64_t bound =
+                std::uint64_t{stacks_.topSlot(g.lane)} + 2 * static_cast<std::uint64_t>(g.sigma);
+            if (bound < oldBound_) {
+                oldBound_ = bound;
+                oldLane_ = g.lane;
+            }
         }
+    }
+    std::uint64_t best = oldBound_;
+    std::size_t at = oldLane_;
+    if (stacks_.laneSize(newest) != 0 && stacks_.topSlot(newest) <= best) {  // (the newest first on ties)
+        best = stacks_.topSlot(newest);
+        at = newest;
     }
     // (a bound past the slots' range is no lower bound the queue could use: kept at its top)
     const std::uint64_t limit = std::numeric_limits<std::int32_t>::max();
@@ -29,11 +38,13 @@ std::pair<std::uint32_t, std::size_t> FocusedMarker::lowestBound() const {
 
 void FocusedMarker::clearGenerations() {
     gens_.assign(1, Generation{});
+    oldDirty_ = true;
     stacks_.setLanes(generational_ ? kGenerations : 1);
 }
 
 void FocusedMarker::forgetGenerations() {
     if (!generational_) return;
+    oldDirty_ = true;
     for (Generation& g : gens_) {
         g.valid = false;
         g.sigma = 0;
@@ -43,8 +54,12 @@ void FocusedMarker::forgetGenerations() {
 
 void FocusedMarker::openGeneration() {
     if (!generational_) return;
-    for (Generation& g : gens_)
-        if (g.valid) g.sigma = std::max<std::int64_t>(0, km_ - g.km - distance(g.target, target_));
+    oldDirty_ = true;
+    for (Generation& g : gens_) {  // (h(g's target, target_) read from the digits' table when packed)
+        if (!g.valid) continue;
+        const std::int64_t h = packed_ ? packedHeuristic(g.word) : distance(g.target, target_);
+        g.sigma = std::max<std::int64_t>(0, km_ - g.km - h);
+    }
     // Generations left empty go; an empty newest one is reused.
     const std::size_t newest = gens_.back().lane;
     gens_.erase(std::remove_if(gens_.begin(), gens_.end() - 1,
@@ -90,6 +105,7 @@ void FocusedMarker::openGeneration() {
     Generation& now = gens_.back();
     now.km = km_;
     now.target = target_;
+    now.word = packed_ && target_ != kNoVertex ? radix_->pack(target_) : 0;
     now.valid = target_ != kNoVertex;
     now.sigma = 0;
 }

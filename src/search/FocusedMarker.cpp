@@ -247,6 +247,7 @@ void FocusedMarker::expandTop() {
             return current;
         };
         // (a stalled grid query re-keys one top, then onStall() runs)
+        if (lane != gens_.back().lane) oldDirty_ = true;
         if (!stacks_.popRekeyed(rekey, item, grid_ != nullptr && queryExpansions_ >= stallAt_ ? 1 : ~std::size_t{0},
                                 lane, bound, gens_.back().lane))
             return;
@@ -328,11 +329,13 @@ std::uint32_t FocusedMarker::currentSlot(const StackBucketQueue::Item& item, std
 
 void FocusedMarker::compactStacks() {
     pops_ += stacks_.size();  // (work: every item is read)
+    oldDirty_ = true;
     stacks_.compact([this](const StackBucketQueue::Item& item) { return state(itemVertex(item)).entry == item.stamp; });
 }
 
 void FocusedMarker::rebuildStacks(bool rekey) {
     stackScratch_.clear();
+    oldDirty_ = true;
     stacks_.forEachInLanes([this](std::size_t lane, std::uint32_t slot, const StackBucketQueue::Item& item) {
         const VertexId v = itemVertex(item);
         if (state(v).entry == item.stamp) stackScratch_.push_back(Requeue{slot, v, item.epoch, lane});

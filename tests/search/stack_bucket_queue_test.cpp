@@ -213,3 +213,107 @@ TEST(StackBucketQueue, StacksSpanBlocksAndFarSlots) {
 
 }  // namespace
 }  // namespace sensorplan
+
+namespace sensorplan {
+namespace {
+
+/// The lanes (the focused marker's key generations): separate queues over one pool, merged by
+/// splicing, popRekeyed() bounded above the lowest slot and re-queueing into another lane; checked
+/// against a reference per lane through pushes, pops, re-keys, merges and compactions.
+TEST(StackBucketQueue, LanesAreSeparateQueuesThatMergeAndRekeyIntoEachOther) {
+    std::mt19937_64 rng(11);
+    constexpr std::size_t kLanes = 4;
+    for (int round = 0; round < 12; ++round) {
+        StackBucketQueue q;
+        q.setLanes(kLanes);
+        ASSERT_EQ(q.lanes(), kLanes);
+        std::vector<std::vector<Ref>> ref(kLanes);
+        std::uint64_t clock = 0;
+        const std::uint32_t spread = round % 2 == 0 ? 5 : 3000;
+        for (int op = 0; op < 3000; ++op) {
+            const std::size_t lane = rng() % kLanes;
+            const unsigned kind = rng() % 20;
+            if (ref[lane].empty() || kind < 9) {
+                const auto s = static_cast<std::uint32_t>(rng() % (spread + 1));
+                const StackBucketQueue::Item item{static_cast<VertexId>(op), 0, op, 0};
+                q.push(s, item, lane);
+                ref[lane].push_back({s, ++clock, item});
+            } else if (kind < 12) {
+                const auto best = std::min_element(ref[lane].begin(), ref[lane].end(), before);
+                ASSERT_EQ(q.top(lane).vertex, best->item.vertex);
+                q.pop(lane);
+                ref[lane].erase(best);
+            } else if (kind < 18) {  // the marker's re-key from a lane bounded at slot + offset into another
+                const std::size_t into = rng() % kLanes;
+                const std::uint32_t s = q.topSlot(lane), bound = s + 2 * static_cast<std::uint32_t>(rng() % 3);
+                const auto rekey = [&](StackBucketQueue::Item& item) -> std::uint32_t {
+                    return item.vertex % 4 == 0 ? bound : bound + 1 + static_cast<std::uint32_t>(item.vertex % 7);
+                };
+                StackBucketQueue::Item out{};
+                const bool got = q.popRekeyed(rekey, out, ~std::size_t{0}, lane, bound, into);
+                // By hand: the lowest slot's items from the top; moved ones into `into`.
+                bool gotRef = false;
+                StackBucketQueue::Item outRef{};
+                while (!ref[lane].empty()) {
+                    const auto best = std::min_element(ref[lane].begin(), ref[lane].end(), before);
+                    if (best->slot != s) break;
+                    StackBucketQueue::Item item = best->item;
+                    const std::uint32_t to = rekey(item);
+                    ref[lane].erase(best);
+                    if (to <= bound) {
+                        gotRef = true;
+                        outRef = item;
+                        break;
+                    }
+                    ref[into].push_back({to, ++clock, item});
+                }
+                ASSERT_EQ(got, gotRef) << "round " << round << " op " << op;
+                if (got) {
+                    ASSERT_EQ(out.vertex, outRef.vertex);
+                }
+            } else if (kind < 19) {  // merge: the spliced lane's items come first inside each slot
+                const std::size_t into = rng() % kLanes;
+                q.mergeLane(lane, into);
+                if (into != lane) {
+                    std::vector<Ref> moved = ref[lane];
+                    ref[lane].clear();
+                    std::sort(moved.begin(), moved.end(),
+                              [](const Ref& a, const Ref& b) { return a.pushed < b.pushed; });
+                    for (Ref& r : moved) r.pushed = ++clock;  // (above every item there, in their order)
+                    ref[into].insert(ref[into].end(), moved.begin(), moved.end());
+                }
+            } else {
+                const std::uint64_t salt = rng();
+                auto keep = [salt](const StackBucketQueue::Item& item) { return (item.vertex * 31 + salt) % 3 != 0; };
+                q.compact(keep);
+                for (auto& r : ref)
+                    r.erase(std::remove_if(r.begin(), r.end(), [&](const Ref& x) { return !keep(x.item); }), r.end());
+            }
+            std::size_t total = 0;
+            for (std::size_t l = 0; l < kLanes; ++l) {
+                total += ref[l].size();
+                ASSERT_EQ(q.laneSize(l), ref[l].size()) << "round " << round << " op " << op << " lane " << l;
+                if (ref[l].empty()) continue;
+                const auto best = std::min_element(ref[l].begin(), ref[l].end(), before);
+                ASSERT_EQ(q.topSlot(l), best->slot) << "round " << round << " op " << op << " lane " << l;
+                ASSERT_EQ(q.top(l).vertex, best->item.vertex) << "round " << round << " op " << op << " lane " << l;
+            }
+            ASSERT_EQ(q.size(), total);
+        }
+        std::size_t seen = 0;
+        q.forEachInLanes([&](std::size_t lane, std::uint32_t slot, const StackBucketQueue::Item& item) {
+            ++seen;
+            const auto it = std::find_if(ref[lane].begin(), ref[lane].end(),
+                                         [&](const Ref& r) { return r.item.stamp == item.stamp; });
+            ASSERT_NE(it, ref[lane].end());
+            EXPECT_EQ(it->slot, slot);
+        });
+        EXPECT_EQ(seen, q.size());
+        q.clear();
+        EXPECT_TRUE(q.empty());
+        for (std::size_t l = 0; l < kLanes; ++l) EXPECT_EQ(q.laneSize(l), 0u);
+    }
+}
+
+}  // namespace
+}  // namespace sensorplan

@@ -289,12 +289,18 @@ class FocusedMarker : public Marker {
         std::size_t lane = 0;
         std::int64_t km = 0;
         VertexId target = kNoVertex;
+        std::uint64_t word = 0;  // packed_: the target's packed digits (sigma's h from hTable_)
         bool valid = false;      // km and target bound its items (false: sigma stays 0)
         std::int64_t sigma = 0;  // km_ - km - h(target, target_), at the last plain move
     };
     static constexpr std::size_t kGenerations = 32;
     bool generational_ = false;     // stacked_ off grids
     std::vector<Generation> gens_;  // oldest first; the last one is the newest (pushes go there)
+    // lowestBound() over the generations but the newest (which pushes change), kept until one of
+    // them changes: a pop from one, a merge, new sigmas, a compaction or rebuild.
+    mutable bool oldDirty_ = true;
+    mutable std::uint64_t oldBound_ = 0;
+    mutable std::size_t oldLane_ = 0;
     /// The lowest bound over the generations' lanes and the lane that has it. @pre !stacks_.empty()
     std::pair<std::uint32_t, std::size_t> lowestBound() const;
     /// A plain move of the target (km_ and target_ already updated): new sigmas, a new generation.

@@ -144,6 +144,8 @@ class StackBucketQueue {
         if (from == into) return;
         Lane& a = lanes_[from];
         Lane& l = lanes_[into];
+        if (a.size == 0) return;
+        if (l.size == 0 || a.lowest < l.lowest) l.lowest = a.lowest;  // (a's lowest may be below its lowest slot)
         a.nonEmpty.forEach([&](std::size_t s) {
             if (s >= l.heads.size()) grow(l, s);
             std::uint32_t bottom = a.heads[s];
@@ -152,7 +154,6 @@ class StackBucketQueue {
             if (l.heads[s] == kNone) l.nonEmpty.set(s);
             l.heads[s] = a.heads[s];
             a.heads[s] = kNone;
-            if (l.size == 0 || s < l.lowest) l.lowest = s;
         });
         a.nonEmpty.clearAll();
         l.size += a.size;
