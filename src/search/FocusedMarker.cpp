@@ -9,10 +9,6 @@
 
 namespace sensorplan {
 namespace {
-/// slotOf()'s throw, out of line so that slotOf() inlines into the expansion loop.
-[[noreturn]] [[gnu::noinline, gnu::cold]] void keyOutOfRange(VertexId v) {
-    throw std::overflow_error("FocusedMarker: key of vertex " + std::to_string(v) + " out of range");
-}
 constexpr std::int64_t kNoTop = std::numeric_limits<std::int64_t>::max();
 /// km above this is folded back to 0 (rebase()), so slots 2 (mark + h + km) + 1 stay in 32 bits
 /// and the queue's per-slot table small (a rebase costs one pass over the queue).
@@ -30,6 +26,10 @@ constexpr std::uint64_t kTouchedShare = 8;
 constexpr std::size_t kCompactShare = 2;
 }  // namespace
 
+void FocusedMarker::keyOutOfRange(VertexId v) {
+    throw std::overflow_error("FocusedMarker: key of vertex " + std::to_string(v) + " out of range");
+}
+
 FocusedMarker::FocusedMarker(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy)
     : Marker(knowledge, goals, policy), states_(knowledge.graph(), State{}) {
     // The graph declares its traits (as SMPL's planners are handed their Heuristic*): a grid's
@@ -41,16 +41,7 @@ FocusedMarker::FocusedMarker(const Knowledge& knowledge, const GoalSet& goals, M
     clearGenerations();
     if (radix_ != nullptr) targetDigits_.assign(radix_->size(), 0);
     packed_ = stacked_ && radix_ != nullptr && grid_ == nullptr && radix_->packable();
-    if (packed_) {
-        std::size_t entries = 0;
-        for (std::size_t j = 0; j < radix_->size(); ++j) {
-            hDigits_.push_back(PackedDigit{radix_->packedShift(j), radix_->packedMask(j), entries});
-            entries += radix_->radix(j);
-        }
-        packed_ = entries <= kPackedTableLimit;
-        hTable_.assign(packed_ ? entries : 0, 0);
-        if (!packed_) hDigits_.clear();
-    }
+    if (packed_) packDigits();
     if (grid_ != nullptr && !stacked_) pending_.init(grid_->width(), grid_->height());
     if (states_.dense()) {
         touchedLimit_ = static_cast<std::size_t>(knowledge.graph().idBound() / kTouchedShare);
@@ -387,12 +378,6 @@ void FocusedMarker::retarget(VertexId t) {
     if (packed_) tabulateHeuristic();
     keysChanged(moved);  // (a plain move: the earlier epochs stay remembered)
     if (km_ > kRebaseKm) rebase();
-}
-
-void FocusedMarker::tabulateHeuristic() {
-    for (std::size_t j = 0; j < hDigits_.size(); ++j)
-        for (std::uint32_t x = 0; x < radix_->radix(j); ++x)
-            hTable_[hDigits_[j].offset + x] = target_ == kNoVertex ? 0 : radix_->digitDistance(j, x, targetDigits_[j]);
 }
 
 // ---------------------------------------------------------------------------------------------

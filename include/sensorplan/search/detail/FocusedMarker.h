@@ -157,6 +157,8 @@ class FocusedMarker : public Marker {
         std::int64_t localValue = 0;
     };
 
+    /// slotOf()'s throw, out of line so that slotOf() inlines into the expansion loop.
+    [[noreturn]] [[gnu::noinline, gnu::cold]] static void keyOutOfRange(VertexId v);
     State state(VertexId v) const { return states_.get(v); }
     /// Stores @p s (records first touches; a write to a watched neighbour dirties the answer).
     void write(VertexId v, State s);
@@ -208,6 +210,8 @@ class FocusedMarker : public Marker {
         for (const PackedDigit& d : hDigits_) h += hTable_[d.offset + ((word >> d.shift) & d.mask)];
         return h;
     }
+    /// Sets up hDigits_ and hTable_ (the constructor; packed_ false when the table would be too large).
+    void packDigits();
     /// Fills hTable_ for the target's digits (retarget()), with zeros when there is no target.
     void tabulateHeuristic();
     /// Whether the answer for the current candidates is known; fills @p out when it is.
@@ -257,15 +261,25 @@ class FocusedMarker : public Marker {
     // with a shift and a mask each, where decoding the id's digits cost two multiplications each
     // (a fifth of the 7-link horn's time). The key epochs below serve the other lattices.
     bool packed_ = false;
-    // packed_: digit j's term of H, digitDistance(j, x, the target's digit j), at hTable_[offset_j + x].
+    // packed_: H as a sum over fields of one or two adjacent digits (their bits side by side in
+    // the packed word): field f's term, the digits' digitDistance() to the target's, at
+    // hTable_[offset_f + the field's bits]. Pairs halve the lookups of a re-key (most of the
+    // marker's time on the horn) for a table of at most kPairTableLimit entries (10 links of 31
+    // steps: 5 x 1024); single digits where that would be larger.
     struct PackedDigit {
         unsigned shift;
         std::uint64_t mask;
         std::size_t offset;
+        std::size_t first;  // its first digit ...
+        std::size_t count;  // ... and how many (1 or 2)
+        unsigned lowBits;   // the first digit's bits
     };
     std::vector<PackedDigit> hDigits_;
-    std::vector<std::uint32_t> hTable_;
-    static constexpr std::size_t kPackedTableLimit = 4096;  // packed_ only up to this many entries (16 KiB)
+    std::vector<std::uint16_t> hTable_;
+    std::vector<std::uint32_t> tabulatedFor_;               // the target digits hTable_ holds (tabulateHeuristic())
+    bool tabulatedNone_ = true;                             // hTable_ holds zeros (no target)
+    static constexpr std::size_t kPairTableLimit = 16384;   // (32 KiB)
+    static constexpr std::size_t kPackedTableLimit = 4096;  // packed_ only up to this many entries (8 KiB)
     StackBucketQueue stacks_;
     struct Requeue {
         std::uint32_t slot;

@@ -1,11 +1,64 @@
-// FocusedMarker's key generations: the lanes of its stacked queue and the bound on each
-// (split from FocusedMarker.cpp; detail/FocusedMarker.h, "Key generations", says why they are sound).
+// FocusedMarker's keys on the stacked queue: the packed digits' heuristic table and the key
+// generations (the lanes of the queue and the bound on each).
+// Split from FocusedMarker.cpp; detail/FocusedMarker.h, "Key generations", says why they are sound.
 #include <algorithm>
 #include <limits>
 
 #include "sensorplan/search/detail/FocusedMarker.h"
 
 namespace sensorplan {
+
+void FocusedMarker::packDigits() {
+    // Fields of two digits while the table stays within kPairTableLimit, else of one.
+    const auto fields = [this](std::size_t per) {
+        hDigits_.clear();
+        std::size_t entries = 0;
+        for (std::size_t j = 0; j < radix_->size(); j += per) {
+            const std::size_t count = std::min(per, radix_->size() - j);
+            const auto lowBits = static_cast<unsigned>(__builtin_popcountll(radix_->packedMask(j)));
+            unsigned bits = lowBits;
+            if (count == 2) bits += static_cast<unsigned>(__builtin_popcountll(radix_->packedMask(j + 1)));
+            const std::uint64_t mask = (std::uint64_t{1} << bits) - 1;
+            hDigits_.push_back(PackedDigit{radix_->packedShift(j), mask, entries, j, count, lowBits});
+            entries += static_cast<std::size_t>(mask + 1);
+        }
+        return entries;
+    };
+    std::size_t entries = fields(2);
+    if (entries > kPairTableLimit) {
+        entries = fields(1);
+        packed_ = entries <= kPackedTableLimit;
+    }
+    hTable_.assign(packed_ ? entries : 0, 0);
+    if (!packed_) hDigits_.clear();
+    tabulatedFor_.assign(radix_->size(), 0);
+}
+
+void FocusedMarker::tabulateHeuristic() {
+    // Only the fields whose target digits changed are filled again (a move changes one digit).
+    const bool none = target_ == kNoVertex;
+    for (const PackedDigit& f : hDigits_) {
+        bool same = none == tabulatedNone_;
+        for (std::size_t j = f.first; same && !none && j < f.first + f.count; ++j)
+            same = tabulatedFor_[j] == targetDigits_[j];
+        if (same) continue;
+        const std::uint32_t lowCount = std::uint32_t{1} << f.lowBits;
+        const auto highCount = static_cast<std::uint32_t>((f.mask + 1) >> f.lowBits);
+        for (std::uint32_t y = 0; y < highCount; ++y) {
+            const bool yIn = f.count == 1 || y < radix_->radix(f.first + 1);
+            const std::uint32_t hy =
+                none || f.count == 1 || !yIn ? 0 : radix_->digitDistance(f.first + 1, y, targetDigits_[f.first + 1]);
+            for (std::uint32_t x = 0; x < lowCount; ++x) {
+                const bool in = yIn && x < radix_->radix(f.first);
+                const std::uint32_t h =
+                    none || !in ? 0 : hy + radix_->digitDistance(f.first, x, targetDigits_[f.first]);
+                hTable_[f.offset + (std::size_t{y} << f.lowBits) + x] = static_cast<std::uint16_t>(h);
+            }
+        }
+    }
+    tabulatedNone_ = none;
+    if (!none) tabulatedFor_ = targetDigits_;
+}
 
 std::pair<std::uint32_t, std::size_t> FocusedMarker::lowestBound() const {
     const std::size_t newest = gens_.back().lane;
