@@ -139,6 +139,7 @@ void FocusedMarker::openGeneration() {
             Generation& b = gens_[pick + 1];
             Generation merged = b;
             merged.valid = a.valid && b.valid;
+            if (a.epoch != b.epoch) merged.epoch = kNoEpoch;
             merged.sigma = std::min(a.sigma, b.sigma);
             // (the smaller lane is spliced into the larger one)
             if (stacks_.laneSize(a.lane) > stacks_.laneSize(b.lane)) {

@@ -122,8 +122,8 @@ void FocusedMarker::pushItem(VertexId v, State& s, std::uint32_t slot, std::uint
     if (stale > compactFloor_ && stale > kCompactShare * queued_) compactStacks();
     if (s.entry == kNoEntry) ++queued_;
     s.entry = nextStamp_++;
-    stacks_.push(slot, StackBucketQueue::Item{word, static_cast<std::uint32_t>(std::min(s.g, s.rhs)), s.entry, epoch},
-                 lane);
+    keyedIn(lane, epoch);
+    stacks_.push(slot, StackBucketQueue::Item{word, static_cast<std::uint32_t>(std::min(s.g, s.rhs)), s.entry}, lane);
 }
 
 inline void FocusedMarker::update(VertexId v, State s) {
@@ -224,6 +224,7 @@ void FocusedMarker::expandTop() {
         // grew past that bound re-queued into the newest generation.
         const auto [bound, lane] = lowestBound();
         const std::uint32_t slot = stacks_.topSlot(lane);
+        const std::uint64_t epoch = generationOf(lane).epoch;  // (its items' slots were computed then)
         StackBucketQueue::Item item;
         bool first = true;
         const auto rekey = [&](StackBucketQueue::Item& it) {
@@ -232,12 +233,11 @@ void FocusedMarker::expandTop() {
                 ++pops_;
             }
             first = false;
-            if (it.epoch == epoch_) return slot;  // (of this epoch: its slot is current)
-            const std::uint32_t current = currentSlot(it, slot);
-            it.epoch = epoch_;  // (when re-queued; a no longer current item too: dropped when it surfaces)
-            return current;
+            if (epoch == epoch_) return slot;  // (of this epoch: its slot is current)
+            return currentSlot(it, slot, epoch);
         };
-        // (a stalled grid query re-keys one top, then onStall() runs)
+        // (a stalled grid query re-keys one top, then onStall() runs; the ones re-queued are of this epoch)
+        keyedIn(gens_.back().lane, epoch_);
         if (lane != gens_.back().lane) oldDirty_ = true;
         if (!stacks_.popRekeyed(rekey, item, grid_ != nullptr && queryExpansions_ >= stallAt_ ? 1 : ~std::size_t{0},
                                 lane, bound, gens_.back().lane))
@@ -296,14 +296,15 @@ void FocusedMarker::expandTop() {
     }
 }
 
-std::uint32_t FocusedMarker::currentSlot(const StackBucketQueue::Item& item, std::uint32_t slot) const {
+std::uint32_t FocusedMarker::currentSlot(const StackBucketQueue::Item& item, std::uint32_t slot,
+                                         std::uint64_t epoch) const {
     if (packed_) {  // H from the item's digits: a shift and a mask each
         const std::int64_t current = 2 * (std::int64_t{item.tag} + packedHeuristic(item.vertex) + km_) + (slot & 1);
         if (current >= std::numeric_limits<std::int32_t>::max()) keyOutOfRange(radix_->unpack(item.vertex));
         return static_cast<std::uint32_t>(current);
     }
-    const KeyEpoch& e = epochs_[item.epoch % kEpochsKept];
-    if (item.epoch == kNoEpoch || e.epoch != item.epoch || 2 * e.changed.size() > targetDigits_.size())
+    const KeyEpoch& e = epochs_[epoch % kEpochsKept];
+    if (epoch == kNoEpoch || e.epoch != epoch || 2 * e.changed.size() > targetDigits_.size())
         return slotOf(item.vertex, item.tag, (slot & 1) != 0);
     // Its key grew by km's growth + h's change on the digits where the targets differ (h is a
     // sum over digits): the slot slotOf() would give.
@@ -329,7 +330,7 @@ void FocusedMarker::rebuildStacks(bool rekey) {
     oldDirty_ = true;
     stacks_.forEachInLanes([this](std::size_t lane, std::uint32_t slot, const StackBucketQueue::Item& item) {
         const VertexId v = itemVertex(item);
-        if (state(v).entry == item.stamp) stackScratch_.push_back(Requeue{slot, v, item.epoch, lane});
+        if (state(v).entry == item.stamp) stackScratch_.push_back(Requeue{slot, v, generationOf(lane).epoch, lane});
     });
     stacks_.clear();
     queued_ = 0;

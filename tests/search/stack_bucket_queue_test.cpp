@@ -39,7 +39,7 @@ TEST(StackBucketQueue, AgreesWithAReferenceThroughPushesPopsAndCompactions) {
             const unsigned kind = rng() % 20;
             if (ref.empty() || kind < 10) {
                 const std::uint32_t s = slotOf(rng);
-                const StackBucketQueue::Item item{static_cast<VertexId>(op), static_cast<std::uint32_t>(rng()), op, 0};
+                const StackBucketQueue::Item item{static_cast<VertexId>(op), static_cast<std::uint32_t>(rng()), op};
                 q.push(s, item);
                 ref.push_back({s, ++clock, item});
             } else if (kind < 19) {  // pop the top, or re-push it higher (the marker's re-key)
@@ -83,7 +83,7 @@ TEST(StackBucketQueue, AgreesWithAReferenceThroughPushesPopsAndCompactions) {
         q.clear();
         EXPECT_TRUE(q.empty());
         EXPECT_EQ(q.size(), 0u);
-        q.push(3, {1, 0, 0, 0});  // usable after clear
+        q.push(3, {1, 0, 0});  // usable after clear
         EXPECT_EQ(q.top().vertex, 1u);
         EXPECT_EQ(q.topSlot(), 3u);
     }
@@ -106,10 +106,10 @@ bool rekeyByHand(StackBucketQueue& q, const std::function<std::uint32_t(StackBuc
     }
 }
 
-std::vector<std::tuple<std::uint32_t, VertexId, std::int32_t, std::uint64_t>> contents(const StackBucketQueue& q) {
-    std::vector<std::tuple<std::uint32_t, VertexId, std::int32_t, std::uint64_t>> all;
+std::vector<std::tuple<std::uint32_t, VertexId, std::int32_t, std::uint32_t>> contents(const StackBucketQueue& q) {
+    std::vector<std::tuple<std::uint32_t, VertexId, std::int32_t, std::uint32_t>> all;
     q.forEach([&](std::uint32_t slot, const StackBucketQueue::Item& item) {
-        all.emplace_back(slot, item.vertex, item.stamp, item.epoch);
+        all.emplace_back(slot, item.vertex, item.stamp, item.tag);
     });
     std::sort(all.begin(), all.end());
     return all;
@@ -120,20 +120,20 @@ TEST(StackBucketQueue, PopRekeyedDoesWhatPopAndPushWouldItemByItem) {
     for (int round = 0; round < 30; ++round) {
         StackBucketQueue fast, slow;
         int calls = 0;
-        // Most items move up 1-600 slots, one in five stays (is popped); epochs mark the moved ones.
+        // Most items move up 1-600 slots, one in five stays (is popped); tags hold their slots.
         const auto rekey = [&](StackBucketQueue::Item& item) -> std::uint32_t {
             if (++calls == 500) throw std::runtime_error("interrupted");  // (the marker's poll())
-            const std::uint32_t slot = static_cast<std::uint32_t>(item.epoch >> 32);
+            const std::uint32_t slot = item.tag;
             if (item.vertex % 5 == 0) return slot;
             const std::uint32_t to = slot + 1 + static_cast<std::uint32_t>(item.vertex * 7919 % 600);
-            item.epoch = std::uint64_t{to} << 32 | ((item.epoch & 0xffffffffu) + 1);
+            item.tag = to;
             item.vertex = item.vertex * 3 + 1;
             return to;
         };
         for (int op = 0; op < 3000; ++op) {
             if (fast.empty() || rng() % 3 == 0) {
                 const std::uint32_t s = static_cast<std::uint32_t>(rng() % (round % 2 ? 8 : 300));
-                const StackBucketQueue::Item item{static_cast<VertexId>(rng() % 100000), 0, op, std::uint64_t{s} << 32};
+                const StackBucketQueue::Item item{static_cast<VertexId>(rng() % 100000), s, op};
                 fast.push(s, item);
                 slow.push(s, item);
                 continue;
@@ -180,12 +180,12 @@ TEST(StackBucketQueue, PopRekeyedDoesWhatPopAndPushWouldItemByItem) {
 
 TEST(StackBucketQueue, StacksSpanBlocksAndFarSlots) {
     StackBucketQueue q;
-    q.push(5, {10, 0, 1, 0});
-    q.push(5, {11, 0, 2, 0});
+    q.push(5, {10, 0, 1});
+    q.push(5, {11, 0, 2});
     EXPECT_EQ(q.top().vertex, 11u);  // LIFO inside a slot
     q.pop();
     EXPECT_EQ(q.top().vertex, 10u);
-    q.push(100000, {12, 7, 3, 0});  // far above: another bitmap word and summary word
+    q.push(100000, {12, 7, 3});  // far above: another bitmap word and summary word
     q.pop();
     EXPECT_EQ(q.topSlot(), 100000u);
     EXPECT_EQ(q.top().tag, 7u);
@@ -193,8 +193,8 @@ TEST(StackBucketQueue, StacksSpanBlocksAndFarSlots) {
     EXPECT_TRUE(q.empty());
     // One slot holding many blocks' worth, popped back in reverse order, twice (blocks reused).
     for (int pass = 0; pass < 2; ++pass) {
-        for (std::uint32_t i = 0; i < 1000; ++i) q.push(9, {i, 0, static_cast<std::int32_t>(i), 0});
-        q.push(8, {5000, 0, 0, 0});
+        for (std::uint32_t i = 0; i < 1000; ++i) q.push(9, {i, 0, static_cast<std::int32_t>(i)});
+        q.push(8, {5000, 0, 0});
         EXPECT_EQ(q.size(), 1001u);
         EXPECT_EQ(q.top().vertex, 5000u);
         q.pop();
@@ -208,7 +208,7 @@ TEST(StackBucketQueue, StacksSpanBlocksAndFarSlots) {
         }
         EXPECT_TRUE(q.empty());
     }
-    EXPECT_THROW(q.push(std::uint32_t{1} << 31, {14, 0, 5, 0}), std::length_error);
+    EXPECT_THROW(q.push(std::uint32_t{1} << 31, {14, 0, 5}), std::length_error);
 }
 
 }  // namespace
@@ -235,7 +235,7 @@ TEST(StackBucketQueue, LanesAreSeparateQueuesThatMergeAndRekeyIntoEachOther) {
             const unsigned kind = rng() % 20;
             if (ref[lane].empty() || kind < 9) {
                 const auto s = static_cast<std::uint32_t>(rng() % (spread + 1));
-                const StackBucketQueue::Item item{static_cast<VertexId>(op), 0, op, 0};
+                const StackBucketQueue::Item item{static_cast<VertexId>(op), 0, op};
                 q.push(s, item, lane);
                 ref[lane].push_back({s, ++clock, item});
             } else if (kind < 12) {

@@ -305,6 +305,9 @@ class FocusedMarker : public Marker {
         VertexId target = kNoVertex;
         std::uint64_t word = 0;  // packed_: the target's packed digits (sigma's h from hTable_)
         bool valid = false;      // km and target bound its items (false: sigma stays 0)
+        // The key epoch all its items' slots were computed in (kNoEpoch: unknown, or several): the
+        // items carry none (16 bytes: on an arm most of the marker's time is writing them).
+        std::uint64_t epoch = std::numeric_limits<std::uint64_t>::max();
         std::int64_t sigma = 0;  // km_ - km - h(target, target_), at the last plain move
     };
     static constexpr std::size_t kGenerations = 32;
@@ -323,6 +326,21 @@ class FocusedMarker : public Marker {
     void forgetGenerations();
     /// The generations back to one, over an empty queue (reset()).
     void clearGenerations();
+    /// The generation of stacks_'s lane @p lane. @pre one holds it
+    Generation& generationOf(std::size_t lane) {
+        if (gens_.back().lane == lane) return gens_.back();
+        return *std::find_if(gens_.begin(), gens_.end(), [lane](const Generation& g) { return g.lane == lane; });
+    }
+    /// Items keyed in @p epoch are about to join lane @p lane: its generation's epoch is that one
+    /// when the lane is empty, else none unless it is the same.
+    void keyedIn(std::size_t lane, std::uint64_t epoch) {
+        Generation& g = generationOf(lane);
+        if (stacks_.laneSize(lane) == 0) {
+            g.epoch = epoch;
+        } else if (g.epoch != epoch) {
+            g.epoch = kNoEpoch;
+        }
+    }
     std::vector<Requeue> stackScratch_;  // rebuildStacks()'s current items
     // Key epochs (stacks_): epoch_ grows whenever H changes (the target moves, km is rebased, the
     // pocket heuristic switches); an item's epoch says under which H its slot was computed, so an
@@ -345,7 +363,8 @@ class FocusedMarker : public Marker {
     /// Remembers epoch_ (a lattice target's digits and km) and updates the others' changed digits.
     void recordEpoch();
     /// The current slot of a stacks_ item at @p slot (its key grows, never falls, as H changes).
-    std::uint32_t currentSlot(const StackBucketQueue::Item& item, std::uint32_t slot) const;
+    /// @p epoch: the one its slot was computed in (its generation's; kNoEpoch when unknown).
+    std::uint32_t currentSlot(const StackBucketQueue::Item& item, std::uint32_t slot, std::uint64_t epoch) const;
     std::size_t queued_ = 0;      // vertices with an entry or a current item (the inconsistent ones)
     std::int32_t nextStamp_ = 0;  // the next item's stamp
     std::size_t compactFloor_ = kCompactFloor;

@@ -35,11 +35,11 @@ class StackBucketQueue {
     /// pages populated in one call, prefaultPages(); written item by item they faulted one at a
     /// time, a tenth of push()'s time on the 7-link horn).
     struct Item {
-        VertexId vertex;      // or any 64-bit word naming it (the focused marker: its packed digits)
-        std::uint32_t tag;    // the caller's
-        std::int32_t stamp;   // the caller's
-        std::uint64_t epoch;  // the caller's too (the focused marker: the key epoch its slot was computed in)
+        VertexId vertex;     // or any 64-bit word naming it (the focused marker: its packed digits)
+        std::uint32_t tag;   // the caller's
+        std::int32_t stamp;  // the caller's
     };
+    static_assert(sizeof(Item) == 16, "StackBucketQueue::Item: 16 bytes (4 to a cache line)");
 
     /// No items at all.
     bool empty() const { return size_ == 0; }
