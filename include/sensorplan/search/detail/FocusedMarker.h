@@ -30,7 +30,8 @@ namespace sensorplan {
 /// vertex), or on scattered-id graphs one of plain items (vertex, min(g, rhs), stamp) where a
 /// vertex's current item is the one whose stamp its state holds and an item whose vertex changed
 /// key since is dropped when it comes to the top (T below is then the lowest slot of any item,
-/// never above the lowest current key, which is all the proof needs). LIFO: on
+/// or off grids the lowest bound slot + 2 sigma of the key generations below: either way never
+/// above the lowest current key, which is all the proof needs). LIFO: on
 /// the plateau of equal keys that an L1 heuristic gives in free space, the last vertex pushed is
 /// the deepest one (largest g), so the search runs straight to the agent instead of sweeping the
 /// box between goal and agent (which smaller-g-first order, D* Lite's k2, would do). The

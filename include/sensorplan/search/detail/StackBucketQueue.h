@@ -29,6 +29,10 @@ namespace sensorplan {
 /// A slot's stack is a chain of fixed blocks of kBlockItems items from a shared pool with a free
 /// list: no allocation in steady state and no copying as a stack grows (per-slot vectors grew
 /// by reallocation and faulted fresh pages in, three times slower on 1024^2 grids).
+///
+/// Lanes (setLanes()): several such queues over the one pool, each with its own stacks, sizes
+/// and lowest slot; popRekeyed() can re-queue from one into another and mergeLane() splices one
+/// into another. The focused marker keeps a lane per key generation (FocusedMarker.h).
 class StackBucketQueue {
   public:
     /// No default member values: the pool's blocks are allocated without being written (their
