@@ -9,10 +9,6 @@
 
 namespace sensorplan {
 namespace {
-/// slotOf()'s throw, out of line so that slotOf() inlines into the expansion loop.
-[[noreturn]] [[gnu::noinline, gnu::cold]] void keyOutOfRange(VertexId v) {
-    throw std::overflow_error("FocusedMarker: key of vertex " + std::to_string(v) + " out of range");
-}
 constexpr std::int64_t kNoTop = std::numeric_limits<std::int64_t>::max();
 /// km above this is folded back to 0 (rebase()), so slots 2 (mark + h + km) + 1 stay in 32 bits
 /// and the queue's per-slot table small (a rebase costs one pass over the queue).
@@ -30,6 +26,10 @@ constexpr std::uint64_t kTouchedShare = 8;
 constexpr std::size_t kCompactShare = 2;
 }  // namespace
 
+void FocusedMarker::keyOutOfRange(VertexId v) {
+    throw std::overflow_error("FocusedMarker: key of vertex " + std::to_string(v) + " out of range");
+}
+
 FocusedMarker::FocusedMarker(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy)
     : Marker(knowledge, goals, policy), states_(knowledge.graph(), State{}) {
     // The graph declares its traits (as SMPL's planners are handed their Heuristic*): a grid's
@@ -37,18 +37,11 @@ FocusedMarker::FocusedMarker(const Knowledge& knowledge, const GoalSet& goals, M
     grid_ = knowledge.graph().gridGeometry();
     radix_ = knowledge.graph().mixedRadixIds();
     stacked_ = knowledge.graph().scatteredIds();
+    generational_ = stacked_ && grid_ == nullptr;
+    clearGenerations();
     if (radix_ != nullptr) targetDigits_.assign(radix_->size(), 0);
     packed_ = stacked_ && radix_ != nullptr && grid_ == nullptr && radix_->packable();
-    if (packed_) {
-        std::size_t entries = 0;
-        for (std::size_t j = 0; j < radix_->size(); ++j) {
-            hDigits_.push_back(PackedDigit{radix_->packedShift(j), radix_->packedMask(j), entries});
-            entries += radix_->radix(j);
-        }
-        packed_ = entries <= kPackedTableLimit;
-        hTable_.assign(packed_ ? entries : 0, 0);
-        if (!packed_) hDigits_.clear();
-    }
+    if (packed_) packDigits();
     if (grid_ != nullptr && !stacked_) pending_.init(grid_->width(), grid_->height());
     if (states_.dense()) {
         touchedLimit_ = static_cast<std::size_t>(knowledge.graph().idBound() / kTouchedShare);
@@ -109,6 +102,11 @@ inline std::uint32_t FocusedMarker::slotOf(VertexId v, const State& s) const {
 }
 
 void FocusedMarker::pushItem(VertexId v, State& s, std::uint32_t slot, std::uint64_t epoch, std::uint64_t word) {
+    pushItem(v, s, slot, epoch, word, gens_.back().lane);
+}
+
+void FocusedMarker::pushItem(VertexId v, State& s, std::uint32_t slot, std::uint64_t epoch, std::uint64_t word,
+                             std::size_t lane) {
     if (nextStamp_ == std::numeric_limits<std::int32_t>::max()) {  // stamps ran out: renumber the current items
         write(v, s);
         rebuildStacks(false);
@@ -124,7 +122,8 @@ void FocusedMarker::pushItem(VertexId v, State& s, std::uint32_t slot, std::uint
     if (stale > compactFloor_ && stale > kCompactShare * queued_) compactStacks();
     if (s.entry == kNoEntry) ++queued_;
     s.entry = nextStamp_++;
-    stacks_.push(slot, StackBucketQueue::Item{word, static_cast<std::uint32_t>(std::min(s.g, s.rhs)), s.entry, epoch});
+    keyedIn(lane, epoch);
+    stacks_.push(slot, StackBucketQueue::Item{word, static_cast<std::uint32_t>(std::min(s.g, s.rhs)), s.entry}, lane);
 }
 
 inline void FocusedMarker::update(VertexId v, State s) {
@@ -221,7 +220,11 @@ void FocusedMarker::expandTop() {
     VertexId u;
     State su;
     if (stacked_) {
-        const std::uint32_t slot = stacks_.topSlot();
+        // The generation of the lowest bound: its top slot's items are popped, the ones whose key
+        // grew past that bound re-queued into the newest generation.
+        const auto [bound, lane] = lowestBound();
+        const std::uint32_t slot = stacks_.topSlot(lane);
+        const std::uint64_t epoch = generationOf(lane).epoch;  // (its items' slots were computed then)
         StackBucketQueue::Item item;
         bool first = true;
         const auto rekey = [&](StackBucketQueue::Item& it) {
@@ -230,13 +233,14 @@ void FocusedMarker::expandTop() {
                 ++pops_;
             }
             first = false;
-            if (it.epoch == epoch_) return slot;  // (of this epoch: its slot is current)
-            const std::uint32_t current = currentSlot(it, slot);
-            it.epoch = epoch_;  // (when re-queued; a no longer current item too: dropped when it surfaces)
-            return current;
+            if (epoch == epoch_) return slot;  // (of this epoch: its slot is current)
+            return currentSlot(it, slot, epoch);
         };
-        // (a stalled grid query re-keys one top, then onStall() runs)
-        if (!stacks_.popRekeyed(rekey, item, grid_ != nullptr && queryExpansions_ >= stallAt_ ? 1 : ~std::size_t{0}))
+        // (a stalled grid query re-keys one top, then onStall() runs; the ones re-queued are of this epoch)
+        keyedIn(gens_.back().lane, epoch_);
+        if (lane != gens_.back().lane) oldDirty_ = true;
+        if (!stacks_.popRekeyed(rekey, item, grid_ != nullptr && queryExpansions_ >= stallAt_ ? 1 : ~std::size_t{0},
+                                lane, bound, gens_.back().lane))
             return;
         u = itemVertex(item);
         su = state(u);
@@ -292,14 +296,15 @@ void FocusedMarker::expandTop() {
     }
 }
 
-std::uint32_t FocusedMarker::currentSlot(const StackBucketQueue::Item& item, std::uint32_t slot) const {
+std::uint32_t FocusedMarker::currentSlot(const StackBucketQueue::Item& item, std::uint32_t slot,
+                                         std::uint64_t epoch) const {
     if (packed_) {  // H from the item's digits: a shift and a mask each
         const std::int64_t current = 2 * (std::int64_t{item.tag} + packedHeuristic(item.vertex) + km_) + (slot & 1);
         if (current >= std::numeric_limits<std::int32_t>::max()) keyOutOfRange(radix_->unpack(item.vertex));
         return static_cast<std::uint32_t>(current);
     }
-    const KeyEpoch& e = epochs_[item.epoch % kEpochsKept];
-    if (item.epoch == kNoEpoch || e.epoch != item.epoch || 2 * e.changed.size() > targetDigits_.size())
+    const KeyEpoch& e = epochs_[epoch % kEpochsKept];
+    if (epoch == kNoEpoch || e.epoch != epoch || 2 * e.changed.size() > targetDigits_.size())
         return slotOf(item.vertex, item.tag, (slot & 1) != 0);
     // Its key grew by km's growth + h's change on the digits where the targets differ (h is a
     // sum over digits): the slot slotOf() would give.
@@ -316,14 +321,16 @@ std::uint32_t FocusedMarker::currentSlot(const StackBucketQueue::Item& item, std
 
 void FocusedMarker::compactStacks() {
     pops_ += stacks_.size();  // (work: every item is read)
+    oldDirty_ = true;
     stacks_.compact([this](const StackBucketQueue::Item& item) { return state(itemVertex(item)).entry == item.stamp; });
 }
 
 void FocusedMarker::rebuildStacks(bool rekey) {
     stackScratch_.clear();
-    stacks_.forEach([this](std::uint32_t slot, const StackBucketQueue::Item& item) {
+    oldDirty_ = true;
+    stacks_.forEachInLanes([this](std::size_t lane, std::uint32_t slot, const StackBucketQueue::Item& item) {
         const VertexId v = itemVertex(item);
-        if (state(v).entry == item.stamp) stackScratch_.push_back(Requeue{slot, v, item.epoch});
+        if (state(v).entry == item.stamp) stackScratch_.push_back(Requeue{slot, v, generationOf(lane).epoch, lane});
     });
     stacks_.clear();
     queued_ = 0;
@@ -334,7 +341,7 @@ void FocusedMarker::rebuildStacks(bool rekey) {
         State s = state(r.vertex);
         s.entry = kNoEntry;
         pushItem(r.vertex, s, rekey ? slotOf(r.vertex, s) : r.slot, rekey ? kNoEpoch : r.epoch,
-                 packed_ ? radix_->pack(r.vertex) : r.vertex);
+                 packed_ ? radix_->pack(r.vertex) : r.vertex, rekey ? gens_.back().lane : r.lane);
         states_.set(r.vertex, s);
     }
     stackScratch_.clear();
@@ -374,12 +381,6 @@ void FocusedMarker::retarget(VertexId t) {
     if (km_ > kRebaseKm) rebase();
 }
 
-void FocusedMarker::tabulateHeuristic() {
-    for (std::size_t j = 0; j < hDigits_.size(); ++j)
-        for (std::uint32_t x = 0; x < radix_->radix(j); ++x)
-            hTable_[hDigits_[j].offset + x] = target_ == kNoVertex ? 0 : radix_->digitDistance(j, x, targetDigits_[j]);
-}
-
 // ---------------------------------------------------------------------------------------------
 // Events
 
@@ -394,6 +395,7 @@ void FocusedMarker::reset() {
     clearAll_ = false;
     queue_.clear();
     stacks_.clear();
+    clearGenerations();
     queued_ = 0;
     nextStamp_ = 0;
     pending_.clear();

@@ -31,7 +31,8 @@ namespace sensorplan {
 /// vertex), or on scattered-id graphs one of plain items (vertex, min(g, rhs), stamp) where a
 /// vertex's current item is the one whose stamp its state holds and an item whose vertex changed
 /// key since is dropped when it comes to the top (T below is then the lowest slot of any item,
-/// never above the lowest current key, which is all the proof needs). LIFO: on
+/// or off grids the lowest bound slot + 2 sigma of the key generations below: either way never
+/// above the lowest current key, which is all the proof needs). LIFO: on
 /// the plateau of equal keys that an L1 heuristic gives in free space, the last vertex pushed is
 /// the deepest one (largest g), so the search runs straight to the agent instead of sweeping the
 /// box between goal and agent (which smaller-g-first order, D* Lite's k2, would do). The
@@ -200,6 +201,8 @@ class FocusedMarker : public Marker {
         std::int64_t localValue = 0;
     };
 
+    /// slotOf()'s throw, out of line so that slotOf() inlines into the expansion loop.
+    [[noreturn]] [[gnu::noinline, gnu::cold]] static void keyOutOfRange(VertexId v);
     State state(VertexId v) const { return states_.get(v); }
     /// Stores @p s (records first touches; a write to a watched neighbour dirties the answer).
     void write(VertexId v, State s);
@@ -222,10 +225,11 @@ class FocusedMarker : public Marker {
     void retarget(VertexId t);
     /// Restarts the key arithmetic at km = 0 (keys lower bounds with h = 0) so keys never overflow.
     void rebase();
-    /// The queue's lowest slot (of any item in stacks_). @pre queued_ > 0
+    /// The queue's lowest slot (queue_), or the lowest bound of any item in stacks_ (the lowest
+    /// over the generations of slot + 2 sigma, below). @pre queued_ > 0
     std::uint32_t topSlot() {
         if (!pending_.empty()) releasePending();
-        return stacked_ ? stacks_.topSlot() : queue_.topSlot();
+        return stacked_ ? lowestBound().first : queue_.topSlot();
     }
     /// Moves the pending goals (below) whose key may be at or below the queue's top into the queue.
     void releasePending();
@@ -238,6 +242,8 @@ class FocusedMarker : public Marker {
     /// stacks_: queues a new current item for @p v (its state @p s gets the item's stamp), whose
     /// vertex field is @p word: v, or its packed digits (packed_).
     void pushItem(VertexId v, State& s, std::uint32_t slot, std::uint64_t epoch, std::uint64_t word);
+    /// ... into stacks_'s lane @p lane (rebuildStacks(): the lane it came from).
+    void pushItem(VertexId v, State& s, std::uint32_t slot, std::uint64_t epoch, std::uint64_t word, std::size_t lane);
     /// The vertex of a stacks_ item.
     VertexId itemVertex(const StackBucketQueue::Item& item) const {
         return packed_ ? radix_->unpack(item.vertex) : item.vertex;
@@ -248,6 +254,8 @@ class FocusedMarker : public Marker {
         for (const PackedDigit& d : hDigits_) h += hTable_[d.offset + ((word >> d.shift) & d.mask)];
         return h;
     }
+    /// Sets up hDigits_ and hTable_ (the constructor; packed_ false when the table would be too large).
+    void packDigits();
     /// Fills hTable_ for the target's digits (retarget()), with zeros when there is no target.
     void tabulateHeuristic();
     /// Whether the answer for the current candidates is known; fills @p out when it is.
@@ -297,21 +305,86 @@ class FocusedMarker : public Marker {
     // with a shift and a mask each, where decoding the id's digits cost two multiplications each
     // (a fifth of the 7-link horn's time). The key epochs below serve the other lattices.
     bool packed_ = false;
-    // packed_: digit j's term of H, digitDistance(j, x, the target's digit j), at hTable_[offset_j + x].
+    // packed_: H as a sum over fields of one or two adjacent digits (their bits side by side in
+    // the packed word): field f's term, the digits' digitDistance() to the target's, at
+    // hTable_[offset_f + the field's bits]. Pairs halve the lookups of a re-key (most of the
+    // marker's time on the horn) for a table of at most kPairTableLimit entries (10 links of 31
+    // steps: 5 x 1024); single digits where that would be larger.
     struct PackedDigit {
         unsigned shift;
         std::uint64_t mask;
         std::size_t offset;
+        std::size_t first;  // its first digit ...
+        std::size_t count;  // ... and how many (1 or 2)
+        unsigned lowBits;   // the first digit's bits
     };
     std::vector<PackedDigit> hDigits_;
-    std::vector<std::uint32_t> hTable_;
-    static constexpr std::size_t kPackedTableLimit = 4096;  // packed_ only up to this many entries (16 KiB)
+    std::vector<std::uint16_t> hTable_;
+    std::vector<std::uint32_t> tabulatedFor_;               // the target digits hTable_ holds (tabulateHeuristic())
+    bool tabulatedNone_ = true;                             // hTable_ holds zeros (no target)
+    static constexpr std::size_t kPairTableLimit = 16384;   // (32 KiB)
+    static constexpr std::size_t kPackedTableLimit = 4096;  // packed_ only up to this many entries (8 KiB)
     StackBucketQueue stacks_;
     struct Requeue {
         std::uint32_t slot;
         VertexId vertex;
         std::uint64_t epoch;
+        std::size_t lane;
     };
+    // Key generations (stacks_, off grids): the items are kept in one lane of stacks_ per
+    // generation, the run of queries between two moves of the target in which they were keyed (or
+    // merged, below). A generation remembers km and the target when its items were keyed; since
+    // then the target walked a path of length km_ - km from there to target_, so every item's
+    // key grew by at least sigma = km_ - km - h(that target, target_) (the triangle inequality:
+    // h(s, t) >= h(s, t0) - h(t0, t)), which is the agent's detour since. A lane's items are
+    // bounded below by their slot + 2 sigma, so the queue's top T is the lowest such bound, and an
+    // item whose key went stale by more than the agent's detour is not re-keyed until T reaches
+    // it (on the horn's lattice, where the agent's failed moves and detours made over a million
+    // re-keys, most items' keys had grown by more). Pushes go into the newest generation; past
+    // kGenerations the two adjacent ones that lose the least bound are merged (lanes spliced), and
+    // a change of H that is no plain move (rebase(), reset(), the pocket) forgets every sigma.
+    struct Generation {
+        std::size_t lane = 0;
+        std::int64_t km = 0;
+        VertexId target = kNoVertex;
+        std::uint64_t word = 0;  // packed_: the target's packed digits (sigma's h from hTable_)
+        bool valid = false;      // km and target bound its items (false: sigma stays 0)
+        // The key epoch all its items' slots were computed in (kNoEpoch: unknown, or several): the
+        // items carry none (16 bytes: on an arm most of the marker's time is writing them).
+        std::uint64_t epoch = std::numeric_limits<std::uint64_t>::max();
+        std::int64_t sigma = 0;  // km_ - km - h(target, target_), at the last plain move
+    };
+    static constexpr std::size_t kGenerations = 32;
+    bool generational_ = false;     // stacked_ off grids
+    std::vector<Generation> gens_;  // oldest first; the last one is the newest (pushes go there)
+    // lowestBound() over the generations but the newest (which pushes change), kept until one of
+    // them changes: a pop from one, a merge, new sigmas, a compaction or rebuild.
+    mutable bool oldDirty_ = true;
+    mutable std::uint64_t oldBound_ = 0;
+    mutable std::size_t oldLane_ = 0;
+    /// The lowest bound over the generations' lanes and the lane that has it. @pre !stacks_.empty()
+    std::pair<std::uint32_t, std::size_t> lowestBound() const;
+    /// A plain move of the target (km_ and target_ already updated): new sigmas, a new generation.
+    void openGeneration();
+    /// H changed otherwise: every generation's sigma is 0 from now, and a fresh one receives pushes.
+    void forgetGenerations();
+    /// The generations back to one, over an empty queue (reset()).
+    void clearGenerations();
+    /// The generation of stacks_'s lane @p lane. @pre one holds it
+    Generation& generationOf(std::size_t lane) {
+        if (gens_.back().lane == lane) return gens_.back();
+        return *std::find_if(gens_.begin(), gens_.end(), [lane](const Generation& g) { return g.lane == lane; });
+    }
+    /// Items keyed in @p epoch are about to join lane @p lane: its generation's epoch is that one
+    /// when the lane is empty, else none unless it is the same.
+    void keyedIn(std::size_t lane, std::uint64_t epoch) {
+        Generation& g = generationOf(lane);
+        if (stacks_.laneSize(lane) == 0) {
+            g.epoch = epoch;
+        } else if (g.epoch != epoch) {
+            g.epoch = kNoEpoch;
+        }
+    }
     std::vector<Requeue> stackScratch_;  // rebuildStacks()'s current items
     // Key epochs (stacks_): epoch_ grows whenever H changes (the target moves, km is rebased, the
     // pocket heuristic switches); an item's epoch says under which H its slot was computed, so an
@@ -334,7 +407,8 @@ class FocusedMarker : public Marker {
     /// Remembers epoch_ (a lattice target's digits and km) and updates the others' changed digits.
     void recordEpoch();
     /// The current slot of a stacks_ item at @p slot (its key grows, never falls, as H changes).
-    std::uint32_t currentSlot(const StackBucketQueue::Item& item, std::uint32_t slot) const;
+    /// @p epoch: the one its slot was computed in (its generation's; kNoEpoch when unknown).
+    std::uint32_t currentSlot(const StackBucketQueue::Item& item, std::uint32_t slot, std::uint64_t epoch) const;
     std::size_t queued_ = 0;      // vertices with an entry or a current item (the inconsistent ones)
     std::int32_t nextStamp_ = 0;  // the next item's stamp
     std::size_t compactFloor_ = kCompactFloor;

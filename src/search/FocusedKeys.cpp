@@ -1,0 +1,167 @@
+// FocusedMarker's keys on the stacked queue: the packed digits' heuristic table and the key
+// generations (the lanes of the queue and the bound on each).
+// Split from FocusedMarker.cpp; detail/FocusedMarker.h, "Key generations", says why they are sound.
+#include <algorithm>
+#include <limits>
+
+#include "sensorplan/search/detail/FocusedMarker.h"
+
+namespace sensorplan {
+
+void FocusedMarker::packDigits() {
+    // Fields of two digits while the table stays within kPairTableLimit, else of one.
+    const auto fields = [this](std::size_t per) {
+        hDigits_.clear();
+        std::size_t entries = 0;
+        for (std::size_t j = 0; j < radix_->size(); j += per) {
+            const std::size_t count = std::min(per, radix_->size() - j);
+            const auto lowBits = static_cast<unsigned>(__builtin_popcountll(radix_->packedMask(j)));
+            unsigned bits = lowBits;
+            if (count == 2) bits += static_cast<unsigned>(__builtin_popcountll(radix_->packedMask(j + 1)));
+            const std::uint64_t mask = (std::uint64_t{1} << bits) - 1;
+            hDigits_.push_back(PackedDigit{radix_->packedShift(j), mask, entries, j, count, lowBits});
+            entries += static_cast<std::size_t>(mask + 1);
+        }
+        return entries;
+    };
+    std::size_t entries = fields(2);
+    if (entries > kPairTableLimit) {
+        entries = fields(1);
+        packed_ = entries <= kPackedTableLimit;
+    }
+    hTable_.assign(packed_ ? entries : 0, 0);
+    if (!packed_) hDigits_.clear();
+    tabulatedFor_.assign(radix_->size(), 0);
+}
+
+void FocusedMarker::tabulateHeuristic() {
+    // Only the fields whose target digits changed are filled again (a move changes one digit).
+    const bool none = target_ == kNoVertex;
+    for (const PackedDigit& f : hDigits_) {
+        bool same = none == tabulatedNone_;
+        for (std::size_t j = f.first; same && !none && j < f.first + f.count; ++j)
+            same = tabulatedFor_[j] == targetDigits_[j];
+        if (same) continue;
+        const std::uint32_t lowCount = std::uint32_t{1} << f.lowBits;
+        const auto highCount = static_cast<std::uint32_t>((f.mask + 1) >> f.lowBits);
+        for (std::uint32_t y = 0; y < highCount; ++y) {
+            const bool yIn = f.count == 1 || y < radix_->radix(f.first + 1);
+            const std::uint32_t hy =
+                none || f.count == 1 || !yIn ? 0 : radix_->digitDistance(f.first + 1, y, targetDigits_[f.first + 1]);
+            for (std::uint32_t x = 0; x < lowCount; ++x) {
+                const bool in = yIn && x < radix_->radix(f.first);
+                const std::uint32_t h =
+                    none || !in ? 0 : hy + radix_->digitDistance(f.first, x, targetDigits_[f.first]);
+                hTable_[f.offset + (std::size_t{y} << f.lowBits) + x] = static_cast<std::uint16_t>(h);
+            }
+        }
+    }
+    tabulatedNone_ = none;
+    if (!none) tabulatedFor_ = targetDigits_;
+}
+
+std::pair<std::uint32_t, std::size_t> FocusedMarker::lowestBound() const {
+    const std::size_t newest = gens_.back().lane;
+    if (gens_.size() == 1) return {stacks_.topSlot(newest), newest};
+    constexpr std::uint64_t kNone = std::numeric_limits<std::uint64_t>::max();
+    if (oldDirty_) {
+        oldDirty_ = false;
+        oldBound_ = kNone;
+        for (std::size_t i = 0; i + 1 < gens_.size(); ++i) {
+            const Generation& g = gens_[i];
+            if (stacks_.laneSize(g.lane) == 0) continue;
+            const std::uint64_t bound =
+                std::uint64_t{stacks_.topSlot(g.lane)} + 2 * static_cast<std::uint64_t>(g.sigma);
+            if (bound < oldBound_) {
+                oldBound_ = bound;
+                oldLane_ = g.lane;
+            }
+        }
+    }
+    std::uint64_t best = oldBound_;
+    std::size_t at = oldLane_;
+    if (stacks_.laneSize(newest) != 0 && stacks_.topSlot(newest) <= best) {  // (the newest first on ties)
+        best = stacks_.topSlot(newest);
+        at = newest;
+    }
+    // (a bound past the slots' range is no lower bound the queue could use: kept at its top)
+    const std::uint64_t limit = std::numeric_limits<std::int32_t>::max();
+    return {static_cast<std::uint32_t>(std::min(best, limit)), at};
+}
+
+void FocusedMarker::clearGenerations() {
+    gens_.assign(1, Generation{});
+    oldDirty_ = true;
+    stacks_.setLanes(generational_ ? kGenerations : 1);
+}
+
+void FocusedMarker::forgetGenerations() {
+    if (!generational_) return;
+    oldDirty_ = true;
+    for (Generation& g : gens_) {
+        g.valid = false;
+        g.sigma = 0;
+    }
+    openGeneration();
+}
+
+void FocusedMarker::openGeneration() {
+    if (!generational_) return;
+    oldDirty_ = true;
+    for (Generation& g : gens_) {  // (h(g's target, target_) read from the digits' table when packed)
+        if (!g.valid) continue;
+        const std::int64_t h = packed_ ? packedHeuristic(g.word) : distance(g.target, target_);
+        g.sigma = std::max<std::int64_t>(0, km_ - g.km - h);
+    }
+    // Generations left empty go; an empty newest one is reused.
+    const std::size_t newest = gens_.back().lane;
+    gens_.erase(std::remove_if(gens_.begin(), gens_.end() - 1,
+                               [this](const Generation& g) { return stacks_.laneSize(g.lane) == 0; }),
+                gens_.end() - 1);
+    if (stacks_.laneSize(newest) != 0) {
+        if (gens_.size() == kGenerations) {
+            // Merge the adjacent pair that loses the least: the items of the one with the larger
+            // sigma take the other's (the newer one's record, or none when either has none).
+            std::size_t pick = 0;
+            std::uint64_t pickLoss = std::numeric_limits<std::uint64_t>::max(), pickSize = pickLoss;
+            for (std::size_t i = 0; i + 1 < gens_.size(); ++i) {
+                const Generation &a = gens_[i], &b = gens_[i + 1];
+                const std::uint64_t na = stacks_.laneSize(a.lane), nb = stacks_.laneSize(b.lane);
+                const std::uint64_t loss = a.sigma >= b.sigma ? static_cast<std::uint64_t>(a.sigma - b.sigma) * na
+                                                              : static_cast<std::uint64_t>(b.sigma - a.sigma) * nb;
+                if (loss < pickLoss || (loss == pickLoss && na + nb < pickSize)) {
+                    pick = i;
+                    pickLoss = loss;
+                    pickSize = na + nb;
+                }
+            }
+            Generation& a = gens_[pick];
+            Generation& b = gens_[pick + 1];
+            Generation merged = b;
+            merged.valid = a.valid && b.valid;
+            if (a.epoch != b.epoch) merged.epoch = kNoEpoch;
+            merged.sigma = std::min(a.sigma, b.sigma);
+            // (the smaller lane is spliced into the larger one)
+            if (stacks_.laneSize(a.lane) > stacks_.laneSize(b.lane)) {
+                stacks_.mergeLane(b.lane, a.lane);
+                merged.lane = a.lane;
+            } else {
+                stacks_.mergeLane(a.lane, b.lane);
+            }
+            b = merged;
+            gens_.erase(gens_.begin() + static_cast<std::ptrdiff_t>(pick));
+        }
+        std::size_t lane = 0;  // a lane no generation holds
+        while (std::any_of(gens_.begin(), gens_.end(), [lane](const Generation& g) { return g.lane == lane; })) ++lane;
+        gens_.push_back(Generation{});
+        gens_.back().lane = lane;
+    }
+    Generation& now = gens_.back();
+    now.km = km_;
+    now.target = target_;
+    now.word = packed_ && target_ != kNoVertex ? radix_->pack(target_) : 0;
+    now.valid = target_ != kNoVertex;
+    now.sigma = 0;
+}
+
+}  // namespace sensorplan
