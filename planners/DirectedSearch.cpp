@@ -22,13 +22,13 @@ void headingOfGoal(const ompl::base::ProblemDefinitionPtr& pdef, const JointSpac
 
 SearchResult restartAtDeadEnds(SearchResult first, Problem problem, VertexId& startVertex,
                                const std::function<std::vector<VertexId>()>& startVertices,
-                               const std::function<SearchResult(Problem)>& search) {
+                               const std::function<SearchResult(Problem)>& search, bool exhaustionProves) {
     SearchResult result = std::move(first);
     problem.start = startVertex;
     std::vector<VertexId> starts;
     std::size_t nextStart = 1;  // starts[0] is the first run's
     while (result.unreachable && !result.stopped) {
-        if (result.trajectory.back() == startVertex) {
+        if (exhaustionProves || result.trajectory.back() == startVertex) {
             if (starts.empty()) starts = startVertices();
             while (nextStart < starts.size() && starts[nextStart] == startVertex) ++nextStart;
             if (nextStart >= starts.size()) break;

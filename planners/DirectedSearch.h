@@ -14,13 +14,15 @@
 
 namespace sensorplan {
 
-/// OSP on a space whose interpolation is not symmetric (a Dubins car drives forward only) keeps
-/// each direction of an edge apart: the motion is checked the way the agent moves, a failure
-/// closes that direction only, and its marks (always the wavefront's, makeMarker()) run over the
-/// directions not known closed. The other agents step back along their tree and keep the
-/// undirected rule: an edge is open when the motion is valid both ways.
+/// OSP and P-DFS on a space whose interpolation is not symmetric (a Dubins car drives forward only)
+/// keep each direction of an edge apart: the motion is checked the way the agent moves, a failure
+/// closes that direction only, and their marks (always the wavefront's, makeMarker()) run over the
+/// directions not known closed. P-DFS backs up to its trunk over edges verified in the direction
+/// travelled, or from its root (Agents.cpp, backUpDirected). DFS and D* Lite step back along their
+/// tree and keep the undirected rule: an edge is open when the motion is valid both ways.
 inline bool directedKnowledge(Algorithm algorithm, bool symmetric) {
-    return !symmetric && algorithm == Algorithm::Osp;
+    return !symmetric &&
+           (algorithm == Algorithm::Osp || algorithm == Algorithm::Pdfs || algorithm == Algorithm::PdfsForget);
 }
 
 /// A forward-only car's lattice is anchored at the start's x and y, its headings on the axes, not at
@@ -49,6 +51,9 @@ void headingOfGoal(const ompl::base::ProblemDefinitionPtr& pdef, const JointSpac
 /// start vertex: a proof that no path leaves it. Then the next of @p startVertices (the vertices
 /// the start state joins, in distance order, asked for once when first needed) becomes the start
 /// vertex, until none is left: a proof on the directed lattice.
+/// A P-DFS run proves more: it ends only when no vertex of its tree has a marked neighbour, a proof
+/// that no path leaves its start vertex wherever it stands (@p exhaustionProves), so the next start
+/// vertex is taken at once.
 /// @param first the first run's result, from @p startVertex
 /// @param fromStart the problem the first run solved
 /// @param startVertex in: the first run's start vertex; out: the last run's
@@ -56,6 +61,7 @@ void headingOfGoal(const ompl::base::ProblemDefinitionPtr& pdef, const JointSpac
 ///         failed moves, marks, plan time and attempts
 SearchResult restartAtDeadEnds(SearchResult first, Problem fromStart, VertexId& startVertex,
                                const std::function<std::vector<VertexId>()>& startVertices,
-                               const std::function<SearchResult(Problem)>& search);
+                               const std::function<SearchResult(Problem)>& search,
+                               bool exhaustionProves = false);
 
 }  // namespace sensorplan

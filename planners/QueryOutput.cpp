@@ -110,14 +110,14 @@ void addQueryProperties(ob::PlannerData& data, const SearchResult& result, bool 
 }
 
 void informUnreachable(const std::string& name, bool userGraph, bool oneWay) {
-    // An agent that steps back along its tree (PDFS, DFS, D* Lite) keeps the undirected rule on a
+    // An agent that steps back along its tree (DFS, D* Lite) keeps the undirected rule on a
     // one-way space: say so, or its proof reads as one about the directed lattice OSP searches.
     OMPL_INFORM(
         "%s: no path on this graph: every path to the goal through its %s is blocked (proved by the search; "
         "a finer lattice or a sampling planner may still find one in the continuous space)%s",
         name.c_str(), userGraph ? "vertices" : "lattice",
         oneWay ? "; the space's motions are one-way and this planner steps back along its tree, so an edge "
-                 "counted only where its motion is valid both ways (OSP keeps the directions apart)"
+                 "counted only where its motion is valid both ways (OSP and PDFS keep the directions apart)"
                : "");
 }
 

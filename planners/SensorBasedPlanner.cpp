@@ -292,7 +292,8 @@ void SensorBasedPlanner::runAgent(const ob::PlannerTerminationCondition& ptc, Pr
                 return GraphConnector(si_, *graph_, access_.nearest, *mapping_, *states_, connectCandidates_, getName())
                     .connectAll(startState_, GraphConnector::Direction::FromState, kEveryCandidate);
             },
-            [&](Problem p) { return runSearch(algorithm_, *graph_, sensor, std::move(p), options); });
+            [&](Problem p) { return runSearch(algorithm_, *graph_, sensor, std::move(p), options); },
+            algorithm_ != Algorithm::Osp);
     overBudget_ = budget.exceeded();
     if (overBudget_)
         OMPL_ERROR(

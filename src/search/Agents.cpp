@@ -35,6 +35,37 @@ bool backtrackToMarked(Run& run) {
     return true;
 }
 
+/// P-DFS's back-search on directed knowledge (a forward-only car: no tree edge is known valid
+/// child -> parent): the same trunk vertex as backtrackToMarked(), reached by the shortest route
+/// over edges verified in the direction travelled (Knowledge::shortestOpenPath()); where none is
+/// known, the run starts again at the root (AgentRun::restartAt()) and drives the trunk's edges,
+/// each verified parent -> child. The trunk is popped to that vertex as by the back-steps, so the
+/// tree, its pruning and the proof of exhaustion are the thesis's. @return false when no trunk
+/// vertex has a marked neighbour.
+bool backUpDirected(Run& run) {
+    const Knowledge& knowledge = run.knowledge();
+    VertexId at = knowledge.trunkTop();
+    bool found = false;
+    for (std::size_t i = knowledge.trunkSize() - 1; i-- > 0;) {
+        at = knowledge.trunkBelow(i + 1, at);
+        if (run.marker().lowestNeighbor(at)) {
+            found = true;
+            break;
+        }
+    }
+    if (!found) return false;
+    while (run.knowledge().trunkTop() != at) run.knowledge().treeBackstep();
+    std::vector<VertexId> route = knowledge.shortestOpenPath(run.current(), at);
+    if (route.empty()) {
+        const std::vector<VertexId> trunk = knowledge.trunkCopy();
+        route = trunk;
+        run.restartAt(trunk.front());
+    }
+    for (std::size_t i = 1; i < route.size(); ++i)
+        if (!run.tryMove(route[i])) throw std::logic_error("P-DFS: a move along a verified edge failed");
+    return true;
+}
+
 /// What P-DFS does with its visited tree when it reaches a goal of a cover-goal problem.
 enum class TreeAtGoal { Keep, Forget };
 
@@ -59,7 +90,7 @@ SearchResult pdfs(const Graph& graph, Sensor& sensor, Problem problem, const Sea
                     run.knowledge().resetTree(run.current());
                     run.marker().reset();
                 }
-            } else if (!backtrackToMarked(run)) {
+            } else if (!(run.knowledge().directed() ? backUpDirected(run) : backtrackToMarked(run))) {
                 run.exhausted();
                 break;
             }

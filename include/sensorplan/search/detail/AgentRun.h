@@ -111,6 +111,15 @@ class AgentRun {
         return ok;
     }
 
+    /// The robot starts again at @p v (directed knowledge: a P-DFS with no verified route back to
+    /// its trunk), keeping what it learnt: the trajectory begins anew there; moves, failed moves
+    /// and attempts go on counting.
+    void restartAt(VertexId v) {
+        current_ = v;
+        knowledge_.visit(v);
+        result_.trajectory = {v};
+    }
+
     /// Called after every successful move. @return true when the search is over (find-goal
     /// reached). In a cover-goal problem a reached goal's group is retired (the marker is told);
     /// its vertices are written to @p retired when given.
