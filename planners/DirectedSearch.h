@@ -61,7 +61,6 @@ void headingOfGoal(const ompl::base::ProblemDefinitionPtr& pdef, const JointSpac
 ///         failed moves, marks, plan time and attempts
 SearchResult restartAtDeadEnds(SearchResult first, Problem fromStart, VertexId& startVertex,
                                const std::function<std::vector<VertexId>()>& startVertices,
-                               const std::function<SearchResult(Problem)>& search,
-                               bool exhaustionProves = false);
+                               const std::function<SearchResult(Problem)>& search, bool exhaustionProves = false);
 
 }  // namespace sensorplan

@@ -1,12 +1,17 @@
 #include "QueryOutput.h"
 
+#include <algorithm>
+#include <functional>
+#include <queue>
 #include <set>
+#include <unordered_map>
 
 #include <ompl/util/Console.h>
 
 #include "sensorplan/planners/Goals.h"
 #include "sensorplan/search/Knowledge.h"
 #include "sensorplan/search/SearchResult.h"
+#include "sensorplan/search/Sensor.h"
 
 namespace sensorplan {
 
@@ -23,6 +28,43 @@ og::PathGeometricPtr statePath(const ob::SpaceInformationPtr& si, const ob::Stat
     for (VertexId v : vertices) append(states(v));
     if (goal) append(goal);
     return path;
+}
+
+std::vector<VertexId> verifiedShortestPath(Knowledge& knowledge, Sensor& sensor, VertexId from, VertexId to,
+                                           const std::function<double(VertexId, VertexId)>& length) {
+    using Entry = std::pair<double, VertexId>;
+    std::vector<VertexId> nbrs;
+    for (;;) {  // each round either returns or closes an edge
+        std::unordered_map<VertexId, std::pair<double, VertexId>> best{{from, {0.0, from}}};  // distance, parent
+        std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+        open.push({0.0, from});
+        while (!open.empty()) {
+            const auto [d, v] = open.top();
+            open.pop();
+            if (v == to) break;
+            if (d > best.at(v).first) continue;
+            knowledge.graph().neighbors(v, nbrs);
+            for (VertexId w : nbrs) {
+                if (!knowledge.visited(w) || knowledge.edge(v, w) == EdgeStatus::Closed) continue;
+                const double dw = d + length(v, w);
+                const auto it = best.find(w);
+                if (it != best.end() && it->second.first <= dw) continue;
+                best[w] = {dw, v};
+                open.push({dw, w});
+            }
+        }
+        if (!best.count(to)) return {};
+        std::vector<VertexId> path{to};
+        while (path.back() != from) path.push_back(best.at(path.back()).second);
+        std::reverse(path.begin(), path.end());
+        bool verified = true;
+        for (std::size_t i = 0; verified && i + 1 < path.size(); ++i)
+            if (knowledge.edge(path[i], path[i + 1]) != EdgeStatus::Open) {
+                verified = sensor.tryMove(path[i], path[i + 1]);
+                knowledge.setEdge(path[i], path[i + 1], verified ? EdgeStatus::Open : EdgeStatus::Closed);
+            }
+        if (verified) return path;
+    }
 }
 
 void addKnownGraph(ob::PlannerData& data, const Knowledge& knowledge, const VertexStates& states,

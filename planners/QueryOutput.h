@@ -1,6 +1,7 @@
 #pragma once
 /// @file What a sensor-based query hands back to OMPL: its paths and its PlannerData.
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -18,6 +19,7 @@ namespace sensorplan {
 
 class CoverageGoal;
 class Knowledge;
+class Sensor;
 struct SearchResult;
 
 /// @p start, the states of @p vertices, then @p goal (if any), each appended only when it differs
@@ -25,6 +27,18 @@ struct SearchResult;
 ompl::geometric::PathGeometricPtr statePath(const ompl::base::SpaceInformationPtr& si, const ompl::base::State* start,
                                             const std::vector<VertexId>& vertices, VertexStates& states,
                                             const ompl::base::State* goal);
+
+/// On a car's lattice, the `known_shortest` solution: the shortest path from @p from to @p to
+/// through the vertices @p knowledge has visited, by the space's length of each motion (@p length),
+/// every edge on it verified in the direction travelled. A lazy search: the edges it does not know
+/// on its best route are checked with @p sensor (motion checks, no moves; a failure closes that
+/// edge and it searches again) until a route of open edges is left. Why: P-DFS's open edges are its
+/// tree, whose branch to the goal wanders (1.8x RRTConnect's length on Reeds-Shepp, 2.9-3.5x on
+/// Dubins in bench/se2_defaults); the vertices it visited are valid and lie around that branch.
+/// Empty when no route through visited vertices is left (never after a query that reached @p to
+/// with this knowledge: its trajectory's edges are open).
+std::vector<VertexId> verifiedShortestPath(Knowledge& knowledge, Sensor& sensor, VertexId from, VertexId to,
+                                           const std::function<double(VertexId, VertexId)>& length);
 
 /// One end of the last query: the exact state and the graph vertex it connected to.
 struct QueryEnd {

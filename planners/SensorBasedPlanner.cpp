@@ -1,5 +1,6 @@
 #include "sensorplan/planners/SensorBasedPlanner.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include <ompl/base/PlannerData.h>
@@ -320,9 +321,17 @@ ob::PlannerStatus SensorBasedPlanner::finishQuery(const GoalPose& pose) {
             sensorplan::coveredCells(static_cast<const CoverageGoal&>(*pdef_->getGoal()), result_.trajectory, *states_);
     if (!result_.stopped && (result_.reached || cover_)) {
         og::PathGeometricPtr path = executed_;
+        // On a car's lattice the edges between visited vertices on the way are verified first
+        // (verifiedShortestPath(): P-DFS's tree branch wanders).
+        const double longest = longestCarMotion(access_.graph.get());
+        const auto known = [&] {
+            if (!std::isfinite(longest)) return knowledge_->shortestOpenPath(startVertex_, goalVertex_);
+            MotionSensor sensor(*states_, si_, !symmetric_ && !knowledge_->directed(), motionChecks_, longest);
+            const auto length = [this](VertexId a, VertexId b) { return si_->distance((*states_)(a), (*states_)(b)); };
+            return verifiedShortestPath(*knowledge_, sensor, startVertex_, goalVertex_, length);
+        };
         if (result_.reached && solution_ == SolutionKind::KnownShortest)
-            path = statePath(si_, startState_, knowledge_->shortestOpenPath(startVertex_, goalVertex_), *states_,
-                             goalState_);
+            path = statePath(si_, startState_, known(), *states_, goalState_);
         pdef_->addSolutionPath(mergeStraightRuns(si_, *mapping_, *path, &mergeChecks_), false, 0.0, getName());
         return ob::PlannerStatus::EXACT_SOLUTION;
     }
