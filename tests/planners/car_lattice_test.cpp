@@ -2,7 +2,7 @@
 // radius (LatticeSizing.h: kCarSpacing, kCarHeadings), not a tiny move measured with the car's
 // distance (which asked for 4096 x 4096 x 33 values), and its vertices are joined by car motions
 // (planners/CarLattice.h). SE2 keeps the rule of every other space. A forward-only car (Dubins) is
-// searched by OSP with directed knowledge: its path is valid in the direction travelled.
+// searched by OSP and P-DFS with directed knowledge: their paths are valid in the direction travelled.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -109,30 +109,50 @@ void expectValidForward(const ob::SpaceInformationPtr& si, const og::PathGeometr
         EXPECT_TRUE(si->checkMotion(path.getState(i), path.getState(i + 1))) << who << " segment " << i;
 }
 
-TEST(CarLattice, DubinsDemoSolvedByOspAtDefaultSettings) {
-    auto ss = carDemo(std::make_shared<ob::DubinsStateSpace>(1.0));
+/// OSP's or (@p osp false) P-DFS's solution of @p ss, returning @p solution (known_shortest,
+/// executed); EXPECTs it exact and valid in the direction travelled. @return its length (0 unsolved).
+double solvedForward(const std::shared_ptr<og::SimpleSetup>& ss, bool osp, const char* solution) {
     auto si = ss->getSpaceInformation();
-    auto osp = std::make_shared<OSP>(si);
-    ss->setPlanner(osp);
-    ASSERT_EQ(ss->solve(30.0), ob::PlannerStatus::EXACT_SOLUTION);
-    expectValidForward(si, ss->getSolutionPath(), "OSP");
-    // Through the passage (RRTConnect's raw paths here: 52-80, bench/se2_defaults).
-    EXPECT_LT(ss->getSolutionPath().length(), 80.0);
+    ob::PlannerPtr p = osp ? ob::PlannerPtr(std::make_shared<OSP>(si)) : std::make_shared<PDFS>(si);
+    p->params().setParam("solution", solution);
+    ss->setPlanner(p);
+    const std::string who = p->getName() + " " + solution;
+    const ob::PlannerStatus status = ss->solve(30.0);
+    EXPECT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION) << who;
+    if (status != ob::PlannerStatus::EXACT_SOLUTION) return 0;
+    expectValidForward(si, ss->getSolutionPath(), who);
+    return ss->getSolutionPath().length();
 }
 
-TEST(CarLattice, DubinsProblemOfAFewBoxesSolvedByOspAtDefaultSettings) {
+TEST(CarLattice, DubinsDemoSolvedByOspAndPdfsAtDefaultSettings) {
+    for (const bool osp : {true, false}) {
+        // Through the passage (RRTConnect's raw paths here: 52-80, bench/se2_defaults). P-DFS's
+        // executed walk may go round; what it returns is the shortest route verified through the
+        // vertices it drove to (before that: its tree's branch, 205).
+        const double known = solvedForward(carDemo(std::make_shared<ob::DubinsStateSpace>(1.0)), osp, "known_shortest");
+        EXPECT_GT(known, 0.0);
+        EXPECT_LT(known, 80.0) << (osp ? "OSP" : "PDFS");
+        EXPECT_GE(solvedForward(carDemo(std::make_shared<ob::DubinsStateSpace>(1.0)), osp, "executed"), known);
+    }
+}
+
+TEST(CarLattice, DubinsProblemOfAFewBoxesSolvedByOspAndPdfsAtDefaultSettings) {
     // A 10 x 10 room of three boxes (bench/se2_defaults' room-3-boxes); the start faces a box 1
-    // ahead, so the one way out is a three-quarter turn.
+    // ahead, so the one way out is a three-quarter turn. P-DFS drives into dead ends a forward-only
+    // car cannot step back from: it backs up over edges verified forward, or from its start.
     auto space = std::make_shared<ob::DubinsStateSpace>(1.0);
     const auto room = [](double x, double y) {
         return !((x >= 2 && x <= 3 && y <= 6) || (x >= 5 && x <= 6 && y >= 4) ||
                  (x >= 7.5 && x <= 9 && y >= 2 && y <= 3));
     };
-    auto ss = carProblem(space, 10, room, {1, 1, 0}, {9, 9, M_PI / 2});
-    auto si = ss->getSpaceInformation();
-    ss->setPlanner(std::make_shared<OSP>(si));
-    ASSERT_EQ(ss->solve(30.0), ob::PlannerStatus::EXACT_SOLUTION);
-    expectValidForward(si, ss->getSolutionPath(), "OSP");
+    for (const bool osp : {true, false}) {
+        // RRTConnect's raw paths here: 36-50 (bench/se2_defaults); P-DFS's tree branch was 104.
+        const double known =
+            solvedForward(carProblem(space, 10, room, {1, 1, 0}, {9, 9, M_PI / 2}), osp, "known_shortest");
+        EXPECT_GT(known, 0.0);
+        EXPECT_LT(known, 60.0) << (osp ? "OSP" : "PDFS");
+        EXPECT_GE(solvedForward(carProblem(space, 10, room, {1, 1, 0}, {9, 9, M_PI / 2}), osp, "executed"), known);
+    }
 }
 
 TEST(CarLattice, NeighboursAreCarMotionsBothWays) {

@@ -1,6 +1,7 @@
 // Car spaces (Dubins, Reeds-Shepp) at default settings over start and goal headings on and off the
-// lattice's axes and several turning radii, in an open room with one box: OSP solves every one, and
-// its path (P-DFS's too, where it finds one) is valid in the direction travelled.
+// lattice's axes and several turning radii, in an open room with one box: OSP and P-DFS (directed on
+// a forward-only car) solve every one, and both the path they return and the one they executed are
+// valid in the direction travelled.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -55,7 +56,14 @@ std::shared_ptr<og::SimpleSetup> room(const Variant& v) {
     return ss;
 }
 
-TEST(CarVariants, OspSolvesAndEveryPathIsValidAsTravelled) {
+/// @p path passes check() and checkMotion() segment by segment in the direction travelled.
+void expectValidAsTravelled(const ob::SpaceInformationPtr& si, const og::PathGeometric& path, const std::string& who) {
+    EXPECT_TRUE(path.check()) << who;
+    for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+        EXPECT_TRUE(si->checkMotion(path.getState(i), path.getState(i + 1))) << who << " segment " << i;
+}
+
+TEST(CarVariants, OspAndPdfsSolveAndEveryPathIsValidAsTravelled) {
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     for (const bool dubins : {true, false})
         for (const double radius : {0.5, 1.0, 2.0})
@@ -63,20 +71,24 @@ TEST(CarVariants, OspSolvesAndEveryPathIsValidAsTravelled) {
                 for (const double goalYaw : {0.0, -0.99 * M_PI, 1.2}) {
                     const Variant v{dubins, radius, startYaw, goalYaw};
                     for (const bool osp : {true, false}) {
-                        auto ss = room(v);
-                        auto si = ss->getSpaceInformation();
-                        ob::PlannerPtr p = osp ? ob::PlannerPtr(std::make_shared<OSP>(si)) : std::make_shared<PDFS>(si);
-                        ss->setPlanner(p);
-                        const ob::PlannerStatus status = ss->solve(10.0);
-                        if (osp) {
-                            EXPECT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION) << name(v);
+                        double length[2] = {0, 0};  // known_shortest's, executed's
+                        for (const int executed : {0, 1}) {
+                            auto ss = room(v);
+                            auto si = ss->getSpaceInformation();
+                            ob::PlannerPtr p =
+                                osp ? ob::PlannerPtr(std::make_shared<OSP>(si)) : std::make_shared<PDFS>(si);
+                            p->params().setParam("solution", executed ? "executed" : "known_shortest");
+                            ss->setPlanner(p);
+                            const std::string who = name(v) + " " + p->getName() + (executed ? " executed" : "");
+                            const ob::PlannerStatus status = ss->solve(10.0);
+                            EXPECT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION) << who;
+                            if (status != ob::PlannerStatus::EXACT_SOLUTION) break;
+                            expectValidAsTravelled(si, ss->getSolutionPath(), who);
+                            length[executed] = ss->getSolutionPath().length();
                         }
-                        if (status != ob::PlannerStatus::EXACT_SOLUTION) continue;
-                        const og::PathGeometric& path = ss->getSolutionPath();
-                        EXPECT_TRUE(path.check()) << name(v) << " " << p->getName();
-                        for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
-                            EXPECT_TRUE(si->checkMotion(path.getState(i), path.getState(i + 1)))
-                                << name(v) << " " << p->getName() << " segment " << i;
+                        // The path returned runs through the vertices driven, by the shortest route
+                        // verified there (QueryOutput.h, verifiedShortestPath()).
+                        EXPECT_LE(length[0], length[1] + 1e-9) << name(v) << (osp ? " OSP" : " PDFS");
                     }
                 }
 }

@@ -1,0 +1,79 @@
+// P-DFS on directed knowledge (Knowledge(graph, true)): motions valid one way only, as a
+// forward-only car's, so no tree edge can be driven back. It backs up to its trunk over edges
+// verified in the direction travelled, or starts again at its root; every move it makes is one the
+// sensor allowed that way, and its "unreachable" holds on the directed graph.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "sensorplan/cspace/JointLattice.h"
+#include "sensorplan/search/Agents.h"
+#include "sensorplan/search/GoalSet.h"
+#include "sensorplan/search/Knowledge.h"
+#include "sensorplan/search/Problem.h"
+
+namespace sensorplan {
+namespace {
+
+/// A 5 x 5 lattice whose motions go one way: +x anywhere, +y only in the column x = 0 (when
+/// @p climb). Every motion tried is recorded.
+class OneWaySensor final : public Sensor {
+  public:
+    OneWaySensor(const JointLattice& lattice, bool climb) : lattice_(lattice), climb_(climb) {}
+    bool allowed(VertexId from, VertexId to) const {
+        const std::vector<int> a = lattice_.indices(from), b = lattice_.indices(to);
+        const int dx = b[0] - a[0], dy = b[1] - a[1];
+        return (dx == 1 && dy == 0) || (climb_ && dx == 0 && dy == 1 && a[0] == 0);
+    }
+    bool tryMove(VertexId from, VertexId to) override {
+        ++tries;
+        return allowed(from, to);
+    }
+    int tries = 0;
+
+  private:
+    const JointLattice& lattice_;
+    bool climb_;
+};
+
+SearchResult directedPdfs(const JointLattice& lattice, OneWaySensor& sensor, VertexId goal) {
+    Knowledge knowledge(lattice, true);
+    GoalSet goals;
+    goals.addGroup({goal});
+    SearchOptions options;
+    options.knowledge = &knowledge;
+    return runPdfs(lattice, sensor, Problem::findGoal(lattice.id({0, 0}), goals), options);
+}
+
+GTEST_TEST(DirectedPdfs, BacksUpWithoutSteppingBackAlongItsTree) {
+    // From (0, 0) to (4, 4): the marks lead along y = 0 first, into dead ends none of whose tree
+    // edges can be driven back; the one way is up the column x = 0, then along y = 4.
+    const JointLattice lattice({JointLimits{0, 4}, JointLimits{0, 4}}, 5);
+    OneWaySensor sensor(lattice, true);
+    const SearchResult r = directedPdfs(lattice, sensor, lattice.id({4, 4}));
+    ASSERT_TRUE(r.reached);
+    EXPECT_FALSE(r.unreachable);
+    EXPECT_EQ(r.trajectory.front(), lattice.id({0, 0}));  // the last run from the root
+    EXPECT_EQ(r.trajectory.back(), lattice.id({4, 4}));
+    for (std::size_t i = 0; i + 1 < r.trajectory.size(); ++i)
+        EXPECT_TRUE(sensor.allowed(r.trajectory[i], r.trajectory[i + 1]))
+            << lattice.describe(r.trajectory[i]) << " -> " << lattice.describe(r.trajectory[i + 1]);
+    EXPECT_GT(r.failedMoves, 0u);  // it did drive into the dead ends
+}
+
+GTEST_TEST(DirectedPdfs, UnreachableOnTheDirectedGraph) {
+    // No climbing: (0, 4) cannot be reached from (0, 0) (every path needs +y). P-DFS ends, saying so.
+    const JointLattice lattice({JointLimits{0, 4}, JointLimits{0, 4}}, 5);
+    OneWaySensor sensor(lattice, false);
+    const SearchResult r = directedPdfs(lattice, sensor, lattice.id({0, 4}));
+    EXPECT_FALSE(r.reached);
+    EXPECT_TRUE(r.unreachable);
+    EXPECT_FALSE(r.stopped);
+    for (std::size_t i = 0; i + 1 < r.trajectory.size(); ++i)
+        EXPECT_TRUE(sensor.allowed(r.trajectory[i], r.trajectory[i + 1]));
+    // Each motion is tried once per direction at most: 5 x 5 vertices, at most 4 directions each.
+    EXPECT_LE(sensor.tries, 5 * 5 * 4);
+}
+
+}  // namespace
+}  // namespace sensorplan
