@@ -1,7 +1,7 @@
 #pragma once
-/// @file OSP on a space whose interpolation is not symmetric (a forward-only car): which searches
-/// keep each direction of an edge apart, where a forward-only car's lattice is anchored, and the
-/// restarts that make such a search's "unreachable" a proof on the directed lattice.
+/// @file OSP and P-DFS on a space whose interpolation is not symmetric (a forward-only car): which
+/// searches keep each direction of an edge apart, where a forward-only car's lattice is anchored,
+/// and the restarts that make such a search's "unreachable" a proof on the directed lattice.
 #include <functional>
 #include <limits>
 #include <vector>

@@ -1,6 +1,8 @@
 #include "sensorplan/search/Agents.h"
 
+#include <optional>
 #include <stdexcept>
+#include <vector>
 
 #include "sensorplan/search/DStarLite.h"
 #include "sensorplan/search/Knowledge.h"
@@ -12,22 +14,25 @@ namespace {
 /// The agents' shared run state (detail/AgentRun.h), made with the marker of the agent's policy.
 using Run = detail::AgentRun;
 
+/// P-DFS's back-search target (ch. 5.5): the trunk entry nearest the top (the top excluded) with a
+/// marked neighbour, as its index; nothing when no entry below the top has one.
+std::optional<std::size_t> markedTrunkEntry(Run& run) {
+    const Knowledge& knowledge = run.knowledge();
+    VertexId at = knowledge.trunkTop();
+    for (std::size_t i = knowledge.trunkSize() - 1; i-- > 0;) {
+        at = knowledge.trunkBelow(i + 1, at);
+        if (run.marker().lowestNeighbor(at)) return i;
+    }
+    return std::nullopt;
+}
+
 /// P-DFS's back-search (ch. 5.5): walk back along the trunk to the first visited vertex with a
 /// marked neighbour. @return false when no trunk vertex has one.
 bool backtrackToMarked(Run& run) {
+    const std::optional<std::size_t> target = markedTrunkEntry(run);
+    if (!target) return false;
     const Knowledge& knowledge = run.knowledge();
-    const std::size_t size = knowledge.trunkSize();
-    std::size_t target = size;
-    VertexId at = knowledge.trunkTop();
-    for (std::size_t i = size - 1; i-- > 0;) {
-        at = knowledge.trunkBelow(i + 1, at);
-        if (run.marker().lowestNeighbor(at)) {
-            target = i;
-            break;
-        }
-    }
-    if (target == size) return false;
-    while (knowledge.trunkSize() - 1 > target) {
+    while (knowledge.trunkSize() - 1 > *target) {
         const VertexId parent = knowledge.trunkBelow(knowledge.trunkSize() - 1, knowledge.trunkTop());
         if (!run.tryMove(parent)) throw std::logic_error("P-DFS: a back-step along an open tree edge failed");
         run.knowledge().treeBackstep();
@@ -36,30 +41,22 @@ bool backtrackToMarked(Run& run) {
 }
 
 /// P-DFS's back-search on directed knowledge (a forward-only car: no tree edge is known valid
-/// child -> parent): the same trunk vertex as backtrackToMarked(), reached by the shortest route
+/// child -> parent): the same trunk entry as backtrackToMarked(), reached by the shortest route
 /// over edges verified in the direction travelled (Knowledge::shortestOpenPath()); where none is
 /// known, the run starts again at the root (AgentRun::restartAt()) and drives the trunk's edges,
-/// each verified parent -> child. The trunk is popped to that vertex as by the back-steps, so the
-/// tree, its pruning and the proof of exhaustion are the thesis's. @return false when no trunk
-/// vertex has a marked neighbour.
+/// each verified parent -> child. The trunk is popped to that entry as by the back-steps, so the
+/// tree, its pruning and the proof of exhaustion are the thesis's; the bound of 2(N-1) traversals
+/// is not (a restart drives the trunk again). @return false when no trunk vertex has a marked
+/// neighbour.
 bool backUpDirected(Run& run) {
+    const std::optional<std::size_t> target = markedTrunkEntry(run);
+    if (!target) return false;
     const Knowledge& knowledge = run.knowledge();
-    VertexId at = knowledge.trunkTop();
-    bool found = false;
-    for (std::size_t i = knowledge.trunkSize() - 1; i-- > 0;) {
-        at = knowledge.trunkBelow(i + 1, at);
-        if (run.marker().lowestNeighbor(at)) {
-            found = true;
-            break;
-        }
-    }
-    if (!found) return false;
-    while (run.knowledge().trunkTop() != at) run.knowledge().treeBackstep();
-    std::vector<VertexId> route = knowledge.shortestOpenPath(run.current(), at);
+    while (knowledge.trunkSize() - 1 > *target) run.knowledge().treeBackstep();
+    std::vector<VertexId> route = knowledge.shortestOpenPath(run.current(), knowledge.trunkTop());
     if (route.empty()) {
-        const std::vector<VertexId> trunk = knowledge.trunkCopy();
-        route = trunk;
-        run.restartAt(trunk.front());
+        route = knowledge.trunkCopy();
+        run.restartAt(route.front());
     }
     for (std::size_t i = 1; i < route.size(); ++i)
         if (!run.tryMove(route[i])) throw std::logic_error("P-DFS: a move along a verified edge failed");

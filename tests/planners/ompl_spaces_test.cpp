@@ -265,22 +265,28 @@ class OmplConventionsTest : public ::testing::Test {
     void SetUp() override { ompl::msg::setLogLevel(ompl::msg::LOG_NONE); }
 };
 
-TEST_F(OmplConventionsTest, DubinsEdgesAreCheckedBothWaysByPdfsAndAsTravelledByOsp) {
-    // Dubins interpolation is not symmetric. P-DFS, whose knowledge is undirected (it steps back
-    // along its tree), checks a sensed edge both ways: more motion checks than attempts. OSP keeps
-    // each direction apart (directed knowledge) and checks the one it travels.
+TEST_F(OmplConventionsTest, DubinsEdgesAreCheckedBothWaysByDfsAndAsTravelledByOspAndPdfs) {
+    // Dubins interpolation is not symmetric. DFS, whose knowledge is undirected (it steps back
+    // along its tree), checks a sensed edge both ways: more motion checks than attempts. OSP and
+    // P-DFS keep each direction apart (directed knowledge) and check the one they travel.
     auto ss = makeSetup(SpaceKind::Dubins);
-    auto p = std::make_shared<PDFS>(ss->getSpaceInformation());
+    auto p = std::make_shared<DFS>(ss->getSpaceInformation());
     p->setStepsPerJoint(16);
     ss->setPlanner(p);
     ASSERT_EQ(ss->solve(30.0), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_GT(p->motionChecks(), p->lastResult().attemptCount());
-    auto forward = makeSetup(SpaceKind::Dubins);
-    auto o = std::make_shared<OSP>(forward->getSpaceInformation());
-    o->setStepsPerJoint(16);
-    forward->setPlanner(o);
-    ASSERT_EQ(forward->solve(30.0), ob::PlannerStatus::EXACT_SOLUTION);
-    EXPECT_LE(o->motionChecks(), o->lastResult().attemptCount());
+    for (const bool osp : {true, false}) {
+        auto forward = makeSetup(SpaceKind::Dubins);
+        std::shared_ptr<SensorBasedPlanner> o;
+        if (osp)
+            o = std::make_shared<OSP>(forward->getSpaceInformation());
+        else
+            o = std::make_shared<PDFS>(forward->getSpaceInformation());
+        o->setStepsPerJoint(16);
+        forward->setPlanner(o);
+        ASSERT_EQ(forward->solve(30.0), ob::PlannerStatus::EXACT_SOLUTION) << o->getName();
+        EXPECT_LE(o->motionChecks(), o->lastResult().attemptCount()) << o->getName();
+    }
     auto rv = makeSetup(SpaceKind::Se2);  // SE2 is symmetric: one check per sensed edge
     auto q = std::make_shared<OSP>(rv->getSpaceInformation());
     q->setStepsPerJoint(16);

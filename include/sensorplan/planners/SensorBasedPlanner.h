@@ -42,10 +42,11 @@ struct GoalPose;
 ///
 /// **Sensing.** Validity is discovered lazily: an edge costs si->checkMotion() only when the agent
 /// first tries it, as the arm's force sensor would report a contact. When the space's
-/// interpolation is not symmetric (Dubins), OSP keeps each direction of an edge apart (directed
-/// knowledge, checked as travelled); the other agents count an edge open only when the motion is
-/// valid in both directions. Either way every traversal the planner reports — back-steps
-/// included — was checked in the direction travelled.
+/// interpolation is not symmetric (Dubins), OSP and PDFS keep each direction of an edge apart
+/// (directed knowledge, checked as travelled; PDFS backs up over edges verified that way, or from
+/// its start); DFS and DStarLite count an edge open only when the motion is valid in both
+/// directions. Either way every traversal the planner reports — back-steps included — was
+/// checked in the direction travelled.
 ///
 /// **Goals.** GoalState, GoalStates (all one goal group, e.g. both elbow solutions),
 /// TaskSpaceGoal (all IK solutions of a task point as one group), any other GoalSampleableRegion
@@ -53,7 +54,9 @@ struct GoalPose;
 /// allows) and CoverageGoal (the cover-goal problem).
 ///
 /// **Solution.** EXACT_SOLUTION with, by default (`solution` = known_shortest), the shortest path
-/// from the start to the reached goal through edges known open (every one was traversed);
+/// from the start to the reached goal through edges known open (every one was traversed; on a
+/// car's lattice the shortest by motion length through the vertices driven to, the edges on it
+/// checked first in the direction travelled: a P-DFS tree's branch wanders);
 /// `solution` = executed gives the trajectory the arm executed while learning (back-steps and
 /// dead ends included; the thesis's quantity). Cover-goal solutions are the covering (executed)
 /// trajectory. The path handed to the problem definition has states at turns only: each run of
