@@ -31,10 +31,12 @@ og::PathGeometricPtr statePath(const ob::SpaceInformationPtr& si, const ob::Stat
 }
 
 std::vector<VertexId> verifiedShortestPath(Knowledge& knowledge, Sensor& sensor, VertexId from, VertexId to,
-                                           const std::function<double(VertexId, VertexId)>& length) {
+                                           const std::function<double(VertexId, VertexId)>& length,
+                                           const std::function<bool()>& stop) {
     using Entry = std::pair<double, VertexId>;
     std::vector<VertexId> nbrs;
     for (;;) {  // each round either returns or closes an edge
+        if (stop()) return knowledge.shortestOpenPath(from, to);
         std::unordered_map<VertexId, std::pair<double, VertexId>> best{{from, {0.0, from}}};  // distance, parent
         std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
         open.push({0.0, from});

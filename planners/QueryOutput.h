@@ -35,10 +35,12 @@ ompl::geometric::PathGeometricPtr statePath(const ompl::base::SpaceInformationPt
 /// edge and it searches again) until a route of open edges is left. Why: P-DFS's open edges are its
 /// tree, whose branch to the goal wanders (1.8x RRTConnect's length on Reeds-Shepp, 2.9-3.5x on
 /// Dubins in bench/se2_defaults); the vertices it visited are valid and lie around that branch.
-/// Empty when no route through visited vertices is left (never after a query that reached @p to
-/// with this knowledge: its trajectory's edges are open).
+/// When @p stop fires between rounds: Knowledge::shortestOpenPath() (the planner's termination
+/// condition holds here too). Empty when no route through visited vertices is left (never after a
+/// query that reached @p to with this knowledge: its trajectory's edges are open).
 std::vector<VertexId> verifiedShortestPath(Knowledge& knowledge, Sensor& sensor, VertexId from, VertexId to,
-                                           const std::function<double(VertexId, VertexId)>& length);
+                                           const std::function<double(VertexId, VertexId)>& length,
+                                           const std::function<bool()>& stop);
 
 /// One end of the last query: the exact state and the graph vertex it connected to.
 struct QueryEnd {

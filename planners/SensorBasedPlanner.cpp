@@ -267,7 +267,7 @@ ob::PlannerStatus SensorBasedPlanner::solveQuery(const ob::PlannerTerminationCon
     }
     cover_ = pose.cover;
     runAgent(ptc, std::move(pose.problem));
-    return finishQuery(pose);
+    return finishQuery(pose, ptc);
 }
 
 void SensorBasedPlanner::runAgent(const ob::PlannerTerminationCondition& ptc, Problem problem) {
@@ -310,7 +310,7 @@ void SensorBasedPlanner::runAgent(const ob::PlannerTerminationCondition& ptc, Pr
                 static_cast<unsigned long long>(result_.marks), static_cast<unsigned long long>(motionChecks_.load()));
 }
 
-ob::PlannerStatus SensorBasedPlanner::finishQuery(const GoalPose& pose) {
+ob::PlannerStatus SensorBasedPlanner::finishQuery(const GoalPose& pose, const ob::PlannerTerminationCondition& ptc) {
     if (result_.reached) {
         goalVertex_ = result_.trajectory.back();
         goalState_ = si_->cloneState(pose.states.at(goalVertex_));
@@ -328,7 +328,8 @@ ob::PlannerStatus SensorBasedPlanner::finishQuery(const GoalPose& pose) {
             if (!std::isfinite(longest)) return knowledge_->shortestOpenPath(startVertex_, goalVertex_);
             MotionSensor sensor(*states_, si_, !symmetric_ && !knowledge_->directed(), motionChecks_, longest);
             const auto length = [this](VertexId a, VertexId b) { return si_->distance((*states_)(a), (*states_)(b)); };
-            return verifiedShortestPath(*knowledge_, sensor, startVertex_, goalVertex_, length);
+            return verifiedShortestPath(*knowledge_, sensor, startVertex_, goalVertex_, length,
+                                        [&ptc] { return ptc(); });
         };
         if (result_.reached && solution_ == SolutionKind::KnownShortest)
             path = statePath(si_, startState_, known(), *states_, goalState_);

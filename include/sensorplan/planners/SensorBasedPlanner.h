@@ -264,7 +264,7 @@ class SensorBasedPlanner : public ompl::base::Planner {
     // The steps of solve(): each returns a status when the query ends there.
     ompl::base::PlannerStatus solveQuery(const ompl::base::PlannerTerminationCondition& ptc);
     void runAgent(const ompl::base::PlannerTerminationCondition& ptc, Problem problem);
-    ompl::base::PlannerStatus finishQuery(const GoalPose& pose);
+    ompl::base::PlannerStatus finishQuery(const GoalPose& pose, const ompl::base::PlannerTerminationCondition& ptc);
     /// The first start state's joint vector, if there is one.
     std::optional<Eigen::VectorXd> firstStart() const;
     void forgetQuery();
