@@ -1,5 +1,6 @@
 #include "sensorplan/planners/SensorBasedPlanner.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include <ompl/base/PlannerData.h>
@@ -268,7 +269,7 @@ ob::PlannerStatus SensorBasedPlanner::solveQuery(const ob::PlannerTerminationCon
     }
     cover_ = pose.cover;
     runAgent(ptc, std::move(pose.problem));
-    return finishQuery(pose);
+    return finishQuery(pose, ptc);
 }
 
 void SensorBasedPlanner::runAgent(const ob::PlannerTerminationCondition& ptc, Problem problem) {
@@ -294,7 +295,8 @@ void SensorBasedPlanner::runAgent(const ob::PlannerTerminationCondition& ptc, Pr
                 return GraphConnector(si_, *graph_, access_.nearest, *mapping_, *states_, connectCandidates_, getName())
                     .connectAll(startState_, GraphConnector::Direction::FromState, kEveryCandidate);
             },
-            [&](Problem p) { return runSearch(algorithm_, *graph_, sensor, std::move(p), options); });
+            [&](Problem p) { return runSearch(algorithm_, *graph_, sensor, std::move(p), options); },
+            algorithm_ != Algorithm::Osp);
     overBudget_ = budget.exceeded();
     if (overBudget_)
         OMPL_ERROR(
@@ -310,7 +312,7 @@ void SensorBasedPlanner::runAgent(const ob::PlannerTerminationCondition& ptc, Pr
                 static_cast<unsigned long long>(result_.marks), static_cast<unsigned long long>(motionChecks_.load()));
 }
 
-ob::PlannerStatus SensorBasedPlanner::finishQuery(const GoalPose& pose) {
+ob::PlannerStatus SensorBasedPlanner::finishQuery(const GoalPose& pose, const ob::PlannerTerminationCondition& ptc) {
     if (result_.reached) {
         goalVertex_ = result_.trajectory.back();
         goalState_ = si_->cloneState(pose.states.at(goalVertex_));
@@ -321,9 +323,18 @@ ob::PlannerStatus SensorBasedPlanner::finishQuery(const GoalPose& pose) {
             sensorplan::coveredCells(static_cast<const CoverageGoal&>(*pdef_->getGoal()), result_.trajectory, *states_);
     if (!result_.stopped && (result_.reached || cover_)) {
         og::PathGeometricPtr path = executed_;
+        // On a car's lattice the edges between visited vertices on the way are verified first
+        // (verifiedShortestPath(): P-DFS's tree branch wanders).
+        const double longest = longestCarMotion(access_.graph.get());
+        const auto known = [&] {
+            if (!std::isfinite(longest)) return knowledge_->shortestOpenPath(startVertex_, goalVertex_);
+            MotionSensor sensor(*states_, si_, !symmetric_ && !knowledge_->directed(), motionChecks_, longest);
+            const auto length = [this](VertexId a, VertexId b) { return si_->distance((*states_)(a), (*states_)(b)); };
+            return verifiedShortestPath(*knowledge_, sensor, startVertex_, goalVertex_, length,
+                                        [&ptc] { return ptc(); });
+        };
         if (result_.reached && solution_ == SolutionKind::KnownShortest)
-            path = statePath(si_, startState_, knowledge_->shortestOpenPath(startVertex_, goalVertex_), *states_,
-                             goalState_);
+            path = statePath(si_, startState_, known(), *states_, goalState_);
         pdef_->addSolutionPath(mergeStraightRuns(si_, *mapping_, *path, &mergeChecks_), false, 0.0, getName());
         return ob::PlannerStatus::EXACT_SOLUTION;
     }
