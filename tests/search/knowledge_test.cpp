@@ -54,7 +54,9 @@ void expectAgrees(const Knowledge& k, const Reference& ref, const std::vector<Ve
     ASSERT_EQ(k.knownEdgeCount(), ref.edges.size());
     ASSERT_EQ(k.visitedCount(), ref.visits.size());
     ASSERT_EQ(k.trunkCopy(), ref.trunk);
-    if (!ref.trunk.empty()) ASSERT_EQ(k.trunkTop(), ref.trunk.back());
+    if (!ref.trunk.empty()) {
+        ASSERT_EQ(k.trunkTop(), ref.trunk.back());
+    }
     std::vector<VertexId> nbrs, live, want;
     for (VertexId v : probes) {
         g.neighbors(v, nbrs);
