@@ -18,12 +18,19 @@
 // (OSP, PDFS) for an experiment away from their defaults, e.g. CHAIN_PARAMS=steps_per_joint=10,marking=focused;
 // a parameter the planner refuses ends the program. Per run it also prints the planner's moves and
 // failed moves (its progress properties; 0 for the sampling planners); CHAIN_STEPS=1 prints their
-// lattice's values per joint (stderr).
+// lattice's values per joint (stderr). Two options for studying a lattice (docs/PERFORMANCE.md, "Lattice
+// luck on the horn"): CHAIN_EPS=f scales the horn's half-width log(n) / n by f, so that its walls fall
+// elsewhere between the lattice's values (a lattice's cost on a few nearby horns, not on one);
+// CHAIN_FAILS=1 prints per run (stderr) which joint each motion check moves most, how many of those
+// failed and how many failed because the state they end on is in collision, and the failed checks by
+// the first joint's value and by the joint-space distance (summed over joints) from the demo's goal.
+// Its extra collision test is not counted as a state check but adds to the CPU time.
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -33,6 +40,7 @@
 #include <vector>
 
 #include <ompl/base/ScopedState.h>
+#include <ompl/base/spaces/SO2StateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/util/Console.h>
 
@@ -51,6 +59,68 @@ struct Run {
     double motionChecks = 0, stateChecks = 0, states = 0;
     double peakMiB = 0;
     double moves = 0, failedMoves = 0;
+};
+
+/// With CHAIN_FAILS=1: per joint, the motions that move it most, how many failed and how many of
+/// those end on a state in collision (the lattice vertex itself, not the edge between).
+class TracingMotionValidator : public horn_chain::CountingMotionValidator {
+  public:
+    TracingMotionValidator(const ob::SpaceInformationPtr& si, const horn_chain::ChainSpace& space)
+        : CountingMotionValidator(si),
+          space_(space),
+          tried_(space.links()),
+          failed_(space.links()),
+          endInvalid_(space.links()) {}
+    bool checkMotion(const ob::State* a, const ob::State* b) const override {
+        const bool ok = CountingMotionValidator::checkMotion(a, b);
+        record(a, b, ok);
+        return ok;
+    }
+    bool checkMotion(const ob::State* a, const ob::State* b, std::pair<ob::State*, double>& last) const override {
+        const bool ok = CountingMotionValidator::checkMotion(a, b, last);
+        record(a, b, ok);
+        return ok;
+    }
+    void print(unsigned n, const std::string& planner) const {
+        std::fprintf(stderr, "%u links, %s: per joint tried/failed/end-in-collision:", n, planner.c_str());
+        for (std::size_t j = 0; j < tried_.size(); ++j)
+            std::fprintf(stderr, " %zu:%u/%u/%u", j, tried_[j], failed_[j], endInvalid_[j]);
+        std::fprintf(stderr, "\n   failed by the first joint's value (pi/8 bins from -pi):");
+        for (unsigned b : byFirst_) std::fprintf(stderr, " %u", b);
+        std::fprintf(stderr, "\n   failed by the joint-space distance to the goal (sum over joints, bins of 0.5 rad):");
+        for (unsigned b : byGoal_) std::fprintf(stderr, " %u", b);
+        std::fprintf(stderr, "\n");
+    }
+
+  private:
+    void record(const ob::State* a, const ob::State* b, bool ok) const {
+        const auto* ca = a->as<ob::CompoundState>();
+        const auto* cb = b->as<ob::CompoundState>();
+        std::size_t most = 0;
+        double largest = -1;
+        for (std::size_t j = 0; j < tried_.size(); ++j) {
+            double d = std::fabs(ca->as<ob::SO2StateSpace::StateType>(j)->value -
+                                 cb->as<ob::SO2StateSpace::StateType>(j)->value);
+            d = std::min(d, 2 * M_PI - d);
+            if (d > largest) largest = d, most = j;
+        }
+        ++tried_[most];
+        if (ok) return;
+        ++failed_[most];
+        const double first = ca->as<ob::SO2StateSpace::StateType>(0)->value;
+        ++byFirst_[std::min<std::size_t>(15, static_cast<std::size_t>((first + M_PI) / (M_PI / 8)))];
+        double toGoal = 0;  // the demo's goal: pi - 0.001, then 0
+        for (std::size_t j = 0; j < tried_.size(); ++j) {
+            const double g = j == 0 ? M_PI - 0.001 : 0.0;
+            const double d = std::fabs(std::remainder(ca->as<ob::SO2StateSpace::StateType>(j)->value - g, 2 * M_PI));
+            toGoal += d;
+        }
+        ++byGoal_[std::min<std::size_t>(byGoal_.size() - 1, static_cast<std::size_t>(toGoal / 0.5))];
+        if (!horn_chain::chainValid(space_, b)) ++endInvalid_[most];
+    }
+    const horn_chain::ChainSpace& space_;
+    mutable std::vector<unsigned> tried_, failed_, endInvalid_, byFirst_ = std::vector<unsigned>(16),
+                                                                byGoal_ = std::vector<unsigned>(16);
 };
 
 /// CHAIN_PARAMS's key=value pairs (empty without it).
@@ -80,9 +150,9 @@ double cpuSeconds() {
 }
 
 /// One run, in the child: writes the Run to @p fd.
-void child(unsigned n, const std::string& planner, double limit, double simplifyLimit, int fd) {
+void child(unsigned n, const std::string& planner, double limit, double simplifyLimit, double epsScale, int fd) {
     using namespace horn_chain;
-    const double eps = std::log(static_cast<double>(n)) / n;
+    const double eps = epsScale * std::log(static_cast<double>(n)) / n;
     auto space = std::make_shared<ChainSpace>(n, hornEnvironment(n, eps));
     og::SimpleSetup ss(space);
     auto si = ss.getSpaceInformation();
@@ -92,7 +162,9 @@ void child(unsigned n, const std::string& planner, double limit, double simplify
         ++*stateChecks;
         return chainValid(*raw, s);
     });
-    auto counter = std::make_shared<CountingMotionValidator>(si);
+    const bool trace = std::getenv("CHAIN_FAILS") != nullptr;
+    auto tracer = trace ? std::make_shared<TracingMotionValidator>(si, *raw) : nullptr;
+    std::shared_ptr<CountingMotionValidator> counter = trace ? tracer : std::make_shared<CountingMotionValidator>(si);
     si->setMotionValidator(counter);
     horn_chain::setHornQuery(ss, n);
     const ob::PlannerPtr allocated = sensorplan::allocatePlanner(planner, si);
@@ -118,6 +190,7 @@ void child(unsigned n, const std::string& planner, double limit, double simplify
         ss.solve(ob::PlannerTerminationCondition([t0, limit] { return cpuSeconds() - t0 > limit; }));
     run.cpu = cpuSeconds() - t0;
     run.motionChecks = static_cast<double>(counter->count);
+    if (tracer) tracer->print(n, planner);
     run.stateChecks = static_cast<double>(*stateChecks);
     run.moves = progress(*allocated, "moves INTEGER");
     run.failedMoves = progress(*allocated, "failed_moves INTEGER");
@@ -143,7 +216,7 @@ void child(unsigned n, const std::string& planner, double limit, double simplify
     if (write(fd, &simplified, sizeof simplified) != static_cast<ssize_t>(sizeof simplified)) _exit(3);
 }
 
-Run runInChild(unsigned n, const std::string& planner, double limit, double simplifyLimit) {
+Run runInChild(unsigned n, const std::string& planner, double limit, double simplifyLimit, double epsScale) {
     int fds[2];
     Run run;
     if (pipe(fds) != 0) return run;
@@ -151,7 +224,7 @@ Run runInChild(unsigned n, const std::string& planner, double limit, double simp
     const pid_t pid = fork();
     if (pid == 0) {
         close(fds[0]);
-        child(n, planner, limit, simplifyLimit, fds[1]);
+        child(n, planner, limit, simplifyLimit, epsScale, fds[1]);
         _exit(0);
     }
     close(fds[1]);
@@ -232,6 +305,13 @@ int main(int argc, char** argv) {
     const double limit = *numbers[1];
     const std::vector<std::string> planners = split(argc > 4 ? argv[4] : "OSP,PDFS,RRTConnect,LazyPRM,KPIECE1");
     const double simplifyLimit = *numbers[2];
+    const char* epsText = std::getenv("CHAIN_EPS");
+    const std::optional<double> epsScale = epsText ? positive(epsText) : std::optional<double>(1.0);
+    if (!epsScale) {
+        std::fprintf(stderr, "CHAIN_EPS=%s: expected a positive number (the factor on the horn's half-width)\n",
+                     epsText);
+        return 2;
+    }
     for (const std::string& p : planners)
         if (!sensorplan::findPlanner(p)) {
             std::fprintf(stderr, "unknown planner %s\n", p.c_str());
@@ -246,7 +326,7 @@ int main(int argc, char** argv) {
             for (const std::string& p : planners) {
                 const bool deterministic = sensorplan::findPlanner(p)->agent.has_value();
                 if (r > 0 && deterministic && all[{n, p}].front().solved != 1) continue;
-                const Run run = runInChild(n, p, limit, simplifyLimit);
+                const Run run = runInChild(n, p, limit, simplifyLimit, *epsScale);
                 all[{n, p}].push_back(run);
                 std::printf("%u %s %d %d %.4f %.0f %.0f %.2f %.0f %.2f %.1f %.0f %.0f\n", n, p.c_str(), r + 1,
                             run.solved, run.cpu, run.motionChecks, run.stateChecks, run.length, run.states,
