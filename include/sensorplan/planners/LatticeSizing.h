@@ -86,7 +86,10 @@ int minStepsFromSpace(std::size_t joints);
 /// validity-checking segments of the space's distance, at least minStepsFromSpace(joints) and at most
 /// kMaxLatticeSteps values, and fewer on every joint if the lattice's ids would not fit
 /// (JointLattice::kIdLimit). A car's space (Dubins, Reeds-Shepp) gets the car's lattice instead
-/// (@p carSpacing times the turning radius, kCarHeadings).
+/// (@p carSpacing times the turning radius, kCarHeadings). On OMPL's horn at five widths near the
+/// demo's this is the one rule tried that OSP solves at 3-15 links on all of them; uniform lattices
+/// of 6 or 8 values sense 2-35x less at 5-12 links but have no path at 3 links and miss some
+/// widths at 13-15 (docs/PERFORMANCE.md, "Lattice luck on the horn").
 std::vector<int> latticeSteps(const ompl::base::StateSpacePtr& space, const JointSpaceMapping& mapping,
                               int stepsPerJoint, const Eigen::VectorXd& at, double carSpacing = kCarSpacing);
 
