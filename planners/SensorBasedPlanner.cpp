@@ -13,13 +13,13 @@
 #include "MemoryBudget.h"
 #include "MotionSensor.h"
 #include "QueryOutput.h"
-#include "ThrottledStop.h"
 #include "VertexStates.h"
 #include "sensorplan/cspace/JointLattice.h"
 #include "sensorplan/cspace/SheetGraph.h"
 #include "sensorplan/graph/ShuffledGraph.h"
 #include "sensorplan/planners/Goals.h"
 #include "sensorplan/planners/PathMerging.h"
+#include "sensorplan/planners/ThrottledStop.h"
 #include "sensorplan/search/Knowledge.h"
 
 namespace sensorplan {

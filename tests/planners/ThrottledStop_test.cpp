@@ -1,9 +1,9 @@
-// The sensor-based planners' stop condition, asked at most once per interval (planners/ThrottledStop.h).
+// The sensor-based planners' stop condition, asked at most once per interval (sensorplan/planners/ThrottledStop.h).
 #include <gtest/gtest.h>
 
 #include <chrono>
 
-#include "../../planners/ThrottledStop.h"
+#include "sensorplan/planners/ThrottledStop.h"
 
 namespace sensorplan {
 namespace {
