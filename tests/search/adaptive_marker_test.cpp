@@ -25,6 +25,12 @@ std::string show(const std::optional<MarkedNeighbor>& n) {
     return n ? "vertex " + std::to_string(n->vertex) + " mark " + std::to_string(n->mark) : std::string("none");
 }
 
+/// Whether makeMarker(MarkingKind::Adaptive, ...) makes a marker of type M.
+template <class M>
+bool makes(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy, const MarkerTuning& rule = {}) {
+    return dynamic_cast<M*>(makeMarker(MarkingKind::Adaptive, knowledge, goals, policy, rule).get()) != nullptr;
+}
+
 TEST(AdaptiveMarker, IsTheDefaultAndInTheNameTable) {
     EXPECT_EQ(kDefaultMarking, MarkingKind::Adaptive);
     EXPECT_EQ(SearchOptions{}.marking, kDefaultMarking);
@@ -45,12 +51,8 @@ TEST(AdaptiveMarker, IsTheDefaultAndInTheNameTable) {
     Knowledge kl(large), ks(small);
     GoalSet goals;
     goals.addGoal(0);
-    EXPECT_NE(
-        dynamic_cast<AdaptiveMarker*>(makeMarker(MarkingKind::Adaptive, kl, goals, MarkPolicy::AllVertices).get()),
-        nullptr);
-    EXPECT_NE(
-        dynamic_cast<IncrementalMarker*>(makeMarker(MarkingKind::Adaptive, ks, goals, MarkPolicy::AllVertices).get()),
-        nullptr);
+    EXPECT_TRUE(makes<AdaptiveMarker>(kl, goals, MarkPolicy::AllVertices));
+    EXPECT_TRUE(makes<IncrementalMarker>(ks, goals, MarkPolicy::AllVertices));
     // A coverage problem (a goal group per cell) gets the wavefront too, under either policy on a
     // grid and under OSP's elsewhere; P-DFS coverage off a grid (a graph with no grid geometry,
     // as a lattice) starts focused.
@@ -59,23 +61,13 @@ TEST(AdaptiveMarker, IsTheDefaultAndInTheNameTable) {
     const testing::ScatteredView offGrid(large);
     ASSERT_EQ(offGrid.gridGeometry(), nullptr);
     Knowledge ko(offGrid);
-    EXPECT_NE(
-        dynamic_cast<IncrementalMarker*>(makeMarker(MarkingKind::Adaptive, kl, cells, MarkPolicy::AllVertices).get()),
-        nullptr);
-    EXPECT_NE(
-        dynamic_cast<IncrementalMarker*>(makeMarker(MarkingKind::Adaptive, kl, cells, MarkPolicy::UnvisitedOnly).get()),
-        nullptr);
-    EXPECT_NE(
-        dynamic_cast<IncrementalMarker*>(makeMarker(MarkingKind::Adaptive, ko, cells, MarkPolicy::AllVertices).get()),
-        nullptr);
-    EXPECT_NE(
-        dynamic_cast<AdaptiveMarker*>(makeMarker(MarkingKind::Adaptive, ko, cells, MarkPolicy::UnvisitedOnly).get()),
-        nullptr);
+    EXPECT_TRUE(makes<IncrementalMarker>(kl, cells, MarkPolicy::AllVertices));
+    EXPECT_TRUE(makes<IncrementalMarker>(kl, cells, MarkPolicy::UnvisitedOnly));
+    EXPECT_TRUE(makes<IncrementalMarker>(ko, cells, MarkPolicy::AllVertices));
+    EXPECT_TRUE(makes<AdaptiveMarker>(ko, cells, MarkPolicy::UnvisitedOnly));
     MarkerTuning rule;
     rule.adaptiveFallbackFloor = 8;
-    EXPECT_NE(dynamic_cast<AdaptiveMarker*>(
-                  makeMarker(MarkingKind::Adaptive, ks, goals, MarkPolicy::AllVertices, rule).get()),
-              nullptr);
+    EXPECT_TRUE(makes<AdaptiveMarker>(ks, goals, MarkPolicy::AllVertices, rule));
 }
 
 TEST(AdaptiveMarker, CoverageOffAGridIsTheWavefrontUnderOspAndHandsOverAtTheCoverFloorUnderPdfs) {
@@ -94,14 +86,9 @@ TEST(AdaptiveMarker, CoverageOffAGridIsTheWavefrontUnderOspAndHandsOverAtTheCove
     EXPECT_TRUE(AdaptiveMarker::isCoverage(offGrid, cells));
     EXPECT_FALSE(AdaptiveMarker::isCoverage(offGrid, goal));
     EXPECT_FALSE(AdaptiveMarker::isCoverage(large, cells));
-    EXPECT_NE(
-        dynamic_cast<IncrementalMarker*>(makeMarker(MarkingKind::Adaptive, ko, cells, MarkPolicy::AllVertices).get()),
-        nullptr);
-    EXPECT_NE(dynamic_cast<AdaptiveMarker*>(makeMarker(MarkingKind::Adaptive, ko, goal, MarkPolicy::AllVertices).get()),
-              nullptr);
-    EXPECT_NE(
-        dynamic_cast<AdaptiveMarker*>(makeMarker(MarkingKind::Adaptive, kl, cells, MarkPolicy::AllVertices).get()),
-        nullptr);
+    EXPECT_TRUE(makes<IncrementalMarker>(ko, cells, MarkPolicy::AllVertices));
+    EXPECT_TRUE(makes<AdaptiveMarker>(ko, goal, MarkPolicy::AllVertices));
+    EXPECT_TRUE(makes<AdaptiveMarker>(kl, cells, MarkPolicy::AllVertices));
     static_assert(AdaptiveMarker::kCoverFallbackFloor < AdaptiveMarker::kFallbackFloor);
     const auto floorOf = [](const Knowledge& k, const GoalSet& g) {
         const std::unique_ptr<Marker> m = makeMarker(MarkingKind::Adaptive, k, g, MarkPolicy::UnvisitedOnly);
@@ -246,14 +233,10 @@ TEST(AdaptiveMarker, StaysFocusedOnALatticeTooLargeForTheWavefront) {
     const std::unique_ptr<Marker> onHuge = makeMarker(MarkingKind::Adaptive, kh, goals, MarkPolicy::AllVertices);
     EXPECT_NE(dynamic_cast<FocusedMarker*>(onHuge.get()), nullptr);
     EXPECT_EQ(dynamic_cast<AdaptiveMarker*>(onHuge.get()), nullptr);
-    EXPECT_NE(
-        dynamic_cast<AdaptiveMarker*>(makeMarker(MarkingKind::Adaptive, ka, goals, MarkPolicy::AllVertices).get()),
-        nullptr);
+    EXPECT_TRUE(makes<AdaptiveMarker>(ka, goals, MarkPolicy::AllVertices));
     MarkerTuning rule;
     rule.adaptiveFallbackFloor = 1;
-    EXPECT_NE(dynamic_cast<AdaptiveMarker*>(
-                  makeMarker(MarkingKind::Adaptive, kh, goals, MarkPolicy::AllVertices, rule).get()),
-              nullptr);
+    EXPECT_TRUE(makes<AdaptiveMarker>(kh, goals, MarkPolicy::AllVertices, rule));
     // It answers: the vertex next to the goal is one step from it.
     std::vector<VertexId> nbrs;
     huge.neighbors(0, nbrs);
