@@ -4,6 +4,7 @@
 // sensor allowed that way, and its "unreachable" holds on the directed graph.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <vector>
 
 #include "sensorplan/cspace/JointLattice.h"
@@ -45,6 +46,13 @@ SearchResult directedPdfs(const JointLattice& lattice, OneWaySensor& sensor, Ver
     return runPdfs(lattice, sensor, Problem::findGoal(lattice.id({0, 0}), goals), options);
 }
 
+/// Every move of @p r's trajectory is one @p sensor allows in the direction driven.
+void expectDrivenOneWay(const JointLattice& lattice, const OneWaySensor& sensor, const SearchResult& r) {
+    for (std::size_t i = 0; i + 1 < r.trajectory.size(); ++i)
+        EXPECT_TRUE(sensor.allowed(r.trajectory[i], r.trajectory[i + 1]))
+            << lattice.describe(r.trajectory[i]) << " -> " << lattice.describe(r.trajectory[i + 1]);
+}
+
 GTEST_TEST(DirectedPdfs, BacksUpWithoutSteppingBackAlongItsTree) {
     // From (0, 0) to (4, 4): the marks lead along y = 0 first, into dead ends none of whose tree
     // edges can be driven back; the one way is up the column x = 0, then along y = 4.
@@ -55,9 +63,7 @@ GTEST_TEST(DirectedPdfs, BacksUpWithoutSteppingBackAlongItsTree) {
     EXPECT_FALSE(r.unreachable);
     EXPECT_EQ(r.trajectory.front(), lattice.id({0, 0}));  // the last run from the root
     EXPECT_EQ(r.trajectory.back(), lattice.id({4, 4}));
-    for (std::size_t i = 0; i + 1 < r.trajectory.size(); ++i)
-        EXPECT_TRUE(sensor.allowed(r.trajectory[i], r.trajectory[i + 1]))
-            << lattice.describe(r.trajectory[i]) << " -> " << lattice.describe(r.trajectory[i + 1]);
+    expectDrivenOneWay(lattice, sensor, r);
     EXPECT_GT(r.failedMoves, 0u);  // it did drive into the dead ends
 }
 
@@ -69,10 +75,34 @@ GTEST_TEST(DirectedPdfs, UnreachableOnTheDirectedGraph) {
     EXPECT_FALSE(r.reached);
     EXPECT_TRUE(r.unreachable);
     EXPECT_FALSE(r.stopped);
-    for (std::size_t i = 0; i + 1 < r.trajectory.size(); ++i)
-        EXPECT_TRUE(sensor.allowed(r.trajectory[i], r.trajectory[i + 1]));
+    expectDrivenOneWay(lattice, sensor, r);
     // Each motion is tried once per direction at most: 5 x 5 vertices, at most 4 directions each.
     EXPECT_LE(sensor.tries, 5 * 5 * 4);
+}
+
+GTEST_TEST(DirectedPdfs, ForgettingCoverKeepsItsTrajectoryFromTheStart) {
+    // Cover-goal, PDFS-FORGET: from (0, 0) up the column to the goal (0, 2), where it forgets its
+    // tree (its root is now (0, 2)); the next goal, (3, 4), lies up the column too, but the marks
+    // lead along y = 2 first, into dead ends it cannot drive back from. Expect the trajectory still
+    // to start at (0, 0), every move allowed the way driven, both goals in it.
+    const JointLattice lattice({JointLimits{0, 4}, JointLimits{0, 4}}, 5);
+    OneWaySensor sensor(lattice, true);
+    Knowledge knowledge(lattice, true);
+    GoalSet groups;
+    groups.addGroup({lattice.id({0, 2})});
+    groups.addGroup({lattice.id({3, 4})});
+    SearchOptions options;
+    options.knowledge = &knowledge;
+    const SearchResult r =
+        runSearch(Algorithm::PdfsForget, lattice, sensor, Problem::coverGoal(lattice.id({0, 0}), groups), options);
+    EXPECT_EQ(r.goalsReached, 2u);
+    EXPECT_FALSE(r.unreachable);
+    ASSERT_FALSE(r.trajectory.empty());
+    EXPECT_EQ(r.trajectory.front(), lattice.id({0, 0}));
+    EXPECT_NE(std::find(r.trajectory.begin(), r.trajectory.end(), lattice.id({0, 2})), r.trajectory.end());
+    EXPECT_EQ(r.trajectory.back(), lattice.id({3, 4}));
+    expectDrivenOneWay(lattice, sensor, r);
+    EXPECT_GT(r.failedMoves, 0u);  // it did drive into the dead ends
 }
 
 }  // namespace

@@ -112,12 +112,21 @@ class AgentRun {
     }
 
     /// The robot starts again at @p v (directed knowledge: a P-DFS with no verified route back to
-    /// its trunk), keeping what it learnt: the trajectory begins anew there; moves, failed moves
-    /// and attempts go on counting.
+    /// its trunk's root), keeping what it learnt; moves, failed moves and attempts go on counting.
+    /// Find-goal: the trajectory begins anew at @p v. Cover-goal: it is cut back to the last time
+    /// the robot stood at @p v (PDFS-FORGET's root is the goal it last reached, P-DFS's its start),
+    /// so it still starts at the start and holds the goals reached on the way there.
     void restartAt(VertexId v) {
         current_ = v;
         knowledge_.visit(v);
-        result_.trajectory = {v};
+        IdVector& t = result_.trajectory;
+        std::size_t keep = findGoal() ? 0 : t.size();
+        while (keep > 0 && t[keep - 1] != v) --keep;
+        if (keep == 0) {
+            t = {v};
+        } else {
+            t.truncate(keep);
+        }
     }
 
     /// Called after every successful move. @return true when the search is over (find-goal
