@@ -45,4 +45,10 @@ SearchResult restartAtDeadEnds(SearchResult first, Problem problem, VertexId& st
     return result;
 }
 
+bool coverExhaustionProves(Algorithm algorithm, const SearchResult& result, VertexId startVertex) {
+    if (algorithm == Algorithm::Pdfs) return true;
+    if (algorithm == Algorithm::PdfsForget) return result.goalsReached == 0;  // (its root: still the start)
+    return !result.trajectory.empty() && result.trajectory.back() == startVertex;
+}
+
 }  // namespace sensorplan

@@ -63,4 +63,11 @@ SearchResult restartAtDeadEnds(SearchResult first, Problem fromStart, VertexId& 
                                const std::function<std::vector<VertexId>()>& startVertices,
                                const std::function<SearchResult(Problem)>& search, bool exhaustionProves = false);
 
+/// Cover-goal on directed knowledge, where no run starts again (a covering path cannot begin anew):
+/// whether @p result, a search that ran out of marked neighbours, proved the goals left unreachable
+/// from @p startVertex. P-DFS's exhaustion proves it from its root, the start vertex; OSP's only
+/// from where the car stands, PDFS-FORGET's from the goal it reached last (a car facing a wall,
+/// its way on a loop into the wall, proves nothing about the rest): so only when that is the start.
+bool coverExhaustionProves(Algorithm algorithm, const SearchResult& result, VertexId startVertex);
+
 }  // namespace sensorplan

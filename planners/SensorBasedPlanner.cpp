@@ -297,6 +297,15 @@ void SensorBasedPlanner::runAgent(const ob::PlannerTerminationCondition& ptc, Pr
             },
             [&](Problem p) { return runSearch(algorithm_, *graph_, sensor, std::move(p), options); },
             algorithm_ != Algorithm::Osp);
+    if (knowledge_->directed() && !restartable && result_.unreachable &&
+        !coverExhaustionProves(algorithm_, result_, startVertex_)) {
+        result_.unreachable = false;
+        OMPL_WARN(
+            "%s: cover-goal on a one-way space (a forward-only car): the search ended where no motion it can "
+            "drive leads on, which proves nothing about the goals left (a covering path cannot start again "
+            "as a find-goal query does); PDFS's covering ends only when none is reachable from the start",
+            getName().c_str());
+    }
     overBudget_ = budget.exceeded();
     if (overBudget_)
         OMPL_ERROR(
