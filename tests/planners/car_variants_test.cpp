@@ -8,11 +8,9 @@
 #include <memory>
 #include <string>
 
-#include <ompl/base/spaces/DubinsStateSpace.h>
-#include <ompl/base/spaces/ReedsSheppStateSpace.h>
-#include <ompl/geometric/SimpleSetup.h>
 #include <ompl/util/Console.h>
 
+#include "common/CarRoom.h"
 #include "sensorplan/planners/OSP.h"
 #include "sensorplan/planners/PDFS.h"
 
@@ -33,34 +31,7 @@ std::string name(const Variant& v) {
 }
 
 std::shared_ptr<og::SimpleSetup> room(const Variant& v) {
-    ob::StateSpacePtr space = v.dubins ? ob::StateSpacePtr(std::make_shared<ob::DubinsStateSpace>(v.radius))
-                                       : std::make_shared<ob::ReedsSheppStateSpace>(v.radius);
-    ob::RealVectorBounds bounds(2);
-    bounds.setLow(0);
-    bounds.setHigh(12 * v.radius);
-    space->as<ob::SE2StateSpace>()->setBounds(bounds);
-    auto ss = std::make_shared<og::SimpleSetup>(space);
-    const ob::SpaceInformation* si = ss->getSpaceInformation().get();
-    const double r = v.radius;
-    ss->setStateValidityChecker([si, r](const ob::State* s) {
-        const auto* q = s->as<ob::SE2StateSpace::StateType>();
-        const double x = q->getX() / r, y = q->getY() / r;
-        return si->satisfiesBounds(s) && !(x > 5 && x < 7 && y > 3 && y < 9);  // one box in the middle
-    });
-    ob::ScopedState<ob::SE2StateSpace> start(space), goal(space);
-    start->setXY(3 * r, 6 * r);
-    start->setYaw(v.startYaw);
-    goal->setXY(9 * r, 6 * r);
-    goal->setYaw(v.goalYaw);
-    ss->setStartAndGoalStates(start, goal);
-    return ss;
-}
-
-/// @p path passes check() and checkMotion() segment by segment in the direction travelled.
-void expectValidAsTravelled(const ob::SpaceInformationPtr& si, const og::PathGeometric& path, const std::string& who) {
-    EXPECT_TRUE(path.check()) << who;
-    for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
-        EXPECT_TRUE(si->checkMotion(path.getState(i), path.getState(i + 1))) << who << " segment " << i;
+    return testing::carRoom(v.dubins, v.radius, v.startYaw, v.goalYaw);
 }
 
 TEST(CarVariants, OspAndPdfsSolveAndEveryPathIsValidAsTravelled) {
@@ -83,7 +54,7 @@ TEST(CarVariants, OspAndPdfsSolveAndEveryPathIsValidAsTravelled) {
                             const ob::PlannerStatus status = ss->solve(10.0);
                             EXPECT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION) << who;
                             if (status != ob::PlannerStatus::EXACT_SOLUTION) break;
-                            expectValidAsTravelled(si, ss->getSolutionPath(), who);
+                            testing::expectValidAsTravelled(si, ss->getSolutionPath(), who);
                             length[executed] = ss->getSolutionPath().length();
                         }
                         // The path returned runs through the vertices driven, by the shortest route

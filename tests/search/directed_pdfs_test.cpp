@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <utility>
 #include <vector>
 
 #include "sensorplan/cspace/JointLattice.h"
@@ -37,47 +38,58 @@ class OneWaySensor final : public Sensor {
     bool climb_;
 };
 
-SearchResult directedPdfs(const JointLattice& lattice, OneWaySensor& sensor, VertexId goal) {
-    Knowledge knowledge(lattice, true);
-    GoalSet goals;
-    goals.addGroup({goal});
+/// The 5 x 5 lattice and its one-way sensor.
+struct OneWay {
+    explicit OneWay(bool climb) : sensor(lattice, climb) {}
+    JointLattice lattice{{JointLimits{0, 4}, JointLimits{0, 4}}, 5};
+    OneWaySensor sensor;
+};
+
+/// @p algorithm on @p problem, over directed knowledge of @p w's lattice.
+SearchResult directedRun(Algorithm algorithm, OneWay& w, Problem problem) {
+    Knowledge knowledge(w.lattice, true);
     SearchOptions options;
     options.knowledge = &knowledge;
-    return runPdfs(lattice, sensor, Problem::findGoal(lattice.id({0, 0}), goals), options);
+    return runSearch(algorithm, w.lattice, w.sensor, std::move(problem), options);
+}
+
+/// P-DFS from (0, 0) to @p goal.
+SearchResult directedPdfs(OneWay& w, VertexId goal) {
+    GoalSet goals;
+    goals.addGroup({goal});
+    return directedRun(Algorithm::Pdfs, w, Problem::findGoal(w.lattice.id({0, 0}), goals));
 }
 
 /// Every move of @p r's trajectory is one @p sensor allows in the direction driven.
-void expectDrivenOneWay(const JointLattice& lattice, const OneWaySensor& sensor, const SearchResult& r) {
+void expectDrivenOneWay(const OneWay& w, const SearchResult& r) {
     for (std::size_t i = 0; i + 1 < r.trajectory.size(); ++i)
-        EXPECT_TRUE(sensor.allowed(r.trajectory[i], r.trajectory[i + 1]))
-            << lattice.describe(r.trajectory[i]) << " -> " << lattice.describe(r.trajectory[i + 1]);
+        EXPECT_TRUE(w.sensor.allowed(r.trajectory[i], r.trajectory[i + 1]))
+            << w.lattice.describe(r.trajectory[i]) << " -> " << w.lattice.describe(r.trajectory[i + 1]);
 }
 
 GTEST_TEST(DirectedPdfs, BacksUpWithoutSteppingBackAlongItsTree) {
     // From (0, 0) to (4, 4): the marks lead along y = 0 first, into dead ends none of whose tree
     // edges can be driven back; the one way is up the column x = 0, then along y = 4.
-    const JointLattice lattice({JointLimits{0, 4}, JointLimits{0, 4}}, 5);
-    OneWaySensor sensor(lattice, true);
-    const SearchResult r = directedPdfs(lattice, sensor, lattice.id({4, 4}));
+    OneWay w(true);
+    const SearchResult r = directedPdfs(w, w.lattice.id({4, 4}));
     ASSERT_TRUE(r.reached);
     EXPECT_FALSE(r.unreachable);
-    EXPECT_EQ(r.trajectory.front(), lattice.id({0, 0}));  // the last run from the root
-    EXPECT_EQ(r.trajectory.back(), lattice.id({4, 4}));
-    expectDrivenOneWay(lattice, sensor, r);
+    EXPECT_EQ(r.trajectory.front(), w.lattice.id({0, 0}));  // the last run from the root
+    EXPECT_EQ(r.trajectory.back(), w.lattice.id({4, 4}));
+    expectDrivenOneWay(w, r);
     EXPECT_GT(r.failedMoves, 0u);  // it did drive into the dead ends
 }
 
 GTEST_TEST(DirectedPdfs, UnreachableOnTheDirectedGraph) {
     // No climbing: (0, 4) cannot be reached from (0, 0) (every path needs +y). P-DFS ends, saying so.
-    const JointLattice lattice({JointLimits{0, 4}, JointLimits{0, 4}}, 5);
-    OneWaySensor sensor(lattice, false);
-    const SearchResult r = directedPdfs(lattice, sensor, lattice.id({0, 4}));
+    OneWay w(false);
+    const SearchResult r = directedPdfs(w, w.lattice.id({0, 4}));
     EXPECT_FALSE(r.reached);
     EXPECT_TRUE(r.unreachable);
     EXPECT_FALSE(r.stopped);
-    expectDrivenOneWay(lattice, sensor, r);
+    expectDrivenOneWay(w, r);
     // Each motion is tried once per direction at most: 5 x 5 vertices, at most 4 directions each.
-    EXPECT_LE(sensor.tries, 5 * 5 * 4);
+    EXPECT_LE(w.sensor.tries, 5 * 5 * 4);
 }
 
 GTEST_TEST(DirectedPdfs, ForgettingCoverKeepsItsTrajectoryFromTheStart) {
@@ -85,23 +97,19 @@ GTEST_TEST(DirectedPdfs, ForgettingCoverKeepsItsTrajectoryFromTheStart) {
     // tree (its root is now (0, 2)); the next goal, (3, 4), lies up the column too, but the marks
     // lead along y = 2 first, into dead ends it cannot drive back from. Expect the trajectory still
     // to start at (0, 0), every move allowed the way driven, both goals in it.
-    const JointLattice lattice({JointLimits{0, 4}, JointLimits{0, 4}}, 5);
-    OneWaySensor sensor(lattice, true);
-    Knowledge knowledge(lattice, true);
+    OneWay w(true);
+    const JointLattice& lattice = w.lattice;
     GoalSet groups;
     groups.addGroup({lattice.id({0, 2})});
     groups.addGroup({lattice.id({3, 4})});
-    SearchOptions options;
-    options.knowledge = &knowledge;
-    const SearchResult r =
-        runSearch(Algorithm::PdfsForget, lattice, sensor, Problem::coverGoal(lattice.id({0, 0}), groups), options);
+    const SearchResult r = directedRun(Algorithm::PdfsForget, w, Problem::coverGoal(lattice.id({0, 0}), groups));
     EXPECT_EQ(r.goalsReached, 2u);
     EXPECT_FALSE(r.unreachable);
     ASSERT_FALSE(r.trajectory.empty());
     EXPECT_EQ(r.trajectory.front(), lattice.id({0, 0}));
     EXPECT_NE(std::find(r.trajectory.begin(), r.trajectory.end(), lattice.id({0, 2})), r.trajectory.end());
     EXPECT_EQ(r.trajectory.back(), lattice.id({3, 4}));
-    expectDrivenOneWay(lattice, sensor, r);
+    expectDrivenOneWay(w, r);
     EXPECT_GT(r.failedMoves, 0u);  // it did drive into the dead ends
 }
 
