@@ -149,12 +149,11 @@ void SensorBasedPlanner::setup() {
                                   " joints but the state space has " + std::to_string(mapping_->dof()));
         access_ = *userGraph_;
     } else {
-        // Ids must fit the lattice's numbering. Not thrown here (SimpleSetup::solve() calls setup()):
-        // solve() returns ABORT with the reason.
+        // Ids must fit the lattice's numbering. Neither thrown nor logged here (SimpleSetup::solve()
+        // calls setup() and then solve()): solve() says the reason and returns ABORT.
         const std::vector<int> steps = latticeSteps();  // sized once, for the check and the lattice
         latticeError_ = latticeTooLarge(steps_, steps);
         if (!latticeError_.empty()) {
-            OMPL_ERROR("%s: %s", getName().c_str(), latticeError_.c_str());
             setup_ = true;
             return;
         }

@@ -279,6 +279,34 @@ TEST(ConcurrentSolve, ASecondSolveWhileOneRunsIsRefused) {
     EXPECT_EQ(p->solve(30.0), ob::PlannerStatus::EXACT_SOLUTION);
 }
 
+// Setup: steps_per_joint 4096 on 6 joints (4.7e21 ids: more than a lattice can number), solved
+// through SimpleSetup, which calls setup() and then solve(). Expect ABORT and the reason said once
+// per solve(), not once by setup() and again by solve() (an outside user's run printed it twice).
+TEST(Misuse, ALatticeTooLargeIsSaidOncePerSolve) {
+    auto space = std::make_shared<ob::RealVectorStateSpace>(6);
+    space->setBounds(0.0, 1.0);
+    og::SimpleSetup ss(space);
+    ss.setStateValidityChecker([](const ob::State*) { return true; });
+    ob::ScopedState<> start(space), goal(space);
+    for (unsigned i = 0; i < 6; ++i) {
+        start[i] = 0.0;
+        goal[i] = 1.0;
+    }
+    ss.setStartAndGoalStates(start, goal);
+    auto p = std::make_shared<OSP>(ss.getSpaceInformation());
+    p->setStepsPerJoint(SensorBasedPlanner::kMaxSteps);
+    ss.setPlanner(p);
+    for (int solve = 1; solve <= 2; ++solve) {
+        CapturedLog log;
+        EXPECT_EQ(ss.solve(1.0), ob::PlannerStatus::ABORT);
+        const std::string& text = log.text();
+        const std::string what = "more than the 2^62 a lattice can number";
+        const std::size_t first = text.find(what);
+        ASSERT_NE(first, std::string::npos) << text;
+        EXPECT_EQ(text.find(what, first + 1), std::string::npos) << "said more than once:\n" << text;
+    }
+}
+
 // Setup: a fresh OSP. Expect the parameters to read back as they always have (what OMPL's Benchmark
 // writes into its logs): names, values and range suggestions.
 TEST(Parameters, ReadBackAsDeclared) {
