@@ -24,6 +24,14 @@ namespace sensorplan::cli {
 
 ArmPlanner parseScenePlanner(const std::string& name, ProblemKind kind) {
     if (const std::optional<ArmPlanner> planner = findArmPlanner(name, kind)) return *planner;
+    // A known planner of the other problem kind (PDFS-FORGET covers only; RRT and the like find a
+    // goal only): say which command runs it rather than calling it unknown.
+    if (const PlannerEntry* known = findPlanner(name))
+        throw InputError("--planner \"" + name + "\": " + known->name +
+                         (kind == ProblemKind::FindGoal ? " is a cover-goal planner: it runs with `sensorplan cover`"
+                                                        : " is a find-goal planner: it runs with `sensorplan plan`") +
+                         "; accepted by " + (kind == ProblemKind::FindGoal ? "plan" : "cover") + ": " +
+                         plannerNameList(kind) + " (case does not matter)");
     throw InputError("--planner \"" + name + "\": unknown planner for " +
                      (kind == ProblemKind::FindGoal ? "plan" : "cover") + "; accepted: " + plannerNameList(kind) +
                      " (case does not matter)");

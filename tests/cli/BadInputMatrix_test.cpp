@@ -521,6 +521,13 @@ std::vector<Row> rows() {
          {"cover", "--scene", "2link-boxes", "--time", "inf"},
          {"--time inf: must be a positive number of seconds, at most 1000000"}},
         {"unknown planner", {"plan", "--scene", "2link-boxes", "--planner", "Dijkstra"}, {"Dijkstra"}},
+        {"cover-goal planner for plan",
+         {"plan", "--scene", "2link-boxes", "--planner", "pdfs-forget"},
+         {"--planner \"pdfs-forget\": PDFS-FORGET is a cover-goal planner: it runs with `sensorplan cover`; "
+          "accepted by plan: OSP, "}},
+        {"find-goal planner for cover",
+         {"cover", "--scene", "2link-boxes", "--planner", "RRT"},
+         {"--planner \"RRT\": RRT is a find-goal planner: it runs with `sensorplan plan`; accepted by cover: OSP, "}},
         {"unknown bundled scene", {"plan", "--scene", "no-such-scene"}, {"no-such-scene", "bundled"}},
         {"benchmark zero runs",
          {"benchmark", "--scene", "2link-boxes", "--planners", "OSP", "--runs", "0", "--log",
