@@ -154,15 +154,21 @@ void addQueryProperties(ob::PlannerData& data, const SearchResult& result, bool 
 }
 
 void informUnreachable(const std::string& name, bool userGraph, bool oneWay) {
-    // An agent that steps back along its tree (DFS, D* Lite) keeps the undirected rule on a
-    // one-way space: say so, or its proof reads as one about the directed lattice OSP searches.
-    OMPL_INFORM(
+    constexpr const char* kFormat =
         "%s: no path on this graph: every path to the goal through its %s is blocked (proved by the search; "
-        "a finer lattice or a sampling planner may still find one in the continuous space)%s",
-        name.c_str(), userGraph ? "vertices" : "lattice",
-        oneWay ? "; the space's motions are one-way and this planner steps back along its tree, so an edge "
-                 "counted only where its motion is valid both ways (OSP and PDFS keep the directions apart)"
-               : "");
+        "a finer lattice or a sampling planner may still find one in the continuous space)%s";
+    const char* on = userGraph ? "vertices" : "lattice";
+    if (!oneWay) {
+        OMPL_INFORM(kFormat, name.c_str(), on, "");
+        return;
+    }
+    // An agent that steps back along its tree (DFS, D* Lite) keeps the undirected rule on a
+    // one-way space: its proof is not one about the directed lattice OSP searches (on a Dubins car
+    // it is the usual end, the car's reverse motions being loops), so it is a warning, which a
+    // user at OMPL's LOG_WARN sees beside the ABORT and goal_unreachable = 1.
+    OMPL_WARN(kFormat, name.c_str(), on,
+              "; the space's motions are one-way and this planner steps back along its tree, so an edge "
+              "counted only where its motion is valid both ways (OSP and PDFS keep the directions apart)");
 }
 
 }  // namespace sensorplan

@@ -15,8 +15,10 @@
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
+#include <ompl/util/Console.h>
 
 #include "sensorplan/graph/Graph.h"
+#include "sensorplan/planners/DFS.h"
 #include "sensorplan/planners/LatticeSizing.h"
 #include "sensorplan/planners/OSP.h"
 #include "sensorplan/planners/PDFS.h"
@@ -153,6 +155,37 @@ TEST(CarLattice, DubinsProblemOfAFewBoxesSolvedByOspAndPdfsAtDefaultSettings) {
         EXPECT_LT(known, 60.0) << (osp ? "OSP" : "PDFS");
         EXPECT_GE(solvedForward(carProblem(space, 10, room, {1, 1, 0}, {9, 9, M_PI / 2}), osp, "executed"), known);
     }
+}
+
+TEST(CarLattice, DfsOnADubinsCarWarnsThatItsProofIsUnderTheBothWaysRule) {
+    // The room of three boxes OSP and P-DFS solve above, searched by DFS at default settings. DFS
+    // steps back along its tree, so it counts an edge open only when the motion is valid both
+    // ways, and a forward-only car's reverse motions are loops: its "unreachable" is a proof under
+    // that rule, not on the directed lattice. An outside user at OMPL's LOG_WARN saw ABORT and
+    // goal_unreachable = 1 with nothing said (the reason was an Info line): it is a warning now.
+    struct Captured : ompl::msg::OutputHandler {
+        void log(const std::string& text, ompl::msg::LogLevel, const char*, int) override { all += text + "\n"; }
+        std::string all;
+    } captured;
+    const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
+    ompl::msg::useOutputHandler(&captured);
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    auto space = std::make_shared<ob::DubinsStateSpace>(1.0);
+    const auto room = [](double x, double y) {
+        return !((x >= 2 && x <= 3 && y <= 6) || (x >= 5 && x <= 6 && y >= 4) ||
+                 (x >= 7.5 && x <= 9 && y >= 2 && y <= 3));
+    };
+    auto ss = carProblem(space, 10, room, {1, 1, 0}, {9, 9, M_PI / 2});
+    auto dfs = std::make_shared<DFS>(ss->getSpaceInformation());
+    ss->setPlanner(dfs);
+    const ob::PlannerStatus status = ss->solve(30.0);
+    ompl::msg::restorePreviousOutputHandler();
+    ompl::msg::setLogLevel(level);
+    ASSERT_EQ(status, SensorBasedPlanner::kUnreachableStatus);
+    EXPECT_TRUE(dfs->provedUnreachable());
+    EXPECT_NE(captured.all.find("DFS: no path on this graph"), std::string::npos) << captured.all;
+    EXPECT_NE(captured.all.find("valid both ways (OSP and PDFS keep the directions apart)"), std::string::npos)
+        << captured.all;
 }
 
 TEST(CarLattice, NeighboursAreCarMotionsBothWays) {
