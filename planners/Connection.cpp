@@ -214,8 +214,13 @@ std::optional<ob::PlannerStatus> poseGoals(const GraphConnector& c, const ob::Pr
             return ob::PlannerStatus::INVALID_GOAL;
         }
         if (complete && seen > 0 && invalid == seen) {
-            // Every goal state is itself in collision (or out of bounds): no path can end there.
-            OMPL_INFORM("%s: every goal state (%zu) is invalid: the goal is unreachable", c.name(), seen);
+            // Every goal state is itself in collision (or out of bounds): no path can end there. A
+            // warning, as a start in collision is an error: at OMPL's LOG_WARN a user saw INVALID_GOAL
+            // with no reason.
+            OMPL_WARN(
+                "%s: every goal state (%zu) is invalid (the validity checker refuses it): the goal is "
+                "unreachable",
+                c.name(), seen);
             pose.everyGoalInvalid = true;
             return ob::PlannerStatus::INVALID_GOAL;
         }

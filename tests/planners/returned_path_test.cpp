@@ -242,5 +242,31 @@ TEST_F(ReturnedPathTest, StopReasonSaysInvalidGoalAndHasItsNames) {
               "invalid_goal|bad_input");
 }
 
+TEST_F(ReturnedPathTest, AGoalInCollisionIsSaidAtWarnLevel) {
+    // An outside user with OMPL's log at LOG_WARN got INVALID_GOAL and nothing said when the goal
+    // state lies in the wall (the reason was an Info line), while a start in collision or a goal out
+    // of the bounds are errors that name the cause: the goal's reason is a warning now.
+    struct Captured : ompl::msg::OutputHandler {
+        void log(const std::string& text, ompl::msg::LogLevel, const char*, int) override { all += text + "\n"; }
+        std::string all;
+    } captured;
+    auto ss = wallSetup(plane());
+    ob::ScopedState<> goal(ss->getStateSpace());
+    goal[0] = 0.0;  // in the wall
+    goal[1] = 0.0;
+    ss->setGoalState(goal);
+    auto p = std::make_shared<OSP>(ss->getSpaceInformation());
+    p->setStepsPerJoint(11);
+    ss->setPlanner(p);
+    const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
+    ompl::msg::useOutputHandler(&captured);
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    const ob::PlannerStatus status = ss->solve(1.0);
+    ompl::msg::restorePreviousOutputHandler();
+    ompl::msg::setLogLevel(level);
+    EXPECT_EQ(status, ob::PlannerStatus::INVALID_GOAL);
+    EXPECT_NE(captured.all.find("OSP: every goal state (1) is invalid"), std::string::npos) << captured.all;
+}
+
 }  // namespace
 }  // namespace sensorplan
