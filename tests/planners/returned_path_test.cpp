@@ -221,12 +221,18 @@ TEST_F(ReturnedPathTest, AMergedSegmentThatFailsItsMotionCheckIsSplit) {
     EXPECT_TRUE(expandsTo(si, *merged, dense));
 }
 
-TEST_F(ReturnedPathTest, StopReasonSaysInvalidGoalAndHasItsNames) {
+/// wallSetup(plane()) with its goal at (0, 0), in the wall.
+std::shared_ptr<og::SimpleSetup> goalInWallSetup() {
     auto ss = wallSetup(plane());
     ob::ScopedState<> goal(ss->getStateSpace());
-    goal[0] = 0.0;  // in the wall
+    goal[0] = 0.0;
     goal[1] = 0.0;
     ss->setGoalState(goal);
+    return ss;
+}
+
+TEST_F(ReturnedPathTest, StopReasonSaysInvalidGoalAndHasItsNames) {
+    auto ss = goalInWallSetup();
     auto p = std::make_shared<DFS>(ss->getSpaceInformation());
     p->setStepsPerJoint(11);
     ss->setPlanner(p);
@@ -250,11 +256,7 @@ TEST_F(ReturnedPathTest, AGoalInCollisionIsSaidAtWarnLevel) {
         void log(const std::string& text, ompl::msg::LogLevel, const char*, int) override { all += text + "\n"; }
         std::string all;
     } captured;
-    auto ss = wallSetup(plane());
-    ob::ScopedState<> goal(ss->getStateSpace());
-    goal[0] = 0.0;  // in the wall
-    goal[1] = 0.0;
-    ss->setGoalState(goal);
+    auto ss = goalInWallSetup();
     auto p = std::make_shared<OSP>(ss->getSpaceInformation());
     p->setStepsPerJoint(11);
     ss->setPlanner(p);
