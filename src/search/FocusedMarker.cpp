@@ -118,12 +118,65 @@ void FocusedMarker::pushItem(VertexId v, State& s, std::uint32_t slot, std::uint
     // holds exactly queued_ current items. (Counted after, a vertex new to the queue made the
     // difference -1 when nothing was stale, which wrapped to SIZE_MAX, and every such push
     // compacted the whole queue: a reset queuing coverage's goals everywhere was quadratic.)
-    const std::size_t stale = stacks_.size() - queued_;
-    if (stale > compactFloor_ && stale > kCompactShare * queued_) compactStacks();
+    compactIfStale();
     if (s.entry == kNoEntry) ++queued_;
     s.entry = nextStamp_++;
     keyedIn(lane, epoch);
     stacks_.push(slot, StackBucketQueue::Item{word, static_cast<std::uint32_t>(std::min(s.g, s.rhs)), s.entry}, lane);
+}
+
+void FocusedMarker::compactIfStale() {
+    // (live may exceed the items for a moment: a deferred item popped and not yet pushed again)
+    const std::size_t live = queued_ + deferred_;
+    const std::size_t stale = stacks_.size() > live ? stacks_.size() - live : 0;
+    if (stale > compactFloor_ && stale > kCompactShare * live) compactStacks();
+}
+
+void FocusedMarker::pushDeferred(VertexId u, const State& su, std::uint32_t slot) {
+    compactIfStale();
+    keyedIn(gens_.back().lane, epoch_);
+    const std::uint64_t word = packed_ ? radix_->pack(u) : u;
+    stacks_.push(slot, StackBucketQueue::Item{word, static_cast<std::uint32_t>(su.g) | kDeferTag, 0},
+                 gens_.back().lane);
+}
+
+void FocusedMarker::offerToNeighbors(VertexId u, std::uint32_t upTo) {
+    const Mark m = state(u).g + 1;
+    const auto offer = [&](VertexId s) {
+        State ss = state(s);
+        if (m >= ss.rhs || (ss.flags & kGoalFlag) || !markable(s)) return;
+        ss.rhs = m;
+        update(s, ss);
+    };
+    if (!generational_) {
+        knowledge_.forEachLiveNeighbor(u, expand_, offer);
+        return;
+    }
+    // A neighbour whose key as m's overconsistent vertex would be above upTo is not read (most of
+    // them on an arm would never be expanded): u's deferred item stands for it, at the least such key.
+    std::uint32_t least = std::numeric_limits<std::uint32_t>::max();
+    knowledge_.forEachLiveNeighbor(u, expand_, [&](VertexId s) {
+        const std::int64_t h = packed_ ? packedHeuristic(radix_->pack(s)) : heuristic(s);
+        const std::uint32_t slot = slotOf(s, m, h, true);
+        if (slot > upTo) {
+            least = std::min(least, slot);
+        } else {
+            offer(s);
+        }
+    });
+    State su = state(u);
+    if (least == std::numeric_limits<std::uint32_t>::max()) {
+        if (!(su.flags & kDeferFlag)) return;
+        endDeferral(su);
+        write(u, su);
+        return;
+    }
+    if (!(su.flags & kDeferFlag)) {
+        su.flags |= kDeferFlag;
+        ++deferred_;
+        write(u, su);
+    }
+    pushDeferred(u, su, least);
 }
 
 inline void FocusedMarker::update(VertexId v, State s) {
@@ -219,6 +272,7 @@ void FocusedMarker::expandTop() {
     ++pops_;
     VertexId u;
     State su;
+    std::uint32_t upTo = 0;  // (stacked: the bound the top was popped at)
     if (stacked_) {
         // The generation of the lowest bound: its top slot's items are popped, the ones whose key
         // grew past that bound re-queued into the newest generation.
@@ -244,6 +298,11 @@ void FocusedMarker::expandTop() {
             return;
         u = itemVertex(item);
         su = state(u);
+        upTo = std::max(slot, bound);
+        if (item.tag & kDeferTag) {  // u's deferred neighbours, the ones whose key is now at the top
+            if (deferralCurrent(su, item)) offerToNeighbors(u, upTo);
+            return;
+        }
         if (su.entry != item.stamp) return;  // u changed key since: a later item of it is current
     } else {
         if (!pending_.empty()) releasePending();
@@ -273,17 +332,12 @@ void FocusedMarker::expandTop() {
         su.g = su.rhs;
         write(u, su);
         if (!(su.flags & kGoalFlag)) ++marks_;  // goals' zeros were counted by reset()
-        const Mark m = su.g + 1;
-        knowledge_.forEachLiveNeighbor(u, expand_, [&](VertexId s) {
-            State ss = state(s);
-            if (m >= ss.rhs || (ss.flags & kGoalFlag) || !markable(s)) return;
-            ss.rhs = m;
-            update(s, ss);
-        });
+        offerToNeighbors(u, upTo);              // (a deferral of an earlier g ends there: its items' tags are stale)
     } else {
         // Underconsistent: u's mark is no longer supported; raise it and re-derive its dependants.
         const Mark old = su.g;
         su.g = kInf;
+        endDeferral(su);
         update(u, su);
         knowledge_.forEachLiveNeighbor(u, expand_, [&](VertexId s) {
             State ss = state(s);
@@ -298,6 +352,13 @@ void FocusedMarker::expandTop() {
 
 std::uint32_t FocusedMarker::currentSlot(const StackBucketQueue::Item& item, std::uint32_t slot,
                                          std::uint64_t epoch) const {
+    if (item.tag & kDeferTag) {  // u's deferred neighbours' keys are >= g(u) + 1 + H(u) - 1 (H is consistent)
+        const std::int64_t g = item.tag & ~kDeferTag;
+        const std::int64_t h = packed_ ? packedHeuristic(item.vertex) : heuristic(item.vertex);
+        const std::int64_t current = 2 * (g + h + km_) + 1;
+        if (current >= std::numeric_limits<std::int32_t>::max()) keyOutOfRange(itemVertex(item));
+        return static_cast<std::uint32_t>(current);
+    }
     if (packed_) {  // H from the item's digits: a shift and a mask each
         const std::int64_t current = 2 * (std::int64_t{item.tag} + packedHeuristic(item.vertex) + km_) + (slot & 1);
         if (current >= std::numeric_limits<std::int32_t>::max()) keyOutOfRange(radix_->unpack(item.vertex));
@@ -322,15 +383,16 @@ std::uint32_t FocusedMarker::currentSlot(const StackBucketQueue::Item& item, std
 void FocusedMarker::compactStacks() {
     pops_ += stacks_.size();  // (work: every item is read)
     oldDirty_ = true;
-    stacks_.compact([this](const StackBucketQueue::Item& item) { return state(itemVertex(item)).entry == item.stamp; });
+    stacks_.compact([this](const StackBucketQueue::Item& item) { return current(item); });
 }
 
 void FocusedMarker::rebuildStacks(bool rekey) {
     stackScratch_.clear();
     oldDirty_ = true;
     stacks_.forEachInLanes([this](std::size_t lane, std::uint32_t slot, const StackBucketQueue::Item& item) {
-        const VertexId v = itemVertex(item);
-        if (state(v).entry == item.stamp) stackScratch_.push_back(Requeue{slot, v, generationOf(lane).epoch, lane});
+        if (current(item))
+            stackScratch_.push_back(
+                Requeue{slot, itemVertex(item), generationOf(lane).epoch, lane, (item.tag & kDeferTag) != 0});
     });
     stacks_.clear();
     queued_ = 0;
@@ -339,6 +401,14 @@ void FocusedMarker::rebuildStacks(bool rekey) {
     // only the order of expansions among equal keys, never an answer)
     for (const Requeue& r : stackScratch_) {
         State s = state(r.vertex);
+        if (r.deferred) {  // (re-keyed: the least key its deferred neighbours can have, currentSlot()'s)
+            keyedIn(rekey ? gens_.back().lane : r.lane, rekey ? kNoEpoch : r.epoch);
+            const std::uint64_t word = packed_ ? radix_->pack(r.vertex) : r.vertex;
+            const StackBucketQueue::Item item{word, static_cast<std::uint32_t>(s.g) | kDeferTag, 0};
+            stacks_.push(rekey ? currentSlot(item, r.slot, kNoEpoch) : r.slot, item,
+                         rekey ? gens_.back().lane : r.lane);
+            continue;
+        }
         s.entry = kNoEntry;
         pushItem(r.vertex, s, rekey ? slotOf(r.vertex, s) : r.slot, rekey ? kNoEpoch : r.epoch,
                  packed_ ? radix_->pack(r.vertex) : r.vertex, rekey ? gens_.back().lane : r.lane);
@@ -397,6 +467,7 @@ void FocusedMarker::reset() {
     stacks_.clear();
     clearGenerations();
     queued_ = 0;
+    deferred_ = 0;
     nextStamp_ = 0;
     pending_.clear();
     nearTarget_ = kNoVertex;
@@ -449,6 +520,7 @@ void FocusedMarker::onTreeEntered(VertexId v) {
     const Mark old = s.g;
     s.g = kInf;
     s.rhs = kInf;
+    endDeferral(s);
     update(v, s);
     if (old >= kInf) return;
     knowledge_.liveNeighbors(v, nbrs_);
@@ -479,7 +551,7 @@ void FocusedMarker::onGoalsRetired(const std::vector<VertexId>& vertices) {
 // The query
 
 bool FocusedMarker::settled(const State& s, std::int64_t h) const {
-    if (queued_ == 0) return true;
+    if (queueEmpty()) return true;
     if (s.g != s.rhs || s.g >= kInf) return false;
     const std::int64_t key = s.g + h;
     return key < top_ || (key == top_ && !underAtTop_);  // (L2)
@@ -496,7 +568,7 @@ std::int64_t FocusedMarker::lowerBound(VertexId x) {
 }
 
 bool FocusedMarker::decide(std::optional<MarkedNeighbor>& out) {
-    const bool empty = queued_ == 0;
+    const bool empty = queueEmpty();
     const std::int64_t lowest = empty ? 0 : topSlot();
     top_ = empty ? kNoTop : lowest / 2;
     underAtTop_ = !empty && lowest % 2 == 0;
@@ -562,13 +634,13 @@ std::optional<MarkedNeighbor> FocusedMarker::lowestNeighbor(VertexId v) {
         stallAt_ = stallExpansions_;
         std::int64_t lastTop = -1;
         for (;;) {
-            const std::int64_t top = queued_ == 0 ? kNoTop : topSlot();
+            const std::int64_t top = queueEmpty() ? kNoTop : topSlot();
             if (dirty_ || top != lastTop) {
                 dirty_ = false;
                 lastTop = top;
                 if (decide(out)) break;
             }
-            if (queued_ == 0) throw std::logic_error("FocusedMarker: undecided with every vertex consistent");
+            if (queueEmpty()) throw std::logic_error("FocusedMarker: undecided with every vertex consistent");
             poll();
             expandTop();
             if (grid_ != nullptr && queryExpansions_ >= stallAt_) onStall();

@@ -118,8 +118,8 @@ class FocusedMarker : public Marker {
     std::uint64_t queryExpansions() const { return queryExpansions_; }
     /// Distinct vertices written since the last reset() (the region the marks have reached).
     std::uint64_t touchedSinceReset() const { return touchedCount_; }
-    /// Vertices in the queue or pending (the inconsistent ones).
-    std::size_t queued() const { return queued_; }
+    /// Vertices in the queue or pending (the inconsistent ones), and the ones holding a deferred item.
+    std::size_t queued() const { return queued_ + deferred_; }
     /// Queue items held, the ones no longer current included: on grids queued() less the pending
     /// goals; on scattered-id graphs at most 3 queued() + the floor + 1 (compaction).
     std::size_t queueItems() const { return stacked_ ? stacks_.size() : queue_.size(); }
@@ -135,8 +135,15 @@ class FocusedMarker : public Marker {
   private:
     static constexpr Mark kInf = std::numeric_limits<Mark>::max() / 4;
     static constexpr std::int32_t kNoEntry = BucketQueue::kNone;
-    enum : std::uint32_t { kGoalFlag = 1, kWatchFlag = 2, kTouchedFlag = 4, kPendingFlag = 8 };  // (see StoredState)
-    struct State {                                                                               // 16 bytes, no padding
+    // kDeferFlag: the vertex holds a deferred item (partial expansion, below).
+    enum : std::uint32_t {
+        kGoalFlag = 1,
+        kWatchFlag = 2,
+        kTouchedFlag = 4,
+        kPendingFlag = 8,
+        kDeferFlag = 16
+    };              // (see StoredState)
+    struct State {  // 16 bytes, no padding
         Mark g = kInf;
         Mark rhs = kInf;
         // The vertex's queue entry (BucketQueue) or its current item's stamp (StackBucketQueue);
@@ -330,6 +337,7 @@ class FocusedMarker : public Marker {
         VertexId vertex;
         std::uint64_t epoch;
         std::size_t lane;
+        bool deferred;  // a deferred item (else the vertex's current one)
     };
     // Key generations (stacks_, off grids): the items are kept in one lane of stacks_ per
     // generation, the run of queries between two moves of the target in which they were keyed (or
@@ -409,7 +417,35 @@ class FocusedMarker : public Marker {
     /// The current slot of a stacks_ item at @p slot (its key grows, never falls, as H changes).
     /// @p epoch: the one its slot was computed in (its generation's; kNoEpoch when unknown).
     std::uint32_t currentSlot(const StackBucketQueue::Item& item, std::uint32_t slot, std::uint64_t epoch) const;
-    std::size_t queued_ = 0;      // vertices with an entry or a current item (the inconsistent ones)
+    std::size_t queued_ = 0;    // vertices with an entry or a current item (the inconsistent ones)
+    std::size_t deferred_ = 0;  // vertices with kDeferFlag (a deferred item of theirs is in stacks_)
+    // Partial expansion (generational_ only): a deferred item's tag is g(u) | kDeferTag.
+    static constexpr std::uint32_t kDeferTag = std::uint32_t{1} << 31;
+    /// Whether the queue holds nothing that proves anything (no inconsistent vertex, no deferral).
+    bool queueEmpty() const { return queued_ + deferred_ == 0; }
+    /// Whether the deferred item @p item (its vertex @p u, state @p su) is u's current deferral.
+    static bool deferralCurrent(const State& su, const StackBucketQueue::Item& item) {
+        return (su.flags & kDeferFlag) && static_cast<std::uint32_t>(su.g) == (item.tag & ~kDeferTag);
+    }
+    /// u's g is about to change: its deferral (if any) ends.
+    void endDeferral(State& su) {
+        if (!(su.flags & kDeferFlag)) return;
+        su.flags &= ~static_cast<std::uint32_t>(kDeferFlag);
+        --deferred_;
+    }
+    /// Offers u's contribution g(u) + 1 (u consistent at g(u) finite) to its live neighbours:
+    /// the ones whose key would be at most @p upTo (a slot) now, the others deferred under one
+    /// item of u's (generational_; elsewhere @p upTo is ignored and every neighbour is offered).
+    void offerToNeighbors(VertexId u, std::uint32_t upTo);
+    /// Pushes u's deferred item at @p slot.
+    void pushDeferred(VertexId u, const State& su, std::uint32_t slot);
+    /// Compacts stacks_ when the items no longer current pass the floor and twice the live ones.
+    void compactIfStale();
+    /// Whether a stacks_ item is current: its vertex's queue item, or its current deferral.
+    bool current(const StackBucketQueue::Item& item) const {
+        const State s = state(itemVertex(item));
+        return item.tag & kDeferTag ? deferralCurrent(s, item) : s.entry == item.stamp;
+    }
     std::int32_t nextStamp_ = 0;  // the next item's stamp
     std::size_t compactFloor_ = kCompactFloor;
     std::int64_t top_ = 0;               // decide(): the lowest key in the queue (T), and whether an
