@@ -132,15 +132,15 @@ void FocusedMarker::compactIfStale() {
     if (stale > compactFloor_ && stale > kCompactShare * live) compactStacks();
 }
 
-void FocusedMarker::pushDeferred(VertexId u, const State& su, std::uint32_t slot) {
+void FocusedMarker::pushDeferred(VertexId u, const State& su, std::uint32_t slot, std::uint32_t mask) {
     compactIfStale();
     keyedIn(gens_.back().lane, epoch_);
     const std::uint64_t word = packed_ ? radix_->pack(u) : u;
-    stacks_.push(slot, StackBucketQueue::Item{word, static_cast<std::uint32_t>(su.g) | kDeferTag, 0},
-                 gens_.back().lane);
+    const StackBucketQueue::Item item{word, static_cast<std::uint32_t>(su.g) | kDeferTag, static_cast<std::int32_t>(mask)};
+    stacks_.push(slot, item, gens_.back().lane);
 }
 
-void FocusedMarker::offerToNeighbors(VertexId u, std::uint32_t upTo) {
+void FocusedMarker::offerToNeighbors(VertexId u, std::uint32_t upTo, std::uint32_t among) {
     const Mark m = state(u).g + 1;
     const auto offer = [&](VertexId s) {
         State ss = state(s);
@@ -152,20 +152,43 @@ void FocusedMarker::offerToNeighbors(VertexId u, std::uint32_t upTo) {
         knowledge_.forEachLiveNeighbor(u, expand_, offer);
         return;
     }
-    // A neighbour whose key as m's overconsistent vertex would be above upTo is not read (most of
-    // them on an arm would never be expanded): u's deferred item stands for it, at the least such key.
-    std::uint32_t least = std::numeric_limits<std::uint32_t>::max();
-    knowledge_.forEachLiveNeighbor(u, expand_, [&](VertexId s) {
-        const std::int64_t h = packed_ ? packedHeuristic(radix_->pack(s)) : heuristic(s);
-        const std::uint32_t slot = slotOf(s, m, h, true);
-        if (slot > upTo) {
-            least = std::min(least, slot);
-        } else {
-            offer(s);
+    // A neighbour (of the first kDeferBits in graph order) whose key as m's overconsistent vertex
+    // would be above upTo is not read (most of them on an arm would never be expanded): u's
+    // deferred item stands for it, at the least such key, its bit set in the item's mask. The
+    // edges' status is read only when some neighbour is offered (on a 15-link arm a live
+    // neighbour list costs a look-up per direction past Knowledge's record).
+    knowledge_.graph().neighbors(u, expand_);
+    std::uint32_t least = std::numeric_limits<std::uint32_t>::max(), deferred = 0;
+    offered_.clear();
+    for (std::size_t i = 0; i < expand_.size(); ++i) {
+        if (i < kDeferBits) {
+            const std::uint32_t bit = std::uint32_t{1} << i;
+            if (!(among & bit)) continue;
+            const VertexId s = expand_[i];
+            const std::int64_t h = packed_ ? packedHeuristic(radix_->pack(s)) : heuristic(s);
+            const std::uint32_t slot = slotOf(s, m, h, true);
+            if (slot > upTo) {
+                least = std::min(least, slot);
+                deferred |= bit;
+                continue;
+            }
         }
-    });
+        offered_.push_back(i);
+    }
+    if (!offered_.empty()) {
+        // The live neighbours are the graph's in its order, the closed ones left out.
+        knowledge_.liveNeighbors(u, liveScratch_);
+        std::size_t j = 0, k = 0;
+        for (std::size_t i = 0; i < expand_.size() && k < offered_.size(); ++i) {
+            const bool live = j < liveScratch_.size() && liveScratch_[j] == expand_[i];
+            if (live) ++j;
+            if (offered_[k] != i) continue;
+            ++k;
+            if (live) offer(expand_[i]);
+        }
+    }
     State su = state(u);
-    if (least == std::numeric_limits<std::uint32_t>::max()) {
+    if (deferred == 0) {
         if (!(su.flags & kDeferFlag)) return;
         endDeferral(su);
         write(u, su);
@@ -176,7 +199,7 @@ void FocusedMarker::offerToNeighbors(VertexId u, std::uint32_t upTo) {
         ++deferred_;
         write(u, su);
     }
-    pushDeferred(u, su, least);
+    pushDeferred(u, su, least, deferred);
 }
 
 inline void FocusedMarker::update(VertexId v, State s) {
@@ -300,7 +323,7 @@ void FocusedMarker::expandTop() {
         su = state(u);
         upTo = std::max(slot, bound);
         if (item.tag & kDeferTag) {  // u's deferred neighbours, the ones whose key is now at the top
-            if (deferralCurrent(su, item)) offerToNeighbors(u, upTo);
+            if (deferralCurrent(su, item)) offerToNeighbors(u, upTo, static_cast<std::uint32_t>(item.stamp));
             return;
         }
         if (su.entry != item.stamp) return;  // u changed key since: a later item of it is current
@@ -332,7 +355,7 @@ void FocusedMarker::expandTop() {
         su.g = su.rhs;
         write(u, su);
         if (!(su.flags & kGoalFlag)) ++marks_;  // goals' zeros were counted by reset()
-        offerToNeighbors(u, upTo);              // (a deferral of an earlier g ends there: its items' tags are stale)
+        offerToNeighbors(u, upTo, ~std::uint32_t{0});  // (a deferral of an earlier g ends there: its items' tags are stale)
     } else {
         // Underconsistent: u's mark is no longer supported; raise it and re-derive its dependants.
         const Mark old = su.g;
@@ -392,7 +415,8 @@ void FocusedMarker::rebuildStacks(bool rekey) {
     stacks_.forEachInLanes([this](std::size_t lane, std::uint32_t slot, const StackBucketQueue::Item& item) {
         if (current(item))
             stackScratch_.push_back(
-                Requeue{slot, itemVertex(item), generationOf(lane).epoch, lane, (item.tag & kDeferTag) != 0});
+                Requeue{slot, itemVertex(item), generationOf(lane).epoch, lane, (item.tag & kDeferTag) != 0,
+                        static_cast<std::uint32_t>(item.stamp)});
     });
     stacks_.clear();
     queued_ = 0;
@@ -404,7 +428,8 @@ void FocusedMarker::rebuildStacks(bool rekey) {
         if (r.deferred) {  // (re-keyed: the least key its deferred neighbours can have, currentSlot()'s)
             keyedIn(rekey ? gens_.back().lane : r.lane, rekey ? kNoEpoch : r.epoch);
             const std::uint64_t word = packed_ ? radix_->pack(r.vertex) : r.vertex;
-            const StackBucketQueue::Item item{word, static_cast<std::uint32_t>(s.g) | kDeferTag, 0};
+            const StackBucketQueue::Item item{word, static_cast<std::uint32_t>(s.g) | kDeferTag,
+                                              static_cast<std::int32_t>(r.mask)};
             stacks_.push(rekey ? currentSlot(item, r.slot, kNoEpoch) : r.slot, item,
                          rekey ? gens_.back().lane : r.lane);
             continue;

@@ -337,7 +337,8 @@ class FocusedMarker : public Marker {
         VertexId vertex;
         std::uint64_t epoch;
         std::size_t lane;
-        bool deferred;  // a deferred item (else the vertex's current one)
+        bool deferred;       // a deferred item (else the vertex's current one) ...
+        std::uint32_t mask;  // ... and its deferred neighbours
     };
     // Key generations (stacks_, off grids): the items are kept in one lane of stacks_ per
     // generation, the run of queries between two moves of the target in which they were keyed (or
@@ -436,9 +437,14 @@ class FocusedMarker : public Marker {
     /// Offers u's contribution g(u) + 1 (u consistent at g(u) finite) to its live neighbours:
     /// the ones whose key would be at most @p upTo (a slot) now, the others deferred under one
     /// item of u's (generational_; elsewhere @p upTo is ignored and every neighbour is offered).
-    void offerToNeighbors(VertexId u, std::uint32_t upTo);
-    /// Pushes u's deferred item at @p slot.
-    void pushDeferred(VertexId u, const State& su, std::uint32_t slot);
+    /// @p among: the neighbours (bits by index in graph order) offered or deferred again; past
+    /// kDeferBits every neighbour is offered.
+    void offerToNeighbors(VertexId u, std::uint32_t upTo, std::uint32_t among);
+    /// Pushes u's deferred item at @p slot, for the neighbours @p mask.
+    void pushDeferred(VertexId u, const State& su, std::uint32_t slot, std::uint32_t mask);
+    static constexpr std::size_t kDeferBits = 32;  // (a deferred item's stamp holds its mask)
+    std::vector<std::size_t> offered_;             // offerToNeighbors() scratch: the indices offered ...
+    std::vector<VertexId> liveScratch_;            // ... and the live neighbours
     /// Compacts stacks_ when the items no longer current pass the floor and twice the live ones.
     void compactIfStale();
     /// Whether a stacks_ item is current: its vertex's queue item, or its current deferral.
