@@ -38,6 +38,11 @@ FocusedMarker::FocusedMarker(const Knowledge& knowledge, const GoalSet& goals, M
     radix_ = knowledge.graph().mixedRadixIds();
     stacked_ = knowledge.graph().scatteredIds();
     generational_ = stacked_ && grid_ == nullptr;
+    // Partial expansion where the lattice's degree passes Knowledge's record (more than 8 joints):
+    // there a live-neighbour list costs a look-up per further direction, which deferred neighbours
+    // do not pay; below it the deferred items' pops cost more than the stored vertices they save
+    // (7-link horn: OSP 7% and P-DFS 21% slower, docs/PERFORMANCE.md).
+    partial_ = generational_ && radix_ != nullptr && 2 * radix_->size() > Knowledge::kMaxDirections;
     clearGenerations();
     if (radix_ != nullptr) targetDigits_.assign(radix_->size(), 0);
     packed_ = stacked_ && radix_ != nullptr && grid_ == nullptr && radix_->packable();
@@ -136,7 +141,8 @@ void FocusedMarker::pushDeferred(VertexId u, const State& su, std::uint32_t slot
     compactIfStale();
     keyedIn(gens_.back().lane, epoch_);
     const std::uint64_t word = packed_ ? radix_->pack(u) : u;
-    const StackBucketQueue::Item item{word, static_cast<std::uint32_t>(su.g) | kDeferTag, static_cast<std::int32_t>(mask)};
+    const StackBucketQueue::Item item{word, static_cast<std::uint32_t>(su.g) | kDeferTag,
+                                      static_cast<std::int32_t>(mask)};
     stacks_.push(slot, item, gens_.back().lane);
 }
 
@@ -148,7 +154,7 @@ void FocusedMarker::offerToNeighbors(VertexId u, std::uint32_t upTo, std::uint32
         ss.rhs = m;
         update(s, ss);
     };
-    if (!generational_) {
+    if (!partial_) {
         knowledge_.forEachLiveNeighbor(u, expand_, offer);
         return;
     }
@@ -355,7 +361,8 @@ void FocusedMarker::expandTop() {
         su.g = su.rhs;
         write(u, su);
         if (!(su.flags & kGoalFlag)) ++marks_;  // goals' zeros were counted by reset()
-        offerToNeighbors(u, upTo, ~std::uint32_t{0});  // (a deferral of an earlier g ends there: its items' tags are stale)
+        offerToNeighbors(u, upTo,
+                         ~std::uint32_t{0});  // (a deferral of an earlier g ends there: its items' tags are stale)
     } else {
         // Underconsistent: u's mark is no longer supported; raise it and re-derive its dependants.
         const Mark old = su.g;
@@ -414,9 +421,8 @@ void FocusedMarker::rebuildStacks(bool rekey) {
     oldDirty_ = true;
     stacks_.forEachInLanes([this](std::size_t lane, std::uint32_t slot, const StackBucketQueue::Item& item) {
         if (current(item))
-            stackScratch_.push_back(
-                Requeue{slot, itemVertex(item), generationOf(lane).epoch, lane, (item.tag & kDeferTag) != 0,
-                        static_cast<std::uint32_t>(item.stamp)});
+            stackScratch_.push_back(Requeue{slot, itemVertex(item), generationOf(lane).epoch, lane,
+                                            (item.tag & kDeferTag) != 0, static_cast<std::uint32_t>(item.stamp)});
     });
     stacks_.clear();
     queued_ = 0;

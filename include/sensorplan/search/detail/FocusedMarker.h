@@ -130,6 +130,9 @@ class FocusedMarker : public Marker {
     /// Expansions after which a query on a grid counts as stalled (kStallExpansions by default;
     /// tests set it low so that the pocket heuristic runs on small grids).
     static constexpr std::uint64_t kStallExpansions = 1024;
+    /// Partial expansion (below) on or off; on by default on lattices of more than 8 joints (tests:
+    /// on any scattered-id graph off grids). Call before the first query.
+    void setPartialExpansion(bool on) { partial_ = on && generational_; }
     void setStallExpansions(std::uint64_t expansions) { stallExpansions_ = std::max<std::uint64_t>(1, expansions); }
 
   private:
@@ -365,6 +368,7 @@ class FocusedMarker : public Marker {
     };
     static constexpr std::size_t kGenerations = 32;
     bool generational_ = false;     // stacked_ off grids
+    bool partial_ = false;          // partial expansion (generational_ only)
     std::vector<Generation> gens_;  // oldest first; the last one is the newest (pushes go there)
     // lowestBound() over the generations but the newest (which pushes change), kept until one of
     // them changes: a pop from one, a merge, new sigmas, a compaction or rebuild.
