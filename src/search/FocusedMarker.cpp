@@ -20,10 +20,6 @@ constexpr std::size_t kLocalGoalLimit = 8;
 /// A dense map stops listing the vertices it touched past 1/kTouchedShare of its ids (reset()
 /// then refills it whole, about as cheap as clearing that many by the list).
 constexpr std::uint64_t kTouchedShare = 8;
-/// pushItem() compacts the stacked queue when its non-current items pass the floor
-/// (FocusedMarker::kCompactFloor by default) and kCompactShare times the current ones: the cost,
-/// a state read per item, is then paid about once per item left behind.
-constexpr std::size_t kCompactShare = 2;
 }  // namespace
 
 void FocusedMarker::keyOutOfRange(VertexId v) {
@@ -74,76 +70,6 @@ void FocusedMarker::recordTouch(VertexId v) {
         clearAll_ = true;
         touched_.clear();  // (its capacity kept for the next reset's list)
     }
-}
-
-inline void FocusedMarker::write(VertexId v, State s) {
-    if (!(s.flags & kTouchedFlag)) {
-        s.flags |= kTouchedFlag;
-        recordTouch(v);
-    }
-    if (s.flags & kWatchFlag) dirty_ = true;
-    states_.set(v, s);
-}
-
-inline std::int64_t FocusedMarker::heuristic(VertexId v) const {
-    if (target_ == kNoVertex) return 0;
-    if (pocketOn_) return pocketValue(pocket_, v);
-    if (radix_ != nullptr) return static_cast<std::int64_t>(radix_->distance(v, targetDigits_.data()));
-    return distance(v, target_);
-}
-
-inline std::uint32_t FocusedMarker::slotOf(VertexId v, std::int64_t base, std::int64_t h, bool overconsistent) const {
-    const std::int64_t slot = 2 * (base + h + km_) + (overconsistent ? 1 : 0);
-    if (slot >= std::numeric_limits<std::int32_t>::max()) keyOutOfRange(v);
-    return static_cast<std::uint32_t>(slot);
-}
-
-inline std::uint32_t FocusedMarker::slotOf(VertexId v, std::int64_t base, bool overconsistent) const {
-    return slotOf(v, base, heuristic(v), overconsistent);
-}
-
-inline std::uint32_t FocusedMarker::slotOf(VertexId v, const State& s) const {
-    return slotOf(v, std::min(s.g, s.rhs), s.g > s.rhs);
-}
-
-void FocusedMarker::pushItem(VertexId v, State& s, std::uint32_t slot, std::uint64_t epoch, std::uint64_t word) {
-    pushItem(v, s, slot, epoch, word, gens_.back().lane);
-}
-
-void FocusedMarker::pushItem(VertexId v, State& s, std::uint32_t slot, std::uint64_t epoch, std::uint64_t word,
-                             std::size_t lane) {
-    if (nextStamp_ == std::numeric_limits<std::int32_t>::max()) {  // stamps ran out: renumber the current items
-        write(v, s);
-        rebuildStacks(false);
-        s.entry = state(v).entry;
-    }
-    // Items no longer current (their vertex's key changed since) are dropped when they surface,
-    // but some never do: compact once they outnumber the current ones (and a floor), so the
-    // queue's memory stays near its live size. Counted before v joins queued_: the queue then
-    // holds exactly queued_ current items. (Counted after, a vertex new to the queue made the
-    // difference -1 when nothing was stale, which wrapped to SIZE_MAX, and every such push
-    // compacted the whole queue: a reset queuing coverage's goals everywhere was quadratic.)
-    compactIfStale();
-    if (s.entry == kNoEntry) ++queued_;
-    s.entry = nextStamp_++;
-    keyedIn(lane, epoch);
-    stacks_.push(slot, StackBucketQueue::Item{word, static_cast<std::uint32_t>(std::min(s.g, s.rhs)), s.entry}, lane);
-}
-
-void FocusedMarker::compactIfStale() {
-    // (live may exceed the items for a moment: a deferred item popped and not yet pushed again)
-    const std::size_t live = queued_ + deferred_;
-    const std::size_t stale = stacks_.size() > live ? stacks_.size() - live : 0;
-    if (stale > compactFloor_ && stale > kCompactShare * live) compactStacks();
-}
-
-void FocusedMarker::pushDeferred(VertexId u, const State& su, std::uint32_t slot, std::uint32_t mask) {
-    compactIfStale();
-    keyedIn(gens_.back().lane, epoch_);
-    const std::uint64_t word = packed_ ? radix_->pack(u) : u;
-    const StackBucketQueue::Item item{word, static_cast<std::uint32_t>(su.g) | kDeferTag,
-                                      static_cast<std::int32_t>(mask)};
-    stacks_.push(slot, item, gens_.back().lane);
 }
 
 void FocusedMarker::offerToNeighbors(VertexId u, std::uint32_t upTo, std::uint32_t among) {
@@ -378,74 +304,6 @@ void FocusedMarker::expandTop() {
             update(s, ss);
         });
     }
-}
-
-std::uint32_t FocusedMarker::currentSlot(const StackBucketQueue::Item& item, std::uint32_t slot,
-                                         std::uint64_t epoch) const {
-    if (item.tag & kDeferTag) {  // u's deferred neighbours' keys are >= g(u) + 1 + H(u) - 1 (H is consistent)
-        const std::int64_t g = item.tag & ~kDeferTag;
-        const std::int64_t h = packed_ ? packedHeuristic(item.vertex) : heuristic(item.vertex);
-        const std::int64_t current = 2 * (g + h + km_) + 1;
-        if (current >= std::numeric_limits<std::int32_t>::max()) keyOutOfRange(itemVertex(item));
-        return static_cast<std::uint32_t>(current);
-    }
-    if (packed_) {  // H from the item's digits: a shift and a mask each
-        const std::int64_t current = 2 * (std::int64_t{item.tag} + packedHeuristic(item.vertex) + km_) + (slot & 1);
-        if (current >= std::numeric_limits<std::int32_t>::max()) keyOutOfRange(radix_->unpack(item.vertex));
-        return static_cast<std::uint32_t>(current);
-    }
-    const KeyEpoch& e = epochs_[epoch % kEpochsKept];
-    if (epoch == kNoEpoch || e.epoch != epoch || 2 * e.changed.size() > targetDigits_.size())
-        return slotOf(item.vertex, item.tag, (slot & 1) != 0);
-    // Its key grew by km's growth + h's change on the digits where the targets differ (h is a
-    // sum over digits): the slot slotOf() would give.
-    std::int64_t grown = km_ - e.km;
-    for (const std::size_t j : e.changed) {
-        const std::uint32_t x = radix_->digit(item.vertex, j);
-        grown += static_cast<std::int64_t>(radix_->digitDistance(j, x, targetDigits_[j])) -
-                 static_cast<std::int64_t>(radix_->digitDistance(j, x, e.digits[j]));
-    }
-    const std::int64_t current = std::int64_t{slot} + 2 * grown;
-    if (current >= std::numeric_limits<std::int32_t>::max()) keyOutOfRange(item.vertex);
-    return static_cast<std::uint32_t>(current);
-}
-
-void FocusedMarker::compactStacks() {
-    pops_ += stacks_.size();  // (work: every item is read)
-    oldDirty_ = true;
-    stacks_.compact([this](const StackBucketQueue::Item& item) { return current(item); });
-}
-
-void FocusedMarker::rebuildStacks(bool rekey) {
-    stackScratch_.clear();
-    oldDirty_ = true;
-    stacks_.forEachInLanes([this](std::size_t lane, std::uint32_t slot, const StackBucketQueue::Item& item) {
-        if (current(item))
-            stackScratch_.push_back(Requeue{slot, itemVertex(item), generationOf(lane).epoch, lane,
-                                            (item.tag & kDeferTag) != 0, static_cast<std::uint32_t>(item.stamp)});
-    });
-    stacks_.clear();
-    queued_ = 0;
-    nextStamp_ = 0;
-    // (forEach's order is not the queue's: LIFO order inside a slot is not kept, which changes
-    // only the order of expansions among equal keys, never an answer)
-    for (const Requeue& r : stackScratch_) {
-        State s = state(r.vertex);
-        if (r.deferred) {  // (re-keyed: the least key its deferred neighbours can have, currentSlot()'s)
-            keyedIn(rekey ? gens_.back().lane : r.lane, rekey ? kNoEpoch : r.epoch);
-            const std::uint64_t word = packed_ ? radix_->pack(r.vertex) : r.vertex;
-            const StackBucketQueue::Item item{word, static_cast<std::uint32_t>(s.g) | kDeferTag,
-                                              static_cast<std::int32_t>(r.mask)};
-            stacks_.push(rekey ? currentSlot(item, r.slot, kNoEpoch) : r.slot, item,
-                         rekey ? gens_.back().lane : r.lane);
-            continue;
-        }
-        s.entry = kNoEntry;
-        pushItem(r.vertex, s, rekey ? slotOf(r.vertex, s) : r.slot, rekey ? kNoEpoch : r.epoch,
-                 packed_ ? radix_->pack(r.vertex) : r.vertex, rekey ? gens_.back().lane : r.lane);
-        states_.set(r.vertex, s);
-    }
-    stackScratch_.clear();
 }
 
 void FocusedMarker::rebase() {

@@ -522,6 +522,36 @@ class FocusedMarker : public Marker {
     std::vector<VertexId> pocketFrontier_, pocketNext2_, pocketNbrs_;
 };
 
+inline void FocusedMarker::write(VertexId v, State s) {
+    if (!(s.flags & kTouchedFlag)) {
+        s.flags |= kTouchedFlag;
+        recordTouch(v);
+    }
+    if (s.flags & kWatchFlag) dirty_ = true;
+    states_.set(v, s);
+}
+
+inline std::int64_t FocusedMarker::heuristic(VertexId v) const {
+    if (target_ == kNoVertex) return 0;
+    if (pocketOn_) return pocketValue(pocket_, v);
+    if (radix_ != nullptr) return static_cast<std::int64_t>(radix_->distance(v, targetDigits_.data()));
+    return distance(v, target_);
+}
+
+inline std::uint32_t FocusedMarker::slotOf(VertexId v, std::int64_t base, std::int64_t h, bool overconsistent) const {
+    const std::int64_t slot = 2 * (base + h + km_) + (overconsistent ? 1 : 0);
+    if (slot >= std::numeric_limits<std::int32_t>::max()) keyOutOfRange(v);
+    return static_cast<std::uint32_t>(slot);
+}
+
+inline std::uint32_t FocusedMarker::slotOf(VertexId v, std::int64_t base, bool overconsistent) const {
+    return slotOf(v, base, heuristic(v), overconsistent);
+}
+
+inline std::uint32_t FocusedMarker::slotOf(VertexId v, const State& s) const {
+    return slotOf(v, std::min(s.g, s.rhs), s.g > s.rhs);
+}
+
 inline std::int64_t FocusedMarker::distance(VertexId a, VertexId b) const {
     if (grid_ != nullptr) return static_cast<std::int64_t>(grid_->manhattan(a, b));
     if (radix_ != nullptr) return static_cast<std::int64_t>(radix_->distance(a, b));
