@@ -123,6 +123,60 @@ void FocusedMarker::rebuildStacks(bool rekey) {
     stackScratch_.clear();
 }
 
+void FocusedMarker::tabulateSteps() {
+    uDigits_.assign(radix_->size(), 0);
+    steps_.clear();
+    std::uint64_t stride = 1;
+    for (std::size_t j = 0; j < radix_->size(); ++j) {
+        const std::uint32_t r = radix_->radix(j);
+        if (r > 1) {
+            const auto d = static_cast<std::int64_t>(stride);
+            const auto top = static_cast<std::int64_t>(r - 1) * d;
+            steps_.push_back(Step{d, j, Step::kUp});
+            steps_.push_back(Step{-d, j, Step::kDown});
+            if (r > 2) {  // (radix 2: the same steps as up and down)
+                steps_.push_back(Step{top, j, Step::kToTop});
+                steps_.push_back(Step{-top, j, Step::kToZero});
+            }
+        }
+        stride *= r;
+    }
+    std::sort(steps_.begin(), steps_.end(), [](const Step& a, const Step& b) { return a.delta < b.delta; });
+    // A difference of ids two digits' steps share says nothing: such neighbours are decoded whole.
+    for (std::size_t i = 0; i + 1 < steps_.size(); ++i)
+        if (steps_[i].delta == steps_[i + 1].delta) steps_[i].kind = steps_[i + 1].kind = Step::kAmbiguous;
+}
+
+std::int64_t FocusedMarker::neighborHeuristic(VertexId u, std::int64_t hu, VertexId s) const {
+    if (target_ == kNoVertex) return 0;
+    if (radix_ == nullptr || pocketOn_) return heuristic(s);
+    // s differs from u in one digit j (a lattice's neighbour): H(s) = H(u) less j's term plus its new one.
+    const std::int64_t delta = static_cast<std::int64_t>(s) - static_cast<std::int64_t>(u);
+    const auto it = std::lower_bound(steps_.begin(), steps_.end(), delta,
+                                     [](const Step& a, std::int64_t d) { return a.delta < d; });
+    if (it == steps_.end() || it->delta != delta || it->kind == Step::kAmbiguous) return heuristic(s);
+    const std::uint32_t x = uDigits_[it->digit], r = radix_->radix(it->digit);
+    std::uint32_t y;
+    switch (it->kind) {
+        case Step::kUp:
+            y = x + 1;
+            break;
+        case Step::kDown:
+            y = x - 1;
+            break;
+        case Step::kToTop:
+            y = x == 0 ? r - 1 : r;
+            break;
+        default:
+            y = x == r - 1 ? 0 : r;
+            break;
+    }
+    if (y >= r) return heuristic(s);  // (not the step it looks like)
+    const std::uint32_t t = targetDigits_[it->digit];
+    return hu - static_cast<std::int64_t>(radix_->digitDistance(it->digit, x, t)) +
+           static_cast<std::int64_t>(radix_->digitDistance(it->digit, y, t));
+}
+
 void FocusedMarker::packDigits() {
     // Fields of two digits while the table stays within kPairTableLimit, else of one.
     const auto fields = [this](std::size_t per) {

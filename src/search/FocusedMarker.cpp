@@ -39,6 +39,7 @@ FocusedMarker::FocusedMarker(const Knowledge& knowledge, const GoalSet& goals, M
     // do not pay; below it the deferred items' pops cost more than the stored vertices they save
     // (7-link horn: OSP 7% and P-DFS 21% slower, docs/PERFORMANCE.md).
     partial_ = generational_ && radix_ != nullptr && 2 * radix_->size() > Knowledge::kMaxDirections;
+    if (radix_ != nullptr) tabulateSteps();
     clearGenerations();
     if (radix_ != nullptr) targetDigits_.assign(radix_->size(), 0);
     packed_ = stacked_ && radix_ != nullptr && grid_ == nullptr && radix_->packable();
@@ -90,6 +91,8 @@ void FocusedMarker::offerToNeighbors(VertexId u, std::uint32_t upTo, std::uint32
     // edges' status is read only when some neighbour is offered (on a 15-link arm a live
     // neighbour list costs a look-up per direction past Knowledge's record).
     knowledge_.graph().neighbors(u, expand_);
+    const std::int64_t hu = heuristic(u);
+    if (radix_ != nullptr) radix_->decode(u, uDigits_.data());
     std::uint32_t least = std::numeric_limits<std::uint32_t>::max(), deferred = 0;
     offered_.clear();
     for (std::size_t i = 0; i < expand_.size(); ++i) {
@@ -97,7 +100,7 @@ void FocusedMarker::offerToNeighbors(VertexId u, std::uint32_t upTo, std::uint32
             const std::uint32_t bit = std::uint32_t{1} << i;
             if (!(among & bit)) continue;
             const VertexId s = expand_[i];
-            const std::int64_t h = packed_ ? packedHeuristic(radix_->pack(s)) : heuristic(s);
+            const std::int64_t h = neighborHeuristic(u, hu, s);
             const std::uint32_t slot = slotOf(s, m, h, true);
             if (slot > upTo) {
                 least = std::min(least, slot);

@@ -447,8 +447,23 @@ class FocusedMarker : public Marker {
     /// Pushes u's deferred item at @p slot, for the neighbours @p mask.
     void pushDeferred(VertexId u, const State& su, std::uint32_t slot, std::uint32_t mask);
     static constexpr std::size_t kDeferBits = 32;  // (a deferred item's stamp holds its mask)
-    std::vector<std::size_t> offered_;             // offerToNeighbors() scratch: the indices offered ...
-    std::vector<VertexId> liveScratch_;            // ... and the live neighbours
+    /// H(@p s) for a neighbour s of @p u, H(u) = @p hu, u's digits in uDigits_ (lattices): from
+    /// the one digit they differ in, found by the difference of their ids (steps_).
+    std::int64_t neighborHeuristic(VertexId u, std::int64_t hu, VertexId s) const;
+    /// Sets up steps_ (the constructor, lattices).
+    void tabulateSteps();
+    // The differences of ids between lattice neighbours, sorted: digit j one up or down, or
+    // round from its top to 0 or back (kAmbiguous: two digits' steps share the difference).
+    struct Step {
+        enum Kind : std::uint8_t { kUp, kDown, kToTop, kToZero, kAmbiguous };
+        std::int64_t delta;
+        std::size_t digit;
+        Kind kind;
+    };
+    std::vector<Step> steps_;
+    std::vector<std::uint32_t> uDigits_;  // offerToNeighbors()'s u's digits
+    std::vector<std::size_t> offered_;    // offerToNeighbors() scratch: the indices offered ...
+    std::vector<VertexId> liveScratch_;   // ... and the live neighbours
     /// Compacts stacks_ when the items no longer current pass the floor and twice the live ones.
     void compactIfStale();
     /// Whether a stacks_ item is current: its vertex's queue item, or its current deferral.
