@@ -94,6 +94,27 @@ namespace sensorplan {
 /// Events: a closed edge re-derives rhs of an end that it supported; a vertex entering the P-DFS
 /// tree becomes unmarkable at once (g = rhs = infinity, as if all its edges closed) and its
 /// dependants re-derive rhs; a retired goal re-derives its rhs; reset() starts over.
+///
+/// Partial expansion (PEA*, Yoshizumi et al. 2000; lattices past Knowledge's record of 16
+/// directions, partial_): an overconsistent u expanded at the top T (a slot) offers g(u) + 1 only
+/// to the neighbours s whose key as such, g(u) + 1 + H(s), is at most T (toward the target); the
+/// others (in graph order, the first 32) get one deferred item of u's, tag g(u) | kDeferTag, stamp
+/// the mask of them, at their least key, and u the flag kDeferFlag (counted in deferred_). When
+/// it surfaces (with g(u) unchanged) the masked neighbours at the top are offered, and u is queued
+/// again for the rest. Invariant: for every u with finite g and every live neighbour s, either
+/// rhs(s) <= g(u) + 1 or u's current deferral masks s under a key <= g(u) + 1 + H(s). So rhs* =
+/// min(rhs, the deferred offers) is LPA*'s one-step look-ahead, stored rhs >= rhs*, and (L1)-(L3)
+/// hold for rhs*: a vertex whose stored rhs is above rhs* has a deferred offer of key <= rhs* + H
+/// in the queue, so T <= that key, and settled() (g + H < T, or = T) or the (L3) test in decide()
+/// (rhs + H = T) cannot hold for it on the stored values; an unstored candidate reads g = rhs =
+/// infinity, whose bounds (T - H, goal distance, localBound()) need only d(s) >= T - H. The
+/// deferral ends when g(u) changes (an expansion, under: g = infinity; over again: all neighbours
+/// offered or deferred anew; a tree entry): the old items' tags no longer match and are dropped. A
+/// closed edge needs nothing (the offer reads the live neighbours when it is made), nor does a
+/// raised rhs(u) (g(u) stays until u is expanded). A re-key (the target moved, km grew) puts a
+/// deferred item at g(u) + H(u), a lower bound of its neighbours' keys (H is consistent), and when
+/// that is at the top the offer computes the exact ones: so the lanes' sigma bound and the key
+/// epochs stay lower bounds. The marks, hence every answer, are LPA*'s; pops and expansions differ.
 class FocusedMarker : public Marker {
   public:
     FocusedMarker(const Knowledge& knowledge, const GoalSet& goals, MarkPolicy policy);
