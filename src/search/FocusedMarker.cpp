@@ -110,8 +110,15 @@ void FocusedMarker::offerToNeighbors(VertexId u, std::uint32_t upTo, std::uint32
         }
         offered_.push_back(i);
     }
-    if (!offered_.empty()) {
-        // The live neighbours are the graph's in its order, the closed ones left out.
+    // A few offers ask for their edges one by one (a look-up each); more, for u's live list (the
+    // graph's in its order, the closed ones left out), which costs a look-up per direction past
+    // Knowledge's record.
+    const std::size_t beyond =
+        expand_.size() > Knowledge::kMaxDirections ? expand_.size() - Knowledge::kMaxDirections : 0;
+    if (!offered_.empty() && offered_.size() <= beyond) {
+        for (const std::size_t i : offered_)
+            if (knowledge_.edge(u, expand_[i]) != EdgeStatus::Closed) offer(expand_[i]);
+    } else if (!offered_.empty()) {
         knowledge_.liveNeighbors(u, liveScratch_);
         std::size_t j = 0, k = 0;
         for (std::size_t i = 0; i < expand_.size() && k < offered_.size(); ++i) {
