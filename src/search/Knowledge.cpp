@@ -80,15 +80,27 @@ EdgeStatus Knowledge::edge(VertexId u, VertexId v) const {
     graph_.neighbors(u, nbrs);
     const std::size_t i = firstIndex(nbrs, v);
     if (i < nbrs.size() && i < kMaxDirections) return statusAt(ru.edges, i);  // u keeps every such edge
-    if (directed_) {                                                          // u -> v past u's record
+    return edgePastRecord(u, v);
+}
+
+EdgeStatus Knowledge::edgePastRecord(VertexId u, VertexId v) const {
+    if (directed_) {  // u -> v past u's record
         const auto it = overflow_.find({u, v});
         return it == overflow_.end() ? EdgeStatus::Unknown : it->second;
     }
     if (oneSided_) {
-        graph_.neighbors(v, nbrs);
-        const std::size_t j = firstIndex(nbrs, u);
-        if (j < nbrs.size() && j < kMaxDirections) return statusAt(load(v).edges, j);
+        // v's record keeps the edge when u is among v's first directions; a v with no edge status
+        // at all (most of them) need not list its neighbours to say so: had setEdge() found the
+        // edge in v's directions, it kept it there and not in overflow_.
+        const std::uint32_t vEdges = load(v).edges;
+        if (vEdges != 0) {
+            std::vector<VertexId>& nbrs = scratch(1);
+            graph_.neighbors(v, nbrs);
+            const std::size_t j = firstIndex(nbrs, u);
+            if (j < nbrs.size() && j < kMaxDirections) return statusAt(vEdges, j);
+        }
     }
+    if (overflow_.empty()) return EdgeStatus::Unknown;
     const auto it = overflow_.find({std::min(u, v), std::max(u, v)});
     return it == overflow_.end() ? EdgeStatus::Unknown : it->second;
 }
@@ -144,10 +156,23 @@ void Knowledge::liveNeighbors(VertexId v, std::vector<VertexId>& out) const {
     // Directions past the record's are looked up edge by edge (high-degree graphs only).
     const bool beyond = out.size() > kMaxDirections && (oneSided_ || !overflow_.empty());
     if ((edges & kClosedBits) == 0 && !beyond) return;
+    // Past the record a direction's status is v's neighbour's record or the overflow map; v's own
+    // record holds it only when the neighbour is listed again among the first directions. Decided
+    // before the list is compacted (that overwrites the earlier entries), without listing v's
+    // neighbours again as edge() would: on a 15-joint lattice that was a neighbour list per direction.
+    thread_local std::vector<char> closedPast;
+    if (beyond) {
+        closedPast.assign(out.size() - kMaxDirections, 0);
+        for (std::size_t i = kMaxDirections; i < out.size(); ++i) {
+            const std::size_t first = firstIndex(out, out[i]);
+            const EdgeStatus status = first < kMaxDirections ? statusAt(edges, first) : edgePastRecord(v, out[i]);
+            closedPast[i - kMaxDirections] = status == EdgeStatus::Closed;
+        }
+    }
     std::size_t k = 0;
     for (std::size_t i = 0; i < out.size(); ++i) {
         const bool isClosed = i < kMaxDirections ? statusAt(edges, i) == EdgeStatus::Closed
-                                                 : beyond && edge(v, out[i]) == EdgeStatus::Closed;
+                                                 : beyond && closedPast[i - kMaxDirections] != 0;
         if (!isClosed) out[k++] = out[i];
     }
     out.resize(k);

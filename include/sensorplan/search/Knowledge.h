@@ -185,6 +185,9 @@ class Knowledge {
     /// Writes @p status into @p u's record at every direction below kMaxDirections that leads to
     /// @p v. @return whether there was one.
     bool setSide(VertexId u, VertexId v, EdgeStatus status);
+    /// edge(u, v) for a v that u's record does not hold (not among u's first kMaxDirections
+    /// neighbours): v's record or the overflow map, without listing u's neighbours.
+    EdgeStatus edgePastRecord(VertexId u, VertexId v) const;
     void forgetTree();
     /// Grids only: false when no vertex of @p v's block of kEdgeBlock ids has ever had an edge
     /// status written, so its record need not be read (records read as zero there).
