@@ -22,13 +22,13 @@ void headingOfGoal(const ompl::base::ProblemDefinitionPtr& pdef, const JointSpac
 
 SearchResult restartAtDeadEnds(SearchResult first, Problem problem, VertexId& startVertex,
                                const std::function<std::vector<VertexId>()>& startVertices,
-                               const std::function<SearchResult(Problem)>& search, bool exhaustionProves) {
+                               const std::function<SearchResult(Problem)>& search) {
     SearchResult result = std::move(first);
     problem.start = startVertex;
     std::vector<VertexId> starts;
     std::size_t nextStart = 1;  // starts[0] is the first run's
     while (result.unreachable && !result.stopped) {
-        if (exhaustionProves || result.trajectory.back() == startVertex) {
+        if (result.provedFrom == startVertex) {
             if (starts.empty()) starts = startVertices();
             while (nextStart < starts.size() && starts[nextStart] == startVertex) ++nextStart;
             if (nextStart >= starts.size()) break;
@@ -43,12 +43,6 @@ SearchResult restartAtDeadEnds(SearchResult first, Problem problem, VertexId& st
         result = std::move(next);
     }
     return result;
-}
-
-bool coverExhaustionProves(Algorithm algorithm, const SearchResult& result, VertexId startVertex) {
-    if (algorithm == Algorithm::Pdfs) return true;
-    if (algorithm == Algorithm::PdfsForget) return result.goalsReached == 0;  // (its root: still the start)
-    return !result.trajectory.empty() && result.trajectory.back() == startVertex;
 }
 
 }  // namespace sensorplan

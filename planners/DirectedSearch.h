@@ -44,16 +44,15 @@ constexpr double kEveryCandidate = std::numeric_limits<double>::infinity();
 void headingOfGoal(const ompl::base::ProblemDefinitionPtr& pdef, const JointSpaceMapping& mapping,
                    Eigen::VectorXd& anchor);
 
-/// Directed knowledge: an agent that drove into a vertex with no way on (a forward-only car facing
-/// a wall, its reverse a loop) proved only that no path leaves that vertex. This starts it again at
-/// the start vertex with what it learnt (@p search keeps the knowledge); it never enters an
-/// unmarked vertex, so each new run learns a closed direction, reaches the goal, or ends at the
-/// start vertex: a proof that no path leaves it. Then the next of @p startVertices (the vertices
-/// the start state joins, in distance order, asked for once when first needed) becomes the start
-/// vertex, until none is left: a proof on the directed lattice.
-/// A P-DFS run proves more: it ends only when no vertex of its tree has a marked neighbour, a proof
-/// that no path leaves its start vertex wherever it stands (@p exhaustionProves), so the next start
-/// vertex is taken at once.
+/// Directed knowledge, find-goal: an agent that drove into a vertex with no way on (a forward-only
+/// car facing a wall, its reverse a loop) proved only that no path leaves the vertex its result
+/// names (SearchResult::provedFrom: OSP's last vertex, P-DFS's root). This starts it again at the
+/// start vertex with what it learnt (@p search keeps the knowledge); it never enters an unmarked
+/// vertex, so each new run learns a closed direction, reaches the goal, or proves it from the start
+/// vertex: no path leaves it. Then the next of @p startVertices (the vertices the start state
+/// joins, in distance order, asked for once when first needed) becomes the start vertex, until
+/// none is left: a proof on the directed lattice. (A cover-goal agent starts again by itself, as a
+/// covering path cannot begin anew: AgentRun::goesOnPastDeadEnd().)
 /// @param first the first run's result, from @p startVertex
 /// @param fromStart the problem the first run solved
 /// @param startVertex in: the first run's start vertex; out: the last run's
@@ -61,13 +60,6 @@ void headingOfGoal(const ompl::base::ProblemDefinitionPtr& pdef, const JointSpac
 ///         failed moves, marks, plan time and attempts
 SearchResult restartAtDeadEnds(SearchResult first, Problem fromStart, VertexId& startVertex,
                                const std::function<std::vector<VertexId>()>& startVertices,
-                               const std::function<SearchResult(Problem)>& search, bool exhaustionProves = false);
-
-/// Cover-goal on directed knowledge, where no run starts again (a covering path cannot begin anew):
-/// whether @p result, a search that ran out of marked neighbours, proved the goals left unreachable
-/// from @p startVertex. P-DFS's exhaustion proves it from its root, the start vertex; OSP's only
-/// from where the car stands, PDFS-FORGET's from the goal it reached last (a car facing a wall,
-/// its way on a loop into the wall, proves nothing about the rest): so only when that is the start.
-bool coverExhaustionProves(Algorithm algorithm, const SearchResult& result, VertexId startVertex);
+                               const std::function<SearchResult(Problem)>& search);
 
 }  // namespace sensorplan

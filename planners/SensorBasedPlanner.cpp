@@ -283,7 +283,8 @@ void SensorBasedPlanner::runAgent(const ob::PlannerTerminationCondition& ptc, Pr
     options.progress = &progress_;
     options.shouldStop = ThrottledStop([&stop] { return stop(); });  // asked at most every 0.1 ms
     options.knowledge = knowledge_.get();
-    // Directed knowledge: a dead end is no proof yet (restartAtDeadEnds()).
+    // Directed knowledge, find-goal: a dead end is no proof yet (restartAtDeadEnds(); a cover-goal
+    // agent starts again by itself).
     const bool restartable = knowledge_->directed() && problem.kind == ProblemKind::FindGoal;
     Problem fromStart = restartable ? problem : Problem{};
     result_ = runSearch(algorithm_, *graph_, sensor, std::move(problem), options);
@@ -294,17 +295,7 @@ void SensorBasedPlanner::runAgent(const ob::PlannerTerminationCondition& ptc, Pr
                 return GraphConnector(si_, *graph_, access_.nearest, *mapping_, *states_, connectCandidates_, getName())
                     .connectAll(startState_, GraphConnector::Direction::FromState, kEveryCandidate);
             },
-            [&](Problem p) { return runSearch(algorithm_, *graph_, sensor, std::move(p), options); },
-            algorithm_ != Algorithm::Osp);
-    if (knowledge_->directed() && !restartable && result_.unreachable &&
-        !coverExhaustionProves(algorithm_, result_, startVertex_)) {
-        result_.unreachable = false;
-        OMPL_WARN(
-            "%s: cover-goal on a one-way space (a forward-only car): the search ended where no motion it can "
-            "drive leads on, which proves nothing about the goals left (a covering path cannot start again "
-            "as a find-goal query does); PDFS's covering ends only when none is reachable from the start",
-            getName().c_str());
-    }
+            [&](Problem p) { return runSearch(algorithm_, *graph_, sensor, std::move(p), options); });
     overBudget_ = budget.exceeded();
     if (overBudget_)
         OMPL_ERROR(

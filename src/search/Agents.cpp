@@ -26,6 +26,15 @@ std::optional<std::size_t> markedTrunkEntry(Run& run) {
     return std::nullopt;
 }
 
+/// The root of P-DFS's tree (its trunk's first entry): where its exhaustion proves no goal left
+/// reachable from.
+VertexId treeRoot(Run& run) {
+    const Knowledge& knowledge = run.knowledge();
+    VertexId at = knowledge.trunkTop();
+    for (std::size_t i = knowledge.trunkSize() - 1; i > 0; --i) at = knowledge.trunkBelow(i, at);
+    return at;
+}
+
 /// P-DFS's back-search (ch. 5.5): walk back along the trunk to the first visited vertex with a
 /// marked neighbour. @return false when no trunk vertex has one.
 bool backtrackToMarked(Run& run) {
@@ -88,7 +97,8 @@ SearchResult pdfs(const Graph& graph, Sensor& sensor, Problem problem, const Sea
                     run.marker().reset();
                 }
             } else if (!(run.knowledge().directed() ? backUpDirected(run) : backtrackToMarked(run))) {
-                run.exhausted();
+                if (run.goesOnPastDeadEnd(true)) continue;
+                run.exhausted(treeRoot(run));
                 break;
             }
         }
@@ -107,7 +117,8 @@ SearchResult runOsp(const Graph& graph, Sensor& sensor, Problem problem, const S
         while (!run.shouldStop()) {
             const auto next = run.marker().lowestNeighbor(run.current());
             if (!next) {
-                run.exhausted();
+                if (run.goesOnPastDeadEnd(false)) continue;
+                run.exhausted(run.current());
                 break;
             }
             if (run.gaveUpOverDetour(*next)) continue;
@@ -155,7 +166,7 @@ SearchResult runDfs(const Graph& graph, Sensor& sensor, Problem problem, const S
                     throw std::logic_error("DFS: a back-step failed");
                 run.knowledge().treeBackstep();
             } else {
-                run.exhausted();
+                run.exhausted(run.current());  // the root: the trunk is down to it
                 break;
             }
         }

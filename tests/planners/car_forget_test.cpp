@@ -1,6 +1,6 @@
 // PDFS-FORGET and cover-goal on a forward-only car (Dubins), in the car tests' room
 // (common/CarRoom.h): PDFS-FORGET solves the find-goal problems as P-DFS does, and a covering path
-// starts at the start, is valid as travelled, and claims no cell unreachable that P-DFS covers.
+// starts at the start, is valid as travelled, and covers the cells P-DFS covers.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -42,8 +42,10 @@ TEST(CarForget, PdfsForgetSolvesTheDubinsFindGoalProblems) {
 
 // Setup: the room (r = 1, start heading 0, facing the box) to be covered: a 3 x 3 grid of cells
 // over it, for OSP, P-DFS and PDFS-FORGET. OSP and PDFS-FORGET drive into a vertex facing the box
-// (no forward motion leaves it) after one cell. Expect every covering path to start at the start
-// state and be valid as travelled, and none to claim the cells left unreachable: P-DFS covers all 9.
+// (no forward motion leaves it) after one cell, and go on from the latest vertex of their path
+// with a way on (AgentRun::goesOnPastDeadEnd()). Expect every covering path to start at the start
+// state and be valid as travelled, none to claim the cells left unreachable, and all 9 covered
+// (car_cover_test.cpp holds more rooms, against an oracle).
 TEST(CarForget, DubinsCoveringPathsStartAtTheStartAndProveNothingFromADeadEnd) {
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     constexpr int kCells = 3;
@@ -65,9 +67,7 @@ TEST(CarForget, DubinsCoveringPathsStartAtTheStartAndProveNothingFromADeadEnd) {
         expectValidAsTravelled(si, path, name);
         const auto& p = dynamic_cast<const SensorBasedPlanner&>(*planner);
         EXPECT_FALSE(p.provedUnreachable()) << name << ": " << p.coveredCells() << " cells covered";
-        if (std::string(name) == "PDFS") {
-            EXPECT_EQ(p.coveredCells(), std::uint64_t{kCells * kCells});
-        }
+        EXPECT_EQ(p.coveredCells(), std::uint64_t{kCells * kCells}) << name;
     }
 }
 

@@ -96,6 +96,11 @@ struct RunRecord {
 struct SearchResult : RunRecord {
     bool reached = false;      ///< find-goal: a goal was reached
     bool unreachable = false;  ///< the algorithm proved that no (further) goal can be reached
+    /// When the run ran out of marked neighbours: the vertex its exhaustion proves no goal left
+    /// reachable from (OSP: where it stood; P-DFS: its tree's root). It matters on directed
+    /// knowledge, where a find-goal run that did not prove it from its start is run again
+    /// (restartAtDeadEnds() in planners/DirectedSearch.h); kNoVertex otherwise.
+    VertexId provedFrom = kNoVertex;
     /// Marks made by the marker; for D* Lite the g and rhs values it wrote (search/DStarLite.h).
     std::uint64_t marks = 0;
     std::uint64_t goalsReached = 0;

@@ -53,6 +53,7 @@ class AgentRun {
                                          : std::move(m);
             if (options.shouldStop) marker_->setInterrupt(options.shouldStop);
         }
+        if (knowledge_.directed() && !findGoal()) goalsAtStart_ = std::make_unique<GoalSet>(problem_.goals);
         current_ = problem_.start;
         knowledge_.visit(current_);
         result_.trajectory.push_back(current_);
@@ -112,11 +113,14 @@ class AgentRun {
     }
 
     /// The robot starts again at @p v (directed knowledge: a P-DFS with no verified route back to
-    /// its trunk's root), keeping what it learnt; moves, failed moves and attempts go on counting.
-    /// Find-goal: the trajectory begins anew at @p v. Cover-goal: it is cut back to the last time
-    /// the robot stood at @p v (PDFS-FORGET's root is the goal it last reached, P-DFS's its start),
-    /// so it still starts at the start and holds the goals reached on the way there.
+    /// its trunk's root; a cover-goal run past a dead end, goesOnPastDeadEnd()), keeping what it
+    /// learnt; moves, failed moves and attempts go on counting. Find-goal: the trajectory begins
+    /// anew at @p v. Cover-goal: it is cut back to the last time the robot stood at @p v
+    /// (PDFS-FORGET's root is the goal it last reached, P-DFS's its start), so it still starts at
+    /// the start and holds the goals reached on the way there; the goals reached after it are off
+    /// the path (droppedGroups()), and the path before the cut is kept if it covered the most.
     void restartAt(VertexId v) {
+        if (goalsAtStart_) keepIfLongest();
         current_ = v;
         knowledge_.visit(v);
         IdVector& t = result_.trajectory;
@@ -179,10 +183,66 @@ class AgentRun {
     /// The agent's loop was interrupted inside a marking (SearchInterrupted): the run stopped.
     void interrupted() { result_.stopped = true; }
 
-    /// The search has run out of marked neighbours: whatever goal is left is unreachable.
-    void exhausted() { result_.unreachable = problem_.goals.anyActive(); }
+    /// The agent has run out of marked neighbours: no goal left is reachable from @p provedFrom
+    /// (OSP: where it stands; P-DFS: its tree's root) over the edges not known closed. Every goal
+    /// left is unreachable from anywhere when the knowledge is undirected; on directed knowledge
+    /// result.provedFrom says from where (a find-goal caller starts again, restartAtDeadEnds()).
+    /// A cover-goal run on directed knowledge claims it only when no vertex of its path reaches a
+    /// goal left and every goal it reached is on its path (goesOnPastDeadEnd()). D* Lite, which
+    /// keeps the undirected rule, names no vertex.
+    void exhausted(VertexId provedFrom = kNoVertex) {
+        result_.provedFrom = provedFrom;
+        result_.unreachable = problem_.goals.anyActive();
+        if (!goalsAtStart_ || !result_.unreachable) return;
+        result_.unreachable = false;
+        if (latestReaching() || !droppedGroups().empty()) return;
+        result_.unreachable = true;  // the path's first vertex, the start, reaches none
+        result_.provedFrom = problem_.start;
+    }
+
+    /// Directed knowledge, cover-goal: the agent ran out of marked neighbours, which proves no goal
+    /// left reachable from @p provedFrom only (a forward-only car facing a wall). A covering path
+    /// cannot start again, but it can be cut back: the run goes on (true) from the latest vertex
+    /// of its path that reaches a goal left over the edges not known closed (latestReaching()),
+    /// the path cut back to that vertex, the robot put there with what it learnt (restartAt()).
+    /// The goals it reached after that vertex are off the path: they are goals again when a move
+    /// failed since the last restart (the knowledge grew: the run cannot repeat itself), else
+    /// they stay retired. When no vertex of the path reaches a goal left, they are unreachable from
+    /// the start; goals off the path then get a last leg, from the latest vertex reaching one, that
+    /// ends at its first dead end. The path covering most goal groups is kept (finish()). Each
+    /// restart follows a failed move or a goal reached (else the run ends: false), so runs end.
+    /// False also for undirected knowledge and find-goal: exhausted() is then due. A tree agent
+    /// (@p tree, P-DFS) has its tree begun anew where the robot then stands.
+    bool goesOnPastDeadEnd(bool tree) {
+        if (!goalsAtStart_ || lastLeg_) return false;
+        const bool failed = result_.failedMoves > failedAtRestart_;
+        if (!failed && result_.goalsReached == reachedAtRestart_) return false;
+        if (failed) activateAgain(droppedGroups());
+        std::optional<std::size_t> from = latestReaching();
+        if (!from) {
+            const std::unordered_set<std::size_t> dropped = droppedGroups();
+            if (dropped.empty()) return false;
+            lastLeg_ = true;
+            activateAgain(dropped);
+            from = latestReaching();
+            if (!from) return false;
+        }
+        restartAt(result_.trajectory[*from]);
+        failedAtRestart_ = result_.failedMoves;
+        reachedAtRestart_ = result_.goalsReached;
+        if (tree) knowledge_.resetTree(current_);
+        marker_->reset();
+        return true;
+    }
 
     SearchResult finish() {
+        if (goalsAtStart_) {
+            if (groupsOnPath().size() < longestGroups_) {  // a path cut at a restart covered more
+                result_.trajectory = std::move(longest_);
+                result_.unreachable = false;  // a claim is the last path's
+            }
+            result_.goalsReached = groupsOnPath().size();  // a goal reached twice counts once
+        }
         result_.marks = marksMade();
         result_.covered = knowledge_.visitedCount();
         const std::chrono::duration<double> total = Clock::now() - started_;
@@ -192,6 +252,68 @@ class AgentRun {
     }
 
   private:
+    /// Directed cover-goal: the goal groups with a vertex on the path.
+    std::unordered_set<std::size_t> groupsOnPath() const {
+        std::unordered_set<std::size_t> on;
+        for (VertexId v : result_.trajectory) {
+            const std::size_t g = goalsAtStart_->groupOf(v);
+            if (g != GoalSet::npos && goalsAtStart_->isGoal(v)) on.insert(g);
+        }
+        return on;
+    }
+
+    /// Directed cover-goal, before a restart cuts the path: keeps it when it covers more goal
+    /// groups than every path kept before.
+    void keepIfLongest() {
+        const std::size_t on = groupsOnPath().size();
+        if (on <= longestGroups_) return;
+        longestGroups_ = on;
+        longest_ = result_.trajectory;
+    }
+
+    /// Directed cover-goal: the latest index of the path whose vertex reaches an active goal over
+    /// the edges not known closed (a breadth-first search back from the goals over the directions
+    /// into each vertex); nothing when none does.
+    std::optional<std::size_t> latestReaching() const {
+        std::unordered_set<VertexId> reaches;
+        std::vector<VertexId> queue, buffer;
+        problem_.goals.forEachActiveGoal([&](VertexId g) {
+            if (reaches.insert(g).second) queue.push_back(g);
+        });
+        for (std::size_t i = 0; i < queue.size(); ++i)
+            knowledge_.forEachLiveInNeighbor(queue[i], buffer, [&](VertexId u) {
+                if (reaches.insert(u).second) queue.push_back(u);
+            });
+        for (std::size_t i = result_.trajectory.size(); i-- > 0;)
+            if (reaches.count(result_.trajectory[i]) > 0) return i;
+        return std::nullopt;
+    }
+
+    /// Directed cover-goal: the groups reached (retired, not given up) that are off the path: a
+    /// restart cut them away (restartAt()).
+    std::unordered_set<std::size_t> droppedGroups() const {
+        const std::unordered_set<std::size_t> on = groupsOnPath();
+        std::unordered_set<std::size_t> givenUp;
+        for (VertexId v : result_.givenUp) givenUp.insert(goalsAtStart_->groupOf(v));
+        std::unordered_set<std::size_t> dropped;
+        goalsAtStart_->forEachActiveGoal([&](VertexId v) {
+            const std::size_t g = goalsAtStart_->groupOf(v);
+            if (!problem_.goals.isGoal(v) && on.count(g) == 0 && givenUp.count(g) == 0) dropped.insert(g);
+        });
+        return dropped;
+    }
+
+    /// The goals are those at the start less every group retired since, but @p groups: a GoalSet
+    /// retires, never restores, so it is made again (the marker reads it by reference: reset it).
+    void activateAgain(const std::unordered_set<std::size_t>& groups) {
+        if (groups.empty()) return;
+        GoalSet goals = *goalsAtStart_;
+        goalsAtStart_->forEachActiveGoal([&](VertexId v) {
+            if (!problem_.goals.isGoal(v) && groups.count(goalsAtStart_->groupOf(v)) == 0) goals.retire(v);
+        });
+        problem_.goals = std::move(goals);
+    }
+
     /// SearchOptions::provingBudget ran out: every group left is given up (one vertex of each in
     /// result.givenUp), so none is left to be claimed unreachable.
     void giveUpTheRest() {
@@ -245,6 +367,15 @@ class AgentRun {
     std::uint64_t legMoves_ = 0;
     std::uint64_t legDistance_ = 0;
     std::unordered_set<std::size_t> givenUpGroups_;  // groups given up and not yet passed through
+    // Directed cover-goal (goesOnPastDeadEnd()): the goals at the start (null otherwise), whether
+    // the last leg is under way, the failed moves and goals reached at the last restart, and the
+    // path kept by keepIfLongest() with the goal groups it covers.
+    std::unique_ptr<GoalSet> goalsAtStart_;
+    bool lastLeg_ = false;
+    std::uint64_t failedAtRestart_ = 0;
+    std::uint64_t reachedAtRestart_ = 0;
+    IdVector longest_;
+    std::size_t longestGroups_ = 0;
 };
 
 }  // namespace sensorplan::detail
