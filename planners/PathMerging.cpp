@@ -9,7 +9,6 @@
 #include <ompl/base/spaces/SO2StateSpace.h>
 
 #include "sensorplan/core/Angles.h"
-#include "sensorplan/cspace/JointLattice.h"
 
 namespace sensorplan {
 
@@ -145,36 +144,6 @@ double offOmplWrap(double value, double anchor) {
     const double t = value + kPi, ta = anchor + kPi;  // from the wrap, in [0, 2 pi)
     if (ta >= kPi) return t < ta ? value + kWrapNudge * (ta - t) / ta : value;
     return t > ta ? value - kWrapNudge * (t - ta) / (kTwoPi - ta) : value;
-}
-
-std::vector<double> so2Anchors(const JointLattice& lattice) {
-    std::vector<double> anchors;
-    for (std::size_t j = 0; j < lattice.limits().size(); ++j) {
-        const JointLimits& l = lattice.limits()[j];
-        // The wrap is x steps from the anchor. Averages of the joint's values with weights k / 2^20
-        // (smoothBSpline's are halves of halves) fall on it only when x is a multiple of 2^-20;
-        // an x of p / q, q odd, misses it at any depth (the horn's joints anchored at pi / 12 with 4
-        // values: x = 11 / 6).
-        const double units = (kPi - omplAngle(l.lo)) / (kTwoPi / lattice.steps()[j]) * 0x1p20;
-        const bool reachesWrap = std::abs(units - std::round(units)) < 1e-4;
-        anchors.push_back(l.continuous && reachesWrap ? l.lo : std::nan(""));
-    }
-    return anchors;
-}
-
-std::function<Eigen::VectorXd(VertexId)> offOmplWrap(std::function<Eigen::VectorXd(VertexId)> configuration,
-                                                     std::vector<double> anchors) {
-    for (double& a : anchors)
-        if (std::isfinite(a)) a = omplAngle(a);
-    return [configuration = std::move(configuration), anchors = std::move(anchors)](VertexId v) {
-        Eigen::VectorXd q = configuration(v);
-        for (Eigen::Index j = 0; j < q.size() && static_cast<std::size_t>(j) < anchors.size(); ++j) {
-            const double anchor = anchors[static_cast<std::size_t>(j)];
-            if (!std::isfinite(anchor) || !std::isfinite(q[j])) continue;  // VertexStates refuses non-finite values
-            q[j] = offOmplWrap(omplAngle(q[j]), anchor);
-        }
-        return q;
-    };
 }
 
 }  // namespace sensorplan

@@ -164,10 +164,9 @@ void SensorBasedPlanner::setup() {
         access_ = car ? accessOf(std::make_shared<CarLattice>(lattice, carTurningRadius(si_->getStateSpace())),
                                  lattice->dof())
                       : accessOf(lattice, lattice->dof());
-        if (!car) wrapAnchors = so2Anchors(*lattice);  // SO2 vertex states kept off OMPL's wrap (PathMerging.h)
+        if (!car) wrapAnchors = so2Anchors(*lattice);  // SO2 vertex states kept off OMPL's wrap (VertexStates.h)
     }
-    states_ =
-        std::make_unique<VertexStates>(si_, *mapping_, offOmplWrap(access_.configuration, wrapAnchors), getName());
+    states_ = std::make_unique<VertexStates>(si_, *mapping_, access_.configuration, getName(), std::move(wrapAnchors));
     // One configuration read before any solve: a map giving vectors of another length than the
     // space's joints is refused here, naming both (every later read is checked by VertexStates).
     if (userGraph_ && access_.graph->isVertex(0)) states_->configuration(0);

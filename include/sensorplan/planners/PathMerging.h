@@ -2,8 +2,6 @@
 /// @file Straight runs of a path merged into one segment each, where that is exact: the path a
 /// user hands on (to og::PathSimplifier, a controller) has states only at turns.
 #include <cstdint>
-#include <functional>
-#include <vector>
 
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -12,8 +10,6 @@
 #include "sensorplan/planners/JointSpaceMapping.h"
 
 namespace sensorplan {
-
-class JointLattice;
 
 /// True when @p space interpolates its joint values componentwise and linearly, so that a motion
 /// along a constant direction in joint coordinates is one segment: exactly RealVectorStateSpace,
@@ -56,18 +52,5 @@ constexpr double kWrapNudge = 1e-10;
 /// lattice stay straight to 3e-11 of their direction (mergeStraightRuns' tolerance: 1e-9); a run across the wrap may be
 /// split there when a joint's spacing is under 0.1 rad.
 double offOmplWrap(double value, double anchor);
-
-/// The anchors offOmplWrap() keeps for @p lattice's vertices: its lower limit (the start's value
-/// when anchored, else -pi) on a continuous joint whose values, averaged with dyadic weights, can
-/// fall on the wrap (the anchor a whole or dyadic number of steps from it), NaN on the others:
-/// their vertex states are not moved.
-std::vector<double> so2Anchors(const JointLattice& lattice);
-
-/// A vertex's configuration: @p configuration's, with the value of every joint j with
-/// @p anchors[j] finite (an SO2 joint; NaN for the others) wrapped into OMPL's [-pi, pi) and moved
-/// by offOmplWrap(value, anchor), the anchor wrapped alike (joints past the anchors: unchanged).
-/// The planners make their lattice's vertex states from it.
-std::function<Eigen::VectorXd(VertexId)> offOmplWrap(std::function<Eigen::VectorXd(VertexId)> configuration,
-                                                     std::vector<double> anchors);
 
 }  // namespace sensorplan
