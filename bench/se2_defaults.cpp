@@ -15,7 +15,10 @@
 //
 // Environment: SE2_DEFAULTS_INFO=1 shows OMPL's information messages; SE2_DEFAULTS_SPLIT=1 writes
 // each run's setup and total CPU time and the lattice's steps to stderr; SE2_DEFAULTS_MARKING=kind
-// sets the sensor-based planners' `marking` (measuring the markers, no longer default settings).
+// sets the sensor-based planners' `marking` (measuring the markers, no longer default settings);
+// SE2_DEFAULTS_RADIUS=r gives Dubins and Reeds-Shepp that turning radius (1 unless set: a radius
+// large or small against the worlds, docs/PERFORMANCE.md "A small world for a large radius");
+// SE2_DEFAULTS_PROBLEMS=car-easy,room-3-boxes runs those problems only.
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
@@ -78,8 +81,9 @@ std::vector<ProblemSpec> problems() {
 }
 
 ob::StateSpacePtr makeSpace(const std::string& kind) {
-    if (kind == "Dubins") return std::make_shared<ob::DubinsStateSpace>(1.0);
-    if (kind == "ReedsShepp") return std::make_shared<ob::ReedsSheppStateSpace>(1.0);
+    const double radius = std::getenv("SE2_DEFAULTS_RADIUS") ? std::atof(std::getenv("SE2_DEFAULTS_RADIUS")) : 1.0;
+    if (kind == "Dubins") return std::make_shared<ob::DubinsStateSpace>(radius);
+    if (kind == "ReedsShepp") return std::make_shared<ob::ReedsSheppStateSpace>(radius);
     return std::make_shared<ob::SE2StateSpace>();
 }
 
@@ -204,8 +208,11 @@ int main(int argc, char** argv) {
     std::printf(
         "| problem | space | planner | solved | median CPU s | vs RRTConnect | median raw length | vs "
         "RRTConnect | median states | valid | crashes |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+    const char* only = std::getenv("SE2_DEFAULTS_PROBLEMS");
+    const std::vector<std::string> chosen = split(only ? only : "");
     for (const ProblemSpec& p : problems())
         for (const std::string& space : spaces) {
+            if (only && std::find(chosen.begin(), chosen.end(), p.name) == chosen.end()) continue;
             std::map<std::string, std::vector<Outcome>> outcomes;
             for (int r = 0; r < runs; ++r)  // interleaved: one run of every planner per round
                 for (const std::string& planner : planners)
