@@ -18,7 +18,8 @@
 // sets the sensor-based planners' `marking` (measuring the markers, no longer default settings);
 // SE2_DEFAULTS_RADIUS=r gives Dubins and Reeds-Shepp that turning radius (1 unless set: a radius
 // large or small against the worlds, docs/PERFORMANCE.md "A small world for a large radius");
-// SE2_DEFAULTS_PROBLEMS=car-easy,room-3-boxes runs those problems only.
+// SE2_DEFAULTS_PROBLEMS=car-easy,room-3-boxes,small-3-boxes runs those problems only (the last one
+// only when named).
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
@@ -78,6 +79,13 @@ std::vector<ProblemSpec> problems() {
     ProblemSpec car{"car-easy", 18, {{5, 0, 13, 8.5}, {5, 9.5, 13, 18}}, 0.005, {1, 1, 0}, {17, 17, -0.99 * pi}};
     ProblemSpec room{"room-3-boxes", 10, {{2, 0, 3, 6}, {5, 4, 6, 10}, {7.5, 2, 9, 3}}, 0, {1, 1, 0}, {9, 9, pi / 2}};
     return {car, room};
+}
+
+/// Problems run only when SE2_DEFAULTS_PROBLEMS names them: outside37's 10 x 10 world of three boxes
+/// (docs/PERFORMANCE.md, "A small world for a large radius"), meant for SE2_DEFAULTS_RADIUS = 0.3-5.
+std::vector<ProblemSpec> namedProblems() {
+    const double pi = 3.14159265358979323846;
+    return {{"small-3-boxes", 10, {{3, 3, 5, 7}, {6, 0, 7, 4}, {6, 6, 8, 7}}, 0, {1, 1, 0}, {9, 9, pi / 2}}};
 }
 
 ob::StateSpacePtr makeSpace(const std::string& kind) {
@@ -210,7 +218,10 @@ int main(int argc, char** argv) {
         "RRTConnect | median states | valid | crashes |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
     const char* only = std::getenv("SE2_DEFAULTS_PROBLEMS");
     const std::vector<std::string> chosen = split(only ? only : "");
-    for (const ProblemSpec& p : problems())
+    std::vector<ProblemSpec> all = problems();
+    if (only)
+        for (const ProblemSpec& p : namedProblems()) all.push_back(p);
+    for (const ProblemSpec& p : all)
         for (const std::string& space : spaces) {
             if (only && std::find(chosen.begin(), chosen.end(), p.name) == chosen.end()) continue;
             std::map<std::string, std::vector<Outcome>> outcomes;
