@@ -12,19 +12,21 @@ namespace sensorplan {
 
 /// The vertices and ids of @p lattice (x, y bounded, a continuous heading of kCarHeadings values),
 /// each joined to the vertices a car reaches with one motion primitive: a step straight ahead, a
-/// quarter turn left and one right (one step ahead and one to the side, the heading turned by a
+/// quarter turn left and one right (k steps ahead and k to the side, the heading turned by a
 /// quarter), and the same three driven backwards (the reverses of the neighbours' forward ones,
 /// so the topology stays undirected). "Ahead" is the vertex's heading rounded to a lattice axis.
 /// Why: a joint lattice's neighbours move x or y alone or turn on the spot, motions a car makes
 /// only with loops of about 2 pi r (Dubins) that hit any wall near, and its path of such steps was
-/// 1.5-2x RRTConnect's on Reeds-Shepp (issue 26). With a spacing of about the turning radius a
-/// quarter turn is one arc.
+/// 1.5-2x RRTConnect's on Reeds-Shepp (issue 26). With a spacing of about the turning radius over
+/// k a quarter turn is one arc; k > 1 where the radius is large against the world
+/// (LatticeSizing.h: carLatticeSize()), so that the world has cells enough across for its passages.
 class CarLattice final : public ConfigurationGraph {
   public:
     /// @param lattice of three joints: x, y bounded, the heading continuous
     /// @param turningRadius the car's, for longestMotion()
-    /// @throws std::invalid_argument for another lattice
-    CarLattice(std::shared_ptr<const JointLattice> lattice, double turningRadius);
+    /// @param turnCells k: the steps a quarter turn goes ahead and aside
+    /// @throws std::invalid_argument for another lattice or @p turnCells below 1
+    CarLattice(std::shared_ptr<const JointLattice> lattice, double turningRadius, int turnCells = 1);
 
     /// Longer car motions than this between two neighbours are not the primitive the edge stands
     /// for (a forward-only car asked to back up drives a loop of 2 pi r + 1): the planner's sensor
@@ -34,6 +36,7 @@ class CarLattice final : public ConfigurationGraph {
     double longestMotion() const { return longestMotion_; }
     static constexpr double kLongestMotion = 1.51 * 3.14159265358979323846;
     const JointLattice& lattice() const { return *lattice_; }
+    int turnCells() const { return turnCells_; }
 
     // ConfigurationGraph: the lattice's
     int dof() const override { return lattice_->dof(); }
@@ -55,6 +58,7 @@ class CarLattice final : public ConfigurationGraph {
     std::shared_ptr<const JointLattice> lattice_;
     std::vector<std::array<int, 2>> ahead_;  // per heading index: the step ahead in x and y indices
     double longestMotion_ = 0;
+    int turnCells_ = 1;
 };
 
 /// @p graph's longestMotion() when it is a CarLattice, else no bound (infinity).

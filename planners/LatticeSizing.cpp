@@ -43,19 +43,9 @@ double halfTurn(const ob::StateSpace& space) {
     return d;
 }
 
-/// A car's lattice (Dubins, Reeds-Shepp): steps of @p spacing times the turning radius in x and
-/// y, kCarHeadings headings; empty for any other space.
-std::vector<int> carSteps(const ob::StateSpacePtr& space, const JointSpaceMapping& mapping, double spacing) {
-    const std::vector<JointLimits>& limits = mapping.limits();
-    if (limits.size() != 3 || limits[0].continuous || limits[1].continuous || !limits[2].continuous) return {};
-    const double radius = carTurningRadius(space);
-    if (!(radius > 0)) return {};
-    std::vector<int> steps(3, kCarHeadings);
-    for (std::size_t j = 0; j < 2; ++j) {
-        const double values = std::round((limits[j].hi - limits[j].lo) / (spacing * radius)) + 1;
-        steps[j] = static_cast<int>(std::clamp(values, double(kMinCarSteps), double(kMaxLatticeSteps)));
-    }
-    return steps;
+/// The values of a car lattice's axis of @p extent whose quarter turn of @p turn spans @p cells cells.
+double carValues(double extent, double turn, int cells) {
+    return std::round(extent * cells / turn) + 1;
 }
 
 }  // namespace
@@ -74,8 +64,53 @@ double carTurningRadius(const ob::StateSpacePtr& space) {
     return radius > 0 && std::isfinite(radius) ? radius : 0;
 }
 
+CarLatticeSize carLatticeSize(const ob::StateSpacePtr& space, const JointSpaceMapping& mapping, double spacing) {
+    CarLatticeSize size;
+    const std::vector<JointLimits>& limits = mapping.limits();
+    if (limits.size() != 3 || limits[0].continuous || limits[1].continuous || !limits[2].continuous) return size;
+    const double radius = carTurningRadius(space);
+    if (!(radius > 0)) return size;
+    const double turn = spacing * radius;  // how far a quarter turn goes ahead and aside
+    const double extent[2] = {limits[0].hi - limits[0].lo, limits[1].hi - limits[1].lo};
+    const double smaller = std::min(extent[0], extent[1]);
+    if (smaller > 0 && std::isfinite(smaller) && turn > smaller)
+        size.refused = "steps_per_joint = 0 on a car's space: its turning radius " + formatNumber(radius, 4) +
+                       " is larger than its bounds (" + formatNumber(extent[0], 4) + " x " +
+                       formatNumber(extent[1], 4) + "), so no quarter turn of the car's lattice (" +
+                       formatNumber(turn, 4) +
+                       " ahead and aside) fits inside them; a sampling planner may still find a path, or "
+                       "steps_per_joint > 0 gives a joint lattice";
+    // The fewest cells per quarter turn that give the smaller extent kCarValuesAcross values (one
+    // where the radius is small against the world: the lattice of before, a cell per turn).
+    if (size.refused.empty() && smaller > 0 && std::isfinite(smaller))
+        while (carValues(smaller, turn, size.turnCells) < kCarValuesAcross) ++size.turnCells;
+    // No cells finer than the validity checker resolves: edgeSegments() of its segments, as SE2's
+    // translation gets (and at most kMaxCarSteps values).
+    const double segment = space->getLongestValidSegmentLength();
+    const double finest = segment > 0 && std::isfinite(segment) ? edgeSegments(3) * segment : 0;
+    size.steps.assign(3, kCarHeadings);
+    for (std::size_t j = 0; j < 2; ++j) {
+        const double values = carValues(extent[j], turn, size.turnCells);
+        double most = kMaxCarSteps;
+        if (finest > 0 && extent[j] > 0 && std::isfinite(extent[j]))
+            most = std::clamp(std::ceil(extent[j] / finest) + 1, double(kCarValuesAcross), most);
+        size.steps[j] = static_cast<int>(std::clamp(values, double(kMinCarSteps), most));
+        if (!(values <= most))
+            size.note += std::string(size.note.empty() ? "" : "; ") + (j == 0 ? "x" : "y") + ": " +
+                         formatNumber(std::min(values, 1e18), 10) + " values capped at " + formatNumber(most, 10) +
+                         (most < kMaxCarSteps ? " (the validity resolution's)" : "");
+    }
+    if (!size.note.empty())
+        size.note = "steps_per_joint = 0 on a car's space: its turning radius " + formatNumber(radius, 4) +
+                    " is small against its bounds (" + formatNumber(extent[0], 4) + " x " + formatNumber(extent[1], 4) +
+                    "); a lattice a turn apart would be too large (" + size.note +
+                    "), so its quarter turns are arcs of radius " + formatNumber(radius, 4) +
+                    " with straight stretches between, and passages narrower than a cell may be missed";
+    return size;
+}
+
 bool carLattice(const ob::StateSpacePtr& space, const JointSpaceMapping& mapping, int stepsPerJoint) {
-    return stepsPerJoint == 0 && !carSteps(space, mapping, kCarSpacing).empty();
+    return stepsPerJoint == 0 && !carLatticeSize(space, mapping, kCarSpacing).steps.empty();
 }
 
 double edgeSegments(std::size_t joints) {
@@ -98,7 +133,7 @@ std::vector<int> latticeSteps(const ob::StateSpacePtr& space, const JointSpaceMa
                               const Eigen::VectorXd& at, double carSpacing) {
     const std::vector<JointLimits>& limits = mapping.limits();
     if (stepsPerJoint != 0) return std::vector<int>(limits.size(), stepsPerJoint);
-    if (std::vector<int> car = carSteps(space, mapping, carSpacing); !car.empty()) return car;
+    if (CarLatticeSize car = carLatticeSize(space, mapping, carSpacing); !car.steps.empty()) return car.steps;
     const double segment = space->getLongestValidSegmentLength();
     const Eigen::VectorXd& q = at;
     ob::ScopedState<> a(space), b(space);  // freed on every way out

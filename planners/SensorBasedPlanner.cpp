@@ -121,14 +121,17 @@ std::optional<Eigen::VectorXd> SensorBasedPlanner::firstStart() const {
     return mapping_->toVector(pdef_->getStartState(0));
 }
 
+double SensorBasedPlanner::carSpacing() const {
+    // A forward-only car's lattice is anchored at the goal's heading (headingOfGoal): off the axes.
+    return anchor_ && directedKnowledge(algorithm_, symmetric_) ? kCarSpacingOffAxis : kCarSpacing;
+}
+
 std::vector<int> SensorBasedPlanner::latticeSteps() const {
     if (!mapping_) throw ompl::Exception(getName() + ": latticeSteps() needs setup() first");
     const std::optional<Eigen::VectorXd> start = firstStart();
-    // A forward-only car's lattice is anchored at the goal's heading (headingOfGoal): off the axes.
-    const bool offAxis = anchor_ && directedKnowledge(algorithm_, symmetric_);
     return sensorplan::latticeSteps(si_->getStateSpace(), *mapping_, steps_,
                                     start && start->allFinite() ? *start : limitsCentre(mapping_->limits()),
-                                    offAxis ? kCarSpacingOffAxis : kCarSpacing);
+                                    carSpacing());
 }
 
 void SensorBasedPlanner::setup() {
@@ -152,16 +155,25 @@ void SensorBasedPlanner::setup() {
         // Ids must fit the lattice's numbering. Neither thrown nor logged here (SimpleSetup::solve()
         // calls setup() and then solve()): solve() says the reason and returns ABORT.
         const std::vector<int> steps = latticeSteps();  // sized once, for the check and the lattice
+        const bool car = carLattice(si_->getStateSpace(), *mapping_, steps_);
+        const CarLatticeSize carSize =
+            car ? carLatticeSize(si_->getStateSpace(), *mapping_, carSpacing()) : CarLatticeSize{};
         latticeError_ = latticeTooLarge(steps_, steps);
+        latticeRefusal_ = StopReason::LatticeTooLarge;
+        if (latticeError_.empty() && !carSize.refused.empty()) {
+            latticeError_ = carSize.refused;  // a problem the car's lattice cannot search
+            latticeRefusal_ = StopReason::BadInput;
+        }
         if (!latticeError_.empty()) {
             setup_ = true;
             return;
         }
+        if (!carSize.note.empty()) OMPL_WARN("%s: %s", getName().c_str(), carSize.note.c_str());
         std::optional<Eigen::VectorXd> start = anchor_ ? firstStart() : std::nullopt;
-        const bool car = carLattice(si_->getStateSpace(), *mapping_, steps_);
         if (start && car && directedKnowledge(algorithm_, symmetric_)) headingOfGoal(pdef_, *mapping_, *start);
         const auto lattice = anchoredLattice(*mapping_, steps, start ? &*start : nullptr, getName());
-        access_ = car ? accessOf(std::make_shared<CarLattice>(lattice, carTurningRadius(si_->getStateSpace())),
+        access_ = car ? accessOf(std::make_shared<CarLattice>(lattice, carTurningRadius(si_->getStateSpace()),
+                                                              carSize.turnCells),
                                  lattice->dof())
                       : accessOf(lattice, lattice->dof());
         if (!car) wrapAnchors = so2Anchors(*lattice);  // SO2 vertex states kept off OMPL's wrap (PathMerging.h)
@@ -224,7 +236,7 @@ ob::PlannerStatus SensorBasedPlanner::solve(const ob::PlannerTerminationConditio
                                                                       : "";
     if (!refused.empty()) {
         OMPL_ERROR("%s: %s", getName().c_str(), refused.c_str());
-        stopReason_ = latticeError_.empty() ? StopReason::BadInput : StopReason::LatticeTooLarge;
+        stopReason_ = latticeError_.empty() ? StopReason::BadInput : latticeRefusal_;
         return ob::PlannerStatus::ABORT;
     }
     try {

@@ -1,6 +1,6 @@
 // steps_per_joint = 0 on a car's space (Dubins, Reeds-Shepp): the lattice follows the turning
-// radius (LatticeSizing.h: kCarSpacing, kCarHeadings), not a tiny move measured with the car's
-// distance (which asked for 4096 x 4096 x 33 values), and its vertices are joined by car motions
+// radius (LatticeSizing.h: kCarSpacing, kCarHeadings; and the extent, car_extent_test.cpp), not a tiny move measured
+// with the car's distance (which asked for 4096 x 4096 x 33 values), and its vertices are joined by car motions
 // (planners/CarLattice.h). SE2 keeps the rule of every other space. A forward-only car (Dubins) is
 // searched by OSP and P-DFS with directed knowledge: their paths are valid in the direction travelled.
 #include <gtest/gtest.h>
@@ -74,10 +74,11 @@ TEST(CarLattice, FollowsTheTurningRadius) {
     // forward-only car, anchored at the goal's heading, a step of about 1.05 (18 values: 18 / 17).
     EXPECT_EQ(defaultSteps(carDemo(std::make_shared<ob::DubinsStateSpace>(1.0))), (std::vector<int>{18, 18, 4}));
     EXPECT_EQ(defaultSteps(carDemo(std::make_shared<ob::ReedsSheppStateSpace>(1.0))), (std::vector<int>{19, 19, 4}));
-    // Radius 2: steps of 2 (10 values); radius 10: the fewest values (kMinCarSteps).
+    // Radius 2: steps of 2 (10 values, kCarValuesAcross); radius 10: a spacing of 2 too, its quarter
+    // turns 5 cells ahead and aside (a spacing of 10 gave the fewest values, 3).
     EXPECT_EQ(defaultSteps(carDemo(std::make_shared<ob::DubinsStateSpace>(2.0))), (std::vector<int>{10, 10, 4}));
     EXPECT_EQ(defaultSteps(carDemo(std::make_shared<ob::ReedsSheppStateSpace>(10.0))),
-              (std::vector<int>{kMinCarSteps, kMinCarSteps, kCarHeadings}));
+              (std::vector<int>{kCarValuesAcross, kCarValuesAcross, kCarHeadings}));
 }
 
 TEST(CarLattice, Se2KeepsTheResolutionRule) {

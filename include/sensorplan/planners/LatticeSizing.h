@@ -50,10 +50,15 @@ constexpr int kMinStepsManyJoints = 3;
 /// reach: moving sideways or turning on the spot by any angle costs a Dubins car about 2 pi times
 /// its turning radius r (a Reeds-Shepp car 1.6 r and its angle times r), so a tiny move measured as
 /// the other spaces measure it asked for 4096 values of x, y and 33 headings. A car's lattice has
-/// kCarHeadings headings (quarter turns) and a spacing of about kCarSpacing r in x and y (the
-/// bounds' extent divided into whole steps), at least kMinCarSteps values; the planners join its
-/// vertices by car motions (planners/CarLattice.h: a step ahead, a quarter turn left or right,
-/// and the same backwards), so a quarter turn is one arc of radius r. A forward-only car searched
+/// kCarHeadings headings (quarter turns); a quarter turn goes about kCarSpacing r ahead and aside
+/// and spans k cells of x and y (the bounds' extent divided into whole steps), k the fewest that
+/// give the smaller extent kCarValuesAcross values (carLatticeSize()); the planners join its
+/// vertices by car motions (planners/CarLattice.h: a cell ahead, a quarter turn left or right,
+/// and the same backwards), so a quarter turn is one arc of radius r. Where r is small against the
+/// world k is 1 (a spacing of about r); on a 10 x 10 world with r = 3 a spacing of r (4 values
+/// across) left OSP and P-DFS a lattice without a path where RRTConnect solved Reeds-Shepp, and
+/// k = 3 gives 11 values (docs/PERFORMANCE.md, "A small world for a large radius").
+/// A forward-only car searched
 /// by OSP gets kCarSpacingOffAxis r, headings on the axes turned onto the goal's heading when that is
 /// within 0.05 rad of one (SensorBasedPlanner.cpp): the slack lets it drive such a slightly turned
 /// turn as an arc and two short straights, where at exactly r it needed a loop. Tried on OMPL's car
@@ -65,7 +70,28 @@ constexpr int kMinStepsManyJoints = 3;
 constexpr int kCarHeadings = 4;
 constexpr double kCarSpacing = 1.0;
 constexpr double kCarSpacingOffAxis = 1.05;
+constexpr int kCarValuesAcross = 10;
+/// A car lattice's values per axis: at least kMinCarSteps, at most kMaxCarSteps (a radius tiny
+/// against the world: its quarter turns then have straight stretches, and the sizing says so). On
+/// a 10 x 10 world of three boxes (bench/se2_defaults, small-3-boxes, Reeds-Shepp) a turn apart
+/// took OSP 0.22 s at r = 0.03 (334 values across), 3 s at r = 0.01 (1,001 values, 215 MiB) and
+/// did not solve within 30 CPU-s at r = 0.001 (4,096 values, the joint lattices' cap: 890 MiB),
+/// where RRTConnect took 1-2 ms.
 constexpr int kMinCarSteps = 3;
+constexpr int kMaxCarSteps = 256;
+
+/// A car's lattice over a space (carLatticeSize()).
+struct CarLatticeSize {
+    std::vector<int> steps;  ///< values of x, y and the heading; empty for a space that is not a car's
+    int turnCells = 1;       ///< cells a quarter turn spans ahead and aside (CarLattice)
+    std::string refused;     ///< why no car lattice fits: a quarter turn larger than the bounds
+    std::string note;        ///< what the sizing capped (a radius tiny against the bounds)
+};
+
+/// The car's lattice over @p space (Dubins, Reeds-Shepp) whose quarter turns go @p spacing times
+/// the turning radius ahead and aside (kCarSpacing, kCarSpacingOffAxis); steps empty for another
+/// space.
+CarLatticeSize carLatticeSize(const ompl::base::StateSpacePtr& space, const JointSpaceMapping& mapping, double spacing);
 
 /// The turning radius of a car's space (ompl::base::DubinsStateSpace, ReedsSheppStateSpace),
 /// measured with its distance; 0 for any other space.

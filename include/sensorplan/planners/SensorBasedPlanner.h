@@ -69,7 +69,9 @@ struct GoalPose;
 /// termination condition fired; INVALID_START / INVALID_GOAL when the start / every goal state is invalid or connects
 /// to no vertex (a start in collision logged as OMPL's planners log it, "There are no valid initial states", saying
 /// why). ABORT with an OMPL_ERROR naming the parameter when steps_per_joint gives a lattice too large to number (2^62
-/// ids), or when the process's memory outgrew `memory_budget` during the search.
+/// ids), or when the process's memory outgrew `memory_budget` during the search; ABORT with stop_reason bad_input and
+/// an OMPL_ERROR saying so when a car's turning radius is too large for any quarter turn of its lattice to fit inside
+/// the bounds (LatticeSizing.h: carLatticeSize()).
 ///
 /// **Why it stopped.** stopReason() and the planner-data property "stop_reason ENUM" (StopReason's
 /// value; docs/BENCHMARKS.md) tell apart what one OMPL status covers: solved, proved_unreachable,
@@ -269,6 +271,7 @@ class SensorBasedPlanner : public ompl::base::Planner {
     std::optional<Eigen::VectorXd> firstStart() const;
     void forgetQuery();
     void forgetLearnt();
+    double carSpacing() const;  // a car lattice's quarter turn over the turning radius (LatticeSizing.h)
 
     Algorithm algorithm_;
     // Parameters
@@ -289,6 +292,7 @@ class SensorBasedPlanner : public ompl::base::Planner {
     std::unique_ptr<JointSpaceMapping> mapping_;
     bool symmetric_ = true;     // the space's interpolation is symmetric
     std::string latticeError_;  // why setup() could not build the lattice (solve() returns ABORT)
+    StopReason latticeRefusal_ = StopReason::LatticeTooLarge;  // solve()'s stop reason with latticeError_
 
     // What was learnt (kept between queries)
     std::unique_ptr<Knowledge> knowledge_;
