@@ -71,12 +71,15 @@ constexpr int kCarHeadings = 4;
 constexpr double kCarSpacing = 1.0;
 constexpr double kCarSpacingOffAxis = 1.05;
 constexpr int kCarValuesAcross = 10;
-/// A car lattice's values per axis: at least kMinCarSteps, at most kMaxCarSteps (a radius tiny
-/// against the world: its quarter turns then have straight stretches, and the sizing says so). On
+/// A car lattice's values per axis: at least kMinCarSteps; at most kMaxCarSteps, and no cell finer
+/// than edgeSegments(3) of the validity checker's segments (SE2's translation rule; at least
+/// kCarValuesAcross values): a radius tiny against the world then gets quarter turns with straight
+/// stretches, and the sizing says so (CarLatticeSize::note). On
 /// a 10 x 10 world of three boxes (bench/se2_defaults, small-3-boxes, Reeds-Shepp) a turn apart
 /// took OSP 0.22 s at r = 0.03 (334 values across), 3 s at r = 0.01 (1,001 values, 215 MiB) and
 /// did not solve within 30 CPU-s at r = 0.001 (4,096 values, the joint lattices' cap: 890 MiB),
-/// where RRTConnect took 1-2 ms.
+/// where RRTConnect took 1-2 ms; at 256 values Dubins took OSP 9 s. The validity resolution's 33
+/// values there: 3-24 ms (docs/PERFORMANCE.md, "A small world for a large radius").
 constexpr int kMinCarSteps = 3;
 constexpr int kMaxCarSteps = 256;
 
