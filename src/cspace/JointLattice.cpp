@@ -1,7 +1,9 @@
 #include "sensorplan/cspace/JointLattice.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "sensorplan/core/Text.h"
@@ -121,8 +123,28 @@ VertexId JointLattice::nearest(const Eigen::VectorXd& q) const {
     return v;
 }
 
+void JointLattice::appendJoint(VertexId v, std::size_t j, std::uint64_t i, bool plusFirst,
+                               std::vector<VertexId>& out) const {
+    const std::uint64_t s = static_cast<std::uint64_t>(steps_[j]);
+    const std::uint64_t stride = stride_[j];
+    VertexId plus = kNoVertex, minus = kNoVertex;
+    if (limits_[j].continuous) {
+        plus = i + 1 < s ? v + stride : v - i * stride;
+        minus = i > 0 ? v - stride : v + (s - 1) * stride;
+        if (minus == plus) minus = kNoVertex;
+    } else {
+        if (i + 1 < s) plus = v + stride;
+        if (i > 0) minus = v - stride;
+    }
+    if (!plusFirst) std::swap(plus, minus);
+    if (plus != kNoVertex) out.push_back(plus);
+    if (minus != kNoVertex) out.push_back(minus);
+}
+
 void JointLattice::neighbors(VertexId v, std::vector<VertexId>& out) const {
     out.clear();
+    if (!lineTo_.empty()) return neighborsAlongLine(v, out);
+    // The graph order, as tight as before alongLine() existed (the hot path of every search).
     for (std::size_t j = 0; j < steps_.size(); ++j) {
         const std::uint64_t s = static_cast<std::uint64_t>(steps_[j]);
         const std::uint64_t i = radix_.digit(v, j);
@@ -137,6 +159,58 @@ void JointLattice::neighbors(VertexId v, std::vector<VertexId>& out) const {
             if (i > 0) out.push_back(v - stride);
         }
     }
+}
+
+std::int64_t JointLattice::stepsTo(std::size_t j, std::int64_t i, std::int64_t target) const {
+    std::int64_t d = target - i;
+    if (limits_[j].continuous) {
+        const std::int64_t s = steps_[j];
+        if (d < 0) d += s;      // [0, s)
+        if (2 * d > s) d -= s;  // the short way round; + when half way
+    }
+    return d;
+}
+
+void JointLattice::neighborsAlongLine(VertexId v, std::vector<VertexId>& out) const {
+    // At most 62 joints: every joint has 2 or more values and the ids stay below 2^62.
+    constexpr std::size_t kMaxJoints = 64;
+    const std::size_t n = steps_.size();
+    // (Not zeroed: only the first n are read.) A joint's share left is left / total as the
+    // fraction num / den, compared by cross-multiplication (exact: equal shares tie): a joint with
+    // nothing to cover is 1 / 0 (ahead of all) when off its value, 0 / 1 when on it.
+    std::array<std::uint32_t, kMaxJoints> digit;
+    std::array<std::int64_t, kMaxJoints> left, num, den;
+    std::array<std::uint8_t, kMaxJoints> order;
+    for (std::size_t j = 0; j < n; ++j) {
+        digit[j] = radix_.digit(v, j);
+        left[j] = stepsTo(j, digit[j], lineTo_[j]);
+        const std::int64_t a = left[j] < 0 ? -left[j] : left[j];
+        const std::int64_t total = lineSteps_[j];
+        num[j] = total > 0 ? a : (a > 0 ? 1 : 0);
+        den[j] = total > 0 ? total : (a > 0 ? 0 : 1);
+        // Insertion by share, largest first; equal shares keep joint order.
+        std::size_t k = j;
+        for (; k > 0 && num[order[k - 1]] * den[j] < num[j] * den[order[k - 1]]; --k) order[k] = order[k - 1];
+        order[k] = static_cast<std::uint8_t>(j);
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+        const std::size_t j = order[k];
+        appendJoint(v, j, digit[j], left[j] >= 0, out);
+    }
+}
+
+JointLattice JointLattice::alongLine(VertexId from, VertexId to) const {
+    if (!isVertex(from) || !isVertex(to))
+        throw std::invalid_argument("JointLattice::alongLine: " + std::to_string(isVertex(from) ? to : from) +
+                                    " is not a vertex (ids below " + std::to_string(idBound_) + ")");
+    JointLattice out = *this;
+    out.lineTo_.assign(steps_.size(), 0);
+    out.lineSteps_.assign(steps_.size(), 0);
+    for (std::size_t j = 0; j < steps_.size(); ++j) {
+        out.lineTo_[j] = radix_.digit(to, j);
+        out.lineSteps_[j] = std::abs(stepsTo(j, radix_.digit(from, j), out.lineTo_[j]));
+    }
+    return out;
 }
 
 std::uint64_t JointLattice::distanceLowerBound(VertexId a, VertexId b) const {

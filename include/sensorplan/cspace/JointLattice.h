@@ -22,9 +22,11 @@ namespace sensorplan {
 ///  - continuous joint: lo + i 2 pi / steps, covering [lo, lo + 2 pi) without a duplicate; the
 ///    lattice wraps (value steps-1 and value 0 are neighbours, moving the short way round).
 /// Vertex id: mixed radix, joint 0 least significant: id = i_0 + s_0 (i_1 + s_1 (i_2 + ...)).
-/// Neighbours, in this order: joint 0 +1, joint 0 -1, joint 1 +1, joint 1 -1, ... (up to 2N;
-/// missing at a bound; on a continuous joint of 2 steps the +1 and -1 neighbour coincide and is
-/// listed once). Every edge is the straight motion jointDifference(limits(), q(u), q(v)).
+/// Neighbours, in this order (the graph order): joint 0 +1, joint 0 -1, joint 1 +1, joint 1 -1, ...
+/// (up to 2N; missing at a bound; on a continuous joint of 2 steps the +1 and -1 neighbour coincide
+/// and is listed once), or along a line when the lattice is alongLine(). Every agent breaks its ties
+/// in this order (Graph::neighbors), so on a lattice, where most steps toward a goal tie under the
+/// L1 metric, it is the path's policy. Every edge is the straight motion jointDifference(limits(), q(u), q(v)).
 /// Final: mixedRadixIds() promises the bound is the digits' distance, which a derived class could break.
 class JointLattice final : public ConfigurationGraph {
   public:
@@ -52,6 +54,19 @@ class JointLattice final : public ConfigurationGraph {
     VertexId id(const std::vector<int>& indices) const;
     /// Joint value of index @p i on joint @p j.
     double value(int j, int i) const;
+
+    /// This lattice with its neighbours listed along the straight line in joint space from @p from
+    /// to @p to (the one RRTConnect's connect tries first; the OMPL planners' `tie_order` =
+    /// straight), a Bresenham-like interleaving of the joints: at vertex v the joints come in order
+    /// of the share of their from-to difference (in steps, the short way round on continuous joints)
+    /// still left at v, largest first; a joint with none to cover comes first when v is off its
+    /// value, last when on it; equal shares keep joint order. Each joint's step toward @p to comes
+    /// before its step away (+1 first when it is on its value, or half way round). Only the order
+    /// changes: the same vertices, edges and bound. @pre isVertex(from), isVertex(to)
+    /// @throws std::invalid_argument when @p from or @p to is not a vertex
+    JointLattice alongLine(VertexId from, VertexId to) const;
+    /// True when neighbors() lists along a line (alongLine()).
+    bool ordersAlongLine() const { return !lineTo_.empty(); }
 
     // ConfigurationGraph (taskGroups: the enumerating one; @throws std::logic_error above kEnumerableLimit)
     int dof() const override { return static_cast<int>(limits_.size()); }
@@ -87,6 +102,16 @@ class JointLattice final : public ConfigurationGraph {
     std::vector<std::uint64_t> stride_;
     std::uint64_t idBound_ = 1;
     MixedRadixIds radix_;  // the same digits: steps_, continuous joints wrapping
+    // alongLine(): the line's end (digits) and each joint's steps from its start to it; empty: graph order.
+    std::vector<std::int64_t> lineTo_;
+    std::vector<std::int64_t> lineSteps_;
+
+    /// Signed steps from index @p i to @p target on joint @p j, the short way round on a continuous
+    /// joint (+ when half way round).
+    std::int64_t stepsTo(std::size_t j, std::int64_t i, std::int64_t target) const;
+    /// Appends joint @p j's neighbours of @p v (digit @p i), the + one first when @p plusFirst.
+    void appendJoint(VertexId v, std::size_t j, std::uint64_t i, bool plusFirst, std::vector<VertexId>& out) const;
+    void neighborsAlongLine(VertexId v, std::vector<VertexId>& out) const;
 };
 
 /// A lattice of about @p steps values per joint over @p limits, shifted so that @p q is a vertex:
