@@ -6,6 +6,8 @@
 #include <stdexcept>
 
 #include <ompl/base/ScopedState.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/goals/GoalStates.h>
 #include <ompl/base/spaces/DubinsStateSpace.h>
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
 #include <ompl/util/Exception.h>
@@ -149,6 +151,31 @@ std::shared_ptr<const JointLattice> anchoredLattice(const JointSpaceMapping& map
     } catch (const std::invalid_argument& e) {
         throw ompl::Exception(owner + ": cannot build the joint lattice: " + e.what());
     }
+}
+
+const char* toString(TieOrder order) {
+    return order == TieOrder::Straight ? "straight" : "graph";
+}
+
+std::optional<TieOrder> parseTieOrder(const std::string& name) {
+    for (TieOrder order : {TieOrder::Graph, TieOrder::Straight})
+        if (name == toString(order)) return order;
+    return std::nullopt;
+}
+
+std::shared_ptr<const JointLattice> tieOrdered(std::shared_ptr<const JointLattice> lattice, TieOrder order,
+                                               const JointSpaceMapping& mapping, const ob::ProblemDefinition* pdef) {
+    if (order == TieOrder::Graph || !lattice || !pdef || pdef->getStartStateCount() == 0) return lattice;
+    const ob::State* goal = nullptr;
+    if (const auto* one = dynamic_cast<const ob::GoalState*>(pdef->getGoal().get()))
+        goal = one->getState();
+    else if (const auto* some = dynamic_cast<const ob::GoalStates*>(pdef->getGoal().get()))
+        goal = some->getStateCount() == 1 ? some->getState(0) : nullptr;
+    if (!goal) return lattice;
+    const Eigen::VectorXd from = mapping.toVector(pdef->getStartState(0));
+    const Eigen::VectorXd to = mapping.toVector(goal);
+    if (!from.allFinite() || !to.allFinite()) return lattice;  // solve() says what is wrong with them
+    return std::make_shared<JointLattice>(lattice->alongLine(lattice->nearest(from), lattice->nearest(to)));
 }
 
 }  // namespace sensorplan

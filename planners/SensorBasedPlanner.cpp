@@ -45,6 +45,7 @@ SensorBasedPlanner::SensorBasedPlanner(const ob::SpaceInformationPtr& si, Algori
     declareParam<bool>("anchor_lattice", this, &P::setAnchorLattice, &P::getAnchorLattice, "0,1");
     declareParam<std::string>("marking", this, &P::setMarking, &P::getMarking, markingRangeSuggestion());
     declareParam<std::string>("preference", this, &P::setPreference, &P::getPreference, "graph,random");
+    declareParam<std::string>("tie_order", this, &P::setTieOrder, &P::getTieOrder, "graph,straight");
     declareParam<unsigned>("seed", this, &P::setSeed, &P::getSeed);
     declareParam<int>("goal_samples", this, &P::setGoalSamples, &P::getGoalSamples, "1:1:100000");
     declareParam<int>("connect_candidates", this, &P::setConnectCandidates, &P::getConnectCandidates, "1:1:100000");
@@ -99,6 +100,13 @@ void SensorBasedPlanner::setPreference(const std::string& preference) {
     setup_ = false;
 }
 
+void SensorBasedPlanner::setTieOrder(const std::string& order) {
+    const std::optional<TieOrder> parsed = parseTieOrder(order);
+    if (!parsed) throw ompl::Exception(getName() + ": unknown tie_order '" + order + "' (expected graph or straight)");
+    if (*parsed != tieOrder_) setup_ = false;
+    tieOrder_ = *parsed;
+}
+
 void SensorBasedPlanner::setGoalSamples(int samples) {
     requireIn("goal_samples", samples, 1, 100000);
     goalSamples_ = samples;
@@ -139,6 +147,7 @@ void SensorBasedPlanner::setup() {
     forgetLearnt();
     states_.reset();  // it refers to the mapping
     graph_.reset();
+    lattice_.reset();
     mapping_.reset();
     mapping_ = std::make_unique<JointSpaceMapping>(si_->getStateSpace());  // refuses SE3, SO3, ...
     symmetric_ = symmetricInterpolation(si_->getStateSpace().get());
@@ -164,6 +173,7 @@ void SensorBasedPlanner::setup() {
         access_ = car ? accessOf(std::make_shared<CarLattice>(lattice, carTurningRadius(si_->getStateSpace())),
                                  lattice->dof())
                       : accessOf(lattice, lattice->dof());
+        if (!car) lattice_ = lattice;                  // ordered per query (orderTies)
         if (!car) wrapAnchors = so2Anchors(*lattice);  // SO2 vertex states kept off OMPL's wrap (PathMerging.h)
     }
     states_ =
@@ -243,8 +253,15 @@ ob::PlannerStatus SensorBasedPlanner::solve(const ob::PlannerTerminationConditio
     }
 }
 
+void SensorBasedPlanner::orderTies() {
+    // Only while nothing is learnt: Knowledge indexes edges by their place in the neighbour order.
+    if (knowledge_ || !lattice_ || randomOrder_) return;
+    graph_ = tieOrdered(lattice_, tieOrder_, *mapping_, pdef_.get());
+}
+
 ob::PlannerStatus SensorBasedPlanner::solveQuery(const ob::PlannerTerminationCondition& ptc) {
     pis_.restart();  // a repeated solve() on the same problem definition sees its start again
+    orderTies();
     GraphConnector connector(si_, *graph_, access_.nearest, *mapping_, *states_, connectCandidates_, getName());
     // A directed search: every candidate that joins a goal state is a goal vertex (kEveryCandidate).
     if (directedKnowledge(algorithm_, symmetric_)) connector.setGoalReach(kEveryCandidate);

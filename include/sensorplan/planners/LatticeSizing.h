@@ -4,9 +4,11 @@
 /// anchored at a start.
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/StateSpace.h>
 #include <Eigen/Core>
 
@@ -107,5 +109,32 @@ std::string latticeTooLarge(int stepsPerJoint, const std::vector<int>& steps);
 /// @throws ompl::Exception, prefixed with @p owner, where JointLattice refuses the lattice
 std::shared_ptr<const JointLattice> anchoredLattice(const JointSpaceMapping& mapping, std::vector<int> steps,
                                                     const Eigen::VectorXd* anchor, const std::string& owner);
+
+/// The OMPL planners' `tie_order`: the order in which a lattice lists a vertex's neighbours, which
+/// breaks every agent's ties between equally marked neighbours (JointLattice::neighbors).
+enum class TieOrder {
+    Graph,     ///< joint 0 first, its + step before its - step (JointLattice's own order)
+    Straight,  ///< along the straight line in joint space from the start to the goal (JointLattice::alongLine)
+};
+/// The OMPL planners' default: straight. On OMPL's KinematicChainBenchmark horn at 3-15 links and five
+/// widths (docs/PERFORMANCE.md, "The lattice's tie order") both planners solve every size on every
+/// width with either order; straight makes 0.65x the graph order's motion checks for OSP and 0.36x
+/// for P-DFS (geometric means over the 65 runs each; fewer in 43 and 53 of them). On the small
+/// spaces of examples/ompl_user (2-4 joints, OMPL's Point2D maze) OSP senses as much (summed, within
+/// 1%), P-DFS up to 1.8x more (SE2, Reeds-Shepp; 1.2x on the maze, no more on RealVector(4) and
+/// the SO2 chain), and the paths have more turns (a staircase along the line).
+constexpr TieOrder kDefaultTieOrder = TieOrder::Straight;
+/// "graph", "straight".
+const char* toString(TieOrder order);
+/// The order named @p name; nothing for any other name.
+std::optional<TieOrder> parseTieOrder(const std::string& name);
+
+/// @p lattice with the neighbour order @p order for the query of @p pdef: with TieOrder::Straight and
+/// a query of one start and one goal state (a GoalState, or GoalStates holding one state), ordered
+/// along the line between their nearest vertices (JointLattice::alongLine); else @p lattice itself
+/// (graph order: several goals, a region, a cover problem, no start or goal yet).
+std::shared_ptr<const JointLattice> tieOrdered(std::shared_ptr<const JointLattice> lattice, TieOrder order,
+                                               const JointSpaceMapping& mapping,
+                                               const ompl::base::ProblemDefinition* pdef);
 
 }  // namespace sensorplan

@@ -181,6 +181,19 @@ class SensorBasedPlanner : public ompl::base::Planner {
     std::string getPreference() const {
         return randomOrder_ ? "random" : "graph";
     }
+    /// The lattice's neighbour order, which breaks the agents' ties (LatticeSizing.h, TieOrder):
+    /// "straight" (kDefaultTieOrder: along the straight line in joint space from the first start
+    /// to the goal, when the goal is one state; graph order otherwise) or "graph" (joint 0 first,
+    /// the order before issue 26's stop 38). Chosen at the
+    /// first solve() after setup() or clear() from that query, and kept while what was learnt is
+    /// kept (it is indexed by the order): later queries before a clear() search in it too. Lattices
+    /// the planner builds only (not a car's, not setGraph()'s); `preference` = random shuffles the
+    /// graph order instead.
+    /// @throws ompl::Exception for another name (setParam returns false instead)
+    void setTieOrder(const std::string& order);
+    std::string getTieOrder() const {
+        return toString(tieOrder_);
+    }
     void setSeed(unsigned seed) {
         seed_ = seed;
         setup_ = false;
@@ -269,6 +282,8 @@ class SensorBasedPlanner : public ompl::base::Planner {
     std::optional<Eigen::VectorXd> firstStart() const;
     void forgetQuery();
     void forgetLearnt();
+    /// Orders graph_ by `tie_order` for the query of pdef_ while nothing is learnt (TieOrder).
+    void orderTies();
 
     Algorithm algorithm_;
     // Parameters
@@ -276,6 +291,7 @@ class SensorBasedPlanner : public ompl::base::Planner {
     bool anchor_ = true;
     MarkingKind marking_ = kDefaultMarking;
     bool randomOrder_ = false;
+    TieOrder tieOrder_ = kDefaultTieOrder;
     unsigned seed_ = 1;
     int goalSamples_ = 16;
     int connectCandidates_ = 64;
@@ -285,7 +301,8 @@ class SensorBasedPlanner : public ompl::base::Planner {
     // The graph (setup())
     std::optional<GraphAccess> userGraph_;
     GraphAccess access_;
-    std::shared_ptr<const Graph> graph_;  // access_.graph, possibly shuffled
+    std::shared_ptr<const Graph> graph_;           // access_.graph, possibly shuffled or ordered (orderTies)
+    std::shared_ptr<const JointLattice> lattice_;  // the joint lattice the planner built (not a car's)
     std::unique_ptr<JointSpaceMapping> mapping_;
     bool symmetric_ = true;     // the space's interpolation is symmetric
     std::string latticeError_;  // why setup() could not build the lattice (solve() returns ABORT)
