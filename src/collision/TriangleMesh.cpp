@@ -60,6 +60,15 @@ class Collector {
 
     std::size_t meshesWithoutTriangles() const { return withoutTriangles_; }
 
+    /// Whether some triangle collected so far has an area once placed (not every vertex on one line).
+    bool anyTriangleHasArea() const {
+        for (const auto& t : out_.triangles) {
+            const Eigen::Vector3d& a = out_.vertices[t[0]];
+            if ((out_.vertices[t[1]] - a).cross(out_.vertices[t[2]] - a).squaredNorm() > 0.0) return true;
+        }
+        return false;
+    }
+
   private:
     void addMesh(const aiMesh& mesh, const Eigen::Matrix4d& nodeTransform, const aiNode& node) {
         std::size_t triangles = 0;
@@ -79,6 +88,12 @@ class Collector {
                 throw InputError(prefix(path_) + "vertex " + std::to_string(v) + where(mesh, node) +
                                  " is not finite: " + vectorText(raw) +
                                  (raw.allFinite() ? " becomes " + vectorText(world) : std::string()));
+            }
+            if (world.cwiseAbs().maxCoeff() > kMaxMeshCoordinate) {
+                throw InputError(prefix(path_) + "vertex " + std::to_string(v) + where(mesh, node) + " " +
+                                 vectorText(raw) + " becomes " + vectorText(world) + " in the scene, more than " +
+                                 formatNumber(kMaxMeshCoordinate) +
+                                 " m from the origin along an axis (a file in other units? give its scale)");
             }
             out_.vertices.push_back(world);
         }
@@ -388,6 +403,12 @@ TriangleMesh loadMesh(const std::string& path, const Eigen::Vector3d& scale, con
                          std::to_string(collector.meshesWithoutTriangles()) +
                          " placed in the scene with only points or lines)");
     }
+    // A Collada <unit meter="0"> (or node transforms that flatten every triangle) leaves triangles that
+    // touch nothing: an obstacle that is not there, which no check would report.
+    if (!collector.anyTriangleHasArea())
+        throw InputError(prefix(path) + "each of its " + std::to_string(out.triangles.size()) +
+                         " triangles has zero area once scaled and placed (its unit or node transforms shrink "
+                         "it to a point or a line)");
     return out;
 }
 

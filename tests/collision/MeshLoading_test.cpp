@@ -216,6 +216,43 @@ GTEST_TEST(MeshLoading, HeaderCountsBeyondTheFileAreRefusedBeforeReading) {
         << message;
 }
 
+// Setup: files a tool could write with the wrong units: an OBJ with one vertex at 1e30 m, a good OBJ of
+// vertices within 2 m scaled by 1e6 (a legal scale), and a Collada box whose <unit meter="0"> shrinks it
+// to a point. Expect each refused naming the file and what is wrong (the vertex and the bound; no area),
+// where before the first two loaded as a sliver reaching past FCL's precision and the third as a point
+// that touches nothing; the same files at a sane scale or unit load.
+GTEST_TEST(MeshLoading, AVertexFarOffOrAMeshWithoutAreaIsRefused) {
+    const sensorplan::testing::ScratchDir dir("mesh-units");
+    auto write = [&](const std::string& name, const std::string& text) {
+        const std::string p = (dir / name).string();
+        std::ofstream(p, std::ios::binary) << text;
+        return p;
+    };
+    const std::string obj = "v 0 0 0\nv 2 0 0\nv 0 2 0\nv 0 0 2\nf 1 2 3\nf 1 2 4\nf 1 3 4\nf 2 3 4\n";
+    const std::string tetra = write("tetra.obj", obj);
+    EXPECT_EQ(loadMesh(tetra, Eigen::Vector3d::Constant(1e5)).triangles.size(), 4u);
+    const std::string far = write("far.obj", "v 0 0 0\nv 1e30 0 0\nv 0 1 0\nf 1 2 3\n");
+    const std::string farMessage = inputError([&] { loadMesh(far); });
+    for (const std::string& w : {far, std::string("vertex 1"), std::string("1e+30"), std::string("1000000 m")})
+        EXPECT_NE(farMessage.find(w), std::string::npos) << w << " in " << farMessage;
+    const std::string scaled = inputError([&] { loadMesh(tetra, Eigen::Vector3d::Constant(1e6)); });
+    for (const std::string& w : {tetra, std::string("(2, 0, 0) becomes (2e+06, 0, 0)"), std::string("1000000 m")})
+        EXPECT_NE(scaled.find(w), std::string::npos) << w << " in " << scaled;
+
+    std::ifstream in(testMeshPath("zup-box-cm.dae"));
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    std::string dae = buffer.str();
+    const auto unit = dae.find("meter=\"");
+    ASSERT_NE(unit, std::string::npos);
+    const auto close = dae.find('"', unit + 7);
+    EXPECT_FALSE(loadMesh(write("cm.dae", dae)).triangles.empty());
+    const std::string flat = write("unit-zero.dae", dae.replace(unit + 7, close - unit - 7, "0"));
+    const std::string flatMessage = inputError([&] { loadMesh(flat); });
+    for (const std::string& w : {flat, std::string("zero area")})
+        EXPECT_NE(flatMessage.find(w), std::string::npos) << w << " in " << flatMessage;
+}
+
 // Setup: a good file with scale (1, 0, 1), (1, -2, 1), (nan, 1, 1) and a non-finite pose. Expect InputErrors
 // naming the file and the scale.
 GTEST_TEST(MeshLoading, BadScaleOrPoseThrows) {

@@ -46,6 +46,11 @@ std::optional<MeshConvention> parseMeshConvention(std::string_view text);
 /// file of 400,000 triangles: 830 MB at its peak), so 64 MiB stays under 3 GB.
 inline constexpr std::uintmax_t kMaxMeshBytes = std::uintmax_t{64} << 20;
 
+/// The largest coordinate (m, each axis) a mesh vertex may have once scaled and placed: the bound of
+/// every coordinate of a scene file. A vertex beyond it is a file in other units (or a stray vertex),
+/// and its triangles reach past what FCL resolves in doubles next to a metre-sized arm.
+inline constexpr double kMaxMeshCoordinate = 1e6;
+
 /// Reads every triangle of a mesh file with assimp (triangulating polygons, joining identical
 /// vertices), walks the node tree applying each node's transform, and returns one vertex/triangle
 /// list. A vertex v of the file (in its node's frame, node transform N) ends up at
@@ -57,7 +62,9 @@ inline constexpr std::uintmax_t kMaxMeshBytes = std::uintmax_t{64} << 20;
 /// @throw InputError naming the file and the problem: the file does not exist or is not a regular
 ///        file, is empty or larger than kMaxMeshBytes, declares in its header more vertices, faces
 ///        or triangles than its size can hold (PLY, binary STL), cannot be parsed (assimp's message included), contains
-///        no triangles, has a non-finite vertex; or scale is not positive and finite, or pose is not finite.
+///        no triangles, has a non-finite vertex or one beyond kMaxMeshCoordinate once placed, or only
+///        triangles of zero area once placed (a Collada <unit meter="0">); or scale is not positive and
+///        finite, or pose is not finite.
 TriangleMesh loadMesh(const std::string& path, const Eigen::Vector3d& scale = Eigen::Vector3d::Ones(),
                       const Eigen::Isometry3d& pose = Eigen::Isometry3d::Identity(),
                       MeshConvention convention = MeshConvention::Ros);
