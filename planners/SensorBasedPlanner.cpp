@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/PlannerData.h>
 #include <ompl/util/Exception.h>
 
@@ -226,6 +227,16 @@ ob::PlannerStatus SensorBasedPlanner::solve(const ob::PlannerTerminationConditio
         OMPL_ERROR("%s: %s", getName().c_str(), refused.c_str());
         stopReason_ = latticeError_.empty() ? StopReason::BadInput : StopReason::LatticeTooLarge;
         return ob::PlannerStatus::ABORT;
+    }
+    // OMPL's optimizing planners honour the objective; these do not, and a user of OptimalPlanning's
+    // pattern should hear it once (specs().optimizingPaths alone says nothing at the call).
+    if (!objectiveSaid_ && pdef_->hasOptimizationObjective()) {
+        objectiveSaid_ = true;
+        OMPL_WARN(
+            "%s: the problem's optimization objective (%s) is not optimized: the path returned is the "
+            "shortest through the motions the search verified (solution = %s), whatever the objective "
+            "or its cost threshold",
+            getName().c_str(), pdef_->getOptimizationObjective()->getDescription().c_str(), getSolution().c_str());
     }
     try {
         const ob::PlannerStatus status = solveQuery(ptc);

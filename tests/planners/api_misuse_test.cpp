@@ -17,6 +17,7 @@
 #include <vector>
 
 #include <ompl/base/ScopedState.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE3StateSpace.h>
 #include <ompl/base/spaces/SO3StateSpace.h>
@@ -332,6 +333,40 @@ TEST(Parameters, ReadBackAsDeclared) {
     EXPECT_EQ(p->getGoalSamples(), 16);
     EXPECT_TRUE(p->params().setParam("marking", " incremental "));
     EXPECT_EQ(p->getMarking(), "incremental");
+}
+
+// Setup: the square with a path-length objective and a cost threshold (OMPL's OptimalPlanning demo);
+// OSP solves it twice, then a fresh OSP without an objective. Expect both solved, and at LOG_WARN one
+// warning saying the objective (named) is not optimized, once per planner, none without an objective:
+// an outside user's objective was ignored without a word (optimizingPaths is false, but nothing said).
+TEST(Objective, AnObjectiveIsSaidNotToBeOptimizedOncePerPlanner) {
+    auto ss = square();
+    auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(ss->getSpaceInformation());
+    objective->setCostThreshold(ob::Cost(1.0));
+    ss->setOptimizationObjective(objective);
+    auto osp = std::make_shared<OSP>(ss->getSpaceInformation());
+    osp->setStepsPerJoint(11);
+    ss->setPlanner(osp);
+    auto count = [](const std::string& text, const std::string& part) {
+        std::size_t n = 0;
+        for (auto at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
+        return n;
+    };
+    const std::string said = "OSP: the problem's optimization objective (Path Length) is not optimized";
+    {
+        const CapturedLog log;
+        EXPECT_EQ(ss->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+        ss->getProblemDefinition()->clearSolutionPaths();
+        EXPECT_EQ(ss->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_EQ(count(log.text(), said), 1u) << log.text();
+    }
+    auto plain = square();
+    auto other = std::make_shared<OSP>(plain->getSpaceInformation());
+    other->setStepsPerJoint(11);
+    plain->setPlanner(other);
+    const CapturedLog log;
+    EXPECT_EQ(plain->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_FALSE(log.has("optimization objective")) << log.text();
 }
 
 }  // namespace

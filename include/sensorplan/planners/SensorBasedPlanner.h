@@ -304,6 +304,7 @@ class SensorBasedPlanner : public ompl::base::Planner {
     bool cover_ = false;
     bool overBudget_ = false;
     StopReason stopReason_ = StopReason::None;
+    bool objectiveSaid_ = false;  ///< the warning that an optimization objective is not optimized was logged
     VertexId startVertex_ = kNoVertex;
     VertexId goalVertex_ = kNoVertex;
     ompl::base::State* startState_ = nullptr;  // copies of the last query's start and goal states
