@@ -232,11 +232,13 @@ ob::PlannerStatus SensorBasedPlanner::solve(const ob::PlannerTerminationConditio
     // pattern should hear it once (specs().optimizingPaths alone says nothing at the call).
     if (!objectiveSaid_ && pdef_->hasOptimizationObjective()) {
         objectiveSaid_ = true;
+        const std::string name = pdef_->getOptimizationObjective()->getDescription();  // empty for a weighted one
+        const std::string named = name.empty() ? std::string() : " (" + name + ")";
         OMPL_WARN(
-            "%s: the problem's optimization objective (%s) is not optimized: the path returned is the "
+            "%s: the problem's optimization objective%s is not optimized: the path returned is the "
             "shortest through the motions the search verified (solution = %s), whatever the objective "
             "or its cost threshold",
-            getName().c_str(), pdef_->getOptimizationObjective()->getDescription().c_str(), getSolution().c_str());
+            getName().c_str(), named.c_str(), getSolution().c_str());
     }
     try {
         const ob::PlannerStatus status = solveQuery(ptc);
