@@ -87,8 +87,10 @@ class DemoCommand : public Command {
         const std::vector<ArmRow> rows = runArmRows(scene, reachable);
         const std::string& checker = rows.front().checker;  // every row's (runArmRows checks)
 
-        std::cout << "sensorplan demo\n\n1. Arm: " << scene.name() << " (" << path << ")\n   " << scene.description()
-                  << "\n   The arm knows nothing of the obstacles; it learns them from the motions that fail.\n"
+        const std::string& description = scene.description();  // optional in a scene file
+        std::cout << "sensorplan demo\n\n1. Arm: " << scene.name() << " (" << path << ")\n"
+                  << (description.empty() ? std::string() : "   " + description + "\n")
+                  << "   The arm knows nothing of the obstacles; it learns them from the motions that fail.\n"
                   << "   cover-goal: clean every task cell it can reach (" << reachable
                   << " cells by the oracle); find-goal: reach the goal cell with any arm solution.\n"
                   << "   Every row senses through one checker: " << checker << ".\n\n";

@@ -44,6 +44,16 @@ GTEST_TEST(CliDemo, PrintsOneComparisonTable) {
     EXPECT_TRUE(fs::exists(fs::path(out) / "grid-pdfs.png"));
 }
 
+// Setup: demo on a user's URDF scene without a description (tests/data/urdf/planar3.yaml). Expect the
+// arm part to go from its title straight to what the arm knows: it printed a line of three blanks.
+GTEST_TEST(CliDemo, ASceneWithoutADescriptionPrintsNoBlankLine) {
+    const std::string out = (cliScratch() / "demo-undescribed").string();
+    const std::string scene = std::string(SENSORPLAN_SOURCE_DIR) + "/tests/data/urdf/planar3.yaml";
+    const CliRun r = runCli({"demo", "--scene", scene, "--out", out, "--time", "0.2"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("1. Arm: urdf-planar3 (" + scene + ")\n   The arm knows nothing"), std::string::npos) << r.out;
+}
+
 GTEST_TEST(CliDemo, DataDirectoryFromTheEnvironment) {
     // A data folder copy: the demo must read its map from there.
     namespace fs = std::filesystem;
