@@ -13,6 +13,10 @@ namespace sensorplan::cli {
 /// with exit 2; it would otherwise read as "not given", and the command would exit 0 without writing.
 CLI::Validator nonEmptyPath();
 
+/// CLI::Range(lo, hi) for a floating-point option that also refuses NaN, which CLI11's range check lets
+/// through (every comparison with NaN is false): "--rate nan" ended as an internal error. Same help text.
+CLI::Validator finiteRange(double lo, double hi);
+
 /// A subcommand (grid, demo, ...). add() declares the subcommand and its options on the
 /// top-level app; after a successful parse main calls run() on the one that was chosen.
 /// Bad values found in run() throw sensorplan::InputError naming the option and the value;

@@ -189,7 +189,7 @@ class ReactiveCommand : public Command {
         sub_->add_option("--seed", seed_, "Seed of the force noise and of Wander (default 1)")
             ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{4294967295u}));
         sub_->add_option("--rate", rate_, "Control rate in Hz (default 300, as the lab ran)")
-            ->check(CLI::Range(1.0, 100000.0));
+            ->check(finiteRange(1.0, 100000.0));
         sub_->footer(
             "Exit code 0 when the run ends; 2 for bad input (scene file, option or value).\n"
             "JSON fields: covered_cells (cells the tool entered), reachable_cells (ORACLE: BFS over the true cell\n"

@@ -1,6 +1,7 @@
 #include "SceneRun.h"
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <limits>
@@ -11,12 +12,14 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "ArmReport.h"
+#include "Command.h"
 #include "DataPath.h"
 #include "MemoryBudget.h"
 #include "OptionValue.h"
 #include "ScenePicture.h"
 #include "Viewer.h"
 #include "sensorplan/core/Error.h"
+#include "sensorplan/core/Text.h"
 #include "sensorplan/planners/PlannerRegistry.h"
 #include "sensorplan/search/MarkingKind.h"
 
@@ -40,6 +43,19 @@ ArmPlanner parseScenePlanner(const std::string& name, ProblemKind kind) {
 CLI::Validator nonEmptyPath() {
     return CLI::Validator(
         [](std::string& s) { return s.empty() ? std::string("the file name is empty") : std::string(); }, "PATH");
+}
+
+CLI::Validator finiteRange(double lo, double hi) {
+    const CLI::Range range(lo, hi);
+    return CLI::Validator(
+        [range, lo, hi](std::string& s) {
+            double value = 0.0;
+            if (CLI::detail::lexical_cast(s, value) && std::isnan(value))
+                return "Value " + s + " is not a number (expected one from " + formatNumber(lo) + " to " +
+                       formatNumber(hi) + ")";
+            return range(s);
+        },
+        range.get_description());
 }
 
 Scene loadSceneArgument(const std::string& scene, const SceneLoadOptions& options, const std::string& option) {
@@ -144,7 +160,7 @@ void SceneRunOptions::declare(CLI::App& sub, const std::string& plannerHelp) {
     sub.add_option("--viewer-mb", viewerMb,
                    "The --viewer page's size budget in MB (default 5): a longer run's page shows every failed move "
                    "and turn first, then frames evenly spaced, and says how many it left out")
-        ->check(CLI::Range(0.1, 10000.0));
+        ->check(finiteRange(0.1, 10000.0));
     addMemoryOption(sub, memory);
 }
 

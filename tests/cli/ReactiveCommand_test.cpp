@@ -43,7 +43,7 @@ GTEST_TEST(CliReactive, JsonHasTheFieldsAndCoversTheBucketsScene) {
     EXPECT_GT(j["control_steps"].get<int>(), 0);
 }
 
-// Setup: a scene path that does not exist; a scene whose arm is planar; --rate 0.
+// Setup: a scene path that does not exist; a scene whose arm is planar; --rate 0 and nan.
 // Expect: exit 2, each message naming the file (and field and value) or the option.
 GTEST_TEST(CliReactive, BadInputExitsTwoNamingFileFieldAndValue) {
     const CliRun missing = runCli({"reactive", "--scene", "no/such/scene.yaml"});
@@ -55,6 +55,11 @@ GTEST_TEST(CliReactive, BadInputExitsTwoNamingFileFieldAndValue) {
     const CliRun rate = runCli({"reactive", "--scene", "scara-buckets", "--rate", "0"});
     EXPECT_EQ(rate.exitCode, 2);
     EXPECT_NE(rate.err.find("--rate"), std::string::npos) << rate.err;
+    // NaN passed CLI11's range check (every comparison with it is false) and ended as an internal error.
+    const CliRun nanRate = runCli({"reactive", "--scene", "scara-buckets", "--rate", "nan"});
+    EXPECT_EQ(nanRate.exitCode, 2) << nanRate.err;
+    EXPECT_NE(nanRate.err.find("--rate"), std::string::npos) << nanRate.err;
+    EXPECT_NE(nanRate.err.find("nan"), std::string::npos) << nanRate.err;
     const CliRun picture = runCli({"reactive", "--scene", "scara-buckets", "--picture", "x.gif"});
     EXPECT_EQ(picture.exitCode, 2);
     EXPECT_NE(picture.err.find("x.gif"), std::string::npos) << picture.err;

@@ -348,6 +348,14 @@ GTEST_TEST(Viewer, ABadViewerPathIsRefusedBeforeTheRunAndAnUnwritableOneAfterThe
         const auto result = nlohmann::json::parse(unwritable.out, nullptr, false);
         EXPECT_FALSE(result.is_discarded()) << base[0] << ": the result was lost: " << unwritable.out;
     }
+    // A budget of NaN passed CLI11's range check (no comparison with NaN is true) and wrote a page.
+    for (const char* budget : {"nan", "-nan"}) {
+        const auto nan = runCli({"plan", "--scene", "2link-boxes", "--viewer", (cliScratch() / "nan.html").string(),
+                                 "--viewer-mb", budget});
+        EXPECT_EQ(nan.exitCode, 2) << nan.err;
+        EXPECT_NE(nan.err.find("--viewer-mb"), std::string::npos) << nan.err;
+        EXPECT_TRUE(nan.out.empty()) << "ran anyway: " << nan.out;
+    }
 }
 
 }  // namespace
