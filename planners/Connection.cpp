@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <thread>
 #include <unordered_set>
 
@@ -216,7 +217,18 @@ std::optional<ob::PlannerStatus> poseGoals(const GraphConnector& c, const ob::Pr
         if (complete && seen > 0 && invalid == seen) {
             // Every goal state is itself in collision (or out of bounds): no path can end there. A
             // warning, as a start in collision is an error: at OMPL's LOG_WARN a user saw INVALID_GOAL
-            // with no reason.
+            // with no reason. A threshold (GoalState::setThreshold) makes a region around the states
+            // whose free part is never searched here: no proof then.
+            const auto* region = dynamic_cast<const ob::GoalRegion*>(goal);
+            const double threshold = region ? region->getThreshold() : 0.0;
+            if (threshold > std::numeric_limits<double>::epsilon()) {
+                OMPL_WARN(
+                    "%s: every goal state (%zu) is invalid (the validity checker refuses it); the states within "
+                    "the goal's threshold %g of it are not searched (these planners reach goal states, not "
+                    "their threshold regions): give a valid goal state",
+                    c.name(), seen, threshold);
+                return ob::PlannerStatus::INVALID_GOAL;
+            }
             OMPL_WARN(
                 "%s: every goal state (%zu) is invalid (the validity checker refuses it): the goal is "
                 "unreachable",

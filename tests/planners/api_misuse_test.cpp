@@ -369,5 +369,29 @@ TEST(Objective, AnObjectiveIsSaidNotToBeOptimizedOncePerPlanner) {
     EXPECT_FALSE(log.has("optimization objective")) << log.text();
 }
 
+// Setup: the square whose goal state (0.8, 0) sits in a small block (0.05 around it) and a goal
+// threshold of 0.1 (OMPL's GoalState::setThreshold), so free states lie within the goal region. Expect
+// INVALID_GOAL (these planners reach goal states, not their threshold regions) with a warning saying
+// the region was not searched, and no proof of unreachability: it said "the goal is unreachable" and
+// provedUnreachable() was true. With threshold 0 the proof stands.
+TEST(GoalThreshold, AnInvalidGoalStateWithAThresholdIsNoProof) {
+    for (const double threshold : {0.1, 0.0}) {
+        auto ss = square([](const ob::State* s) {
+            const auto* v = s->as<ob::RealVectorStateSpace::StateType>();
+            return !(std::abs(v->values[0] - 0.8) < 0.05 && std::abs(v->values[1]) < 0.05);
+        });
+        ss->getGoal()->as<ob::GoalRegion>()->setThreshold(threshold);
+        auto osp = std::make_shared<OSP>(ss->getSpaceInformation());
+        osp->setStepsPerJoint(11);
+        ss->setPlanner(osp);
+        const CapturedLog log;
+        EXPECT_EQ(ss->solve(1.0), ob::PlannerStatus::INVALID_GOAL);
+        EXPECT_EQ(osp->provedUnreachable(), threshold == 0.0) << threshold;
+        EXPECT_TRUE(log.has("every goal state (1) is invalid")) << log.text();
+        EXPECT_EQ(log.has("threshold 0.1"), threshold > 0.0) << log.text();
+        EXPECT_EQ(log.has("the goal is unreachable"), threshold == 0.0) << log.text();
+    }
+}
+
 }  // namespace
 }  // namespace sensorplan
