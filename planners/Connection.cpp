@@ -236,11 +236,18 @@ std::optional<ob::PlannerStatus> poseGoals(const GraphConnector& c, const ob::Pr
             pose.everyGoalInvalid = true;
             return ob::PlannerStatus::INVALID_GOAL;
         }
-        OMPL_ERROR(
-            "%s: no goal state is valid and connected to one of the %d graph vertices nearest to it by a valid "
-            "motion",
-            c.name(), c.candidates());
-        return ptc() ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::INVALID_GOAL;
+        if (ptc()) return ob::PlannerStatus::TIMEOUT;
+        if (seen == 0)
+            OMPL_ERROR(
+                "%s: the goal has no states (a GoalLazySamples whose sampling ended without one, an empty "
+                "GoalStates, or a region that cannot sample)",
+                c.name());
+        else
+            OMPL_ERROR(
+                "%s: no goal state is valid and connected to one of the %d graph vertices nearest to it by a "
+                "valid motion",
+                c.name(), c.candidates());
+        return ob::PlannerStatus::INVALID_GOAL;
     }
     GoalSet goals;
     goals.addGroup(group);

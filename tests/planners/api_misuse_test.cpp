@@ -17,6 +17,7 @@
 #include <vector>
 
 #include <ompl/base/ScopedState.h>
+#include <ompl/base/goals/GoalLazySamples.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE3StateSpace.h>
@@ -391,6 +392,29 @@ TEST(GoalThreshold, AnInvalidGoalStateWithAThresholdIsNoProof) {
         EXPECT_EQ(log.has("threshold 0.1"), threshold > 0.0) << log.text();
         EXPECT_EQ(log.has("the goal is unreachable"), threshold == 0.0) << log.text();
     }
+}
+
+// Setup: the square with a GoalLazySamples whose sampler gives up at once (OMPL's IK demo when its
+// genetic search finds nothing), and with an empty GoalStates. Expect INVALID_GOAL with an error
+// saying the goal has no states: it said no goal state was "valid and connected" to the graph.
+TEST(GoalThreshold, AGoalWithoutStatesIsSaidToHaveNone) {
+    auto ss = square();
+    auto osp = std::make_shared<OSP>(ss->getSpaceInformation());
+    osp->setStepsPerJoint(11);
+    ss->setPlanner(osp);
+    auto lazy = std::make_shared<ob::GoalLazySamples>(ss->getSpaceInformation(),
+                                                      [](const ob::GoalLazySamples*, ob::State*) { return false; });
+    ss->setGoal(lazy);
+    {
+        const CapturedLog log;
+        EXPECT_EQ(ss->solve(1.0), ob::PlannerStatus::INVALID_GOAL);
+        EXPECT_TRUE(log.has("OSP: the goal has no states")) << log.text();
+    }
+    lazy->stopSampling();
+    ss->setGoal(std::make_shared<ob::GoalStates>(ss->getSpaceInformation()));
+    const CapturedLog log;
+    EXPECT_EQ(ss->solve(1.0), ob::PlannerStatus::INVALID_GOAL);
+    EXPECT_TRUE(log.has("OSP: the goal has no states")) << log.text();
 }
 
 }  // namespace
