@@ -117,7 +117,13 @@ fs::path findPackage(const std::string& name, const std::string& uri, const Mesh
         for (fs::path f = urdfFolder; f.has_relative_path(); f = f.parent_path())
             if (f.filename() == name) return f;
     std::string searched, rosSearched;
-    for (const fs::path& f : search) searched += (searched.empty() ? "" : ", ") + f.string();
+    std::vector<std::string> named;  // each folder once; a file named without a folder is in "."
+    for (const fs::path& f : search) {
+        const std::string n = f.empty() ? std::string(".") : f.string();
+        if (std::find(named.begin(), named.end(), n) != named.end()) continue;
+        named.push_back(n);
+        searched += (searched.empty() ? "" : ", ") + n;
+    }
     for (const std::string& f : ros) rosSearched += (rosSearched.empty() ? "" : ", ") + f;
     w.fail("unknown package " + inQuotes(name) + " in " + inQuotes(uri) + ": no folder " + name +
            "/ in SENSORPLAN_PACKAGE_PATH, the scene's or the URDF's folder (searched " + searched + "), " +

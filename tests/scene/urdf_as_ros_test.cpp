@@ -162,6 +162,22 @@ TEST_F(UrdfAsRos, RosPackagePathIsCrawledForAPackageXmlOfThatName) {
     EXPECT_HAS(errorOf(scene(urdf, "", "", "link1", "[0]")), "no package.xml naming sp_test_pkg on ROS_PACKAGE_PATH");
 }
 
+// Setup: the scene and its URDF in the working folder, named without a folder ("scene.yaml",
+// "pkg_arm.urdf"), no package path set. Expect the error to list the folder searched once, as ".": it
+// said "(searched ., )", the URDF's folder an empty name.
+TEST_F(UrdfAsRos, AnUnknownPackageNamesTheWorkingFolderAsDot) {
+    const EnvVar sensorplanPath("SENSORPLAN_PACKAGE_PATH", "");
+    const EnvVar ros("ROS_PACKAGE_PATH", "");
+    fs::copy(kUrdfData / "pkg_arm.urdf", scratch_->path() / "pkg_arm.urdf");
+    fs::rename(scene("pkg_arm.urdf", "", "", "link1", "[0]"), scratch_->path() / "scene.yaml");
+    const fs::path before = fs::current_path();
+    fs::current_path(scratch_->path());
+    const std::string e = errorOf("scene.yaml");
+    fs::current_path(before);
+    EXPECT_HAS(e, "unknown package \"sp_test_pkg\"");
+    EXPECT_HAS(e, "(searched .)");
+}
+
 // ---- item 2: allowed contacts
 
 /// planar3's pedestal (z -0.5..-0.1) stands on a floor (top at -0.45); a post at x 3.05..3.15 touches
