@@ -17,6 +17,8 @@
 #include <vector>
 
 #include <ompl/base/ScopedState.h>
+#include <ompl/base/goals/GoalLazySamples.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE3StateSpace.h>
 #include <ompl/base/spaces/SO3StateSpace.h>
@@ -332,6 +334,87 @@ TEST(Parameters, ReadBackAsDeclared) {
     EXPECT_EQ(p->getGoalSamples(), 16);
     EXPECT_TRUE(p->params().setParam("marking", " incremental "));
     EXPECT_EQ(p->getMarking(), "incremental");
+}
+
+// Setup: the square with a path-length objective and a cost threshold (OMPL's OptimalPlanning demo);
+// OSP solves it twice, then a fresh OSP without an objective. Expect both solved, and at LOG_WARN one
+// warning saying the objective (named) is not optimized, once per planner, none without an objective:
+// an outside user's objective was ignored without a word (optimizingPaths is false, but nothing said).
+TEST(Objective, AnObjectiveIsSaidNotToBeOptimizedOncePerPlanner) {
+    auto ss = square();
+    auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(ss->getSpaceInformation());
+    objective->setCostThreshold(ob::Cost(1.0));
+    ss->setOptimizationObjective(objective);
+    auto osp = std::make_shared<OSP>(ss->getSpaceInformation());
+    osp->setStepsPerJoint(11);
+    ss->setPlanner(osp);
+    auto count = [](const std::string& text, const std::string& part) {
+        std::size_t n = 0;
+        for (auto at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
+        return n;
+    };
+    const std::string said = "OSP: the problem's optimization objective (Path Length) is not optimized";
+    {
+        const CapturedLog log;
+        EXPECT_EQ(ss->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+        ss->getProblemDefinition()->clearSolutionPaths();
+        EXPECT_EQ(ss->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_EQ(count(log.text(), said), 1u) << log.text();
+    }
+    auto plain = square();
+    auto other = std::make_shared<OSP>(plain->getSpaceInformation());
+    other->setStepsPerJoint(11);
+    plain->setPlanner(other);
+    const CapturedLog log;
+    EXPECT_EQ(plain->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_FALSE(log.has("optimization objective")) << log.text();
+}
+
+// Setup: the square whose goal state (0.8, 0) sits in a small block (0.05 around it) and a goal
+// threshold of 0.1 (OMPL's GoalState::setThreshold), so free states lie within the goal region. Expect
+// INVALID_GOAL (these planners reach goal states, not their threshold regions) with a warning saying
+// the region was not searched, and no proof of unreachability: it said "the goal is unreachable" and
+// provedUnreachable() was true. With threshold 0 the proof stands.
+TEST(GoalThreshold, AnInvalidGoalStateWithAThresholdIsNoProof) {
+    for (const double threshold : {0.1, 0.0}) {
+        auto ss = square([](const ob::State* s) {
+            const auto* v = s->as<ob::RealVectorStateSpace::StateType>();
+            return !(std::abs(v->values[0] - 0.8) < 0.05 && std::abs(v->values[1]) < 0.05);
+        });
+        ss->getGoal()->as<ob::GoalRegion>()->setThreshold(threshold);
+        auto osp = std::make_shared<OSP>(ss->getSpaceInformation());
+        osp->setStepsPerJoint(11);
+        ss->setPlanner(osp);
+        const CapturedLog log;
+        EXPECT_EQ(ss->solve(1.0), ob::PlannerStatus::INVALID_GOAL);
+        EXPECT_EQ(osp->provedUnreachable(), threshold == 0.0) << threshold;
+        EXPECT_TRUE(log.has("every goal state (1) is invalid")) << log.text();
+        EXPECT_EQ(log.has("threshold 0.1"), threshold > 0.0) << log.text();
+        EXPECT_EQ(log.has("the goal is unreachable"), threshold == 0.0) << log.text();
+    }
+}
+
+// Setup: the square with a GoalLazySamples whose sampler gives up at once (OMPL's IK demo when its
+// genetic search finds nothing), and with an empty GoalStates. Expect INVALID_GOAL with an error
+// saying the goal has no states: it said no goal state was "valid and connected" to the graph.
+TEST(GoalThreshold, AGoalWithoutStatesIsSaidToHaveNone) {
+    auto ss = square();
+    auto osp = std::make_shared<OSP>(ss->getSpaceInformation());
+    osp->setStepsPerJoint(11);
+    ss->setPlanner(osp);
+    auto lazy = std::make_shared<ob::GoalLazySamples>(ss->getSpaceInformation(),
+                                                      [](const ob::GoalLazySamples*, ob::State*) { return false; });
+    ss->setGoal(lazy);
+    {
+        const CapturedLog log;
+        EXPECT_EQ(ss->solve(1.0), ob::PlannerStatus::INVALID_GOAL);
+        EXPECT_TRUE(log.has("OSP: the goal has no states")) << log.text();
+    }
+    lazy->stopSampling();
+    ss->setGoal(std::make_shared<ob::GoalStates>(ss->getSpaceInformation()));
+    const CapturedLog log;
+    EXPECT_EQ(ss->solve(1.0), ob::PlannerStatus::INVALID_GOAL);
+    EXPECT_TRUE(log.has("OSP: the goal has no states")) << log.text();
 }
 
 }  // namespace
