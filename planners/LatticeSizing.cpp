@@ -189,18 +189,34 @@ std::shared_ptr<const JointLattice> anchoredLattice(const JointSpaceMapping& map
 }
 
 const char* toString(TieOrder order) {
-    return order == TieOrder::Straight ? "straight" : "graph";
+    switch (order) {
+        case TieOrder::Straight:
+            return "straight";
+        case TieOrder::Auto:
+            return "auto";
+        case TieOrder::Graph:
+            break;
+    }
+    return "graph";
+}
+
+TieOrder resolveTieOrder(TieOrder order, Algorithm algorithm, const JointLattice& lattice) {
+    if (order != TieOrder::Auto) return order;
+    if (algorithm != Algorithm::Pdfs && algorithm != Algorithm::Dfs) return TieOrder::Graph;
+    for (const JointLimits& joint : lattice.limits())
+        if (!joint.continuous) return TieOrder::Graph;
+    return TieOrder::Straight;
 }
 
 std::optional<TieOrder> parseTieOrder(const std::string& name) {
-    for (TieOrder order : {TieOrder::Graph, TieOrder::Straight})
+    for (TieOrder order : {TieOrder::Graph, TieOrder::Straight, TieOrder::Auto})
         if (name == toString(order)) return order;
     return std::nullopt;
 }
 
 std::shared_ptr<const JointLattice> tieOrdered(std::shared_ptr<const JointLattice> lattice, TieOrder order,
                                                const JointSpaceMapping& mapping, const ob::ProblemDefinition* pdef) {
-    if (order == TieOrder::Graph || !lattice || !pdef || pdef->getStartStateCount() == 0) return lattice;
+    if (order != TieOrder::Straight || !lattice || !pdef || pdef->getStartStateCount() == 0) return lattice;
     const ob::State* goal = nullptr;
     if (const auto* one = dynamic_cast<const ob::GoalState*>(pdef->getGoal().get()))
         goal = one->getState();

@@ -46,7 +46,7 @@ SensorBasedPlanner::SensorBasedPlanner(const ob::SpaceInformationPtr& si, Algori
     declareParam<bool>("anchor_lattice", this, &P::setAnchorLattice, &P::getAnchorLattice, "0,1");
     declareParam<std::string>("marking", this, &P::setMarking, &P::getMarking, markingRangeSuggestion());
     declareParam<std::string>("preference", this, &P::setPreference, &P::getPreference, "graph,random");
-    declareParam<std::string>("tie_order", this, &P::setTieOrder, &P::getTieOrder, "graph,straight");
+    declareParam<std::string>("tie_order", this, &P::setTieOrder, &P::getTieOrder, "auto,graph,straight");
     declareParam<unsigned>("seed", this, &P::setSeed, &P::getSeed);
     declareParam<int>("goal_samples", this, &P::setGoalSamples, &P::getGoalSamples, "1:1:100000");
     declareParam<int>("connect_candidates", this, &P::setConnectCandidates, &P::getConnectCandidates, "1:1:100000");
@@ -103,7 +103,8 @@ void SensorBasedPlanner::setPreference(const std::string& preference) {
 
 void SensorBasedPlanner::setTieOrder(const std::string& order) {
     const std::optional<TieOrder> parsed = parseTieOrder(order);
-    if (!parsed) throw ompl::Exception(getName() + ": unknown tie_order '" + order + "' (expected graph or straight)");
+    if (!parsed)
+        throw ompl::Exception(getName() + ": unknown tie_order '" + order + "' (expected auto, graph or straight)");
     if (*parsed != tieOrder_) setup_ = false;
     tieOrder_ = *parsed;
 }
@@ -280,7 +281,7 @@ ob::PlannerStatus SensorBasedPlanner::solve(const ob::PlannerTerminationConditio
 void SensorBasedPlanner::orderTies() {
     // Only while nothing is learnt: Knowledge indexes edges by their place in the neighbour order.
     if (knowledge_ || !lattice_ || randomOrder_) return;
-    graph_ = tieOrdered(lattice_, tieOrder_, *mapping_, pdef_.get());
+    graph_ = tieOrdered(lattice_, resolveTieOrder(tieOrder_, algorithm_, *lattice_), *mapping_, pdef_.get());
 }
 
 ob::PlannerStatus SensorBasedPlanner::solveQuery(const ob::PlannerTerminationCondition& ptc) {

@@ -9,11 +9,14 @@
 
 #include <ompl/base/goals/GoalStates.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SO2StateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/util/Console.h>
 
 #include "sensorplan/cspace/JointLattice.h"
 #include "sensorplan/graph/Graph.h"
+#include "sensorplan/planners/DFS.h"
+#include "sensorplan/planners/LatticeSizing.h"
 #include "sensorplan/planners/OSP.h"
 #include "sensorplan/planners/PDFS.h"
 
@@ -148,12 +151,15 @@ TEST_F(TieOrderTest, TheOrderIsTheFirstQuerysUntilClear) {
     EXPECT_EQ(p->lastResult().trajectory, f->lastResult().trajectory);
 }
 
-// Expect the parameter to read back, to take both names, and to refuse another one (setParam false;
-// the setter throws naming the value).
-TEST_F(TieOrderTest, TheParameterTakesGraphOrStraight) {
+// Expect the parameter to read back (auto by default), to take the three names, and to refuse another
+// one (setParam false; the setter throws naming the value).
+TEST_F(TieOrderTest, TheParameterTakesAutoGraphOrStraight) {
     auto ss = freeSquare();
     auto p = std::make_shared<OSP>(ss->getSpaceInformation());
-    EXPECT_EQ(p->params().getParam("tie_order")->getRangeSuggestion(), "graph,straight");
+    EXPECT_EQ(p->getTieOrder(), "auto");
+    EXPECT_EQ(p->params().getParam("tie_order")->getRangeSuggestion(), "auto,graph,straight");
+    EXPECT_TRUE(p->params().setParam("tie_order", "auto"));
+    EXPECT_EQ(p->getTieOrder(), "auto");
     EXPECT_TRUE(p->params().setParam("tie_order", "straight"));
     EXPECT_EQ(p->getTieOrder(), "straight");
     EXPECT_TRUE(p->params().setParam("tie_order", " graph "));
@@ -165,10 +171,69 @@ TEST_F(TieOrderTest, TheParameterTakesGraphOrStraight) {
         p->setTieOrder("diagonal");
         ADD_FAILURE() << "no exception";
     } catch (const ompl::Exception& e) {
-        EXPECT_NE(std::string(e.what()).find("unknown tie_order 'diagonal' (expected graph or straight)"),
+        EXPECT_NE(std::string(e.what()).find("unknown tie_order 'diagonal' (expected auto, graph or straight)"),
                   std::string::npos)
             << e.what();
     }
+}
+
+// Expect auto to mean straight for P-DFS and DFS on a lattice of continuous (SO2) joints only: graph
+// for OSP and D* Lite there, and graph for every agent as soon as one joint is bounded.
+TEST_F(TieOrderTest, AutoIsStraightForDepthFirstAgentsOnSo2Chains) {
+    const JointLimits so2 = JointLimits::unlimited();
+    const JointLimits bounded = JointLimits::bounded(0.0, 1.0);
+    const JointLattice chain({so2, so2, so2}, 8), mixed({so2, bounded, so2}, 8);
+    for (Algorithm a : {Algorithm::Pdfs, Algorithm::Dfs}) {
+        EXPECT_EQ(resolveTieOrder(TieOrder::Auto, a, chain), TieOrder::Straight);
+        EXPECT_EQ(resolveTieOrder(TieOrder::Auto, a, mixed), TieOrder::Graph);
+    }
+    for (Algorithm a : {Algorithm::Osp, Algorithm::DStarLite, Algorithm::PdfsForget})
+        EXPECT_EQ(resolveTieOrder(TieOrder::Auto, a, chain), TieOrder::Graph);
+    for (TieOrder fixed : {TieOrder::Graph, TieOrder::Straight})
+        EXPECT_EQ(resolveTieOrder(fixed, Algorithm::Osp, mixed), fixed);
+}
+
+/// Three SO2 joints from (0, 0, 0) to (2, 1, -0.5) rad, every state valid.
+std::shared_ptr<og::SimpleSetup> freeSo2Chain() {
+    auto space = std::make_shared<ob::CompoundStateSpace>();
+    for (int i = 0; i < 3; ++i) space->addSubspace(std::make_shared<ob::SO2StateSpace>(), 1.0);
+    auto ss = std::make_shared<og::SimpleSetup>(space);
+    ss->setStateValidityChecker([](const ob::State*) { return true; });
+    ob::ScopedState<> start(space), goal(space);
+    const double to[3] = {2.0, 1.0, -0.5};
+    for (unsigned i = 0; i < 3; ++i) {
+        start[i] = 0.0;
+        goal[i] = to[i];
+    }
+    ss->setStartAndGoalStates(start, goal);
+    return ss;
+}
+
+// Setup: the free SO2 chain, each planner at its default tie order and again with the order auto
+// stands for. Expect the same executed trajectory: P-DFS's and DFS's along the line, OSP's in graph
+// order (so the default lattice of P-DFS orders along the line and OSP's does not).
+TEST_F(TieOrderTest, TheDefaultOnAnSo2ChainIsStraightForPdfsAndGraphForOsp) {
+    auto run = [](auto planner, const char* order) {
+        auto ss = freeSo2Chain();
+        planner = std::make_shared<typename decltype(planner)::element_type>(ss->getSpaceInformation());
+        planner->setStepsPerJoint(16);
+        if (order) planner->setTieOrder(order);
+        ss->setPlanner(planner);
+        EXPECT_EQ(ss->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+        const auto* lattice = dynamic_cast<const JointLattice*>(planner->graph());
+        EXPECT_NE(lattice, nullptr);
+        return std::make_pair(planner->lastResult().trajectory, lattice && lattice->ordersAlongLine());
+    };
+    const auto pdfs = run(std::shared_ptr<PDFS>(), nullptr);
+    EXPECT_TRUE(pdfs.second);
+    EXPECT_EQ(pdfs.first, run(std::shared_ptr<PDFS>(), "straight").first);
+    const auto dfs = run(std::shared_ptr<DFS>(), nullptr);
+    EXPECT_TRUE(dfs.second);
+    EXPECT_EQ(dfs.first, run(std::shared_ptr<DFS>(), "straight").first);
+    const auto osp = run(std::shared_ptr<OSP>(), nullptr);
+    EXPECT_FALSE(osp.second);
+    EXPECT_EQ(osp.first, run(std::shared_ptr<OSP>(), "graph").first);
+    EXPECT_NE(osp.first, run(std::shared_ptr<OSP>(), "straight").first);
 }
 
 }  // namespace

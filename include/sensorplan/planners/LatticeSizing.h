@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 
 #include "sensorplan/kinematics/JointLimits.h"
+#include "sensorplan/search/Agents.h"
 
 namespace sensorplan {
 
@@ -144,16 +145,19 @@ std::shared_ptr<const JointLattice> anchoredLattice(const JointSpaceMapping& map
 enum class TieOrder {
     Graph,     ///< joint 0 first, its + step before its - step (JointLattice's own order)
     Straight,  ///< along the straight line in joint space from the start to the goal (JointLattice::alongLine)
+    Auto,      ///< straight for P-DFS and DFS on a chain of SO2 joints, graph otherwise (resolveTieOrder)
 };
-/// The OMPL planners' default: straight. On OMPL's KinematicChainBenchmark horn at 3-15 links and five
-/// widths (docs/PERFORMANCE.md, "The lattice's tie order") both planners solve every size on every
-/// width with either order; straight makes 0.65x the graph order's motion checks for OSP and 0.36x
-/// for P-DFS (geometric means over the 65 runs each; fewer in 43 and 53 of them). On the small
-/// spaces of examples/ompl_user (2-4 joints, OMPL's Point2D maze) OSP senses as much (summed, within
-/// 1%), P-DFS up to 1.8x more (SE2, Reeds-Shepp; 1.2x on the maze, no more on RealVector(4) and
-/// the SO2 chain), and the paths have more turns (a staircase along the line).
-constexpr TieOrder kDefaultTieOrder = TieOrder::Straight;
-/// "graph", "straight".
+/// The OMPL planners' default: auto (docs/PERFORMANCE.md, "The lattice's tie order"). Why: on OMPL's
+/// KinematicChainBenchmark horn (SO2 joints) at 3-15 links and five widths P-DFS senses 0.36x with
+/// straight (geometric mean over 65 runs; fewer in 53), a depth-first agent committing along its
+/// first choice; OSP's result is mixed there (0.65x over the 65 runs, but more at 5-7 and 15 links
+/// of the demo's horn, 0.0297 -> 0.037 CPU s at 7), and on the spaces with a translation (SE2, the
+/// Point2D maze) straight made P-DFS sense up to 1.8x more and its raw path in the SE2 room 2x longer.
+constexpr TieOrder kDefaultTieOrder = TieOrder::Auto;
+/// What @p order means for @p algorithm on @p lattice: Auto gives Straight for P-DFS and DFS when
+/// every joint of @p lattice is continuous (SO2), else Graph; Graph and Straight stay.
+TieOrder resolveTieOrder(TieOrder order, Algorithm algorithm, const JointLattice& lattice);
+/// "graph", "straight", "auto".
 const char* toString(TieOrder order);
 /// The order named @p name; nothing for any other name.
 std::optional<TieOrder> parseTieOrder(const std::string& name);

@@ -184,9 +184,10 @@ class SensorBasedPlanner : public ompl::base::Planner {
         return randomOrder_ ? "random" : "graph";
     }
     /// The lattice's neighbour order, which breaks the agents' ties (LatticeSizing.h, TieOrder):
-    /// "straight" (kDefaultTieOrder: along the straight line in joint space from the first start
-    /// to the goal, when the goal is one state; graph order otherwise) or "graph" (joint 0 first,
-    /// the order before issue 26's stop 38). Chosen at the
+    /// "auto" (kDefaultTieOrder: "straight" for P-DFS and DFS on a lattice of SO2 joints, "graph"
+    /// otherwise), "straight" (along the straight line in joint space from the first start to the
+    /// goal, when the goal is one state; graph order otherwise) or "graph" (joint 0 first, the order
+    /// before issue 26's stop 38). Chosen at the
     /// first solve() after setup() or clear() from that query, and kept while what was learnt is
     /// kept (it is indexed by the order): later queries before a clear() search in it too. Lattices
     /// the planner builds only (not a car's, not setGraph()'s); `preference` = random shuffles the
