@@ -1,6 +1,7 @@
 /// @file `sensorplan benchmark`: OMPL's Benchmark over a scene, our planners beside OMPL's.
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <iostream>
@@ -191,7 +192,12 @@ class BenchmarkCommand : public Command {
         const std::size_t firstRun = shard.blockBegin(runs), shardRuns = shard.blockEnd(runs) - firstRun;
         checkedSeconds("--time", time_);
         checkOutputPath("--log", log_);
-        if (!(memory_ > 0)) throw InputError("--memory " + std::to_string(memory_) + ": must be positive MB");
+        // (an infinite limit was taken: OMPL's Benchmark then compares each run's memory with inf)
+        if (!(memory_ > 0) || !std::isfinite(memory_)) {
+            std::ostringstream shown;
+            shown << memory_;
+            throw InputError("--memory " + shown.str() + ": must be a positive, finite number of MB");
+        }
         const std::vector<std::string> names = splitList(planners_);
         if (names.empty()) throw InputError("--planners \"" + planners_ + "\": no planner named");
         for (const std::string& n : names)
