@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "common/RandomClosedEdges.h"
 #include "common/ScatteredView.h"
 #include "sensorplan/cspace/JointLattice.h"
 #include "sensorplan/graph/GridGraph.h"
@@ -311,12 +312,7 @@ TEST(FocusedMarker, TheStackedQueueDropsItemsNoLongerCurrentAndStaysExact) {
     const testing::ScatteredView view(grid);
     Knowledge k(view);
     std::mt19937_64 rng(5);
-    std::vector<VertexId> nbrs;
-    for (VertexId v = 0; v < grid.idBound(); ++v) {
-        grid.neighbors(v, nbrs);
-        for (VertexId w : nbrs)
-            if (w > v && rng() % 100 < 20) k.setEdge(v, w, EdgeStatus::Closed);
-    }
+    testing::closeEdgesAtRandom(k, grid, 20, rng);
     GoalSet goals;
     goals.addGoal(grid.id(399, 399));
     for (MarkPolicy policy : {MarkPolicy::AllVertices, MarkPolicy::UnvisitedOnly}) {
@@ -386,16 +382,6 @@ TEST(FocusedMarker, AnInterruptLeavesAUsableMarker) {
     EXPECT_EQ(show(focused.lowestNeighbor(grid.id(200, 10))), show(scratch.lowestNeighbor(grid.id(200, 10))));
 }
 
-/// Closes each edge of @p lattice with probability @p percent / 100.
-void closeEdgesAtRandom(Knowledge& k, const JointLattice& lattice, unsigned percent, std::mt19937_64& rng) {
-    std::vector<VertexId> nbrs;
-    for (VertexId v = 0; v < lattice.idBound(); ++v) {
-        lattice.neighbors(v, nbrs);
-        for (VertexId w : nbrs)
-            if (w > v && rng() % 100 < percent) k.setEdge(v, w, EdgeStatus::Closed);
-    }
-}
-
 TEST(FocusedMarker, JointLatticesWithWrapAndClosedEdges) {
     // Continuous joints wrap (the heuristic goes the short way round), one of them with 2 steps
     // (one neighbour both ways); closed edges at random; goals in two groups.
@@ -405,7 +391,7 @@ TEST(FocusedMarker, JointLatticesWithWrapAndClosedEdges) {
     std::mt19937_64 rng(11);
     for (int trial = 0; trial < 6; ++trial) {
         Knowledge k(lattice);
-        closeEdgesAtRandom(k, lattice, 20u + 5u * static_cast<unsigned>(trial), rng);
+        testing::closeEdgesAtRandom(k, lattice, 20u + 5u * static_cast<unsigned>(trial), rng);
         std::uniform_int_distribution<VertexId> pick(0, lattice.idBound() - 1);
         GoalSet goals;
         const VertexId a = pick(rng), b = pick(rng), c = pick(rng);
@@ -450,7 +436,7 @@ TEST(FocusedMarker, ScatteredLatticesPackedOrNotAgreeWithAFullBfs) {
         ASSERT_TRUE(lattice.scatteredIds());
         for (int trial = 0; trial < 2; ++trial) {
             Knowledge k(lattice);
-            closeEdgesAtRandom(k, lattice, 15u, rng);
+            testing::closeEdgesAtRandom(k, lattice, 15u, rng);
             std::uniform_int_distribution<VertexId> pick(0, lattice.idBound() - 1);
             GoalSet goals;
             goals.addGoal(pick(rng));

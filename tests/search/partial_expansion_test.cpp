@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "common/RandomClosedEdges.h"
 #include "common/ScatteredView.h"
 #include "sensorplan/cspace/JointLattice.h"
 #include "sensorplan/graph/GridGraph.h"
@@ -104,12 +105,7 @@ TEST(PartialExpansion, ScatteredGridWithClosedEdgesAndCompaction) {
     std::mt19937_64 rng(8);
     for (MarkPolicy policy : {MarkPolicy::AllVertices, MarkPolicy::UnvisitedOnly}) {
         Knowledge k(view);
-        std::vector<VertexId> nbrs;
-        for (VertexId v = 0; v < grid.idBound(); ++v) {
-            grid.neighbors(v, nbrs);
-            for (VertexId w : nbrs)
-                if (w > v && rng() % 100 < 15) k.setEdge(v, w, EdgeStatus::Closed);
-        }
+        testing::closeEdgesAtRandom(k, grid, 15, rng);
         GoalSet goals;
         goals.addGoal(grid.id(65, 60));
         goals.addGroup({grid.id(3, 66), grid.id(40, 2)});
