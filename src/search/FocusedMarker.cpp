@@ -81,7 +81,11 @@ void FocusedMarker::offerToNeighbors(VertexId u, std::uint32_t upTo, std::uint32
         ss.rhs = m;
         update(s, ss);
     };
-    if (!partial_) {
+    // A deferral that ended as g(u) changed may have left its item queued, tagged with that g: were u
+    // to defer again when g(u) falls back to it (a deferred offer reaching u after an underconsistent
+    // expansion), the old item would be current again and its last offer would end the new deferral
+    // with the new item's neighbours never offered. Such a u offers to all (kDeferEndedFlag, until reset()).
+    if (!partial_ || (state(u).flags & kDeferEndedFlag)) {
         knowledge_.forEachLiveNeighbor(u, expand_, offer);
         return;
     }
@@ -132,7 +136,8 @@ void FocusedMarker::offerToNeighbors(VertexId u, std::uint32_t upTo, std::uint32
     State su = state(u);
     if (deferred == 0) {
         if (!(su.flags & kDeferFlag)) return;
-        endDeferral(su);
+        // (a fresh expansion's: the deferral was of an earlier g, its item may still be queued)
+        endDeferral(su, among == ~std::uint32_t{0});
         write(u, su);
         return;
     }
@@ -303,7 +308,7 @@ void FocusedMarker::expandTop() {
         // Underconsistent: u's mark is no longer supported; raise it and re-derive its dependants.
         const Mark old = su.g;
         su.g = kInf;
-        endDeferral(su);
+        endDeferral(su, true);
         update(u, su);
         knowledge_.forEachLiveNeighbor(u, expand_, [&](VertexId s) {
             State ss = state(s);
@@ -419,7 +424,7 @@ void FocusedMarker::onTreeEntered(VertexId v) {
     const Mark old = s.g;
     s.g = kInf;
     s.rhs = kInf;
-    endDeferral(s);
+    endDeferral(s, true);
     update(v, s);
     if (old >= kInf) return;
     knowledge_.liveNeighbors(v, nbrs_);

@@ -159,14 +159,14 @@ class FocusedMarker : public Marker {
   private:
     static constexpr Mark kInf = std::numeric_limits<Mark>::max() / 4;
     static constexpr std::int32_t kNoEntry = BucketQueue::kNone;
-    // kDeferFlag: the vertex holds a deferred item (partial expansion, below).
     enum : std::uint32_t {
         kGoalFlag = 1,
         kWatchFlag = 2,
         kTouchedFlag = 4,
         kPendingFlag = 8,
-        kDeferFlag = 16
-    };              // (see StoredState)
+        kDeferFlag = 16,      // a deferred item of the vertex's is queued (partial expansion, below)
+        kDeferEndedFlag = 32  // it defers no more (endDeferral()); StoredState keeps flags bits 0-5
+    };
     struct State {  // 16 bytes, no padding
         Mark g = kInf;
         Mark rhs = kInf;
@@ -179,7 +179,7 @@ class FocusedMarker : public Marker {
     };
     /// A State as a hashed states_ holds it, 12 bytes: g and rhs lie in [0, kInf] = [0, 2^29 - 1] (finite
     /// marks stay below kInf: slotOf() refuses keys past 31 bits), so each takes 29 bits of a
-    /// word and the flags (4 bits) the 3 bits left in each. On the 15-link horn, 296 K vertices
+    /// word and the flags (6 bits) the 3 bits left in each. On the 15-link horn, 296 K vertices
     /// in a table of 512 K slots: 20-byte slots (with the key) where 16-byte states made 24.
     struct StoredState {
         std::uint32_t gFlags;    // g, then flags bits 0-2 from bit kMarkBits up
@@ -453,10 +453,13 @@ class FocusedMarker : public Marker {
     static bool deferralCurrent(const State& su, const StackBucketQueue::Item& item) {
         return (su.flags & kDeferFlag) && static_cast<std::uint32_t>(su.g) == (item.tag & ~kDeferTag);
     }
-    /// u's g is about to change: its deferral (if any) ends.
-    void endDeferral(State& su) {
+    /// u's deferral ends: its mask offered, or (@p gChanged) g(u) changed with its item maybe queued, current again
+    /// were u to defer at that g later (its last offer would end the new deferral): u then defers no more until
+    /// reset().
+    void endDeferral(State& su, bool gChanged) {
         if (!(su.flags & kDeferFlag)) return;
         su.flags &= ~static_cast<std::uint32_t>(kDeferFlag);
+        if (gChanged) su.flags |= kDeferEndedFlag;
         --deferred_;
     }
     /// Offers u's contribution g(u) + 1 (u consistent at g(u) finite) to its live neighbours:
