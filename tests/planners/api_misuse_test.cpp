@@ -319,7 +319,7 @@ TEST(Parameters, ReadBackAsDeclared) {
     const std::map<std::string, std::string> expected = {
         {"anchor_lattice", "1"},   {"connect_candidates", "64"}, {"goal_samples", "16"}, {"marking", "adaptive"},
         {"memory_budget", "2048"}, {"preference", "graph"},      {"seed", "1"},          {"solution", "known_shortest"},
-        {"steps_per_joint", "0"},  {"tie_order", "straight"}};
+        {"steps_per_joint", "0"},  {"tie_order", "auto"}};
     EXPECT_EQ(values, expected);
     EXPECT_EQ(p->params().getParam("anchor_lattice")->getRangeSuggestion(), "0,1");
     EXPECT_EQ(p->params().getParam("memory_budget")->getRangeSuggestion(), "1:1:1048576");
