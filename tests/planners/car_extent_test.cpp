@@ -191,6 +191,23 @@ TEST(CarExtent, ARadiusLargerThanTheWorldIsRefusedSayingSo) {
         }
 }
 
+TEST(CarExtent, ARadiusWithinTheWorldWhoseTurnIsNotIsNotSaidLarger) {
+    // A forward-only car's lattice turns at 1.05 r (kCarSpacingOffAxis): r = 9.8 fits 10 x 10, its
+    // quarter turn of 10.29 does not. The refusal said "its turning radius 9.8 is larger than its
+    // bounds (10 x 10)".
+    auto ss = smallWorld(true, 9.8, {});
+    auto p = std::make_shared<OSP>(ss->getSpaceInformation());
+    ss->setPlanner(p);
+    CapturedLog log(ompl::msg::LOG_WARN);
+    EXPECT_EQ(ss->solve(5.0), ob::PlannerStatus::ABORT);
+    EXPECT_EQ(p->stopReason(), StopReason::BadInput);
+    EXPECT_EQ(log.all.find("is larger than its bounds"), std::string::npos) << log.all;
+    EXPECT_NE(log.all.find("its turning radius 9.8 fits its bounds (10 x 10), but at 1.05 times the radius no quarter "
+                           "turn of the car's lattice (10.29 ahead and aside) fits inside them"),
+              std::string::npos)
+        << log.all;
+}
+
 TEST(CarExtent, ATinyRadiusIsCappedSayingSo) {
     // r = 1e-4 on 10 x 10 would want 100,001 values across: capped where a cell spans two of the
     // validity checker's segments (as SE2's translation; 33 values at OMPL's default resolution),
