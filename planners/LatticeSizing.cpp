@@ -75,13 +75,18 @@ CarLatticeSize carLatticeSize(const ob::StateSpacePtr& space, const JointSpaceMa
     const double turn = spacing * radius;  // how far a quarter turn goes ahead and aside
     const double extent[2] = {limits[0].hi - limits[0].lo, limits[1].hi - limits[1].lo};
     const double smaller = std::min(extent[0], extent[1]);
-    if (smaller > 0 && std::isfinite(smaller) && turn > smaller)
-        size.refused = "steps_per_joint = 0 on a car's space: its turning radius " + formatNumber(radius, 4) +
-                       " is larger than its bounds (" + formatNumber(extent[0], 4) + " x " +
-                       formatNumber(extent[1], 4) + "), so no quarter turn of the car's lattice (" +
-                       formatNumber(turn, 4) +
-                       " ahead and aside) fits inside them; a sampling planner may still find a path, or "
-                       "steps_per_joint > 0 gives a joint lattice";
+    if (smaller > 0 && std::isfinite(smaller) && turn > smaller) {
+        // (a radius within the bounds whose turn, spacing times it, is not: a forward-only car's slack)
+        const std::string bounds =
+            "its bounds (" + formatNumber(extent[0], 4) + " x " + formatNumber(extent[1], 4) + ")";
+        size.refused =
+            "steps_per_joint = 0 on a car's space: its turning radius " + formatNumber(radius, 4) +
+            (radius > smaller ? " is larger than " + bounds + ", so"
+                              : " fits " + bounds + ", but at " + formatNumber(spacing, 4) + " times the radius") +
+            " no quarter turn of the car's lattice (" + formatNumber(turn, 4) +
+            " ahead and aside) fits inside them; a sampling planner may still find a path, or "
+            "steps_per_joint > 0 gives a joint lattice";
+    }
     // The fewest cells per quarter turn that give the smaller extent kCarValuesAcross values (one
     // where the radius is small against the world: the lattice of before, a cell per turn).
     if (size.refused.empty() && smaller > 0 && std::isfinite(smaller))
