@@ -59,28 +59,36 @@ bool walkAgrees(Knowledge& k, const GoalSet& goals, MarkPolicy policy, VertexId 
     return true;
 }
 
+/// One seed on @p graph, under both policies: a random goal and start drawn from @p rng, then
+/// walkAgrees() with @p steps and @p closePercent. With @p force partial expansion is switched on
+/// (else the graph's default). @p probeEvery > 0: afterwards every probeEvery-th vertex is asked too.
+void checkSeed(const Graph& graph, std::uint64_t seed, bool force, int steps, int closePercent, VertexId probeEvery) {
+    std::mt19937_64 rng(seed);
+    for (MarkPolicy policy : {MarkPolicy::AllVertices, MarkPolicy::UnvisitedOnly}) {
+        Knowledge k(graph);
+        GoalSet goals;
+        goals.addGoal(static_cast<VertexId>(rng() % graph.idBound()));
+        const VertexId start = static_cast<VertexId>(rng() % graph.idBound());
+        k.resetTree(start);
+        FocusedMarker partial(k, goals, policy);
+        if (force) partial.setPartialExpansion(true);
+        partial.setCompactFloor(4);
+        ScratchMarker scratch(k, goals, policy);
+        std::string why;
+        ASSERT_TRUE(walkAgrees(k, goals, policy, start, partial, scratch, rng, steps, closePercent, why))
+            << "seed " << seed << " policy " << static_cast<int>(policy) << ": " << why;
+        for (VertexId v = 0; probeEvery > 0 && v < graph.idBound(); v += probeEvery)
+            ASSERT_EQ(show(partial.lowestNeighbor(v)), show(scratch.lowestNeighbor(v)))
+                << "seed " << seed << " " << graph.describe(v);
+    }
+}
+
 TEST(PartialExpansionStress, ScatteredGridManySeeds) {
     GridGraph grid(24, 24);
     const testing::ScatteredView view(grid);
     for (std::uint64_t seed = 0; seed < 400; ++seed) {
-        std::mt19937_64 rng(seed);
-        for (MarkPolicy policy : {MarkPolicy::AllVertices, MarkPolicy::UnvisitedOnly}) {
-            Knowledge k(view);
-            GoalSet goals;
-            goals.addGoal(static_cast<VertexId>(rng() % grid.idBound()));
-            const VertexId start = static_cast<VertexId>(rng() % grid.idBound());
-            k.resetTree(start);
-            FocusedMarker partial(k, goals, policy);
-            partial.setPartialExpansion(true);
-            partial.setCompactFloor(4);
-            ScratchMarker scratch(k, goals, policy);
-            std::string why;
-            ASSERT_TRUE(walkAgrees(k, goals, policy, start, partial, scratch, rng, 120, 25, why))
-                << "seed " << seed << " policy " << static_cast<int>(policy) << ": " << why;
-            for (VertexId v = 0; v < grid.idBound(); v += 7)
-                ASSERT_EQ(show(partial.lowestNeighbor(v)), show(scratch.lowestNeighbor(v)))
-                    << "seed " << seed << " " << grid.describe(v);
-        }
+        checkSeed(view, seed, true, 120, 25, 7);
+        if (HasFatalFailure()) return;
     }
 }
 
@@ -89,20 +97,8 @@ TEST(PartialExpansionStress, TenJointLatticeManySeeds) {
     limits[3] = JointLimits::bounded(-1.0, 1.0);
     const JointLattice lattice(limits, std::vector<int>(10, 3));
     for (std::uint64_t seed = 0; seed < 12; ++seed) {
-        std::mt19937_64 rng(seed);
-        for (MarkPolicy policy : {MarkPolicy::AllVertices, MarkPolicy::UnvisitedOnly}) {
-            Knowledge k(lattice);
-            GoalSet goals;
-            goals.addGoal(static_cast<VertexId>(rng() % lattice.idBound()));
-            const VertexId start = static_cast<VertexId>(rng() % lattice.idBound());
-            k.resetTree(start);
-            FocusedMarker partial(k, goals, policy);
-            partial.setCompactFloor(4);
-            ScratchMarker scratch(k, goals, policy);
-            std::string why;
-            ASSERT_TRUE(walkAgrees(k, goals, policy, start, partial, scratch, rng, 30, 10, why))
-                << "seed " << seed << " policy " << static_cast<int>(policy) << ": " << why;
-        }
+        checkSeed(lattice, seed, false, 30, 10, 0);
+        if (HasFatalFailure()) return;
     }
 }
 
